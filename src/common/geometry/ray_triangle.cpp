@@ -1,0 +1,156 @@
+#include "common/geometry/ray_triangle.h"
+
+#include <cmath>
+#include <utility>
+
+namespace rastray::geometry {
+
+namespace {
+template <class Real>
+using V3 = glm::vec<3, Real>;
+
+// Strict inside of [t_min, t_max]; NaN fails every comparison and so never hits.
+inline bool in_range(double t, double t_min, double t_max) { return t > t_min && t < t_max; }
+}  // namespace
+
+template <class Real>
+std::optional<TriangleHit> ray_triangle_planar(const Ray& ray, const glm::dvec3& p0d, const glm::dvec3& p1d,
+                                               const glm::dvec3& p2d, double t_min, double t_max) {
+  V3<Real> o(ray.origin), d(ray.dir), p0(p0d), e1 = V3<Real>(p1d) - p0, e2 = V3<Real>(p2d) - p0;
+  V3<Real> n = glm::cross(e1, e2);
+  Real n_dot_d = glm::dot(n, d);
+  if (n_dot_d == Real(0)) return std::nullopt;  // ray parallel to the plane
+  Real t = glm::dot(n, p0 - o) / n_dot_d;        // plane n.(x - p0) = 0 at x = o + t d
+  if (!in_range(double(t), t_min, t_max)) return std::nullopt;
+  V3<Real> w = o + t * d - p0;  // the hit in the plane's coordinates (origin p0, axes e1, e2)
+  Real d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
+  Real d20 = glm::dot(w, e1), d21 = glm::dot(w, e2);
+  Real denom = d00 * d11 - d01 * d01;  // Gram determinant: zero for a degenerate triangle
+  if (denom == Real(0)) return std::nullopt;
+  Real b1 = (d11 * d20 - d01 * d21) / denom;
+  Real b2 = (d00 * d21 - d01 * d20) / denom;
+  if (b1 < 0 || b2 < 0 || b1 + b2 > 1) return std::nullopt;  // negative barycentric: outside
+  return TriangleHit{double(t), double(b1), double(b2)};
+}
+
+template <class Real>
+std::optional<TriangleHit> ray_triangle_moller(const Ray& ray, const glm::dvec3& p0d, const glm::dvec3& p1d,
+                                               const glm::dvec3& p2d, double t_min, double t_max) {
+  V3<Real> o(ray.origin), d(ray.dir), p0(p0d), e1 = V3<Real>(p1d) - p0, e2 = V3<Real>(p2d) - p0;
+  V3<Real> p = glm::cross(d, e2);
+  Real det = glm::dot(e1, p);                   // det [-d, e1, e2]
+  if (det == Real(0)) return std::nullopt;      // parallel or degenerate; no absolute epsilon (STRESS #14)
+  Real inv_det = Real(1) / det;
+  V3<Real> s = o - p0;
+  Real b1 = glm::dot(s, p) * inv_det;           // Cramer's rule for b1
+  if (b1 < 0 || b1 > 1) return std::nullopt;
+  V3<Real> q = glm::cross(s, e1);
+  Real b2 = glm::dot(d, q) * inv_det;
+  if (b2 < 0 || b1 + b2 > 1) return std::nullopt;
+  Real t = glm::dot(e2, q) * inv_det;
+  if (!in_range(double(t), t_min, t_max)) return std::nullopt;
+  return TriangleHit{double(t), double(b1), double(b2)};
+}
+
+namespace {
+// Is the sheared 2D edge a -> b a "top-left" edge? Ties on such edges belong to the triangle;
+// the same convention as the rasterizer's fill rule, in ray space (signs normalized by det).
+template <class Real>
+bool top_left(Real ax, Real ay, Real bx, Real by, Real det_sign) {
+  Real ex = (bx - ax) * det_sign, ey = (by - ay) * det_sign;
+  return ey > 0 || (ey == 0 && ex < 0);
+}
+
+// The three edge functions of the sheared triangle, in Real.
+template <class Real>
+struct Sheared {
+  Real ax, ay, bx, by, cx, cy, u, v, w;
+};
+
+template <class Real>
+Sheared<Real> shear_edges(Real ax, Real ay, Real bx, Real by, Real cx, Real cy) {
+  Sheared<Real> s{ax, ay, bx, by, cx, cy, 0, 0, 0};
+  s.u = cx * by - cy * bx;  // edge BC: weight of A
+  s.v = ax * cy - ay * cx;  // edge CA: weight of B
+  s.w = bx * ay - by * ax;  // edge AB: weight of C
+  return s;
+}
+}  // namespace
+
+template <class Real>
+std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dvec3& p0d, const glm::dvec3& p1d,
+                                                   const glm::dvec3& p2d, double t_min, double t_max,
+                                                   bool tie_rule) {
+  V3<Real> d(ray.dir);
+  // The axis where the direction is largest becomes z; swap x, y to keep the winding.
+  glm::dvec3 ad = glm::abs(ray.dir);
+  int kz = ad.x > ad.y ? (ad.x > ad.z ? 0 : 2) : (ad.y > ad.z ? 1 : 2);
+  int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  if (d[kz] < 0) std::swap(kx, ky);
+  // Shear so the ray becomes the +z axis through the origin.
+  Real sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = Real(1) / d[kz];
+  V3<Real> o(ray.origin);
+  V3<Real> a = V3<Real>(p0d) - o, b = V3<Real>(p1d) - o, c = V3<Real>(p2d) - o;
+  Sheared<Real> e = shear_edges<Real>(a[kx] - sx * a[kz], a[ky] - sy * a[kz], b[kx] - sx * b[kz],
+                                      b[ky] - sy * b[kz], c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
+  double u = e.u, v = e.v, w = e.w;
+  // A zero edge value in float may be rounding: redo the edge functions in double.
+  if constexpr (sizeof(Real) < sizeof(double)) {
+    if (u == 0 || v == 0 || w == 0) {
+      Sheared<double> ed = shear_edges<double>(e.ax, e.ay, e.bx, e.by, e.cx, e.cy);
+      u = ed.u; v = ed.v; w = ed.w;
+    }
+  }
+  // Mixed signs: the ray passes outside one edge.
+  if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return std::nullopt;
+  double det = u + v + w;
+  if (det == 0) return std::nullopt;  // degenerate in projection, or the ray in the plane
+  if (tie_rule && (u == 0 || v == 0 || w == 0)) {
+    // A zero edge value: the ray passes exactly through that edge; keep it only on top-left edges.
+    Real sgn = det > 0 ? Real(1) : Real(-1);
+    if (u == 0 && !top_left(e.bx, e.by, e.cx, e.cy, sgn)) return std::nullopt;
+    if (v == 0 && !top_left(e.cx, e.cy, e.ax, e.ay, sgn)) return std::nullopt;
+    if (w == 0 && !top_left(e.ax, e.ay, e.bx, e.by, sgn)) return std::nullopt;
+  }
+  // Scaled hit distance T = det * t, compared without dividing.
+  double az = double(sz * a[kz]), bz = double(sz * b[kz]), cz = double(sz * c[kz]);
+  double t_scaled = u * az + v * bz + w * cz;
+  double abs_det = std::abs(det), signed_t = det < 0 ? -t_scaled : t_scaled;
+  if (!(signed_t > t_min * abs_det && signed_t < t_max * abs_det)) return std::nullopt;
+  double inv_det = 1.0 / det;
+  return TriangleHit{t_scaled * inv_det, v * inv_det, w * inv_det};
+}
+
+template std::optional<TriangleHit> ray_triangle_planar<float>(const Ray&, const glm::dvec3&, const glm::dvec3&,
+                                                               const glm::dvec3&, double, double);
+template std::optional<TriangleHit> ray_triangle_planar<double>(const Ray&, const glm::dvec3&, const glm::dvec3&,
+                                                                const glm::dvec3&, double, double);
+template std::optional<TriangleHit> ray_triangle_moller<float>(const Ray&, const glm::dvec3&, const glm::dvec3&,
+                                                               const glm::dvec3&, double, double);
+template std::optional<TriangleHit> ray_triangle_moller<double>(const Ray&, const glm::dvec3&, const glm::dvec3&,
+                                                                const glm::dvec3&, double, double);
+template std::optional<TriangleHit> ray_triangle_watertight<float>(const Ray&, const glm::dvec3&,
+                                                                   const glm::dvec3&, const glm::dvec3&, double,
+                                                                   double, bool);
+template std::optional<TriangleHit> ray_triangle_watertight<double>(const Ray&, const glm::dvec3&,
+                                                                    const glm::dvec3&, const glm::dvec3&, double,
+                                                                    double, bool);
+
+std::optional<TriangleHit> RayTriangleTest::operator()(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
+                                                       const glm::dvec3& p2, double t_min, double t_max) const {
+  bool f = precision == Precision::Float;
+  switch (method) {
+    case RayTriangleMethod::Planar:
+      return f ? ray_triangle_planar<float>(ray, p0, p1, p2, t_min, t_max)
+               : ray_triangle_planar<double>(ray, p0, p1, p2, t_min, t_max);
+    case RayTriangleMethod::MollerTrumbore:
+      return f ? ray_triangle_moller<float>(ray, p0, p1, p2, t_min, t_max)
+               : ray_triangle_moller<double>(ray, p0, p1, p2, t_min, t_max);
+    case RayTriangleMethod::Watertight:
+      break;
+  }
+  return f ? ray_triangle_watertight<float>(ray, p0, p1, p2, t_min, t_max)
+           : ray_triangle_watertight<double>(ray, p0, p1, p2, t_min, t_max);
+}
+
+}  // namespace rastray::geometry

@@ -1,0 +1,43 @@
+// Ray-triangle intersection in three methods, each in float or double:
+//   planar      the lecture's: hit the supporting plane, then barycentrics in the plane's coordinates;
+//   moller      Möller & Trumbore, "Fast, Minimum Storage Ray/Triangle Intersection", JGT 1997;
+//   watertight  Woop, Benthin & Wald, "Watertight Ray/Triangle Intersection", JCGT 2013.
+// Every renderer calls these; there is no second copy of ray-triangle anywhere.
+#pragma once
+#include <optional>
+#include <glm/glm.hpp>
+
+#include "common/geometry/ray.h"
+#include "common/render_options.h"
+
+namespace rastray::geometry {
+
+// t along the ray, and barycentrics b1, b2 of vertices p1, p2 (p0's is 1 - b1 - b2).
+struct TriangleHit {
+  double t = 0;
+  double b1 = 0, b2 = 0;
+};
+
+template <class Real>
+std::optional<TriangleHit> ray_triangle_planar(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
+                                               const glm::dvec3& p2, double t_min, double t_max);
+template <class Real>
+std::optional<TriangleHit> ray_triangle_moller(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
+                                               const glm::dvec3& p2, double t_min, double t_max);
+// Watertight: never misses a ray through a shared edge or vertex. With tie_rule, an edge value of
+// exactly zero counts only on a "top-left" edge in ray space, so such a ray hits exactly one triangle.
+template <class Real>
+std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
+                                                   const glm::dvec3& p2, double t_min, double t_max,
+                                                   bool tie_rule = true);
+
+// The method and precision chosen at run time (RenderOptions::ray_triangle / precision).
+struct RayTriangleTest {
+  RayTriangleMethod method = RayTriangleMethod::Watertight;
+  Precision precision = Precision::Double;
+
+  std::optional<TriangleHit> operator()(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
+                                        const glm::dvec3& p2, double t_min, double t_max) const;
+};
+
+}  // namespace rastray::geometry

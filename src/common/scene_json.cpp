@@ -1,0 +1,280 @@
+// The JSON scene format (documented in the README): camera, materials, textures, meshes, spheres, lights.
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "common/errors.h"
+#include "common/json_fields.h"
+#include "common/obj_loader.h"
+#include "common/procedural_texture.h"
+#include "common/scene_builder.h"
+#include "common/scene_loader.h"
+#include "common/shapes.h"
+
+namespace rastray {
+
+namespace {
+
+// Line and column of a byte offset, for syntax errors.
+std::string line_column(const std::string& text, size_t offset) {
+  int line = 1, col = 1;
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+struct SceneParser {
+  const std::filesystem::path base_dir;
+  const std::string file;
+  Scene scene;
+  std::map<std::string, int> material_ids;
+
+  std::filesystem::path resolve(const std::string& p) const {
+    std::filesystem::path path(p);
+    return path.is_absolute() ? path : base_dir / path;
+  }
+
+  Texture texture(const nlohmann::json& v, const std::string& where) {
+    if (v.is_string()) return load_texture_file(resolve(v.get<std::string>()));
+    JsonFields f(v, file, where, scene.warnings);
+    std::string kind = f.string("procedural", "");
+    Texture t;
+    if (kind == "checker") {
+      t = checker_texture(f.integer("size", 256), f.integer("squares", 8), glm::vec3(f.vec3("color_a", glm::dvec3(0.9))),
+                          glm::vec3(f.vec3("color_b", glm::dvec3(0.15))));
+    } else if (kind == "uv_grid") {
+      t = uv_grid_texture(f.integer("size", 256), f.integer("cells", 8));
+    } else {
+      f.fail("procedural", "\"checker\" or \"uv_grid\"");
+    }
+    if (t.width <= 0 || t.width > 8192) f.fail("size", "an integer from 1 to 8192");
+    f.finish();
+    return t;
+  }
+
+  void materials(const nlohmann::json& v) {
+    if (v.is_null()) return;
+    if (!v.is_object()) throw InputError(file + ": materials: expected an object of named materials, got " + json_type_name(v));
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      JsonFields f(*it, file, "materials." + it.key(), scene.warnings);
+      Material m;
+      m.name = it.key();
+      m.diffuse = glm::vec3(f.vec3("diffuse", glm::dvec3(0.8)));
+      m.specular = glm::vec3(f.vec3("specular", glm::dvec3(0.0)));
+      m.shininess = float(f.number("shininess", 32));
+      if (m.shininess < 0) f.fail("shininess", "a number >= 0");
+      const nlohmann::json& tex = f.raw("texture");
+      if (!tex.is_null()) {
+        scene.textures.push_back(texture(tex, "materials." + it.key() + ".texture"));
+        m.texture = int(scene.textures.size()) - 1;
+      }
+      f.finish();
+      scene.materials.push_back(m);
+      material_ids[it.key()] = int(scene.materials.size()) - 1;
+    }
+  }
+
+  int material_ref(JsonFields& f, const std::string& key, int fallback) {
+    if (!f.has(key)) return fallback;
+    std::string name = f.string(key, "");
+    auto it = material_ids.find(name);
+    if (it == material_ids.end()) throw InputError(f.field(key) + ": no material named '" + name + "'");
+    return it->second;
+  }
+
+  // translate, rotate (axis-angle: [x, y, z, degrees] or a list of them), scale (number or 3).
+  glm::dmat4 transform(JsonFields& f) {
+    glm::dmat4 m(1.0);
+    const nlohmann::json& t = f.raw("transform");
+    if (t.is_null()) return m;
+    JsonFields tf(t, file, f.field("transform").substr(file.size() + 2), scene.warnings);
+    glm::dvec3 translate = tf.vec3("translate", glm::dvec3(0));
+    glm::dvec3 scale = tf.vec3("scale", glm::dvec3(1));
+    m = glm::translate(m, translate);
+    const nlohmann::json& r = tf.raw("rotate");
+    if (!r.is_null()) {
+      bool single = r.is_array() && !r.empty() && r[0].is_number();
+      std::vector<nlohmann::json> rotations = single ? std::vector<nlohmann::json>{r} : r.get<std::vector<nlohmann::json>>();
+      for (const auto& rot : rotations) {
+        if (!rot.is_array() || rot.size() != 4) tf.fail("rotate", "[x, y, z, degrees] or a list of them");
+        for (const auto& x : rot) if (!x.is_number() || !std::isfinite(x.get<double>())) tf.fail("rotate", "finite numbers");
+        glm::dvec3 axis(rot[0].get<double>(), rot[1].get<double>(), rot[2].get<double>());
+        if (glm::length(axis) == 0) tf.fail("rotate", "a non-zero axis");
+        m = glm::rotate(m, glm::radians(rot[3].get<double>()), glm::normalize(axis));
+      }
+    }
+    m = glm::scale(m, scale);
+    if (glm::determinant(glm::dmat3(m)) == 0) tf.fail("scale", "non-zero scale");
+    tf.finish();
+    return m;
+  }
+
+  MeshData inline_mesh(JsonFields& f, const std::string& where) {
+    MeshData mesh;
+    const nlohmann::json& pos = f.raw("positions");
+    const nlohmann::json& tris = f.raw("triangles");
+    if (!pos.is_array()) f.fail("positions", "an array of [x, y, z]");
+    if (!tris.is_array()) f.fail("triangles", "an array of [i, j, k]");
+    for (size_t i = 0; i < pos.size(); ++i) {
+      const auto& p = pos[i];
+      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+        throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected [x, y, z]");
+      glm::dvec3 v(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: not finite");
+      mesh.positions.push_back(v);
+    }
+    for (size_t i = 0; i < tris.size(); ++i) {
+      const auto& t = tris[i];
+      bool ok = t.is_array() && t.size() == 3;
+      for (int k = 0; ok && k < 3; ++k) ok = t[k].is_number_unsigned() && t[k].get<uint64_t>() < mesh.positions.size();
+      if (!ok)
+        throw InputError(f.field("triangles") + "[" + std::to_string(i) + "]: expected 3 indices below " +
+                         std::to_string(mesh.positions.size()));
+      mesh.triangles.push_back({t[0].get<uint32_t>(), t[1].get<uint32_t>(), t[2].get<uint32_t>()});
+    }
+    const nlohmann::json& uvs = f.raw("uvs");
+    if (!uvs.is_null()) {
+      if (!uvs.is_array() || uvs.size() != mesh.positions.size()) f.fail("uvs", "one [u, v] per position");
+      for (const auto& uv : uvs) {
+        if (!uv.is_array() || uv.size() != 2 || !uv[0].is_number() || !uv[1].is_number()) f.fail("uvs", "[u, v] pairs");
+        mesh.uvs.push_back(glm::vec2(uv[0].get<float>(), uv[1].get<float>()));
+      }
+    }
+    const nlohmann::json& normals = f.raw("normals");
+    if (!normals.is_null()) {
+      if (!normals.is_array() || normals.size() != mesh.positions.size()) f.fail("normals", "one [x, y, z] per position");
+      for (const auto& n : normals) {
+        if (!n.is_array() || n.size() != 3 || !n[0].is_number() || !n[1].is_number() || !n[2].is_number())
+          f.fail("normals", "[x, y, z] triples");
+        mesh.normals.push_back(glm::vec3(n[0].get<float>(), n[1].get<float>(), n[2].get<float>()));
+      }
+    }
+    return mesh;
+  }
+
+  MeshData shape(JsonFields& f, const std::string& kind) {
+    if (kind == "box") return shapes::box(f.vec3("size", glm::dvec3(1)));
+    if (kind == "torus")
+      return shapes::torus(f.number("major_radius", 1), f.number("minor_radius", 0.35),
+                           std::clamp(f.integer("major_segments", 48), 3, 4096),
+                           std::clamp(f.integer("minor_segments", 24), 3, 4096));
+    if (kind == "quad")
+      return shapes::quad(f.required_vec3("corner"), f.required_vec3("u"), f.required_vec3("v"), f.number("uv_scale", 1));
+    if (kind == "grid") return shapes::grid(std::clamp(f.integer("cells", 8), 1, 4096), f.number("size", 1));
+    if (kind == "uv_sphere")
+      return shapes::uv_sphere(f.vec3("center", glm::dvec3(0)), f.number("radius", 1), std::clamp(f.integer("segments", 32), 3, 4096));
+    f.fail("shape", "\"box\", \"torus\", \"quad\", \"grid\" or \"uv_sphere\"");
+  }
+
+  void meshes(const nlohmann::json& v) {
+    if (v.is_null()) return;
+    if (!v.is_array()) throw InputError(file + ": meshes: expected an array, got " + json_type_name(v));
+    for (size_t i = 0; i < v.size(); ++i) {
+      std::string where = "meshes[" + std::to_string(i) + "]";
+      JsonFields f(v[i], file, where, scene.warnings);
+      int material = material_ref(f, "material", -1);
+      glm::dmat4 to_world = transform(f);
+      if (f.has("obj")) {
+        append_obj(scene, resolve(f.string("obj", "")), to_world, material);
+      } else {
+        MeshData mesh = f.has("shape") ? shape(f, f.string("shape", "")) : inline_mesh(f, where);
+        append_mesh(scene, mesh, to_world, material < 0 ? 0 : material);
+      }
+      f.finish();
+    }
+  }
+
+  void spheres(const nlohmann::json& v) {
+    if (v.is_null()) return;
+    if (!v.is_array()) throw InputError(file + ": spheres: expected an array, got " + json_type_name(v));
+    for (size_t i = 0; i < v.size(); ++i) {
+      JsonFields f(v[i], file, "spheres[" + std::to_string(i) + "]", scene.warnings);
+      Sphere s;
+      s.center = glm::vec3(f.required_vec3("center"));
+      s.radius = float(f.required_number("radius"));
+      if (!(s.radius > 0)) f.fail("radius", "a number > 0");
+      s.material = material_ref(f, "material", 0);
+      f.finish();
+      scene.spheres.push_back(s);
+    }
+  }
+
+  void lights(const nlohmann::json& v) {
+    if (v.is_null()) return;
+    if (!v.is_array()) throw InputError(file + ": lights: expected an array, got " + json_type_name(v));
+    for (size_t i = 0; i < v.size(); ++i) {
+      JsonFields f(v[i], file, "lights[" + std::to_string(i) + "]", scene.warnings);
+      PointLight l;
+      l.position = glm::vec3(f.required_vec3("position"));
+      l.color = glm::vec3(f.vec3("color", glm::dvec3(1)));
+      l.casts_shadows = f.boolean("shadows", true);
+      f.finish();
+      scene.lights.push_back(l);
+    }
+  }
+
+  void camera(const nlohmann::json& v) {
+    JsonFields f(v, file, "camera", scene.warnings);
+    Camera& c = scene.camera;
+    c.eye = f.required_vec3("eye");
+    c.target = f.required_vec3("target");
+    c.up = f.vec3("up", glm::dvec3(0, 1, 0));
+    c.fovy_deg = f.number("fovy", 45);
+    c.width = f.integer("width", 640);
+    c.height = f.integer("height", 480);
+    c.near_plane = f.number("near", 0.1);
+    c.far_plane = f.number("far", 1000);
+    if (!(c.fovy_deg > 0 && c.fovy_deg < 180)) f.fail("fovy", "degrees between 0 and 180");
+    if (c.width <= 0 || c.height <= 0 || c.width > 16384 || c.height > 16384) f.fail("width", "an image size from 1 to 16384");
+    if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) f.fail("near", "0 < near < far");
+    glm::dvec3 view = c.target - c.eye;
+    if (glm::length(view) == 0) f.fail("target", "a point different from eye");
+    if (glm::length(glm::cross(glm::normalize(view), c.up)) < 1e-9) f.fail("up", "a direction not parallel to the view");
+    f.finish();
+  }
+
+  void parse(const nlohmann::json& root) {
+    JsonFields f(root, file, "", scene.warnings);
+    scene.materials.push_back(Material{});  // material 0: the default grey
+    material_ids["default"] = 0;
+    materials(f.raw("materials"));
+    meshes(f.raw("meshes"));
+    spheres(f.raw("spheres"));
+    lights(f.raw("lights"));
+    scene.ambient = glm::vec3(f.vec3("ambient", glm::dvec3(0.05)));
+    scene.background = glm::vec3(f.vec3("background", glm::dvec3(0.0)));
+    scene.name = f.string("name", scene.name);
+    if (f.has("camera")) {
+      camera(f.raw("camera"));
+    } else {
+      frame_bare_mesh(scene, 640, 480);
+    }
+    f.finish();
+    if (scene.triangles.empty() && scene.spheres.empty()) throw InputError(file + ": the scene has no triangles and no spheres");
+    finish_scene(scene);
+  }
+};
+
+}  // namespace
+
+Scene parse_scene_json(const std::string& text, const std::filesystem::path& base_dir, const std::string& origin) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string msg = e.what();
+    size_t colon = msg.find("syntax error");
+    throw InputError(origin + ": " + line_column(text, e.byte > 0 ? e.byte - 1 : 0) + ": JSON " +
+                     (colon == std::string::npos ? msg : msg.substr(colon)));
+  }
+  SceneParser parser{base_dir, origin, Scene{}, {}};
+  parser.scene.name = std::filesystem::path(origin).stem().string();
+  parser.parse(root);
+  return std::move(parser.scene);
+}
+
+}  // namespace rastray

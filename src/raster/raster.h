@@ -1,0 +1,16 @@
+// Triangle -> pixel: for each primitive, find the pixels it covers; a z-buffer keeps the closest.
+#pragma once
+#include "common/framebuffer.h"
+#include "common/render_options.h"
+#include "common/scene.h"
+
+namespace rastray::raster {
+
+// For each primitive, every pixel runs the same ray test as the naive raycaster (loops swapped);
+// shadows too: for each light, for each primitive, for each pixel. Bit-identical to raytrace::render_naive.
+FrameBuffer render_naive(const Scene& scene, const RenderOptions& options);
+// Screen-space triangles: near-plane clipping, bounding boxes in tiles, edge functions with the top-left
+// rule, perspective-correct interpolation, z-buffer; spheres tessellated; shadows from a cube shadow map.
+FrameBuffer render_fast(const Scene& scene, const RenderOptions& options);
+
+}  // namespace rastray::raster

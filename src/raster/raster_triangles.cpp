@@ -1,0 +1,36 @@
+#include "raster/raster_triangles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/shapes.h"
+
+namespace rastray::raster {
+
+int sphere_segments(const Sphere& sphere, const CameraFrame& cam, const RenderOptions& options) {
+  if (options.sphere_segments > 0) return options.sphere_segments;
+  double distance = std::max(glm::length(glm::dvec3(sphere.center) - cam.eye) - sphere.radius, 1e-6);
+  double radius_px = sphere.radius / distance / cam.tan_half_fovy * cam.height * 0.5;
+  // Chord sagitta r (1 - cos(pi/n)) ~ r pi^2 / (2 n^2) <= 0.02 px  =>  n >= pi sqrt(r / 0.04).
+  int n = int(std::ceil(std::numbers::pi * std::sqrt(std::max(radius_px, 1.0) / 0.04)));
+  return std::clamp(n, 16, 512);
+}
+
+std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFrame& cam, const RenderOptions& options) {
+  std::vector<RasterTriangle> out;
+  out.reserve(scene.triangles.size());
+  for (uint32_t t = 0; t < scene.triangles.size(); ++t) {
+    const Triangle& tri = scene.triangles[t];
+    out.push_back({{scene.positions[tri.v[0]], scene.positions[tri.v[1]], scene.positions[tri.v[2]]}, t, -1});
+  }
+  for (size_t s = 0; s < scene.spheres.size(); ++s) {
+    const Sphere& sp = scene.spheres[s];
+    MeshData mesh = shapes::uv_sphere(glm::dvec3(sp.center), sp.radius, sphere_segments(sp, cam, options));
+    for (const glm::uvec3& t : mesh.triangles)
+      out.push_back({{mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]}, scene.sphere_prim(s), int(s)});
+  }
+  return out;
+}
+
+}  // namespace rastray::raster

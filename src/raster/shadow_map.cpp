@@ -1,0 +1,53 @@
+#include "raster/shadow_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raster/zbuffer.h"
+
+namespace rastray::raster {
+
+namespace {
+CameraFrame face_camera(glm::dvec3 light, int face, int size, double near_plane, double far_plane) {
+  static constexpr double kAxes[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  glm::dvec3 axis(kAxes[face][0], kAxes[face][1], kAxes[face][2]);
+  Camera c;
+  c.eye = light;
+  c.target = light + axis;
+  c.up = face == 2 || face == 3 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+  c.fovy_deg = 90.0;
+  c.width = c.height = size;
+  c.near_plane = near_plane;
+  c.far_plane = far_plane;
+  return CameraFrame(c);
+}
+}  // namespace
+
+CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::dvec3 light, double scene_radius,
+                             int size, int threads, Counters& counters)
+    : light_(light), size_(size) {
+  double near_plane = 1e-5 * scene_radius, far_plane = 1e30;
+  for (int f = 0; f < 6; ++f) {
+    faces_[f] = face_camera(light, f, size, near_plane, far_plane);
+    VisibilityBuffer vb = rasterize(triangles, faces_[f], threads, true, counters);
+    depth_[f].assign(vb.depth.begin(), vb.depth.end());
+  }
+}
+
+bool CubeShadowMap::lit(const glm::dvec3& point, double bias) const {
+  glm::dvec3 d = point - light_;
+  glm::dvec3 a = glm::abs(d);
+  // The face whose axis has the largest component of the direction to the point.
+  int face = a.x >= a.y && a.x >= a.z ? (d.x > 0 ? 0 : 1) : a.y >= a.z ? (d.y > 0 ? 2 : 3) : (d.z > 0 ? 4 : 5);
+  const CameraFrame& f = faces_[face];
+  glm::dvec3 e = f.to_eye(point);
+  double depth = -e.z;
+  if (depth <= 0) return true;
+  int x = std::clamp(int(std::floor((e.x / depth + 1.0) * 0.5 * size_)), 0, size_ - 1);
+  int y = std::clamp(int(std::floor((1.0 - e.y / depth) * 0.5 * size_)), 0, size_ - 1);
+  float stored = depth_[face][size_t(y) * size_ + x];
+  // Biased comparison: the surface's own depth in the map must not shadow it (shadow acne otherwise).
+  return depth <= double(stored) * (1.0 + bias);
+}
+
+}  // namespace rastray::raster

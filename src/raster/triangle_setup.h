@@ -1,0 +1,67 @@
+// Triangle setup: eye space, clipping against the near plane, projection to the screen, edge functions.
+#pragma once
+#include <array>
+#include <optional>
+#include <vector>
+#include <glm/glm.hpp>
+
+#include "common/camera.h"
+#include "raster/raster_triangles.h"
+
+namespace rastray::raster {
+
+// A triangle on the screen, ready for the pixel loop.
+struct ScreenTriangle {
+  glm::dvec2 s[3];             // screen position of each vertex (x right, y down, pixels)
+  double inv_depth[3];         // 1 / eye depth of each vertex: interpolates linearly on the screen
+  glm::dvec3 source_bary[3];   // each vertex as barycentrics of the RasterTriangle (clipping makes new ones)
+  uint32_t source = 0;         // index into the RasterTriangle list
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixel bounding box, clamped to the screen, inclusive
+  double sign = 1;             // +1 or -1 so that inside is positive whatever the winding
+  bool tie_inside[3];          // edge i (opposite vertex i): does a pixel centre exactly on it count?
+};
+
+// Clips triangle `index` against the near plane and projects it: 0, 1 or 2 screen triangles.
+// Triangles of zero screen area or entirely off screen give none.
+int setup_triangle(const RasterTriangle& tri, uint32_t index, const CameraFrame& view, ScreenTriangle out[2]);
+
+// Edge function of the directed edge a -> b at p: twice the signed area of (a, b, p). Evaluated from the
+// lexicographically smaller endpoint, so the two triangles sharing an edge get exactly opposite values:
+// no pixel centre is lost or drawn twice between them (with the tie rule below).
+inline double edge_function(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& p) {
+  if (a.x < b.x || (a.x == b.x && a.y < b.y)) return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+  return -((a.x - b.x) * (p.y - b.y) - (a.y - b.y) * (p.x - b.x));
+}
+
+// Coverage of pixel centre p: the three edge values (opposite vertex 0, 1, 2), scaled so inside is >= 0.
+struct Coverage {
+  double e[3];
+  bool inside;
+};
+inline Coverage coverage(const ScreenTriangle& t, const glm::dvec2& p) {
+  Coverage c;
+  c.e[0] = t.sign * edge_function(t.s[1], t.s[2], p);
+  c.e[1] = t.sign * edge_function(t.s[2], t.s[0], p);
+  c.e[2] = t.sign * edge_function(t.s[0], t.s[1], p);
+  c.inside = true;
+  for (int i = 0; i < 3; ++i) c.inside = c.inside && (c.e[i] > 0 || (c.e[i] == 0 && t.tie_inside[i]));
+  return c;
+}
+
+// Perspective-correct interpolation at a covered pixel: eye depth and barycentrics (b1, b2) of the source.
+struct Interpolated {
+  double depth;
+  glm::dvec2 bary;
+};
+inline Interpolated interpolate(const ScreenTriangle& t, const Coverage& c) {
+  double sum = c.e[0] + c.e[1] + c.e[2];
+  double w[3], inv_depth = 0;
+  for (int i = 0; i < 3; ++i) {
+    w[i] = c.e[i] / sum * t.inv_depth[i];  // screen barycentric / depth: linear in screen space
+    inv_depth += w[i];
+  }
+  glm::dvec3 b = (w[0] * t.source_bary[0] + w[1] * t.source_bary[1] + w[2] * t.source_bary[2]) / inv_depth;
+  return {1.0 / inv_depth, {b.y, b.z}};
+}
+
+}  // namespace rastray::raster

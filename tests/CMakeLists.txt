@@ -1,0 +1,24 @@
+# One GoogleTest binary per module folder; every *_test.cpp below it is part of it.
+include(GoogleTest)
+
+function(rastray_test_binary name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RASTRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    RASTRAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    RASTRAY_CLI="$<TARGET_FILE:rastray>")
+  add_dependencies(${name} rastray)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+rastray_test_binary(rastray_tests_common common rastray_common)
+rastray_test_binary(rastray_tests_raster raster rastray_raster)
+rastray_test_binary(rastray_tests_raytrace raytrace rastray_raytrace)
+rastray_test_binary(rastray_tests_agreement agreement rastray_raster rastray_raytrace rastray_renderers)
+rastray_test_binary(rastray_tests_cli cli rastray_renderers)
