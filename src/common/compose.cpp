@@ -8,6 +8,7 @@ namespace rastray {
 
 namespace {
 constexpr glm::u8vec3 kBand{24, 24, 24};
+constexpr glm::u8vec3 kGap{64, 64, 64};  // lighter than the band and than a heatmap's background, so edges show
 constexpr glm::u8vec3 kLabel{255, 255, 255};
 }  // namespace
 
@@ -21,7 +22,7 @@ Image8 side_by_side(const std::vector<std::pair<std::string, Image8>>& panels) {
   int pad = 4 * fs, gap = std::max(4, max_h / 100);
   int band_h = text_height("Ag", fs) + 2 * pad;
   total_w += gap * std::max(0, int(panels.size()) - 1);
-  Image8 out(std::max(1, total_w), band_h + std::max(1, max_h), kBand);
+  Image8 out(std::max(1, total_w), band_h + std::max(1, max_h), kGap);
   int x = 0;
   for (const auto& [label, image] : panels) {
     int label_fs = fs;  // shrink the label until it fits above its panel

@@ -176,7 +176,7 @@ Image8 depth_heatmap(const DepthImage& a, const DepthImage& b, double scale) {
 }
 
 Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& options) {
-  int fs = std::max(1, (heatmap.height + 200) / 400);  // font scale grows with the image
+  int fs = std::max(1, (heatmap.height + 100) / 250);  // font scale grows with the image, as in side_by_side
   int pad = 6 * fs, line = text_height("Ag", fs) + 3 * fs;
   std::vector<std::string> title = {"depth " + options.name_a + " - " + options.name_b,
                                     scale > 0 ? "scale " + tick_label(scale).substr(1) : "no difference"};
@@ -196,7 +196,7 @@ Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& 
 
   int title_h = int(title.size()) * line, legend_h = int(legend.size()) * line;
   int label_half = text_height("0", fs) / 2 + fs;
-  int min_bar_h = 120 * fs;
+  int min_bar_h = 60 * fs;  // below this the image grows taller than the heatmap
   int height = std::max(heatmap.height, pad + title_h + pad + label_half + min_bar_h + label_half + pad + legend_h + pad);
 
   Image8 out(heatmap.width + column_w, height, kPanelBackground);
