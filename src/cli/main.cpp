@@ -1,1 +1,42 @@
-int main() { return 0; }
+// The rastray command: compare, render, diff, view (and more as they are added).
+#include <exception>
+#include <iostream>
+#include <vector>
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "common/errors.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rastray: one scene, two loops (rasterizer and raycaster), one diff"};
+  app.require_subcommand(1);
+  std::vector<rastray::cli::Command> commands = {
+      rastray::cli::add_compare(app), rastray::cli::add_render(app), rastray::cli::add_diff(app),
+      rastray::cli::add_view(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // bad command line: bad input
+  }
+  try {
+    for (auto& command : commands) {
+      int status = command();
+      if (status >= 0) return status;
+    }
+  } catch (const rastray::InputError& e) {
+    std::cerr << "rastray: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "rastray: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "rastray: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

@@ -59,7 +59,7 @@ FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
         visible[l] = 1.0f;
         if (!needs_shadow_test(scene, features, surface, l)) continue;
         ++counters[worker].shadow_rays;
-        if (!shadow_maps[l]->lit(glm::dvec3(surface.position), options.shadow_bias)) visible[l] = 0.0f;
+        if (!shadow_maps[l]->lit(glm::dvec3(surface.position), glm::dvec3(surface.geometric_normal), options.shadow_bias)) visible[l] = 0.0f;
       }
       frame.color[i] = shade(scene, surface, cam.eye, visible, options.texture_filter);
       frame.depth[i] = float(vb.depth[i]);

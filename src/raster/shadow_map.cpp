@@ -34,7 +34,12 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
   }
 }
 
-bool CubeShadowMap::lit(const glm::dvec3& point, double bias) const {
+bool CubeShadowMap::lit(const glm::dvec3& surface_point, const glm::dvec3& normal, double bias) const {
+  glm::dvec3 to_light = light_ - surface_point;
+  double distance = glm::length(to_light);
+  double texel = 2.0 * distance / size_;  // a texel's side at this distance (90-degree faces)
+  glm::dvec3 n = glm::dot(normal, to_light) >= 0 ? normal : -normal;
+  glm::dvec3 point = surface_point + n * (1.5 * texel);
   glm::dvec3 d = point - light_;
   glm::dvec3 a = glm::abs(d);
   // The face whose axis has the largest component of the direction to the point.

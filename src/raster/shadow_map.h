@@ -13,8 +13,10 @@ class CubeShadowMap {
  public:
   CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::dvec3 light, double scene_radius, int size,
                 int threads, Counters& counters);
-  // Is `point` lit? Its depth along the face axis against the stored depth, with a relative bias.
-  bool lit(const glm::dvec3& point, double bias) const;
+  // Is `point` (with unit geometric normal `normal`) lit? Its depth along the face axis against the stored
+  // depth, with a relative bias, looked up from the point pushed off the surface by 1.5 texels along the
+  // normal ("normal offset": the texel's footprint no longer reaches back into the surface at grazing light).
+  bool lit(const glm::dvec3& point, const glm::dvec3& normal, double bias) const;
 
  private:
   glm::dvec3 light_;

@@ -1,0 +1,113 @@
+#include "cli/cli_common.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <unistd.h>
+
+#include "common/errors.h"
+#include "common/scene_loader.h"
+
+namespace rastray::cli {
+
+void add_common_options(CLI::App& app, CommonOptions& o) {
+  app.add_option("--size", o.size, "image size WxH (default: the scene's camera)");
+  app.add_option("--threads", o.render.threads, "worker threads (default 0: all cores)");
+  app.add_option("--shadow-epsilon", o.render.shadow_epsilon, "raycaster shadow-ray tolerance (world units)");
+  app.add_flag("!--shadow-epsilon-fixed", o.render.shadow_epsilon_scaled,
+               "use the shadow epsilon as is, not scaled by the hit point's magnitude");
+  app.add_option("--shadow-bias", o.render.shadow_bias, "rasterizer shadow-map depth bias (relative)");
+  app.add_option("--shadow-map-size", o.render.shadow_map_size, "shadow-map texels per cube face side");
+  app.add_option("--sphere-segments", o.render.sphere_segments, "rasterizer sphere tessellation (0: automatic)");
+  app.add_option("--ray-triangle", o.ray_triangle, "watertight, moller or planar");
+  app.add_option("--precision", o.precision, "double or float (ray-triangle arithmetic)");
+  app.add_option("--texture-filter", o.texture_filter, "bilinear or nearest");
+}
+
+void resolve_common_options(CommonOptions& o) {
+  if (o.ray_triangle == "watertight") o.render.ray_triangle = RayTriangleMethod::Watertight;
+  else if (o.ray_triangle == "moller") o.render.ray_triangle = RayTriangleMethod::MollerTrumbore;
+  else if (o.ray_triangle == "planar") o.render.ray_triangle = RayTriangleMethod::Planar;
+  else throw InputError("--ray-triangle " + o.ray_triangle + ": expected watertight, moller or planar");
+  if (o.precision == "double") o.render.precision = Precision::Double;
+  else if (o.precision == "float") o.render.precision = Precision::Float;
+  else throw InputError("--precision " + o.precision + ": expected double or float");
+  if (o.texture_filter == "bilinear") o.render.texture_filter = TextureFilter::Bilinear;
+  else if (o.texture_filter == "nearest") o.render.texture_filter = TextureFilter::Nearest;
+  else throw InputError("--texture-filter " + o.texture_filter + ": expected bilinear or nearest");
+  if (o.render.threads < 0 || o.render.threads > 1024) throw InputError("--threads: expected 0 (all cores) to 1024");
+  if (!(o.render.shadow_epsilon >= 0) || !std::isfinite(o.render.shadow_epsilon))
+    throw InputError("--shadow-epsilon: expected a finite number >= 0");
+  if (!(o.render.shadow_bias >= 0) || !std::isfinite(o.render.shadow_bias))
+    throw InputError("--shadow-bias: expected a finite number >= 0");
+  if (o.render.shadow_map_size < 1 || o.render.shadow_map_size > 8192)
+    throw InputError("--shadow-map-size: expected 1 to 8192");
+  if (o.render.sphere_segments < 0 || o.render.sphere_segments > 4096)
+    throw InputError("--sphere-segments: expected 0 (automatic) to 4096");
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  long long w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%lld%c%lld%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw InputError("--size " + text + ": expected WxH, e.g. 1024x768");
+  if (w <= 0 || h <= 0) throw InputError("--size " + text + ": width and height must be at least 1");
+  // Two framebuffers plus the z-buffer and visibility buffer: about 100 bytes a pixel at the most.
+  constexpr double kBytesPerPixel = 100;
+  constexpr double kLimit = 16e9;
+  double need = double(w) * double(h) * kBytesPerPixel;
+  if (need > kLimit || w > 65536 || h > 65536) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "--size %s: would need about %.1f GB (limit %.0f GB, sides up to 65536)",
+                  text.c_str(), need / 1e9, kLimit / 1e9);
+    throw InputError(buf);
+  }
+  return {int(w), int(h)};
+}
+
+Scene load_scene_for(const std::string& path, const std::string& size, double& load_s) {
+  auto start = std::chrono::steady_clock::now();
+  Scene scene = path.empty() ? default_scene() : load_scene(path);
+  load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!size.empty()) {
+    auto [w, h] = parse_size(size);
+    resize_camera(scene, w, h);
+  }
+  for (const std::string& w : scene.warnings) std::cerr << "warning: " << w << "\n";
+  if (scene.degenerate_triangles > 0)
+    std::cerr << "warning: " << scene.degenerate_triangles << " zero-area triangle(s) skipped\n";
+  return scene;
+}
+
+void progress(const std::string& message) {
+  if (isatty(STDERR_FILENO)) std::cerr << message << "\n";
+}
+
+nlohmann::json finite_json(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+nlohmann::json run_json(const RenderRun& run) {
+  const Counters& k = run.frame.counters;
+  nlohmann::json j = {
+      {"renderer", run.renderer},
+      {"time_s", run.time_s},
+      {"covered", run.frame.covered_count()},
+      {"counters",
+       {{"intersection_tests", k.intersection_tests},
+        {"depth_tests_passed", k.depth_tests_passed},
+        {"depth_tests_failed", k.depth_tests_failed},
+        {"shadow_rays", k.shadow_rays},
+        {"bvh_nodes_visited", k.bvh_nodes_visited},
+        {"triangles_setup", k.triangles_setup},
+        {"triangles_culled", k.triangles_culled}}},
+  };
+  if (!run.notes.empty()) j["notes"] = run.notes;
+  return j;
+}
+
+void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
+
+}  // namespace rastray::cli

@@ -1,0 +1,39 @@
+// Options and helpers the rastray subcommands share: --size, --threads, the variant switches, scenes.
+#pragma once
+#include <string>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/renderers/renderers.h"
+#include "common/render_options.h"
+#include "common/scene.h"
+
+namespace rastray::cli {
+
+// Options every rendering subcommand takes.
+struct CommonOptions {
+  std::string size;   // "WxH", empty: the scene's own
+  RenderOptions render;
+  std::string ray_triangle = "watertight";
+  std::string precision = "double";
+  std::string texture_filter = "bilinear";
+};
+void add_common_options(CLI::App& app, CommonOptions& options);
+// Checks the string options and folds them into options.render; throws InputError.
+void resolve_common_options(CommonOptions& options);
+
+// "WxH" -> (W, H), refusing sizes that are zero, negative or would not fit in memory (before allocating).
+std::pair<int, int> parse_size(const std::string& text);
+// The scene at `path` (empty: the built-in default), resized to --size when given; warnings to stderr.
+Scene load_scene_for(const std::string& path, const std::string& size, double& load_s);
+
+// Progress lines on stderr, only when it is a terminal.
+void progress(const std::string& message);
+// The summary of one renderer's run for summary.json.
+nlohmann::json run_json(const RenderRun& run);
+// Prints a one-screen JSON object (--json) to stdout.
+void print_json(const nlohmann::json& j);
+// JSON has no infinity: non-finite numbers become the strings "inf", "-inf", "nan".
+nlohmann::json finite_json(double v);
+
+}  // namespace rastray::cli

@@ -1,0 +1,111 @@
+// rastray compare: two renderers on one scene, their images, depths, the diff and a summary.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "cli/output_dir.h"
+#include "common/compose.h"
+#include "common/diff.h"
+#include "common/errors.h"
+#include "common/heatmap.h"
+#include "common/image_io.h"
+
+namespace rastray::cli {
+
+namespace {
+struct CompareArgs {
+  std::string scene, left = "raster", right = "raytrace", out = "out";
+  bool json = false;
+  CommonOptions common;
+};
+
+int run_compare(CompareArgs& a) {
+  resolve_common_options(a.common);
+  if (!is_renderer(a.left)) render_with(a.left, Scene{}, a.common.render);  // throws the clear error
+  if (!is_renderer(a.right)) render_with(a.right, Scene{}, a.common.render);
+  double load_s = 0;
+  Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  prepare_output_dir(a.out);
+  const std::filesystem::path out(a.out);
+
+  progress("rendering left: " + a.left);
+  RenderRun left = render_with(a.left, scene, a.common.render);
+  progress("rendering right: " + a.right);
+  RenderRun right = render_with(a.right, scene, a.common.render);
+  DiffReport report = diff(left.frame, right.frame);
+
+  auto write_start = std::chrono::steady_clock::now();
+  Image8 left_png = encode_srgb(left.frame), right_png = encode_srgb(right.frame);
+  HeatmapOptions heat;
+  heat.name_a = a.left;
+  heat.name_b = a.right;
+  Image8 heatmap = depth_diff_image(left.frame, right.frame, heat);
+  write_png(out / "left.png", left_png);
+  write_png(out / "right.png", right_png);
+  write_depth(out / "left_depth.pfm", depth_image(left.frame));
+  write_depth(out / "right_depth.pfm", depth_image(right.frame));
+  write_png(out / "depth_diff.png", heatmap);
+  write_png(out / "side_by_side.png",
+            side_by_side({{"left: " + a.left, left_png}, {"right: " + a.right, right_png}, {"depth difference (left - right)", heatmap}}));
+  double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+
+  Features features = scene.features();
+  nlohmann::json summary = {
+      {"scene", a.scene.empty() ? std::string("default") : a.scene},
+      {"width", scene.camera.width},
+      {"height", scene.camera.height},
+      {"triangles", scene.triangles.size()},
+      {"spheres", scene.spheres.size()},
+      {"degenerate_skipped", scene.degenerate_triangles},
+      {"features", feature_names(features)},
+      {"skipped", skipped_stages(features)},
+      {"left", run_json(left)},
+      {"right", run_json(right)},
+      {"diff", to_json(report)},
+      {"load_s", load_s},
+      {"write_s", write_s},
+      {"warnings", scene.warnings},
+  };
+  std::string text = summary.dump(2) + "\n";
+  write_file_atomically(out / "summary.json", text.data(), text.size());
+
+  if (a.json) {
+    print_json(summary);
+  } else {
+    std::printf("scene %s: %dx%d, %zu triangles, %zu spheres\n", summary["scene"].get<std::string>().c_str(),
+                scene.camera.width, scene.camera.height, scene.triangles.size(), scene.spheres.size());
+    std::printf("  %-15s %8.3f s  %zu pixels covered\n", a.left.c_str(), left.time_s, left.frame.covered_count());
+    std::printf("  %-15s %8.3f s  %zu pixels covered\n", a.right.c_str(), right.time_s, right.frame.covered_count());
+    std::printf("  coverage mismatch %llu, primitive mismatch %llu, depth |diff| mean %.3g max %.3g, rel mean %.3g\n",
+                (unsigned long long)report.coverage_mismatch, (unsigned long long)report.prim_mismatch,
+                report.depth_abs.mean, report.depth_abs.max, report.depth_rel.mean);
+    std::printf("  colour max %.0f/255, PSNR %s dB\n", report.color.max,
+                std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
+    std::printf("  skipped: ");
+    auto skipped = skipped_stages(features);
+    for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());
+    std::printf("%s\n", skipped.empty() ? "nothing" : "");
+    std::printf("wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, side_by_side.png, summary.json\n",
+                a.out.c_str());
+  }
+  return 0;
+}
+}  // namespace
+
+Command add_compare(CLI::App& app) {
+  auto args = std::make_shared<CompareArgs>();
+  CLI::App* sub = app.add_subcommand("compare", "render a scene with two loops and diff them");
+  sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
+  sub->add_option("--left", args->left, "left renderer: raster, raster-naive, raytrace, raytrace-naive, gl");
+  sub->add_option("--right", args->right, "right renderer");
+  sub->add_option("--out", args->out, "output folder (default: out)");
+  sub->add_flag("--json", args->json, "print summary.json on stdout");
+  add_common_options(*sub, args->common);
+  return [sub, args] { return sub->parsed() ? run_compare(*args) : -1; };
+}
+
+}  // namespace rastray::cli

@@ -1,0 +1,58 @@
+// rastray render: one renderer, one image (and optionally its depth).
+#include <iostream>
+#include <memory>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "common/errors.h"
+#include "common/image_io.h"
+
+namespace rastray::cli {
+
+namespace {
+struct RenderArgs {
+  std::string scene, renderer = "raster", out, depth;
+  bool json = false;
+  CommonOptions common;
+};
+
+int run_render(RenderArgs& a) {
+  resolve_common_options(a.common);
+  if (!is_renderer(a.renderer)) render_with(a.renderer, Scene{}, a.common.render);
+  std::filesystem::path out(a.out);
+  if (out.extension() != ".png") throw InputError("--out " + a.out + ": expected a .png file name");
+  if (!a.depth.empty()) {
+    std::string ext = std::filesystem::path(a.depth).extension().string();
+    if (ext != ".pfm" && ext != ".exr") throw InputError("--depth " + a.depth + ": expected a .pfm or .exr file name");
+  }
+  double load_s = 0;
+  Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  progress("rendering: " + a.renderer);
+  RenderRun run = render_with(a.renderer, scene, a.common.render);
+  write_png(out, encode_srgb(run.frame));
+  if (!a.depth.empty()) write_depth(a.depth, depth_image(run.frame));
+  nlohmann::json j = run_json(run);
+  j["scene"] = a.scene;
+  j["width"] = scene.camera.width;
+  j["height"] = scene.camera.height;
+  j["load_s"] = load_s;
+  if (a.json) print_json(j);
+  else std::cout << a.renderer << ": " << run.time_s << " s, " << run.frame.covered_count() << " pixels covered; wrote "
+                 << a.out << (a.depth.empty() ? "" : " and " + a.depth) << "\n";
+  return 0;
+}
+}  // namespace
+
+Command add_render(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* sub = app.add_subcommand("render", "render a scene with one renderer");
+  sub->add_option("scene", args->scene, "scene .json or bare .obj")->required();
+  sub->add_option("--renderer", args->renderer, "raster, raster-naive, raytrace, raytrace-naive or gl");
+  sub->add_option("--out", args->out, "output PNG")->required();
+  sub->add_option("--depth", args->depth, "also write eye-space depth (.pfm or .exr)");
+  sub->add_flag("--json", args->json, "print the run as JSON");
+  add_common_options(*sub, args->common);
+  return [sub, args] { return sub->parsed() ? run_render(*args) : -1; };
+}
+
+}  // namespace rastray::cli

@@ -1,0 +1,15 @@
+// The rastray subcommands: each registers its options on the app and returns its exit status.
+#pragma once
+#include <functional>
+#include <CLI/CLI.hpp>
+
+namespace rastray::cli {
+
+using Command = std::function<int()>;
+
+Command add_compare(CLI::App& app);
+Command add_render(CLI::App& app);
+Command add_diff(CLI::App& app);
+Command add_view(CLI::App& app);
+
+}  // namespace rastray::cli
