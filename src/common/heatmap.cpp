@@ -79,20 +79,40 @@ DepthPair pair_of(const DepthImage& a, const DepthImage& b) {
   return {a.width, a.height, a.depth, b.depth};
 }
 
-double max_difference(const DepthPair& p) {
-  double max = 0;
+// The auto scale: the largest finite |a - b| over pixels hit in both by the same primitive, so
+// that a silhouette pixel seeing two different surfaces does not flatten the rest of the map.
+double auto_scale(const DepthPair& p) {
+  double max_same = 0, max_any = 0;
   for (size_t i = 0; i < size_t(p.width) * p.height; ++i) {
     if (!p.hit_a(i) || !p.hit_b(i)) continue;
     double d = std::fabs(double(p.depth_a[i]) - double(p.depth_b[i]));
-    if (std::isfinite(d)) max = std::max(max, d);
+    if (!std::isfinite(d)) continue;
+    max_any = std::max(max_any, d);
+    if (!p.prim_differs(i)) max_same = std::max(max_same, d);
   }
-  return max;
+  return max_same > 0 ? max_same : max_any;
 }
 
-Image8 heatmap_of(const DepthPair& p, double scale) {
-  if (!(scale > 0)) scale = max_difference(p);
+// Loud pixels (coverage or primitive mismatch) are easy to miss when alone; paint their colour
+// over the neutral pixels (equal grey, background) within `radius`, leaving depth colours alone.
+void enlarge_marks(Image8& image, const std::vector<size_t>& loud, int radius) {
+  Image8 exact = image;
+  for (size_t i : loud) {
+    int x = int(i % size_t(image.width)), y = int(i / size_t(image.width));
+    glm::u8vec3 c = exact.get(x, y);
+    for (int ny = std::max(0, y - radius); ny <= std::min(image.height - 1, y + radius); ++ny)
+      for (int nx = std::max(0, x - radius); nx <= std::min(image.width - 1, x + radius); ++nx) {
+        glm::u8vec3 n = exact.get(nx, ny);
+        if (n == kHeatEqual || n == kHeatMissBoth) image.set(nx, ny, c);
+      }
+  }
+}
+
+Image8 heatmap_of(const DepthPair& p, double scale, int mark_radius) {
+  if (!(scale > 0)) scale = auto_scale(p);
   double prim_threshold = scale * kHeatLinearFraction;
   Image8 image(p.width, p.height);
+  std::vector<size_t> loud;
   for (int y = 0; y < p.height; ++y)
     for (int x = 0; x < p.width; ++x) {
       size_t i = size_t(y) * p.width + x;
@@ -107,8 +127,10 @@ Image8 heatmap_of(const DepthPair& p, double scale) {
         bool near_equal = std::fabs(d) <= prim_threshold;
         c = p.prim_differs(i) && near_equal ? kHeatPrimMismatch : diverging_color(heatmap_position(d, scale));
       }
+      if (ha != hb || (ha && p.prim_differs(i))) loud.push_back(i);
       image.set(x, y, c);
     }
+  if (mark_radius > 0) enlarge_marks(image, loud, mark_radius);
   return image;
 }
 
@@ -165,14 +187,14 @@ glm::u8vec3 diverging_color(double t) {
   return from_lab({from.L + s * (to.L - from.L), from.a + s * (to.a - from.a), from.b + s * (to.b - from.b)});
 }
 
-double max_depth_difference(const FrameBuffer& a, const FrameBuffer& b) { return max_difference(pair_of(a, b)); }
-double max_depth_difference(const DepthImage& a, const DepthImage& b) { return max_difference(pair_of(a, b)); }
+double auto_heatmap_scale(const FrameBuffer& a, const FrameBuffer& b) { return auto_scale(pair_of(a, b)); }
+double auto_heatmap_scale(const DepthImage& a, const DepthImage& b) { return auto_scale(pair_of(a, b)); }
 
 Image8 depth_heatmap(const FrameBuffer& a, const FrameBuffer& b, double scale) {
-  return heatmap_of(pair_of(a, b), scale);
+  return heatmap_of(pair_of(a, b), scale, 0);
 }
 Image8 depth_heatmap(const DepthImage& a, const DepthImage& b, double scale) {
-  return heatmap_of(pair_of(a, b), scale);
+  return heatmap_of(pair_of(a, b), scale, 0);
 }
 
 Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& options) {
@@ -235,14 +257,20 @@ Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& 
   return out;
 }
 
+namespace {
+Image8 diff_image_of(const DepthPair& p, const HeatmapOptions& options) {
+  double scale = options.scale > 0 ? options.scale : auto_scale(p);
+  int radius = options.mark_radius >= 0 ? options.mark_radius : p.height / 384;  // 2 px at 768 rows
+  return with_colorbar(heatmap_of(p, scale, radius), scale, options);
+}
+}  // namespace
+
 Image8 depth_diff_image(const FrameBuffer& a, const FrameBuffer& b, const HeatmapOptions& options) {
-  double scale = options.scale > 0 ? options.scale : max_depth_difference(a, b);
-  return with_colorbar(depth_heatmap(a, b, scale), scale, options);
+  return diff_image_of(pair_of(a, b), options);
 }
 
 Image8 depth_diff_image(const DepthImage& a, const DepthImage& b, const HeatmapOptions& options) {
-  double scale = options.scale > 0 ? options.scale : max_depth_difference(a, b);
-  return with_colorbar(depth_heatmap(a, b, scale), scale, options);
+  return diff_image_of(pair_of(a, b), options);
 }
 
 }  // namespace rastray

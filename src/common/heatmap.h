@@ -9,6 +9,8 @@
 //   hit in b only                yellow     (255,255,0)
 //   both hit, primitive ids differ, |a - b| <= scale/1000   cyan (0,255,255)
 //   missed by both               near black (16,16,16)
+// depth_diff_image (the picture for people) also enlarges the loud marks (coverage and primitive
+// mismatches) over neighbouring neutral pixels by mark_radius, so a lone pixel shows.
 // Scale: symmetric symlog, t = log10(1 + |d|/d0) / log10(1 + scale/d0) with d0 = scale/1000, so
 // three decades below the scale stay visible; |d| >= scale (or a non-finite d) saturates.
 #pragma once
@@ -30,7 +32,8 @@ inline constexpr glm::u8vec3 kHeatMissBoth{16, 16, 16};
 inline constexpr double kHeatLinearFraction = 1e-3;  // d0 = scale * kHeatLinearFraction
 
 struct HeatmapOptions {
-  double scale = 0;          // |a - b| that saturates; <= 0: the largest |a - b| over pixels hit in both
+  double scale = 0;          // |a - b| that saturates; <= 0: auto_heatmap_scale(a, b)
+  int mark_radius = -1;      // depth_diff_image only; < 0: height / 384 (2 px at 768 rows)
   std::string name_a = "a";  // names in the colour bar title and legend
   std::string name_b = "b";
 };
@@ -40,12 +43,14 @@ double heatmap_position(double signed_diff, double scale);
 // The diverging colour at position t in [-1, 1]: grey at 0, blue at -1, red at +1.
 glm::u8vec3 diverging_color(double t);
 
-// Largest finite |a - b| over pixels hit in both (hit: prim id set / depth finite); 0 if none.
-double max_depth_difference(const FrameBuffer& a, const FrameBuffer& b);
-double max_depth_difference(const DepthImage& a, const DepthImage& b);
+// The largest finite |a - b| over pixels hit in both by the same primitive (hit: prim id set for
+// framebuffers, finite depth for depth images); over all pixels hit in both if that is 0; 0 if none.
+// Pixels where the primitives differ see two surfaces, so they saturate instead of setting the scale.
+double auto_heatmap_scale(const FrameBuffer& a, const FrameBuffer& b);
+double auto_heatmap_scale(const DepthImage& a, const DepthImage& b);
 
-// The per-pixel map alone, the size of the inputs (sizes must agree, else InputError).
-// scale <= 0 means max_depth_difference(a, b). Coverage: prim id for framebuffers, finite depth for depth images.
+// The exact per-pixel map alone, the size of the inputs (sizes must agree, else InputError).
+// scale <= 0 means auto_heatmap_scale(a, b). Coverage: prim id for framebuffers, finite depth for depth images.
 Image8 depth_heatmap(const FrameBuffer& a, const FrameBuffer& b, double scale = 0);
 Image8 depth_heatmap(const DepthImage& a, const DepthImage& b, double scale = 0);
 
@@ -53,7 +58,7 @@ Image8 depth_heatmap(const DepthImage& a, const DepthImage& b, double scale = 0)
 // at the right of `heatmap`; the result is at least as tall as the heatmap.
 Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& options = {});
 
-// depth_heatmap + with_colorbar with the scale from options (auto when <= 0).
+// depth_heatmap with enlarged marks + with_colorbar, the scale from options (auto when <= 0).
 Image8 depth_diff_image(const FrameBuffer& a, const FrameBuffer& b, const HeatmapOptions& options = {});
 Image8 depth_diff_image(const DepthImage& a, const DepthImage& b, const HeatmapOptions& options = {});
 

@@ -77,6 +77,9 @@ float srgb_decode(uint8_t encoded) {
 }
 
 Image8 encode_srgb(int width, int height, const std::vector<glm::vec3>& linear_rgb) {
+  if (width < 0 || height < 0 || linear_rgb.size() != size_t(width) * height)
+    throw std::invalid_argument("encode_srgb: colour buffer does not match " + std::to_string(width) + "x" +
+                                std::to_string(height));
   Image8 image(width, height);
   for (size_t i = 0; i < size_t(width) * height; ++i)
     for (int c = 0; c < 3; ++c) image.rgb[i * 3 + c] = srgb_encode(linear_rgb[i][c]);
@@ -181,8 +184,10 @@ void append_bytes(void* context, void* data, int size) {
 }
 
 void write_png_pixels(const std::filesystem::path& path, int width, int height, int channels,
-                      const uint8_t* pixels) {
+                      const uint8_t* pixels, size_t size) {
   if (width <= 0 || height <= 0) throw std::invalid_argument(name_of(path) + ": cannot write an empty image");
+  if (size != size_t(width) * height * channels)
+    throw std::invalid_argument(name_of(path) + ": pixel buffer does not match the image size");
   std::vector<uint8_t> encoded;
   if (!stbi_write_png_to_func(append_bytes, &encoded, width, height, channels, pixels, width * channels))
     throw std::runtime_error(name_of(path) + ": PNG encoding failed");
@@ -192,11 +197,11 @@ void write_png_pixels(const std::filesystem::path& path, int width, int height, 
 }  // namespace
 
 void write_png(const std::filesystem::path& path, const Image8& image) {
-  write_png_pixels(path, image.width, image.height, 3, image.rgb.data());
+  write_png_pixels(path, image.width, image.height, 3, image.rgb.data(), image.rgb.size());
 }
 
 void write_png(const std::filesystem::path& path, const ImageRGBA8& image) {
-  write_png_pixels(path, image.width, image.height, 4, image.rgba.data());
+  write_png_pixels(path, image.width, image.height, 4, image.rgba.data(), image.rgba.size());
 }
 
 void write_png(const std::filesystem::path& path, int width, int height,
@@ -272,9 +277,15 @@ PfmHeader parse_pfm_header(const std::filesystem::path& path, const std::vector<
   return header;
 }
 
+void check_depth_buffer(const std::filesystem::path& path, const DepthImage& depth) {
+  if (depth.width <= 0 || depth.height <= 0 || depth.depth.size() != size_t(depth.width) * depth.height)
+    throw std::invalid_argument(name_of(path) + ": depth buffer does not match " + std::to_string(depth.width) +
+                                "x" + std::to_string(depth.height));
+}
 }  // namespace
 
 void write_pfm(const std::filesystem::path& path, const DepthImage& depth) {
+  check_depth_buffer(path, depth);
   std::string header = "Pf\n" + std::to_string(depth.width) + " " + std::to_string(depth.height) + "\n-1.0\n";
   std::vector<uint8_t> bytes(header.begin(), header.end());
   bytes.reserve(header.size() + size_t(depth.width) * depth.height * 4);
@@ -331,7 +342,7 @@ int pick_depth_channel(const EXRHeader& header) {
 }  // namespace
 
 void write_exr(const std::filesystem::path& path, const DepthImage& depth) {
-  if (depth.width <= 0 || depth.height <= 0) throw std::invalid_argument(name_of(path) + ": empty depth image");
+  check_depth_buffer(path, depth);
   EXRHeader header;
   InitEXRHeader(&header);
   EXRChannelInfo channel{};

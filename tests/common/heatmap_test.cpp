@@ -108,6 +108,42 @@ TEST(HeatmapScale, MapIsMonotonicFromGrey) {
   EXPECT_GT(cool.b, cool.r);
 }
 
+TEST(HeatmapScale, AutoScaleIgnoresPixelsSeeingTwoSurfaces) {
+  auto [a, b] = row_of({{1, 5.0f, 1, 5.25f}, {1, 5.0f, 2, 9.0f}, {1, 5.0f, kNoPrim, kInf}});
+  EXPECT_EQ(auto_heatmap_scale(a, b), 0.25);
+  auto [c, d] = row_of({{1, 5.0f, 2, 9.0f}});  // nothing else differs: fall back to all pixels
+  EXPECT_EQ(auto_heatmap_scale(c, d), 4.0);
+  Image8 h = depth_heatmap(a, b);
+  EXPECT_EQ(h.get(0, 0), kHeatNegativeEnd);  // the same-primitive difference sets the scale
+  EXPECT_EQ(h.get(1, 0), kHeatNegativeEnd);  // the two-surface pixel saturates
+}
+
+TEST(HeatmapMarks, LonePixelsAreEnlargedOverNeutralPixelsOnly) {
+  FrameBuffer a(7, 5), b(7, 5);
+  for (size_t i = 0; i < a.prim.size(); ++i) {
+    a.prim[i] = b.prim[i] = 1;
+    a.depth[i] = b.depth[i] = 5.0f;
+  }
+  b.prim[a.index(3, 2)] = kNoPrim;  // hit in a only, in the middle
+  b.depth[a.index(3, 2)] = kInf;
+  b.depth[a.index(4, 2)] = 5.5f;    // a depth difference right beside it
+  HeatmapOptions options;
+  options.mark_radius = 1;
+  Image8 marked = depth_diff_image(a, b, options);
+  for (int y = 1; y <= 3; ++y)
+    for (int x = 2; x <= 3; ++x) EXPECT_EQ(marked.get(x, y), kHeatOnlyA) << x << "," << y;
+  EXPECT_EQ(marked.get(4, 2), kHeatNegativeEnd);  // a nearer: depth colour kept
+  EXPECT_EQ(marked.get(4, 1), kHeatOnlyA);
+  EXPECT_EQ(marked.get(1, 2), kHeatEqual);
+  EXPECT_EQ(marked.get(3, 0), kHeatEqual);
+  options.mark_radius = 0;
+  Image8 exact = depth_diff_image(a, b, options);
+  EXPECT_EQ(exact.get(3, 2), kHeatOnlyA);
+  EXPECT_EQ(exact.get(2, 2), kHeatEqual);
+  Image8 plain = depth_heatmap(a, b);  // the plain map is never enlarged
+  EXPECT_EQ(plain.get(2, 2), kHeatEqual);
+}
+
 TEST(HeatmapColorbar, AppendsAtTheRightAndKeepsThePixels) {
   auto [a, b] = row_of({{1, 5.0f, 1, 5.0f}, {1, 6.0f, 1, 5.0f}});
   Image8 h = depth_heatmap(a, b);
