@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include <tinyexr.h>
+
 #include "common/errors.h"
 #include "common/image_io.h"
 #include "common/text.h"
@@ -210,6 +212,14 @@ TEST(ImageExr, RoundTripBitExactWithInf) {
   d.depth[11] = 3.4e38f;
   write_depth(dir / "d.exr", d);
   expect_bit_exact(d, read_depth(dir / "d.exr"));
+}
+
+TEST(ImageExr, ReadsTheRChannelOfAnRgbFile) {
+  auto dir = test::temp_dir();
+  std::vector<float> rgb = {1, 2, 3, 4, 5, 6};  // 2x1, interleaved RGB
+  ASSERT_EQ(SaveEXR(rgb.data(), 2, 1, 3, 0, (dir / "rgb.exr").c_str(), nullptr), TINYEXR_SUCCESS);
+  DepthImage d = read_depth(dir / "rgb.exr");
+  EXPECT_EQ(d.depth, (std::vector<float>{1, 4}));
 }
 
 TEST(ImageExr, GarbageIsInputError) {
