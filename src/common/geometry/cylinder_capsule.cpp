@@ -1,0 +1,90 @@
+#include "common/geometry/cylinder_capsule.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rastray::geometry {
+
+std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, double t_min, double t_max) {
+  glm::dvec3 axis = cyl.p1 - cyl.p0;
+  double h = glm::length(axis);
+  if (!(h > 0) || !(cyl.radius > 0)) return std::nullopt;
+  glm::dvec3 a = axis / h;  // unit axis; height coordinate s runs 0..h
+  glm::dvec3 oc = ray.origin - cyl.p0;
+  double os = glm::dot(oc, a), ds = glm::dot(ray.dir, a);
+  glm::dvec3 op = oc - os * a, dp = ray.dir - ds * a;  // components perpendicular to the axis
+  double r = cyl.radius, rr = r * r;
+  std::optional<CylinderHit> best;
+  double t_best = t_max;
+  auto consider = [&](double t, CylinderPart part) {
+    if (t > t_min && t < t_best) t_best = t, best = CylinderHit{t, part};
+  };
+  double A = glm::dot(dp, dp);
+  if (A > 0) {  // not parallel to the axis: the side
+    double B = glm::dot(op, dp), C = glm::dot(op, op) - rr;
+    double l = glm::length(op - (B / A) * dp);  // distance of the (projected) line from the axis
+    double disc = (r - l) * (r + l);             // r^2 - l^2 = (B^2 - A C) / A, without cancellation
+    if (disc >= 0) {
+      double q = -(B + std::copysign(std::sqrt(A * disc), B));  // B and the root add, never cancel
+      double roots[2] = {q != 0 ? C / q : 0.0, q / A};
+      for (double t : roots) {
+        double s = os + t * ds;
+        if (s >= 0 && s <= h) consider(t, CylinderPart::Side);
+      }
+    }
+  }
+  if (ds != 0) {  // the two cap discs, planes s = 0 and s = h
+    for (int cap = 0; cap < 2; ++cap) {
+      double t = ((cap ? h : 0.0) - os) / ds;
+      glm::dvec3 w = op + t * dp;
+      if (glm::dot(w, w) <= rr) consider(t, cap ? CylinderPart::Cap1 : CylinderPart::Cap0);
+    }
+  }
+  return best;
+}
+
+SegmentClosest closest_points_segments(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,
+                                       const glm::dvec3& q1) {
+  glm::dvec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  double a = glm::dot(d1, d1), e = glm::dot(d2, d2), f = glm::dot(d2, r);
+  double s = 0, t = 0;
+  if (a == 0 && e == 0) {
+    // two points
+  } else if (a == 0) {
+    t = std::clamp(f / e, 0.0, 1.0);  // point p0 against segment q
+  } else {
+    double c = glm::dot(d1, r);
+    if (e == 0) {
+      s = std::clamp(-c / a, 0.0, 1.0);  // segment p against point q0
+    } else {
+      double b = glm::dot(d1, d2), denom = a * e - b * b;  // >= 0; 0 when parallel
+      // Closest point of the infinite lines, s clamped; any s will do for parallel lines.
+      s = denom > 0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;  // the point of line q closest to p(s)
+      // Outside q's segment: clamp t and recompute s for the clamped end.
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  SegmentClosest out;
+  out.s = s;
+  out.t = t;
+  out.c0 = p0 + s * d1;
+  out.c1 = q0 + t * d2;
+  glm::dvec3 d = out.c0 - out.c1;
+  out.dist2 = glm::dot(d, d);
+  return out;
+}
+
+bool capsules_intersect(const Capsule& a, const Capsule& b) {
+  SegmentClosest c = closest_points_segments(a.p0, a.p1, b.p0, b.p1);
+  double r = a.radius + b.radius;
+  return c.dist2 <= r * r;
+}
+
+}  // namespace rastray::geometry

@@ -1,0 +1,43 @@
+// Ray against a finite capped cylinder, and capsule against capsule. The cylinder's side is the
+// quadratic |(o - p0)_perp + t d_perp|^2 = r^2 solved stably as for spheres (discriminant as
+// (r - |l|)(r + |l|), l the closest approach to the axis; root q = -(b + sign(b) sqrt)), then the two
+// cap discs. Capsules meet iff their axis segments come within r1 + r2: closest points of two
+// segments after Ericson, "Real-Time Collision Detection", 2005, section 5.1.9.
+#pragma once
+#include <optional>
+#include <glm/glm.hpp>
+
+#include "common/geometry/ray.h"
+
+namespace rastray::geometry {
+
+// The solid cylinder of radius `radius` around the segment p0p1, closed by two discs.
+struct Cylinder {
+  glm::dvec3 p0{0}, p1{0, 0, 1};
+  double radius = 1;
+};
+enum class CylinderPart { Side, Cap0, Cap1 };
+struct CylinderHit {
+  double t = 0;
+  CylinderPart part = CylinderPart::Side;
+};
+// The nearest t in (t_min, t_max) where the ray meets the cylinder's surface, and which part it hit.
+std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, double t_min, double t_max);
+
+// All points within `radius` of the segment p0p1.
+struct Capsule {
+  glm::dvec3 p0{0}, p1{0};
+  double radius = 0;
+};
+struct SegmentClosest {
+  double s = 0, t = 0;          // closest points p0 + s (p1 - p0) and q0 + t (q1 - q0), s, t in [0, 1]
+  glm::dvec3 c0{0}, c1{0};
+  double dist2 = 0;             // |c0 - c1|^2
+};
+// The closest points of the segments p0p1 and q0q1 (either may have zero length).
+SegmentClosest closest_points_segments(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,
+                                       const glm::dvec3& q1);
+// Do the closed capsules share a point? (Floating point: ties within rounding of touching may go either way.)
+bool capsules_intersect(const Capsule& a, const Capsule& b);
+
+}  // namespace rastray::geometry
