@@ -17,7 +17,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_flag("!--shadow-epsilon-fixed", o.render.shadow_epsilon_scaled,
                "use the shadow epsilon as is, not scaled by the hit point's magnitude");
   app.add_option("--shadow-bias", o.render.shadow_bias, "rasterizer shadow-map depth bias (relative)");
-  app.add_option("--shadow-map-size", o.render.shadow_map_size, "shadow-map texels per cube face side");
+  app.add_option("--shadow-map-size", o.render.shadow_map_size, "shadow-map texels per cube face side (0: the frame's larger side, 256..2048)");
   app.add_option("--sphere-segments", o.render.sphere_segments, "rasterizer sphere tessellation (0: automatic)");
   app.add_option("--ray-triangle", o.ray_triangle, "watertight, moller or planar");
   app.add_option("--precision", o.precision, "double or float (ray-triangle arithmetic)");
@@ -40,8 +40,8 @@ void resolve_common_options(CommonOptions& o) {
     throw InputError("--shadow-epsilon: expected a finite number >= 0");
   if (!(o.render.shadow_bias >= 0) || !std::isfinite(o.render.shadow_bias))
     throw InputError("--shadow-bias: expected a finite number >= 0");
-  if (o.render.shadow_map_size < 1 || o.render.shadow_map_size > 8192)
-    throw InputError("--shadow-map-size: expected 1 to 8192");
+  if (o.render.shadow_map_size < 0 || o.render.shadow_map_size > 8192)
+    throw InputError("--shadow-map-size: expected 0 (automatic) to 8192");
   if (o.render.sphere_segments < 0 || o.render.sphere_segments > 4096)
     throw InputError("--sphere-segments: expected 0 (automatic) to 4096");
 }

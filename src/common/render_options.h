@@ -16,7 +16,7 @@ struct RenderOptions {
   double shadow_epsilon = 1e-4;
   bool shadow_epsilon_scaled = true;
   double shadow_bias = 2e-3;         // relative to the light-space depth
-  int shadow_map_size = 1024;        // per cube face
+  int shadow_map_size = 0;           // per cube face side; 0: the frame's larger side, clamped to 256..2048
   int sphere_segments = 0;           // rasterizer's sphere tessellation; 0: chosen from screen size
   RayTriangleMethod ray_triangle = RayTriangleMethod::Watertight;
   Precision precision = Precision::Double;

@@ -1,4 +1,5 @@
 // The fast rasterizer: visibility by the tiled z-buffer, then one shading per covered pixel.
+#include <algorithm>
 #include <cmath>
 
 #include "common/parallel.h"
@@ -32,10 +33,11 @@ FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
   std::vector<std::unique_ptr<CubeShadowMap>> shadow_maps(scene.lights.size());
   if (features.shadows) {
     double radius = scene_radius(triangles);
+    int map_size = options.shadow_map_size > 0 ? options.shadow_map_size : std::clamp(std::max(c.width, c.height), 256, 2048);
     for (size_t l = 0; l < scene.lights.size(); ++l)
       if (scene.lights[l].casts_shadows)
         shadow_maps[l] = std::make_unique<CubeShadowMap>(triangles, glm::dvec3(scene.lights[l].position), radius,
-                                                         options.shadow_map_size, options.threads, frame.counters);
+                                                         map_size, options.threads, frame.counters);
   }
 
   // Shading: once per covered pixel, by the same function as every renderer.
