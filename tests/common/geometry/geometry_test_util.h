@@ -2,6 +2,7 @@
 // references: exact rationals (GMP's mpq through Boost.Multiprecision when GMP is there, else
 // Boost's own cpp_rational) and a 50-digit binary float (header-only, fixed size: no allocation).
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -83,6 +84,75 @@ inline Q orient3d_q(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& 
   Q bdx = Q(b.x) - Q(d.x), bdy = Q(b.y) - Q(d.y), bdz = Q(b.z) - Q(d.z);
   Q cdx = Q(c.x) - Q(d.x), cdy = Q(c.y) - Q(d.y), cdz = Q(c.z) - Q(d.z);
   return adx * (bdy * cdz - bdz * cdy) - ady * (bdx * cdz - bdz * cdx) + adz * (bdx * cdy - bdy * cdx);
+}
+
+// Exact reference: solve a0 + t (a1 - a0) = b0 + s (b1 - b0) in rationals; for parallel segments,
+// collinearity and 1D overlap of the projections on the longer axis.
+inline bool segments_intersect_q(const glm::dvec2& a0, const glm::dvec2& a1, const glm::dvec2& b0, const glm::dvec2& b1) {
+  Q ux = Q(a1.x) - Q(a0.x), uy = Q(a1.y) - Q(a0.y), wx = Q(b1.x) - Q(b0.x), wy = Q(b1.y) - Q(b0.y);
+  Q px = Q(b0.x) - Q(a0.x), py = Q(b0.y) - Q(a0.y);
+  Q den = ux * wy - uy * wx;
+  if (den != 0) {
+    Q t = (px * wy - py * wx) / den, s = (px * uy - py * ux) / den;
+    return t >= 0 && t <= 1 && s >= 0 && s <= 1;
+  }
+  // Parallel (or a zero-length segment): every point of one on the other's line?
+  auto on_line = [](const Q& ox, const Q& oy, const Q& dx, const Q& dy, const glm::dvec2& p) {
+    return dx * (Q(p.y) - oy) - dy * (Q(p.x) - ox) == 0;
+  };
+  bool a_point = ux == 0 && uy == 0, b_point = wx == 0 && wy == 0;
+  if (a_point && b_point) return a0 == b0;
+  if (!a_point && !on_line(Q(a0.x), Q(a0.y), ux, uy, b0)) return false;
+  if (a_point && !on_line(Q(b0.x), Q(b0.y), wx, wy, a0)) return false;
+  if (!a_point && !b_point && !on_line(Q(a0.x), Q(a0.y), ux, uy, b1)) return false;
+  auto overlap = [](double p0, double p1, double q0, double q1) {
+    return std::max(std::min(p0, p1), std::min(q0, q1)) <= std::min(std::max(p0, p1), std::max(q0, q1));
+  };
+  return overlap(a0.x, a1.x, b0.x, b1.x) && overlap(a0.y, a1.y, b0.y, b1.y);
+}
+
+}  // namespace rastray::geometry::test
+
+namespace rastray::geometry::test {
+
+// Is p in the closed 2D triangle abc? Rational barycentrics; a degenerate triangle is its edges.
+inline bool point_in_triangle_q(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  Q bx = Q(b.x) - Q(a.x), by = Q(b.y) - Q(a.y), cx = Q(c.x) - Q(a.x), cy = Q(c.y) - Q(a.y);
+  Q px = Q(p.x) - Q(a.x), py = Q(p.y) - Q(a.y);
+  Q den = bx * cy - by * cx;
+  if (den == 0) return segments_intersect_q(p, p, a, b) || segments_intersect_q(p, p, b, c) || segments_intersect_q(p, p, c, a);
+  Q beta = (px * cy - py * cx) / den, gamma = (bx * py - by * px) / den;
+  return beta >= 0 && gamma >= 0 && beta + gamma <= 1;
+}
+
+// Do two closed convex 2D polygons (possibly flat, any winding) overlap? Separating axes in
+// rationals: every edge normal of both, plus the x and y axes, which complete the set for flat input.
+inline bool convex_overlap_q(const glm::dvec2* a, int na, const glm::dvec2* b, int nb) {
+  auto separated_on = [&](const Q& nx, const Q& ny) {
+    if (nx == 0 && ny == 0) return false;
+    Q amin, amax, bmin, bmax;
+    for (int i = 0; i < na; ++i) {
+      Q v = nx * Q(a[i].x) + ny * Q(a[i].y);
+      if (i == 0 || v < amin) amin = v;
+      if (i == 0 || v > amax) amax = v;
+    }
+    for (int i = 0; i < nb; ++i) {
+      Q v = nx * Q(b[i].x) + ny * Q(b[i].y);
+      if (i == 0 || v < bmin) bmin = v;
+      if (i == 0 || v > bmax) bmax = v;
+    }
+    return amax < bmin || bmax < amin;
+  };
+  if (separated_on(1, 0) || separated_on(0, 1)) return false;
+  for (int pass = 0; pass < 2; ++pass) {
+    const glm::dvec2* p = pass ? b : a;
+    int n = pass ? nb : na;
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec2 &u = p[i], &v = p[(i + 1) % n];
+      if (separated_on(Q(u.y) - Q(v.y), Q(v.x) - Q(u.x))) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace rastray::geometry::test
