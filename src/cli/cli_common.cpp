@@ -1,11 +1,13 @@
 #include "cli/cli_common.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <unistd.h>
 
 #include "common/errors.h"
+#include "common/frame_limits.h"
 #include "common/scene_loader.h"
 
 namespace rastray::cli {
@@ -47,21 +49,24 @@ void resolve_common_options(CommonOptions& o) {
 }
 
 std::pair<int, int> parse_size(const std::string& text) {
+  // "WxH": two decimal integers (a sign allowed, to say "negative" rather than "not a size").
+  size_t x = text.find_first_of("xX");
+  auto number = [&](std::string_view part, long long& value) {
+    if (part.empty() || part.size() > 18) return false;
+    size_t i = (part[0] == '-' || part[0] == '+') ? 1 : 0;
+    if (i == part.size()) return false;
+    for (size_t k = i; k < part.size(); ++k)
+      if (part[k] < '0' || part[k] > '9') return false;
+    auto [end, ec] = std::from_chars(part.data() + (part[0] == '+'), part.data() + part.size(), value);
+    return ec == std::errc() && end == part.data() + part.size();
+  };
   long long w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%lld%c%lld%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw InputError("--size " + text + ": expected WxH, e.g. 1024x768");
-  if (w <= 0 || h <= 0) throw InputError("--size " + text + ": width and height must be at least 1");
-  // Two framebuffers plus the z-buffer and visibility buffer: about 100 bytes a pixel at the most.
-  constexpr double kBytesPerPixel = 100;
-  constexpr double kLimit = 16e9;
-  double need = double(w) * double(h) * kBytesPerPixel;
-  if (need > kLimit || w > 65536 || h > 65536) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "--size %s: would need about %.1f GB (limit %.0f GB, sides up to 65536)",
-                  text.c_str(), need / 1e9, kLimit / 1e9);
-    throw InputError(buf);
+  std::string_view all(text);
+  if (x == std::string::npos || !number(all.substr(0, x), w) || !number(all.substr(x + 1), h)) {
+    bool huge = x != std::string::npos && text.size() > 20 && text.find_first_not_of("0123456789xX") == std::string::npos;
+    throw InputError("--size " + text + (huge ? ": a side has more digits than any image could" : ": expected WxH, e.g. 1024x768"));
   }
+  if (std::string problem = frame_size_problem(w, h); !problem.empty()) throw InputError("--size " + text + ": " + problem);
   return {int(w), int(h)};
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "common/text_lines.h"
 
 namespace rastray {
 
@@ -24,12 +25,17 @@ JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::stri
 }
 
 std::string JsonFields::field(const std::string& key) const {
-  return file_ + ": " + (path_.empty() ? key : path_ + "." + key);
+  return file_ + ": " + printable(path_.empty() ? key : path_ + "." + key);
 }
 
 void JsonFields::fail(const std::string& key, const std::string& expected) const {
   auto it = object_.find(key);
   std::string got = it == object_.end() ? "nothing" : json_type_name(*it);
+  // Short numbers, booleans and arrays are clearer shown as they are: "got [0,0,5]".
+  if (it != object_.end() && (it->is_number() || it->is_boolean() || it->is_array())) {
+    std::string shown = it->dump();
+    if (shown.size() <= 40) got = shown;
+  }
   throw InputError(field(key) + ": expected " + expected + ", got " + got);
 }
 
@@ -47,7 +53,7 @@ double JsonFields::number(const std::string& key, double fallback) {
   if (v.is_null()) return fallback;
   if (!v.is_number()) fail(key, "a number");
   double d = v.get<double>();
-  if (!std::isfinite(d)) fail(key, "a finite number");
+  if (!fits_float(d)) fail(key, "a finite number (within +-3.4e38)");
   return d;
 }
 
@@ -82,13 +88,13 @@ glm::dvec3 JsonFields::vec3(const std::string& key, glm::dvec3 fallback) {
   if (v.is_null()) return fallback;
   if (v.is_number()) {  // a single number stands for all three components
     double d = v.get<double>();
-    if (!std::isfinite(d)) fail(key, "finite numbers");
+    if (!fits_float(d)) fail(key, "finite numbers (within +-3.4e38)");
     return glm::dvec3(d);
   }
   if (!v.is_array() || v.size() != 3) fail(key, "an array of 3 numbers");
   glm::dvec3 r;
   for (int i = 0; i < 3; ++i) {
-    if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) fail(key, "an array of 3 finite numbers");
+    if (!v[i].is_number() || !fits_float(v[i].get<double>())) fail(key, "an array of 3 finite numbers (within +-3.4e38)");
     r[i] = v[i].get<double>();
   }
   return r;

@@ -2,20 +2,18 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <tiny_obj_loader.h>
-#include <stb/stb_image.h>
 
 #include "common/errors.h"
+#include "common/input_file.h"
+#include "common/obj_validate.h"
 #include "common/scene_builder.h"
+#include "common/text_lines.h"
 
 namespace rastray {
 
 namespace {
-
-// sRGB-encoded 8-bit to linear (IEC 61966-2-1).
-float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
-
-constexpr long long kMaxTexturePixels = 1ll << 26;  // 8192 x 8192
 
 // Each distinct (position, normal, uv) index triple becomes one vertex.
 struct IndexKey {
@@ -23,55 +21,67 @@ struct IndexKey {
   bool operator<(const IndexKey& o) const { return std::tie(v, n, t) < std::tie(o.v, o.n, o.t); }
 };
 
-}  // namespace
+// The checked text of every material library the OBJ names, joined; missing ones are warnings.
+struct Libraries {
+  std::string text;
+  std::set<std::string> materials;
+  std::string names;  // for messages: "a.mtl, b.mtl"
+};
 
-Texture load_texture_file(const std::filesystem::path& path) {
-  int w = 0, h = 0, channels = 0;
-  if (!stbi_info(path.string().c_str(), &w, &h, &channels)) {
-    const char* why = stbi_failure_reason();
-    throw InputError(path.string() + ": not a readable image (" + (why ? why : "unknown") + ")");
+Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_path, std::vector<std::string>& warnings) {
+  Libraries libs;
+  std::set<std::filesystem::path> seen;
+  const std::string file = obj_path.string();
+  for (const ObjLibrary& lib : scan.libraries) {
+    std::filesystem::path path = obj_path.parent_path() / lib.name;
+    if (!seen.insert(path).second) continue;
+    if (std::optional<std::string> why = missing_or_unreadable(path)) {
+      warnings.push_back(where(file, lib.line) + ": material library " + path.string() + ": " + *why +
+                         "; its materials are drawn in the default grey");
+      continue;
+    }
+    MtlScan mtl = scan_mtl(read_input_file(path, "an MTL material library", kMaxObjFileBytes), path.string());
+    libs.text += mtl.text;
+    libs.materials.insert(mtl.materials.begin(), mtl.materials.end());
+    warnings.insert(warnings.end(), mtl.warnings.begin(), mtl.warnings.end());
+    libs.names += (libs.names.empty() ? "" : ", ") + lib.name;
   }
-  if (w <= 0 || h <= 0) throw InputError(path.string() + ": image is " + std::to_string(w) + "x" + std::to_string(h));
-  if ((long long)w * h > kMaxTexturePixels)
-    throw InputError(path.string() + ": texture is " + std::to_string(w) + "x" + std::to_string(h) +
-                     ", larger than the limit of 8192x8192 texels");
-  unsigned char* data = stbi_load(path.string().c_str(), &w, &h, &channels, 3);
-  if (!data) {
-    const char* why = stbi_failure_reason();
-    throw InputError(path.string() + ": corrupt image (" + (why ? why : "unknown") + ")");
-  }
-  Texture t;
-  t.name = path.filename().string();
-  t.width = w;
-  t.height = h;
-  t.texels.resize(size_t(w) * h);
-  for (size_t i = 0; i < t.texels.size(); ++i)
-    t.texels[i] = glm::vec3(srgb_to_linear(data[3 * i] / 255.0f), srgb_to_linear(data[3 * i + 1] / 255.0f),
-                            srgb_to_linear(data[3 * i + 2] / 255.0f));
-  stbi_image_free(data);
-  return t;
+  return libs;
 }
+
+}  // namespace
 
 void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override) {
   const std::string file = path.string();
-  if (!std::filesystem::exists(path)) throw InputError(file + ": no such file");
+  ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file);
+  scene.warnings.insert(scene.warnings.end(), scan.warnings.begin(), scan.warnings.end());
+  Libraries libs = read_libraries(scan, path, scene.warnings);
+  // Materials used but not defined: one warning for all of them (a missing library already said why).
+  std::vector<const ObjLibrary*> undefined;
+  for (const ObjLibrary& use : scan.material_uses)
+    if (!libs.materials.count(use.name)) undefined.push_back(&use);
+  bool library_lost = libs.names.empty() && !scan.libraries.empty();
+  if (material_override < 0 && !undefined.empty() && !library_lost) {
+    std::string more = undefined.size() > 1 ? " (and " + std::to_string(undefined.size() - 1) + " more)" : "";
+    scene.warnings.push_back(where(file, undefined[0]->line) + ": usemtl " + printable(undefined[0]->name) + more + ": " +
+                             (libs.names.empty() ? "no mtllib names a material library" : "not defined in " + libs.names) +
+                             "; those faces are drawn in the default grey");
+  }
+
+  // tinyobjloader parses only the checked text; one mtllib line (first, so every usemtl finds its
+  // material) stands for all the libraries, whose checked text is passed beside it.
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
-  config.mtl_search_path = path.parent_path().string();
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(file, config)) {
+  std::string obj_text = (libs.text.empty() ? "" : "mtllib materials.mtl\n") + scan.text;
+  if (!reader.ParseFromString(obj_text, libs.text, config)) {
     std::string err = reader.Error();
-    while (!err.empty() && (err.back() == '\n')) err.pop_back();
-    throw InputError(file + ": " + (err.empty() ? "could not be parsed as OBJ" : err));
+    for (char& c : err) if (c == '\n') c = ' ';
+    while (!err.empty() && err.back() == ' ') err.pop_back();
+    throw InputError(file + ": could not be parsed as OBJ (" + (err.empty() ? "tinyobjloader failed" : err) + ")");
   }
-  for (const std::string& w : {reader.Warning()}) {
-    if (!w.empty()) {
-      std::string line = w;
-      while (!line.empty() && line.back() == '\n') line.pop_back();
-      scene.warnings.push_back(file + ": " + line);
-    }
-  }
+  // tinyobjloader's warnings are about what the scan already checked or said; they are not repeated.
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
 
   // Materials from the .mtl; textures through stb_image, loaded once per file name.
@@ -83,18 +93,17 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
     mat.diffuse = glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]);
     mat.specular = glm::vec3(m.specular[0], m.specular[1], m.specular[2]);
     mat.shininess = m.shininess > 0 ? float(m.shininess) : 32.0f;
-    if (!m.diffuse_texname.empty()) {
+    if (!m.diffuse_texname.empty() && material_override < 0) {
       std::filesystem::path tex_path = path.parent_path() / m.diffuse_texname;
       auto it = texture_ids.find(tex_path.string());
       if (it == texture_ids.end()) {
-        try {
-          scene.textures.push_back(load_texture_file(tex_path));
-          it = texture_ids.emplace(tex_path.string(), int(scene.textures.size()) - 1).first;
-        } catch (const InputError& e) {
-          // A missing texture should not stop a class: keep the diffuse colour and say so.
-          scene.warnings.push_back(std::string(e.what()) + " (material '" + m.name + "' uses its diffuse colour)");
-          it = texture_ids.emplace(tex_path.string(), -1).first;
+        std::optional<Texture> texture = load_optional_texture(tex_path, file + ": material " + printable(m.name), scene.warnings);
+        int id = -1;
+        if (texture) {
+          scene.textures.push_back(std::move(*texture));
+          id = int(scene.textures.size()) - 1;
         }
+        it = texture_ids.emplace(tex_path.string(), id).first;
       }
       mat.texture = it->second;
     }
@@ -111,27 +120,26 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
       glm::uvec3 tri;
       for (int k = 0; k < 3; ++k) {
         const tinyobj::index_t& ix = ids[f + k];
-        if (ix.vertex_index < 0 || size_t(3 * ix.vertex_index + 2) >= attrib.vertices.size())
-          throw InputError(file + ": face in '" + shape.name + "' refers to vertex " +
-                           std::to_string(ix.vertex_index + 1) + " of " + std::to_string(attrib.vertices.size() / 3));
+        // The scan resolved and bounded every index; this guards the invariant, not user input.
+        if (ix.vertex_index < 0 || size_t(3 * size_t(ix.vertex_index) + 2) >= attrib.vertices.size())
+          throw std::logic_error(file + ": tinyobjloader returned vertex index " + std::to_string(ix.vertex_index) +
+                                 " of " + std::to_string(attrib.vertices.size() / 3));
         if (ix.normal_index < 0) has_normals = false;
         if (ix.texcoord_index < 0) has_uvs = false;
         IndexKey key{ix.vertex_index, ix.normal_index, ix.texcoord_index};
         auto [it, fresh] = vertex_of.emplace(key, uint32_t(mesh.positions.size()));
         if (fresh) {
-          const float* p = &attrib.vertices[3 * ix.vertex_index];
-          glm::dvec3 pos(p[0], p[1], p[2]);
-          if (!std::isfinite(pos.x) || !std::isfinite(pos.y) || !std::isfinite(pos.z))
-            throw InputError(file + ": vertex " + std::to_string(ix.vertex_index + 1) + " is not finite");
-          mesh.positions.push_back(pos);
+          const float* p = &attrib.vertices[3 * size_t(ix.vertex_index)];
+          mesh.positions.push_back(glm::dvec3(p[0], p[1], p[2]));
           glm::vec3 n(0);
-          if (ix.normal_index >= 0 && size_t(3 * ix.normal_index + 2) < attrib.normals.size())
-            n = glm::vec3(attrib.normals[3 * ix.normal_index], attrib.normals[3 * ix.normal_index + 1],
-                          attrib.normals[3 * ix.normal_index + 2]);
+          if (ix.normal_index >= 0 && 3 * size_t(ix.normal_index) + 2 < attrib.normals.size())
+            n = glm::vec3(attrib.normals[3 * size_t(ix.normal_index)], attrib.normals[3 * size_t(ix.normal_index) + 1],
+                          attrib.normals[3 * size_t(ix.normal_index) + 2]);
           mesh.normals.push_back(n);
           glm::vec2 uv(0);
-          if (ix.texcoord_index >= 0 && size_t(2 * ix.texcoord_index + 1) < attrib.texcoords.size())
-            uv = glm::vec2(attrib.texcoords[2 * ix.texcoord_index], attrib.texcoords[2 * ix.texcoord_index + 1]);
+          if (ix.texcoord_index >= 0 && 2 * size_t(ix.texcoord_index) + 1 < attrib.texcoords.size())
+            uv = glm::vec2(attrib.texcoords[2 * size_t(ix.texcoord_index)],
+                           attrib.texcoords[2 * size_t(ix.texcoord_index) + 1]);
           mesh.uvs.push_back(uv);
         }
         tri[k] = it->second;
@@ -144,7 +152,13 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
       mesh.materials.push_back(material);
     }
   }
-  if (mesh.triangles.empty()) throw InputError(file + ": no faces");
+  if (mesh.triangles.empty()) throw InputError(file + ": no faces left after triangulation");
+  // Finite and in float range by the scan; a transform can still overflow them (JSON scenes).
+  for (const glm::dvec3& p : mesh.positions) {
+    glm::dvec3 w = glm::dvec3(to_world * glm::dvec4(p, 1.0));
+    if (!fits_float(w.x) || !fits_float(w.y) || !fits_float(w.z))
+      throw InputError(file + ": a vertex lands outside the float range after the mesh's transform");
+  }
   if (!has_normals) mesh.normals = area_weighted_normals(mesh.positions, mesh.triangles);
   if (!has_uvs) mesh.uvs.clear();
   append_mesh(scene, mesh, to_world, 0);

@@ -6,12 +6,15 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "common/errors.h"
+#include "common/frame_limits.h"
 #include "common/json_fields.h"
 #include "common/obj_loader.h"
 #include "common/procedural_texture.h"
 #include "common/scene_builder.h"
 #include "common/scene_loader.h"
 #include "common/shapes.h"
+#include "common/text_lines.h"
+#include "common/texture_file.h"
 
 namespace rastray {
 
@@ -26,31 +29,50 @@ std::string line_column(const std::string& text, size_t offset) {
   return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
+// Largest procedural texture side, and most triangles one procedural shape may make.
+constexpr int kMaxProceduralTextureSide = 4096;
+constexpr long long kMaxShapeTriangles = 1ll << 22;
+
+bool fits_float3(const glm::dvec3& v) { return fits_float(v.x) && fits_float(v.y) && fits_float(v.z); }
+
 struct SceneParser {
   const std::filesystem::path base_dir;
   const std::string file;
   Scene scene;
   std::map<std::string, int> material_ids;
 
-  std::filesystem::path resolve(const std::string& p) const {
+  std::filesystem::path resolve(JsonFields& f, const std::string& key, const std::string& p) const {
+    if (p.empty() || p.find('\0') != std::string::npos) f.fail(key, "a file name");
     std::filesystem::path path(p);
     return path.is_absolute() ? path : base_dir / path;
   }
 
-  Texture texture(const nlohmann::json& v, const std::string& where) {
-    if (v.is_string()) return load_texture_file(resolve(v.get<std::string>()));
-    JsonFields f(v, file, where, scene.warnings);
+  // An integer in [lo, hi], else an error naming the field and the range.
+  int integer_in(JsonFields& f, const std::string& key, int fallback, int lo, int hi) {
+    int v = f.integer(key, fallback);
+    if (v < lo || v > hi) f.fail(key, "an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+    return v;
+  }
+
+  // A texture file (a missing one is a warning, see texture_file.h) or a procedural texture.
+  std::optional<Texture> texture(JsonFields& material, const std::string& material_name) {
+    const nlohmann::json& v = material.raw("texture");
+    if (v.is_string())
+      return load_optional_texture(resolve(material, "texture", v.get<std::string>()),
+                                   file + ": materials." + printable(material_name), scene.warnings);
+    JsonFields f(v, file, "materials." + material_name + ".texture", scene.warnings);
     std::string kind = f.string("procedural", "");
+    if (kind != "checker" && kind != "uv_grid") f.fail("procedural", "\"checker\" or \"uv_grid\"");
+    // Sizes are checked before anything is allocated; a grid needs at least one texel per cell.
+    int size = integer_in(f, "size", 256, 1, kMaxProceduralTextureSide);
     Texture t;
     if (kind == "checker") {
-      t = checker_texture(f.integer("size", 256), f.integer("squares", 8), glm::vec3(f.vec3("color_a", glm::dvec3(0.9))),
+      int squares = integer_in(f, "squares", 8, 1, size);
+      t = checker_texture(size, squares, glm::vec3(f.vec3("color_a", glm::dvec3(0.9))),
                           glm::vec3(f.vec3("color_b", glm::dvec3(0.15))));
-    } else if (kind == "uv_grid") {
-      t = uv_grid_texture(f.integer("size", 256), f.integer("cells", 8));
     } else {
-      f.fail("procedural", "\"checker\" or \"uv_grid\"");
+      t = uv_grid_texture(size, integer_in(f, "cells", 8, 1, size));
     }
-    if (t.width <= 0 || t.width > 8192) f.fail("size", "an integer from 1 to 8192");
     f.finish();
     return t;
   }
@@ -66,10 +88,11 @@ struct SceneParser {
       m.specular = glm::vec3(f.vec3("specular", glm::dvec3(0.0)));
       m.shininess = float(f.number("shininess", 32));
       if (m.shininess < 0) f.fail("shininess", "a number >= 0");
-      const nlohmann::json& tex = f.raw("texture");
-      if (!tex.is_null()) {
-        scene.textures.push_back(texture(tex, "materials." + it.key() + ".texture"));
-        m.texture = int(scene.textures.size()) - 1;
+      if (f.has("texture")) {
+        if (std::optional<Texture> t = texture(f, it.key())) {
+          scene.textures.push_back(std::move(*t));
+          m.texture = int(scene.textures.size()) - 1;
+        }
       }
       f.finish();
       scene.materials.push_back(m);
@@ -81,7 +104,7 @@ struct SceneParser {
     if (!f.has(key)) return fallback;
     std::string name = f.string(key, "");
     auto it = material_ids.find(name);
-    if (it == material_ids.end()) throw InputError(f.field(key) + ": no material named '" + name + "'");
+    if (it == material_ids.end()) throw InputError(f.field(key) + ": no material named '" + printable(name) + "'");
     return it->second;
   }
 
@@ -96,11 +119,12 @@ struct SceneParser {
     m = glm::translate(m, translate);
     const nlohmann::json& r = tf.raw("rotate");
     if (!r.is_null()) {
-      bool single = r.is_array() && !r.empty() && r[0].is_number();
+      if (!r.is_array()) tf.fail("rotate", "[x, y, z, degrees] or a list of them");
+      bool single = !r.empty() && r[0].is_number();
       std::vector<nlohmann::json> rotations = single ? std::vector<nlohmann::json>{r} : r.get<std::vector<nlohmann::json>>();
       for (const auto& rot : rotations) {
         if (!rot.is_array() || rot.size() != 4) tf.fail("rotate", "[x, y, z, degrees] or a list of them");
-        for (const auto& x : rot) if (!x.is_number() || !std::isfinite(x.get<double>())) tf.fail("rotate", "finite numbers");
+        for (const auto& x : rot) if (!x.is_number() || !fits_float(x.get<double>())) tf.fail("rotate", "finite numbers");
         glm::dvec3 axis(rot[0].get<double>(), rot[1].get<double>(), rot[2].get<double>());
         if (glm::length(axis) == 0) tf.fail("rotate", "a non-zero axis");
         m = glm::rotate(m, glm::radians(rot[3].get<double>()), glm::normalize(axis));
@@ -123,8 +147,8 @@ struct SceneParser {
       if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
         throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected [x, y, z]");
       glm::dvec3 v(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: not finite");
+      if (!fits_float3(v))
+        throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected finite numbers (within +-3.4e38)");
       mesh.positions.push_back(v);
     }
     for (size_t i = 0; i < tris.size(); ++i) {
@@ -140,7 +164,9 @@ struct SceneParser {
     if (!uvs.is_null()) {
       if (!uvs.is_array() || uvs.size() != mesh.positions.size()) f.fail("uvs", "one [u, v] per position");
       for (const auto& uv : uvs) {
-        if (!uv.is_array() || uv.size() != 2 || !uv[0].is_number() || !uv[1].is_number()) f.fail("uvs", "[u, v] pairs");
+        if (!uv.is_array() || uv.size() != 2 || !uv[0].is_number() || !uv[1].is_number() ||
+            !fits_float(uv[0].get<double>()) || !fits_float(uv[1].get<double>()))
+          f.fail("uvs", "[u, v] pairs of finite numbers");
         mesh.uvs.push_back(glm::vec2(uv[0].get<float>(), uv[1].get<float>()));
       }
     }
@@ -148,26 +174,58 @@ struct SceneParser {
     if (!normals.is_null()) {
       if (!normals.is_array() || normals.size() != mesh.positions.size()) f.fail("normals", "one [x, y, z] per position");
       for (const auto& n : normals) {
-        if (!n.is_array() || n.size() != 3 || !n[0].is_number() || !n[1].is_number() || !n[2].is_number())
-          f.fail("normals", "[x, y, z] triples");
+        if (!n.is_array() || n.size() != 3 || !n[0].is_number() || !n[1].is_number() || !n[2].is_number() ||
+            !fits_float3(glm::dvec3(n[0].get<double>(), n[1].get<double>(), n[2].get<double>())))
+          f.fail("normals", "[x, y, z] triples of finite numbers");
         mesh.normals.push_back(glm::vec3(n[0].get<float>(), n[1].get<float>(), n[2].get<float>()));
       }
     }
     return mesh;
   }
 
+  // Refuses a shape that would make more than kMaxShapeTriangles, before making it.
+  void check_triangle_budget(JsonFields& f, const std::string& key, long long triangles) {
+    if (triangles > kMaxShapeTriangles)
+      f.fail(key, "fewer segments: this would make " + std::to_string(triangles) + " triangles, the limit for one shape is " +
+                      std::to_string(kMaxShapeTriangles));
+  }
+
   MeshData shape(JsonFields& f, const std::string& kind) {
     if (kind == "box") return shapes::box(f.vec3("size", glm::dvec3(1)));
-    if (kind == "torus")
-      return shapes::torus(f.number("major_radius", 1), f.number("minor_radius", 0.35),
-                           std::clamp(f.integer("major_segments", 48), 3, 4096),
-                           std::clamp(f.integer("minor_segments", 24), 3, 4096));
+    if (kind == "torus") {
+      double major = f.number("major_radius", 1), minor = f.number("minor_radius", 0.35);
+      int n = integer_in(f, "major_segments", 48, 3, 4096), m = integer_in(f, "minor_segments", 24, 3, 4096);
+      check_triangle_budget(f, "major_segments", 2ll * n * m);
+      return shapes::torus(major, minor, n, m);
+    }
     if (kind == "quad")
       return shapes::quad(f.required_vec3("corner"), f.required_vec3("u"), f.required_vec3("v"), f.number("uv_scale", 1));
-    if (kind == "grid") return shapes::grid(std::clamp(f.integer("cells", 8), 1, 4096), f.number("size", 1));
-    if (kind == "uv_sphere")
-      return shapes::uv_sphere(f.vec3("center", glm::dvec3(0)), f.number("radius", 1), std::clamp(f.integer("segments", 32), 3, 4096));
+    if (kind == "grid") {
+      int cells = integer_in(f, "cells", 8, 1, 4096);
+      check_triangle_budget(f, "cells", 2ll * cells * cells);
+      return shapes::grid(cells, f.number("size", 1));
+    }
+    if (kind == "uv_sphere") {
+      glm::dvec3 center = f.vec3("center", glm::dvec3(0));
+      double radius = f.number("radius", 1);
+      int segments = integer_in(f, "segments", 32, 3, 4096);
+      check_triangle_budget(f, "segments", 2ll * segments * segments);
+      return shapes::uv_sphere(center, radius, segments);
+    }
     f.fail("shape", "\"box\", \"torus\", \"quad\", \"grid\" or \"uv_sphere\"");
+  }
+
+  // A transform that sends a vertex outside the float range (or makes normals infinite) is refused:
+  // positions are checked in double before they are stored as float, normals after.
+  void check_positions(JsonFields& f, const MeshData& mesh, const glm::dmat4& to_world) {
+    for (const glm::dvec3& p : mesh.positions)
+      if (!fits_float3(glm::dvec3(to_world * glm::dvec4(p, 1.0))))
+        f.fail("transform", "a transform that keeps every vertex within +-3.4e38");
+  }
+  void check_normals(JsonFields& f, size_t first) {
+    for (size_t i = first; i < scene.normals.size(); ++i)
+      if (!fits_float3(glm::dvec3(scene.normals[i])))
+        f.fail("transform", "a transform with an invertible, finite scale (the normals came out infinite)");
   }
 
   void meshes(const nlohmann::json& v) {
@@ -178,12 +236,15 @@ struct SceneParser {
       JsonFields f(v[i], file, where, scene.warnings);
       int material = material_ref(f, "material", -1);
       glm::dmat4 to_world = transform(f);
+      size_t first = scene.positions.size();
       if (f.has("obj")) {
-        append_obj(scene, resolve(f.string("obj", "")), to_world, material);
+        append_obj(scene, resolve(f, "obj", f.string("obj", "")), to_world, material);
       } else {
         MeshData mesh = f.has("shape") ? shape(f, f.string("shape", "")) : inline_mesh(f, where);
+        check_positions(f, mesh, to_world);
         append_mesh(scene, mesh, to_world, material < 0 ? 0 : material);
       }
+      check_normals(f, first);
       f.finish();
     }
   }
@@ -196,7 +257,7 @@ struct SceneParser {
       Sphere s;
       s.center = glm::vec3(f.required_vec3("center"));
       s.radius = float(f.required_number("radius"));
-      if (!(s.radius > 0)) f.fail("radius", "a number > 0");
+      if (!(s.radius > 0)) f.fail("radius", "a number > 0 (and above 1e-38)");
       s.material = material_ref(f, "material", 0);
       f.finish();
       scene.spheres.push_back(s);
@@ -230,10 +291,14 @@ struct SceneParser {
     c.far_plane = f.number("far", 1000);
     if (!(c.fovy_deg > 0 && c.fovy_deg < 180)) f.fail("fovy", "degrees between 0 and 180");
     if (c.width <= 0 || c.height <= 0 || c.width > 16384 || c.height > 16384) f.fail("width", "an image size from 1 to 16384");
+    if (std::string problem = frame_size_problem(c.width, c.height); !problem.empty())
+      throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + " " + problem);
     if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) f.fail("near", "0 < near < far");
     glm::dvec3 view = c.target - c.eye;
-    if (glm::length(view) == 0) f.fail("target", "a point different from eye");
-    if (glm::length(glm::cross(glm::normalize(view), c.up)) < 1e-9) f.fail("up", "a direction not parallel to the view");
+    if (!(glm::length(view) > 0)) f.fail("target", "a point different from eye");
+    if (!(glm::length(c.up) > 0)) f.fail("up", "a non-zero direction");
+    if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) >= 1e-9))
+      f.fail("up", "a direction not parallel to the view (target - eye)");
     f.finish();
   }
 
@@ -254,14 +319,17 @@ struct SceneParser {
       frame_bare_mesh(scene, 640, 480);
     }
     f.finish();
-    if (scene.triangles.empty() && scene.spheres.empty()) throw InputError(file + ": the scene has no triangles and no spheres");
+    if (scene.triangles.empty() && scene.spheres.empty())
+      throw InputError(file + (scene.degenerate_triangles > 0 ? ": every triangle has zero area and there are no spheres"
+                                                              : ": the scene has no triangles and no spheres"));
     finish_scene(scene);
   }
 };
 
 }  // namespace
 
-Scene parse_scene_json(const std::string& text, const std::filesystem::path& base_dir, const std::string& origin) {
+Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& base_dir, const std::string& origin) {
+  std::string text(checked_text(bytes, origin, "JSON"));  // no UTF-16, no binary, no byte-order mark
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
@@ -269,7 +337,15 @@ Scene parse_scene_json(const std::string& text, const std::filesystem::path& bas
     std::string msg = e.what();
     size_t colon = msg.find("syntax error");
     throw InputError(origin + ": " + line_column(text, e.byte > 0 ? e.byte - 1 : 0) + ": JSON " +
-                     (colon == std::string::npos ? msg : msg.substr(colon)));
+                     printable(colon == std::string::npos ? msg : msg.substr(colon)));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double ("number overflow parsing '1e999'"): find it to say where.
+    std::string msg = e.what();
+    size_t open = msg.find('\''), close = msg.rfind('\'');
+    std::string number = open != std::string::npos && close > open ? msg.substr(open + 1, close - open - 1) : "";
+    size_t at = number.empty() ? std::string::npos : text.find(number);
+    throw InputError(origin + ": " + (at == std::string::npos ? "" : line_column(text, at) + ": ") + "the number " +
+                     printable(number) + " is out of range, expected a finite number");
   }
   SceneParser parser{base_dir, origin, Scene{}, {}};
   parser.scene.name = std::filesystem::path(origin).stem().string();

@@ -1,11 +1,10 @@
 #include "common/scene_loader.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "common/errors.h"
+#include "common/input_file.h"
 #include "common/obj_loader.h"
 #include "common/scene_builder.h"
 #include "rastray/default_scene_json.h"
@@ -13,16 +12,7 @@
 namespace rastray {
 
 namespace {
-std::string read_text(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, expected a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot be read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+constexpr uint64_t kMaxSceneFileBytes = 256ull << 20;
 
 std::string lower_extension(const std::filesystem::path& p) {
   std::string e = p.extension().string();
@@ -38,12 +28,15 @@ Scene load_scene(const std::filesystem::path& path) {
     scene.name = path.stem().string();
     scene.materials.push_back(Material{});
     append_obj(scene, path, glm::dmat4(1.0), -1);
+    if (scene.triangles.empty())
+      throw InputError(path.string() + ": every face has zero area (" + std::to_string(scene.degenerate_triangles) +
+                       " dropped), nothing to draw");
     finish_scene(scene);
     frame_bare_mesh(scene, 640, 480);
     return scene;
   }
   if (ext != ".json") throw InputError(path.string() + ": expected a .json scene or an .obj mesh");
-  return parse_scene_json(read_text(path), path.parent_path(), path.string());
+  return parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string());
 }
 
 Scene default_scene() { return parse_scene_json(kDefaultSceneJson, ".", "default scene"); }

@@ -1,0 +1,39 @@
+// A line-by-line check of OBJ text before tinyobjloader sees it. tinyobjloader is lenient: it reads
+// "1.2.3" or "abc" as some number, drops short faces and forgives indices past the end. This scan
+// refuses them with "file.obj:LINE: what was expected" and hands tinyobjloader only the statements
+// it checked (v, vt, vn, f, o, g, usemtl), with every face index made absolute and positive.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rastray {
+
+// Most corners one face may have: tinyobjloader's ear clipping is quadratic to cubic in them.
+inline constexpr int kMaxFaceVertices = 1024;
+
+struct ObjLibrary {
+  int line = 0;
+  std::string name;  // as written after mtllib, relative to the OBJ's folder
+};
+
+struct ObjScan {
+  std::string text;                       // the checked statements, one output line per input line
+  std::vector<ObjLibrary> libraries;      // mtllib names, in order
+  std::vector<ObjLibrary> material_uses;  // the first usemtl line of each material name
+  std::vector<std::string> warnings;      // one line each, "file.obj:LINE: ..."
+  size_t faces = 0;
+};
+
+// Throws InputError naming the file and line of the first problem.
+ObjScan scan_obj(std::string_view bytes, const std::string& file);
+
+// The same for a .mtl: newmtl, Kd, Ks, Ns and map_Kd are checked and kept; the rest is not used.
+struct MtlScan {
+  std::string text;
+  std::vector<std::string> materials;        // newmtl names, in order
+  std::vector<std::string> warnings;
+};
+MtlScan scan_mtl(std::string_view bytes, const std::string& file);
+
+}  // namespace rastray
