@@ -1,4 +1,5 @@
-// rastray compare: two renderers on one scene, their images, depths, the diff and a summary.
+// rastray compare: two renderers on one scene, their images, depths, the diff and a summary;
+// with --three-way the GL reference as a third, and the diffs of all three pairs.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,13 +21,29 @@ namespace {
 struct CompareArgs {
   std::string scene, left = "raster", right = "raytrace", out = "out";
   bool json = false;
+  bool three_way = false;  // also the GL reference, and the three pairwise diffs
   CommonOptions common;
 };
+
+// One renderer's output under its role in the file names: "left", "right" or "gl".
+struct Side {
+  std::string role;
+  const RenderRun* run;
+};
+
+// --three-way: gl is the third renderer, so it must be available and not already one of the two.
+void check_three_way(const CompareArgs& a) {
+  if (!a.three_way) return;
+  if (!is_renderer("gl")) render_with("gl", Scene{}, a.common.render);  // throws the clear "no OSMesa" error
+  if (a.left == "gl" || a.right == "gl")
+    throw InputError("--three-way adds gl as the third renderer: choose --left and --right among the others");
+}
 
 int run_compare(CompareArgs& a) {
   resolve_common_options(a.common);
   if (!is_renderer(a.left)) render_with(a.left, Scene{}, a.common.render);  // throws the clear error
   if (!is_renderer(a.right)) render_with(a.right, Scene{}, a.common.render);
+  check_three_way(a);
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.common.size, load_s);
   prepare_output_dir(a.out);
@@ -36,6 +53,11 @@ int run_compare(CompareArgs& a) {
   RenderRun left = render_with(a.left, scene, a.common.render);
   progress("rendering right: " + a.right);
   RenderRun right = render_with(a.right, scene, a.common.render);
+  RenderRun gl;
+  if (a.three_way) {
+    progress("rendering third: gl");
+    gl = render_with("gl", scene, a.common.render);
+  }
   DiffReport report = diff(left.frame, right.frame);
 
   auto write_start = std::chrono::steady_clock::now();
@@ -49,8 +71,32 @@ int run_compare(CompareArgs& a) {
   write_depth(out / "left_depth.pfm", depth_image(left.frame));
   write_depth(out / "right_depth.pfm", depth_image(right.frame));
   write_png(out / "depth_diff.png", heatmap);
-  write_png(out / "side_by_side.png",
-            side_by_side({{"left: " + a.left, left_png}, {"right: " + a.right, right_png}, {"depth difference (left - right)", heatmap}}));
+  nlohmann::json pairs = nlohmann::json::array();
+  if (a.three_way) {
+    // The three renderers side by side, and each pair's diff: a - b as the heatmap's sign.
+    Image8 gl_png = encode_srgb(gl.frame);
+    write_png(out / "gl.png", gl_png);
+    write_depth(out / "gl_depth.pfm", depth_image(gl.frame));
+    write_png(out / "side_by_side.png",
+              side_by_side({{"left: " + a.left, left_png}, {"right: " + a.right, right_png}, {"gl", gl_png}}));
+    const Side l{"left", &left}, r{"right", &right}, g{"gl", &gl};
+    std::vector<std::pair<std::string, Image8>> diff_panels;
+    for (const auto& [x, y] : {std::pair{l, r}, std::pair{l, g}, std::pair{r, g}}) {
+      HeatmapOptions h;
+      h.name_a = x.run->renderer;
+      h.name_b = y.run->renderer;
+      std::string file = "depth_diff_" + x.role + "_" + y.role + ".png";
+      Image8 image = depth_diff_image(x.run->frame, y.run->frame, h);
+      write_png(out / file, image);
+      diff_panels.push_back({x.run->renderer + " - " + y.run->renderer, std::move(image)});
+      pairs.push_back({{"a", x.run->renderer}, {"b", y.run->renderer}, {"a_role", x.role}, {"b_role", y.role},
+                       {"image", file}, {"diff", to_json(diff(x.run->frame, y.run->frame))}});
+    }
+    write_png(out / "side_by_side_diffs.png", side_by_side(diff_panels));
+  } else {
+    write_png(out / "side_by_side.png",
+              side_by_side({{"left: " + a.left, left_png}, {"right: " + a.right, right_png}, {"depth difference (left - right)", heatmap}}));
+  }
   double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
 
   Features features = scene.features();
@@ -70,6 +116,10 @@ int run_compare(CompareArgs& a) {
       {"write_s", write_s},
       {"warnings", scene.warnings},
   };
+  if (a.three_way) {
+    summary["gl"] = run_json(gl);
+    summary["pairs"] = pairs;
+  }
   std::string text = summary.dump(2) + "\n";
   write_file_atomically(out / "summary.json", text.data(), text.size());
 
@@ -80,17 +130,31 @@ int run_compare(CompareArgs& a) {
                 scene.camera.width, scene.camera.height, scene.triangles.size(), scene.spheres.size());
     std::printf("  %-15s %8.3f s  %zu pixels covered\n", a.left.c_str(), left.time_s, left.frame.covered_count());
     std::printf("  %-15s %8.3f s  %zu pixels covered\n", a.right.c_str(), right.time_s, right.frame.covered_count());
-    std::printf("  coverage mismatch %llu, primitive mismatch %llu, depth |diff| mean %.3g max %.3g, rel mean %.3g\n",
+    if (a.three_way) std::printf("  %-15s %8.3f s  %zu pixels covered\n", "gl", gl.time_s, gl.frame.covered_count());
+    std::printf("  %scoverage mismatch %llu, primitive mismatch %llu, depth |diff| mean %.3g max %.3g, rel mean %.3g\n",
+                a.three_way ? (a.left + " vs " + a.right + ": ").c_str() : "",
                 (unsigned long long)report.coverage_mismatch, (unsigned long long)report.prim_mismatch,
                 report.depth_abs.mean, report.depth_abs.max, report.depth_rel.mean);
+    for (size_t p = 1; p < pairs.size(); ++p) {
+      const nlohmann::json& d = pairs[p]["diff"];
+      std::printf("  %s vs %s: coverage mismatch %llu, primitive mismatch %llu, depth rel mean %.3g max %.3g\n",
+                  pairs[p]["a"].get<std::string>().c_str(), pairs[p]["b"].get<std::string>().c_str(),
+                  d["coverage_mismatch"].get<unsigned long long>(), d["prim_mismatch"].get<unsigned long long>(),
+                  d["depth_rel"]["mean"].get<double>(), d["depth_rel"]["max"].get<double>());
+    }
     std::printf("  colour max %.0f/255, PSNR %s dB\n", report.color.max,
                 std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
     std::printf("  skipped: ");
     auto skipped = skipped_stages(features);
     for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());
     std::printf("%s\n", skipped.empty() ? "nothing" : "");
-    std::printf("wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, side_by_side.png, summary.json\n",
-                a.out.c_str());
+    if (a.three_way)
+      std::printf("wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, depth_diff.png, "
+                  "depth_diff_{left_right,left_gl,right_gl}.png, side_by_side.png, side_by_side_diffs.png, summary.json\n",
+                  a.out.c_str());
+    else
+      std::printf("wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, side_by_side.png, summary.json\n",
+                  a.out.c_str());
   }
   return 0;
 }
@@ -104,6 +168,9 @@ Command add_compare(CLI::App& app) {
   sub->add_option("--right", args->right, "right renderer");
   sub->add_option("--out", args->out, "output folder (default: out)");
   sub->add_flag("--json", args->json, "print summary.json on stdout");
+  sub->add_flag("--three-way", args->three_way,
+                "also render with gl (OSMesa) and diff all three pairs: gl.png, depth_diff_{left_right,left_gl,right_gl}.png, "
+                "summary.json \"pairs\"");
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_compare(*args) : -1; };
 }

@@ -7,6 +7,9 @@
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 #include "rastray/build_features.h"
+#ifdef RASTRAY_HAVE_GLREF
+#include "glref/glref.h"
+#endif
 
 namespace rastray {
 
@@ -34,7 +37,13 @@ RenderRun render_with(const std::string& name, const Scene& scene, const RenderO
   } else if (name == "raytrace-naive") {
     run.frame = raytrace::render_naive(scene, options);
   } else if (name == "gl") {
+#ifdef RASTRAY_HAVE_GLREF
+    glref::GlFrame gl = glref::render(scene, options);
+    run.frame = std::move(gl.frame);
+    run.notes = std::move(gl.notes);
+#else
     throw InputError("renderer 'gl': this build has no OSMesa (install libosmesa6-dev and rebuild)");
+#endif
   } else {
     std::string list;
     for (const auto& n : renderer_names()) list += (list.empty() ? "" : ", ") + n;

@@ -1,0 +1,36 @@
+// Cube shadow maps drawn by GL: for each shadowing light six 90-degree faces, each storing the eye depth
+// along its axis (as src/raster/shadow_map.cpp stores it) in one layer of an R32F texture array.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "common/camera.h"
+#include "common/render_options.h"
+#include "common/scene.h"
+#include "glref/gl_objects.h"
+#include "glref/gl_program.h"
+
+namespace rastray::glref {
+
+struct ShadowMaps {
+  GlObject texture;              // GL_TEXTURE_2D_ARRAY, R32F; one 1x1 layer when no light casts shadows
+  int size = 1;
+  int lights = 0;                // how many lights have maps
+  std::vector<int> first_layer;  // per scene light: its +x face's layer (then -x, +y, -y, +z, -z), or -1
+  std::array<CameraFrame, 6> faces;  // the face frames (their axes; the eye is set per light)
+  double seconds = 0;
+};
+
+// Texels per face side: the option, or when it is 0 the frame's larger side clamped to 256..2048 (the
+// raster's automatic size).
+int shadow_map_size(const RenderOptions& options, const Camera& camera);
+
+// The 90-degree camera of cube face `face` (+x, -x, +y, -y, +z, -z) at `light`, as the raster's shadow map.
+CameraFrame shadow_face(const glm::dvec3& light, int face, int size, double near_plane);
+
+// Draws the maps of every light that casts shadows (none when `needed` is false). `vertex_count` vertices of
+// the bound vertex array are drawn; `scene_radius` sets the near plane (1e-5 of it, as the raster does).
+ShadowMaps render_shadow_maps(const GlApi& gl, const Scene& scene, const RenderOptions& options, bool needed,
+                              int vertex_count, double scene_radius);
+
+}  // namespace rastray::glref

@@ -1,0 +1,23 @@
+// The GL reference renderer: the Scene drawn by Mesa (OSMesa, offscreen, llvmpipe) with the GLSL in
+// shaders/ -- the same camera, Blinn-Phong, textures and cube shadow maps as the software rasterizer --
+// read back into a FrameBuffer (linear colour, eye-space depth, primitive ids) that diffs like any other.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "common/framebuffer.h"
+#include "common/render_options.h"
+#include "common/scene.h"
+
+namespace rastray::glref {
+
+struct GlFrame {
+  FrameBuffer frame;               // counters: depth_tests_passed (GL_SAMPLES_PASSED), triangles_setup (drawn)
+  std::vector<std::string> notes;  // GL strings, depth bits and quantization, shadows, shader origin, timings
+};
+
+// Creates a context on the calling thread for the duration of the call. Throws std::runtime_error when GL
+// is unusable (no OSMesa context, a shader missing or not compiling, a frame larger than GL allows).
+GlFrame render(const Scene& scene, const RenderOptions& options);
+
+}  // namespace rastray::glref
