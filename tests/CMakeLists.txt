@@ -13,7 +13,10 @@ function(rastray_test_binary name dir)
     RASTRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     RASTRAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
     RASTRAY_CLI="$<TARGET_FILE:rastray>")
-  add_dependencies(${name} rastray)
+  # Tests that run the rastray command need it built; the unit tests of a library do not.
+  if(NOT dir MATCHES "^(common|raster|raytrace)$")
+    add_dependencies(${name} rastray)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
