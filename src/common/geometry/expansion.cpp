@@ -2,49 +2,6 @@
 
 namespace rastray::geometry::exact {
 
-void two_sum(double a, double b, double& x, double& y) {
-  x = a + b;
-  double b_virtual = x - a;  // the part of x that came from b
-  double a_virtual = x - b_virtual;
-  y = (a - a_virtual) + (b - b_virtual);  // what rounding lost from each operand
-}
-
-void two_diff(double a, double b, double& x, double& y) {
-  x = a - b;
-  double b_virtual = a - x;
-  double a_virtual = x + b_virtual;
-  y = (a - a_virtual) + (b_virtual - b);
-}
-
-namespace {
-// a == hi + lo with each half at most 26 significant bits, so half-products are exact.
-inline void split(double a, double& hi, double& lo) {
-  constexpr double kSplitter = 134217729.0;  // 2^27 + 1
-  double c = kSplitter * a;
-  double big = c - a;
-  hi = c - big;
-  lo = a - hi;
-}
-
-// |a| >= |b| or a == 0: x + y == a + b exactly, cheaper than two_sum.
-inline void fast_two_sum(double a, double b, double& x, double& y) {
-  x = a + b;
-  y = b - (x - a);
-}
-}  // namespace
-
-void two_product(double a, double b, double& x, double& y) {
-  x = a * b;
-  double ahi, alo, bhi, blo;
-  split(a, ahi, alo);
-  split(b, bhi, blo);
-  // Subtract the exact partial products from x, largest first: what remains is the rounding error.
-  double err1 = x - ahi * bhi;
-  double err2 = err1 - alo * bhi;
-  double err3 = err2 - ahi * blo;
-  y = alo * blo - err3;
-}
-
 int grow_expansion(int elen, const double* e, double b, double* h) {
   double q = b;
   int n = 0;
