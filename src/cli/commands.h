@@ -11,5 +11,6 @@ Command add_compare(CLI::App& app);
 Command add_render(CLI::App& app);
 Command add_diff(CLI::App& app);
 Command add_view(CLI::App& app);
+Command add_check(CLI::App& app);
 
 }  // namespace rastray::cli

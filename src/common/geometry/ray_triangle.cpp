@@ -94,11 +94,17 @@ std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dv
   Sheared<Real> e = shear_edges<Real>(a[kx] - sx * a[kz], a[ky] - sy * a[kz], b[kx] - sx * b[kz],
                                       b[ky] - sy * b[kz], c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
   double u = e.u, v = e.v, w = e.w;
-  // A zero edge value in float may be rounding: redo the edge functions in double.
+  // A zero edge value in float may be rounding: redo that edge function in double (exact there:
+  // products of floats are exact in double). Per edge, not all three at once as Woop et al. and pbrt
+  // do: recomputing a triangle's non-zero edges too would give a shared edge its exact sign in this
+  // triangle but its float sign (which can be wrong) in the neighbour, a possible crack or double hit.
+  // Per edge, an edge's value depends only on its two vertices and the ray, the same in both triangles.
   if constexpr (sizeof(Real) < sizeof(double)) {
     if (u == 0 || v == 0 || w == 0) {
       Sheared<double> ed = shear_edges<double>(e.ax, e.ay, e.bx, e.by, e.cx, e.cy);
-      u = ed.u; v = ed.v; w = ed.w;
+      if (u == 0) u = ed.u;
+      if (v == 0) v = ed.v;
+      if (w == 0) w = ed.w;
     }
   }
   // Mixed signs: the ray passes outside one edge.
