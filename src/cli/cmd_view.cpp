@@ -1,23 +1,71 @@
-// rastray view: the classroom viewer, when this build has it.
+// rastray view: the classroom viewer, when this build has it (build::kViewer says so; no #ifdef here).
 #include <iostream>
 #include <memory>
+#include <tuple>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "rastray/build_features.h"
+#include "viewer/viewer.h"
 
 namespace rastray::cli {
 
-Command add_view(CLI::App& app) {
-  auto scene = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand("view", "open the classroom viewer (needs a build with GLFW and ImGui)");
-  sub->add_option("scene", *scene, "scene .json or bare .obj");
-  sub->allow_extras();
-  return [sub, scene] {
-    if (!sub->parsed()) return -1;
-    std::cerr << "rastray view: this rastray was built without the viewer (GLFW, Dear ImGui and epoxy were not found; "
-                 "install libglfw3-dev libimgui-dev libepoxy-dev and rebuild)\n";
+namespace {
+struct ViewArgs {
+  std::string scene, left = "raster", right = "raytrace", window, screenshot, tab = "compare";
+  int frames = 3, orbit_steps = 0;
+  long long step_outer = -1;
+  float ui_scale = 0;
+  CommonOptions common;
+};
+
+int run_view(ViewArgs& a) {
+  if constexpr (!build::kViewer) {
+    std::cerr << "rastray view: this rastray was built without the viewer (GLFW, Dear ImGui and epoxy were not "
+                 "found when it was configured; install libglfw3-dev libimgui-dev libepoxy-dev and rebuild)\n";
     return 1;
-  };
+  } else {
+    resolve_common_options(a.common);
+    viewer::ViewerConfig c;
+    c.scene = a.scene;
+    c.left = a.left;
+    c.right = a.right;
+    if (!a.common.size.empty()) std::tie(c.width, c.height) = parse_size(a.common.size);
+    if (!a.window.empty()) std::tie(c.window_width, c.window_height) = parse_size(a.window);
+    c.render = a.common.render;
+    c.ui_scale = a.ui_scale;
+    c.screenshot = a.screenshot;
+    c.frames = a.frames;
+    c.step_outer = a.step_outer;
+    c.tab = a.tab;
+    c.orbit_steps = a.orbit_steps;
+    return viewer::run_viewer(c);
+  }
+}
+}  // namespace
+
+Command add_view(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* sub = app.add_subcommand("view", "open the classroom viewer: two loops side by side, the diff, stepping");
+  sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
+  sub->add_option("--left", args->left, "left renderer: raster, raster-naive, raytrace, raytrace-naive, gl");
+  sub->add_option("--right", args->right, "right renderer");
+  sub->add_option("--window", args->window, "window size WxH (default: fitted to the panels and the screen)");
+  sub->add_option("--ui-scale", args->ui_scale, "UI scale for projectors (default: the monitor's)")->check(CLI::Range(0.5, 4.0));
+  sub->add_option("--screenshot", args->screenshot,
+                  "wait for the renders, draw --frames frames, save the window as this PNG (panel rectangles in a "
+                  ".json beside it) and exit");
+  sub->add_option("--frames", args->frames, "frames drawn before the screenshot, once the renders are final (default 3)")
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--step-outer", args->step_outer, "open in stepping mode with both loops this many outer steps in")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--tab", args->tab, "tab shown first: compare or playground")->check(CLI::IsMember({"compare", "playground"}));
+  sub->add_option("--orbit-steps", args->orbit_steps,
+                  "with --screenshot: the rate check; orbit the camera N times by 5 degrees, waiting for each "
+                  "re-render, and print the renderers' times")
+      ->check(CLI::NonNegativeNumber);
+  add_common_options(*sub, args->common);
+  return [sub, args] { return sub->parsed() ? run_view(*args) : -1; };
 }
 
 }  // namespace rastray::cli

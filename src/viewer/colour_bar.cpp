@@ -1,0 +1,106 @@
+#include "viewer/colour_bar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <imgui.h>
+
+#include "common/heatmap.h"
+
+namespace rastray::viewer {
+
+namespace {
+ImU32 to_imgui(glm::u8vec3 c) { return IM_COL32(c.r, c.g, c.b, 255); }
+
+std::string format_value(double v) {
+  char buf[32];
+  if (v == 0) return "0";
+  std::snprintf(buf, sizeof buf, "%+.2g", v);
+  return buf;
+}
+
+void swatch(glm::u8vec3 colour, const char* text) {
+  float h = ImGui::GetTextLineHeight();
+  ImVec2 p = ImGui::GetCursorScreenPos();
+  ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + h, p.y + h), to_imgui(colour));
+  ImGui::GetWindowDrawList()->AddRect(p, ImVec2(p.x + h, p.y + h), IM_COL32(200, 200, 200, 255));
+  ImGui::Dummy(ImVec2(h, h));
+  ImGui::SameLine();
+  ImGui::TextUnformatted(text);
+}
+
+// The symlog depth bar: position t in [-1, 1] along the bar, colour diverging_color(t).
+void depth_bar(double scale, float width, const ColourBarLabels& names) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float bar_h = ImGui::GetTextLineHeight() * 0.9f;
+  ImVec2 p = ImGui::GetCursorScreenPos();
+  ImGui::TextUnformatted(("eye depth " + names.left + " - " + names.right + " (scene units, symlog)").c_str());
+  p = ImGui::GetCursorScreenPos();
+  constexpr int kSteps = 200;
+  for (int i = 0; i < kSteps; ++i) {
+    double t0 = -1.0 + 2.0 * i / kSteps, t1 = -1.0 + 2.0 * (i + 1) / kSteps;
+    float x0 = p.x + float((t0 + 1) / 2 * width), x1 = p.x + float((t1 + 1) / 2 * width);
+    draw->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 0.5f, p.y + bar_h), to_imgui(diverging_color(0.5 * (t0 + t1))));
+  }
+  draw->AddRect(p, ImVec2(p.x + width, p.y + bar_h), IM_COL32(200, 200, 200, 255));
+  // Ticks at 0, +-scale/1000, +-scale/100, +-scale/10, +-scale; labels at 0, +-scale/100, +-scale.
+  const double ticks[] = {-1, -0.1, -0.01, -0.001, 0, 0.001, 0.01, 0.1, 1};
+  const float label_y = p.y + bar_h + 2;
+  for (double f : ticks) {
+    double v = f * scale;
+    float x = p.x + float((heatmap_position(v, scale) + 1) / 2 * width);
+    draw->AddLine(ImVec2(x, p.y + bar_h), ImVec2(x, p.y + bar_h + 4), IM_COL32(230, 230, 230, 255));
+    bool labelled = f == 0 || std::abs(f) == 1 || std::abs(f) == 0.01;
+    if (!labelled) continue;
+    std::string text = format_value(v);
+    float tw = ImGui::CalcTextSize(text.c_str()).x;
+    float tx = std::clamp(x - tw / 2, p.x, p.x + width - tw);
+    draw->AddText(ImVec2(tx, label_y + 3), IM_COL32(230, 230, 230, 255), text.c_str());
+  }
+  ImGui::Dummy(ImVec2(width, bar_h + 6 + ImGui::GetTextLineHeight()));
+  ImGui::TextColored(ImVec4(0.85f, 0.45f, 0.45f, 1), "red: %s farther", names.left.c_str());
+  ImGui::SameLine();
+  ImGui::TextColored(ImVec4(0.55f, 0.6f, 1.0f, 1), "  blue: %s nearer", names.left.c_str());
+}
+}  // namespace
+
+void draw_colour_key(DiffMode mode, double depth_scale, float color_gain, float width, const ColourBarLabels& names) {
+  switch (mode) {
+    case DiffMode::SignedDepth:
+      depth_bar(depth_scale, width, names);
+      swatch(kHeatEqual, "equal depth");
+      ImGui::SameLine();
+      swatch(kHeatPrimMismatch, "other primitive");
+      swatch(kHeatOnlyA, (names.left + " only").c_str());
+      ImGui::SameLine();
+      swatch(kHeatOnlyB, (names.right + " only").c_str());
+      ImGui::SameLine();
+      swatch(kHeatMissBoth, "both miss");
+      break;
+    case DiffMode::Color: {
+      ImGui::TextUnformatted("largest channel difference, 8-bit sRGB levels");
+      ImDrawList* draw = ImGui::GetWindowDrawList();
+      const float bar_h = ImGui::GetTextLineHeight() * 0.9f;
+      ImVec2 p = ImGui::GetCursorScreenPos();
+      draw->AddRectFilledMultiColor(p, ImVec2(p.x + width, p.y + bar_h), IM_COL32(0, 0, 0, 255),
+                                    IM_COL32(255, 255, 255, 255), IM_COL32(255, 255, 255, 255), IM_COL32(0, 0, 0, 255));
+      draw->AddRect(p, ImVec2(p.x + width, p.y + bar_h), IM_COL32(200, 200, 200, 255));
+      char right[48];
+      std::snprintf(right, sizeof right, ">= %.0f levels", 255.0 / color_gain);
+      draw->AddText(ImVec2(p.x, p.y + bar_h + 3), IM_COL32(230, 230, 230, 255), "0 (equal)");
+      draw->AddText(ImVec2(p.x + width - ImGui::CalcTextSize(right).x, p.y + bar_h + 3), IM_COL32(230, 230, 230, 255), right);
+      ImGui::Dummy(ImVec2(width, bar_h + 6 + ImGui::GetTextLineHeight()));
+      break;
+    }
+    case DiffMode::Mismatches:
+      ImGui::TextUnformatted("pixels the two loops classify differently");
+      swatch(kHeatOnlyA, (names.left + " only").c_str());
+      ImGui::SameLine();
+      swatch(kHeatOnlyB, (names.right + " only").c_str());
+      ImGui::SameLine();
+      swatch(kHeatPrimMismatch, "other primitive");
+      break;
+  }
+}
+
+}  // namespace rastray::viewer

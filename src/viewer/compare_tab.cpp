@@ -1,0 +1,372 @@
+#include "viewer/compare_tab.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <imgui.h>
+
+#include "common/cursor_outline.h"
+#include "viewer/loop_cursors.h"
+#include "viewer/options_panel.h"
+#include "viewer/panel_labels.h"
+#include "viewer/probe_view.h"
+#include "viewer/step_controls.h"
+
+namespace rastray::viewer {
+
+namespace {
+constexpr ImU32 kLeftColour = IM_COL32(255, 165, 40, 255);
+constexpr ImU32 kRightColour = IM_COL32(90, 200, 255, 255);
+constexpr ImU32 kPinColour = IM_COL32(255, 255, 255, 255);
+constexpr ImU32 kHoverColour = IM_COL32(255, 255, 255, 140);
+constexpr ImU32 kStepPixelColour = IM_COL32(255, 60, 60, 255);
+constexpr ImU32 kStepBoxColour = IM_COL32(255, 255, 120, 110);
+constexpr double kUploadInterval_s = 1.0 / 30;  // stepping: frames uploaded at most this often while playing
+
+ImU32 side_colour(int side) { return side == 0 ? kLeftColour : kRightColour; }
+ImTextureID texture_id(GLuint texture) { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture)); }
+}  // namespace
+
+CompareTab::CompareTab(const gl::Programs& programs, SceneState scene, CompareSettings settings)
+    : programs_(programs), scene_(std::move(scene)), settings_(std::move(settings)), diff_(programs) {
+  for (auto& p : panels_) p = std::make_unique<LoopPanel>(programs);
+}
+
+void CompareTab::open_dropped(const std::string& path) {
+  if (!SceneCatalog::loadable(path)) return;
+  stop_stepping();
+  if (scene_.open_path(path)) rerender();
+}
+
+void CompareTab::orbit_by(double degrees) {
+  double h = scene_.base() ? scene_.base()->camera.height : 480;
+  scene_.camera().orbit(degrees / 180.0 * h, 0, h);
+  scene_.camera_changed();
+  rerender();
+}
+
+// ---- rendering --------------------------------------------------------------------------------------
+
+void CompareTab::submit_if_due(int side) {
+  LoopPanel& panel = *panels_[side];
+  if (panel.submitted_generation() == generation_) return;
+  // A fast render under way finishes first (it takes a fraction of a second); then the newest request goes.
+  // A progressive one is cut short at its next chunk.
+  if (panel.busy() && !panel.progressive_running()) return;
+  std::shared_ptr<const Scene> scene = scene_.render_scene(settings_.width, settings_.height);
+  if (!scene) return;
+  const std::string& renderer = side == 0 ? settings_.left : settings_.right;
+  RenderRequest request;
+  request.scene = std::move(scene);
+  request.renderer = renderer;
+  request.options = settings_.options;
+  request.progressive = settings_.progressive && is_naive(renderer) && has_cursor(renderer);
+  request.generation = generation_;
+  panel.submit(std::move(request));
+}
+
+void CompareTab::update_renders(double dt_s) {
+  panels_[0]->set_show_mode(settings_.show_left);
+  panels_[1]->set_show_mode(settings_.show_right);
+  if (stepping_) {
+    stepping_->tick(dt_s, play_);
+    since_upload_s_ += dt_s;
+    upload_pending_ = stepping_->take_changed() || upload_pending_;
+    bool moving = stepping_->playing() || stepping_->running_to_end();
+    if (upload_pending_ && (!moving || since_upload_s_ >= kUploadInterval_s)) {
+      for (int side = 0; side < 2; ++side)
+        if (const LoopCursor* c = stepping_->cursor(side)) {
+          panels_[side]->show_external(c->frame());
+          frame_changed_[side] = true;
+        }
+      upload_pending_ = false;
+      since_upload_s_ = 0;
+    }
+  } else {
+    for (int side = 0; side < 2; ++side) {
+      submit_if_due(side);
+      frame_changed_[side] = panels_[side]->poll() || frame_changed_[side];
+    }
+  }
+  diff_.update(*panels_[0], *panels_[1], settings_.diff, frame_changed_[0] || frame_changed_[1]);
+}
+
+bool CompareTab::settled() const {
+  if (stepping_) return !stepping_->running_to_end() && !stepping_->playing();
+  for (const auto& p : panels_)
+    if (!p->complete() || p->submitted_generation() != generation_ || p->result().generation != generation_)
+      return false;
+  return diff_.report() && diff_.report_final();
+}
+
+// ---- stepping ---------------------------------------------------------------------------------------
+
+void CompareTab::start_stepping(uint64_t outer) {
+  stop_stepping();
+  std::shared_ptr<const Scene> scene = scene_.render_scene(settings_.width, settings_.height);
+  if (!scene) return;
+  stepping_ = std::make_unique<StepSession>(scene, settings_.left, settings_.right, settings_.options);
+  if (outer > 0) stepping_->step(StepUnit::Outer, outer, play_);
+  preset_outer_steps_ = int64_t(outer);
+  upload_pending_ = true;
+  since_upload_s_ = kUploadInterval_s;
+}
+
+void CompareTab::stop_stepping() {
+  if (!stepping_) return;
+  for (auto& p : panels_) p->stop_external();
+  stepping_.reset();
+  frame_changed_ = {true, true};
+  preset_outer_steps_ = -1;
+}
+
+// ---- the probe --------------------------------------------------------------------------------------
+
+void CompareTab::update_probes() {
+  std::optional<glm::ivec2> target = pinned_ ? pinned_ : hover_;
+  std::array<const FrameBuffer*, 2> frames = {panels_[0]->frame(), panels_[1]->frame()};
+  bool stale = target != probed_pixel_ || frames != probed_frames_ || frame_changed_[0] || frame_changed_[1];
+  if (!stale) return;
+  probed_pixel_ = target;
+  probed_frames_ = frames;
+  for (int side = 0; side < 2; ++side) {
+    probes_[side].reset();
+    probe_scenes_[side].reset();
+    if (!target || !frames[side]) continue;
+    std::shared_ptr<const Scene> scene = stepping_ ? stepping_->scene() : panels_[side]->result().scene;
+    const RenderOptions& options = stepping_ ? settings_.options : panels_[side]->result().options;
+    const std::string& renderer = stepping_ ? stepping_->renderer(side) : panels_[side]->result().renderer;
+    probes_[side] = prober_.probe(renderer, scene, options, *frames[side], target->x, target->y);
+    probe_scenes_[side] = scene;
+  }
+}
+
+// ---- drawing ----------------------------------------------------------------------------------------
+
+std::optional<float> CompareTab::draw(float ui_scale, ImFont* mono, double dt_s) {
+  update_renders(dt_s);
+  const float controls_width = std::round(340 * ui_scale);
+  ImGui::BeginChild("controls", ImVec2(controls_width, 0), true);
+  SceneSummary summary{scene_.current(), scene_.base(), scene_.error(), scene_.camera().moved()};
+  OptionsChange change = draw_options_panel(settings_, scene_.catalog(), summary, diff_.scale(), ui_scale);
+  ImGui::EndChild();
+  ImGui::SameLine();
+  ImGui::BeginChild("panels", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
+  draw_panels(mono);
+  draw_below_panels(mono);
+  ImGui::EndChild();
+
+  bool restart_stepping = false;
+  if (change.scene && scene_.open(*change.scene)) {
+    pinned_.reset();
+    change.rerender = true;
+  }
+  if (change.reset_camera) {
+    scene_.reset_camera();
+    change.rerender = true;
+  }
+  if (change.rerender) {
+    rerender();
+    restart_stepping = stepping_ != nullptr;
+  }
+  if (restart_stepping) start_stepping(0);
+  update_probes();
+  frame_changed_ = {false, false};
+  return change.ui_scale;
+}
+
+float CompareTab::panel_scale(float avail_w, float avail_h, int w, int h) const {
+  if (settings_.zoom == PanelZoom::Actual) return 1;
+  if (settings_.zoom == PanelZoom::Double) return 2;
+  const float gap = ImGui::GetStyle().ItemSpacing.x;
+  float fit = std::min((avail_w - 2 * gap - 2) / (3.0f * w), avail_h / float(h));
+  return std::clamp(fit, 0.1f, 1.0f);  // shrink to fit, never enlarge: 1:1 is the honest size
+}
+
+void CompareTab::draw_panels(ImFont* mono) {
+  std::shared_ptr<const Scene> scene = scene_.render_scene(settings_.width, settings_.height);
+  int w = panels_[0]->width() ? panels_[0]->width() : (scene ? scene->camera.width : 320);
+  int h = panels_[0]->height() ? panels_[0]->height() : (scene ? scene->camera.height : 240);
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  ImVec2 avail = ImGui::GetContentRegionAvail();
+  float scale = panel_scale(avail.x, avail.y - line * 22, w, h);
+  bool smooth = scale < 1;
+  for (auto& p : panels_) p->set_smooth(smooth);
+  diff_.set_smooth(smooth);
+  const float width = std::round(w * scale);
+
+  hover_.reset();
+  for (int panel = 0; panel < 3; ++panel) {
+    if (panel) ImGui::SameLine();
+    ImGui::BeginGroup();
+    ImGui::PushID(panel);
+    const char* names[] = {"##left", "##right", "##diff"};
+    PanelLabel label;
+    if (panel < 2) label = loop_label(panel, *panels_[panel], stepping_ != nullptr);
+    else label = diff_label(settings_.diff.mode, settings_.left, settings_.right);
+    draw_panel_label(label, width);
+    GLuint texture = panel < 2 ? panels_[panel]->texture() : diff_.texture();
+    int tw = panel < 2 ? panels_[panel]->width() : diff_.width();
+    int th = panel < 2 ? panels_[panel]->height() : diff_.height();
+    bool shown = texture && tw == w && th == h;
+    PanelInput in = image_panel(names[panel], shown ? texture_id(texture) : ImTextureID{}, w, h, scale, rects_[panel]);
+    handle_input(in, rects_[panel]);
+    draw_overlays(rects_[panel], panel);
+    if (panel < 2) {
+      draw_loop_stats(*panels_[panel], mono, width);
+    } else {
+      ColourBarLabels names_ab{settings_.left, settings_.right};
+      draw_diff_stats(diff_, settings_.diff, names_ab, mono, width);
+    }
+    ImGui::PopID();
+    ImGui::EndGroup();
+  }
+}
+
+void CompareTab::handle_input(const PanelInput& in, const PanelRect& rect) {
+  if (in.hover) hover_ = in.hover;
+  if (in.clicked && in.hover) pinned_ = pinned_ == in.hover ? std::nullopt : in.hover;
+  if (stepping_) return;  // the camera stays put while the loops are stepped
+  const double panel_height = rect.image_height * rect.scale;
+  bool moved = false;
+  if (in.orbit.x != 0 || in.orbit.y != 0) {
+    scene_.camera().orbit(in.orbit.x, in.orbit.y, panel_height);
+    moved = true;
+  }
+  if (in.pan.x != 0 || in.pan.y != 0) {
+    scene_.camera().pan(in.pan.x, in.pan.y, panel_height);
+    moved = true;
+  }
+  if (in.wheel != 0) {
+    scene_.camera().zoom(in.wheel);
+    moved = true;
+  }
+  if (moved) {
+    scene_.camera_changed();
+    rerender();
+  }
+}
+
+void CompareTab::draw_overlays(const PanelRect& rect, int panel) {
+  if (stepping_) {
+    for (int side = 0; side < 2; ++side) {
+      if (panel != side && panel != 2) continue;
+      const LoopCursor* c = stepping_->cursor(side);
+      if (!c || c->done()) continue;
+      CursorPosition at = c->position();
+      if (at.box_x1 >= at.box_x0) draw_pixel_rect(rect, at.box_x0, at.box_y0, at.box_x1, at.box_y1, kStepBoxColour, 1);
+      draw_segments(rect, at.outline, side_colour(side), 2);
+      if (at.x >= 0) draw_pixel_box(rect, at.x, at.y, kStepPixelColour, 2);
+    }
+  }
+  if (pinned_) {
+    for (int side = 0; side < 2; ++side) {
+      const std::optional<PixelProbe>& p = probes_[side];
+      const std::shared_ptr<const Scene>& scene = probe_scenes_[side];
+      if (!p || !scene) continue;
+      if (p->edges && p->edges->prim != kNoPrim) {
+        draw_polygon(rect, p->edges->screen, 3, side_colour(side), 2);
+        continue;
+      }
+      uint32_t prim = p->ray && p->ray->hit ? p->ray->prim : p->prim;
+      if (prim == kNoPrim) continue;
+      std::vector<ScreenSegment> outline;
+      outline_primitive(*scene, CameraFrame(scene->camera), prim, outline);
+      draw_segments(rect, outline, side_colour(side), 2);
+    }
+    draw_pixel_box(rect, pinned_->x, pinned_->y, kPinColour, 2);
+  }
+  if (hover_ && hover_ != pinned_) draw_pixel_box(rect, hover_->x, hover_->y, kHoverColour, 1);
+}
+
+void CompareTab::draw_below_panels(ImFont* mono) {
+  ImGui::Separator();
+  if (stepping_) {
+    StepControlsOutcome out = draw_step_controls(*stepping_, play_);
+    if (ImGui::BeginTable("cursors", 2, ImGuiTableFlags_SizingStretchSame)) {
+      ImGui::TableNextColumn();
+      draw_cursor_state("LEFT", stepping_->cursor(0), mono);
+      ImGui::TableNextColumn();
+      draw_cursor_state("RIGHT", stepping_->cursor(1), mono);
+      ImGui::EndTable();
+    }
+    if (out.leave) stop_stepping();
+    else if (out.restart) start_stepping(0);
+  } else {
+    bool can_step = has_cursor(settings_.left) || has_cursor(settings_.right);
+    ImGui::BeginDisabled(!can_step);
+    if (ImGui::Button("Step through the loops")) start_stepping(0);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled(can_step ? "watch each loop test one triangle or pixel at a time"
+                                 : "(these renderers cannot be stepped yet)");
+  }
+  ImGui::Separator();
+  if (!probes_[0] && !probes_[1]) {
+    ImGui::TextDisabled("Probe: hover a pixel of any panel to see what both loops computed there; click to pin it.");
+    return;
+  }
+  ImGui::Text("Probe (%s): %s", pinned_ ? "pinned" : "hover", pinned_ ? "click the pixel again to unpin" : "click to pin");
+  if (ImGui::BeginTable("probe", 2, ImGuiTableFlags_SizingStretchSame | ImGuiTableFlags_BordersInnerV)) {
+    for (int side = 0; side < 2; ++side) {
+      ImGui::TableNextColumn();
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(side_colour(side)));
+      ImGui::TextUnformatted(side == 0 ? "LEFT" : "RIGHT");
+      ImGui::PopStyleColor();
+      if (probes_[side]) draw_probe("", *probes_[side], probe_scenes_[side].get(), mono);
+    }
+    ImGui::EndTable();
+  }
+}
+
+nlohmann::json CompareTab::describe() const {
+  nlohmann::json panels = nlohmann::json::array();
+  const char* names[] = {"left", "right", "diff"};
+  const ImVec2 fb_scale = ImGui::GetIO().DisplayFramebufferScale;
+  for (int i = 0; i < 3; ++i) {
+    const PanelRect& r = rects_[i];
+    nlohmann::json p = {
+        {"name", names[i]},
+        // Framebuffer (screenshot) pixels: the top-left, the size on screen, screen pixels per frame pixel.
+        {"x", int(std::lround(r.min.x * fb_scale.x))},
+        {"y", int(std::lround(r.min.y * fb_scale.y))},
+        {"width", int(std::lround(r.image_width * r.scale * fb_scale.x))},
+        {"height", int(std::lround(r.image_height * r.scale * fb_scale.y))},
+        {"scale", r.scale * fb_scale.x},
+        {"frame_width", r.image_width},
+        {"frame_height", r.image_height},
+    };
+    if (i < 2) {
+      const LoopPanel& lp = *panels_[i];
+      p["renderer"] = stepping_ ? stepping_->renderer(i) : lp.result().renderer;
+      p["show"] = show_mode_name(lp.show_mode());
+      p["complete"] = lp.complete();
+      p["time_s"] = lp.result().time_s;
+      p["mean_time_s"] = lp.mean_time_s();
+      p["renders"] = lp.renders();
+    } else {
+      p["mode"] = diff_mode_name(settings_.diff.mode);
+      p["depth_scale"] = diff_.scale();
+      if (diff_.report()) p["report"] = to_json(*diff_.report());
+    }
+    panels.push_back(p);
+  }
+  nlohmann::json out = {{"panels", panels}, {"scene", scene_.catalog().entries()[scene_.current()].label}};
+  if (stepping_) {
+    nlohmann::json sides = nlohmann::json::array();
+    for (int side = 0; side < 2; ++side) {
+      const LoopCursor* c = stepping_->cursor(side);
+      if (!c) {
+        sides.push_back(nullptr);
+        continue;
+      }
+      CursorPosition at = c->position();
+      sides.push_back({{"loop", c->loop()}, {"outer", at.outer}, {"outer_total", at.outer_total},
+                       {"work", c->work()}, {"done", c->done()}});
+    }
+    out["stepping"] = {{"preset_outer_steps", preset_outer_steps_}, {"cursors", sides}};
+  }
+  return out;
+}
+
+}  // namespace rastray::viewer

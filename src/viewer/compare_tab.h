@@ -1,0 +1,78 @@
+// The side-by-side tab: the controls column, the two loops' panels and the diff panel, the probe, and the
+// stepping controls. It owns the pieces and moves data between them; each piece is its own file.
+#pragma once
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <nlohmann/json.hpp>
+
+#include "viewer/compare_settings.h"
+#include "viewer/diff_panel.h"
+#include "viewer/gl/programs.h"
+#include "viewer/loop_panel.h"
+#include "viewer/panel_view.h"
+#include "viewer/probe.h"
+#include "viewer/scene_state.h"
+#include "viewer/step_session.h"
+
+struct ImFont;
+
+namespace rastray::viewer {
+
+class CompareTab {
+ public:
+  CompareTab(const gl::Programs& programs, SceneState scene, CompareSettings settings);
+
+  // Draws the tab into the current ImGui window. Returns a requested UI scale, if the user changed it.
+  std::optional<float> draw(float ui_scale, ImFont* mono, double dt_s);
+  void open_dropped(const std::string& path);
+
+  // Enters step mode with both loops advanced `outer` outer steps (the --step-outer preset).
+  void start_stepping(uint64_t outer);
+  // Orbits the camera by `degrees` about the up axis (the rate check drives it, as a mouse drag would).
+  void orbit_by(double degrees);
+
+  // Screenshot support: are both loops' frames and the diff final? (In step mode: always.)
+  bool settled() const;
+  // Where the panels are on screen and what they show, for the screenshot's sidecar.
+  nlohmann::json describe() const;
+  const LoopPanel& panel(int side) const { return *panels_[side]; }
+  uint64_t generation() const { return generation_; }
+
+ private:
+  void rerender() { ++generation_; }
+  void update_renders(double dt_s);
+  void submit_if_due(int side);
+  void draw_panels(ImFont* mono);
+  void draw_overlays(const PanelRect& rect, int panel);
+  void handle_input(const PanelInput& in, const PanelRect& rect);
+  void update_probes();
+  void draw_below_panels(ImFont* mono);
+  float panel_scale(float avail_w, float avail_h, int w, int h) const;
+  void stop_stepping();
+
+  const gl::Programs& programs_;
+  SceneState scene_;
+  CompareSettings settings_;
+  std::array<std::unique_ptr<LoopPanel>, 2> panels_;
+  DiffPanel diff_;
+  std::array<PanelRect, 3> rects_;
+  uint64_t generation_ = 1;
+  std::array<bool, 2> frame_changed_{true, true};
+
+  Prober prober_;
+  std::optional<glm::ivec2> hover_, pinned_;
+  std::array<std::optional<PixelProbe>, 2> probes_;
+  std::array<const FrameBuffer*, 2> probed_frames_{nullptr, nullptr};
+  std::optional<glm::ivec2> probed_pixel_;
+
+  std::unique_ptr<StepSession> stepping_;
+  PlaySettings play_;
+  int64_t preset_outer_steps_ = -1;
+  double since_upload_s_ = 0;
+  bool upload_pending_ = false;
+  std::array<std::shared_ptr<const Scene>, 2> probe_scenes_;
+};
+
+}  // namespace rastray::viewer

@@ -1,0 +1,82 @@
+#include "viewer/diff_panel.h"
+
+#include "common/heatmap.h"
+
+namespace rastray::viewer {
+
+const char* diff_mode_name(DiffMode mode) {
+  switch (mode) {
+    case DiffMode::SignedDepth: return "signed depth";
+    case DiffMode::Color: return "colour difference";
+    case DiffMode::Mismatches: return "coverage / primitive mismatches";
+  }
+  return "?";
+}
+
+void DiffPanel::update(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings, bool inputs_changed) {
+  const FrameBuffer* fa = a.frame();
+  const FrameBuffer* fb = b.frame();
+  if (!fa || !fb || fa->width != fb->width || fa->height != fb->height) {
+    report_.reset();
+    return;
+  }
+  stale_ = stale_ || inputs_changed;
+  bool settings_changed = settings.mode != drawn_.mode || settings.auto_scale != drawn_.auto_scale ||
+                          settings.scale != drawn_.scale || settings.color_gain != drawn_.color_gain;
+  if (!stale_ && !settings_changed) return;
+  // The numbers: at once when both frames are final, otherwise a few times a second (they cost a pass
+  // over both frames, and a frame under way changes every moment).
+  bool final_inputs = a.complete() && b.complete();
+  auto now = std::chrono::steady_clock::now();
+  if (stale_ && (final_inputs || now - last_report_ > std::chrono::milliseconds(250))) {
+    report_ = diff(*fa, *fb);
+    report_final_ = final_inputs;
+    auto_scale_ = auto_heatmap_scale(*fa, *fb);
+    if (!(auto_scale_ > 0)) auto_scale_ = 1;
+    last_report_ = now;
+    stale_ = false;
+  }
+  scale_ = settings.auto_scale || !(settings.scale > 0) ? auto_scale_ : settings.scale;
+  target_.resize(fa->width, fa->height);
+  draw(a, b, settings);
+  drawn_ = settings;
+}
+
+void DiffPanel::draw(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings) {
+  const gl::FrameTextures& ta = a.textures();
+  const gl::FrameTextures& tb = b.textures();
+  switch (settings.mode) {
+    case DiffMode::SignedDepth: {
+      const gl::ShaderProgram& p = programs_.heatmap;
+      target_.draw(p, [&] {
+        gl::bind_sampler(p, "u_depth_a", 0, ta.depth());
+        gl::bind_sampler(p, "u_depth_b", 1, tb.depth());
+        gl::bind_sampler(p, "u_prim_a", 2, ta.prim());
+        gl::bind_sampler(p, "u_prim_b", 3, tb.prim());
+        p.set("u_has_prims", 1);
+        p.set("u_scale", float(scale_));
+      });
+      break;
+    }
+    case DiffMode::Color: {
+      const gl::ShaderProgram& p = programs_.color_diff;
+      target_.draw(p, [&] {
+        gl::bind_sampler(p, "u_color_a", 0, ta.color());
+        gl::bind_sampler(p, "u_color_b", 1, tb.color());
+        p.set("u_gain", settings.color_gain);
+      });
+      break;
+    }
+    case DiffMode::Mismatches: {
+      const gl::ShaderProgram& p = programs_.mismatch;
+      target_.draw(p, [&] {
+        gl::bind_sampler(p, "u_prim_a", 0, ta.prim());
+        gl::bind_sampler(p, "u_prim_b", 1, tb.prim());
+        gl::bind_sampler(p, "u_color_a", 2, ta.color());
+      });
+      break;
+    }
+  }
+}
+
+}  // namespace rastray::viewer

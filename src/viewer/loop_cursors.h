@@ -1,0 +1,18 @@
+// The stepping cursor (common/cursor.h) of a renderer, by the renderer's name.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "common/cursor.h"
+#include "common/render_options.h"
+#include "common/scene.h"
+
+namespace rastray::viewer {
+
+// Does this renderer have a cursor ("gl" has none: Mesa's loop cannot be stepped)?
+bool has_cursor(const std::string& renderer);
+// The renderer's loop as a cursor at its start, or nullptr when it has none. `scene` must outlive it.
+std::unique_ptr<LoopCursor> make_loop_cursor(const std::string& renderer, const Scene& scene,
+                                             const RenderOptions& options);
+
+}  // namespace rastray::viewer

@@ -1,0 +1,93 @@
+#include "viewer/loop_panel.h"
+
+#include <cmath>
+
+namespace rastray::viewer {
+
+const char* show_mode_name(ShowMode mode) {
+  switch (mode) {
+    case ShowMode::Color: return "colour";
+    case ShowMode::Depth: return "depth";
+    case ShowMode::PrimitiveIds: return "primitive ids";
+  }
+  return "?";
+}
+
+void LoopPanel::submit(RenderRequest request) {
+  submitted_generation_ = request.generation;
+  last_request_progressive_ = request.progressive;
+  job_.submit(std::move(request));
+}
+
+bool LoopPanel::poll() {
+  std::optional<RenderResult> r = job_.take();
+  if (!r) return false;
+  bool size_changed = !result_.frame || !r->frame || r->frame->width != result_.frame->width ||
+                      r->frame->height != result_.frame->height;
+  if (size_changed) reset_timing();
+  if (r->complete && r->error.empty()) {
+    ++renders_;
+    total_time_s_ += r->time_s;
+  }
+  if (!r->error.empty() && result_.frame) r->frame = result_.frame;  // keep showing the last picture
+  result_ = std::move(*r);
+  if (!external_ && result_.frame) upload(*result_.frame);
+  return true;
+}
+
+void LoopPanel::show_external(const FrameBuffer& frame) {
+  external_ = &frame;
+  upload(frame);
+}
+
+void LoopPanel::stop_external() {
+  external_ = nullptr;
+  if (result_.frame) upload(*result_.frame);
+}
+
+const FrameBuffer* LoopPanel::frame() const {
+  if (external_) return external_;
+  return result_.frame.get();
+}
+
+void LoopPanel::set_show_mode(ShowMode mode) {
+  if (mode == mode_) return;
+  mode_ = mode;
+  redraw();
+}
+
+void LoopPanel::upload(const FrameBuffer& frame) {
+  textures_.upload(frame);
+  target_.resize(frame.width, frame.height);
+  // The depth view's range: the nearest and farthest hit of this frame.
+  double lo = INFINITY, hi = -INFINITY;
+  for (float d : frame.depth)
+    if (std::isfinite(d)) {
+      lo = std::min(lo, double(d));
+      hi = std::max(hi, double(d));
+    }
+  near_ = std::isfinite(lo) ? lo : 0;
+  far_ = std::isfinite(hi) ? hi : 1;
+  redraw();
+}
+
+void LoopPanel::redraw() {
+  if (!textures_.width()) return;
+  switch (mode_) {
+    case ShowMode::Color:
+      target_.draw(programs_.display, [&] { gl::bind_sampler(programs_.display, "u_image", 0, textures_.color()); });
+      break;
+    case ShowMode::Depth:
+      target_.draw(programs_.depth, [&] {
+        gl::bind_sampler(programs_.depth, "u_depth", 0, textures_.depth());
+        programs_.depth.set("u_near", float(near_));
+        programs_.depth.set("u_far", float(far_));
+      });
+      break;
+    case ShowMode::PrimitiveIds:
+      target_.draw(programs_.prim, [&] { gl::bind_sampler(programs_.prim, "u_prim", 0, textures_.prim()); });
+      break;
+  }
+}
+
+}  // namespace rastray::viewer

@@ -1,0 +1,72 @@
+// One side of the comparison: a renderer's frame on the GPU, shown as its colour, depth or primitive ids.
+// The frame comes from the panel's RenderJob (render mode) or from a stepping cursor (step mode).
+#pragma once
+#include <memory>
+#include <string>
+
+#include "viewer/gl/frame_textures.h"
+#include "viewer/gl/image_pass.h"
+#include "viewer/gl/programs.h"
+#include "viewer/render_job.h"
+
+namespace rastray::viewer {
+
+enum class ShowMode { Color, Depth, PrimitiveIds };
+const char* show_mode_name(ShowMode mode);
+
+class LoopPanel {
+ public:
+  explicit LoopPanel(const gl::Programs& programs) : programs_(programs) {}
+
+  // Render mode.
+  void submit(RenderRequest request);
+  bool busy() const { return job_.busy(); }
+  bool progressive_running() const { return busy() && last_request_progressive_; }
+  // Takes a new result from the job, if any, and uploads it. True when the picture changed.
+  bool poll();
+  const RenderResult& result() const { return result_; }
+  uint64_t submitted_generation() const { return submitted_generation_; }
+
+  // Step mode: shows `frame` (the cursor's, which must stay alive while shown) instead of the job's.
+  void show_external(const FrameBuffer& frame);
+  void stop_external();
+
+  // What is shown now: the job's frame or the cursor's; nullptr before the first frame.
+  const FrameBuffer* frame() const;
+  bool complete() const { return !external_ && result_.complete && result_.frame; }
+
+  void set_show_mode(ShowMode mode);
+  ShowMode show_mode() const { return mode_; }
+  void set_smooth(bool smooth) { target_.set_filter(smooth); }
+
+  GLuint texture() const { return target_.texture(); }
+  const gl::FrameTextures& textures() const { return textures_; }
+  int width() const { return textures_.width(); }
+  int height() const { return textures_.height(); }
+  double depth_near() const { return near_; }
+  double depth_far() const { return far_; }
+
+  // Mean renderer time of the complete renders so far at this size (for the label and the rate check).
+  double mean_time_s() const { return renders_ ? total_time_s_ / renders_ : 0; }
+  int renders() const { return renders_; }
+  void reset_timing() { renders_ = 0; total_time_s_ = 0; }
+
+ private:
+  void upload(const FrameBuffer& frame);
+  void redraw();
+
+  const gl::Programs& programs_;
+  RenderJob job_;
+  RenderResult result_;
+  uint64_t submitted_generation_ = 0;
+  bool last_request_progressive_ = false;
+  const FrameBuffer* external_ = nullptr;
+  gl::FrameTextures textures_;
+  gl::ImageTarget target_;
+  ShowMode mode_ = ShowMode::Color;
+  double near_ = 0, far_ = 1;
+  int renders_ = 0;
+  double total_time_s_ = 0;
+};
+
+}  // namespace rastray::viewer

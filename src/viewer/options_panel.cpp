@@ -1,0 +1,221 @@
+#include "viewer/options_panel.h"
+
+#include <cmath>
+#include <cstdio>
+#include <thread>
+#include <imgui.h>
+
+#include "cli/renderers/renderers.h"
+
+namespace rastray::viewer {
+
+namespace {
+
+// A combo over strings; true when the choice changed.
+bool string_combo(const char* label, std::string& value, const std::vector<std::string>& options) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, value.c_str())) {
+    for (const std::string& o : options) {
+      bool selected = o == value;
+      if (ImGui::Selectable(o.c_str(), selected) && !selected) {
+        value = o;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+template <class E>
+bool enum_combo(const char* label, E& value, std::initializer_list<std::pair<E, const char*>> options) {
+  const char* current = "?";
+  for (auto& [v, name] : options)
+    if (v == value) current = name;
+  bool changed = false;
+  if (ImGui::BeginCombo(label, current)) {
+    for (auto& [v, name] : options) {
+      if (ImGui::Selectable(name, v == value) && v != value) {
+        value = v;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+void help_marker(const char* text) {
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+}
+
+void scene_section(OptionsChange& change, const SceneCatalog& catalog, const SceneSummary& summary) {
+  const auto& entries = catalog.entries();
+  const char* current = summary.current < entries.size() ? entries[summary.current].label.c_str() : "?";
+  if (ImGui::BeginCombo("scene", current)) {
+    for (size_t i = 0; i < entries.size(); ++i)
+      if (ImGui::Selectable(entries[i].label.c_str(), i == summary.current) && i != summary.current) change.scene = i;
+    ImGui::EndCombo();
+  }
+  help_marker("The scenes in assets/scenes, and any .obj or .json file dropped on this window.");
+  if (summary.scene) {
+    const Scene& s = *summary.scene;
+    ImGui::Text("%zu triangles, %zu spheres, %zu lights", s.triangles.size(), s.spheres.size(), s.lights.size());
+    std::string features;
+    for (const std::string& f : feature_names(s.features())) features += (features.empty() ? "" : ", ") + f;
+    ImGui::TextWrapped("uses: %s", features.empty() ? "nothing extra" : features.c_str());
+  }
+  if (!summary.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1));
+    ImGui::TextWrapped("%s", summary.error.c_str());
+    ImGui::PopStyleColor();
+  }
+  ImGui::TextDisabled("drop an .obj or .json here to add it");
+  if (ImGui::Button(summary.camera_moved ? "Reset camera" : "Camera at home")) change.reset_camera = summary.camera_moved;
+  help_marker("On any panel: left drag orbits, right drag (or shift + left, or middle) pans, the wheel zooms; "
+              "click pins the probe on a pixel.");
+}
+
+void loops_section(CompareSettings& s, OptionsChange& change) {
+  std::vector<std::string> names = renderer_names();
+  change.rerender |= string_combo("left", s.left, names);
+  change.rerender |= string_combo("right", s.right, names);
+  if (ImGui::Button("Swap sides")) {
+    std::swap(s.left, s.right);
+    std::swap(s.show_left, s.show_right);
+    change.rerender = true;
+  }
+  change.rerender |= ImGui::Checkbox("naive loops progressively", &s.progressive);
+  help_marker("The naive loops take seconds: with this on they run chunk by chunk (a row of pixels, or one "
+              "primitive's pass over the screen) and the panel fills as they go, on one thread each.");
+  int max_threads = int(std::max(1u, std::thread::hardware_concurrency())) * 2;
+  change.rerender |= ImGui::SliderInt("threads", &s.options.threads, 0, max_threads, s.options.threads == 0 ? "all cores" : "%d");
+}
+
+void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene) {
+  struct Size { int w, h; };
+  static constexpr Size kSizes[] = {{0, 0}, {160, 120}, {256, 256}, {320, 240}, {512, 512}, {640, 480}, {800, 600}, {1024, 768}};
+  char current[64];
+  auto label = [&](const Size& z, char* out, size_t n) {
+    if (z.w == 0 && scene) std::snprintf(out, n, "the scene's (%dx%d)", scene->camera.width, scene->camera.height);
+    else if (z.w == 0) std::snprintf(out, n, "the scene's");
+    else std::snprintf(out, n, "%dx%d", z.w, z.h);
+  };
+  label({s.width, s.height}, current, sizeof current);
+  if (ImGui::BeginCombo("resolution", current)) {
+    for (const Size& z : kSizes) {
+      char name[64];
+      label(z, name, sizeof name);
+      bool selected = z.w == s.width && z.h == s.height;
+      if (ImGui::Selectable(name, selected) && !selected) {
+        s.width = z.w;
+        s.height = z.h;
+        change.rerender = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  std::initializer_list<std::pair<ShowMode, const char*>> shows = {
+      {ShowMode::Color, "colour"}, {ShowMode::Depth, "depth"}, {ShowMode::PrimitiveIds, "primitive ids"}};
+  change.show_changed |= enum_combo("show left", s.show_left, shows);
+  change.show_changed |= enum_combo("show right", s.show_right, shows);
+  change.show_changed |= enum_combo("panel size", s.zoom,
+                                    {{PanelZoom::Fit, "fit the window"}, {PanelZoom::Actual, "1:1 pixels"}, {PanelZoom::Double, "2:1 pixels"}});
+}
+
+void variants_section(CompareSettings& s, OptionsChange& change) {
+  RenderOptions& o = s.options;
+  change.rerender |= enum_combo("ray-triangle", o.ray_triangle,
+                                {{RayTriangleMethod::Watertight, "watertight (Woop et al.)"},
+                                 {RayTriangleMethod::MollerTrumbore, "Moller-Trumbore"},
+                                 {RayTriangleMethod::Planar, "planar (plane, then inside)"}});
+  change.rerender |= enum_combo("precision", o.precision, {{Precision::Double, "double"}, {Precision::Float, "float"}});
+  change.rerender |= enum_combo("texture filter", o.texture_filter,
+                                {{TextureFilter::Bilinear, "bilinear"}, {TextureFilter::Nearest, "nearest"}});
+  float eps = float(o.shadow_epsilon);
+  if (ImGui::SliderFloat("shadow ε", &eps, 1e-8f, 1e-1f, "%.1e", ImGuiSliderFlags_Logarithmic)) {
+    o.shadow_epsilon = eps;
+    change.rerender = true;
+  }
+  help_marker("Raycaster: shadow rays start at t = ε (scaled by the hit point's magnitude unless fixed). "
+              "Too small and the surface shadows itself: shadow acne.");
+  bool fixed = !o.shadow_epsilon_scaled;
+  if (ImGui::Checkbox("ε fixed (not scaled)", &fixed)) {
+    o.shadow_epsilon_scaled = !fixed;
+    change.rerender = true;
+  }
+  float bias = float(o.shadow_bias);
+  if (ImGui::SliderFloat("shadow bias", &bias, 1e-7f, 1e-1f, "%.1e", ImGuiSliderFlags_Logarithmic)) {
+    o.shadow_bias = bias;
+    change.rerender = true;
+  }
+  help_marker("Rasterizer: the shadow map's depth comparison tolerance, relative to the light-space depth. "
+              "The same acne as ε, by the other loop.");
+  change.rerender |= enum_combo("shadow map", o.shadow_map_size,
+                                {{0, "auto"}, {256, "256"}, {512, "512"}, {1024, "1024"}, {2048, "2048"}});
+  change.rerender |= ImGui::SliderInt("sphere segments", &o.sphere_segments, 0, 256, o.sphere_segments == 0 ? "auto" : "%d");
+  help_marker("The rasterizer draws spheres as a tessellation; auto keeps the chords within 0.02 px.");
+}
+
+void diff_section(CompareSettings& s, OptionsChange& change, double scale_in_use) {
+  DiffSettings& d = s.diff;
+  int mode = int(d.mode);
+  change.show_changed |= ImGui::RadioButton("signed depth", &mode, int(DiffMode::SignedDepth));
+  ImGui::SameLine();
+  change.show_changed |= ImGui::RadioButton("colour", &mode, int(DiffMode::Color));
+  ImGui::SameLine();
+  change.show_changed |= ImGui::RadioButton("mismatches", &mode, int(DiffMode::Mismatches));
+  d.mode = DiffMode(mode);
+  if (d.mode == DiffMode::SignedDepth) {
+    change.show_changed |= ImGui::Checkbox("automatic scale", &d.auto_scale);
+    help_marker("Automatic: the largest depth difference where both loops see the same primitive; "
+                "pixels that see different surfaces saturate.");
+    float scale = float(d.auto_scale || !(d.scale > 0) ? scale_in_use : d.scale);
+    ImGui::BeginDisabled(d.auto_scale);
+    if (ImGui::SliderFloat("saturates at", &scale, 1e-7f, 10.0f, "%.2e", ImGuiSliderFlags_Logarithmic)) {
+      d.scale = scale;
+      change.show_changed = true;
+    }
+    ImGui::EndDisabled();
+  } else if (d.mode == DiffMode::Color) {
+    change.show_changed |= ImGui::SliderFloat("gain", &d.color_gain, 1.0f, 64.0f, "x%.0f", ImGuiSliderFlags_Logarithmic);
+  }
+}
+
+}  // namespace
+
+OptionsChange draw_options_panel(CompareSettings& settings, const SceneCatalog& catalog, const SceneSummary& summary,
+                                 double depth_scale, float ui_scale) {
+  OptionsChange change;
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.58f);
+  if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) scene_section(change, catalog, summary);
+  if (ImGui::CollapsingHeader("Loops", ImGuiTreeNodeFlags_DefaultOpen)) loops_section(settings, change);
+  if (ImGui::CollapsingHeader("Image", ImGuiTreeNodeFlags_DefaultOpen)) image_section(settings, change, summary.scene);
+  if (ImGui::CollapsingHeader("Variants", ImGuiTreeNodeFlags_DefaultOpen)) variants_section(settings, change);
+  if (ImGui::CollapsingHeader("Diff", ImGuiTreeNodeFlags_DefaultOpen))
+    diff_section(settings, change, depth_scale);
+  if (ImGui::CollapsingHeader("Classroom", ImGuiTreeNodeFlags_DefaultOpen)) {
+    float scale = ui_scale;
+    ImGui::SliderFloat("UI scale", &scale, 0.75f, 3.0f, "%.2f");
+    if (ImGui::IsItemDeactivatedAfterEdit()) change.ui_scale = scale;
+    for (float preset : {1.0f, 1.5f, 2.0f}) {
+      char label[16];
+      std::snprintf(label, sizeof label, "%.1fx", preset);
+      if (ImGui::Button(label)) change.ui_scale = preset;
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+  }
+  ImGui::PopItemWidth();
+  return change;
+}
+
+}  // namespace rastray::viewer

@@ -1,0 +1,36 @@
+// The words around each panel, readable from the back of a room: above it the side, the loop and what it
+// is doing (its time, or a progress bar); below it the frame's numbers (loops) or the key and the diff's
+// numbers (diff panel).
+#pragma once
+#include <string>
+
+#include "viewer/colour_bar.h"
+#include "viewer/diff_panel.h"
+#include "viewer/loop_panel.h"
+
+struct ImFont;
+
+namespace rastray::viewer {
+
+struct PanelLabel {
+  std::string title;        // "LEFT  raster"
+  unsigned colour = 0xFFFFFFFF;
+  std::string subtitle;     // what the loop is: "triangle -> pixel: edge functions, z-buffer"
+  std::string status;       // "38 ms", or the error
+  bool error = false;
+  float progress = -1;      // >= 0: a progress bar instead of the status
+};
+
+// What the renderer's loop is, in a few words.
+const char* loop_description(const std::string& renderer);
+
+PanelLabel loop_label(int side, const LoopPanel& panel, bool stepping);
+PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string& right);
+// Three lines, clipped to `width`, so the three panels' images line up.
+void draw_panel_label(const PanelLabel& label, float width);
+
+void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width);
+void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const ColourBarLabels& names, ImFont* mono,
+                     float width);
+
+}  // namespace rastray::viewer

@@ -1,0 +1,63 @@
+#include "viewer/probe_view.h"
+
+#include <cmath>
+#include <imgui.h>
+
+#include "common/image_io.h"
+
+namespace rastray::viewer {
+
+namespace {
+std::string primitive_name(uint32_t prim, const Scene* scene) {
+  if (prim == kNoPrim) return "none";
+  if (scene && prim >= scene->triangles.size()) return std::to_string(prim) + " (sphere " + std::to_string(prim - scene->triangles.size()) + ")";
+  return std::to_string(prim) + " (triangle)";
+}
+
+void edges(const EdgeProbe& e, const Scene* scene) {
+  if (e.prim == kNoPrim) {
+    ImGui::TextUnformatted("no triangle's edge functions cover this centre");
+    return;
+  }
+  ImGui::Text("triangle    %s, raster #%lld", primitive_name(e.prim, scene).c_str(), (long long)e.triangle);
+  ImGui::Text("edge values (inside >= 0; 0 counts on top-left edges)");
+  for (int i = 0; i < 3; ++i)
+    ImGui::Text("  e%d = %+.6g  (edge v%d-v%d%s)", i, e.edge[i], (i + 1) % 3, (i + 2) % 3, e.tie_inside[i] ? ", top-left" : "");
+  double b0 = 1 - e.bary.x - e.bary.y;
+  ImGui::Text("barycentrics  %.5f %.5f %.5f", b0, e.bary.x, e.bary.y);
+  ImGui::Text("depth (1/z interpolated) %.7g", e.depth);
+  ImGui::Text("covering triangles  %d (each a depth test)", e.covering);
+}
+
+void ray(const RayProbe& r, const Scene* scene, bool bvh) {
+  if (r.hit) {
+    ImGui::Text("closest hit %s", primitive_name(r.prim, scene).c_str());
+    ImGui::Text("t = %.9g   depth %.7g", r.t, r.depth);
+    if (scene && r.prim < scene->triangles.size())
+      ImGui::Text("barycentrics  %.5f %.5f %.5f", 1 - r.bary.x - r.bary.y, r.bary.x, r.bary.y);
+  } else {
+    ImGui::TextUnformatted("the ray hits nothing between near and far");
+  }
+  if (bvh)
+    ImGui::Text("tested %llu primitives, %llu BVH nodes", (unsigned long long)r.primitives_tested,
+                (unsigned long long)r.nodes_visited);
+  else
+    ImGui::Text("tested %llu primitives (every one)", (unsigned long long)r.primitives_tested);
+}
+}  // namespace
+
+void draw_probe(const char* side, const PixelProbe& p, const Scene* scene, ImFont* mono) {
+  ImGui::Text("%s  %s  pixel (%d, %d)", side, p.renderer.c_str(), p.x, p.y);
+  ImGui::PushFont(mono);
+  glm::u8vec3 c(srgb_encode(p.color.r), srgb_encode(p.color.g), srgb_encode(p.color.b));
+  if (p.prim == kNoPrim)
+    ImGui::Text("frame: miss   colour %d %d %d", c.r, c.g, c.b);
+  else
+    ImGui::Text("frame: depth %.7g  prim %u  colour %d %d %d", p.depth, p.prim, c.r, c.g, c.b);
+  if (p.edges) edges(*p.edges, scene);
+  if (p.ray) ray(*p.ray, scene, p.renderer == "raytrace");
+  if (!p.note.empty()) ImGui::TextDisabled("%s", p.note.c_str());
+  ImGui::PopFont();
+}
+
+}  // namespace rastray::viewer

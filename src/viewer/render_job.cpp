@@ -1,0 +1,126 @@
+#include "viewer/render_job.h"
+
+#include <chrono>
+#include <exception>
+
+#include "cli/renderers/renderers.h"
+#include "viewer/loop_cursors.h"
+
+namespace rastray::viewer {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+constexpr double kPublishInterval_s = 0.12;  // how often a progressive render shows its frame so far
+}  // namespace
+
+RenderJob::RenderJob() : thread_([this] { run(); }) {}
+
+RenderJob::~RenderJob() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void RenderJob::submit(RenderRequest request) {
+  {
+    std::lock_guard lock(mutex_);
+    newest_ = request.generation;
+    pending_ = std::move(request);
+  }
+  wake_.notify_all();
+}
+
+std::optional<RenderResult> RenderJob::take() {
+  std::lock_guard lock(mutex_);
+  std::optional<RenderResult> r = std::move(result_);
+  result_.reset();
+  return r;
+}
+
+bool RenderJob::busy() const {
+  std::lock_guard lock(mutex_);
+  return working_ || pending_.has_value();
+}
+
+bool RenderJob::superseded(uint64_t generation) const {
+  std::lock_guard lock(mutex_);
+  return stopping_ || newest_ != generation;
+}
+
+void RenderJob::publish(RenderResult result) {
+  std::lock_guard lock(mutex_);
+  if (result.generation == newest_) result_ = std::move(result);
+}
+
+void RenderJob::run() {
+  for (;;) {
+    RenderRequest request;
+    {
+      std::unique_lock lock(mutex_);
+      working_ = false;
+      wake_.wait(lock, [&] { return stopping_ || pending_.has_value(); });
+      if (stopping_) return;
+      request = std::move(*pending_);
+      pending_.reset();
+      working_ = true;
+    }
+    if (request.progressive && has_cursor(request.renderer)) render_progressive(request);
+    else render(request);
+  }
+}
+
+void RenderJob::render(const RenderRequest& request) {
+  RenderResult result;
+  result.generation = request.generation;
+  result.renderer = request.renderer;
+  result.scene = request.scene;
+  result.options = request.options;
+  try {
+    RenderRun run = render_with(request.renderer, *request.scene, request.options);
+    result.frame = std::make_shared<FrameBuffer>(std::move(run.frame));
+    result.time_s = run.time_s;
+    result.notes = std::move(run.notes);
+    result.fraction = 1;
+    result.complete = true;
+  } catch (const std::exception& e) {
+    result.error = e.what();
+  }
+  publish(std::move(result));
+}
+
+void RenderJob::render_progressive(const RenderRequest& request) {
+  RenderResult result;
+  result.generation = request.generation;
+  result.renderer = request.renderer;
+  result.scene = request.scene;
+  result.options = request.options;
+  result.progressive = true;
+  try {
+    Clock::time_point start = Clock::now();
+    std::unique_ptr<LoopCursor> cursor = make_loop_cursor(request.renderer, *request.scene, request.options);
+    Clock::time_point last_publish = start;
+    while (!cursor->done()) {
+      cursor->advance(StepUnit::Block);  // a row (raycasters) or one primitive's pass (naive rasterizer)
+      if (superseded(request.generation)) return;
+      if (seconds_since(last_publish) >= kPublishInterval_s || cursor->done()) {
+        CursorPosition at = cursor->position();
+        result.fraction = at.outer_total ? double(at.outer) / double(at.outer_total) : 0.0;
+        result.complete = cursor->done();
+        if (result.complete) result.fraction = 1;
+        result.time_s = seconds_since(start);
+        result.frame = std::make_shared<FrameBuffer>(cursor->frame());
+        publish(result);
+        last_publish = Clock::now();
+      }
+    }
+  } catch (const std::exception& e) {
+    result.error = e.what();
+    publish(std::move(result));
+  }
+}
+
+}  // namespace rastray::viewer

@@ -1,0 +1,46 @@
+#include "viewer/scene_catalog.h"
+
+#include <algorithm>
+#include <cctype>
+#include <system_error>
+
+namespace rastray::viewer {
+
+namespace {
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+}  // namespace
+
+SceneCatalog::SceneCatalog(const std::filesystem::path& scenes_dir) {
+  entries_.push_back({"default (built in)", ""});
+  std::error_code ec;
+  std::vector<std::filesystem::path> found;
+  for (const auto& e : std::filesystem::directory_iterator(scenes_dir, ec))
+    if (e.is_regular_file() && lower(e.path().extension().string()) == ".json") found.push_back(e.path());
+  std::sort(found.begin(), found.end());
+  for (const auto& p : found) entries_.push_back({p.filename().string(), p.string()});
+}
+
+size_t SceneCatalog::add(const std::string& path) {
+  std::error_code ec;
+  auto canonical = std::filesystem::weakly_canonical(path, ec);
+  for (size_t i = 0; i < entries_.size(); ++i) {
+    if (entries_[i].path.empty()) {
+      if (path.empty()) return i;
+      continue;
+    }
+    if (std::filesystem::weakly_canonical(entries_[i].path, ec) == canonical) return i;
+  }
+  std::filesystem::path p(path);
+  entries_.push_back({p.filename().string() + (lower(p.extension().string()) == ".obj" ? "  (mesh)" : ""), path});
+  return entries_.size() - 1;
+}
+
+bool SceneCatalog::loadable(const std::filesystem::path& path) {
+  std::string ext = lower(path.extension().string());
+  return ext == ".obj" || ext == ".json";
+}
+
+}  // namespace rastray::viewer

@@ -1,0 +1,104 @@
+#include "viewer/step_controls.h"
+
+#include <cstdio>
+#include <imgui.h>
+
+namespace rastray::viewer {
+
+namespace {
+// What one outer and one inner iteration are, in this loop's terms.
+struct LoopWords {
+  const char* outer;
+  const char* inner;
+};
+LoopWords words_of(const std::string& loop) {
+  if (loop == "raster") return {"triangles", "pixels of its box"};
+  if (loop == "raster-naive") return {"primitives", "pixels"};
+  if (loop == "raytrace") return {"pixels", "BVH nodes and primitives"};
+  if (loop == "raytrace-naive") return {"pixels", "primitives"};
+  return {"outer", "inner"};
+}
+}  // namespace
+
+StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play) {
+  StepControlsOutcome out;
+  bool done = session.done();
+  ImGui::BeginDisabled(done);
+  if (ImGui::Button(session.playing() ? "Pause" : "Play")) session.play(!session.playing());
+  ImGui::SameLine();
+  if (ImGui::Button("Step inner")) session.step(StepUnit::Inner, 1, play);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("one test: a pixel of the triangle, or a primitive (node) for the pixel");
+  ImGui::SameLine();
+  if (ImGui::Button("Step outer")) session.step(StepUnit::Outer, 1, play);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("finish the current triangle (rasterizer) or pixel (raycaster)");
+  ImGui::SameLine();
+  if (ImGui::Button("Step block")) session.step(StepUnit::Block, 1, play);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("a row of pixels, a tile, or a primitive's pass over the screen");
+  ImGui::SameLine();
+  if (ImGui::Button("Run to end")) session.run_to_end();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  out.restart = ImGui::Button("Restart");
+  ImGui::SameLine();
+  out.leave = ImGui::Button("Back to full renders");
+
+  ImGui::PushItemWidth(ImGui::GetFontSize() * 7);
+  int unit = play.unit == StepUnit::Inner ? 0 : play.unit == StepUnit::Outer ? 1 : 2;
+  const char* units[] = {"inner steps", "outer steps", "blocks"};
+  if (ImGui::Combo("play", &unit, units, 3)) play.unit = unit == 0 ? StepUnit::Inner : unit == 1 ? StepUnit::Outer : StepUnit::Block;
+  ImGui::SameLine();
+  ImGui::PushItemWidth(ImGui::GetFontSize() * 12);
+  float speed = float(play.steps_per_second);
+  if (ImGui::SliderFloat("per second", &speed, 1.0f, 1e6f, "%.0f", ImGuiSliderFlags_Logarithmic)) play.steps_per_second = speed;
+  ImGui::PopItemWidth();
+  ImGui::PopItemWidth();
+  ImGui::SameLine();
+  ImGui::Checkbox("lockstep by work", &play.lockstep);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the left loop takes the steps; the right runs until it has done as many tests\n"
+                      "(coverage, ray-primitive and BVH box tests): both loops at the same cost");
+  if (session.running_to_end()) {
+    ImGui::SameLine();
+    ImGui::TextUnformatted("running to the end...");
+  }
+  return out;
+}
+
+void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono) {
+  if (!cursor) {
+    ImGui::Text("%s: this loop cannot be stepped", label);
+    return;
+  }
+  CursorPosition at = cursor->position();
+  LoopWords w = words_of(cursor->loop());
+  ImGui::Text("%s: %s, %s", label, cursor->loop().c_str(), phase_name(at.phase));
+  float fraction = at.outer_total ? float(double(at.outer) / double(at.outer_total)) : 0.0f;
+  char overlay[96];
+  std::snprintf(overlay, sizeof overlay, "%llu / %llu %s", (unsigned long long)at.outer,
+                (unsigned long long)at.outer_total, w.outer);
+  ImGui::ProgressBar(cursor->done() ? 1.0f : fraction, ImVec2(-1, 0), overlay);
+  ImGui::PushFont(mono);
+  if (at.inner_total)
+    ImGui::Text("inner %llu / %llu %s", (unsigned long long)at.inner, (unsigned long long)at.inner_total, w.inner);
+  else
+    ImGui::Text("inner %llu %s", (unsigned long long)at.inner, w.inner);
+  if (at.prim != kNoPrim) ImGui::Text("primitive %u", at.prim);
+  if (at.triangle >= 0) ImGui::Text("raster triangle %lld", (long long)at.triangle);
+  if (at.node >= 0) ImGui::Text("BVH node %lld", (long long)at.node);
+  if (at.x >= 0) ImGui::Text("pixel (%d, %d)", at.x, at.y);
+  const LastTest& t = cursor->last_test();
+  if (t.performed) {
+    std::string s = t.covered ? "hit/covered" : "missed";
+    if (t.node_entered) s = *t.node_entered ? "box entered" : "box missed";
+    if (t.depth_passed) s += *t.depth_passed ? ", depth test passed" : ", depth test failed";
+    ImGui::Text("last test: %s", s.c_str());
+  }
+  const Counters& k = cursor->frame().counters;
+  ImGui::Text("tests %llu  depth +%llu/-%llu", (unsigned long long)k.intersection_tests,
+              (unsigned long long)k.depth_tests_passed, (unsigned long long)k.depth_tests_failed);
+  ImGui::Text("shadow %llu  nodes %llu  work %llu", (unsigned long long)k.shadow_rays,
+              (unsigned long long)k.bvh_nodes_visited, (unsigned long long)cursor->work());
+  ImGui::PopFont();
+}
+
+}  // namespace rastray::viewer

@@ -1,0 +1,50 @@
+#include "viewer/viewer.h"
+
+#include <algorithm>
+#include <exception>
+#include <iostream>
+
+#include "cli/renderers/renderers.h"
+#include "common/errors.h"
+#include "rastray/build_features.h"
+#include "viewer/scene_state.h"
+#include "viewer/viewer_app.h"
+#include "viewer/window.h"
+
+namespace rastray::viewer {
+
+namespace {
+// Big enough for the controls and three panels at 1:1 with the probe below them, within the screen.
+glm::ivec2 window_size_for(const ViewerConfig& config, const Scene& scene) {
+  if (config.window_width > 0 && config.window_height > 0) return {config.window_width, config.window_height};
+  float s = config.ui_scale > 0 ? config.ui_scale : 1.0f;
+  int w = config.width > 0 ? config.width : scene.camera.width;
+  int h = config.height > 0 ? config.height : scene.camera.height;
+  glm::ivec2 want(int(360 * s) + 3 * w + 60, h + int(560 * s));
+  want = glm::max(want, glm::ivec2(1200, 800));
+  glm::ivec2 screen = Window::work_area();
+  if (screen.x > 0 && screen.y > 0) want = glm::min(want, screen);
+  return want;
+}
+}  // namespace
+
+int run_viewer(const ViewerConfig& config) {
+  for (const std::string& r : {config.left, config.right})
+    if (!is_renderer(r)) render_with(r, Scene{}, config.render);  // throws the CLI's clear InputError
+  SceneState scene(SceneCatalog(std::filesystem::path(build::kSourceDir) / "assets" / "scenes"));
+  bool opened = config.scene.empty() ? scene.open(0) : scene.open_path(config.scene);
+  if (!opened) throw InputError(scene.error());
+  for (const std::string& w : scene.base()->warnings) std::cerr << "warning: " << w << "\n";
+  glm::ivec2 size = window_size_for(config, *scene.base());
+  try {
+    ViewerApp app(config, std::move(scene), size.x, size.y);
+    return app.run();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "rastray view: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace rastray::viewer

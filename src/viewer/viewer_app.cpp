@@ -1,0 +1,164 @@
+#include "viewer/viewer_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+#include <thread>
+#include <imgui.h>
+
+#include "viewer/compare_tab.h"
+#include "viewer/gl/gl_include.h"
+#include "viewer/gl/programs.h"
+#include "viewer/gui.h"
+#include "viewer/playground/playground_tab.h"
+#include "viewer/screenshot.h"
+#include "viewer/window.h"
+
+namespace rastray::viewer {
+
+namespace {
+constexpr double kFrameInterval_s = 1.0 / 60;   // the UI's pace; the loops render on their own threads
+constexpr double kScreenshotTimeout_s = 600;    // screenshot mode gives up when the renders take longer
+constexpr double kOrbitStepDegrees = 5;
+
+CompareSettings settings_from(const ViewerConfig& c) {
+  CompareSettings s;
+  s.left = c.left;
+  s.right = c.right;
+  s.width = c.width;
+  s.height = c.height;
+  s.options = c.render;
+  return s;
+}
+
+// The re-renders after camera moves (the first render, at the home view, is left out: it warms up).
+nlohmann::json rate_json(std::vector<double> samples) {
+  if (samples.size() > 1) samples.erase(samples.begin());
+  if (samples.empty()) return nullptr;
+  double sum = std::accumulate(samples.begin(), samples.end(), 0.0);
+  auto [lo, hi] = std::minmax_element(samples.begin(), samples.end());
+  return {{"renders", samples.size()}, {"mean_ms", 1e3 * sum / samples.size()}, {"min_ms", 1e3 * *lo}, {"max_ms", 1e3 * *hi}};
+}
+}  // namespace
+
+ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_width, int window_height)
+    : config_(config) {
+  window_ = std::make_unique<Window>(window_width, window_height, "rastray view: one scene, two loops");
+  float scale = config.ui_scale > 0 ? config.ui_scale : window_->content_scale();
+  gui_ = std::make_unique<Gui>(*window_, scale);
+  programs_ = std::make_unique<gl::Programs>();
+  compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings_from(config));
+  playground_ = std::make_unique<PlaygroundTab>();
+  if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
+  orbit_steps_left_ = config.screenshot.empty() ? 0 : config.orbit_steps;
+}
+
+ViewerApp::~ViewerApp() = default;
+
+int ViewerApp::run() {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last = Clock::now();
+  while (!window_->should_close()) {
+    glfwPollEvents();
+    for (const std::string& path : window_->take_dropped_files()) compare_->open_dropped(path);
+    Clock::time_point now = Clock::now();
+    double dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    draw_frame(dt);
+    if (!config_.screenshot.empty()) {
+      waited_s_ += dt;
+      if (screenshot_step()) return exit_status_;
+    }
+    window_->swap_buffers();
+    // Keep to the UI's pace (software GL under Xvfb has no vsync, and the CPU is the renderers').
+    double spent = std::chrono::duration<double>(Clock::now() - now).count();
+    if (spent < kFrameInterval_s) std::this_thread::sleep_for(std::chrono::duration<double>(kFrameInterval_s - spent));
+  }
+  return 0;
+}
+
+void ViewerApp::draw_frame(double dt_s) {
+  gui_->begin_frame();
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(viewport->Pos);
+  ImGui::SetNextWindowSize(viewport->Size);
+  ImGui::Begin("rastray", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+  std::optional<float> new_scale;
+  if (ImGui::BeginTabBar("tabs")) {
+    ImGuiTabItemFlags compare_flags = 0, playground_flags = 0;
+    if (first_frame_) (config_.tab == "playground" ? playground_flags : compare_flags) = ImGuiTabItemFlags_SetSelected;
+    if (ImGui::BeginTabItem("Loops side by side", nullptr, compare_flags)) {
+      new_scale = compare_->draw(gui_->scale(), gui_->mono_font(), dt_s);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Geometry playground", nullptr, playground_flags)) {
+      playground_->draw(gui_->scale(), gui_->mono_font());
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+  if (new_scale) gui_->request_scale(*new_scale);
+  first_frame_ = false;
+
+  glm::ivec2 fb = window_->framebuffer_size();
+  glViewport(0, 0, fb.x, fb.y);
+  glClearColor(0.08f, 0.08f, 0.09f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  gui_->end_frame();
+}
+
+void ViewerApp::record_rate_sample() {
+  if (compare_->generation() == sampled_generation_) return;
+  sampled_generation_ = compare_->generation();
+  for (int side = 0; side < 2; ++side) rate_samples_[side].push_back(compare_->panel(side).result().time_s);
+}
+
+bool ViewerApp::screenshot_step() {
+  bool on_compare = config_.tab != "playground";
+  bool settled = !on_compare || compare_->settled();
+  if (waited_s_ > kScreenshotTimeout_s) {
+    std::cerr << "rastray view: the renders did not finish within " << kScreenshotTimeout_s << " s; no screenshot\n";
+    exit_status_ = 1;
+    return true;
+  }
+  if (!settled) {
+    settled_frames_ = 0;
+    return false;
+  }
+  if (on_compare && config_.step_outer < 0) record_rate_sample();
+  if (orbit_steps_left_ > 0) {
+    compare_->orbit_by(kOrbitStepDegrees);  // as a mouse drag would; the loops re-render in the background
+    --orbit_steps_left_;
+    return false;
+  }
+  if (++settled_frames_ < std::max(config_.frames, 1)) return false;
+
+  glm::ivec2 fb = window_->framebuffer_size();
+  Image8 image = read_framebuffer(fb.x, fb.y);
+  glm::ivec2 ws = window_->window_size();
+  nlohmann::json sidecar = on_compare ? compare_->describe() : nlohmann::json::object();
+  sidecar["tab"] = on_compare ? "compare" : "playground";
+  sidecar["window"] = {{"width", ws.x}, {"height", ws.y}};
+  sidecar["framebuffer"] = {{"width", fb.x}, {"height", fb.y}};
+  sidecar["frames_after_settled"] = settled_frames_;
+  sidecar["ui_scale"] = gui_->scale();
+  sidecar["gl"] = window_->gl_version();
+  if (config_.orbit_steps > 0) {
+    sidecar["rate_check"] = {{"orbit_steps", config_.orbit_steps},
+                             {"left", {{"renderer", compare_->panel(0).result().renderer}, {"times", rate_json(rate_samples_[0])}}},
+                             {"right", {{"renderer", compare_->panel(1).result().renderer}, {"times", rate_json(rate_samples_[1])}}}};
+    std::cout << "rate check: " << sidecar["rate_check"].dump() << "\n";
+  }
+  write_screenshot(config_.screenshot, image, sidecar);
+  std::cout << "wrote " << config_.screenshot << " (" << fb.x << "x" << fb.y << ") and "
+            << sidecar_path(config_.screenshot).string() << "\n";
+  exit_status_ = 0;
+  return true;
+}
+
+}  // namespace rastray::viewer

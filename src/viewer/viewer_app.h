@@ -1,0 +1,47 @@
+// The viewer's main loop: events, the two tabs, drawing, and the screenshot mode (wait until the renders
+// are final, draw N more frames, save the window and its sidecar, exit).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "viewer/viewer.h"
+
+namespace rastray::viewer {
+
+class Window;
+class Gui;
+class CompareTab;
+class PlaygroundTab;
+class SceneState;
+namespace gl {
+struct Programs;
+}
+
+class ViewerApp {
+ public:
+  ViewerApp(const ViewerConfig& config, SceneState scene, int window_width, int window_height);
+  ~ViewerApp();
+  int run();
+
+ private:
+  void draw_frame(double dt_s);
+  // Screenshot mode, after each frame: true when the program should exit (status in exit_status_).
+  bool screenshot_step();
+  void record_rate_sample();
+
+  ViewerConfig config_;
+  std::unique_ptr<Window> window_;
+  std::unique_ptr<Gui> gui_;
+  std::unique_ptr<gl::Programs> programs_;
+  std::unique_ptr<CompareTab> compare_;
+  std::unique_ptr<PlaygroundTab> playground_;
+  bool first_frame_ = true;
+  int settled_frames_ = 0;
+  int exit_status_ = 0;
+  double waited_s_ = 0;
+  int orbit_steps_left_ = 0;
+  uint64_t sampled_generation_ = 0;
+  std::vector<double> rate_samples_[2];
+};
+
+}  // namespace rastray::viewer
