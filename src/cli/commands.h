@@ -11,6 +11,7 @@ Command add_compare(CLI::App& app);
 Command add_render(CLI::App& app);
 Command add_diff(CLI::App& app);
 Command add_view(CLI::App& app);
+Command add_bench(CLI::App& app);
 Command add_check(CLI::App& app);
 
 }  // namespace rastray::cli

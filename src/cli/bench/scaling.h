@@ -1,0 +1,46 @@
+// `rastray bench --scaling`: generated spheres of 1e2..1e6 triangles at one size, and one sphere at
+// 256^2..2048^2 pixels, timed for the four loops and both peers; written as data and a log-log plot
+// (gnuplot, pngcairo) where the O(T P) of the naive loops, the O(T + P) of the rasterizer and the
+// O(P log T) of the BVH show as slopes.
+#pragma once
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "cli/bench/suite.h"
+
+namespace rastray::bench {
+
+struct ScalingOptions {
+  SuiteOptions suite;
+  std::string out;  // folder for scaling.dat, scaling.gp, scaling.png (default out/bench)
+  std::vector<size_t> triangle_counts = {100, 316, 1000, 3162, 10000, 31623, 100000, 316228, 1000000};
+  int triangles_side = 512;            // the image side of the triangle sweep
+  std::vector<int> sides = {256, 362, 512, 724, 1024, 1448, 2048};
+  size_t pixels_triangles = 10000;     // the mesh of the pixel sweep
+  double naive_budget = 1.5e8;         // naive loops: points with triangles x pixels above this are skipped
+};
+
+// One measured (or skipped) point of one series.
+struct ScalingPoint {
+  std::string sweep;   // "triangles" or "pixels"
+  std::string series;  // raster, raytrace, raster-naive, raytrace-naive, gl, embree, raytrace-visibility
+  size_t triangles = 0;
+  size_t pixels = 0;
+  std::optional<double> seconds;  // median; empty when skipped
+  std::string skipped;            // why
+};
+
+struct Scaling {
+  std::vector<ScalingPoint> points;
+  std::vector<std::string> notes;
+  std::string plot;  // the PNG written, empty when gnuplot was not found
+};
+
+Scaling run_scaling(const ScalingOptions& options);
+void print_scaling(std::ostream& out, const Scaling& s);
+nlohmann::json scaling_json(const Scaling& s);
+
+}  // namespace rastray::bench

@@ -1,0 +1,194 @@
+#include "cli/bench/suite.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli/bench/rays.h"
+#include "cli/cli_common.h"
+#include "cli/peers/embree_peer.h"
+#include "cli/renderers/renderers.h"
+#include "common/scene_loader.h"
+#include "raytrace/bvh.h"
+
+namespace rastray::bench {
+
+std::optional<double> Row::ratio() const {
+  if (!peer_time || !(peer_time->median > 0)) return std::nullopt;
+  return ours_time.median / peer_time->median;
+}
+
+std::optional<double> Row::speedup() const {
+  if (!ours_1t || !(ours_time.median > 0)) return std::nullopt;
+  return ours_1t->median / ours_time.median;
+}
+
+namespace {
+
+std::string count_text(double n) {
+  char buf[32];
+  if (n >= 1e6) std::snprintf(buf, sizeof buf, "%.2fM", n / 1e6);
+  else if (n >= 1e3) std::snprintf(buf, sizeof buf, "%.1fk", n / 1e3);
+  else std::snprintf(buf, sizeof buf, "%.0f", n);
+  return buf;
+}
+
+// The renderer's own time (time_s) of one frame.
+double frame_seconds(const std::string& renderer, const Scene& scene, const RenderOptions& options) {
+  return render_with(renderer, scene, options).time_s;
+}
+
+// The rows that time rays: our BVH and, when built, Embree's.
+void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
+  const RenderOptions& r = o.render;
+  const int threads = resolve_threads(r.threads);
+  const geometry::RayTriangleTest test{r.ray_triangle, r.precision};
+  std::unique_ptr<peers::EmbreeDevice> device;
+  std::string embree_note;
+  if (peers::embree_available()) device = std::make_unique<peers::EmbreeDevice>(threads);
+  else embree_note = peers::embree_version();
+
+  // BVH build against Embree's scene commit (copying the vertices in and building its BVH).
+  cli::progress("bench: BVH build");
+  Row build{"build", "BVH build", "binned SAH", {}, {}, "embree rtcCommitScene", {}, {}, embree_note, ""};
+  build.ours_time = measure(o.warmup, o.runs, [&] { raytrace::Bvh bvh(scene, threads); });
+  if (o.one_thread && threads > 1) build.ours_1t = measure(o.warmup, o.runs, [&] { raytrace::Bvh bvh(scene, 1); });
+  if (device) build.peer_time = measure(o.warmup, o.runs, [&] { peers::EmbreeScene s(*device, scene); });
+  if (device && o.one_thread && threads > 1) {
+    peers::EmbreeDevice one(1);
+    build.peer_1t = measure(o.warmup, o.runs, [&] { peers::EmbreeScene s(one, scene); });
+  }
+  raytrace::Bvh bvh(scene, threads);
+  build.note = std::to_string(bvh.nodes().size()) + " nodes, depth " + std::to_string(bvh.depth());
+  out.rows.push_back(build);
+  std::unique_ptr<peers::EmbreeScene> embree;
+  if (device) embree = std::make_unique<peers::EmbreeScene>(*device, scene);
+
+  // Primary visibility: one closest-hit query per pixel, no shading.
+  cli::progress("bench: primary rays");
+  const size_t pixels = size_t(scene.camera.width) * scene.camera.height;
+  std::vector<Counters> counters(static_cast<size_t>(threads));
+  std::vector<uint32_t> ours_prim, peer_prim;
+  auto ours_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
+    auto h = bvh.closest(ray, t0, t1, test, counters[size_t(w)]);
+    return h ? h->prim : kNoPrim;
+  };
+  auto peer_closest = [&](const geometry::Ray& ray, double t0, double t1, int) { return embree->intersect(ray, t0, t1); };
+  Row primary{"primary", "primary rays (closest hit)", "raytrace BVH", {}, {}, "embree rtcIntersect1", {}, {}, embree_note, ""};
+  primary.ours_time = measure(o.warmup, o.runs, [&] { primary_visibility(scene, threads, ours_prim, ours_closest); });
+  if (o.one_thread && threads > 1)
+    primary.ours_1t = measure(o.warmup, o.runs, [&] { primary_visibility(scene, 1, ours_prim, ours_closest); });
+  size_t covered = pixels - size_t(std::count(ours_prim.begin(), ours_prim.end(), kNoPrim));
+  primary.note = count_text(double(pixels)) + " rays, " + count_text(double(covered)) + " hit";
+  if (embree) {
+    primary.peer_time = measure(o.warmup, o.runs, [&] { primary_visibility(scene, threads, peer_prim, peer_closest); });
+    if (o.one_thread && threads > 1)
+      primary.peer_1t = measure(o.warmup, o.runs, [&] { primary_visibility(scene, 1, peer_prim, peer_closest); });
+    size_t differ = 0;
+    for (size_t i = 0; i < pixels; ++i) differ += ours_prim[i] != peer_prim[i];
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "; %zu pixels (%.4f%%) see another primitive in Embree", differ,
+                  100.0 * double(differ) / double(std::max<size_t>(covered, 1)));
+    primary.note += buf;
+  }
+  out.rows.push_back(primary);
+
+  // Shadow rays of the visible points, any-hit queries.
+  std::vector<ShadowRay> shadow = visible_shadow_rays(scene, bvh, r);
+  if (!shadow.empty()) {
+    cli::progress("bench: shadow rays");
+    Row row{"shadow", "shadow rays (any hit)", "raytrace BVH", {}, {}, "embree rtcOccluded1", {}, {}, embree_note, ""};
+    size_t ours_blocked = 0, peer_blocked = 0;
+    auto ours_any = [&](const geometry::Ray& ray, double t0, double t1, int w) {
+      return bvh.occluded(ray, t0, t1, test, counters[size_t(w)]);
+    };
+    auto peer_any = [&](const geometry::Ray& ray, double t0, double t1, int) { return embree->occluded(ray, t0, t1); };
+    row.ours_time = measure(o.warmup, o.runs, [&] { ours_blocked = count_occluded(shadow, threads, ours_any); });
+    if (o.one_thread && threads > 1) row.ours_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, ours_any); });
+    row.note = count_text(double(shadow.size())) + " rays, " + count_text(double(ours_blocked)) + " occluded";
+    if (embree) {
+      row.peer_time = measure(o.warmup, o.runs, [&] { peer_blocked = count_occluded(shadow, threads, peer_any); });
+      if (o.one_thread && threads > 1) row.peer_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, peer_any); });
+      row.note += " (Embree: " + count_text(double(peer_blocked)) + ")";
+    }
+    out.rows.push_back(row);
+  } else {
+    out.notes.push_back("no shadow rays: the scene has no shadow-casting light, or no visible point faces one");
+  }
+}
+
+// The full frames: our two fast loops, the rasterizer beside GL (Mesa llvmpipe).
+void frame_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
+  RenderOptions one = o.render;
+  one.threads = 1;
+  cli::progress("bench: raster frame");
+  Row raster{"raster", "raster frame (shaded)", "raster", {}, {}, "gl (Mesa llvmpipe)", {}, {}, "", ""};
+  raster.ours_time = measure_reported(o.warmup, o.runs, [&] { return frame_seconds("raster", scene, o.render); });
+  if (o.one_thread && resolve_threads(o.render.threads) > 1)
+    raster.ours_1t = measure_reported(o.warmup, o.runs, [&] { return frame_seconds("raster", scene, one); });
+  if (is_renderer("gl")) {
+    cli::progress("bench: gl frame");
+    try {
+      raster.peer_time = measure_reported(o.warmup, o.runs, [&] { return frame_seconds("gl", scene, o.render); });
+      raster.peer_note = "render_with(\"gl\") time_s, LP_NUM_THREADS = " + std::to_string(resolve_threads(o.render.threads));
+    } catch (const std::exception& e) {
+      raster.peer_note = std::string("gl unavailable: ") + e.what();
+    }
+  } else {
+    raster.peer_note = "gl unavailable: this build has no GL reference renderer";
+  }
+  out.rows.push_back(raster);
+
+  cli::progress("bench: raytrace frame");
+  Row raytrace{"raytrace", "raytrace frame (build + shaded)", "raytrace", {}, {}, "", {}, {}, "", ""};
+  raytrace.ours_time = measure_reported(o.warmup, o.runs, [&] { return frame_seconds("raytrace", scene, o.render); });
+  if (o.one_thread && resolve_threads(o.render.threads) > 1)
+    raytrace.ours_1t = measure_reported(o.warmup, o.runs, [&] { return frame_seconds("raytrace", scene, one); });
+  out.rows.push_back(raytrace);
+}
+
+// The two naive loops at a size where triangles x pixels stays under the budget, beside the fast loop of
+// the same order at that size: what the acceleration buys.
+void naive_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
+  double prims = double(std::max<size_t>(scene.primitive_count(), 1));
+  double pixels = double(scene.camera.width) * scene.camera.height;
+  double scale = std::min(1.0, std::sqrt(o.naive_budget / (prims * pixels)));
+  int w = int(scene.camera.width * scale), h = int(scene.camera.height * scale);
+  if (w < 16 || h < 16) {
+    out.notes.push_back("naive loops skipped: " + count_text(prims) + " primitives would leave an image under 16x16 "
+                        "within the budget of " + count_text(o.naive_budget) + " triangle-pixel tests");
+    return;
+  }
+  Scene small = scene;
+  resize_camera(small, w, h);
+  std::string size = std::to_string(w) + "x" + std::to_string(h);
+  int runs = std::min(o.runs, 3);
+  for (std::string loop : {"raster", "raytrace"}) {
+    cli::progress("bench: " + loop + "-naive");
+    Row row{loop + "-naive", loop + "-naive frame at " + size, loop + "-naive", {}, {}, loop + " (ours, fast) at " + size,
+            {}, {}, "", ""};
+    row.ours_time = measure_reported(0, runs, [&] { return frame_seconds(loop + "-naive", small, o.render); });
+    row.peer_time = measure_reported(o.warmup, runs, [&] { return frame_seconds(loop, small, o.render); });
+    row.note = "ratio = naive / fast: what " + std::string(loop == "raster" ? "tiles and edge functions buy" : "the BVH buys");
+    out.rows.push_back(row);
+  }
+}
+
+}  // namespace
+
+SceneBench bench_scene(const std::string& name, const Scene& scene, const SuiteOptions& options) {
+  SceneBench out;
+  out.scene = name;
+  out.triangles = scene.triangles.size();
+  out.spheres = scene.spheres.size();
+  out.width = scene.camera.width;
+  out.height = scene.camera.height;
+  out.threads = resolve_threads(options.render.threads);
+  ray_rows(scene, options, out);
+  frame_rows(scene, options, out);
+  if (options.naive_budget > 0) naive_rows(scene, options, out);
+  return out;
+}
+
+}  // namespace rastray::bench

@@ -1,0 +1,104 @@
+// rastray bench: our loops beside Embree and Mesa, in one process, on the same scenes, camera, size and
+// threads; a table, JSON and CSV, and with --scaling the log-log plots of time against triangles and pixels.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/bench/generated.h"
+#include "cli/bench/report.h"
+#include "cli/bench/scaling.h"
+#include "cli/bench/suite.h"
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "cli/output_dir.h"
+#include "common/errors.h"
+#include "common/image_io.h"
+#include "common/parallel.h"
+
+namespace rastray::cli {
+
+namespace {
+struct BenchArgs {
+  std::vector<std::string> scenes;
+  std::string out;
+  bool json = false, scaling = false, no_naive = false;
+  int runs = 5, warmup = 1;
+  double naive_budget = 2e7;
+  CommonOptions common;
+};
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  write_file_atomically(path, text.data(), text.size());
+}
+
+int run_bench(BenchArgs& a) {
+  if (a.common.size.empty()) a.common.size = "1024x1024";
+  resolve_common_options(a.common);
+  if (a.runs < 1 || a.runs > 1000) throw InputError("--runs: expected 1 to 1000");
+  if (a.warmup < 0 || a.warmup > 100) throw InputError("--warmup: expected 0 to 100");
+  auto [width, height] = parse_size(a.common.size);
+  if (!a.out.empty()) prepare_output_dir(a.out);
+  const int threads = resolve_threads(a.common.render.threads);
+  // llvmpipe reads its thread count once, when the first GL context is made: set it before any.
+  setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+
+  bench::SuiteOptions options;
+  options.render = a.common.render;
+  options.render.threads = threads;
+  options.runs = a.runs;
+  options.warmup = a.warmup;
+  options.naive_budget = a.no_naive ? 0 : a.naive_budget;
+
+  nlohmann::json all = nlohmann::json::array();
+  std::string csv = bench::csv_header();
+  if (a.scenes.empty() && !a.scaling) a.scenes.push_back("");
+  for (const std::string& name : a.scenes) {
+    std::optional<Scene> generated = bench::generated_scene(name, width, height);
+    double load_s = 0;
+    Scene scene = generated ? std::move(*generated) : load_scene_for(name, a.common.size, load_s);
+    std::string label = name.empty() ? "default scene" : name;
+    bench::SceneBench b = bench::bench_scene(label, scene, options);
+    if (!a.json) {
+      bench::print_table(std::cout, b);
+      std::cout << "\n";
+    }
+    all.push_back(bench::bench_json(b));
+    csv += bench::csv_rows(b);
+  }
+  nlohmann::json j = {{"threads", threads}, {"scenes", all}, {"cores", resolve_threads(0)}};
+  if (a.scaling) {
+    bench::ScalingOptions s;
+    s.suite = options;
+    s.out = a.out;
+    bench::Scaling result = bench::run_scaling(s);
+    j["scaling"] = bench::scaling_json(result);
+    if (!a.json) bench::print_scaling(std::cout, result);
+  }
+  if (!a.out.empty()) {
+    std::filesystem::path out(a.out);
+    write_text(out / "bench.json", j.dump(2) + "\n");
+    write_text(out / "bench.csv", csv);
+    if (!a.json) std::cout << "wrote " << (out / "bench.json").string() << " and " << (out / "bench.csv").string() << "\n";
+  }
+  if (a.json) print_json(j);
+  return 0;
+}
+}  // namespace
+
+Command add_bench(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* sub = app.add_subcommand("bench", "time our loops beside Embree and Mesa (llvmpipe) on the same scenes");
+  sub->add_option("scenes", args->scenes, "scenes (.json, .obj, or generated: sphere:N, soup:N); default: the built-in scene");
+  sub->add_option("--out", args->out, "folder for bench.json, bench.csv (and the scaling plot and data)");
+  sub->add_flag("--json", args->json, "print the results as JSON instead of tables");
+  sub->add_flag("--scaling", args->scaling, "also time generated meshes of 1e2..1e6 triangles and 256^2..2048^2 pixels");
+  sub->add_option("--runs", args->runs, "timed runs per measurement (median, min and max shown; default 5)");
+  sub->add_option("--warmup", args->warmup, "untimed runs before them (default 1)");
+  sub->add_option("--naive-budget", args->naive_budget, "naive loops: largest triangles x pixels (default 2e7)");
+  sub->add_flag("--no-naive", args->no_naive, "skip the naive loops");
+  add_common_options(*sub, args->common);
+  return [sub, args] { return sub->parsed() ? run_bench(*args) : -1; };
+}
+
+}  // namespace rastray::cli
