@@ -61,6 +61,8 @@ struct Scene {
   glm::vec3 ambient{0.05f};
   glm::vec3 background{0.0f};
   int degenerate_triangles = 0;      // dropped at load (zero area)
+  std::vector<uint32_t> degenerate_inputs;  // their numbers among all input triangles, in load order
+  std::vector<uint32_t> input_index;        // per kept triangle: its number among all input triangles
   std::vector<std::string> warnings; // said at load: unknown fields, missing textures, ...
 
   // Primitive ids: triangles are 0..T-1, sphere s is T+s.

@@ -47,6 +47,7 @@ int append_mesh(Scene& scene, const MeshData& mesh, const glm::dmat4& to_world, 
     scene.uvs.resize(scene.positions.size(), glm::vec2(0));
   }
   int dropped = 0;
+  const uint32_t first_input = uint32_t(scene.input_index.size() + scene.degenerate_inputs.size());
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     glm::uvec3 tri = mesh.triangles[t];
     glm::vec3 a = scene.positions[base + tri.x], b = scene.positions[base + tri.y], c = scene.positions[base + tri.z];
@@ -54,10 +55,12 @@ int append_mesh(Scene& scene, const MeshData& mesh, const glm::dmat4& to_world, 
     glm::dvec3 n = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
     if (n == glm::dvec3(0)) {
       ++dropped;
+      scene.degenerate_inputs.push_back(first_input + uint32_t(t));
       continue;
     }
     int m = mesh.materials.empty() ? material : mesh.materials[t];
     scene.triangles.push_back(Triangle{{base + tri.x, base + tri.y, base + tri.z}, m});
+    scene.input_index.push_back(first_input + uint32_t(t));
   }
   scene.degenerate_triangles += dropped;
   return dropped;
