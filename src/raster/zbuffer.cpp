@@ -1,44 +1,51 @@
 #include "raster/zbuffer.h"
 
 #include <algorithm>
-#include <limits>
 
 #include "common/parallel.h"
 
 namespace rastray::raster {
 
-namespace {
-constexpr int kTile = 32;  // tile side in pixels: a tile's depths stay in cache while its triangles run
+VisibilityBuffer empty_visibility(int width, int height, bool depth_only) {
+  VisibilityBuffer vb;
+  vb.width = width;
+  vb.height = height;
+  const size_t pixels = size_t(width) * height;
+  vb.depth.assign(pixels, std::numeric_limits<double>::infinity());
+  vb.source.assign(pixels, kNoPrim);
+  if (!depth_only) vb.bary.assign(pixels, glm::dvec2(0));
+  return vb;
+}
+
+ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads) {
+  ScreenTriangles s;
+  s.triangles.resize(triangles.size());
+  s.made.resize(triangles.size());
+  // Each triangle keeps its slot, so the order stays the scene's.
+  parallel_for(triangles.size(), 4096, resolve_threads(threads), [&](size_t b, size_t e, int) {
+    for (size_t i = b; i < e; ++i) s.made[i] = uint8_t(setup_triangle(triangles[i], uint32_t(i), view, s.triangles[i].data()));
+  });
+  return s;
 }
 
 VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
                            bool depth_only, Counters& counters) {
-  VisibilityBuffer vb;
-  vb.width = view.width;
-  vb.height = view.height;
-  const size_t pixels = size_t(vb.width) * vb.height;
-  vb.depth.assign(pixels, std::numeric_limits<double>::infinity());
-  vb.source.assign(pixels, kNoPrim);
-  if (!depth_only) vb.bary.assign(pixels, glm::dvec2(0));
+  VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only);
 
-  // 1. Set-up, in parallel over triangles; each keeps its slot so the order stays the scene's.
+  // 1. Set-up, in parallel over triangles.
   const int workers = resolve_threads(threads);
-  std::vector<std::array<ScreenTriangle, 2>> setup(triangles.size());
-  std::vector<uint8_t> made(triangles.size());
-  parallel_for(triangles.size(), 4096, workers, [&](size_t b, size_t e, int) {
-    for (size_t i = b; i < e; ++i) made[i] = uint8_t(setup_triangle(triangles[i], uint32_t(i), view, setup[i].data()));
-  });
+  ScreenTriangles setup = setup_triangles(triangles, view, threads);
 
   // 2. Binning: each screen triangle goes to every tile its bounding box touches, in scene order.
-  const int tiles_x = (vb.width + kTile - 1) / kTile, tiles_y = (vb.height + kTile - 1) / kTile;
+  const int tiles_x = (vb.width + kTileSize - 1) / kTileSize, tiles_y = (vb.height + kTileSize - 1) / kTileSize;
   std::vector<std::vector<const ScreenTriangle*>> bins(size_t(tiles_x) * tiles_y);
   for (size_t i = 0; i < triangles.size(); ++i) {
-    if (made[i] == 0) ++counters.triangles_culled;
-    for (int k = 0; k < made[i]; ++k) {
-      const ScreenTriangle& t = setup[i][k];
+    if (setup.made[i] == 0) ++counters.triangles_culled;
+    for (int k = 0; k < setup.made[i]; ++k) {
+      const ScreenTriangle& t = setup.triangles[i][k];
       ++counters.triangles_setup;
-      for (int ty = t.y0 / kTile; ty <= t.y1 / kTile; ++ty)
-        for (int tx = t.x0 / kTile; tx <= t.x1 / kTile; ++tx) bins[size_t(ty) * tiles_x + tx].push_back(&t);
+      for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
+        for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) bins[size_t(ty) * tiles_x + tx].push_back(&t);
     }
   }
 
@@ -48,30 +55,13 @@ VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const C
   parallel_for(bins.size(), 1, workers, [&](size_t b, size_t e, int worker) {
     Counters& k = per_worker[worker];
     for (size_t tile = b; tile < e; ++tile) {
-      int tx0 = int(tile % tiles_x) * kTile, ty0 = int(tile / tiles_x) * kTile;
-      int tx1 = std::min(tx0 + kTile, vb.width) - 1, ty1 = std::min(ty0 + kTile, vb.height) - 1;
+      int tx0 = int(tile % tiles_x) * kTileSize, ty0 = int(tile / tiles_x) * kTileSize;
+      int tx1 = std::min(tx0 + kTileSize, vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.height) - 1;
       for (const ScreenTriangle* t : bins[tile]) {
         const uint32_t prim = triangles[t->source].prim;
-        for (int y = std::max(ty0, t->y0); y <= std::min(ty1, t->y1); ++y) {
-          for (int x = std::max(tx0, t->x0); x <= std::min(tx1, t->x1); ++x) {
-            ++k.intersection_tests;
-            Coverage c = coverage(*t, {x + 0.5, y + 0.5});
-            if (!c.inside) continue;
-            Interpolated v = interpolate(*t, c);
-            size_t i = size_t(y) * vb.width + x;
-            // Depth test: closer wins; an equal depth goes to the lower primitive id, as in the raycaster.
-            uint32_t current = vb.source[i] == kNoPrim ? kNoPrim : triangles[vb.source[i]].prim;
-            bool pass = v.depth < far_plane && (v.depth < vb.depth[i] || (v.depth == vb.depth[i] && prim < current));
-            if (!pass) {
-              ++k.depth_tests_failed;
-              continue;
-            }
-            ++k.depth_tests_passed;
-            vb.depth[i] = v.depth;
-            vb.source[i] = t->source;
-            if (!depth_only) vb.bary[i] = v.bary;
-          }
-        }
+        for (int y = std::max(ty0, t->y0); y <= std::min(ty1, t->y1); ++y)
+          for (int x = std::max(tx0, t->x0); x <= std::min(tx1, t->x1); ++x)
+            draw_pixel(*t, prim, x, y, triangles, far_plane, depth_only, vb, k);
       }
     }
   });

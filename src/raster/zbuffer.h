@@ -1,5 +1,7 @@
 // The fast rasterizer's pixel loop: screen triangles binned into tiles, edge functions, z-buffer.
 #pragma once
+#include <array>
+#include <limits>
 #include <vector>
 
 #include "common/camera.h"
@@ -9,6 +11,8 @@
 
 namespace rastray::raster {
 
+inline constexpr int kTileSize = 32;  // tile side in pixels: a tile's depths stay in cache while its triangles run
+
 // The visibility buffer: per pixel the closest depth, which RasterTriangle, and its barycentrics.
 struct VisibilityBuffer {
   int width = 0, height = 0;
@@ -16,6 +20,46 @@ struct VisibilityBuffer {
   std::vector<uint32_t> source;   // RasterTriangle index, kNoPrim where empty
   std::vector<glm::dvec2> bary;   // (b1, b2) of the RasterTriangle; empty when depth_only
 };
+// An empty buffer: every depth +inf, every source kNoPrim.
+VisibilityBuffer empty_visibility(int width, int height, bool depth_only);
+
+// Every triangle set up for the view, in parallel: 0, 1 or 2 screen triangles each, in the triangles' order.
+struct ScreenTriangles {
+  std::vector<std::array<ScreenTriangle, 2>> triangles;
+  std::vector<uint8_t> made;  // how many of triangles[i] are valid
+};
+ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads);
+
+// What the pixel body found: pixel centre inside, and then the depth test's outcome at the interpolated depth.
+struct ZTest {
+  bool covered = false;
+  bool passed = false;
+  double depth = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The loop body: screen triangle `t` (drawing primitive `prim`) at pixel (x, y): coverage by the edge functions,
+// perspective-correct interpolation, the depth test, and on a pass the write into `vb`.
+inline ZTest draw_pixel(const ScreenTriangle& t, uint32_t prim, int x, int y,
+                        const std::vector<RasterTriangle>& triangles, double far_plane, bool depth_only,
+                        VisibilityBuffer& vb, Counters& k) {
+  ++k.intersection_tests;
+  Coverage c = coverage(t, {x + 0.5, y + 0.5});
+  if (!c.inside) return {};
+  Interpolated v = interpolate(t, c);
+  size_t i = size_t(y) * vb.width + x;
+  // Depth test: closer wins; an equal depth goes to the lower primitive id, as in the raycaster.
+  uint32_t current = vb.source[i] == kNoPrim ? kNoPrim : triangles[vb.source[i]].prim;
+  bool pass = v.depth < far_plane && (v.depth < vb.depth[i] || (v.depth == vb.depth[i] && prim < current));
+  if (!pass) {
+    ++k.depth_tests_failed;
+    return {true, false, v.depth};
+  }
+  ++k.depth_tests_passed;
+  vb.depth[i] = v.depth;
+  vb.source[i] = t.source;
+  if (!depth_only) vb.bary[i] = v.bary;
+  return {true, true, v.depth};
+}
 
 // Draws `triangles` as seen by `view` (near clip, tiles, top-left rule, z-buffer with ties to the lower
 // primitive id). depth_only skips the barycentrics (shadow maps).

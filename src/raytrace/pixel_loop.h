@@ -1,6 +1,8 @@
-// The raycaster's loop body, shared by the naive and the BVH raycaster: one pixel, closest hit,
-// shadow rays, shading. `Accel` answers closest() and occluded() (all primitives, or the BVH).
+// The raycaster's loop body, shared by the naive and the BVH raycaster, by render() and by the cursors:
+// one pixel, closest hit, shadow rays, shading. `Accel` answers closest() and occluded() (all primitives,
+// or the BVH).
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "common/camera.h"
@@ -10,16 +12,25 @@
 
 namespace rastray::raytrace {
 
-template <class Accel>
-void trace_pixel(const Scene& scene, const Features& features, const CameraFrame& cam, const Accel& accel,
-                 const RenderOptions& options, int x, int y, FrameBuffer& frame, Counters& counters,
-                 std::vector<float>& visible) {
-  geometry::RayTriangleTest test{options.ray_triangle, options.precision};
+// The ray through the centre of pixel (x, y) and its t range: the near and far planes.
+struct PrimaryRay {
+  geometry::Ray ray;
+  double t_min = 0, t_max = 0;
+};
+inline PrimaryRay primary_ray(const CameraFrame& cam, int x, int y) {
   geometry::Ray ray = camera_ray(cam, x, y);
   double forward = glm::dot(ray.dir, cam.forward);  // t * forward = eye depth; clip at near and far
-  auto hit = accel.closest(ray, cam.near_plane / forward, cam.far_plane / forward, test, counters);
-  if (!hit) return;
-  SurfaceHit surface = surface_at(scene, *hit, ray, cam);
+  return {ray, cam.near_plane / forward, cam.far_plane / forward};
+}
+
+// The end of a pixel whose closest hit is known: shadow rays, shading, the frame write.
+// visible[l] is left 1 when light l reaches the point, 0 when it is occluded.
+template <class Accel>
+void shade_hit(const Scene& scene, const Features& features, const CameraFrame& cam, const Accel& accel,
+               const RenderOptions& options, const geometry::RayTriangleTest& test, const geometry::Ray& ray,
+               const PrimitiveHit& hit, int x, int y, FrameBuffer& frame, Counters& counters,
+               std::vector<float>& visible) {
+  SurfaceHit surface = surface_at(scene, hit, ray, cam);
   for (size_t l = 0; l < scene.lights.size(); ++l) {
     visible[l] = 1.0f;
     if (!needs_shadow_test(scene, features, surface, l)) continue;
@@ -30,7 +41,51 @@ void trace_pixel(const Scene& scene, const Features& features, const CameraFrame
   size_t i = frame.index(x, y);
   frame.color[i] = shade(scene, surface, cam.eye, visible, options.texture_filter);
   frame.depth[i] = float(surface.depth);
-  frame.prim[i] = hit->prim;
+  frame.prim[i] = hit.prim;
 }
+
+// One whole pixel: the closest hit along its ray, then shade_hit. Returns the hit.
+template <class Accel>
+std::optional<PrimitiveHit> trace_pixel(const Scene& scene, const Features& features, const CameraFrame& cam,
+                                        const Accel& accel, const RenderOptions& options, int x, int y,
+                                        FrameBuffer& frame, Counters& counters, std::vector<float>& visible) {
+  geometry::RayTriangleTest test{options.ray_triangle, options.precision};
+  PrimaryRay r = primary_ray(cam, x, y);
+  auto hit = accel.closest(r.ray, r.t_min, r.t_max, test, counters);
+  if (hit) shade_hit(scene, features, cam, accel, options, test, r.ray, *hit, x, y, frame, counters, visible);
+  return hit;
+}
+
+// The naive "acceleration": every primitive, in order, for every ray.
+struct AllPrimitives {
+  const Scene& scene;
+
+  // The inner iteration: primitive p against the ray, `best` kept the closest. Returns p's hit, if any.
+  std::optional<PrimitiveHit> test_one(uint32_t p, const geometry::Ray& ray, double t_min, double t_max,
+                                       const geometry::RayTriangleTest& test, std::optional<PrimitiveHit>& best,
+                                       Counters& counters) const {
+    ++counters.intersection_tests;
+    // Strict t_max = best t: a later primitive at the same t has a higher id and loses the tie.
+    auto h = intersect_primitive(scene, test, p, ray, t_min, best ? best->t : t_max);
+    if (h && (!best || closer(h->t, h->prim, *best))) best = h;
+    return h;
+  }
+
+  std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max,
+                                      const geometry::RayTriangleTest& test, Counters& counters) const {
+    std::optional<PrimitiveHit> best;
+    for (uint32_t p = 0; p < scene.primitive_count(); ++p) test_one(p, ray, t_min, t_max, test, best, counters);
+    return best;
+  }
+
+  bool occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
+                Counters& counters) const {
+    for (uint32_t p = 0; p < scene.primitive_count(); ++p) {
+      ++counters.intersection_tests;
+      if (intersect_primitive(scene, test, p, ray, t_min, t_max)) return true;
+    }
+    return false;
+  }
+};
 
 }  // namespace rastray::raytrace

@@ -8,32 +8,6 @@ namespace rastray::raytrace {
 
 namespace {
 
-// The naive "acceleration": every primitive, in order, for every ray.
-struct AllPrimitives {
-  const Scene& scene;
-
-  std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max,
-                                      const geometry::RayTriangleTest& test, Counters& counters) const {
-    std::optional<PrimitiveHit> best;
-    for (uint32_t p = 0; p < scene.primitive_count(); ++p) {
-      ++counters.intersection_tests;
-      // Strict t_max = best t: a later primitive at the same t has a higher id and loses the tie.
-      auto h = intersect_primitive(scene, test, p, ray, t_min, best ? best->t : t_max);
-      if (h && (!best || closer(h->t, h->prim, *best))) best = h;
-    }
-    return best;
-  }
-
-  bool occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
-                Counters& counters) const {
-    for (uint32_t p = 0; p < scene.primitive_count(); ++p) {
-      ++counters.intersection_tests;
-      if (intersect_primitive(scene, test, p, ray, t_min, t_max)) return true;
-    }
-    return false;
-  }
-};
-
 // For each pixel (rows in parallel), the loop body of pixel_loop.h.
 template <class Accel>
 FrameBuffer render_pixels(const Scene& scene, const RenderOptions& options, const Accel& accel) {

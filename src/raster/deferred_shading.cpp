@@ -1,0 +1,77 @@
+#include "raster/deferred_shading.h"
+
+#include <algorithm>
+
+#include "common/parallel.h"
+#include "common/primitive_hit.h"
+#include "common/shading.h"
+
+namespace rastray::raster {
+
+namespace {
+double scene_radius(const std::vector<RasterTriangle>& triangles) {
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const RasterTriangle& t : triangles)
+    for (const glm::dvec3& p : t.p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+  return triangles.empty() ? 1.0 : std::max(0.5 * glm::length(hi - lo), 1e-12);
+}
+}  // namespace
+
+ShadowMaps build_shadow_maps(const Scene& scene, const Features& features, const std::vector<RasterTriangle>& triangles,
+                             const RenderOptions& options, Counters& counters) {
+  ShadowMaps maps(scene.lights.size());
+  if (!features.shadows) return maps;
+  double radius = scene_radius(triangles);
+  const Camera& c = scene.camera;
+  // 0: automatic, a texel per frame pixel along the larger side, within 256..2048.
+  int map_size = options.shadow_map_size > 0 ? options.shadow_map_size : std::clamp(std::max(c.width, c.height), 256, 2048);
+  for (size_t l = 0; l < scene.lights.size(); ++l)
+    if (scene.lights[l].casts_shadows)
+      maps[l] = std::make_unique<CubeShadowMap>(triangles, glm::dvec3(scene.lights[l].position), radius, map_size,
+                                                options.threads, counters);
+  return maps;
+}
+
+void shade_pixel(const DeferredShading& s, const VisibilityBuffer& vb, size_t i, std::span<float> visible,
+                 FrameBuffer& frame, Counters& counters) {
+  const RasterTriangle& t = s.triangles[vb.source[i]];
+  SurfaceHit surface;
+  if (t.sphere < 0) {
+    surface = triangle_surface(s.scene, t.prim, vb.bary[i], s.cam.eye);
+  } else {
+    // A tessellated sphere: the point on its triangle, shaded as the analytic sphere there.
+    glm::dvec2 b = vb.bary[i];
+    glm::dvec3 p = (1.0 - b.x - b.y) * t.p[0] + b.x * t.p[1] + b.y * t.p[2];
+    surface = sphere_surface(s.scene, size_t(t.sphere), p, s.cam.eye);
+  }
+  surface.depth = vb.depth[i];
+  for (size_t l = 0; l < s.scene.lights.size(); ++l) {
+    visible[l] = 1.0f;
+    if (!needs_shadow_test(s.scene, s.features, surface, l) || !s.shadow_maps[l]) continue;
+    ++counters.shadow_rays;
+    if (!s.shadow_maps[l]->lit(glm::dvec3(surface.position), glm::dvec3(surface.geometric_normal), s.options.shadow_bias))
+      visible[l] = 0.0f;
+  }
+  frame.color[i] = shade(s.scene, surface, s.cam.eye, visible, s.options.texture_filter);
+  frame.depth[i] = float(vb.depth[i]);
+  frame.prim[i] = t.prim;
+}
+
+void shade_visible_pixels(const DeferredShading& s, const VisibilityBuffer& vb, FrameBuffer& frame,
+                          std::vector<float>* visibility) {
+  const size_t lights = s.scene.lights.size(), width = size_t(vb.width);
+  if (visibility) visibility->assign(size_t(vb.width) * vb.height * lights, 1.0f);
+  int workers = resolve_threads(s.options.threads);
+  std::vector<Counters> counters(workers);
+  parallel_for(size_t(vb.height), 4, workers, [&](size_t y0, size_t y1, int worker) {
+    std::vector<float> visible(lights);
+    for (size_t i = y0 * width; i < y1 * width; ++i) {
+      if (vb.source[i] == kNoPrim) continue;
+      shade_pixel(s, vb, i, visible, frame, counters[worker]);
+      if (visibility) std::copy(visible.begin(), visible.end(), visibility->begin() + i * lights);
+    }
+  });
+  for (const Counters& k : counters) frame.counters += k;
+}
+
+}  // namespace rastray::raster

@@ -1,0 +1,43 @@
+// The fast rasterizer's shading, shared by render_fast and its cursor: cube shadow maps for the lights that
+// cast shadows, then one shading per covered pixel of the visibility buffer.
+#pragma once
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "common/camera.h"
+#include "common/framebuffer.h"
+#include "common/render_options.h"
+#include "common/scene.h"
+#include "raster/raster_triangles.h"
+#include "raster/shadow_map.h"
+#include "raster/zbuffer.h"
+
+namespace rastray::raster {
+
+using ShadowMaps = std::vector<std::unique_ptr<CubeShadowMap>>;  // per light; null: no shadow map
+
+// A shadow map for each light that casts shadows, when the scene has shadows; counts into `counters`.
+ShadowMaps build_shadow_maps(const Scene& scene, const Features& features, const std::vector<RasterTriangle>& triangles,
+                             const RenderOptions& options, Counters& counters);
+
+struct DeferredShading {
+  const Scene& scene;
+  const CameraFrame& cam;
+  const Features& features;
+  const RenderOptions& options;
+  const std::vector<RasterTriangle>& triangles;
+  const ShadowMaps& shadow_maps;  // a light without a map is taken as reaching every point
+};
+
+// Covered pixel i of the visibility buffer: its surface, shadow-map lookups into visible[l] (1 lit, 0 in
+// shadow), shading, and the write of colour, depth and primitive into the frame.
+void shade_pixel(const DeferredShading& s, const VisibilityBuffer& vb, size_t i, std::span<float> visible,
+                 FrameBuffer& frame, Counters& counters);
+
+// Every covered pixel, rows in parallel; counts into frame.counters. When `visibility` is given it receives
+// visible[] of every pixel, pixel-major ([i * lights + l]; 1 for uncovered pixels).
+void shade_visible_pixels(const DeferredShading& s, const VisibilityBuffer& vb, FrameBuffer& frame,
+                          std::vector<float>* visibility = nullptr);
+
+}  // namespace rastray::raster

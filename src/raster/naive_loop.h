@@ -1,0 +1,56 @@
+// The naive rasterizer's loop body, shared by render_naive and its cursor: one primitive against the ray of
+// one pixel, the z-buffer kept in the ray parameter t; after the loop, the visible surfaces, the shadow pass
+// (loops swapped as well) and shading.
+#pragma once
+#include <limits>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "common/camera.h"
+#include "common/framebuffer.h"
+#include "common/primitive_hit.h"
+#include "common/render_options.h"
+#include "common/scene.h"
+#include "common/surface.h"
+
+namespace rastray::raster {
+
+// Per pixel, the closest hit so far: the naive rasterizer's z-buffer.
+using HitBuffer = std::vector<std::optional<PrimitiveHit>>;
+
+struct NaiveTest {
+  bool hit = false;     // the ray hits the primitive within (near, the pixel's closest t so far)
+  bool passed = false;  // and it is closer: it replaced the pixel's hit
+  double t = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The inner iteration: primitive `prim` against the ray of pixel (x, y), keeping the closer hit in `best`.
+inline NaiveTest test_pixel(const Scene& scene, const geometry::RayTriangleTest& test, const CameraFrame& cam,
+                            uint32_t prim, int x, int y, std::optional<PrimitiveHit>& best, Counters& k) {
+  geometry::Ray ray = camera_ray(cam, x, y);
+  double forward = glm::dot(ray.dir, cam.forward);
+  ++k.intersection_tests;
+  // Depth test in t: strictly closer wins, so an equal t keeps the earlier (lower) id.
+  auto h = intersect_primitive(scene, test, prim, ray, cam.near_plane / forward, best ? best->t : cam.far_plane / forward);
+  if (h && (!best || closer(h->t, h->prim, *best))) {
+    best = h;
+    ++k.depth_tests_passed;
+    return {true, true, h->t};
+  }
+  NaiveTest miss;
+  if (h) miss = {true, false, h->t};
+  return miss;
+}
+
+// Colour, depth and primitive of pixel i from its hit, its surface and the lights that reach it.
+void write_pixel(const Scene& scene, const CameraFrame& cam, TextureFilter filter, const PrimitiveHit& hit,
+                 const SurfaceHit& surface, std::span<const float> light_visible, size_t i, FrameBuffer& frame);
+
+// After the loop, for every covered pixel: the visible surface; the shadow pass (for each light, for each
+// primitive, for each pixel still lit, rows in parallel); shading. Adds its counts to frame.counters.
+// Returns the light visibility, pixel-major: [i * lights + l] is 1 when light l reaches pixel i, else 0.
+std::vector<float> finish_naive(const Scene& scene, const RenderOptions& options, const HitBuffer& best,
+                                FrameBuffer& frame);
+
+}  // namespace rastray::raster
