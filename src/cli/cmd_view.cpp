@@ -1,10 +1,12 @@
 // rastray view: the classroom viewer, when this build has it (build::kViewer says so; no #ifdef here).
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <tuple>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "common/errors.h"
 #include "rastray/build_features.h"
 #include "viewer/viewer.h"
 
@@ -12,7 +14,7 @@ namespace rastray::cli {
 
 namespace {
 struct ViewArgs {
-  std::string scene, left = "raster", right = "raytrace", window, screenshot, tab = "compare";
+  std::string scene, left = "raster", right = "raytrace", window, screenshot, tab = "compare", probe;
   int frames = 3, orbit_steps = 0;
   long long step_outer = -1;
   float ui_scale = 0;
@@ -39,6 +41,8 @@ int run_view(ViewArgs& a) {
     c.step_outer = a.step_outer;
     c.tab = a.tab;
     c.orbit_steps = a.orbit_steps;
+    if (!a.probe.empty() && (std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y) != 2 || c.pin_x < 0 || c.pin_y < 0))
+      throw InputError("--probe " + a.probe + ": expected X,Y (a pixel of the frame, e.g. 160,120)");
     return viewer::run_viewer(c);
   }
 }
@@ -64,6 +68,7 @@ Command add_view(CLI::App& app) {
                   "with --screenshot: the rate check; orbit the camera N times by 5 degrees, waiting for each "
                   "re-render, and print the renderers' times")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--probe", args->probe, "pin the probe on frame pixel X,Y from the start (as a click there does)");
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_view(*args) : -1; };
 }

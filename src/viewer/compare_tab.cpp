@@ -202,7 +202,9 @@ void CompareTab::draw_panels(ImFont* mono) {
     ImGui::PushID(panel);
     const char* names[] = {"##left", "##right", "##diff"};
     PanelLabel label;
-    if (panel < 2) label = loop_label(panel, *panels_[panel], stepping_ != nullptr);
+    if (panel < 2)
+      label = loop_label(panel, stepping_ ? stepping_->renderer(panel) : panels_[panel]->result().renderer,
+                         *panels_[panel], stepping_ != nullptr);
     else label = diff_label(settings_.diff.mode, settings_.left, settings_.right);
     draw_panel_label(label, width);
     GLuint texture = panel < 2 ? panels_[panel]->texture() : diff_.texture();
@@ -211,7 +213,7 @@ void CompareTab::draw_panels(ImFont* mono) {
     bool shown = texture && tw == w && th == h;
     PanelInput in = image_panel(names[panel], shown ? texture_id(texture) : ImTextureID{}, w, h, scale, rects_[panel]);
     handle_input(in, rects_[panel]);
-    draw_overlays(rects_[panel], panel);
+    draw_overlays(panel);
     if (panel < 2) {
       draw_loop_stats(*panels_[panel], mono, width);
     } else {
@@ -247,16 +249,28 @@ void CompareTab::handle_input(const PanelInput& in, const PanelRect& rect) {
   }
 }
 
-void CompareTab::draw_overlays(const PanelRect& rect, int panel) {
+void CompareTab::overlay_segments(int panel, const std::vector<ScreenSegment>& segments, unsigned colour) {
+  draw_segments(rects_[panel], segments, colour, 2);
+  auto& o = overlays_[panel].segments;
+  o.insert(o.end(), segments.begin(), segments.end());
+}
+
+void CompareTab::overlay_box(int panel, int x0, int y0, int x1, int y1, unsigned colour, float thickness) {
+  draw_pixel_rect(rects_[panel], x0, y0, x1, y1, colour, thickness);
+  overlays_[panel].boxes.push_back({x0, y0, x1, y1});
+}
+
+void CompareTab::draw_overlays(int panel) {
+  overlays_[panel] = {};
   if (stepping_) {
     for (int side = 0; side < 2; ++side) {
       if (panel != side && panel != 2) continue;
       const LoopCursor* c = stepping_->cursor(side);
       if (!c || c->done()) continue;
       CursorPosition at = c->position();
-      if (at.box_x1 >= at.box_x0) draw_pixel_rect(rect, at.box_x0, at.box_y0, at.box_x1, at.box_y1, kStepBoxColour, 1);
-      draw_segments(rect, at.outline, side_colour(side), 2);
-      if (at.x >= 0) draw_pixel_box(rect, at.x, at.y, kStepPixelColour, 2);
+      if (at.box_x1 >= at.box_x0) overlay_box(panel, at.box_x0, at.box_y0, at.box_x1, at.box_y1, kStepBoxColour, 1);
+      overlay_segments(panel, at.outline, side_colour(side));
+      if (at.x >= 0) overlay_box(panel, at.x, at.y, at.x, at.y, kStepPixelColour, 2);
     }
   }
   if (pinned_) {
@@ -264,19 +278,19 @@ void CompareTab::draw_overlays(const PanelRect& rect, int panel) {
       const std::optional<PixelProbe>& p = probes_[side];
       const std::shared_ptr<const Scene>& scene = probe_scenes_[side];
       if (!p || !scene) continue;
-      if (p->edges && p->edges->prim != kNoPrim) {
-        draw_polygon(rect, p->edges->screen, 3, side_colour(side), 2);
-        continue;
-      }
-      uint32_t prim = p->ray && p->ray->hit ? p->ray->prim : p->prim;
-      if (prim == kNoPrim) continue;
       std::vector<ScreenSegment> outline;
-      outline_primitive(*scene, CameraFrame(scene->camera), prim, outline);
-      draw_segments(rect, outline, side_colour(side), 2);
+      if (p->edges && p->edges->prim != kNoPrim) {
+        // The rasterizer's own triangle, as set up on the screen (a sphere's facet, a clipped piece).
+        for (int i = 0; i < 3; ++i) outline.push_back({p->edges->screen[i], p->edges->screen[(i + 1) % 3]});
+      } else {
+        uint32_t prim = p->ray && p->ray->hit ? p->ray->prim : p->prim;
+        if (prim != kNoPrim) outline_primitive(*scene, CameraFrame(scene->camera), prim, outline);
+      }
+      overlay_segments(panel, outline, side_colour(side));
     }
-    draw_pixel_box(rect, pinned_->x, pinned_->y, kPinColour, 2);
+    overlay_box(panel, pinned_->x, pinned_->y, pinned_->x, pinned_->y, kPinColour, 2);
   }
-  if (hover_ && hover_ != pinned_) draw_pixel_box(rect, hover_->x, hover_->y, kHoverColour, 1);
+  if (hover_ && hover_ != pinned_) overlay_box(panel, hover_->x, hover_->y, hover_->x, hover_->y, kHoverColour, 1);
 }
 
 void CompareTab::draw_below_panels(ImFont* mono) {
@@ -336,6 +350,11 @@ nlohmann::json CompareTab::describe() const {
         {"frame_width", r.image_width},
         {"frame_height", r.image_height},
     };
+    nlohmann::json segments = nlohmann::json::array(), boxes = nlohmann::json::array();
+    for (const ScreenSegment& g : overlays_[i].segments) segments.push_back({g.a.x, g.a.y, g.b.x, g.b.y});
+    for (const glm::ivec4& b : overlays_[i].boxes) boxes.push_back({b.x, b.y, b.z, b.w});
+    // Drawn over the frame (frame pixels): segments 2 screen pixels wide, boxes' outlines at least 5 px wide.
+    p["overlays"] = {{"segments", segments}, {"pixel_boxes", boxes}};
     if (i < 2) {
       const LoopPanel& lp = *panels_[i];
       p["renderer"] = stepping_ ? stepping_->renderer(i) : lp.result().renderer;

@@ -32,6 +32,8 @@ class CompareTab {
   void start_stepping(uint64_t outer);
   // Orbits the camera by `degrees` about the up axis (the rate check drives it, as a mouse drag would).
   void orbit_by(double degrees);
+  // Pins the probe on frame pixel (x, y), as a click there does.
+  void pin(int x, int y) { pinned_ = glm::ivec2(x, y); }
 
   // Screenshot support: are both loops' frames and the diff final? (In step mode: always.)
   bool settled() const;
@@ -45,7 +47,9 @@ class CompareTab {
   void update_renders(double dt_s);
   void submit_if_due(int side);
   void draw_panels(ImFont* mono);
-  void draw_overlays(const PanelRect& rect, int panel);
+  void draw_overlays(int panel);
+  void overlay_segments(int panel, const std::vector<ScreenSegment>& segments, unsigned colour);
+  void overlay_box(int panel, int x0, int y0, int x1, int y1, unsigned colour, float thickness);
   void handle_input(const PanelInput& in, const PanelRect& rect);
   void update_probes();
   void draw_below_panels(ImFont* mono);
@@ -58,6 +62,12 @@ class CompareTab {
   std::array<std::unique_ptr<LoopPanel>, 2> panels_;
   DiffPanel diff_;
   std::array<PanelRect, 3> rects_;
+  // What was drawn over each panel this frame, in frame pixels (for the sidecar: tests mask it out).
+  struct Overlays {
+    std::vector<ScreenSegment> segments;
+    std::vector<glm::ivec4> boxes;  // x0, y0, x1, y1 inclusive
+  };
+  std::array<Overlays, 3> overlays_;
   uint64_t generation_ = 1;
   std::array<bool, 2> frame_changed_{true, true};
 

@@ -1,6 +1,7 @@
 #include "viewer/gui.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <filesystem>
 #include <imgui.h>
@@ -68,7 +69,7 @@ void Gui::build_fonts(float scale) {
   }
 }
 
-void Gui::begin_frame() {
+void Gui::begin_frame(bool with_mouse) {
   if (pending_scale_ > 0 && pending_scale_ != scale_) {
     scale_ = std::clamp(pending_scale_, 0.5f, 4.0f);
     build_fonts(scale_);
@@ -79,6 +80,7 @@ void Gui::begin_frame() {
   pending_scale_ = 0;
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  if (!with_mouse) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
   ImGui::NewFrame();
 }
 

@@ -16,7 +16,9 @@ class Gui {
   Gui(const Gui&) = delete;
   Gui& operator=(const Gui&) = delete;
 
-  void begin_frame();  // applies a pending scale change, then starts an ImGui frame
+  // Applies a pending scale change, then starts an ImGui frame. Without the mouse (screenshot mode) the
+  // pointer, wherever the X server put it, hovers nothing.
+  void begin_frame(bool with_mouse = true);
   void end_frame();    // renders the ImGui draw data into the current framebuffer
 
   float scale() const { return scale_; }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 #include <imgui.h>
 
 namespace rastray::viewer {
@@ -32,12 +33,12 @@ const char* loop_description(const std::string& renderer) {
   return "";
 }
 
-PanelLabel loop_label(int side, const LoopPanel& panel, bool stepping) {
+PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& panel, bool stepping) {
   const RenderResult& r = panel.result();
   PanelLabel l;
-  l.title = std::string(side == 0 ? "LEFT  " : "RIGHT  ") + (r.renderer.empty() ? "..." : r.renderer);
+  l.title = std::string(side == 0 ? "LEFT  " : "RIGHT  ") + (renderer.empty() ? "..." : renderer);
   l.colour = side == 0 ? IM_COL32(255, 165, 40, 255) : IM_COL32(90, 200, 255, 255);
-  l.subtitle = loop_description(r.renderer);
+  l.subtitle = loop_description(renderer);
   if (stepping) {
     l.status = "stepping (see below)";
   } else if (!r.error.empty()) {
@@ -84,16 +85,29 @@ void draw_panel_label(const PanelLabel& label, float width) {
 
 void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width) {
   const FrameBuffer* f = panel.frame();
+  if (!f) return;
   ImGui::PushFont(mono);
-  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
-  if (f) {
-    const Counters& k = f->counters;
-    ImGui::Text("%dx%d  covered %s px", f->width, f->height, thousands(f->covered_count()).c_str());
-    ImGui::Text("tests %s  shadow %s", thousands(k.intersection_tests).c_str(), thousands(k.shadow_rays).c_str());
-    if (k.bvh_nodes_visited) ImGui::Text("BVH nodes %s", thousands(k.bvh_nodes_visited).c_str());
-    else ImGui::Text("depth tests +%s / -%s", thousands(k.depth_tests_passed).c_str(), thousands(k.depth_tests_failed).c_str());
+  const Counters& k = f->counters;
+  std::vector<std::string> items = {std::to_string(f->width) + "x" + std::to_string(f->height),
+                                    "covered " + thousands(f->covered_count()) + " px",
+                                    "tests " + thousands(k.intersection_tests),
+                                    "shadow " + thousands(k.shadow_rays)};
+  if (k.bvh_nodes_visited) items.push_back("BVH nodes " + thousands(k.bvh_nodes_visited));
+  if (k.depth_tests_passed || k.depth_tests_failed)
+    items.push_back("depth +" + thousands(k.depth_tests_passed) + " -" + thousands(k.depth_tests_failed));
+  // As many to a line as fit the panel's width.
+  float x = 0;
+  const float gap = ImGui::CalcTextSize("  ").x;
+  for (size_t i = 0; i < items.size(); ++i) {
+    float w = ImGui::CalcTextSize(items[i].c_str()).x;
+    if (i && x + gap + w <= width) {
+      ImGui::SameLine(0, gap);
+      x += gap + w;
+    } else {
+      x = w;
+    }
+    ImGui::TextUnformatted(items[i].c_str());
   }
-  ImGui::PopTextWrapPos();
   ImGui::PopFont();
 }
 

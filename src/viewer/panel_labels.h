@@ -24,7 +24,7 @@ struct PanelLabel {
 // What the renderer's loop is, in a few words.
 const char* loop_description(const std::string& renderer);
 
-PanelLabel loop_label(int side, const LoopPanel& panel, bool stepping);
+PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& panel, bool stepping);
 PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string& right);
 // Three lines, clipped to `width`, so the three panels' images line up.
 void draw_panel_label(const PanelLabel& label, float width);

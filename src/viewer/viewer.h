@@ -26,6 +26,7 @@ struct ViewerConfig {
   // The rate check (screenshot mode): orbit the camera this many times by 5 degrees, as a mouse drag does,
   // waiting for each re-render, and report the renderers' times.
   int orbit_steps = 0;
+  int pin_x = -1, pin_y = -1;         // >= 0: the probe pinned on this pixel from the start
 };
 
 // Opens the window and runs until it is closed (or the screenshot is written). Returns the exit status:

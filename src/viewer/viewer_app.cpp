@@ -52,6 +52,7 @@ ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_wi
   compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings_from(config));
   playground_ = std::make_unique<PlaygroundTab>();
   if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
+  if (config.pin_x >= 0 && config.pin_y >= 0) compare_->pin(config.pin_x, config.pin_y);
   orbit_steps_left_ = config.screenshot.empty() ? 0 : config.orbit_steps;
 }
 
@@ -80,7 +81,7 @@ int ViewerApp::run() {
 }
 
 void ViewerApp::draw_frame(double dt_s) {
-  gui_->begin_frame();
+  gui_->begin_frame(config_.screenshot.empty());
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(viewport->Pos);
   ImGui::SetNextWindowSize(viewport->Size);
