@@ -81,20 +81,11 @@ int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   double left = (a.x - c.x) * (b.y - c.y);
   double right = (a.y - c.y) * (b.x - c.x);
   double det = left - right;
-  // Terms of opposite sign (or a zero term) cannot cancel: the computed sign is exact.
-  double permanent;
-  if (left > 0) {
-    if (right <= 0) return det > 0 ? 1 : (det < 0 ? -1 : 0);
-    permanent = left + right;
-  } else if (left < 0) {
-    if (right >= 0) return det > 0 ? 1 : (det < 0 ? -1 : 0);
-    permanent = -left - right;
-  } else {
-    return det > 0 ? 1 : (det < 0 ? -1 : 0);  // left == 0: det == -right, computed exactly
-  }
-  double bound = kOrient2dBound * permanent;
+  double bound = kOrient2dBound * (std::abs(left) + std::abs(right));
   if (det > bound) return 1;
   if (-det > bound) return -1;
+  // A zero term makes det the other term alone, computed exactly (the differences' signs are exact).
+  if (left == 0 || right == 0) return det > 0 ? 1 : (det < 0 ? -1 : 0);
   ++g_stats.orient2d_exact;
   return orient2d_exact(a, b, c);
 }
@@ -111,6 +102,7 @@ int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
   double bound = kOrient3dBound * permanent;
   if (det > bound) return 1;
   if (-det > bound) return -1;
+  if (permanent == 0) return 0;  // every term exactly zero (e.g. four points in a plane z = const)
   ++g_stats.orient3d_exact;
   return orient3d_exact(a, b, c, d);
 }

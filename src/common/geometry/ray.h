@@ -7,6 +7,11 @@ namespace rastray::geometry {
 struct Ray {
   glm::dvec3 origin{0};
   glm::dvec3 dir{0, 0, -1};  // not necessarily unit length
+  // The tie rule's symbolic nudge of the direction, dir + e * tie_first + e^2 * tie_second: a ray exactly
+  // through a shared edge or vertex goes to the triangle the nudged ray hits. A camera ray uses the
+  // camera's right and down, the same nudge as the rasterizer's top-left rule (+e, +e^2 on the screen).
+  glm::dvec3 tie_first{0.8017, 0.5117, 0.3089};
+  glm::dvec3 tie_second{-0.2941, 0.7307, -0.6161};
 };
 
 }  // namespace rastray::geometry

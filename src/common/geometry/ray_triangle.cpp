@@ -53,12 +53,22 @@ std::optional<TriangleHit> ray_triangle_moller(const Ray& ray, const glm::dvec3&
 }
 
 namespace {
-// Is the sheared 2D edge a -> b a "top-left" edge? Ties on such edges belong to the triangle;
-// the same convention as the rasterizer's fill rule, in ray space (signs normalized by det).
-template <class Real>
-bool top_left(Real ax, Real ay, Real bx, Real by, Real det_sign) {
-  Real ex = (bx - ax) * det_sign, ey = (by - ay) * det_sign;
-  return ey > 0 || (ey == 0 && ex < 0);
+// det[p, q, r] = (p x q) . r in the permuted axes (kx, ky, kz).
+inline double det3(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& r, int kx, int ky, int kz) {
+  return (p[ky] * q[kz] - p[kz] * q[ky]) * r[kx] + (p[kz] * q[kx] - p[kx] * q[kz]) * r[ky] +
+         (p[kx] * q[ky] - p[ky] * q[kx]) * r[kz];
+}
+
+// The tie rule: an edge value of exactly zero means the ray passes through the edge p -> q (vertices
+// relative to the origin). An edge value is det[p, q, dir] / dir_z, so nudging dir by e * first + e^2 * second
+// changes it by e det[p, q, first] / dir_z (or, when that is zero, by e^2 det[p, q, second] / dir_z).
+// The ray keeps the edge when the nudged value has the sign of the inside, inside_sign.
+inline bool tie_inside(const glm::dvec3& p, const glm::dvec3& q, const Ray& ray, int kx, int ky, int kz,
+                       double inside_sign) {
+  double dz_sign = ray.dir[kz] < 0 ? -1.0 : 1.0;
+  double nudge = det3(p, q, ray.tie_first, kx, ky, kz) * dz_sign;
+  if (nudge == 0) nudge = det3(p, q, ray.tie_second, kx, ky, kz) * dz_sign;
+  return nudge * inside_sign > 0;
 }
 
 // The three edge functions of the sheared triangle, in Real.
@@ -112,11 +122,13 @@ std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dv
   double det = u + v + w;
   if (det == 0) return std::nullopt;  // degenerate in projection, or the ray in the plane
   if (tie_rule && (u == 0 || v == 0 || w == 0)) {
-    // A zero edge value: the ray passes exactly through that edge; keep it only on top-left edges.
-    Real sgn = det > 0 ? Real(1) : Real(-1);
-    if (u == 0 && !top_left(e.bx, e.by, e.cx, e.cy, sgn)) return std::nullopt;
-    if (v == 0 && !top_left(e.cx, e.cy, e.ax, e.ay, sgn)) return std::nullopt;
-    if (w == 0 && !top_left(e.ax, e.ay, e.bx, e.by, sgn)) return std::nullopt;
+    // The ray passes exactly through an edge (or a vertex: two edges): decide as the nudged ray would.
+    // u = det[c, b, dir] / dir_z, v = det[a, c, dir] / dir_z, w = det[b, a, dir] / dir_z.
+    double inside = det > 0 ? 1.0 : -1.0;
+    glm::dvec3 ad(a), bd(b), cd(c);
+    if (u == 0 && !tie_inside(cd, bd, ray, kx, ky, kz, inside)) return std::nullopt;
+    if (v == 0 && !tie_inside(ad, cd, ray, kx, ky, kz, inside)) return std::nullopt;
+    if (w == 0 && !tie_inside(bd, ad, ray, kx, ky, kz, inside)) return std::nullopt;
   }
   // Scaled hit distance T = det * t, compared without dividing.
   double az = double(sz * a[kz]), bz = double(sz * b[kz]), cz = double(sz * c[kz]);

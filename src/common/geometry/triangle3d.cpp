@@ -79,24 +79,27 @@ bool canonicalize(const glm::dvec3* a, const glm::dvec3* b, int sa[3], int sb[3]
   return true;
 }
 
-// Shared preamble: degenerate triangles, Möller's two plane rejections, the coplanar case.
+// Shared preamble: Möller's two plane rejections, the coplanar case, degenerate triangles (checked
+// only when a side triple is all zero, the one place a degenerate triangle shows).
 // Returns 0 (disjoint) or 1 (intersect) when decided, -1 to continue with the line-interval stage.
 int plane_stage(const glm::dvec3* a, const glm::dvec3* b, int sa[3], int sb[3]) {
-  int ka = projection_axis(a[0], a[1], a[2]);
-  if (ka < 0) return edges_meet_triangle(a, b[0], b[1], b[2]) ? 1 : 0;  // a degenerate triangle is its edges
-  int kb = projection_axis(b[0], b[1], b[2]);
-  if (kb < 0) return edges_meet_triangle(b, a[0], a[1], a[2]) ? 1 : 0;
   // Side of plane a for each vertex of b (+1 along a's normal), then the other way round.
   for (int i = 0; i < 3; ++i) sb[i] = -orient3d(a[0], a[1], a[2], b[i]);
   if (all_same_strict(sb)) return 0;  // b entirely on one side of plane a
-  for (int i = 0; i < 3; ++i) sa[i] = -orient3d(b[0], b[1], b[2], a[i]);
-  if (all_same_strict(sa)) return 0;
-  if (all_zero(sb)) {  // coplanar: an exact 2D test in a projection that keeps a non-degenerate
+  if (all_zero(sb)) {                 // coplanar, or a is degenerate (then every side is zero)
+    int ka = projection_axis(a[0], a[1], a[2]);
+    if (ka < 0) return edges_meet_triangle(a, b[0], b[1], b[2]) ? 1 : 0;  // a degenerate triangle is its edges
+    if (projection_axis(b[0], b[1], b[2]) < 0) return edges_meet_triangle(b, a[0], a[1], a[2]) ? 1 : 0;
+    // Coplanar: an exact 2D test in a projection that keeps a non-degenerate.
     return triangles_intersect_2d(drop(a[0], ka), drop(a[1], ka), drop(a[2], ka), drop(b[0], ka), drop(b[1], ka),
                                   drop(b[2], ka))
                ? 1
                : 0;
   }
+  for (int i = 0; i < 3; ++i) sa[i] = -orient3d(b[0], b[1], b[2], a[i]);
+  if (all_same_strict(sa)) return 0;
+  // All zero here means a lies in plane b while b does not lie in plane a: b is degenerate.
+  if (all_zero(sa)) return edges_meet_triangle(b, a[0], a[1], a[2]) ? 1 : 0;
   return -1;
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -23,7 +24,8 @@ TEST(GeometryPredicates, Orient2dHandCases) {
   EXPECT_EQ(orient2d({0, 0}, {0, 1}, {1, 0}), -1);   // clockwise
   EXPECT_EQ(orient2d({0, 0}, {1, 1}, {3, 3}), 0);    // collinear
   EXPECT_EQ(orient2d({0, 0}, {0, 0}, {3, 3}), 0);    // repeated point
-  EXPECT_EQ(orient2d({1e300, 1e300}, {-1e300, 1e300}, {0, -1e300}), 1);  // huge but no overflow in products
+  EXPECT_EQ(orient2d({1e150, 1e150}, {-1e150, 1e150}, {0, -1e150}), 1);  // huge, products still finite
+  EXPECT_EQ(orient2d({1e-150, 1e-150}, {-1e-150, 1e-150}, {0, -1e-150}), 1);  // tiny, products still normal
   // Collinear in exact arithmetic although the double differences round: 0.1 is not 1/10.
   EXPECT_EQ(orient2d({0.1, 0.1}, {0.3, 0.3}, {0.7, 0.7}), sign_of(orient2d_q({0.1, 0.1}, {0.3, 0.3}, {0.7, 0.7})));
 }
@@ -115,26 +117,29 @@ TEST(GeometryPredicates, NearCollinearGridMatchesGmp) {
 
 // Not asserted (timings vary): ns per call, to put next to the error figures.
 TEST(GeometryPredicates, TimingPrinted) {
-  constexpr int kN = 1 << 14;
+  static constexpr int kN = 1 << 14;
   static glm::dvec3 pts[kN + 3];
   Rng rng(3);
   for (auto& p : pts) p = rng.vec3(-1, 1);
-  auto time = [&](auto&& f) {
+  // The fastest of 7 passes: other processes on a shared machine only ever make a pass slower.
+  auto time = [&](auto&& f, int n) {
     volatile int sink = 0;
-    auto t0 = std::chrono::steady_clock::now();
-    for (int rep = 0; rep < 8; ++rep)
-      for (int i = 0; i < kN; ++i) sink = sink + f(i);
-    auto t1 = std::chrono::steady_clock::now();
-    return std::chrono::duration<double, std::nano>(t1 - t0).count() / (8.0 * kN);
+    double best = 1e30;
+    for (int rep = 0; rep < 7; ++rep) {
+      auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < n; ++i) sink = sink + f(i);
+      best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n);
+    }
+    return best;
   };
   auto xy = [](const glm::dvec3& p) { return glm::dvec2(p); };
-  double n2 = time([&](int i) { return sign_of_double(orient2d_naive(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2]))); });
-  double f2 = time([&](int i) { return orient2d(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2])); });
-  double e2 = time([&](int i) { return orient2d_exact(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2])); });
-  double n3 = time([&](int i) { return sign_of_double(orient3d_naive(pts[i], pts[i + 1], pts[i + 2], pts[i + 3])); });
-  double f3 = time([&](int i) { return orient3d(pts[i], pts[i + 1], pts[i + 2], pts[i + 3]); });
-  double e3 = time([&](int i) { return orient3d_exact(pts[i], pts[i + 1], pts[i + 2], pts[i + 3]); });
-  double q3 = time([&](int i) { return sign_of(orient3d_q(pts[i], pts[i + 1], pts[i + 2], pts[i + 3])); });
+  double n2 = time([&](int i) { return sign_of_double(orient2d_naive(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2]))); }, kN);
+  double f2 = time([&](int i) { return orient2d(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2])); }, kN);
+  double e2 = time([&](int i) { return orient2d_exact(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2])); }, kN);
+  double n3 = time([&](int i) { return sign_of_double(orient3d_naive(pts[i], pts[i + 1], pts[i + 2], pts[i + 3])); }, kN);
+  double f3 = time([&](int i) { return orient3d(pts[i], pts[i + 1], pts[i + 2], pts[i + 3]); }, kN);
+  double e3 = time([&](int i) { return orient3d_exact(pts[i], pts[i + 1], pts[i + 2], pts[i + 3]); }, kN);
+  double q3 = time([&](int i) { return sign_of(orient3d_q(pts[i], pts[i + 1], pts[i + 2], pts[i + 3])); }, 512);
   std::printf("  ns per call: orient2d plain %.1f, filtered %.1f, exact %.1f; orient3d plain %.1f, filtered %.1f, "
               "exact %.1f, %s %.0f\n",
               n2, f2, e2, n3, f3, e3, test::kExactName, q3);

@@ -112,12 +112,15 @@ TEST(GeometryRaySphere, TimingPrinted) {
   static Ray rays[kN];
   Rng rng(83);
   for (auto& r : rays) r = Ray{rng.unit3() * 100.0, rng.unit3() - rng.unit3() * 100.0};
-  auto time = [&](auto&& f) {
+  auto time = [&](auto&& f) {  // the fastest of 9 passes (load only ever slows a pass down)
     volatile double sink = 0;
-    auto t0 = std::chrono::steady_clock::now();
-    for (int rep = 0; rep < 20; ++rep)
+    double best = 1e30;
+    for (int rep = 0; rep < 9; ++rep) {
+      auto t0 = std::chrono::steady_clock::now();
       for (const Ray& r : rays) sink = sink + f(r);
-    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / (20.0 * kN);
+      best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / kN);
+    }
+    return best;
   };
   glm::dvec3 c(0.1, 0.2, 0.3);
   double lib = time([&](const Ray& r) { auto h = ray_sphere_roots(r, c, 1.0); return h ? h->x : 0.0; });

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -281,16 +282,18 @@ TEST(GeometryTriangle3d, TimingPrinted) {
   static glm::dvec3 pts[kN + 6];
   Rng rng(113);
   for (auto& p : pts) p = rng.vec3(-1, 1);
-  auto time = [&](auto&& f) {
+  auto time = [&](auto&& f) {  // the fastest of 7 passes (load only ever slows a pass down)
     volatile int sink = 0;
-    auto t0 = std::chrono::steady_clock::now();
-    for (int rep = 0; rep < 4; ++rep)
+    double best = 1e30;
+    for (int rep = 0; rep < 7; ++rep) {
+      auto t0 = std::chrono::steady_clock::now();
       for (int i = 0; i < kN; ++i) sink = sink + f(&pts[i]);
-    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / (4.0 * kN);
+      best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / kN);
+    }
+    return best;
   };
   auto exact_f = [](const glm::dvec3* p) { return int(triangles_intersect_3d(p[0], p[1], p[2], p[3], p[4], p[5])); };
   auto moller_f = [](const glm::dvec3* p) { return int(triangles_intersect_3d_moller(p[0], p[1], p[2], p[3], p[4], p[5])); };
-  time(exact_f);  // warm up
   double moller = time(moller_f), exact = time(exact_f);
   std::printf("  ns per 3D triangle pair: exact (Guigue-Devillers signs) %.0f, Moller double intervals %.0f\n", exact, moller);
 }

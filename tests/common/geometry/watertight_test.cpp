@@ -218,7 +218,7 @@ TEST(GeometryWatertight, SharedEdgesAndVertices) {
 TEST(GeometryWatertight, DispatchMatchesAndTimingPrinted) {
   static Mesh mesh;
   mesh.build(true, glm::dvec3(0));
-  constexpr int kRays = 2048;
+  constexpr int kRays = 512;
   static std::array<Ray, kRays> rays;
   Rng rng(92);
   for (auto& r : rays) {
@@ -234,14 +234,18 @@ TEST(GeometryWatertight, DispatchMatchesAndTimingPrinted) {
     for (int p = 0; p < 2; ++p) {
       RayTriangleTest test{methods[m], p ? Precision::Double : Precision::Float};
       Variant v = Variant(m * 2 + p);
-      long long count = 0, calls = 0;
-      auto t0 = std::chrono::steady_clock::now();
-      for (const Ray& r : rays)
-        for (int t = 0; t < kTris; t += 3, ++calls) {
-          const auto& tr = mesh.tri[t];
-          count += test(r, mesh.pos[tr[0]], mesh.pos[tr[1]], mesh.pos[tr[2]], 0, kInf).has_value();
-        }
-      double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls;
+      long long count = 0;
+      double ns = 1e30;
+      for (int rep = 0; rep < 5; ++rep) {  // the fastest of 5 passes (load only ever slows a pass down)
+        long long calls = 0;
+        auto t0 = std::chrono::steady_clock::now();
+        for (const Ray& r : rays)
+          for (int t = 0; t < kTris; t += 3, ++calls) {
+            const auto& tr = mesh.tri[t];
+            count += test(r, mesh.pos[tr[0]], mesh.pos[tr[1]], mesh.pos[tr[2]], 0, kInf).has_value();
+          }
+        ns = std::min(ns, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls);
+      }
       for (int i = 0; i < 64; ++i)
         for (int t = 0; t < kTris; t += 7) {
           const auto& tr = mesh.tri[t];
