@@ -1,0 +1,294 @@
+// rastray step: a loop run as a cursor. The frame after K outer and J inner iterations (or N tests), a
+// numbered sequence of frames (and an animated GIF), or two loops side by side at the same cost.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <regex>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "common/compose.h"
+#include "common/cursor_overlay.h"
+#include "common/errors.h"
+#include "common/gif_writer.h"
+#include "common/image_io.h"
+#include "common/loop_events.h"
+#include "raster/cursor.h"
+#include "raytrace/cursor.h"
+
+namespace rastray::cli {
+
+namespace {
+
+struct StepArgs {
+  std::string scene, renderer, left, right, out, frames, gif, trace, unit, trace_keep = "last";
+  uint64_t outer = 0, inner = 0, work = 0, every = 0;
+  size_t trace_limit = 100000;
+  int zoom = 1, delay = 10, max_frames = 1000;
+  bool json = false, plain = false;
+  CommonOptions common;
+};
+
+std::unique_ptr<LoopCursor> make_cursor(const std::string& name, const Scene& scene, const RenderOptions& options) {
+  if (name == "raster") return raster::make_fast_cursor(scene, options);
+  if (name == "raster-naive") return raster::make_naive_cursor(scene, options);
+  if (name == "raytrace") return raytrace::make_fast_cursor(scene, options);
+  if (name == "raytrace-naive") return raytrace::make_naive_cursor(scene, options);
+  if (name == "gl") throw InputError("renderer 'gl': OpenGL draws in one call, it has no loop to step through");
+  throw InputError("unknown renderer '" + name + "': expected raster, raster-naive, raytrace or raytrace-naive");
+}
+
+StepUnit parse_unit(const std::string& unit) {
+  if (unit == "inner") return StepUnit::Inner;
+  if (unit == "outer") return StepUnit::Outer;
+  if (unit == "block" || unit == "row" || unit == "tile") return StepUnit::Block;
+  throw InputError("--unit " + unit + ": expected inner, outer, block (row or tile) or work");
+}
+
+const char* phase_name(CursorPhase p) {
+  return p == CursorPhase::Loop ? "loop" : p == CursorPhase::Finish ? "finish" : "done";
+}
+
+using Json = nlohmann::ordered_json;  // fields in the order written: the state reads top-down
+
+Json optional_number(double v) { return std::isnan(v) ? Json(nullptr) : Json(finite_json(v)); }
+
+Json state_json(const LoopCursor& c) {
+  CursorPosition p = c.position();
+  const LastTest& t = c.last_test();
+  const Counters& k = c.frame().counters;
+  Json last = {{"performed", t.performed}};
+  if (t.performed) {
+    if (t.node_entered) last["node_entered"] = *t.node_entered;
+    else last["covered"] = t.covered;
+    if (t.depth_passed) last["depth_passed"] = *t.depth_passed;
+    last["t"] = optional_number(t.t);
+    last["depth"] = optional_number(t.depth);
+  }
+  Json j = {
+      {"renderer", c.loop()},
+      {"phase", phase_name(p.phase)},
+      {"outer", p.outer},
+      {"outer_total", p.outer_total},
+      {"inner", p.inner},
+      {"inner_total", p.inner_total},
+      {"prim", p.prim == kNoPrim ? Json(nullptr) : Json(p.prim)},
+      {"pixel", p.x >= 0 ? Json::array({p.x, p.y}) : Json(nullptr)},
+      {"last_test", last},
+      {"work", c.work()},
+      {"covered", c.frame().covered_count()},
+      {"counters",
+       {{"intersection_tests", k.intersection_tests},
+        {"depth_tests_passed", k.depth_tests_passed},
+        {"depth_tests_failed", k.depth_tests_failed},
+        {"shadow_rays", k.shadow_rays},
+        {"bvh_nodes_visited", k.bvh_nodes_visited},
+        {"triangles_setup", k.triangles_setup},
+        {"triangles_culled", k.triangles_culled}}},
+  };
+  if (p.triangle >= 0) j["triangle"] = p.triangle;
+  if (p.node >= 0) j["node"] = p.node;
+  if (p.box_x1 >= p.box_x0) j["box"] = {p.box_x0, p.box_y0, p.box_x1, p.box_y1};
+  return j;
+}
+
+// The room for a caption above a panel (side_by_side pads its label by 4 px a side, font scale 1 below 400 rows).
+int caption_width(const LoopCursor& c, const StepArgs& a) {
+  int height = c.frame().height * a.zoom;
+  return height < 400 ? c.frame().width * a.zoom - 8 : 0;
+}
+
+// The picture of one cursor: its frame with the overlay under a caption, or the bare frame (--plain).
+Image8 picture(const LoopCursor& c, const StepArgs& a) {
+  if (a.plain) return encode_srgb(c.frame());
+  return side_by_side({{cursor_caption(c, caption_width(c, a)), cursor_image(c, a.zoom)}});
+}
+
+Image8 pair_picture(const LoopCursor& left, const LoopCursor& right, const StepArgs& a) {
+  if (a.plain) return side_by_side({{left.loop(), encode_srgb(left.frame())}, {right.loop(), encode_srgb(right.frame())}});
+  return side_by_side({{cursor_caption(left, caption_width(left, a)), cursor_image(left, a.zoom)},
+                       {cursor_caption(right, caption_width(right, a)), cursor_image(right, a.zoom)}});
+}
+
+// Writes frames into DIR (stale frame_NNNNN.png of an earlier run removed first) and/or one GIF.
+class FrameSink {
+ public:
+  FrameSink(const StepArgs& a) : args_(a) {
+    if (!a.frames.empty()) {
+      std::filesystem::create_directories(a.frames);
+      static const std::regex ours("frame_[0-9]{5}\\.png");
+      for (const auto& entry : std::filesystem::directory_iterator(a.frames))
+        if (std::regex_match(entry.path().filename().string(), ours)) std::filesystem::remove(entry.path());
+    }
+  }
+  void add(const Image8& image, bool last) {
+    if (!args_.frames.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", count_);
+      write_png(std::filesystem::path(args_.frames) / name, image);
+    }
+    if (!args_.gif.empty()) {
+      if (!gif_) gif_ = std::make_unique<GifEncoder>(image.width, image.height, gif_colors());
+      gif_->add_frame(image, last ? std::max(args_.delay, 200) : args_.delay);  // the end is held two seconds
+    }
+    ++count_;
+  }
+  void close() {
+    if (!gif_) return;
+    std::vector<uint8_t> bytes = gif_->finish();
+    write_file_atomically(args_.gif, bytes.data(), bytes.size());
+  }
+  int count() const { return count_; }
+
+ private:
+  static std::vector<glm::u8vec3> gif_colors() {
+    std::vector<glm::u8vec3> c = overlay_colors();
+    c.insert(c.end(), {{255, 255, 255}, {24, 24, 24}, {64, 64, 64}});  // side_by_side's label, band and gap
+    return c;
+  }
+  const StepArgs& args_;
+  std::unique_ptr<GifEncoder> gif_;
+  int count_ = 0;
+};
+
+void check_args(StepArgs& a) {
+  resolve_common_options(a.common);
+  bool pair = !a.left.empty() || !a.right.empty();
+  bool sequence = !a.frames.empty() || !a.gif.empty();
+  if (pair && (a.left.empty() || a.right.empty())) throw InputError("--left and --right: give both (or --renderer)");
+  if (pair == !a.renderer.empty()) throw InputError("give --renderer R, or --left R --right R for two loops in lockstep");
+  if (!a.out.empty() && std::filesystem::path(a.out).extension() != ".png")
+    throw InputError("--out " + a.out + ": expected a .png file name");
+  if (!a.gif.empty() && std::filesystem::path(a.gif).extension() != ".gif")
+    throw InputError("--gif " + a.gif + ": expected a .gif file name");
+  if (sequence && a.every == 0) throw InputError("--frames/--gif: give --every N (a frame every N steps)");
+  if (!sequence && a.every > 0) throw InputError("--every: needs --frames DIR or --gif FILE");
+  if (sequence && (a.outer || a.inner || a.work))
+    throw InputError("--frames/--gif run from the start: --outer, --inner and --work are for one frame");
+  if (pair && (a.outer || a.inner)) throw InputError("--left/--right advance by --work N (tests), not --outer/--inner");
+  if (pair && !a.trace.empty()) throw InputError("--trace: one loop at a time (use --renderer)");
+  if (pair && !a.unit.empty() && a.unit != "work") throw InputError("--left/--right step by work: --unit must be work");
+  if (!a.unit.empty() && a.unit != "work") parse_unit(a.unit);
+  if (!sequence && a.out.empty() && !a.json && a.trace.empty())
+    throw InputError("nothing to write: give --out, --json, --trace, --frames or --gif");
+  if (a.zoom < 1 || a.zoom > 64) throw InputError("--zoom: expected 1 to 64");
+  if (a.delay < 1 || a.delay > 6000) throw InputError("--delay: expected 1 to 6000 hundredths of a second");
+  if (a.max_frames < 2) throw InputError("--max-frames: expected at least 2");
+  if (a.trace_keep != "first" && a.trace_keep != "last") throw InputError("--trace-keep: expected first or last");
+}
+
+// Advances by one frame's worth: `every` units, or `every` more tests.
+void advance_frame(LoopCursor& c, const StepArgs& a) {
+  if (a.unit == "work") c.advance_to_work(c.work() + a.every);
+  else c.advance(parse_unit(a.unit.empty() ? "outer" : a.unit), a.every);
+}
+
+int run_sequence(StepArgs& a, const Scene& scene) {
+  FrameSink sink(a);
+  Json j;
+  std::unique_ptr<LoopCursor> left = make_cursor(a.left.empty() ? a.renderer : a.left, scene, a.common.render);
+  std::unique_ptr<LoopCursor> right = a.right.empty() ? nullptr : make_cursor(a.right, scene, a.common.render);
+  auto all_done = [&] { return left->done() && (!right || right->done()); };
+  auto draw = [&] { return right ? pair_picture(*left, *right, a) : picture(*left, a); };
+  sink.add(draw(), false);
+  bool cut_short = false;
+  while (!all_done()) {
+    if (sink.count() + 1 >= a.max_frames) {  // keep the last slot for the end
+      left->advance(StepUnit::End);
+      if (right) right->advance(StepUnit::End);
+      cut_short = true;
+    } else if (right) {
+      uint64_t target = std::max(left->work(), right->work()) + a.every;  // the same cost for both loops
+      left->advance_to_work(target);
+      right->advance_to_work(target);
+    } else {
+      advance_frame(*left, a);
+    }
+    sink.add(draw(), all_done());
+  }
+  sink.close();
+  if (cut_short)
+    std::cerr << "warning: stopped after " << a.max_frames - 1 << " frames and jumped to the end; use a larger --every"
+              << " (or --max-frames)\n";
+  j = {{"frames", sink.count()}, {"cut_short", cut_short}};
+  if (!a.frames.empty()) j["dir"] = a.frames;
+  if (!a.gif.empty()) j["gif"] = a.gif;
+  j["final"] = right ? Json{{"left", state_json(*left)}, {"right", state_json(*right)}} : state_json(*left);
+  if (a.json) std::cout << j.dump(2) << std::endl;
+  else std::cout << "wrote " << sink.count() << " frames" << (a.frames.empty() ? "" : " to " + a.frames)
+                 << (a.gif.empty() ? "" : (a.frames.empty() ? " to " : " and ") + a.gif) << "\n";
+  return 0;
+}
+
+int run_pair(StepArgs& a, const Scene& scene) {
+  std::unique_ptr<LoopCursor> left = make_cursor(a.left, scene, a.common.render);
+  std::unique_ptr<LoopCursor> right = make_cursor(a.right, scene, a.common.render);
+  left->advance_to_work(a.work);
+  right->advance_to_work(a.work);
+  if (!a.out.empty()) write_png(a.out, pair_picture(*left, *right, a));
+  Json j = {{"work", a.work}, {"left", state_json(*left)}, {"right", state_json(*right)}};
+  if (a.json) std::cout << j.dump(2) << std::endl;
+  else if (!a.out.empty()) std::cout << "wrote " << a.out << "\n";
+  return 0;
+}
+
+int run_single(StepArgs& a, const Scene& scene) {
+  std::unique_ptr<LoopCursor> cursor = make_cursor(a.renderer, scene, a.common.render);
+  std::unique_ptr<EventTrace> trace;
+  if (!a.trace.empty()) {
+    trace = std::make_unique<EventTrace>(a.trace_limit, a.trace_keep == "first" ? EventTrace::Keep::First : EventTrace::Keep::Last);
+    cursor->set_trace(trace.get());
+  }
+  cursor->advance(StepUnit::Outer, a.outer);
+  cursor->advance(StepUnit::Inner, a.inner);
+  if (a.work) cursor->advance_to_work(a.work);
+  if (!a.out.empty()) write_png(a.out, picture(*cursor, a));
+  if (trace) write_events_jsonl(a.trace, *trace);
+  Json j = state_json(*cursor);
+  if (trace) j["events"] = {{"kept", trace->events().size()}, {"seen", trace->seen()}, {"dropped", trace->dropped()}};
+  if (a.json) std::cout << j.dump(2) << std::endl;
+  else if (!a.out.empty() || trace)
+    std::cout << cursor_caption(*cursor) << "; wrote " << (a.out.empty() ? a.trace : a.out + (trace ? " and " + a.trace : ""))
+              << "\n";
+  return 0;
+}
+
+int run_step(StepArgs& a) {
+  check_args(a);
+  double load_s = 0;
+  Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  if (!a.frames.empty() || !a.gif.empty()) return run_sequence(a, scene);
+  if (!a.left.empty()) return run_pair(a, scene);
+  return run_single(a, scene);
+}
+
+}  // namespace
+
+Command add_step(CLI::App& app) {
+  auto args = std::make_shared<StepArgs>();
+  CLI::App* sub = app.add_subcommand("step", "run a loop step by step: a frame, a sequence of frames, or two in lockstep");
+  sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
+  sub->add_option("--renderer", args->renderer, "the loop: raster, raster-naive, raytrace or raytrace-naive");
+  sub->add_option("--left", args->left, "lockstep: the loop on the left");
+  sub->add_option("--right", args->right, "lockstep: the loop on the right");
+  sub->add_option("--outer", args->outer, "outer iterations first (triangles, or pixels)");
+  sub->add_option("--inner", args->inner, "then inner iterations (pixels of a triangle, or primitives/BVH nodes of a pixel)");
+  sub->add_option("--work", args->work, "advance until this many tests are done (both loops, with --left/--right)");
+  sub->add_option("--out", args->out, "the frame as PNG: current triangle outlined, current pixel marked");
+  sub->add_option("--trace", args->trace, "write the loop's events as JSON lines");
+  sub->add_option("--trace-limit", args->trace_limit, "keep at most this many events (default 100000)");
+  sub->add_option("--trace-keep", args->trace_keep, "first or last (default): which events the limit keeps");
+  sub->add_option("--frames", args->frames, "write numbered PNG frames (frame_00000.png, ...) into this folder");
+  sub->add_option("--gif", args->gif, "assemble the frames into an animated GIF");
+  sub->add_option("--every", args->every, "a frame every N steps (of --unit)");
+  sub->add_option("--unit", args->unit, "outer (default), inner, block (a row or tile), or work (tests)");
+  sub->add_option("--delay", args->delay, "GIF frame time in hundredths of a second (default 10)");
+  sub->add_option("--max-frames", args->max_frames, "at most this many frames, the last one the end (default 1000)");
+  sub->add_option("--zoom", args->zoom, "draw each pixel as ZxZ (default 1)");
+  sub->add_flag("--plain", args->plain, "the bare frame: no outline, marker or caption");
+  sub->add_flag("--json", args->json, "print the cursor's state as JSON");
+  add_common_options(*sub, args->common);
+  return [sub, args] { return sub->parsed() ? run_step(*args) : -1; };
+}
+
+}  // namespace rastray::cli
