@@ -5,9 +5,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/interrupt.h"
 #include "common/errors.h"
 
 int main(int argc, char** argv) {
+  rastray::cli::install_interrupt_handler();
   CLI::App app{"rastray: one scene, two loops (rasterizer and raycaster), one diff"};
   app.require_subcommand(1);
   std::vector<rastray::cli::Command> commands = {

@@ -6,10 +6,12 @@
 #include <bit>
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
 #include <memory>
+#include <pthread.h>
 #include <random>
 #include <sstream>
 #include <string>
@@ -110,6 +112,12 @@ std::string name_of(const std::filesystem::path& path) { return path.string(); }
 std::vector<uint8_t> read_bytes(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) fail(path, "is a folder, expected a file");
+  // A FIFO or device (/dev/zero, /dev/stdin) would block or never end: only regular files are read,
+  // and none larger than the largest image accepted could need.
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    fail(path, "is not a regular file (a device, FIFO or socket), expected an image file");
+  if (std::uintmax_t size = std::filesystem::file_size(path, ec); !ec && size > (kMaxImagePixels * 16 + (1u << 20)))
+    fail(path, "is " + std::to_string(size) + " bytes, larger than any image accepted");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, std::string("cannot open: ") + std::strerror(errno));
   std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -129,6 +137,20 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
+// Holds back the signals that end a process (Ctrl-C, kill, hang-up) in this thread while a temporary
+// file exists: one that arrives meanwhile is delivered after the rename or the clean-up, so an
+// interrupted run leaves neither a half-written output nor a stray temporary file.
+struct HoldTerminationSignals {
+  sigset_t previous;
+  HoldTerminationSignals() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&held, s);
+    pthread_sigmask(SIG_BLOCK, &held, &previous);
+  }
+  ~HoldTerminationSignals() { pthread_sigmask(SIG_SETMASK, &previous, nullptr); }
+};
+
 // Closes a POSIX file descriptor and removes the temporary file unless released.
 struct TempFile {
   std::filesystem::path path;
@@ -145,6 +167,7 @@ struct TempFile {
 void write_file_atomically(const std::filesystem::path& path, const void* data, size_t size) {
   std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   std::random_device random;
+  HoldTerminationSignals hold;  // declared before temp: released after temp is renamed or removed
   TempFile temp;
   for (int attempt = 0; temp.fd < 0; ++attempt) {
     // Hidden, unique name in the same folder, so the final rename stays on one file system.

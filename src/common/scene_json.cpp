@@ -7,6 +7,7 @@
 
 #include "common/errors.h"
 #include "common/frame_limits.h"
+#include "common/input_file.h"
 #include "common/json_fields.h"
 #include "common/obj_loader.h"
 #include "common/procedural_texture.h"
@@ -238,7 +239,10 @@ struct SceneParser {
       glm::dmat4 to_world = transform(f);
       size_t first = scene.positions.size();
       if (f.has("obj")) {
-        append_obj(scene, resolve(f, "obj", f.string("obj", "")), to_world, material);
+        std::filesystem::path obj = resolve(f, "obj", f.string("obj", ""));
+        if (std::optional<std::string> why = missing_or_unreadable(obj))
+          throw InputError(f.field("obj") + ": " + obj.string() + ": " + *why);
+        append_obj(scene, obj, to_world, material);
       } else {
         MeshData mesh = f.has("shape") ? shape(f, f.string("shape", "")) : inline_mesh(f, where);
         check_positions(f, mesh, to_world);
@@ -297,8 +301,11 @@ struct SceneParser {
     glm::dvec3 view = c.target - c.eye;
     if (!(glm::length(view) > 0)) f.fail("target", "a point different from eye");
     if (!(glm::length(c.up) > 0)) f.fail("up", "a non-zero direction");
-    if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) >= 1e-9))
-      f.fail("up", "a direction not parallel to the view (target - eye)");
+    if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) >= 1e-9)) {
+      auto text = [](glm::dvec3 v) { return nlohmann::json::array({v.x, v.y, v.z}).dump(); };
+      throw InputError(f.field("up") + ": expected a direction not parallel to the view (target - eye = " + text(view) +
+                       "), got " + text(c.up) + (f.has("up") ? "" : " (the default)"));
+    }
     f.finish();
   }
 

@@ -1,0 +1,10 @@
+// Ctrl-C and kill: the process ends by the signal (the shell shows 130 / 143), but never while an
+// output file is being written. write_file_atomically holds the signals back while its temporary
+// file exists; this handler makes sure the signal is taken by the thread that writes files.
+#pragma once
+
+namespace rastray::cli {
+// Call first thing in main, from the main thread. Signals the parent ignores (nohup, `cmd &` in a
+// script) stay ignored.
+void install_interrupt_handler();
+}  // namespace rastray::cli
