@@ -7,6 +7,7 @@ in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
 flat in vec3 v_face_normal;
+flat in uint v_prim;  // a vertex attribute rather than gl_PrimitiveID, which Mesa's softpipe does not feed
 
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uint o_prim;
@@ -21,11 +22,10 @@ uniform float u_shininess;
 uniform bool u_has_texture;
 uniform sampler2D u_texture;  // linear RGB, row 0 = the image's top row
 
-// What this draw is: scene triangles (prim = base + gl_PrimitiveID) or one tessellated sphere (prim = base).
+// What this draw is: scene triangles, or one tessellated sphere.
 uniform bool u_is_sphere;
 uniform vec3 u_sphere_center;
 uniform bool u_vertex_normals;
-uniform uint u_prim_base;
 
 // Point lights; shadow_layer is the first of the light's six cube faces in u_shadow_maps, or -1.
 uniform int u_light_count;
@@ -100,5 +100,5 @@ void main() {
     color += u_light_color[i] * c;
   }
   o_color = vec4(color, 1.0);
-  o_prim = u_is_sphere ? u_prim_base : u_prim_base + uint(gl_PrimitiveID);
+  o_prim = v_prim;
 }

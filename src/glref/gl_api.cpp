@@ -16,6 +16,7 @@ void load(GlProcLookup lookup, F& f, const char* name) {
 GlApi load_gl_api(GlProcLookup lookup) {
   GlApi g{};
   load(lookup, g.GetString, "glGetString");
+  load(lookup, g.GetStringi, "glGetStringi");
   load(lookup, g.GetIntegerv, "glGetIntegerv");
   load(lookup, g.GetError, "glGetError");
   load(lookup, g.Viewport, "glViewport");
@@ -63,6 +64,7 @@ GlApi load_gl_api(GlProcLookup lookup) {
   load(lookup, g.BindVertexArray, "glBindVertexArray");
   load(lookup, g.EnableVertexAttribArray, "glEnableVertexAttribArray");
   load(lookup, g.VertexAttribPointer, "glVertexAttribPointer");
+  load(lookup, g.VertexAttribIPointer, "glVertexAttribIPointer");
   load(lookup, g.DrawArrays, "glDrawArrays");
   load(lookup, g.CreateShader, "glCreateShader");
   load(lookup, g.ShaderSource, "glShaderSource");

@@ -8,6 +8,7 @@ namespace rastray::glref {
 struct GlApi {
   // State and queries.
   PFNGLGETSTRINGPROC GetString;
+  PFNGLGETSTRINGIPROC GetStringi;
   PFNGLGETINTEGERVPROC GetIntegerv;
   PFNGLGETERRORPROC GetError;
   PFNGLVIEWPORTPROC Viewport;
@@ -58,6 +59,7 @@ struct GlApi {
   PFNGLBINDVERTEXARRAYPROC BindVertexArray;
   PFNGLENABLEVERTEXATTRIBARRAYPROC EnableVertexAttribArray;
   PFNGLVERTEXATTRIBPOINTERPROC VertexAttribPointer;
+  PFNGLVERTEXATTRIBIPOINTERPROC VertexAttribIPointer;
   PFNGLDRAWARRAYSPROC DrawArrays;
   // Shaders.
   PFNGLCREATESHADERPROC CreateShader;

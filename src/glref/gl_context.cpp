@@ -1,6 +1,7 @@
 #include "glref/gl_context.h"
 
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <GL/osmesa.h>
 
@@ -19,8 +20,9 @@ OffscreenContext::OffscreenContext() : buffer_(4, 0) {
     int major = 0, minor = 0;
     gl_.GetIntegerv(GL_MAJOR_VERSION, &major);
     gl_.GetIntegerv(GL_MINOR_VERSION, &minor);
-    if (major * 10 + minor < 45)
-      throw std::runtime_error("gl: OpenGL 4.5 needed (glClipControl), got " + version());
+    if (major * 10 + minor < 33) throw std::runtime_error("gl: OpenGL 3.3 needed, got " + version());
+    if (major * 10 + minor < 45 && !has_extension("GL_ARB_clip_control"))
+      throw std::runtime_error("gl: glClipControl needed (OpenGL 4.5 or GL_ARB_clip_control), got " + version());
   } catch (...) {
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(context_);
@@ -31,6 +33,16 @@ OffscreenContext::OffscreenContext() : buffer_(4, 0) {
 OffscreenContext::~OffscreenContext() {
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   OSMesaDestroyContext(context_);
+}
+
+bool OffscreenContext::has_extension(const char* name) const {
+  GLint count = 0;
+  gl_.GetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const GLubyte* e = gl_.GetStringi(GL_EXTENSIONS, GLuint(i));
+    if (e && std::strcmp(reinterpret_cast<const char*>(e), name) == 0) return true;
+  }
+  return false;
 }
 
 std::string OffscreenContext::renderer() const {

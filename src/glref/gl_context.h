@@ -14,7 +14,7 @@ namespace rastray::glref {
 class OffscreenContext {
  public:
   // Creates the context (RGBA, a 32-bit depth request, no stencil or accumulation) and makes it current on
-  // the calling thread; throws std::runtime_error when OSMesa cannot, or the GL is older than 4.5.
+  // the calling thread; throws std::runtime_error when OSMesa cannot, or the GL lacks 3.3 or glClipControl.
   OffscreenContext();
   // Releases the context from this thread and destroys it.
   ~OffscreenContext();
@@ -25,6 +25,7 @@ class OffscreenContext {
   std::string renderer() const;        // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
   std::string version() const;         // GL_VERSION
   int default_depth_bits() const;      // GL_DEPTH_BITS of the context's own (default) framebuffer
+  bool has_extension(const char* name) const;
   // Throws std::runtime_error naming `what` when GL has recorded an error.
   void check(const char* what) const;
 

@@ -22,6 +22,7 @@ SceneMesh build_scene_mesh(const Scene& scene, const std::vector<raster::RasterT
       store(v.face_normal, glm::vec3(face));
       store(v.normal, glm::vec3(face));
       v.uv[0] = v.uv[1] = 0;
+      v.prim = t.prim;
       if (t.sphere < 0) {
         uint32_t index = scene.triangles[t.prim].v[k];
         if (!scene.normals.empty()) store(v.normal, scene.normals[index]);
@@ -33,7 +34,7 @@ SceneMesh build_scene_mesh(const Scene& scene, const std::vector<raster::RasterT
     if (last && last->material == material && last->sphere == t.sphere) {
       ++last->triangle_count;
     } else {
-      mesh.runs.push_back({int(i), 1, material, t.prim, t.sphere});
+      mesh.runs.push_back({int(i), 1, material, t.sphere});
     }
   }
   return mesh;

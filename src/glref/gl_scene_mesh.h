@@ -14,14 +14,14 @@ struct GlVertex {
   float normal[3];       // the scene's vertex normal, or the face normal when it has none
   float uv[2];
   float face_normal[3];  // unit cross(p1 - p0, p2 - p0), as triangle_surface computes it
+  uint32_t prim;         // the primitive id (a sphere's triangles all carry the sphere's)
 };
 
-// One draw call: consecutive triangles of one material (prim ids base, base + 1, ...) or one sphere.
+// One draw call: consecutive triangles of one material, or one sphere.
 struct DrawRun {
   int first_triangle = 0;
   int triangle_count = 0;
   int material = 0;
-  uint32_t prim_base = 0;  // the prim id of the first triangle; a sphere's triangles all carry it
   int sphere = -1;         // >= 0: the sphere these triangles tessellate
 };
 

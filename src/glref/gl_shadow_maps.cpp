@@ -40,7 +40,7 @@ CameraFrame shadow_face(const glm::dvec3& light, int face, int size, double near
 ShadowMaps render_shadow_maps(const GlApi& gl, const Scene& scene, const RenderOptions& options, bool needed,
                               int vertex_count, double scene_radius) {
   auto start = std::chrono::steady_clock::now();
-  ShadowMaps maps{make_texture(gl)};
+  ShadowMaps maps(gl);
   maps.first_layer.assign(scene.lights.size(), -1);
   for (size_t l = 0; needed && l < scene.lights.size(); ++l)
     if (scene.lights[l].casts_shadows) maps.first_layer[l] = 6 * maps.lights++;

@@ -13,6 +13,7 @@
 namespace rastray::glref {
 
 struct ShadowMaps {
+  explicit ShadowMaps(const GlApi& gl) : texture(make_texture(gl)) {}
   GlObject texture;              // GL_TEXTURE_2D_ARRAY, R32F; one 1x1 layer when no light casts shadows
   int size = 1;
   int lights = 0;                // how many lights have maps

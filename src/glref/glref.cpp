@@ -37,7 +37,7 @@ double scene_radius(const std::vector<raster::RasterTriangle>& triangles) {
   return triangles.empty() ? 1.0 : std::max(0.5 * glm::length(hi - lo), 1e-12);
 }
 
-// The vertex array of the scene mesh: attributes 0..3 as scene.vert declares them.
+// The vertex array of the scene mesh: attributes 0..4 as scene.vert declares them.
 void upload_mesh(const GlApi& gl, const SceneMesh& mesh, const GlObject& vao, const GlObject& vbo) {
   gl.BindVertexArray(vao.id());
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo.id());
@@ -50,6 +50,8 @@ void upload_mesh(const GlApi& gl, const SceneMesh& mesh, const GlObject& vao, co
   attribute(1, 3, offsetof(GlVertex, normal));
   attribute(2, 2, offsetof(GlVertex, uv));
   attribute(3, 3, offsetof(GlVertex, face_normal));
+  gl.EnableVertexAttribArray(4);  // the prim id, an integer attribute
+  gl.VertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(GlVertex), reinterpret_cast<const void*>(offsetof(GlVertex, prim)));
 }
 
 // Each scene texture as linear RGB32F (no sRGB conversion anywhere), rows top first, wrap-around,
@@ -189,7 +191,6 @@ GlFrame render(const Scene& scene, const RenderOptions& options) {
     if (m.texture >= 0) gl.BindTexture(GL_TEXTURE_2D, textures[size_t(m.texture)].id());
     program.set("u_is_sphere", run.sphere >= 0);
     if (run.sphere >= 0) program.set("u_sphere_center", scene.spheres[size_t(run.sphere)].center);
-    program.set("u_prim_base", unsigned(run.prim_base));
     gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
   }
   gl.EndQuery(GL_SAMPLES_PASSED);
