@@ -18,6 +18,7 @@ struct ViewArgs {
   int frames = 3, orbit_steps = 0;
   long long step_outer = -1;
   float ui_scale = 0;
+  bool lockstep = false;
   CommonOptions common;
 };
 
@@ -39,7 +40,9 @@ int run_view(ViewArgs& a) {
     c.screenshot = a.screenshot;
     c.frames = a.frames;
     c.step_outer = a.step_outer;
-    c.tab = a.tab;
+    c.lockstep = a.lockstep;
+    c.tab = a.tab.substr(0, a.tab.find(':'));
+    if (a.tab.find(':') != std::string::npos) c.playground_test = a.tab.substr(a.tab.find(':') + 1);
     c.orbit_steps = a.orbit_steps;
     if (!a.probe.empty() && (std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y) != 2 || c.pin_x < 0 || c.pin_y < 0))
       throw InputError("--probe " + a.probe + ": expected X,Y (a pixel of the frame, e.g. 160,120)");
@@ -63,7 +66,13 @@ Command add_view(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   sub->add_option("--step-outer", args->step_outer, "open in stepping mode with both loops this many outer steps in")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--tab", args->tab, "tab shown first: compare or playground")->check(CLI::IsMember({"compare", "playground"}));
+  sub->add_flag("--lockstep", args->lockstep, "stepping: the right loop follows the left by work (as many tests)");
+  sub->add_option("--tab", args->tab,
+                  "tab shown first: compare, playground, or playground:TEST (segments, boxes, circles, triangles, polygons)")
+      ->check([](const std::string& t) {
+        std::string tab = t.substr(0, t.find(':'));
+        return tab == "compare" || tab == "playground" ? std::string() : "expected compare, playground or playground:TEST";
+      });
   sub->add_option("--orbit-steps", args->orbit_steps,
                   "with --screenshot: the rate check; orbit the camera N times by 5 degrees, waiting for each "
                   "re-render, and print the renderers' times")

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 #include <imgui.h>
 
 #include "common/heatmap.h"
@@ -19,14 +21,30 @@ std::string format_value(double v) {
   return buf;
 }
 
-void swatch(glm::u8vec3 colour, const char* text) {
-  float h = ImGui::GetTextLineHeight();
-  ImVec2 p = ImGui::GetCursorScreenPos();
-  ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + h, p.y + h), to_imgui(colour));
-  ImGui::GetWindowDrawList()->AddRect(p, ImVec2(p.x + h, p.y + h), IM_COL32(200, 200, 200, 255));
-  ImGui::Dummy(ImVec2(h, h));
-  ImGui::SameLine();
-  ImGui::TextUnformatted(text);
+struct Swatch {
+  glm::u8vec3 colour;
+  std::string text;
+};
+
+// Colour squares with their meaning, as many to a line as fit `width`.
+void swatches(const std::vector<Swatch>& items, float width) {
+  const float h = ImGui::GetTextLineHeight(), gap = ImGui::GetStyle().ItemSpacing.x;
+  float x = 0;
+  for (size_t i = 0; i < items.size(); ++i) {
+    float w = h + gap + ImGui::CalcTextSize(items[i].text.c_str()).x;
+    if (i && x + 2 * gap + w <= width) {
+      ImGui::SameLine(0, 2 * gap);
+      x += 2 * gap + w;
+    } else {
+      x = w;
+    }
+    ImVec2 p = ImGui::GetCursorScreenPos();
+    ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + h, p.y + h), to_imgui(items[i].colour));
+    ImGui::GetWindowDrawList()->AddRect(p, ImVec2(p.x + h, p.y + h), IM_COL32(200, 200, 200, 255));
+    ImGui::Dummy(ImVec2(h, h));
+    ImGui::SameLine();
+    ImGui::TextUnformatted(items[i].text.c_str());
+  }
 }
 
 // The symlog depth bar: position t in [-1, 1] along the bar, colour diverging_color(t).
@@ -34,7 +52,9 @@ void depth_bar(double scale, float width, const ColourBarLabels& names) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const float bar_h = ImGui::GetTextLineHeight() * 0.9f;
   ImVec2 p = ImGui::GetCursorScreenPos();
-  ImGui::TextUnformatted(("eye depth " + names.left + " - " + names.right + " (scene units, symlog)").c_str());
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+  ImGui::TextWrapped("eye depth %s - %s (scene units, symlog)", names.left.c_str(), names.right.c_str());
+  ImGui::PopTextWrapPos();
   p = ImGui::GetCursorScreenPos();
   constexpr int kSteps = 200;
   for (int i = 0; i < kSteps; ++i) {
@@ -58,9 +78,7 @@ void depth_bar(double scale, float width, const ColourBarLabels& names) {
     draw->AddText(ImVec2(tx, label_y + 3), IM_COL32(230, 230, 230, 255), text.c_str());
   }
   ImGui::Dummy(ImVec2(width, bar_h + 6 + ImGui::GetTextLineHeight()));
-  ImGui::TextColored(ImVec4(0.85f, 0.45f, 0.45f, 1), "red: %s farther", names.left.c_str());
-  ImGui::SameLine();
-  ImGui::TextColored(ImVec4(0.55f, 0.6f, 1.0f, 1), "  blue: %s nearer", names.left.c_str());
+  swatches({{kHeatPositiveEnd, names.left + " farther"}, {kHeatNegativeEnd, names.left + " nearer"}}, width);
 }
 }  // namespace
 
@@ -68,17 +86,14 @@ void draw_colour_key(DiffMode mode, double depth_scale, float color_gain, float 
   switch (mode) {
     case DiffMode::SignedDepth:
       depth_bar(depth_scale, width, names);
-      swatch(kHeatEqual, "equal depth");
-      ImGui::SameLine();
-      swatch(kHeatPrimMismatch, "other primitive");
-      swatch(kHeatOnlyA, (names.left + " only").c_str());
-      ImGui::SameLine();
-      swatch(kHeatOnlyB, (names.right + " only").c_str());
-      ImGui::SameLine();
-      swatch(kHeatMissBoth, "both miss");
+      swatches({{kHeatEqual, "equal depth"}, {kHeatPrimMismatch, "other primitive"}, {kHeatOnlyA, names.left + " only"},
+                {kHeatOnlyB, names.right + " only"}, {kHeatMissBoth, "both miss"}},
+               width);
       break;
     case DiffMode::Color: {
-      ImGui::TextUnformatted("largest channel difference, 8-bit sRGB levels");
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+      ImGui::TextWrapped("largest channel difference, 8-bit sRGB levels");
+      ImGui::PopTextWrapPos();
       ImDrawList* draw = ImGui::GetWindowDrawList();
       const float bar_h = ImGui::GetTextLineHeight() * 0.9f;
       ImVec2 p = ImGui::GetCursorScreenPos();
@@ -94,11 +109,9 @@ void draw_colour_key(DiffMode mode, double depth_scale, float color_gain, float 
     }
     case DiffMode::Mismatches:
       ImGui::TextUnformatted("pixels the two loops classify differently");
-      swatch(kHeatOnlyA, (names.left + " only").c_str());
-      ImGui::SameLine();
-      swatch(kHeatOnlyB, (names.right + " only").c_str());
-      ImGui::SameLine();
-      swatch(kHeatPrimMismatch, "other primitive");
+      swatches({{kHeatOnlyA, names.left + " only"}, {kHeatOnlyB, names.right + " only"},
+                {kHeatPrimMismatch, "other primitive"}},
+               width);
       break;
   }
 }

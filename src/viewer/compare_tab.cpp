@@ -250,7 +250,8 @@ void CompareTab::handle_input(const PanelInput& in, const PanelRect& rect) {
 }
 
 void CompareTab::overlay_segments(int panel, const std::vector<ScreenSegment>& segments, unsigned colour) {
-  draw_segments(rects_[panel], segments, colour, 2);
+  // The left side's lines are wider and drawn first, so where both sides outline the same edge both show.
+  draw_segments(rects_[panel], segments, colour, colour == kLeftColour ? 4.0f : 2.0f);
   auto& o = overlays_[panel].segments;
   o.insert(o.end(), segments.begin(), segments.end());
 }
@@ -327,7 +328,7 @@ void CompareTab::draw_below_panels(ImFont* mono) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(side_colour(side)));
       ImGui::TextUnformatted(side == 0 ? "LEFT" : "RIGHT");
       ImGui::PopStyleColor();
-      if (probes_[side]) draw_probe("", *probes_[side], probe_scenes_[side].get(), mono);
+      if (probes_[side]) draw_probe(*probes_[side], probe_scenes_[side].get(), mono);
     }
     ImGui::EndTable();
   }

@@ -30,6 +30,7 @@ class CompareTab {
 
   // Enters step mode with both loops advanced `outer` outer steps (the --step-outer preset).
   void start_stepping(uint64_t outer);
+  void set_lockstep(bool on) { play_.lockstep = on; }
   // Orbits the camera by `degrees` about the up axis (the rate check drives it, as a mouse drag would).
   void orbit_by(double degrees);
   // Pins the probe on frame pixel (x, y), as a click there does.

@@ -83,19 +83,7 @@ void draw_panel_label(const PanelLabel& label, float width) {
   ImGui::EndChild();
 }
 
-void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width) {
-  const FrameBuffer* f = panel.frame();
-  if (!f) return;
-  ImGui::PushFont(mono);
-  const Counters& k = f->counters;
-  std::vector<std::string> items = {std::to_string(f->width) + "x" + std::to_string(f->height),
-                                    "covered " + thousands(f->covered_count()) + " px",
-                                    "tests " + thousands(k.intersection_tests),
-                                    "shadow " + thousands(k.shadow_rays)};
-  if (k.bvh_nodes_visited) items.push_back("BVH nodes " + thousands(k.bvh_nodes_visited));
-  if (k.depth_tests_passed || k.depth_tests_failed)
-    items.push_back("depth +" + thousands(k.depth_tests_passed) + " -" + thousands(k.depth_tests_failed));
-  // As many to a line as fit the panel's width.
+void draw_flowing(const std::vector<std::string>& items, float width) {
   float x = 0;
   const float gap = ImGui::CalcTextSize("  ").x;
   for (size_t i = 0; i < items.size(); ++i) {
@@ -108,6 +96,21 @@ void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width) {
     }
     ImGui::TextUnformatted(items[i].c_str());
   }
+}
+
+void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width) {
+  const FrameBuffer* f = panel.frame();
+  if (!f) return;
+  ImGui::PushFont(mono);
+  const Counters& k = f->counters;
+  std::vector<std::string> items = {std::to_string(f->width) + "x" + std::to_string(f->height),
+                                    "covered " + thousands(f->covered_count()) + " px",
+                                    "tests " + thousands(k.intersection_tests),
+                                    "shadow " + thousands(k.shadow_rays)};
+  if (k.bvh_nodes_visited) items.push_back("BVH nodes " + thousands(k.bvh_nodes_visited));
+  if (k.depth_tests_passed || k.depth_tests_failed)
+    items.push_back("depth +" + thousands(k.depth_tests_passed) + " -" + thousands(k.depth_tests_failed));
+  draw_flowing(items, width);
   ImGui::PopFont();
 }
 
@@ -117,11 +120,14 @@ void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const 
   const auto& report = diff.report();
   if (!report) return;
   ImGui::PushFont(mono);
-  ImGui::Text("coverage mismatch %s  primitive %s%s", thousands(report->coverage_mismatch).c_str(),
-              thousands(report->prim_mismatch).c_str(), diff.report_final() ? "" : "  (so far)");
-  ImGui::Text("depth |d| mean %.2g  max %.2g", report->depth_abs.mean, report->depth_abs.max);
-  if (std::isinf(report->color.psnr)) ImGui::Text("colour: identical");
-  else ImGui::Text("colour max %.0f/255  PSNR %.1f dB", report->color.max, report->color.psnr);
+  char depth[64], colour[64];
+  std::snprintf(depth, sizeof depth, "depth |d| mean %.2g max %.2g", report->depth_abs.mean, report->depth_abs.max);
+  if (std::isinf(report->color.psnr)) std::snprintf(colour, sizeof colour, "colour identical");
+  else std::snprintf(colour, sizeof colour, "colour max %.0f PSNR %.1f dB", report->color.max, report->color.psnr);
+  draw_flowing({"coverage mismatch " + thousands(report->coverage_mismatch),
+                "primitive mismatch " + thousands(report->prim_mismatch), depth, colour,
+                diff.report_final() ? "" : "(so far)"},
+               width);
   ImGui::PopFont();
 }
 

@@ -3,6 +3,7 @@
 // numbers (diff panel).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "viewer/colour_bar.h"
 #include "viewer/diff_panel.h"
@@ -28,6 +29,9 @@ PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& pa
 PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string& right);
 // Three lines, clipped to `width`, so the three panels' images line up.
 void draw_panel_label(const PanelLabel& label, float width);
+
+// Words left to right, as many to a line as fit `width`.
+void draw_flowing(const std::vector<std::string>& items, float width);
 
 void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width);
 void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const ColourBarLabels& names, ImFont* mono,

@@ -46,8 +46,9 @@ void ray(const RayProbe& r, const Scene* scene, bool bvh) {
 }
 }  // namespace
 
-void draw_probe(const char* side, const PixelProbe& p, const Scene* scene, ImFont* mono) {
-  ImGui::Text("%s  %s  pixel (%d, %d)", side, p.renderer.c_str(), p.x, p.y);
+void draw_probe(const PixelProbe& p, const Scene* scene, ImFont* mono) {
+  ImGui::SameLine();
+  ImGui::Text(" %s  pixel (%d, %d)", p.renderer.c_str(), p.x, p.y);
   ImGui::PushFont(mono);
   glm::u8vec3 c(srgb_encode(p.color.r), srgb_encode(p.color.g), srgb_encode(p.color.b));
   if (p.prim == kNoPrim)

@@ -7,6 +7,6 @@ struct ImFont;
 
 namespace rastray::viewer {
 
-void draw_probe(const char* side, const PixelProbe& probe, const Scene* scene, ImFont* mono);
+void draw_probe(const PixelProbe& probe, const Scene* scene, ImFont* mono);
 
 }  // namespace rastray::viewer

@@ -1,7 +1,11 @@
 #include "viewer/step_controls.h"
 
 #include <cstdio>
+#include <string>
+#include <vector>
 #include <imgui.h>
+
+#include "viewer/panel_labels.h"
 
 namespace rastray::viewer {
 
@@ -78,26 +82,36 @@ void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono
                 (unsigned long long)at.outer_total, w.outer);
   ImGui::ProgressBar(cursor->done() ? 1.0f : fraction, ImVec2(-1, 0), overlay);
   ImGui::PushFont(mono);
-  if (at.inner_total)
-    ImGui::Text("inner %llu / %llu %s", (unsigned long long)at.inner, (unsigned long long)at.inner_total, w.inner);
-  else
-    ImGui::Text("inner %llu %s", (unsigned long long)at.inner, w.inner);
-  if (at.prim != kNoPrim) ImGui::Text("primitive %u", at.prim);
-  if (at.triangle >= 0) ImGui::Text("raster triangle %lld", (long long)at.triangle);
-  if (at.node >= 0) ImGui::Text("BVH node %lld", (long long)at.node);
-  if (at.x >= 0) ImGui::Text("pixel (%d, %d)", at.x, at.y);
+  char buf[160];
+  std::vector<std::string> items;
+  if (at.inner_total) std::snprintf(buf, sizeof buf, "inner %llu / %llu %s", (unsigned long long)at.inner, (unsigned long long)at.inner_total, w.inner);
+  else std::snprintf(buf, sizeof buf, "inner %llu %s", (unsigned long long)at.inner, w.inner);
+  items.push_back(buf);
+  if (at.prim != kNoPrim) items.push_back("primitive " + std::to_string(at.prim));
+  if (at.triangle >= 0) items.push_back("raster triangle " + std::to_string(at.triangle));
+  if (at.node >= 0) items.push_back("BVH node " + std::to_string(at.node));
+  if (at.x >= 0) items.push_back("pixel (" + std::to_string(at.x) + ", " + std::to_string(at.y) + ")");
   const LastTest& t = cursor->last_test();
   if (t.performed) {
-    std::string s = t.covered ? "hit/covered" : "missed";
+    std::string s = t.covered ? "hit" : "missed";
     if (t.node_entered) s = *t.node_entered ? "box entered" : "box missed";
-    if (t.depth_passed) s += *t.depth_passed ? ", depth test passed" : ", depth test failed";
-    ImGui::Text("last test: %s", s.c_str());
+    if (t.depth_passed) s += *t.depth_passed ? ", depth passed" : ", depth failed";
+    items.push_back("last test: " + s);
   }
   const Counters& k = cursor->frame().counters;
-  ImGui::Text("tests %llu  depth +%llu/-%llu", (unsigned long long)k.intersection_tests,
-              (unsigned long long)k.depth_tests_passed, (unsigned long long)k.depth_tests_failed);
-  ImGui::Text("shadow %llu  nodes %llu  work %llu", (unsigned long long)k.shadow_rays,
-              (unsigned long long)k.bvh_nodes_visited, (unsigned long long)cursor->work());
+  std::snprintf(buf, sizeof buf, "tests %llu", (unsigned long long)k.intersection_tests);
+  items.push_back(buf);
+  std::snprintf(buf, sizeof buf, "depth +%llu -%llu", (unsigned long long)k.depth_tests_passed, (unsigned long long)k.depth_tests_failed);
+  items.push_back(buf);
+  std::snprintf(buf, sizeof buf, "shadow %llu", (unsigned long long)k.shadow_rays);
+  items.push_back(buf);
+  if (k.bvh_nodes_visited) {
+    std::snprintf(buf, sizeof buf, "nodes %llu", (unsigned long long)k.bvh_nodes_visited);
+    items.push_back(buf);
+  }
+  std::snprintf(buf, sizeof buf, "work %llu", (unsigned long long)cursor->work());
+  items.push_back(buf);
+  draw_flowing(items, ImGui::GetContentRegionAvail().x);
   ImGui::PopFont();
 }
 

@@ -20,7 +20,7 @@ glm::ivec2 window_size_for(const ViewerConfig& config, const Scene& scene) {
   float s = config.ui_scale > 0 ? config.ui_scale : 1.0f;
   int w = config.width > 0 ? config.width : scene.camera.width;
   int h = config.height > 0 ? config.height : scene.camera.height;
-  glm::ivec2 want(int(360 * s) + 3 * w + 60, h + int(560 * s));
+  glm::ivec2 want(int(360 * s) + 3 * w + 60, h + int(640 * s));
   want = glm::max(want, glm::ivec2(1200, 800));
   glm::ivec2 screen = Window::work_area();
   if (screen.x > 0 && screen.y > 0) want = glm::min(want, screen);

@@ -22,7 +22,9 @@ struct ViewerConfig {
   std::string screenshot;
   int frames = 3;
   int64_t step_outer = -1;            // >= 0: open in stepping mode, both loops advanced this many outer steps
+  bool lockstep = false;              // stepping: the right loop follows the left by work
   std::string tab = "compare";        // "compare" or "playground": the tab shown first
+  std::string playground_test;        // the playground's test shown first (its name, lower case; empty: the first)
   // The rate check (screenshot mode): orbit the camera this many times by 5 degrees, as a mouse drag does,
   // waiting for each re-render, and report the renderers' times.
   int orbit_steps = 0;

@@ -51,6 +51,9 @@ ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_wi
   programs_ = std::make_unique<gl::Programs>();
   compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings_from(config));
   playground_ = std::make_unique<PlaygroundTab>();
+  if (!config.playground_test.empty() && !playground_->select(config.playground_test))
+    std::cerr << "rastray view: no playground test named " << config.playground_test << "; showing the first\n";
+  compare_->set_lockstep(config.lockstep);
   if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
   if (config.pin_x >= 0 && config.pin_y >= 0) compare_->pin(config.pin_x, config.pin_y);
   orbit_steps_left_ = config.screenshot.empty() ? 0 : config.orbit_steps;

@@ -32,7 +32,7 @@ struct ImageAgreement {
   size_t compared = 0;  // pixels not masked out
 };
 
-// The pixels of a panel that the viewer draws over (the sidecar's "overlays": outlines 2 px wide, pixel
+// The pixels of a panel that the viewer draws over (the sidecar's "overlays": outlines up to 4 px wide, pixel
 // boxes with outlines at least 5 px across), with a margin for antialiasing: true where masked.
 inline std::vector<bool> overlay_mask(const nlohmann::json& panel) {
   const int w = panel.at("frame_width"), h = panel.at("frame_height");
@@ -45,7 +45,7 @@ inline std::vector<bool> overlay_mask(const nlohmann::json& panel) {
       for (int x = 0; x < w; ++x) {
         glm::dvec2 p(x + 0.5, y + 0.5), d = b - a;
         double t = glm::dot(d, d) > 0 ? std::clamp(glm::dot(p - a, d) / glm::dot(d, d), 0.0, 1.0) : 0.0;
-        if (glm::length(p - (a + t * d)) <= 2.5) mask[size_t(y) * w + x] = true;
+        if (glm::length(p - (a + t * d)) <= 3.5) mask[size_t(y) * w + x] = true;
       }
   }
   for (const auto& b : o["pixel_boxes"]) {

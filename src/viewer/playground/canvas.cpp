@@ -42,7 +42,7 @@ void Canvas::grid() const {
   for (int i = int(std::floor(lo.x)); i <= int(std::ceil(hi.x)); ++i) {
     ImU32 c = i == 0 ? IM_COL32(120, 120, 135, 255) : IM_COL32(45, 48, 58, 255);
     draw_->AddLine(to_screen({double(i), lo.y}), to_screen({double(i), hi.y}), c, i == 0 ? 1.5f : 1.0f);
-    if (i != 0 && i % 2 == 0) {
+    if (i != 0 && i % 2 == 0 && to_screen({double(i), 0.0}).x < min_.x + size_.x - 30 * ui_scale_) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "%d", i);
       ImVec2 at = to_screen({double(i), 0.0});
@@ -52,7 +52,7 @@ void Canvas::grid() const {
   for (int j = int(std::floor(lo.y)); j <= int(std::ceil(hi.y)); ++j) {
     ImU32 c = j == 0 ? IM_COL32(120, 120, 135, 255) : IM_COL32(45, 48, 58, 255);
     draw_->AddLine(to_screen({lo.x, double(j)}), to_screen({hi.x, double(j)}), c, j == 0 ? 1.5f : 1.0f);
-    if (j != 0 && j % 2 == 0) {
+    if (j != 0 && j % 2 == 0 && to_screen({0.0, double(j)}).y > min_.y + 30 * ui_scale_) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "%d", j);
       ImVec2 at = to_screen({0.0, double(j)});

@@ -48,7 +48,7 @@ class CirclesTest final : public PlaygroundTest {
     number("|c1 - c2|", d);
     number("r1 + r2", r1 + r2);
     number("gap |c1-c2|-(r1+r2)", d - (r1 + r2));
-    ImGui::Text("%s", d - (r1 + r2) == 0 ? "tangent: touching counts as overlap" : "");
+    if (d - (r1 + r2) == 0) ImGui::TextUnformatted("tangent: touching counts as overlap");
     ImGui::Separator();
     ImGui::TextUnformatted("Without the square root:");
     glm::dvec2 e = c1_ - c2_;

@@ -1,5 +1,6 @@
 #include "viewer/playground/playground_tab.h"
 
+#include <cctype>
 #include <cmath>
 #include <imgui.h>
 
@@ -17,9 +18,21 @@ PlaygroundTab::PlaygroundTab() {
 
 PlaygroundTab::~PlaygroundTab() = default;
 
+bool PlaygroundTab::select(const std::string& name) {
+  for (size_t i = 0; i < tests_.size(); ++i) {
+    std::string n = tests_[i]->name();
+    for (char& c : n) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (!name.empty() && n.find(name) != std::string::npos) {
+      current_ = int(i);
+      return true;
+    }
+  }
+  return false;
+}
+
 void PlaygroundTab::draw(float ui_scale, ImFont* mono) {
   PlaygroundTest& test = *tests_[size_t(current_)];
-  const float column = std::round(420 * ui_scale);
+  const float column = std::round(470 * ui_scale);
   ImGui::BeginChild("playground controls", ImVec2(column, 0), true);
   ImGui::TextUnformatted("2D tests of the geometry library");
   for (int i = 0; i < int(tests_.size()); ++i)

@@ -2,6 +2,7 @@
 // the mouse, the answer, and the quantities the answer was computed from.
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "viewer/playground/canvas.h"
@@ -17,6 +18,8 @@ class PlaygroundTab {
   PlaygroundTab();
   ~PlaygroundTab();
   void draw(float ui_scale, ImFont* mono);
+  // Shows the first test whose name contains `name` (lower case); false when there is none.
+  bool select(const std::string& name);
 
  private:
   std::vector<std::unique_ptr<PlaygroundTest>> tests_;

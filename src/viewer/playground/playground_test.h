@@ -33,7 +33,8 @@ inline constexpr ImU32 kGuide = IM_COL32(200, 200, 210, 90);
 void answer(bool yes, const char* yes_text, const char* no_text);
 // "name  value" lines.
 void number(const char* name, double value);
-void sign(const char* name, double naive_value, int exact_sign);  // a determinant and its exact sign
+// A determinant (plain double) and its exact sign (orient2d): + when the point is left of the directed line.
+void sign(const char* name, double naive_value, int exact_sign);
 std::string format_point(const glm::dvec2& p);
 
 }  // namespace playground

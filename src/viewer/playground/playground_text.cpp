@@ -13,8 +13,8 @@ void answer(bool yes, const char* yes_text, const char* no_text) {
 void number(const char* name, double value) { ImGui::Text("%-18s %+.6g", name, value); }
 
 void sign(const char* name, double naive_value, int exact_sign) {
-  const char* s = exact_sign > 0 ? "+ (left, ccw)" : exact_sign < 0 ? "- (right, cw)" : "0 (collinear)";
-  ImGui::Text("%-18s %+.6g  exact sign %s", name, naive_value, s);
+  const char* s = exact_sign > 0 ? "+ left" : exact_sign < 0 ? "- right" : "0 on the line";
+  ImGui::Text("%-18s %+10.6g  exact: %s", name, naive_value, s);
 }
 
 std::string format_point(const glm::dvec2& p) {

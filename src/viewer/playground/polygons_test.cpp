@@ -70,8 +70,8 @@ class PolygonsTest final : public PlaygroundTest {
       const auto& other = r.polygon == 0 ? b_ : a_;
       char side = r.polygon == 0 ? 'a' : 'b', other_side = r.polygon == 0 ? 'b' : 'a';
       size_t e1 = (size_t(r.edge) + 1) % poly.size();
-      ImGui::Text("separating edge %c%d-%c%zu (red): every vertex", side, r.edge, side, e1);
-      ImGui::Text("of %c is strictly outside its line:", other_side);
+      ImGui::TextWrapped("separating edge %c%d-%c%zu (red): every vertex of %c is strictly outside its line:", side,
+                         r.edge, side, e1, other_side);
       int inner = r.polygon == 0 ? wa : wb;
       for (size_t i = 0; i < other.size(); ++i) {
         char name[32];

@@ -58,7 +58,7 @@ class SegmentsTest final : public PlaygroundTest {
       number("s (along b)", hit.s);
     }
     ImGui::Separator();
-    ImGui::TextUnformatted("Which side of each line the other's ends are:");
+    ImGui::TextWrapped("Which side of each line the other's ends are:");
     sign("orient(a0,a1,b0)", g::orient2d_naive(a0_, a1_, b0_), g::orient2d(a0_, a1_, b0_));
     sign("orient(a0,a1,b1)", g::orient2d_naive(a0_, a1_, b1_), g::orient2d(a0_, a1_, b1_));
     sign("orient(b0,b1,a0)", g::orient2d_naive(b0_, b1_, a0_), g::orient2d(b0_, b1_, a0_));
@@ -74,7 +74,7 @@ class SegmentsTest final : public PlaygroundTest {
     } else {
       number("t = (d x w)/(u x w)", cross(d, w) / denom);
       number("s = (d x u)/(u x w)", cross(d, u) / denom);
-      ImGui::TextUnformatted("(d = b0 - a0; inside both segments when t, s in [0, 1])");
+      ImGui::TextWrapped("(d = b0 - a0; on both segments when t and s are in [0, 1])");
     }
   }
 

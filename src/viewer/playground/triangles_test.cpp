@@ -38,6 +38,8 @@ class TrianglesTest final : public PlaygroundTest {
     const char* bn[] = {"b0", "b1", "b2"};
     for (int i = 0; i < 3; ++i) c.handle(an[i], a_[i], kShapeA);
     for (int i = 0; i < 3; ++i) c.handle(bn[i], b_[i], kShapeB);
+    // p and the three triangles it makes with A's edges: their areas are the edge functions.
+    for (int i = 0; i < 3; ++i) c.line(p_, a_[i], kGuide, 1);
     c.handle("p", p_, kPoint);
   }
 
@@ -47,7 +49,7 @@ class TrianglesTest final : public PlaygroundTest {
     ImGui::Separator();
     bool inside = g::point_in_triangle_2d(p_, a_[0], a_[1], a_[2]);
     ImGui::Text("p = %s is %s A", format_point(p_).c_str(), inside ? "inside" : "outside");
-    ImGui::TextUnformatted("The edge functions of A at p (twice the signed areas):");
+    ImGui::TextWrapped("The edge functions of A at p: twice the signed areas of the triangles p makes with each edge.");
     double e[3];
     int s[3];
     const char* names[] = {"e0 = orient(a1,a2,p)", "e1 = orient(a2,a0,p)", "e2 = orient(a0,a1,p)"};
