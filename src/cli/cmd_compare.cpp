@@ -135,15 +135,18 @@ int run_compare(CompareArgs& a) {
                 a.three_way ? (a.left + " vs " + a.right + ": ").c_str() : "",
                 (unsigned long long)report.coverage_mismatch, (unsigned long long)report.prim_mismatch,
                 report.depth_abs.mean, report.depth_abs.max, report.depth_rel.mean);
-    for (size_t p = 1; p < pairs.size(); ++p) {
-      const nlohmann::json& d = pairs[p]["diff"];
-      std::printf("  %s vs %s: coverage mismatch %llu, primitive mismatch %llu, depth rel mean %.3g max %.3g\n",
-                  pairs[p]["a"].get<std::string>().c_str(), pairs[p]["b"].get<std::string>().c_str(),
-                  d["coverage_mismatch"].get<unsigned long long>(), d["prim_mismatch"].get<unsigned long long>(),
-                  d["depth_rel"]["mean"].get<double>(), d["depth_rel"]["max"].get<double>());
-    }
     std::printf("  colour max %.0f/255, PSNR %s dB\n", report.color.max,
                 std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
+    for (size_t p = 1; p < pairs.size(); ++p) {
+      const nlohmann::json& d = pairs[p]["diff"];
+      const nlohmann::json& psnr = d["color"]["psnr"];
+      std::printf("  %s vs %s: coverage mismatch %llu, primitive mismatch %llu, depth rel mean %.3g max %.3g, "
+                  "colour max %.0f/255, PSNR %s dB\n",
+                  pairs[p]["a"].get<std::string>().c_str(), pairs[p]["b"].get<std::string>().c_str(),
+                  d["coverage_mismatch"].get<unsigned long long>(), d["prim_mismatch"].get<unsigned long long>(),
+                  d["depth_rel"]["mean"].get<double>(), d["depth_rel"]["max"].get<double>(), d["color"]["max"].get<double>(),
+                  psnr.is_number() ? std::to_string(psnr.get<double>()).c_str() : "inf");
+    }
     std::printf("  skipped: ");
     auto skipped = skipped_stages(features);
     for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());
