@@ -64,7 +64,8 @@ TEST(GeometryBounding, SphereContainsEveryPointExactly) {
     }
     Box3 b = bounding_box(s);
     double half_diag = 0.5 * glm::length(b.hi - b.lo);
-    too_small += sp.radius < 0.5 * diam * (1 - 1e-12);           // no sphere can be smaller
+    // No sphere can be smaller (1e-12: the diameter itself is a rounded double-precision length).
+    too_small += sp.radius < 0.5 * diam * (1 - 1e-12);
     // The box-centred sphere bounds it, up to the rounding of its centre (an ulp of the offset per
     // axis, which matters when tiny sets sit far from the origin) and the 16 eps rounding up.
     double m = std::max({std::abs(sp.center.x), std::abs(sp.center.y), std::abs(sp.center.z)});

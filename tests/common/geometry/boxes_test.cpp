@@ -33,8 +33,8 @@ TEST(GeometryBoxes, RayBoxHandCases) {
   auto h = ray_box(Ray{{0, 0, 5}, {0, 0, -1}}, b, 0, kInf);
   ASSERT_TRUE(h);
   EXPECT_EQ(h->t_near, 4);
-  EXPECT_GE(h->t_far, 6);  // enlarged by at most 2 gamma(3) relative
-  EXPECT_LE(h->t_far, 6 * (1 + 1e-15));
+  EXPECT_GE(h->t_far, 6);  // enlarged by exactly the slack: 2 gamma(3) ~ 6.7e-16 relative...
+  EXPECT_LE(h->t_far, 6 * (1 + 1e-15));  // ...which 1e-15 bounds
   EXPECT_FALSE(ray_box(Ray{{0, 0, 5}, {0, 0, 1}}, b, 0, kInf));   // pointing away
   EXPECT_FALSE(ray_box(Ray{{0, 3, 5}, {0, 0, -1}}, b, 0, kInf));  // passes beside
   EXPECT_FALSE(ray_box(Ray{{0, 0, 5}, {0, 0, -1}}, b, 0, 3.9));   // stops short

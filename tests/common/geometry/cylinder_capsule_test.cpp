@@ -168,13 +168,15 @@ HP segment_distance_hp(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dv
   return best;
 }
 
-// Random, nearly parallel and degenerate segment pairs: distance within 1e-7 relative to the
-// segments' size. Why that large: for nearly parallel segments the closest points themselves are
-// ill-conditioned (denominator a e - b^2 ~ sin^2), but the distance is not: Ericson's clamping
-// re-solves s for the clamped t, so the distance error stays ~ sqrt(eps) relative at worst.
+// Random, nearly parallel and degenerate segment pairs: distance within 1e-7 of the reference
+// (segments of size ~1). Why that large: the distance is sqrt(|c0 - c1|^2), and an absolute error
+// ~eps size^2 in the square becomes ~sqrt(eps) size = 1.5e-8 when the segments nearly meet (distance
+// ~0); 1e-7 is ~7x that. Nearly parallel pairs are ill-conditioned in s and t (a e - b^2 ~ sin^2)
+// but not in the distance, since Ericson re-solves s for the clamped t. Capsule decisions must then
+// match the reference wherever |distance - (r1 + r2)| exceeds that 1e-7.
 TEST(GeometryCapsule, ClosestPointsMatchReference) {
   Rng rng(152);
-  int bad = 0;
+  int bad = 0, capsule_wrong = 0;
   double worst = 0;
   for (int i = 0; i < 6000; ++i) {
     glm::dvec3 p0 = rng.vec3(-1, 1), p1 = rng.vec3(-1, 1), q0 = rng.vec3(-1, 1), q1 = rng.vec3(-1, 1);
@@ -185,9 +187,13 @@ TEST(GeometryCapsule, ClosestPointsMatchReference) {
     double err = std::abs(std::sqrt(c.dist2) - static_cast<double>(ref));
     worst = std::max(worst, err);
     bad += err > 1e-7;
+    double r1 = rng.uniform(0, 0.5), r2 = rng.uniform(0, 0.5);
+    double gap = static_cast<double>(ref) - (r1 + r2);
+    if (std::abs(gap) > 1e-7) capsule_wrong += capsules_intersect({p0, p1, r1}, {q0, q1, r2}) != (gap <= 0);
   }
   std::printf("  segment-segment distance: worst abs error %.1e (segments of size ~1)\n", worst);
   EXPECT_EQ(bad, 0);
+  EXPECT_EQ(capsule_wrong, 0);
 }
 
 }  // namespace

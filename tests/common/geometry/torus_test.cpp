@@ -26,7 +26,9 @@ TEST(GeometryPolynomial, RootsHandCases) {
   EXPECT_DOUBLE_EQ(roots[1], std::sqrt(2.0));
   const double quartic[5] = {24, -50, 35, -10, 1};  // (x-1)(x-2)(x-3)(x-4)
   ASSERT_EQ(polynomial_roots(quartic, 4, 0, 10, roots), 4);
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(roots[i], i + 1, 1e-13);
+  // 1e-12: Horner's error bound at x = 4 is 4 eps sum |c_i| 4^i ~ 7.5e-13, over |p'(4)| = 6 a root
+  // error of ~1.2e-13 at most; the others are smaller.
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(roots[i], i + 1, 1e-12);
   EXPECT_EQ(polynomial_roots(quartic, 4, 1.5, 2.5, roots), 1);   // only the root inside the interval
   const double tangent[3] = {1, -2, 1};  // (x - 1)^2: a double root, no sign change
   ASSERT_EQ(polynomial_roots(tangent, 2, -3, 3, roots), 1);
@@ -67,7 +69,7 @@ TEST(GeometryTorus, HandCases) {
   Torus t{{0, 0, 0}, {0, 0, 1}, 1, 0.25};
   auto h = ray_torus(Ray{{-5, 0, 0}, {1, 0, 0}}, t, 0, kInf);  // through the centre, in the plane
   ASSERT_TRUE(h);
-  EXPECT_NEAR(*h, 5 - 1.25, 1e-12);
+  EXPECT_NEAR(*h, 5 - 1.25, 1e-12);  // a simple root of a well-scaled quartic: ~1e-15, 1e-12 generous
   h = ray_torus(Ray{{-5, 0, 0}, {1, 0, 0}}, t, 3.8, kInf);      // skipping the first wall
   ASSERT_TRUE(h);
   EXPECT_NEAR(*h, 5 - 0.75, 1e-12);
@@ -87,6 +89,7 @@ TEST(GeometryTorus, HandCases) {
   // Straight down at the centre: the axis is horizontal, so the ray crosses the ring's tube.
   h = ray_torus(Ray{{10, -3, 12}, {0, 0, -4}}, m, 0, kInf);
   ASSERT_TRUE(h);
+  // On the surface: |grad f| ~ 8 R^2 r = 16 here, so 1e-9 means within ~1e-10 of the surface.
   EXPECT_NEAR(torus_implicit(m, glm::dvec3(10, -3, 12) + *h * glm::dvec3(0, 0, -4)), 0, 1e-9);
 }
 
@@ -105,7 +108,7 @@ HP implicit_hp(const Ray& ray, const Torus& tor, const HP& t) {
 HP polish_hp(const Ray& ray, const Torus& tor, double t0) {
   HP t = t0;
   for (int it = 0; it < 30; ++it) {
-    HP h = HP(1e-30) * (1 + abs(t));
+    HP h = HP(1e-30) * (1 + abs(t));  // central difference step: ~sqrt of the 50-digit precision
     HP f = implicit_hp(ray, tor, t), df = (implicit_hp(ray, tor, t + h) - implicit_hp(ray, tor, t - h)) / (2 * h);
     if (df == 0) break;
     HP step = f / df;
@@ -147,7 +150,7 @@ TEST(GeometryTorus, AimedRaysHitAccurately) {
       ++misses;
       continue;
     }
-    beyond_target += *h > t_aim * (1 + 1e-9);
+    beyond_target += *h > t_aim * (1 + 1e-9);  // 1e-9: the t accuracy asserted below
     HP root = polish_hp(ray, tor, *h);
     double rel = static_cast<double>(abs(HP(*h) - root) / root);
     worst = std::max(worst, rel);

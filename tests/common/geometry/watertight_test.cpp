@@ -33,7 +33,7 @@ TEST(GeometryRayTriangle, HandCasesAllMethods) {
       auto h = test(Ray{{0.25, 0.5, 2}, {0, 0, -1}}, p0, p1, p2, 0, kInf);
       ASSERT_TRUE(h);
       EXPECT_NEAR(h->t, 2, 1e-6);   // float methods: a few float ulps of 2
-      EXPECT_NEAR(h->b1, 0.25, 1e-6);
+      EXPECT_NEAR(h->b1, 0.25, 1e-6);  // likewise a few float ulps
       EXPECT_NEAR(h->b2, 0.5, 1e-6);
       EXPECT_TRUE(test(Ray{{0.25, 0.5, -2}, {0, 0, 1}}, p0, p1, p2, 0, kInf));   // from behind: no culling
       EXPECT_FALSE(test(Ray{{0.75, 0.5, 2}, {0, 0, -1}}, p0, p1, p2, 0, kInf));  // outside the hypotenuse
@@ -208,7 +208,9 @@ TEST(GeometryWatertight, SharedEdgesAndVertices) {
   for (const Counts* c : {&at_origin, &offset})
     for (Variant v : {kWatertightF, kWatertightD})
       for (int kind = 0; kind < 2; ++kind) {
-        SCOPED_TRACE(std::string(kVariantName[v]) + (kind ? ", vertex rays" : ", edge rays"));
+        char what[96];  // a stack buffer: the test allocates nothing itself
+        std::snprintf(what, sizeof what, "%s, %s rays", kVariantName[v], kind ? "vertex" : "edge");
+        SCOPED_TRACE(what);
         EXPECT_EQ(c->bad[v][kind][0], 0);  // no false miss
         EXPECT_EQ(c->bad[v][kind][1], 0);  // no double hit, thanks to the tie rule
       }
