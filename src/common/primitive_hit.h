@@ -40,7 +40,10 @@ struct ShadowRay {
 ShadowRay shadow_ray(const SurfaceHit& hit, const PointLight& light, const RenderOptions& options);
 
 // The ray through the centre of pixel (x, y).
-inline geometry::Ray camera_ray(const CameraFrame& cam, int x, int y) { return {cam.eye, cam.pixel_direction(x, y)}; }
+// Its tie rule nudges the sample right and down on the screen, as the rasterizer's top-left rule does.
+inline geometry::Ray camera_ray(const CameraFrame& cam, int x, int y) {
+  return {cam.eye, cam.pixel_direction(x, y), cam.right, -cam.up};
+}
 
 }  // namespace rastray
 

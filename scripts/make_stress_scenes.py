@@ -1,0 +1,168 @@
+#!/usr/bin/env python3
+"""Writes the stress scenes of assets/scenes/stress/ (shared/STRESS.md): small JSON files, the large
+meshes described procedurally ("shape": "grid") so nothing big is committed.
+Run from the repository root: python3 scripts/make_stress_scenes.py"""
+import json
+import math
+from pathlib import Path
+
+OUT = Path(__file__).resolve().parent.parent / "assets" / "scenes" / "stress"
+
+WHITE = {"diffuse": [0.8, 0.8, 0.8]}
+LIGHT = [{"position": [2.0, 4.0, 3.0], "shadows": True}]
+
+
+def write(name, scene):
+    scene["name"] = name
+    (OUT / (name + ".json")).write_text(json.dumps(scene, indent=1) + "\n")
+
+
+def slivers():
+    """Aspect ratio 1e6 slivers next to zero-area, repeated-vertex and collinear triangles."""
+    pos, tris = [], []
+    for k in range(8):
+        x = -1.0 + k * 0.25
+        base = len(pos)
+        pos += [[x, -1.0, 0.0], [x + 1e-6, -1.0, 0.0], [x, 1.0, 0.0]]  # 2 long, 1e-6 wide
+        tris.append([base, base + 1, base + 2])
+    base = len(pos)
+    pos += [[0, 0, 0.1], [0, 0, 0.1], [0.5, 0.5, 0.1],      # repeated vertex
+            [0, 0, 0.2], [0.5, 0.5, 0.2], [1.0, 1.0, 0.2],  # collinear
+            [0.3, 0.3, 0.3]]
+    tris += [[base, base + 1, base + 2], [base + 3, base + 4, base + 5], [base + 6, base + 6, base + 6]]
+    write("slivers", {
+        "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "width": 256, "height": 256, "fovy": 50},
+        "materials": {"white": WHITE},
+        "meshes": [{"positions": pos, "triangles": tris, "material": "white"}],
+        "lights": [{"position": [0, 0, 3], "shadows": False}]})
+
+
+def pixel_centre_grid(width=64, height=48, fovy=40.0, distance=2.0):
+    """A grid facing the camera whose vertices project onto pixel centres; it reaches past the screen so
+    every edge on screen is shared by two triangles."""
+    t = math.tan(math.radians(fovy) / 2)
+    aspect = width / height
+    def world(px, py):  # image point (px, py) on the plane at `distance`
+        return [(2 * px / width - 1) * t * aspect * distance, (1 - 2 * py / height) * t * distance, 0.0]
+    step = 4  # pixels between grid lines
+    xs = [i * step + 0.5 for i in range(-1, width // step + 2)]
+    ys = [j * step + 0.5 for j in range(-1, height // step + 2)]
+    pos = [world(x, y) for y in ys for x in xs]
+    n = len(xs)
+    tris = []
+    for j in range(len(ys) - 1):
+        for i in range(n - 1):
+            a, b, c, d = j * n + i, j * n + i + 1, (j + 1) * n + i, (j + 1) * n + i + 1
+            # Alternate the diagonal so both directions of shared diagonals occur.
+            tris += [[a, b, d], [a, d, c]] if (i + j) % 2 == 0 else [[a, b, c], [b, d, c]]
+    write("pixel_centre_grid", {
+        "camera": {"eye": [0, 0, distance], "target": [0, 0, 0], "fovy": fovy, "width": width, "height": height,
+                   "near": 0.1, "far": 10},
+        "materials": {"white": WHITE},
+        "meshes": [{"positions": pos, "triangles": tris, "material": "white"}],
+        "lights": [{"position": [0, 0, distance], "shadows": False}]})
+
+
+def million_subpixel():
+    """About a million triangles (a 708 x 708 grid) filling a 40 x 40 pixel patch of the screen."""
+    write("million_subpixel", {
+        "camera": {"eye": [0, 3, 0.001], "target": [0, 0, 0], "width": 320, "height": 240, "fovy": 45},
+        "materials": {"white": WHITE},
+        "meshes": [{"shape": "grid", "cells": 708, "size": 0.5, "material": "white"}],
+        "lights": [{"position": [1, 3, 1], "shadows": False}]})
+
+
+def grazing():
+    """A floor seen within 1e-4 rad of its plane, and a sphere whose silhouette is tangent to view rays."""
+    write("grazing", {
+        "camera": {"eye": [0, 1e-4 * 20, 20], "target": [0, 0, 0], "width": 256, "height": 96, "fovy": 10,
+                   "near": 0.01, "far": 100},
+        "materials": {"white": WHITE, "red": {"diffuse": [0.8, 0.2, 0.2]}},
+        "meshes": [{"shape": "grid", "cells": 16, "size": 40, "material": "white"}],
+        "spheres": [{"center": [0.6, 0.5, 0], "radius": 0.5, "material": "red"}],
+        "lights": [{"position": [0, 5, 0], "shadows": True}]})
+
+
+def offset(name, d):
+    """The Cornell-like box and sphere translated by d along every axis (float spacing there: d * 2^-23)."""
+    o = [d, d, d]
+    add = lambda p: [p[0] + d, p[1] + d, p[2] + d]
+    write(name, {
+        "camera": {"eye": add([0, 1, 3.4]), "target": add([0, 1, 0]), "fovy": 40, "width": 128, "height": 128,
+                   "near": 0.05, "far": 20},
+        "materials": {"white": WHITE, "red": {"diffuse": [0.7, 0.1, 0.1]}},
+        "meshes": [
+            {"shape": "quad", "corner": [-1, 0, 1], "u": [2, 0, 0], "v": [0, 0, -2], "material": "white", "transform": {"translate": o}},
+            {"shape": "quad", "corner": [-1, 0, -1], "u": [2, 0, 0], "v": [0, 2, 0], "material": "white", "transform": {"translate": o}},
+            {"shape": "box", "size": [0.6, 1.2, 0.6], "material": "red", "transform": {"translate": add([-0.35, 0.6, -0.3]), "rotate": [0, 1, 0, 18]}}],
+        "spheres": [{"center": add([0.45, 0.4, 0.35]), "radius": 0.4, "material": "white"}],
+        "lights": [{"position": add([0.5, 1.9, 1.0]), "shadows": True}]})
+
+
+def depth_range():
+    """near = 1e-3, far = 1e6: two parallel planes 1e-4 apart at distance 50, and far-away boxes."""
+    write("depth_range", {
+        "camera": {"eye": [0, 0, 50], "target": [0, 0, 0], "width": 128, "height": 96, "fovy": 45, "near": 1e-3, "far": 1e6},
+        "materials": {"a": {"diffuse": [0.9, 0.3, 0.2]}, "b": {"diffuse": [0.2, 0.4, 0.9]}},
+        "meshes": [
+            {"shape": "quad", "corner": [-10, -10, 0], "u": [20, 0, 0], "v": [0, 20, 0], "material": "a"},
+            {"shape": "quad", "corner": [-5, -5, 1e-4], "u": [10, 0, 0], "v": [0, 10, 0], "material": "b"},
+            {"shape": "box", "size": [2e4, 2e4, 2e4], "material": "a", "transform": {"translate": [3e4, 0, -5e5]}}],
+        "lights": [{"position": [0, 0, 50], "shadows": False}]})
+
+
+def coplanar():
+    """Two coplanar overlapping quads (a z-fight decided by the tie rule) and two interpenetrating boxes."""
+    write("coplanar", {
+        "camera": {"eye": [0, 1.5, 4], "target": [0, 0.3, 0], "width": 160, "height": 120, "fovy": 45},
+        "materials": {"a": {"diffuse": [0.9, 0.3, 0.2]}, "b": {"diffuse": [0.2, 0.4, 0.9]}},
+        "meshes": [
+            {"shape": "quad", "corner": [-2, 0, 1], "u": [3, 0, 0], "v": [0, 0, -3], "material": "a"},
+            {"shape": "quad", "corner": [-1, 0, 2], "u": [3, 0, 0], "v": [0, 0, -3], "material": "b"},
+            {"shape": "box", "size": [1, 1, 1], "material": "a", "transform": {"translate": [-0.2, 0.5, 0]}},
+            {"shape": "box", "size": [1, 1, 1], "material": "b", "transform": {"translate": [0.3, 0.7, 0.2], "rotate": [0, 1, 0, 30]}}],
+        "lights": [{"position": [2, 4, 3], "shadows": True}]})
+
+
+def near_plane():
+    """A floor that passes under the eye and behind it, a triangle crossing the near plane, one behind the eye."""
+    write("near_plane", {
+        "camera": {"eye": [0, 0.5, 0], "target": [0, 0.3, -1], "width": 160, "height": 120, "fovy": 60, "near": 0.1, "far": 100},
+        "materials": {"white": WHITE, "red": {"diffuse": [0.8, 0.2, 0.2]}},
+        "meshes": [
+            {"shape": "quad", "corner": [-5, 0, 5], "u": [10, 0, 0], "v": [0, 0, -15], "material": "white"},
+            {"positions": [[-0.3, 0.2, 0.5], [0.4, 0.3, -2], [0.1, 0.9, -1]], "triangles": [[0, 1, 2]], "material": "red"},
+            {"positions": [[-1, 0, 3], [1, 0, 3], [0, 2, 3]], "triangles": [[0, 1, 2]], "material": "red"}],
+        "lights": [{"position": [1, 3, 1], "shadows": True}]})
+
+
+def shadow_acne():
+    """A light at a grazing angle over a floor, with a box and a sphere casting long shadows."""
+    write("shadow_acne", {
+        "camera": {"eye": [0, 3, 6], "target": [0, 0, 0], "width": 160, "height": 120, "fovy": 45},
+        "materials": {"white": WHITE},
+        "meshes": [
+            {"shape": "quad", "corner": [-6, 0, 6], "u": [12, 0, 0], "v": [0, 0, -12], "material": "white"},
+            {"shape": "box", "size": [0.8, 0.8, 0.8], "material": "white", "transform": {"translate": [-1, 0.4, 0]}}],
+        "spheres": [{"center": [1.2, 0.5, 0.5], "radius": 0.5, "material": "white"}],
+        "lights": [{"position": [-12, 0.6, -2], "shadows": True}]})
+
+
+def main():
+    OUT.mkdir(parents=True, exist_ok=True)
+    slivers()
+    pixel_centre_grid()
+    million_subpixel()
+    grazing()
+    offset("offset_1e5", 1e5)
+    offset("offset_1e7", 1e7)
+    depth_range()
+    coplanar()
+    near_plane()
+    shadow_acne()
+    (OUT / "nan_vertex.obj").write_text("# a vertex with a NaN coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n")
+    (OUT / "inf_vertex.obj").write_text("# a vertex with an infinite coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n")
+
+
+if __name__ == "__main__":
+    main()
