@@ -17,7 +17,8 @@ struct BoundingSphere {
 
 // The smallest axis-aligned box containing the points (lo > hi for no points).
 Box3 bounding_box(std::span<const glm::dvec3> points);
-// A sphere containing every point (exactly), within about 5-20% of the smallest one.
+// A sphere containing every point (exactly); not the smallest one: at most the box-centred sphere,
+// at least half the set's diameter (tests: up to 1.31 times that lower bound).
 BoundingSphere bounding_sphere(std::span<const glm::dvec3> points);
 // Is p inside the closed sphere (in double)?
 bool point_in_sphere(const glm::dvec3& p, const BoundingSphere& s);

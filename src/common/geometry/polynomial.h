@@ -2,8 +2,9 @@
 // of the derivative (found recursively) split the interval into pieces where the polynomial is
 // monotone, each holding at most one root, found by bisection safeguarded Newton. A critical point
 // where |p| is within the evaluation's rounding bound is reported as a (tangent, even) root, which a
-// sign-change search alone would miss. After Collins & Akritas' interval isolation idea, in its
-// simplest (derivative sequence) form; shared/STRESS.md #23.
+// sign-change search alone would miss. Rolle's theorem does the isolating; the recursive use of
+// derivatives for graphics follows C. Yuksel, "High-Performance Polynomial Root Finding for
+// Graphics", HPG 2022. shared/STRESS.md #23.
 #pragma once
 
 namespace rastray::geometry {

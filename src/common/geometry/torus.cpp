@@ -9,7 +9,7 @@
 namespace rastray::geometry {
 
 namespace {
-// An orthonormal frame (e1, e2, axis) for the torus (Frisvad-style choice of the first vector).
+// An orthonormal frame (e1, e2, axis) for the torus, e1 from the coordinate axis least parallel to it.
 void frame(const glm::dvec3& axis, glm::dvec3& e1, glm::dvec3& e2) {
   glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   e1 = glm::normalize(glm::cross(axis, helper));
