@@ -24,6 +24,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--ray-triangle", o.ray_triangle, "watertight, moller or planar");
   app.add_option("--precision", o.precision, "double or float (ray-triangle arithmetic)");
   app.add_option("--texture-filter", o.texture_filter, "bilinear or nearest");
+  app.add_option("--spp", o.render.samples_per_pixel, "samples per pixel: 1, 4, 16, 64 (colour averaged)");
 }
 
 void resolve_common_options(CommonOptions& o) {
@@ -44,6 +45,8 @@ void resolve_common_options(CommonOptions& o) {
     throw InputError("--shadow-bias: expected a finite number >= 0");
   if (o.render.shadow_map_size < 0 || o.render.shadow_map_size > 8192)
     throw InputError("--shadow-map-size: expected 0 (automatic) to 8192");
+  if (o.render.samples_per_pixel < 1 || o.render.samples_per_pixel > 256)
+    throw InputError("--spp: expected 1, 4, 16, 64 or 256");
   if (o.render.sphere_segments < 0 || o.render.sphere_segments > 4096)
     throw InputError("--sphere-segments: expected 0 (automatic) to 4096");
 }

@@ -14,6 +14,7 @@
 #include "common/errors.h"
 #include "common/heatmap.h"
 #include "common/image_io.h"
+#include "common/mismatch.h"
 
 namespace rastray::cli {
 
@@ -59,6 +60,7 @@ int run_compare(CompareArgs& a) {
     gl = render_with("gl", scene, a.common.render);
   }
   DiffReport report = diff(left.frame, right.frame);
+  MismatchReport classes = classify_mismatches(scene, left.frame, right.frame);
 
   auto write_start = std::chrono::steady_clock::now();
   Image8 left_png = encode_srgb(left.frame), right_png = encode_srgb(right.frame);
@@ -71,6 +73,7 @@ int run_compare(CompareArgs& a) {
   write_depth(out / "left_depth.pfm", depth_image(left.frame));
   write_depth(out / "right_depth.pfm", depth_image(right.frame));
   write_png(out / "depth_diff.png", heatmap);
+  write_png(out / "mismatch_classes.png", mismatch_overlay(classes, left.frame));
   nlohmann::json pairs = nlohmann::json::array();
   if (a.three_way) {
     // The three renderers side by side, and each pair's diff: a - b as the heatmap's sign.
@@ -112,6 +115,7 @@ int run_compare(CompareArgs& a) {
       {"left", run_json(left)},
       {"right", run_json(right)},
       {"diff", to_json(report)},
+      {"mismatch_classes", to_json(classes)},
       {"load_s", load_s},
       {"write_s", write_s},
       {"warnings", scene.warnings},
@@ -147,16 +151,20 @@ int run_compare(CompareArgs& a) {
                   d["depth_rel"]["mean"].get<double>(), d["depth_rel"]["max"].get<double>(), d["color"]["max"].get<double>(),
                   psnr.is_number() ? std::to_string(psnr.get<double>()).c_str() : "inf");
     }
-    std::printf("  skipped: ");
+    std::printf("  mismatch classes:");
+    for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
+      if (classes.count[c]) std::printf(" %s %llu", kMismatchNames[c], (unsigned long long)classes.count[c]);
+    std::printf("\n  skipped: ");
     auto skipped = skipped_stages(features);
     for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());
     std::printf("%s\n", skipped.empty() ? "nothing" : "");
     if (a.three_way)
       std::printf("wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, depth_diff.png, "
-                  "depth_diff_{left_right,left_gl,right_gl}.png, side_by_side.png, side_by_side_diffs.png, summary.json\n",
+                  "depth_diff_{left_right,left_gl,right_gl}.png, mismatch_classes.png, side_by_side.png, side_by_side_diffs.png, summary.json\n",
                   a.out.c_str());
     else
-      std::printf("wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, side_by_side.png, summary.json\n",
+      std::printf("wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, mismatch_classes.png, "
+                  "side_by_side.png, summary.json\n",
                   a.out.c_str());
   }
   return 0;

@@ -13,6 +13,7 @@ Command add_diff(CLI::App& app);
 Command add_view(CLI::App& app);
 Command add_bench(CLI::App& app);
 Command add_check(CLI::App& app);
+Command add_accuracy(CLI::App& app);
 Command add_step(CLI::App& app);
 
 }  // namespace rastray::cli

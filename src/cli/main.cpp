@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<rastray::cli::Command> commands = {
       rastray::cli::add_compare(app), rastray::cli::add_render(app), rastray::cli::add_diff(app),
-      rastray::cli::add_view(app), rastray::cli::add_check(app), rastray::cli::add_step(app),
+      rastray::cli::add_view(app), rastray::cli::add_check(app), rastray::cli::add_accuracy(app), rastray::cli::add_step(app),
       rastray::cli::add_bench(app)};
   try {
     app.parse(argc, argv);

@@ -21,6 +21,7 @@ struct RenderOptions {
   RayTriangleMethod ray_triangle = RayTriangleMethod::Watertight;
   Precision precision = Precision::Double;
   TextureFilter texture_filter = TextureFilter::Bilinear;
+  int samples_per_pixel = 1;         // 1, 4, 16, 64: an s x s grid; colour is the mean, depth and ids the centre's
   bool progress = false;             // report progress on stderr
 };
 

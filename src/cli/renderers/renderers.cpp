@@ -1,4 +1,5 @@
 #include "cli/renderers/renderers.h"
+#include "cli/renderers/supersample.h"
 
 #include <algorithm>
 #include <chrono>
@@ -25,6 +26,7 @@ bool is_renderer(const std::string& name) {
 }
 
 RenderRun render_with(const std::string& name, const Scene& scene, const RenderOptions& options) {
+  if (options.samples_per_pixel > 1) return render_supersampled(name, scene, options);
   RenderRun run;
   run.renderer = name;
   auto start = std::chrono::steady_clock::now();
