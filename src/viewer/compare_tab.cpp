@@ -7,6 +7,7 @@
 
 #include "common/cursor_outline.h"
 #include "viewer/loop_cursors.h"
+#include "viewer/naive_bands.h"
 #include "viewer/options_panel.h"
 #include "viewer/panel_labels.h"
 #include "viewer/probe_view.h"
@@ -60,7 +61,7 @@ void CompareTab::submit_if_due(int side) {
   request.scene = std::move(scene);
   request.renderer = renderer;
   request.options = settings_.options;
-  request.progressive = settings_.progressive && is_naive(renderer) && has_cursor(renderer);
+  request.progressive = settings_.progressive && NaiveBands::handles(renderer);
   request.generation = generation_;
   panel.submit(std::move(request));
 }
@@ -364,6 +365,8 @@ nlohmann::json CompareTab::describe() const {
       p["time_s"] = lp.result().time_s;
       p["mean_time_s"] = lp.mean_time_s();
       p["renders"] = lp.renders();
+      p["partial_frames"] = lp.partial_frames();
+      p["progressive"] = lp.result().progressive;
     } else {
       p["mode"] = diff_mode_name(settings_.diff.mode);
       p["depth_scale"] = diff_.scale();

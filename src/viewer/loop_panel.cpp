@@ -28,6 +28,10 @@ bool LoopPanel::poll() {
   if (r->complete && r->error.empty()) {
     ++renders_;
     total_time_s_ += r->time_s;
+    partial_frames_ = partial_count_;
+    partial_count_ = 0;
+  } else if (r->error.empty()) {
+    ++partial_count_;
   }
   if (!r->error.empty() && result_.frame) r->frame = result_.frame;  // keep showing the last picture
   result_ = std::move(*r);

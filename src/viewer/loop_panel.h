@@ -49,6 +49,8 @@ class LoopPanel {
   // Mean renderer time of the complete renders so far at this size (for the label and the rate check).
   double mean_time_s() const { return renders_ ? total_time_s_ / renders_ : 0; }
   int renders() const { return renders_; }
+  // Frames shown on the way to the current one (a progressive render's chunks; 0 for one-go renders).
+  int partial_frames() const { return partial_frames_; }
   void reset_timing() { renders_ = 0; total_time_s_ = 0; }
 
  private:
@@ -66,6 +68,7 @@ class LoopPanel {
   ShowMode mode_ = ShowMode::Color;
   double near_ = 0, far_ = 1;
   int renders_ = 0;
+  int partial_frames_ = 0, partial_count_ = 0;
   double total_time_s_ = 0;
 };
 

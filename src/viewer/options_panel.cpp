@@ -94,8 +94,8 @@ void loops_section(CompareSettings& s, OptionsChange& change) {
     change.rerender = true;
   }
   change.rerender |= ImGui::Checkbox("naive loops progressively", &s.progressive);
-  help_marker("The naive loops take seconds: with this on they run chunk by chunk (a row of pixels, or one "
-              "primitive's pass over the screen) and the panel fills as they go, on one thread each.");
+  help_marker("The naive loops take seconds: with this on they render a few rows at a time and the panel fills "
+              "in as they go (the naive rasterizer's rows without shadows until its shadow pass at the end).");
   int max_threads = int(std::max(1u, std::thread::hardware_concurrency())) * 2;
   change.rerender |= ImGui::SliderInt("threads", &s.options.threads, 0, max_threads, s.options.threads == 0 ? "all cores" : "%d");
 }

@@ -48,8 +48,11 @@ PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& pa
     l.status = "rendering...";
   } else if (!r.complete) {
     l.progress = float(r.fraction);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "rows %.0f%%  %s", r.fraction * 100, milliseconds(r.time_s).c_str());
+    l.status = buf;
   } else {
-    l.status = milliseconds(r.time_s) + (r.progressive ? " (progressive, 1 thread)" : "");
+    l.status = milliseconds(r.time_s) + (r.progressive ? " (row by row)" : "");
     if (panel.renders() > 1) l.status += "   mean " + milliseconds(panel.mean_time_s()) + " over " + std::to_string(panel.renders());
   }
   return l;
@@ -72,9 +75,7 @@ void draw_panel_label(const PanelLabel& label, float width) {
   ImGui::PopStyleColor();
   ImGui::TextUnformatted(label.subtitle.c_str());
   if (label.progress >= 0) {
-    char overlay[32];
-    std::snprintf(overlay, sizeof overlay, "%.0f%%", label.progress * 100);
-    ImGui::ProgressBar(label.progress, ImVec2(width, ImGui::GetTextLineHeight()), overlay);
+    ImGui::ProgressBar(label.progress, ImVec2(width, ImGui::GetTextLineHeight()), label.status.c_str());
   } else if (label.error) {
     ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", label.status.c_str());
   } else {

@@ -1,10 +1,11 @@
 #include "viewer/render_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 
 #include "cli/renderers/renderers.h"
-#include "viewer/loop_cursors.h"
+#include "viewer/naive_bands.h"
 
 namespace rastray::viewer {
 
@@ -68,7 +69,7 @@ void RenderJob::run() {
       pending_.reset();
       working_ = true;
     }
-    if (request.progressive && has_cursor(request.renderer)) render_progressive(request);
+    if (request.progressive && NaiveBands::handles(request.renderer)) render_progressive(request);
     else render(request);
   }
 }
@@ -101,18 +102,20 @@ void RenderJob::render_progressive(const RenderRequest& request) {
   result.progressive = true;
   try {
     Clock::time_point start = Clock::now();
-    std::unique_ptr<LoopCursor> cursor = make_loop_cursor(request.renderer, *request.scene, request.options);
+    NaiveBands bands(*request.scene, request.options, request.renderer == "raster-naive");
+    const int height = request.scene->camera.height;
     Clock::time_point last_publish = start;
-    while (!cursor->done()) {
-      cursor->advance(StepUnit::Block);  // a row (raycasters) or one primitive's pass (naive rasterizer)
+    for (int y = 0; y < height;) {
+      int y1 = std::min(height, y + bands.rows_per_chunk());
+      bands.render_rows(y, y1);
+      y = y1;
       if (superseded(request.generation)) return;
-      if (seconds_since(last_publish) >= kPublishInterval_s || cursor->done()) {
-        CursorPosition at = cursor->position();
-        result.fraction = at.outer_total ? double(at.outer) / double(at.outer_total) : 0.0;
-        result.complete = cursor->done();
-        if (result.complete) result.fraction = 1;
+      if (y == height) bands.finish();
+      if (seconds_since(last_publish) >= kPublishInterval_s || y == height) {
+        result.fraction = double(y) / height;
+        result.complete = y == height;
         result.time_s = seconds_since(start);
-        result.frame = std::make_shared<FrameBuffer>(cursor->frame());
+        result.frame = std::make_shared<FrameBuffer>(bands.frame());
         publish(result);
         last_publish = Clock::now();
       }

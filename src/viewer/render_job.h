@@ -1,8 +1,7 @@
 // One panel's renderer, run on its own thread so the window stays responsive. The UI submits requests (the
 // newest replaces any waiting one, and a progressive render under way stops at its next chunk) and polls
-// for results. Fast loops render in one go; loops with a cursor can render progressively: the cursor runs
-// in chunks (a row of pixels, or a triangle's pass over the screen) and the frame so far is published a few
-// times a second, with the fraction done.
+// for results. Fast loops render in one go; the naive ones can render progressively: a few rows at a time
+// (naive_bands.h), the frame so far published a few times a second with the fraction done.
 #pragma once
 #include <condition_variable>
 #include <cstdint>
@@ -23,7 +22,7 @@ struct RenderRequest {
   std::shared_ptr<const Scene> scene;
   std::string renderer;
   RenderOptions options;
-  bool progressive = false;  // through the cursor, when the renderer has one
+  bool progressive = false;  // row by row (the naive loops; others ignore it)
   uint64_t generation = 0;   // increases with every request; results carry it back
 };
 

@@ -153,3 +153,36 @@ TEST(ViewerCli, AnUnknownRendererIsBadInput) {
 
 }  // namespace
 }  // namespace rastray
+
+namespace rastray {
+namespace {
+
+TEST_F(ViewerScreenshot, NaiveLoopsFillInProgressivelyAndEndAtTheCliFrame) {
+  // Small, so the naive loops (every pixel against every primitive) take a second or two.
+  std::string log;
+  int status = test::run_viewer(q(scene_path) + " --size 96x72 --left raster-naive --right raytrace-naive --screenshot " +
+                                    q(dir / "naive.png"),
+                                log);
+  ASSERT_EQ(status, 0) << log;
+  test::Screenshot shot = test::read_screenshot(dir / "naive.png");
+  for (int side = 0; side < 2; ++side) {
+    const auto& p = shot.sidecar["panels"][side];
+    EXPECT_TRUE(p["progressive"].get<bool>()) << p.dump();
+    EXPECT_GE(p["partial_frames"].get<int>(), 2) << "the panel showed no frames on the way: " << p.dump();
+  }
+  auto render = [&](const std::string& renderer) {
+    auto out = dir / (renderer + ".png");
+    auto r = test::run_cli("render " + q(scene_path) + " --renderer " + renderer + " --size 96x72 --out " + q(out));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return drop_alpha(read_png(out));
+  };
+  test::ImageAgreement l = test::compare_images(shot.panel("left"), render("raster-naive"));
+  test::ImageAgreement r = test::compare_images(shot.panel("right"), render("raytrace-naive"));
+  EXPECT_LE(l.max_difference, kMaxLevels);
+  EXPECT_GE(l.identical_fraction, kMinIdentical);
+  EXPECT_LE(r.max_difference, kMaxLevels);
+  EXPECT_GE(r.identical_fraction, kMinIdentical);
+}
+
+}  // namespace
+}  // namespace rastray
