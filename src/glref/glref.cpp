@@ -236,8 +236,8 @@ GlFrame render(const Scene& scene, const RenderOptions& options) {
   std::vector<std::string>& notes = out.notes;
   notes.push_back("GL_RENDERER " + context.renderer() + "; GL_VERSION " + context.version());
   notes.push_back("depth: " + std::to_string(depth_bits) + "-bit " + (depth_type == GL_FLOAT ? "float" : "fixed-point") +
-                  " FBO attachment (GL_DEPTH_COMPONENT32F); the OSMesa context's own buffer has " +
-                  std::to_string(context.default_depth_bits()) + " depth bits");
+                  " FBO attachment (GL_DEPTH_COMPONENT32F); the OSMesa context's own buffer, asked for 32 bits, has " +
+                  std::to_string(context.default_depth_bits()) + " (GL_DEPTH_BITS) and is not used");
   notes.push_back(format("eye depth from window depth: z = n f / (f - d (f - n)), n = %g, f = %g", n, f));
   if (z_max > 0) {
     double near_step = depth_step(z_min, n, f), far_step = depth_step(z_max, n, f);
@@ -255,6 +255,8 @@ GlFrame render(const Scene& scene, const RenderOptions& options) {
     notes.push_back("spheres: drawn as the raster's tessellation (" + std::to_string(triangles.size() - scene.triangles.size()) +
                     " triangles), shaded with the analytic normal");
   notes.push_back("shaders: " + program.origin());
+  if (options.threads > 0)
+    notes.push_back("threads: Mesa runs its own (llvmpipe reads LP_NUM_THREADS from the environment), not --threads");
   notes.push_back(format("time: context, upload and shader compile %.3f s, shadow maps %.3f s, main pass %.3f s, read back %.3f s",
                          setup_s, maps.seconds, main_s, read_s));
   notes.push_back("counters: depth_tests_passed is GL_SAMPLES_PASSED, triangles_setup the triangles drawn; GL reports no others");

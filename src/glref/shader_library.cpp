@@ -32,15 +32,19 @@ ShaderText read_from(const std::filesystem::path& dir, const std::string& name, 
 }
 }  // namespace
 
-ShaderText load_shader(const std::string& name) {
-  if (const char* dir = std::getenv("RASTRAY_SHADER_DIR"); dir && *dir)
-    return read_from(dir, name, "searched because RASTRAY_SHADER_DIR is set; unset it to use the built-in copies");
-  std::filesystem::path source = std::filesystem::path(build::kSourceDir) / "shaders";
+ShaderSearch default_shader_search() {
+  const char* env = std::getenv("RASTRAY_SHADER_DIR");
+  return {env ? env : "", (std::filesystem::path(build::kSourceDir) / "shaders").string()};
+}
+
+ShaderText load_shader(const std::string& name, const ShaderSearch& search) {
+  if (!search.env_dir.empty())
+    return read_from(search.env_dir, name, "searched because RASTRAY_SHADER_DIR is set; unset it to use the built-in copies");
   std::error_code ec;
-  if (std::filesystem::is_directory(source, ec))
-    return read_from(source, name, "the source tree's shaders folder; set RASTRAY_SHADER_DIR to look elsewhere");
+  if (!search.source_dir.empty() && std::filesystem::is_directory(search.source_dir, ec))
+    return read_from(search.source_dir, name, "the source tree's shaders folder; set RASTRAY_SHADER_DIR to look elsewhere");
   if (const std::string* text = builtin_shader(name)) return {name, *text, "built-in"};
-  throw std::runtime_error("gl: shader " + name + " not found: not built in, no " + source.string() +
+  throw std::runtime_error("gl: shader " + name + " not found: not built in, no folder " + search.source_dir +
                            ", and RASTRAY_SHADER_DIR is not set");
 }
 

@@ -15,8 +15,16 @@ struct ShaderText {
   std::string origin;  // the file it was read from, or "built-in"
 };
 
+// Where to look, in order; empty means "not set". The defaults are $RASTRAY_SHADER_DIR and
+// <source dir>/shaders (build::kSourceDir).
+struct ShaderSearch {
+  std::string env_dir;
+  std::string source_dir;
+};
+ShaderSearch default_shader_search();
+
 // Throws std::runtime_error naming the folder searched when the shader is missing there.
-ShaderText load_shader(const std::string& name);
+ShaderText load_shader(const std::string& name, const ShaderSearch& search = default_shader_search());
 // The built-in copy, or nullptr when no shader of that name was compiled in.
 const std::string* builtin_shader(const std::string& name);
 std::vector<std::string> builtin_shader_names();

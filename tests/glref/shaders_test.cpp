@@ -60,6 +60,22 @@ TEST(GlrefShaders, SourceTreeFilesComeFirst) {
   EXPECT_EQ(s.text, slurp(test::source_dir() / "shaders" / "scene.frag"));
 }
 
+// An installed rastray, whose source tree is gone, falls back to the built-in copies.
+TEST(GlrefShaders, BuiltInWhenTheSourceTreeIsGone) {
+  glref::ShaderSearch installed{"", (test::temp_dir() / "no-such-source-tree" / "shaders").string()};
+  for (const std::string& name : shader_files()) {
+    glref::ShaderText s = glref::load_shader(name, installed);
+    EXPECT_EQ(s.origin, "built-in") << name;
+    EXPECT_EQ(s.text, slurp(test::source_dir() / "shaders" / name)) << name;
+  }
+  try {
+    glref::load_shader("no_such.frag", installed);
+    FAIL() << "expected an error for an unknown shader";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such.frag"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GlrefShaders, EnvironmentFolderWinsAndMustHoldTheFile) {
   auto dir = test::temp_dir();
   {
