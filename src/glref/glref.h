@@ -16,8 +16,11 @@ struct GlFrame {
   std::vector<std::string> notes;  // GL strings, depth bits and quantization, shadows, shader origin, timings
 };
 
-// Creates a context on the calling thread for the duration of the call. Throws std::runtime_error when GL
-// is unusable (no OSMesa context, a shader missing or not compiling, a frame larger than GL allows).
+// Creates an OSMesa context on the calling thread for the duration of the call and leaves no context current
+// afterwards: a caller with its own GL context on this thread (the viewer's GLFW window; libOSMesa and
+// libGL share Mesa's dispatch) makes it current again, or calls this from another thread. Throws
+// std::runtime_error when GL is unusable (no OSMesa context, a shader missing or not compiling, a frame
+// larger than GL allows). Mesa picks its driver from GALLIUM_DRIVER (default llvmpipe), once per process.
 GlFrame render(const Scene& scene, const RenderOptions& options);
 
 }  // namespace rastray::glref
