@@ -17,8 +17,8 @@ struct GlFrame {
 };
 
 // Creates an OSMesa context on the calling thread for the duration of the call and leaves no context current
-// afterwards: a caller with its own GL context on this thread (the viewer's GLFW window; libOSMesa and
-// libGL share Mesa's dispatch) makes it current again, or calls this from another thread. Throws
+// afterwards. libOSMesa and libGL share Mesa's per-thread dispatch, so a caller with its own GL context
+// (the viewer's GLFW window) should call this from a worker thread, not the thread that draws. Throws
 // std::runtime_error when GL is unusable (no OSMesa context, a shader missing or not compiling, a frame
 // larger than GL allows). Mesa picks its driver from GALLIUM_DRIVER (default llvmpipe), once per process.
 GlFrame render(const Scene& scene, const RenderOptions& options);
