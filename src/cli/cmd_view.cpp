@@ -24,8 +24,9 @@ struct ViewArgs {
 
 int run_view(ViewArgs& a) {
   if constexpr (!build::kViewer) {
-    std::cerr << "rastray view: this rastray was built without the viewer (GLFW, Dear ImGui and epoxy were not "
-                 "found when it was configured; install libglfw3-dev libimgui-dev libepoxy-dev and rebuild)\n";
+    std::cerr << "rastray view: this rastray was built without the viewer (it needs GLFW, Dear ImGui and epoxy when "
+                 "it is configured: install libglfw3-dev libimgui-dev libepoxy-dev, configure with RASTRAY_VIEWER=ON "
+                 "and rebuild)\n";
     return 1;
   } else {
     resolve_common_options(a.common);

@@ -290,7 +290,8 @@ void CompareTab::draw_overlays(int panel) {
       }
       overlay_segments(panel, outline, side_colour(side));
     }
-    overlay_box(panel, pinned_->x, pinned_->y, pinned_->x, pinned_->y, kPinColour, 2);
+    std::vector<ScreenSegment> ticks = draw_pin(rects_[panel], pinned_->x, pinned_->y, kPinColour);
+    overlays_[panel].segments.insert(overlays_[panel].segments.end(), ticks.begin(), ticks.end());
   }
   if (hover_ && hover_ != pinned_) overlay_box(panel, hover_->x, hover_->y, hover_->x, hover_->y, kHoverColour, 1);
 }

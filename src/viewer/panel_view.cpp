@@ -81,6 +81,19 @@ void draw_pixel_rect(const PanelRect& rect, int x0, int y0, int x1, int y1, ImU3
   ImGui::GetWindowDrawList()->AddRect(ImVec2(a.x - 1, a.y - 1), ImVec2(b.x + 1, b.y + 1), colour, 0, 0, thickness);
 }
 
+std::vector<ScreenSegment> draw_pin(const PanelRect& rect, int x, int y, ImU32 colour) {
+  Clip clip(rect);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const glm::dvec2 centre(x + 0.5, y + 0.5);
+  const double gap = (0.5 * rect.scale + 4) / rect.scale, length = 10 / rect.scale;  // frame pixels
+  const glm::dvec2 dirs[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  std::vector<ScreenSegment> ticks;
+  for (const glm::dvec2& d : dirs) ticks.push_back({centre + d * gap, centre + d * (gap + length)});
+  for (const ScreenSegment& t : ticks) draw->AddLine(rect.to_screen(t.a), rect.to_screen(t.b), IM_COL32(0, 0, 0, 200), 4);
+  for (const ScreenSegment& t : ticks) draw->AddLine(rect.to_screen(t.a), rect.to_screen(t.b), colour, 2);
+  return ticks;
+}
+
 void draw_pixel_box(const PanelRect& rect, int x, int y, ImU32 colour, float thickness) {
   draw_pixel_rect(rect, x, y, x, y, colour, thickness);
 }

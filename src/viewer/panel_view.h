@@ -41,5 +41,8 @@ void draw_segments(const PanelRect& rect, const std::vector<ScreenSegment>& segm
 void draw_polygon(const PanelRect& rect, const glm::dvec2* points, int count, ImU32 colour, float thickness);
 void draw_pixel_box(const PanelRect& rect, int x, int y, ImU32 colour, float thickness);
 void draw_pixel_rect(const PanelRect& rect, int x0, int y0, int x1, int y1, ImU32 colour, float thickness);
+// A crosshair around pixel (x, y) with a gap in the middle, so what is drawn at the pixel stays visible.
+// Returns its four ticks in frame pixels (for the screenshot's overlay list).
+std::vector<ScreenSegment> draw_pin(const PanelRect& rect, int x, int y, ImU32 colour);
 
 }  // namespace rastray::viewer

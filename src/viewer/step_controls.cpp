@@ -24,22 +24,37 @@ LoopWords words_of(const std::string& loop) {
 }
 }  // namespace
 
+namespace {
+bool key_pressed(ImGuiKey key) {
+  return !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(key));
+}
+}  // namespace
+
 StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play) {
   StepControlsOutcome out;
   bool done = session.done();
+  // Keys, for the lecture: space plays and pauses, right arrow steps outer, down arrow inner, End runs on.
+  if (!done) {
+    if (key_pressed(ImGuiKey_Space)) session.play(!session.playing());
+    if (key_pressed(ImGuiKey_RightArrow)) session.step(StepUnit::Outer, 1, play);
+    if (key_pressed(ImGuiKey_DownArrow)) session.step(StepUnit::Inner, 1, play);
+    if (key_pressed(ImGuiKey_End)) session.run_to_end();
+  }
   ImGui::BeginDisabled(done);
   if (ImGui::Button(session.playing() ? "Pause" : "Play")) session.play(!session.playing());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("space");
   ImGui::SameLine();
   if (ImGui::Button("Step inner")) session.step(StepUnit::Inner, 1, play);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("one test: a pixel of the triangle, or a primitive (node) for the pixel");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("one test: a pixel of the triangle, or a primitive (node) for the pixel (down arrow)");
   ImGui::SameLine();
   if (ImGui::Button("Step outer")) session.step(StepUnit::Outer, 1, play);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("finish the current triangle (rasterizer) or pixel (raycaster)");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("finish the current triangle (rasterizer) or pixel (raycaster) (right arrow)");
   ImGui::SameLine();
   if (ImGui::Button("Step block")) session.step(StepUnit::Block, 1, play);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("a row of pixels, a tile, or a primitive's pass over the screen");
   ImGui::SameLine();
   if (ImGui::Button("Run to end")) session.run_to_end();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("End");
   ImGui::EndDisabled();
   ImGui::SameLine();
   out.restart = ImGui::Button("Restart");

@@ -16,7 +16,9 @@ std::string last_glfw_error() {
 }  // namespace
 
 Window::Window(int width, int height, const std::string& title) {
-  if (!glfwInit()) throw std::runtime_error("cannot start GLFW (is there a display? DISPLAY is needed): " + last_glfw_error());
+  if (!glfwInit())
+    throw std::runtime_error("cannot open a window (" + last_glfw_error() +
+                             "): run it on a desktop, or under xvfb-run for --screenshot");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);

@@ -1,0 +1,46 @@
+// The viewer's scene picker: the built-in scene first, then assets/scenes/*.json sorted; a dropped file is
+// added once, however its path is spelled.
+#include <gtest/gtest.h>
+
+#include "support/test_support.h"
+#include "viewer/scene_catalog.h"
+
+namespace rastray::viewer {
+namespace {
+
+TEST(ViewerSceneCatalog, ListsTheBuiltInSceneThenTheAssetScenes) {
+  SceneCatalog catalog(test::asset("scenes"));
+  const auto& e = catalog.entries();
+  ASSERT_GE(e.size(), 4u);
+  EXPECT_TRUE(e[0].path.empty());
+  for (size_t i = 1; i < e.size(); ++i) {
+    EXPECT_EQ(std::filesystem::path(e[i].path).extension(), ".json");
+    if (i > 1) EXPECT_LT(e[i - 1].path, e[i].path);
+  }
+}
+
+TEST(ViewerSceneCatalog, ADroppedFileIsAddedOnce) {
+  SceneCatalog catalog(test::asset("scenes"));
+  size_t before = catalog.entries().size();
+  auto mesh = test::asset("meshes/cube.obj");
+  size_t i = catalog.add(mesh.string());
+  EXPECT_EQ(catalog.entries().size(), before + 1);
+  EXPECT_EQ(catalog.add((mesh.parent_path() / "." / mesh.filename()).string()), i);
+  // An asset scene is listed already.
+  size_t listed = 0;
+  for (size_t k = 0; k < catalog.entries().size(); ++k)
+    if (std::filesystem::path(catalog.entries()[k].path).filename() == "default.json") listed = k;
+  ASSERT_GT(listed, 0u);
+  EXPECT_EQ(catalog.add(test::asset("scenes/default.json").string()), listed);
+  EXPECT_EQ(catalog.entries().size(), before + 1);
+}
+
+TEST(ViewerSceneCatalog, OpensObjAndJsonOnly) {
+  EXPECT_TRUE(SceneCatalog::loadable("a/b/mesh.OBJ"));
+  EXPECT_TRUE(SceneCatalog::loadable("scene.json"));
+  EXPECT_FALSE(SceneCatalog::loadable("texture.png"));
+  EXPECT_FALSE(SceneCatalog::loadable("README"));
+}
+
+}  // namespace
+}  // namespace rastray::viewer
