@@ -63,20 +63,34 @@ void depth_bar(double scale, float width, const ColourBarLabels& names) {
     draw->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 0.5f, p.y + bar_h), to_imgui(diverging_color(0.5 * (t0 + t1))));
   }
   draw->AddRect(p, ImVec2(p.x + width, p.y + bar_h), IM_COL32(200, 200, 200, 255));
-  // Ticks at 0, +-scale/1000, +-scale/100, +-scale/10, +-scale; labels at 0, +-scale/100, +-scale.
+  // Ticks at 0, +-scale/1000, +-scale/100, +-scale/10, +-scale. Labels at 0 and +-scale always, and at
+  // +-scale/100 where they do not run into those (a narrow bar, a large UI scale).
   const double ticks[] = {-1, -0.1, -0.01, -0.001, 0, 0.001, 0.01, 0.1, 1};
-  const float label_y = p.y + bar_h + 2;
-  for (double f : ticks) {
+  const float label_y = p.y + bar_h + 5;
+  struct Label {
+    float x0, x1;
+    std::string text;
+  };
+  std::vector<Label> placed;
+  auto place = [&](double f, bool optional) {
     double v = f * scale;
     float x = p.x + float((heatmap_position(v, scale) + 1) / 2 * width);
-    draw->AddLine(ImVec2(x, p.y + bar_h), ImVec2(x, p.y + bar_h + 4), IM_COL32(230, 230, 230, 255));
-    bool labelled = f == 0 || std::abs(f) == 1 || std::abs(f) == 0.01;
-    if (!labelled) continue;
     std::string text = format_value(v);
-    float tw = ImGui::CalcTextSize(text.c_str()).x;
-    float tx = std::clamp(x - tw / 2, p.x, p.x + width - tw);
-    draw->AddText(ImVec2(tx, label_y + 3), IM_COL32(230, 230, 230, 255), text.c_str());
+    float tw = ImGui::CalcTextSize(text.c_str()).x, pad = ImGui::CalcTextSize(" ").x;
+    float x0 = std::clamp(x - tw / 2, p.x, p.x + width - tw);
+    for (const Label& l : placed)
+      if (x0 < l.x1 + pad && x0 + tw + pad > l.x0) {
+        if (optional) return;
+      }
+    placed.push_back({x0, x0 + tw, text});
+  };
+  for (double f : ticks) {
+    float x = p.x + float((heatmap_position(f * scale, scale) + 1) / 2 * width);
+    draw->AddLine(ImVec2(x, p.y + bar_h), ImVec2(x, p.y + bar_h + 4), IM_COL32(230, 230, 230, 255));
   }
+  for (double f : {-1.0, 0.0, 1.0}) place(f, false);
+  for (double f : {-0.01, 0.01}) place(f, true);
+  for (const Label& l : placed) draw->AddText(ImVec2(l.x0, label_y), IM_COL32(230, 230, 230, 255), l.text.c_str());
   ImGui::Dummy(ImVec2(width, bar_h + 6 + ImGui::GetTextLineHeight()));
   swatches({{kHeatPositiveEnd, names.left + " farther"}, {kHeatNegativeEnd, names.left + " nearer"}}, width);
 }

@@ -146,11 +146,20 @@ void CompareTab::update_probes() {
 
 std::optional<float> CompareTab::draw(float ui_scale, ImFont* mono, double dt_s) {
   update_renders(dt_s);
-  const float controls_width = std::round(340 * ui_scale);
-  ImGui::BeginChild("controls", ImVec2(controls_width, 0), true);
-  SceneSummary summary{scene_.current(), scene_.base(), scene_.error(), scene_.camera().moved()};
-  OptionsChange change = draw_options_panel(settings_, scene_.catalog(), summary, diff_.scale(), ui_scale);
-  ImGui::EndChild();
+  OptionsChange change;
+  if (controls_visible_) {
+    ImGui::BeginChild("controls", ImVec2(std::round(330 * ui_scale), 0), true);
+    if (ImGui::SmallButton("◀ hide controls")) controls_visible_ = false;
+    SceneSummary summary{scene_.current(), scene_.base(), scene_.error(), scene_.camera().moved()};
+    change = draw_options_panel(settings_, scene_.catalog(), summary, diff_.scale(), ui_scale);
+    ImGui::EndChild();
+  } else {
+    // Hidden (more room for the panels on a projector): a narrow strip with the button that brings them back.
+    ImGui::BeginChild("controls", ImVec2(ImGui::GetFrameHeight() * 1.4f, 0), true, ImGuiWindowFlags_NoScrollbar);
+    if (ImGui::SmallButton("▶")) controls_visible_ = true;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("show the controls");
+    ImGui::EndChild();
+  }
   ImGui::SameLine();
   ImGui::BeginChild("panels", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
   draw_panels(mono);
@@ -190,16 +199,23 @@ void CompareTab::draw_panels(ImFont* mono) {
   int h = panels_[0]->height() ? panels_[0]->height() : (scene ? scene->camera.height : 240);
   const float line = ImGui::GetTextLineHeightWithSpacing();
   ImVec2 avail = ImGui::GetContentRegionAvail();
-  float scale = panel_scale(avail.x, avail.y - line * 22, w, h);
+  // Room below the panels for their numbers, the key, the stepping controls and the probe; at least half
+  // the height stays for the panels themselves, whatever the UI scale.
+  const float labels = 3 * line, below = std::min(line * 17, avail.y * 0.5f);
+  float scale = panel_scale(avail.x, avail.y - labels - below, w, h);
   bool smooth = scale < 1;
   for (auto& p : panels_) p->set_smooth(smooth);
   diff_.set_smooth(smooth);
-  const float width = std::round(w * scale);
+  // Each panel's column: its image, or a third of the width if that is wider (room for the words).
+  const float gap = ImGui::GetStyle().ItemSpacing.x;
+  const float width = std::max(std::round(w * scale), std::floor((avail.x - 2 * gap) / 3 - 2));
 
   hover_.reset();
+  // A table of three fixed columns: whatever does not fit a column is clipped, never pushing the next one.
+  if (!ImGui::BeginTable("panel columns", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoPadOuterX)) return;
+  for (int panel = 0; panel < 3; ++panel) ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthFixed, width);
   for (int panel = 0; panel < 3; ++panel) {
-    if (panel) ImGui::SameLine();
-    ImGui::BeginGroup();
+    ImGui::TableNextColumn();
     ImGui::PushID(panel);
     const char* names[] = {"##left", "##right", "##diff"};
     PanelLabel label;
@@ -222,8 +238,8 @@ void CompareTab::draw_panels(ImFont* mono) {
       draw_diff_stats(diff_, settings_.diff, names_ab, mono, width);
     }
     ImGui::PopID();
-    ImGui::EndGroup();
   }
+  ImGui::EndTable();
 }
 
 void CompareTab::handle_input(const PanelInput& in, const PanelRect& rect) {
@@ -315,12 +331,16 @@ void CompareTab::draw_below_panels(ImFont* mono) {
     if (ImGui::Button("Step through the loops")) start_stepping(0);
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::TextDisabled(can_step ? "watch each loop test one triangle or pixel at a time"
-                                 : "(these renderers cannot be stepped yet)");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped(can_step ? "watch each loop test one triangle or pixel at a time"
+                                : "(the GL reference cannot be stepped: its loop runs inside Mesa)");
+    ImGui::PopStyleColor();
   }
   ImGui::Separator();
   if (!probes_[0] && !probes_[1]) {
-    ImGui::TextDisabled("Probe: hover a pixel of any panel to see what both loops computed there; click to pin it.");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("Probe: hover a pixel of any panel to see what both loops computed there; click to pin it.");
+    ImGui::PopStyleColor();
     return;
   }
   ImGui::Text("Probe (%s): %s", pinned_ ? "pinned" : "hover", pinned_ ? "click the pixel again to unpin" : "click to pin");

@@ -78,6 +78,7 @@ class CompareTab {
   std::array<const FrameBuffer*, 2> probed_frames_{nullptr, nullptr};
   std::optional<glm::ivec2> probed_pixel_;
 
+  bool controls_visible_ = true;
   std::unique_ptr<StepSession> stepping_;
   PlaySettings play_;
   int64_t preset_outer_steps_ = -1;
