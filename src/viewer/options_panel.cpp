@@ -168,11 +168,11 @@ void variants_section(CompareSettings& s, OptionsChange& change) {
 void diff_section(CompareSettings& s, OptionsChange& change, double scale_in_use) {
   DiffSettings& d = s.diff;
   int mode = int(d.mode);
-  change.show_changed |= ImGui::RadioButton("signed depth", &mode, int(DiffMode::SignedDepth));
+  change.show_changed |= ImGui::RadioButton("depth", &mode, int(DiffMode::SignedDepth));
   ImGui::SameLine();
   change.show_changed |= ImGui::RadioButton("colour", &mode, int(DiffMode::Color));
   ImGui::SameLine();
-  change.show_changed |= ImGui::RadioButton("mismatches", &mode, int(DiffMode::Mismatches));
+  change.show_changed |= ImGui::RadioButton("mismatch", &mode, int(DiffMode::Mismatches));
   d.mode = DiffMode(mode);
   if (d.mode == DiffMode::SignedDepth) {
     change.show_changed |= ImGui::Checkbox("automatic scale", &d.auto_scale);
