@@ -94,3 +94,10 @@ if(RASTRAY_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
 endif()
 
 message(STATUS "rastray: viewer=${RASTRAY_VIEWER} glref=${RASTRAY_GLREF} embree=${RASTRAY_EMBREE}")
+
+# libFuzzer targets for the loaders and readers (clang only: cmake --preset fuzz; docs/robustness.md).
+option(RASTRAY_FUZZ "Build the libFuzzer targets in tests/fuzz" OFF)
+if(RASTRAY_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+endif()

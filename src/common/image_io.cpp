@@ -22,6 +22,8 @@
 #include <tinyexr.h>
 
 #include "common/errors.h"
+#include "common/png_check.h"
+#include "common/text_lines.h"  // printable: stb names unknown chunks by their raw bytes
 
 namespace rastray {
 
@@ -238,14 +240,16 @@ ImageRGBA8 read_png(const std::filesystem::path& path) {
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0)
     fail(path, "not a PNG (no PNG signature)");
   if (bytes.size() > size_t(INT32_MAX)) fail(path, "file too large");
+  // Chunks that claim more bytes than the file holds would make stb allocate what they claim.
+  if (std::string problem = png_structure_problem(bytes.data(), bytes.size()); !problem.empty()) fail(path, problem);
   int w = 0, h = 0, channels = 0;
   // Read the header first so an absurd size is refused before stb allocates.
   if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels))
-    fail(path, std::string("not a PNG or unreadable (stb: ") + stbi_failure_reason() + ")");
+    fail(path, "not a PNG or unreadable (stb: " + printable(stbi_failure_reason()) + ")");
   check_size(path, w, h);
   std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
       stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 4), stbi_image_free);
-  if (!pixels) fail(path, std::string("not a PNG or unreadable (stb: ") + stbi_failure_reason() + ")");
+  if (!pixels) fail(path, "not a PNG or unreadable (stb: " + printable(stbi_failure_reason()) + ")");
   ImageRGBA8 image{w, h, {}};
   image.rgba.assign(pixels.get(), pixels.get() + size_t(w) * h * 4);
   return image;

@@ -6,6 +6,8 @@
 
 #include "common/errors.h"
 #include "common/input_file.h"
+#include "common/png_check.h"
+#include "common/text_lines.h"
 
 namespace rastray {
 
@@ -37,20 +39,25 @@ Texture load_texture_file(const std::filesystem::path& path) {
   if (bytes.empty()) throw InputError(path.string() + ": empty file, expected an image");
   // A PNG states its size in the IHDR chunk: report 0x0 and huge sizes exactly, before decoding.
   static const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
-  if (bytes.size() >= 24 && bytes.compare(0, 8, kPngSignature) == 0 && bytes.compare(12, 4, "IHDR") == 0)
-    check_texture_size(path, big_endian32(bytes, 16), big_endian32(bytes, 20));
+  if (bytes.size() >= 8 && bytes.compare(0, 8, kPngSignature) == 0) {
+    if (bytes.size() >= 24 && bytes.compare(12, 4, "IHDR") == 0)
+      check_texture_size(path, big_endian32(bytes, 16), big_endian32(bytes, 20));
+    std::string problem = png_structure_problem(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    if (!problem.empty()) throw InputError(path.string() + ": " + problem);
+  }
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_memory(data, int(bytes.size()), &w, &h, &channels)) {
     const char* why = stbi_failure_reason();
-    throw InputError(path.string() + ": not a readable image (" + (why ? why : "unknown format") + ")");
+    throw InputError(path.string() + ": not a readable image (" + (why ? printable(why) : "unknown format") + ")");
   }
   check_texture_size(path, w, h);
   std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(data, int(bytes.size()), &w, &h, &channels, 3),
                                                     stbi_image_free);
   if (!pixels) {
     const char* why = stbi_failure_reason();
-    throw InputError(path.string() + ": corrupt image (" + (why ? why : "unknown") + ")");
+    // stb names an unknown PNG chunk by its four raw bytes: printable keeps the message on one line.
+    throw InputError(path.string() + ": corrupt image (" + (why ? printable(why) : "unknown") + ")");
   }
   check_texture_size(path, w, h);
   Texture t;

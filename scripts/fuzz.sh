@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The long fuzz run (docs/robustness.md): builds the `fuzz` preset (clang-14, libFuzzer, ASan and
+# UBSan) into build-fuzz/ and runs each target for FUZZ_SECONDS (default 600 = 10 minutes), one after
+# another. Usage: scripts/fuzz.sh [target ...]   (default: all four)
+# Corpora grow in build-fuzz/tests/fuzz/corpus/<target>/ (the seeds in tests/fuzz/corpus/ are only
+# read); a finding is saved as build-fuzz/tests/fuzz/artifacts/<target>-crash-* (or leak-, oom-,
+# timeout-) and the script exits 1. Reproduce one with: build-fuzz/tests/fuzz/<target> <artifact>
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${FUZZ_SECONDS:-600}
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_scene_json fuzz_pfm fuzz_diff_png)
+
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz
+dir=build-fuzz/tests/fuzz
+mkdir -p "$dir/artifacts"
+status=0
+for t in "${targets[@]}"; do
+  mkdir -p "$dir/corpus/$t"
+  dict=()
+  [ -f "tests/fuzz/dict/$t.dict" ] && dict=(-dict="tests/fuzz/dict/$t.dict")
+  log="$dir/$t.log"
+  echo "fuzz: $t for $seconds s (log: $log)"
+  if "$dir/$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2560 -max_len=65536 -print_final_stats=1 \
+      "${dict[@]}" -artifact_prefix="$dir/artifacts/$t-" "$dir/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+    rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
+    cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1)
+    echo "fuzz: $t: no finding, $runs executions ($rate/s), $cov, corpus $(ls "$dir/corpus/$t" | wc -l) inputs"
+  else
+    status=1
+    echo "fuzz: $t: FINDING, see $log and $dir/artifacts/$t-*" >&2
+    grep -m3 -E 'ERROR|runtime error|invariant' "$log" >&2 || true
+  fi
+done
+exit $status

@@ -1,0 +1,44 @@
+# libFuzzer targets for the inputs users hand to rastray (docs/robustness.md). clang only: configure
+# with `cmake --preset fuzz`, which also instruments every library with -fsanitize=fuzzer-no-link,
+# address and undefined behaviour. Short runs are ctests labelled fuzz-short; scripts/fuzz.sh runs long.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "RASTRAY_FUZZ needs clang with libFuzzer: cmake --preset fuzz")
+endif()
+
+# stb_image and tinyobjloader compiled with the same instrumentation (see third_party_parsers.cpp).
+add_library(rastray_fuzz_support OBJECT fuzz_support.cpp third_party_parsers.cpp)
+target_link_libraries(rastray_fuzz_support PUBLIC rastray_common)
+target_compile_options(rastray_fuzz_support PRIVATE -Wno-everything)  # third-party code: not ours to lint
+# stb_image copies zero bytes to a null buffer for an empty IDAT chunk (stbi__getn, memcpy(NULL, p, 0)):
+# undefined by the letter of the C standard, harmless with glibc, and not ours to fix. Only that
+# check is off, and only for the third-party parsers; docs/robustness.md says so.
+set_source_files_properties(third_party_parsers.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+
+set(RASTRAY_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz-short ctest fuzzes")
+set(RASTRAY_FUZZ_TARGETS "")
+function(rastray_fuzz_target name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE rastray_fuzz_support rastray_common)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  # New inputs go to the build tree's corpus; the seeds in the source tree are only read.
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
+  file(MAKE_DIRECTORY ${work} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+  set(dict ${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict)
+  set(dict_option "")
+  if(EXISTS ${dict})
+    set(dict_option -dict=${dict})
+  endif()
+  add_test(NAME ${name}_short
+           COMMAND ${name} -max_total_time=${RASTRAY_FUZZ_SECONDS} -timeout=25 -rss_limit_mb=2560 -max_len=65536
+                   -print_final_stats=1 ${dict_option} -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
+                   ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set_tests_properties(${name}_short PROPERTIES LABELS fuzz-short TIMEOUT 600)
+  set(RASTRAY_FUZZ_TARGETS ${RASTRAY_FUZZ_TARGETS} ${name} PARENT_SCOPE)
+endfunction()
+
+rastray_fuzz_target(fuzz_obj)
+rastray_fuzz_target(fuzz_scene_json)
+rastray_fuzz_target(fuzz_pfm)
+rastray_fuzz_target(fuzz_diff_png)
+add_custom_target(fuzz_targets DEPENDS ${RASTRAY_FUZZ_TARGETS})
