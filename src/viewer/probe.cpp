@@ -4,6 +4,7 @@
 #include "raster/raster_triangles.h"
 #include "raster/triangle_setup.h"
 #include "raytrace/bvh.h"
+#include "raytrace/pixel_loop.h"
 
 namespace rastray::viewer {
 
@@ -115,12 +116,11 @@ RayProbe Prober::probe_ray(const Scene& scene, const RenderOptions& options, boo
     r.primitives_tested = k.intersection_tests;
     r.nodes_visited = k.bvh_nodes_visited;
   } else {
-    // Every primitive, in order; the nearest wins and an equal t keeps the lower id (as the naive loops).
-    for (uint32_t p = 0; p < scene.primitive_count(); ++p) {
-      ++r.primitives_tested;
-      auto h = intersect_primitive(scene, test, p, ray, t_min, hit ? hit->t : t_max);
-      if (h && (!hit || closer(h->t, h->prim, *hit))) hit = h;
-    }
+    // Every primitive, in order: the naive raycaster's own inner loop (the naive rasterizer's per-pixel
+    // answer is the same, its loops swapped).
+    Counters k;
+    hit = raytrace::AllPrimitives{scene}.closest(ray, t_min, t_max, test, k);
+    r.primitives_tested = k.intersection_tests;
   }
   if (hit) {
     r.hit = true;
