@@ -1,0 +1,52 @@
+// rastray accuracy and the mismatch classes of rastray compare.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.h"
+
+namespace rastray {
+namespace {
+
+std::string q(const std::filesystem::path& p) { return "\"" + p.string() + "\""; }
+
+TEST(CliAccuracy, EveryVariantMeasuredAndTheSweepFindsAcne) {
+  auto dir = test::temp_dir();
+  auto r = test::run_cli("accuracy --size 96x72 --out " + q(dir) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out.substr(r.out.find('{'), r.out.rfind('}') - r.out.find('{') + 1));
+  ASSERT_GE(j["variants"].size(), 20u);
+  for (const char* f : {"accuracy.json", "accuracy.csv"}) EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "accuracy.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "accuracy_tolerance.png"));
+  }
+  // The reference configuration measured against itself is exact.
+  const auto& first = j["variants"][0];
+  EXPECT_EQ(first["label"], "rt watertight f64");
+  EXPECT_EQ(first["coverage_mismatch"], 0);
+  EXPECT_EQ(first["prim_mismatch"], 0);
+  // Epsilon 0 lets shadow rays hit their own surface (acne); 1e-3 does not; 0.3 starts to leak light.
+  const auto& eps = j["tolerance_sweep"]["epsilon"];
+  EXPECT_GT(eps.front()["darker"].get<int>(), 10 * std::max(1, eps[5]["darker"].get<int>()));
+  EXPECT_EQ(eps[5]["epsilon"], 1e-3);
+}
+
+TEST(CliCompareClasses, EachSceneShowsItsCause) {
+  struct Case {
+    std::string scene, expected_class;
+  };
+  for (const Case& c : {Case{"stress/coplanar.json", "depth_tie"}, Case{"cornell_box.json", "tessellation"},
+                        Case{"cornell_box.json", "shadow_tolerance"}}) {
+    auto dir = test::temp_dir();
+    auto r = test::run_cli("compare " + q(test::asset("scenes/" + c.scene)) + " --size 160x120 --json --out " + q(dir));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_GT(j["mismatch_classes"][c.expected_class].get<int>(), 0) << c.scene << " " << c.expected_class;
+    EXPECT_TRUE(std::filesystem::exists(dir / "mismatch_classes.png"));
+  }
+}
+
+}  // namespace
+}  // namespace rastray
