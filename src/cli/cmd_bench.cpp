@@ -1,5 +1,6 @@
 // rastray bench: our loops beside Embree and Mesa, in one process, on the same scenes, camera, size and
 // threads; a table, JSON and CSV, and with --scaling the log-log plots of time against triangles and pixels.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -20,7 +21,7 @@ namespace rastray::cli {
 
 namespace {
 struct BenchArgs {
-  std::vector<std::string> scenes;
+  std::vector<std::string> scenes, loops;
   std::string out;
   bool json = false, scaling = false, no_naive = false;
   int runs = 5, warmup = 1;
@@ -49,6 +50,12 @@ int run_bench(BenchArgs& a) {
   options.runs = a.runs;
   options.warmup = a.warmup;
   options.naive_budget = a.no_naive ? 0 : a.naive_budget;
+  for (const std::string& loop : a.loops) {
+    static const std::vector<std::string> known = {"build", "primary", "primary-scalar", "shadow", "raster", "raytrace", "raster-naive", "raytrace-naive"};
+    if (std::find(known.begin(), known.end(), loop) == known.end())
+      throw InputError("--loops " + loop + ": expected build, primary, primary-scalar, shadow, raster, raytrace, raster-naive or raytrace-naive");
+  }
+  options.loops = a.loops;
 
   nlohmann::json all = nlohmann::json::array();
   std::string csv = bench::csv_header();
@@ -97,6 +104,8 @@ Command add_bench(CLI::App& app) {
   sub->add_option("--warmup", args->warmup, "untimed runs before them (default 1)");
   sub->add_option("--naive-budget", args->naive_budget, "naive loops: largest triangles x pixels (default 2e7)");
   sub->add_flag("--no-naive", args->no_naive, "skip the naive loops");
+  sub->add_option("--loops", args->loops, "only these rows: build primary primary-scalar shadow raster raytrace raster-naive raytrace-naive")
+      ->delimiter(',');
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_bench(*args) : -1; };
 }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "common/parallel.h"
 #include "raster/zbuffer.h"
 
 namespace rastray::raster {
@@ -21,6 +23,25 @@ CameraFrame face_camera(glm::dvec3 light, int face, int size, double near_plane,
   c.far_plane = far_plane;
   return CameraFrame(c);
 }
+
+// Is the triangle certainly outside this face's view: all three vertices behind its near plane, or all
+// beyond one side of its frustum (by a relative margin, far above rounding)? The set-up would clip it away
+// or find its box off screen, so culling it here changes no depth and no counter but the culled count.
+bool outside_face(const RasterTriangle& t, const CameraFrame& view) {
+  constexpr double kMargin = 1 + 1e-6;
+  const double kx = view.tan_half_fovy * view.aspect * kMargin, ky = view.tan_half_fovy * kMargin;
+  int behind = 0, right = 0, left = 0, top = 0, bottom = 0;
+  for (const glm::dvec3& p : t.p) {
+    glm::dvec3 e = view.to_eye(p);
+    double depth = -e.z;
+    behind += depth < view.near_plane;  // the set-up's own near test
+    right += e.x > kx * depth;          // half-spaces: the clipped polygon stays in them too
+    left += e.x < -kx * depth;
+    top += e.y > ky * depth;
+    bottom += e.y < -ky * depth;
+  }
+  return behind == 3 || right == 3 || left == 3 || top == 3 || bottom == 3;
+}
 }  // namespace
 
 CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::dvec3 light, double scene_radius,
@@ -29,7 +50,21 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
   double near_plane = 1e-5 * scene_radius, far_plane = 1e30;
   for (int f = 0; f < 6; ++f) {
     faces_[f] = face_camera(light, f, size, near_plane, far_plane);
-    VisibilityBuffer vb = rasterize(triangles, faces_[f], threads, true, counters);
+    // Face culling: each face rasterizes only the triangles in its frustum (a mesh in front of the light is
+    // in one or two of the six), and a face with none is simply empty.
+    std::vector<uint8_t> outside(triangles.size());
+    parallel_for(triangles.size(), 8192, threads, [&](size_t b, size_t e, int) {
+      for (size_t i = b; i < e; ++i) outside[i] = outside_face(triangles[i], faces_[f]);
+    });
+    std::vector<RasterTriangle> in_view;  // a depth map keeps no triangle index: a copy of the few is fine
+    for (size_t i = 0; i < triangles.size(); ++i)
+      if (!outside[i]) in_view.push_back(triangles[i]);
+    counters.triangles_culled += triangles.size() - in_view.size();
+    if (in_view.empty()) {
+      depth_[f].assign(size_t(size) * size, std::numeric_limits<float>::infinity());
+      continue;
+    }
+    VisibilityBuffer vb = rasterize(in_view, faces_[f], threads, true, counters);
     depth_[f].assign(vb.depth.begin(), vb.depth.end());
   }
 }

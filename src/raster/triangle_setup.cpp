@@ -43,17 +43,17 @@ bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, Scre
     t.s[i] = {(v[i].eye.x / (z * view.tan_half_fovy * view.aspect) + 1.0) * sx,
               (1.0 - v[i].eye.y / (z * view.tan_half_fovy)) * sy};
     t.inv_depth[i] = 1.0 / z;
-    t.source_bary[i] = v[i].bary;
+    t.source_bary[i] = {v[i].bary.y, v[i].bary.z};  // b0 = 1 - b1 - b2 is never read
   }
   t.source = index;
   double area = edge_function(t.s[0], t.s[1], t.s[2]);
   if (area == 0 || !std::isfinite(area)) return false;  // edge-on or degenerate on screen
-  t.sign = area > 0 ? 1.0 : -1.0;
+  t.sign = area > 0 ? 1 : -1;
   for (int i = 0; i < 3; ++i) {
     // Top-left rule as a perturbation of the sample by (+eps, +eps^2): an edge value of exactly zero
     // counts when the nudged sample falls inside, i.e. on left edges and on horizontal top edges.
     glm::dvec2 a = t.s[(i + 1) % 3], b = t.s[(i + 2) % 3];
-    double ex = t.sign * (b.x - a.x), ey = t.sign * (b.y - a.y);
+    double ex = double(t.sign) * (b.x - a.x), ey = double(t.sign) * (b.y - a.y);
     t.tie_inside[i] = ey < 0 || (ey == 0 && ex > 0);
   }
   double min_x = std::min({t.s[0].x, t.s[1].x, t.s[2].x}), max_x = std::max({t.s[0].x, t.s[1].x, t.s[2].x});

@@ -1,6 +1,7 @@
 // Triangle setup: eye space, clipping against the near plane, projection to the screen, edge functions.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 #include <glm/glm.hpp>
@@ -10,16 +11,18 @@
 
 namespace rastray::raster {
 
-// A triangle on the screen, ready for the pixel loop.
+// A triangle on the screen, ready for the pixel loop. 144 bytes (a million-triangle mesh sets up a million
+// of these): only what the pixel loop reads, no field wider than it needs.
 struct ScreenTriangle {
   glm::dvec2 s[3];             // screen position of each vertex (x right, y down, pixels)
   double inv_depth[3];         // 1 / eye depth of each vertex: interpolates linearly on the screen
-  glm::dvec3 source_bary[3];   // each vertex as barycentrics of the RasterTriangle (clipping makes new ones)
+  glm::dvec2 source_bary[3];   // each vertex's barycentrics (b1, b2) in the RasterTriangle (clipping makes new ones)
   uint32_t source = 0;         // index into the RasterTriangle list
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixel bounding box, clamped to the screen, inclusive
-  double sign = 1;             // +1 or -1 so that inside is positive whatever the winding
+  int8_t sign = 1;             // +1 or -1 so that inside is positive whatever the winding
   bool tie_inside[3];          // edge i (opposite vertex i): does a pixel centre exactly on it count?
 };
+static_assert(sizeof(ScreenTriangle) == 144, "ScreenTriangle is meant to stay compact");
 
 // Clips triangle `index` against the near plane and projects it: 0, 1 or 2 screen triangles.
 // Triangles of zero screen area or entirely off screen give none.
@@ -40,9 +43,10 @@ struct Coverage {
 };
 inline Coverage coverage(const ScreenTriangle& t, const glm::dvec2& p) {
   Coverage c;
-  c.e[0] = t.sign * edge_function(t.s[1], t.s[2], p);
-  c.e[1] = t.sign * edge_function(t.s[2], t.s[0], p);
-  c.e[2] = t.sign * edge_function(t.s[0], t.s[1], p);
+  const double sign = t.sign;
+  c.e[0] = sign * edge_function(t.s[1], t.s[2], p);
+  c.e[1] = sign * edge_function(t.s[2], t.s[0], p);
+  c.e[2] = sign * edge_function(t.s[0], t.s[1], p);
   c.inside = true;
   for (int i = 0; i < 3; ++i) c.inside = c.inside && (c.e[i] > 0 || (c.e[i] == 0 && t.tie_inside[i]));
   return c;
@@ -60,8 +64,8 @@ inline Interpolated interpolate(const ScreenTriangle& t, const Coverage& c) {
     w[i] = c.e[i] / sum * t.inv_depth[i];  // screen barycentric / depth: linear in screen space
     inv_depth += w[i];
   }
-  glm::dvec3 b = (w[0] * t.source_bary[0] + w[1] * t.source_bary[1] + w[2] * t.source_bary[2]) / inv_depth;
-  return {1.0 / inv_depth, {b.y, b.z}};
+  glm::dvec2 b = (w[0] * t.source_bary[0] + w[1] * t.source_bary[1] + w[2] * t.source_bary[2]) / inv_depth;
+  return {1.0 / inv_depth, b};
 }
 
 }  // namespace rastray::raster

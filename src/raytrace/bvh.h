@@ -1,7 +1,19 @@
-// A bounding volume hierarchy over a scene's primitives (triangles and spheres):
-// binned SAH build (Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies", 2007),
-// a flat node array, and traversal with an explicit stack, near child first (pbrt-v4 BVHAggregate).
+// A bounding volume hierarchy over a scene's primitives (triangles and spheres).
+//
+//   build      binned SAH (Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies", 2007):
+//              16 bins, leaves of at most 4 primitives, the two halves of large nodes built on two threads
+//              (bvh_build.cpp). The tree does not depend on the thread count.
+//   layout     a flat array of 32-byte nodes with float bounds, depth first: an inner node's first child
+//              is the next node, its second child is at `first`.
+//   traversal  two paths, the same hits bit for bit:
+//              - closest_scalar / occluded_scalar, the teaching path: an explicit stack, near child first by
+//                the ray's sign on the split axis, a conservative double slab test, every primitive through
+//                intersect_primitive (pbrt-v4 BVHAggregate::Intersect);
+//              - closest / occluded, the fast path when this CPU has AVX2 and the test is watertight in
+//                double (the default): the same tree collapsed to 4-wide nodes, four boxes and four
+//                triangles per step (bvh4.h). Otherwise closest / occluded are the teaching path.
 #pragma once
+#include <memory>
 #include <optional>
 #include <vector>
 #include <glm/glm.hpp>
@@ -20,16 +32,23 @@ struct Bounds {
   float half_area() const { glm::vec3 d = glm::max(hi - lo, glm::vec3(0)); return d.x * d.y + d.y * d.z + d.z * d.x; }
 };
 
+// 32 bytes: two nodes share a 64-byte cache line.
 struct BvhNode {
   Bounds bounds;
   uint32_t first = 0;  // leaf: first index into prims; inner: index of the second child (first is next)
-  uint32_t count = 0;  // leaf: number of primitives; inner: 0
+  uint16_t count = 0;  // leaf: number of primitives (1..4); inner: 0
   uint8_t axis = 0;    // inner: split axis, for near-child-first order
 };
+static_assert(sizeof(BvhNode) == 32, "BvhNode is meant to be 32 bytes");
+
+class Bvh4;
 
 class Bvh {
  public:
-  explicit Bvh(const Scene& scene, int threads = 1);
+  enum class Traversal { Fastest, Scalar };
+  // Builds over all of the scene's primitives with up to `threads` threads (0: all cores). Traversal::Scalar
+  // keeps closest/occluded on the teaching path whatever the CPU (the bench compares the two).
+  explicit Bvh(const Scene& scene, int threads = 1, Traversal traversal = Traversal::Fastest);
 
   // The closest primitive hit in (t_min, t_max), ties to the lower id (as the naive loop).
   std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max,
@@ -38,17 +57,32 @@ class Bvh {
   bool occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
                 Counters& counters) const;
 
+  // The teaching path, whatever the CPU: what the stepping cursor's BvhWalk replays node for node.
+  std::optional<PrimitiveHit> closest_scalar(const geometry::Ray& ray, double t_min, double t_max,
+                                             const geometry::RayTriangleTest& test, Counters& counters) const;
+  bool occluded_scalar(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
+                       Counters& counters) const;
+
   const std::vector<BvhNode>& nodes() const { return nodes_; }
   const std::vector<uint32_t>& prims() const { return prims_; }
   int depth() const { return depth_; }
+  // Whether closest/occluded take the 4-wide path for this test.
+  bool uses_wide_path(const geometry::RayTriangleTest& test) const;
 
  private:
-  uint32_t build(std::vector<Bounds>& bounds, uint32_t begin, uint32_t end, int depth);
-
   const Scene& scene_;
   std::vector<BvhNode> nodes_;
   std::vector<uint32_t> prims_;
   int depth_ = 0;
+  std::shared_ptr<const Bvh4> wide_;  // null: no AVX2, Traversal::Scalar, or no primitives
 };
+
+// The binned SAH build of bvh_build.cpp: fills `nodes` (depth first, root at 0) and `prims` (leaf ranges
+// index it), returns the depth. Deterministic: the same tree for every thread count.
+int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std::vector<uint32_t>& prims);
+
+// The largest depth build_bvh makes (it splits at the object median below a fixed depth); traversal stacks
+// are sized from it.
+inline constexpr int kBvhMaxDepth = 64;
 
 }  // namespace rastray::raytrace

@@ -31,8 +31,11 @@ TEST(RasterClipping, CrossingTheNearPlaneGivesTwoTrianglesWithExactSourceBarycen
   for (const ScreenTriangle& s : out) {
     for (int i = 0; i < 3; ++i) {
       // Every clipped vertex is a convex combination of the source vertices, on or beyond the near plane.
-      glm::dvec3 b = s.source_bary[i];
-      EXPECT_NEAR(b.x + b.y + b.z, 1.0, 1e-15);
+      // (ScreenTriangle keeps b1 and b2; b0 = 1 - b1 - b2.)
+      glm::dvec3 b(1.0 - s.source_bary[i].x - s.source_bary[i].y, s.source_bary[i].x, s.source_bary[i].y);
+      EXPECT_GE(b.x, -1e-15);
+      EXPECT_GE(b.y, 0.0);
+      EXPECT_GE(b.z, 0.0);
       glm::dvec3 p = b.x * t.p[0] + b.y * t.p[1] + b.z * t.p[2];
       EXPECT_GE(1.0 / s.inv_depth[i], 1.0 - 1e-12);
       EXPECT_NEAR(-p.z, 1.0 / s.inv_depth[i], 1e-12);

@@ -1,4 +1,5 @@
-// The fast raycaster's cursor shows the BVH walk node by node with its own replay of Bvh::closest: for every
+// The fast raycaster's cursor shows the BVH walk node by node with its own replay of Bvh::closest_scalar (the
+// teaching path; Bvh::closest takes it too on a CPU without AVX2): for every
 // pixel the replay visits as many nodes, tests as many primitives and finds the same hit. If the traversal in
 // bvh.cpp changes, this test says the replay must follow.
 #include "raytrace/bvh.h"
@@ -21,7 +22,8 @@ TEST(StepBvhWalk, ReplaysClosestNodeForNode) {
       for (int x = 0; x < scene.camera.width; ++x) {
         raytrace::PrimaryRay r = raytrace::primary_ray(cam, x, y);
         Counters closest_counts, walk_counts;
-        auto hit = bvh.closest(r.ray, r.t_min, r.t_max, test, closest_counts);
+        // The walk replays the teaching path; closest() may take the 4-wide path, which counts its own nodes.
+        auto hit = bvh.closest_scalar(r.ray, r.t_min, r.t_max, test, closest_counts);
         walk.start(r.ray, r.t_min, r.t_max, test);
         while (!walk.done()) walk.step(walk_counts);
         const auto& replayed = walk.closest();

@@ -81,8 +81,9 @@ void measure_point(Context& c, const std::string& sweep, size_t triangles, int s
       p.seconds = visibility_seconds(scene, o, series == "embree" ? c.embree.get() : nullptr);
     } else {
       try {
-        p.seconds = measure_reported(naive ? 0 : 1, naive ? 1 : runs,
-                                     [&] { return render_with(series, scene, o.render).time_s; }).median;
+        p.seconds = measure_reported(naive ? 0 : 1, naive ? 1 : runs, [&] {
+                      return series == "gl" ? gl_frame_seconds(scene, o.render) : render_with(series, scene, o.render).time_s;
+                    }).median;
       } catch (const std::exception& e) {
         p.skipped = e.what();
         if (series == "gl") c.gl = false;

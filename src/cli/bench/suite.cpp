@@ -14,6 +14,10 @@
 
 namespace rastray::bench {
 
+bool SuiteOptions::wants(const std::string& loop) const {
+  return loops.empty() || std::find(loops.begin(), loops.end(), loop) != loops.end();
+}
+
 std::optional<double> Row::ratio() const {
   if (!peer_time || !(peer_time->median > 0)) return std::nullopt;
   return ours_time.median / peer_time->median;
@@ -94,6 +98,22 @@ void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
   }
   out.rows.push_back(primary);
 
+  // The same rays on the teaching path (binary tree, scalar, intersect_primitive): what the wide path buys.
+  if (bvh.uses_wide_path(test) && o.wants("primary-scalar")) {
+    Row scalar{"primary-scalar", "primary rays, scalar teaching path", "raytrace BVH scalar", {}, {}, "embree rtcIntersect1",
+               {}, {}, embree_note, ""};
+    auto scalar_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
+      auto h = bvh.closest_scalar(ray, t0, t1, test, counters[size_t(w)]);
+      return h ? h->prim : kNoPrim;
+    };
+    std::vector<uint32_t> scalar_prim;
+    scalar.ours_time = measure(o.warmup, o.runs, [&] { primary_visibility(scene, threads, scalar_prim, scalar_closest); });
+    if (primary.peer_time) scalar.peer_time = primary.peer_time;
+    scalar.note = scalar_prim == ours_prim ? "the same primitive at every pixel as the wide path"
+                                           : "DIFFERS from the wide path (a bug: the two paths must agree)";
+    out.rows.push_back(scalar);
+  }
+
   // Shadow rays of the visible points, any-hit queries.
   std::vector<ShadowRay> shadow = visible_shadow_rays(scene, bvh, r);
   if (!shadow.empty()) {
@@ -130,8 +150,9 @@ void frame_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
   if (is_renderer("gl")) {
     cli::progress("bench: gl frame");
     try {
-      raster.peer_time = measure_reported(o.warmup, o.runs, [&] { return frame_seconds("gl", scene, o.render); });
-      raster.peer_note = "render_with(\"gl\") time_s, LP_NUM_THREADS = " + std::to_string(resolve_threads(o.render.threads));
+      raster.peer_time = measure_reported(o.warmup, o.runs, [&] { return gl_frame_seconds(scene, o.render); });
+      raster.peer_note = "steady state: shadow maps + main pass + read back, without the per-call context, upload and "
+                         "shader compile; LP_NUM_THREADS = " + std::to_string(resolve_threads(o.render.threads));
     } catch (const std::exception& e) {
       raster.peer_note = std::string("gl unavailable: ") + e.what();
     }
@@ -177,6 +198,17 @@ void naive_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
 
 }  // namespace
 
+double gl_frame_seconds(const Scene& scene, const RenderOptions& options) {
+  RenderRun run = render_with("gl", scene, options);
+  for (const std::string& note : run.notes) {
+    double setup = 0, maps = 0, main = 0, read = 0;
+    if (std::sscanf(note.c_str(), "time: context, upload and shader compile %lf s, shadow maps %lf s, main pass %lf s, read back %lf s",
+                    &setup, &maps, &main, &read) == 4)
+      return maps + main + read;
+  }
+  return run.time_s;
+}
+
 SceneBench bench_scene(const std::string& name, const Scene& scene, const SuiteOptions& options) {
   SceneBench out;
   out.scene = name;
@@ -185,9 +217,14 @@ SceneBench bench_scene(const std::string& name, const Scene& scene, const SuiteO
   out.width = scene.camera.width;
   out.height = scene.camera.height;
   out.threads = resolve_threads(options.render.threads);
-  ray_rows(scene, options, out);
-  frame_rows(scene, options, out);
-  if (options.naive_budget > 0) naive_rows(scene, options, out);
+  if (options.wants("build") || options.wants("primary") || options.wants("shadow")) ray_rows(scene, options, out);
+  if (options.wants("raster") || options.wants("raytrace")) frame_rows(scene, options, out);
+  if (options.naive_budget > 0 && (options.wants("raster-naive") || options.wants("raytrace-naive")))
+    naive_rows(scene, options, out);
+  std::vector<Row> kept;
+  for (Row& r : out.rows)
+    if (options.wants(r.loop)) kept.push_back(std::move(r));
+  out.rows = std::move(kept);
   return out;
 }
 

@@ -17,6 +17,8 @@ struct SuiteOptions {
   int runs = 5;              // timed runs; the table shows their median, min and max
   bool one_thread = true;    // also time the fast loops (and the peers' queries) with one thread
   double naive_budget = 2e7; // the naive loops run at a size where triangles x pixels stays under this
+  std::vector<std::string> loops;  // only these rows (keys below); empty: all
+  bool wants(const std::string& loop) const;
 };
 
 // One line of the table: our time, the peer's, and (optionally) both with one thread.
@@ -44,6 +46,11 @@ struct SceneBench {
   std::vector<Row> rows;
   std::vector<std::string> notes;
 };
+
+// GL's steady-state frame: its shadow maps, main pass and read back, from the times the gl renderer notes;
+// the context, upload and shader compile it does on every call (a steady-state application does them once)
+// are left out. Falls back to the whole call (time_s) when the note is missing.
+double gl_frame_seconds(const Scene& scene, const RenderOptions& options);
 
 // Runs every row on `scene` (at its camera's size). Progress goes to stderr.
 SceneBench bench_scene(const std::string& name, const Scene& scene, const SuiteOptions& options);

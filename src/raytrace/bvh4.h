@@ -1,0 +1,70 @@
+// The fast path of the BVH: the binary tree of bvh.h collapsed to 4-wide nodes (Dammertz et al., "Shallow
+// Bounding Volume Hierarchies for Fast SIMD Ray Tracing of Incoherent Rays", 2008; Embree's BVH4), each
+// step testing four boxes and four triangles at once with x86 SIMD (SSE for boxes, AVX2 for triangles).
+//
+//   Step 1, collapse: a 4-wide node takes a binary node's children and, while it has room, replaces the
+//     largest inner child by that child's two children. Same boxes, a quarter of the steps.
+//   Step 2, leaves of four triangles: each binary leaf (1..4 primitives) becomes one block of its vertices
+//     stored lane by lane (structure of arrays), ready for 4-wide loads.
+//   Step 3, float slab test, four boxes at once, conservative: the ray origin rounded outward to float on
+//     each axis and the exit distance widened by 2 gamma(3) (pbrt), so rounding never drops a box a hit is in.
+//   Step 4, ordered traversal: the hit children in the order the ray enters them, the far ones stacked with
+//     their entry distance and skipped on the way back when the closest hit is already nearer.
+//   Step 5, watertight test four triangles at once (watertight4.h): the same double-precision operations
+//     as geometry::ray_triangle_watertight<double>, lane by lane, so the same bits; lanes with a zero edge
+//     value (the tie rule) and spheres go to the scalar test.
+//
+// The traversal is compiled for AVX2 (function attributes, not flags for the whole file) and used only
+// when the CPU has it (supported()); otherwise Bvh keeps the scalar path.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "common/framebuffer.h"
+#include "common/primitive_hit.h"
+#include "common/scene.h"
+#include "raytrace/bvh.h"
+
+namespace rastray::raytrace {
+
+class Bvh4 {
+ public:
+  Bvh4(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims);
+  // This build targets x86-64 and this CPU has AVX2.
+  static bool supported();
+
+  // Rays the float slab test can bound: finite origin within 1e30, direction components 0 or within
+  // [1e-30, 1e30] (1/d then fits a float), t_min >= 0. Others take the scalar path.
+  static bool traceable(const geometry::Ray& ray, double t_min);
+  // As Bvh::closest / Bvh::occluded with the watertight test in double, for a traceable ray.
+  std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const;
+  bool occluded(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const;
+
+  // Four child boxes (lanes), bounds[lo/hi][axis][lane]; child >= 0 a node, < 0 the leaf ~child, kEmpty none.
+  struct alignas(64) Node {
+    float bounds[2][3][4];
+    int32_t child[4];
+  };
+  // Up to four primitives; the triangles' vertices as p[vertex][axis][lane] (exact in float: scene positions are).
+  struct alignas(16) Leaf {
+    float p[3][3][4];
+    uint32_t prim[4];
+    uint8_t count = 0;        // lanes in use
+    uint8_t scalar_lanes = 0; // bit per lane: a sphere, tested by the scalar code
+  };
+  static constexpr int32_t kEmpty = INT32_MIN;
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<Leaf>& leaves() const { return leaves_; }
+
+ private:
+  int32_t collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node);
+  int32_t make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims);
+
+  const Scene& scene_;
+  std::vector<Node> nodes_;
+  std::vector<Leaf> leaves_;
+};
+
+}  // namespace rastray::raytrace

@@ -1,0 +1,277 @@
+// The BVH build: binned SAH (Wald 2007) over primitive references, top-down, in place.
+//
+// Step 1, references: each primitive's box, 32 bytes with its id (Embree's PrimRef layout), computed once
+//   in parallel and moved by the partitions, so the binning never chases an index into the scene.
+// Step 2, binning: one pass puts every centroid of a node into up to 16 bins on all three axes at once
+//   (as many bins as primitives for small nodes: clearing and sweeping 16 bins costs more than it finds).
+// Step 3, SAH sweep: for each axis the planes between bins, cost = area(left) n(left) + area(right) n(right);
+//   the cheapest plane wins. A node of at most 4 primitives is a leaf (the fast path tests 4 at a time).
+// Step 4, partition around the plane (Hoare's two-sided scan, deterministic), gathering each side's box and
+//   centroid box on the way: the children start with their bounds known, no extra pass.
+// Step 5, parallel subtrees: a large node's two halves are built on two threads into their own node arrays,
+//   then appended depth first, so the flat array is the one a single thread makes.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <thread>
+#include <utility>
+
+#include "common/parallel.h"
+#include "raytrace/bvh.h"
+
+namespace rastray::raytrace {
+
+namespace {
+
+constexpr int kMaxBins = 16;
+constexpr uint32_t kMaxLeaf = 4;
+// Below this depth, split at the object median: 40 + log2(2^24) levels at most, within kBvhMaxDepth.
+constexpr int kMedianDepth = 40;
+constexpr uint32_t kForkMin = 16384;  // nodes smaller than this are not worth a thread
+
+// A box as two 4-float rows (the fourth lane unused), so that growing it is two vector min/max.
+struct alignas(16) Box {
+  float lo[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
+  float hi[4] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY};
+  void grow(const float l[4], const float h[4]) {
+    for (int k = 0; k < 4; ++k) lo[k] = std::min(lo[k], l[k]);
+    for (int k = 0; k < 4; ++k) hi[k] = std::max(hi[k], h[k]);
+  }
+  void grow(const Box& b) { grow(b.lo, b.hi); }
+  void grow_point(const float p[4]) { grow(p, p); }
+  float half_area() const {
+    float dx = std::max(hi[0] - lo[0], 0.0f), dy = std::max(hi[1] - lo[1], 0.0f), dz = std::max(hi[2] - lo[2], 0.0f);
+    return dx * dy + dy * dz + dz * dx;
+  }
+};
+
+// Step 1's reference: the box, with the primitive id in the fourth lane of lo (as bits).
+struct alignas(16) PrimRef {
+  float lo[4], hi[4];
+  uint32_t prim() const { uint32_t p; std::memcpy(&p, &lo[3], 4); return p; }
+  // Twice the centroid, lo + hi: binning compares these, the factor 2 is in the bin scale.
+  void centroid2(float c[4]) const {
+    for (int k = 0; k < 3; ++k) c[k] = lo[k] + hi[k];
+    c[3] = 0;  // not the id's bits: they would be a denormal float
+  }
+};
+static_assert(sizeof(PrimRef) == 32);
+
+PrimRef make_ref(const Scene& scene, uint32_t prim) {
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  if (prim < scene.triangles.size()) {
+    for (uint32_t v : scene.triangles[prim].v) {
+      lo = glm::min(lo, scene.positions[v]);
+      hi = glm::max(hi, scene.positions[v]);
+    }
+  } else {
+    const Sphere& s = scene.spheres[prim - scene.triangles.size()];
+    float r = s.radius * (1 + 1e-5f);  // a little room for the rounding of the analytic root
+    lo = s.center - r;
+    hi = s.center + r;
+  }
+  PrimRef ref{{lo.x, lo.y, lo.z, 0}, {hi.x, hi.y, hi.z, 0}};
+  std::memcpy(&ref.lo[3], &prim, 4);
+  ref.hi[3] = 0;
+  return ref;
+}
+
+// A node's range with what the parent already knows of it.
+struct Range {
+  uint32_t begin, end;
+  Box box;        // bounds of the primitives' boxes
+  Box centroids;  // bounds of their (doubled) centroids
+};
+
+class Builder {
+ public:
+  explicit Builder(std::vector<PrimRef>& refs) : refs_(refs) {}
+
+  // Builds `r` as a subtree whose root goes at out.size(); returns its depth.
+  int build(const Range& r, int depth, std::vector<BvhNode>& out, int threads) {
+    const uint32_t index = uint32_t(out.size());
+    out.push_back(BvhNode{});
+    out[index].bounds.lo = glm::vec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]);
+    out[index].bounds.hi = glm::vec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]);
+    const uint32_t count = r.end - r.begin;
+    if (count <= kMaxLeaf) {
+      out[index].first = r.begin;
+      out[index].count = uint16_t(count);
+      return depth;
+    }
+    Range left, right;
+    int axis = depth < kMedianDepth ? sah_split(r, left, right) : -1;
+    if (axis < 0) axis = median_split(r, left, right);
+    out[index].axis = uint8_t(axis);
+
+    // Step 5: the two halves, on two threads when both are large and a thread is free.
+    int left_depth = 0, right_depth = 0;
+    if (threads > 1 && count >= 2 * kForkMin) {
+      std::vector<BvhNode> left_nodes, right_nodes;
+      left_nodes.reserve(left.end - left.begin);
+      right_nodes.reserve(right.end - right.begin);
+      int left_threads = threads / 2;
+      std::thread worker([&] { left_depth = build(left, depth + 1, left_nodes, left_threads); });
+      right_depth = build(right, depth + 1, right_nodes, threads - left_threads);
+      worker.join();
+      append(out, left_nodes);
+      out[index].first = uint32_t(out.size());
+      append(out, right_nodes);
+    } else {
+      left_depth = build(left, depth + 1, out, 1);
+      out[index].first = uint32_t(out.size());
+      right_depth = build(right, depth + 1, out, 1);
+    }
+    return std::max(left_depth, right_depth);
+  }
+
+ private:
+  // Steps 2-4; returns the split axis, or -1 when no plane separates anything.
+  int sah_split(const Range& r, Range& left, Range& right) {
+    const uint32_t count = r.end - r.begin;
+    const int bins = int(std::min<uint32_t>(kMaxBins, count));
+    float lo[3], scale[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = r.centroids.lo[a];
+      float extent = r.centroids.hi[a] - lo[a];
+      scale[a] = extent > 0 ? float(bins) / extent : 0.0f;  // the largest centroid lands on `bins`: clamped below
+    }
+    // Step 2: every centroid into its bin on all three axes, in one pass.
+    Box bin_box[3][kMaxBins];
+    uint32_t bin_count[3][kMaxBins] = {};
+    for (uint32_t i = r.begin; i < r.end; ++i) {
+      const PrimRef& ref = refs_[i];
+      float c[4];
+      ref.centroid2(c);
+      for (int a = 0; a < 3; ++a) {
+        int b = std::min(bins - 1, int((c[a] - lo[a]) * scale[a]));
+        bin_count[a][b]++;
+        bin_box[a][b].grow(ref.lo, ref.hi);
+      }
+    }
+    // Step 3: sweep the planes; right-to-left first stores the right sides' area x count.
+    int best_axis = -1, best_bin = 0;
+    float best_cost = std::numeric_limits<float>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      if (!(scale[a] > 0)) continue;
+      float right_cost[kMaxBins] = {};
+      Box side;
+      uint32_t n = 0;
+      for (int b = bins - 1; b > 0; --b) {
+        side.grow(bin_box[a][b]);
+        n += bin_count[a][b];
+        right_cost[b] = n ? side.half_area() * float(n) : 0.0f;
+      }
+      side = Box{};
+      n = 0;
+      for (int b = 0; b < bins - 1; ++b) {
+        side.grow(bin_box[a][b]);
+        n += bin_count[a][b];
+        float cost = (n ? side.half_area() * float(n) : 0.0f) + right_cost[b + 1];  // constant terms dropped
+        if (n > 0 && n < count && cost < best_cost) {
+          best_cost = cost;
+          best_axis = a;
+          best_bin = b;
+        }
+      }
+    }
+    if (best_axis < 0) return -1;
+    // Step 4: partition around the plane.
+    const int a = best_axis;
+    const float axis_lo = lo[a], axis_scale = scale[a];
+    partition(r, left, right, [&](const PrimRef& ref) {
+      return std::min(bins - 1, int((ref.lo[a] + ref.hi[a] - axis_lo) * axis_scale)) <= best_bin;
+    });
+    return left.end > r.begin && left.end < r.end ? a : -1;
+  }
+
+  // The fallback: half the references on each side, on the centroids' longest axis.
+  int median_split(const Range& r, Range& left, Range& right) {
+    float extent[3];
+    for (int k = 0; k < 3; ++k) extent[k] = r.centroids.hi[k] - r.centroids.lo[k];
+    int a = extent[0] >= extent[1] && extent[0] >= extent[2] ? 0 : extent[1] >= extent[2] ? 1 : 2;
+    uint32_t mid = r.begin + (r.end - r.begin) / 2;
+    auto key = [a](const PrimRef& x) { return x.lo[a] + x.hi[a]; };
+    std::nth_element(refs_.begin() + r.begin, refs_.begin() + mid, refs_.begin() + r.end, [&](const PrimRef& x, const PrimRef& y) {
+      return key(x) < key(y) || (key(x) == key(y) && x.prim() < y.prim());
+    });
+    left = Range{r.begin, mid, {}, {}};
+    right = Range{mid, r.end, {}, {}};
+    for (Range* side : {&left, &right})
+      for (uint32_t i = side->begin; i < side->end; ++i) grow(*side, refs_[i]);
+    return a;
+  }
+
+  static void grow(Range& side, const PrimRef& ref) {
+    float c[4];
+    ref.centroid2(c);
+    side.box.grow(ref.lo, ref.hi);
+    side.centroids.grow_point(c);
+  }
+
+  // Hoare's partition: scan from both ends, swap the misplaced pairs; each side's bounds grow as it goes.
+  template <class GoesLeft>
+  void partition(const Range& r, Range& left, Range& right, GoesLeft goes_left) {
+    left = Range{r.begin, r.begin, {}, {}};
+    right = Range{r.end, r.end, {}, {}};
+    uint32_t i = r.begin, j = r.end;
+    while (true) {
+      while (i < j && goes_left(refs_[i])) grow(left, refs_[i++]);
+      while (i < j && !goes_left(refs_[j - 1])) grow(right, refs_[--j]);
+      if (i >= j) break;
+      std::swap(refs_[i], refs_[j - 1]);
+      grow(left, refs_[i++]);
+      grow(right, refs_[--j]);
+    }
+    left.end = right.begin = i;
+  }
+
+  // Appends a subtree built at index 0 of its own array: inner nodes' second-child indices move with it.
+  static void append(std::vector<BvhNode>& out, const std::vector<BvhNode>& sub) {
+    const uint32_t offset = uint32_t(out.size());
+    for (BvhNode n : sub) {
+      if (n.count == 0) n.first += offset;
+      out.push_back(n);
+    }
+  }
+
+  std::vector<PrimRef>& refs_;
+};
+
+}  // namespace
+
+int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std::vector<uint32_t>& prims) {
+  const uint32_t n = uint32_t(scene.primitive_count());
+  threads = resolve_threads(threads);
+  nodes.clear();
+  prims.clear();
+  if (n == 0) {
+    nodes.push_back(BvhNode{});  // an empty box: every ray misses it
+    return 1;
+  }
+  // Step 1: the references and the root's bounds, in parallel.
+  std::vector<PrimRef> refs(n);
+  std::vector<Range> partial(size_t(threads), Range{0, 0, {}, {}});
+  parallel_for(n, 65536, threads, [&](size_t b, size_t e, int worker) {
+    for (size_t i = b; i < e; ++i) {
+      refs[i] = make_ref(scene, uint32_t(i));
+      float c[4];
+      refs[i].centroid2(c);
+      partial[size_t(worker)].box.grow(refs[i].lo, refs[i].hi);
+      partial[size_t(worker)].centroids.grow_point(c);
+    }
+  });
+  Range root{0, n, {}, {}};
+  for (const Range& p : partial) {
+    root.box.grow(p.box);
+    root.centroids.grow(p.centroids);
+  }
+  nodes.reserve(n);  // about 0.8 n nodes with leaves of up to 4: one allocation, no copy
+  int depth = Builder(refs).build(root, 1, nodes, threads);
+  prims.resize(n);
+  for (uint32_t i = 0; i < n; ++i) prims[i] = refs[i].prim();
+  return depth;
+}
+
+}  // namespace rastray::raytrace
