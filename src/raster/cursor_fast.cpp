@@ -118,7 +118,13 @@ class FastCursor final : public LoopCursor {
 
   void run_to_end() override {
     preview_on_ = false;  // nobody looks before the end, and finish() shades every pixel again
-    while (phase_ == CursorPhase::Loop) advance_one();
+    while (phase_ == CursorPhase::Loop && (tracing() || in_triangle_)) advance_one();
+    // The remaining triangles by render_fast's own loop: binned, tiled, in parallel.
+    if (phase_ == CursorPhase::Loop) {
+      draw_binned(screen_, next_, triangles_, cam_, options_.threads, false, vb_, frame_.counters);
+      next_ = triangles_.size();
+    }
+    phase_ = CursorPhase::Finish;
     finish();
   }
 

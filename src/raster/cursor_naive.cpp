@@ -77,7 +77,14 @@ class NaiveCursor final : public LoopCursor {
 
   void run_to_end() override {
     preview_ = false;  // nobody looks before the end, and finish() shades every pixel again
-    while (phase_ == CursorPhase::Loop) test_next_pixel();
+    while (phase_ == CursorPhase::Loop && (tracing() || pixel_ != 0)) test_next_pixel();
+    // The remaining primitives by render_naive's own loop: bands of rows in parallel.
+    if (phase_ == CursorPhase::Loop) {
+      naive_visibility(scene_, options_, prim_, best_, frame_.counters);
+      last_prim_ = prims_ - 1;
+      prim_ = prims_;
+    }
+    phase_ = CursorPhase::Finish;
     finish();
   }
 

@@ -43,6 +43,11 @@ inline NaiveTest test_pixel(const Scene& scene, const geometry::RayTriangleTest&
   return miss;
 }
 
+// The loop over primitives [first, count) for every pixel, into `best`: each worker owns a band of rows and
+// runs the whole loop order on it. Counts into `counters`.
+void naive_visibility(const Scene& scene, const RenderOptions& options, uint32_t first, HitBuffer& best,
+                      Counters& counters);
+
 // Colour, depth and primitive of pixel i from its hit, its surface and the lights that reach it.
 void write_pixel(const Scene& scene, const CameraFrame& cam, TextureFilter filter, const PrimitiveHit& hit,
                  const SurfaceHit& surface, std::span<const float> light_visible, size_t i, FrameBuffer& frame);

@@ -28,18 +28,12 @@ ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, co
   return s;
 }
 
-VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
-                           bool depth_only, Counters& counters) {
-  VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only);
-
-  // 1. Set-up, in parallel over triangles.
-  const int workers = resolve_threads(threads);
-  ScreenTriangles setup = setup_triangles(triangles, view, threads);
-
-  // 2. Binning: each screen triangle goes to every tile its bounding box touches, in scene order.
+void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
+                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters) {
+  // Binning: each screen triangle goes to every tile its bounding box touches, in scene order.
   const int tiles_x = (vb.width + kTileSize - 1) / kTileSize, tiles_y = (vb.height + kTileSize - 1) / kTileSize;
   std::vector<std::vector<const ScreenTriangle*>> bins(size_t(tiles_x) * tiles_y);
-  for (size_t i = 0; i < triangles.size(); ++i) {
+  for (size_t i = first; i < triangles.size(); ++i) {
     if (setup.made[i] == 0) ++counters.triangles_culled;
     for (int k = 0; k < setup.made[i]; ++k) {
       const ScreenTriangle& t = setup.triangles[i][k];
@@ -49,8 +43,9 @@ VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const C
     }
   }
 
-  // 3. The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box.
+  // The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box.
   const double far_plane = view.far_plane;
+  const int workers = resolve_threads(threads);
   std::vector<Counters> per_worker(workers);
   parallel_for(bins.size(), 1, workers, [&](size_t b, size_t e, int worker) {
     Counters& k = per_worker[worker];
@@ -66,6 +61,13 @@ VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const C
     }
   });
   for (const Counters& k : per_worker) counters += k;
+}
+
+VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
+                           bool depth_only, Counters& counters) {
+  VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only);
+  ScreenTriangles setup = setup_triangles(triangles, view, threads);  // in parallel over triangles
+  draw_binned(setup, 0, triangles, view, threads, depth_only, vb, counters);
   return vb;
 }
 

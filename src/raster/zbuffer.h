@@ -61,6 +61,11 @@ inline ZTest draw_pixel(const ScreenTriangle& t, uint32_t prim, int x, int y,
   return {true, true, v.depth};
 }
 
+// The binned, tiled pixel loop (tiles in parallel) over triangles [first, end) of `setup`, into `vb`; counts
+// set-up, culling and tests into `counters`. Per pixel the triangles come in their order, as one by one.
+void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
+                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters);
+
 // Draws `triangles` as seen by `view` (near clip, tiles, top-left rule, z-buffer with ties to the lower
 // primitive id). depth_only skips the barycentrics (shadow maps).
 VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,

@@ -72,7 +72,18 @@ class PixelCursor final : public LoopCursor {
   void finish() override { phase_ = CursorPhase::Done; }  // nothing after the loop: shadows are per pixel
 
   void run_to_end() override {
-    while (phase_ == CursorPhase::Loop) step_outer();
+    if (tracing() || in_pixel_) step_outer();  // the pixel under way by the steps it began with
+    if (tracing()) {
+      while (phase_ == CursorPhase::Loop) step_outer();
+      return;
+    }
+    if (phase_ != CursorPhase::Loop) return;
+    // The remaining pixels by render()'s own loop: rows in parallel.
+    if (bvh_) trace_pixels(scene_, cam_, *bvh_, options_, pixel_, frame_);
+    else trace_pixels(scene_, cam_, all_, options_, pixel_, frame_);
+    committed_ = frame_.counters;
+    pixel_ = pixels_;
+    phase_ = CursorPhase::Done;
   }
 
  private:
@@ -165,7 +176,6 @@ class PixelCursor final : public LoopCursor {
     }
     inner_ = 0;
     close_pixel(hit);
-    sync_counters();
   }
 
   void close_pixel(const std::optional<PrimitiveHit>& hit) {
@@ -180,6 +190,7 @@ class PixelCursor final : public LoopCursor {
     in_pixel_ = false;
     inner_ = 0;
     if (++pixel_ == pixels_) phase_ = CursorPhase::Done;
+    sync_counters();
   }
 
   void sync_counters() {

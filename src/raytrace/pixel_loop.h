@@ -7,6 +7,7 @@
 
 #include "common/camera.h"
 #include "common/framebuffer.h"
+#include "common/parallel.h"
 #include "common/primitive_hit.h"
 #include "common/shading.h"
 
@@ -54,6 +55,26 @@ std::optional<PrimitiveHit> trace_pixel(const Scene& scene, const Features& feat
   auto hit = accel.closest(r.ray, r.t_min, r.t_max, test, counters);
   if (hit) shade_hit(scene, features, cam, accel, options, test, r.ray, *hit, x, y, frame, counters, visible);
   return hit;
+}
+
+// Pixels [first, width x height) in scan order, rows handed to the workers: render()'s loop (from pixel 0)
+// and a cursor's run to the end (from where it is). Adds its counts to frame.counters.
+template <class Accel>
+void trace_pixels(const Scene& scene, const CameraFrame& cam, const Accel& accel, const RenderOptions& options,
+                  size_t first, FrameBuffer& frame) {
+  Features features = scene.features();
+  const size_t width = size_t(frame.width), pixels = width * frame.height;
+  int workers = resolve_threads(options.threads);
+  std::vector<Counters> counters(workers);
+  parallel_for(pixels - first, width, workers, [&](size_t b, size_t e, int worker) {
+    std::vector<float> visible(scene.lights.size());
+    int x = int((first + b) % width), y = int((first + b) / width);
+    for (size_t i = first + b; i < first + e; ++i) {
+      trace_pixel(scene, features, cam, accel, options, x, y, frame, counters[worker], visible);
+      if (++x == frame.width) x = 0, ++y;
+    }
+  });
+  for (const Counters& k : counters) frame.counters += k;
 }
 
 // The naive "acceleration": every primitive, in order, for every ray.

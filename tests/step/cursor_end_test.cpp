@@ -51,6 +51,25 @@ TEST_P(StepEnd, InnerStepsEqualRender) {
   EXPECT_GT(steps, uint64_t(16 * 12));
 }
 
+// A few steps into the loop, then the rest in one go (render()'s own loop from there), traced or not.
+TEST_P(StepEnd, StepsThenEndEqualRender) {
+  for (const auto& [name, scene] : step_test::test_scenes()) {
+    FrameBuffer rendered = render_with(GetParam(), scene, RenderOptions{}).frame;
+    for (bool traced : {false, true}) {
+      for (uint64_t inner : {uint64_t(0), uint64_t(5), uint64_t(5000)}) {
+        SCOPED_TRACE(name + (traced ? ", traced" : "") + ", inner steps " + std::to_string(inner));
+        auto cursor = make_cursor(GetParam(), scene, RenderOptions{});
+        EventTrace trace(10);
+        if (traced) cursor->set_trace(&trace);
+        cursor->advance(StepUnit::Outer, 3);
+        cursor->advance(StepUnit::Inner, inner);
+        cursor->advance(StepUnit::End);
+        EXPECT_TRUE(same_frame(cursor->frame(), rendered));
+      }
+    }
+  }
+}
+
 // The results of render() and of the cursor do not depend on the thread count.
 TEST_P(StepEnd, ThreadCountChangesNothing) {
   Scene scene = step_test::sized(default_scene(), 48, 36);

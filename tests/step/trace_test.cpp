@@ -4,6 +4,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "raytrace/bvh.h"
+#include "raytrace/cursor_bvh_walk.h"
+#include "raytrace/pixel_loop.h"
 #include "step_test_util.h"
 
 namespace rastray {
@@ -53,6 +56,21 @@ TEST(StepTrace, RasterEventsMatchCounters) {
   }
 }
 
+// The walk's own counts for every pixel's primary ray: what the fast raycaster's trace shows.
+Counters walked(const Scene& scene) {
+  raytrace::Bvh bvh(scene);
+  raytrace::BvhWalk walk(scene, bvh);
+  CameraFrame cam(scene.camera);
+  Counters k;
+  for (int y = 0; y < scene.camera.height; ++y)
+    for (int x = 0; x < scene.camera.width; ++x) {
+      raytrace::PrimaryRay r = raytrace::primary_ray(cam, x, y);
+      walk.start(r.ray, r.t_min, r.t_max, geometry::RayTriangleTest{RayTriangleMethod::Watertight, Precision::Double});
+      while (!walk.done()) walk.step(k);
+    }
+  return k;
+}
+
 TEST(StepTrace, RaytraceEventsMatchCounters) {
   Scene scene = step_test::without_shadows(step_test::inline_scene());
   for (std::string loop : {"raytrace", "raytrace-naive"}) {
@@ -61,8 +79,10 @@ TEST(StepTrace, RaytraceEventsMatchCounters) {
     c->set_trace(&trace);
     c->advance(StepUnit::End);
     auto n = tally(trace);
-    const Counters& k = c->frame().counters;
-    EXPECT_EQ(n["coverage"], k.intersection_tests) << loop;  // no shadow rays: every test is a primary ray's
+    // No shadow rays: every test is a primary ray's. The BVH's events are its node-by-node walk (the teaching
+    // traversal; StepBvhWalk ties it to bvh.cpp), whose counts may differ from a faster path render() takes.
+    const Counters k = loop == "raytrace" ? walked(scene) : c->frame().counters;
+    EXPECT_EQ(n["coverage"], k.intersection_tests) << loop;
     EXPECT_EQ(n["node"], k.bvh_nodes_visited) << loop;
     EXPECT_EQ(n["visit"] - n["node"], uint64_t(scene.camera.width) * scene.camera.height) << loop;
     EXPECT_EQ(n["write"], c->frame().covered_count()) << loop;
