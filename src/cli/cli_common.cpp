@@ -74,13 +74,12 @@ std::pair<int, int> parse_size(const std::string& text) {
 }
 
 Scene load_scene_for(const std::string& path, const std::string& size, double& load_s) {
+  // --size is checked before the scene is loaded: a bad size costs nothing, even for a large mesh.
+  std::pair<int, int> wh = size.empty() ? std::pair<int, int>{0, 0} : parse_size(size);
   auto start = std::chrono::steady_clock::now();
   Scene scene = path.empty() ? default_scene() : load_scene(path);
   load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!size.empty()) {
-    auto [w, h] = parse_size(size);
-    resize_camera(scene, w, h);
-  }
+  if (!size.empty()) resize_camera(scene, wh.first, wh.second);
   for (const std::string& w : scene.warnings) std::cerr << "warning: " << w << "\n";
   if (scene.degenerate_triangles > 0)
     std::cerr << "warning: " << scene.degenerate_triangles << " zero-area triangle(s) skipped\n";

@@ -187,8 +187,8 @@ struct SceneParser {
   // Refuses a shape that would make more than kMaxShapeTriangles, before making it.
   void check_triangle_budget(JsonFields& f, const std::string& key, long long triangles) {
     if (triangles > kMaxShapeTriangles)
-      f.fail(key, "fewer segments: this would make " + std::to_string(triangles) + " triangles, the limit for one shape is " +
-                      std::to_string(kMaxShapeTriangles));
+      throw InputError(f.field(key) + ": this would make " + std::to_string(triangles) +
+                       " triangles, more than the limit of " + std::to_string(kMaxShapeTriangles) + " for one shape");
   }
 
   MeshData shape(JsonFields& f, const std::string& kind) {

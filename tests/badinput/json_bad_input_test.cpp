@@ -122,7 +122,7 @@ TEST(BadJson, RotateThatIsNotAnArrayWasAnUncaughtTypeError) {
 
 TEST(BadJson, ShapeTooFineIsRefusedBeforeMakingIt) {
   expect_json_error(R"({"meshes": [{"shape": "torus", "major_segments": 4096, "minor_segments": 4096}]})",
-                    {"bad.json: meshes[0].major_segments: expected fewer segments: this would make 33554432 triangles"});
+                    {"bad.json: meshes[0].major_segments: this would make 33554432 triangles, more than the limit of 4194304 for one shape"});
   expect_json_error(R"({"meshes": [{"shape": "grid", "cells": 0}]})",
                     {"bad.json: meshes[0].cells: expected an integer from 1 to 4096, got 0"});
 }
