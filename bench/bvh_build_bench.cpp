@@ -6,7 +6,7 @@
 
 #include "bench_scenes.h"
 #include "raytrace/bvh.h"
-#include "raytrace/bvh4.h"
+#include "raytrace/wide_bvh.h"
 
 namespace rastray {
 namespace {
@@ -33,7 +33,7 @@ BENCHMARK(BM_BvhBuild)
     ->Unit(benchmark::kMillisecond);
 
 void BM_BvhCollapse(benchmark::State& state) {
-  if (!raytrace::Bvh4::supported()) {
+  if (!raytrace::WideBvh::supported()) {
     state.SkipWithError("no AVX2 on this CPU");
     return;
   }
@@ -42,7 +42,7 @@ void BM_BvhCollapse(benchmark::State& state) {
   std::vector<uint32_t> prims;
   raytrace::build_bvh(scene, 2, nodes, prims);
   for (auto _ : state) {
-    raytrace::Bvh4 wide(scene, nodes, prims);
+    raytrace::WideBvh wide(scene, nodes, prims);
     benchmark::DoNotOptimize(wide.nodes().data());
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(scene.triangles.size()));

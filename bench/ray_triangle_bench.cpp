@@ -4,7 +4,7 @@
 
 #include "bench_scenes.h"
 #include "common/geometry/ray_triangle.h"
-#include "raytrace/bvh4.h"
+#include "raytrace/wide_bvh.h"
 #include "raytrace/watertight4.h"
 
 namespace rastray {
@@ -38,7 +38,7 @@ BENCHMARK(BM_RayTriangle)
 
 // The BVH's wide leaf test (watertight4.h): four triangles per call in AVX2 doubles, the same bits as the
 // scalar watertight test in double. Each ray meets the block holding its own triangle and three others.
-__attribute__((target("avx2"))) void wide_leaf_loop(benchmark::State& state, const std::vector<raytrace::Bvh4::Leaf>& leaves) {
+__attribute__((target("avx2"))) void wide_leaf_loop(benchmark::State& state, const std::vector<raytrace::WideBvh::Leaf>& leaves) {
   const auto& p = pairs();
   size_t hits = 0;
   for (auto _ : state)
@@ -53,14 +53,14 @@ __attribute__((target("avx2"))) void wide_leaf_loop(benchmark::State& state, con
 }
 
 void BM_Watertight4(benchmark::State& state) {
-  if (!raytrace::Bvh4::supported()) {
+  if (!raytrace::WideBvh::supported()) {
     state.SkipWithError("no AVX2 on this CPU");
     return;
   }
   const auto& p = pairs();
-  std::vector<raytrace::Bvh4::Leaf> leaves(p.size() / 4);
+  std::vector<raytrace::WideBvh::Leaf> leaves(p.size() / 4);
   for (size_t i = 0; i < p.size(); ++i) {
-    raytrace::Bvh4::Leaf& leaf = leaves[i / 4];
+    raytrace::WideBvh::Leaf& leaf = leaves[i / 4];
     const glm::dvec3* v[3] = {&p[i].p0, &p[i].p1, &p[i].p2};
     for (int k = 0; k < 3; ++k)
       for (int a = 0; a < 3; ++a) leaf.p[k][a][i % 4] = float((*v[k])[a]);

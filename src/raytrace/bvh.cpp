@@ -4,7 +4,7 @@
 #include <limits>
 #include <utility>
 
-#include "raytrace/bvh4.h"
+#include "raytrace/wide_bvh.h"
 
 namespace rastray::raytrace {
 
@@ -36,21 +36,21 @@ bool is_default_test(const geometry::RayTriangleTest& test) {
 
 Bvh::Bvh(const Scene& scene, int threads, Traversal traversal) : scene_(scene) {
   depth_ = build_bvh(scene, threads, nodes_, prims_);
-  if (traversal == Traversal::Fastest && Bvh4::supported() && !prims_.empty())
-    wide_ = std::make_shared<const Bvh4>(scene, nodes_, prims_);
+  if (traversal == Traversal::Fastest && WideBvh::supported() && !prims_.empty())
+    wide_ = std::make_shared<const WideBvh>(scene, nodes_, prims_);
 }
 
 bool Bvh::uses_wide_path(const geometry::RayTriangleTest& test) const { return wide_ && is_default_test(test); }
 
 std::optional<PrimitiveHit> Bvh::closest(const geometry::Ray& ray, double t_min, double t_max,
                                          const geometry::RayTriangleTest& test, Counters& counters) const {
-  if (uses_wide_path(test) && Bvh4::traceable(ray, t_min)) return wide_->closest(ray, t_min, t_max, counters);
+  if (uses_wide_path(test) && WideBvh::traceable(ray, t_min)) return wide_->closest(ray, t_min, t_max, counters);
   return closest_scalar(ray, t_min, t_max, test, counters);
 }
 
 bool Bvh::occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
                    Counters& counters) const {
-  if (uses_wide_path(test) && Bvh4::traceable(ray, t_min)) return wide_->occluded(ray, t_min, t_max, counters);
+  if (uses_wide_path(test) && WideBvh::traceable(ray, t_min)) return wide_->occluded(ray, t_min, t_max, counters);
   return occluded_scalar(ray, t_min, t_max, test, counters);
 }
 

@@ -10,8 +10,8 @@
 //                the ray's sign on the split axis, a conservative double slab test, every primitive through
 //                intersect_primitive (pbrt-v4 BVHAggregate::Intersect);
 //              - closest / occluded, the fast path when this CPU has AVX2 and the test is watertight in
-//                double (the default): the same tree collapsed to 4-wide nodes, four boxes and four
-//                triangles per step (bvh4.h). Otherwise closest / occluded are the teaching path.
+//                double (the default): the same tree collapsed to 8-wide nodes, eight boxes or four
+//                triangles per step (wide_bvh.h). Otherwise closest / occluded are the teaching path.
 #pragma once
 #include <memory>
 #include <optional>
@@ -41,7 +41,7 @@ struct BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode is meant to be 32 bytes");
 
-class Bvh4;
+class WideBvh;
 
 class Bvh {
  public:
@@ -74,7 +74,7 @@ class Bvh {
   std::vector<BvhNode> nodes_;
   std::vector<uint32_t> prims_;
   int depth_ = 0;
-  std::shared_ptr<const Bvh4> wide_;  // null: no AVX2, Traversal::Scalar, or no primitives
+  std::shared_ptr<const WideBvh> wide_;  // null: no AVX2, Traversal::Scalar, or no primitives
 };
 
 // The binned SAH build of bvh_build.cpp: fills `nodes` (depth first, root at 0) and `prims` (leaf ranges

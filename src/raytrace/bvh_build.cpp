@@ -1,7 +1,8 @@
 // The BVH build: binned SAH (Wald 2007) over primitive references, top-down, in place.
 //
-// Step 1, references: each primitive's box, 32 bytes with its id (Embree's PrimRef layout), computed once
-//   in parallel and moved by the partitions, so the binning never chases an index into the scene.
+// Step 1, references: each primitive's box and id, computed once in parallel and moved by the partitions,
+//   so the binning never chases an index into the scene. Boxes are 4-float vectors: growing one is two
+//   instructions.
 // Step 2, binning: one pass puts every centroid of a node into up to 16 bins on all three axes at once
 //   (as many bins as primitives for small nodes: clearing and sweeping 16 bins costs more than it finds).
 // Step 3, SAH sweep: for each axis the planes between bins, cost = area(left) n(left) + area(right) n(right);
@@ -19,6 +20,7 @@
 
 #include "common/parallel.h"
 #include "raytrace/bvh.h"
+#include "raytrace/huge_pages.h"
 
 namespace rastray::raytrace {
 
@@ -30,33 +32,35 @@ constexpr uint32_t kMaxLeaf = 4;
 constexpr int kMedianDepth = 40;
 constexpr uint32_t kForkMin = 16384;  // nodes smaller than this are not worth a thread
 
-// A box as two 4-float rows (the fourth lane unused), so that growing it is two vector min/max.
-struct alignas(16) Box {
-  float lo[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
-  float hi[4] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY};
-  void grow(const float l[4], const float h[4]) {
-    for (int k = 0; k < 4; ++k) lo[k] = std::min(lo[k], l[k]);
-    for (int k = 0; k < 4; ++k) hi[k] = std::max(hi[k], h[k]);
+// Four floats in one register (a GCC/Clang vector: + - * and ?: work lane by lane), for boxes and centroids.
+typedef float Float4 __attribute__((vector_size(16)));
+typedef int32_t Int4 __attribute__((vector_size(16)));
+inline Float4 min4(Float4 a, Float4 b) { return a < b ? a : b; }
+inline Float4 max4(Float4 a, Float4 b) { return a > b ? a : b; }
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// A box as two rows of x, y, z and an unused lane: growing it is one vector min and one max.
+struct Box {
+  Float4 lo = {kInf, kInf, kInf, kInf};
+  Float4 hi = {-kInf, -kInf, -kInf, -kInf};
+  void grow(Float4 l, Float4 h) {
+    lo = min4(lo, l);
+    hi = max4(hi, h);
   }
   void grow(const Box& b) { grow(b.lo, b.hi); }
-  void grow_point(const float p[4]) { grow(p, p); }
   float half_area() const {
-    float dx = std::max(hi[0] - lo[0], 0.0f), dy = std::max(hi[1] - lo[1], 0.0f), dz = std::max(hi[2] - lo[2], 0.0f);
-    return dx * dy + dy * dz + dz * dx;
+    Float4 d = max4(hi - lo, Float4{0, 0, 0, 0});
+    return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
   }
 };
 
-// Step 1's reference: the box, with the primitive id in the fourth lane of lo (as bits).
-struct alignas(16) PrimRef {
-  float lo[4], hi[4];
-  uint32_t prim() const { uint32_t p; std::memcpy(&p, &lo[3], 4); return p; }
+// Step 1's reference: the box with lane 3 zero, and the primitive id. 48 bytes.
+struct PrimRef {
+  Box box;
+  uint32_t prim;
   // Twice the centroid, lo + hi: binning compares these, the factor 2 is in the bin scale.
-  void centroid2(float c[4]) const {
-    for (int k = 0; k < 3; ++k) c[k] = lo[k] + hi[k];
-    c[3] = 0;  // not the id's bits: they would be a denormal float
-  }
+  Float4 centroid2() const { return box.lo + box.hi; }
 };
-static_assert(sizeof(PrimRef) == 32);
 
 PrimRef make_ref(const Scene& scene, uint32_t prim) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
@@ -71,10 +75,7 @@ PrimRef make_ref(const Scene& scene, uint32_t prim) {
     lo = s.center - r;
     hi = s.center + r;
   }
-  PrimRef ref{{lo.x, lo.y, lo.z, 0}, {hi.x, hi.y, hi.z, 0}};
-  std::memcpy(&ref.lo[3], &prim, 4);
-  ref.hi[3] = 0;
-  return ref;
+  return PrimRef{{Float4{lo.x, lo.y, lo.z, 0}, Float4{hi.x, hi.y, hi.z, 0}}, prim};
 }
 
 // A node's range with what the parent already knows of it.
@@ -131,23 +132,20 @@ class Builder {
   int sah_split(const Range& r, Range& left, Range& right) {
     const uint32_t count = r.end - r.begin;
     const int bins = int(std::min<uint32_t>(kMaxBins, count));
-    float lo[3], scale[3];
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = r.centroids.lo[a];
-      float extent = r.centroids.hi[a] - lo[a];
-      scale[a] = extent > 0 ? float(bins) / extent : 0.0f;  // the largest centroid lands on `bins`: clamped below
-    }
-    // Step 2: every centroid into its bin on all three axes, in one pass.
-    Box bin_box[3][kMaxBins];
-    uint32_t bin_count[3][kMaxBins] = {};
+    const Float4 lo = r.centroids.lo, extent = r.centroids.hi - r.centroids.lo;
+    Float4 scale;
+    for (int a = 0; a < 4; ++a) scale[a] = a < 3 && extent[a] > 0 ? float(bins) / extent[a] : 0.0f;
+    const Int4 last = {bins - 1, bins - 1, bins - 1, bins - 1};
+    // Step 2: every centroid into its bin on all three axes at once (the largest lands on `bins`: clamped).
+    Box bin_box[kMaxBins][3];
+    uint32_t bin_count[kMaxBins][3] = {};
     for (uint32_t i = r.begin; i < r.end; ++i) {
       const PrimRef& ref = refs_[i];
-      float c[4];
-      ref.centroid2(c);
+      Int4 b = __builtin_convertvector((ref.centroid2() - lo) * scale, Int4);
+      b = b < last ? b : last;
       for (int a = 0; a < 3; ++a) {
-        int b = std::min(bins - 1, int((c[a] - lo[a]) * scale[a]));
-        bin_count[a][b]++;
-        bin_box[a][b].grow(ref.lo, ref.hi);
+        bin_count[b[a]][a]++;
+        bin_box[b[a]][a].grow(ref.box);
       }
     }
     // Step 3: sweep the planes; right-to-left first stores the right sides' area x count.
@@ -159,15 +157,15 @@ class Builder {
       Box side;
       uint32_t n = 0;
       for (int b = bins - 1; b > 0; --b) {
-        side.grow(bin_box[a][b]);
-        n += bin_count[a][b];
+        side.grow(bin_box[b][a]);
+        n += bin_count[b][a];
         right_cost[b] = n ? side.half_area() * float(n) : 0.0f;
       }
       side = Box{};
       n = 0;
       for (int b = 0; b < bins - 1; ++b) {
-        side.grow(bin_box[a][b]);
-        n += bin_count[a][b];
+        side.grow(bin_box[b][a]);
+        n += bin_count[b][a];
         float cost = (n ? side.half_area() * float(n) : 0.0f) + right_cost[b + 1];  // constant terms dropped
         if (n > 0 && n < count && cost < best_cost) {
           best_cost = cost;
@@ -177,24 +175,22 @@ class Builder {
       }
     }
     if (best_axis < 0) return -1;
-    // Step 4: partition around the plane.
+    // Step 4: partition around the plane, with the very bin formula of step 2.
     const int a = best_axis;
-    const float axis_lo = lo[a], axis_scale = scale[a];
     partition(r, left, right, [&](const PrimRef& ref) {
-      return std::min(bins - 1, int((ref.lo[a] + ref.hi[a] - axis_lo) * axis_scale)) <= best_bin;
+      return std::min(bins - 1, int((ref.centroid2() - lo)[a] * scale[a])) <= best_bin;
     });
     return left.end > r.begin && left.end < r.end ? a : -1;
   }
 
   // The fallback: half the references on each side, on the centroids' longest axis.
   int median_split(const Range& r, Range& left, Range& right) {
-    float extent[3];
-    for (int k = 0; k < 3; ++k) extent[k] = r.centroids.hi[k] - r.centroids.lo[k];
+    Float4 extent = r.centroids.hi - r.centroids.lo;
     int a = extent[0] >= extent[1] && extent[0] >= extent[2] ? 0 : extent[1] >= extent[2] ? 1 : 2;
     uint32_t mid = r.begin + (r.end - r.begin) / 2;
-    auto key = [a](const PrimRef& x) { return x.lo[a] + x.hi[a]; };
+    auto key = [a](const PrimRef& x) { return x.centroid2()[a]; };
     std::nth_element(refs_.begin() + r.begin, refs_.begin() + mid, refs_.begin() + r.end, [&](const PrimRef& x, const PrimRef& y) {
-      return key(x) < key(y) || (key(x) == key(y) && x.prim() < y.prim());
+      return key(x) < key(y) || (key(x) == key(y) && x.prim < y.prim);
     });
     left = Range{r.begin, mid, {}, {}};
     right = Range{mid, r.end, {}, {}};
@@ -204,10 +200,9 @@ class Builder {
   }
 
   static void grow(Range& side, const PrimRef& ref) {
-    float c[4];
-    ref.centroid2(c);
-    side.box.grow(ref.lo, ref.hi);
-    side.centroids.grow_point(c);
+    Float4 c = ref.centroid2();
+    side.box.grow(ref.box);
+    side.centroids.grow(c, c);
   }
 
   // Hoare's partition: scan from both ends, swap the misplaced pairs; each side's bounds grow as it goes.
@@ -251,15 +246,16 @@ int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std:
     return 1;
   }
   // Step 1: the references and the root's bounds, in parallel.
-  std::vector<PrimRef> refs(n);
+  std::vector<PrimRef> refs;
+  reserve_on_huge_pages(refs, n);
+  refs.resize(n);
   std::vector<Range> partial(size_t(threads), Range{0, 0, {}, {}});
   parallel_for(n, 65536, threads, [&](size_t b, size_t e, int worker) {
     for (size_t i = b; i < e; ++i) {
       refs[i] = make_ref(scene, uint32_t(i));
-      float c[4];
-      refs[i].centroid2(c);
-      partial[size_t(worker)].box.grow(refs[i].lo, refs[i].hi);
-      partial[size_t(worker)].centroids.grow_point(c);
+      Float4 c = refs[i].centroid2();
+      partial[size_t(worker)].box.grow(refs[i].box);
+      partial[size_t(worker)].centroids.grow(c, c);
     }
   });
   Range root{0, n, {}, {}};
@@ -267,10 +263,10 @@ int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std:
     root.box.grow(p.box);
     root.centroids.grow(p.centroids);
   }
-  nodes.reserve(n);  // about 0.8 n nodes with leaves of up to 4: one allocation, no copy
+  reserve_on_huge_pages(nodes, n);  // about 0.8 n nodes with leaves of up to 4: one allocation, no copy
   int depth = Builder(refs).build(root, 1, nodes, threads);
   prims.resize(n);
-  for (uint32_t i = 0; i < n; ++i) prims[i] = refs[i].prim();
+  for (uint32_t i = 0; i < n; ++i) prims[i] = refs[i].prim;
   return depth;
 }
 

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "common/geometry/ray.h"
-#include "raytrace/bvh4.h"
+#include "raytrace/wide_bvh.h"
 
 namespace rastray::raytrace {
 
@@ -39,7 +39,7 @@ struct LaneResults {
   alignas(32) double t_scaled[4], det[4], v[4], w[4];
 };
 
-__attribute__((target("avx2"))) inline void watertight4(const Bvh4::Leaf& leaf, const WatertightRay& r, double t_min,
+__attribute__((target("avx2"))) inline void watertight4(const WideBvh::Leaf& leaf, const WatertightRay& r, double t_min,
                                                         double t_max, LaneResults& out) {
   const __m256d zero = _mm256_setzero_pd(), sign_bit = _mm256_set1_pd(-0.0);
   const __m256d sx = _mm256_set1_pd(r.sx), sy = _mm256_set1_pd(r.sy), sz = _mm256_set1_pd(r.sz);

@@ -11,7 +11,7 @@
 #include "common/scene_loader.h"
 #include "common/shapes.h"
 #include "raytrace/bvh.h"
-#include "raytrace/bvh4.h"
+#include "raytrace/wide_bvh.h"
 #include "support/scenes.h"
 
 namespace rastray {
@@ -90,7 +90,7 @@ TEST(Bvh, TreeIsWellFormedAndTheSameForAnyThreadCount) {
 TEST(Bvh, BothPathsGiveTheNaiveAnswerBitForBit) {
   Scene scene = grid_scene();
   raytrace::Bvh fast(scene, 2), scalar(scene, 2, raytrace::Bvh::Traversal::Scalar);
-  if (!raytrace::Bvh4::supported()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar path exists";
+  if (!raytrace::WideBvh::supported()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar path exists";
   ASSERT_TRUE(fast.uses_wide_path(kWatertight));
   ASSERT_FALSE(scalar.uses_wide_path(kWatertight));
   Counters counters;

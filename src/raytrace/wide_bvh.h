@@ -1,15 +1,17 @@
-// The fast path of the BVH: the binary tree of bvh.h collapsed to 4-wide nodes (Dammertz et al., "Shallow
-// Bounding Volume Hierarchies for Fast SIMD Ray Tracing of Incoherent Rays", 2008; Embree's BVH4), each
-// step testing four boxes and four triangles at once with x86 SIMD (SSE for boxes, AVX2 for triangles).
+// The fast path of the BVH: the binary tree of bvh.h collapsed to 8-wide nodes (Dammertz et al., "Shallow
+// Bounding Volume Hierarchies for Fast SIMD Ray Tracing of Incoherent Rays", 2008; Embree's BVH8), each
+// step testing eight boxes (AVX, 8 floats) or four triangles (AVX2, 4 doubles) at once.
 //
-//   Step 1, collapse: a 4-wide node takes a binary node's children and, while it has room, replaces the
-//     largest inner child by that child's two children. Same boxes, a quarter of the steps.
+//   Step 1, collapse: an 8-wide node takes a binary node's children and, while it has room, replaces the
+//     largest inner child by that child's two children. Same boxes, a third of the levels: traversal waits
+//     on memory once per level, so fewer levels is most of the gain.
 //   Step 2, leaves of four triangles: each binary leaf (1..4 primitives) becomes one block of its vertices
 //     stored lane by lane (structure of arrays), ready for 4-wide loads.
-//   Step 3, float slab test, four boxes at once, conservative: the ray origin rounded outward to float on
+//   Step 3, float slab test, eight boxes at once, conservative: the ray origin rounded outward to float on
 //     each axis and the exit distance widened by 2 gamma(3) (pbrt), so rounding never drops a box a hit is in.
 //   Step 4, ordered traversal: the hit children in the order the ray enters them, the far ones stacked with
-//     their entry distance and skipped on the way back when the closest hit is already nearer.
+//     their entry distance and skipped on the way back when the closest hit is already nearer; the stacked
+//     nodes and leaves are prefetched, so their memory arrives while the near child is walked.
 //   Step 5, watertight test four triangles at once (watertight4.h): the same double-precision operations
 //     as geometry::ray_triangle_watertight<double>, lane by lane, so the same bits; lanes with a zero edge
 //     value (the tie rule) and spheres go to the scalar test.
@@ -28,9 +30,10 @@
 
 namespace rastray::raytrace {
 
-class Bvh4 {
+class WideBvh {
  public:
-  Bvh4(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims);
+  static constexpr int kWidth = 8;
+  WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims);
   // This build targets x86-64 and this CPU has AVX2.
   static bool supported();
 
@@ -41,13 +44,14 @@ class Bvh4 {
   std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const;
   bool occluded(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const;
 
-  // Four child boxes (lanes), bounds[lo/hi][axis][lane]; child >= 0 a node, < 0 the leaf ~child, kEmpty none.
+  // Eight child boxes (lanes), bounds[lo/hi][axis][lane]; child >= 0 a node, < 0 the leaf ~child, kEmpty none
+  // (an empty lane's box is inverted: lo = +inf, hi = -inf, so no ray enters it). 256 bytes.
   struct alignas(64) Node {
-    float bounds[2][3][4];
-    int32_t child[4];
+    float bounds[2][3][kWidth];
+    int32_t child[kWidth];
   };
   // Up to four primitives; the triangles' vertices as p[vertex][axis][lane] (exact in float: scene positions are).
-  struct alignas(16) Leaf {
+  struct alignas(64) Leaf {  // 192 bytes: three whole cache lines
     float p[3][3][4];
     uint32_t prim[4];
     uint8_t count = 0;        // lanes in use

@@ -1,4 +1,6 @@
-#include "raytrace/bvh4.h"
+#include "raytrace/wide_bvh.h"
+
+#include "raytrace/huge_pages.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -16,19 +18,19 @@
 namespace rastray::raytrace {
 
 // Step 1: collapse. The root of the 4-wide tree is node 0.
-Bvh4::Bvh4(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims) : scene_(scene) {
+WideBvh::WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims) : scene_(scene) {
   size_t binary_leaves = 0;
   for (const BvhNode& n : nodes) binary_leaves += n.count > 0;
-  leaves_.reserve(binary_leaves);
-  nodes_.reserve(binary_leaves / 3 + 2);
+  reserve_on_huge_pages(leaves_, binary_leaves);
+  reserve_on_huge_pages(nodes_, binary_leaves / 2 + 2);  // usually far fewer: up to 8 children a node
   collapse(nodes, prims, 0);
 }
 
-int32_t Bvh4::collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node) {
+int32_t WideBvh::collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node) {
   const int32_t index = int32_t(nodes_.size());
   nodes_.push_back(Node{});
-  // Gather up to four children: open the largest inner child while there is room.
-  uint32_t kids[4];
+  // Gather up to eight children: open the largest inner child while there is room.
+  uint32_t kids[kWidth];
   int n = 0;
   const BvhNode& b = nodes[binary_node];
   if (b.count > 0) {
@@ -36,7 +38,7 @@ int32_t Bvh4::collapse(const std::vector<BvhNode>& nodes, const std::vector<uint
   } else {
     kids[n++] = binary_node + 1;
     kids[n++] = b.first;
-    while (n < 4) {
+    while (n < kWidth) {
       int open = -1;
       float area = -1;
       for (int i = 0; i < n; ++i)
@@ -50,14 +52,15 @@ int32_t Bvh4::collapse(const std::vector<BvhNode>& nodes, const std::vector<uint
       kids[n++] = nodes[k].first;
     }
   }
-  int32_t child[4] = {kEmpty, kEmpty, kEmpty, kEmpty};
+  int32_t child[kWidth];
+  std::fill(child, child + kWidth, kEmpty);
   for (int i = 0; i < n; ++i) {
     const BvhNode& k = nodes[kids[i]];
     child[i] = k.count > 0 ? make_leaf(k, prims) : collapse(nodes, prims, kids[i]);
   }
   // nodes_ may have grown (and moved) in the recursion: fill the node by index now.
   Node& node = nodes_[size_t(index)];
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kWidth; ++i) {
     Bounds box;  // empty lanes keep an inverted box (lo = +big, hi = -big): every ray misses it
     if (i < n) box = nodes[kids[i]].bounds;
     else box.lo = glm::vec3(INFINITY), box.hi = glm::vec3(-INFINITY);
@@ -71,7 +74,7 @@ int32_t Bvh4::collapse(const std::vector<BvhNode>& nodes, const std::vector<uint
 }
 
 // Step 2: a binary leaf's primitives as one block of lanes.
-int32_t Bvh4::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims) {
+int32_t WideBvh::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims) {
   Leaf l{};
   l.count = uint8_t(leaf.count);
   for (uint32_t i = 0; i < leaf.count; ++i) {
@@ -92,7 +95,7 @@ int32_t Bvh4::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims)
 
 #if RASTRAY_X86
 
-bool Bvh4::supported() { return __builtin_cpu_supports("avx2"); }
+bool WideBvh::supported() { return __builtin_cpu_supports("avx2"); }
 
 namespace {
 
@@ -121,10 +124,10 @@ inline float round_up(double x) {
 
 // Step 3's per-ray part: which bound is near on each axis, the origin rounded outward, 1/d in float.
 struct SlabRay {
-  __m128 inv[3], origin_near[3], origin_far[3];
+  __m256 inv[3], origin_near[3], origin_far[3];
   int near[3];  // 0: lo is the near bound (d >= 0), 1: hi is
 
-  explicit SlabRay(const geometry::Ray& ray) {
+  __attribute__((target("avx2"))) explicit SlabRay(const geometry::Ray& ray) {
     for (int a = 0; a < 3; ++a) {
       double inv_d = 1.0 / ray.dir[a];
       double o = ray.origin[a];
@@ -132,50 +135,67 @@ struct SlabRay {
       // The near distance from the origin rounded toward the near bound's far side, the far distance the other
       // way: each is then a bound on the exact distance before the float rounding of - and * (pbrt's gamma).
       float lo = round_down(o), hi = round_up(o);
-      origin_near[a] = _mm_set1_ps(near[a] ? lo : hi);
-      origin_far[a] = _mm_set1_ps(near[a] ? hi : lo);
-      inv[a] = _mm_set1_ps(float(inv_d));
+      origin_near[a] = _mm256_set1_ps(near[a] ? lo : hi);
+      origin_far[a] = _mm256_set1_ps(near[a] ? hi : lo);
+      inv[a] = _mm256_set1_ps(float(inv_d));
     }
   }
 };
 
-// Four boxes at once: the lanes the ray enters within [t_min, limit], and where it enters them.
-__attribute__((target("avx2"))) inline int boxes4(const Bvh4::Node& node, const SlabRay& r, __m128 t_min, __m128 limit,
-                                                  __m128& t_enter) {
-  __m128 enter = t_min, exit = _mm_set1_ps(INFINITY);
+// Eight boxes at once: the lanes the ray enters within [t_min, limit], and where it enters them.
+__attribute__((target("avx2"))) inline int boxes8(const WideBvh::Node& node, const SlabRay& r, __m256 t_min, __m256 limit,
+                                                  __m256& t_enter) {
+  __m256 enter = t_min, exit = _mm256_set1_ps(INFINITY);
   for (int a = 0; a < 3; ++a) {
-    __m128 t_near = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[r.near[a]][a]), r.origin_near[a]), r.inv[a]);
-    __m128 t_far = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[1 - r.near[a]][a]), r.origin_far[a]), r.inv[a]);
-    enter = _mm_max_ps(t_near, enter);  // a NaN distance (origin on a slab of a flat axis) leaves enter as it was
-    exit = _mm_min_ps(t_far, exit);
+    __m256 t_near = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[r.near[a]][a]), r.origin_near[a]), r.inv[a]);
+    __m256 t_far = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[1 - r.near[a]][a]), r.origin_far[a]), r.inv[a]);
+    enter = _mm256_max_ps(t_near, enter);  // a NaN distance (origin on a slab of a flat axis) leaves enter as it was
+    exit = _mm256_min_ps(t_far, exit);
   }
-  exit = _mm_mul_ps(exit, _mm_set1_ps(kWiden));
+  exit = _mm256_mul_ps(exit, _mm256_set1_ps(kWiden));
   t_enter = enter;
-  return _mm_movemask_ps(_mm_and_ps(_mm_cmple_ps(enter, exit), _mm_cmple_ps(enter, limit)));
+  return _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(enter, exit, _CMP_LE_OQ), _mm256_cmp_ps(enter, limit, _CMP_LE_OQ)));
+}
+
+// Asks for a child's memory now: it is walked after the nearer children.
+inline void prefetch_child(const WideBvh& bvh, int32_t child) {
+  const char* p = child >= 0 ? reinterpret_cast<const char*>(&bvh.nodes()[size_t(child)])
+                             : reinterpret_cast<const char*>(&bvh.leaves()[size_t(~child)]);
+  _mm_prefetch(p, _MM_HINT_T0);
+  _mm_prefetch(p + 64, _MM_HINT_T0);
+  _mm_prefetch(p + 128, _MM_HINT_T0);
 }
 
 struct StackEntry {
   int32_t node;
   float t_enter;
 };
-constexpr int kStack = 3 * kBvhMaxDepth + 4;
+constexpr int kStack = (WideBvh::kWidth - 1) * kBvhMaxDepth + 8;
+
+// std::nextafter(t, +inf) for the positive finite t of a hit, without a libm call: the next bit pattern.
+inline double next_up(double t) {
+  uint64_t bits;
+  std::memcpy(&bits, &t, 8);
+  ++bits;
+  std::memcpy(&t, &bits, 8);
+  return t;
+}
 
 // The traversal limit for boxes: the closest hit so far, rounded up to float and widened like the exits.
 inline float box_limit(double t) { return round_up(t) * kWiden; }
 
 // Step 5 inside the closest-hit traversal: a leaf's lanes in order, as the scalar loop would take them.
-__attribute__((target("avx2"))) void leaf_closest(const Scene& scene, const Bvh4::Leaf& leaf, const geometry::Ray& ray,
+__attribute__((target("avx2"))) void leaf_closest(const Scene& scene, const WideBvh::Leaf& leaf, const geometry::Ray& ray,
                                                   const WatertightRay& wray, double t_min, double t_max,
-                                                  PrimitiveHit& best, bool& found, Counters& counters) {
-  counters.intersection_tests += leaf.count;
+                                                  PrimitiveHit& best, bool& found) {
   LaneResults lanes;
-  watertight4(leaf, wray, t_min, found ? std::nextafter(best.t, INFINITY) : t_max, lanes);
+  watertight4(leaf, wray, t_min, found ? next_up(best.t) : t_max, lanes);
   const int todo = lanes.hit | lanes.tie | leaf.scalar_lanes;
   if (!todo) return;
   static const geometry::RayTriangleTest kTest{RayTriangleMethod::Watertight, Precision::Double};
   for (int i = 0; i < leaf.count; ++i) {
     if (!(todo >> i & 1)) continue;
-    const double limit = found ? std::nextafter(best.t, INFINITY) : t_max;  // as the scalar loop, lane by lane
+    const double limit = found ? next_up(best.t) : t_max;  // as the scalar loop (nextafter), lane by lane
     std::optional<PrimitiveHit> h;
     if ((lanes.tie | leaf.scalar_lanes) >> i & 1) {
       h = intersect_primitive(scene, kTest, leaf.prim[i], ray, t_min, limit);  // tie rule, or a sphere
@@ -195,10 +215,8 @@ __attribute__((target("avx2"))) void leaf_closest(const Scene& scene, const Bvh4
   }
 }
 
-__attribute__((target("avx2"))) bool leaf_occluded(const Scene& scene, const Bvh4::Leaf& leaf, const geometry::Ray& ray,
-                                                   const WatertightRay& wray, double t_min, double t_max,
-                                                   Counters& counters) {
-  counters.intersection_tests += leaf.count;
+__attribute__((target("avx2"))) bool leaf_occluded(const Scene& scene, const WideBvh::Leaf& leaf, const geometry::Ray& ray,
+                                                   const WatertightRay& wray, double t_min, double t_max) {
   LaneResults lanes;
   watertight4(leaf, wray, t_min, t_max, lanes);
   if (lanes.hit) return true;
@@ -209,46 +227,50 @@ __attribute__((target("avx2"))) bool leaf_occluded(const Scene& scene, const Bvh
   return false;
 }
 
-// Step 4: ordered traversal, closest hit.
-__attribute__((target("avx2"))) std::optional<PrimitiveHit> closest_avx2(const Scene& scene, const Bvh4& bvh,
-                                                                         const geometry::Ray& ray, const SlabRay& slab,
-                                                                         double t_min, double t_max, Counters& counters) {
-  const WatertightRay wray(ray);
-  const __m128 t_min4 = _mm_set1_ps(round_down(t_min));
+// Step 4: ordered traversal, closest hit. Counts go to locals, then once into `counters`.
+__attribute__((target("avx2"))) std::optional<PrimitiveHit> closest_avx2(const Scene& scene, const WideBvh& bvh,
+                                                                         const geometry::Ray& ray, double t_min, double t_max,
+                                                                         Counters& counters) {
+  const SlabRay slab(ray);
+  std::optional<WatertightRay> wray;  // the triangle test's per-ray part, at the first leaf (many rays reach none)
+  const __m256 t_min8 = _mm256_set1_ps(round_down(t_min));
   PrimitiveHit best;
   best.t = t_max;
   bool found = false;
   float limit = box_limit(t_max);
+  uint64_t visited = 0, tests = 0;
   StackEntry stack[kStack];
   int top = 0;
   int32_t node = 0;
   while (true) {
+    ++visited;
     if (node >= 0) {
-      // Inner node: the four boxes; go on into the nearest, stack the others far to near.
-      ++counters.bvh_nodes_visited;
-      const Bvh4::Node& n = bvh.nodes()[size_t(node)];
-      __m128 t_enter4;
-      int mask = boxes4(n, slab, t_min4, _mm_set1_ps(limit), t_enter4);
-      alignas(16) float t_enter[4];
-      _mm_store_ps(t_enter, t_enter4);
-      StackEntry hit[4];
-      int count = 0;
-      for (int i = 0; i < 4; ++i)
-        if ((mask >> i & 1) && n.child[i] != Bvh4::kEmpty) {
-          // Insertion by entry distance: hit[] stays sorted near to far.
-          int j = count++;
+      // Inner node: the eight boxes; go on into the nearest hit child, stack the others far to near.
+      const WideBvh::Node& n = bvh.nodes()[size_t(node)];
+      __m256 t_enter8;
+      int mask = boxes8(n, slab, t_min8, _mm256_set1_ps(limit), t_enter8);
+      if (mask != 0) {
+        alignas(32) float t_enter[WideBvh::kWidth];
+        _mm256_store_ps(t_enter, t_enter8);
+        StackEntry hit[WideBvh::kWidth];
+        int count = 0;
+        for (; mask; mask &= mask - 1) {
+          int i = __builtin_ctz(unsigned(mask));
+          prefetch_child(bvh, n.child[i]);
+          int j = count++;  // insertion by entry distance: hit[] stays sorted near to far
           for (; j > 0 && hit[j - 1].t_enter > t_enter[i]; --j) hit[j] = hit[j - 1];
           hit[j] = {n.child[i], t_enter[i]};
         }
-      if (count > 0) {
         for (int j = count - 1; j > 0; --j) stack[top++] = hit[j];
         node = hit[0].node;
         continue;
       }
     } else {
       // Leaf: its triangles four at once; the box limit follows the closest hit.
-      ++counters.bvh_nodes_visited;
-      leaf_closest(scene, bvh.leaves()[size_t(~node)], ray, wray, t_min, t_max, best, found, counters);
+      const WideBvh::Leaf& leaf = bvh.leaves()[size_t(~node)];
+      tests += leaf.count;
+      if (!wray) wray.emplace(ray);
+      leaf_closest(scene, leaf, ray, *wray, t_min, t_max, best, found);
       if (found) limit = box_limit(best.t);
     }
     // Back up the stack, skipping boxes entered beyond the closest hit found since they were stacked.
@@ -256,38 +278,52 @@ __attribute__((target("avx2"))) std::optional<PrimitiveHit> closest_avx2(const S
     if (top == 0) break;
     node = stack[--top].node;
   }
+  counters.bvh_nodes_visited += visited;
+  counters.intersection_tests += tests;
   if (!found) return std::nullopt;
   return best;
 }
 
-__attribute__((target("avx2"))) bool occluded_avx2(const Scene& scene, const Bvh4& bvh, const geometry::Ray& ray,
-                                                   const SlabRay& slab, double t_min, double t_max, Counters& counters) {
-  const WatertightRay wray(ray);
-  const __m128 t_min4 = _mm_set1_ps(round_down(t_min)), limit4 = _mm_set1_ps(box_limit(t_max));
+__attribute__((target("avx2"))) bool occluded_avx2(const Scene& scene, const WideBvh& bvh, const geometry::Ray& ray,
+                                                   double t_min, double t_max, Counters& counters) {
+  const SlabRay slab(ray);
+  std::optional<WatertightRay> wray;
+  const __m256 t_min8 = _mm256_set1_ps(round_down(t_min)), limit8 = _mm256_set1_ps(box_limit(t_max));
+  uint64_t visited = 0, tests = 0;
   int32_t stack[kStack];
   int top = 0;
   int32_t node = 0;
+  bool blocked = false;
   while (true) {
+    ++visited;
     if (node >= 0) {
-      ++counters.bvh_nodes_visited;
-      const Bvh4::Node& n = bvh.nodes()[size_t(node)];
-      __m128 t_enter4;
-      int mask = boxes4(n, slab, t_min4, limit4, t_enter4);
-      for (int i = 0; i < 4; ++i)
-        if ((mask >> i & 1) && n.child[i] != Bvh4::kEmpty) stack[top++] = n.child[i];
+      const WideBvh::Node& n = bvh.nodes()[size_t(node)];
+      __m256 t_enter8;
+      for (int mask = boxes8(n, slab, t_min8, limit8, t_enter8); mask; mask &= mask - 1) {
+        int32_t child = n.child[__builtin_ctz(unsigned(mask))];
+        prefetch_child(bvh, child);
+        stack[top++] = child;
+      }
     } else {
-      ++counters.bvh_nodes_visited;
-      if (leaf_occluded(scene, bvh.leaves()[size_t(~node)], ray, wray, t_min, t_max, counters)) return true;
+      const WideBvh::Leaf& leaf = bvh.leaves()[size_t(~node)];
+      tests += leaf.count;
+      if (!wray) wray.emplace(ray);
+      if (leaf_occluded(scene, leaf, ray, *wray, t_min, t_max)) {
+        blocked = true;  // any hit ends the query
+        break;
+      }
     }
     if (top == 0) break;
     node = stack[--top];
   }
-  return false;
+  counters.bvh_nodes_visited += visited;
+  counters.intersection_tests += tests;
+  return blocked;
 }
 
 }  // namespace
 
-bool Bvh4::traceable(const geometry::Ray& ray, double t_min) {
+bool WideBvh::traceable(const geometry::Ray& ray, double t_min) {
   for (int a = 0; a < 3; ++a) {
     double o = std::abs(ray.origin[a]), d = std::abs(ray.dir[a]);
     if (!(o <= 1e30) || !(d == 0 || (d >= 1e-30 && d <= 1e30))) return false;
@@ -295,20 +331,20 @@ bool Bvh4::traceable(const geometry::Ray& ray, double t_min) {
   return t_min >= 0;
 }
 
-std::optional<PrimitiveHit> Bvh4::closest(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const {
-  return closest_avx2(scene_, *this, ray, SlabRay(ray), t_min, t_max, counters);
+std::optional<PrimitiveHit> WideBvh::closest(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const {
+  return closest_avx2(scene_, *this, ray, t_min, t_max, counters);
 }
 
-bool Bvh4::occluded(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const {
-  return occluded_avx2(scene_, *this, ray, SlabRay(ray), t_min, t_max, counters);
+bool WideBvh::occluded(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const {
+  return occluded_avx2(scene_, *this, ray, t_min, t_max, counters);
 }
 
 #else
 
-bool Bvh4::supported() { return false; }
-bool Bvh4::traceable(const geometry::Ray&, double) { return false; }
-std::optional<PrimitiveHit> Bvh4::closest(const geometry::Ray&, double, double, Counters&) const { return std::nullopt; }
-bool Bvh4::occluded(const geometry::Ray&, double, double, Counters&) const { return false; }
+bool WideBvh::supported() { return false; }
+bool WideBvh::traceable(const geometry::Ray&, double) { return false; }
+std::optional<PrimitiveHit> WideBvh::closest(const geometry::Ray&, double, double, Counters&) const { return std::nullopt; }
+bool WideBvh::occluded(const geometry::Ray&, double, double, Counters&) const { return false; }
 
 #endif
 
