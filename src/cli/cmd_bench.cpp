@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <malloc.h>
 #include <memory>
 
 #include "cli/bench/generated.h"
@@ -41,6 +43,11 @@ int run_bench(BenchArgs& a) {
   auto [width, height] = parse_size(a.common.size);
   if (!a.out.empty()) prepare_output_dir(a.out);
   const int threads = resolve_threads(a.common.render.threads);
+  // Steady state: every frame allocates its buffers anew, and glibc would hand large ones back to the kernel
+  // and fault them in again, page by page, on the next frame (tens of ms a frame on this project's VMs). A
+  // renderer running frame after frame keeps them: so does the bench process, by keeping freed memory.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   // llvmpipe reads its thread count once, when the first GL context is made: set it before any.
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
 
