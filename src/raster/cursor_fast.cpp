@@ -66,7 +66,7 @@ class FastCursor final : public LoopCursor {
     p.outer = next_;
     p.outer_total = triangles_.size();
     p.inner = in_triangle_ ? inner_ : 0;
-    if (current_ >= 0) {
+    if (current_ >= 0 && size_t(current_) < screen_.made.size()) {
       const std::array<ScreenTriangle, 2>& s = screen_.triangles[size_t(current_)];
       int made = screen_.made[size_t(current_)];
       for (int k = 0; k < made; ++k) p.inner_total += uint64_t(s[k].x1 - s[k].x0 + 1) * uint64_t(s[k].y1 - s[k].y0 + 1);
@@ -109,6 +109,7 @@ class FastCursor final : public LoopCursor {
 
   // Shadow maps and shading of every covered pixel, by the functions render_fast ends with.
   void finish() override {
+    screen_ = ScreenTriangles{};  // the loop is over: set-up goes before the shadow maps come, as in render_fast
     ShadowMaps maps = build_shadow_maps(scene_, features_, triangles_, options_, frame_.counters);
     std::vector<float> visible;
     shade_visible_pixels({scene_, cam_, features_, options_, triangles_, maps}, vb_, frame_, tracing() ? &visible : nullptr);
