@@ -175,6 +175,8 @@ void check_args(StepArgs& a) {
   if (a.delay < 1 || a.delay > 6000) throw InputError("--delay: expected 1 to 6000 hundredths of a second");
   if (a.max_frames < 2) throw InputError("--max-frames: expected at least 2");
   if (a.trace_keep != "first" && a.trace_keep != "last") throw InputError("--trace-keep: expected first or last");
+  if (a.common.render.samples_per_pixel != 1)
+    throw InputError("--spp: the loops step at pixel centres, one sample a pixel (supersampling is a pass around them)");
 }
 
 // Advances by one frame's worth: `every` units, or `every` more tests.

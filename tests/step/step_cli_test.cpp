@@ -128,6 +128,7 @@ TEST(StepCli, BadInput) {
       {"--renderer raster --frames d --every 5 --unit sideways", "--unit"},
       {"--renderer raster", "nothing to write"},
       {"--renderer raster --out x.png --zoom 0", "--zoom"},
+      {"--renderer raster --out x.png --spp 4", "--spp"},
   };
   for (const Case& c : cases) {
     auto r = run_cli("step --size 16x12 " + c.args);
