@@ -56,15 +56,15 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
     parallel_for(triangles.size(), 8192, threads, [&](size_t b, size_t e, int) {
       for (size_t i = b; i < e; ++i) outside[i] = outside_face(triangles[i], faces_[f]);
     });
-    std::vector<RasterTriangle> in_view;  // a depth map keeps no triangle index: a copy of the few is fine
+    std::vector<uint32_t> in_view;
     for (size_t i = 0; i < triangles.size(); ++i)
-      if (!outside[i]) in_view.push_back(triangles[i]);
-    counters.triangles_culled += triangles.size() - in_view.size();
+      if (!outside[i]) in_view.push_back(uint32_t(i));
     if (in_view.empty()) {
+      counters.triangles_culled += triangles.size();
       depth_[f].assign(size_t(size) * size, std::numeric_limits<float>::infinity());
       continue;
     }
-    VisibilityBuffer vb = rasterize(in_view, faces_[f], threads, true, counters);
+    VisibilityBuffer vb = rasterize(triangles, faces_[f], threads, true, counters, &in_view);  // the rest: culled
     depth_[f].assign(vb.depth.begin(), vb.depth.end());
   }
 }

@@ -28,20 +28,33 @@ ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, co
   return s;
 }
 
-void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
-                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters) {
-  // Binning: each screen triangle goes to every tile its bounding box touches, in scene order.
+namespace {
+
+// Binning and the tiled pixel loop over screen triangles however they are stored: for_each_triangle(f) calls
+// f(made, screen) for every source triangle in order, screen pointing at its `made` screen triangles.
+template <class ForEachTriangle>
+void bin_and_draw(ForEachTriangle for_each_triangle, const std::vector<RasterTriangle>& triangles,
+                  const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters) {
+  // Binning: each screen triangle goes to every tile its bounding box touches, in scene order. A first pass
+  // counts, so each tile's list is allocated once at its size (a million small triangles: 8 MB, not twice).
   const int tiles_x = (vb.width + kTileSize - 1) / kTileSize, tiles_y = (vb.height + kTileSize - 1) / kTileSize;
   std::vector<std::vector<const ScreenTriangle*>> bins(size_t(tiles_x) * tiles_y);
-  for (size_t i = first; i < triangles.size(); ++i) {
-    if (setup.made[i] == 0) ++counters.triangles_culled;
-    for (int k = 0; k < setup.made[i]; ++k) {
-      const ScreenTriangle& t = setup.triangles[i][k];
+  auto for_each_tile = [&](const ScreenTriangle& t, auto f) {
+    for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
+      for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) f(size_t(ty) * tiles_x + tx);
+  };
+  std::vector<uint32_t> per_tile(bins.size(), 0);
+  for_each_triangle([&](int made, const ScreenTriangle* screen) {
+    for (int k = 0; k < made; ++k) for_each_tile(screen[k], [&](size_t tile) { ++per_tile[tile]; });
+  });
+  for (size_t tile = 0; tile < bins.size(); ++tile) bins[tile].reserve(per_tile[tile]);
+  for_each_triangle([&](int made, const ScreenTriangle* screen) {
+    if (made == 0) ++counters.triangles_culled;
+    for (int k = 0; k < made; ++k) {
       ++counters.triangles_setup;
-      for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
-        for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) bins[size_t(ty) * tiles_x + tx].push_back(&t);
+      for_each_tile(screen[k], [&](size_t tile) { bins[tile].push_back(&screen[k]); });
     }
-  }
+  });
 
   // The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box.
   const double far_plane = view.far_plane;
@@ -63,11 +76,57 @@ void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<R
   for (const Counters& k : per_worker) counters += k;
 }
 
+// render()'s set-up, compact: a run of consecutive triangles keeps only the screen triangles they made (one
+// each but when the near plane cuts a corner off), not the two slots of ScreenTriangles. For a mesh of a
+// million triangles that is 144 MB instead of 288.
+struct SetupRun {
+  std::vector<ScreenTriangle> screen;  // in the triangles' order
+  std::vector<uint8_t> made;           // per triangle of the run
+};
+constexpr size_t kSetupRun = 4096;
+
+}  // namespace
+
+void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
+                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters) {
+  auto each = [&](auto f) {
+    for (size_t i = first; i < triangles.size(); ++i) f(int(setup.made[i]), setup.triangles[i].data());
+  };
+  bin_and_draw(each, triangles, view, threads, depth_only, vb, counters);
+}
+
 VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
-                           bool depth_only, Counters& counters) {
+                           bool depth_only, Counters& counters, const std::vector<uint32_t>* subset) {
   VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only);
-  ScreenTriangles setup = setup_triangles(triangles, view, threads);  // in parallel over triangles
-  draw_binned(setup, 0, triangles, view, threads, depth_only, vb, counters);
+  // Set-up in parallel over runs of triangles (the subset's, when given); the others count as culled.
+  const size_t count = subset ? subset->size() : triangles.size();
+  counters.triangles_culled += triangles.size() - count;
+  std::vector<SetupRun> runs((count + kSetupRun - 1) / kSetupRun);
+  parallel_for(runs.size(), 1, resolve_threads(threads), [&](size_t b, size_t e, int) {
+    for (size_t r = b; r < e; ++r) {
+      const size_t begin = r * kSetupRun, end = std::min(count, begin + kSetupRun);
+      SetupRun& run = runs[r];
+      run.screen.reserve(end - begin);
+      run.made.resize(end - begin);
+      for (size_t j = begin; j < end; ++j) {
+        const uint32_t i = subset ? (*subset)[j] : uint32_t(j);
+        ScreenTriangle made[2];
+        int n = setup_triangle(triangles[i], i, view, made);
+        run.made[j - begin] = uint8_t(n);
+        run.screen.insert(run.screen.end(), made, made + n);
+      }
+    }
+  });
+  auto each = [&](auto f) {
+    for (const SetupRun& run : runs) {
+      const ScreenTriangle* screen = run.screen.data();
+      for (uint8_t n : run.made) {
+        f(int(n), screen);
+        screen += n;
+      }
+    }
+  };
+  bin_and_draw(each, triangles, view, threads, depth_only, vb, counters);
   return vb;
 }
 

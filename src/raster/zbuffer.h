@@ -68,7 +68,9 @@ void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<R
 
 // Draws `triangles` as seen by `view` (near clip, tiles, top-left rule, z-buffer with ties to the lower
 // primitive id). depth_only skips the barycentrics (shadow maps).
+// With `subset` (indices into `triangles`, increasing), only those are drawn and the others count as culled.
+// Same visibility buffer and counts as setup_triangles + draw_binned, in half their memory.
 VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
-                           bool depth_only, Counters& counters);
+                           bool depth_only, Counters& counters, const std::vector<uint32_t>* subset = nullptr);
 
 }  // namespace rastray::raster
