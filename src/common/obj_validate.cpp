@@ -55,8 +55,11 @@ class ObjScanner {
       else if (k == "vt") ++total_.vt;
       else if (k == "vn") ++total_.vn;
     });
-    // Pass 2: check each statement and write what tinyobjloader is to parse.
+    // Pass 2: check each statement and write what tinyobjloader is to parse: all vertex data first,
+    // then the elements. tinyobjloader triangulates a group's faces when the group ends, and drops
+    // a face whose vertices are not read yet; OBJ lets positive indices point further down.
     for_each_line(text, [&](const TextLine& line) { statement(line); });
+    scan_.text = std::move(vertex_text_) + element_text_;
     if (scan_.faces == 0) {
       if (total_.v == 0) throw InputError(file_ + ": no vertices and no faces, expected OBJ 'v' and 'f' lines");
       throw InputError(file_ + ": no faces, expected at least one 'f' line");
@@ -88,11 +91,12 @@ class ObjScanner {
       std::string problem = parse_real(tokens[i], value);
       if (!problem.empty()) fail(line, keyword + ": " + quoted(tokens[i]) + " " + problem + ", expected " + expected);
     }
-    scan_.text += keyword;
+    vertex_text_ += keyword;
     for (size_t i = 1; i <= keep; ++i) {
-      scan_.text += ' ';
-      scan_.text += i < tokens.size() ? std::string(tokens[i]) : "0";
+      vertex_text_ += ' ';
+      vertex_text_ += i < tokens.size() ? std::string(tokens[i]) : "0";
     }
+    vertex_text_ += '\n';
   }
 
   // One face corner "v", "v/vt", "v//vn" or "v/vt/vn", each index resolved to a 1-based positive one.
@@ -138,8 +142,9 @@ class ObjScanner {
     if (corners > size_t(kMaxFaceVertices))
       fail(line, "f: a face of " + std::to_string(corners) + " vertices, at most " + std::to_string(kMaxFaceVertices) +
                      " are supported (triangulate it first)");
-    scan_.text += 'f';
-    for (size_t i = 1; i < tokens.size(); ++i) scan_.text += ' ' + corner(line, tokens[i]);
+    element_text_ += 'f';
+    for (size_t i = 1; i < tokens.size(); ++i) element_text_ += ' ' + corner(line, tokens[i]);
+    element_text_ += '\n';
     ++scan_.faces;
   }
 
@@ -165,12 +170,12 @@ class ObjScanner {
         drop_comment(tokens);
         face(line, tokens);
       } else if (keyword == "o" || keyword == "g") {
-        scan_.text += std::string(keyword) + (tokens.size() > 1 ? " " + join(tokens, 1) : "");
+        element_text_ += std::string(keyword) + (tokens.size() > 1 ? " " + join(tokens, 1) : "") + "\n";
       } else if (keyword == "usemtl") {
         if (tokens.size() < 2) fail(line, "usemtl: expected a material name");
         std::string name(tokens[1]);
         if (used_.insert(name).second) scan_.material_uses.push_back({line.number, name});
-        scan_.text += "usemtl " + name;
+        element_text_ += "usemtl " + name + "\n";
       } else if (keyword == "mtllib") {
         drop_comment(tokens);
         if (tokens.size() < 2) fail(line, "mtllib: expected a material library file name");
@@ -183,11 +188,11 @@ class ObjScanner {
         unknown_.add(line.number, keyword);
       }
     }
-    scan_.text += '\n';
   }
 
   std::string file_;
   ObjScan scan_;
+  std::string vertex_text_, element_text_;  // what tinyobjloader parses, vertex data first
   Counts total_, seen_;
   std::set<std::string> used_;
   Ignored undrawn_, unknown_;

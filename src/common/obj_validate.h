@@ -1,7 +1,8 @@
 // A line-by-line check of OBJ text before tinyobjloader sees it. tinyobjloader is lenient: it reads
 // "1.2.3" or "abc" as some number, drops short faces and forgives indices past the end. This scan
 // refuses them with "file.obj:LINE: what was expected" and hands tinyobjloader only the statements
-// it checked (v, vt, vn, f, o, g, usemtl), with every face index made absolute and positive.
+// it checked (v, vt, vn, f, o, g, usemtl), with every face index made absolute and positive and all
+// vertex data ahead of the faces.
 #pragma once
 #include <string>
 #include <string_view>
@@ -18,7 +19,7 @@ struct ObjLibrary {
 };
 
 struct ObjScan {
-  std::string text;                       // the checked statements, one output line per input line
+  std::string text;                       // the checked statements: v, vt, vn first, then o, g, usemtl, f
   std::vector<ObjLibrary> libraries;      // mtllib names, in order
   std::vector<ObjLibrary> material_uses;  // the first usemtl line of each material name
   std::vector<std::string> warnings;      // one line each, "file.obj:LINE: ..."

@@ -1,6 +1,7 @@
 // An interrupted run (Ctrl-C, kill) leaves the previous outputs or complete new ones: never a
 // truncated PNG, PFM or JSON, and no temporary file behind. The CLI is started with fork/exec and
-// sent SIGINT or SIGTERM while it renders and, in a sweep of delays, while it writes.
+// sent SIGINT or SIGTERM while it renders (its worker threads are up) and, in a sweep of delays,
+// while it writes.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -54,6 +55,21 @@ int wait_for(pid_t pid, std::chrono::seconds limit) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return status;
+}
+
+// Waits until the process renders: its worker threads exist (so main() has long installed its
+// signal handler), but at least `at_least`. On a loaded machine starting the process can take longer.
+void wait_until_rendering(pid_t pid, std::chrono::milliseconds at_least) {
+  auto start = Clock::now();
+  std::filesystem::path tasks = "/proc/" + std::to_string(pid) + "/task";
+  while (Clock::now() - start < std::chrono::seconds(20)) {
+    std::error_code ec;
+    size_t threads = 0;
+    for (auto it = std::filesystem::directory_iterator(tasks, ec); !ec && it != std::filesystem::directory_iterator(); ++it)
+      ++threads;
+    if (threads >= 2 && Clock::now() - start >= at_least) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 }
 
 const std::vector<std::string> kCompareOutputs = {"left.png",        "right.png",          "left_depth.pfm", "right_depth.pfm",
@@ -112,7 +128,7 @@ TEST_P(InterruptedRender, LeavesThePreviousOutputsUntouched) {
 
   // The naive loops at 800x600 take many seconds: the signal lands while they render.
   pid_t pid = spawn_cli(compare_args("raster-naive", "raytrace-naive", "800x600", out), dir / "second.log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  wait_until_rendering(pid, std::chrono::milliseconds(500));
   ASSERT_EQ(::kill(pid, sig), 0);
   int status = wait_for(pid, std::chrono::seconds(30));
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status << ": " << read_bytes(dir / "second.log");
@@ -129,10 +145,11 @@ TEST_P(InterruptedRender, RenderKeepsItsPreviousPng) {
   pid_t pid = spawn_cli({"render", "--renderer", "raytrace-naive", "--size", "800x600", "--out", (dir / "out.png").string(),
                          (asset("scenes/default.json")).string()},
                         dir / "render.log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  wait_until_rendering(pid, std::chrono::milliseconds(500));
   ASSERT_EQ(::kill(pid, sig), 0);
   int status = wait_for(pid, std::chrono::seconds(30));
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << read_bytes(dir / "render.log");
+  EXPECT_NE(read_bytes(dir / "render.log").find("rastray: interrupted"), std::string::npos) << read_bytes(dir / "render.log");
   EXPECT_EQ(read_bytes(dir / "out.png"), before);
   EXPECT_TRUE(temp_files_in(dir).empty());
 }
@@ -156,7 +173,8 @@ TEST(InterruptedWrites, EveryMomentLeavesCompleteFiles) {
   constexpr int kMoments = 16;
   int interrupted = 0;
   for (int i = 0; i < kMoments; ++i) {
-    double delay = whole * (0.25 + 0.8 * i / (kMoments - 1));  // the later moments reach into the writes
+    // From early in the render to just past the end: the later moments fall inside the writes.
+    double delay = whole * (0.05 + 1.0 * i / (kMoments - 1));
     pid_t pid = spawn_cli(args, dir / "sweep.log");
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     ::kill(pid, i % 2 ? SIGINT : SIGTERM);

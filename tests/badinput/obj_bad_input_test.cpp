@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include "badinput/bad_input_support.h"
+#include "common/scene_loader.h"
 
 using namespace std::string_literals;
 
@@ -122,6 +123,16 @@ TEST(ObjAccepted, CommentsContinuationsCrlfAndRelativeIndices) {
   CommandResult r = render_keeping_previous(dir / "ok.obj", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
+}
+
+// OBJ lets positive indices point to vertices defined further down. tinyobjloader triangulates a group
+// when it ends and silently dropped such a quad; the checked text it parses now has all vertices first.
+TEST(ObjAccepted, FacesMayUseVerticesDefinedFurtherDown) {
+  auto dir = temp_dir();
+  write_bytes(dir / "forward.obj", "g a\nf 1 2 3 4\ng b\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\n");
+  Scene scene = load_scene(dir / "forward.obj");
+  EXPECT_EQ(scene.triangles.size(), 3u);  // the quad's two and the triangle
+  EXPECT_TRUE(scene.warnings.empty());
 }
 
 TEST(ObjAccepted, UnknownStatementsAreOneWarning) {
