@@ -118,12 +118,13 @@ TEST(ImagePng, NotAPngNamesTheFile) {
   expect_input_error([&] { read_png(dir / "missing.png"); }, {"missing.png", "cannot open"});
 }
 
-TEST(ImagePng, CorruptPngNamesStb) {
+// A truncated PNG: refused before stb decodes it (its chunks claim more bytes than the file has).
+TEST(ImagePng, CorruptPngNamesTheFile) {
   auto dir = test::temp_dir();
   write_png(dir / "a.png", Image8(16, 16, {1, 2, 3}));
   std::string bytes = read_all(dir / "a.png");
   write_all(dir / "cut.png", bytes.substr(0, 40));
-  expect_input_error([&] { read_png(dir / "cut.png"); }, {"cut.png", "stb:"});
+  expect_input_error([&] { read_png(dir / "cut.png"); }, {"cut.png"});
 }
 
 TEST(ImagePng, AbsurdSizeRejectedBeforeDecoding) {
