@@ -114,7 +114,7 @@ std::string data_text(const Scaling& s) {
 std::string plot_script(const ScalingOptions& o, const std::string& data, const std::string& png) {
   std::ostringstream g;
   g << "set terminal pngcairo size 1600,700 font ',11'\nset output '" << png << "'\n"
-    << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\nset key top left\n"
+    << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\nset key bottom right\n"
     << "set ylabel 'time (s)'\nset multiplot layout 1,2\n";
   const char* styles[] = {"lw 2 lc rgb '#1f77b4'", "lw 2 dt 2 lc rgb '#1f77b4'", "lw 2 lc rgb '#d62728'",
                           "lw 2 dt 3 lc rgb '#d62728'", "lw 2 dt 2 lc rgb '#ff7f0e'", "lw 2 lc rgb '#2ca02c'",
@@ -142,7 +142,8 @@ Scaling run_scaling(const ScalingOptions& options) {
   for (size_t t : options.triangle_counts) measure_point(c, "triangles", t, options.triangles_side);
   for (int side : options.sides) measure_point(c, "pixels", options.pixels_triangles, side);
   c.result.notes.push_back("naive loops skipped where triangles x pixels > " + std::to_string(size_t(options.naive_budget)) +
-                           " (they would take more than a few seconds each)");
+                           " (they would take more than a few seconds each); naive points are one run, the others "
+                           "the median of up to 3");
   c.result.notes.push_back("embree = its build + primary rays + shadow rays; raytrace-visibility = the same three for our BVH");
 
   std::filesystem::path dir(options.out.empty() ? "out/bench" : options.out);
@@ -150,6 +151,13 @@ Scaling run_scaling(const ScalingOptions& options) {
   std::string data = data_text(c.result), script = plot_script(options, (dir / "scaling.dat").string(), (dir / "scaling.png").string());
   write_file_atomically(dir / "scaling.dat", data.data(), data.size());
   write_file_atomically(dir / "scaling.gp", script.data(), script.size());
+  std::ostringstream csv;
+  csv << "sweep,series,triangles,pixels,seconds,skipped\n";
+  for (const ScalingPoint& p : c.result.points)
+    csv << p.sweep << "," << p.series << "," << p.triangles << "," << p.pixels << "," << (p.seconds ? std::to_string(*p.seconds) : "")
+        << ",\"" << p.skipped << "\"\n";
+  std::string csv_text = csv.str();
+  write_file_atomically(dir / "scaling.csv", csv_text.data(), csv_text.size());
   std::string command = "gnuplot '" + (dir / "scaling.gp").string() + "' 2>&1";
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0 && std::system(command.c_str()) == 0) {
     c.result.plot = (dir / "scaling.png").string();
@@ -163,7 +171,8 @@ void print_scaling(std::ostream& out, const Scaling& s) {
   out << "scaling (median seconds; '-' skipped)\n";
   for (const char* sweep : {"triangles", "pixels"}) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%-12s%-10s", sweep, "pixels");
+    std::snprintf(buf, sizeof buf, "%-12s%-10s", "triangles", "pixels");
+    out << "sweep over " << sweep << "\n";
     out << buf;
     for (const std::string& series : kSeries) {
       std::snprintf(buf, sizeof buf, "%-21s", series.c_str());

@@ -17,10 +17,12 @@ struct ScalingOptions {
   SuiteOptions suite;
   std::string out;  // folder for scaling.dat, scaling.gp, scaling.png (default out/bench)
   std::vector<size_t> triangle_counts = {100, 316, 1000, 3162, 10000, 31623, 100000, 316228, 1000000};
-  int triangles_side = 512;            // the image side of the triangle sweep
+  // The sweeps are sized so that the naive loops have a few points each under the budget: the triangle
+  // sweep at 256^2, the pixel sweep on a sphere of 100 triangles.
+  int triangles_side = 256;            // the image side of the triangle sweep
   std::vector<int> sides = {256, 362, 512, 724, 1024, 1448, 2048};
-  size_t pixels_triangles = 10000;     // the mesh of the pixel sweep
-  double naive_budget = 1.5e8;         // naive loops: points with triangles x pixels above this are skipped
+  size_t pixels_triangles = 100;       // the mesh of the pixel sweep
+  double naive_budget = 7e7;           // naive loops: points with triangles x pixels above this are skipped (~3 s)
 };
 
 // One measured (or skipped) point of one series.
