@@ -5,8 +5,9 @@
 //   instructions.
 // Step 2, binning: one pass puts every centroid of a node into up to 16 bins on all three axes at once
 //   (as many bins as primitives for small nodes: clearing and sweeping 16 bins costs more than it finds).
-// Step 3, SAH sweep: for each axis the planes between bins, cost = area(left) n(left) + area(right) n(right);
-//   the cheapest plane wins. A node of at most 4 primitives is a leaf (the fast path tests 4 at a time).
+// Step 3, SAH sweep: for each axis the planes between bins, cost = area(left) n(left) + area(right) n(right)
+//   with n counted in blocks of 4; the cheapest plane wins. A node of at most 4 primitives is a leaf (the
+//   fast path tests 4 at a time).
 // Step 4, partition around the plane (Hoare's two-sided scan, deterministic), gathering each side's box and
 //   centroid box on the way: the children start with their bounds known, no extra pass.
 // Step 5, parallel subtrees: a large node's two halves are built on two threads into their own node arrays,
@@ -77,6 +78,10 @@ PrimRef make_ref(const Scene& scene, uint32_t prim) {
   }
   return PrimRef{{Float4{lo.x, lo.y, lo.z, 0}, Float4{hi.x, hi.y, hi.z, 0}}, prim};
 }
+
+// The SAH counts primitives in blocks of 4, what the fast path tests at once (Embree's block-size SAH): a
+// side of 5 costs as much as one of 8, so splits come out in multiples of 4 and leaves full.
+inline uint32_t blocks(uint32_t n) { return (n + kMaxLeaf - 1) / kMaxLeaf; }
 
 // A node's range with what the parent already knows of it.
 struct Range {
@@ -159,14 +164,14 @@ class Builder {
       for (int b = bins - 1; b > 0; --b) {
         side.grow(bin_box[b][a]);
         n += bin_count[b][a];
-        right_cost[b] = n ? side.half_area() * float(n) : 0.0f;
+        right_cost[b] = n ? side.half_area() * float(blocks(n)) : 0.0f;
       }
       side = Box{};
       n = 0;
       for (int b = 0; b < bins - 1; ++b) {
         side.grow(bin_box[b][a]);
         n += bin_count[b][a];
-        float cost = (n ? side.half_area() * float(n) : 0.0f) + right_cost[b + 1];  // constant terms dropped
+        float cost = (n ? side.half_area() * float(blocks(n)) : 0.0f) + right_cost[b + 1];  // constant terms dropped
         if (n > 0 && n < count && cost < best_cost) {
           best_cost = cost;
           best_axis = a;
