@@ -65,11 +65,13 @@ void shade_visible_pixels(const DeferredShading& s, const VisibilityBuffer& vb, 
   std::vector<Counters> counters(workers);
   parallel_for(size_t(vb.height), 4, workers, [&](size_t y0, size_t y1, int worker) {
     std::vector<float> visible(lights);
+    Counters local;  // added once a chunk: workers' Counters side by side share a cache line
     for (size_t i = y0 * width; i < y1 * width; ++i) {
       if (vb.source[i] == kNoPrim) continue;
-      shade_pixel(s, vb, i, visible, frame, counters[worker]);
+      shade_pixel(s, vb, i, visible, frame, local);
       if (visibility) std::copy(visible.begin(), visible.end(), visibility->begin() + i * lights);
     }
+    counters[worker] += local;
   });
   for (const Counters& k : counters) frame.counters += k;
 }

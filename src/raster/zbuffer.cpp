@@ -61,7 +61,9 @@ void bin_and_draw(ForEachTriangle for_each_triangle, const std::vector<RasterTri
   const int workers = resolve_threads(threads);
   std::vector<Counters> per_worker(workers);
   parallel_for(bins.size(), 1, workers, [&](size_t b, size_t e, int worker) {
-    Counters& k = per_worker[worker];
+    // Counts into a local, added once a tile: per-worker Counters side by side share a cache line, and
+    // bumping them per pixel from two threads would make the line bounce between the cores.
+    Counters k;
     for (size_t tile = b; tile < e; ++tile) {
       int tx0 = int(tile % tiles_x) * kTileSize, ty0 = int(tile / tiles_x) * kTileSize;
       int tx1 = std::min(tx0 + kTileSize, vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.height) - 1;
@@ -72,6 +74,7 @@ void bin_and_draw(ForEachTriangle for_each_triangle, const std::vector<RasterTri
             draw_pixel(*t, prim, x, y, triangles, far_plane, depth_only, vb, k);
       }
     }
+    per_worker[worker] += k;
   });
   for (const Counters& k : per_worker) counters += k;
 }

@@ -68,11 +68,13 @@ void trace_pixels(const Scene& scene, const CameraFrame& cam, const Accel& accel
   std::vector<Counters> counters(workers);
   parallel_for(pixels - first, width, workers, [&](size_t b, size_t e, int worker) {
     std::vector<float> visible(scene.lights.size());
+    Counters local;  // added once a row: workers' Counters side by side share a cache line
     int x = int((first + b) % width), y = int((first + b) / width);
     for (size_t i = first + b; i < first + e; ++i) {
-      trace_pixel(scene, features, cam, accel, options, x, y, frame, counters[worker], visible);
+      trace_pixel(scene, features, cam, accel, options, x, y, frame, local, visible);
       if (++x == frame.width) x = 0, ++y;
     }
+    counters[worker] += local;
   });
   for (const Counters& k : counters) frame.counters += k;
 }

@@ -15,6 +15,12 @@
 
 namespace rastray::bench {
 
+// One worker's counters on a cache line of its own: the queries bump them per ray, and two workers' counters
+// side by side would make the line bounce between cores (the peers count nothing).
+struct alignas(64) PaddedCounters {
+  Counters counters;
+};
+
 // For each pixel (rows in parallel) the closest primitive along its camera ray, clipped to near and far
 // as the raycaster clips it. closest(ray, t_min, t_max, worker) returns a primitive id or kNoPrim.
 template <class Closest>

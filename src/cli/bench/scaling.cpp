@@ -41,7 +41,7 @@ double visibility_seconds(const Scene& scene, const SuiteOptions& o, const peers
     shadow = visible_shadow_rays(scene, bvh, o.render);
   }
   std::vector<uint32_t> prim;
-  std::vector<Counters> counters(static_cast<size_t>(threads));
+  std::vector<PaddedCounters> counters(static_cast<size_t>(threads));
   int runs = std::min(o.runs, 3);
   Stats s = measure(1, runs, [&] {
     if (device) {
@@ -51,11 +51,11 @@ double visibility_seconds(const Scene& scene, const SuiteOptions& o, const peers
     } else {
       raytrace::Bvh bvh(scene, threads);
       primary_visibility(scene, threads, prim, [&](const geometry::Ray& r, double t0, double t1, int w) {
-        auto h = bvh.closest(r, t0, t1, test, counters[size_t(w)]);
+        auto h = bvh.closest(r, t0, t1, test, counters[size_t(w)].counters);
         return h ? h->prim : kNoPrim;
       });
       count_occluded(shadow, threads, [&](const geometry::Ray& r, double t0, double t1, int w) {
-        return bvh.occluded(r, t0, t1, test, counters[size_t(w)]);
+        return bvh.occluded(r, t0, t1, test, counters[size_t(w)].counters);
       });
     }
   });

@@ -72,10 +72,10 @@ void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
   // Primary visibility: one closest-hit query per pixel, no shading.
   cli::progress("bench: primary rays");
   const size_t pixels = size_t(scene.camera.width) * scene.camera.height;
-  std::vector<Counters> counters(static_cast<size_t>(threads));
+  std::vector<PaddedCounters> counters(static_cast<size_t>(threads));
   std::vector<uint32_t> ours_prim, peer_prim;
   auto ours_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
-    auto h = bvh.closest(ray, t0, t1, test, counters[size_t(w)]);
+    auto h = bvh.closest(ray, t0, t1, test, counters[size_t(w)].counters);
     return h ? h->prim : kNoPrim;
   };
   auto peer_closest = [&](const geometry::Ray& ray, double t0, double t1, int) { return embree->intersect(ray, t0, t1); };
@@ -103,7 +103,7 @@ void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
     Row scalar{"primary-scalar", "primary rays, scalar teaching path", "raytrace BVH scalar", {}, {}, "embree rtcIntersect1",
                {}, {}, embree_note, ""};
     auto scalar_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
-      auto h = bvh.closest_scalar(ray, t0, t1, test, counters[size_t(w)]);
+      auto h = bvh.closest_scalar(ray, t0, t1, test, counters[size_t(w)].counters);
       return h ? h->prim : kNoPrim;
     };
     std::vector<uint32_t> scalar_prim;
@@ -121,7 +121,7 @@ void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
     Row row{"shadow", "shadow rays (any hit)", "raytrace BVH", {}, {}, "embree rtcOccluded1", {}, {}, embree_note, ""};
     size_t ours_blocked = 0, peer_blocked = 0;
     auto ours_any = [&](const geometry::Ray& ray, double t0, double t1, int w) {
-      return bvh.occluded(ray, t0, t1, test, counters[size_t(w)]);
+      return bvh.occluded(ray, t0, t1, test, counters[size_t(w)].counters);
     };
     auto peer_any = [&](const geometry::Ray& ray, double t0, double t1, int) { return embree->occluded(ray, t0, t1); };
     row.ours_time = measure(o.warmup, o.runs, [&] { ours_blocked = count_occluded(shadow, threads, ours_any); });
