@@ -356,6 +356,7 @@ std::string exr_message(int code, const char* err) {
   std::string message = err ? err : ("tinyexr error " + std::to_string(code));
   if (err) FreeEXRErrorMessage(err);
   while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back()))) message.pop_back();
+  for (char& c : message) if (c == '\n' || c == '\r') c = ' ';  // tinyexr joins messages with newlines: keep one line
   return message;
 }
 
@@ -422,6 +423,9 @@ DepthImage read_exr(const std::filesystem::path& path) {
 
   EXRImage image;
   InitEXRImage(&image);
+  // tinyexr 1.0.1 sets num_channels only on success, and on a decoding error frees that many channel
+  // buffers: set it first, or a corrupt file leaks them (found by tests/fuzz/fuzz_exr).
+  image.num_channels = header.num_channels;
   if (int code = LoadEXRImageFromMemory(&image, &header, bytes.data(), bytes.size(), &err); code != TINYEXR_SUCCESS)
     fail(path, "unreadable EXR data (" + exr_message(code, err) + ")");
   std::unique_ptr<EXRImage, int (*)(EXRImage*)> image_guard(&image, FreeEXRImage);

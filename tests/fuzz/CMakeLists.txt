@@ -16,9 +16,15 @@ set_source_files_properties(third_party_parsers.cpp PROPERTIES COMPILE_OPTIONS -
 
 set(RASTRAY_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz-short ctest fuzzes")
 set(RASTRAY_FUZZ_TARGETS "")
+# tinyexr too, for the EXR target only (it needs zlib).
+find_package(ZLIB REQUIRED)
+add_library(rastray_fuzz_exr OBJECT third_party_exr.cpp)
+target_link_libraries(rastray_fuzz_exr PUBLIC ZLIB::ZLIB)
+target_compile_options(rastray_fuzz_exr PRIVATE -Wno-everything)
+
 function(rastray_fuzz_target name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE rastray_fuzz_support rastray_common)
+  target_link_libraries(${name} PRIVATE rastray_fuzz_support rastray_common ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   # New inputs go to the build tree's corpus; the seeds in the source tree are only read.
@@ -41,4 +47,5 @@ rastray_fuzz_target(fuzz_obj)
 rastray_fuzz_target(fuzz_scene_json)
 rastray_fuzz_target(fuzz_pfm)
 rastray_fuzz_target(fuzz_diff_png)
+rastray_fuzz_target(fuzz_exr rastray_fuzz_exr)
 add_custom_target(fuzz_targets DEPENDS ${RASTRAY_FUZZ_TARGETS})
