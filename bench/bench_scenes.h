@@ -24,7 +24,7 @@ inline Scene sphere_mesh(size_t triangles, int width = 1024, int height = 1024) 
   return scene;
 }
 
-// A triangle near the origin and a ray toward a random point of its plane's neighbourhood: about half hit.
+// A triangle near the origin and a ray toward a random point near it: about an eighth hit.
 struct RayAndTriangle {
   geometry::Ray ray;
   glm::dvec3 p0, p1, p2;

@@ -1,5 +1,5 @@
 // Ray-triangle tests: each method (planar, Moller-Trumbore, watertight) in float and in double, ns per test,
-// over 4096 random pairs of which about half hit; and the BVH's 4-wide AVX2 watertight test, ns per triangle.
+// over 4096 random pairs of which about an eighth hit; and the BVH's 4-wide AVX2 watertight test, ns per triangle.
 #include <benchmark/benchmark.h>
 
 #include "bench_scenes.h"
