@@ -22,6 +22,7 @@
 #include <tinyexr.h>
 
 #include "common/errors.h"
+#include "common/exr_check.h"
 #include "common/png_check.h"
 #include "common/text_lines.h"  // printable: stb names unknown chunks by their raw bytes
 
@@ -404,6 +405,8 @@ DepthImage read_exr(const std::filesystem::path& path) {
   if (int code = ParseEXRVersionFromMemory(&version, bytes.data(), bytes.size()); code != TINYEXR_SUCCESS)
     fail(path, "not an EXR or unreadable (tinyexr error " + std::to_string(code) + ")");
   if (version.multipart || version.non_image) fail(path, "multi-part or deep EXR is not supported");
+  // Attributes tinyexr would read past the end of (fuzz_exr found them): refused first.
+  if (std::string problem = exr_header_problem(bytes.data(), bytes.size()); !problem.empty()) fail(path, problem);
 
   EXRHeader header;
   InitEXRHeader(&header);

@@ -131,3 +131,36 @@ TEST(FuzzRegression, UndecodableExrIsRefusedWithoutLeaking) {
 
 }  // namespace
 }  // namespace rastray::test
+
+namespace rastray::test {
+namespace {
+
+// fuzz_exr: a 58-byte tiled EXR whose "tiles" attribute is 2 bytes long. tinyexr reads 9 (it only
+// asserts the size), a heap-buffer overflow; the header's attributes are now checked first
+// (common/exr_check.h).
+const std::string kShortTilesExr = std::string(
+    "\x76\x2f\x31\x01\x02\x07\x00\x00\x74\x69\x6c\x65\x73\x00\x2c\x6c\x73\x80\x63\x68\x6c\x69\x69\x6e"
+    "\x73\x63\x72\x65\x65\x6e\x57\x69\x6e\x64\x6f\x77\x57\x69\x64\x28\x68\x65\x4f\x72\x64\x65\x72\x00"
+    "\x01\x00\x00\x00\x00\x70\x57\x7e\x13\xc1",
+    58);
+
+TEST(FuzzRegression, ExrWithAShortTilesAttributeIsRefusedBeforeTinyexrReadsIt) {
+  auto dir = temp_dir();
+  write_png(dir / "a.png", Image8(4, 3));
+  write_bytes(dir / "a.exr", kShortTilesExr);
+  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --depth-a " + quote(dir / "a.exr") +
+                           " --depth-b " + quote(dir / "a.exr")),
+                   {"a.exr: bad EXR header: the tiles attribute has"});
+}
+
+TEST(FuzzRegression, ExrWrittenByRastrayStillReads) {
+  auto dir = temp_dir();
+  write_png(dir / "a.png", Image8(4, 3));
+  write_exr(dir / "a.exr", DepthImage{4, 3, std::vector<float>(12, 1.5f)});
+  CommandResult r = run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --depth-a " + quote(dir / "a.exr") +
+                            " --depth-b " + quote(dir / "a.exr"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace rastray::test
