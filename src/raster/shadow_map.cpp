@@ -59,13 +59,19 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
     std::vector<uint32_t> in_view;
     for (size_t i = 0; i < triangles.size(); ++i)
       if (!outside[i]) in_view.push_back(uint32_t(i));
+    const size_t texels = size_t(size) * size;
+    depth_[f].resize(texels);
     if (in_view.empty()) {
       counters.triangles_culled += triangles.size();
-      depth_[f].assign(size_t(size) * size, std::numeric_limits<float>::infinity());
+      parallel_for(texels, 65536, threads, [&](size_t b, size_t e, int) {
+        std::fill(depth_[f].begin() + b, depth_[f].begin() + e, std::numeric_limits<float>::infinity());
+      });
       continue;
     }
     VisibilityBuffer vb = rasterize(triangles, faces_[f], threads, true, counters, &in_view);  // the rest: culled
-    depth_[f].assign(vb.depth.begin(), vb.depth.end());
+    parallel_for(texels, 65536, threads, [&](size_t b, size_t e, int) {
+      std::copy(vb.depth.begin() + b, vb.depth.begin() + e, depth_[f].begin() + b);  // double to float
+    });
   }
 }
 

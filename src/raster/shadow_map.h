@@ -6,6 +6,7 @@
 #include "common/camera.h"
 #include "common/framebuffer.h"
 #include "raster/raster_triangles.h"
+#include "raster/uninitialized.h"
 
 namespace rastray::raster {
 
@@ -22,7 +23,7 @@ class CubeShadowMap {
   glm::dvec3 light_;
   int size_;
   std::array<CameraFrame, 6> faces_;
-  std::array<std::vector<float>, 6> depth_;
+  std::array<std::vector<float, Uninitialized<float>>, 6> depth_;  // filled in parallel
 };
 
 }  // namespace rastray::raster

@@ -6,14 +6,20 @@
 
 namespace rastray::raster {
 
-VisibilityBuffer empty_visibility(int width, int height, bool depth_only) {
+VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads) {
   VisibilityBuffer vb;
   vb.width = width;
   vb.height = height;
   const size_t pixels = size_t(width) * height;
-  vb.depth.assign(pixels, std::numeric_limits<double>::infinity());
-  vb.source.assign(pixels, kNoPrim);
-  if (!depth_only) vb.bary.assign(pixels, glm::dvec2(0));
+  vb.depth.resize(pixels);
+  vb.source.resize(pixels);
+  if (!depth_only) vb.bary.resize(pixels);
+  // Cleared by rows of 64 k pixels on every thread: the clear is most of a small scene's frame.
+  parallel_for(pixels, 65536, resolve_threads(threads), [&](size_t b, size_t e, int) {
+    std::fill(vb.depth.begin() + b, vb.depth.begin() + e, std::numeric_limits<double>::infinity());
+    std::fill(vb.source.begin() + b, vb.source.begin() + e, kNoPrim);
+    if (!depth_only) std::fill(vb.bary.begin() + b, vb.bary.begin() + e, glm::dvec2(0));
+  });
   return vb;
 }
 
@@ -100,7 +106,7 @@ void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<R
 
 VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
                            bool depth_only, Counters& counters, const std::vector<uint32_t>* subset) {
-  VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only);
+  VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only, threads);
   // Set-up in parallel over runs of triangles (the subset's, when given); the others count as culled.
   const size_t count = subset ? subset->size() : triangles.size();
   counters.triangles_culled += triangles.size() - count;

@@ -8,20 +8,22 @@
 #include "common/framebuffer.h"
 #include "raster/raster_triangles.h"
 #include "raster/triangle_setup.h"
+#include "raster/uninitialized.h"
 
 namespace rastray::raster {
 
 inline constexpr int kTileSize = 32;  // tile side in pixels: a tile's depths stay in cache while its triangles run
 
 // The visibility buffer: per pixel the closest depth, which RasterTriangle, and its barycentrics.
+// (Uninitialized: empty_visibility fills them, in parallel, with no zeroing first.)
 struct VisibilityBuffer {
   int width = 0, height = 0;
-  std::vector<double> depth;      // eye depth, +inf where empty
-  std::vector<uint32_t> source;   // RasterTriangle index, kNoPrim where empty
-  std::vector<glm::dvec2> bary;   // (b1, b2) of the RasterTriangle; empty when depth_only
+  std::vector<double, Uninitialized<double>> depth;          // eye depth, +inf where empty
+  std::vector<uint32_t, Uninitialized<uint32_t>> source;     // RasterTriangle index, kNoPrim where empty
+  std::vector<glm::dvec2, Uninitialized<glm::dvec2>> bary;   // (b1, b2) of the RasterTriangle; empty when depth_only
 };
-// An empty buffer: every depth +inf, every source kNoPrim.
-VisibilityBuffer empty_visibility(int width, int height, bool depth_only);
+// An empty buffer: every depth +inf, every source kNoPrim, bary (0, 0); filled by `threads` threads.
+VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads = 1);
 
 // Every triangle set up for the view, in parallel: 0, 1 or 2 screen triangles each, in the triangles' order.
 struct ScreenTriangles {

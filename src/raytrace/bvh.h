@@ -66,7 +66,7 @@ class Bvh {
   const std::vector<BvhNode>& nodes() const { return nodes_; }
   const std::vector<uint32_t>& prims() const { return prims_; }
   int depth() const { return depth_; }
-  // Whether closest/occluded take the 4-wide path for this test.
+  // Whether closest/occluded take the wide (AVX2) path for this test.
   bool uses_wide_path(const geometry::RayTriangleTest& test) const;
 
  private:

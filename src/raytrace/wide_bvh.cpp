@@ -1,12 +1,12 @@
 #include "raytrace/wide_bvh.h"
 
-#include "raytrace/huge_pages.h"
-
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <limits>
+
+#include "raytrace/huge_pages.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #define RASTRAY_X86 1
@@ -17,7 +17,7 @@
 
 namespace rastray::raytrace {
 
-// Step 1: collapse. The root of the 4-wide tree is node 0.
+// Step 1: collapse. The root of the wide tree is node 0.
 WideBvh::WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims) : scene_(scene) {
   size_t binary_leaves = 0;
   for (const BvhNode& n : nodes) binary_leaves += n.count > 0;
