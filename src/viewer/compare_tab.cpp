@@ -30,7 +30,8 @@ ImTextureID texture_id(GLuint texture) { return reinterpret_cast<ImTextureID>(st
 
 CompareTab::CompareTab(const gl::Programs& programs, SceneState scene, CompareSettings settings)
     : programs_(programs), scene_(std::move(scene)), settings_(std::move(settings)), diff_(programs) {
-  for (auto& p : panels_) p = std::make_unique<LoopPanel>(programs);
+  auto cpu_gate = std::make_shared<std::mutex>();  // the two panels' renders take turns on the cores
+  for (auto& p : panels_) p = std::make_unique<LoopPanel>(programs, cpu_gate);
 }
 
 void CompareTab::open_dropped(const std::string& path) {

@@ -16,7 +16,9 @@ const char* show_mode_name(ShowMode mode);
 
 class LoopPanel {
  public:
-  explicit LoopPanel(const gl::Programs& programs) : programs_(programs) {}
+  // `cpu_gate`: shared by the panels, so their renders take turns (render_job.h).
+  LoopPanel(const gl::Programs& programs, std::shared_ptr<std::mutex> cpu_gate)
+      : programs_(programs), job_(std::move(cpu_gate)) {}
 
   // Render mode.
   void submit(RenderRequest request);

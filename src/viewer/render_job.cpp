@@ -15,7 +15,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 constexpr double kPublishInterval_s = 0.12;  // how often a progressive render shows its frame so far
 }  // namespace
 
-RenderJob::RenderJob() : thread_([this] { run(); }) {}
+RenderJob::RenderJob(std::shared_ptr<std::mutex> cpu_gate)
+    : cpu_gate_(std::move(cpu_gate)), thread_([this] { run(); }) {}
 
 RenderJob::~RenderJob() {
   {
@@ -81,7 +82,10 @@ void RenderJob::render(const RenderRequest& request) {
   result.scene = request.scene;
   result.options = request.options;
   try {
+    std::unique_lock gate(*cpu_gate_);
+    if (superseded(request.generation)) return;  // a newer request came in while the other panel rendered
     RenderRun run = render_with(request.renderer, *request.scene, request.options);
+    gate.unlock();
     result.frame = std::make_shared<FrameBuffer>(std::move(run.frame));
     result.time_s = run.time_s;
     result.notes = std::move(run.notes);
@@ -107,7 +111,10 @@ void RenderJob::render_progressive(const RenderRequest& request) {
     Clock::time_point last_publish = start;
     for (int y = 0; y < height;) {
       int y1 = std::min(height, y + bands.rows_per_chunk());
-      bands.render_rows(y, y1);
+      {
+        std::lock_guard gate(*cpu_gate_);
+        bands.render_rows(y, y1);
+      }
       y = y1;
       if (superseded(request.generation)) return;
       if (y == height) bands.finish();

@@ -2,6 +2,8 @@
 // newest replaces any waiting one, and a progressive render under way stops at its next chunk) and polls
 // for results. Fast loops render in one go; the naive ones can render progressively: a few rows at a time
 // (naive_bands.h), the frame so far published a few times a second with the fraction done.
+// The panels' jobs share one CPU gate: a render (or a progressive chunk) holds it, so the two panels take
+// turns with all the cores instead of splitting them: each render then takes its own 2-core time.
 #pragma once
 #include <condition_variable>
 #include <cstdint>
@@ -42,7 +44,7 @@ struct RenderResult {
 
 class RenderJob {
  public:
-  RenderJob();
+  explicit RenderJob(std::shared_ptr<std::mutex> cpu_gate);
   ~RenderJob();  // stops the thread (a render under way finishes its current chunk or frame first)
   RenderJob(const RenderJob&) = delete;
   RenderJob& operator=(const RenderJob&) = delete;
@@ -67,6 +69,7 @@ class RenderJob {
   uint64_t newest_ = 0;
   bool working_ = false;
   bool stopping_ = false;
+  std::shared_ptr<std::mutex> cpu_gate_;  // shared with the other panel's job
   std::thread thread_;
 };
 

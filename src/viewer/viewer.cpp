@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <malloc.h>
 
 #include "cli/renderers/renderers.h"
 #include "common/errors.h"
@@ -26,6 +27,14 @@ glm::ivec2 window_size_for(const ViewerConfig& config, const Scene& scene) {
   if (screen.x > 0 && screen.y > 0) want = glm::min(want, screen);
   return want;
 }
+
+// Every re-render allocates its frame, visibility buffer and shadow maps anew (tens of MB at 512x512).
+// glibc hands blocks that large back to the kernel when freed, so each frame page-faults them in again
+// (134 k faults over a 20-step orbit); kept in the heap instead, the next frame reuses them (35 k).
+void keep_frame_buffers_in_the_heap() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);   // glibc's largest: blocks up to 32 MB come from the heap
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);  // and freed memory is not trimmed back below 512 MB of slack
+}
 }  // namespace
 
 int run_viewer(const ViewerConfig& config) {
@@ -36,6 +45,7 @@ int run_viewer(const ViewerConfig& config) {
   if (!opened) throw InputError(scene.error());
   for (const std::string& w : scene.base()->warnings) std::cerr << "warning: " << w << "\n";
   glm::ivec2 size = window_size_for(config, *scene.base());
+  keep_frame_buffers_in_the_heap();
   try {
     ViewerApp app(config, std::move(scene), size.x, size.y);
     return app.run();

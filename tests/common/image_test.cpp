@@ -1,6 +1,7 @@
 // Image and depth files: round trips, PFM orientation, sRGB values, errors, atomic writes.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -80,6 +81,31 @@ TEST(ImageSrgb, KnownValues) {
 
 TEST(ImageSrgb, DecodeInvertsEncode) {
   for (int v = 0; v < 256; ++v) EXPECT_EQ(srgb_encode(srgb_decode(uint8_t(v))), v) << v;
+}
+
+// The lookup must give the formula's byte for every float, not nearly: every 61st float in [0, 1] (16 M of
+// them, all exponents), and every float within 64 ulps of each of the 255 places where the byte changes.
+TEST(ImageSrgb, LookupEqualsTheFormulaExactly) {
+  auto formula = [](float linear) -> int {
+    if (!(linear > 0.0f)) return 0;
+    if (linear >= 1.0f) return 255;
+    double c = linear <= 0.0031308f ? 12.92 * linear : 1.055 * std::pow(double(linear), 1.0 / 2.4) - 0.055;
+    return int(std::lround(c * 255.0));
+  };
+  const uint32_t one = std::bit_cast<uint32_t>(1.0f);
+  int wrong = 0;
+  for (uint32_t bits = 0; bits <= one; bits += 61) wrong += srgb_encode(std::bit_cast<float>(bits)) != formula(std::bit_cast<float>(bits));
+  for (int v = 1; v < 256; ++v) {
+    // The first float that encodes to v, by bisection against the formula.
+    uint32_t lo = 0, hi = one;
+    while (hi - lo > 1) {
+      uint32_t mid = lo + (hi - lo) / 2;
+      (formula(std::bit_cast<float>(mid)) >= v ? hi : lo) = mid;
+    }
+    for (uint32_t bits = hi - 64; bits <= hi + 64; ++bits)
+      wrong += srgb_encode(std::bit_cast<float>(bits)) != formula(std::bit_cast<float>(bits));
+  }
+  EXPECT_EQ(wrong, 0);
 }
 
 TEST(ImagePng, RoundTripRgbExact) {
