@@ -6,12 +6,14 @@
 #   bash scripts/bench.sh [OUT]        (default OUT: out/bench; THREADS=2 RUNS=5 to change the defaults)
 #
 # Timings on a shared machine are noisy: the script prints the load average before and after; rerun when
-# `uptime` shows the machine quiet (load below the core count).
+# `uptime` shows the machine quiet (load below the core count), or give the timed runs the cores with
+# PRIORITY="chrt -f 10" (real-time scheduling, as root: builds beside it wait; the quoted run did this).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-out/bench}"
 threads="${THREADS:-2}"
 runs="${RUNS:-5}"
+read -r -a priority <<< "${PRIORITY:-}"
 mkdir -p "$out"
 
 bash scripts/setup.sh
@@ -23,19 +25,19 @@ wuson=/usr/share/assimp/models/OBJ/WusonOBJ.obj
 scenes=(sphere:1e6)
 [ -f "$wuson" ] && scenes=("$wuson" "${scenes[@]}")
 
-echo "load before: $(uptime)" | tee "$out/load.txt"
-build/src/cli/rastray bench "${scenes[@]}" --size 1024x1024 --threads "$threads" --runs "$runs" --scaling --out "$out" \
+echo "load before: $(uptime); priority: ${PRIORITY:-normal}" | tee "$out/load.txt"
+"${priority[@]}" build/src/cli/rastray bench "${scenes[@]}" --size 1024x1024 --threads "$threads" --runs "$runs" --scaling --out "$out" \
   | tee "$out/bench.txt"
 
 if [ -n "$micro" ]; then
-  "$micro" --benchmark_out="$out/micro.json" --benchmark_out_format=json | tee "$out/micro.txt"
+  "${priority[@]}" "$micro" --benchmark_out="$out/micro.json" --benchmark_out_format=json | tee "$out/micro.txt"
 fi
 
 # Peak memory of compare on the generated 1e6-triangle sphere (the same mesh as sphere:1e6), as a scene file.
 cat > "$out/sphere_1e6.json" <<'EOF'
 { "meshes": [ { "shape": "uv_sphere", "segments": 1001 } ] }
 EOF
-/usr/bin/time -v build/src/cli/rastray compare "$out/sphere_1e6.json" --size 1024x1024 --threads "$threads" \
+"${priority[@]}" /usr/bin/time -v build/src/cli/rastray compare "$out/sphere_1e6.json" --size 1024x1024 --threads "$threads" \
   --out "$out/compare_1e6" > /dev/null 2> "$out/compare_1e6_time.txt"
 grep -E "Maximum resident|Elapsed" "$out/compare_1e6_time.txt" | tee "$out/memory.txt"
 echo "load after: $(uptime)" | tee -a "$out/load.txt"
