@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/cube_shadow_faces.h"
 #include "glref/gl_depth.h"
 
 namespace rastray::glref {
@@ -18,25 +19,6 @@ std::string hex(unsigned v) {
 }
 }  // namespace
 
-int shadow_map_size(const RenderOptions& options, const Camera& camera) {
-  if (options.shadow_map_size > 0) return options.shadow_map_size;
-  return std::clamp(std::max(camera.width, camera.height), 256, 2048);
-}
-
-CameraFrame shadow_face(const glm::dvec3& light, int face, int size, double near_plane) {
-  static constexpr double kAxes[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  glm::dvec3 axis(kAxes[face][0], kAxes[face][1], kAxes[face][2]);
-  Camera c;
-  c.eye = light;
-  c.target = light + axis;
-  c.up = face == 2 || face == 3 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
-  c.fovy_deg = 90.0;
-  c.width = c.height = size;
-  c.near_plane = near_plane;
-  c.far_plane = 1e30;
-  return CameraFrame(c);
-}
-
 ShadowMaps render_shadow_maps(const GlApi& gl, const Scene& scene, const RenderOptions& options, bool needed,
                               int vertex_count, double scene_radius) {
   auto start = std::chrono::steady_clock::now();
@@ -46,7 +28,7 @@ ShadowMaps render_shadow_maps(const GlApi& gl, const Scene& scene, const RenderO
     if (scene.lights[l].casts_shadows) maps.first_layer[l] = 6 * maps.lights++;
   maps.size = maps.lights > 0 ? shadow_map_size(options, scene.camera) : 1;
   double near_plane = 1e-5 * scene_radius;
-  for (int f = 0; f < 6; ++f) maps.faces[f] = shadow_face(glm::dvec3(0), f, maps.size, near_plane);
+  for (int f = 0; f < 6; ++f) maps.faces[f] = cube_face_camera(glm::dvec3(0), f, maps.size, near_plane);
 
   gl.BindTexture(GL_TEXTURE_2D_ARRAY, maps.texture.id());
   gl.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32F, maps.size, maps.size, std::max(1, 6 * maps.lights), 0, GL_RED,
@@ -74,7 +56,7 @@ ShadowMaps render_shadow_maps(const GlApi& gl, const Scene& scene, const RenderO
     if (maps.first_layer[l] < 0) continue;
     glm::dvec3 light(scene.lights[l].position);
     for (int f = 0; f < 6; ++f) {
-      CameraFrame face = shadow_face(light, f, maps.size, near_plane);
+      CameraFrame face = cube_face_camera(light, f, maps.size, near_plane);
       gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, maps.texture.id(), 0, maps.first_layer[l] + f);
       if (GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER); status != GL_FRAMEBUFFER_COMPLETE)
         throw std::runtime_error("gl: the shadow-map framebuffer (R32F layer + DEPTH_COMPONENT32F) is incomplete: status 0x" +

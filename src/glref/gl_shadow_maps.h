@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "common/cube_shadow_faces.h"  // shadow_map_size, cube_face_camera: the raster's, shared
 #include "common/camera.h"
 #include "common/render_options.h"
 #include "common/scene.h"
@@ -21,13 +22,6 @@ struct ShadowMaps {
   std::array<CameraFrame, 6> faces;  // the face frames (their axes; the eye is set per light)
   double seconds = 0;
 };
-
-// Texels per face side: the option, or when it is 0 the frame's larger side clamped to 256..2048 (the
-// raster's automatic size).
-int shadow_map_size(const RenderOptions& options, const Camera& camera);
-
-// The 90-degree camera of cube face `face` (+x, -x, +y, -y, +z, -z) at `light`, as the raster's shadow map.
-CameraFrame shadow_face(const glm::dvec3& light, int face, int size, double near_plane);
 
 // Draws the maps of every light that casts shadows (none when `needed` is false). `vertex_count` vertices of
 // the bound vertex array are drawn; `scene_radius` sets the near plane (1e-5 of it, as the raster does).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/cube_shadow_faces.h"
 #include "common/parallel.h"
 #include "common/primitive_hit.h"
 #include "common/shading.h"
@@ -23,8 +24,7 @@ ShadowMaps build_shadow_maps(const Scene& scene, const Features& features, const
   if (!features.shadows) return maps;
   double radius = scene_radius(triangles);
   const Camera& c = scene.camera;
-  // 0: automatic, a texel per frame pixel along the larger side, within 256..2048.
-  int map_size = options.shadow_map_size > 0 ? options.shadow_map_size : std::clamp(std::max(c.width, c.height), 256, 2048);
+  int map_size = shadow_map_size(options, c);
   for (size_t l = 0; l < scene.lights.size(); ++l)
     if (scene.lights[l].casts_shadows)
       maps[l] = std::make_unique<CubeShadowMap>(triangles, glm::dvec3(scene.lights[l].position), radius, map_size,

@@ -4,26 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "common/cube_shadow_faces.h"
 #include "common/parallel.h"
 #include "raster/zbuffer.h"
 
 namespace rastray::raster {
 
 namespace {
-CameraFrame face_camera(glm::dvec3 light, int face, int size, double near_plane, double far_plane) {
-  static constexpr double kAxes[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  glm::dvec3 axis(kAxes[face][0], kAxes[face][1], kAxes[face][2]);
-  Camera c;
-  c.eye = light;
-  c.target = light + axis;
-  c.up = face == 2 || face == 3 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
-  c.fovy_deg = 90.0;
-  c.width = c.height = size;
-  c.near_plane = near_plane;
-  c.far_plane = far_plane;
-  return CameraFrame(c);
-}
-
 // Is the triangle certainly outside this face's view: all three vertices behind its near plane, or all
 // beyond one side of its frustum (by a relative margin, far above rounding)? The set-up would clip it away
 // or find its box off screen, so culling it here changes no depth and no counter but the culled count.
@@ -49,7 +36,7 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
     : light_(light), size_(size) {
   double near_plane = 1e-5 * scene_radius, far_plane = 1e30;
   for (int f = 0; f < 6; ++f) {
-    faces_[f] = face_camera(light, f, size, near_plane, far_plane);
+    faces_[f] = cube_face_camera(light, f, size, near_plane, far_plane);
     // Face culling: each face rasterizes only the triangles in its frustum (a mesh in front of the light is
     // in one or two of the six), and a face with none is simply empty.
     std::vector<uint8_t> outside(triangles.size());
