@@ -7,14 +7,13 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/renderers/loop_cursors.h"
 #include "common/compose.h"
 #include "common/cursor_overlay.h"
 #include "common/errors.h"
 #include "common/gif_writer.h"
 #include "common/image_io.h"
 #include "common/loop_events.h"
-#include "raster/cursor.h"
-#include "raytrace/cursor.h"
 
 namespace rastray::cli {
 
@@ -30,10 +29,7 @@ struct StepArgs {
 };
 
 std::unique_ptr<LoopCursor> make_cursor(const std::string& name, const Scene& scene, const RenderOptions& options) {
-  if (name == "raster") return raster::make_fast_cursor(scene, options);
-  if (name == "raster-naive") return raster::make_naive_cursor(scene, options);
-  if (name == "raytrace") return raytrace::make_fast_cursor(scene, options);
-  if (name == "raytrace-naive") return raytrace::make_naive_cursor(scene, options);
+  if (std::unique_ptr<LoopCursor> cursor = make_loop_cursor(name, scene, options)) return cursor;
   if (name == "gl") throw InputError("renderer 'gl': OpenGL draws in one call, it has no loop to step through");
   throw InputError("unknown renderer '" + name + "': expected raster, raster-naive, raytrace or raytrace-naive");
 }

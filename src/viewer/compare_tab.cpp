@@ -6,7 +6,7 @@
 #include <imgui.h>
 
 #include "common/cursor_outline.h"
-#include "viewer/loop_cursors.h"
+#include "cli/renderers/loop_cursors.h"
 #include "viewer/naive_bands.h"
 #include "viewer/options_panel.h"
 #include "viewer/panel_labels.h"

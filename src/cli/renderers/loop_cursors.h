@@ -1,4 +1,4 @@
-// The stepping cursor (common/cursor.h) of a renderer, by the renderer's name.
+// The stepping cursor (common/cursor.h) of a renderer, by the renderer's name: for `rastray step` and the viewer.
 #pragma once
 #include <memory>
 #include <string>
@@ -7,7 +7,7 @@
 #include "common/render_options.h"
 #include "common/scene.h"
 
-namespace rastray::viewer {
+namespace rastray {
 
 // Does this renderer have a cursor ("gl" has none: Mesa's loop cannot be stepped)?
 bool has_cursor(const std::string& renderer);
@@ -15,4 +15,4 @@ bool has_cursor(const std::string& renderer);
 std::unique_ptr<LoopCursor> make_loop_cursor(const std::string& renderer, const Scene& scene,
                                              const RenderOptions& options);
 
-}  // namespace rastray::viewer
+}  // namespace rastray

@@ -1,9 +1,9 @@
-#include "viewer/loop_cursors.h"
+#include "cli/renderers/loop_cursors.h"
 
 #include "raster/cursor.h"
 #include "raytrace/cursor.h"
 
-namespace rastray::viewer {
+namespace rastray {
 
 bool has_cursor(const std::string& renderer) {
   return renderer == "raster" || renderer == "raster-naive" || renderer == "raytrace" || renderer == "raytrace-naive";
@@ -18,4 +18,4 @@ std::unique_ptr<LoopCursor> make_loop_cursor(const std::string& renderer, const 
   return nullptr;
 }
 
-}  // namespace rastray::viewer
+}  // namespace rastray
