@@ -25,6 +25,14 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--precision", o.precision, "double or float (ray-triangle arithmetic)");
   app.add_option("--texture-filter", o.texture_filter, "bilinear or nearest");
   app.add_option("--spp", o.render.samples_per_pixel, "samples per pixel: 1, 4, 16, 64 (colour averaged)");
+  app.add_option("--edge-functions", o.edge_functions,
+                 "rasterizer edge functions: double (exact, antisymmetric), float, fixed4 or fixed8 (sub-pixel bits)");
+  app.add_flag("!--no-top-left", o.render.top_left_rule,
+               "rasterizer: a pixel centre exactly on an edge counts for both triangles (no top-left rule)");
+  app.add_flag("!--affine", o.render.perspective_correct,
+               "rasterizer: affine (screen-space) interpolation of uv and normals instead of perspective-correct");
+  app.add_option("--depth-format", o.depth_format,
+                 "rasterizer depth buffer: eye (double eye depth), float, reversed (reversed float z) or int24");
 }
 
 void resolve_common_options(CommonOptions& o) {
@@ -38,6 +46,16 @@ void resolve_common_options(CommonOptions& o) {
   if (o.texture_filter == "bilinear") o.render.texture_filter = TextureFilter::Bilinear;
   else if (o.texture_filter == "nearest") o.render.texture_filter = TextureFilter::Nearest;
   else throw InputError("--texture-filter " + o.texture_filter + ": expected bilinear or nearest");
+  if (o.edge_functions == "double") o.render.edge_functions = EdgeFunctions::Double;
+  else if (o.edge_functions == "float") o.render.edge_functions = EdgeFunctions::Float;
+  else if (o.edge_functions == "fixed4") o.render.edge_functions = EdgeFunctions::Fixed4;
+  else if (o.edge_functions == "fixed8") o.render.edge_functions = EdgeFunctions::Fixed8;
+  else throw InputError("--edge-functions " + o.edge_functions + ": expected double, float, fixed4 or fixed8");
+  if (o.depth_format == "eye") o.render.depth_format = DepthFormat::EyeDouble;
+  else if (o.depth_format == "float") o.render.depth_format = DepthFormat::Float;
+  else if (o.depth_format == "reversed") o.render.depth_format = DepthFormat::ReversedFloat;
+  else if (o.depth_format == "int24") o.render.depth_format = DepthFormat::Int24;
+  else throw InputError("--depth-format " + o.depth_format + ": expected eye, float, reversed or int24");
   if (o.render.threads < 0 || o.render.threads > 1024) throw InputError("--threads: expected 0 (all cores) to 1024");
   if (!(o.render.shadow_epsilon >= 0) || !std::isfinite(o.render.shadow_epsilon))
     throw InputError("--shadow-epsilon: expected a finite number >= 0");

@@ -17,6 +17,8 @@ struct CommonOptions {
   std::string ray_triangle = "watertight";
   std::string precision = "double";
   std::string texture_filter = "bilinear";
+  std::string edge_functions = "double";
+  std::string depth_format = "eye";
 };
 void add_common_options(CLI::App& app, CommonOptions& options);
 // Checks the string options and folds them into options.render; throws InputError.

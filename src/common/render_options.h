@@ -8,6 +8,12 @@ namespace rastray {
 
 enum class RayTriangleMethod { Watertight, MollerTrumbore, Planar };
 enum class Precision { Float, Double };
+// The fast rasterizer's edge functions: exact antisymmetric double (robust default), plain float, or the
+// screen vertices snapped to a 1/16 or 1/256 pixel grid and evaluated exactly in integers.
+enum class EdgeFunctions { Double, Float, Fixed4, Fixed8 };
+// What the fast rasterizer's depth test compares: the interpolated eye depth in double (default), or window
+// depth stored as float z, reversed float z (near 1, far 0) or a 24-bit integer.
+enum class DepthFormat { EyeDouble, Float, ReversedFloat, Int24 };
 
 struct RenderOptions {
   int threads = 0;                   // 0: all cores
@@ -21,6 +27,11 @@ struct RenderOptions {
   RayTriangleMethod ray_triangle = RayTriangleMethod::Watertight;
   Precision precision = Precision::Double;
   TextureFilter texture_filter = TextureFilter::Bilinear;
+  // The fast rasterizer's pixel loop (its shadow maps keep the defaults).
+  EdgeFunctions edge_functions = EdgeFunctions::Double;
+  bool top_left_rule = true;         // off: a pixel centre exactly on an edge counts for both triangles
+  bool perspective_correct = true;   // off: affine (screen-space) barycentrics for uv and normals; depth stays correct
+  DepthFormat depth_format = DepthFormat::EyeDouble;
   int samples_per_pixel = 1;         // 1, 4, 16, 64: an s x s grid; colour is the mean, depth and ids the centre's
   bool progress = false;             // report progress on stderr
 };

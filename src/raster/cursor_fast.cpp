@@ -50,8 +50,8 @@ class FastCursor final : public LoopCursor {
       : scene_(scene), options_(options), cam_(scene.camera), features_(scene.features()),
         frame_(scene.camera.width, scene.camera.height, scene.background),
         triangles_(raster_triangles(scene, cam_, options)),
-        screen_(setup_triangles(triangles_, cam_, options.threads)),
-        vb_(empty_visibility(frame_.width, frame_.height, false)), no_shadows_(scene.lights.size()),
+        rules_(pixel_rules(options)), screen_(setup_triangles(triangles_, cam_, options.threads, rules_)),
+        vb_(empty_visibility(frame_.width, frame_.height, false, 1, rules_.keyed())), no_shadows_(scene.lights.size()),
         preview_{scene_, cam_, features_, options_, triangles_, no_shadows_}, lit_(scene.lights.size(), 1.0f) {
     if (triangles_.empty()) phase_ = CursorPhase::Finish;
   }
@@ -122,7 +122,7 @@ class FastCursor final : public LoopCursor {
     while (phase_ == CursorPhase::Loop && (tracing() || in_triangle_)) advance_one();
     // The remaining triangles by render_fast's own loop: binned, tiled, in parallel.
     if (phase_ == CursorPhase::Loop) {
-      draw_binned(screen_, next_, triangles_, cam_, options_.threads, false, vb_, frame_.counters);
+      draw_binned(screen_, next_, triangles_, cam_, options_.threads, false, vb_, frame_.counters, rules_);
       next_ = triangles_.size();
     }
     phase_ = CursorPhase::Finish;
@@ -150,7 +150,8 @@ class FastCursor final : public LoopCursor {
     const uint32_t prim = triangles_[next_].prim;
     x_ = walk_.x;
     y_ = walk_.y;
-    ZTest z = draw_pixel(t, prim, x_, y_, triangles_, cam_.far_plane, false, vb_, frame_.counters);
+    const PixelPass pass{triangles_, cam_.near_plane, cam_.far_plane, false, rules_};
+    ZTest z = draw_pixel(t, prim, x_, y_, pass, vb_, frame_.counters);
     ++inner_;
     note(z, prim);
     if (z.passed && preview_on_) shade_pixel(preview_, vb_, size_t(y_) * frame_.width + x_, lit_, frame_, scratch_);
@@ -228,6 +229,7 @@ class FastCursor final : public LoopCursor {
   Features features_;
   FrameBuffer frame_;
   std::vector<RasterTriangle> triangles_;
+  PixelRules rules_;          // the variants: set-up, pixel body and depth format as render_fast's
   ScreenTriangles screen_;
   VisibilityBuffer vb_;
   ShadowMaps no_shadows_;     // the preview's: no maps, every light reaches every point

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raster/edge_arithmetic.h"
+
 namespace rastray::raster {
 
 namespace {
@@ -35,7 +37,7 @@ int clip_near(const ClipVertex in[3], double near_plane, ClipVertex out[4]) {
 }
 
 // Projects three clipped vertices and fills the edge set-up; false when nothing can be drawn.
-bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, ScreenTriangle& t) {
+bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, const PixelRules& rules, ScreenTriangle& t) {
   double sx = view.width * 0.5, sy = view.height * 0.5;
   for (int i = 0; i < 3; ++i) {
     double z = v[i].eye.z;
@@ -46,7 +48,19 @@ bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, Scre
     t.source_bary[i] = {v[i].bary.y, v[i].bary.z};  // b0 = 1 - b1 - b2 is never read
   }
   t.source = index;
-  double area = edge_function(t.s[0], t.s[1], t.s[2]);
+  const int bits = fixed_bits(rules.edges);
+  if (rules.edges == EdgeFunctions::Float) {
+    // Float: the vertices held in float, so the box and the tie rule see the points the edge functions see.
+    for (glm::dvec2& s : t.s) s = {double(float(s.x)), double(float(s.y))};
+  } else if (bits > 0) {
+    // Fixed point: every vertex to the sub-pixel grid (shared vertices snap alike), the area exactly.
+    for (glm::dvec2& s : t.s) {
+      if (!(std::abs(s.x) * std::ldexp(1.0, bits) < kFixedLimit && std::abs(s.y) * std::ldexp(1.0, bits) < kFixedLimit))
+        return false;  // beyond the integers' range (or not finite)
+      s = {snap_to_grid(s.x, bits), snap_to_grid(s.y, bits)};
+    }
+  }
+  double area = bits > 0 ? edge_function_fixed(t.s[0], t.s[1], t.s[2], bits) : edge_function(t.s[0], t.s[1], t.s[2]);
   if (area == 0 || !std::isfinite(area)) return false;  // edge-on or degenerate on screen
   t.sign = area > 0 ? 1 : -1;
   for (int i = 0; i < 3; ++i) {
@@ -54,7 +68,7 @@ bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, Scre
     // counts when the nudged sample falls inside, i.e. on left edges and on horizontal top edges.
     glm::dvec2 a = t.s[(i + 1) % 3], b = t.s[(i + 2) % 3];
     double ex = double(t.sign) * (b.x - a.x), ey = double(t.sign) * (b.y - a.y);
-    t.tie_inside[i] = ey < 0 || (ey == 0 && ex > 0);
+    t.tie_inside[i] = !rules.top_left || ey < 0 || (ey == 0 && ex > 0);  // rule off: every zero counts
   }
   double min_x = std::min({t.s[0].x, t.s[1].x, t.s[2].x}), max_x = std::max({t.s[0].x, t.s[1].x, t.s[2].x});
   double min_y = std::min({t.s[0].y, t.s[1].y, t.s[2].y}), max_y = std::max({t.s[0].y, t.s[1].y, t.s[2].y});
@@ -68,7 +82,8 @@ bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, Scre
 
 }  // namespace
 
-int setup_triangle(const RasterTriangle& tri, uint32_t index, const CameraFrame& view, ScreenTriangle out[2]) {
+int setup_triangle(const RasterTriangle& tri, uint32_t index, const CameraFrame& view, ScreenTriangle out[2],
+                   const PixelRules& rules) {
   ClipVertex v[3];
   const glm::dvec3 corners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   for (int i = 0; i < 3; ++i) {
@@ -82,7 +97,7 @@ int setup_triangle(const RasterTriangle& tri, uint32_t index, const CameraFrame&
   // A fan over the clipped polygon: (0, 1, 2) and, for a quad, (0, 2, 3).
   for (int k = 1; k + 1 < n; ++k) {
     ClipVertex fan[3] = {poly[0], poly[k], poly[k + 1]};
-    if (finish(fan, index, view, out[made])) ++made;
+    if (finish(fan, index, view, rules, out[made])) ++made;
   }
   return made;
 }

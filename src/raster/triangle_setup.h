@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "common/camera.h"
+#include "raster/pixel_rules.h"
 #include "raster/raster_triangles.h"
 
 namespace rastray::raster {
@@ -25,8 +26,10 @@ struct ScreenTriangle {
 static_assert(sizeof(ScreenTriangle) == 144, "ScreenTriangle is meant to stay compact");
 
 // Clips triangle `index` against the near plane and projects it: 0, 1 or 2 screen triangles.
-// Triangles of zero screen area or entirely off screen give none.
-int setup_triangle(const RasterTriangle& tri, uint32_t index, const CameraFrame& view, ScreenTriangle out[2]);
+// Triangles of zero screen area or entirely off screen give none. `rules` (edge_arithmetic.h): fixed-point
+// edges snap the screen vertices to their grid first; top-left off lets an edge value of 0 count on every edge.
+int setup_triangle(const RasterTriangle& tri, uint32_t index, const CameraFrame& view, ScreenTriangle out[2],
+                   const PixelRules& rules = {});
 
 // Edge function of the directed edge a -> b at p: twice the signed area of (a, b, p). Evaluated from the
 // lexicographically smaller endpoint, so the two triangles sharing an edge get exactly opposite values:
@@ -65,6 +68,16 @@ inline Interpolated interpolate(const ScreenTriangle& t, const Coverage& c) {
     inv_depth += w[i];
   }
   glm::dvec2 b = (w[0] * t.source_bary[0] + w[1] * t.source_bary[1] + w[2] * t.source_bary[2]) / inv_depth;
+  return {1.0 / inv_depth, b};
+}
+
+// Affine interpolation (the variant): the screen-space barycentrics weight the attributes directly, so uv and
+// normals swim on a surface at an angle; depth stays perspective-correct (1/z is linear on the screen).
+inline Interpolated interpolate_affine(const ScreenTriangle& t, const Coverage& c) {
+  double sum = c.e[0] + c.e[1] + c.e[2];
+  double l[3] = {c.e[0] / sum, c.e[1] / sum, c.e[2] / sum};
+  double inv_depth = l[0] * t.inv_depth[0] + l[1] * t.inv_depth[1] + l[2] * t.inv_depth[2];
+  glm::dvec2 b = l[0] * t.source_bary[0] + l[1] * t.source_bary[1] + l[2] * t.source_bary[2];
   return {1.0 / inv_depth, b};
 }
 

@@ -6,7 +6,7 @@
 
 namespace rastray::raster {
 
-VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads) {
+VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads, bool keyed) {
   VisibilityBuffer vb;
   vb.width = width;
   vb.height = height;
@@ -14,22 +14,25 @@ VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int th
   vb.depth.resize(pixels);
   vb.source.resize(pixels);
   if (!depth_only) vb.bary.resize(pixels);
+  if (keyed) vb.key.resize(pixels);
   // Cleared by rows of 64 k pixels on every thread: the clear is most of a small scene's frame.
   parallel_for(pixels, 65536, resolve_threads(threads), [&](size_t b, size_t e, int) {
     std::fill(vb.depth.begin() + b, vb.depth.begin() + e, std::numeric_limits<double>::infinity());
     std::fill(vb.source.begin() + b, vb.source.begin() + e, kNoPrim);
     if (!depth_only) std::fill(vb.bary.begin() + b, vb.bary.begin() + e, glm::dvec2(0));
+    if (keyed) std::fill(vb.key.begin() + b, vb.key.begin() + e, std::numeric_limits<float>::infinity());
   });
   return vb;
 }
 
-ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads) {
+ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
+                                const PixelRules& rules) {
   ScreenTriangles s;
   s.triangles.resize(triangles.size());
   s.made.resize(triangles.size());
   // Each triangle keeps its slot, so the order stays the scene's.
   parallel_for(triangles.size(), 4096, resolve_threads(threads), [&](size_t b, size_t e, int) {
-    for (size_t i = b; i < e; ++i) s.made[i] = uint8_t(setup_triangle(triangles[i], uint32_t(i), view, s.triangles[i].data()));
+    for (size_t i = b; i < e; ++i) s.made[i] = uint8_t(setup_triangle(triangles[i], uint32_t(i), view, s.triangles[i].data(), rules));
   });
   return s;
 }
@@ -40,7 +43,8 @@ namespace {
 // f(made, screen) for every source triangle in order, screen pointing at its `made` screen triangles.
 template <class ForEachTriangle>
 void bin_and_draw(ForEachTriangle for_each_triangle, const std::vector<RasterTriangle>& triangles,
-                  const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters) {
+                  const CameraFrame& view, int threads, bool depth_only, const PixelRules& rules, VisibilityBuffer& vb,
+                  Counters& counters) {
   // Binning: each screen triangle goes to every tile its bounding box touches, in scene order. A first pass
   // counts, so each tile's list is allocated once at its size (a million small triangles: 8 MB, not twice).
   const int tiles_x = (vb.width + kTileSize - 1) / kTileSize, tiles_y = (vb.height + kTileSize - 1) / kTileSize;
@@ -62,25 +66,27 @@ void bin_and_draw(ForEachTriangle for_each_triangle, const std::vector<RasterTri
     }
   });
 
-  // The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box.
-  const double far_plane = view.far_plane;
+  // The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box. The body
+  // (default or a variant's) is chosen once here, so the default loop is the same code as without variants.
+  const PixelPass pass{triangles, view.near_plane, view.far_plane, depth_only, rules};
   const int workers = resolve_threads(threads);
   std::vector<Counters> per_worker(workers);
-  parallel_for(bins.size(), 1, workers, [&](size_t b, size_t e, int worker) {
-    // Counts into a local, added once a tile: per-worker Counters side by side share a cache line, and
-    // bumping them per pixel from two threads would make the line bounce between the cores.
-    Counters k;
-    for (size_t tile = b; tile < e; ++tile) {
-      int tx0 = int(tile % tiles_x) * kTileSize, ty0 = int(tile / tiles_x) * kTileSize;
-      int tx1 = std::min(tx0 + kTileSize, vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.height) - 1;
-      for (const ScreenTriangle* t : bins[tile]) {
-        const uint32_t prim = triangles[t->source].prim;
-        for (int y = std::max(ty0, t->y0); y <= std::min(ty1, t->y1); ++y)
-          for (int x = std::max(tx0, t->x0); x <= std::min(tx1, t->x1); ++x)
-            draw_pixel(*t, prim, x, y, triangles, far_plane, depth_only, vb, k);
+  with_pixel_body(pass, [&](auto draw) {
+    parallel_for(bins.size(), 1, workers, [&](size_t b, size_t e, int worker) {
+      // Counts into a local, added once a tile: per-worker Counters side by side share a cache line, and
+      // bumping them per pixel from two threads would make the line bounce between the cores.
+      Counters k;
+      for (size_t tile = b; tile < e; ++tile) {
+        int tx0 = int(tile % tiles_x) * kTileSize, ty0 = int(tile / tiles_x) * kTileSize;
+        int tx1 = std::min(tx0 + kTileSize, vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.height) - 1;
+        for (const ScreenTriangle* t : bins[tile]) {
+          const uint32_t prim = triangles[t->source].prim;
+          for (int y = std::max(ty0, t->y0); y <= std::min(ty1, t->y1); ++y)
+            for (int x = std::max(tx0, t->x0); x <= std::min(tx1, t->x1); ++x) draw(*t, prim, x, y, vb, k);
+        }
       }
-    }
-    per_worker[worker] += k;
+      per_worker[worker] += k;
+    });
   });
   for (const Counters& k : per_worker) counters += k;
 }
@@ -97,16 +103,18 @@ constexpr size_t kSetupRun = 4096;
 }  // namespace
 
 void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
-                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters) {
+                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters,
+                 const PixelRules& rules) {
   auto each = [&](auto f) {
     for (size_t i = first; i < triangles.size(); ++i) f(int(setup.made[i]), setup.triangles[i].data());
   };
-  bin_and_draw(each, triangles, view, threads, depth_only, vb, counters);
+  bin_and_draw(each, triangles, view, threads, depth_only, rules, vb, counters);
 }
 
 VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
-                           bool depth_only, Counters& counters, const std::vector<uint32_t>* subset) {
-  VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only, threads);
+                           bool depth_only, Counters& counters, const std::vector<uint32_t>* subset,
+                           const PixelRules& rules) {
+  VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only, threads, rules.keyed());
   // Set-up in parallel over runs of triangles (the subset's, when given); the others count as culled.
   const size_t count = subset ? subset->size() : triangles.size();
   counters.triangles_culled += triangles.size() - count;
@@ -120,7 +128,7 @@ VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const C
       for (size_t j = begin; j < end; ++j) {
         const uint32_t i = subset ? (*subset)[j] : uint32_t(j);
         ScreenTriangle made[2];
-        int n = setup_triangle(triangles[i], i, view, made);
+        int n = setup_triangle(triangles[i], i, view, made, rules);
         run.made[j - begin] = uint8_t(n);
         run.screen.insert(run.screen.end(), made, made + n);
       }
@@ -135,7 +143,7 @@ VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const C
       }
     }
   };
-  bin_and_draw(each, triangles, view, threads, depth_only, vb, counters);
+  bin_and_draw(each, triangles, view, threads, depth_only, rules, vb, counters);
   return vb;
 }
 

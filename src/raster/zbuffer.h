@@ -2,10 +2,14 @@
 #pragma once
 #include <array>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "common/camera.h"
 #include "common/framebuffer.h"
+#include "raster/depth_format.h"
+#include "raster/edge_arithmetic.h"
+#include "raster/pixel_rules.h"
 #include "raster/raster_triangles.h"
 #include "raster/triangle_setup.h"
 #include "raster/uninitialized.h"
@@ -21,16 +25,19 @@ struct VisibilityBuffer {
   std::vector<double, Uninitialized<double>> depth;          // eye depth, +inf where empty
   std::vector<uint32_t, Uninitialized<uint32_t>> source;     // RasterTriangle index, kNoPrim where empty
   std::vector<glm::dvec2, Uninitialized<glm::dvec2>> bary;   // (b1, b2) of the RasterTriangle; empty when depth_only
+  std::vector<float, Uninitialized<float>> key;  // the depth test's stored value (depth_format.h), +inf where empty;
+                                                 // only for a depth format other than the eye depth
 };
-// An empty buffer: every depth +inf, every source kNoPrim, bary (0, 0); filled by `threads` threads.
-VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads = 1);
+// An empty buffer: every depth and key +inf, every source kNoPrim, bary (0, 0); filled by `threads` threads.
+VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads = 1, bool keyed = false);
 
 // Every triangle set up for the view, in parallel: 0, 1 or 2 screen triangles each, in the triangles' order.
 struct ScreenTriangles {
   std::vector<std::array<ScreenTriangle, 2>> triangles;
   std::vector<uint8_t> made;  // how many of triangles[i] are valid
 };
-ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads);
+ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
+                                const PixelRules& rules = {});
 
 // What the pixel body found: pixel centre inside, and then the depth test's outcome at the interpolated depth.
 struct ZTest {
@@ -63,16 +70,87 @@ inline ZTest draw_pixel(const ScreenTriangle& t, uint32_t prim, int x, int y,
   return {true, true, v.depth};
 }
 
-// The binned, tiled pixel loop (tiles in parallel) over triangles [first, end) of `setup`, into `vb`; counts
-// set-up, culling and tests into `counters`. Per pixel the triangles come in their order, as one by one.
+// What the variants' pixel body needs besides the triangle and the pixel.
+struct PixelPass {
+  const std::vector<RasterTriangle>& triangles;
+  double near_plane, far_plane;
+  bool depth_only;
+  PixelRules rules;
+};
+
+// The loop body of the variants (PixelRules other than the default body): coverage by the edge functions of
+// E, perspective-correct or affine interpolation, and the depth test on the stored format's key (ties, equal
+// keys, to the lower primitive id as above). The eye depth written is the interpolated one in every format.
+template <EdgeFunctions E>
+inline ZTest draw_pixel_variant(const ScreenTriangle& t, uint32_t prim, int x, int y, const PixelPass& pass,
+                                VisibilityBuffer& vb, Counters& k) {
+  ++k.intersection_tests;
+  Coverage c = coverage_as<E>(t, {x + 0.5, y + 0.5});
+  if (!c.inside) return {};
+  Interpolated v = pass.rules.perspective ? interpolate(t, c) : interpolate_affine(t, c);
+  size_t i = size_t(y) * vb.width + x;
+  uint32_t current = vb.source[i] == kNoPrim ? kNoPrim : pass.triangles[vb.source[i]].prim;
+  const bool keyed = pass.rules.keyed();
+  const float key = keyed ? depth_key(pass.rules.depth, v.depth, pass.near_plane, pass.far_plane) : 0.0f;
+  bool closer = keyed ? key < vb.key[i] || (key == vb.key[i] && prim < current)
+                      : v.depth < vb.depth[i] || (v.depth == vb.depth[i] && prim < current);
+  if (!(v.depth < pass.far_plane && closer)) {
+    ++k.depth_tests_failed;
+    return {true, false, v.depth};
+  }
+  ++k.depth_tests_passed;
+  vb.depth[i] = v.depth;
+  if (keyed) vb.key[i] = key;
+  vb.source[i] = t.source;
+  if (!pass.depth_only) vb.bary[i] = v.bary;
+  return {true, true, v.depth};
+}
+
+// Calls body(f) with the pixel body for pass.rules, a callable (t, prim, x, y, vb, counters) -> ZTest:
+// draw_pixel for the default rules, draw_pixel_variant<E> otherwise. A loop chooses once, not per pixel.
+template <class F>
+void with_pixel_body(const PixelPass& pass, F body) {
+  if (pass.rules.default_body()) {
+    return body([&triangles = pass.triangles, far_plane = pass.far_plane, depth_only = pass.depth_only](
+                    const ScreenTriangle& t, uint32_t prim, int x, int y, VisibilityBuffer& vb, Counters& k) {
+      return draw_pixel(t, prim, x, y, triangles, far_plane, depth_only, vb, k);
+    });
+  }
+  auto variant = [&pass](auto e) {
+    return [&pass](const ScreenTriangle& t, uint32_t prim, int x, int y, VisibilityBuffer& vb, Counters& k) {
+      return draw_pixel_variant<decltype(e)::value>(t, prim, x, y, pass, vb, k);
+    };
+  };
+  switch (pass.rules.edges) {
+    case EdgeFunctions::Double: return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Double>{}));
+    case EdgeFunctions::Float: return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Float>{}));
+    case EdgeFunctions::Fixed4: return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Fixed4>{}));
+    case EdgeFunctions::Fixed8: return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Fixed8>{}));
+  }
+}
+
+// One pixel by the pass's body, chosen here (the cursor: one pixel a step).
+inline ZTest draw_pixel(const ScreenTriangle& t, uint32_t prim, int x, int y, const PixelPass& pass,
+                        VisibilityBuffer& vb, Counters& k) {
+  ZTest z;
+  with_pixel_body(pass, [&](auto draw) { z = draw(t, prim, x, y, vb, k); });
+  return z;
+}
+
+// The binned, tiled pixel loop (tiles in parallel) over triangles [first, end) of `setup` (set up with the
+// same rules), into `vb`; counts set-up, culling and tests into `counters`. Per pixel the triangles come in
+// their order, as one by one.
 void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
-                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters);
+                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters,
+                 const PixelRules& rules = {});
 
 // Draws `triangles` as seen by `view` (near clip, tiles, top-left rule, z-buffer with ties to the lower
 // primitive id). depth_only skips the barycentrics (shadow maps).
 // With `subset` (indices into `triangles`, increasing), only those are drawn and the others count as culled.
-// Same visibility buffer and counts as setup_triangles + draw_binned, in half their memory.
+// Same visibility buffer and counts as setup_triangles + draw_binned, in half their memory. `rules`: the
+// variants (the default is the robust loop; the shadow maps keep it).
 VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
-                           bool depth_only, Counters& counters, const std::vector<uint32_t>* subset = nullptr);
+                           bool depth_only, Counters& counters, const std::vector<uint32_t>* subset = nullptr,
+                           const PixelRules& rules = {});
 
 }  // namespace rastray::raster

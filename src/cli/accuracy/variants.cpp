@@ -27,6 +27,15 @@ std::vector<Variant> accuracy_variants(const RenderOptions& base, bool naive) {
   add("raster nearest tex", "raster", [](RenderOptions& o) { o.texture_filter = TextureFilter::Nearest; });
   add("raster smap 256", "raster", [](RenderOptions& o) { o.shadow_map_size = 256; });
   add("raster smap 2048", "raster", [](RenderOptions& o) { o.shadow_map_size = 2048; });
+  // The rasterizer's pixel loop: edge arithmetic, tie rule, interpolation, depth buffer format.
+  const std::pair<EdgeFunctions, const char*> edges[] = {
+      {EdgeFunctions::Float, "raster float edges"}, {EdgeFunctions::Fixed4, "raster fixed4"}, {EdgeFunctions::Fixed8, "raster fixed8"}};
+  for (const auto& [e, name] : edges) add(name, "raster", [e = e](RenderOptions& o) { o.edge_functions = e; });
+  add("raster top-left off", "raster", [](RenderOptions& o) { o.top_left_rule = false; });
+  add("raster affine", "raster", [](RenderOptions& o) { o.perspective_correct = false; });
+  const std::pair<DepthFormat, const char*> depths[] = {
+      {DepthFormat::Float, "raster z float"}, {DepthFormat::ReversedFloat, "raster z reversed"}, {DepthFormat::Int24, "raster z 24-bit"}};
+  for (const auto& [d, name] : depths) add(name, "raster", [d = d](RenderOptions& o) { o.depth_format = d; });
   // Samples per pixel: colour error falls, time grows.
   for (int spp : {4, 16}) {
     add("raster " + std::to_string(spp) + "spp", "raster", [spp](RenderOptions& o) { o.samples_per_pixel = spp; });
