@@ -1,5 +1,7 @@
 #include "cli/accuracy/plot.h"
 
+#include "cli/accuracy/label_layout.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -52,6 +54,20 @@ std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colo
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
+namespace {
+// The accuracy plot's canvas and its panels' plot areas, fixed (in screen fractions) so that the label
+// positions computed here land where gnuplot draws the points.
+constexpr int kCanvasWidth = 1800, kCanvasHeight = 950;
+constexpr double kAreaTop = 0.88, kAreaBottom = 0.075;
+constexpr double kAreaLeft[2] = {0.05, 0.55}, kAreaRight[2] = {0.485, 0.985};
+
+// The decade at or below / above v: the log axes span whole decades.
+double decade_below(double v) { return std::pow(10.0, std::floor(std::log10(v))); }
+double decade_above(double v) { return std::pow(10.0, std::ceil(std::log10(v))); }
+
+bool is_raycaster(const std::string& label) { return label.rfind("rt ", 0) == 0 || label.rfind("raytrace", 0) == 0; }
+}  // namespace
+
 bool plot_accuracy(const std::filesystem::path& png, const std::vector<PlotPoint>& points, const std::string& title,
                    std::string& why) {
   if (!gnuplot_available()) {
@@ -61,24 +77,73 @@ bool plot_accuracy(const std::filesystem::path& png, const std::vector<PlotPoint
   auto dir = png.parent_path();
   auto script = dir / ".accuracy.gp", tmp = dir / ".accuracy.png.tmp";
   std::ofstream gp(script);
-  gp << "set terminal pngcairo size 1600,700 font 'Sans,10'\nset output " << quote(tmp.string()) << "\n";
-  gp << "set multiplot layout 1,2 title " << quote(title) << " font 'Sans,13'\n";
-  gp << "set logscale xy\nset grid\nset key top right\nset xlabel 'run time (ms, 2 threads)'\n";
+  gp << "set terminal pngcairo size " << kCanvasWidth << "," << kCanvasHeight << " font 'Sans,10'\nset output "
+     << quote(tmp.string()) << "\n";
+  gp << "set multiplot title " << quote(title) << " font 'Sans,13'\n";
+  gp << "set logscale xy\nset grid\nset xlabel 'run time (ms, 2 threads)'\n";
+  gp << "set key horizontal at graph 1, graph 1.035 right font 'Sans,10'\n";
+  gp << "set tmargin at screen " << kAreaTop << "\nset bmargin at screen " << kAreaBottom << "\n";
+  double t_lo = INFINITY, t_hi = 0;
+  for (const PlotPoint& p : points) {
+    t_lo = std::min(t_lo, p.time_ms);
+    t_hi = std::max(t_hi, p.time_ms);
+  }
+  const double x_lo = decade_below(t_lo), x_hi = std::max(decade_above(t_hi), x_lo * 10);
   for (int panel = 0; panel < 2; ++panel) {
     bool colour = panel == 0;
+    auto error = [&](const PlotPoint& p) { return std::max(kFloor, colour ? p.colour_error : p.geometry_error); };
+    double e_lo = INFINITY, e_hi = 0;
+    for (const PlotPoint& p : points) {
+      e_lo = std::min(e_lo, error(p));
+      e_hi = std::max(e_hi, error(p));
+    }
+    const double y_lo = decade_below(e_lo), y_hi = std::max(decade_above(e_hi * 1.0001), y_lo * 10);
+    gp << "set lmargin at screen " << kAreaLeft[panel] << "\nset rmargin at screen " << kAreaRight[panel] << "\n";
+    gp << "set xrange [" << x_lo << ":" << x_hi << "]\nset yrange [" << y_lo << ":" << y_hi << "]\n";
     gp << "set ylabel " << quote(colour ? "colour RMS error vs 64-spp reference (8-bit steps)"
-                                        : "coverage + primitive mismatches (fraction of pixels)")
-       << "\nset title " << quote(colour ? "colour error against time" : "visibility error against time") << "\n";
-    gp << "$points" << panel << " << EOD\n";
-    for (const PlotPoint& p : points)
-      gp << p.time_ms << " " << std::max(kFloor, colour ? p.colour_error : p.geometry_error) << " " << quote(p.label) << "\n";
-    gp << "EOD\n$front" << panel << " << EOD\n";
-    for (size_t i : pareto_front(points, colour))
-      gp << points[i].time_ms << " " << std::max(kFloor, colour ? points[i].colour_error : points[i].geometry_error) << "\n";
+                                        : "coverage + primitive mismatches (fraction of pixels; 1e-7: none)")
+       << "\nset title " << quote(colour ? "colour error against time" : "visibility error against time")
+       << " offset 0,1.2\n";
+    // Labels: placed in the plot area's pixels, written in graph coordinates (0..1 over the area).
+    LabelMetrics m;
+    m.width = (kAreaRight[panel] - kAreaLeft[panel]) * kCanvasWidth;
+    m.height = (kAreaTop - kAreaBottom) * kCanvasHeight;
+    m.char_width = 6.0;
+    m.line_height = 13;
+    m.marker_radius = 5;
+    std::vector<std::pair<double, double>> at;
+    std::vector<std::string> names;
+    for (const PlotPoint& p : points) {
+      at.push_back({std::log10(p.time_ms / x_lo) / std::log10(x_hi / x_lo) * m.width,
+                    std::log10(error(p) / y_lo) / std::log10(y_hi / y_lo) * m.height});
+      names.push_back(p.label);
+    }
+    gp << "unset label\nunset arrow\n";
+    for (const PlacedLabel& l : layout_labels(at, names, m)) {
+      for (size_t i = 0; i < l.lines.size(); ++i) {
+        double centre = l.top - (double(i) + 0.5) * m.line_height;
+        gp << "set label " << quote(l.lines[i]) << " at graph " << l.left / m.width << ", graph " << centre / m.height
+           << " left font 'Sans,9' front\n";
+      }
+      if (l.leader) {
+        // From the point to the nearest point of the text block.
+        double tx = std::clamp(l.x, l.left, l.right), ty = std::clamp(l.y, l.bottom, l.top);
+        gp << "set arrow from graph " << l.x / m.width << ", graph " << l.y / m.height << " to graph " << tx / m.width
+           << ", graph " << ty / m.height << " nohead lw 0.8 lc rgb '#8c8c8c' back\n";
+      }
+    }
+    for (int loop = 0; loop < 2; ++loop) {
+      gp << "$points" << panel << loop << " << EOD\n";
+      for (const PlotPoint& p : points)
+        if (is_raycaster(p.label) == (loop == 1)) gp << p.time_ms << " " << error(p) << "\n";
+      gp << "EOD\n";
+    }
+    gp << "$front" << panel << " << EOD\n";
+    for (size_t i : pareto_front(points, colour)) gp << points[i].time_ms << " " << error(points[i]) << "\n";
     gp << "EOD\n";
     gp << "plot $front" << panel << " using 1:2 with lines lw 2 lc rgb '#d62728' title 'Pareto front', "
-       << "$points" << panel << " using 1:2 with points pt 7 ps 1.2 lc rgb '#1f77b4' title 'variant', "
-       << "$points" << panel << " using 1:2:3 with labels offset 0.6,0.5 left font 'Sans,8' rotate by 20 notitle\n";
+       << "$points" << panel << "0 using 1:2 with points pt 7 ps 1.1 lc rgb '#1f77b4' title 'rasterizer variant', "
+       << "$points" << panel << "1 using 1:2 with points pt 5 ps 1.0 lc rgb '#ff7f0e' title 'raycaster variant'\n";
   }
   gp << "unset multiplot\n";
   gp.close();
