@@ -48,11 +48,17 @@ int run_accuracy(AccuracyArgs& a) {
               "ulps max", "PSNR dB", "darker", "brighter");
   for (const Variant& v : variants) {
     progress("variant: " + v.label);
-    // The faster of two runs: the first pays for cold caches and page faults (the naive loops run once).
+    // The fastest of several runs: the first pays for cold caches and page faults, and on a shared machine
+    // any one run can lose a slice to another process. At least two, up to five while they take under half
+    // a second in all (the naive loops run once).
     RenderRun run = render_with(v.renderer, scene, v.options);
     if (v.renderer.find("naive") == std::string::npos) {
-      RenderRun again = render_with(v.renderer, scene, v.options);
-      if (again.time_s < run.time_s) run = std::move(again);
+      double spent = run.time_s;
+      for (int runs = 1; runs < 2 || (runs < 5 && spent < 0.5); ++runs) {
+        RenderRun again = render_with(v.renderer, scene, v.options);
+        spent += again.time_s;
+        if (again.time_s < run.time_s) run = std::move(again);
+      }
     }
     AccuracyMetrics m = measure(run.frame, exact.frame, colour.frame);
     nlohmann::json row = to_json(m);

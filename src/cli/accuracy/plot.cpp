@@ -55,15 +55,19 @@ std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colo
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 namespace {
-// The accuracy plot's canvas and its panels' plot areas, fixed (in screen fractions) so that the label
-// positions computed here land where gnuplot draws the points.
+// The accuracy plot's canvas and its panels' plot areas, fixed (in screen fractions), and the axis ranges
+// set, so that the label positions computed here land where gnuplot draws the points.
 constexpr int kCanvasWidth = 1800, kCanvasHeight = 950;
 constexpr double kAreaTop = 0.88, kAreaBottom = 0.075;
 constexpr double kAreaLeft[2] = {0.05, 0.55}, kAreaRight[2] = {0.485, 0.985};
 
-// The decade at or below / above v: the log axes span whole decades.
-double decade_below(double v) { return std::pow(10.0, std::floor(std::log10(v))); }
-double decade_above(double v) { return std::pow(10.0, std::ceil(std::log10(v))); }
+// A log axis from a little below the smallest value to a little above the largest (at least a decade):
+// the points spread over the whole area, the labels have room.
+std::pair<double, double> log_range(double lo, double hi) {
+  lo /= 1.5;
+  hi = std::max(hi * 1.5, lo * 10);
+  return {lo, hi};
+}
 
 bool is_raycaster(const std::string& label) { return label.rfind("rt ", 0) == 0 || label.rfind("raytrace", 0) == 0; }
 }  // namespace
@@ -88,7 +92,7 @@ bool plot_accuracy(const std::filesystem::path& png, const std::vector<PlotPoint
     t_lo = std::min(t_lo, p.time_ms);
     t_hi = std::max(t_hi, p.time_ms);
   }
-  const double x_lo = decade_below(t_lo), x_hi = std::max(decade_above(t_hi), x_lo * 10);
+  const auto [x_lo, x_hi] = log_range(t_lo, t_hi);
   for (int panel = 0; panel < 2; ++panel) {
     bool colour = panel == 0;
     auto error = [&](const PlotPoint& p) { return std::max(kFloor, colour ? p.colour_error : p.geometry_error); };
@@ -97,9 +101,10 @@ bool plot_accuracy(const std::filesystem::path& png, const std::vector<PlotPoint
       e_lo = std::min(e_lo, error(p));
       e_hi = std::max(e_hi, error(p));
     }
-    const double y_lo = decade_below(e_lo), y_hi = std::max(decade_above(e_hi * 1.0001), y_lo * 10);
+    const auto [y_lo, y_hi] = log_range(e_lo, e_hi);
     gp << "set lmargin at screen " << kAreaLeft[panel] << "\nset rmargin at screen " << kAreaRight[panel] << "\n";
     gp << "set xrange [" << x_lo << ":" << x_hi << "]\nset yrange [" << y_lo << ":" << y_hi << "]\n";
+    gp << "set format x '%g'\nset format y " << (colour ? "'%g'" : "'10^{%L}'") << "\n";
     gp << "set ylabel " << quote(colour ? "colour RMS error vs 64-spp reference (8-bit steps)"
                                         : "coverage + primitive mismatches (fraction of pixels; 1e-7: none)")
        << "\nset title " << quote(colour ? "colour error against time" : "visibility error against time")
