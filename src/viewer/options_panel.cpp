@@ -164,20 +164,21 @@ void variants_section(CompareSettings& s, OptionsChange& change) {
   change.rerender |= ImGui::SliderInt("sphere segments", &o.sphere_segments, 0, 256, o.sphere_segments == 0 ? "auto" : "%d");
   help_marker("The rasterizer draws spheres as a tessellation; auto keeps the chords within 0.02 px.");
   change.rerender |= enum_combo("edge functions", o.edge_functions,
-                                {{EdgeFunctions::Double, "double (exact, antisymmetric)"},
+                                {{EdgeFunctions::Double, "double (exact)"},
                                  {EdgeFunctions::Float, "float"},
-                                 {EdgeFunctions::Fixed4, "fixed point, 4 sub-pixel bits"},
-                                 {EdgeFunctions::Fixed8, "fixed point, 8 sub-pixel bits"}});
-  help_marker("Rasterizer: how the pixel centre's side of each edge is computed. Fixed point snaps the vertices "
-              "to a 1/16 or 1/256 pixel grid and is exact (watertight); plain float can crack or double-draw "
-              "shared edges.");
+                                 {EdgeFunctions::Fixed4, "fixed, 4 bits"},
+                                 {EdgeFunctions::Fixed8, "fixed, 8 bits"}});
+  help_marker("Rasterizer: how the pixel centre's side of each edge is computed. Double is exact and "
+              "antisymmetric; fixed point snaps the vertices to a 1/16 or 1/256 pixel grid (4 or 8 sub-pixel "
+              "bits) and is exact in integers, so both watertight; plain float can crack or double-draw a "
+              "shared edge through pixel centres.");
   change.rerender |= ImGui::Checkbox("top-left rule", &o.top_left_rule);
   help_marker("Rasterizer: off, a pixel centre exactly on an edge counts for both triangles sharing it (double hits).");
   change.rerender |= ImGui::Checkbox("perspective-correct", &o.perspective_correct);
   help_marker("Rasterizer: off, texture coordinates and normals are interpolated affinely on the screen (the "
               "texture swims on surfaces at an angle); depth stays correct.");
   change.rerender |= enum_combo("depth buffer", o.depth_format,
-                                {{DepthFormat::EyeDouble, "eye depth, double"},
+                                {{DepthFormat::EyeDouble, "eye depth (double)"},
                                  {DepthFormat::Float, "float z"},
                                  {DepthFormat::ReversedFloat, "reversed float z"},
                                  {DepthFormat::Int24, "24-bit integer z"}});
