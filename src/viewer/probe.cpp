@@ -1,6 +1,8 @@
 #include "viewer/probe.h"
 
 #include "common/primitive_hit.h"
+#include "raster/edge_arithmetic.h"
+#include "raster/pixel_rules.h"
 #include "raster/raster_triangles.h"
 #include "raster/triangle_setup.h"
 #include "raytrace/bvh.h"
@@ -60,21 +62,23 @@ const raytrace::Bvh& Prober::bvh_for(const std::shared_ptr<const Scene>& scene) 
   return *bvh_;
 }
 
-EdgeProbe Prober::probe_edges(const Scene& scene, const RenderOptions&, uint32_t frame_prim, int x, int y) {
+EdgeProbe Prober::probe_edges(const Scene& scene, const RenderOptions& options, uint32_t frame_prim, int x, int y) {
   CameraFrame cam(scene.camera);
+  // The loop's own rules: snapped vertices and integer edges for fixed point, the tie rule on or off, affine.
+  const raster::PixelRules rules = raster::pixel_rules(options);
   const glm::dvec2 centre(x + 0.5, y + 0.5);
   EdgeProbe best;
   bool have = false, best_matches_frame = false;
   const auto& triangles = *triangles_;
   for (uint32_t k = 0; k < triangles.size(); ++k) {
     raster::ScreenTriangle screen[2];
-    int n = raster::setup_triangle(triangles[k], k, cam, screen);
+    int n = raster::setup_triangle(triangles[k], k, cam, screen, rules);
     for (int s = 0; s < n; ++s) {
       const raster::ScreenTriangle& t = screen[s];
       if (x < t.x0 || x > t.x1 || y < t.y0 || y > t.y1) continue;
-      raster::Coverage c = raster::coverage(t, centre);
+      raster::Coverage c = raster::coverage(t, centre, rules.edges);
       if (!c.inside) continue;
-      raster::Interpolated at = raster::interpolate(t, c);
+      raster::Interpolated at = rules.perspective ? raster::interpolate(t, c) : raster::interpolate_affine(t, c);
       if (!(at.depth >= cam.near_plane && at.depth <= cam.far_plane)) continue;
       ++best.covering;
       // Keep the one the z-buffer kept: the frame's primitive when it is among them, else the nearest.
@@ -88,6 +92,7 @@ EdgeProbe Prober::probe_edges(const Scene& scene, const RenderOptions&, uint32_t
       int covering = best.covering;
       best = EdgeProbe{};
       best.covering = covering;
+      best.subpixel_bits = raster::fixed_bits(rules.edges);
       best.prim = triangles[k].prim;
       best.triangle = k;
       for (int i = 0; i < 3; ++i) {

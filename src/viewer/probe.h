@@ -34,6 +34,7 @@ struct EdgeProbe {          // the fast rasterizer at one pixel centre
   double depth = 0;
   glm::dvec2 bary{0};
   int covering = 0;         // screen triangles covering this centre (each a depth test)
+  int subpixel_bits = 0;    // fixed-point edges: the edge values are in units of 2^-2bits px^2 (0: pixels^2)
 };
 
 struct RayProbe {           // a ray-testing loop at one pixel

@@ -21,6 +21,8 @@ void edges(const EdgeProbe& e, const Scene* scene) {
   }
   ImGui::Text("triangle    %s, raster #%lld", primitive_name(e.prim, scene).c_str(), (long long)e.triangle);
   ImGui::Text("edge values (inside >= 0; 0 counts on top-left edges)");
+  if (e.subpixel_bits > 0)
+    ImGui::Text("  fixed point: 1/%d px grid, values in 1/%d px^2", 1 << e.subpixel_bits, 1 << (2 * e.subpixel_bits));
   for (int i = 0; i < 3; ++i)
     ImGui::Text("  e%d = %+.6g  (edge v%d-v%d%s)", i, e.edge[i], (i + 1) % 3, (i + 2) % 3, e.tie_inside[i] ? ", top-left" : "");
   double b0 = 1 - e.bary.x - e.bary.y;
