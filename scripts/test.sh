@@ -3,5 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-# --repeat until-pass:2: the interrupt tests race a signal against process start-up on a loaded machine.
-ctest --test-dir build -j2 --output-on-failure --timeout 900 --repeat until-pass:2
+ctest --test-dir build -j2 --output-on-failure --timeout 900

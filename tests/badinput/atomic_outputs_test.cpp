@@ -1,13 +1,17 @@
 // An interrupted run (Ctrl-C, kill) leaves the previous outputs or complete new ones: never a
-// truncated PNG, PFM or JSON, and no temporary file behind. The CLI is started with fork/exec and
-// sent SIGINT or SIGTERM while it renders (its worker threads are up) and, in a sweep of delays,
-// while it writes.
+// truncated PNG, PFM or JSON, and no temporary file behind. The CLI runs on a pseudo-terminal, so it
+// prints its progress lines ("rendering left: ...") as it does for a user at a terminal; a signal is
+// sent only once such a line has arrived, i.e. once main() has installed its handler, the scene is
+// loaded and the render has begun. No test guesses how long start-up takes on a loaded machine.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <fcntl.h>
+#include <cstring>
 #include <map>
+#include <poll.h>
+#include <pty.h>
 #include <thread>
 #include <nlohmann/json.hpp>
 
@@ -19,58 +23,105 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Starts the CLI with default signal handling (a test runner may ignore SIGINT), output to `log`.
-pid_t spawn_cli(const std::vector<std::string>& args, const std::filesystem::path& log) {
-  std::vector<std::string> all = {RASTRAY_CLI};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = ::fork();
-  if (pid == 0) {
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) std::signal(sig, SIG_DFL);
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, STDOUT_FILENO);
-    ::dup2(fd, STDERR_FILENO);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-// Waits for the process; kills it (and fails) when it outlives `limit`.
-int wait_for(pid_t pid, std::chrono::seconds limit) {
-  auto deadline = Clock::now() + limit;
-  int status = 0;
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (Clock::now() > deadline) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      ADD_FAILURE() << "the CLI did not end within " << limit.count() << " s of being signalled";
-      return status;
+// The CLI on a pseudo-terminal (stdin, stdout and stderr), with default signal handling (a test
+// runner may ignore or block SIGINT). Everything it prints is collected in `output`.
+class CliOnTerminal {
+ public:
+  explicit CliOnTerminal(const std::vector<std::string>& args) {
+    std::vector<std::string> all = {RASTRAY_CLI};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    struct winsize size {};
+    size.ws_row = 24;
+    size.ws_col = 200;
+    pid_ = ::forkpty(&master_, nullptr, nullptr, &size);
+    if (pid_ == 0) {
+      for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) std::signal(sig, SIG_DFL);
+      sigset_t none;
+      sigemptyset(&none);
+      sigprocmask(SIG_SETMASK, &none, nullptr);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (pid_ < 0) ADD_FAILURE() << "forkpty: " << std::strerror(errno);
   }
-  return status;
-}
+  CliOnTerminal(const CliOnTerminal&) = delete;
+  CliOnTerminal& operator=(const CliOnTerminal&) = delete;
+  ~CliOnTerminal() {
+    if (!reaped_ && pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    if (master_ >= 0) ::close(master_);
+  }
 
-// Waits until the process renders: its worker threads exist (so main() has long installed its
-// signal handler), but at least `at_least`. On a loaded machine starting the process can take longer.
-void wait_until_rendering(pid_t pid, std::chrono::milliseconds at_least) {
-  auto start = Clock::now();
-  std::filesystem::path tasks = "/proc/" + std::to_string(pid) + "/task";
-  while (Clock::now() - start < std::chrono::seconds(20)) {
-    std::error_code ec;
-    size_t threads = 0;
-    for (auto it = std::filesystem::directory_iterator(tasks, ec); !ec && it != std::filesystem::directory_iterator(); ++it)
-      ++threads;
-    if (threads >= 2 && Clock::now() - start >= at_least) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  pid_t pid() const { return pid_; }
+  const std::string& output() const { return output_; }
+
+  // Reads what the CLI printed until `text` appears (true) or the CLI closes the terminal or `limit`
+  // passes (false).
+  bool wait_for_output(const std::string& text, std::chrono::seconds limit) {
+    auto deadline = Clock::now() + limit;
+    while (output_.find(text) == std::string::npos) {
+      if (Clock::now() > deadline || !read_some(std::chrono::milliseconds(100))) return output_.find(text) != std::string::npos;
+    }
+    return true;
   }
-}
+
+  // Drains the output and waits for the process; kills it (and fails) when it outlives `limit`.
+  int wait(std::chrono::seconds limit) {
+    auto deadline = Clock::now() + limit;
+    int status = 0;
+    while (true) {
+      read_some(std::chrono::milliseconds(20));
+      pid_t done = ::waitpid(pid_, &status, WNOHANG);
+      if (done == pid_) break;
+      if (Clock::now() > deadline) {
+        ::kill(pid_, SIGKILL);
+        ::waitpid(pid_, &status, 0);
+        ADD_FAILURE() << "the CLI did not end within " << limit.count() << " s";
+        break;
+      }
+    }
+    reaped_ = true;
+    // What is left on the terminal; it reports end of file once the CLI's side is closed.
+    auto drain_deadline = Clock::now() + std::chrono::seconds(5);
+    while (read_some(std::chrono::milliseconds(50)) && Clock::now() < drain_deadline) {
+    }
+    return status;
+  }
+
+ private:
+  // One read from the terminal, waiting up to `timeout`; false once the other side is closed.
+  bool read_some(std::chrono::milliseconds timeout) {
+    if (eof_) {
+      std::this_thread::sleep_for(timeout);
+      return false;
+    }
+    struct pollfd p {master_, POLLIN, 0};
+    int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
+    if (ready <= 0) return ready == 0 || errno == EINTR;
+    char buffer[4096];
+    ssize_t n = ::read(master_, buffer, sizeof buffer);
+    if (n > 0) {
+      output_.append(buffer, static_cast<size_t>(n));
+      return true;
+    }
+    if (n < 0 && errno == EINTR) return true;
+    eof_ = true;  // EIO: every copy of the terminal's other side is closed (the CLI has ended)
+    return false;
+  }
+
+  pid_t pid_ = -1;
+  int master_ = -1;
+  bool reaped_ = false, eof_ = false;
+  std::string output_;
+};
+
+// What the CLI prints (on a terminal) once it has started to render.
+constexpr const char* kRendering = "rendering";
 
 const std::vector<std::string> kCompareOutputs = {"left.png",        "right.png",          "left_depth.pfm", "right_depth.pfm",
                                                   "depth_diff.png", "side_by_side.png", "summary.json"};
@@ -111,9 +162,24 @@ std::vector<std::string> compare_args(const std::string& left, const std::string
   return {"compare", "--left", left, "--right", right, "--size", size, "--out", out.string()};
 }
 
-void run_to_completion(const std::vector<std::string>& args, const std::filesystem::path& log) {
-  int status = wait_for(spawn_cli(args, log), std::chrono::seconds(300));
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_bytes(log);
+// Runs the CLI to its end; returns the seconds from its first progress line to its end.
+double run_to_completion(const std::vector<std::string>& args) {
+  CliOnTerminal cli(args);
+  EXPECT_TRUE(cli.wait_for_output(kRendering, std::chrono::seconds(300))) << cli.output();
+  auto ready = Clock::now();
+  int status = cli.wait(std::chrono::seconds(300));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cli.output();
+  return std::chrono::duration<double>(Clock::now() - ready).count();
+}
+
+// Sends `sig` once the CLI renders; it must end by that signal, after saying so.
+void interrupt_while_rendering(const std::vector<std::string>& args, int sig) {
+  CliOnTerminal cli(args);
+  ASSERT_TRUE(cli.wait_for_output(kRendering, std::chrono::seconds(120))) << "the render never began: " << cli.output();
+  ASSERT_EQ(::kill(cli.pid(), sig), 0);
+  int status = cli.wait(std::chrono::seconds(60));
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status << ": " << cli.output();
+  EXPECT_NE(cli.output().find("rastray: interrupted"), std::string::npos) << cli.output();
 }
 
 class InterruptedRender : public ::testing::TestWithParam<int> {};
@@ -122,17 +188,12 @@ TEST_P(InterruptedRender, LeavesThePreviousOutputsUntouched) {
   const int sig = GetParam();
   auto dir = temp_dir();
   auto out = dir / "out";
-  run_to_completion(compare_args("raytrace", "raytrace-naive", "48x36", out), dir / "first.log");
+  run_to_completion(compare_args("raytrace", "raytrace-naive", "48x36", out));
   expect_complete_outputs(out);
   auto before = snapshot(out);
 
   // The naive loops at 800x600 take many seconds: the signal lands while they render.
-  pid_t pid = spawn_cli(compare_args("raster-naive", "raytrace-naive", "800x600", out), dir / "second.log");
-  wait_until_rendering(pid, std::chrono::milliseconds(500));
-  ASSERT_EQ(::kill(pid, sig), 0);
-  int status = wait_for(pid, std::chrono::seconds(30));
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status << ": " << read_bytes(dir / "second.log");
-  EXPECT_NE(read_bytes(dir / "second.log").find("rastray: interrupted"), std::string::npos) << read_bytes(dir / "second.log");
+  interrupt_while_rendering(compare_args("raster-naive", "raytrace-naive", "800x600", out), sig);
   EXPECT_EQ(snapshot(out), before) << "an interrupted run changed the previous outputs";
   expect_complete_outputs(out);
 }
@@ -142,14 +203,9 @@ TEST_P(InterruptedRender, RenderKeepsItsPreviousPng) {
   auto dir = temp_dir();
   write_png(dir / "out.png", Image8(8, 8, glm::u8vec3(1, 2, 3)));
   std::string before = read_bytes(dir / "out.png");
-  pid_t pid = spawn_cli({"render", "--renderer", "raytrace-naive", "--size", "800x600", "--out", (dir / "out.png").string(),
-                         (asset("scenes/default.json")).string()},
-                        dir / "render.log");
-  wait_until_rendering(pid, std::chrono::milliseconds(500));
-  ASSERT_EQ(::kill(pid, sig), 0);
-  int status = wait_for(pid, std::chrono::seconds(30));
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << read_bytes(dir / "render.log");
-  EXPECT_NE(read_bytes(dir / "render.log").find("rastray: interrupted"), std::string::npos) << read_bytes(dir / "render.log");
+  interrupt_while_rendering({"render", "--renderer", "raytrace-naive", "--size", "800x600", "--out", (dir / "out.png").string(),
+                             (asset("scenes/default.json")).string()},
+                            sig);
   EXPECT_EQ(read_bytes(dir / "out.png"), before);
   EXPECT_TRUE(temp_files_in(dir).empty());
 }
@@ -160,14 +216,14 @@ INSTANTIATE_TEST_SUITE_P(Signals, InterruptedRender, ::testing::Values(SIGINT, S
                          });
 
 // Signals at a sweep of moments through a whole run, most of them inside the writing of the seven
-// outputs: whatever the moment, every file is complete and no temporary file is left.
+// outputs: whatever the moment, every file is complete and no temporary file is left. The moments are
+// counted from the run's first progress line (its handler is installed by then), so every signal that
+// ends the run is one the CLI reports.
 TEST(InterruptedWrites, EveryMomentLeavesCompleteFiles) {
   auto dir = temp_dir();
   auto out = dir / "out";
   auto args = compare_args("raytrace", "raytrace", "480x360", out);
-  auto start = Clock::now();
-  run_to_completion(args, dir / "first.log");
-  double whole = std::chrono::duration<double>(Clock::now() - start).count();
+  double whole = run_to_completion(args);
   expect_complete_outputs(out);
 
   constexpr int kMoments = 16;
@@ -175,12 +231,18 @@ TEST(InterruptedWrites, EveryMomentLeavesCompleteFiles) {
   for (int i = 0; i < kMoments; ++i) {
     // From early in the render to just past the end: the later moments fall inside the writes.
     double delay = whole * (0.05 + 1.0 * i / (kMoments - 1));
-    pid_t pid = spawn_cli(args, dir / "sweep.log");
+    CliOnTerminal cli(args);
+    ASSERT_TRUE(cli.wait_for_output(kRendering, std::chrono::seconds(120))) << cli.output();
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
-    ::kill(pid, i % 2 ? SIGINT : SIGTERM);
-    int status = wait_for(pid, std::chrono::seconds(60));
-    if (WIFSIGNALED(status)) ++interrupted;
-    SCOPED_TRACE("signal after " + std::to_string(delay) + " s of a " + std::to_string(whole) + " s run");
+    ::kill(cli.pid(), i % 2 ? SIGINT : SIGTERM);
+    int status = cli.wait(std::chrono::seconds(60));
+    SCOPED_TRACE("signal " + std::to_string(delay) + " s into a " + std::to_string(whole) + " s render and write");
+    if (WIFSIGNALED(status)) {
+      ++interrupted;
+      EXPECT_NE(cli.output().find("rastray: interrupted"), std::string::npos) << cli.output();
+    } else {
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cli.output();
+    }
     expect_complete_outputs(out);
     if (HasFailure()) break;
   }
