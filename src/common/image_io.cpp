@@ -339,6 +339,16 @@ void check_depth_buffer(const std::filesystem::path& path, const DepthImage& dep
     throw std::invalid_argument(name_of(path) + ": depth buffer does not match " + std::to_string(depth.width) +
                                 "x" + std::to_string(depth.height));
 }
+// A depth is a distance, +inf where nothing is hit (what rastray writes); NaN and -inf are no depth,
+// and diff would otherwise count them silently as uncovered pixels.
+void check_depth_values(const std::filesystem::path& path, const DepthImage& depth) {
+  for (size_t i = 0; i < depth.depth.size(); ++i) {
+    float v = depth.depth[i];
+    if (std::isnan(v) || (std::isinf(v) && v < 0))
+      fail(path, "pixel (" + std::to_string(i % size_t(depth.width)) + ", " + std::to_string(i / size_t(depth.width)) + ") is " +
+                     (std::isnan(v) ? "NaN" : "-inf") + ", expected a depth (or +inf where nothing is hit)");
+  }
+}
 }  // namespace
 
 void write_pfm(const std::filesystem::path& path, const DepthImage& depth) {
@@ -375,6 +385,7 @@ DepthImage read_pfm(const std::filesystem::path& path) {
       depth.depth[size_t(y) * header.width + x] = std::bit_cast<float>(swap ? byte_swap(bits) : bits);
     }
   }
+  check_depth_values(path, depth);
   return depth;
 }
 
@@ -472,6 +483,7 @@ DepthImage read_exr(const std::filesystem::path& path) {
   } else {
     std::memcpy(depth.depth.data(), plane, depth.depth.size() * sizeof(float));
   }
+  check_depth_values(path, depth);
   return depth;
 }
 

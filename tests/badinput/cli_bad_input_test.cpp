@@ -29,6 +29,30 @@ TEST(BadSize, TooLargeSaysWhatItWouldNeed) {
   expect_size_refused("99999999999999999999x1", {"--size 99999999999999999999x1: a side has more digits than any image could"});
 }
 
+// compare refuses a bad --size before it creates its --out folder; so do step and the sizes of a JSON camera.
+TEST(BadSize, CompareCreatesNoOutputFolder) {
+  auto dir = temp_dir();
+  for (const std::string size : {"0x0", "-1x-1", "100000x100000", "60000x60000"}) {
+    SCOPED_TRACE(size);
+    CommandResult r = run_cli("compare --size=" + size + " --out " + quote(dir / "out"));
+    expect_bad_input(r, {"--size " + size + ": "});
+    EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  }
+}
+
+TEST(BadSize, FrameTooLargeForMemorySaysWhatItWouldNeed) {
+  // Sides within 65536, but the frame buffers would not fit: refused before allocating (under ASan an
+  // allocation this large would itself be reported), saying how much it would need.
+  expect_size_refused("60000x60000", {"--size 60000x60000: would need about 360.0 GB (limit 16 GB"});
+}
+
+TEST(BadSize, StepRefusesItToo) {
+  auto dir = temp_dir();
+  CommandResult r = run_cli("step --renderer raster --outer 1 --size 0x0 --out " + quote(dir / "frame.png"));
+  expect_bad_input(r, {"--size 0x0: width and height must be at least 1"});
+  EXPECT_FALSE(std::filesystem::exists(dir / "frame.png"));
+}
+
 TEST(BadOutput, FolderWhoseParentDoesNotExist) {
   auto dir = temp_dir();
   CommandResult r = run_cli("compare --size 16x12 --out " + quote(dir / "no" / "such" / "folder"));
@@ -54,6 +78,21 @@ TEST(BadOutput, FolderThatCannotBeWritten) {
   if (!running_as_root()) std::filesystem::permissions(dir / "locked", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
   CommandResult r = run_cli_unprivileged("compare --size 16x12 --out " + quote(dir / "locked"), dir);
   expect_bad_input(r, {"locked: the folder cannot be written (Permission denied)"});
+  EXPECT_TRUE(std::filesystem::is_empty(dir / "locked"));
+}
+
+TEST(BadOutput, RenderIntoAFolderThatCannotBeWritten) {
+  if (running_as_root() && !can_drop_privileges()) GTEST_SKIP() << "root ignores permissions and setpriv is missing";
+  auto dir = temp_dir();
+  std::filesystem::create_directory(dir / "locked");
+  std::filesystem::permissions(dir, std::filesystem::perms::all);
+  std::filesystem::permissions(dir / "locked", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec |
+                                                   std::filesystem::perms::group_read | std::filesystem::perms::group_exec |
+                                                   std::filesystem::perms::others_read | std::filesystem::perms::others_exec);
+  CommandResult r = run_cli_unprivileged("render --renderer raytrace --size 16x12 --out " + quote(dir / "locked" / "out.png") +
+                                             " " + quote(asset("scenes/default.json")),
+                                         dir);
+  expect_bad_input(r, {"out.png: ", "Permission denied"});
   EXPECT_TRUE(std::filesystem::is_empty(dir / "locked"));
 }
 

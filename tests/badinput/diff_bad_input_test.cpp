@@ -2,6 +2,7 @@
 // means "different"), one line naming the file, and no --out written.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <sys/stat.h>
 
 #include "badinput/bad_input_support.h"
@@ -111,6 +112,70 @@ TEST(BadDiff, PfmClaimingAnAbsurdSize) {
   DiffFiles f = write_pair();
   write_bytes(f.da, "Pf\n1000000 1000000\n-1.0\n");
   expect_bad_input(diff(f, true), {"a.pfm: absurd image size 1000000x1000000"});
+}
+
+// A depth is a distance, +inf where nothing is hit: NaN and -inf are refused, naming the pixel (they
+// used to count silently as uncovered pixels, exit 1).
+TEST(BadDiff, PfmWithNaN) {
+  DiffFiles f = write_pair();
+  DepthImage depth{32, 24, std::vector<float>(32 * 24, 2.5f)};
+  depth.depth[5 * 32 + 7] = std::numeric_limits<float>::quiet_NaN();
+  write_pfm(f.db, depth);
+  expect_bad_input(diff(f, true), {"b.pfm: pixel (7, 5) is NaN, expected a depth (or +inf where nothing is hit)"});
+}
+
+TEST(BadDiff, PfmWithMinusInfinity) {
+  DiffFiles f = write_pair();
+  DepthImage depth{32, 24, std::vector<float>(32 * 24, std::numeric_limits<float>::infinity())};
+  depth.depth[0] = -std::numeric_limits<float>::infinity();
+  write_pfm(f.da, depth);
+  expect_bad_input(diff(f, true), {"a.pfm: pixel (0, 0) is -inf"});
+}
+
+TEST(BadDiff, PfmOfInfinityIsNothingHit) {
+  DiffFiles f = write_pair();
+  write_pfm(f.da, DepthImage{32, 24, std::vector<float>(32 * 24, std::numeric_limits<float>::infinity())});
+  write_pfm(f.db, DepthImage{32, 24, std::vector<float>(32 * 24, std::numeric_limits<float>::infinity())});
+  CommandResult r = diff(f, true);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(BadDiff, TruncatedExr) {
+  DiffFiles f = write_pair();
+  f.db = f.dir / "b.exr";
+  write_exr(f.db, DepthImage{32, 24, std::vector<float>(32 * 24, 2.5f)});
+  truncate_to_half(f.db);
+  expect_bad_input(diff(f, true), {"b.exr: "});
+}
+
+TEST(BadDiff, ExrOfAnotherSize) {
+  DiffFiles f = write_pair();
+  f.da = f.dir / "a.exr";
+  write_exr(f.da, DepthImage{8, 6, std::vector<float>(48, 2.5f)});
+  expect_bad_input(diff(f, true), {"a.exr: is 8x6, the images are 32x24"});
+}
+
+TEST(BadDiff, ExrWithNaN) {
+  DiffFiles f = write_pair();
+  f.da = f.dir / "a.exr";
+  DepthImage depth{32, 24, std::vector<float>(32 * 24, 2.5f)};
+  depth.depth[32 * 24 - 1] = std::numeric_limits<float>::quiet_NaN();
+  write_exr(f.da, depth);
+  expect_bad_input(diff(f, true), {"a.exr: pixel (31, 23) is NaN"});
+}
+
+TEST(BadDiff, NotAnExr) {
+  DiffFiles f = write_pair();
+  f.db = f.dir / "b.exr";
+  write_bytes(f.db, "this is not an OpenEXR file");
+  expect_bad_input(diff(f, true), {"b.exr: not an EXR"});
+}
+
+TEST(BadDiff, OutIntoAMissingFolder) {
+  DiffFiles f = write_pair();
+  CommandResult r = run_cli("diff " + quote(f.a) + " " + quote(f.b) + " --out " + quote(f.dir / "missing" / "heat.png"));
+  expect_bad_input(r, {"heat.png: ", "missing"});
+  EXPECT_FALSE(std::filesystem::exists(f.dir / "missing"));
 }
 
 TEST(BadDiff, FifoIsRefusedWithoutWaiting) {
