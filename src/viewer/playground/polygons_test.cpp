@@ -74,7 +74,7 @@ class PolygonsTest final : public PlaygroundTest {
                          r.edge, side, e1, other_side);
       int inner = r.polygon == 0 ? wa : wb;
       for (size_t i = 0; i < other.size(); ++i) {
-        char name[32];
+        char name[80];  // room for any index: the compiler checks
         std::snprintf(name, sizeof name, "orient(%c%d,%c%zu,%c%zu)", side, r.edge, side, e1, other_side, i);
         sign(name, g::orient2d_naive(poly[r.edge], poly[e1], other[i]), g::orient2d(poly[r.edge], poly[e1], other[i]));
       }
