@@ -7,24 +7,10 @@
 
 #include "raster/edge_arithmetic.h"
 #include "raster/triangle_setup.h"
+#include "support/scenes.h"
 
 namespace rastray::raster {
 namespace {
-
-// A camera whose screen is n x n pixels mapping the plane z = 0 one unit per pixel, (0, 0) top-left (as in
-// fill_rule_test.cpp): screen position = world (x, y) up to the projection's rounding.
-CameraFrame pixel_camera(int n) {
-  Camera c;
-  double d = 100.0;
-  c.eye = {n / 2.0, n / 2.0, -d};
-  c.target = {n / 2.0, n / 2.0, 0};
-  c.up = {0, -1, 0};
-  c.fovy_deg = 2 * glm::degrees(std::atan(n / 2.0 / d));
-  c.width = c.height = n;
-  c.near_plane = 1;
-  c.far_plane = 1000;
-  return CameraFrame(c);
-}
 
 // Strips of triangles whose slanted edges run through pixel centres while their vertices sit at thirds of a
 // pixel, which no binary format holds: V(k, r) = P(k, r) + (1, 2) / 3 with P(k, r) = (0.5 + 3k + 2r, 0.5 + 4r)
@@ -49,7 +35,7 @@ struct Counts {
   size_t holes = 0, doubles = 0;
 };
 Counts count_coverage(int n, const std::vector<RasterTriangle>& tris, const PixelRules& rules) {
-  CameraFrame view = pixel_camera(n);
+  CameraFrame view = test::pixel_camera(n);
   std::vector<int> count(size_t(n) * n, 0);
   for (const RasterTriangle& t : tris) {
     ScreenTriangle st[2];

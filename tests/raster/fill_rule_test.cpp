@@ -5,29 +5,15 @@
 
 #include "common/framebuffer.h"
 #include "raster/triangle_setup.h"
+#include "support/scenes.h"
 
 namespace rastray::raster {
 namespace {
 
-// A camera whose screen is `n` x `n` pixels mapping the plane z = 0 one unit per pixel, (0,0) top-left:
-// eye at (n/2, n/2, -d) looking down +z with up = -y, so that right = +x and screen y grows with world y.
-CameraFrame pixel_camera(int n) {
-  Camera c;
-  double d = 100.0;
-  c.eye = {n / 2.0, n / 2.0, -d};
-  c.target = {n / 2.0, n / 2.0, 0};
-  c.up = {0, -1, 0};
-  c.fovy_deg = 2 * glm::degrees(std::atan(n / 2.0 / d));
-  c.width = c.height = n;
-  c.near_plane = 1;
-  c.far_plane = 1000;
-  return CameraFrame(c);
-}
-
 // Rasterizes triangles (screen-space corners, z = 0) and draws each pixel as the digit of the triangle that
 // covers it ('.' none, '#' more than one).
 std::string draw(int n, const std::vector<std::array<glm::dvec2, 3>>& tris) {
-  CameraFrame view = pixel_camera(n);
+  CameraFrame view = test::pixel_camera(n);
   std::vector<int> owner(n * n, -1);
   for (size_t t = 0; t < tris.size(); ++t) {
     RasterTriangle rt{{glm::dvec3(tris[t][0], 0), glm::dvec3(tris[t][1], 0), glm::dvec3(tris[t][2], 0)}, uint32_t(t)};

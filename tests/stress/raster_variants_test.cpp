@@ -19,12 +19,6 @@
 namespace rastray {
 namespace {
 
-Scene stress(const std::string& name, int w = 0, int h = 0) {
-  Scene s = load_scene(test::asset("scenes/stress/" + name + ".json"));
-  if (w > 0) resize_camera(s, w, h);
-  return s;
-}
-
 const char* edge_name(EdgeFunctions e) {
   switch (e) {
     case EdgeFunctions::Double: return "double";
@@ -64,7 +58,7 @@ bool on_grid_edge(int x, int y) {
 // covered exactly once by exact double and by both fixed-point variants (the snapped vertices are shared
 // by the neighbours, and integer edge functions are exactly antisymmetric). Plain float is printed.
 TEST(RasterVariantsPixelCentreGrid, ExactArithmeticCoversEachPixelOnce) {
-  Scene s = stress("pixel_centre_grid");
+  Scene s = test::stress_scene("pixel_centre_grid");
   for (EdgeFunctions e : {EdgeFunctions::Double, EdgeFunctions::Float, EdgeFunctions::Fixed4, EdgeFunctions::Fixed8}) {
     raster::PixelRules rules;
     rules.edges = e;
@@ -87,7 +81,7 @@ TEST(RasterVariantsPixelCentreGrid, ExactArithmeticCoversEachPixelOnce) {
 // (a quarter of the columns, a quarter of the rows and one diagonal per cell), all others once. In double the
 // projected vertices are only within rounding of the centres, so fewer ties are exact: printed, at most those.
 TEST(RasterVariantsPixelCentreGrid, TopLeftOffDoubleCoversTheSharedEdges) {
-  Scene s = stress("pixel_centre_grid");
+  Scene s = test::stress_scene("pixel_centre_grid");
   const int w = s.camera.width, h = s.camera.height;
   size_t on_edges = 0;
   for (int y = 0; y < h; ++y)
@@ -121,7 +115,7 @@ TEST(RasterVariantsPixelCentreGrid, TopLeftOffDoubleCoversTheSharedEdges) {
 // A jittered mesh (vertices anywhere, not on the grid): exact double and fixed point still cover each pixel
 // centre once; plain float's non-antisymmetric rounding is the lesson (printed).
 TEST(RasterVariantsJitteredMesh, ExactArithmeticStaysWatertight) {
-  Scene s = stress("pixel_centre_grid");
+  Scene s = test::stress_scene("pixel_centre_grid");
   // Move each interior vertex by a fixed pseudo-random fraction of a pixel: edges through arbitrary points.
   uint64_t state = 0x9e3779b97f4a7c15ull;
   auto next = [&] {
@@ -163,7 +157,7 @@ RenderOptions with_depth(DepthFormat f) {
 // and 24-bit z must lose nearly all of the near quad (>= 90 % of its pixels; the rest are pixels where the
 // rounding happens to separate the two) and at least 10 times as many pixels as reversed.
 TEST(RasterVariantsDepthRange, ReversedFloatZResolvesWhatFloatAnd24BitZFight) {
-  Scene s = stress("depth_range");
+  Scene s = test::stress_scene("depth_range");
   FrameBuffer exact = render_with("raster", s, with_depth(DepthFormat::EyeDouble)).frame;
   // The near plane's pixels: the second quad's two triangles (primitives 2 and 3) in the exact frame.
   const uint64_t near_quad = std::count_if(exact.prim.begin(), exact.prim.end(), [](uint32_t p) { return p == 2 || p == 3; });
@@ -193,7 +187,7 @@ TEST(RasterVariantsAffine, SwimsOnlyWhereDepthVaries) {
   RenderOptions correct, affine;
   correct.threads = affine.threads = 2;
   affine.perspective_correct = false;
-  Scene facing = stress("pixel_centre_grid");
+  Scene facing = test::stress_scene("pixel_centre_grid");
   DiffReport flat = diff(render_with("raster", facing, affine).frame, render_with("raster", facing, correct).frame);
   EXPECT_LE(flat.color.max, 1.0);  // 8-bit steps: rounding of equal values only
   Scene cube = test::asset_scene("textured_cube", 160, 120);
@@ -209,7 +203,7 @@ TEST(RasterVariantsAffine, SwimsOnlyWhereDepthVaries) {
 // Every rasterizer variant on every stress scene: no NaN in colour or depth.
 class RasterVariantsNoNan : public ::testing::TestWithParam<std::string> {};
 TEST_P(RasterVariantsNoNan, InEveryVariant) {
-  Scene s = stress(GetParam(), 64, 48);
+  Scene s = test::stress_scene(GetParam(), 64, 48);
   std::vector<std::pair<std::string, RenderOptions>> variants;
   for (EdgeFunctions e : {EdgeFunctions::Float, EdgeFunctions::Fixed4, EdgeFunctions::Fixed8}) {
     RenderOptions o;

@@ -17,12 +17,6 @@
 namespace rastray {
 namespace {
 
-Scene stress(const std::string& name, int w = 0, int h = 0) {
-  Scene s = load_scene(test::asset("scenes/stress/" + name + ".json"));
-  if (w > 0) resize_camera(s, w, h);
-  return s;
-}
-
 RenderOptions variant(RayTriangleMethod m, Precision p) {
   RenderOptions o;
   o.threads = 2;
@@ -39,7 +33,7 @@ const std::vector<std::pair<RayTriangleMethod, Precision>> kMethods = {
 // Every stress scene, every fast loop, every ray-triangle variant: no NaN, no crash.
 class StressNoNan : public ::testing::TestWithParam<std::string> {};
 TEST_P(StressNoNan, InEveryVariant) {
-  Scene s = stress(GetParam(), 64, 48);
+  Scene s = test::stress_scene(GetParam(), 64, 48);
   for (const auto& [m, p] : kMethods) {
     for (const char* r : {"raster", "raytrace"}) {
       FrameBuffer f = render_with(r, s, variant(m, p)).frame;
@@ -54,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, StressNoNan,
 // Zero-area, repeated-vertex and collinear triangles are skipped with a count; slivers 1e-6 wide stay and
 // are hit by rays aimed inside them.
 TEST(StressSlivers, DegenerateSkippedSliversKeptAndHit) {
-  Scene s = stress("slivers");
+  Scene s = test::stress_scene("slivers");
   EXPECT_EQ(s.degenerate_triangles, 3);
   ASSERT_EQ(s.triangles.size(), 8u);
   geometry::RayTriangleTest test;
@@ -72,7 +66,7 @@ TEST(StressSlivers, DegenerateSkippedSliversKeptAndHit) {
 // Vertices on pixel centres: the rasterizer covers every pixel centre of the screen exactly once, the
 // watertight raycaster hits exactly one triangle per pixel, and the two agree on coverage everywhere.
 TEST(StressPixelCentreGrid, EveryPixelExactlyOnceInBothLoops) {
-  Scene s = stress("pixel_centre_grid");
+  Scene s = test::stress_scene("pixel_centre_grid");
   CameraFrame cam(s.camera);
   RenderOptions o;
   std::vector<raster::RasterTriangle> tris = raster::raster_triangles(s, cam, o);
@@ -101,7 +95,7 @@ TEST(StressPixelCentreGrid, EveryPixelExactlyOnceInBothLoops) {
 
 // The same counts for the non-watertight methods: the lesson (expected non-zero, printed, not asserted).
 TEST(StressPixelCentreGrid, OtherMethodsPrintTheirCracks) {
-  Scene s = stress("pixel_centre_grid");
+  Scene s = test::stress_scene("pixel_centre_grid");
   CameraFrame cam(s.camera);
   for (const auto& [m, p] : kMethods) {
     geometry::RayTriangleTest test{m, p};
@@ -125,7 +119,7 @@ TEST(StressPixelCentreGrid, OtherMethodsPrintTheirCracks) {
 
 // A million sub-pixel triangles in a small patch: both fast loops agree and nothing is lost.
 TEST(StressMillion, SubPixelTrianglesAgree) {
-  Scene s = stress("million_subpixel", 96, 72);
+  Scene s = test::stress_scene("million_subpixel", 96, 72);
   ASSERT_GT(s.triangles.size(), 1000000u);
   RenderOptions o;
   o.threads = 2;
@@ -137,7 +131,7 @@ TEST(StressMillion, SubPixelTrianglesAgree) {
 
 // Triangles crossing the near plane are clipped, not flipped; triangles behind the eye draw nothing.
 TEST(StressNearPlane, ClippedNotFlipped) {
-  Scene s = stress("near_plane", 160, 120);
+  Scene s = test::stress_scene("near_plane", 160, 120);
   RenderOptions o;
   o.threads = 2;
   FrameBuffer raster = render_with("raster", s, o).frame, ray = render_with("raytrace", s, o).frame;
@@ -153,7 +147,7 @@ TEST(StressNearPlane, ClippedNotFlipped) {
 // Far from the origin float runs out of bits: at 1e7 (spacing 1.0) the boxes collapse to zero area and are
 // dropped with a count; at 1e5 (spacing 2^-7) the scene survives and the loops still agree off the sphere.
 TEST(StressOffset, FloatSpacingFarFromTheOrigin) {
-  Scene near = stress("offset_1e5"), far = stress("offset_1e7");
+  Scene near = test::stress_scene("offset_1e5"), far = test::stress_scene("offset_1e7");
   EXPECT_EQ(near.degenerate_triangles, 0);
   EXPECT_GT(far.degenerate_triangles, 0);
   RenderOptions o;

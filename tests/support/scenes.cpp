@@ -74,4 +74,23 @@ bool has_nan(const FrameBuffer& f) {
   return false;
 }
 
+Scene stress_scene(const std::string& name, int width, int height) {
+  Scene s = load_scene(asset("scenes/stress/" + name + ".json"));
+  if (width > 0) resize_camera(s, width, height);
+  return s;
+}
+
+CameraFrame pixel_camera(int n) {
+  Camera c;
+  double d = 100.0;
+  c.eye = {n / 2.0, n / 2.0, -d};
+  c.target = {n / 2.0, n / 2.0, 0};
+  c.up = {0, -1, 0};
+  c.fovy_deg = 2 * glm::degrees(std::atan(n / 2.0 / d));  // n pixels subtend n units at distance d
+  c.width = c.height = n;
+  c.near_plane = 1;
+  c.far_plane = 1000;
+  return CameraFrame(c);
+}
+
 }  // namespace rastray::test

@@ -4,6 +4,7 @@
 #include <vector>
 #include <gtest/gtest.h>
 
+#include "common/camera.h"
 #include "common/framebuffer.h"
 #include "common/scene.h"
 
@@ -13,6 +14,11 @@ namespace rastray::test {
 std::vector<std::string> asset_scene_names();
 // An asset scene (or "default") with its camera resized.
 Scene asset_scene(const std::string& name, int width, int height);
+// A stress scene (assets/scenes/stress/NAME.json), its camera resized when width > 0.
+Scene stress_scene(const std::string& name, int width = 0, int height = 0);
+// A camera whose screen is n x n pixels mapping the plane z = 0 one unit per pixel, (0, 0) top-left: eye at
+// (n/2, n/2, -d) looking down +z with up = -y, so right = +x and screen y grows with world y.
+CameraFrame pixel_camera(int n);
 // A camera-facing square of constant albedo at depth `distance`, lit by one light at the eye (no shadows).
 Scene lit_square_scene(int width, int height, double distance);
 
