@@ -1,13 +1,26 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer: the `asan` preset
-# (CMakePresets.json) configures build-asan/, builds everything and runs every ctest; any sanitizer
-# report fails its test (abort_on_error, halt_on_error). The CLI the tests run is the sanitized one.
-# ASAN_SKIP (a ctest -E regex) leaves out the slowest tests, which a sanitizer adds little to;
-# set ASAN_SKIP='^$' to run them all. Extra arguments go to ctest (e.g. -R BadObj).
+# (CMakePresets.json: -Og, -g1, no benchmarks) configures build-asan/, builds everything the tests
+# need and runs every ctest, the Mesa (OSMesa) tests and the viewer under Xvfb included. Any sanitizer
+# report fails its test (abort_on_error, halt_on_error); the CLI the tests run is the sanitized one.
+# Two test presets: `asan` (every test but the viewer's screenshots, with leak checking; suppressions
+# for system libraries in scripts/lsan-suppressions.txt) and `asan-viewer` (the three screenshot tests,
+# ASan and UBSan without leak checking: docs/robustness.md says why).
+# Extra arguments select tests of the first run (e.g. -R BadObj) and skip the second (run
+# `ctest --preset asan-viewer` for it). CI (.ci/run) runs this after scripts/test.sh;
+# docs/robustness.md has the times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+start=$(date +%s)
 cmake --preset asan >/dev/null
 cmake --build --preset asan
-skip=${ASAN_SKIP-'^(Stress|StressScenes|InterruptedWrites)\.'}
-ctest --preset asan -E "$skip" "$@"
+built=$(date +%s)
+echo "test-asan: build $((built - start)) s" >&2
+status=0
+ctest --preset asan "$@" || status=$?
+if [ $# -eq 0 ]; then
+  ctest --preset asan-viewer || status=$?
+fi
+echo "test-asan: build $((built - start)) s, tests $(($(date +%s) - built)) s" >&2
+exit $status
