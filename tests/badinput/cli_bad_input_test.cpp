@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "badinput/bad_input_support.h"
+#include "common/image_io.h"
 
 namespace rastray::test {
 namespace {
@@ -51,6 +52,19 @@ TEST(BadSize, StepRefusesItToo) {
   CommandResult r = run_cli("step --renderer raster --outer 1 --size 0x0 --out " + quote(dir / "frame.png"));
   expect_bad_input(r, {"--size 0x0: width and height must be at least 1"});
   EXPECT_FALSE(std::filesystem::exists(dir / "frame.png"));
+}
+
+// NaN and infinity on the command line: refused like any other bad number.
+TEST(BadNumber, NaNOrInfinityInAnOption) {
+  auto dir = temp_dir();
+  const std::string render = "render --renderer raytrace --size 16x12 --out " + quote(dir / "out.png") + " " +
+                             quote(asset("scenes/default.json"));
+  expect_bad_input(run_cli(render + " --shadow-epsilon nan"), {"--shadow-epsilon: expected a finite number >= 0"});
+  expect_bad_input(run_cli(render + " --shadow-bias inf"), {"--shadow-bias: expected a finite number >= 0"});
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+  write_png(dir / "a.png", Image8(4, 4));
+  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --tolerance nan"),
+                   {"--tolerance: expected a number >= 0"});
 }
 
 TEST(BadOutput, FolderWhoseParentDoesNotExist) {

@@ -35,6 +35,17 @@ TEST(BadObj, NaNAndInfinityAreRefused) {
   expect_obj_error("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n", {"bad.obj:2:", "out of range for a 32-bit float"});
 }
 
+TEST(BadObj, NaNInATextureCoordinate) {
+  expect_obj_error(triangle_obj("vt nan 0\nf 1/1 2/1 3/1\n"), {"bad.obj:5:", "vt: \"nan\" is not finite"});
+}
+
+TEST(BadObj, InfinityInTheMtl) {
+  auto dir = temp_dir();
+  write_bytes(dir / "bad.obj", "mtllib bad.mtl\nusemtl m\n" + triangle_obj());
+  write_bytes(dir / "bad.mtl", "newmtl m\nKd inf 0 0\n");
+  expect_bad_input(render_keeping_previous(dir / "bad.obj", dir), {"bad.mtl:2:", "Kd: \"inf\" is not finite"});
+}
+
 TEST(BadObj, IndexZero) { expect_obj_error(triangle_obj("f 0 1 2\n"), {"bad.obj:5:", "vertex index 0", "counts from 1"}); }
 
 TEST(BadObj, IndexPastTheEnd) { expect_obj_error(triangle_obj("f 1 2 9\n"), {"bad.obj:5:", "vertex 9 does not exist, the file has 3"}); }
