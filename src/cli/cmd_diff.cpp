@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
@@ -16,12 +17,14 @@ namespace {
 struct DiffArgs {
   std::string a, b, depth_a, depth_b, out;
   double tolerance = 0;
-  double depth_tolerance = -1;
+  std::optional<double> depth_tolerance;  // not checked unless given
   bool json = false;
 };
 
 int run_diff(DiffArgs& d) {
   if (!(d.tolerance >= 0)) throw InputError("--tolerance: expected a number >= 0 (max colour difference, 0-255)");
+  if (d.depth_tolerance && !(*d.depth_tolerance >= 0 && std::isfinite(*d.depth_tolerance)))
+    throw InputError("--depth-tolerance: expected a finite number >= 0 (max absolute depth difference)");
   if (d.depth_a.empty() != d.depth_b.empty()) throw InputError("--depth-a and --depth-b go together");
   Image8 a = drop_alpha(read_png(d.a)), b = drop_alpha(read_png(d.b));
   if (a.width != b.width || a.height != b.height)
@@ -56,7 +59,7 @@ int run_diff(DiffArgs& d) {
   }
   // Pass: colour within tolerance, no coverage mismatch, and depth within its tolerance when given.
   bool pass = report.color.max <= d.tolerance && report.coverage_mismatch == 0;
-  if (depths && d.depth_tolerance >= 0) pass = pass && report.depth_abs.max <= d.depth_tolerance;
+  if (depths && d.depth_tolerance) pass = pass && report.depth_abs.max <= *d.depth_tolerance;
   nlohmann::json j = to_json(report);
   j["pass"] = pass;
   j["tolerance"] = d.tolerance;

@@ -4,6 +4,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/output_dir.h"
 #include "common/errors.h"
 #include "common/image_io.h"
 
@@ -25,6 +26,9 @@ int run_render(RenderArgs& a) {
     std::string ext = std::filesystem::path(a.depth).extension().string();
     if (ext != ".pfm" && ext != ".exr") throw InputError("--depth " + a.depth + ": expected a .pfm or .exr file name");
   }
+  // Both outputs' folders are checked before rendering: a run that cannot write one of them writes neither.
+  check_output_file(out);
+  if (!a.depth.empty()) check_output_file(a.depth);
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.common.size, load_s);
   progress("rendering: " + a.renderer);

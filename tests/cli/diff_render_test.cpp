@@ -66,6 +66,26 @@ TEST_F(CliDiff, BadInputExitsTwo) {
   EXPECT_NE(r.err.find("32x32"), std::string::npos) << r.err;
 }
 
+// A depth tolerance that is not a finite number >= 0 is bad input, not "depth not checked".
+TEST_F(CliDiff, DepthToleranceMustBeANumber) {
+  for (const char* bad : {"nan", "-1", "inf"}) {
+    auto r = test::run_cli("diff " + q(dir / "a.png") + " " + q(dir / "a.png") + " --depth-a " + q(dir / "a.pfm") +
+                           " --depth-b " + q(dir / "a.pfm") + " --depth-tolerance " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--depth-tolerance"), std::string::npos) << r.err;
+  }
+}
+
+// render checks both outputs' folders before it renders: a --depth it cannot write leaves no --out behind.
+TEST(CliRender, AnUnwritableDepthPathWritesNothing) {
+  auto dir = test::temp_dir();
+  auto r = test::run_cli("render " + q(test::asset("scenes/cornell_box.json")) + " --size 32x32 --out " + q(dir / "ok.png") +
+                         " --depth " + q(dir / "missing" / "d.pfm"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "ok.png"));
+}
+
 TEST(CliRender, WritesPngAndDepthOfTheRequestedSize) {
   auto dir = test::temp_dir();
   auto r = test::run_cli("render " + q(test::asset("scenes/textured_cube.json")) + " --renderer raster --size 80x60 --out " +
