@@ -28,6 +28,10 @@ for t in "${targets[@]}"; do
     rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
     cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1)
     echo "fuzz: $t: no finding, $runs executions ($rate/s), $cov, corpus $(ls "$dir/corpus/$t" | wc -l) inputs"
+    # libFuzzer saves an input that took over 10 s as slow-unit-*: not a failure (a loaded machine can
+    # do that), but worth a look (one was a 325-byte EXR that took 6 s, docs/robustness.md).
+    slow=$(grep -c 'Test unit written to .*slow-unit-' "$log" || true)
+    [ "$slow" -eq 0 ] || echo "fuzz: $t: $slow slow input(s) (over 10 s) saved as $dir/artifacts/$t-slow-unit-*" >&2
   else
     status=1
     echo "fuzz: $t: FINDING, see $log and $dir/artifacts/$t-*" >&2

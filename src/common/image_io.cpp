@@ -461,6 +461,21 @@ DepthImage read_exr(const std::filesystem::path& path) {
   check_size(path, width, height);
   int channel = pick_depth_channel(header);
   if (channel < 0) fail(path, "no depth channel (expected \"Z\", \"R\" or a single channel)");
+  // tinyexr allocates and fills every channel before it finds the data missing: a 325-byte file
+  // claiming 4390786x10 pixels took 6 s and 700 MB (fuzz_exr). EXR's codecs compress at most about
+  // 1400:1 (zlib's 1032:1, times 4/3 for PXR24), so pixel data over 4096 times the file's size cannot
+  // be there; and all channels together are held to 2^29 values (2 GiB as floats).
+  uint64_t values = 0, stored_bytes = 0;
+  for (int c = 0; c < header.num_channels; ++c) {
+    values += uint64_t(width) * uint64_t(height);
+    stored_bytes += uint64_t(width) * uint64_t(height) * (header.pixel_types[c] == TINYEXR_PIXELTYPE_HALF ? 2 : 4);
+  }
+  if (stored_bytes > 4096 * uint64_t(bytes.size()))
+    fail(path, std::to_string(width) + "x" + std::to_string(height) + " pixels in " + std::to_string(header.num_channels) +
+                   " channel(s) cannot be held by " + std::to_string(bytes.size()) + " bytes (truncated or corrupt EXR)");
+  if (values > 2 * kMaxImagePixels)
+    fail(path, std::to_string(header.num_channels) + " channels of " + std::to_string(width) + "x" + std::to_string(height) +
+                   " pixels, more than the 2^29 values rastray reads from one EXR");
   for (int c = 0; c < header.num_channels; ++c)
     if (header.pixel_types[c] == TINYEXR_PIXELTYPE_HALF) header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
 
