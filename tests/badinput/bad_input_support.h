@@ -26,7 +26,13 @@ inline std::string read_bytes(const std::filesystem::path& path) {
   return ss.str();
 }
 
-inline std::string quote(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+// Appended piece by piece: "'" + p.string() + "'" trips a false -Wrestrict in g++ 12 at -O3.
+inline std::string quote(const std::filesystem::path& p) {
+  std::string q = "'";
+  q += p.string();
+  q += '\'';
+  return q;
+}
 
 // A triangle OBJ with `extra` appended (faces, broken lines, ...).
 inline std::string triangle_obj(const std::string& extra = "") {

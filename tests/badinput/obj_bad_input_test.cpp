@@ -75,7 +75,7 @@ TEST(BadObj, FaceWithTooManyVertices) {
   std::string obj;
   for (int i = 0; i < 1100; ++i) obj += "v " + std::to_string(std::cos(i * 0.0057)) + " " + std::to_string(std::sin(i * 0.0057)) + " 0\n";
   obj += "f";
-  for (int i = 1; i <= 1100; ++i) obj += " " + std::to_string(i);
+  for (int i = 1; i <= 1100; ++i) (obj += ' ') += std::to_string(i);  // not " " + ...: a false -Wrestrict in g++ 12
   expect_obj_error(obj + "\n", {"bad.obj:1101:", "a face of 1100 vertices, at most 1024"});
 }
 
