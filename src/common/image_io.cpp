@@ -456,6 +456,10 @@ DepthImage read_exr(const std::filesystem::path& path) {
       code != TINYEXR_SUCCESS)
     fail(path, "bad EXR header (" + exr_message(code, err) + ")");
   if (header.tiled) fail(path, "tiled EXR is not supported");
+  // tinyexr 1.0.1's PIZ decoder copies the chunk's bitmap without checking it is in the file: a
+  // 488-byte file made it read past a heap buffer (fuzz_exr). rastray writes ZIP.
+  if (header.compression_type == TINYEXR_COMPRESSIONTYPE_PIZ)
+    fail(path, "PIZ-compressed EXR is not supported (its decoder is not safe on damaged files); save it with ZIP or no compression");
   int64_t width = int64_t(header.data_window.max_x) - header.data_window.min_x + 1;
   int64_t height = int64_t(header.data_window.max_y) - header.data_window.min_y + 1;
   check_size(path, width, height);
