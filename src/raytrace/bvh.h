@@ -38,6 +38,7 @@ struct BvhNode {
   uint32_t first = 0;  // leaf: first index into prims; inner: index of the second child (first is next)
   uint16_t count = 0;  // leaf: number of primitives (1..4); inner: 0
   uint8_t axis = 0;    // inner: split axis, for near-child-first order
+  uint8_t unused = 0;  // the last byte, named so that it is always 0: trees compare byte for byte
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode is meant to be 32 bytes");
 
