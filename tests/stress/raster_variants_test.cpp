@@ -45,6 +45,19 @@ std::vector<int> coverage_counts(const Scene& s, const raster::PixelRules& rules
   return count;
 }
 
+// Pixel centres covered by no triangle (cracks) and by more than one (double hits).
+struct Tally {
+  size_t holes = 0, doubles = 0;
+};
+Tally tally(const std::vector<int>& count) {
+  Tally t;
+  for (int c : count) {
+    t.holes += c == 0;
+    t.doubles += c > 1;
+  }
+  return t;
+}
+
 // Does pixel centre (x + 0.5, y + 0.5) lie on an edge of the pixel-centre grid (scripts/make_stress_scenes.py:
 // grid lines every 4 pixels through pixel centres, starting one cell left of and above the screen, each cell
 // split along the diagonal from its top-left corner when its list indices i + j are even, else the other one)?
@@ -63,11 +76,7 @@ TEST(RasterVariantsPixelCentreGrid, ExactArithmeticCoversEachPixelOnce) {
     raster::PixelRules rules;
     rules.edges = e;
     std::vector<int> count = coverage_counts(s, rules);
-    size_t holes = 0, doubles = 0;
-    for (int c : count) {
-      holes += c == 0;
-      doubles += c > 1;
-    }
+    const auto [holes, doubles] = tally(count);
     std::printf("edges %s, top-left on: %zu holes, %zu double hits of %zu pixels\n", edge_name(e), holes, doubles, count.size());
     if (e != EdgeFunctions::Float) {
       EXPECT_EQ(holes, 0u) << edge_name(e);
@@ -128,11 +137,7 @@ TEST(RasterVariantsJitteredMesh, ExactArithmeticStaysWatertight) {
     raster::PixelRules rules;
     rules.edges = e;
     std::vector<int> count = coverage_counts(s, rules);
-    size_t holes = 0, doubles = 0;
-    for (int c : count) {
-      holes += c == 0;
-      doubles += c > 1;
-    }
+    const auto [holes, doubles] = tally(count);
     std::printf("jittered, edges %s: %zu holes, %zu double hits\n", edge_name(e), holes, doubles);
     if (e != EdgeFunctions::Float) {
       EXPECT_EQ(holes, 0u) << edge_name(e);
