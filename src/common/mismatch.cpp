@@ -112,7 +112,14 @@ glm::u8vec3 mismatch_color(MismatchClass c) {
 }
 
 Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a) {
-  const int legend_w = std::max(180, a.height / 3);
+  // The legend is as wide as its widest label ("depth_quantization 123456" at the frame's text scale).
+  const int scale = std::max(1, a.height / 300), line = 14 * scale, x0 = a.width + 8 * scale;
+  std::vector<std::string> labels(size_t(MismatchClass::Count));
+  int legend_w = text_width("mismatch classes", scale) + 16 * scale;
+  for (size_t c = 1; c < labels.size(); ++c) {
+    labels[c] = std::string(kMismatchNames[c]) + " " + std::to_string(report.count[c]);
+    legend_w = std::max(legend_w, 14 * scale + text_width(labels[c], scale) + 16 * scale);
+  }
   Image8 img(a.width + legend_w, std::max(a.height, 200), glm::u8vec3(32));
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
@@ -128,13 +135,11 @@ Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a) {
       }
     }
   }
-  int scale = std::max(1, a.height / 300), line = 14 * scale, x0 = a.width + 8 * scale;
   draw_text(img, x0, 6 * scale, "mismatch classes", {255, 255, 255}, scale);
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c) {
     int y = 6 * scale + int(c) * line + 4 * scale;
     img.fill_rect(x0, y, 10 * scale, 10 * scale, mismatch_color(MismatchClass(c)));
-    draw_text(img, x0 + 14 * scale, y + scale, std::string(kMismatchNames[c]) + " " + std::to_string(report.count[c]),
-              {230, 230, 230}, scale);
+    draw_text(img, x0 + 14 * scale, y + scale, labels[c], {230, 230, 230}, scale);
   }
   return img;
 }
