@@ -114,7 +114,7 @@ glm::u8vec3 mismatch_color(MismatchClass c) {
 Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a) {
   // The legend is as wide as its widest label ("depth_quantization 123456" at the frame's text scale).
   const int scale = std::max(1, a.height / 300), line = 14 * scale, x0 = a.width + 8 * scale;
-  std::vector<std::string> labels(size_t(MismatchClass::Count));
+  std::vector<std::string> labels(static_cast<size_t>(MismatchClass::Count));
   int legend_w = text_width("mismatch classes", scale) + 16 * scale;
   for (size_t c = 1; c < labels.size(); ++c) {
     labels[c] = std::string(kMismatchNames[c]) + " " + std::to_string(report.count[c]);
