@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "common/cube_shadow_faces.h"
 #include "common/parallel.h"
@@ -46,15 +45,13 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
     std::vector<uint32_t> in_view;
     for (size_t i = 0; i < triangles.size(); ++i)
       if (!outside[i]) in_view.push_back(uint32_t(i));
-    const size_t texels = size_t(size) * size;
-    depth_[f].resize(texels);
+    // A face with nothing in view keeps no texels at all: lit() reads an empty face as depth +inf (lit).
     if (in_view.empty()) {
       counters.triangles_culled += triangles.size();
-      parallel_for(texels, 65536, threads, [&](size_t b, size_t e, int) {
-        std::fill(depth_[f].begin() + b, depth_[f].begin() + e, std::numeric_limits<float>::infinity());
-      });
       continue;
     }
+    const size_t texels = size_t(size) * size;
+    depth_[f].resize(texels);
     VisibilityBuffer vb = rasterize(triangles, faces_[f], threads, true, counters, &in_view);  // the rest: culled
     parallel_for(texels, 65536, threads, [&](size_t b, size_t e, int) {
       std::copy(vb.depth.begin() + b, vb.depth.begin() + e, depth_[f].begin() + b);  // double to float
@@ -72,6 +69,7 @@ bool CubeShadowMap::lit(const glm::dvec3& surface_point, const glm::dvec3& norma
   glm::dvec3 a = glm::abs(d);
   // The face whose axis has the largest component of the direction to the point.
   int face = a.x >= a.y && a.x >= a.z ? (d.x > 0 ? 0 : 1) : a.y >= a.z ? (d.y > 0 ? 2 : 3) : (d.z > 0 ? 4 : 5);
+  if (depth_[face].empty()) return true;  // nothing in this face's view can shadow the point
   const CameraFrame& f = faces_[face];
   glm::dvec3 e = f.to_eye(point);
   double depth = -e.z;

@@ -23,7 +23,7 @@ class CubeShadowMap {
   glm::dvec3 light_;
   int size_;
   std::array<CameraFrame, 6> faces_;
-  std::array<std::vector<float, Uninitialized<float>>, 6> depth_;  // filled in parallel
+  std::array<std::vector<float, Uninitialized<float>>, 6> depth_;  // filled in parallel; empty: nothing in view
 };
 
 }  // namespace rastray::raster

@@ -39,47 +39,72 @@ ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, co
 
 namespace {
 
-// Binning and the tiled pixel loop over screen triangles however they are stored: for_each_triangle(f) calls
-// f(made, screen) for every source triangle in order, screen pointing at its `made` screen triangles.
-template <class ForEachTriangle>
-void bin_and_draw(ForEachTriangle for_each_triangle, const std::vector<RasterTriangle>& triangles,
+// Binning and the tiled pixel loop over screen triangles however they are stored, in chunks: chunks is how
+// many, and for_each_in_chunk(c, f) calls f(made, screen) for every source triangle of chunk c in order,
+// screen pointing at its `made` screen triangles. Chunk c's triangles all come before chunk c + 1's.
+template <class ForEachInChunk>
+void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const std::vector<RasterTriangle>& triangles,
                   const CameraFrame& view, int threads, bool depth_only, const PixelRules& rules, VisibilityBuffer& vb,
                   Counters& counters) {
-  // Binning: each screen triangle goes to every tile its bounding box touches, in scene order. A first pass
-  // counts, so each tile's list is allocated once at its size (a million small triangles: 8 MB, not twice).
   const int tiles_x = (vb.width + kTileSize - 1) / kTileSize, tiles_y = (vb.height + kTileSize - 1) / kTileSize;
-  std::vector<std::vector<const ScreenTriangle*>> bins(size_t(tiles_x) * tiles_y);
+  const size_t tiles = size_t(tiles_x) * tiles_y;
+  const int workers = resolve_threads(threads);
   auto for_each_tile = [&](const ScreenTriangle& t, auto f) {
     for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
       for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) f(size_t(ty) * tiles_x + tx);
   };
-  std::vector<uint32_t> per_tile(bins.size(), 0);
-  for_each_triangle([&](int made, const ScreenTriangle* screen) {
-    for (int k = 0; k < made; ++k) for_each_tile(screen[k], [&](size_t tile) { ++per_tile[tile]; });
+  // Binning, in parallel over chunks and still in scene order: each screen triangle goes to every tile its
+  // bounding box touches. Pass 1 counts per chunk and tile; a prefix sum over tiles, then over chunks within
+  // a tile, gives each chunk its own stretch of each tile's list; pass 2 fills those stretches. All lists
+  // share one array, allocated once at its size (a million small triangles: 8 MB).
+  std::vector<uint32_t> at(chunks * tiles, 0);  // pass 1: chunk c's count in tile t; pass 2: where it writes
+  std::vector<Counters> chunk_counts(chunks);
+  parallel_for(chunks, 1, workers, [&](size_t b, size_t e, int) {
+    for (size_t c = b; c < e; ++c) {
+      uint32_t* count = &at[c * tiles];
+      for_each_in_chunk(c, [&](int made, const ScreenTriangle* screen) {
+        if (made == 0) ++chunk_counts[c].triangles_culled;
+        chunk_counts[c].triangles_setup += made;
+        for (int k = 0; k < made; ++k) for_each_tile(screen[k], [&](size_t tile) { ++count[tile]; });
+      });
+    }
   });
-  for (size_t tile = 0; tile < bins.size(); ++tile) bins[tile].reserve(per_tile[tile]);
-  for_each_triangle([&](int made, const ScreenTriangle* screen) {
-    if (made == 0) ++counters.triangles_culled;
-    for (int k = 0; k < made; ++k) {
-      ++counters.triangles_setup;
-      for_each_tile(screen[k], [&](size_t tile) { bins[tile].push_back(&screen[k]); });
+  for (const Counters& k : chunk_counts) counters += k;
+  // Chunk by chunk (memory read in order): a count becomes where the chunk starts within the tile's list.
+  std::vector<uint32_t> in_tile(tiles, 0);  // entries of the chunks so far, per tile
+  for (size_t c = 0; c < chunks; ++c)
+    for (size_t tile = 0; tile < tiles; ++tile) {
+      const uint32_t n = at[c * tiles + tile];
+      at[c * tiles + tile] = in_tile[tile];
+      in_tile[tile] += n;
+    }
+  std::vector<size_t> tile_begin(tiles + 1, 0);  // tile t's list is binned[tile_begin[t], tile_begin[t + 1])
+  for (size_t tile = 0; tile < tiles; ++tile) tile_begin[tile + 1] = tile_begin[tile] + in_tile[tile];
+  std::vector<const ScreenTriangle*> binned(tile_begin[tiles]);
+  parallel_for(chunks, 1, workers, [&](size_t b, size_t e, int) {
+    for (size_t c = b; c < e; ++c) {
+      uint32_t* next = &at[c * tiles];
+      for_each_in_chunk(c, [&](int made, const ScreenTriangle* screen) {
+        for (int k = 0; k < made; ++k)
+          for_each_tile(screen[k], [&](size_t tile) { binned[tile_begin[tile] + next[tile]++] = &screen[k]; });
+      });
     }
   });
 
   // The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box. The body
   // (default or a variant's) is chosen once here, so the default loop is the same code as without variants.
   const PixelPass pass{triangles, view.near_plane, view.far_plane, depth_only, rules};
-  const int workers = resolve_threads(threads);
   std::vector<Counters> per_worker(workers);
   with_pixel_body(pass, [&](auto draw) {
-    parallel_for(bins.size(), 1, workers, [&](size_t b, size_t e, int worker) {
+    parallel_for(tiles, 1, workers, [&](size_t b, size_t e, int worker) {
       // Counts into a local, added once a tile: per-worker Counters side by side share a cache line, and
       // bumping them per pixel from two threads would make the line bounce between the cores.
       Counters k;
       for (size_t tile = b; tile < e; ++tile) {
         int tx0 = int(tile % tiles_x) * kTileSize, ty0 = int(tile / tiles_x) * kTileSize;
         int tx1 = std::min(tx0 + kTileSize, vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.height) - 1;
-        for (const ScreenTriangle* t : bins[tile]) {
+        for (size_t j = tile_begin[tile]; j < tile_begin[tile + 1]; ++j) {
+          const ScreenTriangle* t = binned[j];
           const uint32_t prim = triangles[t->source].prim;
           for (int y = std::max(ty0, t->y0); y <= std::min(ty1, t->y1); ++y)
             for (int x = std::max(tx0, t->x0); x <= std::min(tx1, t->x1); ++x) draw(*t, prim, x, y, vb, k);
@@ -105,10 +130,12 @@ constexpr size_t kSetupRun = 4096;
 void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
                  const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters,
                  const PixelRules& rules) {
-  auto each = [&](auto f) {
-    for (size_t i = first; i < triangles.size(); ++i) f(int(setup.made[i]), setup.triangles[i].data());
+  const size_t count = triangles.size() - first, chunks = (count + kSetupRun - 1) / kSetupRun;
+  auto each = [&](size_t c, auto f) {
+    const size_t begin = first + c * kSetupRun, end = std::min(triangles.size(), begin + kSetupRun);
+    for (size_t i = begin; i < end; ++i) f(int(setup.made[i]), setup.triangles[i].data());
   };
-  bin_and_draw(each, triangles, view, threads, depth_only, rules, vb, counters);
+  bin_and_draw(chunks, each, triangles, view, threads, depth_only, rules, vb, counters);
 }
 
 VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
@@ -134,16 +161,14 @@ VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const C
       }
     }
   });
-  auto each = [&](auto f) {
-    for (const SetupRun& run : runs) {
-      const ScreenTriangle* screen = run.screen.data();
-      for (uint8_t n : run.made) {
-        f(int(n), screen);
-        screen += n;
-      }
+  auto each = [&](size_t r, auto f) {
+    const ScreenTriangle* screen = runs[r].screen.data();
+    for (uint8_t n : runs[r].made) {
+      f(int(n), screen);
+      screen += n;
     }
   };
-  bin_and_draw(each, triangles, view, threads, depth_only, rules, vb, counters);
+  bin_and_draw(runs.size(), each, triangles, view, threads, depth_only, rules, vb, counters);
   return vb;
 }
 
