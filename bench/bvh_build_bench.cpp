@@ -42,12 +42,15 @@ void BM_BvhCollapse(benchmark::State& state) {
   std::vector<uint32_t> prims;
   raytrace::build_bvh(scene, 2, nodes, prims);
   for (auto _ : state) {
-    raytrace::WideBvh wide(scene, nodes, prims);
+    raytrace::WideBvh wide(scene, nodes, prims, int(state.range(1)));
     benchmark::DoNotOptimize(wide.nodes().data());
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(scene.triangles.size()));
 }
-BENCHMARK(BM_BvhCollapse)->ArgNames({"triangles"})->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BvhCollapse)
+    ->ArgNames({"triangles", "threads"})
+    ->Args({100000, 1})->Args({1000000, 1})->Args({1000000, 2})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace rastray

@@ -34,25 +34,31 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
                              int size, int threads, Counters& counters)
     : light_(light), size_(size) {
   double near_plane = 1e-5 * scene_radius, far_plane = 1e30;
+  for (int f = 0; f < 6; ++f) faces_[f] = cube_face_camera(light, f, size, near_plane, far_plane);
+  // Face culling: each face rasterizes only the triangles in its frustum (a mesh in front of the light is
+  // in one or two of the six), and a face with none is simply empty. One pass over the triangles tests
+  // all six faces (bit f: outside face f), then one pass lists each face's triangles in view, in order.
+  std::vector<uint8_t> outside(triangles.size());
+  parallel_for(triangles.size(), 8192, threads, [&](size_t b, size_t e, int) {
+    for (size_t i = b; i < e; ++i) {
+      uint8_t bits = 0;
+      for (int f = 0; f < 6; ++f) bits |= uint8_t(outside_face(triangles[i], faces_[f]) << f);
+      outside[i] = bits;
+    }
+  });
+  std::array<std::vector<uint32_t>, 6> in_view;
+  for (size_t i = 0; i < triangles.size(); ++i)
+    for (int f = 0; f < 6; ++f)
+      if (!(outside[i] >> f & 1)) in_view[f].push_back(uint32_t(i));
   for (int f = 0; f < 6; ++f) {
-    faces_[f] = cube_face_camera(light, f, size, near_plane, far_plane);
-    // Face culling: each face rasterizes only the triangles in its frustum (a mesh in front of the light is
-    // in one or two of the six), and a face with none is simply empty.
-    std::vector<uint8_t> outside(triangles.size());
-    parallel_for(triangles.size(), 8192, threads, [&](size_t b, size_t e, int) {
-      for (size_t i = b; i < e; ++i) outside[i] = outside_face(triangles[i], faces_[f]);
-    });
-    std::vector<uint32_t> in_view;
-    for (size_t i = 0; i < triangles.size(); ++i)
-      if (!outside[i]) in_view.push_back(uint32_t(i));
     // A face with nothing in view keeps no texels at all: lit() reads an empty face as depth +inf (lit).
-    if (in_view.empty()) {
+    if (in_view[f].empty()) {
       counters.triangles_culled += triangles.size();
       continue;
     }
     const size_t texels = size_t(size) * size;
     depth_[f].resize(texels);
-    VisibilityBuffer vb = rasterize(triangles, faces_[f], threads, true, counters, &in_view);  // the rest: culled
+    VisibilityBuffer vb = rasterize(triangles, faces_[f], threads, true, counters, &in_view[f]);  // the rest: culled
     parallel_for(texels, 65536, threads, [&](size_t b, size_t e, int) {
       std::copy(vb.depth.begin() + b, vb.depth.begin() + e, depth_[f].begin() + b);  // double to float
     });

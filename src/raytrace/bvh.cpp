@@ -37,7 +37,7 @@ bool is_default_test(const geometry::RayTriangleTest& test) {
 Bvh::Bvh(const Scene& scene, int threads, Traversal traversal) : scene_(scene) {
   depth_ = build_bvh(scene, threads, nodes_, prims_);
   if (traversal == Traversal::Fastest && WideBvh::supported() && !prims_.empty())
-    wide_ = std::make_shared<const WideBvh>(scene, nodes_, prims_);
+    wide_ = std::make_shared<const WideBvh>(scene, nodes_, prims_, threads);
 }
 
 bool Bvh::uses_wide_path(const geometry::RayTriangleTest& test) const { return wide_ && is_default_test(test); }

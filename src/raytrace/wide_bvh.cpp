@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 
+#include "common/parallel.h"
 #include "raytrace/huge_pages.h"
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -18,63 +19,113 @@
 namespace rastray::raytrace {
 
 // Step 1: collapse. The root of the wide tree is node 0.
-WideBvh::WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims) : scene_(scene) {
+WideBvh::WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, int threads)
+    : scene_(scene) {
   size_t binary_leaves = 0;
   for (const BvhNode& n : nodes) binary_leaves += n.count > 0;
-  reserve_on_huge_pages(leaves_, binary_leaves);
-  reserve_on_huge_pages(nodes_, binary_leaves / 2 + 2);  // usually far fewer: up to 8 children a node
-  collapse(nodes, prims, 0);
+  reserve_on_huge_pages(parts_.leaves, binary_leaves);  // one wide leaf per binary leaf
+  reserve_on_huge_pages(parts_.nodes, binary_leaves / 2 + 2);  // usually far fewer: up to 8 children a node
+  threads = resolve_threads(threads);
+  if (threads == 1 || nodes.size() < kParallelCollapseMin || nodes[0].count > 0) {
+    collapse(nodes, prims, 0, parts_);
+    return;
+  }
+  // Step 1b: the root's children's subtrees collapse on all threads, each into arrays of its own, which are
+  // then appended in child order: the arrays are the ones the recursion on one thread makes, element for element.
+  parts_.nodes.push_back(Node{});
+  Children kids = gather_children(nodes, 0);
+  std::vector<Parts> sub(size_t(kids.n));
+  parallel_for(size_t(kids.n), 1, threads, [&](size_t b, size_t e, int) {
+    for (size_t i = b; i < e; ++i) {
+      const size_t leaves = binary_leaves_under(nodes, kids.binary[i]);  // reserved, not touched: no regrowth
+      sub[i].leaves.reserve(leaves);
+      sub[i].nodes.reserve(leaves / 2 + 2);
+      const BvhNode& k = nodes[kids.binary[i]];
+      if (k.count > 0) make_leaf(k, prims, sub[i]);
+      else collapse(nodes, prims, kids.binary[i], sub[i]);
+    }
+  });
+  int32_t child[kWidth];
+  for (int i = 0; i < kids.n; ++i) child[i] = append(sub[size_t(i)]);
+  fill_node(parts_.nodes[0], nodes, kids, child);
 }
 
-int32_t WideBvh::collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node) {
-  const int32_t index = int32_t(nodes_.size());
-  nodes_.push_back(Node{});
-  // Gather up to eight children: open the largest inner child while there is room.
-  uint32_t kids[kWidth];
-  int n = 0;
+// Appends a subtree collapsed into its own arrays; returns its root's child index here (node or ~leaf).
+int32_t WideBvh::append(const Parts& sub) {
+  const int32_t node_offset = int32_t(parts_.nodes.size()), leaf_offset = int32_t(parts_.leaves.size());
+  parts_.leaves.insert(parts_.leaves.end(), sub.leaves.begin(), sub.leaves.end());
+  if (sub.nodes.empty()) return ~leaf_offset;  // the subtree is one leaf
+  for (Node n : sub.nodes) {
+    for (int32_t& c : n.child)
+      if (c >= 0) c += node_offset;
+      else if (c != kEmpty) c = ~(~c + leaf_offset);
+    parts_.nodes.push_back(n);
+  }
+  return node_offset;
+}
+
+size_t WideBvh::binary_leaves_under(const std::vector<BvhNode>& nodes, uint32_t binary_node) {
+  const BvhNode& b = nodes[binary_node];
+  return b.count > 0 ? 1 : binary_leaves_under(nodes, binary_node + 1) + binary_leaves_under(nodes, b.first);
+}
+
+// Up to eight children of an inner binary node: open the largest inner child while there is room.
+WideBvh::Children WideBvh::gather_children(const std::vector<BvhNode>& nodes, uint32_t binary_node) {
+  Children kids;
   const BvhNode& b = nodes[binary_node];
   if (b.count > 0) {
-    kids[n++] = binary_node;  // the whole tree is one leaf
-  } else {
-    kids[n++] = binary_node + 1;
-    kids[n++] = b.first;
-    while (n < kWidth) {
-      int open = -1;
-      float area = -1;
-      for (int i = 0; i < n; ++i)
-        if (nodes[kids[i]].count == 0 && nodes[kids[i]].bounds.half_area() > area) {
-          open = i;
-          area = nodes[kids[i]].bounds.half_area();
-        }
-      if (open < 0) break;
-      uint32_t k = kids[open];
-      kids[open] = k + 1;
-      kids[n++] = nodes[k].first;
-    }
+    kids.binary[kids.n++] = binary_node;  // the whole tree is one leaf
+    return kids;
   }
-  int32_t child[kWidth];
-  std::fill(child, child + kWidth, kEmpty);
-  for (int i = 0; i < n; ++i) {
-    const BvhNode& k = nodes[kids[i]];
-    child[i] = k.count > 0 ? make_leaf(k, prims) : collapse(nodes, prims, kids[i]);
+  kids.binary[kids.n++] = binary_node + 1;
+  kids.binary[kids.n++] = b.first;
+  while (kids.n < kWidth) {
+    int open = -1;
+    float area = -1;
+    for (int i = 0; i < kids.n; ++i)
+      if (nodes[kids.binary[i]].count == 0 && nodes[kids.binary[i]].bounds.half_area() > area) {
+        open = i;
+        area = nodes[kids.binary[i]].bounds.half_area();
+      }
+    if (open < 0) break;
+    uint32_t k = kids.binary[open];
+    kids.binary[open] = k + 1;
+    kids.binary[kids.n++] = nodes[k].first;
   }
-  // nodes_ may have grown (and moved) in the recursion: fill the node by index now.
-  Node& node = nodes_[size_t(index)];
+  return kids;
+}
+
+// The wide node's lanes: the children's boxes and indices.
+void WideBvh::fill_node(Node& node, const std::vector<BvhNode>& nodes, const Children& kids, const int32_t* child) {
   for (int i = 0; i < kWidth; ++i) {
     Bounds box;  // empty lanes keep an inverted box (lo = +big, hi = -big): every ray misses it
-    if (i < n) box = nodes[kids[i]].bounds;
+    if (i < kids.n) box = nodes[kids.binary[i]].bounds;
     else box.lo = glm::vec3(INFINITY), box.hi = glm::vec3(-INFINITY);
     for (int a = 0; a < 3; ++a) {
       node.bounds[0][a][i] = box.lo[a];
       node.bounds[1][a][i] = box.hi[a];
     }
-    node.child[i] = child[i];
+    node.child[i] = i < kids.n ? child[i] : kEmpty;
   }
+}
+
+int32_t WideBvh::collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node,
+                          Parts& out) const {
+  const int32_t index = int32_t(out.nodes.size());
+  out.nodes.push_back(Node{});
+  Children kids = gather_children(nodes, binary_node);
+  int32_t child[kWidth];
+  for (int i = 0; i < kids.n; ++i) {
+    const BvhNode& k = nodes[kids.binary[i]];
+    child[i] = k.count > 0 ? make_leaf(k, prims, out) : collapse(nodes, prims, kids.binary[i], out);
+  }
+  // out.nodes may have grown (and moved) in the recursion: fill the node by index now.
+  fill_node(out.nodes[size_t(index)], nodes, kids, child);
   return index;
 }
 
 // Step 2: a binary leaf's primitives as one block of lanes.
-int32_t WideBvh::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims) {
+int32_t WideBvh::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims, Parts& out) const {
   Leaf l{};
   l.count = uint8_t(leaf.count);
   for (uint32_t i = 0; i < leaf.count; ++i) {
@@ -89,8 +140,8 @@ int32_t WideBvh::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& pri
       for (int a = 0; a < 3; ++a) l.p[k][a][i] = p[a];
     }
   }
-  leaves_.push_back(l);
-  return ~int32_t(leaves_.size() - 1);
+  out.leaves.push_back(l);
+  return ~int32_t(out.leaves.size() - 1);
 }
 
 #if RASTRAY_X86

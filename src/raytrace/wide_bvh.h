@@ -33,7 +33,9 @@ namespace rastray::raytrace {
 class WideBvh {
  public:
   static constexpr int kWidth = 8;
-  WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims);
+  // Collapses the binary tree; with threads > 1 (0: all cores) the root's subtrees on several threads, into
+  // the same arrays.
+  WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, int threads = 1);
   // This build targets x86-64 and this CPU has AVX2.
   static bool supported();
 
@@ -59,16 +61,30 @@ class WideBvh {
   };
   static constexpr int32_t kEmpty = INT32_MIN;
 
-  const std::vector<Node>& nodes() const { return nodes_; }
-  const std::vector<Leaf>& leaves() const { return leaves_; }
+  const std::vector<Node>& nodes() const { return parts_.nodes; }
+  const std::vector<Leaf>& leaves() const { return parts_.leaves; }
 
  private:
-  int32_t collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node);
-  int32_t make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims);
+  // Below this many binary nodes the collapse stays on one thread (a thread costs more than it saves).
+  static constexpr size_t kParallelCollapseMin = 65536;
+  struct Parts {  // a (sub)tree's wide nodes and leaves, its root first
+    std::vector<Node> nodes;
+    std::vector<Leaf> leaves;
+  };
+  struct Children {  // the binary nodes that become one wide node's lanes
+    uint32_t binary[kWidth];
+    int n = 0;
+  };
+  static size_t binary_leaves_under(const std::vector<BvhNode>& nodes, uint32_t binary_node);
+  static Children gather_children(const std::vector<BvhNode>& nodes, uint32_t binary_node);
+  static void fill_node(Node& node, const std::vector<BvhNode>& nodes, const Children& kids, const int32_t* child);
+  int32_t collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node,
+                   Parts& out) const;
+  int32_t make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims, Parts& out) const;
+  int32_t append(const Parts& sub);
 
   const Scene& scene_;
-  std::vector<Node> nodes_;
-  std::vector<Leaf> leaves_;
+  Parts parts_;
 };
 
 }  // namespace rastray::raytrace

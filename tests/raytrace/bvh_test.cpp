@@ -3,6 +3,7 @@
 // shared vertices and edges, where rounding is at its worst.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <glm/gtc/matrix_transform.hpp>
@@ -85,6 +86,36 @@ TEST(Bvh, TreeIsWellFormedAndTheSameForAnyThreadCount) {
   }
   for (int s : seen) EXPECT_EQ(s, 1);
   EXPECT_LE(one.depth(), raytrace::kBvhMaxDepth);
+}
+
+// The wide tree collapsed on one thread and on two (the root's subtrees in parallel, appended in order):
+// the same nodes and leaves, field by field. 180 k triangles: well above the parallel collapse's threshold.
+TEST(Bvh, WideTreeIsTheSameForAnyThreadCount) {
+  Scene scene;
+  scene.materials.push_back(Material{});
+  append_mesh(scene, shapes::grid(300, 4.0), glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(1, 0.2, 0)), 0);
+  finish_scene(scene);
+  raytrace::Bvh binary(scene, 2, raytrace::Bvh::Traversal::Scalar);
+  ASSERT_GT(binary.nodes().size(), 65536u);
+  raytrace::WideBvh one(scene, binary.nodes(), binary.prims(), 1), two(scene, binary.nodes(), binary.prims(), 2);
+  ASSERT_EQ(one.nodes().size(), two.nodes().size());
+  ASSERT_EQ(one.leaves().size(), two.leaves().size());
+  size_t different = 0;
+  for (size_t i = 0; i < one.nodes().size(); ++i) {
+    const auto &a = one.nodes()[i], &b = two.nodes()[i];
+    different += std::memcmp(a.bounds, b.bounds, sizeof a.bounds) != 0 || std::memcmp(a.child, b.child, sizeof a.child) != 0;
+  }
+  for (size_t i = 0; i < one.leaves().size(); ++i) {
+    const auto &a = one.leaves()[i], &b = two.leaves()[i];
+    different += std::memcmp(a.p, b.p, sizeof a.p) != 0 || std::memcmp(a.prim, b.prim, sizeof a.prim) != 0 ||
+                 a.count != b.count || a.scalar_lanes != b.scalar_lanes;
+  }
+  EXPECT_EQ(different, 0u);
+  // Every primitive in exactly one wide leaf.
+  std::vector<int> seen(scene.primitive_count(), 0);
+  for (const auto& leaf : two.leaves())
+    for (int lane = 0; lane < leaf.count; ++lane) seen[leaf.prim[lane]]++;
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), ptrdiff_t(seen.size()));
 }
 
 TEST(Bvh, BothPathsGiveTheNaiveAnswerBitForBit) {
