@@ -81,7 +81,9 @@ void measure_point(Context& c, const std::string& sweep, size_t triangles, int s
       p.seconds = visibility_seconds(scene, o, series == "embree" ? c.embree.get() : nullptr);
     } else {
       try {
-        p.seconds = measure_reported(naive ? 0 : 1, naive ? 1 : runs, [&] {
+        // Naive loops: no warm-up (their first run warms as much as it needs), but three runs still, as a single
+        // run on a shared machine may land on a disturbance and bend the slope the plot is there to show.
+        p.seconds = measure_reported(naive ? 0 : 1, runs, [&] {
                       return series == "gl" ? gl_frame_seconds(scene, o.render) : render_with(series, scene, o.render).time_s;
                     }).median;
       } catch (const std::exception& e) {
@@ -142,8 +144,8 @@ Scaling run_scaling(const ScalingOptions& options) {
   for (size_t t : options.triangle_counts) measure_point(c, "triangles", t, options.triangles_side);
   for (int side : options.sides) measure_point(c, "pixels", options.pixels_triangles, side);
   c.result.notes.push_back("naive loops skipped where triangles x pixels > " + std::to_string(size_t(options.naive_budget)) +
-                           " (they would take more than a few seconds each); naive points are one run, the others "
-                           "the median of up to 3");
+                           " (they would take more than a few seconds each); every point is the median of up to 3 runs (the "
+                           "naive ones without a warm-up run)");
   c.result.notes.push_back("embree = its build + primary rays + shadow rays; raytrace-visibility = the same three for our BVH");
 
   std::filesystem::path dir(options.out.empty() ? "out/bench" : options.out);
