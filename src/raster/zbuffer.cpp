@@ -53,38 +53,43 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const std::ve
     for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
       for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) f(size_t(ty) * tiles_x + tx);
   };
-  // Binning, in parallel over chunks and still in scene order: each screen triangle goes to every tile its
-  // bounding box touches. Pass 1 counts per chunk and tile; a prefix sum over tiles, then over chunks within
-  // a tile, gives each chunk its own stretch of each tile's list; pass 2 fills those stretches. All lists
-  // share one array, allocated once at its size (a million small triangles: 8 MB).
-  std::vector<uint32_t> at(chunks * tiles, 0);  // pass 1: chunk c's count in tile t; pass 2: where it writes
-  std::vector<Counters> chunk_counts(chunks);
-  parallel_for(chunks, 1, workers, [&](size_t b, size_t e, int) {
-    for (size_t c = b; c < e; ++c) {
-      uint32_t* count = &at[c * tiles];
-      for_each_in_chunk(c, [&](int made, const ScreenTriangle* screen) {
-        if (made == 0) ++chunk_counts[c].triangles_culled;
-        chunk_counts[c].triangles_setup += made;
+  // Binning, in parallel over groups of consecutive chunks and still in scene order: each screen triangle
+  // goes to every tile its bounding box touches. Pass 1 counts per group and tile; a prefix sum over tiles,
+  // then over groups within a tile, gives each group its own stretch of each tile's list; pass 2 fills those
+  // stretches. All lists share one array, allocated once at its size (a million small triangles: 8 MB).
+  // Four groups a worker at most, so the counts stay small however many triangles and tiles there are.
+  const size_t groups = std::min(chunks, size_t(4) * size_t(workers));
+  auto for_each_in_group = [&](size_t g, auto f) {
+    for (size_t c = g * chunks / groups; c < (g + 1) * chunks / groups; ++c) for_each_in_chunk(c, f);
+  };
+  std::vector<uint32_t> at(groups * tiles, 0);  // pass 1: group g's count in tile t; pass 2: where it writes
+  std::vector<Counters> group_counts(groups);
+  parallel_for(groups, 1, workers, [&](size_t b, size_t e, int) {
+    for (size_t g = b; g < e; ++g) {
+      uint32_t* count = &at[g * tiles];
+      for_each_in_group(g, [&](int made, const ScreenTriangle* screen) {
+        if (made == 0) ++group_counts[g].triangles_culled;
+        group_counts[g].triangles_setup += made;
         for (int k = 0; k < made; ++k) for_each_tile(screen[k], [&](size_t tile) { ++count[tile]; });
       });
     }
   });
-  for (const Counters& k : chunk_counts) counters += k;
-  // Chunk by chunk (memory read in order): a count becomes where the chunk starts within the tile's list.
-  std::vector<uint32_t> in_tile(tiles, 0);  // entries of the chunks so far, per tile
-  for (size_t c = 0; c < chunks; ++c)
+  for (const Counters& k : group_counts) counters += k;
+  // Group by group (memory read in order): a count becomes where the group starts within the tile's list.
+  std::vector<uint32_t> in_tile(tiles, 0);  // entries of the groups so far, per tile
+  for (size_t g = 0; g < groups; ++g)
     for (size_t tile = 0; tile < tiles; ++tile) {
-      const uint32_t n = at[c * tiles + tile];
-      at[c * tiles + tile] = in_tile[tile];
+      const uint32_t n = at[g * tiles + tile];
+      at[g * tiles + tile] = in_tile[tile];
       in_tile[tile] += n;
     }
   std::vector<size_t> tile_begin(tiles + 1, 0);  // tile t's list is binned[tile_begin[t], tile_begin[t + 1])
   for (size_t tile = 0; tile < tiles; ++tile) tile_begin[tile + 1] = tile_begin[tile] + in_tile[tile];
   std::vector<const ScreenTriangle*> binned(tile_begin[tiles]);
-  parallel_for(chunks, 1, workers, [&](size_t b, size_t e, int) {
-    for (size_t c = b; c < e; ++c) {
-      uint32_t* next = &at[c * tiles];
-      for_each_in_chunk(c, [&](int made, const ScreenTriangle* screen) {
+  parallel_for(groups, 1, workers, [&](size_t b, size_t e, int) {
+    for (size_t g = b; g < e; ++g) {
+      uint32_t* next = &at[g * tiles];
+      for_each_in_group(g, [&](int made, const ScreenTriangle* screen) {
         for (int k = 0; k < made; ++k)
           for_each_tile(screen[k], [&](size_t tile) { binned[tile_begin[tile] + next[tile]++] = &screen[k]; });
       });

@@ -5,7 +5,9 @@
 #include <cstring>
 
 #include "cli/renderers/renderers.h"
+#include "common/scene_builder.h"
 #include "common/scene_loader.h"
+#include "common/shapes.h"
 
 namespace rastray {
 namespace {
@@ -48,6 +50,35 @@ TEST_P(Determinism, BitIdenticalAcrossThreadCountsAndRuns) {
     EXPECT_EQ(k.depth_tests_failed, r.depth_tests_failed);
     EXPECT_EQ(k.shadow_rays, r.shadow_rays);
     EXPECT_EQ(k.bvh_nodes_visited, r.bvh_nodes_visited);
+  }
+}
+
+// The rasterizer bins in parallel, over groups of set-up chunks whose number grows with the thread count
+// (four a thread). Two overlapping spheres of 89 700 triangles each make 44 chunks, so 1, 2 and 4 threads bin
+// them in 4, 8 and 16 groups; the depth tests' pass and fail counts depend on the order the triangles meet
+// each pixel in, so equal counters mean every tile saw its triangles in the same (scene) order.
+TEST(Determinism, RasterBinningKeepsSceneOrderOnALargeMesh) {
+  Scene scene;
+  scene.materials.push_back(Material{});
+  append_mesh(scene, shapes::uv_sphere(glm::dvec3(0), 1.0, 300), glm::dmat4(1.0), 0);
+  append_mesh(scene, shapes::uv_sphere(glm::dvec3(0.6, 0.2, 0.3), 0.9, 300), glm::dmat4(1.0), 0);
+  finish_scene(scene);
+  frame_bare_mesh(scene, 256, 192);
+  ASSERT_GT(scene.triangles.size(), 8u * 4096u * 4u);  // more chunks than 4 threads' 16 groups
+  RenderOptions options;
+  options.threads = 1;
+  FrameBuffer reference = render_with("raster", scene, options).frame;
+  ASSERT_GT(reference.counters.depth_tests_failed, 0u) << "the spheres should hide each other";
+  for (int threads : {2, 4}) {
+    options.threads = threads;
+    FrameBuffer frame = render_with("raster", scene, options).frame;
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    EXPECT_TRUE(same_bits(frame.color, reference.color));
+    EXPECT_TRUE(same_bits(frame.depth, reference.depth));
+    EXPECT_TRUE(same_bits(frame.prim, reference.prim));
+    EXPECT_EQ(frame.counters.depth_tests_passed, reference.counters.depth_tests_passed);
+    EXPECT_EQ(frame.counters.depth_tests_failed, reference.counters.depth_tests_failed);
+    EXPECT_EQ(frame.counters.intersection_tests, reference.counters.intersection_tests);
   }
 }
 
