@@ -5,6 +5,8 @@
 #include <vector>
 #include <glm/glm.hpp>
 
+#include "common/huge_pages.h"
+
 namespace rastray {
 
 inline constexpr uint32_t kNoPrim = 0xFFFFFFFFu;
@@ -40,9 +42,13 @@ struct FrameBuffer {
   Counters counters;
 
   FrameBuffer() = default;
-  FrameBuffer(int w, int h, glm::vec3 background = glm::vec3(0))
-      : width(w), height(h), color(size_t(w) * h, background), depth(size_t(w) * h, kNoDepth),
-        prim(size_t(w) * h, kNoPrim) {}
+  // Large frames on huge pages (common/huge_pages.h): a 1024x768 frame is 15 MB, 3 800 page faults otherwise.
+  FrameBuffer(int w, int h, glm::vec3 background = glm::vec3(0)) : width(w), height(h) {
+    const size_t n = size_t(w) * h;
+    assign_on_huge_pages(color, n, background);
+    assign_on_huge_pages(depth, n, kNoDepth);
+    assign_on_huge_pages(prim, n, kNoPrim);
+  }
 
   size_t index(int x, int y) const { return size_t(y) * width + x; }
   bool covered(size_t i) const { return prim[i] != kNoPrim; }

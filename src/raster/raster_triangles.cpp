@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/huge_pages.h"
 #include "common/shapes.h"
 
 namespace rastray::raster {
@@ -18,18 +19,23 @@ int sphere_segments(const Sphere& sphere, const CameraFrame& cam, const RenderOp
 }
 
 std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFrame& cam, const RenderOptions& options) {
+  // The spheres' tessellations first, so the output is allocated once at its size (and on huge pages).
+  std::vector<MeshData> spheres;
+  size_t count = scene.triangles.size();
+  for (const Sphere& sp : scene.spheres) {
+    spheres.push_back(shapes::uv_sphere(glm::dvec3(sp.center), sp.radius, sphere_segments(sp, cam, options)));
+    count += spheres.back().triangles.size();
+  }
   std::vector<RasterTriangle> out;
-  out.reserve(scene.triangles.size());
+  reserve_on_huge_pages(out, count);
   for (uint32_t t = 0; t < scene.triangles.size(); ++t) {
     const Triangle& tri = scene.triangles[t];
     out.push_back({{scene.positions[tri.v[0]], scene.positions[tri.v[1]], scene.positions[tri.v[2]]}, t, -1});
   }
-  for (size_t s = 0; s < scene.spheres.size(); ++s) {
-    const Sphere& sp = scene.spheres[s];
-    MeshData mesh = shapes::uv_sphere(glm::dvec3(sp.center), sp.radius, sphere_segments(sp, cam, options));
-    for (const glm::uvec3& t : mesh.triangles)
-      out.push_back({{mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]}, scene.sphere_prim(s), int(s)});
-  }
+  for (size_t s = 0; s < spheres.size(); ++s)
+    for (const glm::uvec3& t : spheres[s].triangles)
+      out.push_back({{spheres[s].positions[t.x], spheres[s].positions[t.y], spheres[s].positions[t.z]},
+                     scene.sphere_prim(s), int(s)});
   return out;
 }
 

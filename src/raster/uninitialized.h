@@ -1,10 +1,13 @@
 // Large buffers that a parallel loop fills: std::vector with an allocator whose resize() leaves the new
 // elements uninitialized, so the buffer is written once, by all threads, instead of zeroed on one thread
-// and then written again. Used as std::vector<T, Uninitialized<T>>; index it like any vector.
+// and then written again; a large one is asked onto huge pages when allocated (common/huge_pages.h), so
+// that first write takes a few dozen page faults, not thousands. Used as std::vector<T, Uninitialized<T>>.
 #pragma once
 #include <memory>
 #include <new>
 #include <utility>
+
+#include "common/huge_pages.h"
 
 namespace rastray::raster {
 
@@ -17,6 +20,17 @@ struct Uninitialized : std::allocator<T> {
   Uninitialized() = default;
   template <class U>
   Uninitialized(const Uninitialized<U>&) noexcept {}
+  // A large buffer starts on a 2 MB boundary, so all of it but its tail can be huge pages.
+  T* allocate(std::size_t n) {
+    if (n * sizeof(T) < kHugePageMinBytes) return std::allocator<T>::allocate(n);
+    T* p = static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kHugePageBytes)));
+    advise_huge_pages(p, n * sizeof(T));  // fresh memory, not touched yet
+    return p;
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < kHugePageMinBytes) return std::allocator<T>::deallocate(p, n);
+    ::operator delete(p, n * sizeof(T), std::align_val_t(kHugePageBytes));
+  }
   // resize(n) constructs with no arguments: default-initialize (for double, uint32_t, glm vectors: nothing).
   template <class U>
   void construct(U* p) noexcept {

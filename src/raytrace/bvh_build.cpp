@@ -21,7 +21,7 @@
 
 #include "common/parallel.h"
 #include "raytrace/bvh.h"
-#include "raytrace/huge_pages.h"
+#include "common/huge_pages.h"
 
 namespace rastray::raytrace {
 

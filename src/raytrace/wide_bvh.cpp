@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "common/parallel.h"
-#include "raytrace/huge_pages.h"
+#include "common/huge_pages.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #define RASTRAY_X86 1
