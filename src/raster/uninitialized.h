@@ -20,18 +20,11 @@ struct Uninitialized : std::allocator<T> {
   Uninitialized() = default;
   template <class U>
   Uninitialized(const Uninitialized<U>&) noexcept {}
-  // A large buffer starts on a 2 MB boundary, so all of it but its tail can be huge pages.
   T* allocate(std::size_t n) {
-    if (n * sizeof(T) < kHugePageMinBytes) return std::allocator<T>::allocate(n);
-    T* p = static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kHugePageBytes)));
+    T* p = std::allocator<T>::allocate(n);
     advise_huge_pages(p, n * sizeof(T));  // fresh memory, not touched yet
     return p;
   }
-  void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) < kHugePageMinBytes) return std::allocator<T>::deallocate(p, n);
-    ::operator delete(p, n * sizeof(T), std::align_val_t(kHugePageBytes));
-  }
-  // resize(n) constructs with no arguments: default-initialize (for double, uint32_t, glm vectors: nothing).
   template <class U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
