@@ -10,6 +10,13 @@ using namespace std::string_literals;
 namespace rastray::test {
 namespace {
 
+// `rastray diff` of a 4x3 PNG against itself with dir/a.exr as both depth images (the EXR regressions).
+CommandResult diff_with_exr_depths(const std::filesystem::path& dir) {
+  write_png(dir / "a.png", Image8(4, 3));
+  return run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --depth-a " + quote(dir / "a.exr") +
+                 " --depth-b " + quote(dir / "a.exr"));
+}
+
 // A 2x2 PNG whose second chunk is a critical chunk of unknown type "\nEND": stb_image's failure
 // reason quotes the four raw type bytes, newline included.
 std::string png_with_unknown_chunk() {
@@ -34,12 +41,6 @@ TEST(FuzzRegression, DiffInputErrorFromStbStaysOnOneLine) {
   write_bytes(dir / "b.png", png_with_unknown_chunk());
   expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "b.png")), {"b.png: ", "\\x0AEND PNG chunk not known"});
 }
-
-}  // namespace
-}  // namespace rastray::test
-
-namespace rastray::test {
-namespace {
 
 std::string be32(uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; }
 std::string chunk(const std::string& type, const std::string& data) { return be32(uint32_t(data.size())) + type + data + be32(0); }
@@ -67,12 +68,6 @@ TEST(FuzzRegression, PngCutAfterAnEmptyIdatChunkIsRefused) {
                    {"b.png: truncated PNG: the IDAT chunk at byte 33 needs 0 + 4 bytes (data and CRC), the file has 1 left"});
 }
 
-}  // namespace
-}  // namespace rastray::test
-
-namespace rastray::test {
-namespace {
-
 // fuzz_diff_png: a 95-byte PNG whose IDAT chunk claims 2 GB made stb_image allocate 2 GB before
 // finding the data missing. Chunks are now checked against the file size first (common/png_check.h).
 std::string png_with_lying_idat() {
@@ -93,12 +88,6 @@ TEST(FuzzRegression, TextureChunkClaimingMoreThanTheFileIsRefused) {
   write_bytes(dir / "tex.png", png_with_lying_idat());
   expect_bad_input(render_keeping_previous(dir / "scene.json", dir), {"tex.png: truncated PNG: the IDAT chunk"});
 }
-
-}  // namespace
-}  // namespace rastray::test
-
-namespace rastray::test {
-namespace {
 
 // fuzz_exr: a 325-byte EXR whose pixel data does not decode. tinyexr freed none of the channel
 // buffers it had allocated (a leak, which the asan preset's LeakSanitizer turns into a failure of
@@ -122,18 +111,9 @@ const std::string kUndecodableExr = std::string(
 
 TEST(FuzzRegression, UndecodableExrIsRefusedWithoutLeaking) {
   auto dir = temp_dir();
-  write_png(dir / "a.png", Image8(4, 3));
   write_bytes(dir / "a.exr", kUndecodableExr);
-  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --depth-a " + quote(dir / "a.exr") +
-                           " --depth-b " + quote(dir / "a.exr")),
-                   {"a.exr: unreadable EXR data ("});
+  expect_bad_input(diff_with_exr_depths(dir), {"a.exr: unreadable EXR data ("});
 }
-
-}  // namespace
-}  // namespace rastray::test
-
-namespace rastray::test {
-namespace {
 
 // fuzz_exr: a 58-byte tiled EXR whose "tiles" attribute is 2 bytes long. tinyexr reads 9 (it only
 // asserts the size), a heap-buffer overflow; the header's attributes are now checked first
@@ -146,27 +126,16 @@ const std::string kShortTilesExr = std::string(
 
 TEST(FuzzRegression, ExrWithAShortTilesAttributeIsRefusedBeforeTinyexrReadsIt) {
   auto dir = temp_dir();
-  write_png(dir / "a.png", Image8(4, 3));
   write_bytes(dir / "a.exr", kShortTilesExr);
-  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --depth-a " + quote(dir / "a.exr") +
-                           " --depth-b " + quote(dir / "a.exr")),
-                   {"a.exr: bad EXR header: the tiles attribute has"});
+  expect_bad_input(diff_with_exr_depths(dir), {"a.exr: bad EXR header: the tiles attribute has"});
 }
 
 TEST(FuzzRegression, ExrWrittenByRastrayStillReads) {
   auto dir = temp_dir();
-  write_png(dir / "a.png", Image8(4, 3));
   write_exr(dir / "a.exr", DepthImage{4, 3, std::vector<float>(12, 1.5f)});
-  CommandResult r = run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --depth-a " + quote(dir / "a.exr") +
-                            " --depth-b " + quote(dir / "a.exr"));
+  CommandResult r = diff_with_exr_depths(dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
-
-}  // namespace
-}  // namespace rastray::test
-
-namespace rastray::test {
-namespace {
 
 // fuzz_exr: a 325-byte EXR claiming 4390786x10 pixels of one half channel (ZIP). tinyexr allocated
 // and filled buffers for all of them before finding the data missing: 6 s and 700 MB for one file.
@@ -190,11 +159,8 @@ const std::string kHugeClaimExr = std::string(
 
 TEST(FuzzRegression, ExrClaimingMorePixelsThanItsBytesCouldHoldIsRefusedAtOnce) {
   auto dir = temp_dir();
-  write_png(dir / "a.png", Image8(4, 3));
   write_bytes(dir / "a.exr", kHugeClaimExr);
-  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --depth-a " + quote(dir / "a.exr") +
-                           " --depth-b " + quote(dir / "a.exr")),
-                   {"a.exr: 4390786x10 pixels in 1 channel(s) cannot be held by 325 bytes"});
+  expect_bad_input(diff_with_exr_depths(dir), {"a.exr: 4390786x10 pixels in 1 channel(s) cannot be held by 325 bytes"});
 }
 
 // The same bound lets a large EXR that rastray wrote (ZIP: constant depth compresses well) through.
@@ -205,12 +171,6 @@ TEST(FuzzRegression, LargeExrWrittenByRastrayStillReads) {
   EXPECT_EQ(depth.width, 2048);
   EXPECT_EQ(depth.depth[12345], 3.0f);
 }
-
-}  // namespace
-}  // namespace rastray::test
-
-namespace rastray::test {
-namespace {
 
 // fuzz_exr: a 488-byte PIZ-compressed EXR whose chunk claims a longer bitmap than the file holds.
 // tinyexr's DecompressPiz copied it anyway, a heap-buffer over-read; PIZ files are now refused.
@@ -240,11 +200,8 @@ const std::string kPizOverreadExr = std::string(
 
 TEST(FuzzRegression, PizExrIsRefusedBeforeTinyexrDecodesIt) {
   auto dir = temp_dir();
-  write_png(dir / "a.png", Image8(4, 3));
   write_bytes(dir / "a.exr", kPizOverreadExr);
-  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --depth-a " + quote(dir / "a.exr") +
-                           " --depth-b " + quote(dir / "a.exr")),
-                   {"a.exr: PIZ-compressed EXR is not supported"});
+  expect_bad_input(diff_with_exr_depths(dir), {"a.exr: PIZ-compressed EXR is not supported"});
 }
 
 }  // namespace
