@@ -17,13 +17,13 @@ inline constexpr size_t kHugePageBytes = size_t(2) << 20;
 // Below this a buffer is not worth the advice: it spans no whole 2 MB page, or only one.
 inline constexpr size_t kHugePageMinBytes = size_t(4) << 20;
 
-// Asks for huge pages on the whole 2 MB pages inside [p, p + bytes), before anything touches them.
+// Asks for huge pages on the whole 2 MB pages inside [p, p + bytes); it matters for the pages not touched yet.
 inline void advise_huge_pages(const void* p, size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   if (bytes < kHugePageMinBytes) return;
-  constexpr uintptr_t kHuge = kHugePageBytes;
-  uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-  uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  const uintptr_t huge = kHugePageBytes;
+  uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + huge - 1) & ~(huge - 1);  // round up to a 2 MB boundary
+  uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(huge - 1);        // and down
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 #else
   (void)p;

@@ -1,7 +1,7 @@
 // Large buffers that a parallel loop fills: std::vector with an allocator whose resize() leaves the new
 // elements uninitialized, so the buffer is written once, by all threads, instead of zeroed on one thread
 // and then written again; a large one is asked onto huge pages when allocated (common/huge_pages.h), so
-// that first write takes a few dozen page faults, not thousands. Used as std::vector<T, Uninitialized<T>>.
+// that first write faults 2 MB at a time where it can. Used as std::vector<T, Uninitialized<T>>.
 #pragma once
 #include <memory>
 #include <new>
@@ -22,7 +22,7 @@ struct Uninitialized : std::allocator<T> {
   Uninitialized(const Uninitialized<U>&) noexcept {}
   T* allocate(std::size_t n) {
     T* p = std::allocator<T>::allocate(n);
-    advise_huge_pages(p, n * sizeof(T));  // fresh memory, not touched yet
+    advise_huge_pages(p, n * sizeof(T));  // before the parallel fill touches it
     return p;
   }
   template <class U>
