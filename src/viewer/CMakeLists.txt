@@ -10,6 +10,7 @@ if(NOT IMGUI_BACKEND_DIR OR NOT EXISTS ${IMGUI_BACKEND_DIR}/imgui_impl_opengl3.c
   return()
 endif()
 
+# Every .cpp below src/viewer, the geometry playground's pages (playground/*_page.cpp) among them.
 file(GLOB_RECURSE VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(IMGUI_BACKEND_SOURCES ${IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp ${IMGUI_BACKEND_DIR}/imgui_impl_opengl3.cpp)
 add_library(rastray_viewer STATIC ${VIEWER_SOURCES} ${IMGUI_BACKEND_SOURCES})

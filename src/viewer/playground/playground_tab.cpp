@@ -4,7 +4,7 @@
 #include <cmath>
 #include <imgui.h>
 
-#include "viewer/playground/tests.h"
+#include "viewer/playground/pages.h"
 
 namespace rastray::viewer {
 

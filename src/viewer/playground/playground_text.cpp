@@ -1,6 +1,6 @@
 #include <cstdio>
 
-#include "viewer/playground/playground_test.h"
+#include "viewer/playground/playground_page.h"
 
 namespace rastray::viewer::playground {
 

@@ -1,6 +1,6 @@
 // Boxes: axis-aligned boxes overlap when their intervals overlap on every axis (two comparisons an axis,
 // exact); a point is inside when it is inside both intervals.
-#include "viewer/playground/tests.h"
+#include "viewer/playground/pages.h"
 
 #include <algorithm>
 

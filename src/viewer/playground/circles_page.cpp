@@ -1,6 +1,6 @@
 // Circles: two closed discs overlap when |c1 - c2| <= r1 + r2. The library decides it exactly (scaled,
 // filtered, then expansion arithmetic); the textbook squared test in float is shown beside it.
-#include "viewer/playground/tests.h"
+#include "viewer/playground/pages.h"
 
 #include <cmath>
 

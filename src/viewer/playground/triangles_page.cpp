@@ -1,7 +1,7 @@
 // Triangles: a point is in a triangle when it is on the inner side of all three edges (three orient2d
 // signs, the rasterizer's edge functions); two triangles meet when an edge of one crosses an edge of the
 // other or one holds the other (the case edge tests alone miss).
-#include "viewer/playground/tests.h"
+#include "viewer/playground/pages.h"
 
 #include "common/geometry/predicates.h"
 #include "common/geometry/triangle2d.h"

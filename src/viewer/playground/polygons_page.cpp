@@ -1,6 +1,6 @@
 // Convex polygons: disjoint exactly when some edge's line has the whole other polygon strictly outside
 // (separating axes, exact orient2d signs). The witness edge is drawn when they are apart.
-#include "viewer/playground/tests.h"
+#include "viewer/playground/pages.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // Segments: do the closed segments a0a1 and b0b1 meet? Decided by the signs of four orient2d determinants
 // (exact); where, by the parametric line-line form p + t u = q + s w.
-#include "viewer/playground/tests.h"
+#include "viewer/playground/pages.h"
 
 #include "common/geometry/lines2d.h"
 #include "common/geometry/predicates.h"

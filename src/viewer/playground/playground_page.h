@@ -1,5 +1,6 @@
-// One test of the geometry playground: shapes with handles on the canvas, the library's answer, and the
-// quantities it is computed from. Each test is its own file; the tab lists them.
+// One page of the geometry playground, showing one intersection test: shapes with handles on the canvas,
+// the library's answer, and the quantities it is computed from. Each page is its own *_page.cpp; the tab
+// lists them.
 #pragma once
 #include <string>
 #include <glm/glm.hpp>

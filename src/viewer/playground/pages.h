@@ -1,8 +1,9 @@
-// The playground's tests, one factory each (each in its own file).
+// The playground's pages, one factory each (each in its own *_page.cpp). A page shows one intersection
+// test of the geometry library (the class names say which test: BoxesTest, ...), not a unit test.
 #pragma once
 #include <memory>
 
-#include "viewer/playground/playground_test.h"
+#include "viewer/playground/playground_page.h"
 
 namespace rastray::viewer {
 
