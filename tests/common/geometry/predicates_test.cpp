@@ -1,11 +1,10 @@
-// orient2d / orient3d: exact signs against exact rationals, the near-collinear grid of
-// shared/STRESS.md (Kettner et al., "Classroom examples of robustness problems", 2008), and timings.
+// orient2d / orient3d: exact signs against exact rationals, and the near-collinear grid of Kettner et al.,
+// "Classroom examples of robustness problems" (2008); docs/stiff_cases.md, case 6. Their cost per call is
+// bench/predicates_bench.cpp.
 #include "common/geometry/predicates.h"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 
 #include "common/geometry/geometry_test_util.h"
@@ -113,36 +112,6 @@ TEST(GeometryPredicates, NearCollinearGridMatchesGmp) {
   EXPECT_EQ(wrong_exact, 0);
   // The grid is the textbook failure: if plain double were right here the test would show nothing.
   EXPECT_GT(wrong_naive, cells / 20);
-}
-
-// Not asserted (timings vary): ns per call, to put next to the error figures.
-TEST(GeometryPredicates, TimingPrinted) {
-  static constexpr int kN = 1 << 14;
-  static glm::dvec3 pts[kN + 3];
-  Rng rng(3);
-  for (auto& p : pts) p = rng.vec3(-1, 1);
-  // The fastest of 7 passes: other processes on a shared machine only ever make a pass slower.
-  auto time = [&](auto&& f, int n) {
-    volatile int sink = 0;
-    double best = 1e30;
-    for (int rep = 0; rep < 7; ++rep) {
-      auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < n; ++i) sink = sink + f(i);
-      best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n);
-    }
-    return best;
-  };
-  auto xy = [](const glm::dvec3& p) { return glm::dvec2(p); };
-  double n2 = time([&](int i) { return sign_of_double(orient2d_naive(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2]))); }, kN);
-  double f2 = time([&](int i) { return orient2d(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2])); }, kN);
-  double e2 = time([&](int i) { return orient2d_exact(xy(pts[i]), xy(pts[i + 1]), xy(pts[i + 2])); }, kN);
-  double n3 = time([&](int i) { return sign_of_double(orient3d_naive(pts[i], pts[i + 1], pts[i + 2], pts[i + 3])); }, kN);
-  double f3 = time([&](int i) { return orient3d(pts[i], pts[i + 1], pts[i + 2], pts[i + 3]); }, kN);
-  double e3 = time([&](int i) { return orient3d_exact(pts[i], pts[i + 1], pts[i + 2], pts[i + 3]); }, kN);
-  double q3 = time([&](int i) { return sign_of(orient3d_q(pts[i], pts[i + 1], pts[i + 2], pts[i + 3])); }, 512);
-  std::printf("  ns per call: orient2d plain %.1f, filtered %.1f, exact %.1f; orient3d plain %.1f, filtered %.1f, "
-              "exact %.1f, %s %.0f\n",
-              n2, f2, e2, n3, f3, e3, test::kExactName, q3);
 }
 
 }  // namespace

@@ -1,12 +1,12 @@
 // Ray-sphere: the stable quadratic with the Hearn-Baker discriminant against a 50-digit reference,
-// next to the textbook formula (shared/STRESS.md "Ray-sphere", #17, #18).
+// next to the textbook formula (docs/stiff_cases.md, cases 17 and 18). Their cost per call is
+// bench/ray_sphere_bench.cpp.
 #include "common/geometry/ray_sphere.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <limits>
 
@@ -65,10 +65,11 @@ double percentile(double* v, int n, double p) {
 }
 
 // Rays from distance D (centre off the origin) aimed at random points of the unit ball: errors of
-// both roots in ulps of the exact ones. Asserted: at most 1.6 ulps (the figure STRESS.md gives for
-// Hearn-Baker). Why it holds with room: f = o - c is kept exact, b, c and |f x d| are compensated
-// dot products, and both quotients are corrected once, so each root is the correctly rounded value
-// of a quantity known to ~2^-100 relative (measured max 1.06 ulps). Plain Hearn-Baker in double
+// both roots in ulps of the exact ones. Asserted: at most 1.6 ulps (the maximum reported for the
+// Hearn-Baker discriminant with the stable root; docs/stiff_cases.md, case 17). Why it holds with room:
+// f = o - c is kept exact, b, c and |f x d| are compensated dot products, and both quotients are
+// corrected once, so each root is the correctly rounded value of a quantity known to ~2^-100 relative
+// (measured max 1.06 ulps). Plain Hearn-Baker in double
 // reaches ~9 ulps near the silhouette (printed), where l / sqrt(disc) multiplies f's rounding.
 TEST(GeometryRaySphere, StableRootWithinOnePointSixUlps) {
   Rng rng(81);
@@ -102,38 +103,22 @@ TEST(GeometryRaySphere, StableRootWithinOnePointSixUlps) {
                 D, percentile(err_lib, n, 0.5), max_lib, max_far, percentile(err_plain, n, 0.5), max_plain,
                 percentile(err_text, n, 0.5), max_text);
     EXPECT_GT(n, kN * 9 / 10);
+    // Medians: the library's at most 1 ulp (measured 0.25); the textbook formula's above 30 from D = 100 on
+    // (measured 82, 645, 7 685: its cancellation grows like D^2), so these rays do show the stiff case.
+    EXPECT_LE(percentile(err_lib, n, 0.5), 1.0) << "D = " << D;
+    if (D >= 100) EXPECT_GT(percentile(err_text, n, 0.5), 30.0) << "D = " << D;
   }
   EXPECT_LE(worst, 1.6);
 }
 
-// Not asserted: ns per call, the price of the accuracy.
-TEST(GeometryRaySphere, TimingPrinted) {
-  constexpr int kN = 4096;
-  static Ray rays[kN];
-  Rng rng(83);
-  for (auto& r : rays) r = Ray{rng.unit3() * 100.0, rng.unit3() - rng.unit3() * 100.0};
-  auto time = [&](auto&& f) {  // the fastest of 9 passes (load only ever slows a pass down)
-    volatile double sink = 0;
-    double best = 1e30;
-    for (int rep = 0; rep < 9; ++rep) {
-      auto t0 = std::chrono::steady_clock::now();
-      for (const Ray& r : rays) sink = sink + f(r);
-      best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / kN);
-    }
-    return best;
-  };
-  glm::dvec3 c(0.1, 0.2, 0.3);
-  double lib = time([&](const Ray& r) { auto h = ray_sphere_roots(r, c, 1.0); return h ? h->x : 0.0; });
-  double plain = time([&](const Ray& r) { return near_root_plain_hearn_baker(r, c, 1.0); });
-  double text = time([&](const Ray& r) { return near_root_textbook(r, c, 1.0); });
-  std::printf("  ns per ray-sphere: library (compensated) %.1f, plain Hearn-Baker %.1f, textbook %.1f\n", lib, plain, text);
-}
-
-// A ray starting on the sphere (origin = centre + r u, rounded): STRESS.md #18 found the t ~ 0 root's
-// sign wrong a third of the time with every plain formula. Printed, not asserted. The compensated
-// version gets the sign right for the origin as rounded, but that origin is itself inside or outside
-// the true surface at random: secondary rays still need an offset origin (the renderers' business).
-TEST(GeometryRaySphere, SurfaceOriginSignPrinted) {
+// A ray starting on the sphere (origin = centre + r u, rounded): the root near t = 0 takes the sign of the
+// side of the surface the rounded origin fell on, which is random. The compensated roots give that sign for
+// every ray: asserted, 0 wrong (each root is the rounded value of a quantity known to ~2^-100 relative, and
+// |f|^2 - r^2 is some 1e-16 r^2 off zero for a rounded origin). The plain formula gets it wrong in 17.4 % of
+// these rays; asserted at least 5 %, so that the case stays stiff enough to show the difference. Right for
+// the origin as rounded is not right for the surface it came from: secondary rays still need an offset
+// origin (the renderers' business).
+TEST(GeometryRaySphere, SurfaceOriginNearRootHasTheRoundedOriginsSign) {
   Rng rng(82);
   int wrong = 0, wrong_plain = 0, n = 0;
   for (int i = 0; i < 5000; ++i) {
@@ -152,6 +137,9 @@ TEST(GeometryRaySphere, SurfaceOriginSignPrinted) {
   }
   std::printf("  origin on the surface: sign of the t~0 root wrong in %.1f%% (compensated), %.1f%% (plain) of %d rays\n",
               100.0 * wrong / n, 100.0 * wrong_plain / n, n);
+  EXPECT_GT(n, 4500);  // nearly every ray has its t ~ 0 root (a few tangent ones round to no root)
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(wrong_plain, n / 20);
 }
 
 }  // namespace

@@ -1,12 +1,11 @@
 // 3D triangle-triangle (Möller's intervals with exact signs, Guigue-Devillers overlap), segment-
-// triangle, point in triangle, and the self-intersection variant (shared/STRESS.md #19).
+// triangle, point in triangle, and the self-intersection variant (docs/stiff_cases.md, case 19). Their cost
+// per pair is bench/triangle3d_bench.cpp.
 #include "common/geometry/triangle3d.h"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -274,28 +273,6 @@ TEST(GeometryTriangle3d, MeshSelfIntersections) {
   EXPECT_GT(pairs, 0);
   EXPECT_EQ(with_moved, pairs);  // every reported pair involves the moved vertex's fan
   std::printf("  UV sphere (%d triangles): 0 self-intersecting pairs; with one vertex pulled through, %d\n", nt, pairs);
-}
-
-// Not asserted: ns per triangle pair, random pairs in a unit box (about half meet).
-TEST(GeometryTriangle3d, TimingPrinted) {
-  constexpr int kN = 4096;
-  static glm::dvec3 pts[kN + 6];
-  Rng rng(113);
-  for (auto& p : pts) p = rng.vec3(-1, 1);
-  auto time = [&](auto&& f) {  // the fastest of 7 passes (load only ever slows a pass down)
-    volatile int sink = 0;
-    double best = 1e30;
-    for (int rep = 0; rep < 7; ++rep) {
-      auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < kN; ++i) sink = sink + f(&pts[i]);
-      best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / kN);
-    }
-    return best;
-  };
-  auto exact_f = [](const glm::dvec3* p) { return int(triangles_intersect_3d(p[0], p[1], p[2], p[3], p[4], p[5])); };
-  auto moller_f = [](const glm::dvec3* p) { return int(triangles_intersect_3d_moller(p[0], p[1], p[2], p[3], p[4], p[5])); };
-  double moller = time(moller_f), exact = time(exact_f);
-  std::printf("  ns per 3D triangle pair: exact (Guigue-Devillers signs) %.0f, Moller double intervals %.0f\n", exact, moller);
 }
 
 }  // namespace
