@@ -33,7 +33,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Flags for the core, applied per target (see rastray_core_flags below).
-# -ffp-contract=off: FMA contraction breaks watertight intersection (shared/STRESS.md).
+# -ffp-contract=off: FMA contraction breaks exact arithmetic and watertight intersection (docs/conventions.md,
+# "Floating point"; docs/stiff_cases.md, case 13).
 add_library(rastray_flags INTERFACE)
 target_compile_options(rastray_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wno-unused-parameter)
 

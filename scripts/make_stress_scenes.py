@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the stress scenes of assets/scenes/stress/ (shared/STRESS.md): small JSON files, the large
+"""Writes the stress scenes of assets/scenes/stress/ (docs/stiff_cases.md): small JSON files, the large
 meshes described procedurally ("shape": "grid") so nothing big is committed.
 Run from the repository root: python3 scripts/make_stress_scenes.py"""
 import json

@@ -35,7 +35,7 @@ ShadowRay shadow_ray(const SurfaceHit& hit, const PointLight& light, const Rende
   s.ray = {p, glm::dvec3(light.position) - p};
   double length = glm::length(s.ray.dir);
   double eps = options.shadow_epsilon;
-  // Scaled tolerance: float positions carry error proportional to their magnitude (STRESS.md #15).
+  // Scaled tolerance: float positions carry error proportional to their magnitude (docs/stiff_cases.md, case 15).
   if (options.shadow_epsilon_scaled) eps *= std::max(1.0, std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
   s.t_min = length > 0 ? eps / length : 0;
   s.t_max = 1.0 - 1e-4;

@@ -86,7 +86,8 @@ TEST(SceneObj, CubeWithMtlAndTexture) {
   EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
 }
 
-// DESIGN.md: eye = c + normalize(0.3, 0.4, 1) r / sin(fovy/2), near = max(1e-3 r, |eye - c| - 2r), far = |eye - c| + 2r.
+// docs/conventions.md, "Bare OBJ framing": eye = c + normalize(0.3, 0.4, 1) r / sin(fovy/2),
+// near = max(1e-3 r, |eye - c| - 2r), far = |eye - c| + 2r.
 TEST(SceneObj, BareMeshFramingConvention) {
   Scene s = load_scene(test::asset("meshes/cube.obj"));
   const Camera& c = s.camera;

@@ -40,7 +40,7 @@ TEST(RasterFillRule, ScreenMatchesWorldWithPixelCamera) {
 
 // Two triangles sharing the diagonal of a 5 x 5 square whose corners sit on pixel centres: every centre on
 // the shared diagonal goes to exactly one of them, and so do the centres on the outer edges by the rule
-// (top and left edges in, bottom and right out): 15 + 10 pixels, as Direct3D gives (STRESS.md).
+// (top and left edges in, bottom and right out): 15 + 10 pixels, as Direct3D gives (docs/stiff_cases.md, case 20).
 TEST(RasterFillRule, SharedDiagonalDrawnOnce) {
   std::string img = draw(6, {{glm::dvec2(0.5, 0.5), glm::dvec2(5.5, 0.5), glm::dvec2(5.5, 5.5)},
                              {glm::dvec2(0.5, 0.5), glm::dvec2(5.5, 5.5), glm::dvec2(0.5, 5.5)}});

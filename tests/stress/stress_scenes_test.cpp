@@ -1,4 +1,4 @@
-// The stress scenes of assets/scenes/stress (shared/STRESS.md): what must hold in every loop and variant.
+// The stress scenes of assets/scenes/stress (docs/stiff_cases.md): what must hold in every loop and variant.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Generated meshes for `rastray bench`: scene arguments "sphere:N" (a UV sphere of about N triangles) and
-// "soup:N" (N random triangles in a cube), framed as a bare mesh (DESIGN.md) at the requested size.
+// "soup:N" (N random triangles in a cube), framed as a bare mesh (docs/conventions.md) at the requested size.
 #pragma once
 #include <optional>
 #include <string>

@@ -2,7 +2,7 @@
 // test (Kay & Kajiya 1986) made NaN-safe and conservative as in pbrt-v4 (Pharr, Jakob & Humphreys,
 // "Physically Based Rendering", 4th ed., section 6.1.2 / 6.8): a direction component that is zero
 // never multiplies 0 by infinity, and t_far is enlarged by 2 gamma(3) so rounding never loses a hit.
-// shared/STRESS.md #4.
+// docs/stiff_cases.md, case 4.
 #pragma once
 #include <optional>
 #include <glm/glm.hpp>

@@ -1,6 +1,6 @@
 // Circle-circle (2D) and sphere-sphere (3D) overlap of closed discs/balls: |c1 - c2| <= r1 + r2,
 // decided exactly. Squared distances overflow in float near 1.8e19 and in double near 1.3e154
-// (shared/STRESS.md #5), so inputs are first scaled by a power of two (exact); a floating-point filter
+// (docs/stiff_cases.md, case 5), so inputs are first scaled by a power of two (exact); a floating-point filter
 // with a stated error bound answers most calls, and an exact expansion sum (Shewchuk 1997) the rest.
 // Tangent circles therefore count as overlapping whatever their magnitude. Radii must be >= 0.
 #pragma once

@@ -2,7 +2,7 @@
 // Mathematical Monthly 82, 1975; O(n^3) worst case, fine for the lecture's polygons). Convexity and
 // "no vertex inside the ear" are exact orient2d decisions; collinear runs and repeated vertices become
 // flat (zero-area) ears, cut only when no proper ear is left, so the result is always n - 2 triangles
-// whose areas sum to the polygon's (shared/STRESS.md #8). No allocation: the caller gives the buffers.
+// whose areas sum to the polygon's (docs/stiff_cases.md, case 8). No allocation: the caller gives the buffers.
 #pragma once
 #include <array>
 #include <span>

@@ -2,7 +2,7 @@
 // The lo/hi comparisons are exact. Midpoint/radius is derived data: to_mid_radius rounds the radius up
 // so the derived interval always contains the original (touching pairs never turn disjoint), and the
 // |m1 - m2| <= r1 + r2 test is decided exactly with expansion arithmetic (Shewchuk 1997), so neither
-// rounding nor overflow (std::midpoint, never (a + b) / 2) changes its answer. shared/STRESS.md #1, #2.
+// rounding nor overflow (std::midpoint, never (a + b) / 2) changes its answer. docs/stiff_cases.md, cases 1 and 2.
 #pragma once
 #include <cmath>
 

@@ -1,6 +1,6 @@
 // 2D lines and segments. Line-line is the lecture's parametric form: with n perpendicular to the
 // second line's direction w, t = n.(q - p) / n.u. Its relative error grows like eps / sin(angle)
-// (shared/STRESS.md #3), so near-parallel lines are reported as parallel below a relative threshold;
+// (docs/stiff_cases.md, case 3), so near-parallel lines are reported as parallel below a relative threshold;
 // whether two segments meet is decided only by exact orient2d signs (predicates.h).
 #pragma once
 #include <optional>

@@ -1,7 +1,7 @@
 // Planes: half-space side (orient3d, exact), line-plane and plane-plane. Line-plane solves
 // n.(o + t w) = d for t = (d - n.o) / n.w; plane-plane gives the line direction n1 x n2 and the point
 // ((d1 n2 - d2 n1) x u) / |u|^2 (Ericson, "Real-Time Collision Detection", 2005, section 5.4.4).
-// Both blow up near parallel (t ~ 1/cos, the point ~ 1/|n1 x n2|, shared/STRESS.md #10, #11), so each
+// Both blow up near parallel (t ~ 1/cos, the point ~ 1/|n1 x n2|, docs/stiff_cases.md, cases 10 and 11), so each
 // reports "parallel" below a relative threshold: scale-free, unlike an absolute epsilon.
 #pragma once
 #include <optional>

@@ -4,7 +4,7 @@
 // where |p| is within the evaluation's rounding bound is reported as a (tangent, even) root, which a
 // sign-change search alone would miss. Rolle's theorem does the isolating; the recursive use of
 // derivatives for graphics follows C. Yuksel, "High-Performance Polynomial Root Finding for
-// Graphics", HPG 2022. shared/STRESS.md #23.
+// Graphics", HPG 2022. docs/stiff_cases.md, case 23.
 #pragma once
 
 namespace rastray::geometry {

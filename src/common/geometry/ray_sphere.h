@@ -1,7 +1,7 @@
 // Ray-sphere intersection with a numerically stable quadratic: the discriminant as r^2 - l^2, l the
 // centre's distance from the line (Hearn & Baker, "Computer Graphics with OpenGL"; l = |f x d| / |d|,
 // f = origin - centre), and the root that avoids cancellation (q = -(b + sign(b) sqrt(disc)),
-// t0 = c/q, t1 = q/a). shared/STRESS.md #17. In plain double that still loses up to ~9 ulps near the
+// t0 = c/q, t1 = q/a); docs/stiff_cases.md, case 17. In plain double that still loses up to ~9 ulps near the
 // silhouette (f = o - c and f x d round with error eps |f|, which l / sqrt(disc) amplifies), so the
 // default version keeps f exact as a two-term sum, forms b, c and f x d as compensated dot products
 // (Ogita, Rump & Oishi 2005) and corrects both quotients once: both roots within 1.6 ulps (measured

@@ -39,7 +39,8 @@ std::optional<TriangleHit> ray_triangle_moller(const Ray& ray, const glm::dvec3&
   V3<Real> o(ray.origin), d(ray.dir), p0(p0d), e1 = V3<Real>(p1d) - p0, e2 = V3<Real>(p2d) - p0;
   V3<Real> p = glm::cross(d, e2);
   Real det = glm::dot(e1, p);                   // det [-d, e1, e2]
-  if (det == Real(0)) return std::nullopt;      // parallel or degenerate; no absolute epsilon (STRESS #14)
+  // Parallel or degenerate: only det == 0 is rejected, no absolute epsilon (docs/stiff_cases.md, case 14).
+  if (det == Real(0)) return std::nullopt;
   Real inv_det = Real(1) / det;
   V3<Real> s = o - p0;
   Real b1 = glm::dot(s, p) * inv_det;           // Cramer's rule for b1

@@ -2,7 +2,7 @@
 // as the opposite vertex, each side an exact orient3d sign of consistent orientation (so the test
 // holds for either vertex order). Two tetrahedra meet iff a vertex of one is inside the other or an
 // edge of one meets a face of the other (the intersection, when not empty, has an extreme point of
-// one of those kinds). Exact; flat tetrahedra are handled as their faces. shared/STRESS.md #9.
+// one of those kinds). Exact; flat tetrahedra are handled as their faces. docs/stiff_cases.md, case 9.
 #pragma once
 #include <array>
 #include <glm/glm.hpp>

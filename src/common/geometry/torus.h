@@ -1,5 +1,5 @@
 // Ray against a torus, the higher-order surface of the catalogue: (|p|^2 + R^2 - r^2)^2 = 4 R^2 (x^2 + y^2)
-// in the torus frame is a quartic in t. Robustly (shared/STRESS.md #23): first clip the ray to the
+// in the torus frame is a quartic in t. Robustly (docs/stiff_cases.md, case 23): first clip the ray to the
 // bounding sphere of radius R + r, then restart the parameter at the entry point so the quartic's
 // coefficients are well scaled, then isolate its real roots in the clipped interval and refine each by
 // bisection-safeguarded Newton (polynomial.h). Tangent rays and thin tori (r << R) are not missed the

@@ -1,7 +1,7 @@
 // 2D triangles: point in triangle by three half-plane tests, and triangle-triangle overlap by the
 // lecture's edge tests plus the one-inside-the-other case that edge tests miss. Every decision is an
 // exact orient2d sign (predicates.h), so shared edges and vertices on edges are classified
-// consistently (shared/STRESS.md #7). Triangles may wind either way and may be degenerate.
+// consistently (docs/stiff_cases.md, case 7). Triangles may wind either way and may be degenerate.
 #pragma once
 #include <glm/glm.hpp>
 

@@ -8,7 +8,7 @@
 //   triangles_intersect_3d_moller the same with the interval ends computed in double, as the paper
 //                                 does (signs still exact): wrong only when the triangles nearly touch.
 // Closed triangles: touching counts. Degenerate (collinear) triangles are handled as segments.
-// shared/STRESS.md #19.
+// docs/stiff_cases.md, case 19.
 #pragma once
 #include <glm/glm.hpp>
 

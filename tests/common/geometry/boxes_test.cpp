@@ -1,4 +1,4 @@
-// AABB overlap and the ray-box slab test (shared/STRESS.md #4).
+// AABB overlap and the ray-box slab test (docs/stiff_cases.md, case 4).
 #include "common/geometry/boxes.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Circle-circle and sphere-sphere overlap, exact (shared/STRESS.md #5).
+// Circle-circle and sphere-sphere overlap, exact (docs/stiff_cases.md, case 5).
 #include "common/geometry/circles.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Ear cutting of simple (concave) polygons, with collinear and repeated vertices (shared/STRESS.md #8).
+// Ear cutting of simple (concave) polygons, with collinear and repeated vertices (docs/stiff_cases.md, case 8).
 #include "common/geometry/ear_cut.h"
 
 #include "common/geometry/predicates.h"

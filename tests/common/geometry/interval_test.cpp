@@ -1,4 +1,4 @@
-// 1D: point in interval, interval overlap in lo/hi and midpoint/radius form (shared/STRESS.md #1, #2).
+// 1D: point in interval, interval overlap in lo/hi and midpoint/radius form (docs/stiff_cases.md, cases 1 and 2).
 #include "common/geometry/interval.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@ TEST(GeometryInterval, HandCases) {
   EXPECT_FALSE(intervals_overlap_mid_radius(MidRadius<double>{0, 1}, MidRadius<double>{3, 1.5}));
 }
 
-// STRESS #2: [3e38, 3.2e38] in float. (a + b) / 2 overflows to inf; std::midpoint does not.
+// docs/stiff_cases.md, case 2: [3e38, 3.2e38] in float. (a + b) / 2 overflows to inf; std::midpoint does not.
 TEST(GeometryInterval, HugeFloatIntervalsDoNotOverflow) {
   Interval<float> a{3e38f, 3.2e38f}, b{3.2e38f, 3.4e38f};
   volatile float lo = a.lo, hi = a.hi;  // volatile: keep the compiler from folding the overflow away
@@ -47,7 +47,7 @@ TEST(GeometryInterval, HugeFloatIntervalsDoNotOverflow) {
   EXPECT_TRUE(intervals_overlap_mid_radius(MidRadius<double>{big, big}, MidRadius<double>{-big, big}));
 }
 
-// STRESS #1: touching pairs [a, b], [b, c]. Naive float midpoint/radius calls many of them disjoint;
+// docs/stiff_cases.md, case 1: touching pairs [a, b], [b, c]. Naive float midpoint/radius calls many of them disjoint;
 // lo/hi comparisons and the derived (rounded-up) midpoint/radius with the exact test never do.
 TEST(GeometryInterval, TouchingPairsStayTouching) {
   Rng rng(11);

@@ -1,4 +1,4 @@
-// 2D line-line and segment-segment (shared/STRESS.md #3).
+// 2D line-line and segment-segment (docs/stiff_cases.md, case 3).
 #include "common/geometry/lines2d.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Half-space side, line-plane and plane-plane (shared/STRESS.md #9, #10, #11).
+// Half-space side, line-plane and plane-plane (docs/stiff_cases.md, cases 9, 10 and 11).
 #include "common/geometry/plane.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Point in tetrahedron and tetrahedron-tetrahedron by exact half-spaces (shared/STRESS.md #9).
+// Point in tetrahedron and tetrahedron-tetrahedron by exact half-spaces (docs/stiff_cases.md, case 9).
 #include "common/geometry/tetrahedron.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Ray-torus by root isolation in the bounding sphere, and the polynomial root finder under it
-// (shared/STRESS.md #23: tangent and thin tori).
+// (docs/stiff_cases.md, case 23: tangent and thin tori).
 #include "common/geometry/torus.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// 2D point in triangle and triangle-triangle (shared/STRESS.md #7).
+// 2D point in triangle and triangle-triangle (docs/stiff_cases.md, case 7).
 #include "common/geometry/triangle2d.h"
 
 #include <gtest/gtest.h>

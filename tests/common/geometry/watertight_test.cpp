@@ -41,7 +41,7 @@ TEST(GeometryRayTriangle, HandCasesAllMethods) {
       EXPECT_FALSE(test(Ray{{0.25, 0.5, 2}, {0, 0, -1}}, p0, p1, p2, 0, 1.5));   // beyond t_max
       EXPECT_FALSE(test(Ray{{-1, 0.5, 0}, {1, 0, 0}}, p0, p1, p2, 0, kInf));     // in the plane
       EXPECT_FALSE(test(Ray{{0.25, 0.5, 2}, {0, 0, -1}}, p0, p1, {2, 0, 0}, 0, kInf));  // degenerate
-      // STRESS.md #14: a triangle of side 2e-4 (det ~ 1e-8) is lost by an absolute det epsilon of 1e-6.
+      // docs/stiff_cases.md, case 14: a triangle of side 2e-4 (det ~ 1e-8) is lost by an absolute det epsilon of 1e-6.
       const double s = 2e-4;
       EXPECT_TRUE(test(Ray{{s / 4, s / 4, 1}, {0, 0, -1}}, p0, {s, 0, 0}, {0, s, 0}, 0, kInf));
     }
