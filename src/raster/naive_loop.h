@@ -31,8 +31,9 @@ inline NaiveTest test_pixel(const Scene& scene, const geometry::RayTriangleTest&
   geometry::Ray ray = camera_ray(cam, x, y);
   double forward = glm::dot(ray.dir, cam.forward);
   ++k.intersection_tests;
-  // Depth test in t: strictly closer wins, so an equal t keeps the earlier (lower) id.
-  auto h = intersect_primitive(scene, test, prim, ray, cam.near_plane / forward, best ? best->t : cam.far_plane / forward);
+  // The whole near-far range, then the depth test in t by closer() (equal t: the lower id), as the raycasters:
+  // the winner never depends on the order the primitives come in.
+  auto h = intersect_primitive(scene, test, prim, ray, cam.near_plane / forward, cam.far_plane / forward);
   if (h && (!best || closer(h->t, h->prim, *best))) {
     best = h;
     ++k.depth_tests_passed;

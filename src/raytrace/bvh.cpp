@@ -4,29 +4,12 @@
 #include <limits>
 #include <utility>
 
+#include "raytrace/box_test.h"
 #include "raytrace/wide_bvh.h"
 
 namespace rastray::raytrace {
 
 namespace {
-
-// pbrt's gamma(3) for double: slab distances computed with three roundings are off by at most this much.
-constexpr double kGamma3 = 3 * std::numeric_limits<double>::epsilon() / (1 - 3 * std::numeric_limits<double>::epsilon());
-
-// Slab test: the parameter range in which the ray is inside the box, or false. NaN-safe: an axis with a
-// zero direction component and the origin on the slab gives NaN, which the comparisons ignore.
-inline bool ray_box(const glm::dvec3& origin, const glm::dvec3& inv_dir, const Bounds& b, double t_min, double t_max) {
-  for (int a = 0; a < 3; ++a) {
-    double t0 = (double(b.lo[a]) - origin[a]) * inv_dir[a];
-    double t1 = (double(b.hi[a]) - origin[a]) * inv_dir[a];
-    if (t0 > t1) std::swap(t0, t1);
-    t1 *= 1 + 2 * kGamma3;  // conservative: never lose a hit on the box boundary to rounding
-    t_min = t0 > t_min ? t0 : t_min;
-    t_max = t1 < t_max ? t1 : t_max;
-    if (t_min > t_max) return false;
-  }
-  return true;
-}
 
 bool is_default_test(const geometry::RayTriangleTest& test) {
   return test.method == RayTriangleMethod::Watertight && test.precision == Precision::Double;
@@ -57,6 +40,7 @@ bool Bvh::occluded(const geometry::Ray& ray, double t_min, double t_max, const g
 std::optional<PrimitiveHit> Bvh::closest_scalar(const geometry::Ray& ray, double t_min, double t_max,
                                                 const geometry::RayTriangleTest& test, Counters& counters) const {
   glm::dvec3 inv_dir = 1.0 / ray.dir;  // one division per ray, not per box
+  const BoxSlack slack = box_slack(test);
   bool dir_negative[3] = {inv_dir.x < 0, inv_dir.y < 0, inv_dir.z < 0};
   PrimitiveHit best;
   best.t = t_max;
@@ -68,13 +52,13 @@ std::optional<PrimitiveHit> Bvh::closest_scalar(const geometry::Ray& ray, double
     const BvhNode& n = nodes_[node];
     ++counters.bvh_nodes_visited;
     // Visit a node only if its box is entered before the closest hit so far (<= keeps ties).
-    if (ray_box(ray.origin, inv_dir, n.bounds, t_min, best.t * (1 + 2 * kGamma3))) {
+    if (ray_box(ray.origin, inv_dir, n.bounds, t_min, best.t * slack.t_scale, box_growth(slack, ray.origin, n.bounds))) {
       if (n.count > 0) {
         // Leaf: test its primitives, keep the closest (ties to the lower id).
         for (uint32_t i = n.first; i < n.first + n.count; ++i) {
           ++counters.intersection_tests;
-          // nextafter: a hit at exactly best.t may still win on the lower id.
-          auto h = intersect_primitive(scene_, test, prims_[i], ray, t_min, found ? std::nextafter(best.t, INFINITY) : t_max);
+          // The whole range, then closer(): which hit wins never depends on the order they are found in.
+          auto h = intersect_primitive(scene_, test, prims_[i], ray, t_min, t_max);
           if (h && (!found || closer(h->t, h->prim, best))) {
             best = *h;
             found = true;
@@ -99,13 +83,14 @@ std::optional<PrimitiveHit> Bvh::closest_scalar(const geometry::Ray& ray, double
 bool Bvh::occluded_scalar(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
                           Counters& counters) const {
   glm::dvec3 inv_dir = 1.0 / ray.dir;
+  const BoxSlack slack = box_slack(test);
   uint32_t stack[kBvhMaxDepth + 4];
   int top = 0;
   uint32_t node = 0;
   while (true) {
     const BvhNode& n = nodes_[node];
     ++counters.bvh_nodes_visited;
-    if (ray_box(ray.origin, inv_dir, n.bounds, t_min, t_max)) {
+    if (ray_box(ray.origin, inv_dir, n.bounds, t_min, t_max, box_growth(slack, ray.origin, n.bounds))) {
       if (n.count > 0) {
         // Leaf: any hit ends the query.
         for (uint32_t i = n.first; i < n.first + n.count; ++i) {

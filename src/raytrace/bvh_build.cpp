@@ -63,6 +63,16 @@ struct PrimRef {
   Float4 centroid2() const { return box.lo + box.hi; }
 };
 
+// The float nearest below / above x: a float box that surely holds a value computed in double.
+inline float float_below(double x) {
+  float f = float(x);
+  return double(f) > x ? std::nextafter(f, -INFINITY) : f;
+}
+inline float float_above(double x) {
+  float f = float(x);
+  return double(f) < x ? std::nextafter(f, INFINITY) : f;
+}
+
 PrimRef make_ref(const Scene& scene, uint32_t prim) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   if (prim < scene.triangles.size()) {
@@ -71,10 +81,14 @@ PrimRef make_ref(const Scene& scene, uint32_t prim) {
       hi = glm::max(hi, scene.positions[v]);
     }
   } else {
+    // In double, then rounded outward to float: far from the origin a float centre +- r would round back
+    // onto the centre (at 10^7 floats are 1 apart) and the box would miss the sphere.
     const Sphere& s = scene.spheres[prim - scene.triangles.size()];
-    float r = s.radius * (1 + 1e-5f);  // a little room for the rounding of the analytic root
-    lo = s.center - r;
-    hi = s.center + r;
+    const double r = double(s.radius) * (1 + 1e-5);  // a little room for the rounding of the analytic root
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = float_below(double(s.center[a]) - r);
+      hi[a] = float_above(double(s.center[a]) + r);
+    }
   }
   return PrimRef{{Float4{lo.x, lo.y, lo.z, 0}, Float4{hi.x, hi.y, hi.z, 0}}, prim};
 }

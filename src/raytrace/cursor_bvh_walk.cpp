@@ -4,26 +4,9 @@
 #include <limits>
 #include <utility>
 
+#include "raytrace/box_test.h"
+
 namespace rastray::raytrace {
-
-namespace {
-// pbrt's gamma(3) for double, as bvh.cpp: slab distances with three roundings are off by at most this much.
-constexpr double kGamma3 = 3 * std::numeric_limits<double>::epsilon() / (1 - 3 * std::numeric_limits<double>::epsilon());
-
-// Slab test, as bvh.cpp's: is the box entered within (t_min, t_max)? NaN-safe comparisons.
-bool enters_box(const glm::dvec3& origin, const glm::dvec3& inv_dir, const Bounds& b, double t_min, double t_max) {
-  for (int a = 0; a < 3; ++a) {
-    double t0 = (double(b.lo[a]) - origin[a]) * inv_dir[a];
-    double t1 = (double(b.hi[a]) - origin[a]) * inv_dir[a];
-    if (t0 > t1) std::swap(t0, t1);
-    t1 *= 1 + 2 * kGamma3;  // conservative: a hit on the box boundary is never lost to rounding
-    t_min = t0 > t_min ? t0 : t_min;
-    t_max = t1 < t_max ? t1 : t_max;
-    if (t_min > t_max) return false;
-  }
-  return true;
-}
-}  // namespace
 
 void BvhWalk::start(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test) {
   ray_ = ray;
@@ -42,14 +25,16 @@ const BvhWalk::Visit& BvhWalk::step(Counters& counters) {
   ++counters.bvh_nodes_visited;
   visit_ = Visit{node_, false, n.count > 0, {}};
   // A node is entered only if its box starts before the closest hit so far (with the same slack as bvh.cpp).
+  const BoxSlack slack = box_slack(test_);
   double limit = best_ ? best_->t : t_max_;
-  visit_.entered = enters_box(ray_.origin, inv_dir_, n.bounds, t_min_, limit * (1 + 2 * kGamma3));
+  visit_.entered = ray_box(ray_.origin, inv_dir_, n.bounds, t_min_, limit * slack.t_scale,
+                           box_growth(slack, ray_.origin, n.bounds));
   if (visit_.entered && n.count > 0) {
     for (uint32_t i = n.first; i < n.first + n.count; ++i) {
       ++counters.intersection_tests;
       uint32_t prim = bvh_.prims()[i];
-      // nextafter: a hit at exactly the best t may still win on the lower id.
-      auto h = intersect_primitive(scene_, test_, prim, ray_, t_min_, best_ ? std::nextafter(best_->t, INFINITY) : t_max_);
+      // The whole range, then closer(), as bvh.cpp: the winner does not depend on the order of the tests.
+      auto h = intersect_primitive(scene_, test_, prim, ray_, t_min_, t_max_);
       bool wins = h && (!best_ || closer(h->t, h->prim, *best_));
       if (wins) best_ = h;
       visit_.tests.push_back({prim, h, wins});

@@ -88,8 +88,11 @@ struct AllPrimitives {
                                        const geometry::RayTriangleTest& test, std::optional<PrimitiveHit>& best,
                                        Counters& counters) const {
     ++counters.intersection_tests;
-    // Strict t_max = best t: a later primitive at the same t has a higher id and loses the tie.
-    auto h = intersect_primitive(scene, test, p, ray, t_min, best ? best->t : t_max);
+    // Every primitive is tested over the whole range and closer() picks (equal t: the lower id). Narrowing
+    // the range to the best t so far would make the winner depend on the order: a test checks its range in
+    // its own arithmetic (watertight: t_scaled against t_max * det), which can disagree with comparing the
+    // divided t's when two hits are within rounding of each other, so the BVH's order would pick another.
+    auto h = intersect_primitive(scene, test, p, ray, t_min, t_max);
     if (h && (!best || closer(h->t, h->prim, *best))) best = h;
     return h;
   }

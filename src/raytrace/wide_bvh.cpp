@@ -223,15 +223,6 @@ struct StackEntry {
 };
 constexpr int kStack = (WideBvh::kWidth - 1) * kBvhMaxDepth + 8;
 
-// std::nextafter(t, +inf) for the positive finite t of a hit, without a libm call: the next bit pattern.
-inline double next_up(double t) {
-  uint64_t bits;
-  std::memcpy(&bits, &t, 8);
-  ++bits;
-  std::memcpy(&t, &bits, 8);
-  return t;
-}
-
 // The traversal limit for boxes: the closest hit so far, rounded up to float and widened like the exits.
 inline float box_limit(double t) { return round_up(t) * kWiden; }
 
@@ -240,22 +231,20 @@ __attribute__((target("avx2"))) void leaf_closest(const Scene& scene, const Wide
                                                   const WatertightRay& wray, double t_min, double t_max,
                                                   PrimitiveHit& best, bool& found) {
   LaneResults lanes;
-  watertight4(leaf, wray, t_min, found ? next_up(best.t) : t_max, lanes);
+  watertight4(leaf, wray, t_min, t_max, lanes);  // the whole range, then closer(), as the scalar loop
   const int todo = lanes.hit | lanes.tie | leaf.scalar_lanes;
   if (!todo) return;
   static const geometry::RayTriangleTest kTest{RayTriangleMethod::Watertight, Precision::Double};
   for (int i = 0; i < leaf.count; ++i) {
     if (!(todo >> i & 1)) continue;
-    const double limit = found ? next_up(best.t) : t_max;  // as the scalar loop (nextafter), lane by lane
     std::optional<PrimitiveHit> h;
     if ((lanes.tie | leaf.scalar_lanes) >> i & 1) {
-      h = intersect_primitive(scene, kTest, leaf.prim[i], ray, t_min, limit);  // tie rule, or a sphere
+      h = intersect_primitive(scene, kTest, leaf.prim[i], ray, t_min, t_max);  // tie rule, or a sphere
     } else {
-      // The scalar test's last steps, on this lane's numbers: the range check again (limit may have
-      // shrunk since the four lanes ran), then the division.
+      // The scalar test's last steps, on this lane's numbers: the range check, then the division.
       double det = lanes.det[i], t_scaled = lanes.t_scaled[i];
       double abs_det = std::abs(det), signed_t = det < 0 ? -t_scaled : t_scaled;
-      if (!(signed_t > t_min * abs_det && signed_t < limit * abs_det)) continue;
+      if (!(signed_t > t_min * abs_det && signed_t < t_max * abs_det)) continue;
       double inv_det = 1.0 / det;
       h = PrimitiveHit{leaf.prim[i], t_scaled * inv_det, lanes.v[i] * inv_det, lanes.w[i] * inv_det};
     }
