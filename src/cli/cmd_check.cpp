@@ -2,7 +2,6 @@
 // pixels the self-intersecting triangles cover (where the two loops' depth ties show in the diff).
 #include <cstdio>
 #include <memory>
-#include <set>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
@@ -17,49 +16,82 @@ struct CheckArgs {
   int threads = 0;
 };
 
+// The JSON report: counts are exact; lists that grow as n^2 (pairs) or n (groups) keep their first examples.
+nlohmann::json check_json(const CheckArgs& a, const Scene& scene, const MeshCheck& check, const RenderRun& run,
+                          size_t on_pairs) {
+  auto input = [&](uint32_t t) { return scene.input_index[t]; };  // the face order of the file, as a user looks them up
+  nlohmann::json pairs = nlohmann::json::array(), groups = nlohmann::json::array(), edges = nlohmann::json::array();
+  for (const auto& p : check.self_intersections) pairs.push_back({input(p[0]), input(p[1])});
+  for (const DuplicateGroup& g : check.duplicate_examples) {
+    nlohmann::json shown = nlohmann::json::array();
+    for (uint32_t t : g.examples) shown.push_back(input(t));
+    groups.push_back({{"copies", g.size}, {"triangles", shown}});
+  }
+  for (const auto& e : check.non_manifold_edges) edges.push_back({e[0], e[1]});
+  return {
+      {"mesh", a.mesh},
+      {"triangles", scene.triangles.size()},
+      {"degenerate", check.degenerate},
+      {"non_manifold_edges", edges},
+      {"self_intersection_count", check.self_intersection_count},
+      {"self_intersections", pairs},  // the first kMaxExamplePairs
+      {"duplicate_groups", check.duplicate_groups},
+      {"duplicate_triangles", check.duplicate_triangles},
+      {"duplicates", groups},  // the first kMaxExampleGroups
+      {"boundary_edges", check.boundary_edges},
+      {"candidate_pairs", check.candidate_pairs},
+      {"pairs_examined", check.pairs_examined},
+      {"complete", !check.stopped_at_budget},
+      {"pixels", {{"width", scene.camera.width}, {"height", scene.camera.height},
+                  {"covered", run.frame.covered_count()}, {"on_self_intersections", on_pairs}}},
+  };
+}
+
+void print_check(const CheckArgs& a, const Scene& scene, const MeshCheck& check, const RenderRun& run, size_t on_pairs) {
+  std::printf("%s: %zu triangles, %zu degenerate, %zu non-manifold edges, %zu self-intersecting pairs, %zu boundary edges\n",
+              a.mesh.c_str(), scene.triangles.size(), check.degenerate.size(), check.non_manifold_edges.size(),
+              check.self_intersection_count, check.boundary_edges);
+  if (check.duplicate_groups > 0)
+    std::printf("  %zu triangles are copies of one another, in %zu group(s) of coincident triangles\n",
+                check.duplicate_triangles, check.duplicate_groups);
+  if (check.stopped_at_budget)
+    std::printf("  stopped after %llu box pairs (the limit): the counts are lower bounds\n",
+                static_cast<unsigned long long>(check.pairs_examined));
+  if (check.self_intersection_count > 0 || check.duplicate_groups > 0)
+    std::printf("  self-intersecting%s triangles cover %zu of %zu covered pixels at %dx%d\n",
+                check.duplicate_groups > 0 ? " and coincident" : "", on_pairs, run.frame.covered_count(),
+                scene.camera.width, scene.camera.height);
+  for (size_t i = 0; i < check.self_intersections.size() && i < 10; ++i)
+    std::printf("  triangles %u and %u intersect\n", scene.input_index[check.self_intersections[i][0]],
+                scene.input_index[check.self_intersections[i][1]]);
+  if (check.self_intersection_count > 10) std::printf("  and %zu more pairs\n", check.self_intersection_count - 10);
+  for (size_t i = 0; i < check.duplicate_examples.size() && i < 10; ++i) {
+    const DuplicateGroup& g = check.duplicate_examples[i];
+    std::printf("  %zu copies of triangle %u\n", g.size, scene.input_index[g.examples[0]]);
+  }
+  if (check.duplicate_groups > 10) std::printf("  and %zu more groups of copies\n", check.duplicate_groups - 10);
+}
+
 int run_check(CheckArgs& a) {
   double load_s = 0;
   Scene scene = load_scene_for(a.mesh, a.size, load_s);
   MeshCheck check = check_mesh(scene);
 
-  // Which pixels show a self-intersecting triangle (the raycaster's visibility, no shading needed).
-  std::set<uint32_t> involved;
-  for (const auto& pair : check.self_intersections) involved.insert(pair.begin(), pair.end());
+  // Which pixels show a self-intersecting or coincident triangle (the raycaster's visibility, no shading needed).
   RenderOptions options;
   options.threads = a.threads;
   RenderRun run = render_with("raytrace", scene, options);
   size_t on_pairs = 0;
-  for (uint32_t p : run.frame.prim) on_pairs += p != kNoPrim && involved.count(p);
+  for (uint32_t p : run.frame.prim) on_pairs += p != kNoPrim && p < check.involved.size() && check.involved[p];
 
-  nlohmann::json j = {
-      {"mesh", a.mesh},
-      {"triangles", scene.triangles.size()},
-      {"degenerate", check.degenerate},
-      {"non_manifold_edges", nlohmann::json::array()},
-      {"self_intersections", nlohmann::json::array()},
-      {"boundary_edges", check.boundary_edges},
-      {"candidate_pairs", check.candidate_pairs},
-      {"pixels", {{"width", scene.camera.width}, {"height", scene.camera.height},
-                  {"covered", run.frame.covered_count()}, {"on_self_intersections", on_pairs}}},
-  };
-  for (const auto& e : check.non_manifold_edges) j["non_manifold_edges"].push_back({e[0], e[1]});
-  // Triangles by their number in the input (the face order of the file), as a user would look them up.
-  for (const auto& p : check.self_intersections)
-    j["self_intersections"].push_back({scene.input_index[p[0]], scene.input_index[p[1]]});
-  bool clean = check.degenerate.empty() && check.non_manifold_edges.empty() && check.self_intersections.empty();
-  j["clean"] = clean;
+  bool clean = check.degenerate.empty() && check.non_manifold_edges.empty() && check.self_intersection_count == 0 &&
+               check.duplicate_groups == 0;
   if (a.json) {
+    nlohmann::json j = check_json(a, scene, check, run, on_pairs);
+    j["clean"] = clean;
     print_json(j);
   } else {
-    std::printf("%s: %zu triangles, %zu degenerate, %zu non-manifold edges, %zu self-intersecting pairs, %zu boundary edges\n",
-                a.mesh.c_str(), scene.triangles.size(), check.degenerate.size(), check.non_manifold_edges.size(),
-                check.self_intersections.size(), check.boundary_edges);
-    if (!check.self_intersections.empty())
-      std::printf("  self-intersecting triangles cover %zu of %zu covered pixels at %dx%d\n", on_pairs,
-                  run.frame.covered_count(), scene.camera.width, scene.camera.height);
-    for (size_t i = 0; i < check.self_intersections.size() && i < 10; ++i)
-      std::printf("  triangles %u and %u intersect\n", scene.input_index[check.self_intersections[i][0]],
-                  scene.input_index[check.self_intersections[i][1]]);
+    print_check(a, scene, check, run, on_pairs);
   }
   return clean ? 0 : 1;
 }

@@ -25,7 +25,7 @@
 #include "common/errors.h"
 #include "common/exr_check.h"
 #include "common/png_check.h"
-#include "common/text_lines.h"  // printable: stb names unknown chunks by their raw bytes
+#include "common/text_lines.h"  // printable, quoted: stb names unknown chunks by raw bytes, PFM headers can hold any
 
 namespace rastray {
 
@@ -158,7 +158,10 @@ std::vector<uint8_t> read_bytes(const std::filesystem::path& path) {
 }
 
 void check_size(const std::filesystem::path& path, int64_t width, int64_t height) {
-  if (width <= 0 || height <= 0 || uint64_t(width) * uint64_t(height) > kMaxImagePixels)
+  // Each side before the product: 2^32 x 2^32 is 2^64, which wraps to 0 in 64 bits. With both sides
+  // at most 2^28 the product is at most 2^56 and exact.
+  bool sides_fit = width > 0 && height > 0 && uint64_t(width) <= kMaxImagePixels && uint64_t(height) <= kMaxImagePixels;
+  if (!sides_fit || uint64_t(width) * uint64_t(height) > kMaxImagePixels)
     fail(path, "absurd image size " + std::to_string(width) + "x" + std::to_string(height) +
                    " (at most 2^28 pixels)");
 }
@@ -317,7 +320,7 @@ PfmHeader parse_pfm_header(const std::filesystem::path& path, const std::vector<
   auto integer = [&](const char* what) {
     std::string t = token(what);
     if (t.size() > 10 || !std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); }))
-      fail(path, std::string("bad header: ") + what + " \"" + t + "\" is not a positive integer");
+      fail(path, std::string("bad header: ") + what + " " + rastray::quoted(t) + " is not a positive integer");
     return std::stoll(t);
   };
   PfmHeader header;
@@ -327,7 +330,7 @@ PfmHeader parse_pfm_header(const std::filesystem::path& path, const std::vector<
   char* end = nullptr;
   double scale = std::strtod(scale_text.c_str(), &end);
   if (*end != '\0' || !std::isfinite(scale) || scale == 0.0)
-    fail(path, "bad header: scale \"" + scale_text + "\" is not a non-zero number");
+    fail(path, "bad header: scale " + rastray::quoted(scale_text) + " is not a non-zero number");
   header.little_endian = scale < 0;  // the sign of the scale gives the byte order; |scale| is ignored
   header.data_offset = pos + 1;      // exactly one whitespace byte ends the header
   check_size(path, header.width, header.height);

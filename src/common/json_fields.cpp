@@ -4,6 +4,7 @@
 
 #include "common/errors.h"
 #include "common/text_lines.h"
+#include "common/warnings.h"
 
 namespace rastray {
 
@@ -25,7 +26,8 @@ JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::stri
 }
 
 std::string JsonFields::field(const std::string& key) const {
-  return file_ + ": " + printable(path_.empty() ? key : path_ + "." + key);
+  // The path is built from shortened names already; a key can be megabytes long (an unknown one).
+  return file_ + ": " + (path_.empty() ? shortened(key) : printable(path_) + "." + shortened(key));
 }
 
 void JsonFields::fail(const std::string& key, const std::string& expected) const {
@@ -106,9 +108,11 @@ glm::dvec3 JsonFields::required_vec3(const std::string& key) {
 }
 
 void JsonFields::finish() {
+  RepeatedWarning unknown("unknown fields, ignored");
   for (auto it = object_.begin(); it != object_.end(); ++it) {
-    if (!used_.count(it.key())) warnings_.push_back(field(it.key()) + ": unknown field, ignored");
+    if (!used_.count(it.key())) unknown.add(field(it.key()) + ": unknown field, ignored");
   }
+  unknown.flush_into(warnings_, file_ + ": " + (path_.empty() ? "top level" : printable(path_)));
 }
 
 }  // namespace rastray

@@ -10,6 +10,7 @@
 #include "common/obj_validate.h"
 #include "common/scene_builder.h"
 #include "common/text_lines.h"
+#include "common/warnings.h"
 
 namespace rastray {
 
@@ -32,12 +33,13 @@ Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_p
   Libraries libs;
   std::set<std::filesystem::path> seen;
   const std::string file = obj_path.string();
+  RepeatedWarning missing("missing or unreadable material libraries (their materials are drawn in the default grey)");
   for (const ObjLibrary& lib : scan.libraries) {
     std::filesystem::path path = obj_path.parent_path() / lib.name;
     if (!seen.insert(path).second) continue;
     if (std::optional<std::string> why = missing_or_unreadable(path)) {
-      warnings.push_back(where(file, lib.line) + ": material library " + path.string() + ": " + *why +
-                         "; its materials are drawn in the default grey");
+      missing.add(where(file, lib.line) + ": material library " + path.string() + ": " + *why +
+                  "; its materials are drawn in the default grey");
       continue;
     }
     MtlScan mtl = scan_mtl(read_input_file(path, "an MTL material library", kMaxObjFileBytes), path.string());
@@ -46,7 +48,40 @@ Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_p
     warnings.insert(warnings.end(), mtl.warnings.begin(), mtl.warnings.end());
     libs.names += (libs.names.empty() ? "" : ", ") + lib.name;
   }
+  missing.flush_into(warnings, file);
   return libs;
+}
+
+// The textures of the materials some face uses, each file read once; -1 for a material without one (or
+// with a missing one, a warning). Their sizes are charged to the texture memory limit first, from the
+// files' headers, so a texture that would pass it is refused before anything is decoded.
+std::vector<int> load_used_textures(const std::vector<tinyobj::material_t>& materials, const std::vector<bool>& used,
+                                    const std::filesystem::path& obj_path, Scene& scene) {
+  const std::string file = obj_path.string();
+  auto texture_path = [&](size_t m) { return obj_path.parent_path() / materials[m].diffuse_texname; };
+  std::map<std::filesystem::path, int> ids;  // -1: missing; else, until loaded, 0
+  std::vector<std::filesystem::path> wanted;
+  RepeatedWarning missing("missing or unreadable textures (their materials use their diffuse colour)");
+  uint64_t bytes = texture_bytes(scene.textures);
+  for (size_t m = 0; m < materials.size(); ++m) {
+    if (!used[m] || materials[m].diffuse_texname.empty() || !ids.emplace(texture_path(m), -1).second) continue;
+    if (std::optional<std::string> warning = missing_texture_warning(texture_path(m), file + ": material " + shortened(materials[m].name))) {
+      missing.add(*warning);
+      continue;
+    }
+    ImageSize size = texture_file_size(texture_path(m));
+    bytes = charge_texture(bytes, size.width, size.height, texture_path(m).string());
+    wanted.push_back(texture_path(m));
+  }
+  missing.flush_into(scene.warnings, file);
+  for (const std::filesystem::path& path : wanted) {
+    scene.textures.push_back(load_texture_file(path));
+    ids[path] = int(scene.textures.size()) - 1;
+  }
+  std::vector<int> texture_of(materials.size(), -1);
+  for (size_t m = 0; m < materials.size(); ++m)
+    if (used[m] && !materials[m].diffuse_texname.empty()) texture_of[m] = ids[texture_path(m)];
+  return texture_of;
 }
 
 }  // namespace
@@ -63,7 +98,7 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
   bool library_lost = libs.names.empty() && !scan.libraries.empty();
   if (material_override < 0 && !undefined.empty() && !library_lost) {
     std::string more = undefined.size() > 1 ? " (and " + std::to_string(undefined.size() - 1) + " more)" : "";
-    scene.warnings.push_back(where(file, undefined[0]->line) + ": usemtl " + printable(undefined[0]->name) + more + ": " +
+    scene.warnings.push_back(where(file, undefined[0]->line) + ": usemtl " + shortened(undefined[0]->name) + more + ": " +
                              (libs.names.empty() ? "no mtllib names a material library" : "not defined in " + libs.names) +
                              "; those faces are drawn in the default grey");
   }
@@ -84,29 +119,22 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
   // tinyobjloader's warnings are about what the scan already checked or said; they are not repeated.
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
 
-  // Materials from the .mtl; textures through stb_image, loaded once per file name.
+  // Materials from the .mtl; the textures of those some face uses (none with an override) through stb_image.
+  const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
+  std::vector<bool> used(materials.size(), false);
+  for (const tinyobj::shape_t& shape : reader.GetShapes())
+    for (int mid : shape.mesh.material_ids)
+      if (material_override < 0 && mid >= 0 && size_t(mid) < used.size()) used[mid] = true;
+  std::vector<int> texture_of = load_used_textures(materials, used, path, scene);
   std::vector<int> material_ids;
-  std::map<std::string, int> texture_ids;
-  for (const tinyobj::material_t& m : reader.GetMaterials()) {
+  for (size_t i = 0; i < materials.size(); ++i) {
+    const tinyobj::material_t& m = materials[i];
     Material mat;
     mat.name = m.name;
     mat.diffuse = glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]);
     mat.specular = glm::vec3(m.specular[0], m.specular[1], m.specular[2]);
     mat.shininess = m.shininess > 0 ? float(m.shininess) : 32.0f;
-    if (!m.diffuse_texname.empty() && material_override < 0) {
-      std::filesystem::path tex_path = path.parent_path() / m.diffuse_texname;
-      auto it = texture_ids.find(tex_path.string());
-      if (it == texture_ids.end()) {
-        std::optional<Texture> texture = load_optional_texture(tex_path, file + ": material " + printable(m.name), scene.warnings);
-        int id = -1;
-        if (texture) {
-          scene.textures.push_back(std::move(*texture));
-          id = int(scene.textures.size()) - 1;
-        }
-        it = texture_ids.emplace(tex_path.string(), id).first;
-      }
-      mat.texture = it->second;
-    }
+    mat.texture = texture_of[i];
     scene.materials.push_back(mat);
     material_ids.push_back(int(scene.materials.size()) - 1);
   }

@@ -16,6 +16,29 @@ const std::set<std::string_view> kUndrawnStatements = {
     "scrv", "sp", "end", "con", "mg", "bevel", "c_interp", "d_interp", "lod", "shadow_obj",
     "trace_obj", "ctech", "stech", "maplib", "usemap", "vw", "t", "call", "csh"};
 
+// MTL statements rastray's shading does not use but whose arguments are numbers, and the texture
+// statements whose options (-s, -o, -bm, ...) are numbers. Their numbers are not read, yet a NaN or an
+// infinity among them is refused, as in every other number rastray reads: the file is broken there.
+const std::set<std::string_view> kUnusedMtlNumbers = {"Ka", "Ke", "Tf", "d", "Tr", "Ni", "illum", "Pr", "Pm", "Ps",
+                                                       "Pc", "Pcr", "aniso", "anisor", "sharpness"};
+bool is_texture_statement(std::string_view k) {
+  return k.substr(0, 4) == "map_" || k == "bump" || k == "disp" || k == "decal" || k == "refl" || k == "norm";
+}
+
+// The first token from `from` up to (not including) `end` that is spelled as a number but is NaN, infinite
+// or beyond the float range; the problem goes to `problem`. Names and option flags are not numbers.
+size_t non_finite_number(const std::vector<std::string_view>& tokens, size_t from, size_t end, std::string& problem) {
+  for (size_t i = from; i < end; ++i) {
+    double value = 0;
+    std::string why = parse_real(tokens[i], value);
+    if (why == "is not finite" || why == "is out of range for a 32-bit float") {
+      problem = why;
+      return i;
+    }
+  }
+  return end;
+}
+
 // Counts of the statements ignored, said once at the end with the first line of each kind.
 struct Ignored {
   int count = 0, first_line = 0;
@@ -242,7 +265,15 @@ MtlScan scan_mtl(std::string_view bytes, const std::string& file) {
       if (!in_material) orphans.add(line.number, keyword);
       else scan.text += "map_Kd " + join(tokens, 1);
     }
-    // Everything else (Ka, Ke, d, illum, bump, ...) is not used by rastray's shading.
+    // Everything else (Ka, Ke, d, illum, bump, ...) is not used by rastray's shading; its numbers are checked.
+    if (kUnusedMtlNumbers.count(keyword) || is_texture_statement(keyword)) {
+      drop_comment(tokens);
+      size_t end = is_texture_statement(keyword) ? tokens.size() - 1 : tokens.size();  // a texture's file name is last
+      std::string problem;
+      if (size_t bad = non_finite_number(tokens, 1, end, problem); bad < end)
+        fail(std::string(keyword) + ": " + quoted(tokens[bad]) + " " + problem + ", expected a finite number (" +
+             std::string(keyword) + " is not used, but no number may be NaN or infinite)");
+    }
     scan.text += '\n';
   });
   if (orphans.count > 0)

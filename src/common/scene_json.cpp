@@ -16,6 +16,7 @@
 #include "common/shapes.h"
 #include "common/text_lines.h"
 #include "common/texture_file.h"
+#include "common/warnings.h"
 
 namespace rastray {
 
@@ -55,57 +56,115 @@ struct SceneParser {
     return v;
   }
 
-  // A texture file (a missing one is a warning, see texture_file.h) or a procedural texture.
-  std::optional<Texture> texture(JsonFields& material, const std::string& material_name) {
+  // A material's texture, made or read only once the geometry shows the material is used (texture_file.h).
+  struct PendingTexture {
+    int material = -1;
+    std::string material_field;    // "scene.json: materials.wood", for messages
+    std::filesystem::path path;    // a texture file, or else
+    std::string procedural;        // "checker" or "uv_grid"
+    int size = 0, divisions = 0;   // squares or cells
+    glm::vec3 color_a{0}, color_b{0};
+  };
+  std::vector<PendingTexture> pending;
+
+  // Checks a material's "texture" field now, so a bad one is refused whether or not it is used.
+  PendingTexture texture(JsonFields& material, const std::string& material_name) {
+    PendingTexture p{int(scene.materials.size()), file + ": materials." + material_name, {}, {}, 0, 0, {}, {}};
     const nlohmann::json& v = material.raw("texture");
-    if (v.is_string())
-      return load_optional_texture(resolve(material, "texture", v.get<std::string>()),
-                                   file + ": materials." + printable(material_name), scene.warnings);
+    if (v.is_string()) {
+      p.path = resolve(material, "texture", v.get<std::string>());
+      return p;
+    }
     JsonFields f(v, file, "materials." + material_name + ".texture", scene.warnings);
-    std::string kind = f.string("procedural", "");
-    if (kind != "checker" && kind != "uv_grid") f.fail("procedural", "\"checker\" or \"uv_grid\"");
+    p.procedural = f.string("procedural", "");
+    if (p.procedural != "checker" && p.procedural != "uv_grid") f.fail("procedural", "\"checker\" or \"uv_grid\"");
     // Sizes are checked before anything is allocated; a grid needs at least one texel per cell.
-    int size = integer_in(f, "size", 256, 1, kMaxProceduralTextureSide);
-    Texture t;
-    if (kind == "checker") {
-      int squares = integer_in(f, "squares", 8, 1, size);
-      t = checker_texture(size, squares, glm::vec3(f.vec3("color_a", glm::dvec3(0.9))),
-                          glm::vec3(f.vec3("color_b", glm::dvec3(0.15))));
+    p.size = integer_in(f, "size", 256, 1, kMaxProceduralTextureSide);
+    if (p.procedural == "checker") {
+      p.divisions = integer_in(f, "squares", 8, 1, p.size);
+      p.color_a = glm::vec3(f.vec3("color_a", glm::dvec3(0.9)));
+      p.color_b = glm::vec3(f.vec3("color_b", glm::dvec3(0.15)));
     } else {
-      t = uv_grid_texture(size, integer_in(f, "cells", 8, 1, size));
+      p.divisions = integer_in(f, "cells", 8, 1, p.size);
     }
     f.finish();
-    return t;
+    return p;
   }
 
   void materials(const nlohmann::json& v) {
     if (v.is_null()) return;
     if (!v.is_object()) throw InputError(file + ": materials: expected an object of named materials, got " + json_type_name(v));
     for (auto it = v.begin(); it != v.end(); ++it) {
-      JsonFields f(*it, file, "materials." + it.key(), scene.warnings);
+      const std::string name = shortened(it.key());  // for messages: a key can be megabytes long
+      JsonFields f(*it, file, "materials." + name, scene.warnings);
       Material m;
       m.name = it.key();
       m.diffuse = glm::vec3(f.vec3("diffuse", glm::dvec3(0.8)));
       m.specular = glm::vec3(f.vec3("specular", glm::dvec3(0.0)));
       m.shininess = float(f.number("shininess", 32));
       if (m.shininess < 0) f.fail("shininess", "a number >= 0");
-      if (f.has("texture")) {
-        if (std::optional<Texture> t = texture(f, it.key())) {
-          scene.textures.push_back(std::move(*t));
-          m.texture = int(scene.textures.size()) - 1;
-        }
-      }
+      if (f.has("texture")) pending.push_back(texture(f, name));
       f.finish();
       scene.materials.push_back(m);
       material_ids[it.key()] = int(scene.materials.size()) - 1;
     }
   }
 
+  // The textures of the materials some triangle or sphere uses: their sizes are charged to the texture
+  // memory limit first (files from their headers), then they are read or made. Each file is read once.
+  void load_used_textures() {
+    std::vector<bool> used(scene.materials.size(), false);
+    for (const Triangle& t : scene.triangles)
+      if (t.material >= 0 && size_t(t.material) < used.size()) used[t.material] = true;
+    for (const Sphere& s : scene.spheres)
+      if (s.material >= 0 && size_t(s.material) < used.size()) used[s.material] = true;
+    uint64_t bytes = texture_bytes(scene.textures);
+    RepeatedWarning missing("missing or unreadable textures (their materials use their diffuse colour)");
+    std::map<std::filesystem::path, bool> present;  // each file once
+    std::vector<const PendingTexture*> wanted;
+    for (const PendingTexture& p : pending) {
+      if (!used[p.material]) continue;
+      if (!p.procedural.empty()) {
+        bytes = charge_texture(bytes, p.size, p.size, p.material_field + ".texture");
+      } else if (auto [it, first] = present.emplace(p.path, false); first) {
+        std::optional<std::string> warning = missing_texture_warning(p.path, p.material_field);
+        if (warning) {
+          missing.add(*warning);
+          continue;
+        }
+        ImageSize size = texture_file_size(p.path);
+        bytes = charge_texture(bytes, size.width, size.height, p.path.string());
+        it->second = true;
+      } else if (!it->second) {
+        continue;  // missing, said once
+      }
+      wanted.push_back(&p);
+    }
+    missing.flush_into(scene.warnings, file);
+    std::map<std::filesystem::path, int> file_ids;
+    for (const PendingTexture* p : wanted) {
+      int id = int(scene.textures.size());
+      if (!p->procedural.empty()) {
+        scene.textures.push_back(procedural_texture(*p));
+      } else if (auto [it, first] = file_ids.emplace(p->path, id); first) {
+        scene.textures.push_back(load_texture_file(p->path));
+      } else {
+        id = it->second;
+      }
+      scene.materials[p->material].texture = id;
+    }
+  }
+
+  static Texture procedural_texture(const PendingTexture& p) {
+    if (p.procedural == "checker") return checker_texture(p.size, p.divisions, p.color_a, p.color_b);
+    return uv_grid_texture(p.size, p.divisions);
+  }
+
   int material_ref(JsonFields& f, const std::string& key, int fallback) {
     if (!f.has(key)) return fallback;
     std::string name = f.string(key, "");
     auto it = material_ids.find(name);
-    if (it == material_ids.end()) throw InputError(f.field(key) + ": no material named '" + printable(name) + "'");
+    if (it == material_ids.end()) throw InputError(f.field(key) + ": no material named '" + shortened(name) + "'");
     return it->second;
   }
 
@@ -317,6 +376,7 @@ struct SceneParser {
     meshes(f.raw("meshes"));
     spheres(f.raw("spheres"));
     lights(f.raw("lights"));
+    load_used_textures();
     scene.ambient = glm::vec3(f.vec3("ambient", glm::dvec3(0.05)));
     scene.background = glm::vec3(f.vec3("background", glm::dvec3(0.0)));
     scene.name = f.string("name", scene.name);
@@ -343,8 +403,12 @@ Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& ba
   } catch (const nlohmann::json::parse_error& e) {
     std::string msg = e.what();
     size_t colon = msg.find("syntax error");
-    throw InputError(origin + ": " + line_column(text, e.byte > 0 ? e.byte - 1 : 0) + ": JSON " +
-                     printable(colon == std::string::npos ? msg : msg.substr(colon)));
+    msg = colon == std::string::npos ? msg : msg.substr(colon);
+    // nlohmann quotes what it last read, which can be a whole megabyte-long string: shortened.
+    size_t quote = msg.find("last read: '"), end = msg.rfind('\'');
+    if (quote != std::string::npos && end > quote + 12)
+      msg = msg.substr(0, quote + 12) + shortened(std::string_view(msg).substr(quote + 12, end - quote - 12)) + msg.substr(end);
+    throw InputError(origin + ": " + line_column(text, e.byte > 0 ? e.byte - 1 : 0) + ": JSON " + printable(msg));
   } catch (const nlohmann::json::out_of_range& e) {
     // A number too large for a double ("number overflow parsing '1e999'"): find it to say where.
     std::string msg = e.what();
@@ -352,11 +416,12 @@ Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& ba
     std::string number = open != std::string::npos && close > open ? msg.substr(open + 1, close - open - 1) : "";
     size_t at = number.empty() ? std::string::npos : text.find(number);
     throw InputError(origin + ": " + (at == std::string::npos ? "" : line_column(text, at) + ": ") + "the number " +
-                     printable(number) + " is out of range, expected a finite number");
+                     shortened(number) + " is out of range, expected a finite number");
   }
-  SceneParser parser{base_dir, origin, Scene{}, {}};
+  SceneParser parser{base_dir, origin, Scene{}, {}, {}};
   parser.scene.name = std::filesystem::path(origin).stem().string();
   parser.parse(root);
+  limit_warnings(parser.scene.warnings, origin);
   return std::move(parser.scene);
 }
 

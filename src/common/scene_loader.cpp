@@ -7,6 +7,7 @@
 #include "common/input_file.h"
 #include "common/obj_loader.h"
 #include "common/scene_builder.h"
+#include "common/warnings.h"
 #include "rastray/default_scene_json.h"
 
 namespace rastray {
@@ -33,6 +34,7 @@ Scene load_scene(const std::filesystem::path& path) {
                        " dropped), nothing to draw");
     finish_scene(scene);
     frame_bare_mesh(scene, 640, 480);
+    limit_warnings(scene.warnings, path.string());
     return scene;
   }
   if (ext != ".json") throw InputError(path.string() + ": expected a .json scene or an .obj mesh");

@@ -171,6 +171,11 @@ std::string printable(std::string_view text) {
   return out;
 }
 
+std::string shortened(std::string_view text) {
+  if (text.size() <= kMaxShownChars) return printable(text);
+  return printable(text.substr(0, kMaxShownChars)) + "...";
+}
+
 std::string quoted(std::string_view token) {
   std::string out = "\"";
   size_t shown = 0;

@@ -40,6 +40,11 @@ bool fits_float(double v);
 // `text` with control bytes shown as \xNN, so a message stays one line.
 std::string printable(std::string_view text);
 
+// As printable, cut to its first kMaxShownChars characters and "..." when longer: for names and values
+// from a file (a JSON key, a material name) that can be megabytes long.
+inline constexpr size_t kMaxShownChars = 60;
+std::string shortened(std::string_view text);
+
 // "\"tok\"" with non-printable bytes shown as \xNN and long tokens cut, for messages.
 std::string quoted(std::string_view token);
 
