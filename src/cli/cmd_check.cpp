@@ -17,8 +17,7 @@ struct CheckArgs {
 };
 
 // The JSON report: counts are exact; lists that grow as n^2 (pairs) or n (groups) keep their first examples.
-nlohmann::json check_json(const CheckArgs& a, const Scene& scene, const MeshCheck& check, const RenderRun& run,
-                          size_t on_pairs) {
+nlohmann::json check_json(const CheckArgs& a, const Scene& scene, const MeshCheck& check, size_t covered, size_t on_pairs) {
   auto input = [&](uint32_t t) { return scene.input_index[t]; };  // the face order of the file, as a user looks them up
   nlohmann::json pairs = nlohmann::json::array(), groups = nlohmann::json::array(), edges = nlohmann::json::array();
   for (const auto& p : check.self_intersections) pairs.push_back({input(p[0]), input(p[1])});
@@ -43,11 +42,11 @@ nlohmann::json check_json(const CheckArgs& a, const Scene& scene, const MeshChec
       {"pairs_examined", check.pairs_examined},
       {"complete", !check.stopped_at_budget},
       {"pixels", {{"width", scene.camera.width}, {"height", scene.camera.height},
-                  {"covered", run.frame.covered_count()}, {"on_self_intersections", on_pairs}}},
+                  {"covered", covered}, {"on_self_intersections", on_pairs}}},
   };
 }
 
-void print_check(const CheckArgs& a, const Scene& scene, const MeshCheck& check, const RenderRun& run, size_t on_pairs) {
+void print_check(const CheckArgs& a, const Scene& scene, const MeshCheck& check, size_t covered, size_t on_pairs) {
   std::printf("%s: %zu triangles, %zu degenerate, %zu non-manifold edges, %zu self-intersecting pairs, %zu boundary edges\n",
               a.mesh.c_str(), scene.triangles.size(), check.degenerate.size(), check.non_manifold_edges.size(),
               check.self_intersection_count, check.boundary_edges);
@@ -59,7 +58,7 @@ void print_check(const CheckArgs& a, const Scene& scene, const MeshCheck& check,
                 static_cast<unsigned long long>(check.pairs_examined));
   if (check.self_intersection_count > 0 || check.duplicate_groups > 0)
     std::printf("  self-intersecting%s triangles cover %zu of %zu covered pixels at %dx%d\n",
-                check.duplicate_groups > 0 ? " and coincident" : "", on_pairs, run.frame.covered_count(),
+                check.duplicate_groups > 0 ? " and coincident" : "", on_pairs, covered,
                 scene.camera.width, scene.camera.height);
   for (size_t i = 0; i < check.self_intersections.size() && i < 10; ++i)
     std::printf("  triangles %u and %u intersect\n", scene.input_index[check.self_intersections[i][0]],
@@ -72,26 +71,44 @@ void print_check(const CheckArgs& a, const Scene& scene, const MeshCheck& check,
   if (check.duplicate_groups > 10) std::printf("  and %zu more groups of copies\n", check.duplicate_groups - 10);
 }
 
+// The raycaster's visibility with one triangle of each group of copies: copies cover the same pixels with
+// the same verdict, and 5 000 of them would cost every ray 5 000 tests. Returns the pixels showing an
+// involved triangle; `covered` gets all covered pixels (the same with or without the copies).
+size_t pixels_on_involved(const Scene& scene, const MeshCheck& check, int threads, size_t& covered) {
+  std::vector<uint32_t> original;  // drawn triangle -> scene triangle
+  for (uint32_t t = 0; t < scene.triangles.size(); ++t)
+    if (check.first_copy[t] == t) original.push_back(t);
+  Scene drawn;
+  if (check.duplicate_groups > 0) {  // a copy of the scene only when there are copies to leave out
+    drawn = scene;
+    drawn.triangles.clear();
+    for (uint32_t t : original) drawn.triangles.push_back(scene.triangles[t]);
+  }
+  RenderOptions options;
+  options.threads = threads;
+  RenderRun run = render_with("raytrace", check.duplicate_groups > 0 ? drawn : scene, options);
+  covered = run.frame.covered_count();
+  size_t on = 0;
+  for (uint32_t p : run.frame.prim) on += p < original.size() && check.involved[original[p]];  // spheres are past the triangles
+  return on;
+}
+
 int run_check(CheckArgs& a) {
   double load_s = 0;
   Scene scene = load_scene_for(a.mesh, a.size, load_s);
   MeshCheck check = check_mesh(scene);
 
-  // Which pixels show a self-intersecting or coincident triangle (the raycaster's visibility, no shading needed).
-  RenderOptions options;
-  options.threads = a.threads;
-  RenderRun run = render_with("raytrace", scene, options);
-  size_t on_pairs = 0;
-  for (uint32_t p : run.frame.prim) on_pairs += p != kNoPrim && p < check.involved.size() && check.involved[p];
+  size_t covered = 0;
+  size_t on_pairs = pixels_on_involved(scene, check, a.threads, covered);
 
   bool clean = check.degenerate.empty() && check.non_manifold_edges.empty() && check.self_intersection_count == 0 &&
                check.duplicate_groups == 0;
   if (a.json) {
-    nlohmann::json j = check_json(a, scene, check, run, on_pairs);
+    nlohmann::json j = check_json(a, scene, check, covered, on_pairs);
     j["clean"] = clean;
     print_json(j);
   } else {
-    print_check(a, scene, check, run, on_pairs);
+    print_check(a, scene, check, covered, on_pairs);
   }
   return clean ? 0 : 1;
 }

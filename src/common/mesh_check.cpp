@@ -150,6 +150,7 @@ MeshCheck check_mesh(const Scene& scene, uint64_t max_pairs_examined) {
   count_edges(scene, weld, result);
   Copies copies = group_copies(scene, weld, result);
   find_intersections(scene, copies, max_pairs_examined, result);
+  result.first_copy = std::move(copies.first);
   return result;
 }
 

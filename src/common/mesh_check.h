@@ -14,9 +14,10 @@ namespace rastray {
 inline constexpr size_t kMaxExamplePairs = 1000;   // the pairs with the smallest triangle numbers
 inline constexpr size_t kMaxExampleGroups = 100;   // the groups whose first copy comes first
 inline constexpr size_t kMaxGroupExamples = 8;     // triangle numbers shown per group
-// Box pairs the sweep looks at before it stops: about 25 s of exact tests when every box overlaps every
-// other (20 000 triangles through one point are 2 * 10^8 pairs). Past it the counts are lower bounds.
-inline constexpr uint64_t kMaxPairsExamined = 200'000'000;
+// Box pairs the sweep looks at before it stops: about 20 s of exact tests at about 0.4 us a pair when
+// every triangle crosses every other (5 000 of them are 1.25 * 10^7 pairs, 6 s; 10 000 reach the limit).
+// Past it the counts are lower bounds, and the report says so.
+inline constexpr uint64_t kMaxPairsExamined = 50'000'000;
 
 // Triangles with the same three vertex positions (in any order): one group, not n^2 pairs.
 struct DuplicateGroup {
@@ -32,6 +33,7 @@ struct MeshCheck {
   size_t duplicate_groups = 0;                   // groups of 2 or more coincident triangles
   size_t duplicate_triangles = 0;                // triangles in those groups
   std::vector<DuplicateGroup> duplicate_examples;  // the first kMaxExampleGroups groups
+  std::vector<uint32_t> first_copy;  // per scene triangle: the lowest-numbered one with its vertices (itself if unique)
 
   // Pairs of distinct triangles (one triangle stands for each group of copies) meeting off their shared vertices.
   size_t self_intersection_count = 0;
