@@ -29,7 +29,8 @@ struct ObjScan {
 // Throws InputError naming the file and line of the first problem.
 ObjScan scan_obj(std::string_view bytes, const std::string& file);
 
-// The same for a .mtl: newmtl, Kd, Ks, Ns and map_Kd are checked and kept; the rest is not used.
+// The same for a .mtl: newmtl, Kd, Ks, Ns and map_Kd are checked and kept; the rest is not used, but a
+// NaN, infinity or beyond-float number in Ka, d, Ni, ... or in a texture statement's options is refused.
 struct MtlScan {
   std::string text;
   std::vector<std::string> materials;        // newmtl names, in order
