@@ -37,7 +37,13 @@ bool clip_segment(glm::dvec2& a, glm::dvec2& b, glm::dvec2 lo, glm::dvec2 hi) {
 }
 
 void draw_line(Image8& image, glm::dvec2 a, glm::dvec2 b, glm::u8vec3 c) {
-  if (!clip_segment(a, b, {0, 0}, {image.width - 1, image.height - 1})) return;
+  const bool finite = std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(b.x) && std::isfinite(b.y);
+  if (!finite || !clip_segment(a, b, {0, 0}, {image.width - 1, image.height - 1})) return;
+  // Clipping an end point billions of pixels away rounds by more than a pixel: held to one pixel around the
+  // image (where set() ignores it, as before), so the step count and the conversions below stay in range.
+  const glm::dvec2 lo(-1.0), hi(image.width, image.height);
+  a = glm::clamp(a, lo, hi);
+  b = glm::clamp(b, lo, hi);
   int steps = int(std::ceil(std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)))) + 1;
   for (int i = 0; i <= steps; ++i) {
     glm::dvec2 p = a + (b - a) * (double(i) / steps);  // DDA: evenly spaced samples along the segment

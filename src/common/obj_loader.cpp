@@ -9,6 +9,7 @@
 #include "common/input_file.h"
 #include "common/obj_validate.h"
 #include "common/scene_builder.h"
+#include "common/scene_extent.h"
 #include "common/text_lines.h"
 
 namespace rastray {
@@ -153,11 +154,11 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
     }
   }
   if (mesh.triangles.empty()) throw InputError(file + ": no faces left after triangulation");
-  // Finite and in float range by the scan; a transform can still overflow them (JSON scenes).
+  // Within the scene's extent by the scan; a transform can still move them out (JSON scenes).
   for (const glm::dvec3& p : mesh.positions) {
-    glm::dvec3 w = glm::dvec3(to_world * glm::dvec4(p, 1.0));
-    if (!fits_float(w.x) || !fits_float(w.y) || !fits_float(w.z))
-      throw InputError(file + ": a vertex lands outside the float range after the mesh's transform");
+    if (!within_scene_extent(glm::dvec3(to_world * glm::dvec4(p, 1.0))))
+      throw InputError(file + ": a vertex lands too far out after the mesh's transform, expected every vertex " +
+                       kSceneExtentText);
   }
   if (!has_normals) mesh.normals = area_weighted_normals(mesh.positions, mesh.triangles);
   if (!has_uvs) mesh.uvs.clear();

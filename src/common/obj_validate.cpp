@@ -4,6 +4,7 @@
 #include <set>
 
 #include "common/errors.h"
+#include "common/scene_extent.h"
 #include "common/text_lines.h"
 
 namespace rastray {
@@ -77,6 +78,16 @@ class ObjScanner {
  private:
   [[noreturn]] void fail(const TextLine& line, const std::string& what) const {
     throw InputError(where(file_, line.number) + ": " + what);
+  }
+
+  // A vertex farther out than the scene may reach (scene_extent.h); its numbers have been checked.
+  void within_extent(const TextLine& line, const std::vector<std::string_view>& tokens) {
+    for (size_t i = 1; i <= 3; ++i) {
+      double value = 0;
+      parse_real(tokens[i], value);
+      if (!within_scene_extent(value))
+        fail(line, "v: " + quoted(tokens[i]) + " is too far out, expected x y z " + kSceneExtentText);
+    }
   }
 
   // Checks `count_min`..`count_max` numbers after the keyword; writes `keep` of them (defaults for missing ones).
@@ -157,6 +168,7 @@ class ObjScanner {
         // x y z, optionally w (rational curves) or r g b (vertex colours): rastray keeps x y z.
         if (tokens.size() - 1 == 5) fail(line, "v: expected x y z (optionally w, or r g b), got 5 numbers");
         numbers(line, tokens, 3, 6, 3, "x y z (optionally w, or r g b)");
+        within_extent(line, tokens);
         ++seen_.v;
       } else if (keyword == "vt") {
         drop_comment(tokens);

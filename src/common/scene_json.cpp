@@ -12,6 +12,7 @@
 #include "common/obj_loader.h"
 #include "common/procedural_texture.h"
 #include "common/scene_builder.h"
+#include "common/scene_extent.h"
 #include "common/scene_loader.h"
 #include "common/shapes.h"
 #include "common/text_lines.h"
@@ -148,8 +149,8 @@ struct SceneParser {
       if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
         throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected [x, y, z]");
       glm::dvec3 v(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-      if (!fits_float3(v))
-        throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected finite numbers (within +-3.4e38)");
+      if (!within_scene_extent(v))
+        throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected finite numbers " + kSceneExtentText);
       mesh.positions.push_back(v);
     }
     for (size_t i = 0; i < tris.size(); ++i) {
@@ -216,12 +217,13 @@ struct SceneParser {
     f.fail("shape", "\"box\", \"torus\", \"quad\", \"grid\" or \"uv_sphere\"");
   }
 
-  // A transform that sends a vertex outside the float range (or makes normals infinite) is refused:
+  // A shape or transform that sends a vertex beyond the scene's extent (or makes normals infinite) is refused:
   // positions are checked in double before they are stored as float, normals after.
   void check_positions(JsonFields& f, const MeshData& mesh, const glm::dmat4& to_world) {
     for (const glm::dvec3& p : mesh.positions)
-      if (!fits_float3(glm::dvec3(to_world * glm::dvec4(p, 1.0))))
-        f.fail("transform", "a transform that keeps every vertex within +-3.4e38");
+      if (!within_scene_extent(glm::dvec3(to_world * glm::dvec4(p, 1.0))))
+        f.fail(f.has("shape") && !f.has("transform") ? "shape" : "transform",
+               std::string("a shape and transform that keep every vertex ") + kSceneExtentText);
   }
   void check_normals(JsonFields& f, size_t first) {
     for (size_t i = first; i < scene.normals.size(); ++i)
@@ -262,6 +264,9 @@ struct SceneParser {
       s.center = glm::vec3(f.required_vec3("center"));
       s.radius = float(f.required_number("radius"));
       if (!(s.radius > 0)) f.fail("radius", "a number > 0 (and above 1e-38)");
+      if (!within_scene_extent(glm::dvec3(s.center)))
+        f.fail("center", std::string("coordinates ") + kSceneExtentText);
+      if (!within_scene_extent(s.radius)) f.fail("radius", std::string("a radius ") + kSceneExtentText);
       s.material = material_ref(f, "material", 0);
       f.finish();
       scene.spheres.push_back(s);
@@ -275,6 +280,8 @@ struct SceneParser {
       JsonFields f(v[i], file, "lights[" + std::to_string(i) + "]", scene.warnings);
       PointLight l;
       l.position = glm::vec3(f.required_vec3("position"));
+      if (!within_scene_extent(glm::dvec3(l.position)))
+        f.fail("position", std::string("coordinates ") + kSceneExtentText);
       l.color = glm::vec3(f.vec3("color", glm::dvec3(1)));
       l.casts_shadows = f.boolean("shadows", true);
       f.finish();
@@ -298,6 +305,8 @@ struct SceneParser {
     if (std::string problem = frame_size_problem(c.width, c.height); !problem.empty())
       throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + " " + problem);
     if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) f.fail("near", "0 < near < far");
+    if (!within_scene_extent(c.eye)) f.fail("eye", std::string("coordinates ") + kSceneExtentText);
+    if (!within_scene_extent(c.target)) f.fail("target", std::string("coordinates ") + kSceneExtentText);
     glm::dvec3 view = c.target - c.eye;
     if (!(glm::length(view) > 0)) f.fail("target", "a point different from eye");
     if (!(glm::length(c.up) > 0)) f.fail("up", "a non-zero direction");

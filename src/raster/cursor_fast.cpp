@@ -44,6 +44,12 @@ struct TiledBoxWalk {
   }
 };
 
+// The pixels of a screen triangle's box. The set-up keeps the box on the screen (x0 <= x1 within the width,
+// y0 <= y1 within the height), so this is at most width * height; the differences are taken in 64 bits.
+uint64_t box_pixels(const ScreenTriangle& t) {
+  return uint64_t(int64_t(t.x1) - t.x0 + 1) * uint64_t(int64_t(t.y1) - t.y0 + 1);
+}
+
 class FastCursor final : public LoopCursor {
  public:
   FastCursor(const Scene& scene, const RenderOptions& options)
@@ -69,7 +75,7 @@ class FastCursor final : public LoopCursor {
     if (current_ >= 0 && size_t(current_) < screen_.made.size()) {
       const std::array<ScreenTriangle, 2>& s = screen_.triangles[size_t(current_)];
       int made = screen_.made[size_t(current_)];
-      for (int k = 0; k < made; ++k) p.inner_total += uint64_t(s[k].x1 - s[k].x0 + 1) * uint64_t(s[k].y1 - s[k].y0 + 1);
+      for (int k = 0; k < made; ++k) p.inner_total += box_pixels(s[k]);
       p.prim = triangles_[size_t(current_)].prim;
       p.triangle = current_;
       if (made > 0) {

@@ -14,8 +14,10 @@ int sphere_segments(const Sphere& sphere, const CameraFrame& cam, const RenderOp
   double distance = std::max(glm::length(glm::dvec3(sphere.center) - cam.eye) - sphere.radius, 1e-6);
   double radius_px = sphere.radius / distance / cam.tan_half_fovy * cam.height * 0.5;
   // Chord sagitta r (1 - cos(pi/n)) ~ r pi^2 / (2 n^2) <= 0.02 px  =>  n >= pi sqrt(r / 0.04).
-  int n = int(std::ceil(std::numbers::pi * std::sqrt(std::max(radius_px, 1.0) / 0.04)));
-  return std::clamp(n, 16, 512);
+  // Clamped in double before the conversion: a sphere seen through a tiny fovy is astronomically many pixels
+  // across (or inf, NaN), beyond any int.
+  double n = std::ceil(std::numbers::pi * std::sqrt(std::max(radius_px, 1.0) / 0.04));
+  return n >= 16 ? int(std::min(n, 512.0)) : n < 16 ? 16 : 512;
 }
 
 std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFrame& cam, const RenderOptions& options) {

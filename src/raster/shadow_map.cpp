@@ -10,6 +10,13 @@
 namespace rastray::raster {
 
 namespace {
+// The texel column (or row) of map coordinate u on a face of `size` texels: floor(u) clamped to the face, in
+// double before the conversion (u can be far beyond any int for a point near the face's plane; NaN gives 0).
+int texel_index(double u, int size) {
+  const double i = std::floor(u);
+  return i >= 0 ? int(std::min(i, double(size - 1))) : 0;
+}
+
 // Is the triangle certainly outside this face's view: all three vertices behind its near plane, or all
 // beyond one side of its frustum (by a relative margin, far above rounding)? The set-up would clip it away
 // or find its box off screen, so culling it here changes no depth and no counter but the culled count.
@@ -80,8 +87,8 @@ bool CubeShadowMap::lit(const glm::dvec3& surface_point, const glm::dvec3& norma
   glm::dvec3 e = f.to_eye(point);
   double depth = -e.z;
   if (depth <= 0) return true;
-  int x = std::clamp(int(std::floor((e.x / depth + 1.0) * 0.5 * size_)), 0, size_ - 1);
-  int y = std::clamp(int(std::floor((1.0 - e.y / depth) * 0.5 * size_)), 0, size_ - 1);
+  int x = texel_index((e.x / depth + 1.0) * 0.5 * size_, size_);
+  int y = texel_index((1.0 - e.y / depth) * 0.5 * size_, size_);
   float stored = depth_[face][size_t(y) * size_ + x];
   // Biased comparison: the surface's own depth in the map must not shadow it (shadow acne otherwise).
   return depth <= double(stored) * (1.0 + bias);

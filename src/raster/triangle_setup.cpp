@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "raster/edge_arithmetic.h"
 
 namespace rastray::raster {
 
 namespace {
+
+constexpr double kFloatMax = std::numeric_limits<float>::max();
 
 struct ClipVertex {
   glm::dvec3 eye;   // x right, y up, z = depth along the view axis (positive in front)
@@ -36,6 +39,19 @@ int clip_near(const ClipVertex in[3], double near_plane, ClipVertex out[4]) {
   return n;
 }
 
+// The first pixel whose centre (i + 0.5) is >= lo, and the last whose centre is <= hi, on a screen of `pixels`.
+// Clamped in double before the conversion: a vertex billions of pixels off screen gives a bound no int holds
+// (converting it is undefined behaviour). The results lie in [0, pixels] and [-1, pixels - 1]; NaN gives an
+// empty range.
+int first_pixel(double lo, int pixels) {
+  const double i = std::ceil(lo - 0.5);
+  return i >= 0 ? int(std::min(i, double(pixels))) : i < 0 ? 0 : pixels;
+}
+int last_pixel(double hi, int pixels) {
+  const double i = std::floor(hi - 0.5);
+  return i <= pixels - 1 ? int(std::max(i, -1.0)) : i > pixels - 1 ? pixels - 1 : -1;
+}
+
 // Projects three clipped vertices and fills the edge set-up; false when nothing can be drawn.
 bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, const PixelRules& rules, ScreenTriangle& t) {
   double sx = view.width * 0.5, sy = view.height * 0.5;
@@ -51,7 +67,11 @@ bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, cons
   const int bits = fixed_bits(rules.edges);
   if (rules.edges == EdgeFunctions::Float) {
     // Float: the vertices held in float, so the box and the tie rule see the points the edge functions see.
-    for (glm::dvec2& s : t.s) s = {double(float(s.x)), double(float(s.y))};
+    // A vertex beyond float's range (or not finite) cannot be held: such a triangle is not drawn.
+    for (glm::dvec2& s : t.s) {
+      if (!(std::abs(s.x) <= kFloatMax && std::abs(s.y) <= kFloatMax)) return false;
+      s = {double(float(s.x)), double(float(s.y))};
+    }
   } else if (bits > 0) {
     // Fixed point: every vertex to the sub-pixel grid (shared vertices snap alike), the area exactly.
     for (glm::dvec2& s : t.s) {
@@ -73,10 +93,10 @@ bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, cons
   double min_x = std::min({t.s[0].x, t.s[1].x, t.s[2].x}), max_x = std::max({t.s[0].x, t.s[1].x, t.s[2].x});
   double min_y = std::min({t.s[0].y, t.s[1].y, t.s[2].y}), max_y = std::max({t.s[0].y, t.s[1].y, t.s[2].y});
   // Pixel centres x + 0.5 inside [min_x, max_x], clamped to the screen (the guard band is the double range).
-  t.x0 = int(std::max(0.0, std::ceil(min_x - 0.5)));
-  t.x1 = int(std::min(double(view.width - 1), std::floor(max_x - 0.5)));
-  t.y0 = int(std::max(0.0, std::ceil(min_y - 0.5)));
-  t.y1 = int(std::min(double(view.height - 1), std::floor(max_y - 0.5)));
+  t.x0 = first_pixel(min_x, view.width);
+  t.x1 = last_pixel(max_x, view.width);
+  t.y0 = first_pixel(min_y, view.height);
+  t.y1 = last_pixel(max_y, view.height);
   return t.x0 <= t.x1 && t.y0 <= t.y1;
 }
 

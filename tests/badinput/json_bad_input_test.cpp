@@ -78,9 +78,9 @@ TEST(BadJson, InfinityAndNaN) {
 }
 
 TEST(BadJson, TransformThatOverflows) {
-  expect_json_error(R"({"meshes": [{"positions": [[0,0,0],[1,0,0],[0,3e38,0]], "triangles": [[0,1,2]],
-                        "transform": {"scale": 10}}]})",
-                    {"bad.json: meshes[0].transform: expected a transform that keeps every vertex within +-3.4e38"});
+  expect_json_error(R"({"meshes": [{"positions": [[0,0,0],[1,0,0],[0,1e17,0]], "triangles": [[0,1,2]],
+                        "transform": {"scale": 100}}]})",
+                    {"bad.json: meshes[0].transform: expected a shape and transform that keep every vertex within +-1e18"});
 }
 
 TEST(BadJson, Utf16) {
