@@ -115,6 +115,10 @@ TEST(FarGeometry, TinyFovyDrawsTheSameHalfFrameInEveryLoop) {
   // Rows 0-11 are above the edge (y = 0 is at the boundary between rows 11 and 12): 12 x 32 pixels.
   EXPECT_EQ(reference.covered, 12 * 32);
   expect_every_loop_covers(dir / "narrow.json", "32x24", 12 * 32);
+  // Beside the view instead: ~1e11 pixels to the right, the box that once became INT_MIN (exit 139).
+  write_bytes(dir / "beside.json",
+              triangle_scene("[[1, 0, -1], [2, 0, -1], [1, 1, -1]]", R"(, "fovy": 1e-8, "near": 0.5, "far": 2)"));
+  expect_every_loop_covers(dir / "beside.json", "32x24", 0);
 }
 
 // The same through compare, accuracy and bench, which draw with the fast rasterizer too.
@@ -143,6 +147,11 @@ TEST(FarGeometry, StepOnAFarTriangleCountsPixelsOnTheScreen) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const uint64_t inner_total = nlohmann::json::parse(r.out).at("inner_total").get<uint64_t>();
     EXPECT_LE(inner_total, uint64_t(64 * 48));
+    // The whole triangle as one step: before, a walk over 2^31 x 2^31 pixels that never ended.
+    CommandResult whole = run_cli("step " + quote(dir / scene) + " --renderer raster --size 64x48 --outer 1 --json --out " +
+                                  quote(dir / "frame.png"));
+    ASSERT_EQ(whole.exit_code, 0) << whole.err;
+    EXPECT_EQ(nlohmann::json::parse(whole.out).at("outer").get<uint64_t>(), 1u);
   }
 }
 
