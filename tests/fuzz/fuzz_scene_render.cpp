@@ -19,6 +19,7 @@
 #include "common/errors.h"
 #include "common/scene_loader.h"
 #include "fuzz_support.h"
+#include "raster/raster_triangles.h"
 
 namespace {
 using rastray::fuzz::invariant_failed;
@@ -74,10 +75,11 @@ rastray::RenderOptions options(FuzzedDataProvider& in) {
   using namespace rastray;
   RenderOptions o;
   o.threads = 1;
-  // Small shadow maps and, mostly, coarse spheres keep an execution in milliseconds; the automatic
-  // tessellation (sized from the sphere's screen radius, huge through a tiny fovy) is still chosen often.
+  // Small shadow maps and coarse spheres keep an execution in milliseconds (the automatic tessellation reaches
+  // 512 segments, half a million triangles a sphere: seconds under the sanitizers, which libFuzzer takes for a
+  // hang). The automatic level itself is computed for every sphere in LLVMFuzzerTestOneInput.
   o.shadow_map_size = 16;
-  o.sphere_segments = in.ConsumeIntegralInRange(0, 3) == 0 ? 0 : 16;
+  o.sphere_segments = in.ConsumeIntegralInRange(3, 24);
   o.edge_functions = EdgeFunctions(in.ConsumeIntegralInRange(0, 3));
   o.depth_format = DepthFormat(in.ConsumeIntegralInRange(0, 3));
   o.top_left_rule = in.ConsumeBool();
@@ -124,6 +126,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const InputError& e) {
     if (std::string(e.what()).find('\n') != std::string::npos) invariant_failed(std::string("multi-line error: ") + e.what());
     return 0;  // exit status 2: refused at load
+  }
+  // The rasterizer's automatic sphere tessellation, from the sphere's size on screen (inf through a tiny fovy).
+  RenderOptions automatic = o;
+  automatic.sphere_segments = 0;
+  for (const Sphere& s : scene.spheres) {
+    const int n = raster::sphere_segments(s, CameraFrame(scene.camera), automatic);
+    if (n < 16 || n > 512) invariant_failed("automatic sphere tessellation out of range");
   }
   const char* only = std::getenv("RASTRAY_FUZZ_RENDERER");
   for (const char* renderer : {"raster", "raster-naive", "raytrace", "raytrace-naive"}) {
