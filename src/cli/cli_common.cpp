@@ -6,6 +6,7 @@
 #include <iostream>
 #include <unistd.h>
 
+#include "cli/option_checks.h"
 #include "common/errors.h"
 #include "common/frame_limits.h"
 #include "common/scene_loader.h"
@@ -14,17 +15,21 @@ namespace rastray::cli {
 
 void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--size", o.size, "image size WxH (default: the scene's camera)");
-  app.add_option("--threads", o.render.threads, "worker threads (default 0: all cores)");
-  app.add_option("--shadow-epsilon", o.render.shadow_epsilon, "raycaster shadow-ray tolerance (world units)");
+  app.add_option("--threads", o.render.threads, "worker threads (default 0: all cores)")->check(integer_in(0, kMaxThreads));
+  app.add_option("--shadow-epsilon", o.render.shadow_epsilon, "raycaster shadow-ray tolerance (world units)")
+      ->check(number_at_least(0));
   app.add_flag("!--shadow-epsilon-fixed", o.render.shadow_epsilon_scaled,
                "use the shadow epsilon as is, not scaled by the hit point's magnitude");
-  app.add_option("--shadow-bias", o.render.shadow_bias, "rasterizer shadow-map depth bias (relative)");
-  app.add_option("--shadow-map-size", o.render.shadow_map_size, "shadow-map texels per cube face side (0: the frame's larger side, 256..2048)");
-  app.add_option("--sphere-segments", o.render.sphere_segments, "rasterizer sphere tessellation (0: automatic)");
+  app.add_option("--shadow-bias", o.render.shadow_bias, "rasterizer shadow-map depth bias (relative)")->check(number_at_least(0));
+  app.add_option("--shadow-map-size", o.render.shadow_map_size, "shadow-map texels per cube face side (0: the frame's larger side, 256..2048)")
+      ->check(integer_in(0, 8192));
+  app.add_option("--sphere-segments", o.render.sphere_segments, "rasterizer sphere tessellation (0: automatic)")
+      ->check(integer_in(0, 4096));
   app.add_option("--ray-triangle", o.ray_triangle, "watertight, moller or planar");
   app.add_option("--precision", o.precision, "double or float (ray-triangle arithmetic)");
   app.add_option("--texture-filter", o.texture_filter, "bilinear or nearest");
-  app.add_option("--spp", o.render.samples_per_pixel, "samples per pixel: 1, 4, 16, 64 (colour averaged)");
+  app.add_option("--spp", o.render.samples_per_pixel, "samples per pixel: 1, 4, 16, 64 (colour averaged)")
+      ->check(samples_per_pixel_in(256));
   app.add_option("--edge-functions", o.edge_functions,
                  "rasterizer edge functions: double (exact, antisymmetric), float, fixed4 or fixed8 (sub-pixel bits)");
   app.add_flag("!--no-top-left", o.render.top_left_rule,
@@ -56,20 +61,10 @@ void resolve_common_options(CommonOptions& o) {
   else if (o.depth_format == "reversed") o.render.depth_format = DepthFormat::ReversedFloat;
   else if (o.depth_format == "int24") o.render.depth_format = DepthFormat::Int24;
   else throw InputError("--depth-format " + o.depth_format + ": expected eye, float, reversed or int24");
-  if (o.render.threads < 0 || o.render.threads > 1024) throw InputError("--threads: expected 0 (all cores) to 1024");
-  if (!(o.render.shadow_epsilon >= 0) || !std::isfinite(o.render.shadow_epsilon))
-    throw InputError("--shadow-epsilon: expected a finite number >= 0");
-  if (!(o.render.shadow_bias >= 0) || !std::isfinite(o.render.shadow_bias))
-    throw InputError("--shadow-bias: expected a finite number >= 0");
-  if (o.render.shadow_map_size < 0 || o.render.shadow_map_size > 8192)
-    throw InputError("--shadow-map-size: expected 0 (automatic) to 8192");
-  if (o.render.samples_per_pixel < 1 || o.render.samples_per_pixel > 256)
-    throw InputError("--spp: expected 1, 4, 16, 64 or 256");
-  if (o.render.sphere_segments < 0 || o.render.sphere_segments > 4096)
-    throw InputError("--sphere-segments: expected 0 (automatic) to 4096");
+  // The numbers (--threads, --spp, ...) were checked on their text as the command line was parsed.
 }
 
-std::pair<int, int> parse_size(const std::string& text) {
+std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
   // "WxH": two decimal integers (a sign allowed, to say "negative" rather than "not a size").
   size_t x = text.find_first_of("xX");
   auto number = [&](std::string_view part, long long& value) {
@@ -85,9 +80,9 @@ std::pair<int, int> parse_size(const std::string& text) {
   std::string_view all(text);
   if (x == std::string::npos || !number(all.substr(0, x), w) || !number(all.substr(x + 1), h)) {
     bool huge = x != std::string::npos && text.size() > 20 && text.find_first_not_of("0123456789xX") == std::string::npos;
-    throw InputError("--size " + text + (huge ? ": a side has more digits than any image could" : ": expected WxH, e.g. 1024x768"));
+    throw InputError(option + " " + text + (huge ? ": a side has more digits than any image could" : ": expected WxH, e.g. 1024x768"));
   }
-  if (std::string problem = frame_size_problem(w, h); !problem.empty()) throw InputError("--size " + text + ": " + problem);
+  if (std::string problem = frame_size_problem(w, h); !problem.empty()) throw InputError(option + " " + text + ": " + problem);
   return {int(w), int(h)};
 }
 

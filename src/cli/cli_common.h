@@ -24,8 +24,9 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 // Checks the string options and folds them into options.render; throws InputError.
 void resolve_common_options(CommonOptions& options);
 
-// "WxH" -> (W, H), refusing sizes that are zero, negative or would not fit in memory (before allocating).
-std::pair<int, int> parse_size(const std::string& text);
+// "WxH" -> (W, H), refusing sizes that are zero, negative or would not fit in memory (before allocating);
+// errors name `option` (--size, --window).
+std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size");
 // The scene at `path` (empty: the built-in default), resized to --size when given; warnings to stderr.
 Scene load_scene_for(const std::string& path, const std::string& size, double& load_s);
 

@@ -8,6 +8,8 @@
 #include "cli/accuracy/variants.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/input_identity.h"
+#include "cli/option_checks.h"
 #include "cli/output_dir.h"
 #include "common/image_io.h"
 
@@ -26,6 +28,8 @@ double rms_from_psnr(double psnr) { return std::isfinite(psnr) ? 255.0 * std::po
 int run_accuracy(AccuracyArgs& a) {
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.size, load_s);
+  refuse_folder_onto_input("--out", a.out, {"accuracy.json", "accuracy.csv", "accuracy.png", "accuracy_tolerance.png"},
+                           scene.input_files);
   prepare_output_dir(a.out);
   const std::filesystem::path out(a.out);
   RenderOptions base;
@@ -135,7 +139,7 @@ Command add_accuracy(CLI::App& app) {
   sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
   sub->add_option("--out", args->out, "output folder (default: out/accuracy)");
   sub->add_option("--size", args->size, "image size (default 320x240)");
-  sub->add_option("--threads", args->threads, "worker threads (default 2)");
+  sub->add_option("--threads", args->threads, "worker threads (default 2; 0: all cores)")->check(integer_in(0, kMaxThreads));
   sub->add_flag("--naive", args->naive, "also run the two naive loops (slow)");
   sub->add_flag("--json", args->json, "print the report as JSON");
   return [sub, args] { return sub->parsed() ? run_accuracy(*args) : -1; };

@@ -14,6 +14,8 @@
 #include "cli/bench/suite.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/input_identity.h"
+#include "cli/option_checks.h"
 #include "cli/output_dir.h"
 #include "common/errors.h"
 #include "common/image_io.h"
@@ -35,13 +37,20 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   write_file_atomically(path, text.data(), text.size());
 }
 
+// The files bench writes into its --out folder (the scaling ones with --scaling).
+const std::vector<std::string> kBenchFiles = {"bench.json", "bench.csv", "scaling.dat", "scaling.gp", "scaling.csv", "scaling.png"};
+
 int run_bench(BenchArgs& a) {
   if (a.common.size.empty()) a.common.size = "1024x1024";
   resolve_common_options(a.common);
-  if (a.runs < 1 || a.runs > 1000) throw InputError("--runs: expected 1 to 1000");
-  if (a.warmup < 0 || a.warmup > 100) throw InputError("--warmup: expected 0 to 100");
   auto [width, height] = parse_size(a.common.size);
-  if (!a.out.empty()) prepare_output_dir(a.out);
+  for (const std::string& loop : a.loops) {
+    static const std::vector<std::string> known = {"build", "primary", "primary-scalar", "shadow", "raster", "raytrace", "raster-naive", "raytrace-naive"};
+    if (std::find(known.begin(), known.end(), loop) == known.end())
+      throw InputError("--loops " + loop + ": expected build, primary, primary-scalar, shadow, raster, raytrace, raster-naive or raytrace-naive");
+  }
+  // --out is made only once every argument and scene has been checked, just before the first write.
+  if (!a.out.empty()) check_output_dir_can_be_made(a.out);
   const int threads = resolve_threads(a.common.render.threads);
   // Steady state: every frame allocates its buffers anew, and glibc would hand large ones back to the kernel
   // and fault them in again, page by page, on the next frame (tens of ms a frame on this project's VMs). A
@@ -57,20 +66,18 @@ int run_bench(BenchArgs& a) {
   options.runs = a.runs;
   options.warmup = a.warmup;
   options.naive_budget = a.no_naive ? 0 : a.naive_budget;
-  for (const std::string& loop : a.loops) {
-    static const std::vector<std::string> known = {"build", "primary", "primary-scalar", "shadow", "raster", "raytrace", "raster-naive", "raytrace-naive"};
-    if (std::find(known.begin(), known.end(), loop) == known.end())
-      throw InputError("--loops " + loop + ": expected build, primary, primary-scalar, shadow, raster, raytrace, raster-naive or raytrace-naive");
-  }
   options.loops = a.loops;
 
   nlohmann::json all = nlohmann::json::array();
   std::string csv = bench::csv_header();
   if (a.scenes.empty() && !a.scaling) a.scenes.push_back("");
+  const std::string folder = a.out.empty() && a.scaling ? "out/bench" : a.out;  // where --scaling writes without --out
+  refuse_folder_onto_input(a.out.empty() ? "--scaling" : "--out", folder, kBenchFiles, a.scenes);
   for (const std::string& name : a.scenes) {
     std::optional<Scene> generated = bench::generated_scene(name, width, height);
     double load_s = 0;
     Scene scene = generated ? std::move(*generated) : load_scene_for(name, a.common.size, load_s);
+    refuse_folder_onto_input(a.out.empty() ? "--scaling" : "--out", folder, kBenchFiles, scene.input_files);
     std::string label = name.empty() ? "default scene" : name;
     bench::SceneBench b = bench::bench_scene(label, scene, options);
     if (!a.json) {
@@ -81,6 +88,7 @@ int run_bench(BenchArgs& a) {
     csv += bench::csv_rows(b);
   }
   nlohmann::json j = {{"threads", threads}, {"scenes", all}, {"cores", resolve_threads(0)}};
+  if (!a.out.empty()) prepare_output_dir(a.out);
   if (a.scaling) {
     bench::ScalingOptions s;
     s.suite = options;
@@ -107,9 +115,11 @@ Command add_bench(CLI::App& app) {
   sub->add_option("--out", args->out, "folder for bench.json, bench.csv (and the scaling plot and data)");
   sub->add_flag("--json", args->json, "print the results as JSON instead of tables");
   sub->add_flag("--scaling", args->scaling, "also time generated meshes of 1e2..1e6 triangles and 256^2..2048^2 pixels");
-  sub->add_option("--runs", args->runs, "timed runs per measurement (median, min and max shown; default 5)");
-  sub->add_option("--warmup", args->warmup, "untimed runs before them (default 1)");
-  sub->add_option("--naive-budget", args->naive_budget, "naive loops: largest triangles x pixels (default 2e7)");
+  sub->add_option("--runs", args->runs, "timed runs per measurement (median, min and max shown; default 5)")
+      ->check(integer_in(1, 1000));
+  sub->add_option("--warmup", args->warmup, "untimed runs before them (default 1)")->check(integer_in(0, 100));
+  sub->add_option("--naive-budget", args->naive_budget, "naive loops: largest triangles x pixels (default 2e7)")
+      ->check(number_at_least(0));
   sub->add_flag("--no-naive", args->no_naive, "skip the naive loops");
   sub->add_option("--loops", args->loops, "only these rows: build primary primary-scalar shadow raster raytrace raster-naive raytrace-naive")
       ->delimiter(',');

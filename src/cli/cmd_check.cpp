@@ -6,6 +6,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "common/mesh_check.h"
 
 namespace rastray::cli {
@@ -71,7 +72,7 @@ Command add_check(CLI::App& app) {
                                               "(exit 0 clean, 1 problems found, 2 bad input)");
   sub->add_option("mesh", args->mesh, "an .obj mesh or a .json scene")->required();
   sub->add_option("--size", args->size, "image size for the pixel count (default 512x512)");
-  sub->add_option("--threads", args->threads, "worker threads (default 0: all cores)");
+  sub->add_option("--threads", args->threads, "worker threads (default 0: all cores)")->check(integer_in(0, kMaxThreads));
   sub->add_flag("--json", args->json, "print the report as JSON");
   return [sub, args] { return sub->parsed() ? run_check(*args) : -1; };
 }

@@ -8,6 +8,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/input_identity.h"
 #include "cli/output_dir.h"
 #include "common/compose.h"
 #include "common/diff.h"
@@ -40,6 +41,16 @@ void check_three_way(const CompareArgs& a) {
     throw InputError("--three-way adds gl as the third renderer: choose --left and --right among the others");
 }
 
+// The files compare writes into its --out folder.
+std::vector<std::string> compare_files(bool three_way) {
+  std::vector<std::string> files = {"left.png", "right.png", "left_depth.pfm", "right_depth.pfm", "depth_diff.png",
+                                    "mismatch_classes.png", "side_by_side.png", "summary.json"};
+  if (three_way)
+    files.insert(files.end(), {"gl.png", "gl_depth.pfm", "depth_diff_left_right.png", "depth_diff_left_gl.png",
+                               "depth_diff_right_gl.png", "side_by_side_diffs.png"});
+  return files;
+}
+
 int run_compare(CompareArgs& a) {
   resolve_common_options(a.common);
   if (!is_renderer(a.left)) render_with(a.left, Scene{}, a.common.render);  // throws the clear error
@@ -47,6 +58,7 @@ int run_compare(CompareArgs& a) {
   check_three_way(a);
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  refuse_folder_onto_input("--out", a.out, compare_files(a.three_way), scene.input_files);
   prepare_output_dir(a.out);
   const std::filesystem::path out(a.out);
 

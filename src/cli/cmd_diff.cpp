@@ -6,6 +6,8 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/input_identity.h"
+#include "cli/option_checks.h"
 #include "common/diff.h"
 #include "common/errors.h"
 #include "common/heatmap.h"
@@ -22,10 +24,8 @@ struct DiffArgs {
 };
 
 int run_diff(DiffArgs& d) {
-  if (!(d.tolerance >= 0)) throw InputError("--tolerance: expected a number >= 0 (max colour difference, 0-255)");
-  if (d.depth_tolerance && !(*d.depth_tolerance >= 0 && std::isfinite(*d.depth_tolerance)))
-    throw InputError("--depth-tolerance: expected a finite number >= 0 (max absolute depth difference)");
   if (d.depth_a.empty() != d.depth_b.empty()) throw InputError("--depth-a and --depth-b go together");
+  refuse_output_onto_input("--out", d.out, {d.a, d.b, d.depth_a, d.depth_b});
   Image8 a = drop_alpha(read_png(d.a)), b = drop_alpha(read_png(d.b));
   if (a.width != b.width || a.height != b.height)
     throw InputError(d.b + ": is " + std::to_string(b.width) + "x" + std::to_string(b.height) + ", " + d.a + " is " +
@@ -82,8 +82,10 @@ Command add_diff(CLI::App& app) {
   sub->add_option("b", args->b, "second PNG")->required();
   sub->add_option("--depth-a", args->depth_a, "depth of the first (.pfm or .exr)");
   sub->add_option("--depth-b", args->depth_b, "depth of the second");
-  sub->add_option("--tolerance", args->tolerance, "largest allowed colour difference per channel, 0-255 (default 0)");
-  sub->add_option("--depth-tolerance", args->depth_tolerance, "largest allowed absolute depth difference (default: not checked)");
+  sub->add_option("--tolerance", args->tolerance, "largest allowed colour difference per channel, 0-255 (default 0)")
+      ->check(number_in(0, 255));
+  sub->add_option("--depth-tolerance", args->depth_tolerance, "largest allowed absolute depth difference (default: not checked)")
+      ->check(number_at_least(0));
   sub->add_option("--out", args->out, "write a difference image (PNG)");
   sub->add_flag("--json", args->json, "print the report as JSON");
   return [sub, args] { return sub->parsed() ? run_diff(*args) : -1; };

@@ -4,6 +4,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/input_identity.h"
 #include "cli/output_dir.h"
 #include "common/errors.h"
 #include "common/image_io.h"
@@ -31,6 +32,8 @@ int run_render(RenderArgs& a) {
   if (!a.depth.empty()) check_output_file(a.depth);
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  refuse_output_onto_input("--out", a.out, scene.input_files);
+  refuse_output_onto_input("--depth", a.depth, scene.input_files);
   progress("rendering: " + a.renderer);
   RenderRun run = render_with(a.renderer, scene, a.common.render);
   write_png(out, encode_srgb(run.frame));

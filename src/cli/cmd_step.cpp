@@ -7,10 +7,13 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/input_identity.h"
+#include "cli/option_checks.h"
 #include "cli/renderers/loop_cursors.h"
 #include "common/compose.h"
 #include "common/cursor_overlay.h"
 #include "common/errors.h"
+#include "common/frame_limits.h"
 #include "common/gif_writer.h"
 #include "common/image_io.h"
 #include "common/loop_events.h"
@@ -167,9 +170,6 @@ void check_args(StepArgs& a) {
   if (!a.unit.empty() && a.unit != "work") parse_unit(a.unit);
   if (!sequence && a.out.empty() && !a.json && a.trace.empty())
     throw InputError("nothing to write: give --out, --json, --trace, --frames or --gif");
-  if (a.zoom < 1 || a.zoom > 64) throw InputError("--zoom: expected 1 to 64");
-  if (a.delay < 1 || a.delay > 6000) throw InputError("--delay: expected 1 to 6000 hundredths of a second");
-  if (a.max_frames < 2) throw InputError("--max-frames: expected at least 2");
   if (a.trace_keep != "first" && a.trace_keep != "last") throw InputError("--trace-keep: expected first or last");
   if (a.common.render.samples_per_pixel != 1)
     throw InputError("--spp: the loops step at pixel centres, one sample a pixel (supersampling is a pass around them)");
@@ -251,10 +251,28 @@ int run_single(StepArgs& a, const Scene& scene) {
   return 0;
 }
 
+// What the loaded scene makes of the arguments: a zoomed picture that fits in memory, no output onto an input.
+void check_against_scene(const StepArgs& a, const Scene& scene) {
+  if (!a.plain) {
+    long long panels = a.left.empty() ? 1 : 2;  // side by side: the width of both
+    long long w = panels * scene.camera.width * a.zoom, h = (long long)scene.camera.height * a.zoom;
+    if (w > kMaxImageSide || h > kMaxImageSide || uint64_t(w * h) > kMaxImagePixels)
+      throw InputError("--zoom " + std::to_string(a.zoom) + ": the picture would be " + std::to_string(w) + "x" +
+                       std::to_string(h) + ", over the limit of sides up to " + std::to_string(kMaxImageSide) + " and " +
+                       std::to_string(kMaxImagePixels) + " pixels in all (use a smaller --zoom or --size)");
+  }
+  static const std::regex ours("frame_[0-9]{5}\\.png");  // the frames FrameSink writes and removes
+  refuse_folder_onto_input("--frames", a.frames, [](const std::string& name) { return std::regex_match(name, ours); },
+                           scene.input_files);
+  for (const auto& [option, path] : {std::pair{"--out", a.out}, std::pair{"--gif", a.gif}, std::pair{"--trace", a.trace}})
+    refuse_output_onto_input(option, path, scene.input_files);
+}
+
 int run_step(StepArgs& a) {
   check_args(a);
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  check_against_scene(a, scene);
   if (!a.frames.empty() || !a.gif.empty()) return run_sequence(a, scene);
   if (!a.left.empty()) return run_pair(a, scene);
   return run_single(a, scene);
@@ -269,20 +287,24 @@ Command add_step(CLI::App& app) {
   sub->add_option("--renderer", args->renderer, "the loop: raster, raster-naive, raytrace or raytrace-naive");
   sub->add_option("--left", args->left, "lockstep: the loop on the left");
   sub->add_option("--right", args->right, "lockstep: the loop on the right");
-  sub->add_option("--outer", args->outer, "outer iterations first (triangles, or pixels)");
-  sub->add_option("--inner", args->inner, "then inner iterations (pixels of a triangle, or primitives/BVH nodes of a pixel)");
-  sub->add_option("--work", args->work, "advance until this many tests are done (both loops, with --left/--right)");
+  sub->add_option("--outer", args->outer, "outer iterations first (triangles, or pixels)")->check(integer_in(0, kMaxSteps));
+  sub->add_option("--inner", args->inner, "then inner iterations (pixels of a triangle, or primitives/BVH nodes of a pixel)")
+      ->check(integer_in(0, kMaxSteps));
+  sub->add_option("--work", args->work, "advance until this many tests are done (both loops, with --left/--right)")
+      ->check(integer_in(0, kMaxSteps));
   sub->add_option("--out", args->out, "the frame as PNG: current triangle outlined, current pixel marked");
   sub->add_option("--trace", args->trace, "write the loop's events as JSON lines");
-  sub->add_option("--trace-limit", args->trace_limit, "keep at most this many events (default 100000)");
+  sub->add_option("--trace-limit", args->trace_limit, "keep at most this many events (default 100000)")
+      ->check(integer_in(0, kMaxTraceEvents));
   sub->add_option("--trace-keep", args->trace_keep, "first or last (default): which events the limit keeps");
   sub->add_option("--frames", args->frames, "write numbered PNG frames (frame_00000.png, ...) into this folder");
   sub->add_option("--gif", args->gif, "assemble the frames into an animated GIF");
-  sub->add_option("--every", args->every, "a frame every N steps (of --unit)");
+  sub->add_option("--every", args->every, "a frame every N steps (of --unit)")->check(integer_in(0, kMaxSteps));
   sub->add_option("--unit", args->unit, "outer (default), inner, block (a row or tile), or work (tests)");
-  sub->add_option("--delay", args->delay, "GIF frame time in hundredths of a second (default 10)");
-  sub->add_option("--max-frames", args->max_frames, "at most this many frames, the last one the end (default 1000)");
-  sub->add_option("--zoom", args->zoom, "draw each pixel as ZxZ (default 1)");
+  sub->add_option("--delay", args->delay, "GIF frame time in hundredths of a second (default 10)")->check(integer_in(1, 6000));
+  sub->add_option("--max-frames", args->max_frames, "at most this many frames, the last one the end (default 1000)")
+      ->check(integer_in(2, 1000000));
+  sub->add_option("--zoom", args->zoom, "draw each pixel as ZxZ (default 1)")->check(integer_in(1, 64));
   sub->add_flag("--plain", args->plain, "the bare frame: no outline, marker or caption");
   sub->add_flag("--json", args->json, "print the cursor's state as JSON");
   add_common_options(*sub, args->common);

@@ -6,7 +6,10 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/input_identity.h"
+#include "cli/option_checks.h"
 #include "common/errors.h"
+#include "common/scene_loader.h"
 #include "rastray/build_features.h"
 #include "viewer/viewer.h"
 
@@ -22,31 +25,41 @@ struct ViewArgs {
   CommonOptions common;
 };
 
+// --screenshot writes a PNG and a .json beside it: neither may be one of the scene's files. The scene is
+// loaded here once more for its list of files (the viewer loads its own), only when a screenshot is asked for.
+void refuse_screenshot_onto_input(const ViewArgs& a) {
+  if (a.screenshot.empty() || a.scene.empty()) return;
+  std::vector<std::string> inputs = load_scene(a.scene).input_files;
+  refuse_output_onto_input("--screenshot", a.screenshot, inputs);
+  refuse_output_onto_input("--screenshot", std::filesystem::path(a.screenshot).replace_extension(".json").string(), inputs);
+}
+
 int run_view(ViewArgs& a) {
+  // Every argument is checked first, also where this rastray has no viewer.
+  resolve_common_options(a.common);
+  viewer::ViewerConfig c;
+  c.scene = a.scene;
+  c.left = a.left;
+  c.right = a.right;
+  if (!a.common.size.empty()) std::tie(c.width, c.height) = parse_size(a.common.size);
+  if (!a.window.empty()) std::tie(c.window_width, c.window_height) = parse_size(a.window, "--window");
+  c.render = a.common.render;
+  c.ui_scale = a.ui_scale;
+  c.screenshot = a.screenshot;
+  c.frames = a.frames;
+  c.step_outer = a.step_outer;
+  c.lockstep = a.lockstep;
+  c.tab = a.tab.substr(0, a.tab.find(':'));
+  if (a.tab.find(':') != std::string::npos) c.playground_test = a.tab.substr(a.tab.find(':') + 1);
+  c.orbit_steps = a.orbit_steps;
+  if (!a.probe.empty()) std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
+  refuse_screenshot_onto_input(a);
   if constexpr (!build::kViewer) {
     std::cerr << "rastray view: this rastray was built without the viewer (it needs GLFW, Dear ImGui and epoxy when "
                  "it is configured: install libglfw3-dev libimgui-dev libepoxy-dev, configure with RASTRAY_VIEWER=ON "
                  "and rebuild)\n";
     return 1;
   } else {
-    resolve_common_options(a.common);
-    viewer::ViewerConfig c;
-    c.scene = a.scene;
-    c.left = a.left;
-    c.right = a.right;
-    if (!a.common.size.empty()) std::tie(c.width, c.height) = parse_size(a.common.size);
-    if (!a.window.empty()) std::tie(c.window_width, c.window_height) = parse_size(a.window);
-    c.render = a.common.render;
-    c.ui_scale = a.ui_scale;
-    c.screenshot = a.screenshot;
-    c.frames = a.frames;
-    c.step_outer = a.step_outer;
-    c.lockstep = a.lockstep;
-    c.tab = a.tab.substr(0, a.tab.find(':'));
-    if (a.tab.find(':') != std::string::npos) c.playground_test = a.tab.substr(a.tab.find(':') + 1);
-    c.orbit_steps = a.orbit_steps;
-    if (!a.probe.empty() && (std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y) != 2 || c.pin_x < 0 || c.pin_y < 0))
-      throw InputError("--probe " + a.probe + ": expected X,Y (a pixel of the frame, e.g. 160,120)");
     return viewer::run_viewer(c);
   }
 }
@@ -59,14 +72,15 @@ Command add_view(CLI::App& app) {
   sub->add_option("--left", args->left, "left renderer: raster, raster-naive, raytrace, raytrace-naive, gl");
   sub->add_option("--right", args->right, "right renderer");
   sub->add_option("--window", args->window, "window size WxH (default: fitted to the panels and the screen)");
-  sub->add_option("--ui-scale", args->ui_scale, "UI scale for projectors (default: the monitor's)")->check(CLI::Range(0.5, 4.0));
+  sub->add_option("--ui-scale", args->ui_scale, "UI scale for projectors, 0.5 to 4 (default: the monitor's)")
+      ->check(number_in(0.5, 4.0));
   sub->add_option("--screenshot", args->screenshot,
                   "wait for the renders, draw --frames frames, save the window as this PNG (panel rectangles in a "
                   ".json beside it) and exit");
   sub->add_option("--frames", args->frames, "frames drawn before the screenshot, once the renders are final (default 3)")
-      ->check(CLI::Range(1, 100000));
+      ->check(integer_in(1, 100000));
   sub->add_option("--step-outer", args->step_outer, "open in stepping mode with both loops this many outer steps in")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in(0, kMaxSteps));
   sub->add_flag("--lockstep", args->lockstep, "stepping: the right loop follows the left by work (as many tests)");
   sub->add_option("--tab", args->tab,
                   "tab shown first: compare, playground, or playground:TEST (segments, boxes, circles, triangles, polygons)")
@@ -77,8 +91,9 @@ Command add_view(CLI::App& app) {
   sub->add_option("--orbit-steps", args->orbit_steps,
                   "with --screenshot: the rate check; orbit the camera N times by 5 degrees, waiting for each "
                   "re-render, and print the renderers' times")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--probe", args->probe, "pin the probe on frame pixel X,Y from the start (as a click there does)");
+      ->check(integer_in(0, 10000));
+  sub->add_option("--probe", args->probe, "pin the probe on frame pixel X,Y from the start (as a click there does)")
+      ->check(pixel_pair());
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_view(*args) : -1; };
 }

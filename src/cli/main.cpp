@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/interrupt.h"
+#include "cli/standard_output.h"
 #include "common/errors.h"
 
 int main(int argc, char** argv) {
@@ -23,13 +24,23 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;  // bad command line: bad input
+    // A bad command line is bad input: one line, like every other (CLI11 would add "Run with --help ...").
+    std::string message = e.what();
+    for (char& c : message)
+      if (c == '\n') c = ' ';
+    std::cerr << "rastray: " << message << "\n";
+    return 2;
   }
   try {
     for (auto& command : commands) {
       int status = command();
-      if (status >= 0) return status;
+      if (status < 0) continue;
+      // Results printed to a stdout that could not take them (a full disk, /dev/full) are lost: a failure.
+      if (std::string problem = rastray::cli::standard_output_problem(); !problem.empty()) {
+        std::cerr << "rastray: standard output could not be written (" << problem << "): what it shows is incomplete\n";
+        return 1;
+      }
+      return status;
     }
   } catch (const rastray::InputError& e) {
     std::cerr << "rastray: " << e.what() << "\n";

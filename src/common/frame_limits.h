@@ -10,7 +10,8 @@ inline constexpr long long kMaxImageSide = 65536;
 inline constexpr double kFrameBytesPerPixel = 100;
 inline constexpr double kMaxFrameBytes = 16e9;
 
-// "" when a width x height frame fits, else what is wrong ("would need about 26.8 GB (limit 16 GB, ...)").
+// "" when a width x height frame fits, else what is wrong: a side over kMaxImageSide, or
+// "would need about 26.8 GB (limit 16 GB, ...)".
 std::string frame_size_problem(long long width, long long height);
 
 }  // namespace rastray

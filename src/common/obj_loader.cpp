@@ -54,8 +54,10 @@ Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_p
 void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override) {
   const std::string file = path.string();
   ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file);
+  scene.input_files.push_back(file);
   scene.warnings.insert(scene.warnings.end(), scan.warnings.begin(), scan.warnings.end());
   Libraries libs = read_libraries(scan, path, scene.warnings);
+  for (const ObjLibrary& lib : scan.libraries) scene.input_files.push_back((path.parent_path() / lib.name).string());
   // Materials used but not defined: one warning for all of them (a missing library already said why).
   std::vector<const ObjLibrary*> undefined;
   for (const ObjLibrary& use : scan.material_uses)
@@ -95,6 +97,7 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
     mat.shininess = m.shininess > 0 ? float(m.shininess) : 32.0f;
     if (!m.diffuse_texname.empty() && material_override < 0) {
       std::filesystem::path tex_path = path.parent_path() / m.diffuse_texname;
+      scene.input_files.push_back(tex_path.string());
       auto it = texture_ids.find(tex_path.string());
       if (it == texture_ids.end()) {
         std::optional<Texture> texture = load_optional_texture(tex_path, file + ": material " + printable(m.name), scene.warnings);

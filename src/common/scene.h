@@ -64,6 +64,7 @@ struct Scene {
   std::vector<uint32_t> degenerate_inputs;  // their numbers among all input triangles, in load order
   std::vector<uint32_t> input_index;        // per kept triangle: its number among all input triangles
   std::vector<std::string> warnings; // said at load: unknown fields, missing textures, ...
+  std::vector<std::string> input_files;  // every file the load read or named: scene, OBJs, .mtl, textures
 
   // Primitive ids: triangles are 0..T-1, sphere s is T+s.
   uint32_t sphere_prim(size_t s) const { return uint32_t(triangles.size() + s); }

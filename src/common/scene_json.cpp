@@ -58,9 +58,11 @@ struct SceneParser {
   // A texture file (a missing one is a warning, see texture_file.h) or a procedural texture.
   std::optional<Texture> texture(JsonFields& material, const std::string& material_name) {
     const nlohmann::json& v = material.raw("texture");
-    if (v.is_string())
-      return load_optional_texture(resolve(material, "texture", v.get<std::string>()),
-                                   file + ": materials." + printable(material_name), scene.warnings);
+    if (v.is_string()) {
+      std::filesystem::path path = resolve(material, "texture", v.get<std::string>());
+      scene.input_files.push_back(path.string());
+      return load_optional_texture(path, file + ": materials." + printable(material_name), scene.warnings);
+    }
     JsonFields f(v, file, "materials." + material_name + ".texture", scene.warnings);
     std::string kind = f.string("procedural", "");
     if (kind != "checker" && kind != "uv_grid") f.fail("procedural", "\"checker\" or \"uv_grid\"");
@@ -294,9 +296,8 @@ struct SceneParser {
     c.near_plane = f.number("near", 0.1);
     c.far_plane = f.number("far", 1000);
     if (!(c.fovy_deg > 0 && c.fovy_deg < 180)) f.fail("fovy", "degrees between 0 and 180");
-    if (c.width <= 0 || c.height <= 0 || c.width > 16384 || c.height > 16384) f.fail("width", "an image size from 1 to 16384");
     if (std::string problem = frame_size_problem(c.width, c.height); !problem.empty())
-      throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + " " + problem);
+      throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + ": " + problem);
     if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) f.fail("near", "0 < near < far");
     glm::dvec3 view = c.target - c.eye;
     if (!(glm::length(view) > 0)) f.fail("target", "a point different from eye");

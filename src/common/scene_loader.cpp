@@ -36,7 +36,9 @@ Scene load_scene(const std::filesystem::path& path) {
     return scene;
   }
   if (ext != ".json") throw InputError(path.string() + ": expected a .json scene or an .obj mesh");
-  return parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string());
+  Scene scene = parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string());
+  scene.input_files.push_back(path.string());
+  return scene;
 }
 
 Scene default_scene() { return parse_scene_json(kDefaultSceneJson, ".", "default scene"); }

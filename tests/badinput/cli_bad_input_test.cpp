@@ -25,8 +25,8 @@ TEST(BadSize, NotASize) {
 
 TEST(BadSize, TooLargeSaysWhatItWouldNeed) {
   // Refused before allocating: this returns at once instead of trying for 1 TB.
-  expect_size_refused("100000x100000", {"--size 100000x100000: would need about 1000.0 GB (limit 16 GB"});
-  expect_size_refused("70000x10", {"sides up to 65536"});
+  expect_size_refused("100000x100000", {"--size 100000x100000: a side of 100000 pixels, over the limit of 65536"});
+  expect_size_refused("70000x10", {"--size 70000x10: a side of 70000 pixels, over the limit of 65536"});
   expect_size_refused("99999999999999999999x1", {"--size 99999999999999999999x1: a side has more digits than any image could"});
 }
 
@@ -64,7 +64,7 @@ TEST(BadNumber, NaNOrInfinityInAnOption) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
   write_png(dir / "a.png", Image8(4, 4));
   expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --tolerance nan"),
-                   {"--tolerance: expected a number >= 0"});
+                   {"--tolerance: expected a number from 0 to 255, got nan"});
 }
 
 TEST(BadOutput, FolderWhoseParentDoesNotExist) {

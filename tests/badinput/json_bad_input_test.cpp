@@ -63,7 +63,7 @@ TEST(BadJson, CameraUpParallelToTheView) {
 
 TEST(BadJson, CameraTooLargeToRender) {
   expect_json_error("{" + kSphere + R"(, "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "width": 16384, "height": 16384}})",
-                    {"bad.json: camera.width: 16384x16384 would need about 26.8 GB"});
+                    {"bad.json: camera.width: 16384x16384: would need about 26.8 GB"});
 }
 
 TEST(BadJson, InfinityAndNaN) {
