@@ -36,6 +36,8 @@ void expect_all_refused(const std::vector<BadCommandLine>& rows) {
   write_bytes(dir / "m.obj", triangle_obj());
   const std::set<std::string> before = names_in(dir);
   for (const BadCommandLine& row : rows) {
+    for (const std::string& name : names_in(dir))  // what an earlier row left (before the fix): each row stands alone
+      if (!before.count(name)) std::filesystem::remove_all(name);
     std::string args = expand(row.args, dir);
     SCOPED_TRACE(args);
     CommandResult r = run_cli(args);
@@ -175,7 +177,7 @@ TEST(OptionLimits, FullStandardOutputIsAFailure) {
   auto dir = temp_dir();
   write_png(dir / "a.png", Image8(4, 4));
   auto err = dir / "err";
-  for (const std::string args : {"diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --json",
+  for (const std::string& args : {"diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --json",
                                  "diff " + quote(dir / "a.png") + " " + quote(dir / "a.png"),
                                  "compare --size 16x12 --json --out " + quote(dir / "out")}) {
     SCOPED_TRACE(args);
