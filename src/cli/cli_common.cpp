@@ -28,7 +28,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--ray-triangle", o.ray_triangle, "watertight, moller or planar");
   app.add_option("--precision", o.precision, "double or float (ray-triangle arithmetic)");
   app.add_option("--texture-filter", o.texture_filter, "bilinear or nearest");
-  app.add_option("--spp", o.render.samples_per_pixel, "samples per pixel: 1, 4, 16, 64 (colour averaged)")
+  app.add_option("--spp", o.render.samples_per_pixel, "samples per pixel, a square: 1, 4, 9, 16, ... 256 (colour averaged)")
       ->check(samples_per_pixel_in(256));
   app.add_option("--edge-functions", o.edge_functions,
                  "rasterizer edge functions: double (exact, antisymmetric), float, fixed4 or fixed8 (sub-pixel bits)");
