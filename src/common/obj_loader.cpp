@@ -90,8 +90,10 @@ std::vector<int> load_used_textures(const std::vector<tinyobj::material_t>& mate
 void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override) {
   const std::string file = path.string();
   ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file);
+  scene.input_files.push_back(file);
   scene.warnings.insert(scene.warnings.end(), scan.warnings.begin(), scan.warnings.end());
   Libraries libs = read_libraries(scan, path, scene.warnings);
+  for (const ObjLibrary& lib : scan.libraries) scene.input_files.push_back((path.parent_path() / lib.name).string());
   // Materials used but not defined: one warning for all of them (a missing library already said why).
   std::vector<const ObjLibrary*> undefined;
   for (const ObjLibrary& use : scan.material_uses)
@@ -136,6 +138,8 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
     mat.specular = glm::vec3(m.specular[0], m.specular[1], m.specular[2]);
     mat.shininess = m.shininess > 0 ? float(m.shininess) : 32.0f;
     mat.texture = texture_of[i];
+    // Named textures are inputs whether or not they are read: no output may overwrite one.
+    if (!m.diffuse_texname.empty()) scene.input_files.push_back((path.parent_path() / m.diffuse_texname).string());
     scene.materials.push_back(mat);
     material_ids.push_back(int(scene.materials.size()) - 1);
   }

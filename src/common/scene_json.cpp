@@ -74,6 +74,7 @@ struct SceneParser {
     const nlohmann::json& v = material.raw("texture");
     if (v.is_string()) {
       p.path = resolve(material, "texture", v.get<std::string>());
+      scene.input_files.push_back(p.path.string());
       return p;
     }
     JsonFields f(v, file, "materials." + material_name + ".texture", scene.warnings);
@@ -360,9 +361,8 @@ struct SceneParser {
     c.near_plane = f.number("near", 0.1);
     c.far_plane = f.number("far", 1000);
     if (!(c.fovy_deg > 0 && c.fovy_deg < 180)) f.fail("fovy", "degrees between 0 and 180");
-    if (c.width <= 0 || c.height <= 0 || c.width > 16384 || c.height > 16384) f.fail("width", "an image size from 1 to 16384");
     if (std::string problem = frame_size_problem(c.width, c.height); !problem.empty())
-      throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + " " + problem);
+      throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + ": " + problem);
     if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) f.fail("near", "0 < near < far");
     if (!within_scene_extent(c.eye)) f.fail("eye", std::string("coordinates ") + kSceneExtentText);
     if (!within_scene_extent(c.target)) f.fail("target", std::string("coordinates ") + kSceneExtentText);
