@@ -93,15 +93,15 @@ TEST(FarGeometry, TriangleBillionsOfPixelsOffScreenIsDrawnByEveryLoop) {
 }
 
 // The same triangle reaching from the screen's middle to 1e8 off screen: the box is clamped, the visible part
-// drawn. Both loops sample the same pixel centres; the slack is one column of 24 pixels, the far vertex's
-// screen position being rounded at ~1e-8 px by the perspective divide.
+// drawn, exactly the right half (16 x 24) in every loop: the far vertex's screen position is rounded by about
+// 1e-8 px, and no pixel centre lies that close to an edge here.
 TEST(FarGeometry, TriangleFromTheScreenToFarOffItIsClampedNotLost) {
   auto dir = temp_dir();
   write_bytes(dir / "reach.json", triangle_scene("[[0, -1, -1], [1e8, -1, -1], [0, 1, -1]]"));
   Rendered reference = render(dir / "reach.json", "raytrace", "32x24");
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
-  EXPECT_GT(reference.covered, 100);
-  expect_every_loop_covers(dir / "reach.json", "32x24", reference.covered, 24);
+  EXPECT_EQ(reference.covered, 16 * 24);
+  expect_every_loop_covers(dir / "reach.json", "32x24", 16 * 24);
 }
 
 // Ordinary geometry through a fovy of 1e-8 degrees: the screen is 1.7e-10 units wide at depth 1, so every
