@@ -8,8 +8,10 @@
 #include "cli/accuracy/variants.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/gnuplot.h"
 #include "cli/output_dir.h"
 #include "common/image_io.h"
+#include "common/output_set.h"
 
 namespace rastray::cli {
 
@@ -26,7 +28,7 @@ double rms_from_psnr(double psnr) { return std::isfinite(psnr) ? 255.0 * std::po
 int run_accuracy(AccuracyArgs& a) {
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.size, load_s);
-  prepare_output_dir(a.out);
+  check_output_dir(a.out);
   const std::filesystem::path out(a.out);
   RenderOptions base;
   base.threads = a.threads;
@@ -114,17 +116,20 @@ int run_accuracy(AccuracyArgs& a) {
       {"variants", rows},
       {"tolerance_sweep", sweep},
   };
-  std::string text = report.dump(2) + "\n";
-  write_file_atomically(out / "accuracy.json", text.data(), text.size());
-  write_file_atomically(out / "accuracy.csv", csv.data(), csv.size());
-  std::string why;
-  std::string title = "rastray accuracy: " + report["scene"].get<std::string>() + " at " + a.size;
-  bool plotted = plot_accuracy(out / "accuracy.png", points, title, why);
-  bool swept = plotted && plot_sweep(out / "accuracy_tolerance.png", eps_points, bias_points, why);
+  // The report, the table and the plots as one result set: all new, or (a failure, Ctrl-C) all as they were.
+  OutputSet set(out / ".rastray-accuracy.files");
+  set.create_folder(out);
+  set.add(out / "accuracy.json", report.dump(2) + "\n");
+  set.add(out / "accuracy.csv", csv);
+  bool plots = gnuplot_available();
+  if (plots) {
+    plot_accuracy(set, out / "accuracy.png", points, "rastray accuracy: " + report["scene"].get<std::string>() + " at " + a.size);
+    plot_sweep(set, out / "accuracy_tolerance.png", eps_points, bias_points);
+  }
+  set.commit();
   if (a.json) print_json(report);
-  std::printf("wrote %s/accuracy.json, accuracy.csv%s\n", a.out.c_str(),
-              plotted && swept ? ", accuracy.png, accuracy_tolerance.png" : "");
-  if (!plotted || !swept) std::fprintf(stderr, "rastray: no plots: %s\n", why.c_str());
+  std::printf("wrote %s/accuracy.json, accuracy.csv%s\n", a.out.c_str(), plots ? ", accuracy.png, accuracy_tolerance.png" : "");
+  if (!plots) std::fprintf(stderr, "warning: no plots: gnuplot not found (apt-get install gnuplot-nox)\n");
   return 0;
 }
 }  // namespace

@@ -17,6 +17,7 @@
 #include "cli/output_dir.h"
 #include "common/errors.h"
 #include "common/image_io.h"
+#include "common/output_set.h"
 #include "common/parallel.h"
 
 namespace rastray::cli {
@@ -31,17 +32,13 @@ struct BenchArgs {
   CommonOptions common;
 };
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  write_file_atomically(path, text.data(), text.size());
-}
-
 int run_bench(BenchArgs& a) {
   if (a.common.size.empty()) a.common.size = "1024x1024";
   resolve_common_options(a.common);
   if (a.runs < 1 || a.runs > 1000) throw InputError("--runs: expected 1 to 1000");
   if (a.warmup < 0 || a.warmup > 100) throw InputError("--warmup: expected 0 to 100");
   auto [width, height] = parse_size(a.common.size);
-  if (!a.out.empty()) prepare_output_dir(a.out);
+  if (!a.out.empty()) check_output_dir(a.out);
   const int threads = resolve_threads(a.common.render.threads);
   // Steady state: every frame allocates its buffers anew, and glibc would hand large ones back to the kernel
   // and fault them in again, page by page, on the next frame (tens of ms a frame on this project's VMs). A
@@ -81,20 +78,30 @@ int run_bench(BenchArgs& a) {
     csv += bench::csv_rows(b);
   }
   nlohmann::json j = {{"threads", threads}, {"scenes", all}, {"cores", resolve_threads(0)}};
-  if (a.scaling) {
-    bench::ScalingOptions s;
-    s.suite = options;
-    s.out = a.out;
-    bench::Scaling result = bench::run_scaling(s);
-    j["scaling"] = bench::scaling_json(result);
-    if (!a.json) bench::print_scaling(std::cout, result);
+  bench::ScalingOptions scaling;
+  scaling.suite = options;
+  bench::Scaling scaled;
+  if (a.scaling) scaled = bench::run_scaling(scaling);
+  // What goes to files is one result set, made once the measuring is over: all new, or (a failure, a full
+  // disk, Ctrl-C) all as it was. --scaling without --out writes its files into out/bench.
+  std::filesystem::path out(a.out.empty() && a.scaling ? "out/bench" : a.out);
+  if (!out.empty()) {
+    OutputSet set(out / ".rastray-bench.files");
+    if (a.out.empty()) set.create_folder(out.parent_path());
+    set.create_folder(out);
+    if (a.scaling) {
+      bench::add_scaling_files(set, out, scaling, scaled);  // sets scaled.plot, which bench.json reports
+      j["scaling"] = bench::scaling_json(scaled);
+    }
+    if (!a.out.empty()) {
+      set.add(out / "bench.json", j.dump(2) + "\n");
+      set.add(out / "bench.csv", csv);
+    }
+    set.commit();
   }
-  if (!a.out.empty()) {
-    std::filesystem::path out(a.out);
-    write_text(out / "bench.json", j.dump(2) + "\n");
-    write_text(out / "bench.csv", csv);
-    if (!a.json) std::cout << "wrote " << (out / "bench.json").string() << " and " << (out / "bench.csv").string() << "\n";
-  }
+  if (a.scaling && !a.json) bench::print_scaling(std::cout, scaled);
+  if (!a.out.empty() && !a.json)
+    std::cout << "wrote " << (out / "bench.json").string() << " and " << (out / "bench.csv").string() << "\n";
   if (a.json) print_json(j);
   return 0;
 }

@@ -15,6 +15,7 @@
 #include "common/heatmap.h"
 #include "common/image_io.h"
 #include "common/mismatch.h"
+#include "common/output_set.h"
 
 namespace rastray::cli {
 
@@ -47,7 +48,7 @@ int run_compare(CompareArgs& a) {
   check_three_way(a);
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.common.size, load_s);
-  prepare_output_dir(a.out);
+  check_output_dir(a.out);
   const std::filesystem::path out(a.out);
 
   progress("rendering left: " + a.left);
@@ -62,26 +63,30 @@ int run_compare(CompareArgs& a) {
   DiffReport report = diff(left.frame, right.frame);
   MismatchReport classes = classify_mismatches(scene, left.frame, right.frame);
 
+  // Every file of the result goes into one set: the folder ends up with all of the new ones or, after an
+  // error, a full disk or Ctrl-C, with all of the old ones (common/output_set.h).
   auto write_start = std::chrono::steady_clock::now();
+  OutputSet set(out / ".rastray-compare.files");
+  set.create_folder(out);
   Image8 left_png = encode_srgb(left.frame), right_png = encode_srgb(right.frame);
   HeatmapOptions heat;
   heat.name_a = a.left;
   heat.name_b = a.right;
   Image8 heatmap = depth_diff_image(left.frame, right.frame, heat);
-  write_png(out / "left.png", left_png);
-  write_png(out / "right.png", right_png);
-  write_depth(out / "left_depth.pfm", depth_image(left.frame));
-  write_depth(out / "right_depth.pfm", depth_image(right.frame));
-  write_png(out / "depth_diff.png", heatmap);
-  write_png(out / "mismatch_classes.png", mismatch_overlay(classes, left.frame));
+  set.add(out / "left.png", png_bytes(left_png));
+  set.add(out / "right.png", png_bytes(right_png));
+  set.add(out / "left_depth.pfm", depth_bytes("left_depth.pfm", depth_image(left.frame)));
+  set.add(out / "right_depth.pfm", depth_bytes("right_depth.pfm", depth_image(right.frame)));
+  set.add(out / "depth_diff.png", png_bytes(heatmap));
+  set.add(out / "mismatch_classes.png", png_bytes(mismatch_overlay(classes, left.frame)));
   nlohmann::json pairs = nlohmann::json::array();
   if (a.three_way) {
     // The three renderers side by side, and each pair's diff: a - b as the heatmap's sign.
     Image8 gl_png = encode_srgb(gl.frame);
-    write_png(out / "gl.png", gl_png);
-    write_depth(out / "gl_depth.pfm", depth_image(gl.frame));
-    write_png(out / "side_by_side.png",
-              side_by_side({{"left: " + a.left, left_png}, {"right: " + a.right, right_png}, {"gl", gl_png}}));
+    set.add(out / "gl.png", png_bytes(gl_png));
+    set.add(out / "gl_depth.pfm", depth_bytes("gl_depth.pfm", depth_image(gl.frame)));
+    set.add(out / "side_by_side.png",
+            png_bytes(side_by_side({{"left: " + a.left, left_png}, {"right: " + a.right, right_png}, {"gl", gl_png}})));
     const Side l{"left", &left}, r{"right", &right}, g{"gl", &gl};
     std::vector<std::pair<std::string, Image8>> diff_panels;
     for (const auto& [x, y] : {std::pair{l, r}, std::pair{l, g}, std::pair{r, g}}) {
@@ -90,15 +95,16 @@ int run_compare(CompareArgs& a) {
       h.name_b = y.run->renderer;
       std::string file = "depth_diff_" + x.role + "_" + y.role + ".png";
       Image8 image = depth_diff_image(x.run->frame, y.run->frame, h);
-      write_png(out / file, image);
+      set.add(out / file, png_bytes(image));
       diff_panels.push_back({x.run->renderer + " - " + y.run->renderer, std::move(image)});
       pairs.push_back({{"a", x.run->renderer}, {"b", y.run->renderer}, {"a_role", x.role}, {"b_role", y.role},
                        {"image", file}, {"diff", to_json(diff(x.run->frame, y.run->frame))}});
     }
-    write_png(out / "side_by_side_diffs.png", side_by_side(diff_panels));
+    set.add(out / "side_by_side_diffs.png", png_bytes(side_by_side(diff_panels)));
   } else {
-    write_png(out / "side_by_side.png",
-              side_by_side({{"left: " + a.left, left_png}, {"right: " + a.right, right_png}, {"depth difference (left - right)", heatmap}}));
+    set.add(out / "side_by_side.png", png_bytes(side_by_side({{"left: " + a.left, left_png},
+                                                              {"right: " + a.right, right_png},
+                                                              {"depth difference (left - right)", heatmap}})));
   }
   double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
 
@@ -125,7 +131,8 @@ int run_compare(CompareArgs& a) {
     summary["pairs"] = pairs;
   }
   std::string text = summary.dump(2) + "\n";
-  write_file_atomically(out / "summary.json", text.data(), text.size());
+  set.add(out / "summary.json", text);
+  set.commit();
 
   if (a.json) {
     print_json(summary);

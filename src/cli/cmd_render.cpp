@@ -7,6 +7,7 @@
 #include "cli/output_dir.h"
 #include "common/errors.h"
 #include "common/image_io.h"
+#include "common/output_set.h"
 
 namespace rastray::cli {
 
@@ -33,8 +34,10 @@ int run_render(RenderArgs& a) {
   Scene scene = load_scene_for(a.scene, a.common.size, load_s);
   progress("rendering: " + a.renderer);
   RenderRun run = render_with(a.renderer, scene, a.common.render);
-  write_png(out, encode_srgb(run.frame));
-  if (!a.depth.empty()) write_depth(a.depth, depth_image(run.frame));
+  OutputSet set;  // the image and its depth: both new, or (a full disk, Ctrl-C) both as they were
+  set.add(out, png_bytes(encode_srgb(run.frame)));
+  if (!a.depth.empty()) set.add(a.depth, depth_bytes(a.depth, depth_image(run.frame)));
+  set.commit();
   nlohmann::json j = run_json(run);
   j["scene"] = a.scene;
   j["width"] = scene.camera.width;

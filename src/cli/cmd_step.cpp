@@ -3,10 +3,10 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <regex>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/output_dir.h"
 #include "cli/renderers/loop_cursors.h"
 #include "common/compose.h"
 #include "common/cursor_overlay.h"
@@ -14,6 +14,7 @@
 #include "common/gif_writer.h"
 #include "common/image_io.h"
 #include "common/loop_events.h"
+#include "common/output_set.h"
 
 namespace rastray::cli {
 
@@ -106,22 +107,20 @@ Image8 pair_picture(const LoopCursor& left, const LoopCursor& right, const StepA
                        {cursor_caption(right, caption_width(right, a)), cursor_image(right, a.zoom)}});
 }
 
-// Writes frames into DIR (stale frame_NNNNN.png of an earlier run removed first) and/or one GIF.
+// Writes the frames into DIR and/or one GIF as one result set (common/output_set.h): the folder and the
+// GIF end up all new, or all as they were. Frames of the previous run into DIR that this one does not
+// write again are removed when the set is committed, and only those: the set's manifest lists them, and
+// a file rastray did not write is never touched.
 class FrameSink {
  public:
-  FrameSink(const StepArgs& a) : args_(a) {
-    if (!a.frames.empty()) {
-      std::filesystem::create_directories(a.frames);
-      static const std::regex ours("frame_[0-9]{5}\\.png");
-      for (const auto& entry : std::filesystem::directory_iterator(a.frames))
-        if (std::regex_match(entry.path().filename().string(), ours)) std::filesystem::remove(entry.path());
-    }
+  FrameSink(const StepArgs& a) : args_(a), set_(a.frames.empty() ? std::filesystem::path() : frames_dir() / ".rastray-frames.files") {
+    if (!a.frames.empty()) set_.create_folder(a.frames);
   }
   void add(const Image8& image, bool last) {
     if (!args_.frames.empty()) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", count_);
-      write_png(std::filesystem::path(args_.frames) / name, image);
+      set_.add(frames_dir() / name, png_bytes(image));
     }
     if (!args_.gif.empty()) {
       if (!gif_) gif_ = std::make_unique<GifEncoder>(image.width, image.height, gif_colors());
@@ -130,19 +129,20 @@ class FrameSink {
     ++count_;
   }
   void close() {
-    if (!gif_) return;
-    std::vector<uint8_t> bytes = gif_->finish();
-    write_file_atomically(args_.gif, bytes.data(), bytes.size());
+    if (gif_) set_.add(args_.gif, gif_->finish());
+    set_.commit();
   }
   int count() const { return count_; }
 
  private:
+  std::filesystem::path frames_dir() const { return args_.frames; }
   static std::vector<glm::u8vec3> gif_colors() {
     std::vector<glm::u8vec3> c = overlay_colors();
     c.insert(c.end(), {{255, 255, 255}, {24, 24, 24}, {64, 64, 64}});  // side_by_side's label, band and gap
     return c;
   }
   const StepArgs& args_;
+  OutputSet set_;
   std::unique_ptr<GifEncoder> gif_;
   int count_ = 0;
 };
@@ -240,8 +240,10 @@ int run_single(StepArgs& a, const Scene& scene) {
   cursor->advance(StepUnit::Outer, a.outer);
   cursor->advance(StepUnit::Inner, a.inner);
   if (a.work) cursor->advance_to_work(a.work);
-  if (!a.out.empty()) write_png(a.out, picture(*cursor, a));
-  if (trace) write_events_jsonl(a.trace, *trace);
+  OutputSet set;  // the frame and the trace: both new, or both as they were
+  if (!a.out.empty()) set.add(a.out, png_bytes(picture(*cursor, a)));
+  if (trace) set.add(a.trace, events_jsonl(*trace));
+  set.commit();
   Json j = state_json(*cursor);
   if (trace) j["events"] = {{"kept", trace->events().size()}, {"seen", trace->seen()}, {"dropped", trace->dropped()}};
   if (a.json) std::cout << j.dump(2) << std::endl;
@@ -251,8 +253,16 @@ int run_single(StepArgs& a, const Scene& scene) {
   return 0;
 }
 
+// Every output path is checked before the scene is loaded: a bad one costs nothing and says what is wrong.
+void check_output_paths(const StepArgs& a) {
+  if (!a.frames.empty()) check_output_dir(a.frames);
+  for (const std::string* file : {&a.out, &a.gif, &a.trace})
+    if (!file->empty()) check_output_file(*file);
+}
+
 int run_step(StepArgs& a) {
   check_args(a);
+  check_output_paths(a);
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.common.size, load_s);
   if (!a.frames.empty() || !a.gif.empty()) return run_sequence(a, scene);

@@ -6,6 +6,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/output_dir.h"
 #include "common/errors.h"
 #include "rastray/build_features.h"
 #include "viewer/viewer.h"
@@ -30,6 +31,7 @@ int run_view(ViewArgs& a) {
     return 1;
   } else {
     resolve_common_options(a.common);
+    if (!a.screenshot.empty()) check_output_file(a.screenshot);  // before a window opens and renders
     viewer::ViewerConfig c;
     c.scene = a.scene;
     c.left = a.left;

@@ -15,15 +15,15 @@ pthread_t g_main_thread;
 
 void on_terminate(int sig) {
   if (!pthread_equal(pthread_self(), g_main_thread)) {
-    // A worker (or a library's thread) took it: pass it on. If the main thread is writing a file it
-    // holds the signal back, and takes it when the file is complete or removed.
+    // A worker (or a library's thread) took it: pass it on. If the main thread is writing a result set
+    // it holds the signal back, gives the set up at its next file, and takes it once the staging is gone.
     pthread_kill(g_main_thread, sig);
     return;
   }
   const char* name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGQUIT";
-  char message[160] = "rastray: interrupted (";
+  char message[200] = "rastray: interrupted (";
   std::strcat(message, name);
-  std::strcat(message, "); outputs written so far are complete, none is half-written\n");
+  std::strcat(message, "); the outputs are as they were, or all new if writing had finished\n");
   ssize_t ignored = ::write(STDERR_FILENO, message, std::strlen(message));
   (void)ignored;
   // End by the signal itself, so a calling shell or make sees an interrupt, not an ordinary failure.

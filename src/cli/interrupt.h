@@ -1,6 +1,7 @@
-// Ctrl-C and kill: the process ends by the signal (the shell shows 130 / 143), but never while an
-// output file is being written. write_file_atomically holds the signals back while its temporary
-// file exists; this handler makes sure the signal is taken by the thread that writes files.
+// Ctrl-C and kill: the process ends by the signal (the shell shows 130 / 143), but never while a
+// result set is being written. OutputSet (common/output_set.h) holds the signals back while it has
+// files staged and gives the set up when one arrives; this handler makes sure the signal is taken by
+// the thread that writes files.
 #pragma once
 
 namespace rastray::cli {

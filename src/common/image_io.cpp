@@ -7,13 +7,9 @@
 #include <bit>
 #include <cerrno>
 #include <cmath>
-#include <csignal>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <memory>
-#include <pthread.h>
-#include <random>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -24,6 +20,7 @@
 
 #include "common/errors.h"
 #include "common/exr_check.h"
+#include "common/output_set.h"
 #include "common/png_check.h"
 #include "common/text_lines.h"  // printable: stb names unknown chunks by their raw bytes
 
@@ -169,64 +166,12 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
-// Holds back the signals that end a process (Ctrl-C, kill, hang-up) in this thread while a temporary
-// file exists: one that arrives meanwhile is delivered after the rename or the clean-up, so an
-// interrupted run leaves neither a half-written output nor a stray temporary file.
-struct HoldTerminationSignals {
-  sigset_t previous;
-  HoldTerminationSignals() {
-    sigset_t held;
-    sigemptyset(&held);
-    for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&held, s);
-    pthread_sigmask(SIG_BLOCK, &held, &previous);
-  }
-  ~HoldTerminationSignals() { pthread_sigmask(SIG_SETMASK, &previous, nullptr); }
-};
-
-// Closes a POSIX file descriptor and removes the temporary file unless released.
-struct TempFile {
-  std::filesystem::path path;
-  int fd = -1;
-  bool keep = false;
-  ~TempFile() {
-    if (fd >= 0) ::close(fd);
-    if (!keep) ::unlink(path.c_str());
-  }
-};
-
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, const void* data, size_t size) {
-  std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  std::random_device random;
-  HoldTerminationSignals hold;  // declared before temp: released after temp is renamed or removed
-  TempFile temp;
-  for (int attempt = 0; temp.fd < 0; ++attempt) {
-    // Hidden, unique name in the same folder, so the final rename stays on one file system.
-    std::ostringstream name;
-    name << "." << path.filename().string() << ".tmp-" << ::getpid() << "-" << std::hex << random();
-    temp.path = folder / name.str();
-    temp.fd = ::open(temp.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (temp.fd < 0 && (errno != EEXIST || attempt > 100)) {
-      temp.keep = true;  // nothing was created
-      fail(path, std::string("cannot create file in ") + folder.string() + ": " + std::strerror(errno));
-    }
-  }
-  const char* bytes = static_cast<const char*>(data);
-  for (size_t done = 0; done < size;) {
-    ssize_t n = ::write(temp.fd, bytes + done, size - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error(name_of(path) + ": write failed: " + std::strerror(errno));
-    done += size_t(n);
-  }
-  if (::fsync(temp.fd) != 0 || ::close(temp.fd) != 0) {
-    temp.fd = -1;
-    throw std::runtime_error(name_of(path) + ": write failed: " + std::strerror(errno));
-  }
-  temp.fd = -1;
-  if (::rename(temp.path.c_str(), path.c_str()) != 0)
-    fail(path, std::string("cannot replace file: ") + std::strerror(errno));
-  temp.keep = true;
+  OutputSet set;
+  set.add(path, data, size);
+  set.commit();
 }
 
 // ---------------------------------------------------------------- PNG
@@ -238,25 +183,30 @@ void append_bytes(void* context, void* data, int size) {
   out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
 }
 
-void write_png_pixels(const std::filesystem::path& path, int width, int height, int channels,
-                      const uint8_t* pixels, size_t size) {
-  if (width <= 0 || height <= 0) throw std::invalid_argument(name_of(path) + ": cannot write an empty image");
+std::vector<uint8_t> encode_png(int width, int height, int channels, const uint8_t* pixels, size_t size) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("cannot write an empty image as PNG");
   if (size != size_t(width) * height * channels)
-    throw std::invalid_argument(name_of(path) + ": pixel buffer does not match the image size");
+    throw std::invalid_argument("PNG: pixel buffer does not match the image size");
   std::vector<uint8_t> encoded;
   if (!stbi_write_png_to_func(append_bytes, &encoded, width, height, channels, pixels, width * channels))
-    throw std::runtime_error(name_of(path) + ": PNG encoding failed");
-  write_file_atomically(path, encoded.data(), encoded.size());
+    throw std::runtime_error("PNG encoding failed");
+  return encoded;
 }
 
 }  // namespace
 
+std::vector<uint8_t> png_bytes(const Image8& image) {
+  return encode_png(image.width, image.height, 3, image.rgb.data(), image.rgb.size());
+}
+
 void write_png(const std::filesystem::path& path, const Image8& image) {
-  write_png_pixels(path, image.width, image.height, 3, image.rgb.data(), image.rgb.size());
+  std::vector<uint8_t> bytes = png_bytes(image);
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 void write_png(const std::filesystem::path& path, const ImageRGBA8& image) {
-  write_png_pixels(path, image.width, image.height, 4, image.rgba.data(), image.rgba.size());
+  std::vector<uint8_t> bytes = encode_png(image.width, image.height, 4, image.rgba.data(), image.rgba.size());
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 void write_png(const std::filesystem::path& path, int width, int height,
@@ -351,7 +301,8 @@ void check_depth_values(const std::filesystem::path& path, const DepthImage& dep
 }
 }  // namespace
 
-void write_pfm(const std::filesystem::path& path, const DepthImage& depth) {
+namespace {
+std::vector<uint8_t> pfm_bytes(const std::filesystem::path& path, const DepthImage& depth) {
   check_depth_buffer(path, depth);
   std::string header = "Pf\n" + std::to_string(depth.width) + " " + std::to_string(depth.height) + "\n-1.0\n";
   std::vector<uint8_t> bytes(header.begin(), header.end());
@@ -362,6 +313,12 @@ void write_pfm(const std::filesystem::path& path, const DepthImage& depth) {
       const auto* b = reinterpret_cast<const uint8_t*>(&bits);
       bytes.insert(bytes.end(), b, b + 4);
     }
+  return bytes;
+}
+}  // namespace
+
+void write_pfm(const std::filesystem::path& path, const DepthImage& depth) {
+  std::vector<uint8_t> bytes = pfm_bytes(path, depth);
   write_file_atomically(path, bytes.data(), bytes.size());
 }
 
@@ -410,7 +367,8 @@ int pick_depth_channel(const EXRHeader& header) {
 
 }  // namespace
 
-void write_exr(const std::filesystem::path& path, const DepthImage& depth) {
+namespace {
+std::vector<uint8_t> exr_bytes(const std::filesystem::path& path, const DepthImage& depth) {
   check_depth_buffer(path, depth);
   EXRHeader header;
   InitEXRHeader(&header);
@@ -436,7 +394,13 @@ void write_exr(const std::filesystem::path& path, const DepthImage& depth) {
   size_t size = SaveEXRImageToMemory(&image, &header, &memory, &err);
   if (size == 0) throw std::runtime_error(name_of(path) + ": EXR encoding failed: " + exr_message(0, err));
   std::unique_ptr<unsigned char, void (*)(void*)> owned(memory, std::free);
-  write_file_atomically(path, memory, size);
+  return std::vector<uint8_t>(memory, memory + size);
+}
+}  // namespace
+
+void write_exr(const std::filesystem::path& path, const DepthImage& depth) {
+  std::vector<uint8_t> bytes = exr_bytes(path, depth);
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 DepthImage read_exr(const std::filesystem::path& path) {
@@ -508,11 +472,16 @@ DepthImage read_exr(const std::filesystem::path& path) {
 
 // ---------------------------------------------------------------- by extension
 
-void write_depth(const std::filesystem::path& path, const DepthImage& depth) {
+std::vector<uint8_t> depth_bytes(const std::filesystem::path& path, const DepthImage& depth) {
   std::string ext = lower_extension(path);
-  if (ext == ".pfm") return write_pfm(path, depth);
-  if (ext == ".exr") return write_exr(path, depth);
+  if (ext == ".pfm") return pfm_bytes(path, depth);
+  if (ext == ".exr") return exr_bytes(path, depth);
   fail(path, "unknown depth format \"" + ext + "\" (expected .pfm or .exr)");
+}
+
+void write_depth(const std::filesystem::path& path, const DepthImage& depth) {
+  std::vector<uint8_t> bytes = depth_bytes(path, depth);
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 DepthImage read_depth(const std::filesystem::path& path) {

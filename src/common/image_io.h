@@ -1,5 +1,5 @@
 // Images and depth files: 8-bit sRGB PNG in and out, depth as PFM or EXR (by extension).
-// Every write goes to a temporary file in the target folder and is renamed into place,
+// Every write goes to a hidden staging folder beside the target and is renamed into place,
 // so a failed write never leaves a half-written file. Bad files throw rastray::InputError.
 #pragma once
 #include <cstdint>
@@ -67,8 +67,14 @@ DepthImage read_pfm(const std::filesystem::path& path);  // accepts either byte 
 void write_exr(const std::filesystem::path& path, const DepthImage& depth);
 DepthImage read_exr(const std::filesystem::path& path);  // channel "Z", else "R"/"Y", else the only one
 
-// Writes bytes to a temporary file beside `path`, then renames it over `path`.
-// A missing or unwritable folder is an InputError; a failure while writing is a runtime_error.
+// The bytes of a PNG, and of a depth file in the format `path`'s extension names (.pfm or .exr), for
+// writing several files as one result set (common/output_set.h).
+std::vector<uint8_t> png_bytes(const Image8& image);
+std::vector<uint8_t> depth_bytes(const std::filesystem::path& path, const DepthImage& depth);
+
+// A result set of one file (common/output_set.h): written in full to a hidden staging folder beside
+// `path`, then renamed over it. A missing or unwritable folder is an InputError; a failure while
+// writing (a full disk) is a runtime_error; either way `path` is left as it was.
 void write_file_atomically(const std::filesystem::path& path, const void* data, size_t size);
 
 }  // namespace rastray

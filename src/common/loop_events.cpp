@@ -47,12 +47,17 @@ std::string event_json(const LoopEvent& e) {
   return j.dump();
 }
 
-void write_events_jsonl(const std::filesystem::path& path, const EventTrace& trace) {
+std::string events_jsonl(const EventTrace& trace) {
   std::string text;
   for (const LoopEvent& e : trace.events()) {
     text += event_json(e);
     text += '\n';
   }
+  return text;
+}
+
+void write_events_jsonl(const std::filesystem::path& path, const EventTrace& trace) {
+  std::string text = events_jsonl(trace);
   write_file_atomically(path, text.data(), text.size());
 }
 

@@ -62,5 +62,7 @@ class EventTrace {
 
 // The kept events as JSON lines, one object a line, written atomically.
 void write_events_jsonl(const std::filesystem::path& path, const EventTrace& trace);
+// The same JSON lines as text, for writing them as part of a result set.
+std::string events_jsonl(const EventTrace& trace);
 
 }  // namespace rastray

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/output_set.h"
 #include "viewer/gl/gl_include.h"
 
 namespace rastray::viewer {
@@ -24,9 +25,10 @@ std::filesystem::path sidecar_path(const std::filesystem::path& png) {
 }
 
 void write_screenshot(const std::filesystem::path& png, const Image8& image, const nlohmann::json& sidecar) {
-  write_png(png, image);
-  std::string text = sidecar.dump(2) + "\n";
-  write_file_atomically(sidecar_path(png), text.data(), text.size());
+  OutputSet set;  // the picture and its sidecar: both new, or both as they were
+  set.add(png, png_bytes(image));
+  set.add(sidecar_path(png), sidecar.dump(2) + "\n");
+  set.commit();
 }
 
 }  // namespace rastray::viewer

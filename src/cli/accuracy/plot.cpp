@@ -1,37 +1,19 @@
 #include "cli/accuracy/plot.h"
 
 #include "cli/accuracy/label_layout.h"
+#include "cli/gnuplot.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
+#include <sstream>
 #include <numeric>
-#include <unistd.h>
 
 namespace rastray::cli {
 
 namespace {
 constexpr double kFloor = 1e-7;  // zero errors are drawn on this floor of the log axis
 
-std::string quote(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? '\'' : c;
-  return q + "\"";
-}
-
-bool run_gnuplot(const std::filesystem::path& script, const std::filesystem::path& tmp, const std::filesystem::path& png,
-                 std::string& why) {
-  std::string cmd = "gnuplot " + quote(script.string()) + " 2>" + quote(script.string() + ".log");
-  if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(tmp)) {
-    why = "gnuplot failed, see " + script.string() + ".log";
-    return false;
-  }
-  std::filesystem::rename(tmp, png);
-  std::filesystem::remove(script);
-  std::filesystem::remove(script.string() + ".log");
-  return true;
-}
+std::string quote(const std::string& s) { return gnuplot_quote(s); }
 }  // namespace
 
 std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colour) {
@@ -52,8 +34,6 @@ std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colo
   return front;
 }
 
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
 namespace {
 // The accuracy plot's canvas and its panels' plot areas, fixed (in screen fractions), and the axis ranges
 // set, so that the label positions computed here land where gnuplot draws the points.
@@ -72,15 +52,10 @@ std::pair<double, double> log_range(double lo, double hi) {
 bool is_raycaster(const std::string& label) { return label.rfind("rt ", 0) == 0 || label.rfind("raytrace", 0) == 0; }
 }  // namespace
 
-bool plot_accuracy(const std::filesystem::path& png, const std::vector<PlotPoint>& points, const std::string& title,
-                   std::string& why) {
-  if (!gnuplot_available()) {
-    why = "gnuplot not found (apt-get install gnuplot-nox)";
-    return false;
-  }
-  auto dir = png.parent_path();
-  auto script = dir / ".accuracy.gp", tmp = dir / ".accuracy.png.tmp";
-  std::ofstream gp(script);
+void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::vector<PlotPoint>& points,
+                   const std::string& title) {
+  std::filesystem::path tmp = set.stage_path(png);
+  std::ostringstream gp;
   gp << "set terminal pngcairo size " << kCanvasWidth << "," << kCanvasHeight << " font 'Sans,10'\nset output "
      << quote(tmp.string()) << "\n";
   gp << "set multiplot title " << quote(title) << " font 'Sans,13'\n";
@@ -151,19 +126,13 @@ bool plot_accuracy(const std::filesystem::path& png, const std::vector<PlotPoint
        << "$points" << panel << "1 using 1:2 with points pt 5 ps 1.0 lc rgb '#ff7f0e' title 'raycaster variant'\n";
   }
   gp << "unset multiplot\n";
-  gp.close();
-  return run_gnuplot(script, tmp, png, why);
+  plot_into(set, png, gp.str());
 }
 
-bool plot_sweep(const std::filesystem::path& png, const std::vector<SweepPoint>& epsilon, const std::vector<SweepPoint>& bias,
-                std::string& why) {
-  if (!gnuplot_available()) {
-    why = "gnuplot not found (apt-get install gnuplot-nox)";
-    return false;
-  }
-  auto dir = png.parent_path();
-  auto script = dir / ".tolerance.gp", tmp = dir / ".tolerance.png.tmp";
-  std::ofstream gp(script);
+void plot_sweep(OutputSet& set, const std::filesystem::path& png, const std::vector<SweepPoint>& epsilon,
+                const std::vector<SweepPoint>& bias) {
+  std::filesystem::path tmp = set.stage_path(png);
+  std::ostringstream gp;
   gp << "set terminal pngcairo size 1400,560 font 'Sans,10'\nset output " << quote(tmp.string()) << "\n";
   gp << "set multiplot layout 1,2 title 'shadow tolerance: too small gives acne (darker), too large detaches shadows (brighter)' font 'Sans,12'\n";
   gp << "set logscale x\nset logscale y\nset grid\nset ylabel 'pixels (+1)'\nset key top center\n";
@@ -177,8 +146,7 @@ bool plot_sweep(const std::filesystem::path& png, const std::vector<SweepPoint>&
        << "$s" << panel << " using 1:3 with linespoints lw 2 pt 5 title 'brighter than reference (leak / detached)'\n";
   }
   gp << "unset multiplot\n";
-  gp.close();
-  return run_gnuplot(script, tmp, png, why);
+  plot_into(set, png, gp.str());
 }
 
 }  // namespace rastray::cli

@@ -1,9 +1,11 @@
 // gnuplot plots for `rastray accuracy`: error against run time with the Pareto front, and the
-// shadow-tolerance sweep. Written through a temporary file and renamed, like every output.
+// shadow-tolerance sweep, drawn into the command's result set (cli/gnuplot.h).
 #pragma once
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "common/output_set.h"
 
 namespace rastray::cli {
 
@@ -19,11 +21,10 @@ struct SweepPoint {
 // Lowest error for its time: a point is on the front when no faster point has a lower error.
 std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colour);
 
-bool gnuplot_available();
-// Returns false (and says why in `why`) when gnuplot is missing or fails.
-bool plot_accuracy(const std::filesystem::path& png, const std::vector<PlotPoint>& points, const std::string& title,
-                   std::string& why);
-bool plot_sweep(const std::filesystem::path& png, const std::vector<SweepPoint>& epsilon,
-                const std::vector<SweepPoint>& bias, std::string& why);
+// Both need gnuplot (gnuplot_available()); they throw when it fails (plot_into).
+void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::vector<PlotPoint>& points,
+                   const std::string& title);
+void plot_sweep(OutputSet& set, const std::filesystem::path& png, const std::vector<SweepPoint>& epsilon,
+                const std::vector<SweepPoint>& bias);
 
 }  // namespace rastray::cli

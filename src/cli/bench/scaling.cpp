@@ -11,6 +11,7 @@
 #include "cli/bench/rays.h"
 #include "cli/bench/report.h"
 #include "cli/cli_common.h"
+#include "cli/gnuplot.h"
 #include "cli/peers/embree_peer.h"
 #include "cli/renderers/renderers.h"
 #include "common/image_io.h"
@@ -148,25 +149,27 @@ Scaling run_scaling(const ScalingOptions& options) {
                            "naive ones without a warm-up run)");
   c.result.notes.push_back("embree = its build + primary rays + shadow rays; raytrace-visibility = the same three for our BVH");
 
-  std::filesystem::path dir(options.out.empty() ? "out/bench" : options.out);
-  std::filesystem::create_directories(dir);
-  std::string data = data_text(c.result), script = plot_script(options, (dir / "scaling.dat").string(), (dir / "scaling.png").string());
-  write_file_atomically(dir / "scaling.dat", data.data(), data.size());
-  write_file_atomically(dir / "scaling.gp", script.data(), script.size());
+  return c.result;
+}
+
+void add_scaling_files(OutputSet& set, const std::filesystem::path& dir, const ScalingOptions& options, Scaling& s) {
+  std::string data = data_text(s);
+  set.add(dir / "scaling.dat", data);
+  // The script kept names the files where they will be; the one gnuplot runs now, where they are staged.
+  set.add(dir / "scaling.gp", plot_script(options, (dir / "scaling.dat").string(), (dir / "scaling.png").string()));
   std::ostringstream csv;
   csv << "sweep,series,triangles,pixels,seconds,skipped\n";
-  for (const ScalingPoint& p : c.result.points)
+  for (const ScalingPoint& p : s.points)
     csv << p.sweep << "," << p.series << "," << p.triangles << "," << p.pixels << "," << (p.seconds ? std::to_string(*p.seconds) : "")
         << ",\"" << p.skipped << "\"\n";
-  std::string csv_text = csv.str();
-  write_file_atomically(dir / "scaling.csv", csv_text.data(), csv_text.size());
-  std::string command = "gnuplot '" + (dir / "scaling.gp").string() + "' 2>&1";
-  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0 && std::system(command.c_str()) == 0) {
-    c.result.plot = (dir / "scaling.png").string();
+  set.add(dir / "scaling.csv", csv.str());
+  if (cli::gnuplot_available()) {
+    cli::plot_into(set, dir / "scaling.png",
+                   plot_script(options, set.stage_path(dir / "scaling.dat").string(), set.stage_path(dir / "scaling.png").string()));
+    s.plot = (dir / "scaling.png").string();
   } else {
-    c.result.notes.push_back("gnuplot not found or failed: wrote scaling.dat and scaling.gp only (apt install gnuplot-nox)");
+    s.notes.push_back("gnuplot not found: wrote scaling.dat and scaling.gp only (apt install gnuplot-nox)");
   }
-  return c.result;
 }
 
 void print_scaling(std::ostream& out, const Scaling& s) {

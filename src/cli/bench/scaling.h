@@ -3,6 +3,7 @@
 // (gnuplot, pngcairo) where the O(T P) of the naive loops, the O(T + P) of the rasterizer and the
 // O(P log T) of the BVH show as slopes.
 #pragma once
+#include <filesystem>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -10,12 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/bench/suite.h"
+#include "common/output_set.h"
 
 namespace rastray::bench {
 
 struct ScalingOptions {
   SuiteOptions suite;
-  std::string out;  // folder for scaling.dat, scaling.gp, scaling.png (default out/bench)
   std::vector<size_t> triangle_counts = {100, 316, 1000, 3162, 10000, 31623, 100000, 316228, 1000000};
   // The sweeps are sized so that the naive loops have a few points each under the budget: the triangle
   // sweep at 256^2, the pixel sweep on a sphere of 100 triangles.
@@ -42,6 +43,8 @@ struct Scaling {
 };
 
 Scaling run_scaling(const ScalingOptions& options);
+// scaling.dat, scaling.gp, scaling.csv and (with gnuplot) scaling.png of `dir`, into the bench's result set.
+void add_scaling_files(OutputSet& set, const std::filesystem::path& dir, const ScalingOptions& options, Scaling& s);
 void print_scaling(std::ostream& out, const Scaling& s);
 nlohmann::json scaling_json(const Scaling& s);
 
