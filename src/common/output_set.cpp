@@ -163,6 +163,10 @@ void OutputSet::commit() {
     if (!kept[i] && errno != EPERM && errno != EOPNOTSUPP && errno != EMLINK)
       throw std::runtime_error(m.target.string() + ": cannot keep the old file while replacing it: " + error_text(errno));
   }
+  // From here a killed run's next run finishes the move (StagingFolder::mark_committing).
+  std::string stale_list;
+  for (const std::string& name : stale) stale_list += name + "\n";
+  for (const auto& stage : stages_) stage->mark_committing(stage->folder() == folder_of(manifest_) ? stale_list : "");
   for (size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     if (::renameat(m.stage->new_fd(), m.name.c_str(), m.stage->folder_fd(), m.name.c_str()) == 0) continue;

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <fstream>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -45,6 +46,31 @@ bool is_abandoned(const std::filesystem::path& path) {
   return unlocked;
 }
 
+// A commit killed half-way: its new/ holds the files not moved yet, each complete. Moves them in and
+// removes the files it lists as stale, as the commit would have.
+void finish_commit(const std::filesystem::path& folder, const std::filesystem::path& area) {
+  int folder_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  int new_fd = ::open((area / "new").c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  std::error_code ec;
+  if (folder_fd >= 0 && new_fd >= 0) {
+    for (std::filesystem::directory_iterator it(area / "new", ec), end; !ec && it != end; it.increment(ec)) {
+      std::string name = it->path().filename().string();
+      struct stat st {};
+      if (::fstatat(folder_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISDIR(st.st_mode))
+        ::renameat(new_fd, name.c_str(), folder_fd, name.c_str());
+    }
+    std::ifstream stale(area / "stale");
+    for (std::string name; std::getline(stale, name);) {
+      struct stat st {};
+      if (!name.empty() && name.find('/') == std::string::npos && ::fstatat(folder_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+          !S_ISDIR(st.st_mode))
+        ::unlinkat(folder_fd, name.c_str(), 0);
+    }
+  }
+  if (new_fd >= 0) ::close(new_fd);
+  if (folder_fd >= 0) ::close(folder_fd);
+}
+
 }  // namespace
 
 void sweep_stale_staging(const std::filesystem::path& folder) {
@@ -54,8 +80,11 @@ void sweep_stale_staging(const std::filesystem::path& folder) {
     std::string name = it->path().filename().string();
     std::filesystem::file_status status = it->symlink_status(ec);
     if (ec) continue;
-    if (name.rfind(kStagingPrefix, 0) == 0 && std::filesystem::is_directory(status) && is_abandoned(it->path()))
+    bool ours = name.rfind(kStagingPrefix, 0) == 0 || name.rfind(kCommittingPrefix, 0) == 0;
+    if (ours && std::filesystem::is_directory(status) && is_abandoned(it->path())) {
+      if (name.rfind(kCommittingPrefix, 0) == 0) finish_commit(folder, it->path());
       stale.push_back(it->path());
+    }
     else if (pid_t pid = old_temporary_pid(name); pid > 0 && std::filesystem::is_regular_file(status) &&
                                                    ::kill(pid, 0) != 0 && errno == ESRCH)
       stale.push_back(it->path());
@@ -97,6 +126,17 @@ void StagingFolder::create(const std::filesystem::path& target) {
     *fd = ::openat(area_fd_, name, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (*fd < 0) fail_in(folder_, target, errno);
   }
+}
+
+void StagingFolder::mark_committing(const std::string& stale) {
+  int fd = ::openat(area_fd_, "stale", O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  bool written = fd >= 0 && ::write(fd, stale.data(), stale.size()) == ssize_t(stale.size()) && ::fsync(fd) == 0;
+  if (fd >= 0) ::close(fd);
+  std::string name = area_.filename().string();
+  std::filesystem::path committing = folder_ / (kCommittingPrefix + name.substr(std::strlen(kStagingPrefix)));
+  if (!written || ::rename(area_.c_str(), committing.c_str()) != 0)
+    throw std::runtime_error(folder_.string() + ": cannot start moving the new files in: " + error_text(errno));
+  area_ = committing;
 }
 
 StagingFolder::~StagingFolder() { release(); }

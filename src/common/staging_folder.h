@@ -9,6 +9,9 @@
 namespace rastray {
 
 inline constexpr const char* kStagingPrefix = ".rastray.tmp-";
+// A staging area whose files are being moved into place is renamed to this first: if the run is killed
+// then, the next run finishes the move (every file in new/ is complete) instead of removing them.
+inline constexpr const char* kCommittingPrefix = ".rastray.commit-";
 
 class StagingFolder {
  public:
@@ -24,6 +27,9 @@ class StagingFolder {
   int folder_fd() const { return folder_fd_; }
   int new_fd() const { return new_fd_; }
   int old_fd() const { return old_fd_; }
+  // Renames the area to kCommittingPrefix + its suffix, with `stale` (names the commit removes, one a
+  // line) written in it first.
+  void mark_committing(const std::string& stale);
 
  private:
   void create(const std::filesystem::path& target);
@@ -33,7 +39,8 @@ class StagingFolder {
 };
 
 // Removes the staging areas of dead runs in `folder` (and the per-file temporaries `.NAME.tmp-PID-HEX`
-// of earlier rastray versions whose process is gone). Live runs' areas are locked and left alone.
+// of earlier rastray versions whose process is gone), and finishes the commits they were killed in.
+// Live runs' areas are locked and left alone.
 void sweep_stale_staging(const std::filesystem::path& folder);
 
 }  // namespace rastray

@@ -81,13 +81,13 @@ inline void expect_one_warning(const CommandResult& r, std::initializer_list<std
   for (const std::string& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "missing \"" << f << "\" in: " << r.err;
 }
 
-// Names in a folder that look like a result set's staging area (".rastray.tmp-XXXXXX") or an earlier
-// version's temporary file (".name.tmp-PID-XXXX").
+// Names in a folder that look like a result set's staging area (".rastray.tmp-XXXXXX", or
+// ".rastray.commit-XXXXXX" while it is moved in) or an earlier version's temporary file (".name.tmp-PID-XXXX").
 inline std::vector<std::string> temp_files_in(const std::filesystem::path& dir) {
   std::vector<std::string> found;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     std::string name = e.path().filename().string();
-    if (name.find(".tmp-") != std::string::npos) found.push_back(name);
+    if (name.find(".tmp-") != std::string::npos || name.find(".rastray.commit-") != std::string::npos) found.push_back(name);
   }
   return found;
 }

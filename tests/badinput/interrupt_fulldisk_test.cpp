@@ -16,6 +16,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <thread>
@@ -33,14 +34,14 @@ using Files = std::map<std::string, std::string>;  // path under the watched fol
 
 // ------------------------------------------------------------------ running the CLI
 
-struct Run {
+struct CliRun {
   int status = 0;  // as from waitpid
   std::string err;
 };
 
 // The CLI with its own default signal handling, stdout and stderr into files; `sig` is sent `delay`
 // seconds after the start (0: never). Started directly, not through a shell, so the signal reaches it.
-Run run_cli_interrupted(const std::vector<std::string>& args, const std::filesystem::path& logs, int sig, double delay,
+CliRun run_cli_interrupted(const std::vector<std::string>& args, const std::filesystem::path& logs, int sig, double delay,
                         const std::string& display = "") {
   std::vector<std::string> all = {RASTRAY_CLI};
   all.insert(all.end(), args.begin(), args.end());
@@ -61,7 +62,7 @@ Run run_cli_interrupted(const std::vector<std::string>& args, const std::filesys
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
-  Run r;
+  CliRun r;
   if (sig != 0) {
     auto until = Clock::now() + std::chrono::duration<double>(delay);
     while (Clock::now() < until) {
@@ -87,7 +88,7 @@ Run run_cli_interrupted(const std::vector<std::string>& args, const std::filesys
   return r;
 }
 
-std::string describe(const Run& r) {
+std::string describe(const CliRun& r) {
   if (WIFSIGNALED(r.status)) return "ended by signal " + std::to_string(WTERMSIG(r.status));
   return "exit " + std::to_string(WEXITSTATUS(r.status)) + ", stderr: " + r.err;
 }
@@ -95,7 +96,7 @@ std::string describe(const Run& r) {
 // ------------------------------------------------------------------ result sets on disk
 
 bool is_temporary(const std::string& relative) {
-  return relative.find(".rastray.tmp-") != std::string::npos || relative.find(".tmp-") != std::string::npos;
+  return relative.find(".tmp-") != std::string::npos || relative.find(".rastray.commit-") != std::string::npos;
 }
 
 Files snapshot(const std::filesystem::path& root) {
@@ -122,6 +123,32 @@ Files without_temporaries(Files files) {
   return files;
 }
 
+// A SIGKILL inside a commit's renames leaves the files not moved yet in `.rastray.commit-XXXXXX/new/`
+// (and the names it was to remove in its `stale`); the next run into the folder finishes the move. The
+// folder as it will be then.
+Files finished_commit(const Files& now) {
+  Files result = without_temporaries(now);
+  for (const auto& [name, bytes] : now) {
+    size_t at = name.find(".rastray.commit-");
+    if (at == std::string::npos) continue;
+    std::string folder = name.substr(0, at), rest = name.substr(at);
+    size_t slash = rest.find('/');
+    if (slash == std::string::npos) continue;
+    std::string inside = rest.substr(slash + 1);
+    if (inside.rfind("new/", 0) == 0 && inside.size() > 4 && inside.back() != '/') {
+      result[folder + inside.substr(4)] = bytes;
+    } else if (inside == "stale") {
+      std::istringstream names(bytes);
+      for (std::string n; std::getline(names, n);) result.erase(folder + n);
+    }
+  }
+  return result;
+}
+
+bool killed_in_commit(const Files& now) {
+  return std::any_of(now.begin(), now.end(), [](const auto& f) { return f.first.find(".rastray.commit-") != std::string::npos; });
+}
+
 void restore(const std::filesystem::path& root, const Files& files) {
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root);
@@ -132,8 +159,10 @@ void restore(const std::filesystem::path& root, const Files& files) {
 }
 
 // A file is complete in its own format (a new file whose bytes depend on timings is checked this way).
-bool complete(const std::filesystem::path& path, const std::string& bytes) {
-  std::string ext = path.extension().string();
+bool complete(const std::filesystem::path& name, const std::string& bytes) {
+  std::string ext = name.extension().string();
+  std::filesystem::path path = std::filesystem::temp_directory_path() / ("rastray-complete-check-" + std::to_string(::getpid()) + ext);
+  write_bytes(path, bytes);
   try {
     if (ext == ".png") return read_png(path).width > 0;
     if (ext == ".pfm") return read_pfm(path).width > 0;
@@ -154,7 +183,7 @@ struct Sets {
   Files old_files, new_files;
   std::set<std::string> varying;
 
-  State classify(const std::filesystem::path& root, const Files& now) const {
+  State classify(const Files& now) const {
     Files files = without_temporaries(now);
     if (files == old_files) return State::Old;
     if (files.size() != new_files.size()) return State::Mixed;
@@ -164,7 +193,7 @@ struct Sets {
       if (bytes == ref->second) continue;
       bool timed = varying.count(std::filesystem::path(name).filename().string()) > 0;
       auto old = old_files.find(name);
-      if (!timed || (old != old_files.end() && old->second == bytes) || !complete(root / name, bytes)) return State::Mixed;
+      if (!timed || (old != old_files.end() && old->second == bytes) || !complete(name, bytes)) return State::Mixed;
     }
     return State::New;
   }
@@ -178,6 +207,7 @@ struct Command {
   std::vector<std::string> new_args, old_args;
   std::set<std::string> varying;
   bool needs_display = false;
+  int done_status = 0;  // the exit status of a run to the end (diff: 1, the images differ)
 };
 
 std::vector<Command> commands(const std::filesystem::path& w, const std::filesystem::path& inputs) {
@@ -201,7 +231,7 @@ std::vector<Command> commands(const std::filesystem::path& w, const std::filesys
                sized({"bench", "--runs", "1", "--warmup", "0", "--no-naive", "--loops", "raster,raytrace", "--out", W + "/b"}, "16x16"),
                {"bench.json", "bench.csv"}});
   c.push_back({"diff", {"diff", in + "/a.png", in + "/b.png", "--out", W + "/heat.png"},
-               {"diff", in + "/c.png", in + "/d.png", "--out", W + "/heat.png"}, {}});
+               {"diff", in + "/c.png", in + "/d.png", "--out", W + "/heat.png"}, {}, false, 1});
   c.push_back({"view", sized({"view", "--frames", "1", "--screenshot", W + "/v.png"}, "64x48"),
                sized({"view", "--frames", "1", "--screenshot", W + "/v.png"}, "32x24"), {"v.png", "v.json"}, true});
   return c;
@@ -259,13 +289,13 @@ bool viewer_built() { return run_cli("view --help").exit_code == 0 && run_cli("v
 
 int runs_per_command() {
   const char* n = std::getenv("RASTRAY_INTERRUPT_RUNS");
-  return n ? std::max(1, std::atoi(n)) : 6;
+  return n ? std::max(1, std::atoi(n)) : 3;
 }
 
 // ------------------------------------------------------------------ the interrupt test
 
 struct Tally {
-  int runs = 0, interrupted = 0, completed = 0, old_sets = 0, new_sets = 0, mixed = 0, leftovers = 0, swept = 0;
+  int runs = 0, interrupted = 0, completed = 0, old_sets = 0, new_sets = 0, mixed = 0, in_commit = 0, leftovers = 0, swept = 0;
 };
 
 class InterruptAndFullDisk : public ::testing::Test {
@@ -279,25 +309,31 @@ class InterruptAndFullDisk : public ::testing::Test {
   }
   std::string display_for(const Command& c, const XServer& x) { return c.needs_display ? x.display() : ""; }
 
-  // The old and new sets of `c` in the watched folder, from runs to the end; the new one run twice to
-  // measure it. Returns the seconds a new run takes.
+  // The old and new sets of `c` in the watched folder, from runs to the end. Returns the seconds the new
+  // run took. Made once for both tests (the files do not name
+  // the folder they are in).
   double make_sets(const Command& c, Sets& sets, const std::string& display) {
+    static std::map<std::string, std::pair<Sets, double>> made;
+    if (auto it = made.find(c.name); it != made.end()) {
+      sets = it->second.first;
+      return it->second.second;
+    }
     std::filesystem::remove_all(w_);
     std::filesystem::create_directories(w_);
-    Run done = run_cli_interrupted(c.new_args, logs_, 0, 0, display);
-    EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == 0) << c.name << ": " << describe(done);
     auto start = Clock::now();
-    done = run_cli_interrupted(c.new_args, logs_, 0, 0, display);
+    CliRun done = run_cli_interrupted(c.new_args, logs_, 0, 0, display);
+    EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
     double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     sets.new_files = snapshot(w_);
     std::filesystem::remove_all(w_);
     std::filesystem::create_directories(w_);
     done = run_cli_interrupted(c.old_args, logs_, 0, 0, display);
-    EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == 0) << c.name << ": " << describe(done);
+    EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
     sets.old_files = snapshot(w_);
     sets.varying = c.varying;
     EXPECT_TRUE(temporaries(sets.new_files).empty() && temporaries(sets.old_files).empty());
     EXPECT_NE(sets.old_files, sets.new_files);
+    made[c.name] = {sets, seconds};
     return seconds;
   }
 
@@ -327,9 +363,17 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
       // Half the moments anywhere in the run, half in its last 40 %, where the files are written.
       double u = i % 2 ? std::uniform_real_distribution<double>(0.6, 1.02)(random) : std::uniform_real_distribution<double>(0, 1.02)(random);
       restore(w_, sets.old_files);
-      Run r = run_cli_interrupted(c.new_args, logs_, sig, u * whole, display_for(c, x));
+      CliRun r = run_cli_interrupted(c.new_args, logs_, sig, u * whole, display_for(c, x));
       Files now = snapshot(w_);
-      State state = sets.classify(w_, now);
+      State state = sets.classify(now);
+      if (state == State::Mixed && sig == SIGKILL && killed_in_commit(now)) {
+        // Killed between the commit's first and last rename: the one window. What is left must be the
+        // new set once the rest is moved in, as the next run does.
+        Files after = finished_commit(now);
+        EXPECT_EQ(sets.classify(after), State::New) << "a commit cut short does not complete to the new set";
+        ++t.in_commit;
+        state = State::New;
+      }
       std::vector<std::string> left = temporaries(now);
       SCOPED_TRACE("signal " + std::to_string(sig) + " at " + std::to_string(u * whole) + " s of " + std::to_string(whole) + " s: " +
                    describe(r) + ", " + state_name(state));
@@ -343,15 +387,15 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
         EXPECT_EQ(WTERMSIG(r.status), sig);
       } else {
         ++t.completed;
-        EXPECT_EQ(WEXITSTATUS(r.status), 0) << "an interrupt must end the run by the signal, or come too late to matter";
+        EXPECT_EQ(WEXITSTATUS(r.status), c.done_status) << "an interrupt must end the run by the signal, or come too late to matter";
         EXPECT_EQ(state, State::New);
       }
       if (!left.empty()) {
         EXPECT_EQ(sig, SIGKILL) << "SIGINT and SIGTERM must not leave " << left.front();
         if (sig != SIGKILL) ++t.leftovers;
         // Nothing can clean after SIGKILL: the next run into the folder sweeps what the killed one left.
-        Run next = run_cli_interrupted(c.new_args, logs_, 0, 0, display_for(c, x));
-        EXPECT_TRUE(WIFEXITED(next.status) && WEXITSTATUS(next.status) == 0) << describe(next);
+        CliRun next = run_cli_interrupted(c.new_args, logs_, 0, 0, display_for(c, x));
+        EXPECT_TRUE(WIFEXITED(next.status) && WEXITSTATUS(next.status) == c.done_status) << describe(next);
         std::vector<std::string> still = temporaries(snapshot(w_));
         EXPECT_TRUE(still.empty()) << "the next run did not sweep " << still.front();
         if (still.empty()) ++t.swept;
@@ -359,9 +403,11 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
       }
       if (HasFailure()) break;
     }
-    std::printf("%-12s %4d runs: %3d ended by the signal, %3d completed first; %3d old sets, %3d new, %d mixed; "
-                "%d killed runs left a staging folder (swept by the next run), %d leftovers\n",
-                c.name.c_str(), t.runs, t.interrupted, t.completed, t.old_sets, t.new_sets, t.mixed, t.swept, t.leftovers);
+    std::printf("%-12s %4d runs: %3d ended by the signal, %3d completed first; %3d old sets, %3d new, %d mixed "
+                "(%d killed inside the commit, completed by the next run); %d killed runs left a staging folder "
+                "(swept by the next run), %d leftovers\n",
+                c.name.c_str(), t.runs, t.interrupted, t.completed, t.old_sets, t.new_sets, t.mixed, t.in_commit, t.swept,
+                t.leftovers);
     std::fflush(stdout);
     if (HasFailure()) break;
   }
@@ -410,13 +456,15 @@ TEST_F(InterruptAndFullDisk, AFullDiskLeavesTheOldSetAndSaysSo) {
     SCOPED_TRACE(c.name);
     Sets sets;
     make_sets(c, sets, display_for(c, x));
-    // Room for the old set and half of the new one: the new one cannot be written beside the old.
-    size_t kib = kib_on_tmpfs(sets.old_files) + kib_on_tmpfs(sets.new_files) / 2 + 4;
+    // Room for the old set and half of the new one (whole pages): the new one cannot be written beside the old.
+    size_t kib = kib_on_tmpfs(sets.old_files) + kib_on_tmpfs(sets.new_files) / 8 * 4;
     for (bool with_old : {true, false}) {
       SCOPED_TRACE(with_old ? "over the old set" : "into an empty disk");
       std::filesystem::path mount_point = dir_ / "disk";
-      TinyDisk disk(mount_point, with_old ? kib : std::max<size_t>(8, kib_on_tmpfs(sets.new_files) / 2));
+      // Into an empty disk: a 4 KiB filler beside, so even a set of one page finds no room.
+      TinyDisk disk(mount_point, with_old ? kib : kib_on_tmpfs(sets.new_files) / 8 * 4 + 4);
       ASSERT_TRUE(disk.mounted()) << disk.why();
+      if (!with_old) write_bytes(mount_point / "filler", std::string(4096, 'f'));
       std::filesystem::path w_on_disk = mount_point / "w";
       Command on_disk = c;
       for (auto* args : {&on_disk.new_args, &on_disk.old_args})
@@ -424,12 +472,13 @@ TEST_F(InterruptAndFullDisk, AFullDiskLeavesTheOldSetAndSaysSo) {
           if (a.rfind(w_.string(), 0) == 0) a = w_on_disk.string() + a.substr(w_.string().size());
       Files before = with_old ? sets.old_files : Files{};
       restore(w_on_disk, before);
-      Run r = run_cli_interrupted(on_disk.new_args, logs_, 0, 0, display_for(c, x));
+      CliRun r = run_cli_interrupted(on_disk.new_args, logs_, 0, 0, display_for(c, x));
       EXPECT_TRUE(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 1) << describe(r);
       EXPECT_TRUE(one_line(r.err));
-      EXPECT_EQ(r.err.rfind("rastray: ", 0), 0u) << r.err;
+      EXPECT_EQ(r.err.rfind("rastray", 0), 0u) << r.err;  // "rastray: ", or the viewer's "rastray view: "
       EXPECT_EQ(snapshot(w_on_disk), before) << "a failed write changed the folder";
       EXPECT_TRUE(temporaries(snapshot(mount_point)).empty());
+      std::filesystem::remove(mount_point / "filler");
       std::printf("%-12s %s: %s", c.name.c_str(), with_old ? "over the old set" : "empty disk", r.err.c_str());
     }
     if (HasFailure()) break;

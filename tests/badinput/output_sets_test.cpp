@@ -120,6 +120,22 @@ TEST(OutputSets, TheNextRunSweepsTheStagingFolderOfAKilledOne) {
   ::close(fd);
 }
 
+TEST(OutputSets, TheNextRunFinishesACommitThatWasKilledHalfWay) {
+  auto dir = temp_dir();
+  write_bytes(dir / "a.txt", "old a");
+  write_bytes(dir / "b.txt", "new b");  // moved in before the kill
+  write_bytes(dir / "gone.txt", "of the previous set only");
+  auto committing = dir / ".rastray.commit-dead03";
+  std::filesystem::create_directories(committing / "new");
+  write_bytes(committing / "new" / "a.txt", "new a");  // not moved yet
+  write_bytes(committing / "stale", "gone.txt\n");
+  write_png(dir / "other.png", Image8(2, 2));  // any run writing into the folder
+  EXPECT_EQ(read_bytes(dir / "a.txt"), "new a");
+  EXPECT_EQ(read_bytes(dir / "b.txt"), "new b");
+  EXPECT_FALSE(std::filesystem::exists(dir / "gone.txt"));
+  EXPECT_TRUE(temp_files_in(dir).empty());
+}
+
 TEST(OutputSets, AnAbandonedSetLeavesTheOldFilesAndNothingElse) {
   auto dir = temp_dir();
   write_bytes(dir / "a.txt", "old a");
