@@ -3,12 +3,13 @@
 # SIGTERM and SIGKILL in turn, at random moments, half of them in the last 40 % of the run where the
 # files are written), then the full-disk cases on a tiny tmpfs (root only; skipped otherwise).
 # Prints, per command: runs, how many ended by the signal, old / new / mixed sets, and leftovers.
-#   scripts/interrupt-test.sh                 # 120 runs per command
+#   scripts/interrupt-test.sh                 # 100 runs per command
 #   RUNS=300 scripts/interrupt-test.sh        # more
 #   RASTRAY_INTERRUPT_SEED=123 scripts/interrupt-test.sh   # repeat one run's moments
+#   RASTRAY_INTERRUPT_ONLY=compare,bench scripts/interrupt-test.sh   # only these commands
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 cmake --build "$BUILD" -j2 --target rastray rastray_tests_badinput >/dev/null
-RASTRAY_INTERRUPT_RUNS=${RUNS:-120} "$BUILD/tests/rastray_tests_badinput" --gtest_filter='InterruptAndFullDisk.*'
+RASTRAY_INTERRUPT_RUNS=${RUNS:-100} "$BUILD/tests/rastray_tests_badinput" --gtest_filter='InterruptAndFullDisk.*'

@@ -137,25 +137,28 @@ std::vector<std::string> OutputSet::stale_names() {
   return stale;
 }
 
-void OutputSet::commit() {
-  HeldSignals::throw_if_interrupted();
-  std::vector<std::string> stale;
-  if (!manifest_.empty()) {
-    stale = stale_names();
-    std::string list = "# these files were written together by one rastray run; the next run into this folder replaces them\n";
-    for (const Member& m : members_)
-      if (m.stage->folder() == folder_of(manifest_) && m.name != manifest_.filename().string()) list += m.name + "\n";
-    add(manifest_, list);
-  }
-  // Nothing moves unless everything can: a target that is a folder is refused first.
-  std::vector<bool> existed(members_.size()), kept(members_.size());
+void OutputSet::add_manifest() {
+  std::string list = "# these files were written together by one rastray run; the next run into this folder replaces them\n";
+  for (const Member& m : members_)
+    if (m.stage->folder() == folder_of(manifest_) && m.name != manifest_.filename().string()) list += m.name + "\n";
+  add(manifest_, list);
+}
+
+// Which targets exist now; a target that is a folder is refused before anything moves.
+std::vector<bool> OutputSet::existing_targets() const {
+  std::vector<bool> existed(members_.size());
   for (size_t i = 0; i < members_.size(); ++i) {
     struct stat st {};
     existed[i] = exists_at(members_[i].stage->folder_fd(), members_[i].name, st);
     if (existed[i] && S_ISDIR(st.st_mode)) throw InputError(members_[i].target.string() + ": is a folder, expected a file");
   }
-  // A second link to each file about to be replaced, to put it back if a later rename fails (file systems
-  // without hard links, such as FAT, cannot keep one: there a failed rename leaves the files before it new).
+  return existed;
+}
+
+// A second link to each file about to be replaced, to put it back if a later rename fails (file systems
+// without hard links, such as FAT, cannot keep one: there a failed rename leaves the files before it new).
+std::vector<bool> OutputSet::keep_old_files(const std::vector<bool>& existed) const {
+  std::vector<bool> kept(members_.size());
   for (size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     if (!existed[i]) continue;
@@ -163,29 +166,44 @@ void OutputSet::commit() {
     if (!kept[i] && errno != EPERM && errno != EOPNOTSUPP && errno != EMLINK)
       throw std::runtime_error(m.target.string() + ": cannot keep the old file while replacing it: " + error_text(errno));
   }
-  // From here a killed run's next run finishes the move (StagingFolder::mark_committing).
-  std::string stale_list;
-  for (const std::string& name : stale) stale_list += name + "\n";
-  for (const auto& stage : stages_) stage->mark_committing(stage->folder() == folder_of(manifest_) ? stale_list : "");
+  return kept;
+}
+
+// Renames every staged file over its target; if one fails, the ones before it are put back.
+void OutputSet::move_in(const std::vector<bool>& existed, const std::vector<bool>& kept) const {
   for (size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     if (::renameat(m.stage->new_fd(), m.name.c_str(), m.stage->folder_fd(), m.name.c_str()) == 0) continue;
     int error = errno;
-    for (size_t j = 0; j < i; ++j) {  // put the old set back
+    for (size_t j = 0; j < i; ++j) {
       const Member& back = members_[j];
       if (kept[j]) ::renameat(back.stage->old_fd(), back.name.c_str(), back.stage->folder_fd(), back.name.c_str());
       else if (!existed[j]) ::unlinkat(back.stage->folder_fd(), back.name.c_str(), 0);
     }
     throw std::runtime_error(m.target.string() + ": cannot move the new file into place: " + error_text(error));
   }
+}
+
+void OutputSet::commit() {
+  HeldSignals::throw_if_interrupted();
+  std::vector<std::string> stale;
+  if (!manifest_.empty()) {
+    stale = stale_names();
+    add_manifest();
+  }
+  std::vector<bool> existed = existing_targets();
+  std::vector<bool> kept = keep_old_files(existed);
+  // From here a killed run's next run finishes the move (StagingFolder::mark_committing).
+  std::string stale_list;
+  for (const std::string& name : stale) stale_list += name + "\n";
+  for (const auto& stage : stages_) stage->mark_committing(stage->folder() == folder_of(manifest_) ? stale_list : "");
+  move_in(existed, kept);
   committed_ = true;
   // The previous set's files that this one does not have: removed, if they are still files.
-  if (!stale.empty()) {
-    int folder_fd = stage_for(manifest_).folder_fd();
-    for (const std::string& name : stale) {
-      struct stat st {};
-      if (exists_at(folder_fd, name, st) && !S_ISDIR(st.st_mode)) ::unlinkat(folder_fd, name.c_str(), 0);
-    }
+  int folder_fd = stale.empty() ? -1 : stage_for(manifest_).folder_fd();
+  for (const std::string& name : stale) {
+    struct stat st {};
+    if (exists_at(folder_fd, name, st) && !S_ISDIR(st.st_mode)) ::unlinkat(folder_fd, name.c_str(), 0);
   }
 }
 

@@ -50,6 +50,10 @@ class OutputSet {
   StagingFolder& stage_for(const std::filesystem::path& target);
   Member& member_for(const std::filesystem::path& target);
   std::vector<std::string> stale_names();
+  void add_manifest();
+  std::vector<bool> existing_targets() const;
+  std::vector<bool> keep_old_files(const std::vector<bool>& existed) const;
+  void move_in(const std::vector<bool>& existed, const std::vector<bool>& kept) const;
 
   HeldSignals hold_;  // first: released last, after the staging areas are gone
   std::filesystem::path manifest_;

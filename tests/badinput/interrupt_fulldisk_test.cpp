@@ -287,6 +287,14 @@ class XServer {
 
 bool viewer_built() { return run_cli("view --help").exit_code == 0 && run_cli("view --help").out.find("screenshot") != std::string::npos; }
 
+// RASTRAY_INTERRUPT_ONLY=render,compare: only these commands (a long run in parts).
+bool selected(const Command& c) {
+  const char* only = std::getenv("RASTRAY_INTERRUPT_ONLY");
+  if (!only) return true;
+  std::string list = std::string(",") + only + ",";
+  return list.find("," + c.name + ",") != std::string::npos;
+}
+
 int runs_per_command() {
   const char* n = std::getenv("RASTRAY_INTERRUPT_RUNS");
   return n ? std::max(1, std::atoi(n)) : 3;
@@ -350,6 +358,7 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
   std::mt19937 random(seed);
   std::map<std::string, Tally> tallies;
   for (const Command& c : commands(w_, dir_ / "inputs")) {
+    if (!selected(c)) continue;
     if (c.needs_display && !viewer) {
       std::printf("%-12s skipped: %s\n", c.name.c_str(), viewer_built() ? "Xvfb did not start" : "no viewer in this build");
       continue;
@@ -452,7 +461,7 @@ TEST_F(InterruptAndFullDisk, AFullDiskLeavesTheOldSetAndSaysSo) {
   XServer x;
   const bool viewer = viewer_built() && !x.display().empty();
   for (const Command& c : commands(w_, dir_ / "inputs")) {
-    if (c.needs_display && !viewer) continue;
+    if (!selected(c) || (c.needs_display && !viewer)) continue;
     SCOPED_TRACE(c.name);
     Sets sets;
     make_sets(c, sets, display_for(c, x));
