@@ -249,11 +249,29 @@ void make_diff_inputs(const std::filesystem::path& inputs) {
   }
 }
 
-// An X server for the viewer, started once: Xvfb picks a free display and writes its number to a pipe.
+// An X server for the viewer, started once, on a display number of its own (a parallel test may start
+// another): Xvfb writes the number to a pipe once it accepts connections, or exits when it is taken.
 class XServer {
  public:
   XServer() {
     if (std::system("command -v Xvfb >/dev/null 2>&1") != 0) return;
+    for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) start(":" + std::to_string(200 + (::getpid() * 7 + attempt) % 700));
+  }
+  ~XServer() { stop(); }
+  // The display, the server started again if it has gone away meanwhile.
+  const std::string& display() {
+    if (pid_ > 0 && ::waitpid(pid_, nullptr, WNOHANG) == pid_) {
+      std::fprintf(stderr, "Xvfb on %s ended; starting another\n", display_.c_str());
+      pid_ = -1;
+      display_.clear();
+      for (int attempt = 1; attempt < 20 && display_.empty(); ++attempt)
+        start(":" + std::to_string(200 + (::getpid() * 7 + attempt * 13) % 700));
+    }
+    return display_;
+  }
+
+ private:
+  void start(const std::string& display) {
     int fds[2];
     if (::pipe(fds) != 0) return;
     pid_ = ::fork();
@@ -263,24 +281,24 @@ class XServer {
       ::dup2(null, 1);
       ::dup2(null, 2);
       std::string fd = std::to_string(fds[1]);
-      ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1600x900x24", "-nolisten", "tcp", nullptr);
+      ::execlp("Xvfb", "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-screen", "0", "1600x900x24", "-nolisten", "tcp",
+               nullptr);
       ::_exit(127);
     }
     ::close(fds[1]);
     char buffer[16] = {};
     ssize_t n = ::read(fds[0], buffer, sizeof buffer - 1);
     ::close(fds[0]);
-    if (n > 0) display_ = ":" + std::string(buffer, size_t(n) - (buffer[n - 1] == '\n'));
+    if (n > 0) display_ = display;
+    else stop();
   }
-  ~XServer() {
+  void stop() {
     if (pid_ > 0) {
       ::kill(pid_, SIGTERM);
       ::waitpid(pid_, nullptr, 0);
     }
+    pid_ = -1;
   }
-  const std::string& display() const { return display_; }
-
- private:
   pid_t pid_ = -1;
   std::string display_;
 };
@@ -315,10 +333,10 @@ class InterruptAndFullDisk : public ::testing::Test {
     std::filesystem::create_directories(logs_);
     make_diff_inputs(dir_ / "inputs");
   }
-  std::string display_for(const Command& c, const XServer& x) { return c.needs_display ? x.display() : ""; }
+  std::string display_for(const Command& c, XServer& x) { return c.needs_display ? x.display() : ""; }
 
   // The old and new sets of `c` in the watched folder, from runs to the end. Returns the seconds the new
-  // run took. Made once for both tests (the files do not name
+  // run takes. Made once for both tests (the files do not name
   // the folder they are in).
   double make_sets(const Command& c, Sets& sets, const std::string& display) {
     static std::map<std::string, std::pair<Sets, double>> made;
@@ -328,14 +346,18 @@ class InterruptAndFullDisk : public ::testing::Test {
     }
     std::filesystem::remove_all(w_);
     std::filesystem::create_directories(w_);
-    auto start = Clock::now();
-    CliRun done = run_cli_interrupted(c.new_args, logs_, 0, 0, display);
-    EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
-    double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    // The longer of two runs: the moments must reach the writing, which comes last.
+    double seconds = 0;
+    for (int run = 0; run < 2; ++run) {
+      auto start = Clock::now();
+      CliRun done = run_cli_interrupted(c.new_args, logs_, 0, 0, display);
+      EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
+      seconds = std::max(seconds, std::chrono::duration<double>(Clock::now() - start).count());
+    }
     sets.new_files = snapshot(w_);
     std::filesystem::remove_all(w_);
     std::filesystem::create_directories(w_);
-    done = run_cli_interrupted(c.old_args, logs_, 0, 0, display);
+    CliRun done = run_cli_interrupted(c.old_args, logs_, 0, 0, display);
     EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
     sets.old_files = snapshot(w_);
     sets.varying = c.varying;
@@ -369,8 +391,9 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
     Tally& t = tallies[c.name];
     for (int i = 0; i < runs; ++i) {
       const int sig = std::array{SIGINT, SIGTERM, SIGKILL}[i % 3];
-      // Half the moments anywhere in the run, half in its last 40 %, where the files are written.
-      double u = i % 2 ? std::uniform_real_distribution<double>(0.6, 1.02)(random) : std::uniform_real_distribution<double>(0, 1.02)(random);
+      // Half the moments anywhere in the run, half from 60 % of it to a little past its end, where the
+      // files are written (a run takes a little more or less time each time).
+      double u = i % 2 ? std::uniform_real_distribution<double>(0.6, 1.15)(random) : std::uniform_real_distribution<double>(0, 1.0)(random);
       restore(w_, sets.old_files);
       CliRun r = run_cli_interrupted(c.new_args, logs_, sig, u * whole, display_for(c, x));
       Files now = snapshot(w_);
