@@ -88,6 +88,9 @@ CliRun run_cli_interrupted(const std::vector<std::string>& args, const std::file
   return r;
 }
 
+// The viewer found no X server (an Xvfb under ctest sometimes does not answer): not the code under test.
+bool no_display(const CliRun& r) { return r.err.find("cannot open a window") != std::string::npos; }
+
 std::string describe(const CliRun& r) {
   if (WIFSIGNALED(r.status)) return "ended by signal " + std::to_string(WTERMSIG(r.status));
   return "exit " + std::to_string(WEXITSTATUS(r.status)) + ", stderr: " + r.err;
@@ -258,15 +261,13 @@ class XServer {
     for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) start(":" + std::to_string(200 + (::getpid() * 7 + attempt) % 700));
   }
   ~XServer() { stop(); }
-  // The display, the server started again if it has gone away meanwhile.
-  const std::string& display() {
-    if (pid_ > 0 && ::waitpid(pid_, nullptr, WNOHANG) == pid_) {
-      std::fprintf(stderr, "Xvfb on %s ended; starting another\n", display_.c_str());
-      pid_ = -1;
-      display_.clear();
-      for (int attempt = 1; attempt < 20 && display_.empty(); ++attempt)
-        start(":" + std::to_string(200 + (::getpid() * 7 + attempt * 13) % 700));
-    }
+  // A display for one viewer run: a fresh server each time (under ctest an idle Xvfb was seen to end
+  // within seconds, for reasons not found).
+  const std::string& fresh_display() {
+    stop();
+    display_.clear();
+    for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt)
+      start(":" + std::to_string(200 + (::getpid() * 7 + attempt * 13 + runs_++) % 700));
     return display_;
   }
 
@@ -277,6 +278,7 @@ class XServer {
     pid_ = ::fork();
     if (pid_ == 0) {
       ::close(fds[0]);
+      std::signal(SIGPIPE, SIG_IGN);  // Xvfb writes the number again when it resets: the pipe may be gone by then
       int null = ::open("/dev/null", O_WRONLY);
       ::dup2(null, 1);
       ::dup2(null, 2);
@@ -300,6 +302,7 @@ class XServer {
     pid_ = -1;
   }
   pid_t pid_ = -1;
+  int runs_ = 0;
   std::string display_;
 };
 
@@ -333,12 +336,21 @@ class InterruptAndFullDisk : public ::testing::Test {
     std::filesystem::create_directories(logs_);
     make_diff_inputs(dir_ / "inputs");
   }
-  std::string display_for(const Command& c, XServer& x) { return c.needs_display ? x.display() : ""; }
+  // Runs `args` of `c` (see run_cli_interrupted); a viewer run that finds no X server (an Xvfb under ctest
+  // sometimes does not answer) is tried again on a fresh one, up to five times.
+  CliRun run(const Command& c, const std::vector<std::string>& args, int sig, double delay, XServer& x) {
+    CliRun r;
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      r = run_cli_interrupted(args, logs_, sig, delay, c.needs_display ? x.fresh_display() : "");
+      if (!no_display(r)) break;
+    }
+    return r;
+  }
 
   // The old and new sets of `c` in the watched folder, from runs to the end. Returns the seconds the new
   // run takes. Made once for both tests (the files do not name
   // the folder they are in).
-  double make_sets(const Command& c, Sets& sets, const std::string& display) {
+  double make_sets(const Command& c, Sets& sets, XServer& x) {
     static std::map<std::string, std::pair<Sets, double>> made;
     if (auto it = made.find(c.name); it != made.end()) {
       sets = it->second.first;
@@ -348,16 +360,16 @@ class InterruptAndFullDisk : public ::testing::Test {
     std::filesystem::create_directories(w_);
     // The longer of two runs: the moments must reach the writing, which comes last.
     double seconds = 0;
-    for (int run = 0; run < 2; ++run) {
+    for (int pass = 0; pass < 2; ++pass) {
       auto start = Clock::now();
-      CliRun done = run_cli_interrupted(c.new_args, logs_, 0, 0, display);
+      CliRun done = run(c, c.new_args, 0, 0, x);
       EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
       seconds = std::max(seconds, std::chrono::duration<double>(Clock::now() - start).count());
     }
     sets.new_files = snapshot(w_);
     std::filesystem::remove_all(w_);
     std::filesystem::create_directories(w_);
-    CliRun done = run_cli_interrupted(c.old_args, logs_, 0, 0, display);
+    CliRun done = run(c, c.old_args, 0, 0, x);
     EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
     sets.old_files = snapshot(w_);
     sets.varying = c.varying;
@@ -372,7 +384,7 @@ class InterruptAndFullDisk : public ::testing::Test {
 
 TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
   XServer x;
-  const bool viewer = viewer_built() && !x.display().empty();
+  const bool viewer = viewer_built() && !x.fresh_display().empty();
   const int runs = runs_per_command();
   const char* seed_text = std::getenv("RASTRAY_INTERRUPT_SEED");
   unsigned seed = seed_text ? unsigned(std::atoi(seed_text)) : runs > 6 ? unsigned(std::random_device{}()) : 14u;
@@ -387,7 +399,7 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
     }
     SCOPED_TRACE(c.name);
     Sets sets;
-    double whole = make_sets(c, sets, display_for(c, x));
+    double whole = make_sets(c, sets, x);
     Tally& t = tallies[c.name];
     for (int i = 0; i < runs; ++i) {
       const int sig = std::array{SIGINT, SIGTERM, SIGKILL}[i % 3];
@@ -395,7 +407,11 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
       // files are written (a run takes a little more or less time each time).
       double u = i % 2 ? std::uniform_real_distribution<double>(0.6, 1.15)(random) : std::uniform_real_distribution<double>(0, 1.0)(random);
       restore(w_, sets.old_files);
-      CliRun r = run_cli_interrupted(c.new_args, logs_, sig, u * whole, display_for(c, x));
+      CliRun r = run(c, c.new_args, sig, u * whole, x);
+      if (no_display(r)) {
+        std::printf("%s: the X server did not answer, run not counted\n", c.name.c_str());
+        continue;
+      }
       Files now = snapshot(w_);
       State state = sets.classify(now);
       if (state == State::Mixed && sig == SIGKILL && killed_in_commit(now)) {
@@ -426,7 +442,7 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
         EXPECT_EQ(sig, SIGKILL) << "SIGINT and SIGTERM must not leave " << left.front();
         if (sig != SIGKILL) ++t.leftovers;
         // Nothing can clean after SIGKILL: the next run into the folder sweeps what the killed one left.
-        CliRun next = run_cli_interrupted(c.new_args, logs_, 0, 0, display_for(c, x));
+        CliRun next = run(c, c.new_args, 0, 0, x);
         EXPECT_TRUE(WIFEXITED(next.status) && WEXITSTATUS(next.status) == c.done_status) << describe(next);
         std::vector<std::string> still = temporaries(snapshot(w_));
         EXPECT_TRUE(still.empty()) << "the next run did not sweep " << still.front();
@@ -482,12 +498,12 @@ TEST_F(InterruptAndFullDisk, AFullDiskLeavesTheOldSetAndSaysSo) {
       GTEST_SKIP() << "cannot mount a tmpfs here (" << probe.why() << "; the test needs root and CAP_SYS_ADMIN)";
   }
   XServer x;
-  const bool viewer = viewer_built() && !x.display().empty();
+  const bool viewer = viewer_built() && !x.fresh_display().empty();
   for (const Command& c : commands(w_, dir_ / "inputs")) {
     if (!selected(c) || (c.needs_display && !viewer)) continue;
     SCOPED_TRACE(c.name);
     Sets sets;
-    make_sets(c, sets, display_for(c, x));
+    make_sets(c, sets, x);
     // Room for the old set and half of the new one (whole pages): the new one cannot be written beside the old.
     size_t kib = kib_on_tmpfs(sets.old_files) + kib_on_tmpfs(sets.new_files) / 8 * 4;
     for (bool with_old : {true, false}) {
@@ -504,8 +520,13 @@ TEST_F(InterruptAndFullDisk, AFullDiskLeavesTheOldSetAndSaysSo) {
           if (a.rfind(w_.string(), 0) == 0) a = w_on_disk.string() + a.substr(w_.string().size());
       Files before = with_old ? sets.old_files : Files{};
       restore(w_on_disk, before);
-      CliRun r = run_cli_interrupted(on_disk.new_args, logs_, 0, 0, display_for(c, x));
+      CliRun r = run(c, on_disk.new_args, 0, 0, x);
+      if (no_display(r)) {
+        std::printf("%s: the X server did not answer, case not run\n", c.name.c_str());
+        continue;
+      }
       EXPECT_TRUE(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 1) << describe(r);
+      EXPECT_TRUE(r.err.find("No space left on device") != std::string::npos || r.err.find("cut short") != std::string::npos) << r.err;
       EXPECT_TRUE(one_line(r.err));
       EXPECT_EQ(r.err.rfind("rastray", 0), 0u) << r.err;  // "rastray: ", or the viewer's "rastray view: "
       EXPECT_EQ(snapshot(w_on_disk), before) << "a failed write changed the folder";
