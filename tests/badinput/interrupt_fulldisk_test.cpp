@@ -306,6 +306,10 @@ class XServer {
   std::string display_;
 };
 
+// The viewer's runs need an X server, which under a loaded parallel ctest sometimes does not answer at
+// all: the ctest leaves them out, the long run (or RASTRAY_INTERRUPT_VIEW=1) has them.
+bool viewer_wanted() { return std::getenv("RASTRAY_INTERRUPT_RUNS") || std::getenv("RASTRAY_INTERRUPT_VIEW"); }
+
 bool viewer_built() { return run_cli("view --help").exit_code == 0 && run_cli("view --help").out.find("screenshot") != std::string::npos; }
 
 // RASTRAY_INTERRUPT_ONLY=render,compare: only these commands (a long run in parts).
@@ -384,7 +388,7 @@ class InterruptAndFullDisk : public ::testing::Test {
 
 TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
   XServer x;
-  const bool viewer = viewer_built() && !x.fresh_display().empty();
+  const bool viewer = viewer_wanted() && viewer_built() && !x.fresh_display().empty();
   const int runs = runs_per_command();
   const char* seed_text = std::getenv("RASTRAY_INTERRUPT_SEED");
   unsigned seed = seed_text ? unsigned(std::atoi(seed_text)) : runs > 6 ? unsigned(std::random_device{}()) : 14u;
@@ -394,7 +398,8 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
   for (const Command& c : commands(w_, dir_ / "inputs")) {
     if (!selected(c)) continue;
     if (c.needs_display && !viewer) {
-      std::printf("%-12s skipped: %s\n", c.name.c_str(), viewer_built() ? "Xvfb did not start" : "no viewer in this build");
+      std::printf("%-12s skipped: %s\n", c.name.c_str(),
+                  !viewer_wanted() ? "set RASTRAY_INTERRUPT_VIEW=1" : viewer_built() ? "Xvfb did not start" : "no viewer in this build");
       continue;
     }
     SCOPED_TRACE(c.name);
@@ -498,7 +503,7 @@ TEST_F(InterruptAndFullDisk, AFullDiskLeavesTheOldSetAndSaysSo) {
       GTEST_SKIP() << "cannot mount a tmpfs here (" << probe.why() << "; the test needs root and CAP_SYS_ADMIN)";
   }
   XServer x;
-  const bool viewer = viewer_built() && !x.fresh_display().empty();
+  const bool viewer = viewer_wanted() && viewer_built() && !x.fresh_display().empty();
   for (const Command& c : commands(w_, dir_ / "inputs")) {
     if (!selected(c) || (c.needs_display && !viewer)) continue;
     SCOPED_TRACE(c.name);
