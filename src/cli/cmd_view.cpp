@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
+#include "cli/output_dir.h"
 #include "common/errors.h"
 #include "common/scene_loader.h"
 #include "rastray/build_features.h"
@@ -54,6 +55,7 @@ int run_view(ViewArgs& a) {
   c.orbit_steps = a.orbit_steps;
   if (!a.probe.empty()) std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
   refuse_screenshot_onto_input(a);
+  if (!a.screenshot.empty()) check_output_file(a.screenshot);  // before a window opens and renders
   if constexpr (!build::kViewer) {
     std::cerr << "rastray view: this rastray was built without the viewer (it needs GLFW, Dear ImGui and epoxy when "
                  "it is configured: install libglfw3-dev libimgui-dev libepoxy-dev, configure with RASTRAY_VIEWER=ON "

@@ -91,19 +91,6 @@ CLI::Validator pixel_pair() {
       "X,Y");
 }
 
-void check_output_dir_can_be_made(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (dir.empty()) throw InputError("--out: expected a folder name");
-  bool exists = std::filesystem::exists(dir, ec);
-  if (exists && !std::filesystem::is_directory(dir, ec)) throw InputError(dir.string() + ": exists and is not a folder");
-  // The folder itself when it is there, else the parent it would be made in (as prepare_output_dir says).
-  std::filesystem::path folder = exists ? dir : dir.has_parent_path() ? dir.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(folder, ec))
-    throw InputError(dir.string() + ": cannot create it, its parent folder " + folder.string() + " does not exist");
-  if (::access(folder.c_str(), W_OK | X_OK) != 0)
-    throw InputError(dir.string() + ": the folder cannot be written (" + std::strerror(errno) + ")");
-}
-
 CLI::Validator samples_per_pixel_in(int most) {
   return CLI::Validator(
       [most](std::string& text) {

@@ -27,10 +27,6 @@ CLI::Validator samples_per_pixel_in(int most);
 // A pixel "X,Y": two integers from 0 to 65535.
 CLI::Validator pixel_pair();
 
-// An --out folder that prepare_output_dir could make (or use), checked without making it: for commands that
-// make it only just before their first write.
-void check_output_dir_can_be_made(const std::filesystem::path& dir);
-
 // "" when `text` is a decimal integer from lo to hi, else what is wrong ("expected ..., got TEXT").
 std::string integer_problem(const std::string& text, long long lo, long long hi);
 // "" when `text` is a finite decimal number from lo to hi, else what is wrong.
