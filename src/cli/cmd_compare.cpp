@@ -149,8 +149,13 @@ int run_compare(CompareArgs& a) {
   if (a.json) {
     print_json(summary);
   } else {
-    std::printf("scene %s: %dx%d, %zu triangles, %zu spheres\n", summary["scene"].get<std::string>().c_str(),
+    std::printf("scene %s: %dx%d, %zu triangles, %zu spheres", summary["scene"].get<std::string>().c_str(),
                 scene.camera.width, scene.camera.height, scene.triangles.size(), scene.spheres.size());
+    // Triangles dropped at load (zero area, often from float rounding far from the origin) are said too.
+    if (scene.degenerate_triangles > 0)
+      std::printf(" (%d of %zu dropped as zero-area)", scene.degenerate_triangles,
+                  scene.triangles.size() + size_t(scene.degenerate_triangles));
+    std::printf("\n");
     std::printf("  %-15s %8.3f s  %zu pixels covered\n", a.left.c_str(), left.time_s, left.frame.covered_count());
     std::printf("  %-15s %8.3f s  %zu pixels covered\n", a.right.c_str(), right.time_s, right.frame.covered_count());
     if (a.three_way) std::printf("  %-15s %8.3f s  %zu pixels covered\n", "gl", gl.time_s, gl.frame.covered_count());

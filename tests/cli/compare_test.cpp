@@ -38,6 +38,22 @@ TEST(CliCompare, WritesEveryFileAndTheSummaryFields) {
   EXPECT_NE(r.out.find("wrote"), std::string::npos);
 }
 
+// At 10^7 from the origin float vertices 1 apart collapse most of the scene's triangles: the console's scene
+// line says how many were dropped, not only how many are left.
+TEST(CliCompare, SceneLineCountsTrianglesDroppedAtLoad) {
+  auto dir = test::temp_dir();
+  auto r = test::run_cli("compare \"" + test::asset("scenes/stress/offset_1e7.json").string() +
+                         "\" --size 32x24 --out \"" + dir.string() + "\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json s = read_json(dir / "summary.json");
+  const int dropped = s["degenerate_skipped"].get<int>();
+  ASSERT_GT(dropped, 0);
+  const std::string expected = std::to_string(s["triangles"].get<int>()) + " triangles, " +
+                               std::to_string(s["spheres"].get<int>()) + " spheres (" + std::to_string(dropped) + " of " +
+                               std::to_string(s["triangles"].get<int>() + dropped) + " dropped as zero-area)";
+  EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+}
+
 TEST(CliCompare, JsonOnStdoutEqualsSummaryFile) {
   auto dir = test::temp_dir();
   auto r = test::run_cli("compare --size 64x48 --left raster-naive --right raytrace-naive --json --out \"" +
