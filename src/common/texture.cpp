@@ -9,6 +9,9 @@ int wrap(int i, int n) { int m = i % n; return m < 0 ? m + n : m; }
 }
 
 glm::vec3 Texture::sample(glm::vec2 uv, TextureFilter filter) const {
+  // A non-finite uv (no loader makes one, but interpolation over a degenerate triangle could) samples the
+  // corner: converting NaN to int below would be undefined.
+  if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = glm::vec2(0);
   // Texel space: u right, v up, so row = (1 - v) * height.
   float fx = (uv.x - std::floor(uv.x)) * width;
   float fy = (1.0f - (uv.y - std::floor(uv.y))) * height;
