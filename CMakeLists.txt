@@ -41,6 +41,7 @@ target_compile_options(rastray_flags INTERFACE -ffp-contract=off -Wall -Wextra -
 add_subdirectory(src/common)
 add_subdirectory(src/raster)
 add_subdirectory(src/raytrace)
+add_subdirectory(src/compare)
 
 if(RASTRAY_GLREF)
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
@@ -50,6 +51,8 @@ if(RASTRAY_GLREF)
     set(RASTRAY_GLREF OFF)
   endif()
 endif()
+
+add_subdirectory(src/renderers)
 
 if(RASTRAY_VIEWER)
   find_package(glfw3 QUIET)
@@ -77,9 +80,12 @@ foreach(part VIEWER GLREF EMBREE)
     set(RASTRAY_${part}_BOOL false)
   endif()
 endforeach()
-configure_file(src/common/build_features.h.in ${CMAKE_BINARY_DIR}/generated/rastray/build_features.h)
+configure_file(src/build_features.h.in ${CMAKE_BINARY_DIR}/generated/rastray/build_features.h)
 
 add_subdirectory(src/cli)
+
+# GMP (through Boost.Multiprecision) gives the tests and benchmarks an exact reference for the predicates.
+pkg_check_modules(GMP IMPORTED_TARGET gmp)
 
 if(RASTRAY_TESTS)
   find_package(GTest REQUIRED)

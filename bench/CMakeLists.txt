@@ -3,4 +3,8 @@ file(GLOB MICRO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_be
 if(MICRO_BENCH_SOURCES)
   add_executable(rastray_bench_micro ${MICRO_BENCH_SOURCES})
   target_link_libraries(rastray_bench_micro PRIVATE rastray_renderers benchmark::benchmark benchmark::benchmark_main)
+  if(GMP_FOUND)
+    target_link_libraries(rastray_bench_micro PRIVATE PkgConfig::GMP)
+    target_compile_definitions(rastray_bench_micro PRIVATE RASTRAY_HAVE_GMP=1)
+  endif()
 endif()

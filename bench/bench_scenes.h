@@ -7,10 +7,10 @@
 #include <glm/glm.hpp>
 
 #include "common/geometry/ray.h"
-#include "common/scene.h"
-#include "common/scene_builder.h"
-#include "common/scene_loader.h"
-#include "common/shapes.h"
+#include "common/scene/scene.h"
+#include "common/scene/scene_builder.h"
+#include "common/scene/load/scene_loader.h"
+#include "common/scene/shapes.h"
 
 namespace rastray::bench {
 

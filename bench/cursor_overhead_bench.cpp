@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "cli/renderers/renderers.h"
-#include "common/scene_loader.h"
-#include "raster/cursor.h"
-#include "raytrace/cursor.h"
+#include "renderers/renderers.h"
+#include "common/scene/load/scene_loader.h"
+#include "raster/raster_cursors.h"
+#include "raytrace/raytrace_cursors.h"
 
 namespace rastray {
 namespace {

@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_scenes.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/triangle_setup.h"
 #include "raster/zbuffer.h"
 
@@ -13,7 +13,7 @@ namespace {
 struct SetupInput {
   Scene scene = bench::sphere_mesh(100000);
   CameraFrame cam{scene.camera};
-  std::vector<raster::RasterTriangle> triangles = raster::raster_triangles(scene, cam, RenderOptions{});
+  std::vector<RasterTriangle> triangles = raster_triangles(scene, cam, RenderOptions{});
 };
 const SetupInput& input() {
   static const SetupInput in;

@@ -11,5 +11,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
-cmake --build "$BUILD" -j2 --target rastray rastray_tests_badinput >/dev/null
-RASTRAY_INTERRUPT_RUNS=${RUNS:-100} "$BUILD/tests/rastray_tests_badinput" --gtest_filter='InterruptAndFullDisk.*'
+cmake --build "$BUILD" -j2 --target rastray rastray_tests_cli >/dev/null
+RASTRAY_INTERRUPT_RUNS=${RUNS:-100} "$BUILD/tests/rastray_tests_cli" --gtest_filter='InterruptAndFullDisk.*'

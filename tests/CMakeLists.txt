@@ -9,18 +9,23 @@ function(rastray_test_binary name dir)
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/scenes.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  if(GMP_FOUND)
+    target_link_libraries(${name} PRIVATE PkgConfig::GMP)
+    target_compile_definitions(${name} PRIVATE RASTRAY_HAVE_GMP=1)
+  endif()
   target_compile_definitions(${name} PRIVATE
     RASTRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     RASTRAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
     RASTRAY_CLI="$<TARGET_FILE:rastray>")
   # Tests that run the rastray command need it built; the unit tests of a library do not.
-  if(NOT dir MATCHES "^(common|raster|raytrace)$")
+  if(NOT dir MATCHES "^(common|compare|raster|raytrace)$")
     add_dependencies(${name} rastray)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 rastray_test_binary(rastray_tests_common common rastray_common)
+rastray_test_binary(rastray_tests_compare compare rastray_compare)
 rastray_test_binary(rastray_tests_raster raster rastray_raster)
 rastray_test_binary(rastray_tests_raytrace raytrace rastray_raytrace)
 rastray_test_binary(rastray_tests_agreement agreement rastray_raster rastray_raytrace rastray_renderers)
@@ -33,4 +38,11 @@ if(TARGET rastray_glref)
 endif()
 if(TARGET rastray_viewer)
   rastray_test_binary(rastray_tests_viewer viewer rastray_renderers rastray_viewer)
+endif()
+
+# The layer check (docs/architecture.md): every include points down the layers, and a wrong-way include is caught.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME Layers.IncludesPointDown COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check_layers.py)
+  add_test(NAME Layers.AWrongWayIncludeIsCaught COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check_layers.py --self-test)
 endif()

@@ -1,11 +1,3 @@
-# rastray_renderers: every renderer by name (the CLI, tests and viewer choose loops through it).
-file(GLOB RENDERER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/renderers/*.cpp)
-add_library(rastray_renderers STATIC ${RENDERER_SOURCES})
-target_link_libraries(rastray_renderers PUBLIC rastray_raster rastray_raytrace)
-if(TARGET rastray_glref)
-  target_link_libraries(rastray_renderers PUBLIC rastray_glref)
-endif()
-
 # rastray_peers: the industrial peers `rastray bench` times ours against. Embree is linked only when CMake
 # found it (RASTRAY_EMBREE); otherwise a stub says it is unavailable.
 if(RASTRAY_EMBREE)

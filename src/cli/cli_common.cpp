@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include "cli/option_checks.h"
-#include "common/errors.h"
-#include "common/frame_limits.h"
-#include "common/scene_loader.h"
+#include "common/util/errors.h"
+#include "common/image/frame_limits.h"
+#include "common/scene/load/scene_loader.h"
 
 namespace rastray::cli {
 

@@ -4,9 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "cli/renderers/renderers.h"
-#include "common/render_options.h"
-#include "common/scene.h"
+#include "renderers/renderers.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
 
 namespace rastray::cli {
 

@@ -12,8 +12,8 @@
 #include "cli/option_checks.h"
 #include "cli/gnuplot.h"
 #include "cli/output_dir.h"
-#include "common/image_io.h"
-#include "common/output_set.h"
+#include "common/image/image_io.h"
+#include "common/util/output_set.h"
 
 namespace rastray::cli {
 

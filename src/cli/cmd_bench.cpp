@@ -17,10 +17,10 @@
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
-#include "common/errors.h"
-#include "common/image_io.h"
-#include "common/output_set.h"
-#include "common/parallel.h"
+#include "common/util/errors.h"
+#include "common/image/image_io.h"
+#include "common/util/output_set.h"
+#include "common/util/parallel.h"
 
 namespace rastray::cli {
 

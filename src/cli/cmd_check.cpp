@@ -6,7 +6,7 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/option_checks.h"
-#include "common/mesh_check.h"
+#include "common/scene/mesh_check.h"
 
 namespace rastray::cli {
 

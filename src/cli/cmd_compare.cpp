@@ -10,13 +10,13 @@
 #include "cli/commands.h"
 #include "cli/input_identity.h"
 #include "cli/output_dir.h"
-#include "common/compose.h"
-#include "common/diff.h"
-#include "common/errors.h"
-#include "common/heatmap.h"
-#include "common/image_io.h"
-#include "common/mismatch.h"
-#include "common/output_set.h"
+#include "common/image/compose.h"
+#include "compare/diff.h"
+#include "common/util/errors.h"
+#include "common/image/heatmap.h"
+#include "common/image/image_io.h"
+#include "compare/mismatch.h"
+#include "common/util/output_set.h"
 
 namespace rastray::cli {
 
@@ -76,7 +76,7 @@ int run_compare(CompareArgs& a) {
   MismatchReport classes = classify_mismatches(scene, left.frame, right.frame);
 
   // Every file of the result goes into one set: the folder ends up with all of the new ones or, after an
-  // error, a full disk or Ctrl-C, with all of the old ones (common/output_set.h).
+  // error, a full disk or Ctrl-C, with all of the old ones (common/util/output_set.h).
   auto write_start = std::chrono::steady_clock::now();
   OutputSet set(out / ".rastray-compare.files");
   set.create_folder(out);

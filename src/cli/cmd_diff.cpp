@@ -8,10 +8,10 @@
 #include "cli/commands.h"
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
-#include "common/diff.h"
-#include "common/errors.h"
-#include "common/heatmap.h"
-#include "common/image_io.h"
+#include "compare/diff.h"
+#include "common/util/errors.h"
+#include "common/image/heatmap.h"
+#include "common/image/image_io.h"
 
 namespace rastray::cli {
 

@@ -6,9 +6,9 @@
 #include "cli/commands.h"
 #include "cli/input_identity.h"
 #include "cli/output_dir.h"
-#include "common/errors.h"
-#include "common/image_io.h"
-#include "common/output_set.h"
+#include "common/util/errors.h"
+#include "common/image/image_io.h"
+#include "common/util/output_set.h"
 
 namespace rastray::cli {
 

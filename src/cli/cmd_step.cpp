@@ -10,15 +10,15 @@
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
-#include "cli/renderers/loop_cursors.h"
-#include "common/compose.h"
-#include "common/cursor_overlay.h"
-#include "common/errors.h"
-#include "common/frame_limits.h"
-#include "common/gif_writer.h"
-#include "common/image_io.h"
-#include "common/loop_events.h"
-#include "common/output_set.h"
+#include "renderers/loop_cursors.h"
+#include "common/image/compose.h"
+#include "common/step/cursor_overlay.h"
+#include "common/util/errors.h"
+#include "common/image/frame_limits.h"
+#include "common/image/gif_writer.h"
+#include "common/image/image_io.h"
+#include "common/step/loop_events.h"
+#include "common/util/output_set.h"
 
 namespace rastray::cli {
 
@@ -111,7 +111,7 @@ Image8 pair_picture(const LoopCursor& left, const LoopCursor& right, const StepA
                        {cursor_caption(right, caption_width(right, a)), cursor_image(right, a.zoom)}});
 }
 
-// Writes the frames into DIR and/or one GIF as one result set (common/output_set.h): the folder and the
+// Writes the frames into DIR and/or one GIF as one result set (common/util/output_set.h): the folder and the
 // GIF end up all new, or all as they were. Frames of the previous run into DIR that this one does not
 // write again are removed when the set is committed, and only those: the set's manifest lists them, and
 // a file rastray did not write is never touched.

@@ -9,8 +9,8 @@
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
-#include "common/errors.h"
-#include "common/scene_loader.h"
+#include "common/util/errors.h"
+#include "common/scene/load/scene_loader.h"
 #include "rastray/build_features.h"
 #include "viewer/viewer.h"
 

@@ -11,7 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 extern char** environ;
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "common/output_set.h"
+#include "common/util/output_set.h"
 
 namespace rastray::cli {
 

@@ -2,7 +2,7 @@
 
 #include <sys/stat.h>
 
-#include "common/errors.h"
+#include "common/util/errors.h"
 
 namespace rastray::cli {
 

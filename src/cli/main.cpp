@@ -7,7 +7,7 @@
 #include "cli/commands.h"
 #include "cli/interrupt.h"
 #include "cli/standard_output.h"
-#include "common/errors.h"
+#include "common/util/errors.h"
 
 int main(int argc, char** argv) {
   rastray::cli::install_interrupt_handler();

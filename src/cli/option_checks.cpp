@@ -8,7 +8,7 @@
 #include <limits>
 #include <unistd.h>
 
-#include "common/errors.h"
+#include "common/util/errors.h"
 
 namespace rastray::cli {
 

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <unistd.h>
 
-#include "common/errors.h"
+#include "common/util/errors.h"
 
 namespace rastray::cli {
 

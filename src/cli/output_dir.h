@@ -1,5 +1,5 @@
 // Where outputs go, checked before any rendering so a bad --out costs nothing. Nothing is created here:
-// a result set (common/output_set.h) makes a missing --out folder when it writes, and removes it again
+// a result set (common/util/output_set.h) makes a missing --out folder when it writes, and removes it again
 // if it fails.
 #pragma once
 #include <filesystem>

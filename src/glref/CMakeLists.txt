@@ -1,7 +1,7 @@
 # rastray_glref: the scene drawn by Mesa through OSMesa (offscreen, llvmpipe) with the GLSL in shaders/.
 file(GLOB GLREF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(rastray_glref STATIC ${GLREF_SOURCES})
-target_link_libraries(rastray_glref PUBLIC rastray_raster rastray_common PRIVATE PkgConfig::OSMESA)
+target_link_libraries(rastray_glref PUBLIC rastray_common PRIVATE PkgConfig::OSMESA)
 # The one switch renderers.cpp looks at to call into glref.
 target_compile_definitions(rastray_glref PUBLIC RASTRAY_HAVE_GLREF=1)
 

@@ -15,7 +15,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "common/camera.h"
+#include "common/scene/camera.h"
 
 namespace rastray::glref {
 

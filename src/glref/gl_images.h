@@ -1,8 +1,8 @@
 // The display and heatmap shaders (shaders/display.*, shaders/heatmap.frag) run headless on frames and read
 // back: what the viewer will show, checkable against common/'s encode_srgb and depth_heatmap.
 #pragma once
-#include "common/framebuffer.h"
-#include "common/image_io.h"
+#include "common/image/framebuffer.h"
+#include "common/image/image_io.h"
 
 namespace rastray::glref {
 

@@ -7,11 +7,11 @@ void store(float* out, const glm::dvec3& v) { out[0] = float(v.x); out[1] = floa
 void store(float* out, const glm::vec3& v) { out[0] = v.x; out[1] = v.y; out[2] = v.z; }
 }  // namespace
 
-SceneMesh build_scene_mesh(const Scene& scene, const std::vector<raster::RasterTriangle>& triangles) {
+SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>& triangles) {
   SceneMesh mesh;
   mesh.vertices.resize(triangles.size() * 3);
   for (size_t i = 0; i < triangles.size(); ++i) {
-    const raster::RasterTriangle& t = triangles[i];
+    const RasterTriangle& t = triangles[i];
     glm::dvec3 cross = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
     double length = glm::length(cross);
     glm::dvec3 face = length > 0 ? cross / length : glm::dvec3(0);  // a sphere's pole triangles may be slivers

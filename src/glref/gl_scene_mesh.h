@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/scene.h"
-#include "raster/raster_triangles.h"
+#include "common/scene/scene.h"
+#include "common/shading/drawn_triangles.h"
 
 namespace rastray::glref {
 
@@ -30,6 +30,6 @@ struct SceneMesh {
   std::vector<DrawRun> runs;       // in scene order, so equal depths go to the lower prim id (GL_LESS)
 };
 
-SceneMesh build_scene_mesh(const Scene& scene, const std::vector<raster::RasterTriangle>& triangles);
+SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>& triangles);
 
 }  // namespace rastray::glref

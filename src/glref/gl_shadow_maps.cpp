@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "common/cube_shadow_faces.h"
+#include "common/shading/cube_shadow_faces.h"
 #include "glref/gl_depth.h"
 
 namespace rastray::glref {

@@ -4,10 +4,10 @@
 #include <array>
 #include <vector>
 
-#include "common/cube_shadow_faces.h"  // shadow_map_size, cube_face_camera: the raster's, shared
-#include "common/camera.h"
-#include "common/render_options.h"
-#include "common/scene.h"
+#include "common/shading/cube_shadow_faces.h"  // shadow_map_size, cube_face_camera: the raster's, shared
+#include "common/scene/camera.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
 #include "glref/gl_objects.h"
 #include "glref/gl_program.h"
 

@@ -13,7 +13,7 @@
 #include "glref/gl_program.h"
 #include "glref/gl_scene_mesh.h"
 #include "glref/gl_shadow_maps.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/drawn_triangles.h"
 
 namespace rastray::glref {
 
@@ -30,9 +30,9 @@ std::string format(const char* fmt, Args... args) {
 }
 
 // Half the diagonal of the triangles' bounding box, as the raster's shadow near plane uses it.
-double scene_radius(const std::vector<raster::RasterTriangle>& triangles) {
+double scene_radius(const std::vector<RasterTriangle>& triangles) {
   glm::dvec3 lo(1e300), hi(-1e300);
-  for (const raster::RasterTriangle& t : triangles)
+  for (const RasterTriangle& t : triangles)
     for (const glm::dvec3& p : t.p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
   return triangles.empty() ? 1.0 : std::max(0.5 * glm::length(hi - lo), 1e-12);
 }
@@ -136,7 +136,7 @@ GlFrame render(const Scene& scene, const RenderOptions& options) {
   gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // d = z_clip / w_clip directly (gl_depth.h)
 
   // Geometry: the raster's own triangle list, so both draw the same sphere tessellation.
-  std::vector<raster::RasterTriangle> triangles = raster::raster_triangles(scene, cam, options);
+  std::vector<RasterTriangle> triangles = raster_triangles(scene, cam, options);
   SceneMesh mesh = build_scene_mesh(scene, triangles);
   GlObject vao = make_vertex_array(gl), vbo = make_buffer(gl);
   upload_mesh(gl, mesh, vao, vbo);

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "common/framebuffer.h"
-#include "common/render_options.h"
-#include "common/scene.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
 
 namespace rastray::glref {
 

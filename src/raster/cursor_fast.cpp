@@ -3,9 +3,9 @@
 // visibility buffer, and after the Finish phase the frame, are render_fast's bit for bit.
 #include <algorithm>
 
-#include "raster/cursor.h"
+#include "raster/raster_cursors.h"
 #include "raster/deferred_shading.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/zbuffer.h"
 
 namespace rastray::raster {

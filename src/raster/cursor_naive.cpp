@@ -1,6 +1,6 @@
 // The naive rasterizer's cursor: render_naive's loop over naive_loop.h's body, one pixel test at a time.
-#include "common/cursor_outline.h"
-#include "raster/cursor.h"
+#include "common/step/cursor_outline.h"
+#include "raster/raster_cursors.h"
 #include "raster/naive_loop.h"
 
 namespace rastray::raster {

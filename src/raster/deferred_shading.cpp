@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "common/cube_shadow_faces.h"
-#include "common/parallel.h"
-#include "common/primitive_hit.h"
-#include "common/shading.h"
+#include "common/shading/cube_shadow_faces.h"
+#include "common/util/parallel.h"
+#include "common/shading/primitive_hit.h"
+#include "common/shading/shading.h"
 
 namespace rastray::raster {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/render_options.h"
+#include "common/shading/render_options.h"
 
 namespace rastray::raster {
 

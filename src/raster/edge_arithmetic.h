@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "common/render_options.h"
+#include "common/shading/render_options.h"
 #include "raster/triangle_setup.h"
 
 namespace rastray::raster {

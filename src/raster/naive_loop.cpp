@@ -1,7 +1,7 @@
 #include "raster/naive_loop.h"
 
-#include "common/parallel.h"
-#include "common/shading.h"
+#include "common/util/parallel.h"
+#include "common/shading/shading.h"
 
 namespace rastray::raster {
 

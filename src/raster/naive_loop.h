@@ -7,12 +7,12 @@
 #include <span>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/framebuffer.h"
-#include "common/primitive_hit.h"
-#include "common/render_options.h"
-#include "common/scene.h"
-#include "common/surface.h"
+#include "common/scene/camera.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/primitive_hit.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
+#include "common/shading/surface.h"
 
 namespace rastray::raster {
 

@@ -2,7 +2,7 @@
 // tie rule, perspective-correct or affine interpolation, the depth buffer's format. The defaults are the robust
 // configuration; the shadow maps always draw with them.
 #pragma once
-#include "common/render_options.h"
+#include "common/shading/render_options.h"
 
 namespace rastray::raster {
 

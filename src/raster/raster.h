@@ -1,8 +1,8 @@
 // Triangle -> pixel: for each primitive, find the pixels it covers; a z-buffer keeps the closest.
 #pragma once
-#include "common/framebuffer.h"
-#include "common/render_options.h"
-#include "common/scene.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
 
 namespace rastray::raster {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/cube_shadow_faces.h"
-#include "common/parallel.h"
+#include "common/shading/cube_shadow_faces.h"
+#include "common/util/parallel.h"
 #include "raster/zbuffer.h"
 
 namespace rastray::raster {

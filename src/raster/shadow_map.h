@@ -3,9 +3,9 @@
 #include <array>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/framebuffer.h"
-#include "raster/raster_triangles.h"
+#include "common/scene/camera.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/uninitialized.h"
 
 namespace rastray::raster {

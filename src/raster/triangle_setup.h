@@ -6,9 +6,9 @@
 #include <vector>
 #include <glm/glm.hpp>
 
-#include "common/camera.h"
+#include "common/scene/camera.h"
 #include "raster/pixel_rules.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/drawn_triangles.h"
 
 namespace rastray::raster {
 

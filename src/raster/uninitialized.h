@@ -1,13 +1,13 @@
 // Large buffers that a parallel loop fills: std::vector with an allocator whose resize() leaves the new
 // elements uninitialized, so the buffer is written once, by all threads, instead of zeroed on one thread
-// and then written again; a large one is asked onto huge pages when allocated (common/huge_pages.h), so
+// and then written again; a large one is asked onto huge pages when allocated (common/util/huge_pages.h), so
 // that first write faults 2 MB at a time where it can. Used as std::vector<T, Uninitialized<T>>.
 #pragma once
 #include <memory>
 #include <new>
 #include <utility>
 
-#include "common/huge_pages.h"
+#include "common/util/huge_pages.h"
 
 namespace rastray::raster {
 

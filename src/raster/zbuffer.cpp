@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "common/parallel.h"
+#include "common/util/parallel.h"
 
 namespace rastray::raster {
 

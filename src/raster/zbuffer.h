@@ -5,12 +5,12 @@
 #include <type_traits>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/framebuffer.h"
+#include "common/scene/camera.h"
+#include "common/image/framebuffer.h"
 #include "raster/depth_format.h"
 #include "raster/edge_arithmetic.h"
 #include "raster/pixel_rules.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/triangle_setup.h"
 #include "raster/uninitialized.h"
 

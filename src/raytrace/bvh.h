@@ -18,9 +18,9 @@
 #include <vector>
 #include <glm/glm.hpp>
 
-#include "common/framebuffer.h"
-#include "common/primitive_hit.h"
-#include "common/scene.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/primitive_hit.h"
+#include "common/scene/scene.h"
 
 namespace rastray::raytrace {
 

@@ -19,9 +19,9 @@
 #include <thread>
 #include <utility>
 
-#include "common/parallel.h"
+#include "common/util/parallel.h"
 #include "raytrace/bvh.h"
-#include "common/huge_pages.h"
+#include "common/util/huge_pages.h"
 
 namespace rastray::raytrace {
 

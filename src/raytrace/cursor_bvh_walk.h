@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "common/framebuffer.h"
-#include "common/primitive_hit.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/primitive_hit.h"
 #include "raytrace/bvh.h"
 
 namespace rastray::raytrace {

@@ -1,9 +1,9 @@
 // The raycasters' cursor: render_pixels's loop over pixel_loop.h's body, a pixel or a test at a time.
 #include <optional>
 
-#include "common/cursor_outline.h"
+#include "common/step/cursor_outline.h"
 #include "raytrace/bvh.h"
-#include "raytrace/cursor.h"
+#include "raytrace/raytrace_cursors.h"
 #include "raytrace/cursor_bvh_walk.h"
 #include "raytrace/pixel_loop.h"
 

@@ -5,11 +5,11 @@
 #include <optional>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/framebuffer.h"
-#include "common/parallel.h"
-#include "common/primitive_hit.h"
-#include "common/shading.h"
+#include "common/scene/camera.h"
+#include "common/image/framebuffer.h"
+#include "common/util/parallel.h"
+#include "common/shading/primitive_hit.h"
+#include "common/shading/shading.h"
 
 namespace rastray::raytrace {
 

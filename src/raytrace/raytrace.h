@@ -1,8 +1,8 @@
 // Pixel -> triangle: for each pixel, find the closest primitive along its ray; shadows by shadow rays.
 #pragma once
-#include "common/framebuffer.h"
-#include "common/render_options.h"
-#include "common/scene.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
 
 namespace rastray::raytrace {
 

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <limits>
 
-#include "common/parallel.h"
-#include "common/huge_pages.h"
+#include "common/util/parallel.h"
+#include "common/util/huge_pages.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #define RASTRAY_X86 1

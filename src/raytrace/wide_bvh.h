@@ -23,9 +23,9 @@
 #include <optional>
 #include <vector>
 
-#include "common/framebuffer.h"
-#include "common/primitive_hit.h"
-#include "common/scene.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/primitive_hit.h"
+#include "common/scene/scene.h"
 #include "raytrace/bvh.h"
 
 namespace rastray::raytrace {

@@ -7,7 +7,7 @@
 #include <vector>
 #include <imgui.h>
 
-#include "common/heatmap.h"
+#include "common/image/heatmap.h"
 
 namespace rastray::viewer {
 

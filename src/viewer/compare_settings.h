@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "common/render_options.h"
+#include "common/shading/render_options.h"
 #include "viewer/diff_panel.h"
 #include "viewer/loop_panel.h"
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <imgui.h>
 
-#include "common/cursor_outline.h"
-#include "cli/renderers/loop_cursors.h"
+#include "common/step/cursor_outline.h"
+#include "renderers/loop_cursors.h"
 #include "viewer/naive_bands.h"
 #include "viewer/options_panel.h"
 #include "viewer/panel_labels.h"

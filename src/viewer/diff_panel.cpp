@@ -1,6 +1,6 @@
 #include "viewer/diff_panel.h"
 
-#include "common/heatmap.h"
+#include "common/image/heatmap.h"
 
 namespace rastray::viewer {
 

@@ -1,5 +1,5 @@
 // The third panel: where the two loops disagree, pixel by pixel, drawn on the GPU from both panels'
-// textures, with the numbers of common/diff.h (coverage and primitive mismatches, depth and colour error)
+// textures, with the numbers of compare/diff.h (coverage and primitive mismatches, depth and colour error)
 // computed on the CPU from both frames.
 //   signed depth  heatmap.frag: a - b on a diverging map (heatmap.h's colours), mismatches in loud colours;
 //   colour        the largest per-channel difference of the 8-bit sRGB pixels, amplified;
@@ -8,7 +8,7 @@
 #include <chrono>
 #include <optional>
 
-#include "common/diff.h"
+#include "compare/diff.h"
 #include "viewer/gl/image_pass.h"
 #include "viewer/gl/programs.h"
 #include "viewer/loop_panel.h"

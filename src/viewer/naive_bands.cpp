@@ -1,6 +1,6 @@
 #include "viewer/naive_bands.h"
 
-#include "common/parallel.h"
+#include "common/util/parallel.h"
 #include "raster/naive_loop.h"
 #include "raytrace/pixel_loop.h"
 

@@ -5,7 +5,7 @@
 #include <thread>
 #include <imgui.h>
 
-#include "cli/renderers/renderers.h"
+#include "renderers/renderers.h"
 
 namespace rastray::viewer {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "common/scene.h"
+#include "common/scene/scene.h"
 #include "viewer/compare_settings.h"
 #include "viewer/scene_catalog.h"
 

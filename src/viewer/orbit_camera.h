@@ -1,7 +1,7 @@
 // Camera control with the mouse: orbit about the target, pan in the image plane, zoom (dolly) toward the
 // target. Works on a copy of the scene's camera; the scene's own camera is the home position.
 #pragma once
-#include "common/camera.h"
+#include "common/scene/camera.h"
 
 namespace rastray::viewer {
 

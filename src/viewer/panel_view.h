@@ -8,7 +8,7 @@
 #include <glm/glm.hpp>
 #include <imgui.h>
 
-#include "common/cursor.h"
+#include "common/step/loop_cursor.h"
 
 namespace rastray::viewer {
 

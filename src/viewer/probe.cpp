@@ -1,9 +1,9 @@
 #include "viewer/probe.h"
 
-#include "common/primitive_hit.h"
+#include "common/shading/primitive_hit.h"
 #include "raster/edge_arithmetic.h"
 #include "raster/pixel_rules.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/triangle_setup.h"
 #include "raytrace/bvh.h"
 #include "raytrace/pixel_loop.h"
@@ -42,11 +42,11 @@ PixelProbe Prober::probe(const std::string& renderer, const std::shared_ptr<cons
   return p;
 }
 
-const std::vector<raster::RasterTriangle>& Prober::raster_triangles_for(const std::shared_ptr<const Scene>& scene,
+const std::vector<RasterTriangle>& Prober::raster_triangles_for(const std::shared_ptr<const Scene>& scene,
                                                                         const RenderOptions& options) {
   if (!triangles_ || triangles_scene_ != scene || triangles_sphere_segments_ != options.sphere_segments) {
     CameraFrame cam(scene->camera);
-    triangles_ = std::make_unique<std::vector<raster::RasterTriangle>>(raster::raster_triangles(*scene, cam, options));
+    triangles_ = std::make_unique<std::vector<RasterTriangle>>(raster_triangles(*scene, cam, options));
     triangles_scene_ = scene;
     triangles_sphere_segments_ = options.sphere_segments;
   }

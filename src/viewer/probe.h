@@ -12,14 +12,14 @@
 #include <vector>
 #include <glm/glm.hpp>
 
-#include "common/framebuffer.h"
-#include "common/render_options.h"
-#include "common/scene.h"
+#include "common/image/framebuffer.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
 
 namespace rastray::raytrace {
 class Bvh;
 }
-namespace rastray::raster {
+namespace rastray {
 struct RasterTriangle;
 }
 
@@ -70,14 +70,14 @@ class Prober {
  private:
   EdgeProbe probe_edges(const Scene& scene, const RenderOptions& options, uint32_t frame_prim, int x, int y);
   RayProbe probe_ray(const Scene& scene, const RenderOptions& options, bool use_bvh, int x, int y);
-  const std::vector<raster::RasterTriangle>& raster_triangles_for(const std::shared_ptr<const Scene>& scene,
+  const std::vector<RasterTriangle>& raster_triangles_for(const std::shared_ptr<const Scene>& scene,
                                                                   const RenderOptions& options);
   const raytrace::Bvh& bvh_for(const std::shared_ptr<const Scene>& scene);
 
   // Caches, keyed by the scene object (each camera change makes a new one).
   std::shared_ptr<const Scene> triangles_scene_;
   int triangles_sphere_segments_ = -1;
-  std::unique_ptr<std::vector<raster::RasterTriangle>> triangles_;
+  std::unique_ptr<std::vector<RasterTriangle>> triangles_;
   std::shared_ptr<const Scene> bvh_scene_;
   std::unique_ptr<raytrace::Bvh> bvh_;
 };

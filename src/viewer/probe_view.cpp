@@ -3,7 +3,7 @@
 #include <cmath>
 #include <imgui.h>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace rastray::viewer {
 

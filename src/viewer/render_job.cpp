@@ -4,7 +4,7 @@
 #include <chrono>
 #include <exception>
 
-#include "cli/renderers/renderers.h"
+#include "renderers/renderers.h"
 #include "viewer/naive_bands.h"
 
 namespace rastray::viewer {

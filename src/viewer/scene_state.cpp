@@ -2,7 +2,7 @@
 
 #include <exception>
 
-#include "common/scene_loader.h"
+#include "common/scene/load/scene_loader.h"
 
 namespace rastray::viewer {
 

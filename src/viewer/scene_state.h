@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "common/scene.h"
+#include "common/scene/scene.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/scene_catalog.h"
 

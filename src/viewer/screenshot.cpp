@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "common/output_set.h"
+#include "common/util/output_set.h"
 #include "viewer/gl/gl_include.h"
 
 namespace rastray::viewer {

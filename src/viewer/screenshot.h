@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace rastray::viewer {
 
@@ -13,7 +13,7 @@ namespace rastray::viewer {
 Image8 read_framebuffer(int width, int height);
 // The sidecar's path: the PNG's with the extension .json.
 std::filesystem::path sidecar_path(const std::filesystem::path& png);
-// Writes the PNG and the sidecar as one result set (common/output_set.h): both new, or both as they were.
+// Writes the PNG and the sidecar as one result set (common/util/output_set.h): both new, or both as they were.
 void write_screenshot(const std::filesystem::path& png, const Image8& image, const nlohmann::json& sidecar);
 
 }  // namespace rastray::viewer

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-#include "cli/renderers/loop_cursors.h"
+#include "renderers/loop_cursors.h"
 
 namespace rastray::viewer {
 

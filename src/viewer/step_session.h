@@ -1,4 +1,4 @@
-// Both loops as stepping cursors (common/cursor.h) on one scene: step inner, step outer, step a block,
+// Both loops as stepping cursors (common/step/loop_cursor.h) on one scene: step inner, step outer, step a block,
 // run to the end, play at a speed, and lockstep by work (the right loop is advanced until it has done as
 // many tests as the left: the two loop orders compared at equal cost). Runs on the UI thread within a
 // time budget per frame, so the window stays responsive however fast it plays.
@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "common/cursor.h"
-#include "common/render_options.h"
-#include "common/scene.h"
+#include "common/step/loop_cursor.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
 
 namespace rastray::viewer {
 

@@ -5,8 +5,8 @@
 #include <iostream>
 #include <malloc.h>
 
-#include "cli/renderers/renderers.h"
-#include "common/errors.h"
+#include "renderers/renderers.h"
+#include "common/util/errors.h"
 #include "rastray/build_features.h"
 #include "viewer/scene_state.h"
 #include "viewer/viewer_app.h"

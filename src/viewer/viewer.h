@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "common/render_options.h"
+#include "common/shading/render_options.h"
 
 namespace rastray::viewer {
 

@@ -3,9 +3,9 @@
 
 #include <filesystem>
 
-#include "cli/renderers/renderers.h"
-#include "common/diff.h"
-#include "common/scene_loader.h"
+#include "renderers/renderers.h"
+#include "compare/diff.h"
+#include "common/scene/load/scene_loader.h"
 #include "support/scenes.h"
 
 namespace rastray {

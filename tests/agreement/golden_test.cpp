@@ -5,8 +5,8 @@
 
 #include <cstdlib>
 
-#include "cli/renderers/renderers.h"
-#include "common/image_io.h"
+#include "renderers/renderers.h"
+#include "common/image/image_io.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
 

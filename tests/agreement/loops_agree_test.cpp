@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "cli/renderers/renderers.h"
-#include "common/diff.h"
+#include "renderers/renderers.h"
+#include "compare/diff.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
 

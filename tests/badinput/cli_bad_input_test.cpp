@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "badinput/bad_input_support.h"
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace rastray::test {
 namespace {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "badinput/bad_input_support.h"
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace rastray::test {
 namespace {

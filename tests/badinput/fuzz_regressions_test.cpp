@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "badinput/bad_input_support.h"
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 using namespace std::string_literals;
 
@@ -69,7 +69,7 @@ TEST(FuzzRegression, PngCutAfterAnEmptyIdatChunkIsRefused) {
 }
 
 // fuzz_diff_png: a 95-byte PNG whose IDAT chunk claims 2 GB made stb_image allocate 2 GB before
-// finding the data missing. Chunks are now checked against the file size first (common/png_check.h).
+// finding the data missing. Chunks are now checked against the file size first (common/image/png_header_check.h).
 std::string png_with_lying_idat() {
   return "\x89PNG\r\n\x1a\n"s + chunk("IHDR", be32(8) + be32(1) + "\x01\x00\x00\x00\x00"s) + be32(0x7a000000u) + "IDATx\x9c";
 }
@@ -117,7 +117,7 @@ TEST(FuzzRegression, UndecodableExrIsRefusedWithoutLeaking) {
 
 // fuzz_exr: a 58-byte tiled EXR whose "tiles" attribute is 2 bytes long. tinyexr reads 9 (it only
 // asserts the size), a heap-buffer overflow; the header's attributes are now checked first
-// (common/exr_check.h).
+// (common/image/exr_header_check.h).
 const std::string kShortTilesExr = std::string(
     "\x76\x2f\x31\x01\x02\x07\x00\x00\x74\x69\x6c\x65\x73\x00\x2c\x6c\x73\x80\x63\x68\x6c\x69\x69\x6e"
     "\x73\x63\x72\x65\x65\x6e\x57\x69\x6e\x64\x6f\x77\x57\x69\x64\x28\x68\x65\x4f\x72\x64\x65\x72\x00"

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "badinput/bad_input_support.h"
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 using namespace std::string_literals;
 

@@ -5,7 +5,7 @@
 #include <sys/stat.h>
 
 #include "badinput/bad_input_support.h"
-#include "common/scene_loader.h"
+#include "common/scene/load/scene_loader.h"
 
 using namespace std::string_literals;
 

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "badinput/bad_input_support.h"
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace rastray::test {
 namespace {

@@ -1,9 +1,9 @@
-// Materials and textures. The policy (common/texture_file.h): a missing or unreadable .mtl or texture
+// Materials and textures. The policy (common/scene/load/texture_file.h): a missing or unreadable .mtl or texture
 // is one warning and a fallback colour; a texture that is there but broken is an error, exit 2.
 #include <gtest/gtest.h>
 
 #include "badinput/bad_input_support.h"
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 using namespace std::string_literals;
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 #include "support/test_support.h"
 
 namespace rastray {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "common/compose.h"
-#include "common/errors.h"
-#include "common/heatmap.h"
+#include "common/image/compose.h"
+#include "common/util/errors.h"
+#include "common/image/heatmap.h"
 
 namespace rastray {
 namespace {

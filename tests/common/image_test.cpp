@@ -10,9 +10,9 @@
 
 #include <tinyexr.h>
 
-#include "common/errors.h"
-#include "common/image_io.h"
-#include "common/text.h"
+#include "common/util/errors.h"
+#include "common/image/image_io.h"
+#include "common/image/font.h"
 #include "support/test_support.h"
 
 namespace rastray {

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/mesh_check.h"
-#include "common/scene_builder.h"
+#include "common/scene/mesh_check.h"
+#include "common/scene/scene_builder.h"
 
 namespace rastray {
 namespace {

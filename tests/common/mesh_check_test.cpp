@@ -3,10 +3,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/mesh_check.h"
-#include "common/scene_builder.h"
-#include "common/scene_loader.h"
-#include "common/shapes.h"
+#include "common/scene/mesh_check.h"
+#include "common/scene/scene_builder.h"
+#include "common/scene/load/scene_loader.h"
+#include "common/scene/shapes.h"
 #include "support/test_support.h"
 
 namespace rastray {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "common/errors.h"
-#include "common/scene_builder.h"
-#include "common/scene_loader.h"
+#include "common/util/errors.h"
+#include "common/scene/scene_builder.h"
+#include "common/scene/load/scene_loader.h"
 #include "support/test_support.h"
 
 namespace rastray {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "common/texture.h"
+#include "common/scene/texture.h"
 
 namespace rastray {
 namespace {

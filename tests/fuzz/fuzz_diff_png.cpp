@@ -4,9 +4,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/diff.h"
-#include "common/errors.h"
-#include "common/image_io.h"
+#include "compare/diff.h"
+#include "common/util/errors.h"
+#include "common/image/image_io.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

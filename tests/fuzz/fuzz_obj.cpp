@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/errors.h"
-#include "common/scene_loader.h"
+#include "common/util/errors.h"
+#include "common/scene/load/scene_loader.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

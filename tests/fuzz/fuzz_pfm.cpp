@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/errors.h"
-#include "common/image_io.h"
+#include "common/util/errors.h"
+#include "common/image/image_io.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "common/errors.h"
-#include "common/image_io.h"
-#include "common/scene_loader.h"
+#include "common/util/errors.h"
+#include "common/image/image_io.h"
+#include "common/scene/load/scene_loader.h"
 #include "fuzz_support.h"
 
 namespace {

@@ -14,12 +14,12 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "cli/renderers/loop_cursors.h"
-#include "cli/renderers/renderers.h"
-#include "common/errors.h"
-#include "common/scene_loader.h"
+#include "renderers/loop_cursors.h"
+#include "renderers/renderers.h"
+#include "common/util/errors.h"
+#include "common/scene/load/scene_loader.h"
 #include "fuzz_support.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/drawn_triangles.h"
 
 namespace {
 using rastray::fuzz::invariant_failed;
@@ -131,7 +131,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   RenderOptions automatic = o;
   automatic.sphere_segments = 0;
   for (const Sphere& s : scene.spheres) {
-    const int n = raster::sphere_segments(s, CameraFrame(scene.camera), automatic);
+    const int n = sphere_segments(s, CameraFrame(scene.camera), automatic);
     if (n < 16 || n > 512) invariant_failed("automatic sphere tessellation out of range");
   }
   const char* only = std::getenv("RASTRAY_FUZZ_RENDERER");

@@ -4,10 +4,10 @@
 
 #include <cstdlib>
 
-#include "cli/renderers/renderers.h"
-#include "common/heatmap.h"
-#include "common/image_io.h"
-#include "common/scene_loader.h"
+#include "renderers/renderers.h"
+#include "common/image/heatmap.h"
+#include "common/image/image_io.h"
+#include "common/scene/load/scene_loader.h"
 #include "glref/gl_images.h"
 
 namespace rastray {

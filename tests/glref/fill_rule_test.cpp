@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/renderers/renderers.h"
+#include "renderers/renderers.h"
 #include "glref/glref.h"
 
 namespace rastray {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "common/framebuffer.h"
-#include "common/image_io.h"
-#include "common/scene.h"
-#include "raster/raster_triangles.h"
+#include "common/image/framebuffer.h"
+#include "common/image/image_io.h"
+#include "common/scene/scene.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/triangle_setup.h"
 
 namespace rastray::test {
@@ -22,7 +22,7 @@ inline constexpr double kSnapBand = 1.0 / 256.0;
 class ScreenEdges {
  public:
   ScreenEdges(const Scene& scene, const RenderOptions& options) : cam_(scene.camera) {
-    triangles_ = raster::raster_triangles(scene, cam_, options);
+    triangles_ = raster_triangles(scene, cam_, options);
     screen_.resize(triangles_.size());
     made_.resize(triangles_.size());
     for (size_t i = 0; i < triangles_.size(); ++i)
@@ -54,7 +54,7 @@ class ScreenEdges {
     return glm::length(p - (a + u * d));
   }
   CameraFrame cam_;
-  std::vector<raster::RasterTriangle> triangles_;
+  std::vector<RasterTriangle> triangles_;
   std::vector<std::array<raster::ScreenTriangle, 2>> screen_;
   std::vector<int> made_;
 };

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cli/renderers/renderers.h"
-#include "common/diff.h"
-#include "common/scene_loader.h"
+#include "renderers/renderers.h"
+#include "compare/diff.h"
+#include "common/scene/load/scene_loader.h"
 #include "glref_test_util.h"
 #include "support/scenes.h"
 

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/renderers/renderers.h"
-#include "common/scene_loader.h"
+#include "renderers/renderers.h"
+#include "common/scene/load/scene_loader.h"
 #include "glref/glref.h"
 #include "glref/shader_library.h"
 #include "support/test_support.h"

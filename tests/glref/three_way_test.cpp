@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "cli/renderers/renderers.h"
-#include "common/diff.h"
+#include "renderers/renderers.h"
+#include "compare/diff.h"
 #include "glref/gl_depth.h"
 #include "glref_test_util.h"
 #include "support/scenes.h"

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "common/framebuffer.h"
+#include "common/image/framebuffer.h"
 #include "raster/triangle_setup.h"
 #include "support/scenes.h"
 

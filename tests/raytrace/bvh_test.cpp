@@ -8,9 +8,9 @@
 #include <random>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/scene_builder.h"
-#include "common/scene_loader.h"
-#include "common/shapes.h"
+#include "common/scene/scene_builder.h"
+#include "common/scene/load/scene_loader.h"
+#include "common/scene/shapes.h"
 #include "raytrace/bvh.h"
 #include "raytrace/wide_bvh.h"
 #include "support/scenes.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/geometry/ray_triangle.h"
-#include "common/primitive_hit.h"
+#include "common/shading/primitive_hit.h"
 
 namespace rastray {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "common/gif_writer.h"
-#include "common/scene_loader.h"
+#include "common/image/gif_writer.h"
+#include "common/scene/load/scene_loader.h"
 #include "raster/raster.h"
 
 namespace rastray {

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 #include "step_test_util.h"
 
 namespace rastray {

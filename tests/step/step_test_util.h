@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/renderers/renderers.h"
-#include "common/cursor.h"
-#include "common/scene_loader.h"
-#include "raster/cursor.h"
-#include "raytrace/cursor.h"
+#include "renderers/renderers.h"
+#include "common/step/loop_cursor.h"
+#include "common/scene/load/scene_loader.h"
+#include "raster/raster_cursors.h"
+#include "raytrace/raytrace_cursors.h"
 #include "support/test_support.h"
 
 namespace rastray::step_test {

@@ -6,7 +6,7 @@
 #include <string>
 #include <tuple>
 
-#include "cli/renderers/renderers.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 
 namespace rastray {

@@ -7,11 +7,11 @@
 #include <cstdio>
 #include <map>
 
-#include "cli/renderers/renderers.h"
-#include "common/diff.h"
-#include "common/scene_loader.h"
+#include "renderers/renderers.h"
+#include "compare/diff.h"
+#include "common/scene/load/scene_loader.h"
 #include "raster/edge_arithmetic.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/triangle_setup.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
@@ -32,7 +32,7 @@ const char* edge_name(EdgeFunctions e) {
 // How many screen triangles cover each pixel centre, by the set-up and coverage test of `rules`.
 std::vector<int> coverage_counts(const Scene& s, const raster::PixelRules& rules) {
   CameraFrame cam(s.camera);
-  std::vector<raster::RasterTriangle> tris = raster::raster_triangles(s, cam, RenderOptions{});
+  std::vector<RasterTriangle> tris = raster_triangles(s, cam, RenderOptions{});
   std::vector<int> count(size_t(cam.width) * cam.height, 0);
   for (uint32_t t = 0; t < tris.size(); ++t) {
     raster::ScreenTriangle st[2];

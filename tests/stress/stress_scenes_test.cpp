@@ -3,13 +3,13 @@
 
 #include <cmath>
 
-#include "cli/renderers/renderers.h"
-#include "common/diff.h"
-#include "common/errors.h"
+#include "renderers/renderers.h"
+#include "compare/diff.h"
+#include "common/util/errors.h"
 #include "common/geometry/ray_triangle.h"
-#include "common/primitive_hit.h"
-#include "common/scene_loader.h"
-#include "raster/raster_triangles.h"
+#include "common/shading/primitive_hit.h"
+#include "common/scene/load/scene_loader.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/triangle_setup.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
@@ -69,7 +69,7 @@ TEST(StressPixelCentreGrid, EveryPixelExactlyOnceInBothLoops) {
   Scene s = test::stress_scene("pixel_centre_grid");
   CameraFrame cam(s.camera);
   RenderOptions o;
-  std::vector<raster::RasterTriangle> tris = raster::raster_triangles(s, cam, o);
+  std::vector<RasterTriangle> tris = raster_triangles(s, cam, o);
   std::vector<int> raster_count(size_t(cam.width) * cam.height, 0), ray_count(raster_count.size(), 0);
   geometry::RayTriangleTest test;
   for (uint32_t t = 0; t < tris.size(); ++t) {

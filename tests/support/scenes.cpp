@@ -7,9 +7,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include "common/scene_builder.h"
-#include "common/scene_loader.h"
-#include "common/shapes.h"
+#include "common/scene/scene_builder.h"
+#include "common/scene/load/scene_loader.h"
+#include "common/scene/shapes.h"
 #include "support/test_support.h"
 
 namespace rastray::test {

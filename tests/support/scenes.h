@@ -4,9 +4,9 @@
 #include <vector>
 #include <gtest/gtest.h>
 
-#include "common/camera.h"
-#include "common/framebuffer.h"
-#include "common/scene.h"
+#include "common/scene/camera.h"
+#include "common/image/framebuffer.h"
+#include "common/scene/scene.h"
 
 namespace rastray::test {
 

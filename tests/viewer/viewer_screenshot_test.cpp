@@ -8,10 +8,10 @@
 // colours must agree exactly, its interpolated ramp within 3 levels.
 #include <gtest/gtest.h>
 
-#include "cli/renderers/renderers.h"
-#include "common/heatmap.h"
-#include "common/scene_loader.h"
-#include "raytrace/cursor.h"
+#include "renderers/renderers.h"
+#include "common/image/heatmap.h"
+#include "common/scene/load/scene_loader.h"
+#include "raytrace/raytrace_cursors.h"
 #include "support/test_support.h"
 #include "viewer/viewer_test_util.h"
 

@@ -15,7 +15,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace rastray::test {
 

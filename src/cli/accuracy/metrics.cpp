@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/diff.h"
-#include "common/image_io.h"
+#include "compare/diff.h"
+#include "common/image/image_io.h"
 
 namespace rastray::cli {
 

@@ -2,7 +2,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
-#include "common/framebuffer.h"
+#include "common/image/framebuffer.h"
 
 namespace rastray::cli {
 

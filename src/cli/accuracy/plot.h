@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "common/output_set.h"
+#include "common/util/output_set.h"
 
 namespace rastray::cli {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "common/render_options.h"
+#include "common/shading/render_options.h"
 
 namespace rastray::cli {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "common/scene.h"
+#include "common/scene/scene.h"
 
 namespace rastray::bench {
 

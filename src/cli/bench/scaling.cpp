@@ -13,8 +13,8 @@
 #include "cli/cli_common.h"
 #include "cli/gnuplot.h"
 #include "cli/peers/embree_peer.h"
-#include "cli/renderers/renderers.h"
-#include "common/image_io.h"
+#include "renderers/renderers.h"
+#include "common/image/image_io.h"
 #include "raytrace/bvh.h"
 
 namespace rastray::bench {

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/bench/suite.h"
-#include "common/output_set.h"
+#include "common/util/output_set.h"
 
 namespace rastray::bench {
 

@@ -8,8 +8,8 @@
 #include "cli/bench/rays.h"
 #include "cli/cli_common.h"
 #include "cli/peers/embree_peer.h"
-#include "cli/renderers/renderers.h"
-#include "common/scene_loader.h"
+#include "renderers/renderers.h"
+#include "common/scene/load/scene_loader.h"
 #include "raytrace/bvh.h"
 
 namespace rastray::bench {

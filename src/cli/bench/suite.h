@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "cli/bench/stats.h"
-#include "common/render_options.h"
-#include "common/scene.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
 
 namespace rastray::bench {
 

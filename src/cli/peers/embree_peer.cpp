@@ -6,7 +6,7 @@
 #include <string>
 #include <embree3/rtcore.h>
 
-#include "common/framebuffer.h"
+#include "common/image/framebuffer.h"
 
 namespace rastray::peers {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "common/geometry/ray.h"
-#include "common/scene.h"
+#include "common/scene/scene.h"
 
 namespace rastray::peers {
 

@@ -8,7 +8,11 @@
 #include <glm/glm.hpp>
 
 #include "common/geometry/ray.h"
-#include "common/render_options.h"
+namespace rastray {
+// The three methods and two precisions (the geometry owns them; RenderOptions names them).
+enum class RayTriangleMethod { Watertight, MollerTrumbore, Planar };
+enum class Precision { Float, Double };
+}  // namespace rastray
 
 namespace rastray::geometry {
 

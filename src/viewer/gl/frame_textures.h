@@ -1,7 +1,7 @@
 // A FrameBuffer on the GPU: linear colour (RGB32F), eye depth (R32F, +inf where missed) and primitive ids
 // (R32UI, 0xFFFFFFFF where missed). Texel row 0 is image row 0 (the top), as the display shaders expect.
 #pragma once
-#include "common/framebuffer.h"
+#include "common/image/framebuffer.h"
 #include "viewer/gl/gl_handles.h"
 
 namespace rastray::viewer::gl {

@@ -1,0 +1,200 @@
+#include "common/scene/load/obj_loader.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <tiny_obj_loader.h>
+
+#include "common/util/errors.h"
+#include "common/util/input_file.h"
+#include "common/scene/load/obj_validate.h"
+#include "common/scene/scene_builder.h"
+#include "common/scene/scene_extent.h"
+#include "common/util/line_tokenizer.h"
+#include "common/util/warnings.h"
+
+namespace rastray {
+
+namespace {
+
+// Each distinct (position, normal, uv) index triple becomes one vertex.
+struct IndexKey {
+  int v, n, t;
+  bool operator<(const IndexKey& o) const { return std::tie(v, n, t) < std::tie(o.v, o.n, o.t); }
+};
+
+// The checked text of every material library the OBJ names, joined; missing ones are warnings.
+struct Libraries {
+  std::string text;
+  std::set<std::string> materials;
+  std::string names;  // for messages: "a.mtl, b.mtl"
+};
+
+Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_path, std::vector<std::string>& warnings) {
+  Libraries libs;
+  std::set<std::filesystem::path> seen;
+  const std::string file = obj_path.string();
+  RepeatedWarning missing("missing or unreadable material libraries (their materials are drawn in the default grey)");
+  for (const ObjLibrary& lib : scan.libraries) {
+    std::filesystem::path path = obj_path.parent_path() / lib.name;
+    if (!seen.insert(path).second) continue;
+    if (std::optional<std::string> why = missing_or_unreadable(path)) {
+      missing.add(where(file, lib.line) + ": material library " + path.string() + ": " + *why +
+                  "; its materials are drawn in the default grey");
+      continue;
+    }
+    MtlScan mtl = scan_mtl(read_input_file(path, "an MTL material library", kMaxObjFileBytes), path.string());
+    libs.text += mtl.text;
+    libs.materials.insert(mtl.materials.begin(), mtl.materials.end());
+    warnings.insert(warnings.end(), mtl.warnings.begin(), mtl.warnings.end());
+    libs.names += (libs.names.empty() ? "" : ", ") + lib.name;
+  }
+  missing.flush_into(warnings, file);
+  return libs;
+}
+
+// The textures of the materials some face uses, each file read once; -1 for a material without one (or
+// with a missing one, a warning). Their sizes are charged to the texture memory limit first, from the
+// files' headers, so a texture that would pass it is refused before anything is decoded.
+std::vector<int> load_used_textures(const std::vector<tinyobj::material_t>& materials, const std::vector<bool>& used,
+                                    const std::filesystem::path& obj_path, Scene& scene) {
+  const std::string file = obj_path.string();
+  auto texture_path = [&](size_t m) { return obj_path.parent_path() / materials[m].diffuse_texname; };
+  std::map<std::filesystem::path, int> ids;  // -1: missing; else, until loaded, 0
+  std::vector<std::filesystem::path> wanted;
+  RepeatedWarning missing("missing or unreadable textures (their materials use their diffuse colour)");
+  uint64_t bytes = texture_bytes(scene.textures);
+  for (size_t m = 0; m < materials.size(); ++m) {
+    if (!used[m] || materials[m].diffuse_texname.empty() || !ids.emplace(texture_path(m), -1).second) continue;
+    if (std::optional<std::string> warning = missing_texture_warning(texture_path(m), file + ": material " + shortened(materials[m].name))) {
+      missing.add(*warning);
+      continue;
+    }
+    ImageSize size = texture_file_size(texture_path(m));
+    bytes = charge_texture(bytes, size.width, size.height, texture_path(m).string());
+    wanted.push_back(texture_path(m));
+  }
+  missing.flush_into(scene.warnings, file);
+  for (const std::filesystem::path& path : wanted) {
+    scene.textures.push_back(load_texture_file(path));
+    ids[path] = int(scene.textures.size()) - 1;
+  }
+  std::vector<int> texture_of(materials.size(), -1);
+  for (size_t m = 0; m < materials.size(); ++m)
+    if (used[m] && !materials[m].diffuse_texname.empty()) texture_of[m] = ids[texture_path(m)];
+  return texture_of;
+}
+
+}  // namespace
+
+void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override) {
+  const std::string file = path.string();
+  ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file);
+  scene.input_files.push_back(file);
+  scene.warnings.insert(scene.warnings.end(), scan.warnings.begin(), scan.warnings.end());
+  Libraries libs = read_libraries(scan, path, scene.warnings);
+  for (const ObjLibrary& lib : scan.libraries) scene.input_files.push_back((path.parent_path() / lib.name).string());
+  // Materials used but not defined: one warning for all of them (a missing library already said why).
+  std::vector<const ObjLibrary*> undefined;
+  for (const ObjLibrary& use : scan.material_uses)
+    if (!libs.materials.count(use.name)) undefined.push_back(&use);
+  bool library_lost = libs.names.empty() && !scan.libraries.empty();
+  if (material_override < 0 && !undefined.empty() && !library_lost) {
+    std::string more = undefined.size() > 1 ? " (and " + std::to_string(undefined.size() - 1) + " more)" : "";
+    scene.warnings.push_back(where(file, undefined[0]->line) + ": usemtl " + shortened(undefined[0]->name) + more + ": " +
+                             (libs.names.empty() ? "no mtllib names a material library" : "not defined in " + libs.names) +
+                             "; those faces are drawn in the default grey");
+  }
+
+  // tinyobjloader parses only the checked text; one mtllib line (first, so every usemtl finds its
+  // material) stands for all the libraries, whose checked text is passed beside it.
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  std::string obj_text = (libs.text.empty() ? "" : "mtllib materials.mtl\n") + scan.text;
+  if (!reader.ParseFromString(obj_text, libs.text, config)) {
+    std::string err = reader.Error();
+    for (char& c : err) if (c == '\n') c = ' ';
+    while (!err.empty() && err.back() == ' ') err.pop_back();
+    throw InputError(file + ": could not be parsed as OBJ (" + (err.empty() ? "tinyobjloader failed" : err) + ")");
+  }
+  // tinyobjloader's warnings are about what the scan already checked or said; they are not repeated.
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+
+  // Materials from the .mtl; the textures of those some face uses (none with an override) through stb_image.
+  const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
+  std::vector<bool> used(materials.size(), false);
+  for (const tinyobj::shape_t& shape : reader.GetShapes())
+    for (int mid : shape.mesh.material_ids)
+      if (material_override < 0 && mid >= 0 && size_t(mid) < used.size()) used[mid] = true;
+  std::vector<int> texture_of = load_used_textures(materials, used, path, scene);
+  std::vector<int> material_ids;
+  for (size_t i = 0; i < materials.size(); ++i) {
+    const tinyobj::material_t& m = materials[i];
+    Material mat;
+    mat.name = m.name;
+    mat.diffuse = glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]);
+    mat.specular = glm::vec3(m.specular[0], m.specular[1], m.specular[2]);
+    mat.shininess = m.shininess > 0 ? float(m.shininess) : 32.0f;
+    mat.texture = texture_of[i];
+    // Named textures are inputs whether or not they are read: no output may overwrite one.
+    if (!m.diffuse_texname.empty()) scene.input_files.push_back((path.parent_path() / m.diffuse_texname).string());
+    scene.materials.push_back(mat);
+    material_ids.push_back(int(scene.materials.size()) - 1);
+  }
+
+  MeshData mesh;
+  std::map<IndexKey, uint32_t> vertex_of;
+  bool has_normals = !attrib.normals.empty(), has_uvs = !attrib.texcoords.empty();
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const auto& ids = shape.mesh.indices;
+    for (size_t f = 0; f + 2 < ids.size(); f += 3) {
+      glm::uvec3 tri;
+      for (int k = 0; k < 3; ++k) {
+        const tinyobj::index_t& ix = ids[f + k];
+        // The scan resolved and bounded every index; this guards the invariant, not user input.
+        if (ix.vertex_index < 0 || size_t(3 * size_t(ix.vertex_index) + 2) >= attrib.vertices.size())
+          throw std::logic_error(file + ": tinyobjloader returned vertex index " + std::to_string(ix.vertex_index) +
+                                 " of " + std::to_string(attrib.vertices.size() / 3));
+        if (ix.normal_index < 0) has_normals = false;
+        if (ix.texcoord_index < 0) has_uvs = false;
+        IndexKey key{ix.vertex_index, ix.normal_index, ix.texcoord_index};
+        auto [it, fresh] = vertex_of.emplace(key, uint32_t(mesh.positions.size()));
+        if (fresh) {
+          const float* p = &attrib.vertices[3 * size_t(ix.vertex_index)];
+          mesh.positions.push_back(glm::dvec3(p[0], p[1], p[2]));
+          glm::vec3 n(0);
+          if (ix.normal_index >= 0 && 3 * size_t(ix.normal_index) + 2 < attrib.normals.size())
+            n = glm::vec3(attrib.normals[3 * size_t(ix.normal_index)], attrib.normals[3 * size_t(ix.normal_index) + 1],
+                          attrib.normals[3 * size_t(ix.normal_index) + 2]);
+          mesh.normals.push_back(n);
+          glm::vec2 uv(0);
+          if (ix.texcoord_index >= 0 && 2 * size_t(ix.texcoord_index) + 1 < attrib.texcoords.size())
+            uv = glm::vec2(attrib.texcoords[2 * size_t(ix.texcoord_index)],
+                           attrib.texcoords[2 * size_t(ix.texcoord_index) + 1]);
+          mesh.uvs.push_back(uv);
+        }
+        tri[k] = it->second;
+      }
+      mesh.triangles.push_back(tri);
+      int mid = f / 3 < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f / 3] : -1;
+      int material = material_override >= 0 ? material_override
+                     : (mid >= 0 && size_t(mid) < material_ids.size()) ? material_ids[mid]
+                                                                      : 0;
+      mesh.materials.push_back(material);
+    }
+  }
+  if (mesh.triangles.empty()) throw InputError(file + ": no faces left after triangulation");
+  // Within the scene's extent by the scan; a transform can still move them out (JSON scenes).
+  for (const glm::dvec3& p : mesh.positions) {
+    if (!within_scene_extent(glm::dvec3(to_world * glm::dvec4(p, 1.0))))
+      throw InputError(file + ": a vertex lands too far out after the mesh's transform, expected every vertex " +
+                       kSceneExtentText);
+  }
+  if (!has_normals) mesh.normals = area_weighted_normals(mesh.positions, mesh.triangles);
+  if (!has_uvs) mesh.uvs.clear();
+  append_mesh(scene, mesh, to_world, 0);
+}
+
+}  // namespace rastray

@@ -1,0 +1,44 @@
+#include "common/shading/drawn_triangles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/util/huge_pages.h"
+#include "common/scene/shapes.h"
+
+namespace rastray {
+
+int sphere_segments(const Sphere& sphere, const CameraFrame& cam, const RenderOptions& options) {
+  if (options.sphere_segments > 0) return options.sphere_segments;
+  double distance = std::max(glm::length(glm::dvec3(sphere.center) - cam.eye) - sphere.radius, 1e-6);
+  double radius_px = sphere.radius / distance / cam.tan_half_fovy * cam.height * 0.5;
+  // Chord sagitta r (1 - cos(pi/n)) ~ r pi^2 / (2 n^2) <= 0.02 px  =>  n >= pi sqrt(r / 0.04).
+  // Clamped in double before the conversion: a sphere seen through a tiny fovy is astronomically many pixels
+  // across (or inf, NaN), beyond any int.
+  double n = std::ceil(std::numbers::pi * std::sqrt(std::max(radius_px, 1.0) / 0.04));
+  return n >= 16 ? int(std::min(n, 512.0)) : n < 16 ? 16 : 512;
+}
+
+std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFrame& cam, const RenderOptions& options) {
+  // The spheres' tessellations first, so the output is allocated once at its size (and on huge pages).
+  std::vector<MeshData> spheres;
+  size_t count = scene.triangles.size();
+  for (const Sphere& sp : scene.spheres) {
+    spheres.push_back(shapes::uv_sphere(glm::dvec3(sp.center), sp.radius, sphere_segments(sp, cam, options)));
+    count += spheres.back().triangles.size();
+  }
+  std::vector<RasterTriangle> out;
+  reserve_on_huge_pages(out, count);
+  for (uint32_t t = 0; t < scene.triangles.size(); ++t) {
+    const Triangle& tri = scene.triangles[t];
+    out.push_back({{scene.positions[tri.v[0]], scene.positions[tri.v[1]], scene.positions[tri.v[2]]}, t, -1});
+  }
+  for (size_t s = 0; s < spheres.size(); ++s)
+    for (const glm::uvec3& t : spheres[s].triangles)
+      out.push_back({{spheres[s].positions[t.x], spheres[s].positions[t.y], spheres[s].positions[t.z]},
+                     scene.sphere_prim(s), int(s)});
+  return out;
+}
+
+}  // namespace rastray

@@ -1,0 +1,54 @@
+// The intersection and shadow-ray code both loop orders share: one primitive against one ray,
+// the surface a hit describes, and the shadow ray from a visible point to a light.
+#pragma once
+#include <optional>
+
+#include "common/scene/camera.h"
+#include "common/geometry/ray.h"
+#include "common/geometry/ray_triangle.h"
+#include "common/shading/render_options.h"
+#include "common/scene/scene.h"
+#include "common/shading/surface.h"
+
+namespace rastray {
+
+struct PrimitiveHit {
+  uint32_t prim = kNoPrimitive;
+  double t = 0;
+  double b1 = 0, b2 = 0;  // barycentrics for triangles; unused for spheres
+  static constexpr uint32_t kNoPrimitive = 0xFFFFFFFFu;
+};
+
+// Is `a` closer than `b`? Equal t: the lower primitive id wins, in every loop, so ties are deterministic.
+inline bool closer(double t, uint32_t prim, const PrimitiveHit& best) {
+  return t < best.t || (t == best.t && prim < best.prim);
+}
+
+// Primitive `prim` (triangle or sphere) against the ray, within (t_min, t_max).
+std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim,
+                                                const geometry::Ray& ray, double t_min, double t_max);
+
+// The surface at a ray hit; depth is eye-space depth.
+SurfaceHit surface_at(const Scene& scene, const PrimitiveHit& hit, const geometry::Ray& ray, const CameraFrame& cam);
+
+// The shadow ray from a visible point toward light `light`: origin at the point, direction to the light
+// (unnormalized), t in (t_min, t_max) with t_max = 1 - 1e-4 so the light itself never occludes.
+struct ShadowRay {
+  geometry::Ray ray;
+  double t_min = 0, t_max = 1;
+};
+ShadowRay shadow_ray(const SurfaceHit& hit, const PointLight& light, const RenderOptions& options);
+
+// The ray through the centre of pixel (x, y).
+// Its tie rule nudges the sample right and down on the screen, as the rasterizer's top-left rule does.
+inline geometry::Ray camera_ray(const CameraFrame& cam, int x, int y) {
+  return {cam.eye, cam.pixel_direction(x, y), cam.right, -cam.up};
+}
+
+}  // namespace rastray
+
+namespace rastray {
+// Does light `i` need a shadow test at this point? Not when the scene has no shadows, the light casts
+// none, or the point faces away from it (it gets no light either way): the work a scene does not need.
+bool needs_shadow_test(const Scene& scene, const Features& features, const SurfaceHit& hit, size_t light);
+}  // namespace rastray

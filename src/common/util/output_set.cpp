@@ -1,0 +1,210 @@
+#include "common/util/output_set.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "common/util/errors.h"
+
+namespace rastray {
+
+namespace {
+
+std::string error_text(int error) { return std::strerror(error); }
+
+std::filesystem::path folder_of(const std::filesystem::path& target) {
+  return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+}
+
+// A name a manifest may list: a plain file name in its folder.
+bool plain_name(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos;
+}
+
+bool exists_at(int folder_fd, const std::string& name, struct stat& st) {
+  return ::fstatat(folder_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0;
+}
+
+void write_all(int fd, const std::filesystem::path& target, const void* data, size_t size) {
+  const char* bytes = static_cast<const char*>(data);
+  for (size_t done = 0; done < size;) {
+    ssize_t n = ::write(fd, bytes + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw std::runtime_error(target.string() + ": write failed: " + error_text(n < 0 ? errno : EIO));
+    done += size_t(n);
+  }
+  if (::fsync(fd) != 0) throw std::runtime_error(target.string() + ": write failed: " + error_text(errno));
+}
+
+}  // namespace
+
+OutputSet::OutputSet(std::filesystem::path manifest) : manifest_(std::move(manifest)) {}
+
+OutputSet::~OutputSet() {
+  stages_.clear();  // removes every staging area (and the old files' links kept in them)
+  if (!committed_)
+    for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) ::rmdir(it->c_str());
+}
+
+void OutputSet::create_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return;
+  if (::mkdir(dir.c_str(), 0777) == 0) {
+    created_folders_.push_back(dir);
+    return;
+  }
+  std::string message = dir.string() + ": cannot create the folder (" + error_text(errno) + ")";
+  if (errno == ENOSPC || errno == EIO || errno == EDQUOT) throw std::runtime_error(message);
+  throw InputError(message);
+}
+
+StagingFolder& OutputSet::stage_for(const std::filesystem::path& target) {
+  std::filesystem::path folder = folder_of(target);
+  for (const auto& stage : stages_)
+    if (stage->folder() == folder) return *stage;
+  stages_.push_back(std::make_unique<StagingFolder>(folder, target));
+  return *stages_.back();
+}
+
+OutputSet::Member& OutputSet::member_for(const std::filesystem::path& target) {
+  std::string name = target.filename().string();
+  if (!plain_name(name)) throw InputError(target.string() + ": expected a file name");
+  StagingFolder& stage = stage_for(target);
+  for (Member& m : members_)
+    if (m.stage == &stage && m.name == name) return m;
+  members_.push_back({&stage, name, target});
+  return members_.back();
+}
+
+void OutputSet::add(const std::filesystem::path& target, const void* data, size_t size) {
+  HeldSignals::throw_if_interrupted();
+  std::string name = target.filename().string();
+  if (!plain_name(name)) throw InputError(target.string() + ": expected a file name");
+  StagingFolder& stage = stage_for(target);
+  int fd = ::openat(stage.new_fd(), name.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    std::string message = target.string() + ": cannot create the file: " + error_text(errno);
+    if (errno == ENAMETOOLONG) throw InputError(message);
+    throw std::runtime_error(message);
+  }
+  try {
+    write_all(fd, target, data, size);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  if (::close(fd) != 0) throw std::runtime_error(target.string() + ": write failed: " + error_text(errno));
+  member_for(target);  // a member only once its new content is complete
+}
+
+std::filesystem::path OutputSet::stage_path(const std::filesystem::path& target) {
+  HeldSignals::throw_if_interrupted();
+  std::string name = target.filename().string();
+  if (!plain_name(name)) throw InputError(target.string() + ": expected a file name");
+  return stage_for(target).area() / "new" / name;
+}
+
+void OutputSet::adopt(const std::filesystem::path& target) {
+  HeldSignals::throw_if_interrupted();
+  struct stat st {};
+  StagingFolder& stage = stage_for(target);
+  if (!exists_at(stage.new_fd(), target.filename().string(), st) || !S_ISREG(st.st_mode))
+    throw std::runtime_error(target.string() + ": was not written");
+  member_for(target);
+}
+
+std::filesystem::path OutputSet::scratch_path(const std::filesystem::path& folder, const std::string& name) {
+  return stage_for(folder / "scratch").area() / name;
+}
+
+// The previous set's files (from its manifest) that this set does not write again.
+std::vector<std::string> OutputSet::stale_names() {
+  std::vector<std::string> stale;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(manifest_, ec) || std::filesystem::file_size(manifest_, ec) > (1u << 20)) return stale;
+  std::ifstream in(manifest_);
+  std::filesystem::path folder = folder_of(manifest_);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || !plain_name(line) || line == manifest_.filename().string()) continue;
+    bool rewritten = std::any_of(members_.begin(), members_.end(),
+                                 [&](const Member& m) { return m.name == line && m.stage->folder() == folder; });
+    if (!rewritten) stale.push_back(line);
+  }
+  return stale;
+}
+
+void OutputSet::add_manifest() {
+  std::string list = "# these files were written together by one rastray run; the next run into this folder replaces them\n";
+  for (const Member& m : members_)
+    if (m.stage->folder() == folder_of(manifest_) && m.name != manifest_.filename().string()) list += m.name + "\n";
+  add(manifest_, list);
+}
+
+// Which targets exist now; a target that is a folder is refused before anything moves.
+std::vector<bool> OutputSet::existing_targets() const {
+  std::vector<bool> existed(members_.size());
+  for (size_t i = 0; i < members_.size(); ++i) {
+    struct stat st {};
+    existed[i] = exists_at(members_[i].stage->folder_fd(), members_[i].name, st);
+    if (existed[i] && S_ISDIR(st.st_mode)) throw InputError(members_[i].target.string() + ": is a folder, expected a file");
+  }
+  return existed;
+}
+
+// A second link to each file about to be replaced, to put it back if a later rename fails (file systems
+// without hard links, such as FAT, cannot keep one: there a failed rename leaves the files before it new).
+std::vector<bool> OutputSet::keep_old_files(const std::vector<bool>& existed) const {
+  std::vector<bool> kept(members_.size());
+  for (size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
+    if (!existed[i]) continue;
+    kept[i] = ::linkat(m.stage->folder_fd(), m.name.c_str(), m.stage->old_fd(), m.name.c_str(), 0) == 0;
+    if (!kept[i] && errno != EPERM && errno != EOPNOTSUPP && errno != EMLINK)
+      throw std::runtime_error(m.target.string() + ": cannot keep the old file while replacing it: " + error_text(errno));
+  }
+  return kept;
+}
+
+// Renames every staged file over its target; if one fails, the ones before it are put back.
+void OutputSet::move_in(const std::vector<bool>& existed, const std::vector<bool>& kept) const {
+  for (size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
+    if (::renameat(m.stage->new_fd(), m.name.c_str(), m.stage->folder_fd(), m.name.c_str()) == 0) continue;
+    int error = errno;
+    for (size_t j = 0; j < i; ++j) {
+      const Member& back = members_[j];
+      if (kept[j]) ::renameat(back.stage->old_fd(), back.name.c_str(), back.stage->folder_fd(), back.name.c_str());
+      else if (!existed[j]) ::unlinkat(back.stage->folder_fd(), back.name.c_str(), 0);
+    }
+    throw std::runtime_error(m.target.string() + ": cannot move the new file into place: " + error_text(error));
+  }
+}
+
+void OutputSet::commit() {
+  HeldSignals::throw_if_interrupted();
+  std::vector<std::string> stale;
+  if (!manifest_.empty()) {
+    stale = stale_names();
+    add_manifest();
+  }
+  std::vector<bool> existed = existing_targets();
+  std::vector<bool> kept = keep_old_files(existed);
+  // From here a killed run's next run finishes the move (StagingFolder::mark_committing).
+  std::string stale_list;
+  for (const std::string& name : stale) stale_list += name + "\n";
+  for (const auto& stage : stages_) stage->mark_committing(stage->folder() == folder_of(manifest_) ? stale_list : "");
+  move_in(existed, kept);
+  committed_ = true;
+  // The previous set's files that this one does not have: removed, if they are still files.
+  int folder_fd = stale.empty() ? -1 : stage_for(manifest_).folder_fd();
+  for (const std::string& name : stale) {
+    struct stat st {};
+    if (exists_at(folder_fd, name, st) && !S_ISDIR(st.st_mode)) ::unlinkat(folder_fd, name.c_str(), 0);
+  }
+}
+
+}  // namespace rastray

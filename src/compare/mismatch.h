@@ -1,0 +1,42 @@
+// Why two frames differ, pixel by pixel: each disagreeing pixel gets one class, so a class can see the
+// cause and not only the place.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "common/image/framebuffer.h"
+#include "common/image/image_io.h"
+#include "common/scene/scene.h"
+
+namespace rastray {
+
+enum class MismatchClass : uint8_t {
+  None,               // the pixels agree
+  FillRuleEdge,       // the pixel centre lies on (within 1e-3 px of) an edge: the tie rules decided differently
+  DepthTie,           // two primitives at the same depth (coplanar, self-intersecting): the tie went the other way
+  DepthQuantization,  // the same primitive at depths further apart than float rounding (the depth format)
+  Clipping,           // one side's surface is at the near or far plane
+  ShadowTolerance,    // same surface, same depth, other colour: the shadow test (epsilon or bias) decided otherwise
+  Tessellation,       // a sphere: the rasterizer's tessellation against the raycaster's analytic surface
+  Other,              // none of the above
+  Count
+};
+
+inline constexpr std::array<const char*, size_t(MismatchClass::Count)> kMismatchNames = {
+    "none", "fill_rule_edge", "depth_tie", "depth_quantization", "clipping", "shadow_tolerance", "tessellation", "other"};
+
+struct MismatchReport {
+  std::vector<MismatchClass> pixel;  // per pixel
+  std::array<uint64_t, size_t(MismatchClass::Count)> count{};
+};
+
+// Classifies every pixel where a and b (both of `scene` through its camera) differ.
+MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b);
+nlohmann::json to_json(const MismatchReport& report);
+// The categorical overlay: agreeing pixels as dimmed grey of a, each class in its own colour, with a legend.
+Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a);
+glm::u8vec3 mismatch_color(MismatchClass c);
+
+}  // namespace rastray
