@@ -12,7 +12,7 @@
 set -uo pipefail
 bin=$(realpath "$1")
 manifest=$2
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=${RASTRAY_ROOT:-$(cd "$(dirname "$0")/.." && pwd)}  # the source tree (its assets)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 size=96x72

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "renderers/registry.h"
 #include "renderers/renderers.h"
 #include "common/shading/render_options.h"
 #include "common/scene/scene.h"

@@ -37,8 +37,8 @@ struct Side {
 // --three-way: gl is the third renderer, so it must be available and not already one of the two.
 void check_three_way(const CompareArgs& a) {
   if (!a.three_way) return;
-  if (!is_renderer("gl")) render_with("gl", Scene{}, a.common.render);  // throws the clear "no OSMesa" error
-  if (a.left == "gl" || a.right == "gl")
+  renderer_entry(RendererId::Gl);  // throws the clear "no OSMesa" error
+  if (renderer_named(a.left).id == RendererId::Gl || renderer_named(a.right).id == RendererId::Gl)
     throw InputError("--three-way adds gl as the third renderer: choose --left and --right among the others");
 }
 

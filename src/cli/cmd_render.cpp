@@ -21,7 +21,7 @@ struct RenderArgs {
 
 int run_render(RenderArgs& a) {
   resolve_common_options(a.common);
-  if (!is_renderer(a.renderer)) render_with(a.renderer, Scene{}, a.common.render);
+  renderer_named(a.renderer);  // an unknown name is refused before the scene is read
   std::filesystem::path out(a.out);
   if (out.extension() != ".png") throw InputError("--out " + a.out + ": expected a .png file name");
   if (!a.depth.empty()) {

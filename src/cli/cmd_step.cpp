@@ -34,9 +34,16 @@ struct StepArgs {
 };
 
 std::unique_ptr<LoopCursor> make_cursor(const std::string& name, const Scene& scene, const RenderOptions& options) {
-  if (std::unique_ptr<LoopCursor> cursor = make_loop_cursor(name, scene, options)) return cursor;
+  const RendererEntry* entry = find_renderer(name);
+  if (entry && entry->make_cursor) return entry->make_cursor(scene, options);
   if (name == "gl") throw InputError("renderer 'gl': OpenGL draws in one call, it has no loop to step through");
-  throw InputError("unknown renderer '" + name + "': expected raster, raster-naive, raytrace or raytrace-naive");
+  std::vector<std::string_view> steppable;
+  for (const RendererEntry& e : renderer_table())
+    if (e.make_cursor) steppable.push_back(e.name);
+  std::string list;
+  for (size_t i = 0; i < steppable.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == steppable.size() ? " or " : ", ") + std::string(steppable[i]);
+  throw InputError("unknown renderer '" + name + "': expected " + list);
 }
 
 StepUnit parse_unit(const std::string& unit) {

@@ -7,7 +7,7 @@
 
 #include "common/step/cursor_outline.h"
 #include "renderers/loop_cursors.h"
-#include "viewer/naive_bands.h"
+#include "renderers/registry.h"
 #include "viewer/options_panel.h"
 #include "viewer/panel_labels.h"
 #include "viewer/probe_view.h"
@@ -62,7 +62,8 @@ void CompareTab::submit_if_due(int side) {
   request.scene = std::move(scene);
   request.renderer = renderer;
   request.options = settings_.options;
-  request.progressive = settings_.progressive && NaiveBands::handles(renderer);
+  const RendererEntry* entry = find_renderer(renderer);
+  request.progressive = settings_.progressive && entry && entry->make_rows;
   request.generation = generation_;
   panel.submit(std::move(request));
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <vector>
+
+#include "renderers/registry.h"
 #include <imgui.h>
 
 namespace rastray::viewer {
@@ -25,12 +27,8 @@ std::string thousands(uint64_t v) {
 }  // namespace
 
 const char* loop_description(const std::string& renderer) {
-  if (renderer == "raster") return "triangle → pixel: edge functions, z-buffer";
-  if (renderer == "raster-naive") return "triangle → pixel: every pixel's ray test";
-  if (renderer == "raytrace") return "pixel → triangle: BVH, closest hit";
-  if (renderer == "raytrace-naive") return "pixel → triangle: every primitive";
-  if (renderer == "gl") return "OpenGL reference: Mesa llvmpipe (OSMesa)";
-  return "";
+  const RendererEntry* e = find_renderer(renderer);
+  return e ? e->description.data() : "";  // the table's words are string literals
 }
 
 PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& panel, bool stepping) {

@@ -58,7 +58,7 @@ void draw_probe(const PixelProbe& p, const Scene* scene, ImFont* mono) {
   else
     ImGui::Text("frame: depth %.7g  prim %u  colour %d %d %d", p.depth, p.prim, c.r, c.g, c.b);
   if (p.edges) edges(*p.edges, scene);
-  if (p.ray) ray(*p.ray, scene, p.renderer == "raytrace");
+  if (p.ray) ray(*p.ray, scene, p.ray->through_bvh);
   if (!p.note.empty()) ImGui::TextDisabled("%s", p.note.c_str());
   ImGui::PopFont();
 }

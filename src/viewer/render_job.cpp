@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "renderers/renderers.h"
-#include "viewer/naive_bands.h"
+#include "renderers/registry.h"
 
 namespace rastray::viewer {
 
@@ -70,7 +70,8 @@ void RenderJob::run() {
       pending_.reset();
       working_ = true;
     }
-    if (request.progressive && NaiveBands::handles(request.renderer)) render_progressive(request);
+    const RendererEntry* entry = find_renderer(request.renderer);
+    if (request.progressive && entry && entry->make_rows) render_progressive(request, *entry);
     else render(request);
   }
 }
@@ -97,7 +98,7 @@ void RenderJob::render(const RenderRequest& request) {
   publish(std::move(result));
 }
 
-void RenderJob::render_progressive(const RenderRequest& request) {
+void RenderJob::render_progressive(const RenderRequest& request, const RendererEntry& entry) {
   RenderResult result;
   result.generation = request.generation;
   result.renderer = request.renderer;
@@ -106,7 +107,8 @@ void RenderJob::render_progressive(const RenderRequest& request) {
   result.progressive = true;
   try {
     Clock::time_point start = Clock::now();
-    NaiveBands bands(*request.scene, request.options, request.renderer == "raster-naive");
+    std::unique_ptr<ProgressiveRows> rows = entry.make_rows(*request.scene, request.options);
+    ProgressiveRows& bands = *rows;
     const int height = request.scene->camera.height;
     Clock::time_point last_publish = start;
     for (int y = 0; y < height;) {

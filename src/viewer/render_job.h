@@ -1,7 +1,7 @@
 // One panel's renderer, run on its own thread so the window stays responsive. The UI submits requests (the
 // newest replaces any waiting one, and a progressive render under way stops at its next chunk) and polls
 // for results. Fast loops render in one go; the naive ones can render progressively: a few rows at a time
-// (naive_bands.h), the frame so far published a few times a second with the fraction done.
+// (ProgressiveRows, from the renderer registry), the frame so far published a few times a second with the fraction done.
 // The panels' jobs share one CPU gate: a render (or a progressive chunk) holds it, so the two panels take
 // turns with all the cores instead of splitting them: each render then takes its own 2-core time.
 #pragma once
@@ -16,6 +16,7 @@
 
 #include "common/image/framebuffer.h"
 #include "common/shading/render_options.h"
+#include "renderers/registry.h"
 #include "common/scene/scene.h"
 
 namespace rastray::viewer {
@@ -58,7 +59,7 @@ class RenderJob {
  private:
   void run();
   void render(const RenderRequest& request);
-  void render_progressive(const RenderRequest& request);
+  void render_progressive(const RenderRequest& request, const RendererEntry& entry);
   bool superseded(uint64_t generation) const;  // a newer request came in (or the job is stopping)
   void publish(RenderResult result);
 

@@ -5,6 +5,7 @@
 #include <vector>
 #include <imgui.h>
 
+#include "renderers/registry.h"
 #include "viewer/panel_labels.h"
 
 namespace rastray::viewer {
@@ -16,11 +17,9 @@ struct LoopWords {
   const char* inner;
 };
 LoopWords words_of(const std::string& loop) {
-  if (loop == "raster") return {"triangles", "pixels of its box"};
-  if (loop == "raster-naive") return {"primitives", "pixels"};
-  if (loop == "raytrace") return {"pixels", "BVH nodes and primitives"};
-  if (loop == "raytrace-naive") return {"pixels", "primitives"};
-  return {"outer", "inner"};
+  const RendererEntry* e = find_renderer(loop);
+  if (!e || e->outer_unit.empty()) return {"outer", "inner"};
+  return {e->outer_unit.data(), e->inner_unit.data()};  // the table's words are string literals
 }
 }  // namespace
 

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <malloc.h>
 
-#include "renderers/renderers.h"
+#include "renderers/registry.h"
 #include "common/util/errors.h"
 #include "rastray/build_features.h"
 #include "viewer/scene_state.h"
@@ -38,8 +38,7 @@ void keep_frame_buffers_in_the_heap() {
 }  // namespace
 
 int run_viewer(const ViewerConfig& config) {
-  for (const std::string& r : {config.left, config.right})
-    if (!is_renderer(r)) render_with(r, Scene{}, config.render);  // throws the CLI's clear InputError
+  for (const std::string& r : {config.left, config.right}) renderer_named(r);  // an unknown name: the CLI's InputError
   SceneState scene(SceneCatalog(std::filesystem::path(build::kSourceDir) / "assets" / "scenes"));
   bool opened = config.scene.empty() ? scene.open(0) : scene.open_path(config.scene);
   if (!opened) throw InputError(scene.error());

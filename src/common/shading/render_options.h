@@ -33,6 +33,8 @@ struct RenderOptions {
   DepthFormat depth_format = DepthFormat::EyeDouble;
   int samples_per_pixel = 1;         // 1, 4, 16, 64: an s x s grid; colour is the mean, depth and ids the centre's
   bool progress = false;             // report progress on stderr
+
+  bool operator==(const RenderOptions&) const = default;
 };
 
 }  // namespace rastray

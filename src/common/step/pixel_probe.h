@@ -1,0 +1,50 @@
+// The "why do they differ" probe: what a loop computed at one pixel, recomputed by the loop's own rules.
+// Each renderer explains its pixels (raster/raster_probe.cpp, raytrace/raytrace_probe.cpp); the viewer shows it.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <glm/glm.hpp>
+
+#include "common/image/framebuffer.h"
+
+namespace rastray {
+
+struct EdgeProbe {          // the fast rasterizer at one pixel centre
+  uint32_t prim = kNoPrim;
+  int64_t triangle = -1;    // index among the rasterizer's triangles (a tessellated sphere is many)
+  glm::dvec2 screen[3];     // its screen vertices (after near clipping), pixels, y down
+  double edge[3] = {0, 0, 0};
+  bool tie_inside[3] = {false, false, false};  // top-left rule: does an edge value of 0 count on edge i
+  double depth = 0;
+  glm::dvec2 bary{0};
+  int covering = 0;         // screen triangles covering this centre (each a depth test)
+  int subpixel_bits = 0;    // fixed-point edges: the edge values are in units of 2^-2bits px^2 (0: pixels^2)
+};
+
+struct RayProbe {           // a ray-testing loop at one pixel
+  bool hit = false;
+  uint32_t prim = kNoPrim;
+  double t = 0, depth = 0;
+  glm::dvec2 bary{0};
+  uint64_t primitives_tested = 0;
+  uint64_t nodes_visited = 0;  // BVH nodes (the fast raycaster)
+  bool through_bvh = false;
+};
+
+// What one renderer's loop did at a pixel: its edge functions, or its ray.
+struct PixelExplanation {
+  std::optional<EdgeProbe> edges;
+  std::optional<RayProbe> ray;
+};
+
+// Explains pixels of one scene and option set; built once (it may build the renderer's triangles or BVH).
+class PixelExplainer {
+ public:
+  virtual ~PixelExplainer() = default;
+  // `frame_prim` is what the frame holds at (x, y): where several triangles cover the centre, the probe
+  // shows the one the z-buffer kept.
+  virtual PixelExplanation explain(uint32_t frame_prim, int x, int y) const = 0;
+};
+
+}  // namespace rastray

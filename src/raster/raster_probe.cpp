@@ -1,0 +1,81 @@
+// The probe of the fast rasterizer: its edge functions at one pixel centre, by the loop's own rules
+// (snapped vertices and integer edges for fixed point, the tie rule on or off, affine interpolation).
+#include "raster/raster.h"
+
+#include "common/shading/drawn_triangles.h"
+#include "raster/edge_arithmetic.h"
+#include "raster/pixel_rules.h"
+#include "raster/triangle_setup.h"
+
+namespace rastray::raster {
+
+namespace {
+
+class EdgeExplainer : public PixelExplainer {
+ public:
+  EdgeExplainer(std::shared_ptr<const Scene> scene, const RenderOptions& options)
+      : scene_(std::move(scene)), options_(options), cam_(scene_->camera),
+        triangles_(raster_triangles(*scene_, cam_, options)) {}
+
+  PixelExplanation explain(uint32_t frame_prim, int x, int y) const override {
+    const PixelRules rules = pixel_rules(options_);
+    const glm::dvec2 centre(x + 0.5, y + 0.5);
+    EdgeProbe best;
+    bool have = false, best_matches_frame = false;
+    for (uint32_t k = 0; k < triangles_.size(); ++k) {
+      ScreenTriangle screen[2];
+      int n = setup_triangle(triangles_[k], k, cam_, screen, rules);
+      for (int s = 0; s < n; ++s) {
+        const ScreenTriangle& t = screen[s];
+        if (x < t.x0 || x > t.x1 || y < t.y0 || y > t.y1) continue;
+        Coverage c = coverage(t, centre, rules.edges);
+        if (!c.inside) continue;
+        Interpolated at = rules.perspective ? interpolate(t, c) : interpolate_affine(t, c);
+        if (!(at.depth >= cam_.near_plane && at.depth <= cam_.far_plane)) continue;
+        ++best.covering;
+        // Keep the one the z-buffer kept: the frame's primitive when it is among them, else the nearest.
+        bool matches = triangles_[k].prim == frame_prim;
+        bool better = !have || (matches && !best_matches_frame) ||
+                      (matches == best_matches_frame &&
+                       (at.depth < best.depth || (at.depth == best.depth && triangles_[k].prim < best.prim)));
+        if (!better) continue;
+        have = true;
+        best_matches_frame = matches;
+        best = describe(t, c, at, triangles_[k].prim, k, best.covering, rules);
+      }
+    }
+    return {best, std::nullopt};
+  }
+
+ private:
+  static EdgeProbe describe(const ScreenTriangle& t, const Coverage& c, const Interpolated& at, uint32_t prim,
+                            uint32_t k, int covering, const PixelRules& rules) {
+    EdgeProbe e;
+    e.covering = covering;
+    e.subpixel_bits = fixed_bits(rules.edges);
+    e.prim = prim;
+    e.triangle = k;
+    for (int i = 0; i < 3; ++i) {
+      e.screen[i] = t.s[i];
+      e.edge[i] = c.e[i];
+      e.tie_inside[i] = t.tie_inside[i];
+    }
+    e.depth = at.depth;
+    e.bary = at.bary;
+    return e;
+  }
+
+  std::shared_ptr<const Scene> scene_;
+  RenderOptions options_;
+  CameraFrame cam_;
+  std::vector<RasterTriangle> triangles_;
+};
+
+}  // namespace
+
+std::unique_ptr<PixelExplainer> make_edge_explainer(std::shared_ptr<const Scene> scene,
+                                                    const RenderOptions& options) {
+  return std::make_unique<EdgeExplainer>(std::move(scene), options);
+}
+
+}  // namespace rastray::raster

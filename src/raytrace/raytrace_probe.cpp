@@ -1,0 +1,58 @@
+// The probe of the raycasters: the pixel's ray against every primitive (the naive loop's inner loop; the
+// naive rasterizer's per-pixel answer is the same, its loops swapped) or through the BVH.
+#include "raytrace/raytrace.h"
+
+#include "raytrace/bvh.h"
+#include "raytrace/pixel_loop.h"
+
+namespace rastray::raytrace {
+
+namespace {
+
+class RayExplainer : public PixelExplainer {
+ public:
+  RayExplainer(std::shared_ptr<const Scene> scene, const RenderOptions& options, bool use_bvh)
+      : scene_(std::move(scene)), options_(options), cam_(scene_->camera) {
+    if (use_bvh) bvh_ = std::make_unique<Bvh>(*scene_, 0);  // it keeps a reference to the scene we hold
+  }
+
+  PixelExplanation explain(uint32_t /*frame_prim*/, int x, int y) const override {
+    geometry::RayTriangleTest test{options_.ray_triangle, options_.precision};
+    PrimaryRay r = primary_ray(cam_, x, y);
+    RayProbe probe;
+    Counters k;
+    std::optional<PrimitiveHit> hit = bvh_ ? bvh_->closest(r.ray, r.t_min, r.t_max, test, k)
+                                           : AllPrimitives{*scene_}.closest(r.ray, r.t_min, r.t_max, test, k);
+    probe.primitives_tested = k.intersection_tests;
+    probe.nodes_visited = k.bvh_nodes_visited;
+    probe.through_bvh = bvh_ != nullptr;
+    if (hit) {
+      probe.hit = true;
+      probe.prim = hit->prim;
+      probe.t = hit->t;
+      probe.bary = {hit->b1, hit->b2};
+      probe.depth = surface_at(*scene_, *hit, r.ray, cam_).depth;
+    }
+    return {std::nullopt, probe};
+  }
+
+ private:
+  std::shared_ptr<const Scene> scene_;
+  RenderOptions options_;
+  CameraFrame cam_;
+  std::unique_ptr<Bvh> bvh_;
+};
+
+}  // namespace
+
+std::unique_ptr<PixelExplainer> make_naive_explainer(std::shared_ptr<const Scene> scene,
+                                                     const RenderOptions& options) {
+  return std::make_unique<RayExplainer>(std::move(scene), options, false);
+}
+
+std::unique_ptr<PixelExplainer> make_fast_explainer(std::shared_ptr<const Scene> scene,
+                                                    const RenderOptions& options) {
+  return std::make_unique<RayExplainer>(std::move(scene), options, true);
+}
+
+}  // namespace rastray::raytrace
