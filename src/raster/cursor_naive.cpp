@@ -10,8 +10,7 @@ namespace {
 class NaiveCursor final : public LoopCursor {
  public:
   NaiveCursor(const Scene& scene, const RenderOptions& options)
-      : scene_(scene), options_(options), cam_(scene.camera), test_{options.ray_triangle, options.precision},
-        frame_(scene.camera.width, scene.camera.height, scene.background),
+      : f_(scene, options), frame_(scene.camera.width, scene.camera.height, scene.background),
         best_(size_t(scene.camera.width) * scene.camera.height), lit_(scene.lights.size(), 1.0f),
         prims_(uint32_t(scene.primitive_count())), pixels_(best_.size()) {
     if (prims_ == 0 || pixels_ == 0) phase_ = CursorPhase::Finish;
@@ -35,7 +34,7 @@ class NaiveCursor final : public LoopCursor {
       p.box_x0 = p.box_y0 = 0;  // every pixel: the naive loop has no bounding box
       p.box_x1 = frame_.width - 1;
       p.box_y1 = frame_.height - 1;
-      outline_primitive(scene_, cam_, last_prim_, p.outline);
+      outline_primitive(f_.scene, f_.cam, last_prim_, p.outline);
     }
     return p;
   }
@@ -54,9 +53,9 @@ class NaiveCursor final : public LoopCursor {
 
   // Shadows and shading of the whole frame, by the function render_naive ends with.
   void finish() override {
-    std::vector<float> visible = finish_naive(scene_, options_, best_, frame_);
+    std::vector<float> visible = finish_naive(f_, best_, frame_);
     if (tracing()) {
-      const size_t lights = scene_.lights.size();
+      const size_t lights = f_.scene.lights.size();
       for (size_t i = 0; i < pixels_; ++i) {
         if (!best_[i]) continue;
         int x = int(i % size_t(frame_.width)), y = int(i / size_t(frame_.width));
@@ -80,7 +79,7 @@ class NaiveCursor final : public LoopCursor {
     while (phase_ == CursorPhase::Loop && (tracing() || pixel_ != 0)) test_next_pixel();
     // The remaining primitives by render_naive's own loop: bands of rows in parallel.
     if (phase_ == CursorPhase::Loop) {
-      naive_visibility(scene_, options_, prim_, best_, frame_.counters);
+      naive_visibility(f_, prim_, best_, frame_.counters);
       last_prim_ = prims_ - 1;
       prim_ = prims_;
     }
@@ -105,12 +104,12 @@ class NaiveCursor final : public LoopCursor {
     last_prim_ = prim_;
     if (pixel_ == 0) record(pixel_event(EventKind::Visit, prim_, -1, -1));
     std::optional<PrimitiveHit>& best = best_[pixel_];
-    NaiveTest r = test_pixel(scene_, test_, cam_, prim_, x_, y_, best, frame_.counters);
+    NaiveTest r = test_pixel(f_, prim_, x_, y_, best, frame_.counters);
     note(r);
     if (r.passed && preview_) {
       // Shaded as it is written, every light reaching it: shadows are the Finish phase's.
-      SurfaceHit surface = surface_at(scene_, *best, camera_ray(cam_, x_, y_), cam_);
-      write_pixel(scene_, cam_, options_.texture_filter, *best, surface, lit_, pixel_, frame_);
+      SurfaceHit surface = surface_at(f_.scene, *best, camera_ray(f_.cam, x_, y_), f_.cam);
+      write_pixel(f_, *best, surface, lit_, pixel_, frame_);
     }
     if (++pixel_ == pixels_) {
       pixel_ = 0;
@@ -139,10 +138,7 @@ class NaiveCursor final : public LoopCursor {
     if (r.passed) record(pixel_event(EventKind::Write, prim_, x_, y_));
   }
 
-  const Scene& scene_;
-  RenderOptions options_;
-  CameraFrame cam_;
-  geometry::RayTriangleTest test_;
+  FrameContext f_;
   FrameBuffer frame_;
   HitBuffer best_;
   std::vector<float> lit_;  // every light reaching the point: the preview's shading

@@ -5,37 +5,20 @@
 
 namespace rastray::raster {
 
-void naive_visibility(const Scene& scene, const RenderOptions& options, uint32_t first, HitBuffer& best,
-                      Counters& counters) {
-  const Camera& c = scene.camera;
-  CameraFrame cam(c);
-  geometry::RayTriangleTest test{options.ray_triangle, options.precision};
-  int workers = resolve_threads(options.threads);
-  std::vector<Counters> per_worker(workers);
-  const uint32_t prims = uint32_t(scene.primitive_count());
-  size_t band = (size_t(c.height) + workers - 1) / workers;
-  parallel_for(size_t(c.height), band, workers, [&](size_t y0, size_t y1, int worker) {
-    for (uint32_t p = first; p < prims; ++p)
-      for (size_t y = y0; y < y1; ++y)
-        for (int x = 0; x < c.width; ++x)
-          test_pixel(scene, test, cam, p, x, int(y), best[size_t(y) * c.width + x], per_worker[worker]);
-  });
-  for (const Counters& k : per_worker) counters += k;
-}
-
-void write_pixel(const Scene& scene, const CameraFrame& cam, TextureFilter filter, const PrimitiveHit& hit,
-                 const SurfaceHit& surface, std::span<const float> light_visible, size_t i, FrameBuffer& frame) {
-  frame.color[i] = shade(scene, surface, cam.eye, light_visible, filter);
+void write_pixel(const FrameContext& f, const PrimitiveHit& hit, const SurfaceHit& surface,
+                 std::span<const float> light_visible, size_t i, FrameBuffer& frame) {
+  frame.color[i] = shade(f.scene, surface, f.cam.eye, light_visible, f.options.texture_filter);
   frame.depth[i] = float(surface.depth);
   frame.prim[i] = hit.prim;
 }
 
-std::vector<float> finish_naive(const Scene& scene, const RenderOptions& options, const HitBuffer& best,
-                                FrameBuffer& frame) {
+std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, FrameBuffer& frame) {
+  const Scene& scene = f.scene;
+  const RenderOptions& options = f.options;
   const Camera& c = scene.camera;
-  CameraFrame cam(c);
-  Features features = scene.features();
-  geometry::RayTriangleTest test{options.ray_triangle, options.precision};
+  const CameraFrame& cam = f.cam;
+  const Features& features = f.features;
+  const geometry::RayTriangleTest& test = f.test;
   const size_t pixels = size_t(c.width) * c.height, lights = scene.lights.size();
   const uint32_t prims = uint32_t(scene.primitive_count());
   int workers = resolve_threads(options.threads);
@@ -68,7 +51,7 @@ std::vector<float> finish_naive(const Scene& scene, const RenderOptions& options
   }
   for (size_t i = 0; i < pixels; ++i)
     if (best[i])
-      write_pixel(scene, cam, options.texture_filter, *best[i], surfaces[i],
+      write_pixel(f, *best[i], surfaces[i],
                   std::span<const float>(visible).subspan(i * lights, lights), i, frame);
   for (const Counters& k : counters) frame.counters += k;
   return visible;

@@ -1,6 +1,6 @@
-// The naive rasterizer's loop body, shared by render_naive and its cursor: one primitive against the ray of
-// one pixel, the z-buffer kept in the ray parameter t; after the loop, the visible surfaces, the shadow pass
-// (loops swapped as well) and shading.
+// The naive rasterizer's loop body, shared by render_naive, its cursor and its progressive rows: one primitive
+// against the ray of one pixel, the z-buffer kept in the ray parameter t; after the loop, the visible surfaces,
+// the shadow pass (loops swapped as well) and shading. The loops themselves are in raster_naive.cpp.
 #pragma once
 #include <limits>
 #include <optional>
@@ -9,6 +9,7 @@
 
 #include "common/scene/camera.h"
 #include "common/image/framebuffer.h"
+#include "common/shading/frame_context.h"
 #include "common/shading/primitive_hit.h"
 #include "common/shading/render_options.h"
 #include "common/scene/scene.h"
@@ -26,14 +27,14 @@ struct NaiveTest {
 };
 
 // The inner iteration: primitive `prim` against the ray of pixel (x, y), keeping the closer hit in `best`.
-inline NaiveTest test_pixel(const Scene& scene, const geometry::RayTriangleTest& test, const CameraFrame& cam,
-                            uint32_t prim, int x, int y, std::optional<PrimitiveHit>& best, Counters& k) {
-  geometry::Ray ray = camera_ray(cam, x, y);
-  double forward = glm::dot(ray.dir, cam.forward);
+inline NaiveTest test_pixel(const FrameContext& f, uint32_t prim, int x, int y, std::optional<PrimitiveHit>& best,
+                            Counters& k) {
+  geometry::Ray ray = camera_ray(f.cam, x, y);
+  double forward = glm::dot(ray.dir, f.cam.forward);
   ++k.intersection_tests;
   // The whole near-far range, then the depth test in t by closer() (equal t: the lower id), as the raycasters:
   // the winner never depends on the order the primitives come in.
-  auto h = intersect_primitive(scene, test, prim, ray, cam.near_plane / forward, cam.far_plane / forward);
+  auto h = intersect_primitive(f.scene, f.test, prim, ray, f.cam.near_plane / forward, f.cam.far_plane / forward);
   if (h && (!best || closer(h->t, h->prim, *best))) {
     best = h;
     ++k.depth_tests_passed;
@@ -44,19 +45,18 @@ inline NaiveTest test_pixel(const Scene& scene, const geometry::RayTriangleTest&
   return miss;
 }
 
-// The loop over primitives [first, count) for every pixel, into `best`: each worker owns a band of rows and
-// runs the whole loop order on it. Counts into `counters`.
-void naive_visibility(const Scene& scene, const RenderOptions& options, uint32_t first, HitBuffer& best,
-                      Counters& counters);
+// The loop over primitives [first, count), for each pixel of rows [y0, y1), into `best` (raster_naive.cpp).
+void naive_visibility_rows(const FrameContext& f, int y0, int y1, uint32_t first, HitBuffer& best, Counters& k);
+// The same for every row: each worker owns a band of rows and runs the whole loop order on it.
+void naive_visibility(const FrameContext& f, uint32_t first, HitBuffer& best, Counters& counters);
 
 // Colour, depth and primitive of pixel i from its hit, its surface and the lights that reach it.
-void write_pixel(const Scene& scene, const CameraFrame& cam, TextureFilter filter, const PrimitiveHit& hit,
-                 const SurfaceHit& surface, std::span<const float> light_visible, size_t i, FrameBuffer& frame);
+void write_pixel(const FrameContext& f, const PrimitiveHit& hit, const SurfaceHit& surface,
+                 std::span<const float> light_visible, size_t i, FrameBuffer& frame);
 
 // After the loop, for every covered pixel: the visible surface; the shadow pass (for each light, for each
 // primitive, for each pixel still lit, rows in parallel); shading. Adds its counts to frame.counters.
 // Returns the light visibility, pixel-major: [i * lights + l] is 1 when light l reaches pixel i, else 0.
-std::vector<float> finish_naive(const Scene& scene, const RenderOptions& options, const HitBuffer& best,
-                                FrameBuffer& frame);
+std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, FrameBuffer& frame);
 
 }  // namespace rastray::raster

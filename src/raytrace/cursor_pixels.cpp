@@ -1,10 +1,11 @@
-// The raycasters' cursor: render_pixels's loop over pixel_loop.h's body, a pixel or a test at a time.
+// The raycasters' cursor: trace_pixels's loop over pixel_loop.h's body, a pixel or a test at a time.
 #include <optional>
 
 #include "common/step/cursor_outline.h"
 #include "raytrace/bvh.h"
 #include "raytrace/raytrace_cursors.h"
 #include "raytrace/cursor_bvh_walk.h"
+#include "raytrace/all_primitives.h"
 #include "raytrace/pixel_loop.h"
 
 namespace rastray::raytrace {
@@ -14,9 +15,8 @@ namespace {
 class PixelCursor final : public LoopCursor {
  public:
   PixelCursor(const Scene& scene, const RenderOptions& options, bool use_bvh)
-      : scene_(scene), options_(options), cam_(scene.camera), features_(scene.features()),
-        test_{options.ray_triangle, options.precision}, all_{scene},
-        frame_(scene.camera.width, scene.camera.height, scene.background), visible_(scene.lights.size()) {
+      : f_(scene, options), all_{scene}, frame_(scene.camera.width, scene.camera.height, scene.background),
+        visible_(scene.lights.size()) {
     if (use_bvh) {
       bvh_.emplace(scene, options.threads);
       walk_.emplace(scene, *bvh_);
@@ -35,16 +35,16 @@ class PixelCursor final : public LoopCursor {
     p.outer = pixel_;
     p.outer_total = pixels_;
     p.inner = inner_;
-    p.inner_total = bvh_ ? 0 : scene_.primitive_count();
+    p.inner_total = bvh_ ? 0 : f_.scene.primitive_count();
     p.prim = prim_;
     p.node = node_;
     p.x = x_;
     p.y = y_;
     if (node_ >= 0) {
       const Bounds& b = bvh_->nodes()[size_t(node_)].bounds;
-      outline_box(cam_, glm::dvec3(b.lo), glm::dvec3(b.hi), p.outline);
+      outline_box(f_.cam, glm::dvec3(b.lo), glm::dvec3(b.hi), p.outline);
     } else if (prim_ != kNoPrim) {
-      outline_primitive(scene_, cam_, prim_, p.outline);
+      outline_primitive(f_.scene, f_.cam, prim_, p.outline);
     }
     return p;
   }
@@ -79,15 +79,15 @@ class PixelCursor final : public LoopCursor {
     }
     if (phase_ != CursorPhase::Loop) return;
     // The remaining pixels by render()'s own loop: rows in parallel.
-    if (bvh_) trace_pixels(scene_, cam_, *bvh_, options_, pixel_, frame_);
-    else trace_pixels(scene_, cam_, all_, options_, pixel_, frame_);
+    if (bvh_) trace_pixels(f_, *bvh_, pixel_, pixels_, frame_);
+    else trace_pixels(f_, all_, pixel_, pixels_, frame_);
     committed_ = frame_.counters;
     pixel_ = pixels_;
     phase_ = CursorPhase::Done;
   }
 
  private:
-  bool tests_left() const { return bvh_ ? !walk_->done() : next_prim_ < scene_.primitive_count(); }
+  bool tests_left() const { return bvh_ ? !walk_->done() : next_prim_ < f_.scene.primitive_count(); }
 
   // One test (a primitive, or a BVH node) of the pixel under way, beginning and ending pixels as needed.
   void advance_one() {
@@ -105,18 +105,18 @@ class PixelCursor final : public LoopCursor {
   void begin_pixel() {
     x_ = int(pixel_ % uint64_t(frame_.width));
     y_ = int(pixel_ / uint64_t(frame_.width));
-    ray_ = primary_ray(cam_, x_, y_);
+    ray_ = primary_ray(f_.cam, x_, y_);
     best_.reset();
     next_prim_ = 0;
     inner_ = 0;
-    if (walk_) walk_->start(ray_.ray, ray_.t_min, ray_.t_max, test_);
+    if (walk_) walk_->start(ray_.ray, ray_.t_min, ray_.t_max, f_.test);
     in_pixel_ = true;
     record({.kind = EventKind::Visit, .x = x_, .y = y_});
   }
 
   void test_next_primitive() {
     uint32_t p = next_prim_++;
-    auto h = all_.test_one(p, ray_.ray, ray_.t_min, ray_.t_max, test_, best_, committed_);
+    auto h = all_.test_one(p, ray_.ray, ray_.t_min, ray_.t_max, f_.test, best_, committed_);
     note_test(p, h, h && best_->prim == p);  // each primitive is tested once a ray: best is p only if p won
   }
 
@@ -139,7 +139,7 @@ class PixelCursor final : public LoopCursor {
     if (h) {
       last_.depth_passed = wins;
       last_.t = h->t;
-      last_.depth = h->t * glm::dot(ray_.ray.dir, cam_.forward);
+      last_.depth = h->t * glm::dot(ray_.ray.dir, f_.cam.forward);
     }
     if (!tracing()) return;
     record({.kind = EventKind::Coverage, .prim = prim, .x = x_, .y = y_, .outcome = h.has_value(), .t = last_.t});
@@ -151,10 +151,10 @@ class PixelCursor final : public LoopCursor {
     std::optional<PrimitiveHit> hit;
     if (bvh_) {
       walk_counters_ = Counters{};  // the walk was for show: the counts are Bvh::closest's own
-      hit = trace_pixel(scene_, features_, cam_, *bvh_, options_, x_, y_, frame_, committed_, visible_);
+      hit = trace_pixel(f_, *bvh_, x_, y_, work_);
     } else {
       hit = best_;
-      if (hit) shade_hit(scene_, features_, cam_, all_, options_, test_, ray_.ray, *hit, x_, y_, frame_, committed_, visible_);
+      if (hit) shade_hit(f_, all_, ray_.ray, *hit, x_, y_, work_);
     }
     close_pixel(hit);
   }
@@ -164,8 +164,8 @@ class PixelCursor final : public LoopCursor {
     x_ = int(pixel_ % uint64_t(frame_.width));
     y_ = int(pixel_ / uint64_t(frame_.width));
     std::optional<PrimitiveHit> hit =
-        bvh_ ? trace_pixel(scene_, features_, cam_, *bvh_, options_, x_, y_, frame_, committed_, visible_)
-             : trace_pixel(scene_, features_, cam_, all_, options_, x_, y_, frame_, committed_, visible_);
+        bvh_ ? trace_pixel(f_, *bvh_, x_, y_, work_)
+             : trace_pixel(f_, all_, x_, y_, work_);
     last_ = LastTest{};
     last_.performed = true;
     last_.covered = hit.has_value();
@@ -198,17 +198,14 @@ class PixelCursor final : public LoopCursor {
     frame_.counters += walk_counters_;
   }
 
-  const Scene& scene_;
-  RenderOptions options_;
-  CameraFrame cam_;
-  Features features_;
-  geometry::RayTriangleTest test_;
+  FrameContext f_;
   AllPrimitives all_;
   std::optional<Bvh> bvh_;
   std::optional<BvhWalk> walk_;
   FrameBuffer frame_;
   std::vector<float> visible_;
   Counters committed_, walk_counters_;  // the body's counts; the walk's, shown until the pixel ends
+  PixelWork work_{frame_, committed_, visible_};  // what the body writes: this cursor's frame and counts
   CursorPhase phase_ = CursorPhase::Loop;
   uint64_t pixels_ = 0, pixel_ = 0, tests_ = 0, inner_ = 0;
   bool in_pixel_ = false;

@@ -3,6 +3,7 @@
 #include "raytrace/raytrace.h"
 
 #include "raytrace/bvh.h"
+#include "raytrace/all_primitives.h"
 #include "raytrace/pixel_loop.h"
 
 namespace rastray::raytrace {
