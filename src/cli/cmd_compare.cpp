@@ -52,74 +52,80 @@ std::vector<std::string> compare_files(bool three_way) {
   return files;
 }
 
-int run_compare(CompareArgs& a) {
-  resolve_common_options(a.common);
-  if (!is_renderer(a.left)) render_with(a.left, Scene{}, a.common.render);  // throws the clear error
-  if (!is_renderer(a.right)) render_with(a.right, Scene{}, a.common.render);
-  check_three_way(a);
-  double load_s = 0;
-  Scene scene = load_scene_for(a.scene, a.common.size, load_s);
-  refuse_folder_onto_input("--out", a.out, compare_files(a.three_way), scene.input_files);
-  check_output_dir(a.out);
-  const std::filesystem::path out(a.out);
+// Everything one compare produces, stage by stage: render -> compare -> write -> report.
+struct CompareResult {
+  Scene scene;
+  double load_s = 0, write_s = 0;
+  RenderRun left, right, gl;  // gl: with --three-way
+  DiffReport report;
+  MismatchReport classes;
+  nlohmann::json pairs = nlohmann::json::array();  // --three-way: each pair's diff
+};
 
+// Stage 1 and 2: the scene through both renderers (and gl), then their diff and mismatch classes.
+void render_and_compare(const CompareArgs& a, CompareResult& r) {
   progress("rendering left: " + a.left);
-  RenderRun left = render_with(a.left, scene, a.common.render);
+  r.left = render_with(a.left, r.scene, a.common.render);
   progress("rendering right: " + a.right);
-  RenderRun right = render_with(a.right, scene, a.common.render);
-  RenderRun gl;
+  r.right = render_with(a.right, r.scene, a.common.render);
   if (a.three_way) {
     progress("rendering third: gl");
-    gl = render_with("gl", scene, a.common.render);
+    r.gl = render_with("gl", r.scene, a.common.render);
   }
-  DiffReport report = diff(left.frame, right.frame);
-  MismatchReport classes = classify_mismatches(scene, left.frame, right.frame);
+  r.report = diff(r.left.frame, r.right.frame);
+  r.classes = classify_mismatches(r.scene, r.left.frame, r.right.frame);
+}
 
-  // Every file of the result goes into one set: the folder ends up with all of the new ones or, after an
-  // error, a full disk or Ctrl-C, with all of the old ones (common/util/output_set.h).
-  auto write_start = std::chrono::steady_clock::now();
-  OutputSet set(out / ".rastray-compare.files");
-  set.create_folder(out);
-  Image8 left_png = encode_srgb(left.frame), right_png = encode_srgb(right.frame);
+// --three-way: the three renderers side by side, and each pair's diff (a - b as the heatmap's sign).
+void add_three_way_images(const std::filesystem::path& out, const Image8& left_png, const Image8& right_png,
+                          CompareResult& r, OutputSet& set) {
+  Image8 gl_png = encode_srgb(r.gl.frame);
+  set.add(out / "gl.png", png_bytes(gl_png));
+  set.add(out / "gl_depth.pfm", depth_bytes("gl_depth.pfm", depth_image(r.gl.frame)));
+  set.add(out / "side_by_side.png", png_bytes(side_by_side({{"left: " + r.left.renderer, left_png},
+                                                            {"right: " + r.right.renderer, right_png},
+                                                            {"gl", gl_png}})));
+  const Side l{"left", &r.left}, rt{"right", &r.right}, g{"gl", &r.gl};
+  std::vector<std::pair<std::string, Image8>> diff_panels;
+  for (const auto& [x, y] : {std::pair{l, rt}, std::pair{l, g}, std::pair{rt, g}}) {
+    HeatmapOptions h;
+    h.name_a = x.run->renderer;
+    h.name_b = y.run->renderer;
+    std::string file = "depth_diff_" + x.role + "_" + y.role + ".png";
+    Image8 image = depth_diff_image(x.run->frame, y.run->frame, h);
+    set.add(out / file, png_bytes(image));
+    diff_panels.push_back({x.run->renderer + " - " + y.run->renderer, std::move(image)});
+    r.pairs.push_back({{"a", x.run->renderer}, {"b", y.run->renderer}, {"a_role", x.role}, {"b_role", y.role},
+                       {"image", file}, {"diff", to_json(diff(x.run->frame, y.run->frame))}});
+  }
+  set.add(out / "side_by_side_diffs.png", png_bytes(side_by_side(diff_panels)));
+}
+
+// Stage 3: every image of the result into `set`.
+void add_images(const CompareArgs& a, CompareResult& r, OutputSet& set) {
+  const std::filesystem::path out(a.out);
+  Image8 left_png = encode_srgb(r.left.frame), right_png = encode_srgb(r.right.frame);
   HeatmapOptions heat;
   heat.name_a = a.left;
   heat.name_b = a.right;
-  Image8 heatmap = depth_diff_image(left.frame, right.frame, heat);
+  Image8 heatmap = depth_diff_image(r.left.frame, r.right.frame, heat);
   set.add(out / "left.png", png_bytes(left_png));
   set.add(out / "right.png", png_bytes(right_png));
-  set.add(out / "left_depth.pfm", depth_bytes("left_depth.pfm", depth_image(left.frame)));
-  set.add(out / "right_depth.pfm", depth_bytes("right_depth.pfm", depth_image(right.frame)));
+  set.add(out / "left_depth.pfm", depth_bytes("left_depth.pfm", depth_image(r.left.frame)));
+  set.add(out / "right_depth.pfm", depth_bytes("right_depth.pfm", depth_image(r.right.frame)));
   set.add(out / "depth_diff.png", png_bytes(heatmap));
-  set.add(out / "mismatch_classes.png", png_bytes(mismatch_overlay(classes, left.frame)));
-  nlohmann::json pairs = nlohmann::json::array();
+  set.add(out / "mismatch_classes.png", png_bytes(mismatch_overlay(r.classes, r.left.frame)));
   if (a.three_way) {
-    // The three renderers side by side, and each pair's diff: a - b as the heatmap's sign.
-    Image8 gl_png = encode_srgb(gl.frame);
-    set.add(out / "gl.png", png_bytes(gl_png));
-    set.add(out / "gl_depth.pfm", depth_bytes("gl_depth.pfm", depth_image(gl.frame)));
-    set.add(out / "side_by_side.png",
-            png_bytes(side_by_side({{"left: " + a.left, left_png}, {"right: " + a.right, right_png}, {"gl", gl_png}})));
-    const Side l{"left", &left}, r{"right", &right}, g{"gl", &gl};
-    std::vector<std::pair<std::string, Image8>> diff_panels;
-    for (const auto& [x, y] : {std::pair{l, r}, std::pair{l, g}, std::pair{r, g}}) {
-      HeatmapOptions h;
-      h.name_a = x.run->renderer;
-      h.name_b = y.run->renderer;
-      std::string file = "depth_diff_" + x.role + "_" + y.role + ".png";
-      Image8 image = depth_diff_image(x.run->frame, y.run->frame, h);
-      set.add(out / file, png_bytes(image));
-      diff_panels.push_back({x.run->renderer + " - " + y.run->renderer, std::move(image)});
-      pairs.push_back({{"a", x.run->renderer}, {"b", y.run->renderer}, {"a_role", x.role}, {"b_role", y.role},
-                       {"image", file}, {"diff", to_json(diff(x.run->frame, y.run->frame))}});
-    }
-    set.add(out / "side_by_side_diffs.png", png_bytes(side_by_side(diff_panels)));
+    add_three_way_images(out, left_png, right_png, r, set);
   } else {
     set.add(out / "side_by_side.png", png_bytes(side_by_side({{"left: " + a.left, left_png},
                                                               {"right: " + a.right, right_png},
                                                               {"depth difference (left - right)", heatmap}})));
   }
-  double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+}
 
+nlohmann::json summary_json(const CompareArgs& a, const CompareResult& r) {
+  const Scene& scene = r.scene;
   Features features = scene.features();
   nlohmann::json summary = {
       {"scene", a.scene.empty() ? std::string("default") : a.scene},
@@ -130,67 +136,105 @@ int run_compare(CompareArgs& a) {
       {"degenerate_skipped", scene.degenerate_triangles},
       {"features", feature_names(features)},
       {"skipped", skipped_stages(features)},
-      {"left", run_json(left)},
-      {"right", run_json(right)},
-      {"diff", to_json(report)},
-      {"mismatch_classes", to_json(classes)},
-      {"load_s", load_s},
-      {"write_s", write_s},
+      {"left", run_json(r.left)},
+      {"right", run_json(r.right)},
+      {"diff", to_json(r.report)},
+      {"mismatch_classes", to_json(r.classes)},
+      {"load_s", r.load_s},
+      {"write_s", r.write_s},
       {"warnings", scene.warnings},
   };
   if (a.three_way) {
-    summary["gl"] = run_json(gl);
-    summary["pairs"] = pairs;
+    summary["gl"] = run_json(r.gl);
+    summary["pairs"] = r.pairs;
   }
-  std::string text = summary.dump(2) + "\n";
-  set.add(out / "summary.json", text);
-  set.commit();
+  return summary;
+}
 
-  if (a.json) {
-    print_json(summary);
-  } else {
-    std::printf("scene %s: %dx%d, %zu triangles, %zu spheres", summary["scene"].get<std::string>().c_str(),
-                scene.camera.width, scene.camera.height, scene.triangles.size(), scene.spheres.size());
-    // Triangles dropped at load (zero area, often from float rounding far from the origin) are said too.
-    if (scene.degenerate_triangles > 0)
-      std::printf(" (%d of %zu dropped as zero-area)", scene.degenerate_triangles,
-                  scene.triangles.size() + size_t(scene.degenerate_triangles));
-    std::printf("\n");
-    std::printf("  %-15s %8.3f s  %zu pixels covered\n", a.left.c_str(), left.time_s, left.frame.covered_count());
-    std::printf("  %-15s %8.3f s  %zu pixels covered\n", a.right.c_str(), right.time_s, right.frame.covered_count());
-    if (a.three_way) std::printf("  %-15s %8.3f s  %zu pixels covered\n", "gl", gl.time_s, gl.frame.covered_count());
-    std::printf("  %scoverage mismatch %llu, primitive mismatch %llu, depth |diff| mean %.3g max %.3g, rel mean %.3g\n",
-                a.three_way ? (a.left + " vs " + a.right + ": ").c_str() : "",
-                (unsigned long long)report.coverage_mismatch, (unsigned long long)report.prim_mismatch,
-                report.depth_abs.mean, report.depth_abs.max, report.depth_rel.mean);
-    std::printf("  colour max %.0f/255, PSNR %s dB\n", report.color.max,
-                std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
-    for (size_t p = 1; p < pairs.size(); ++p) {
-      const nlohmann::json& d = pairs[p]["diff"];
-      const nlohmann::json& psnr = d["color"]["psnr"];
-      std::printf("  %s vs %s: coverage mismatch %llu, primitive mismatch %llu, depth rel mean %.3g max %.3g, "
-                  "colour max %.0f/255, PSNR %s dB\n",
-                  pairs[p]["a"].get<std::string>().c_str(), pairs[p]["b"].get<std::string>().c_str(),
-                  d["coverage_mismatch"].get<unsigned long long>(), d["prim_mismatch"].get<unsigned long long>(),
-                  d["depth_rel"]["mean"].get<double>(), d["depth_rel"]["max"].get<double>(), d["color"]["max"].get<double>(),
-                  psnr.is_number() ? std::to_string(psnr.get<double>()).c_str() : "inf");
-    }
-    std::printf("  mismatch classes:");
-    for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
-      if (classes.count[c]) std::printf(" %s %llu", kMismatchNames[c], (unsigned long long)classes.count[c]);
-    std::printf("\n  skipped: ");
-    auto skipped = skipped_stages(features);
-    for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());
-    std::printf("%s\n", skipped.empty() ? "nothing" : "");
-    if (a.three_way)
-      std::printf("wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, depth_diff.png, "
-                  "depth_diff_{left_right,left_gl,right_gl}.png, mismatch_classes.png, side_by_side.png, side_by_side_diffs.png, summary.json\n",
-                  a.out.c_str());
-    else
-      std::printf("wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, mismatch_classes.png, "
-                  "side_by_side.png, summary.json\n",
-                  a.out.c_str());
+// Stage 3: the images and summary.json, as one set: the folder ends up with all of the new files or, after
+// an error, a full disk or Ctrl-C, with all of the old ones (common/util/output_set.h).
+nlohmann::json write_outputs(const CompareArgs& a, CompareResult& r) {
+  const std::filesystem::path out(a.out);
+  auto write_start = std::chrono::steady_clock::now();
+  OutputSet set(out / ".rastray-compare.files");
+  set.create_folder(out);
+  add_images(a, r, set);
+  r.write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+  nlohmann::json summary = summary_json(a, r);
+  set.add(out / "summary.json", summary.dump(2) + "\n");
+  set.commit();
+  return summary;
+}
+
+void print_run(const std::string& name, const RenderRun& run) {
+  std::printf("  %-15s %8.3f s  %zu pixels covered\n", name.c_str(), run.time_s, run.frame.covered_count());
+}
+
+// The other two pairs of --three-way, a line each.
+void print_pairs(const nlohmann::json& pairs) {
+  for (size_t p = 1; p < pairs.size(); ++p) {
+    const nlohmann::json& d = pairs[p]["diff"];
+    const nlohmann::json& psnr = d["color"]["psnr"];
+    std::printf("  %s vs %s: coverage mismatch %llu, primitive mismatch %llu, depth rel mean %.3g max %.3g, "
+                "colour max %.0f/255, PSNR %s dB\n",
+                pairs[p]["a"].get<std::string>().c_str(), pairs[p]["b"].get<std::string>().c_str(),
+                d["coverage_mismatch"].get<unsigned long long>(), d["prim_mismatch"].get<unsigned long long>(),
+                d["depth_rel"]["mean"].get<double>(), d["depth_rel"]["max"].get<double>(), d["color"]["max"].get<double>(),
+                psnr.is_number() ? std::to_string(psnr.get<double>()).c_str() : "inf");
   }
+}
+
+// Stage 4: the report on the console.
+void print_report(const CompareArgs& a, const CompareResult& r, const std::string& scene_name) {
+  const Scene& scene = r.scene;
+  const DiffReport& report = r.report;
+  std::printf("scene %s: %dx%d, %zu triangles, %zu spheres", scene_name.c_str(), scene.camera.width,
+              scene.camera.height, scene.triangles.size(), scene.spheres.size());
+  // Triangles dropped at load (zero area, often from float rounding far from the origin) are said too.
+  if (scene.degenerate_triangles > 0)
+    std::printf(" (%d of %zu dropped as zero-area)", scene.degenerate_triangles,
+                scene.triangles.size() + size_t(scene.degenerate_triangles));
+  std::printf("\n");
+  print_run(a.left, r.left);
+  print_run(a.right, r.right);
+  if (a.three_way) print_run("gl", r.gl);
+  std::printf("  %scoverage mismatch %llu, primitive mismatch %llu, depth |diff| mean %.3g max %.3g, rel mean %.3g\n",
+              a.three_way ? (a.left + " vs " + a.right + ": ").c_str() : "",
+              (unsigned long long)report.coverage_mismatch, (unsigned long long)report.prim_mismatch,
+              report.depth_abs.mean, report.depth_abs.max, report.depth_rel.mean);
+  std::printf("  colour max %.0f/255, PSNR %s dB\n", report.color.max,
+              std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
+  print_pairs(r.pairs);
+  std::printf("  mismatch classes:");
+  for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
+    if (r.classes.count[c]) std::printf(" %s %llu", kMismatchNames[c], (unsigned long long)r.classes.count[c]);
+  std::printf("\n  skipped: ");
+  auto skipped = skipped_stages(scene.features());
+  for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());
+  std::printf("%s\n", skipped.empty() ? "nothing" : "");
+  if (a.three_way)
+    std::printf("wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, depth_diff.png, "
+                "depth_diff_{left_right,left_gl,right_gl}.png, mismatch_classes.png, side_by_side.png, side_by_side_diffs.png, summary.json\n",
+                a.out.c_str());
+  else
+    std::printf("wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, mismatch_classes.png, "
+                "side_by_side.png, summary.json\n",
+                a.out.c_str());
+}
+
+int run_compare(CompareArgs& a) {
+  resolve_common_options(a.common);
+  renderer_named(a.left);  // an unknown name is refused before the scene is read
+  renderer_named(a.right);
+  check_three_way(a);
+  CompareResult r;
+  r.scene = load_scene_for(a.scene, a.common.size, r.load_s);
+  refuse_folder_onto_input("--out", a.out, compare_files(a.three_way), r.scene.input_files);
+  check_output_dir(a.out);
+  render_and_compare(a, r);
+  nlohmann::json summary = write_outputs(a, r);
+  if (a.json) print_json(summary);
+  else print_report(a, r, summary["scene"].get<std::string>());
   return 0;
 }
 }  // namespace
