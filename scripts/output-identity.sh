@@ -28,7 +28,7 @@ def clean(v):
     if isinstance(v, dict):
         return {k: clean(x) for k, x in v.items() if not is_time(k)}
     if isinstance(v, list):
-        return [clean(x) for x in v]
+        return [clean(x) for x in v if not (isinstance(x, str) and x.startswith("time:"))]
     return v
 text = sys.stdin.read().replace(os.environ["WORK"], "@WORK")
 try:
@@ -79,6 +79,8 @@ run() {  # run NAME -- rastray arguments (with @OUT for the run's folder)
   # stdout JSON loses its times; plain text keeps only lines without a time in them.
   if head -c1 "$out/stdout.txt" | grep -q '[{[]'; then
     strip_times <"$out/stdout.txt" >"$out/stdout.json" && rm "$out/stdout.txt"
+  elif [ "$name" = accuracy ]; then
+    rm "$out/stdout.txt"  # a table whose second column is run time; its numbers are in accuracy.csv
   else
     keep_untimed <"$out/stdout.txt" >"$out/stdout.kept"; rm "$out/stdout.txt"
   fi

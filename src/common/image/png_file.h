@@ -1,0 +1,20 @@
+// PNG files through stb_image and stb_image_write (linked as system libraries). Writing linear colour
+// encodes it to sRGB first; reading accepts any PNG, converted to 8-bit RGBA.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+#include <glm/glm.hpp>
+
+#include "common/image/image8.h"
+
+namespace rastray {
+
+void write_png(const std::filesystem::path& path, const Image8& image);
+void write_png(const std::filesystem::path& path, const ImageRGBA8& image);
+void write_png(const std::filesystem::path& path, int width, int height, const std::vector<glm::vec3>& linear_rgb);
+ImageRGBA8 read_png(const std::filesystem::path& path);
+// The bytes of a PNG, for writing several files as one result set (common/util/output_set.h).
+std::vector<uint8_t> png_bytes(const Image8& image);
+
+}  // namespace rastray
