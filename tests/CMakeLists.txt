@@ -25,6 +25,8 @@ function(rastray_test_binary name dir)
 endfunction()
 
 rastray_test_binary(rastray_tests_common common rastray_common)
+# The OBJ face tests hold the loader's triangulation to tinyobjloader's own.
+target_link_libraries(rastray_tests_common PRIVATE tinyobjloader::tinyobjloader)
 rastray_test_binary(rastray_tests_compare compare rastray_compare)
 rastray_test_binary(rastray_tests_raster raster rastray_raster)
 rastray_test_binary(rastray_tests_raytrace raytrace rastray_raytrace)

@@ -8,15 +8,35 @@ namespace rastray::geometry {
 namespace {
 bool lex_less(const glm::dvec2& a, const glm::dvec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
-// Is any remaining vertex, other than the ear's own corners, inside the closed ear (prev, v, next)?
-// A vertex at the same position as prev or next is the polygon touching itself there and does not block.
-bool ear_blocked(std::span<const glm::dvec2> poly, std::span<const int> ring, int m, int ip, int iv, int in) {
+// Does the ring vertex q (ring index k), at the position of the ear's corner c, take the boundary into
+// the ear? It does when one of its ring neighbours lies strictly inside the corner's angle, between the
+// ear's edges a -> c and c -> b (the ear wound w). A polygon touching itself at c (a keyhole's bridge)
+// with its other edges outside the angle does not block the ear.
+bool enters_corner(std::span<const glm::dvec2> poly, std::span<const int> ring, int m, int k, const glm::dvec2& a,
+                   const glm::dvec2& c, const glm::dvec2& b, int w) {
+  for (int r : {ring[(k + m - 1) % m], ring[(k + 1) % m]}) {
+    const glm::dvec2& q = poly[r];
+    if (orient2d(a, c, q) * w > 0 && orient2d(c, b, q) * w > 0) return true;
+  }
+  return false;
+}
+
+// Is any remaining vertex, other than the ear's own corners, inside the closed ear (prev, v, next)? A
+// vertex at the same position as one of the corners blocks only if its edges run into the ear.
+bool ear_blocked(std::span<const glm::dvec2> poly, std::span<const int> ring, int m, int ip, int iv, int in, int w) {
   const glm::dvec2 &p = poly[ring[ip]], &v = poly[ring[iv]], &n = poly[ring[in]];
   for (int k = 0; k < m; ++k) {
     if (k == ip || k == iv || k == in) continue;
     const glm::dvec2& q = poly[ring[k]];
-    if (q == p || q == n) continue;
-    if (point_in_triangle_2d(q, p, v, n)) return true;
+    if (q == p) {
+      if (enters_corner(poly, ring, m, k, n, p, v, w)) return true;
+    } else if (q == v) {
+      if (enters_corner(poly, ring, m, k, p, v, n, w)) return true;
+    } else if (q == n) {
+      if (enters_corner(poly, ring, m, k, v, n, p, w)) return true;
+    } else if (point_in_triangle_2d(q, p, v, n)) {
+      return true;
+    }
   }
   return false;
 }
@@ -64,7 +84,7 @@ int ear_cut(std::span<const glm::dvec2> poly, std::span<int> work, std::span<std
       int turn = orient2d(poly[ring[ip]], poly[ring[iv]], poly[ring[in]]) * w;
       if (turn > 0) {  // convex corner: an ear unless another vertex lies in it
         if (any_convex < 0) any_convex = iv;
-        if (!ear_blocked(poly, ring, m, ip, iv, in)) ear = iv;
+        if (!ear_blocked(poly, ring, m, ip, iv, in, w)) ear = iv;
       } else if (turn == 0 && flat < 0) {
         flat = iv;  // collinear or repeated vertex: a zero-area ear, kept for last
       }

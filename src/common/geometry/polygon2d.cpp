@@ -24,7 +24,51 @@ bool polygons_meet_by_edges(std::span<const glm::dvec2> a, std::span<const glm::
       if (segments_intersect_2d(a[i], a[next(i, a.size())], b[j], b[next(j, b.size())])) return true;
   return point_in_convex_polygon(a[0], b) || point_in_convex_polygon(b[0], a);
 }
+// The nearest vertex before (step n - 1) or after (step 1) vertex i at another position; i if none.
+size_t distinct_neighbour(std::span<const glm::dvec2> poly, size_t i, size_t step) {
+  size_t n = poly.size(), j = i;
+  for (size_t k = 1; k < n; ++k) {
+    j = (j + step) % n;
+    if (poly[j] != poly[i]) return j;
+  }
+  return i;
+}
+
+// Does the path a -> b -> c (collinear) turn back at b? Compared coordinate by coordinate: exact.
+bool folds_back(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  auto sign = [](double d) { return (d > 0) - (d < 0); };
+  return sign(b.x - a.x) * sign(c.x - b.x) < 0 || sign(b.y - a.y) * sign(c.y - b.y) < 0;
+}
+
+// How often the sign of the edges' coordinate `axis` changes around the boundary (zeros skipped).
+int direction_changes(std::span<const glm::dvec2> poly, int axis) {
+  int first = 0, last = 0, changes = 0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    double a = poly[i][axis], b = poly[next(i, poly.size())][axis];
+    int s = (b > a) - (b < a);
+    if (s == 0) continue;
+    if (first == 0) first = s;
+    else if (s != last) ++changes;
+    last = s;
+  }
+  return changes + (last != first ? 1 : 0);
+}
 }  // namespace
+
+bool is_convex_polygon(std::span<const glm::dvec2> poly) {
+  int turn = 0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    if (poly[i] == poly[(i + poly.size() - 1) % poly.size()]) continue;  // a repeat: its run is one corner
+    const glm::dvec2 &a = poly[distinct_neighbour(poly, i, poly.size() - 1)], &b = poly[i],
+                     &c = poly[distinct_neighbour(poly, i, 1)];
+    int t = orient2d(a, b, c);
+    if (t == 0 && folds_back(a, b, c)) return false;  // a spike (or fewer than two distinct vertices)
+    if (t != 0 && turn != 0 && t != turn) return false;  // a reflex corner
+    if (t != 0) turn = t;
+  }
+  // Turning one way all along, it winds k times; each winding reverses x (and y) twice.
+  return turn != 0 && direction_changes(poly, 0) <= 2 && direction_changes(poly, 1) <= 2;
+}
 
 int convex_polygon_winding(std::span<const glm::dvec2> poly) {
   // In a convex polygon every fan triangle (v0, vi, vi+1) has the winding's sign or is flat.

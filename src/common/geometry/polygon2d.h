@@ -10,6 +10,10 @@ namespace rastray::geometry {
 
 // Winding of a convex polygon: +1 counterclockwise, -1 clockwise, 0 flat (all vertices collinear).
 int convex_polygon_winding(std::span<const glm::dvec2> poly);
+// Is the polygon convex and simple? Every corner (between its nearest distinct neighbours) turns the
+// same way or goes straight on, at least one turns, none folds back, and the boundary winds around once
+// (its edges' x and y directions each change sign at most twice). Exact; repeated vertices allowed.
+bool is_convex_polygon(std::span<const glm::dvec2> poly);
 // Is p inside the closed convex polygon (either winding; repeated and collinear vertices allowed)?
 bool point_in_convex_polygon(const glm::dvec2& p, std::span<const glm::dvec2> poly);
 

@@ -31,4 +31,21 @@ bool triangles_intersect_2d(const glm::dvec2& a0, const glm::dvec2& a1, const gl
   return point_in_triangle_2d(a0, b0, b1, b2) || point_in_triangle_2d(b0, a0, a1, a2);
 }
 
+bool triangle_interiors_overlap_2d(const glm::dvec2& a0, const glm::dvec2& a1, const glm::dvec2& a2,
+                                   const glm::dvec2& b0, const glm::dvec2& b1, const glm::dvec2& b2) {
+  int wa = orient2d(a0, a1, a2), wb = orient2d(b0, b1, b2);
+  if (wa == 0 || wb == 0) return false;  // a flat triangle has no interior
+  const glm::dvec2* a[3] = {&a0, &a1, &a2};
+  const glm::dvec2* b[3] = {&b0, &b1, &b2};
+  // Does edge i of t (winding w) have all of u on its line or beyond it?
+  auto separates = [](const glm::dvec2* const* t, int w, int i, const glm::dvec2* const* u) {
+    for (int k = 0; k < 3; ++k)
+      if (orient2d(*t[i], *t[(i + 1) % 3], *u[k]) * w > 0) return false;
+    return true;
+  };
+  for (int i = 0; i < 3; ++i)
+    if (separates(a, wa, i, b) || separates(b, wb, i, a)) return false;
+  return true;
+}
+
 }  // namespace rastray::geometry

@@ -15,4 +15,10 @@ bool point_strictly_in_triangle_2d(const glm::dvec2& p, const glm::dvec2& a, con
 bool triangles_intersect_2d(const glm::dvec2& a0, const glm::dvec2& a1, const glm::dvec2& a2, const glm::dvec2& b0,
                             const glm::dvec2& b1, const glm::dvec2& b2);
 
+// Do the open triangles (their interiors) share a point? Touching along an edge or at a vertex does not
+// count, and a degenerate triangle has no interior. Separating axes: they are apart exactly when one
+// edge's line has the whole other triangle on its closed outer side.
+bool triangle_interiors_overlap_2d(const glm::dvec2& a0, const glm::dvec2& a1, const glm::dvec2& a2,
+                                   const glm::dvec2& b0, const glm::dvec2& b1, const glm::dvec2& b2);
+
 }  // namespace rastray::geometry

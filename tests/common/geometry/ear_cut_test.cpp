@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "common/geometry/geometry_test_util.h"
 
@@ -125,6 +126,27 @@ TEST(GeometryEarCut, HandCases) {
   n = ear_cut(line, work, out);
   EXPECT_EQ(n, 2);
   EXPECT_EQ(check_triangulation(line, out, n), 0);
+}
+
+// A keyhole: a square with a square hole, joined by a bridge walked both ways (so two vertices appear
+// twice), as OBJ exporters write a face with a hole (Debian's assimp-testmodels, concave_polygon.obj).
+// A copy of an ear's corner blocks the ear only if its edges run into it; the ring of triangles tiles.
+TEST(GeometryEarCut, KeyholeTouchingItselfAtTheBridge) {
+  std::vector<glm::dvec2> keyhole = {{0, 0}, {6, 0}, {6, 6}, {3, 6}, {3, 4}, {4, 4}, {4, 2}, {2, 2},
+                                     {2, 4}, {3, 4}, {3, 6}, {0, 6}};
+  for (int pass = 0; pass < 2; ++pass) {
+    for (size_t start = 0; start < keyhole.size(); ++start) {  // every rotation: each vertex cut first
+      std::vector<glm::dvec2> poly(keyhole.begin() + long(start), keyhole.end());
+      poly.insert(poly.end(), keyhole.begin(), keyhole.begin() + long(start));
+      std::array<int, 16> work;
+      std::array<std::array<int, 3>, 16> out;
+      int n = ear_cut(poly, work, out);
+      EXPECT_EQ(check_triangulation(poly, out, n), 0) << "pass " << pass << " start " << start;
+      Rng rng(start);
+      EXPECT_EQ(check_tiling(rng, poly, std::span<const std::array<int, 3>>(out.data(), std::max(n, 0))), 0);
+    }
+    std::reverse(keyhole.begin(), keyhole.end());
+  }
 }
 
 // Random star-shaped (so simple, usually concave) polygons on an even integer grid, with exact

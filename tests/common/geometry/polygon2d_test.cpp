@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "common/geometry/geometry_test_util.h"
 
@@ -13,6 +14,23 @@ namespace rastray::geometry {
 namespace {
 using test::convex_overlap_q;
 using test::Rng;
+
+TEST(GeometryPolygon2d, IsConvexHandCases) {
+  using V = std::vector<glm::dvec2>;
+  EXPECT_TRUE(is_convex_polygon(V{{0, 0}, {2, 0}, {2, 2}, {0, 2}}));
+  EXPECT_TRUE(is_convex_polygon(V{{0, 2}, {2, 2}, {2, 0}, {0, 0}}));  // clockwise
+  EXPECT_TRUE(is_convex_polygon(V{{0, 0}, {1, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 0}}));  // midpoint, repeats
+  EXPECT_FALSE(is_convex_polygon(V{{0, 0}, {2, 1}, {4, 0}, {2, 6}}));  // a dart: one reflex corner
+  EXPECT_FALSE(is_convex_polygon(V{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));  // an L
+  EXPECT_FALSE(is_convex_polygon(V{{0, 0}, {2, 0}, {1, 0}, {0, 1}}));  // a spike folding back along an edge
+  EXPECT_FALSE(is_convex_polygon(V{{0, 0}, {2, 2}, {2, 0}, {0, 2}}));  // a bow tie
+  // A pentagram turns one way at every corner but winds twice.
+  V star;
+  for (int k = 0; k < 5; ++k) star.emplace_back(std::cos(k * 4 * M_PI / 5), std::sin(k * 4 * M_PI / 5));
+  EXPECT_FALSE(is_convex_polygon(star));
+  EXPECT_FALSE(is_convex_polygon(V{{0, 0}, {1, 1}, {2, 2}, {3, 3}}));  // flat
+  EXPECT_FALSE(is_convex_polygon(V{{1, 1}, {1, 1}, {1, 1}}));          // a point
+}
 
 TEST(GeometryPolygon2d, HandCases) {
   const std::array<glm::dvec2, 4> square{{{0, 0}, {2, 0}, {2, 2}, {0, 2}}};

@@ -7,6 +7,7 @@
 
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
+#include "common/scene/load/face_triangulation.h"
 #include "common/scene/load/obj_validate.h"
 #include "common/scene/scene_builder.h"
 #include "common/scene/scene_extent.h"
@@ -21,6 +22,52 @@ namespace {
 struct IndexKey {
   int v, n, t;
   bool operator<(const IndexKey& o) const { return std::tie(v, n, t) < std::tie(o.v, o.n, o.t); }
+};
+
+// Each distinct (position, normal, uv) index triple of tinyobjloader's becomes one vertex of the mesh.
+struct FaceCorners {
+  FaceCorners(const tinyobj::attrib_t& a, const std::string& f, MeshData& m) : attrib(a), file(f), mesh(m) {}
+  const tinyobj::attrib_t& attrib;
+  const std::string& file;
+  MeshData& mesh;
+  std::map<IndexKey, uint32_t> vertex_of;
+  std::vector<glm::vec3> scratch;
+  bool has_normals = true, has_uvs = true;  // every corner so far has one
+
+  // The float positions of a face's `n` corners.
+  std::span<const glm::vec3> positions(const tinyobj::index_t* ix, size_t n) {
+    scratch.clear();
+    for (size_t k = 0; k < n; ++k) scratch.push_back(position(ix[k]));
+    return scratch;
+  }
+
+  glm::vec3 position(const tinyobj::index_t& ix) const {
+    // The scan resolved and bounded every index; this guards the invariant, not user input.
+    if (ix.vertex_index < 0 || size_t(3 * size_t(ix.vertex_index) + 2) >= attrib.vertices.size())
+      throw std::logic_error(file + ": tinyobjloader returned vertex index " + std::to_string(ix.vertex_index) +
+                             " of " + std::to_string(attrib.vertices.size() / 3));
+    const float* p = &attrib.vertices[3 * size_t(ix.vertex_index)];
+    return glm::vec3(p[0], p[1], p[2]);
+  }
+
+  uint32_t vertex(const tinyobj::index_t& ix) {
+    if (ix.normal_index < 0) has_normals = false;
+    if (ix.texcoord_index < 0) has_uvs = false;
+    IndexKey key{ix.vertex_index, ix.normal_index, ix.texcoord_index};
+    auto [it, fresh] = vertex_of.emplace(key, uint32_t(mesh.positions.size()));
+    if (!fresh) return it->second;
+    mesh.positions.push_back(glm::dvec3(position(ix)));
+    glm::vec3 n(0);
+    if (ix.normal_index >= 0 && 3 * size_t(ix.normal_index) + 2 < attrib.normals.size())
+      n = glm::vec3(attrib.normals[3 * size_t(ix.normal_index)], attrib.normals[3 * size_t(ix.normal_index) + 1],
+                    attrib.normals[3 * size_t(ix.normal_index) + 2]);
+    mesh.normals.push_back(n);
+    glm::vec2 uv(0);
+    if (ix.texcoord_index >= 0 && 2 * size_t(ix.texcoord_index) + 1 < attrib.texcoords.size())
+      uv = glm::vec2(attrib.texcoords[2 * size_t(ix.texcoord_index)], attrib.texcoords[2 * size_t(ix.texcoord_index) + 1]);
+    mesh.uvs.push_back(uv);
+    return it->second;
+  }
 };
 
 // The checked text of every material library the OBJ names, joined; missing ones are warnings.
@@ -109,7 +156,7 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
   // tinyobjloader parses only the checked text; one mtllib line (first, so every usemtl finds its
   // material) stands for all the libraries, whose checked text is passed beside it.
   tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
+  config.triangulate = false;  // faces are cut here (face_triangulation.h)
   config.vertex_color = false;
   tinyobj::ObjReader reader;
   std::string obj_text = (libs.text.empty() ? "" : "mtllib materials.mtl\n") + scan.text;
@@ -145,46 +192,41 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
   }
 
   MeshData mesh;
-  std::map<IndexKey, uint32_t> vertex_of;
-  bool has_normals = !attrib.normals.empty(), has_uvs = !attrib.texcoords.empty();
+  FaceCorners corners(attrib, file, mesh);
+  RepeatedWarning not_simple("faces that cross themselves or have no area (cut as tinyobjloader cuts them)");
+  size_t face = 0, polygon = 0;  // the file's face, and its next face of more than three corners
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     const auto& ids = shape.mesh.indices;
-    for (size_t f = 0; f + 2 < ids.size(); f += 3) {
-      glm::uvec3 tri;
-      for (int k = 0; k < 3; ++k) {
-        const tinyobj::index_t& ix = ids[f + k];
-        // The scan resolved and bounded every index; this guards the invariant, not user input.
-        if (ix.vertex_index < 0 || size_t(3 * size_t(ix.vertex_index) + 2) >= attrib.vertices.size())
-          throw std::logic_error(file + ": tinyobjloader returned vertex index " + std::to_string(ix.vertex_index) +
-                                 " of " + std::to_string(attrib.vertices.size() / 3));
-        if (ix.normal_index < 0) has_normals = false;
-        if (ix.texcoord_index < 0) has_uvs = false;
-        IndexKey key{ix.vertex_index, ix.normal_index, ix.texcoord_index};
-        auto [it, fresh] = vertex_of.emplace(key, uint32_t(mesh.positions.size()));
-        if (fresh) {
-          const float* p = &attrib.vertices[3 * size_t(ix.vertex_index)];
-          mesh.positions.push_back(glm::dvec3(p[0], p[1], p[2]));
-          glm::vec3 n(0);
-          if (ix.normal_index >= 0 && 3 * size_t(ix.normal_index) + 2 < attrib.normals.size())
-            n = glm::vec3(attrib.normals[3 * size_t(ix.normal_index)], attrib.normals[3 * size_t(ix.normal_index) + 1],
-                          attrib.normals[3 * size_t(ix.normal_index) + 2]);
-          mesh.normals.push_back(n);
-          glm::vec2 uv(0);
-          if (ix.texcoord_index >= 0 && 2 * size_t(ix.texcoord_index) + 1 < attrib.texcoords.size())
-            uv = glm::vec2(attrib.texcoords[2 * size_t(ix.texcoord_index)],
-                           attrib.texcoords[2 * size_t(ix.texcoord_index) + 1]);
-          mesh.uvs.push_back(uv);
-        }
-        tri[k] = it->second;
-      }
-      mesh.triangles.push_back(tri);
-      int mid = f / 3 < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f / 3] : -1;
+    size_t first = 0;
+    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f, ++face) {
+      // tinyobjloader counts corners in a byte; the scan has the true count of every larger face.
+      bool large = polygon < scan.polygons.size() && scan.polygons[polygon].face == face;
+      size_t n = large ? size_t(scan.polygons[polygon].corners) : 3;
+      if (uint8_t(n) != shape.mesh.num_face_vertices[f] || first + n > ids.size())
+        throw std::logic_error(file + ": tinyobjloader's face " + std::to_string(face) + " is not the scan's");
+      int mid = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
       int material = material_override >= 0 ? material_override
                      : (mid >= 0 && size_t(mid) < material_ids.size()) ? material_ids[mid]
                                                                       : 0;
-      mesh.materials.push_back(material);
+      FaceTriangles cut = triangulate_face(corners.positions(&ids[first], n));
+      if (cut.cut == FaceCut::NotSimple)
+        not_simple.add(where(file, scan.polygons[polygon].line) + ": f: a face of " + std::to_string(n) +
+                       " vertices crosses itself or has no area; it is cut as tinyobjloader cuts it, and its "
+                       "triangles may overlap");
+      for (const std::array<int, 3>& t : cut.triangles) {
+        glm::uvec3 tri;
+        for (int k = 0; k < 3; ++k) tri[k] = corners.vertex(ids[first + t[k]]);  // new vertices in corner order
+        mesh.triangles.push_back(tri);
+        mesh.materials.push_back(material);
+      }
+      first += n;
+      polygon += large;
     }
+    if (first != ids.size()) throw std::logic_error(file + ": tinyobjloader's faces do not use all its indices");
   }
+  not_simple.flush_into(scene.warnings, file);
+  bool has_normals = corners.has_normals && !attrib.normals.empty();
+  bool has_uvs = corners.has_uvs && !attrib.texcoords.empty();
   if (mesh.triangles.empty()) throw InputError(file + ": no faces left after triangulation");
   // Within the scene's extent by the scan; a transform can still move them out (JSON scenes).
   for (const glm::dvec3& p : mesh.positions) {

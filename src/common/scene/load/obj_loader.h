@@ -1,4 +1,5 @@
-// OBJ + MTL through tinyobjloader: polygons triangulated, missing normals computed, missing UVs allowed.
+// OBJ + MTL through tinyobjloader: polygons triangulated (face_triangulation.h), missing normals computed,
+// missing UVs allowed.
 // The text is checked line by line first (obj_validate.h), so bad input names its file and line.
 #pragma once
 #include <filesystem>

@@ -179,6 +179,7 @@ class ObjScanner {
     element_text_ += 'f';
     for (size_t i = 1; i < tokens.size(); ++i) element_text_ += ' ' + corner(line, tokens[i]);
     element_text_ += '\n';
+    if (corners > 3) scan_.polygons.push_back({scan_.faces, line.number, int(corners)});
     ++scan_.faces;
   }
 

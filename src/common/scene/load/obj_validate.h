@@ -10,7 +10,7 @@
 
 namespace rastray {
 
-// Most corners one face may have: tinyobjloader's ear clipping is quadratic to cubic in them.
+// Most corners one face may have: ear cutting (face_triangulation.h) is quadratic to cubic in them.
 inline constexpr int kMaxFaceVertices = 1024;
 
 struct ObjLibrary {
@@ -18,11 +18,20 @@ struct ObjLibrary {
   std::string name;  // as written after mtllib, relative to the OBJ's folder
 };
 
+// A face of more than three corners (tinyobjloader counts a face's corners in a byte, so the loader
+// takes them from here), and the line it came from, for warnings about it.
+struct ObjPolygon {
+  size_t face = 0;  // its place among all the file's faces
+  int line = 0;
+  int corners = 0;
+};
+
 struct ObjScan {
   std::string text;                       // the checked statements: v, vt, vn first, then o, g, usemtl, f
   std::vector<ObjLibrary> libraries;      // mtllib names, in order
   std::vector<ObjLibrary> material_uses;  // the first usemtl line of each material name
   std::vector<std::string> warnings;      // one line each, "file.obj:LINE: ..."
+  std::vector<ObjPolygon> polygons;      // the faces of more than three corners, in order
   size_t faces = 0;
 };
 
