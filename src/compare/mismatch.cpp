@@ -2,39 +2,65 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 
-#include "common/scene/camera.h"
+#include "common/geometry/predicates.h"
+#include "common/geometry/ray_triangle.h"
 #include "common/image/font.h"
+#include "common/scene/camera.h"
+#include "common/shading/primitive_hit.h"
+#include "common/shading/shading.h"
+#include "common/util/parallel.h"
+#include "compare/shadow_truth.h"
 
 namespace rastray {
 
 namespace {
 
-constexpr double kEdgePixels = 1e-3;    // "on an edge": closer than this to it, in pixels
 constexpr double kTieRelative = 1e-6;   // "the same depth": relative difference below float rounding x 8
 constexpr int kColorSteps = 2;          // "the same colour": within two 8-bit steps
 
-// The pixel-space distance from the pixel centre to the nearest edge of triangle `t`, or +inf when the
-// triangle is behind the eye.
-double edge_distance_px(const Scene& scene, const CameraFrame& cam, uint32_t t, int x, int y) {
-  if (t >= scene.triangles.size()) return INFINITY;
-  glm::dvec2 s[3];
+using ScreenTriangle = std::array<glm::dvec2, 3>;
+
+// Triangle `t` on the screen, projected as the rasterizer projects it (raster/triangle_setup.cpp), so its
+// edges are the rasterizer's to the last bit; nothing for a sphere or a triangle the near plane clips
+// (the rasterizer draws the clipped polygon's edges then).
+std::optional<ScreenTriangle> screen_triangle(const Scene& scene, const CameraFrame& cam, uint32_t t) {
+  if (t >= scene.triangles.size()) return std::nullopt;
+  ScreenTriangle s;
+  const double sx = cam.width * 0.5, sy = cam.height * 0.5;
   for (int k = 0; k < 3; ++k) {
     glm::dvec3 e = cam.to_eye(glm::dvec3(scene.positions[scene.triangles[t].v[k]]));
     double z = -e.z;
-    if (z <= 0) return INFINITY;
-    s[k] = {(e.x / (z * cam.tan_half_fovy * cam.aspect) + 1.0) * 0.5 * cam.width,
-            (1.0 - e.y / (z * cam.tan_half_fovy)) * 0.5 * cam.height};
+    if (!(z > cam.near_plane)) return std::nullopt;
+    s[k] = {(e.x / (z * cam.tan_half_fovy * cam.aspect) + 1.0) * sx, (1.0 - e.y / (z * cam.tan_half_fovy)) * sy};
   }
-  glm::dvec2 p(x + 0.5, y + 0.5);
-  double best = INFINITY;
-  for (int k = 0; k < 3; ++k) {
-    glm::dvec2 a = s[k], b = s[(k + 1) % 3], ab = b - a;
-    double len2 = glm::dot(ab, ab);
-    double u = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;  // nearest point on the segment
-    best = std::min(best, glm::length(p - (a + u * ab)));
+  return s;
+}
+
+// Does c lie exactly on the closed segment ab? (Exact orient2d, then the segment's box.)
+bool on_segment(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  return geometry::orient2d(a, b, c) == 0 && std::min(a.x, b.x) <= c.x && c.x <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= c.y && c.y <= std::max(a.y, b.y);
+}
+
+bool on_any_edge(const ScreenTriangle& s, const glm::dvec2& c) {
+  for (int k = 0; k < 3; ++k)
+    if (on_segment(s[k], s[(k + 1) % 3], c)) return true;
+  return false;
+}
+
+// Does c lie exactly on an edge the two screen triangles share (the same two screen points)?
+bool on_shared_edge(const ScreenTriangle& a, const ScreenTriangle& b, const glm::dvec2& c) {
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec2 &p = a[i], &q = a[(i + 1) % 3];
+    for (int j = 0; j < 3; ++j) {
+      const glm::dvec2 &u = b[j], &v = b[(j + 1) % 3];
+      if (((p == u && q == v) || (p == v && q == u)) && on_segment(p, q, c)) return true;
+    }
   }
-  return best;
+  return false;
 }
 
 bool is_sphere(const Scene& scene, uint32_t prim) { return prim != kNoPrim && prim >= scene.triangles.size(); }
@@ -45,49 +71,161 @@ int color_difference(const glm::vec3& a, const glm::vec3& b) {
   return m;
 }
 
-MismatchClass classify(const Scene& scene, const CameraFrame& cam, const FrameBuffer& a, const FrameBuffer& b, int x,
-                       int y) {
+float luminance(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+constexpr int kEdgeReach = 2;  // "a shadow edge near": within this many pixels (a 5 x 5 block), see the header
+constexpr uint8_t kUntested = 2;  // a light the point faces away from (or that casts no shadow)
+
+struct Context {
+  const Scene& scene;
+  Features features;
+  CameraFrame cam;
+  ShadowTruth truth;
+  const FrameBuffer &a, &b;
+};
+
+// The exact surface point at a pixel centre (the pixel's ray against its primitive, in double).
+struct ExactPoint {
+  SurfaceHit surface;
+  glm::dvec3 p;
+};
+std::optional<ExactPoint> exact_point(const Context& k, uint32_t prim, int x, int y) {
+  geometry::Ray ray{k.cam.eye, k.cam.direction(x + 0.5, y + 0.5)};
+  geometry::RayTriangleTest test{RayTriangleMethod::Watertight, Precision::Double};
+  std::optional<PrimitiveHit> hit = intersect_primitive(k.scene, test, prim, ray, 0, INFINITY);
+  if (!hit) return std::nullopt;
+  return ExactPoint{surface_at(k.scene, *hit, ray, k.cam), ray.origin + hit->t * ray.dir};
+}
+
+// The exact visibility of every light at pixel (x, y) (where both sides show one primitive), into `out`:
+// 1 lit, 0 blocked, kUntested when the light needs no shadow test there.
+void exact_visibility(const Context& k, int x, int y, uint8_t* out) {
+  size_t n = k.scene.lights.size(), i = k.a.index(x, y);
+  std::fill(out, out + n, kUntested);
+  uint32_t prim = k.a.prim[i];
+  if (prim == kNoPrim || prim != k.b.prim[i]) return;
+  std::optional<ExactPoint> e = exact_point(k, prim, x, y);
+  if (!e) return;
+  for (size_t l = 0; l < n; ++l)
+    if (needs_shadow_test(k.scene, k.features, e->surface, l)) out[l] = k.truth.blocked(e->p, prim, l) ? 0 : 1;
+}
+
+struct Verdict {
+  MismatchClass c = MismatchClass::None;
+  int wrong = -1;  // for shadow classes: 0 the left side, 1 the right side
+};
+
+// Same primitive, same depth, another colour (`vis`: the exact visibility of every pixel near it). The
+// exact shadow rays at the pixel centre give the right colour; the side farther from it is wrong. Dark
+// where the point is lit is acne, lit where it is blocked a leak, unless the exact visibility of a light
+// changes within kEdgeReach pixels: then an exact shadow edge runs there, and the sides draw it elsewhere.
+Verdict classify_shadow(const Context& k, const std::vector<uint8_t>& vis, int x, int y) {
+  const size_t n = k.scene.lights.size(), i = k.a.index(x, y);
+  const uint8_t* here = &vis[i * n];
+  std::optional<ExactPoint> e = exact_point(k, k.a.prim[i], x, y);
+  if (!e || std::all_of(here, here + n, [](uint8_t v) { return v == kUntested; })) return {MismatchClass::Other};
+  std::vector<float> visible(n);
+  for (size_t l = 0; l < n; ++l) visible[l] = here[l] == 0 ? 0.0f : 1.0f;
+  glm::vec3 right = shade(k.scene, e->surface, k.cam.eye, visible, TextureFilter::Bilinear);
+  int ea = color_difference(k.a.color[i], right), eb = color_difference(k.b.color[i], right);
+  if (ea == eb) return {MismatchClass::Other};
+  int wrong = ea > eb ? 0 : 1;
+  const glm::vec3 &w = wrong == 0 ? k.a.color[i] : k.b.color[i], &r = wrong == 0 ? k.b.color[i] : k.a.color[i];
+  for (int ny = std::max(0, y - kEdgeReach); ny <= std::min(k.a.height - 1, y + kEdgeReach); ++ny) {
+    for (int nx = std::max(0, x - kEdgeReach); nx <= std::min(k.a.width - 1, x + kEdgeReach); ++nx) {
+      const uint8_t* there = &vis[k.a.index(nx, ny) * n];
+      for (size_t l = 0; l < n; ++l)
+        if (here[l] != kUntested && there[l] != kUntested && here[l] != there[l]) return {MismatchClass::ShadowEdge, wrong};
+    }
+  }
+  return {luminance(w) < luminance(r) ? MismatchClass::ShadowAcne : MismatchClass::LightLeak, wrong};
+}
+
+// Everything but the shadow classes; `shadow` is set for a pixel they decide.
+MismatchClass classify(const Context& k, int x, int y, bool& shadow) {
+  const Scene& scene = k.scene;
+  const CameraFrame& cam = k.cam;
+  const FrameBuffer &a = k.a, &b = k.b;
   size_t i = a.index(x, y);
   uint32_t pa = a.prim[i], pb = b.prim[i];
   bool ha = pa != kNoPrim, hb = pb != kNoPrim;
+  shadow = false;
   if (!ha && !hb) return MismatchClass::None;
   if (is_sphere(scene, pa) || is_sphere(scene, pb)) {
     bool differs = pa != pb || std::abs(a.depth[i] - b.depth[i]) > kTieRelative * std::abs(a.depth[i]) ||
                    color_difference(a.color[i], b.color[i]) > kColorSteps;
     return differs ? MismatchClass::Tessellation : MismatchClass::None;
   }
+  const glm::dvec2 centre(x + 0.5, y + 0.5);
   if (ha != hb) {
-    // Covered on one side only: the covering surface at a clip plane, or a pixel centre on its edge.
+    // Covered on one side only: the covering surface at a clip plane, or a pixel centre exactly on its edge.
     float z = ha ? a.depth[i] : b.depth[i];
     uint32_t p = ha ? pa : pb;
     if (z <= cam.near_plane * (1 + 1e-3) || z >= cam.far_plane * (1 - 1e-3)) return MismatchClass::Clipping;
-    if (edge_distance_px(scene, cam, p, x, y) < kEdgePixels) return MismatchClass::FillRuleEdge;
-    return MismatchClass::Other;
+    std::optional<ScreenTriangle> s = screen_triangle(scene, cam, p);
+    return s && on_any_edge(*s, centre) ? MismatchClass::FillRuleEdge : MismatchClass::Other;
   }
   double da = a.depth[i], db = b.depth[i];
   bool same_depth = std::abs(da - db) <= kTieRelative * std::max(std::abs(da), std::abs(db));
   if (pa != pb) {
-    if (edge_distance_px(scene, cam, pa, x, y) < kEdgePixels && edge_distance_px(scene, cam, pb, x, y) < kEdgePixels)
-      return MismatchClass::FillRuleEdge;
+    std::optional<ScreenTriangle> sa = screen_triangle(scene, cam, pa), sb = screen_triangle(scene, cam, pb);
+    if (sa && sb && on_shared_edge(*sa, *sb, centre)) return MismatchClass::FillRuleEdge;
     return same_depth ? MismatchClass::DepthTie : MismatchClass::Other;
   }
   if (!same_depth) return MismatchClass::DepthQuantization;
-  if (color_difference(a.color[i], b.color[i]) > kColorSteps) return MismatchClass::ShadowTolerance;
+  shadow = color_difference(a.color[i], b.color[i]) > kColorSteps;
   return MismatchClass::None;
+}
+
+// Rows [0, height) in parallel.
+void for_rows(int height, int threads, const std::function<void(int)>& row) {
+  parallel_for(size_t(height), 1, threads, [&](size_t y0, size_t y1, int) {
+    for (size_t y = y0; y < y1; ++y) row(int(y));
+  });
 }
 
 }  // namespace
 
-MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b) {
-  CameraFrame cam(scene.camera);
+MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads) {
+  Context k{scene, scene.features(), CameraFrame(scene.camera), ShadowTruth(scene), a, b};
   MismatchReport r;
-  r.pixel.assign(a.prim.size(), MismatchClass::None);
-  for (int y = 0; y < a.height; ++y) {
+  const size_t pixels = a.prim.size(), lights = scene.lights.size();
+  r.pixel.assign(pixels, MismatchClass::None);
+  std::vector<uint8_t> shadow(pixels, 0), needed(pixels, 0), vis(pixels * lights, kUntested);
+  std::vector<int8_t> wrong(pixels, -1);
+  // 1. Every class but the shadow ones; the shadow pixels are marked.
+  for_rows(a.height, threads, [&](int y) {
     for (int x = 0; x < a.width; ++x) {
-      MismatchClass c = classify(scene, cam, a, b, x, y);
-      r.pixel[a.index(x, y)] = c;
-      ++r.count[size_t(c)];
+      bool s = false;
+      r.pixel[a.index(x, y)] = classify(k, x, y, s);
+      shadow[a.index(x, y)] = s;
     }
+  });
+  // 2. The exact visibility of the lights at the shadow pixels and their neighbours (rays against every
+  // primitive: only where needed).
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      if (shadow[a.index(x, y)])
+        for (int ny = std::max(0, y - kEdgeReach); ny <= std::min(a.height - 1, y + kEdgeReach); ++ny)
+          for (int nx = std::max(0, x - kEdgeReach); nx <= std::min(a.width - 1, x + kEdgeReach); ++nx)
+            needed[a.index(nx, ny)] = 1;
+  for_rows(a.height, threads, [&](int y) {
+    for (int x = 0; x < a.width; ++x)
+      if (needed[a.index(x, y)] && lights > 0) exact_visibility(k, x, y, &vis[a.index(x, y) * lights]);
+  });
+  // 3. The shadow pixels decided.
+  for_rows(a.height, threads, [&](int y) {
+    for (int x = 0; x < a.width; ++x) {
+      if (!shadow[a.index(x, y)]) continue;
+      Verdict v = classify_shadow(k, vis, x, y);
+      r.pixel[a.index(x, y)] = v.c;
+      wrong[a.index(x, y)] = int8_t(v.wrong);
+    }
+  });
+  for (size_t i = 0; i < pixels; ++i) {
+    ++r.count[size_t(r.pixel[i])];
+    r.shadow_wrong_left += wrong[i] == 0;
+    r.shadow_wrong_right += wrong[i] == 1;
   }
   return r;
 }
@@ -95,6 +233,7 @@ MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, con
 nlohmann::json to_json(const MismatchReport& report) {
   nlohmann::json j = nlohmann::json::object();
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c) j[kMismatchNames[c]] = report.count[c];
+  j["shadow_wrong_side"] = {{"left", report.shadow_wrong_left}, {"right", report.shadow_wrong_right}};
   return j;
 }
 
@@ -104,7 +243,9 @@ glm::u8vec3 mismatch_color(MismatchClass c) {
     case MismatchClass::DepthTie: return {0, 200, 255};
     case MismatchClass::DepthQuantization: return {60, 90, 255};
     case MismatchClass::Clipping: return {255, 120, 0};
-    case MismatchClass::ShadowTolerance: return {0, 230, 90};
+    case MismatchClass::ShadowAcne: return {0, 230, 90};
+    case MismatchClass::LightLeak: return {255, 255, 255};
+    case MismatchClass::ShadowEdge: return {170, 255, 0};
     case MismatchClass::Tessellation: return {255, 0, 220};
     case MismatchClass::Other: return {255, 40, 40};
     default: return {0, 0, 0};
@@ -120,6 +261,10 @@ Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a) {
     labels[c] = std::string(kMismatchNames[c]) + " " + std::to_string(report.count[c]);
     legend_w = std::max(legend_w, 14 * scale + text_width(labels[c], scale) + 16 * scale);
   }
+  // Against the exact shadow rays, the side that got each shadow pixel wrong.
+  const std::string wrong = "shadow wrong: left " + std::to_string(report.shadow_wrong_left) + ", right " +
+                            std::to_string(report.shadow_wrong_right);
+  legend_w = std::max(legend_w, text_width(wrong, scale) + 16 * scale);
   Image8 img(a.width + legend_w, std::max(a.height, 200), glm::u8vec3(32));
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
@@ -141,6 +286,7 @@ Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a) {
     img.fill_rect(x0, y, 10 * scale, 10 * scale, mismatch_color(MismatchClass(c)));
     draw_text(img, x0 + 14 * scale, y + scale, labels[c], {230, 230, 230}, scale);
   }
+  draw_text(img, x0, 6 * scale + int(MismatchClass::Count) * line + 8 * scale, wrong, {230, 230, 230}, scale);
   return img;
 }
 

@@ -14,26 +14,34 @@ namespace rastray {
 
 enum class MismatchClass : uint8_t {
   None,               // the pixels agree
-  FillRuleEdge,       // the pixel centre lies on (within 1e-3 px of) an edge: the tie rules decided differently
+  FillRuleEdge,       // the pixel centre lies exactly on an edge (exact orient2d): the tie rules decided differently
   DepthTie,           // two primitives at the same depth (coplanar, self-intersecting): the tie went the other way
   DepthQuantization,  // the same primitive at depths further apart than float rounding (the depth format)
   Clipping,           // one side's surface is at the near or far plane
-  ShadowTolerance,    // same surface, same depth, other colour: the shadow test (epsilon or bias) decided otherwise
+  // Same surface, same depth, another colour: the two shadow tests decided otherwise. Which side is right
+  // comes from the pixel's shadow rays traced again exactly (shadow_truth.h):
+  ShadowAcne,         // one side dark where the point is lit, no shadow edge near: the surface shadowed itself
+  LightLeak,          // one side lit where an occluder blocks the light, no shadow edge near
+  ShadowEdge,         // an exact shadow edge crosses the pixel's neighbourhood: the two put it elsewhere
   Tessellation,       // a sphere: the rasterizer's tessellation against the raycaster's analytic surface
   Other,              // none of the above
   Count
 };
 
 inline constexpr std::array<const char*, size_t(MismatchClass::Count)> kMismatchNames = {
-    "none", "fill_rule_edge", "depth_tie", "depth_quantization", "clipping", "shadow_tolerance", "tessellation", "other"};
+    "none",        "fill_rule_edge", "depth_tie",   "depth_quantization", "clipping", "shadow_acne",
+    "light_leak",  "shadow_edge",    "tessellation", "other"};
 
 struct MismatchReport {
   std::vector<MismatchClass> pixel;  // per pixel
   std::array<uint64_t, size_t(MismatchClass::Count)> count{};
+  // Of the shadow pixels (acne, leak, edge), how many each side got wrong against the exact shadow rays.
+  uint64_t shadow_wrong_left = 0, shadow_wrong_right = 0;
 };
 
-// Classifies every pixel where a and b (both of `scene` through its camera) differ.
-MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b);
+// Classifies every pixel where a and b (both of `scene` through its camera) differ; `threads` as
+// RenderOptions::threads (0: all cores).
+MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads = 0);
 nlohmann::json to_json(const MismatchReport& report);
 // The categorical overlay: agreeing pixels as dimmed grey of a, each class in its own colour, with a legend.
 Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a);

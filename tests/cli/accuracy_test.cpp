@@ -45,7 +45,7 @@ TEST(CliCompareClasses, EachSceneShowsItsCause) {
     std::string scene, expected_class;
   };
   for (const Case& c : {Case{"stress/coplanar.json", "depth_tie"}, Case{"cornell_box.json", "tessellation"},
-                        Case{"cornell_box.json", "shadow_tolerance"}}) {
+                        Case{"cornell_box.json", "shadow_edge"}, Case{"cornell_box.json", "fill_rule_edge"}}) {
     auto dir = test::temp_dir();
     auto r = test::run_cli("compare " + q(test::asset("scenes/" + c.scene)) + " --size 160x120 --json --out " + q(dir));
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -53,6 +53,20 @@ TEST(CliCompareClasses, EachSceneShowsItsCause) {
     EXPECT_GT(j["mismatch_classes"][c.expected_class].get<int>(), 0) << c.scene << " " << c.expected_class;
     EXPECT_TRUE(std::filesystem::exists(dir / "mismatch_classes.png"));
   }
+}
+
+// Shadow rays from the surface itself (epsilon 0) shadow the lit floor: the exact shadow rays call it acne
+// and find the raycaster (the right side) wrong, not the shadow map.
+TEST(CliCompareClasses, ShadowAcneIsFoundOnTheSideThatHasIt) {
+  auto dir = test::temp_dir();
+  auto r = test::run_cli("compare " + q(test::asset("scenes/stress/shadow_acne.json")) +
+                         " --size 160x120 --shadow-epsilon 0 --json --out " + q(dir));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out)["mismatch_classes"];
+  EXPECT_GT(j["shadow_acne"].get<int>(), 1000);
+  EXPECT_EQ(j["light_leak"].get<int>(), 0);
+  EXPECT_GT(j["shadow_wrong_side"]["right"].get<int>(), 100 * std::max(1, j["shadow_wrong_side"]["left"].get<int>()));
+  EXPECT_FALSE(j.contains("shadow_tolerance"));
 }
 
 }  // namespace

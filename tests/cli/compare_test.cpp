@@ -86,3 +86,25 @@ TEST(CliCompare, UnknownRendererIsBadInput) {
 
 }  // namespace
 }  // namespace rastray
+
+namespace rastray {
+namespace {
+
+// Debian's concave_polygon.obj (a ring drawn as one concave face): its triangles no longer overlap
+// (tests/common/obj_faces_test.cpp), so no two of them tie in depth and both loops pick the same one at
+// every pixel (tinyobjloader's overlapping triangles gave 2 161 primitive mismatches at 640x480).
+TEST(CliCompare, ConcaveObjFaceHasNoOverlappingTriangles) {
+  const std::string obj = "/usr/share/assimp/models/OBJ/concave_polygon.obj";
+  if (!std::filesystem::exists(obj)) GTEST_SKIP() << obj << " not installed (assimp-testmodels)";
+  auto dir = test::temp_dir();
+  auto r = test::run_cli("compare \"" + obj + "\" --json --out \"" + dir.string() + "\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["triangles"], 64);  // 66 corners - 2
+  EXPECT_EQ(j["diff"]["prim_mismatch"], 0);
+  EXPECT_EQ(j["mismatch_classes"]["depth_tie"], 0);
+  EXPECT_TRUE(j["warnings"].empty());
+}
+
+}  // namespace
+}  // namespace rastray

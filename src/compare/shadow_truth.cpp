@@ -1,0 +1,54 @@
+#include "compare/shadow_truth.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/geometry/ray_triangle.h"
+#include "common/shading/primitive_hit.h"
+
+namespace rastray {
+
+ShadowTruth::ShadowTruth(const Scene& scene) : scene_(scene) {
+  for (const Triangle& t : scene.triangles) {
+    glm::dvec3 a(scene.positions[t.v[0]]), b(scene.positions[t.v[1]]), c(scene.positions[t.v[2]]);
+    boxes_.push_back({glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c))});
+  }
+  for (const Sphere& s : scene.spheres) {
+    glm::dvec3 c(s.center), r(s.radius);
+    boxes_.push_back({c - r, c + r});
+  }
+}
+
+std::optional<glm::dvec3> ShadowTruth::point_on(const CameraFrame& cam, uint32_t prim, double px, double py,
+                                                bool plane) const {
+  geometry::Ray ray{cam.eye, cam.direction(px, py)};
+  if (plane && prim < scene_.triangles.size()) {
+    // The triangle's plane: n . (o + t d - a) = 0.
+    const Triangle& tri = scene_.triangles[prim];
+    glm::dvec3 a(scene_.positions[tri.v[0]]), b(scene_.positions[tri.v[1]]), c(scene_.positions[tri.v[2]]);
+    glm::dvec3 n = glm::cross(b - a, c - a);
+    double den = glm::dot(n, ray.dir);
+    if (den == 0) return std::nullopt;
+    double t = glm::dot(n, a - ray.origin) / den;
+    if (!(t > 0)) return std::nullopt;
+    return ray.origin + t * ray.dir;
+  }
+  geometry::RayTriangleTest test{RayTriangleMethod::Watertight, Precision::Double};
+  std::optional<PrimitiveHit> hit = intersect_primitive(scene_, test, prim, ray, 0, INFINITY);
+  if (!hit) return std::nullopt;
+  return ray.origin + hit->t * ray.dir;
+}
+
+bool ShadowTruth::blocked(const glm::dvec3& p, uint32_t own, size_t light) const {
+  geometry::Ray ray{p, glm::dvec3(scene_.lights[light].position) - p};
+  const double t_min = kTruthEpsilon, t_max = 1.0 - 1e-4;  // t_max as shadow_ray(): the light never occludes
+  geometry::RayTriangleTest test{RayTriangleMethod::Watertight, Precision::Double};
+  glm::dvec3 inv = 1.0 / ray.dir;
+  for (uint32_t prim = 0; prim < boxes_.size(); ++prim) {
+    if (prim == own || !geometry::ray_box(ray, inv, boxes_[prim], t_min, t_max)) continue;
+    if (intersect_primitive(scene_, test, prim, ray, t_min, t_max)) return true;
+  }
+  return false;
+}
+
+}  // namespace rastray
