@@ -4,7 +4,8 @@
 // double rounding of the point, far below any occluder's distance in the asset scenes). A shadow map (bias)
 // and shadow rays from a float point (epsilon) each trade acne for leaks; this answer has neither, so it
 // says which side of a disagreement is right. Every primitive is tested (a box test first): no BVH, which
-// lives above compare/ in the layers.
+// lives above compare/ in the layers. Cost on this project's 2-core VM, default scene at 1024x768: 0.3 s
+// for its 1 147 shadow pixels, 5 s for the 55 000 acne pixels of --shadow-epsilon 0.
 #pragma once
 #include <cstdint>
 #include <optional>
