@@ -73,7 +73,7 @@ void render_and_compare(const CompareArgs& a, CompareResult& r) {
     r.gl = render_with("gl", r.scene, a.common.render);
   }
   r.report = diff(r.left.frame, r.right.frame);
-  r.classes = classify_mismatches(r.scene, r.left.frame, r.right.frame);
+  r.classes = classify_mismatches(r.scene, r.left.frame, r.right.frame, a.common.render.threads);
 }
 
 // --three-way: the three renderers side by side, and each pair's diff (a - b as the heatmap's sign).
