@@ -39,7 +39,7 @@ void BM_Rasterize(benchmark::State& state) {
   const SetupInput& in = input();
   for (auto _ : state) {
     Counters counters;
-    raster::VisibilityBuffer vb = raster::rasterize(in.triangles, in.cam, int(state.range(0)), false, counters);
+    raster::VisibilityBuffer vb = raster::rasterize({in.triangles, in.cam, int(state.range(0))}, counters);
     benchmark::DoNotOptimize(vb.depth.data());
   }
 }

@@ -128,7 +128,7 @@ class FastCursor final : public LoopCursor {
     while (phase_ == CursorPhase::Loop && (tracing() || in_triangle_)) advance_one();
     // The remaining triangles by render_fast's own loop: binned, tiled, in parallel.
     if (phase_ == CursorPhase::Loop) {
-      draw_binned(screen_, next_, triangles_, cam_, options_.threads, false, vb_, frame_.counters, rules_);
+      draw_binned(screen_, next_, {triangles_, cam_, options_.threads, false, rules_}, vb_, frame_.counters);
       next_ = triangles_.size();
     }
     phase_ = CursorPhase::Finish;
@@ -157,7 +157,7 @@ class FastCursor final : public LoopCursor {
     x_ = walk_.x;
     y_ = walk_.y;
     const PixelPass pass{triangles_, cam_.near_plane, cam_.far_plane, false, rules_};
-    ZTest z = draw_pixel(t, prim, x_, y_, pass, vb_, frame_.counters);
+    ZTest z = draw_pixel(t, prim, x_, y_, pass, {vb_, frame_.counters});
     ++inner_;
     note(z, prim);
     if (z.passed && preview_on_) shade_pixel(preview_, vb_, size_t(y_) * frame_.width + x_, lit_, frame_, scratch_);

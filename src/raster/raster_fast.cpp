@@ -12,7 +12,7 @@ FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
   Features features = scene.features();
   FrameBuffer frame(c.width, c.height, scene.background);
   std::vector<RasterTriangle> triangles = raster_triangles(scene, cam, options);
-  VisibilityBuffer vb = rasterize(triangles, cam, options.threads, false, frame.counters, nullptr, pixel_rules(options));
+  VisibilityBuffer vb = rasterize({triangles, cam, options.threads, false, pixel_rules(options)}, frame.counters);
   // Shadow maps only for lights that cast shadows, and only when the scene has any.
   ShadowMaps shadow_maps = build_shadow_maps(scene, features, triangles, options, frame.counters);
   // Shading: once per covered pixel, by the same function as every renderer.

@@ -65,7 +65,7 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
     }
     const size_t texels = size_t(size) * size;
     depth_[f].resize(texels);
-    VisibilityBuffer vb = rasterize(triangles, faces_[f], threads, true, counters, &in_view[f]);  // the rest: culled
+    VisibilityBuffer vb = rasterize({triangles, faces_[f], threads, true}, counters, &in_view[f]);  // the rest: culled
     parallel_for(texels, 65536, threads, [&](size_t b, size_t e, int) {
       std::copy(vb.depth.begin() + b, vb.depth.begin() + e, depth_[f].begin() + b);  // double to float
     });

@@ -43,12 +43,12 @@ namespace {
 // many, and for_each_in_chunk(c, f) calls f(made, screen) for every source triangle of chunk c in order,
 // screen pointing at its `made` screen triangles. Chunk c's triangles all come before chunk c + 1's.
 template <class ForEachInChunk>
-void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const std::vector<RasterTriangle>& triangles,
-                  const CameraFrame& view, int threads, bool depth_only, const PixelRules& rules, VisibilityBuffer& vb,
+void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob& job, VisibilityBuffer& vb,
                   Counters& counters) {
+  const std::vector<RasterTriangle>& triangles = job.triangles;
   const int tiles_x = (vb.width + kTileSize - 1) / kTileSize, tiles_y = (vb.height + kTileSize - 1) / kTileSize;
   const size_t tiles = size_t(tiles_x) * tiles_y;
-  const int workers = resolve_threads(threads);
+  const int workers = resolve_threads(job.threads);
   auto for_each_tile = [&](const ScreenTriangle& t, auto f) {
     for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
       for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) f(size_t(ty) * tiles_x + tx);
@@ -98,13 +98,14 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const std::ve
 
   // The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box. The body
   // (default or a variant's) is chosen once here, so the default loop is the same code as without variants.
-  const PixelPass pass{triangles, view.near_plane, view.far_plane, depth_only, rules};
+  const PixelPass pass{triangles, job.view.near_plane, job.view.far_plane, job.depth_only, job.rules};
   std::vector<Counters> per_worker(workers);
   with_pixel_body(pass, [&](auto draw) {
     parallel_for(tiles, 1, workers, [&](size_t b, size_t e, int worker) {
       // Counts into a local, added once a tile: per-worker Counters side by side share a cache line, and
       // bumping them per pixel from two threads would make the line bounce between the cores.
       Counters k;
+      const PixelTarget target{vb, k};
       for (size_t tile = b; tile < e; ++tile) {
         int tx0 = int(tile % tiles_x) * kTileSize, ty0 = int(tile / tiles_x) * kTileSize;
         int tx1 = std::min(tx0 + kTileSize, vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.height) - 1;
@@ -112,7 +113,7 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const std::ve
           const ScreenTriangle* t = binned[j];
           const uint32_t prim = triangles[t->source].prim;
           for (int y = std::max(ty0, t->y0); y <= std::min(ty1, t->y1); ++y)
-            for (int x = std::max(tx0, t->x0); x <= std::min(tx1, t->x1); ++x) draw(*t, prim, x, y, vb, k);
+            for (int x = std::max(tx0, t->x0); x <= std::min(tx1, t->x1); ++x) draw(*t, prim, x, y, target);
         }
       }
       per_worker[worker] += k;
@@ -132,26 +133,27 @@ constexpr size_t kSetupRun = 4096;
 
 }  // namespace
 
-void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
-                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters,
-                 const PixelRules& rules) {
+void draw_binned(const ScreenTriangles& setup, size_t first, const DrawJob& job, VisibilityBuffer& vb,
+                 Counters& counters) {
+  const std::vector<RasterTriangle>& triangles = job.triangles;
   const size_t count = triangles.size() - first, chunks = (count + kSetupRun - 1) / kSetupRun;
   auto each = [&](size_t c, auto f) {
     const size_t begin = first + c * kSetupRun, end = std::min(triangles.size(), begin + kSetupRun);
     for (size_t i = begin; i < end; ++i) f(int(setup.made[i]), setup.triangles[i].data());
   };
-  bin_and_draw(chunks, each, triangles, view, threads, depth_only, rules, vb, counters);
+  bin_and_draw(chunks, each, job, vb, counters);
 }
 
-VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
-                           bool depth_only, Counters& counters, const std::vector<uint32_t>* subset,
-                           const PixelRules& rules) {
-  VisibilityBuffer vb = empty_visibility(view.width, view.height, depth_only, threads, rules.keyed());
+VisibilityBuffer rasterize(const DrawJob& job, Counters& counters, const std::vector<uint32_t>* subset) {
+  const std::vector<RasterTriangle>& triangles = job.triangles;
+  const CameraFrame& view = job.view;
+  const PixelRules& rules = job.rules;
+  VisibilityBuffer vb = empty_visibility(view.width, view.height, job.depth_only, job.threads, rules.keyed());
   // Set-up in parallel over runs of triangles (the subset's, when given); the others count as culled.
   const size_t count = subset ? subset->size() : triangles.size();
   counters.triangles_culled += triangles.size() - count;
   std::vector<SetupRun> runs((count + kSetupRun - 1) / kSetupRun);
-  parallel_for(runs.size(), 1, resolve_threads(threads), [&](size_t b, size_t e, int) {
+  parallel_for(runs.size(), 1, resolve_threads(job.threads), [&](size_t b, size_t e, int) {
     for (size_t r = b; r < e; ++r) {
       const size_t begin = r * kSetupRun, end = std::min(count, begin + kSetupRun);
       SetupRun& run = runs[r];
@@ -173,7 +175,7 @@ VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const C
       screen += n;
     }
   };
-  bin_and_draw(runs.size(), each, triangles, view, threads, depth_only, rules, vb, counters);
+  bin_and_draw(runs.size(), each, job, vb, counters);
   return vb;
 }
 

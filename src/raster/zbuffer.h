@@ -46,31 +46,8 @@ struct ZTest {
   double depth = std::numeric_limits<double>::quiet_NaN();
 };
 
-// The loop body: screen triangle `t` (drawing primitive `prim`) at pixel (x, y): coverage by the edge functions,
-// perspective-correct interpolation, the depth test, and on a pass the write into `vb`.
-inline ZTest draw_pixel(const ScreenTriangle& t, uint32_t prim, int x, int y,
-                        const std::vector<RasterTriangle>& triangles, double far_plane, bool depth_only,
-                        VisibilityBuffer& vb, Counters& k) {
-  ++k.intersection_tests;
-  Coverage c = coverage(t, {x + 0.5, y + 0.5});
-  if (!c.inside) return {};
-  Interpolated v = interpolate(t, c);
-  size_t i = size_t(y) * vb.width + x;
-  // Depth test: closer wins; an equal depth goes to the lower primitive id, as in the raycaster.
-  uint32_t current = vb.source[i] == kNoPrim ? kNoPrim : triangles[vb.source[i]].prim;
-  bool pass = v.depth < far_plane && (v.depth < vb.depth[i] || (v.depth == vb.depth[i] && prim < current));
-  if (!pass) {
-    ++k.depth_tests_failed;
-    return {true, false, v.depth};
-  }
-  ++k.depth_tests_passed;
-  vb.depth[i] = v.depth;
-  vb.source[i] = t.source;
-  if (!depth_only) vb.bary[i] = v.bary;
-  return {true, true, v.depth};
-}
-
-// What the variants' pixel body needs besides the triangle and the pixel.
+// What a pixel body needs besides the triangle and the pixel: the triangles (for the primitive ids of the
+// depth test's ties), the view's planes, whether only depths are kept, and the rules.
 struct PixelPass {
   const std::vector<RasterTriangle>& triangles;
   double near_plane, far_plane;
@@ -78,12 +55,45 @@ struct PixelPass {
   PixelRules rules;
 };
 
+// Where a pixel body writes: the visibility buffer and the counts of tests.
+struct PixelTarget {
+  VisibilityBuffer& vb;
+  Counters& counters;
+};
+
+// The default loop body: screen triangle `t` (drawing primitive `prim`) at pixel (x, y): coverage by the edge
+// functions, perspective-correct interpolation, the depth test, and on a pass the write into target.vb.
+inline ZTest draw_pixel_default(const ScreenTriangle& t, uint32_t prim, int x, int y, const PixelPass& pass,
+                                const PixelTarget& target) {
+  VisibilityBuffer& vb = target.vb;
+  Counters& k = target.counters;
+  ++k.intersection_tests;
+  Coverage c = coverage(t, {x + 0.5, y + 0.5});
+  if (!c.inside) return {};
+  Interpolated v = interpolate(t, c);
+  size_t i = size_t(y) * vb.width + x;
+  // Depth test: closer wins; an equal depth goes to the lower primitive id, as in the raycaster.
+  uint32_t current = vb.source[i] == kNoPrim ? kNoPrim : pass.triangles[vb.source[i]].prim;
+  bool passed = v.depth < pass.far_plane && (v.depth < vb.depth[i] || (v.depth == vb.depth[i] && prim < current));
+  if (!passed) {
+    ++k.depth_tests_failed;
+    return {true, false, v.depth};
+  }
+  ++k.depth_tests_passed;
+  vb.depth[i] = v.depth;
+  vb.source[i] = t.source;
+  if (!pass.depth_only) vb.bary[i] = v.bary;
+  return {true, true, v.depth};
+}
+
 // The loop body of the variants (PixelRules other than the default body): coverage by the edge functions of
 // E, perspective-correct or affine interpolation, and the depth test on the stored format's key (ties, equal
 // keys, to the lower primitive id as above). The eye depth written is the interpolated one in every format.
 template <EdgeFunctions E>
 inline ZTest draw_pixel_variant(const ScreenTriangle& t, uint32_t prim, int x, int y, const PixelPass& pass,
-                                VisibilityBuffer& vb, Counters& k) {
+                                const PixelTarget& target) {
+  VisibilityBuffer& vb = target.vb;
+  Counters& k = target.counters;
   ++k.intersection_tests;
   Coverage c = coverage_as<E>(t, {x + 0.5, y + 0.5});
   if (!c.inside) return {};
@@ -106,19 +116,19 @@ inline ZTest draw_pixel_variant(const ScreenTriangle& t, uint32_t prim, int x, i
   return {true, true, v.depth};
 }
 
-// Calls body(f) with the pixel body for pass.rules, a callable (t, prim, x, y, vb, counters) -> ZTest:
-// draw_pixel for the default rules, draw_pixel_variant<E> otherwise. A loop chooses once, not per pixel.
+// Calls body(f) with the pixel body for pass.rules, a callable (t, prim, x, y, target) -> ZTest:
+// draw_pixel_default for the default rules, draw_pixel_variant<E> otherwise. A loop chooses once, not per pixel.
 template <class F>
 void with_pixel_body(const PixelPass& pass, F body) {
   if (pass.rules.default_body()) {
-    return body([&triangles = pass.triangles, far_plane = pass.far_plane, depth_only = pass.depth_only](
-                    const ScreenTriangle& t, uint32_t prim, int x, int y, VisibilityBuffer& vb, Counters& k) {
-      return draw_pixel(t, prim, x, y, triangles, far_plane, depth_only, vb, k);
+    // The pass by value: the loop reads its fields from the body itself, as from locals.
+    return body([pass](const ScreenTriangle& t, uint32_t prim, int x, int y, const PixelTarget& target) {
+      return draw_pixel_default(t, prim, x, y, pass, target);
     });
   }
   auto variant = [&pass](auto e) {
-    return [&pass](const ScreenTriangle& t, uint32_t prim, int x, int y, VisibilityBuffer& vb, Counters& k) {
-      return draw_pixel_variant<decltype(e)::value>(t, prim, x, y, pass, vb, k);
+    return [&pass](const ScreenTriangle& t, uint32_t prim, int x, int y, const PixelTarget& target) {
+      return draw_pixel_variant<decltype(e)::value>(t, prim, x, y, pass, target);
     };
   };
   switch (pass.rules.edges) {
@@ -131,26 +141,31 @@ void with_pixel_body(const PixelPass& pass, F body) {
 
 // One pixel by the pass's body, chosen here (the cursor: one pixel a step).
 inline ZTest draw_pixel(const ScreenTriangle& t, uint32_t prim, int x, int y, const PixelPass& pass,
-                        VisibilityBuffer& vb, Counters& k) {
+                        const PixelTarget& target) {
   ZTest z;
-  with_pixel_body(pass, [&](auto draw) { z = draw(t, prim, x, y, vb, k); });
+  with_pixel_body(pass, [&](auto draw) { z = draw(t, prim, x, y, target); });
   return z;
 }
 
-// The binned, tiled pixel loop (tiles in parallel) over triangles [first, end) of `setup` (set up with the
-// same rules), into `vb`; counts set-up, culling and tests into `counters`. Per pixel the triangles come in
-// their order, as one by one.
-void draw_binned(const ScreenTriangles& setup, size_t first, const std::vector<RasterTriangle>& triangles,
-                 const CameraFrame& view, int threads, bool depth_only, VisibilityBuffer& vb, Counters& counters,
-                 const PixelRules& rules = {});
+// One draw of a list of triangles: the triangles, the view they are seen by, the threads, whether only depths
+// are kept (shadow maps: no barycentrics), and the rules (the default is the robust loop; the shadow maps keep it).
+struct DrawJob {
+  const std::vector<RasterTriangle>& triangles;
+  const CameraFrame& view;
+  int threads = 1;
+  bool depth_only = false;
+  PixelRules rules = {};
+};
 
-// Draws `triangles` as seen by `view` (near clip, tiles, top-left rule, z-buffer with ties to the lower
-// primitive id). depth_only skips the barycentrics (shadow maps).
-// With `subset` (indices into `triangles`, increasing), only those are drawn and the others count as culled.
-// Same visibility buffer and counts as setup_triangles + draw_binned, in half their memory. `rules`: the
-// variants (the default is the robust loop; the shadow maps keep it).
-VisibilityBuffer rasterize(const std::vector<RasterTriangle>& triangles, const CameraFrame& view, int threads,
-                           bool depth_only, Counters& counters, const std::vector<uint32_t>* subset = nullptr,
-                           const PixelRules& rules = {});
+// The binned, tiled pixel loop (tiles in parallel) over triangles [first, end) of `setup` (set up with the
+// job's rules), into `vb`; counts set-up, culling and tests into `counters`. Per pixel the triangles come in
+// their order, as one by one.
+void draw_binned(const ScreenTriangles& setup, size_t first, const DrawJob& job, VisibilityBuffer& vb,
+                 Counters& counters);
+
+// Draws job.triangles as seen by job.view (near clip, tiles, top-left rule, z-buffer with ties to the lower
+// primitive id). With `subset` (indices into the triangles, increasing), only those are drawn and the others
+// count as culled. Same visibility buffer and counts as setup_triangles + draw_binned, in half their memory.
+VisibilityBuffer rasterize(const DrawJob& job, Counters& counters, const std::vector<uint32_t>* subset = nullptr);
 
 }  // namespace rastray::raster
