@@ -27,113 +27,154 @@ struct AccuracyArgs {
 // RMS colour error in 8-bit steps from a PSNR in dB: psnr = 20 log10(255 / rms).
 double rms_from_psnr(double psnr) { return std::isfinite(psnr) ? 255.0 * std::pow(10.0, -psnr / 20.0) : 0.0; }
 
-int run_accuracy(AccuracyArgs& a) {
-  double load_s = 0;
-  Scene scene = load_scene_for(a.scene, a.size, load_s);
-  refuse_folder_onto_input("--out", a.out, {"accuracy.json", "accuracy.csv", "accuracy.png", "accuracy_tolerance.png"},
-                           scene.input_files);
-  check_output_dir(a.out);
-  const std::filesystem::path out(a.out);
+// Everything one accuracy run produces, stage by stage: references -> variants -> tolerance sweep -> write -> report.
+struct AccuracyResult {
+  Scene scene;
   RenderOptions base;
-  base.threads = a.threads;
-  const double pixels = double(scene.camera.width) * scene.camera.height;
-
-  // References: the robust raycaster at pixel centres (visibility, depth) and at 64 samples (colour).
-  progress("reference: raytrace watertight double, 1 and 64 samples per pixel");
-  RenderRun exact = render_with("raytrace", scene, base);
-  RenderOptions many = base;
-  many.samples_per_pixel = 64;
-  RenderRun colour = render_with("raytrace", scene, many);
-
-  std::vector<Variant> variants = accuracy_variants(base, a.naive);
-  nlohmann::json rows = nlohmann::json::array();
+  RenderRun exact, colour;  // the references: visibility and depth, colour
+  nlohmann::json rows = nlohmann::json::array();  // a row per variant
   std::vector<PlotPoint> points;
   std::string csv = "label,renderer,time_s,coverage_mismatch,prim_mismatch,depth_rel_mean,depth_rel_max,depth_ulps_mean,"
                     "depth_ulps_max,psnr,shadow_darker,shadow_brighter\n";
-  std::printf("%-20s %9s %9s %9s %10s %10s %8s %8s %8s\n", "variant", "time ms", "coverage", "prim", "depth rel",
-              "ulps max", "PSNR dB", "darker", "brighter");
-  for (const Variant& v : variants) {
-    progress("variant: " + v.label);
-    // The fastest of several runs: the first pays for cold caches and page faults, and on a shared machine
-    // any one run can lose a slice to another process. At least two, up to five while they take under half
-    // a second in all (the naive loops run once).
-    RenderRun run = render_with(v.renderer, scene, v.options);
-    if (v.renderer.find("naive") == std::string::npos) {
-      double spent = run.time_s;
-      for (int runs = 1; runs < 2 || (runs < 5 && spent < 0.5); ++runs) {
-        RenderRun again = render_with(v.renderer, scene, v.options);
-        spent += again.time_s;
-        if (again.time_s < run.time_s) run = std::move(again);
-      }
-    }
-    AccuracyMetrics m = measure(run.frame, exact.frame, colour.frame);
-    nlohmann::json row = to_json(m);
-    if (v.options.samples_per_pixel > 1) {
-      // Shadow disagreement is judged against the one-sample reference: anti-aliased edges would count.
-      row["shadow_darker"] = nullptr;
-      row["shadow_brighter"] = nullptr;
-      m.shadow_darker = m.shadow_brighter = 0;
-    }
-    row["label"] = v.label;
-    row["renderer"] = v.renderer;
-    row["time_s"] = run.time_s;
-    rows.push_back(row);
-    points.push_back({v.label, run.time_s * 1e3, rms_from_psnr(m.psnr), double(m.coverage_mismatch + m.prim_mismatch) / pixels});
-    char line[512];
-    std::snprintf(line, sizeof line, "%s,%s,%.6f,%llu,%llu,%.4g,%.4g,%.4g,%.4g,%.3f,%llu,%llu\n", v.label.c_str(),
-                  v.renderer.c_str(), run.time_s, (unsigned long long)m.coverage_mismatch, (unsigned long long)m.prim_mismatch,
-                  m.depth_rel_mean, m.depth_rel_max, m.depth_ulps_mean, m.depth_ulps_max, m.psnr,
-                  (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
-    csv += line;
-    std::printf("%-20s %9.1f %9llu %9llu %10.2e %10.3g %8.2f %8llu %8llu\n", v.label.c_str(), run.time_s * 1e3,
-                (unsigned long long)m.coverage_mismatch, (unsigned long long)m.prim_mismatch, m.depth_rel_mean,
-                m.depth_ulps_max, m.psnr, (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
-  }
-
-  // The tolerance sweep: the raycaster's fixed epsilon and the rasterizer's bias, from far too small to far too large.
   std::vector<SweepPoint> eps_points, bias_points;
   nlohmann::json sweep = {{"epsilon", nlohmann::json::array()}, {"bias", nlohmann::json::array()}};
+  nlohmann::json report;
+  bool plots = false;  // gnuplot was found and drew them
+};
+
+// Stage 1, the references: the robust raycaster at pixel centres (visibility, depth) and at 64 samples (colour).
+void render_references(AccuracyResult& r) {
+  progress("reference: raytrace watertight double, 1 and 64 samples per pixel");
+  r.exact = render_with("raytrace", r.scene, r.base);
+  RenderOptions many = r.base;
+  many.samples_per_pixel = 64;
+  r.colour = render_with("raytrace", r.scene, many);
+}
+
+// The fastest of several runs: the first pays for cold caches and page faults, and on a shared machine any one
+// run can lose a slice to another process. At least two, up to five while they take under half a second in all
+// (the naive loops run once).
+RenderRun fastest_run(const Variant& v, const Scene& scene) {
+  RenderRun run = render_with(v.renderer, scene, v.options);
+  if (v.renderer.find("naive") == std::string::npos) {
+    double spent = run.time_s;
+    for (int runs = 1; runs < 2 || (runs < 5 && spent < 0.5); ++runs) {
+      RenderRun again = render_with(v.renderer, scene, v.options);
+      spent += again.time_s;
+      if (again.time_s < run.time_s) run = std::move(again);
+    }
+  }
+  return run;
+}
+
+// One variant measured against the references: its JSON row, plot point and CSV line, and its table row printed.
+void measure_variant(const Variant& v, AccuracyResult& r) {
+  progress("variant: " + v.label);
+  const RenderRun run = fastest_run(v, r.scene);
+  const double pixels = double(r.scene.camera.width) * r.scene.camera.height;
+  AccuracyMetrics m = measure(run.frame, r.exact.frame, r.colour.frame);
+  nlohmann::json row = to_json(m);
+  if (v.options.samples_per_pixel > 1) {
+    // Shadow disagreement is judged against the one-sample reference: anti-aliased edges would count.
+    row["shadow_darker"] = nullptr;
+    row["shadow_brighter"] = nullptr;
+    m.shadow_darker = m.shadow_brighter = 0;
+  }
+  row["label"] = v.label;
+  row["renderer"] = v.renderer;
+  row["time_s"] = run.time_s;
+  r.rows.push_back(row);
+  r.points.push_back({v.label, run.time_s * 1e3, rms_from_psnr(m.psnr), double(m.coverage_mismatch + m.prim_mismatch) / pixels});
+  char line[512];
+  std::snprintf(line, sizeof line, "%s,%s,%.6f,%llu,%llu,%.4g,%.4g,%.4g,%.4g,%.3f,%llu,%llu\n", v.label.c_str(),
+                v.renderer.c_str(), run.time_s, (unsigned long long)m.coverage_mismatch, (unsigned long long)m.prim_mismatch,
+                m.depth_rel_mean, m.depth_rel_max, m.depth_ulps_mean, m.depth_ulps_max, m.psnr,
+                (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
+  r.csv += line;
+  std::printf("%-20s %9.1f %9llu %9llu %10.2e %10.3g %8.2f %8llu %8llu\n", v.label.c_str(), run.time_s * 1e3,
+              (unsigned long long)m.coverage_mismatch, (unsigned long long)m.prim_mismatch, m.depth_rel_mean,
+              m.depth_ulps_max, m.psnr, (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
+}
+
+// Stage 2: every variant measured, the table printed as they come.
+void measure_variants(const AccuracyArgs& a, AccuracyResult& r) {
+  std::vector<Variant> variants = accuracy_variants(r.base, a.naive);
+  std::printf("%-20s %9s %9s %9s %10s %10s %8s %8s %8s\n", "variant", "time ms", "coverage", "prim", "depth rel",
+              "ulps max", "PSNR dB", "darker", "brighter");
+  for (const Variant& v : variants) measure_variant(v, r);
+}
+
+// Stage 3, the tolerance sweep: the raycaster's fixed epsilon and the rasterizer's bias, from far too small to
+// far too large.
+void tolerance_sweep(AccuracyResult& r) {
   for (double eps : {0.0, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 3e-2, 1e-1, 3e-1}) {
-    RenderOptions o = base;
+    RenderOptions o = r.base;
     o.shadow_epsilon = eps;
     o.shadow_epsilon_scaled = false;
-    AccuracyMetrics m = measure(render_with("raytrace", scene, o).frame, exact.frame, colour.frame);
-    eps_points.push_back({eps, double(m.shadow_darker), double(m.shadow_brighter)});
-    sweep["epsilon"].push_back({{"epsilon", eps}, {"darker", m.shadow_darker}, {"brighter", m.shadow_brighter}});
+    AccuracyMetrics m = measure(render_with("raytrace", r.scene, o).frame, r.exact.frame, r.colour.frame);
+    r.eps_points.push_back({eps, double(m.shadow_darker), double(m.shadow_brighter)});
+    r.sweep["epsilon"].push_back({{"epsilon", eps}, {"darker", m.shadow_darker}, {"brighter", m.shadow_brighter}});
   }
   for (double bias : {0.0, 1e-5, 1e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1, 3e-1}) {
-    RenderOptions o = base;
+    RenderOptions o = r.base;
     o.shadow_bias = bias;
-    AccuracyMetrics m = measure(render_with("raster", scene, o).frame, exact.frame, colour.frame);
-    bias_points.push_back({bias, double(m.shadow_darker), double(m.shadow_brighter)});
-    sweep["bias"].push_back({{"bias", bias}, {"darker", m.shadow_darker}, {"brighter", m.shadow_brighter}});
+    AccuracyMetrics m = measure(render_with("raster", r.scene, o).frame, r.exact.frame, r.colour.frame);
+    r.bias_points.push_back({bias, double(m.shadow_darker), double(m.shadow_brighter)});
+    r.sweep["bias"].push_back({{"bias", bias}, {"darker", m.shadow_darker}, {"brighter", m.shadow_brighter}});
   }
+}
 
-  nlohmann::json report = {
+nlohmann::json report_json(const AccuracyArgs& a, const AccuracyResult& r) {
+  return {
       {"scene", a.scene.empty() ? std::string("default") : a.scene},
-      {"width", scene.camera.width},
-      {"height", scene.camera.height},
+      {"width", r.scene.camera.width},
+      {"height", r.scene.camera.height},
       {"threads", a.threads},
       {"reference", {{"visibility", "raytrace, watertight, double, pixel centres"},
                      {"colour", "raytrace, watertight, double, 64 samples per pixel"},
-                     {"time_s", exact.time_s + colour.time_s}}},
-      {"variants", rows},
-      {"tolerance_sweep", sweep},
+                     {"time_s", r.exact.time_s + r.colour.time_s}}},
+      {"variants", r.rows},
+      {"tolerance_sweep", r.sweep},
   };
-  // The report, the table and the plots as one result set: all new, or (a failure, Ctrl-C) all as they were.
+}
+
+// Stage 4: the report, the table and the plots as one result set: all new, or (a failure, Ctrl-C) all as they were.
+void write_outputs(const AccuracyArgs& a, AccuracyResult& r) {
+  const std::filesystem::path out(a.out);
   OutputSet set(out / ".rastray-accuracy.files");
   set.create_folder(out);
-  set.add(out / "accuracy.json", report.dump(2) + "\n");
-  set.add(out / "accuracy.csv", csv);
-  bool plots = gnuplot_available();
-  if (plots) {
-    plot_accuracy(set, out / "accuracy.png", points, "rastray accuracy: " + report["scene"].get<std::string>() + " at " + a.size);
-    plot_sweep(set, out / "accuracy_tolerance.png", eps_points, bias_points);
+  set.add(out / "accuracy.json", r.report.dump(2) + "\n");
+  set.add(out / "accuracy.csv", r.csv);
+  r.plots = gnuplot_available();
+  if (r.plots) {
+    plot_accuracy(set, out / "accuracy.png", r.points,
+                  "rastray accuracy: " + r.report["scene"].get<std::string>() + " at " + a.size);
+    plot_sweep(set, out / "accuracy_tolerance.png", r.eps_points, r.bias_points);
   }
   set.commit();
-  if (a.json) print_json(report);
-  std::printf("wrote %s/accuracy.json, accuracy.csv%s\n", a.out.c_str(), plots ? ", accuracy.png, accuracy_tolerance.png" : "");
-  if (!plots) std::fprintf(stderr, "warning: no plots: gnuplot not found (apt-get install gnuplot-nox)\n");
+}
+
+// Stage 5: the report on the console (the table came with the variants).
+void print_report(const AccuracyArgs& a, const AccuracyResult& r) {
+  if (a.json) print_json(r.report);
+  std::printf("wrote %s/accuracy.json, accuracy.csv%s\n", a.out.c_str(), r.plots ? ", accuracy.png, accuracy_tolerance.png" : "");
+  if (!r.plots) std::fprintf(stderr, "warning: no plots: gnuplot not found (apt-get install gnuplot-nox)\n");
+}
+
+int run_accuracy(AccuracyArgs& a) {
+  AccuracyResult r;
+  double load_s = 0;
+  r.scene = load_scene_for(a.scene, a.size, load_s);
+  refuse_folder_onto_input("--out", a.out, {"accuracy.json", "accuracy.csv", "accuracy.png", "accuracy_tolerance.png"},
+                           r.scene.input_files);
+  check_output_dir(a.out);
+  r.base.threads = a.threads;
+  render_references(r);
+  measure_variants(a, r);
+  tolerance_sweep(r);
+  r.report = report_json(a, r);
+  write_outputs(a, r);
+  print_report(a, r);
   return 0;
 }
 }  // namespace

@@ -43,49 +43,81 @@ double frame_seconds(const std::string& renderer, const Scene& scene, const Rend
   return render_with(renderer, scene, options).time_s;
 }
 
-// The rows that time rays: our BVH and, when built, Embree's.
-void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
-  const RenderOptions& r = o.render;
-  const int threads = resolve_threads(r.threads);
-  const geometry::RayTriangleTest test{r.ray_triangle, r.precision};
-  std::unique_ptr<peers::EmbreeDevice> device;
+// What the ray rows share: the scene and options, the worker count and ray-triangle test, Embree's device and
+// scene (when built; else why not), our BVH (built by the build row) and per-worker counters.
+struct RayBench {
+  const Scene& scene;
+  const SuiteOptions& o;
+  int threads;
+  geometry::RayTriangleTest test;
   std::string embree_note;
-  if (peers::embree_available()) device = std::make_unique<peers::EmbreeDevice>(threads);
-  else embree_note = peers::embree_version();
+  std::unique_ptr<peers::EmbreeDevice> device;
+  std::unique_ptr<raytrace::Bvh> bvh;
+  std::unique_ptr<peers::EmbreeScene> embree;
+  std::vector<PaddedCounters> counters;
+};
 
-  // BVH build against Embree's scene commit (copying the vertices in and building its BVH).
+// BVH build against Embree's scene commit (copying the vertices in and building its BVH); leaves both built in b.
+Row build_row(RayBench& b) {
+  const SuiteOptions& o = b.o;
+  const Scene& scene = b.scene;
+  const int threads = b.threads;
   cli::progress("bench: BVH build");
-  Row build{"build", "BVH build", "binned SAH", {}, {}, "embree rtcCommitScene", {}, {}, embree_note, ""};
+  Row build{"build", "BVH build", "binned SAH", {}, {}, "embree rtcCommitScene", {}, {}, b.embree_note, ""};
   build.ours_time = measure(o.warmup, o.runs, [&] { raytrace::Bvh bvh(scene, threads); });
   if (o.one_thread && threads > 1) build.ours_1t = measure(o.warmup, o.runs, [&] { raytrace::Bvh bvh(scene, 1); });
-  if (device) build.peer_time = measure(o.warmup, o.runs, [&] { peers::EmbreeScene s(*device, scene); });
-  if (device && o.one_thread && threads > 1) {
+  if (b.device) build.peer_time = measure(o.warmup, o.runs, [&] { peers::EmbreeScene s(*b.device, scene); });
+  if (b.device && o.one_thread && threads > 1) {
     peers::EmbreeDevice one(1);
     build.peer_1t = measure(o.warmup, o.runs, [&] { peers::EmbreeScene s(one, scene); });
   }
-  raytrace::Bvh bvh(scene, threads);
-  build.note = std::to_string(bvh.nodes().size()) + " nodes, depth " + std::to_string(bvh.depth());
-  out.rows.push_back(build);
-  std::unique_ptr<peers::EmbreeScene> embree;
-  if (device) embree = std::make_unique<peers::EmbreeScene>(*device, scene);
+  b.bvh = std::make_unique<raytrace::Bvh>(scene, threads);
+  build.note = std::to_string(b.bvh->nodes().size()) + " nodes, depth " + std::to_string(b.bvh->depth());
+  if (b.device) b.embree = std::make_unique<peers::EmbreeScene>(*b.device, scene);
+  return build;
+}
 
-  // Primary visibility: one closest-hit query per pixel, no shading.
-  cli::progress("bench: primary rays");
-  const size_t pixels = size_t(scene.camera.width) * scene.camera.height;
-  std::vector<PaddedCounters> counters(static_cast<size_t>(threads));
-  std::vector<uint32_t> ours_prim, peer_prim;
-  auto ours_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
-    auto h = bvh.closest(ray, t0, t1, test, counters[size_t(w)].counters);
+// The primary rays again on the teaching path (binary tree, scalar, intersect_primitive): what the wide path buys.
+// Beside the wide path's primitives and Embree's time for the same rays.
+void scalar_row(RayBench& b, const std::vector<uint32_t>& ours_prim, std::optional<Stats> peer_time, SceneBench& out) {
+  const raytrace::Bvh& bvh = *b.bvh;
+  if (!bvh.uses_wide_path(b.test) || !b.o.wants("primary-scalar")) return;
+  Row scalar{"primary-scalar", "primary rays, scalar teaching path", "raytrace BVH scalar", {}, {}, "embree rtcIntersect1",
+             {}, {}, b.embree_note, ""};
+  auto scalar_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
+    auto h = bvh.closest_scalar(ray, t0, t1, b.test, b.counters[size_t(w)].counters);
     return h ? h->prim : kNoPrim;
   };
-  auto peer_closest = [&](const geometry::Ray& ray, double t0, double t1, int) { return embree->intersect(ray, t0, t1); };
-  Row primary{"primary", "primary rays (closest hit)", "raytrace BVH", {}, {}, "embree rtcIntersect1", {}, {}, embree_note, ""};
+  std::vector<uint32_t> scalar_prim;
+  scalar.ours_time =
+      measure(b.o.warmup, b.o.runs, [&] { primary_visibility(b.scene, b.threads, scalar_prim, scalar_closest); });
+  if (peer_time) scalar.peer_time = peer_time;
+  scalar.note = scalar_prim == ours_prim ? "the same primitive at every pixel as the wide path"
+                                         : "DIFFERS from the wide path (a bug: the two paths must agree)";
+  out.rows.push_back(scalar);
+}
+
+// Primary visibility: one closest-hit query per pixel, no shading; then the same on the scalar path.
+void primary_rows(RayBench& b, SceneBench& out) {
+  const SuiteOptions& o = b.o;
+  const Scene& scene = b.scene;
+  const int threads = b.threads;
+  const raytrace::Bvh& bvh = *b.bvh;
+  cli::progress("bench: primary rays");
+  const size_t pixels = size_t(scene.camera.width) * scene.camera.height;
+  std::vector<uint32_t> ours_prim, peer_prim;
+  auto ours_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
+    auto h = bvh.closest(ray, t0, t1, b.test, b.counters[size_t(w)].counters);
+    return h ? h->prim : kNoPrim;
+  };
+  auto peer_closest = [&](const geometry::Ray& ray, double t0, double t1, int) { return b.embree->intersect(ray, t0, t1); };
+  Row primary{"primary", "primary rays (closest hit)", "raytrace BVH", {}, {}, "embree rtcIntersect1", {}, {}, b.embree_note, ""};
   primary.ours_time = measure(o.warmup, o.runs, [&] { primary_visibility(scene, threads, ours_prim, ours_closest); });
   if (o.one_thread && threads > 1)
     primary.ours_1t = measure(o.warmup, o.runs, [&] { primary_visibility(scene, 1, ours_prim, ours_closest); });
   size_t covered = pixels - size_t(std::count(ours_prim.begin(), ours_prim.end(), kNoPrim));
   primary.note = count_text(double(pixels)) + " rays, " + count_text(double(covered)) + " hit";
-  if (embree) {
+  if (b.embree) {
     primary.peer_time = measure(o.warmup, o.runs, [&] { primary_visibility(scene, threads, peer_prim, peer_closest); });
     if (o.one_thread && threads > 1)
       primary.peer_1t = measure(o.warmup, o.runs, [&] { primary_visibility(scene, 1, peer_prim, peer_closest); });
@@ -97,45 +129,48 @@ void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
     primary.note += buf;
   }
   out.rows.push_back(primary);
+  scalar_row(b, ours_prim, primary.peer_time, out);
+}
 
-  // The same rays on the teaching path (binary tree, scalar, intersect_primitive): what the wide path buys.
-  if (bvh.uses_wide_path(test) && o.wants("primary-scalar")) {
-    Row scalar{"primary-scalar", "primary rays, scalar teaching path", "raytrace BVH scalar", {}, {}, "embree rtcIntersect1",
-               {}, {}, embree_note, ""};
-    auto scalar_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
-      auto h = bvh.closest_scalar(ray, t0, t1, test, counters[size_t(w)].counters);
-      return h ? h->prim : kNoPrim;
-    };
-    std::vector<uint32_t> scalar_prim;
-    scalar.ours_time = measure(o.warmup, o.runs, [&] { primary_visibility(scene, threads, scalar_prim, scalar_closest); });
-    if (primary.peer_time) scalar.peer_time = primary.peer_time;
-    scalar.note = scalar_prim == ours_prim ? "the same primitive at every pixel as the wide path"
-                                           : "DIFFERS from the wide path (a bug: the two paths must agree)";
-    out.rows.push_back(scalar);
-  }
-
-  // Shadow rays of the visible points, any-hit queries.
-  std::vector<ShadowRay> shadow = visible_shadow_rays(scene, bvh, r);
-  if (!shadow.empty()) {
-    cli::progress("bench: shadow rays");
-    Row row{"shadow", "shadow rays (any hit)", "raytrace BVH", {}, {}, "embree rtcOccluded1", {}, {}, embree_note, ""};
-    size_t ours_blocked = 0, peer_blocked = 0;
-    auto ours_any = [&](const geometry::Ray& ray, double t0, double t1, int w) {
-      return bvh.occluded(ray, t0, t1, test, counters[size_t(w)].counters);
-    };
-    auto peer_any = [&](const geometry::Ray& ray, double t0, double t1, int) { return embree->occluded(ray, t0, t1); };
-    row.ours_time = measure(o.warmup, o.runs, [&] { ours_blocked = count_occluded(shadow, threads, ours_any); });
-    if (o.one_thread && threads > 1) row.ours_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, ours_any); });
-    row.note = count_text(double(shadow.size())) + " rays, " + count_text(double(ours_blocked)) + " occluded";
-    if (embree) {
-      row.peer_time = measure(o.warmup, o.runs, [&] { peer_blocked = count_occluded(shadow, threads, peer_any); });
-      if (o.one_thread && threads > 1) row.peer_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, peer_any); });
-      row.note += " (Embree: " + count_text(double(peer_blocked)) + ")";
-    }
-    out.rows.push_back(row);
-  } else {
+// Shadow rays of the visible points, any-hit queries.
+void shadow_row(RayBench& b, SceneBench& out) {
+  const SuiteOptions& o = b.o;
+  const int threads = b.threads;
+  const raytrace::Bvh& bvh = *b.bvh;
+  std::vector<ShadowRay> shadow = visible_shadow_rays(b.scene, bvh, o.render);
+  if (shadow.empty()) {
     out.notes.push_back("no shadow rays: the scene has no shadow-casting light, or no visible point faces one");
+    return;
   }
+  cli::progress("bench: shadow rays");
+  Row row{"shadow", "shadow rays (any hit)", "raytrace BVH", {}, {}, "embree rtcOccluded1", {}, {}, b.embree_note, ""};
+  size_t ours_blocked = 0, peer_blocked = 0;
+  auto ours_any = [&](const geometry::Ray& ray, double t0, double t1, int w) {
+    return bvh.occluded(ray, t0, t1, b.test, b.counters[size_t(w)].counters);
+  };
+  auto peer_any = [&](const geometry::Ray& ray, double t0, double t1, int) { return b.embree->occluded(ray, t0, t1); };
+  row.ours_time = measure(o.warmup, o.runs, [&] { ours_blocked = count_occluded(shadow, threads, ours_any); });
+  if (o.one_thread && threads > 1) row.ours_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, ours_any); });
+  row.note = count_text(double(shadow.size())) + " rays, " + count_text(double(ours_blocked)) + " occluded";
+  if (b.embree) {
+    row.peer_time = measure(o.warmup, o.runs, [&] { peer_blocked = count_occluded(shadow, threads, peer_any); });
+    if (o.one_thread && threads > 1) row.peer_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, peer_any); });
+    row.note += " (Embree: " + count_text(double(peer_blocked)) + ")";
+  }
+  out.rows.push_back(row);
+}
+
+// The rows that time rays: our BVH and, when built, Embree's.
+void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
+  const RenderOptions& r = o.render;
+  const int threads = resolve_threads(r.threads);
+  RayBench b{scene, o, threads, geometry::RayTriangleTest{r.ray_triangle, r.precision}, {}, {}, {}, {}, {}};
+  if (peers::embree_available()) b.device = std::make_unique<peers::EmbreeDevice>(threads);
+  else b.embree_note = peers::embree_version();
+  out.rows.push_back(build_row(b));
+  b.counters.resize(size_t(threads));
+  primary_rows(b, out);
+  shadow_row(b, out);
 }
 
 // The full frames: our two fast loops, the rasterizer beside GL (Mesa llvmpipe).
