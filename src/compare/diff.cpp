@@ -55,14 +55,28 @@ void depth_statistics(DiffReport& report, std::vector<double>& abs_diffs, double
   report.depth_rel.max = rel_max;
 }
 
-// Coverage, primitive-id and depth fields; hit_a/hit_b say whether pixel i is covered.
+// One side of a coverage comparison: hit(i) says whether pixel i is covered; its depths, and its primitive ids
+// (null when unknown).
+template <class Hit>
+struct CoverageSide {
+  Hit hit;
+  const std::vector<float>& depth;
+  const uint32_t* prim;
+};
+template <class Hit>
+CoverageSide(Hit, const std::vector<float>&, const uint32_t*) -> CoverageSide<Hit>;
+
+// Coverage, primitive-id and depth fields of sides a and b over n pixels.
 template <class HitA, class HitB>
-void compare_coverage(DiffReport& report, size_t n, HitA hit_a, HitB hit_b, const std::vector<float>& depth_a,
-                      const std::vector<float>& depth_b, const uint32_t* prim_a, const uint32_t* prim_b) {
+void compare_coverage(DiffReport& report, size_t n, const CoverageSide<HitA>& a, const CoverageSide<HitB>& b) {
+  const std::vector<float>& depth_a = a.depth;
+  const std::vector<float>& depth_b = b.depth;
+  const uint32_t* prim_a = a.prim;
+  const uint32_t* prim_b = b.prim;
   std::vector<double> abs_diffs;
   double rel_sum = 0, rel_max = 0;
   for (size_t i = 0; i < n; ++i) {
-    bool ha = hit_a(i), hb = hit_b(i);
+    bool ha = a.hit(i), hb = b.hit(i);
     report.covered_a += ha;
     report.covered_b += hb;
     if (ha != hb) ++report.coverage_mismatch;
@@ -102,9 +116,8 @@ DiffReport diff(const FrameBuffer& a, const FrameBuffer& b) {
   require_same_size(a.width, a.height, b.width, b.height, "framebuffers");
   DiffReport report;
   report.pixels = uint64_t(a.width) * a.height;
-  compare_coverage(
-      report, report.pixels, [&](size_t i) { return a.covered(i); }, [&](size_t i) { return b.covered(i); },
-      a.depth, b.depth, a.prim.data(), b.prim.data());
+  compare_coverage(report, report.pixels, CoverageSide{[&](size_t i) { return a.covered(i); }, a.depth, a.prim.data()},
+                   CoverageSide{[&](size_t i) { return b.covered(i); }, b.depth, b.prim.data()});
   compare_colors(report, encode_srgb(a), encode_srgb(b));
   return report;
 }
@@ -120,8 +133,9 @@ DiffReport diff(const Image8& a, const Image8& b, const DepthImage* depth_a, con
     require_same_size(a.width, a.height, depth_a->width, depth_a->height, "first image and its depth");
     require_same_size(b.width, b.height, depth_b->width, depth_b->height, "second image and its depth");
     auto hit = [](const DepthImage& d) { return [&d](size_t i) { return std::isfinite(d.depth[i]); }; };
-    compare_coverage(report, report.pixels, hit(*depth_a), hit(*depth_b), depth_a->depth, depth_b->depth,
-                     nullptr, nullptr);
+    const uint32_t* no_prims = nullptr;
+    compare_coverage(report, report.pixels, CoverageSide{hit(*depth_a), depth_a->depth, no_prims},
+                     CoverageSide{hit(*depth_b), depth_b->depth, no_prims});
   }
   compare_colors(report, a, b);
   return report;

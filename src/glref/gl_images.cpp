@@ -13,14 +13,22 @@ namespace rastray::glref {
 
 namespace {
 
+// How texels are stored on the GPU (internal_format) and how the uploaded data is laid out (format, type).
+struct TexelFormat {
+  GLint internal_format;
+  GLenum format, type;
+};
+constexpr TexelFormat kRgbFloat{GL_RGB32F, GL_RGB, GL_FLOAT};
+constexpr TexelFormat kRedFloat{GL_R32F, GL_RED, GL_FLOAT};
+constexpr TexelFormat kRedUint{GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT};
+
 // A texture of `frame`-sized texels, rows top first, sampled with texelFetch (nearest, no mipmaps).
-GlObject texture(const GlApi& gl, GLenum unit, GLint internal_format, int w, int h, GLenum format, GLenum type,
-                 const void* data) {
+GlObject texture(const GlApi& gl, GLenum unit, const TexelFormat& f, int w, int h, const void* data) {
   GlObject t = make_texture(gl);
   gl.ActiveTexture(unit);
   gl.BindTexture(GL_TEXTURE_2D, t.id());
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  gl.TexImage2D(GL_TEXTURE_2D, 0, internal_format, w, h, 0, format, type, data);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, f.internal_format, w, h, 0, f.format, f.type, data);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
@@ -63,7 +71,7 @@ Image8 display_image(const FrameBuffer& frame) {
   OffscreenContext context;
   const GlApi& gl = context.gl();
   Program program(gl, "display.vert", "display.frag");
-  GlObject image = texture(gl, GL_TEXTURE0, GL_RGB32F, frame.width, frame.height, GL_RGB, GL_FLOAT, frame.color.data());
+  GlObject image = texture(gl, GL_TEXTURE0, kRgbFloat, frame.width, frame.height, frame.color.data());
   program.use();
   program.set("u_image", 0);
   return draw_full_screen(context, program, frame.width, frame.height);
@@ -76,10 +84,10 @@ Image8 heatmap_image(const FrameBuffer& a, const FrameBuffer& b, double scale) {
   const GlApi& gl = context.gl();
   Program program(gl, "display.vert", "heatmap.frag");
   const int w = a.width, h = a.height;
-  GlObject depth_a = texture(gl, GL_TEXTURE0, GL_R32F, w, h, GL_RED, GL_FLOAT, a.depth.data());
-  GlObject depth_b = texture(gl, GL_TEXTURE1, GL_R32F, w, h, GL_RED, GL_FLOAT, b.depth.data());
-  GlObject prim_a = texture(gl, GL_TEXTURE2, GL_R32UI, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, a.prim.data());
-  GlObject prim_b = texture(gl, GL_TEXTURE3, GL_R32UI, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, b.prim.data());
+  GlObject depth_a = texture(gl, GL_TEXTURE0, kRedFloat, w, h, a.depth.data());
+  GlObject depth_b = texture(gl, GL_TEXTURE1, kRedFloat, w, h, b.depth.data());
+  GlObject prim_a = texture(gl, GL_TEXTURE2, kRedUint, w, h, a.prim.data());
+  GlObject prim_b = texture(gl, GL_TEXTURE3, kRedUint, w, h, b.prim.data());
   program.use();
   program.set("u_depth_a", 0);
   program.set("u_depth_b", 1);

@@ -41,19 +41,20 @@ class EdgeExplainer : public PixelExplainer {
         if (!better) continue;
         have = true;
         best_matches_frame = matches;
-        best = describe(t, c, at, triangles_[k].prim, k, best.covering, rules);
+        best = describe(t, c, at, k, best.covering, rules);
       }
     }
     return {best, std::nullopt};
   }
 
  private:
-  static EdgeProbe describe(const ScreenTriangle& t, const Coverage& c, const Interpolated& at, uint32_t prim,
-                            uint32_t k, int covering, const PixelRules& rules) {
+  // The probe of RasterTriangle k (screen triangle t) at the pixel: its edges, tie rules, depth, barycentrics.
+  EdgeProbe describe(const ScreenTriangle& t, const Coverage& c, const Interpolated& at, uint32_t k, int covering,
+                     const PixelRules& rules) const {
     EdgeProbe e;
     e.covering = covering;
     e.subpixel_bits = fixed_bits(rules.edges);
-    e.prim = prim;
+    e.prim = triangles_[k].prim;
     e.triangle = k;
     for (int i = 0; i < 3; ++i) {
       e.screen[i] = t.s[i];
