@@ -50,7 +50,7 @@ class CompareTab {
   void draw_panels(ImFont* mono);
   void draw_overlays(int panel);
   void overlay_segments(int panel, const std::vector<ScreenSegment>& segments, unsigned colour);
-  void overlay_box(int panel, int x0, int y0, int x1, int y1, unsigned colour, float thickness);
+  void overlay_box(int panel, const glm::ivec4& box, unsigned colour, float thickness);  // x0, y0, x1, y1 inclusive
   void handle_input(const PanelInput& in, const PanelRect& rect);
   void update_probes();
   void draw_below_panels(ImFont* mono);

@@ -71,10 +71,10 @@ void draw_polygon(const PanelRect& rect, const glm::dvec2* points, int count, Im
     draw->AddLine(rect.to_screen(points[i]), rect.to_screen(points[(i + 1) % count]), colour, thickness);
 }
 
-void draw_pixel_rect(const PanelRect& rect, int x0, int y0, int x1, int y1, ImU32 colour, float thickness) {
+void draw_pixel_rect(const PanelRect& rect, const glm::ivec4& box, ImU32 colour, float thickness) {
   Clip clip(rect);
   // At least a few screen pixels across, so a single frame pixel shows when the panel is scaled down.
-  ImVec2 a = rect.to_screen({double(x0), double(y0)}), b = rect.to_screen({double(x1 + 1), double(y1 + 1)});
+  ImVec2 a = rect.to_screen({double(box[0]), double(box[1])}), b = rect.to_screen({double(box[2] + 1), double(box[3] + 1)});
   const float min_size = 5;
   if (b.x - a.x < min_size) { float c = 0.5f * (a.x + b.x); a.x = c - min_size / 2; b.x = c + min_size / 2; }
   if (b.y - a.y < min_size) { float c = 0.5f * (a.y + b.y); a.y = c - min_size / 2; b.y = c + min_size / 2; }
@@ -95,7 +95,7 @@ std::vector<ScreenSegment> draw_pin(const PanelRect& rect, int x, int y, ImU32 c
 }
 
 void draw_pixel_box(const PanelRect& rect, int x, int y, ImU32 colour, float thickness) {
-  draw_pixel_rect(rect, x, y, x, y, colour, thickness);
+  draw_pixel_rect(rect, {x, y, x, y}, colour, thickness);
 }
 
 }  // namespace rastray::viewer

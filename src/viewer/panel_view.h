@@ -40,7 +40,7 @@ PanelInput image_panel(const char* id, ImTextureID texture, int image_width, int
 void draw_segments(const PanelRect& rect, const std::vector<ScreenSegment>& segments, ImU32 colour, float thickness);
 void draw_polygon(const PanelRect& rect, const glm::dvec2* points, int count, ImU32 colour, float thickness);
 void draw_pixel_box(const PanelRect& rect, int x, int y, ImU32 colour, float thickness);
-void draw_pixel_rect(const PanelRect& rect, int x0, int y0, int x1, int y1, ImU32 colour, float thickness);
+void draw_pixel_rect(const PanelRect& rect, const glm::ivec4& box, ImU32 colour, float thickness);  // x0, y0, x1, y1 inclusive
 // A crosshair around pixel (x, y) with a gap in the middle, so what is drawn at the pixel stays visible.
 // Returns its four ticks in frame pixels (for the screenshot's overlay list).
 std::vector<ScreenSegment> draw_pin(const PanelRect& rect, int x, int y, ImU32 colour);
