@@ -134,14 +134,11 @@ std::vector<int> load_used_textures(const std::vector<tinyobj::material_t>& mate
 
 }  // namespace
 
-void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override) {
-  const std::string file = path.string();
-  ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file);
-  scene.input_files.push_back(file);
-  scene.warnings.insert(scene.warnings.end(), scan.warnings.begin(), scan.warnings.end());
-  Libraries libs = read_libraries(scan, path, scene.warnings);
-  for (const ObjLibrary& lib : scan.libraries) scene.input_files.push_back((path.parent_path() / lib.name).string());
-  // Materials used but not defined: one warning for all of them (a missing library already said why).
+namespace {
+
+// Materials used but not defined: one warning for all of them (a missing library already said why).
+void warn_undefined_materials(const ObjScan& scan, const Libraries& libs, const std::string& file,
+                              int material_override, Scene& scene) {
   std::vector<const ObjLibrary*> undefined;
   for (const ObjLibrary& use : scan.material_uses)
     if (!libs.materials.count(use.name)) undefined.push_back(&use);
@@ -153,12 +150,14 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
                              "; those faces are drawn in the default grey");
   }
 
-  // tinyobjloader parses only the checked text; one mtllib line (first, so every usemtl finds its
-  // material) stands for all the libraries, whose checked text is passed beside it.
+}
+
+// tinyobjloader parses only the checked text; one mtllib line (first, so every usemtl finds its
+// material) stands for all the libraries, whose checked text is passed beside it.
+void parse_checked(const ObjScan& scan, const Libraries& libs, const std::string& file, tinyobj::ObjReader& reader) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // faces are cut here (face_triangulation.h)
   config.vertex_color = false;
-  tinyobj::ObjReader reader;
   std::string obj_text = (libs.text.empty() ? "" : "mtllib materials.mtl\n") + scan.text;
   if (!reader.ParseFromString(obj_text, libs.text, config)) {
     std::string err = reader.Error();
@@ -166,10 +165,13 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
     while (!err.empty() && err.back() == ' ') err.pop_back();
     throw InputError(file + ": could not be parsed as OBJ (" + (err.empty() ? "tinyobjloader failed" : err) + ")");
   }
-  // tinyobjloader's warnings are about what the scan already checked or said; they are not repeated.
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
 
-  // Materials from the .mtl; the textures of those some face uses (none with an override) through stb_image.
+}
+
+// Materials from the .mtl; the textures of those some face uses (none with an override) through stb_image.
+// Returns the scene's material index of each of the file's materials.
+std::vector<int> add_materials(const tinyobj::ObjReader& reader, const std::filesystem::path& path,
+                               int material_override, Scene& scene) {
   const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
   std::vector<bool> used(materials.size(), false);
   for (const tinyobj::shape_t& shape : reader.GetShapes())
@@ -190,10 +192,23 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
     scene.materials.push_back(mat);
     material_ids.push_back(int(scene.materials.size()) - 1);
   }
+  return material_ids;
+}
 
-  MeshData mesh;
-  FaceCorners corners(attrib, file, mesh);
-  RepeatedWarning not_simple("faces that cross themselves or have no area (cut as tinyobjloader cuts them)");
+// Every face cut into triangles (face_triangulation.h), in file order, with its material.
+struct FaceCutter {
+  const ObjScan& scan;
+  const std::string& file;
+  const std::vector<int>& material_ids;
+  int material_override;
+};
+
+void cut_faces(const tinyobj::ObjReader& reader, const FaceCutter& c, FaceCorners& corners, MeshData& mesh,
+               RepeatedWarning& not_simple) {
+  const ObjScan& scan = c.scan;
+  const std::string& file = c.file;
+  const std::vector<int>& material_ids = c.material_ids;
+  const int material_override = c.material_override;
   size_t face = 0, polygon = 0;  // the file's face, and its next face of more than three corners
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     const auto& ids = shape.mesh.indices;
@@ -224,6 +239,28 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
     }
     if (first != ids.size()) throw std::logic_error(file + ": tinyobjloader's faces do not use all its indices");
   }
+}
+
+}  // namespace
+
+void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override) {
+  const std::string file = path.string();
+  ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file);
+  scene.input_files.push_back(file);
+  scene.warnings.insert(scene.warnings.end(), scan.warnings.begin(), scan.warnings.end());
+  Libraries libs = read_libraries(scan, path, scene.warnings);
+  for (const ObjLibrary& lib : scan.libraries) scene.input_files.push_back((path.parent_path() / lib.name).string());
+  warn_undefined_materials(scan, libs, file, material_override, scene);
+  tinyobj::ObjReader reader;
+  parse_checked(scan, libs, file, reader);
+  // tinyobjloader's warnings are about what the scan already checked or said; they are not repeated.
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  std::vector<int> material_ids = add_materials(reader, path, material_override, scene);
+
+  MeshData mesh;
+  FaceCorners corners(attrib, file, mesh);
+  RepeatedWarning not_simple("faces that cross themselves or have no area (cut as tinyobjloader cuts them)");
+  cut_faces(reader, FaceCutter{scan, file, material_ids, material_override}, corners, mesh, not_simple);
   not_simple.flush_into(scene.warnings, file);
   bool has_normals = corners.has_normals && !attrib.normals.empty();
   bool has_uvs = corners.has_uvs && !attrib.texcoords.empty();
