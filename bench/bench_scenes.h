@@ -2,14 +2,14 @@
 // and triangles with a known share of hits.
 #pragma once
 #include <cmath>
+#include <glm/glm.hpp>
 #include <random>
 #include <vector>
-#include <glm/glm.hpp>
 
 #include "common/geometry/ray.h"
+#include "common/scene/load/scene_loader.h"
 #include "common/scene/scene.h"
 #include "common/scene/scene_builder.h"
-#include "common/scene/load/scene_loader.h"
 #include "common/scene/shapes.h"
 
 namespace rastray::bench {

@@ -28,8 +28,12 @@ void BM_BvhBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_BvhBuild)
     ->ArgNames({"triangles", "threads"})
-    ->Args({1000, 1})->Args({10000, 1})->Args({100000, 1})->Args({1000000, 1})
-    ->Args({100000, 2})->Args({1000000, 2})
+    ->Args({1000, 1})
+    ->Args({10000, 1})
+    ->Args({100000, 1})
+    ->Args({1000000, 1})
+    ->Args({100000, 2})
+    ->Args({1000000, 2})
     ->Unit(benchmark::kMillisecond);
 
 void BM_BvhCollapse(benchmark::State& state) {
@@ -49,7 +53,9 @@ void BM_BvhCollapse(benchmark::State& state) {
 }
 BENCHMARK(BM_BvhCollapse)
     ->ArgNames({"triangles", "threads"})
-    ->Args({100000, 1})->Args({1000000, 1})->Args({1000000, 2})
+    ->Args({100000, 1})
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "renderers/renderers.h"
 #include "common/scene/load/scene_loader.h"
 #include "raster/raster_cursors.h"
 #include "raytrace/raytrace_cursors.h"
+#include "renderers/renderers.h"
 
 namespace rastray {
 namespace {
@@ -61,8 +61,7 @@ void BM_CursorByOuterSteps(benchmark::State& state) {
   options.threads = 1;
   for (auto _ : state) {
     auto cursor = cursor_for(loop, scene, options);
-    while (cursor->advance(StepUnit::Outer)) {
-    }
+    while (cursor->advance(StepUnit::Outer)) {}
     benchmark::DoNotOptimize(cursor->frame().color.data());
   }
   state.SetLabel(loop);

@@ -52,10 +52,16 @@ void time_rays(benchmark::State& state, F f) {
 }
 
 void BM_RaySphereCompensated(benchmark::State& s) {
-  time_rays(s, [](const Ray& r) { auto h = geometry::ray_sphere_roots(r, kCentre, 1.0); return h ? h->x : 0.0; });
+  time_rays(s, [](const Ray& r) {
+    auto h = geometry::ray_sphere_roots(r, kCentre, 1.0);
+    return h ? h->x : 0.0;
+  });
 }
 void BM_RaySpherePlainHearnBaker(benchmark::State& s) {
-  time_rays(s, [](const Ray& r) { auto h = geometry::ray_sphere_roots_fast(r, kCentre, 1.0); return h ? h->x : 0.0; });
+  time_rays(s, [](const Ray& r) {
+    auto h = geometry::ray_sphere_roots_fast(r, kCentre, 1.0);
+    return h ? h->x : 0.0;
+  });
 }
 void BM_RaySphereTextbook(benchmark::State& s) {
   time_rays(s, [](const Ray& r) { return near_root_textbook(r, kCentre, 1.0); });

@@ -4,8 +4,8 @@
 
 #include "bench_scenes.h"
 #include "common/geometry/ray_triangle.h"
-#include "raytrace/wide_bvh.h"
 #include "raytrace/watertight4.h"
+#include "raytrace/wide_bvh.h"
 
 namespace rastray {
 namespace {
@@ -34,11 +34,17 @@ void BM_RayTriangle(benchmark::State& state) {
 // (method, precision): RayTriangleMethod {Watertight, MollerTrumbore, Planar} x Precision {Float, Double}.
 BENCHMARK(BM_RayTriangle)
     ->ArgNames({"method", "precision"})
-    ->Args({0, 1})->Args({0, 0})->Args({1, 1})->Args({1, 0})->Args({2, 1})->Args({2, 0});
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Args({2, 1})
+    ->Args({2, 0});
 
 // The BVH's wide leaf test (watertight4.h): four triangles per call in AVX2 doubles, the same bits as the
 // scalar watertight test in double. Each ray meets the block holding its own triangle and three others.
-__attribute__((target("avx2"))) void wide_leaf_loop(benchmark::State& state, const std::vector<raytrace::WideBvh::Leaf>& leaves) {
+__attribute__((target("avx2"))) void wide_leaf_loop(benchmark::State& state,
+                                                    const std::vector<raytrace::WideBvh::Leaf>& leaves) {
   const auto& p = pairs();
   size_t hits = 0;
   for (auto _ : state)

@@ -36,9 +36,8 @@ void time_pairs(benchmark::State& state, F f) {
 }
 
 void BM_TriTri3dExact(benchmark::State& s) {
-  time_pairs(s, [](const glm::dvec3* p) {
-    return geometry::triangles_intersect_3d(p[0], p[1], p[2], p[3], p[4], p[5]);
-  });
+  time_pairs(s,
+             [](const glm::dvec3* p) { return geometry::triangles_intersect_3d(p[0], p[1], p[2], p[3], p[4], p[5]); });
 }
 void BM_TriTri3dMollerDouble(benchmark::State& s) {
   time_pairs(s, [](const glm::dvec3* p) {

@@ -1,34 +1,38 @@
 #include "cli/cli_common.h"
 
+#include <unistd.h>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <unistd.h>
 
 #include "cli/option_checks.h"
-#include "common/util/errors.h"
 #include "common/image/frame_limits.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/util/errors.h"
 
 namespace rastray::cli {
 
 void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--size", o.size, "image size WxH (default: the scene's camera)");
-  app.add_option("--threads", o.render.threads, "worker threads (default 0: all cores)")->check(integer_in(0, kMaxThreads));
+  app.add_option("--threads", o.render.threads, "worker threads (default 0: all cores)")
+      ->check(integer_in(0, kMaxThreads));
   app.add_option("--shadow-epsilon", o.render.shadow_epsilon, "raycaster shadow-ray tolerance (world units)")
       ->check(number_at_least(0));
   app.add_flag("!--shadow-epsilon-fixed", o.render.shadow_epsilon_scaled,
                "use the shadow epsilon as is, not scaled by the hit point's magnitude");
-  app.add_option("--shadow-bias", o.render.shadow_bias, "rasterizer shadow-map depth bias (relative)")->check(number_at_least(0));
-  app.add_option("--shadow-map-size", o.render.shadow_map_size, "shadow-map texels per cube face side (0: the frame's larger side, 256..2048)")
+  app.add_option("--shadow-bias", o.render.shadow_bias, "rasterizer shadow-map depth bias (relative)")
+      ->check(number_at_least(0));
+  app.add_option("--shadow-map-size", o.render.shadow_map_size,
+                 "shadow-map texels per cube face side (0: the frame's larger side, 256..2048)")
       ->check(integer_in(0, 8192));
   app.add_option("--sphere-segments", o.render.sphere_segments, "rasterizer sphere tessellation (0: automatic)")
       ->check(integer_in(0, 4096));
   app.add_option("--ray-triangle", o.ray_triangle, "watertight, moller or planar");
   app.add_option("--precision", o.precision, "double or float (ray-triangle arithmetic)");
   app.add_option("--texture-filter", o.texture_filter, "bilinear or nearest");
-  app.add_option("--spp", o.render.samples_per_pixel, "samples per pixel, a square: 1, 4, 9, 16, ... 256 (colour averaged)")
+  app.add_option("--spp", o.render.samples_per_pixel,
+                 "samples per pixel, a square: 1, 4, 9, 16, ... 256 (colour averaged)")
       ->check(samples_per_pixel_in(256));
   app.add_option("--edge-functions", o.edge_functions,
                  "rasterizer edge functions: double (exact, antisymmetric), float, fixed4 or fixed8 (sub-pixel bits)");
@@ -41,26 +45,46 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
 }
 
 void resolve_common_options(CommonOptions& o) {
-  if (o.ray_triangle == "watertight") o.render.ray_triangle = RayTriangleMethod::Watertight;
-  else if (o.ray_triangle == "moller") o.render.ray_triangle = RayTriangleMethod::MollerTrumbore;
-  else if (o.ray_triangle == "planar") o.render.ray_triangle = RayTriangleMethod::Planar;
-  else throw InputError("--ray-triangle " + o.ray_triangle + ": expected watertight, moller or planar");
-  if (o.precision == "double") o.render.precision = Precision::Double;
-  else if (o.precision == "float") o.render.precision = Precision::Float;
-  else throw InputError("--precision " + o.precision + ": expected double or float");
-  if (o.texture_filter == "bilinear") o.render.texture_filter = TextureFilter::Bilinear;
-  else if (o.texture_filter == "nearest") o.render.texture_filter = TextureFilter::Nearest;
-  else throw InputError("--texture-filter " + o.texture_filter + ": expected bilinear or nearest");
-  if (o.edge_functions == "double") o.render.edge_functions = EdgeFunctions::Double;
-  else if (o.edge_functions == "float") o.render.edge_functions = EdgeFunctions::Float;
-  else if (o.edge_functions == "fixed4") o.render.edge_functions = EdgeFunctions::Fixed4;
-  else if (o.edge_functions == "fixed8") o.render.edge_functions = EdgeFunctions::Fixed8;
-  else throw InputError("--edge-functions " + o.edge_functions + ": expected double, float, fixed4 or fixed8");
-  if (o.depth_format == "eye") o.render.depth_format = DepthFormat::EyeDouble;
-  else if (o.depth_format == "float") o.render.depth_format = DepthFormat::Float;
-  else if (o.depth_format == "reversed") o.render.depth_format = DepthFormat::ReversedFloat;
-  else if (o.depth_format == "int24") o.render.depth_format = DepthFormat::Int24;
-  else throw InputError("--depth-format " + o.depth_format + ": expected eye, float, reversed or int24");
+  if (o.ray_triangle == "watertight")
+    o.render.ray_triangle = RayTriangleMethod::Watertight;
+  else if (o.ray_triangle == "moller")
+    o.render.ray_triangle = RayTriangleMethod::MollerTrumbore;
+  else if (o.ray_triangle == "planar")
+    o.render.ray_triangle = RayTriangleMethod::Planar;
+  else
+    throw InputError("--ray-triangle " + o.ray_triangle + ": expected watertight, moller or planar");
+  if (o.precision == "double")
+    o.render.precision = Precision::Double;
+  else if (o.precision == "float")
+    o.render.precision = Precision::Float;
+  else
+    throw InputError("--precision " + o.precision + ": expected double or float");
+  if (o.texture_filter == "bilinear")
+    o.render.texture_filter = TextureFilter::Bilinear;
+  else if (o.texture_filter == "nearest")
+    o.render.texture_filter = TextureFilter::Nearest;
+  else
+    throw InputError("--texture-filter " + o.texture_filter + ": expected bilinear or nearest");
+  if (o.edge_functions == "double")
+    o.render.edge_functions = EdgeFunctions::Double;
+  else if (o.edge_functions == "float")
+    o.render.edge_functions = EdgeFunctions::Float;
+  else if (o.edge_functions == "fixed4")
+    o.render.edge_functions = EdgeFunctions::Fixed4;
+  else if (o.edge_functions == "fixed8")
+    o.render.edge_functions = EdgeFunctions::Fixed8;
+  else
+    throw InputError("--edge-functions " + o.edge_functions + ": expected double, float, fixed4 or fixed8");
+  if (o.depth_format == "eye")
+    o.render.depth_format = DepthFormat::EyeDouble;
+  else if (o.depth_format == "float")
+    o.render.depth_format = DepthFormat::Float;
+  else if (o.depth_format == "reversed")
+    o.render.depth_format = DepthFormat::ReversedFloat;
+  else if (o.depth_format == "int24")
+    o.render.depth_format = DepthFormat::Int24;
+  else
+    throw InputError("--depth-format " + o.depth_format + ": expected eye, float, reversed or int24");
   // The numbers (--threads, --spp, ...) were checked on their text as the command line was parsed.
 }
 
@@ -79,10 +103,13 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
   long long w = 0, h = 0;
   std::string_view all(text);
   if (x == std::string::npos || !number(all.substr(0, x), w) || !number(all.substr(x + 1), h)) {
-    bool huge = x != std::string::npos && text.size() > 20 && text.find_first_not_of("0123456789xX") == std::string::npos;
-    throw InputError(option + " " + text + (huge ? ": a side has more digits than any image could" : ": expected WxH, e.g. 1024x768"));
+    bool huge =
+        x != std::string::npos && text.size() > 20 && text.find_first_not_of("0123456789xX") == std::string::npos;
+    throw InputError(option + " " + text +
+                     (huge ? ": a side has more digits than any image could" : ": expected WxH, e.g. 1024x768"));
   }
-  if (std::string problem = frame_size_problem(w, h); !problem.empty()) throw InputError(option + " " + text + ": " + problem);
+  if (std::string problem = frame_size_problem(w, h); !problem.empty())
+    throw InputError(option + " " + text + ": " + problem);
   return {int(w), int(h)};
 }
 

@@ -1,19 +1,19 @@
 // Options and helpers the rastray subcommands share: --size, --threads, the variant switches, scenes.
 #pragma once
-#include <string>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <string>
 
+#include "common/scene/scene.h"
+#include "common/shading/render_options.h"
 #include "renderers/registry.h"
 #include "renderers/renderers.h"
-#include "common/shading/render_options.h"
-#include "common/scene/scene.h"
 
 namespace rastray::cli {
 
 // Options every rendering subcommand takes.
 struct CommonOptions {
-  std::string size;   // "WxH", empty: the scene's own
+  std::string size;  // "WxH", empty: the scene's own
   RenderOptions render;
   std::string ray_triangle = "watertight";
   std::string precision = "double";

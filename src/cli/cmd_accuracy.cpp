@@ -8,9 +8,9 @@
 #include "cli/accuracy/variants.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/gnuplot.h"
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
-#include "cli/gnuplot.h"
 #include "cli/output_dir.h"
 #include "common/image/image_io.h"
 #include "common/util/output_set.h"
@@ -34,8 +34,9 @@ struct AccuracyResult {
   RenderRun exact, colour;  // the references: visibility and depth, colour
   nlohmann::json rows = nlohmann::json::array();  // a row per variant
   std::vector<PlotPoint> points;
-  std::string csv = "label,renderer,time_s,coverage_mismatch,prim_mismatch,depth_rel_mean,depth_rel_max,depth_ulps_mean,"
-                    "depth_ulps_max,psnr,shadow_darker,shadow_brighter\n";
+  std::string csv =
+      "label,renderer,time_s,coverage_mismatch,prim_mismatch,depth_rel_mean,depth_rel_max,depth_ulps_mean,"
+      "depth_ulps_max,psnr,shadow_darker,shadow_brighter\n";
   std::vector<SweepPoint> eps_points, bias_points;
   nlohmann::json sweep = {{"epsilon", nlohmann::json::array()}, {"bias", nlohmann::json::array()}};
   nlohmann::json report;
@@ -84,12 +85,13 @@ void measure_variant(const Variant& v, AccuracyResult& r) {
   row["renderer"] = v.renderer;
   row["time_s"] = run.time_s;
   r.rows.push_back(row);
-  r.points.push_back({v.label, run.time_s * 1e3, rms_from_psnr(m.psnr), double(m.coverage_mismatch + m.prim_mismatch) / pixels});
+  r.points.push_back(
+      {v.label, run.time_s * 1e3, rms_from_psnr(m.psnr), double(m.coverage_mismatch + m.prim_mismatch) / pixels});
   char line[512];
   std::snprintf(line, sizeof line, "%s,%s,%.6f,%llu,%llu,%.4g,%.4g,%.4g,%.4g,%.3f,%llu,%llu\n", v.label.c_str(),
-                v.renderer.c_str(), run.time_s, (unsigned long long)m.coverage_mismatch, (unsigned long long)m.prim_mismatch,
-                m.depth_rel_mean, m.depth_rel_max, m.depth_ulps_mean, m.depth_ulps_max, m.psnr,
-                (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
+                v.renderer.c_str(), run.time_s, (unsigned long long)m.coverage_mismatch,
+                (unsigned long long)m.prim_mismatch, m.depth_rel_mean, m.depth_rel_max, m.depth_ulps_mean,
+                m.depth_ulps_max, m.psnr, (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
   r.csv += line;
   std::printf("%-20s %9.1f %9llu %9llu %10.2e %10.3g %8.2f %8llu %8llu\n", v.label.c_str(), run.time_s * 1e3,
               (unsigned long long)m.coverage_mismatch, (unsigned long long)m.prim_mismatch, m.depth_rel_mean,
@@ -130,9 +132,10 @@ nlohmann::json report_json(const AccuracyArgs& a, const AccuracyResult& r) {
       {"width", r.scene.camera.width},
       {"height", r.scene.camera.height},
       {"threads", a.threads},
-      {"reference", {{"visibility", "raytrace, watertight, double, pixel centres"},
-                     {"colour", "raytrace, watertight, double, 64 samples per pixel"},
-                     {"time_s", r.exact.time_s + r.colour.time_s}}},
+      {"reference",
+       {{"visibility", "raytrace, watertight, double, pixel centres"},
+        {"colour", "raytrace, watertight, double, 64 samples per pixel"},
+        {"time_s", r.exact.time_s + r.colour.time_s}}},
       {"variants", r.rows},
       {"tolerance_sweep", r.sweep},
   };
@@ -157,7 +160,8 @@ void write_outputs(const AccuracyArgs& a, AccuracyResult& r) {
 // Stage 5: the report on the console (the table came with the variants).
 void print_report(const AccuracyArgs& a, const AccuracyResult& r) {
   if (a.json) print_json(r.report);
-  std::printf("wrote %s/accuracy.json, accuracy.csv%s\n", a.out.c_str(), r.plots ? ", accuracy.png, accuracy_tolerance.png" : "");
+  std::printf("wrote %s/accuracy.json, accuracy.csv%s\n", a.out.c_str(),
+              r.plots ? ", accuracy.png, accuracy_tolerance.png" : "");
   if (!r.plots) std::fprintf(stderr, "warning: no plots: gnuplot not found (apt-get install gnuplot-nox)\n");
 }
 
@@ -185,7 +189,8 @@ Command add_accuracy(CLI::App& app) {
   sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
   sub->add_option("--out", args->out, "output folder (default: out/accuracy)");
   sub->add_option("--size", args->size, "image size (default 320x240)");
-  sub->add_option("--threads", args->threads, "worker threads (default 2; 0: all cores)")->check(integer_in(0, kMaxThreads));
+  sub->add_option("--threads", args->threads, "worker threads (default 2; 0: all cores)")
+      ->check(integer_in(0, kMaxThreads));
   sub->add_flag("--naive", args->naive, "also run the two naive loops (slow)");
   sub->add_flag("--json", args->json, "print the report as JSON");
   return [sub, args] { return sub->parsed() ? run_accuracy(*args) : -1; };

@@ -1,11 +1,11 @@
 // rastray bench: our loops beside Embree and Mesa, in one process, on the same scenes, camera, size and
 // threads; a table, JSON and CSV, and with --scaling the log-log plots of time against triangles and pixels.
+#include <malloc.h>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <malloc.h>
 #include <memory>
 
 #include "cli/bench/generated.h"
@@ -17,8 +17,8 @@
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
-#include "common/util/errors.h"
 #include "common/image/image_io.h"
+#include "common/util/errors.h"
 #include "common/util/output_set.h"
 #include "common/util/parallel.h"
 
@@ -35,16 +35,20 @@ struct BenchArgs {
 };
 
 // The files bench writes into its --out folder (the scaling ones with --scaling).
-const std::vector<std::string> kBenchFiles = {"bench.json", "bench.csv", "scaling.dat", "scaling.gp", "scaling.csv", "scaling.png"};
+const std::vector<std::string> kBenchFiles = {"bench.json", "bench.csv",   "scaling.dat",
+                                              "scaling.gp", "scaling.csv", "scaling.png"};
 
 int run_bench(BenchArgs& a) {
   if (a.common.size.empty()) a.common.size = "1024x1024";
   resolve_common_options(a.common);
   auto [width, height] = parse_size(a.common.size);
   for (const std::string& loop : a.loops) {
-    static const std::vector<std::string> known = {"build", "primary", "primary-scalar", "shadow", "raster", "raytrace", "raster-naive", "raytrace-naive"};
+    static const std::vector<std::string> known = {"build",  "primary",  "primary-scalar", "shadow",
+                                                   "raster", "raytrace", "raster-naive",   "raytrace-naive"};
     if (std::find(known.begin(), known.end(), loop) == known.end())
-      throw InputError("--loops " + loop + ": expected build, primary, primary-scalar, shadow, raster, raytrace, raster-naive or raytrace-naive");
+      throw InputError(
+          "--loops " + loop +
+          ": expected build, primary, primary-scalar, shadow, raster, raytrace, raster-naive or raytrace-naive");
   }
   // --out is made only once every argument and scene has been checked, just before the first write.
   if (!a.out.empty()) check_output_dir(a.out);
@@ -117,17 +121,20 @@ int run_bench(BenchArgs& a) {
 Command add_bench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "time our loops beside Embree and Mesa (llvmpipe) on the same scenes");
-  sub->add_option("scenes", args->scenes, "scenes (.json, .obj, or generated: sphere:N, soup:N); default: the built-in scene");
+  sub->add_option("scenes", args->scenes,
+                  "scenes (.json, .obj, or generated: sphere:N, soup:N); default: the built-in scene");
   sub->add_option("--out", args->out, "folder for bench.json, bench.csv (and the scaling plot and data)");
   sub->add_flag("--json", args->json, "print the results as JSON instead of tables");
-  sub->add_flag("--scaling", args->scaling, "also time generated meshes of 1e2..1e6 triangles and 256^2..2048^2 pixels");
+  sub->add_flag("--scaling", args->scaling,
+                "also time generated meshes of 1e2..1e6 triangles and 256^2..2048^2 pixels");
   sub->add_option("--runs", args->runs, "timed runs per measurement (median, min and max shown; default 5)")
       ->check(integer_in(1, 1000));
   sub->add_option("--warmup", args->warmup, "untimed runs before them (default 1)")->check(integer_in(0, 100));
   sub->add_option("--naive-budget", args->naive_budget, "naive loops: largest triangles x pixels (default 2e7)")
       ->check(number_at_least(0));
   sub->add_flag("--no-naive", args->no_naive, "skip the naive loops");
-  sub->add_option("--loops", args->loops, "only these rows: build primary primary-scalar shadow raster raytrace raster-naive raytrace-naive")
+  sub->add_option("--loops", args->loops,
+                  "only these rows: build primary primary-scalar shadow raster raytrace raster-naive raytrace-naive")
       ->delimiter(',');
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_bench(*args) : -1; };

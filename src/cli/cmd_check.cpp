@@ -18,7 +18,8 @@ struct CheckArgs {
 };
 
 // The JSON report: counts are exact; lists that grow as n^2 (pairs) or n (groups) keep their first examples.
-nlohmann::json check_json(const CheckArgs& a, const Scene& scene, const MeshCheck& check, size_t covered, size_t on_pairs) {
+nlohmann::json check_json(const CheckArgs& a, const Scene& scene, const MeshCheck& check, size_t covered,
+                          size_t on_pairs) {
   auto input = [&](uint32_t t) { return scene.input_index[t]; };  // the face order of the file, as a user looks them up
   nlohmann::json pairs = nlohmann::json::array(), groups = nlohmann::json::array(), edges = nlohmann::json::array();
   for (const auto& p : check.self_intersections) pairs.push_back({input(p[0]), input(p[1])});
@@ -42,15 +43,19 @@ nlohmann::json check_json(const CheckArgs& a, const Scene& scene, const MeshChec
       {"candidate_pairs", check.candidate_pairs},
       {"pairs_examined", check.pairs_examined},
       {"complete", !check.stopped_at_budget},
-      {"pixels", {{"width", scene.camera.width}, {"height", scene.camera.height},
-                  {"covered", covered}, {"on_self_intersections", on_pairs}}},
+      {"pixels",
+       {{"width", scene.camera.width},
+        {"height", scene.camera.height},
+        {"covered", covered},
+        {"on_self_intersections", on_pairs}}},
   };
 }
 
 void print_check(const CheckArgs& a, const Scene& scene, const MeshCheck& check, size_t covered, size_t on_pairs) {
-  std::printf("%s: %zu triangles, %zu degenerate, %zu non-manifold edges, %zu self-intersecting pairs, %zu boundary edges\n",
-              a.mesh.c_str(), scene.triangles.size(), check.degenerate.size(), check.non_manifold_edges.size(),
-              check.self_intersection_count, check.boundary_edges);
+  std::printf(
+      "%s: %zu triangles, %zu degenerate, %zu non-manifold edges, %zu self-intersecting pairs, %zu boundary edges\n",
+      a.mesh.c_str(), scene.triangles.size(), check.degenerate.size(), check.non_manifold_edges.size(),
+      check.self_intersection_count, check.boundary_edges);
   if (check.duplicate_groups > 0)
     std::printf("  %zu triangles are copies of one another, in %zu group(s) of coincident triangles\n",
                 check.duplicate_triangles, check.duplicate_groups);
@@ -59,8 +64,8 @@ void print_check(const CheckArgs& a, const Scene& scene, const MeshCheck& check,
                 static_cast<unsigned long long>(check.pairs_examined));
   if (check.self_intersection_count > 0 || check.duplicate_groups > 0)
     std::printf("  self-intersecting%s triangles cover %zu of %zu covered pixels at %dx%d\n",
-                check.duplicate_groups > 0 ? " and coincident" : "", on_pairs, covered,
-                scene.camera.width, scene.camera.height);
+                check.duplicate_groups > 0 ? " and coincident" : "", on_pairs, covered, scene.camera.width,
+                scene.camera.height);
   for (size_t i = 0; i < check.self_intersections.size() && i < 10; ++i)
     std::printf("  triangles %u and %u intersect\n", scene.input_index[check.self_intersections[i][0]],
                 scene.input_index[check.self_intersections[i][1]]);
@@ -90,7 +95,8 @@ size_t pixels_on_involved(const Scene& scene, const MeshCheck& check, int thread
   RenderRun run = render_with("raytrace", check.duplicate_groups > 0 ? drawn : scene, options);
   covered = run.frame.covered_count();
   size_t on = 0;
-  for (uint32_t p : run.frame.prim) on += p < original.size() && check.involved[original[p]];  // spheres are past the triangles
+  for (uint32_t p : run.frame.prim)
+    on += p < original.size() && check.involved[original[p]];  // spheres are past the triangles
   return on;
 }
 
@@ -117,11 +123,13 @@ int run_check(CheckArgs& a) {
 
 Command add_check(CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
-  CLI::App* sub = app.add_subcommand("check", "report degenerate triangles, non-manifold edges and self-intersections "
-                                              "(exit 0 clean, 1 problems found, 2 bad input)");
+  CLI::App* sub = app.add_subcommand("check",
+                                     "report degenerate triangles, non-manifold edges and self-intersections "
+                                     "(exit 0 clean, 1 problems found, 2 bad input)");
   sub->add_option("mesh", args->mesh, "an .obj mesh or a .json scene")->required();
   sub->add_option("--size", args->size, "image size for the pixel count (default 512x512)");
-  sub->add_option("--threads", args->threads, "worker threads (default 0: all cores)")->check(integer_in(0, kMaxThreads));
+  sub->add_option("--threads", args->threads, "worker threads (default 0: all cores)")
+      ->check(integer_in(0, kMaxThreads));
   sub->add_flag("--json", args->json, "print the report as JSON");
   return [sub, args] { return sub->parsed() ? run_check(*args) : -1; };
 }

@@ -11,12 +11,12 @@
 #include "cli/input_identity.h"
 #include "cli/output_dir.h"
 #include "common/image/compose.h"
-#include "compare/diff.h"
-#include "common/util/errors.h"
 #include "common/image/heatmap.h"
 #include "common/image/image_io.h"
-#include "compare/mismatch.h"
+#include "common/util/errors.h"
 #include "common/util/output_set.h"
+#include "compare/diff.h"
+#include "compare/mismatch.h"
 
 namespace rastray::cli {
 
@@ -44,8 +44,9 @@ void check_three_way(const CompareArgs& a) {
 
 // The files compare writes into its --out folder.
 std::vector<std::string> compare_files(bool three_way) {
-  std::vector<std::string> files = {"left.png", "right.png", "left_depth.pfm", "right_depth.pfm", "depth_diff.png",
-                                    "mismatch_classes.png", "side_by_side.png", "summary.json"};
+  std::vector<std::string> files = {"left.png",         "right.png",      "left_depth.pfm",
+                                    "right_depth.pfm",  "depth_diff.png", "mismatch_classes.png",
+                                    "side_by_side.png", "summary.json"};
   if (three_way)
     files.insert(files.end(), {"gl.png", "gl_depth.pfm", "depth_diff_left_right.png", "depth_diff_left_gl.png",
                                "depth_diff_right_gl.png", "side_by_side_diffs.png"});
@@ -82,9 +83,9 @@ void add_three_way_images(const std::filesystem::path& out, const Image8& left_p
   Image8 gl_png = encode_srgb(r.gl.frame);
   set.add(out / "gl.png", png_bytes(gl_png));
   set.add(out / "gl_depth.pfm", depth_bytes("gl_depth.pfm", depth_image(r.gl.frame)));
-  set.add(out / "side_by_side.png", png_bytes(side_by_side({{"left: " + r.left.renderer, left_png},
-                                                            {"right: " + r.right.renderer, right_png},
-                                                            {"gl", gl_png}})));
+  set.add(out / "side_by_side.png",
+          png_bytes(side_by_side(
+              {{"left: " + r.left.renderer, left_png}, {"right: " + r.right.renderer, right_png}, {"gl", gl_png}})));
   const Side l{"left", &r.left}, rt{"right", &r.right}, g{"gl", &r.gl};
   std::vector<std::pair<std::string, Image8>> diff_panels;
   for (const auto& [x, y] : {std::pair{l, rt}, std::pair{l, g}, std::pair{rt, g}}) {
@@ -95,8 +96,12 @@ void add_three_way_images(const std::filesystem::path& out, const Image8& left_p
     Image8 image = depth_diff_image(x.run->frame, y.run->frame, h);
     set.add(out / file, png_bytes(image));
     diff_panels.push_back({x.run->renderer + " - " + y.run->renderer, std::move(image)});
-    r.pairs.push_back({{"a", x.run->renderer}, {"b", y.run->renderer}, {"a_role", x.role}, {"b_role", y.role},
-                       {"image", file}, {"diff", to_json(diff(x.run->frame, y.run->frame))}});
+    r.pairs.push_back({{"a", x.run->renderer},
+                       {"b", y.run->renderer},
+                       {"a_role", x.role},
+                       {"b_role", y.role},
+                       {"image", file},
+                       {"diff", to_json(diff(x.run->frame, y.run->frame))}});
   }
   set.add(out / "side_by_side_diffs.png", png_bytes(side_by_side(diff_panels)));
 }
@@ -175,12 +180,13 @@ void print_pairs(const nlohmann::json& pairs) {
   for (size_t p = 1; p < pairs.size(); ++p) {
     const nlohmann::json& d = pairs[p]["diff"];
     const nlohmann::json& psnr = d["color"]["psnr"];
-    std::printf("  %s vs %s: coverage mismatch %llu, primitive mismatch %llu, depth rel mean %.3g max %.3g, "
-                "colour max %.0f/255, PSNR %s dB\n",
-                pairs[p]["a"].get<std::string>().c_str(), pairs[p]["b"].get<std::string>().c_str(),
-                d["coverage_mismatch"].get<unsigned long long>(), d["prim_mismatch"].get<unsigned long long>(),
-                d["depth_rel"]["mean"].get<double>(), d["depth_rel"]["max"].get<double>(), d["color"]["max"].get<double>(),
-                psnr.is_number() ? std::to_string(psnr.get<double>()).c_str() : "inf");
+    std::printf(
+        "  %s vs %s: coverage mismatch %llu, primitive mismatch %llu, depth rel mean %.3g max %.3g, "
+        "colour max %.0f/255, PSNR %s dB\n",
+        pairs[p]["a"].get<std::string>().c_str(), pairs[p]["b"].get<std::string>().c_str(),
+        d["coverage_mismatch"].get<unsigned long long>(), d["prim_mismatch"].get<unsigned long long>(),
+        d["depth_rel"]["mean"].get<double>(), d["depth_rel"]["max"].get<double>(), d["color"]["max"].get<double>(),
+        psnr.is_number() ? std::to_string(psnr.get<double>()).c_str() : "inf");
   }
 }
 
@@ -213,13 +219,16 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
   for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());
   std::printf("%s\n", skipped.empty() ? "nothing" : "");
   if (a.three_way)
-    std::printf("wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, depth_diff.png, "
-                "depth_diff_{left_right,left_gl,right_gl}.png, mismatch_classes.png, side_by_side.png, side_by_side_diffs.png, summary.json\n",
-                a.out.c_str());
+    std::printf(
+        "wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, depth_diff.png, "
+        "depth_diff_{left_right,left_gl,right_gl}.png, mismatch_classes.png, side_by_side.png, side_by_side_diffs.png, "
+        "summary.json\n",
+        a.out.c_str());
   else
-    std::printf("wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, mismatch_classes.png, "
-                "side_by_side.png, summary.json\n",
-                a.out.c_str());
+    std::printf(
+        "wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, mismatch_classes.png, "
+        "side_by_side.png, summary.json\n",
+        a.out.c_str());
 }
 
 int run_compare(CompareArgs& a) {
@@ -233,8 +242,10 @@ int run_compare(CompareArgs& a) {
   check_output_dir(a.out);
   render_and_compare(a, r);
   nlohmann::json summary = write_outputs(a, r);
-  if (a.json) print_json(summary);
-  else print_report(a, r, summary["scene"].get<std::string>());
+  if (a.json)
+    print_json(summary);
+  else
+    print_report(a, r, summary["scene"].get<std::string>());
   return 0;
 }
 }  // namespace
@@ -247,9 +258,10 @@ Command add_compare(CLI::App& app) {
   sub->add_option("--right", args->right, "right renderer");
   sub->add_option("--out", args->out, "output folder (default: out)");
   sub->add_flag("--json", args->json, "print summary.json on stdout");
-  sub->add_flag("--three-way", args->three_way,
-                "also render with gl (OSMesa) and diff all three pairs: gl.png, depth_diff_{left_right,left_gl,right_gl}.png, "
-                "summary.json \"pairs\"");
+  sub->add_flag(
+      "--three-way", args->three_way,
+      "also render with gl (OSMesa) and diff all three pairs: gl.png, depth_diff_{left_right,left_gl,right_gl}.png, "
+      "summary.json \"pairs\"");
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_compare(*args) : -1; };
 }

@@ -8,10 +8,10 @@
 #include "cli/commands.h"
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
-#include "compare/diff.h"
-#include "common/util/errors.h"
 #include "common/image/heatmap.h"
 #include "common/image/image_io.h"
+#include "common/util/errors.h"
+#include "compare/diff.h"
 
 namespace rastray::cli {
 
@@ -67,8 +67,11 @@ int run_diff(DiffArgs& d) {
     print_json(j);
   } else {
     std::printf("%s: colour max %.0f (tolerance %g), PSNR %s dB", pass ? "same within tolerance" : "DIFFERENT",
-                report.color.max, d.tolerance, std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
-    if (depths) std::printf(", coverage mismatch %llu, depth max %.3g", (unsigned long long)report.coverage_mismatch, report.depth_abs.max);
+                report.color.max, d.tolerance,
+                std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
+    if (depths)
+      std::printf(", coverage mismatch %llu, depth max %.3g", (unsigned long long)report.coverage_mismatch,
+                  report.depth_abs.max);
     std::printf("\n");
   }
   return pass ? 0 : 1;
@@ -84,7 +87,8 @@ Command add_diff(CLI::App& app) {
   sub->add_option("--depth-b", args->depth_b, "depth of the second");
   sub->add_option("--tolerance", args->tolerance, "largest allowed colour difference per channel, 0-255 (default 0)")
       ->check(number_in(0, 255));
-  sub->add_option("--depth-tolerance", args->depth_tolerance, "largest allowed absolute depth difference (default: not checked)")
+  sub->add_option("--depth-tolerance", args->depth_tolerance,
+                  "largest allowed absolute depth difference (default: not checked)")
       ->check(number_at_least(0));
   sub->add_option("--out", args->out, "write a difference image (PNG)");
   sub->add_flag("--json", args->json, "print the report as JSON");

@@ -6,8 +6,8 @@
 #include "cli/commands.h"
 #include "cli/input_identity.h"
 #include "cli/output_dir.h"
-#include "common/util/errors.h"
 #include "common/image/image_io.h"
+#include "common/util/errors.h"
 #include "common/util/output_set.h"
 
 namespace rastray::cli {
@@ -46,9 +46,11 @@ int run_render(RenderArgs& a) {
   j["width"] = scene.camera.width;
   j["height"] = scene.camera.height;
   j["load_s"] = load_s;
-  if (a.json) print_json(j);
-  else std::cout << a.renderer << ": " << run.time_s << " s, " << run.frame.covered_count() << " pixels covered; wrote "
-                 << a.out << (a.depth.empty() ? "" : " and " + a.depth) << "\n";
+  if (a.json)
+    print_json(j);
+  else
+    std::cout << a.renderer << ": " << run.time_s << " s, " << run.frame.covered_count() << " pixels covered; wrote "
+              << a.out << (a.depth.empty() ? "" : " and " + a.depth) << "\n";
   return 0;
 }
 }  // namespace

@@ -10,15 +10,15 @@
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
-#include "renderers/loop_cursors.h"
 #include "common/image/compose.h"
-#include "common/step/cursor_overlay.h"
-#include "common/util/errors.h"
 #include "common/image/frame_limits.h"
 #include "common/image/gif_writer.h"
 #include "common/image/image_io.h"
+#include "common/step/cursor_overlay.h"
 #include "common/step/loop_events.h"
+#include "common/util/errors.h"
 #include "common/util/output_set.h"
+#include "renderers/loop_cursors.h"
 
 namespace rastray::cli {
 
@@ -67,8 +67,10 @@ Json state_json(const LoopCursor& c) {
   const Counters& k = c.frame().counters;
   Json last = {{"performed", t.performed}};
   if (t.performed) {
-    if (t.node_entered) last["node_entered"] = *t.node_entered;
-    else last["covered"] = t.covered;
+    if (t.node_entered)
+      last["node_entered"] = *t.node_entered;
+    else
+      last["covered"] = t.covered;
     if (t.depth_passed) last["depth_passed"] = *t.depth_passed;
     last["t"] = optional_number(t.t);
     last["depth"] = optional_number(t.depth);
@@ -113,7 +115,8 @@ Image8 picture(const LoopCursor& c, const StepArgs& a) {
 }
 
 Image8 pair_picture(const LoopCursor& left, const LoopCursor& right, const StepArgs& a) {
-  if (a.plain) return side_by_side({{left.loop(), encode_srgb(left.frame())}, {right.loop(), encode_srgb(right.frame())}});
+  if (a.plain)
+    return side_by_side({{left.loop(), encode_srgb(left.frame())}, {right.loop(), encode_srgb(right.frame())}});
   return side_by_side({{cursor_caption(left, caption_width(left, a)), cursor_image(left, a.zoom)},
                        {cursor_caption(right, caption_width(right, a)), cursor_image(right, a.zoom)}});
 }
@@ -124,7 +127,8 @@ Image8 pair_picture(const LoopCursor& left, const LoopCursor& right, const StepA
 // a file rastray did not write is never touched.
 class FrameSink {
  public:
-  FrameSink(const StepArgs& a) : args_(a), set_(a.frames.empty() ? std::filesystem::path() : frames_dir() / ".rastray-frames.files") {
+  FrameSink(const StepArgs& a)
+      : args_(a), set_(a.frames.empty() ? std::filesystem::path() : frames_dir() / ".rastray-frames.files") {
     if (!a.frames.empty()) set_.create_folder(a.frames);
   }
   void add(const Image8& image, bool last) {
@@ -163,7 +167,8 @@ void check_args(StepArgs& a) {
   bool pair = !a.left.empty() || !a.right.empty();
   bool sequence = !a.frames.empty() || !a.gif.empty();
   if (pair && (a.left.empty() || a.right.empty())) throw InputError("--left and --right: give both (or --renderer)");
-  if (pair == !a.renderer.empty()) throw InputError("give --renderer R, or --left R --right R for two loops in lockstep");
+  if (pair == !a.renderer.empty())
+    throw InputError("give --renderer R, or --left R --right R for two loops in lockstep");
   if (!a.out.empty() && std::filesystem::path(a.out).extension() != ".png")
     throw InputError("--out " + a.out + ": expected a .png file name");
   if (!a.gif.empty() && std::filesystem::path(a.gif).extension() != ".gif")
@@ -180,13 +185,16 @@ void check_args(StepArgs& a) {
     throw InputError("nothing to write: give --out, --json, --trace, --frames or --gif");
   if (a.trace_keep != "first" && a.trace_keep != "last") throw InputError("--trace-keep: expected first or last");
   if (a.common.render.samples_per_pixel != 1)
-    throw InputError("--spp: the loops step at pixel centres, one sample a pixel (supersampling is a pass around them)");
+    throw InputError(
+        "--spp: the loops step at pixel centres, one sample a pixel (supersampling is a pass around them)");
 }
 
 // Advances by one frame's worth: `every` units, or `every` more tests.
 void advance_frame(LoopCursor& c, const StepArgs& a) {
-  if (a.unit == "work") c.advance_to_work(c.work() + a.every);
-  else c.advance(parse_unit(a.unit.empty() ? "outer" : a.unit), a.every);
+  if (a.unit == "work")
+    c.advance_to_work(c.work() + a.every);
+  else
+    c.advance(parse_unit(a.unit.empty() ? "outer" : a.unit), a.every);
 }
 
 int run_sequence(StepArgs& a, const Scene& scene) {
@@ -220,9 +228,11 @@ int run_sequence(StepArgs& a, const Scene& scene) {
   if (!a.frames.empty()) j["dir"] = a.frames;
   if (!a.gif.empty()) j["gif"] = a.gif;
   j["final"] = right ? Json{{"left", state_json(*left)}, {"right", state_json(*right)}} : state_json(*left);
-  if (a.json) std::cout << j.dump(2) << std::endl;
-  else std::cout << "wrote " << sink.count() << " frames" << (a.frames.empty() ? "" : " to " + a.frames)
-                 << (a.gif.empty() ? "" : (a.frames.empty() ? " to " : " and ") + a.gif) << "\n";
+  if (a.json)
+    std::cout << j.dump(2) << std::endl;
+  else
+    std::cout << "wrote " << sink.count() << " frames" << (a.frames.empty() ? "" : " to " + a.frames)
+              << (a.gif.empty() ? "" : (a.frames.empty() ? " to " : " and ") + a.gif) << "\n";
   return 0;
 }
 
@@ -233,8 +243,10 @@ int run_pair(StepArgs& a, const Scene& scene) {
   right->advance_to_work(a.work);
   if (!a.out.empty()) write_png(a.out, pair_picture(*left, *right, a));
   Json j = {{"work", a.work}, {"left", state_json(*left)}, {"right", state_json(*right)}};
-  if (a.json) std::cout << j.dump(2) << std::endl;
-  else if (!a.out.empty()) std::cout << "wrote " << a.out << "\n";
+  if (a.json)
+    std::cout << j.dump(2) << std::endl;
+  else if (!a.out.empty())
+    std::cout << "wrote " << a.out << "\n";
   return 0;
 }
 
@@ -242,7 +254,8 @@ int run_single(StepArgs& a, const Scene& scene) {
   std::unique_ptr<LoopCursor> cursor = make_cursor(a.renderer, scene, a.common.render);
   std::unique_ptr<EventTrace> trace;
   if (!a.trace.empty()) {
-    trace = std::make_unique<EventTrace>(a.trace_limit, a.trace_keep == "first" ? EventTrace::Keep::First : EventTrace::Keep::Last);
+    trace = std::make_unique<EventTrace>(a.trace_limit,
+                                         a.trace_keep == "first" ? EventTrace::Keep::First : EventTrace::Keep::Last);
     cursor->set_trace(trace.get());
   }
   cursor->advance(StepUnit::Outer, a.outer);
@@ -254,10 +267,11 @@ int run_single(StepArgs& a, const Scene& scene) {
   set.commit();
   Json j = state_json(*cursor);
   if (trace) j["events"] = {{"kept", trace->events().size()}, {"seen", trace->seen()}, {"dropped", trace->dropped()}};
-  if (a.json) std::cout << j.dump(2) << std::endl;
+  if (a.json)
+    std::cout << j.dump(2) << std::endl;
   else if (!a.out.empty() || trace)
-    std::cout << cursor_caption(*cursor) << "; wrote " << (a.out.empty() ? a.trace : a.out + (trace ? " and " + a.trace : ""))
-              << "\n";
+    std::cout << cursor_caption(*cursor) << "; wrote "
+              << (a.out.empty() ? a.trace : a.out + (trace ? " and " + a.trace : "")) << "\n";
   return 0;
 }
 
@@ -268,13 +282,14 @@ void check_against_scene(const StepArgs& a, const Scene& scene) {
     long long w = panels * scene.camera.width * a.zoom, h = (long long)scene.camera.height * a.zoom;
     if (w > kMaxImageSide || h > kMaxImageSide || uint64_t(w * h) > kMaxImagePixels)
       throw InputError("--zoom " + std::to_string(a.zoom) + ": the picture would be " + std::to_string(w) + "x" +
-                       std::to_string(h) + ", over the limit of sides up to " + std::to_string(kMaxImageSide) + " and " +
-                       std::to_string(kMaxImagePixels) + " pixels in all (use a smaller --zoom or --size)");
+                       std::to_string(h) + ", over the limit of sides up to " + std::to_string(kMaxImageSide) +
+                       " and " + std::to_string(kMaxImagePixels) + " pixels in all (use a smaller --zoom or --size)");
   }
   static const std::regex ours("frame_[0-9]{5}\\.png");  // the frames FrameSink writes and removes
-  refuse_folder_onto_input("--frames", a.frames, [](const std::string& name) { return std::regex_match(name, ours); },
-                           scene.input_files);
-  for (const auto& [option, path] : {std::pair{"--out", a.out}, std::pair{"--gif", a.gif}, std::pair{"--trace", a.trace}})
+  refuse_folder_onto_input(
+      "--frames", a.frames, [](const std::string& name) { return std::regex_match(name, ours); }, scene.input_files);
+  for (const auto& [option, path] :
+       {std::pair{"--out", a.out}, std::pair{"--gif", a.gif}, std::pair{"--trace", a.trace}})
     refuse_output_onto_input(option, path, scene.input_files);
 }
 
@@ -300,13 +315,16 @@ int run_step(StepArgs& a) {
 
 Command add_step(CLI::App& app) {
   auto args = std::make_shared<StepArgs>();
-  CLI::App* sub = app.add_subcommand("step", "run a loop step by step: a frame, a sequence of frames, or two in lockstep");
+  CLI::App* sub =
+      app.add_subcommand("step", "run a loop step by step: a frame, a sequence of frames, or two in lockstep");
   sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
   sub->add_option("--renderer", args->renderer, "the loop: raster, raster-naive, raytrace or raytrace-naive");
   sub->add_option("--left", args->left, "lockstep: the loop on the left");
   sub->add_option("--right", args->right, "lockstep: the loop on the right");
-  sub->add_option("--outer", args->outer, "outer iterations first (triangles, or pixels)")->check(integer_in(0, kMaxSteps));
-  sub->add_option("--inner", args->inner, "then inner iterations (pixels of a triangle, or primitives/BVH nodes of a pixel)")
+  sub->add_option("--outer", args->outer, "outer iterations first (triangles, or pixels)")
+      ->check(integer_in(0, kMaxSteps));
+  sub->add_option("--inner", args->inner,
+                  "then inner iterations (pixels of a triangle, or primitives/BVH nodes of a pixel)")
       ->check(integer_in(0, kMaxSteps));
   sub->add_option("--work", args->work, "advance until this many tests are done (both loops, with --left/--right)")
       ->check(integer_in(0, kMaxSteps));
@@ -319,7 +337,8 @@ Command add_step(CLI::App& app) {
   sub->add_option("--gif", args->gif, "assemble the frames into an animated GIF");
   sub->add_option("--every", args->every, "a frame every N steps (of --unit)")->check(integer_in(0, kMaxSteps));
   sub->add_option("--unit", args->unit, "outer (default), inner, block (a row or tile), or work (tests)");
-  sub->add_option("--delay", args->delay, "GIF frame time in hundredths of a second (default 10)")->check(integer_in(1, 6000));
+  sub->add_option("--delay", args->delay, "GIF frame time in hundredths of a second (default 10)")
+      ->check(integer_in(1, 6000));
   sub->add_option("--max-frames", args->max_frames, "at most this many frames, the last one the end (default 1000)")
       ->check(integer_in(2, 1000000));
   sub->add_option("--zoom", args->zoom, "draw each pixel as ZxZ (default 1)")->check(integer_in(1, 64));

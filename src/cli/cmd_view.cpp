@@ -9,8 +9,8 @@
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
-#include "common/util/errors.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/util/errors.h"
 #include "rastray/build_features.h"
 #include "viewer/viewer.h"
 
@@ -32,7 +32,8 @@ void refuse_screenshot_onto_input(const ViewArgs& a) {
   if (a.screenshot.empty() || a.scene.empty()) return;
   std::vector<std::string> inputs = load_scene(a.scene).input_files;
   refuse_output_onto_input("--screenshot", a.screenshot, inputs);
-  refuse_output_onto_input("--screenshot", std::filesystem::path(a.screenshot).replace_extension(".json").string(), inputs);
+  refuse_output_onto_input("--screenshot", std::filesystem::path(a.screenshot).replace_extension(".json").string(),
+                           inputs);
 }
 
 int run_view(ViewArgs& a) {
@@ -53,7 +54,8 @@ int run_view(ViewArgs& a) {
   c.tab = a.tab.substr(0, a.tab.find(':'));
   if (a.tab.find(':') != std::string::npos) c.playground_test = a.tab.substr(a.tab.find(':') + 1);
   c.orbit_steps = a.orbit_steps;
-  if (!a.probe.empty()) std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
+  if (!a.probe.empty())
+    std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
   refuse_screenshot_onto_input(a);
   if (!a.screenshot.empty()) check_output_file(a.screenshot);  // before a window opens and renders
   if constexpr (!build::kViewer) {
@@ -79,16 +81,19 @@ Command add_view(CLI::App& app) {
   sub->add_option("--screenshot", args->screenshot,
                   "wait for the renders, draw --frames frames, save the window as this PNG (panel rectangles in a "
                   ".json beside it) and exit");
-  sub->add_option("--frames", args->frames, "frames drawn before the screenshot, once the renders are final (default 3)")
+  sub->add_option("--frames", args->frames,
+                  "frames drawn before the screenshot, once the renders are final (default 3)")
       ->check(integer_in(1, 100000));
   sub->add_option("--step-outer", args->step_outer, "open in stepping mode with both loops this many outer steps in")
       ->check(integer_in(0, kMaxSteps));
   sub->add_flag("--lockstep", args->lockstep, "stepping: the right loop follows the left by work (as many tests)");
-  sub->add_option("--tab", args->tab,
-                  "tab shown first: compare, playground, or playground:TEST (segments, boxes, circles, triangles, polygons)")
+  sub->add_option(
+         "--tab", args->tab,
+         "tab shown first: compare, playground, or playground:TEST (segments, boxes, circles, triangles, polygons)")
       ->check([](const std::string& t) {
         std::string tab = t.substr(0, t.find(':'));
-        return tab == "compare" || tab == "playground" ? std::string() : "expected compare, playground or playground:TEST";
+        return tab == "compare" || tab == "playground" ? std::string()
+                                                       : "expected compare, playground or playground:TEST";
       });
   sub->add_option("--orbit-steps", args->orbit_steps,
                   "with --screenshot: the rate check; orbit the camera N times by 5 degrees, waiting for each "

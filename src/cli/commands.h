@@ -1,7 +1,7 @@
 // The rastray subcommands: each registers its options on the app and returns its exit status.
 #pragma once
-#include <functional>
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace rastray::cli {
 

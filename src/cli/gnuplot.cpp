@@ -1,15 +1,15 @@
 #include "cli/gnuplot.h"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
-#include <spawn.h>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "common/image/image_io.h"
 
@@ -44,8 +44,7 @@ int spawn_gnuplot(const std::filesystem::path& script, const std::filesystem::pa
   posix_spawnattr_destroy(&attributes);
   if (error != 0) return -1;
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -76,15 +75,18 @@ std::string gnuplot_quote(const std::string& text) {
 void plot_into(OutputSet& set, const std::filesystem::path& png, const std::string& script) {
   std::filesystem::path folder = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
   std::string stem = png.stem().string();
-  std::filesystem::path script_path = set.scratch_path(folder, stem + ".gp"), log = set.scratch_path(folder, stem + ".log");
+  std::filesystem::path script_path = set.scratch_path(folder, stem + ".gp"),
+                        log = set.scratch_path(folder, stem + ".log");
   {
     std::ofstream out(script_path);
     out << script;
-    if (!out.flush()) throw std::runtime_error(png.string() + ": cannot write the gnuplot script: " + std::strerror(errno));
+    if (!out.flush())
+      throw std::runtime_error(png.string() + ": cannot write the gnuplot script: " + std::strerror(errno));
   }
   int status = spawn_gnuplot(script_path, log);
   HeldSignals::throw_if_interrupted();  // gnuplot may have been stopped by the same Ctrl-C
-  if (status != 0) throw std::runtime_error(png.string() + ": gnuplot failed: " + (status < 0 ? "it could not run" : first_line(log)));
+  if (status != 0)
+    throw std::runtime_error(png.string() + ": gnuplot failed: " + (status < 0 ? "it could not run" : first_line(log)));
   try {
     read_png(set.stage_path(png));  // a full disk can leave gnuplot's PNG cut short without an error
   } catch (const std::exception&) {

@@ -22,7 +22,8 @@ const std::string* input_at(const std::filesystem::path& output, const InputFile
 }  // namespace
 
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
-  struct stat sa {}, sb {};
+  struct stat sa {
+  }, sb{};
   return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
@@ -47,7 +48,8 @@ void refuse_folder_onto_input(const std::string& option, const std::string& dir,
   if (dir.empty()) return;
   for (const std::string& name : names) {
     std::filesystem::path file = std::filesystem::path(dir) / name;
-    if (const std::string* input = input_at(file, inputs)) refuse(option + " " + dir + ": " + file.string() + " ", *input);
+    if (const std::string* input = input_at(file, inputs))
+      refuse(option + " " + dir + ": " + file.string() + " ", *input);
   }
 }
 

@@ -1,10 +1,10 @@
 #include "cli/interrupt.h"
 
+#include <pthread.h>
+#include <unistd.h>
 #include <csignal>
 #include <cstring>
 #include <initializer_list>
-#include <pthread.h>
-#include <unistd.h>
 
 namespace rastray::cli {
 

@@ -1,8 +1,8 @@
 // The rastray command: compare, render, diff, view (and more as they are added).
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 #include <vector>
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "cli/interrupt.h"
@@ -13,10 +13,10 @@ int main(int argc, char** argv) {
   rastray::cli::install_interrupt_handler();
   CLI::App app{"rastray: one scene, two loops (rasterizer and raycaster), one diff"};
   app.require_subcommand(1);
-  std::vector<rastray::cli::Command> commands = {
-      rastray::cli::add_compare(app), rastray::cli::add_render(app), rastray::cli::add_diff(app),
-      rastray::cli::add_view(app), rastray::cli::add_check(app), rastray::cli::add_accuracy(app), rastray::cli::add_step(app),
-      rastray::cli::add_bench(app)};
+  std::vector<rastray::cli::Command> commands = {rastray::cli::add_compare(app), rastray::cli::add_render(app),
+                                                 rastray::cli::add_diff(app),    rastray::cli::add_view(app),
+                                                 rastray::cli::add_check(app),   rastray::cli::add_accuracy(app),
+                                                 rastray::cli::add_step(app),    rastray::cli::add_bench(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,12 +1,12 @@
 #include "cli/option_checks.h"
 
+#include <unistd.h>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <unistd.h>
 
 #include "common/util/errors.h"
 
@@ -39,7 +39,8 @@ bool decimal_digits(std::string_view s) {
 }  // namespace
 
 std::string integer_problem(const std::string& text, long long lo, long long hi) {
-  std::string expected = "expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + shown(text);
+  std::string expected =
+      "expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + shown(text);
   std::string_view digits(text);
   bool negative = !digits.empty() && digits[0] == '-';
   if (!digits.empty() && (digits[0] == '-' || digits[0] == '+')) digits.remove_prefix(1);
@@ -53,8 +54,9 @@ std::string integer_problem(const std::string& text, long long lo, long long hi)
 }
 
 std::string number_problem(const std::string& text, double lo, double hi) {
-  std::string range = hi == std::numeric_limits<double>::max() ? "a finite number >= " + number_text(lo)
-                                                               : "a number from " + number_text(lo) + " to " + number_text(hi);
+  std::string range = hi == std::numeric_limits<double>::max()
+                          ? "a finite number >= " + number_text(lo)
+                          : "a number from " + number_text(lo) + " to " + number_text(hi);
   std::string expected = "expected " + range + ", got " + shown(text);
   // Decimal only: strtod would also take "nan", "inf" and "0x1p4".
   if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return expected;

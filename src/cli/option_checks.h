@@ -2,9 +2,9 @@
 // cannot wrap around to 2^64 - 1, "010" is not octal and "nan" or "inf" never reach a loop). A refusal
 // names the option, the range it accepts and the value given: `--outer: expected an integer from 0 to ..., got -1`.
 #pragma once
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
-#include <CLI/CLI.hpp>
 
 namespace rastray::cli {
 

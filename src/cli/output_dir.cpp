@@ -1,8 +1,8 @@
 #include "cli/output_dir.h"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstring>
-#include <unistd.h>
 
 #include "common/util/errors.h"
 

@@ -17,8 +17,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void require_same_size(int wa, int ha, int wb, int hb, const char* what) {
   if (wa != wb || ha != hb)
-    throw InputError(std::string(what) + " differ in size: " + std::to_string(wa) + "x" + std::to_string(ha) +
-                     " vs " + std::to_string(wb) + "x" + std::to_string(hb));
+    throw InputError(std::string(what) + " differ in size: " + std::to_string(wa) + "x" + std::to_string(ha) + " vs " +
+                     std::to_string(wb) + "x" + std::to_string(hb));
 }
 
 // Absolute and relative difference of two depths of a pixel hit in both inputs.

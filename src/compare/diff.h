@@ -9,16 +9,22 @@
 namespace rastray {
 
 struct DiffReport {
-  uint64_t pixels = 0;                 // width * height
-  bool coverage_known = true;          // false when two plain images are compared without depth
-  bool prim_known = true;              // false unless both inputs carry primitive ids
+  uint64_t pixels = 0;  // width * height
+  bool coverage_known = true;  // false when two plain images are compared without depth
+  bool prim_known = true;  // false unless both inputs carry primitive ids
   uint64_t covered_a = 0, covered_b = 0;
-  uint64_t coverage_mismatch = 0;      // hit in one input, miss in the other
-  uint64_t prim_mismatch = 0;          // both hit, different primitive ids
-  uint64_t depth_compared = 0;         // pixels hit in both: the depth statistics run over these
-  struct { double mean = 0, rms = 0, max = 0, p99 = 0; } depth_abs;  // |da - db|
-  struct { double mean = 0, max = 0; } depth_rel;                    // |da - db| / max(|da|, |db|)
-  struct { double max = 0, psnr = 0; } color;  // on 8-bit sRGB: max |ca - cb| over channels; PSNR in dB
+  uint64_t coverage_mismatch = 0;  // hit in one input, miss in the other
+  uint64_t prim_mismatch = 0;  // both hit, different primitive ids
+  uint64_t depth_compared = 0;  // pixels hit in both: the depth statistics run over these
+  struct {
+    double mean = 0, rms = 0, max = 0, p99 = 0;
+  } depth_abs;  // |da - db|
+  struct {
+    double mean = 0, max = 0;
+  } depth_rel;  // |da - db| / max(|da|, |db|)
+  struct {
+    double max = 0, psnr = 0;
+  } color;  // on 8-bit sRGB: max |ca - cb| over channels; PSNR in dB
 };
 
 // Both framebuffers must have the same size (else InputError). A pixel is hit where its

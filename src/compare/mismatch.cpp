@@ -18,8 +18,8 @@ namespace rastray {
 
 namespace {
 
-constexpr double kTieRelative = 1e-6;   // "the same depth": relative difference below float rounding x 8
-constexpr int kColorSteps = 2;          // "the same colour": within two 8-bit steps
+constexpr double kTieRelative = 1e-6;  // "the same depth": relative difference below float rounding x 8
+constexpr int kColorSteps = 2;  // "the same colour": within two 8-bit steps
 
 using ScreenTriangle = std::array<glm::dvec2, 3>;
 
@@ -139,7 +139,8 @@ Verdict classify_shadow(const Context& k, const std::vector<uint8_t>& vis, int x
     for (int nx = std::max(0, x - kEdgeReach); nx <= std::min(k.a.width - 1, x + kEdgeReach); ++nx) {
       const uint8_t* there = &vis[k.a.index(nx, ny) * n];
       for (size_t l = 0; l < n; ++l)
-        if (here[l] != kUntested && there[l] != kUntested && here[l] != there[l]) return {MismatchClass::ShadowEdge, wrong};
+        if (here[l] != kUntested && there[l] != kUntested && here[l] != there[l])
+          return {MismatchClass::ShadowEdge, wrong};
     }
   }
   return {luminance(w) < luminance(r) ? MismatchClass::ShadowAcne : MismatchClass::LightLeak, wrong};
@@ -243,16 +244,26 @@ nlohmann::json to_json(const MismatchReport& report) {
 
 glm::u8vec3 mismatch_color(MismatchClass c) {
   switch (c) {
-    case MismatchClass::FillRuleEdge: return {255, 220, 0};
-    case MismatchClass::DepthTie: return {0, 200, 255};
-    case MismatchClass::DepthQuantization: return {60, 90, 255};
-    case MismatchClass::Clipping: return {255, 120, 0};
-    case MismatchClass::ShadowAcne: return {0, 230, 90};
-    case MismatchClass::LightLeak: return {255, 255, 255};
-    case MismatchClass::ShadowEdge: return {170, 255, 0};
-    case MismatchClass::Tessellation: return {255, 0, 220};
-    case MismatchClass::Other: return {255, 40, 40};
-    default: return {0, 0, 0};
+    case MismatchClass::FillRuleEdge:
+      return {255, 220, 0};
+    case MismatchClass::DepthTie:
+      return {0, 200, 255};
+    case MismatchClass::DepthQuantization:
+      return {60, 90, 255};
+    case MismatchClass::Clipping:
+      return {255, 120, 0};
+    case MismatchClass::ShadowAcne:
+      return {0, 230, 90};
+    case MismatchClass::LightLeak:
+      return {255, 255, 255};
+    case MismatchClass::ShadowEdge:
+      return {170, 255, 0};
+    case MismatchClass::Tessellation:
+      return {255, 0, 220};
+    case MismatchClass::Other:
+      return {255, 40, 40};
+    default:
+      return {0, 0, 0};
   }
 }
 

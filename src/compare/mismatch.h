@@ -2,9 +2,9 @@
 // cause and not only the place.
 #pragma once
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "common/image/framebuffer.h"
 #include "common/image/image_io.h"
@@ -13,24 +13,24 @@
 namespace rastray {
 
 enum class MismatchClass : uint8_t {
-  None,               // the pixels agree
-  FillRuleEdge,       // the pixel centre lies exactly on an edge (exact orient2d): the tie rules decided differently
-  DepthTie,           // two primitives at the same depth (coplanar, self-intersecting): the tie went the other way
+  None,  // the pixels agree
+  FillRuleEdge,  // the pixel centre lies exactly on an edge (exact orient2d): the tie rules decided differently
+  DepthTie,  // two primitives at the same depth (coplanar, self-intersecting): the tie went the other way
   DepthQuantization,  // the same primitive at depths further apart than float rounding (the depth format)
-  Clipping,           // one side's surface is at the near or far plane
+  Clipping,  // one side's surface is at the near or far plane
   // Same surface, same depth, another colour: the two shadow tests decided otherwise. Which side is right
   // comes from the pixel's shadow rays traced again exactly (shadow_truth.h):
-  ShadowAcne,         // one side dark where the point is lit, no shadow edge near: the surface shadowed itself
-  LightLeak,          // one side lit where an occluder blocks the light, no shadow edge near
-  ShadowEdge,         // an exact shadow edge runs within 3 pixels: the two draw the outline elsewhere
-  Tessellation,       // a sphere: the rasterizer's tessellation against the raycaster's analytic surface
-  Other,              // none of the above
+  ShadowAcne,  // one side dark where the point is lit, no shadow edge near: the surface shadowed itself
+  LightLeak,  // one side lit where an occluder blocks the light, no shadow edge near
+  ShadowEdge,  // an exact shadow edge runs within 3 pixels: the two draw the outline elsewhere
+  Tessellation,  // a sphere: the rasterizer's tessellation against the raycaster's analytic surface
+  Other,  // none of the above
   Count
 };
 
 inline constexpr std::array<const char*, size_t(MismatchClass::Count)> kMismatchNames = {
-    "none",        "fill_rule_edge", "depth_tie",   "depth_quantization", "clipping", "shadow_acne",
-    "light_leak",  "shadow_edge",    "tessellation", "other"};
+    "none",        "fill_rule_edge", "depth_tie",   "depth_quantization", "clipping",
+    "shadow_acne", "light_leak",     "shadow_edge", "tessellation",       "other"};
 
 struct MismatchReport {
   std::vector<MismatchClass> pixel;  // per pixel

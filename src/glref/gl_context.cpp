@@ -1,9 +1,9 @@
 #include "glref/gl_context.h"
 
+#include <GL/osmesa.h>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
-#include <GL/osmesa.h>
 
 namespace rastray::glref {
 

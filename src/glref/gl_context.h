@@ -22,9 +22,9 @@ class OffscreenContext {
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
   const GlApi& gl() const { return gl_; }
-  std::string renderer() const;        // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  std::string version() const;         // GL_VERSION
-  int default_depth_bits() const;      // GL_DEPTH_BITS of the context's own (default) framebuffer
+  std::string renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string version() const;  // GL_VERSION
+  int default_depth_bits() const;  // GL_DEPTH_BITS of the context's own (default) framebuffer
   bool has_extension(const char* name) const;
   // Throws std::runtime_error naming `what` when GL has recorded an error.
   void check(const char* what) const;

@@ -31,7 +31,7 @@ glm::dmat4 reversed_projection(const CameraFrame& face) {
   p[0][0] = 1.0 / (face.tan_half_fovy * face.aspect);
   p[1][1] = -1.0 / face.tan_half_fovy;
   p[3][2] = face.near_plane;  // z_clip = n
-  p[2][3] = -1.0;             // w_clip = -z_eye
+  p[2][3] = -1.0;  // w_clip = -z_eye
   return p;
 }
 

@@ -3,8 +3,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "common/util/errors.h"
 #include "common/image/heatmap.h"
+#include "common/util/errors.h"
 #include "glref/gl_context.h"
 #include "glref/gl_objects.h"
 #include "glref/gl_program.h"

@@ -13,7 +13,9 @@ class GlObject {
   using DeleteFn = void(APIENTRYP)(GLsizei, const GLuint*);
 
   GlObject(GenFn gen, DeleteFn del) : delete_(del) { gen(1, &id_); }
-  ~GlObject() { if (id_) delete_(1, &id_); }
+  ~GlObject() {
+    if (id_) delete_(1, &id_);
+  }
   GlObject(GlObject&& o) noexcept : id_(std::exchange(o.id_, 0)), delete_(o.delete_) {}
   GlObject& operator=(GlObject&&) = delete;
   GlObject(const GlObject&) = delete;

@@ -1,7 +1,7 @@
 // A linked GLSL program from two shader files (shader_library.h finds them), with its uniforms by name.
 #pragma once
-#include <string>
 #include <glm/glm.hpp>
+#include <string>
 
 #include "glref/gl_api.h"
 
@@ -28,7 +28,9 @@ class Program {
   void set(const char* name, float v) const { gl_.Uniform1f(location(name), v); }
   void set(const char* name, const glm::vec3& v) const { gl_.Uniform3fv(location(name), 1, &v.x); }
   void set(const char* name, const glm::mat4& m) const { gl_.UniformMatrix4fv(location(name), 1, GL_FALSE, &m[0][0]); }
-  void set_array(const char* name, const glm::vec3* v, int count) const { gl_.Uniform3fv(location(name), count, &v->x); }
+  void set_array(const char* name, const glm::vec3* v, int count) const {
+    gl_.Uniform3fv(location(name), count, &v->x);
+  }
   void set_array(const char* name, const int* v, int count) const { gl_.Uniform1iv(location(name), count, v); }
 
  private:

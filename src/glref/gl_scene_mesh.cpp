@@ -3,8 +3,16 @@
 namespace rastray::glref {
 
 namespace {
-void store(float* out, const glm::dvec3& v) { out[0] = float(v.x); out[1] = float(v.y); out[2] = float(v.z); }
-void store(float* out, const glm::vec3& v) { out[0] = v.x; out[1] = v.y; out[2] = v.z; }
+void store(float* out, const glm::dvec3& v) {
+  out[0] = float(v.x);
+  out[1] = float(v.y);
+  out[2] = float(v.z);
+}
+void store(float* out, const glm::vec3& v) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+}
 }  // namespace
 
 SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>& triangles) {
@@ -26,7 +34,10 @@ SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>
       if (t.sphere < 0) {
         uint32_t index = scene.triangles[t.prim].v[k];
         if (!scene.normals.empty()) store(v.normal, scene.normals[index]);
-        if (!scene.uvs.empty()) { v.uv[0] = scene.uvs[index].x; v.uv[1] = scene.uvs[index].y; }
+        if (!scene.uvs.empty()) {
+          v.uv[0] = scene.uvs[index].x;
+          v.uv[1] = scene.uvs[index].y;
+        }
       }
     }
     // A new run where the material or the sphere changes.

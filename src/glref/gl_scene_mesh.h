@@ -10,11 +10,11 @@
 namespace rastray::glref {
 
 struct GlVertex {
-  float position[3];     // world space
-  float normal[3];       // the scene's vertex normal, or the face normal when it has none
+  float position[3];  // world space
+  float normal[3];  // the scene's vertex normal, or the face normal when it has none
   float uv[2];
   float face_normal[3];  // unit cross(p1 - p0, p2 - p0), as triangle_surface computes it
-  uint32_t prim;         // the primitive id (a sphere's triangles all carry the sphere's)
+  uint32_t prim;  // the primitive id (a sphere's triangles all carry the sphere's)
 };
 
 // One draw call: consecutive triangles of one material, or one sphere.
@@ -22,12 +22,12 @@ struct DrawRun {
   int first_triangle = 0;
   int triangle_count = 0;
   int material = 0;
-  int sphere = -1;         // >= 0: the sphere these triangles tessellate
+  int sphere = -1;  // >= 0: the sphere these triangles tessellate
 };
 
 struct SceneMesh {
   std::vector<GlVertex> vertices;  // 3 per triangle
-  std::vector<DrawRun> runs;       // in scene order, so equal depths go to the lower prim id (GL_LESS)
+  std::vector<DrawRun> runs;  // in scene order, so equal depths go to the lower prim id (GL_LESS)
 };
 
 SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>& triangles);

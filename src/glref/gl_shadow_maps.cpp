@@ -59,8 +59,8 @@ ShadowMaps render_shadow_maps(const GlApi& gl, const Scene& scene, const RenderO
       CameraFrame face = cube_face_camera(light, f, maps.size, near_plane);
       gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, maps.texture.id(), 0, maps.first_layer[l] + f);
       if (GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER); status != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("gl: the shadow-map framebuffer (R32F layer + DEPTH_COMPONENT32F) is incomplete: status 0x" +
-                                 hex(status));
+        throw std::runtime_error(
+            "gl: the shadow-map framebuffer (R32F layer + DEPTH_COMPONENT32F) is incomplete: status 0x" + hex(status));
       gl.ClearBufferfv(GL_COLOR, 0, empty);
       gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
       program.set("u_view_projection", glm::mat4(reversed_projection(face) * view_matrix(face)));

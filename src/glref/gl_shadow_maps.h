@@ -4,10 +4,10 @@
 #include <array>
 #include <vector>
 
-#include "common/shading/cube_shadow_faces.h"  // shadow_map_size, cube_face_camera: the raster's, shared
 #include "common/scene/camera.h"
-#include "common/shading/render_options.h"
 #include "common/scene/scene.h"
+#include "common/shading/cube_shadow_faces.h"  // shadow_map_size, cube_face_camera: the raster's, shared
+#include "common/shading/render_options.h"
 #include "glref/gl_objects.h"
 #include "glref/gl_program.h"
 
@@ -15,9 +15,9 @@ namespace rastray::glref {
 
 struct ShadowMaps {
   explicit ShadowMaps(const GlApi& gl) : texture(make_texture(gl)) {}
-  GlObject texture;              // GL_TEXTURE_2D_ARRAY, R32F; one 1x1 layer when no light casts shadows
+  GlObject texture;  // GL_TEXTURE_2D_ARRAY, R32F; one 1x1 layer when no light casts shadows
   int size = 1;
-  int lights = 0;                // how many lights have maps
+  int lights = 0;  // how many lights have maps
   std::vector<int> first_layer;  // per scene light: its +x face's layer (then -x, +y, -y, +z, -z), or -1
   std::array<CameraFrame, 6> faces;  // the face frames (their axes; the eye is set per light)
   double seconds = 0;

@@ -2,18 +2,18 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/shading/drawn_triangles.h"
 #include "glref/gl_context.h"
 #include "glref/gl_depth.h"
 #include "glref/gl_objects.h"
 #include "glref/gl_program.h"
 #include "glref/gl_scene_mesh.h"
 #include "glref/gl_shadow_maps.h"
-#include "common/shading/drawn_triangles.h"
 
 namespace rastray::glref {
 
@@ -33,7 +33,10 @@ std::string format(const char* fmt, Args... args) {
 double scene_radius(const std::vector<RasterTriangle>& triangles) {
   glm::dvec3 lo(1e300), hi(-1e300);
   for (const RasterTriangle& t : triangles)
-    for (const glm::dvec3& p : t.p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+    for (const glm::dvec3& p : t.p) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
   return triangles.empty() ? 1.0 : std::max(0.5 * glm::length(hi - lo), 1e-12);
 }
 
@@ -46,7 +49,8 @@ struct MeshOnGpu {
 MeshOnGpu::MeshOnGpu(const GlApi& gl, const SceneMesh& mesh) : vao(make_vertex_array(gl)), vbo(make_buffer(gl)) {
   gl.BindVertexArray(vao.id());
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo.id());
-  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(GlVertex)), mesh.vertices.data(), GL_STATIC_DRAW);
+  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(GlVertex)), mesh.vertices.data(),
+                GL_STATIC_DRAW);
   auto attribute = [&](GLuint index, GLint size, size_t offset) {
     gl.EnableVertexAttribArray(index);
     gl.VertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, sizeof(GlVertex), reinterpret_cast<const void*>(offset));
@@ -56,7 +60,8 @@ MeshOnGpu::MeshOnGpu(const GlApi& gl, const SceneMesh& mesh) : vao(make_vertex_a
   attribute(2, 2, offsetof(GlVertex, uv));
   attribute(3, 3, offsetof(GlVertex, face_normal));
   gl.EnableVertexAttribArray(4);  // the prim id, an integer attribute
-  gl.VertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(GlVertex), reinterpret_cast<const void*>(offsetof(GlVertex, prim)));
+  gl.VertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(GlVertex),
+                          reinterpret_cast<const void*>(offsetof(GlVertex, prim)));
 }
 
 // Each scene texture as linear RGB32F (no sRGB conversion anywhere), rows top first, wrap-around,
@@ -85,8 +90,8 @@ void check_size_limits(const GlApi& gl, const Camera& c, const RenderOptions& op
   gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
   int limit = std::min({max_size, max_viewport[0], max_viewport[1]});
   if (c.width > limit || c.height > limit || shadow_map_size(options, c) > limit)
-    throw std::runtime_error("gl: " + std::to_string(c.width) + "x" + std::to_string(c.height) +
-                             " (shadow maps " + std::to_string(shadow_map_size(options, c)) + ") exceeds this GL's limit of " +
+    throw std::runtime_error("gl: " + std::to_string(c.width) + "x" + std::to_string(c.height) + " (shadow maps " +
+                             std::to_string(shadow_map_size(options, c)) + ") exceeds this GL's limit of " +
                              std::to_string(limit) + " per side");
 }
 
@@ -111,7 +116,10 @@ struct SceneOnGpu {
 struct MainTargets {
   GlObject fbo, color, prim, depth;
   explicit MainTargets(const GlApi& gl)
-      : fbo(make_framebuffer(gl)), color(make_renderbuffer(gl)), prim(make_renderbuffer(gl)), depth(make_renderbuffer(gl)) {}
+      : fbo(make_framebuffer(gl)),
+        color(make_renderbuffer(gl)),
+        prim(make_renderbuffer(gl)),
+        depth(make_renderbuffer(gl)) {}
 };
 
 void attach(const GlApi& gl, const GlObject& rb, GLenum format, GLenum attachment, int w, int h) {
@@ -230,8 +238,10 @@ DepthRead read_back(const OffscreenContext& context, const CameraFrame& cam, con
   gl.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
   context.check("reading the frame back");
   DepthRead d;
-  gl.GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &d.bits);
-  gl.GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &d.type);
+  gl.GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
+                                         &d.bits);
+  gl.GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE,
+                                         &d.type);
   GLuint64 passed = 0;
   gl.GetQueryObjectui64v(samples.id(), GL_QUERY_RESULT, &passed);
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -260,9 +270,10 @@ std::vector<std::string> depth_notes(const OffscreenContext& context, const Came
   notes.push_back(format("eye depth from window depth: z = n f / (f - d (f - n)), n = %g, f = %g", n, f));
   if (d.z_max > 0) {
     double near_step = depth_step(d.z_min, n, f), far_step = depth_step(d.z_max, n, f);
-    notes.push_back(format("depth quantization (one float step of d): %.3g at the nearest covered depth %.4g (relative %.2g) "
-                           "to %.3g at the farthest %.4g (relative %.2g)",
-                           near_step, d.z_min, near_step / d.z_min, far_step, d.z_max, far_step / d.z_max));
+    notes.push_back(
+        format("depth quantization (one float step of d): %.3g at the nearest covered depth %.4g (relative %.2g) "
+               "to %.3g at the farthest %.4g (relative %.2g)",
+               near_step, d.z_min, near_step / d.z_min, far_step, d.z_max, far_step / d.z_max));
   }
   return notes;
 }
@@ -322,9 +333,11 @@ GlFrame render(const Scene& scene, const RenderOptions& options) {
 
   out.notes = depth_notes(context, cam, depth);
   add_scene_notes(scene, options, gpu, maps, out.notes);
-  out.notes.push_back(format("time: context, upload and shader compile %.3f s, shadow maps %.3f s, main pass %.3f s, read back %.3f s",
-                             setup_s, maps.seconds, main_s, read_s));
-  out.notes.push_back("counters: depth_tests_passed is GL_SAMPLES_PASSED, triangles_setup the triangles drawn; GL reports no others");
+  out.notes.push_back(
+      format("time: context, upload and shader compile %.3f s, shadow maps %.3f s, main pass %.3f s, read back %.3f s",
+             setup_s, maps.seconds, main_s, read_s));
+  out.notes.push_back(
+      "counters: depth_tests_passed is GL_SAMPLES_PASSED, triangles_setup the triangles drawn; GL reports no others");
   return out;
 }
 

@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "common/image/framebuffer.h"
-#include "common/shading/render_options.h"
 #include "common/scene/scene.h"
+#include "common/shading/render_options.h"
 
 namespace rastray::glref {
 
 struct GlFrame {
-  FrameBuffer frame;               // counters: depth_tests_passed (GL_SAMPLES_PASSED), triangles_setup (drawn)
+  FrameBuffer frame;  // counters: depth_tests_passed (GL_SAMPLES_PASSED), triangles_setup (drawn)
   std::vector<std::string> notes;  // GL strings, depth bits and quantization, shadows, shader origin, timings
 };
 

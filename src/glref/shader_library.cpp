@@ -39,10 +39,12 @@ ShaderSearch default_shader_search() {
 
 ShaderText load_shader(const std::string& name, const ShaderSearch& search) {
   if (!search.env_dir.empty())
-    return read_from(search.env_dir, name, "searched because RASTRAY_SHADER_DIR is set; unset it to use the built-in copies");
+    return read_from(search.env_dir, name,
+                     "searched because RASTRAY_SHADER_DIR is set; unset it to use the built-in copies");
   std::error_code ec;
   if (!search.source_dir.empty() && std::filesystem::is_directory(search.source_dir, ec))
-    return read_from(search.source_dir, name, "the source tree's shaders folder; set RASTRAY_SHADER_DIR to look elsewhere");
+    return read_from(search.source_dir, name,
+                     "the source tree's shaders folder; set RASTRAY_SHADER_DIR to look elsewhere");
   if (const std::string* text = builtin_shader(name)) return {name, *text, "built-in"};
   throw std::runtime_error("gl: shader " + name + " not found: not built in, no folder " + search.source_dir +
                            ", and RASTRAY_SHADER_DIR is not set");

@@ -10,7 +10,7 @@
 namespace rastray::glref {
 
 struct ShaderText {
-  std::string name;    // e.g. "scene.frag"
+  std::string name;  // e.g. "scene.frag"
   std::string text;
   std::string origin;  // the file it was read from, or "built-in"
 };

@@ -3,9 +3,9 @@
 // visibility buffer, and after the Finish phase the frame, are render_fast's bit for bit.
 #include <algorithm>
 
-#include "raster/raster_cursors.h"
-#include "raster/deferred_shading.h"
 #include "common/shading/drawn_triangles.h"
+#include "raster/deferred_shading.h"
+#include "raster/raster_cursors.h"
 #include "raster/zbuffer.h"
 
 namespace rastray::raster {
@@ -15,8 +15,8 @@ namespace {
 // The pixels of a screen triangle's box in the tiled loop's order: tiles in rows, rows within a tile.
 struct TiledBoxWalk {
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // the box, inclusive
-  int tx = 0, ty = 0;                    // the current tile
-  int x = 0, y = 0;                      // the current pixel
+  int tx = 0, ty = 0;  // the current tile
+  int x = 0, y = 0;  // the current pixel
 
   void start(const ScreenTriangle& t) {
     x0 = t.x0, y0 = t.y0, x1 = t.x1, y1 = t.y1;
@@ -53,12 +53,18 @@ uint64_t box_pixels(const ScreenTriangle& t) {
 class FastCursor final : public LoopCursor {
  public:
   FastCursor(const Scene& scene, const RenderOptions& options)
-      : scene_(scene), options_(options), cam_(scene.camera), features_(scene.features()),
+      : scene_(scene),
+        options_(options),
+        cam_(scene.camera),
+        features_(scene.features()),
         frame_(scene.camera.width, scene.camera.height, scene.background),
         triangles_(raster_triangles(scene, cam_, options)),
-        rules_(pixel_rules(options)), screen_(setup_triangles(triangles_, cam_, options.threads, rules_)),
-        vb_(empty_visibility(frame_.width, frame_.height, false, 1, rules_.keyed())), no_shadows_(scene.lights.size()),
-        preview_{scene_, cam_, features_, options_, triangles_, no_shadows_}, lit_(scene.lights.size(), 1.0f) {
+        rules_(pixel_rules(options)),
+        screen_(setup_triangles(triangles_, cam_, options.threads, rules_)),
+        vb_(empty_visibility(frame_.width, frame_.height, false, 1, rules_.keyed())),
+        no_shadows_(scene.lights.size()),
+        preview_{scene_, cam_, features_, options_, triangles_, no_shadows_},
+        lit_(scene.lights.size(), 1.0f) {
     if (triangles_.empty()) phase_ = CursorPhase::Finish;
   }
 
@@ -93,8 +99,7 @@ class FastCursor final : public LoopCursor {
   CursorPhase phase() const override { return phase_; }
 
   void step_inner() override {
-    while (phase_ == CursorPhase::Loop && !advance_one()) {
-    }
+    while (phase_ == CursorPhase::Loop && !advance_one()) {}
   }
   void step_outer() override {
     size_t triangle = next_;
@@ -118,7 +123,8 @@ class FastCursor final : public LoopCursor {
     screen_ = ScreenTriangles{};  // the loop is over: set-up goes before the shadow maps come, as in render_fast
     ShadowMaps maps = build_shadow_maps(scene_, features_, triangles_, options_, frame_.counters);
     std::vector<float> visible;
-    shade_visible_pixels({scene_, cam_, features_, options_, triangles_, maps}, vb_, frame_, tracing() ? &visible : nullptr);
+    shade_visible_pixels({scene_, cam_, features_, options_, triangles_, maps}, vb_, frame_,
+                         tracing() ? &visible : nullptr);
     if (tracing()) record_final_pixels(visible);
     phase_ = CursorPhase::Done;
   }
@@ -162,8 +168,10 @@ class FastCursor final : public LoopCursor {
     note(z, prim);
     if (z.passed && preview_on_) shade_pixel(preview_, vb_, size_t(y_) * frame_.width + x_, lit_, frame_, scratch_);
     if (!walk_.next()) {
-      if (++sub_ < screen_.made[next_]) walk_.start(screen_.triangles[next_][size_t(sub_)]);
-      else end_triangle();
+      if (++sub_ < screen_.made[next_])
+        walk_.start(screen_.triangles[next_][size_t(sub_)]);
+      else
+        end_triangle();
     }
     return true;
   }
@@ -235,17 +243,17 @@ class FastCursor final : public LoopCursor {
   Features features_;
   FrameBuffer frame_;
   std::vector<RasterTriangle> triangles_;
-  PixelRules rules_;          // the variants: set-up, pixel body and depth format as render_fast's
+  PixelRules rules_;  // the variants: set-up, pixel body and depth format as render_fast's
   ScreenTriangles screen_;
   VisibilityBuffer vb_;
-  ShadowMaps no_shadows_;     // the preview's: no maps, every light reaches every point
+  ShadowMaps no_shadows_;  // the preview's: no maps, every light reaches every point
   DeferredShading preview_;
   std::vector<float> lit_;
-  Counters scratch_;          // the preview's shading counts nothing real
+  Counters scratch_;  // the preview's shading counts nothing real
   CursorPhase phase_ = CursorPhase::Loop;
-  size_t next_ = 0;           // the triangle under way (or next)
-  int64_t current_ = -1;      // the triangle of the last step
-  int sub_ = 0;               // which of its screen triangles (clipping can make two)
+  size_t next_ = 0;  // the triangle under way (or next)
+  int64_t current_ = -1;  // the triangle of the last step
+  int sub_ = 0;  // which of its screen triangles (clipping can make two)
   bool in_triangle_ = false;
   uint64_t inner_ = 0;
   TiledBoxWalk walk_;

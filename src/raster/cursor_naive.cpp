@@ -1,7 +1,7 @@
 // The naive rasterizer's cursor: render_naive's loop over naive_loop.h's body, one pixel test at a time.
 #include "common/step/cursor_outline.h"
-#include "raster/raster_cursors.h"
 #include "raster/naive_loop.h"
+#include "raster/raster_cursors.h"
 
 namespace rastray::raster {
 
@@ -10,9 +10,12 @@ namespace {
 class NaiveCursor final : public LoopCursor {
  public:
   NaiveCursor(const Scene& scene, const RenderOptions& options)
-      : f_(scene, options), frame_(scene.camera.width, scene.camera.height, scene.background),
-        best_(size_t(scene.camera.width) * scene.camera.height), lit_(scene.lights.size(), 1.0f),
-        prims_(uint32_t(scene.primitive_count())), pixels_(best_.size()) {
+      : f_(scene, options),
+        frame_(scene.camera.width, scene.camera.height, scene.background),
+        best_(size_t(scene.camera.width) * scene.camera.height),
+        lit_(scene.lights.size(), 1.0f),
+        prims_(uint32_t(scene.primitive_count())),
+        pixels_(best_.size()) {
     if (prims_ == 0 || pixels_ == 0) phase_ = CursorPhase::Finish;
   }
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 
 #include "common/shading/cube_shadow_faces.h"
-#include "common/util/parallel.h"
 #include "common/shading/primitive_hit.h"
 #include "common/shading/shading.h"
+#include "common/util/parallel.h"
 
 namespace rastray::raster {
 
@@ -13,7 +13,10 @@ namespace {
 double scene_radius(const std::vector<RasterTriangle>& triangles) {
   glm::dvec3 lo(1e300), hi(-1e300);
   for (const RasterTriangle& t : triangles)
-    for (const glm::dvec3& p : t.p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+    for (const glm::dvec3& p : t.p) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
   return triangles.empty() ? 1.0 : std::max(0.5 * glm::length(hi - lo), 1e-12);
 }
 }  // namespace
@@ -49,7 +52,8 @@ void shade_pixel(const DeferredShading& s, const VisibilityBuffer& vb, size_t i,
     visible[l] = 1.0f;
     if (!needs_shadow_test(s.scene, s.features, surface, l) || !s.shadow_maps[l]) continue;
     ++counters.shadow_rays;
-    if (!s.shadow_maps[l]->lit(glm::dvec3(surface.position), glm::dvec3(surface.geometric_normal), s.options.shadow_bias))
+    if (!s.shadow_maps[l]->lit(glm::dvec3(surface.position), glm::dvec3(surface.geometric_normal),
+                               s.options.shadow_bias))
       visible[l] = 0.0f;
   }
   frame.color[i] = shade(s.scene, surface, s.cam.eye, visible, s.options.texture_filter);

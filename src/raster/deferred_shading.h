@@ -5,11 +5,11 @@
 #include <span>
 #include <vector>
 
-#include "common/scene/camera.h"
 #include "common/image/framebuffer.h"
-#include "common/shading/render_options.h"
+#include "common/scene/camera.h"
 #include "common/scene/scene.h"
 #include "common/shading/drawn_triangles.h"
+#include "common/shading/render_options.h"
 #include "raster/shadow_map.h"
 #include "raster/zbuffer.h"
 

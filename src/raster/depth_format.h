@@ -18,10 +18,14 @@ inline double window_depth(double z, double n, double f) { return f / (f - n) * 
 //   Int24         round(z_w * (2^24 - 1)): uniform steps in z_w, i.e. steps growing as z^2 / n in eye depth.
 inline float depth_key(DepthFormat format, double z, double n, double f) {
   switch (format) {
-    case DepthFormat::Float: return float(window_depth(z, n, f));
-    case DepthFormat::ReversedFloat: return -float(n / (f - n) * (f / z - 1.0));
-    case DepthFormat::Int24: return float(std::nearbyint(std::clamp(window_depth(z, n, f), 0.0, 1.0) * 16777215.0));
-    case DepthFormat::EyeDouble: break;
+    case DepthFormat::Float:
+      return float(window_depth(z, n, f));
+    case DepthFormat::ReversedFloat:
+      return -float(n / (f - n) * (f / z - 1.0));
+    case DepthFormat::Int24:
+      return float(std::nearbyint(std::clamp(window_depth(z, n, f), 0.0, 1.0) * 16777215.0));
+    case DepthFormat::EyeDouble:
+      break;
   }
   return float(z);
 }

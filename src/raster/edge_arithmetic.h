@@ -10,7 +10,9 @@
 namespace rastray::raster {
 
 // Sub-pixel bits of a fixed-point variant (0: not fixed point).
-constexpr int fixed_bits(EdgeFunctions e) { return e == EdgeFunctions::Fixed4 ? 4 : e == EdgeFunctions::Fixed8 ? 8 : 0; }
+constexpr int fixed_bits(EdgeFunctions e) {
+  return e == EdgeFunctions::Fixed4 ? 4 : e == EdgeFunctions::Fixed8 ? 8 : 0;
+}
 
 // Screen coordinates whose sub-pixel count reaches 2^62 cannot be held by the integers below: such a
 // triangle (a vertex ~10^16 pixels off screen) is not drawn by the fixed-point variants.
@@ -28,11 +30,13 @@ inline double snap_to_grid(double v, int bits) {
 // double, which keeps the exact sign and zero (and rounds -v to exactly minus the rounding of v).
 inline double edge_function_fixed(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& p, int bits) {
   const double scale = std::ldexp(1.0, bits);
-  const int64_t ax = int64_t(a.x * scale), ay = int64_t(a.y * scale), bx = int64_t(b.x * scale), by = int64_t(b.y * scale);
+  const int64_t ax = int64_t(a.x * scale), ay = int64_t(a.y * scale), bx = int64_t(b.x * scale),
+                by = int64_t(b.y * scale);
   const int64_t px = int64_t(p.x * scale), py = int64_t(p.y * scale);
   const int64_t dx = bx - ax, dy = by - ay, qx = px - ax, qy = py - ay;  // |coordinates| < 2^62: no overflow here
   long long m1, m2, e;
-  if (!__builtin_mul_overflow(dx, qy, &m1) && !__builtin_mul_overflow(dy, qx, &m2) && !__builtin_sub_overflow(m1, m2, &e))
+  if (!__builtin_mul_overflow(dx, qy, &m1) && !__builtin_mul_overflow(dy, qx, &m2) &&
+      !__builtin_sub_overflow(m1, m2, &e))
     return double(e);
   return double(__int128(dx) * qy - __int128(dy) * qx);
 }
@@ -47,9 +51,12 @@ inline double edge_function_float(const glm::dvec2& a, const glm::dvec2& b, cons
 
 template <EdgeFunctions E>
 inline double edge_value(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& p) {
-  if constexpr (E == EdgeFunctions::Float) return edge_function_float(a, b, p);
-  else if constexpr (fixed_bits(E) > 0) return edge_function_fixed(a, b, p, fixed_bits(E));
-  else return edge_function(a, b, p);
+  if constexpr (E == EdgeFunctions::Float)
+    return edge_function_float(a, b, p);
+  else if constexpr (fixed_bits(E) > 0)
+    return edge_function_fixed(a, b, p, fixed_bits(E));
+  else
+    return edge_function(a, b, p);
 }
 
 // coverage() of triangle_setup.h with the edge functions of E (t set up with the same E).
@@ -68,10 +75,14 @@ inline Coverage coverage_as(const ScreenTriangle& t, const glm::dvec2& p) {
 // The same, the arithmetic chosen at run time (tests, probes; the pixel loop picks coverage_as<E> once).
 inline Coverage coverage(const ScreenTriangle& t, const glm::dvec2& p, EdgeFunctions e) {
   switch (e) {
-    case EdgeFunctions::Float: return coverage_as<EdgeFunctions::Float>(t, p);
-    case EdgeFunctions::Fixed4: return coverage_as<EdgeFunctions::Fixed4>(t, p);
-    case EdgeFunctions::Fixed8: return coverage_as<EdgeFunctions::Fixed8>(t, p);
-    case EdgeFunctions::Double: break;
+    case EdgeFunctions::Float:
+      return coverage_as<EdgeFunctions::Float>(t, p);
+    case EdgeFunctions::Fixed4:
+      return coverage_as<EdgeFunctions::Fixed4>(t, p);
+    case EdgeFunctions::Fixed8:
+      return coverage_as<EdgeFunctions::Fixed8>(t, p);
+    case EdgeFunctions::Double:
+      break;
   }
   return coverage(t, p);
 }

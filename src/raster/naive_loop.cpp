@@ -1,7 +1,7 @@
 #include "raster/naive_loop.h"
 
-#include "common/util/parallel.h"
 #include "common/shading/shading.h"
+#include "common/util/parallel.h"
 
 namespace rastray::raster {
 
@@ -44,15 +44,15 @@ std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, Fr
         for (size_t i = i0; i < i1; ++i) {
           if (!rays[i] || visible[i * lights + l] == 0.0f) continue;
           ++counters[worker].intersection_tests;
-          if (intersect_primitive(scene, test, p, rays[i]->ray, rays[i]->t_min, rays[i]->t_max)) visible[i * lights + l] = 0.0f;
+          if (intersect_primitive(scene, test, p, rays[i]->ray, rays[i]->t_min, rays[i]->t_max))
+            visible[i * lights + l] = 0.0f;
         }
       }
     });
   }
   for (size_t i = 0; i < pixels; ++i)
     if (best[i])
-      write_pixel(f, *best[i], surfaces[i],
-                  std::span<const float>(visible).subspan(i * lights, lights), i, frame);
+      write_pixel(f, *best[i], surfaces[i], std::span<const float>(visible).subspan(i * lights, lights), i, frame);
   for (const Counters& k : counters) frame.counters += k;
   return visible;
 }

@@ -7,12 +7,12 @@
 #include <span>
 #include <vector>
 
-#include "common/scene/camera.h"
 #include "common/image/framebuffer.h"
+#include "common/scene/camera.h"
+#include "common/scene/scene.h"
 #include "common/shading/frame_context.h"
 #include "common/shading/primitive_hit.h"
 #include "common/shading/render_options.h"
-#include "common/scene/scene.h"
 #include "common/shading/surface.h"
 
 namespace rastray::raster {
@@ -21,7 +21,7 @@ namespace rastray::raster {
 using HitBuffer = std::vector<std::optional<PrimitiveHit>>;
 
 struct NaiveTest {
-  bool hit = false;     // the ray hits the primitive within (near, the pixel's closest t so far)
+  bool hit = false;  // the ray hits the primitive within (near, the pixel's closest t so far)
   bool passed = false;  // and it is closer: it replaced the pixel's hit
   double t = std::numeric_limits<double>::quiet_NaN();
 };

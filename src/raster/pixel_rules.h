@@ -8,7 +8,7 @@ namespace rastray::raster {
 
 struct PixelRules {
   EdgeFunctions edges = EdgeFunctions::Double;
-  bool top_left = true;      // only the set-up reads it: off marks every edge as "a zero counts"
+  bool top_left = true;  // only the set-up reads it: off marks every edge as "a zero counts"
   bool perspective = true;
   DepthFormat depth = DepthFormat::EyeDouble;
 

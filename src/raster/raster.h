@@ -3,10 +3,10 @@
 #include <memory>
 
 #include "common/image/framebuffer.h"
+#include "common/scene/scene.h"
+#include "common/shading/render_options.h"
 #include "common/step/pixel_probe.h"
 #include "common/step/progressive_rows.h"
-#include "common/shading/render_options.h"
-#include "common/scene/scene.h"
 
 namespace rastray::raster {
 

@@ -1,7 +1,7 @@
 // The fast rasterizer: visibility by the tiled z-buffer, then one shading per covered pixel.
+#include "common/shading/drawn_triangles.h"
 #include "raster/deferred_shading.h"
 #include "raster/raster.h"
-#include "common/shading/drawn_triangles.h"
 #include "raster/zbuffer.h"
 
 namespace rastray::raster {

@@ -32,7 +32,7 @@ FrameBuffer render_naive(const Scene& scene, const RenderOptions& options) {
   FrameBuffer frame(f.width(), f.height(), scene.background);
   HitBuffer best(size_t(f.width()) * f.height());
   naive_visibility(f, 0, best, frame.counters);  // for each primitive, for each pixel
-  finish_naive(f, best, frame);                  // shadows (loops swapped too), shading
+  finish_naive(f, best, frame);  // shadows (loops swapped too), shading
   return frame;
 }
 
@@ -43,8 +43,10 @@ namespace {
 class NaiveRows : public ProgressiveRows {
  public:
   NaiveRows(const Scene& scene, const RenderOptions& options)
-      : f_(scene, options), workers_(resolve_threads(options.threads)),
-        frame_(f_.width(), f_.height(), scene.background), best_(size_t(f_.width()) * f_.height()),
+      : f_(scene, options),
+        workers_(resolve_threads(options.threads)),
+        frame_(f_.width(), f_.height(), scene.background),
+        best_(size_t(f_.width()) * f_.height()),
         all_lit_(scene.lights.size(), 1.0f) {}
 
   void render_rows(int y0, int y1) override {

@@ -14,7 +14,9 @@ namespace {
 class EdgeExplainer : public PixelExplainer {
  public:
   EdgeExplainer(std::shared_ptr<const Scene> scene, const RenderOptions& options)
-      : scene_(std::move(scene)), options_(options), cam_(scene_->camera),
+      : scene_(std::move(scene)),
+        options_(options),
+        cam_(scene_->camera),
         triangles_(raster_triangles(*scene_, cam_, options)) {}
 
   PixelExplanation explain(uint32_t frame_prim, int x, int y) const override {
@@ -74,8 +76,7 @@ class EdgeExplainer : public PixelExplainer {
 
 }  // namespace
 
-std::unique_ptr<PixelExplainer> make_edge_explainer(std::shared_ptr<const Scene> scene,
-                                                    const RenderOptions& options) {
+std::unique_ptr<PixelExplainer> make_edge_explainer(std::shared_ptr<const Scene> scene, const RenderOptions& options) {
   return std::make_unique<EdgeExplainer>(std::move(scene), options);
 }
 

@@ -28,7 +28,7 @@ bool outside_face(const RasterTriangle& t, const CameraFrame& view) {
     glm::dvec3 e = view.to_eye(p);
     double depth = -e.z;
     behind += depth < view.near_plane;  // the set-up's own near test
-    right += e.x > kx * depth;          // half-spaces: the clipped polygon stays in them too
+    right += e.x > kx * depth;  // half-spaces: the clipped polygon stays in them too
     left += e.x < -kx * depth;
     top += e.y > ky * depth;
     bottom += e.y < -ky * depth;

@@ -3,8 +3,8 @@
 #include <array>
 #include <vector>
 
-#include "common/scene/camera.h"
 #include "common/image/framebuffer.h"
+#include "common/scene/camera.h"
 #include "common/shading/drawn_triangles.h"
 #include "raster/uninitialized.h"
 

@@ -13,7 +13,7 @@ namespace {
 constexpr double kFloatMax = std::numeric_limits<float>::max();
 
 struct ClipVertex {
-  glm::dvec3 eye;   // x right, y up, z = depth along the view axis (positive in front)
+  glm::dvec3 eye;  // x right, y up, z = depth along the view axis (positive in front)
   glm::dvec3 bary;  // as barycentrics of the source triangle
 };
 
@@ -53,7 +53,8 @@ int last_pixel(double hi, int pixels) {
 }
 
 // Projects three clipped vertices and fills the edge set-up; false when nothing can be drawn.
-bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, const PixelRules& rules, ScreenTriangle& t) {
+bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, const PixelRules& rules,
+            ScreenTriangle& t) {
   double sx = view.width * 0.5, sy = view.height * 0.5;
   for (int i = 0; i < 3; ++i) {
     double z = v[i].eye.z;

@@ -2,26 +2,26 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <optional>
 #include <vector>
-#include <glm/glm.hpp>
 
 #include "common/scene/camera.h"
-#include "raster/pixel_rules.h"
 #include "common/shading/drawn_triangles.h"
+#include "raster/pixel_rules.h"
 
 namespace rastray::raster {
 
 // A triangle on the screen, ready for the pixel loop. 144 bytes (a million-triangle mesh sets up a million
 // of these): only what the pixel loop reads, no field wider than it needs.
 struct ScreenTriangle {
-  glm::dvec2 s[3];             // screen position of each vertex (x right, y down, pixels)
-  double inv_depth[3];         // 1 / eye depth of each vertex: interpolates linearly on the screen
-  glm::dvec2 source_bary[3];   // each vertex's barycentrics (b1, b2) in the RasterTriangle (clipping makes new ones)
-  uint32_t source = 0;         // index into the RasterTriangle list
+  glm::dvec2 s[3];  // screen position of each vertex (x right, y down, pixels)
+  double inv_depth[3];  // 1 / eye depth of each vertex: interpolates linearly on the screen
+  glm::dvec2 source_bary[3];  // each vertex's barycentrics (b1, b2) in the RasterTriangle (clipping makes new ones)
+  uint32_t source = 0;  // index into the RasterTriangle list
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixel bounding box, clamped to the screen, inclusive
-  int8_t sign = 1;             // +1 or -1 so that inside is positive whatever the winding
-  bool tie_inside[3];          // edge i (opposite vertex i): does a pixel centre exactly on it count?
+  int8_t sign = 1;  // +1 or -1 so that inside is positive whatever the winding
+  bool tie_inside[3];  // edge i (opposite vertex i): does a pixel centre exactly on it count?
 };
 static_assert(sizeof(ScreenTriangle) == 144, "ScreenTriangle is meant to stay compact");
 

@@ -32,7 +32,8 @@ ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, co
   s.made.resize(triangles.size());
   // Each triangle keeps its slot, so the order stays the scene's.
   parallel_for(triangles.size(), 4096, resolve_threads(threads), [&](size_t b, size_t e, int) {
-    for (size_t i = b; i < e; ++i) s.made[i] = uint8_t(setup_triangle(triangles[i], uint32_t(i), view, s.triangles[i].data(), rules));
+    for (size_t i = b; i < e; ++i)
+      s.made[i] = uint8_t(setup_triangle(triangles[i], uint32_t(i), view, s.triangles[i].data(), rules));
   });
   return s;
 }
@@ -127,7 +128,7 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob
 // million triangles that is 144 MB instead of 288.
 struct SetupRun {
   std::vector<ScreenTriangle> screen;  // in the triangles' order
-  std::vector<uint8_t> made;           // per triangle of the run
+  std::vector<uint8_t> made;  // per triangle of the run
 };
 constexpr size_t kSetupRun = 4096;
 

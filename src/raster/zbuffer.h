@@ -5,12 +5,12 @@
 #include <type_traits>
 #include <vector>
 
-#include "common/scene/camera.h"
 #include "common/image/framebuffer.h"
+#include "common/scene/camera.h"
+#include "common/shading/drawn_triangles.h"
 #include "raster/depth_format.h"
 #include "raster/edge_arithmetic.h"
 #include "raster/pixel_rules.h"
-#include "common/shading/drawn_triangles.h"
 #include "raster/triangle_setup.h"
 #include "raster/uninitialized.h"
 
@@ -22,11 +22,11 @@ inline constexpr int kTileSize = 32;  // tile side in pixels: a tile's depths st
 // (Uninitialized: empty_visibility fills them, in parallel, with no zeroing first.)
 struct VisibilityBuffer {
   int width = 0, height = 0;
-  std::vector<double, Uninitialized<double>> depth;          // eye depth, +inf where empty
-  std::vector<uint32_t, Uninitialized<uint32_t>> source;     // RasterTriangle index, kNoPrim where empty
-  std::vector<glm::dvec2, Uninitialized<glm::dvec2>> bary;   // (b1, b2) of the RasterTriangle; empty when depth_only
+  std::vector<double, Uninitialized<double>> depth;  // eye depth, +inf where empty
+  std::vector<uint32_t, Uninitialized<uint32_t>> source;  // RasterTriangle index, kNoPrim where empty
+  std::vector<glm::dvec2, Uninitialized<glm::dvec2>> bary;  // (b1, b2) of the RasterTriangle; empty when depth_only
   std::vector<float, Uninitialized<float>> key;  // the depth test's stored value (depth_format.h), +inf where empty;
-                                                 // only for a depth format other than the eye depth
+      // only for a depth format other than the eye depth
 };
 // An empty buffer: every depth and key +inf, every source kNoPrim, bary (0, 0); filled by `threads` threads.
 VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads = 1, bool keyed = false);
@@ -132,10 +132,14 @@ void with_pixel_body(const PixelPass& pass, F body) {
     };
   };
   switch (pass.rules.edges) {
-    case EdgeFunctions::Double: return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Double>{}));
-    case EdgeFunctions::Float: return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Float>{}));
-    case EdgeFunctions::Fixed4: return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Fixed4>{}));
-    case EdgeFunctions::Fixed8: return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Fixed8>{}));
+    case EdgeFunctions::Double:
+      return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Double>{}));
+    case EdgeFunctions::Float:
+      return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Float>{}));
+    case EdgeFunctions::Fixed4:
+      return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Fixed4>{}));
+    case EdgeFunctions::Fixed8:
+      return body(variant(std::integral_constant<EdgeFunctions, EdgeFunctions::Fixed8>{}));
   }
 }
 

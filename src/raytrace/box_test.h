@@ -4,9 +4,9 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
 #include <limits>
 #include <utility>
-#include <glm/glm.hpp>
 
 #include "common/geometry/ray_triangle.h"
 #include "raytrace/bvh.h"
@@ -27,7 +27,7 @@ inline constexpr double kGamma3 =
 //    so the margin is generous: 2^-10 of the magnitudes in float, 2^-36 in double, checked on every stress
 //    scene by the fast-equals-naive test (tests/raytrace/fast_equals_naive_test.cpp).
 struct BoxSlack {
-  double grow_relative = 0;        // each box grows by this times (max |origin| + max |corner|) on every side
+  double grow_relative = 0;  // each box grows by this times (max |origin| + max |corner|) on every side
   double t_scale = 1 + 2 * kGamma3;  // a box is entered when it starts before (closest t so far) * t_scale
 };
 

@@ -52,7 +52,8 @@ std::optional<PrimitiveHit> Bvh::closest_scalar(const geometry::Ray& ray, double
     const BvhNode& n = nodes_[node];
     ++counters.bvh_nodes_visited;
     // Visit a node only if its box is entered before the closest hit so far (<= keeps ties).
-    if (ray_box(ray.origin, inv_dir, n.bounds, t_min, best.t * slack.t_scale, box_growth(slack, ray.origin, n.bounds))) {
+    if (ray_box(ray.origin, inv_dir, n.bounds, t_min, best.t * slack.t_scale,
+                box_growth(slack, ray.origin, n.bounds))) {
       if (n.count > 0) {
         // Leaf: test its primitives, keep the closest (ties to the lower id).
         for (uint32_t i = n.first; i < n.first + n.count; ++i) {

@@ -13,23 +13,32 @@
 //                double (the default): the same tree collapsed to 8-wide nodes, eight boxes or four
 //                triangles per step (wide_bvh.h). Otherwise closest / occluded are the teaching path.
 #pragma once
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
 #include <vector>
-#include <glm/glm.hpp>
 
 #include "common/image/framebuffer.h"
-#include "common/shading/primitive_hit.h"
 #include "common/scene/scene.h"
+#include "common/shading/primitive_hit.h"
 
 namespace rastray::raytrace {
 
 struct Bounds {
   glm::vec3 lo{1e30f}, hi{-1e30f};
-  void grow(const Bounds& b) { lo = glm::min(lo, b.lo); hi = glm::max(hi, b.hi); }
-  void grow(glm::vec3 p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+  void grow(const Bounds& b) {
+    lo = glm::min(lo, b.lo);
+    hi = glm::max(hi, b.hi);
+  }
+  void grow(glm::vec3 p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
   glm::vec3 centroid() const { return 0.5f * (lo + hi); }
-  float half_area() const { glm::vec3 d = glm::max(hi - lo, glm::vec3(0)); return d.x * d.y + d.y * d.z + d.z * d.x; }
+  float half_area() const {
+    glm::vec3 d = glm::max(hi - lo, glm::vec3(0));
+    return d.x * d.y + d.y * d.z + d.z * d.x;
+  }
 };
 
 // 32 bytes: two nodes share a 64-byte cache line.
@@ -37,7 +46,7 @@ struct BvhNode {
   Bounds bounds;
   uint32_t first = 0;  // leaf: first index into prims; inner: index of the second child (first is next)
   uint16_t count = 0;  // leaf: number of primitives (1..4); inner: 0
-  uint8_t axis = 0;    // inner: split axis, for near-child-first order
+  uint8_t axis = 0;  // inner: split axis, for near-child-first order
   uint8_t unused = 0;  // the last byte, named so that it is always 0: trees compare byte for byte
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode is meant to be 32 bytes");

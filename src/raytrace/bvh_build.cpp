@@ -19,9 +19,9 @@
 #include <thread>
 #include <utility>
 
+#include "common/util/huge_pages.h"
 #include "common/util/parallel.h"
 #include "raytrace/bvh.h"
-#include "common/util/huge_pages.h"
 
 namespace rastray::raytrace {
 
@@ -100,7 +100,7 @@ inline uint32_t blocks(uint32_t n) { return (n + kMaxLeaf - 1) / kMaxLeaf; }
 // A node's range with what the parent already knows of it.
 struct Range {
   uint32_t begin, end;
-  Box box;        // bounds of the primitives' boxes
+  Box box;  // bounds of the primitives' boxes
   Box centroids;  // bounds of their (doubled) centroids
 };
 
@@ -208,9 +208,9 @@ class Builder {
     int a = extent[0] >= extent[1] && extent[0] >= extent[2] ? 0 : extent[1] >= extent[2] ? 1 : 2;
     uint32_t mid = r.begin + (r.end - r.begin) / 2;
     auto key = [a](const PrimRef& x) { return x.centroid2()[a]; };
-    std::nth_element(refs_.begin() + r.begin, refs_.begin() + mid, refs_.begin() + r.end, [&](const PrimRef& x, const PrimRef& y) {
-      return key(x) < key(y) || (key(x) == key(y) && x.prim < y.prim);
-    });
+    std::nth_element(
+        refs_.begin() + r.begin, refs_.begin() + mid, refs_.begin() + r.end,
+        [&](const PrimRef& x, const PrimRef& y) { return key(x) < key(y) || (key(x) == key(y) && x.prim < y.prim); });
     left = Range{r.begin, mid, {}, {}};
     right = Range{mid, r.end, {}, {}};
     for (Range* side : {&left, &right})

@@ -27,8 +27,8 @@ const BvhWalk::Visit& BvhWalk::step(Counters& counters) {
   // A node is entered only if its box starts before the closest hit so far (with the same slack as bvh.cpp).
   const BoxSlack slack = box_slack(test_);
   double limit = best_ ? best_->t : t_max_;
-  visit_.entered = ray_box(ray_.origin, inv_dir_, n.bounds, t_min_, limit * slack.t_scale,
-                           box_growth(slack, ray_.origin, n.bounds));
+  visit_.entered =
+      ray_box(ray_.origin, inv_dir_, n.bounds, t_min_, limit * slack.t_scale, box_growth(slack, ray_.origin, n.bounds));
   if (visit_.entered && n.count > 0) {
     for (uint32_t i = n.first; i < n.first + n.count; ++i) {
       ++counters.intersection_tests;

@@ -2,11 +2,11 @@
 #include <optional>
 
 #include "common/step/cursor_outline.h"
-#include "raytrace/bvh.h"
-#include "raytrace/raytrace_cursors.h"
-#include "raytrace/cursor_bvh_walk.h"
 #include "raytrace/all_primitives.h"
+#include "raytrace/bvh.h"
+#include "raytrace/cursor_bvh_walk.h"
 #include "raytrace/pixel_loop.h"
+#include "raytrace/raytrace_cursors.h"
 
 namespace rastray::raytrace {
 
@@ -15,7 +15,9 @@ namespace {
 class PixelCursor final : public LoopCursor {
  public:
   PixelCursor(const Scene& scene, const RenderOptions& options, bool use_bvh)
-      : f_(scene, options), all_{scene}, frame_(scene.camera.width, scene.camera.height, scene.background),
+      : f_(scene, options),
+        all_{scene},
+        frame_(scene.camera.width, scene.camera.height, scene.background),
         visible_(scene.lights.size()) {
     if (use_bvh) {
       bvh_.emplace(scene, options.threads);
@@ -79,8 +81,10 @@ class PixelCursor final : public LoopCursor {
     }
     if (phase_ != CursorPhase::Loop) return;
     // The remaining pixels by render()'s own loop: rows in parallel.
-    if (bvh_) trace_pixels(f_, *bvh_, pixel_, pixels_, frame_);
-    else trace_pixels(f_, all_, pixel_, pixels_, frame_);
+    if (bvh_)
+      trace_pixels(f_, *bvh_, pixel_, pixels_, frame_);
+    else
+      trace_pixels(f_, all_, pixel_, pixels_, frame_);
     committed_ = frame_.counters;
     pixel_ = pixels_;
     phase_ = CursorPhase::Done;
@@ -93,8 +97,10 @@ class PixelCursor final : public LoopCursor {
   void advance_one() {
     if (!in_pixel_) begin_pixel();
     if (tests_left()) {
-      if (bvh_) walk_one_node();
-      else test_next_primitive();
+      if (bvh_)
+        walk_one_node();
+      else
+        test_next_primitive();
       ++tests_;
       ++inner_;
     }
@@ -143,7 +149,9 @@ class PixelCursor final : public LoopCursor {
     }
     if (!tracing()) return;
     record({.kind = EventKind::Coverage, .prim = prim, .x = x_, .y = y_, .outcome = h.has_value(), .t = last_.t});
-    if (h) record({.kind = EventKind::Depth, .prim = prim, .x = x_, .y = y_, .outcome = wins, .t = h->t, .depth = last_.depth});
+    if (h)
+      record(
+          {.kind = EventKind::Depth, .prim = prim, .x = x_, .y = y_, .outcome = wins, .t = h->t, .depth = last_.depth});
   }
 
   // The pixel's shadow rays, shading and write, by the body render() runs.
@@ -164,8 +172,7 @@ class PixelCursor final : public LoopCursor {
     x_ = int(pixel_ % uint64_t(frame_.width));
     y_ = int(pixel_ / uint64_t(frame_.width));
     std::optional<PrimitiveHit> hit =
-        bvh_ ? trace_pixel(f_, *bvh_, x_, y_, work_)
-             : trace_pixel(f_, all_, x_, y_, work_);
+        bvh_ ? trace_pixel(f_, *bvh_, x_, y_, work_) : trace_pixel(f_, all_, x_, y_, work_);
     last_ = LastTest{};
     last_.performed = true;
     last_.covered = hit.has_value();

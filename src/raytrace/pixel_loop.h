@@ -5,12 +5,12 @@
 #include <optional>
 #include <vector>
 
-#include "common/scene/camera.h"
 #include "common/image/framebuffer.h"
-#include "common/util/parallel.h"
-#include "common/shading/primitive_hit.h"
+#include "common/scene/camera.h"
 #include "common/shading/frame_context.h"
+#include "common/shading/primitive_hit.h"
 #include "common/shading/shading.h"
+#include "common/util/parallel.h"
 
 namespace rastray::raytrace {
 
@@ -28,8 +28,8 @@ inline PrimaryRay primary_ray(const CameraFrame& cam, int x, int y) {
 // The end of a pixel whose closest hit is known: shadow rays, shading, the frame write.
 // work.visible[l] is left 1 when light l reaches the point, 0 when it is occluded.
 template <class Accel>
-void shade_hit(const FrameContext& f, const Accel& accel, const geometry::Ray& ray, const PrimitiveHit& hit,
-               int x, int y, PixelWork& work) {
+void shade_hit(const FrameContext& f, const Accel& accel, const geometry::Ray& ray, const PrimitiveHit& hit, int x,
+               int y, PixelWork& work) {
   SurfaceHit surface = surface_at(f.scene, hit, ray, f.cam);
   for (size_t l = 0; l < f.scene.lights.size(); ++l) {
     work.visible[l] = 1.0f;

@@ -4,9 +4,9 @@
 #pragma once
 #include <memory>
 
-#include "common/step/loop_cursor.h"
-#include "common/shading/render_options.h"
 #include "common/scene/scene.h"
+#include "common/shading/render_options.h"
+#include "common/step/loop_cursor.h"
 
 namespace rastray::raytrace {
 

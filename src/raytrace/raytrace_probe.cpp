@@ -2,8 +2,8 @@
 // naive rasterizer's per-pixel answer is the same, its loops swapped) or through the BVH.
 #include "raytrace/raytrace.h"
 
-#include "raytrace/bvh.h"
 #include "raytrace/all_primitives.h"
+#include "raytrace/bvh.h"
 #include "raytrace/pixel_loop.h"
 
 namespace rastray::raytrace {
@@ -46,13 +46,11 @@ class RayExplainer : public PixelExplainer {
 
 }  // namespace
 
-std::unique_ptr<PixelExplainer> make_naive_explainer(std::shared_ptr<const Scene> scene,
-                                                     const RenderOptions& options) {
+std::unique_ptr<PixelExplainer> make_naive_explainer(std::shared_ptr<const Scene> scene, const RenderOptions& options) {
   return std::make_unique<RayExplainer>(std::move(scene), options, false);
 }
 
-std::unique_ptr<PixelExplainer> make_fast_explainer(std::shared_ptr<const Scene> scene,
-                                                    const RenderOptions& options) {
+std::unique_ptr<PixelExplainer> make_fast_explainer(std::shared_ptr<const Scene> scene, const RenderOptions& options) {
   return std::make_unique<RayExplainer>(std::move(scene), options, true);
 }
 

@@ -34,8 +34,8 @@ struct WatertightRay {
 // The four lanes' results: which lanes hit within (t_min, t_max), which need the scalar test (a zero edge
 // value), and what the hit computation needs: the scaled distance, the determinant and two edge values.
 struct LaneResults {
-  int hit = 0;       // bit per lane
-  int tie = 0;       // bit per lane: not rejected, but an edge value is exactly zero
+  int hit = 0;  // bit per lane
+  int tie = 0;  // bit per lane: not rejected, but an edge value is exactly zero
   alignas(32) double t_scaled[4], det[4], v[4], w[4];
 };
 
@@ -68,9 +68,9 @@ __attribute__((target("avx2"))) inline void watertight4(const WideBvh::Leaf& lea
   __m256d edge_zero = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(u, zero, _CMP_EQ_OQ), _mm256_cmp_pd(v, zero, _CMP_EQ_OQ)),
                                    _mm256_cmp_pd(w, zero, _CMP_EQ_OQ));
   // Scaled distance T = u az + v bz + w cz (az = sz a_z), compared with t times |det|: no division yet.
-  __m256d t_scaled = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(u, _mm256_mul_pd(sz, vz[0])),
-                                                 _mm256_mul_pd(v, _mm256_mul_pd(sz, vz[1]))),
-                                   _mm256_mul_pd(w, _mm256_mul_pd(sz, vz[2])));
+  __m256d t_scaled = _mm256_add_pd(
+      _mm256_add_pd(_mm256_mul_pd(u, _mm256_mul_pd(sz, vz[0])), _mm256_mul_pd(v, _mm256_mul_pd(sz, vz[1]))),
+      _mm256_mul_pd(w, _mm256_mul_pd(sz, vz[2])));
   __m256d abs_det = _mm256_andnot_pd(sign_bit, det);
   __m256d signed_t = _mm256_xor_pd(t_scaled, _mm256_and_pd(det, sign_bit));  // det < 0 ? -T : T
   __m256d in_range = _mm256_and_pd(_mm256_cmp_pd(signed_t, _mm256_mul_pd(_mm256_set1_pd(t_min), abs_det), _CMP_GT_OQ),

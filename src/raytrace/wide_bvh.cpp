@@ -6,8 +6,8 @@
 #include <cstring>
 #include <limits>
 
-#include "common/util/parallel.h"
 #include "common/util/huge_pages.h"
+#include "common/util/parallel.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #define RASTRAY_X86 1
@@ -41,8 +41,10 @@ WideBvh::WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const st
       sub[i].leaves.reserve(leaves);
       sub[i].nodes.reserve(leaves / 2 + 2);
       const BvhNode& k = nodes[kids.binary[i]];
-      if (k.count > 0) make_leaf(k, prims, sub[i]);
-      else collapse(nodes, prims, kids.binary[i], sub[i]);
+      if (k.count > 0)
+        make_leaf(k, prims, sub[i]);
+      else
+        collapse(nodes, prims, kids.binary[i], sub[i]);
     }
   });
   int32_t child[kWidth];
@@ -57,8 +59,10 @@ int32_t WideBvh::append(const Parts& sub) {
   if (sub.nodes.empty()) return ~leaf_offset;  // the subtree is one leaf
   for (Node n : sub.nodes) {
     for (int32_t& c : n.child)
-      if (c >= 0) c += node_offset;
-      else if (c != kEmpty) c = ~(~c + leaf_offset);
+      if (c >= 0)
+        c += node_offset;
+      else if (c != kEmpty)
+        c = ~(~c + leaf_offset);
     parts_.nodes.push_back(n);
   }
   return node_offset;
@@ -99,8 +103,10 @@ WideBvh::Children WideBvh::gather_children(const std::vector<BvhNode>& nodes, ui
 void WideBvh::fill_node(Node& node, const std::vector<BvhNode>& nodes, const Children& kids, const int32_t* child) {
   for (int i = 0; i < kWidth; ++i) {
     Bounds box;  // empty lanes keep an inverted box (lo = +big, hi = -big): every ray misses it
-    if (i < kids.n) box = nodes[kids.binary[i]].bounds;
-    else box.lo = glm::vec3(INFINITY), box.hi = glm::vec3(-INFINITY);
+    if (i < kids.n)
+      box = nodes[kids.binary[i]].bounds;
+    else
+      box.lo = glm::vec3(INFINITY), box.hi = glm::vec3(-INFINITY);
     for (int a = 0; a < 3; ++a) {
       node.bounds[0][a][i] = box.lo[a];
       node.bounds[1][a][i] = box.hi[a];
@@ -194,18 +200,20 @@ struct SlabRay {
 };
 
 // Eight boxes at once: the lanes the ray enters within [t_min, limit], and where it enters them.
-__attribute__((target("avx2"))) inline int boxes8(const WideBvh::Node& node, const SlabRay& r, __m256 t_min, __m256 limit,
-                                                  __m256& t_enter) {
+__attribute__((target("avx2"))) inline int boxes8(const WideBvh::Node& node, const SlabRay& r, __m256 t_min,
+                                                  __m256 limit, __m256& t_enter) {
   __m256 enter = t_min, exit = _mm256_set1_ps(INFINITY);
   for (int a = 0; a < 3; ++a) {
     __m256 t_near = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[r.near[a]][a]), r.origin_near[a]), r.inv[a]);
-    __m256 t_far = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[1 - r.near[a]][a]), r.origin_far[a]), r.inv[a]);
+    __m256 t_far =
+        _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[1 - r.near[a]][a]), r.origin_far[a]), r.inv[a]);
     enter = _mm256_max_ps(t_near, enter);  // a NaN distance (origin on a slab of a flat axis) leaves enter as it was
     exit = _mm256_min_ps(t_far, exit);
   }
   exit = _mm256_mul_ps(exit, _mm256_set1_ps(kWiden));
   t_enter = enter;
-  return _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(enter, exit, _CMP_LE_OQ), _mm256_cmp_ps(enter, limit, _CMP_LE_OQ)));
+  return _mm256_movemask_ps(
+      _mm256_and_ps(_mm256_cmp_ps(enter, exit, _CMP_LE_OQ), _mm256_cmp_ps(enter, limit, _CMP_LE_OQ)));
 }
 
 // Asks for a child's memory now: it is walked after the nearer children.
@@ -227,9 +235,9 @@ constexpr int kStack = (WideBvh::kWidth - 1) * kBvhMaxDepth + 8;
 inline float box_limit(double t) { return round_up(t) * kWiden; }
 
 // Step 5 inside the closest-hit traversal: a leaf's lanes in order, as the scalar loop would take them.
-__attribute__((target("avx2"))) void leaf_closest(const Scene& scene, const WideBvh::Leaf& leaf, const geometry::Ray& ray,
-                                                  const WatertightRay& wray, double t_min, double t_max,
-                                                  PrimitiveHit& best, bool& found) {
+__attribute__((target("avx2"))) void leaf_closest(const Scene& scene, const WideBvh::Leaf& leaf,
+                                                  const geometry::Ray& ray, const WatertightRay& wray, double t_min,
+                                                  double t_max, PrimitiveHit& best, bool& found) {
   LaneResults lanes;
   watertight4(leaf, wray, t_min, t_max, lanes);  // the whole range, then closer(), as the scalar loop
   const int todo = lanes.hit | lanes.tie | leaf.scalar_lanes;
@@ -255,8 +263,9 @@ __attribute__((target("avx2"))) void leaf_closest(const Scene& scene, const Wide
   }
 }
 
-__attribute__((target("avx2"))) bool leaf_occluded(const Scene& scene, const WideBvh::Leaf& leaf, const geometry::Ray& ray,
-                                                   const WatertightRay& wray, double t_min, double t_max) {
+__attribute__((target("avx2"))) bool leaf_occluded(const Scene& scene, const WideBvh::Leaf& leaf,
+                                                   const geometry::Ray& ray, const WatertightRay& wray, double t_min,
+                                                   double t_max) {
   LaneResults lanes;
   watertight4(leaf, wray, t_min, t_max, lanes);
   if (lanes.hit) return true;
@@ -269,8 +278,8 @@ __attribute__((target("avx2"))) bool leaf_occluded(const Scene& scene, const Wid
 
 // Step 4: ordered traversal, closest hit. Counts go to locals, then once into `counters`.
 __attribute__((target("avx2"))) std::optional<PrimitiveHit> closest_avx2(const Scene& scene, const WideBvh& bvh,
-                                                                         const geometry::Ray& ray, double t_min, double t_max,
-                                                                         Counters& counters) {
+                                                                         const geometry::Ray& ray, double t_min,
+                                                                         double t_max, Counters& counters) {
   const SlabRay slab(ray);
   std::optional<WatertightRay> wray;  // the triangle test's per-ray part, at the first leaf (many rays reach none)
   const __m256 t_min8 = _mm256_set1_ps(round_down(t_min));
@@ -371,7 +380,8 @@ bool WideBvh::traceable(const geometry::Ray& ray, double t_min) {
   return t_min >= 0;
 }
 
-std::optional<PrimitiveHit> WideBvh::closest(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const {
+std::optional<PrimitiveHit> WideBvh::closest(const geometry::Ray& ray, double t_min, double t_max,
+                                             Counters& counters) const {
   return closest_avx2(scene_, *this, ray, t_min, t_max, counters);
 }
 
@@ -383,7 +393,9 @@ bool WideBvh::occluded(const geometry::Ray& ray, double t_min, double t_max, Cou
 
 bool WideBvh::supported() { return false; }
 bool WideBvh::traceable(const geometry::Ray&, double) { return false; }
-std::optional<PrimitiveHit> WideBvh::closest(const geometry::Ray&, double, double, Counters&) const { return std::nullopt; }
+std::optional<PrimitiveHit> WideBvh::closest(const geometry::Ray&, double, double, Counters&) const {
+  return std::nullopt;
+}
 bool WideBvh::occluded(const geometry::Ray&, double, double, Counters&) const { return false; }
 
 #endif

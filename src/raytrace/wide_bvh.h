@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "common/image/framebuffer.h"
-#include "common/shading/primitive_hit.h"
 #include "common/scene/scene.h"
+#include "common/shading/primitive_hit.h"
 #include "raytrace/bvh.h"
 
 namespace rastray::raytrace {
@@ -56,8 +56,8 @@ class WideBvh {
   struct alignas(64) Leaf {  // 192 bytes: three whole cache lines
     float p[3][3][4];
     uint32_t prim[4];
-    uint8_t count = 0;        // lanes in use
-    uint8_t scalar_lanes = 0; // bit per lane: a sphere, tested by the scalar code
+    uint8_t count = 0;  // lanes in use
+    uint8_t scalar_lanes = 0;  // bit per lane: a sphere, tested by the scalar code
   };
   static constexpr int32_t kEmpty = INT32_MIN;
 

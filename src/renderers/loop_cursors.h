@@ -3,9 +3,9 @@
 #include <memory>
 #include <string>
 
-#include "common/step/loop_cursor.h"
-#include "common/shading/render_options.h"
 #include "common/scene/scene.h"
+#include "common/shading/render_options.h"
+#include "common/step/loop_cursor.h"
 
 namespace rastray {
 

@@ -24,13 +24,13 @@ struct RenderRun;
 
 struct RendererEntry {
   RendererId id;
-  std::string_view name;         // what --renderer, --left and --right accept
+  std::string_view name;  // what --renderer, --left and --right accept
   LoopOrder order;
-  bool naive;                    // the lecture's loop as written: no bounding box, no acceleration structure
+  bool naive;  // the lecture's loop as written: no bounding box, no acceleration structure
   std::string_view description;  // one line under a panel
-  std::string_view outer_unit;   // what one step of the outer loop visits ("triangles", "pixels")
-  std::string_view inner_unit;   // ... and of the inner loop
-  std::string_view honours;      // the RenderOptions variants it honours
+  std::string_view outer_unit;  // what one step of the outer loop visits ("triangles", "pixels")
+  std::string_view inner_unit;  // ... and of the inner loop
+  std::string_view honours;  // the RenderOptions variants it honours
   void (*render)(const Scene&, const RenderOptions&, RenderRun&);  // fills frame and notes
   // nullptr: the loop cannot be stepped (it runs in one call inside Mesa). `scene` must outlive the cursor.
   std::unique_ptr<LoopCursor> (*make_cursor)(const Scene& scene, const RenderOptions& options);

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "common/image/framebuffer.h"
-#include "common/shading/render_options.h"
 #include "common/scene/scene.h"
+#include "common/shading/render_options.h"
 
 namespace rastray {
 

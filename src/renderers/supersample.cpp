@@ -29,7 +29,8 @@ RenderRun render_supersampled(const std::string& name, const Scene& scene, const
   }
   run.frame.counters += big.frame.counters;
   run.time_s += big.time_s;
-  run.notes.push_back(std::to_string(options.samples_per_pixel) + " samples per pixel (colour); depth and ids at centres");
+  run.notes.push_back(std::to_string(options.samples_per_pixel) +
+                      " samples per pixel (colour); depth and ids at centres");
   return run;
 }
 

@@ -1,11 +1,11 @@
 #include "viewer/colour_bar.h"
 
+#include <imgui.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
-#include <imgui.h>
 
 #include "common/image/heatmap.h"
 
@@ -100,8 +100,11 @@ void draw_colour_key(DiffMode mode, double depth_scale, float color_gain, float 
   switch (mode) {
     case DiffMode::SignedDepth:
       depth_bar(depth_scale, width, names);
-      swatches({{kHeatEqual, "equal depth"}, {kHeatPrimMismatch, "other primitive"}, {kHeatOnlyA, names.left + " only"},
-                {kHeatOnlyB, names.right + " only"}, {kHeatMissBoth, "both miss"}},
+      swatches({{kHeatEqual, "equal depth"},
+                {kHeatPrimMismatch, "other primitive"},
+                {kHeatOnlyA, names.left + " only"},
+                {kHeatOnlyB, names.right + " only"},
+                {kHeatMissBoth, "both miss"}},
                width);
       break;
     case DiffMode::Color: {
@@ -117,13 +120,15 @@ void draw_colour_key(DiffMode mode, double depth_scale, float color_gain, float 
       char right[48];
       std::snprintf(right, sizeof right, ">= %.0f levels", 255.0 / color_gain);
       draw->AddText(ImVec2(p.x, p.y + bar_h + 3), IM_COL32(230, 230, 230, 255), "0 (equal)");
-      draw->AddText(ImVec2(p.x + width - ImGui::CalcTextSize(right).x, p.y + bar_h + 3), IM_COL32(230, 230, 230, 255), right);
+      draw->AddText(ImVec2(p.x + width - ImGui::CalcTextSize(right).x, p.y + bar_h + 3), IM_COL32(230, 230, 230, 255),
+                    right);
       ImGui::Dummy(ImVec2(width, bar_h + 6 + ImGui::GetTextLineHeight()));
       break;
     }
     case DiffMode::Mismatches:
       ImGui::TextUnformatted("pixels the two loops classify differently");
-      swatches({{kHeatOnlyA, names.left + " only"}, {kHeatOnlyB, names.right + " only"},
+      swatches({{kHeatOnlyA, names.left + " only"},
+                {kHeatOnlyB, names.right + " only"},
                 {kHeatPrimMismatch, "other primitive"}},
                width);
       break;

@@ -13,9 +13,9 @@ enum class PanelZoom { Fit, Actual, Double };
 
 struct CompareSettings {
   std::string left = "raster", right = "raytrace";
-  int width = 0, height = 0;        // 0: the scene camera's
+  int width = 0, height = 0;  // 0: the scene camera's
   RenderOptions options;
-  bool progressive = true;          // the naive loops row by row, shown as they come
+  bool progressive = true;  // the naive loops row by row, shown as they come
   ShowMode show_left = ShowMode::Color, show_right = ShowMode::Color;
   DiffSettings diff;
   PanelZoom zoom = PanelZoom::Fit;  // Fit shrinks the panels only when they do not fit at 1:1

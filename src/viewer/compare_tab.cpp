@@ -1,9 +1,9 @@
 #include "viewer/compare_tab.h"
 
+#include <imgui.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <imgui.h>
 
 #include "renderers/loop_cursors.h"
 #include "renderers/registry.h"
@@ -217,7 +217,8 @@ void CompareTab::draw_panels(ImFont* mono) {
     if (panel < 2)
       label = loop_label(panel, stepping_ ? stepping_->renderer(panel) : panels_[panel]->result().renderer,
                          *panels_[panel], stepping_ != nullptr);
-    else label = diff_label(settings_.diff.mode, settings_.left, settings_.right);
+    else
+      label = diff_label(settings_.diff.mode, settings_.left, settings_.right);
     draw_panel_label(label, width);
     GLuint texture = panel < 2 ? panels_[panel]->texture() : diff_.texture();
     int tw = panel < 2 ? panels_[panel]->width() : diff_.width();
@@ -272,8 +273,10 @@ void CompareTab::draw_below_panels(ImFont* mono) {
       draw_cursor_state("RIGHT", stepping_->cursor(1), mono);
       ImGui::EndTable();
     }
-    if (out.leave) stop_stepping();
-    else if (out.restart) start_stepping(0);
+    if (out.leave)
+      stop_stepping();
+    else if (out.restart)
+      start_stepping(0);
   } else {
     bool can_step = has_cursor(settings_.left) || has_cursor(settings_.right);
     ImGui::BeginDisabled(!can_step);
@@ -292,7 +295,8 @@ void CompareTab::draw_below_panels(ImFont* mono) {
     ImGui::PopStyleColor();
     return;
   }
-  ImGui::Text("Probe (%s): %s", pinned_ ? "pinned" : "hover", pinned_ ? "click the pixel again to unpin" : "click to pin");
+  ImGui::Text("Probe (%s): %s", pinned_ ? "pinned" : "hover",
+              pinned_ ? "click the pixel again to unpin" : "click to pin");
   if (ImGui::BeginTable("probe", 2, ImGuiTableFlags_SizingStretchSame | ImGuiTableFlags_BordersInnerV)) {
     for (int side = 0; side < 2; ++side) {
       ImGui::TableNextColumn();
@@ -354,8 +358,11 @@ nlohmann::json CompareTab::describe() const {
         continue;
       }
       CursorPosition at = c->position();
-      sides.push_back({{"loop", c->loop()}, {"outer", at.outer}, {"outer_total", at.outer_total},
-                       {"work", c->work()}, {"done", c->done()}});
+      sides.push_back({{"loop", c->loop()},
+                       {"outer", at.outer},
+                       {"outer_total", at.outer_total},
+                       {"work", c->work()},
+                       {"done", c->done()}});
     }
     out["stepping"] = {{"preset_outer_steps", preset_outer_steps_}, {"cursors", sides}};
   }

@@ -3,9 +3,9 @@
 #pragma once
 #include <array>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-#include <nlohmann/json.hpp>
 
 #include "viewer/compare_settings.h"
 #include "viewer/diff_panel.h"

@@ -6,9 +6,12 @@ namespace rastray::viewer {
 
 const char* diff_mode_name(DiffMode mode) {
   switch (mode) {
-    case DiffMode::SignedDepth: return "signed depth";
-    case DiffMode::Color: return "colour difference";
-    case DiffMode::Mismatches: return "coverage / primitive mismatches";
+    case DiffMode::SignedDepth:
+      return "signed depth";
+    case DiffMode::Color:
+      return "colour difference";
+    case DiffMode::Mismatches:
+      return "coverage / primitive mismatches";
   }
   return "?";
 }

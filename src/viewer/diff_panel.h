@@ -21,8 +21,8 @@ const char* diff_mode_name(DiffMode mode);
 struct DiffSettings {
   DiffMode mode = DiffMode::SignedDepth;
   bool auto_scale = true;
-  double scale = 0;          // |a - b| that saturates the depth map when not automatic
-  float color_gain = 8;      // colour mode: a difference of 255 / gain levels shows white
+  double scale = 0;  // |a - b| that saturates the depth map when not automatic
+  float color_gain = 8;  // colour mode: a difference of 255 / gain levels shows white
 };
 
 class DiffPanel {
@@ -39,7 +39,7 @@ class DiffPanel {
   // The numbers, once both frames are there (and final when both are complete).
   const std::optional<DiffReport>& report() const { return report_; }
   bool report_final() const { return report_final_; }
-  double scale() const { return scale_; }          // the depth scale in use
+  double scale() const { return scale_; }  // the depth scale in use
   double auto_scale() const { return auto_scale_; }
 
  private:

@@ -1,12 +1,12 @@
 #include "viewer/gui.h"
 
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
-#include <imgui.h>
-#include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 
 #include "viewer/gl/gl_include.h"
 #include "viewer/window.h"
@@ -54,8 +54,8 @@ void Gui::build_fonts(float scale) {
   const float pixels = std::round(kBaseFontPixels * scale);
   bool have_ttf = std::filesystem::exists(kSansFont) && std::filesystem::exists(kMonoFont);
   // Latin-1, Greek (epsilon), punctuation, arrows, mathematical operators, geometric shapes.
-  static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 0x2190, 0x21FF,
-                                    0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
+  static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 0x2190,
+                                    0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
   if (have_ttf) {
     io.Fonts->AddFontFromFileTTF(kSansFont, pixels, nullptr, kRanges);
     mono_ = io.Fonts->AddFontFromFileTTF(kMonoFont, pixels, nullptr, kRanges);

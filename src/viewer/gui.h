@@ -19,7 +19,7 @@ class Gui {
   // Applies a pending scale change, then starts an ImGui frame. Without the mouse (screenshot mode) the
   // pointer, wherever the X server put it, hovers nothing.
   void begin_frame(bool with_mouse = true);
-  void end_frame();    // renders the ImGui draw data into the current framebuffer
+  void end_frame();  // renders the ImGui draw data into the current framebuffer
 
   float scale() const { return scale_; }
   void request_scale(float scale) { pending_scale_ = scale; }

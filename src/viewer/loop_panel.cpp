@@ -6,9 +6,12 @@ namespace rastray::viewer {
 
 const char* show_mode_name(ShowMode mode) {
   switch (mode) {
-    case ShowMode::Color: return "colour";
-    case ShowMode::Depth: return "depth";
-    case ShowMode::PrimitiveIds: return "primitive ids";
+    case ShowMode::Color:
+      return "colour";
+    case ShowMode::Depth:
+      return "depth";
+    case ShowMode::PrimitiveIds:
+      return "primitive ids";
   }
   return "?";
 }

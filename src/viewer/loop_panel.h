@@ -53,7 +53,10 @@ class LoopPanel {
   int renders() const { return renders_; }
   // Frames shown on the way to the current one (a progressive render's chunks; 0 for one-go renders).
   int partial_frames() const { return partial_frames_; }
-  void reset_timing() { renders_ = 0; total_time_s_ = 0; }
+  void reset_timing() {
+    renders_ = 0;
+    total_time_s_ = 0;
+  }
 
  private:
   void upload(const FrameBuffer& frame);

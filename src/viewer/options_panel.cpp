@@ -1,9 +1,9 @@
 #include "viewer/options_panel.h"
 
+#include <imgui.h>
 #include <cmath>
 #include <cstdio>
 #include <thread>
-#include <imgui.h>
 
 #include "renderers/renderers.h"
 
@@ -79,9 +79,11 @@ void scene_section(OptionsChange& change, const SceneCatalog& catalog, const Sce
     ImGui::PopStyleColor();
   }
   ImGui::TextDisabled("drop an .obj or .json here to add it");
-  if (ImGui::Button(summary.camera_moved ? "Reset camera" : "Camera at home")) change.reset_camera = summary.camera_moved;
-  help_marker("On any panel: left drag orbits, right drag (or shift + left, or middle) pans, the wheel zooms; "
-              "click pins the probe on a pixel.");
+  if (ImGui::Button(summary.camera_moved ? "Reset camera" : "Camera at home"))
+    change.reset_camera = summary.camera_moved;
+  help_marker(
+      "On any panel: left drag orbits, right drag (or shift + left, or middle) pans, the wheel zooms; "
+      "click pins the probe on a pixel.");
 }
 
 void loops_section(CompareSettings& s, OptionsChange& change) {
@@ -94,20 +96,28 @@ void loops_section(CompareSettings& s, OptionsChange& change) {
     change.rerender = true;
   }
   change.rerender |= ImGui::Checkbox("naive loops progressively", &s.progressive);
-  help_marker("The naive loops take seconds: with this on they render a few rows at a time and the panel fills "
-              "in as they go (the naive rasterizer's rows without shadows until its shadow pass at the end).");
+  help_marker(
+      "The naive loops take seconds: with this on they render a few rows at a time and the panel fills "
+      "in as they go (the naive rasterizer's rows without shadows until its shadow pass at the end).");
   int max_threads = int(std::max(1u, std::thread::hardware_concurrency())) * 2;
-  change.rerender |= ImGui::SliderInt("threads", &s.options.threads, 0, max_threads, s.options.threads == 0 ? "all cores" : "%d");
+  change.rerender |=
+      ImGui::SliderInt("threads", &s.options.threads, 0, max_threads, s.options.threads == 0 ? "all cores" : "%d");
 }
 
 void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene) {
-  struct Size { int w, h; };
-  static constexpr Size kSizes[] = {{0, 0}, {160, 120}, {256, 256}, {320, 240}, {512, 512}, {640, 480}, {800, 600}, {1024, 768}};
+  struct Size {
+    int w, h;
+  };
+  static constexpr Size kSizes[] = {{0, 0},     {160, 120}, {256, 256}, {320, 240},
+                                    {512, 512}, {640, 480}, {800, 600}, {1024, 768}};
   char current[64];
   auto label = [&](const Size& z, char* out, size_t n) {
-    if (z.w == 0 && scene) std::snprintf(out, n, "the scene's (%dx%d)", scene->camera.width, scene->camera.height);
-    else if (z.w == 0) std::snprintf(out, n, "the scene's");
-    else std::snprintf(out, n, "%dx%d", z.w, z.h);
+    if (z.w == 0 && scene)
+      std::snprintf(out, n, "the scene's (%dx%d)", scene->camera.width, scene->camera.height);
+    else if (z.w == 0)
+      std::snprintf(out, n, "the scene's");
+    else
+      std::snprintf(out, n, "%dx%d", z.w, z.h);
   };
   label({s.width, s.height}, current, sizeof current);
   if (ImGui::BeginCombo("resolution", current)) {
@@ -127,8 +137,9 @@ void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene
       {ShowMode::Color, "colour"}, {ShowMode::Depth, "depth"}, {ShowMode::PrimitiveIds, "primitive ids"}};
   change.show_changed |= enum_combo("show left", s.show_left, shows);
   change.show_changed |= enum_combo("show right", s.show_right, shows);
-  change.show_changed |= enum_combo("panel size", s.zoom,
-                                    {{PanelZoom::Fit, "fit the window"}, {PanelZoom::Actual, "1:1 pixels"}, {PanelZoom::Double, "2:1 pixels"}});
+  change.show_changed |= enum_combo(
+      "panel size", s.zoom,
+      {{PanelZoom::Fit, "fit the window"}, {PanelZoom::Actual, "1:1 pixels"}, {PanelZoom::Double, "2:1 pixels"}});
 }
 
 void variants_section(CompareSettings& s, OptionsChange& change) {
@@ -145,8 +156,9 @@ void variants_section(CompareSettings& s, OptionsChange& change) {
     o.shadow_epsilon = eps;
     change.rerender = true;
   }
-  help_marker("Raycaster: shadow rays start at t = ε (scaled by the hit point's magnitude unless fixed). "
-              "Too small and the surface shadows itself: shadow acne.");
+  help_marker(
+      "Raycaster: shadow rays start at t = ε (scaled by the hit point's magnitude unless fixed). "
+      "Too small and the surface shadows itself: shadow acne.");
   bool fixed = !o.shadow_epsilon_scaled;
   if (ImGui::Checkbox("ε fixed (not scaled)", &fixed)) {
     o.shadow_epsilon_scaled = !fixed;
@@ -157,33 +169,38 @@ void variants_section(CompareSettings& s, OptionsChange& change) {
     o.shadow_bias = bias;
     change.rerender = true;
   }
-  help_marker("Rasterizer: the shadow map's depth comparison tolerance, relative to the light-space depth. "
-              "The same acne as ε, by the other loop.");
+  help_marker(
+      "Rasterizer: the shadow map's depth comparison tolerance, relative to the light-space depth. "
+      "The same acne as ε, by the other loop.");
   change.rerender |= enum_combo("shadow map", o.shadow_map_size,
                                 {{0, "auto"}, {256, "256"}, {512, "512"}, {1024, "1024"}, {2048, "2048"}});
-  change.rerender |= ImGui::SliderInt("sphere segments", &o.sphere_segments, 0, 256, o.sphere_segments == 0 ? "auto" : "%d");
+  change.rerender |=
+      ImGui::SliderInt("sphere segments", &o.sphere_segments, 0, 256, o.sphere_segments == 0 ? "auto" : "%d");
   help_marker("The rasterizer draws spheres as a tessellation; auto keeps the chords within 0.02 px.");
   change.rerender |= enum_combo("edge functions", o.edge_functions,
                                 {{EdgeFunctions::Double, "double (exact)"},
                                  {EdgeFunctions::Float, "float"},
                                  {EdgeFunctions::Fixed4, "fixed, 4 bits"},
                                  {EdgeFunctions::Fixed8, "fixed, 8 bits"}});
-  help_marker("Rasterizer: how the pixel centre's side of each edge is computed. Double is exact and "
-              "antisymmetric; fixed point snaps the vertices to a 1/16 or 1/256 pixel grid (4 or 8 sub-pixel "
-              "bits) and is exact in integers, so both watertight; plain float can crack or double-draw a "
-              "shared edge through pixel centres.");
+  help_marker(
+      "Rasterizer: how the pixel centre's side of each edge is computed. Double is exact and "
+      "antisymmetric; fixed point snaps the vertices to a 1/16 or 1/256 pixel grid (4 or 8 sub-pixel "
+      "bits) and is exact in integers, so both watertight; plain float can crack or double-draw a "
+      "shared edge through pixel centres.");
   change.rerender |= ImGui::Checkbox("top-left rule", &o.top_left_rule);
   help_marker("Rasterizer: off, a pixel centre exactly on an edge counts for both triangles sharing it (double hits).");
   change.rerender |= ImGui::Checkbox("perspective-correct", &o.perspective_correct);
-  help_marker("Rasterizer: off, texture coordinates and normals are interpolated affinely on the screen (the "
-              "texture swims on surfaces at an angle); depth stays correct.");
+  help_marker(
+      "Rasterizer: off, texture coordinates and normals are interpolated affinely on the screen (the "
+      "texture swims on surfaces at an angle); depth stays correct.");
   change.rerender |= enum_combo("depth buffer", o.depth_format,
                                 {{DepthFormat::EyeDouble, "eye depth (double)"},
                                  {DepthFormat::Float, "float z"},
                                  {DepthFormat::ReversedFloat, "reversed float z"},
                                  {DepthFormat::Int24, "24-bit integer z"}});
-  help_marker("Rasterizer: what the depth test compares. Window z in float or 24 bits runs out of precision far "
-              "from the near plane (z-fighting); reversed float z keeps it.");
+  help_marker(
+      "Rasterizer: what the depth test compares. Window z in float or 24 bits runs out of precision far "
+      "from the near plane (z-fighting); reversed float z keeps it.");
 }
 
 void diff_section(CompareSettings& s, OptionsChange& change, double scale_in_use) {
@@ -197,8 +214,9 @@ void diff_section(CompareSettings& s, OptionsChange& change, double scale_in_use
   d.mode = DiffMode(mode);
   if (d.mode == DiffMode::SignedDepth) {
     change.show_changed |= ImGui::Checkbox("automatic scale", &d.auto_scale);
-    help_marker("Automatic: the largest depth difference where both loops see the same primitive; "
-                "pixels that see different surfaces saturate.");
+    help_marker(
+        "Automatic: the largest depth difference where both loops see the same primitive; "
+        "pixels that see different surfaces saturate.");
     float scale = float(d.auto_scale || !(d.scale > 0) ? scale_in_use : d.scale);
     ImGui::BeginDisabled(d.auto_scale);
     if (ImGui::SliderFloat("saturates at", &scale, 1e-7f, 10.0f, "%.2e", ImGuiSliderFlags_Logarithmic)) {
@@ -207,7 +225,8 @@ void diff_section(CompareSettings& s, OptionsChange& change, double scale_in_use
     }
     ImGui::EndDisabled();
   } else if (d.mode == DiffMode::Color) {
-    change.show_changed |= ImGui::SliderFloat("gain", &d.color_gain, 1.0f, 64.0f, "x%.0f", ImGuiSliderFlags_Logarithmic);
+    change.show_changed |=
+        ImGui::SliderFloat("gain", &d.color_gain, 1.0f, 64.0f, "x%.0f", ImGuiSliderFlags_Logarithmic);
   }
 }
 
@@ -221,8 +240,7 @@ OptionsChange draw_options_panel(CompareSettings& settings, const SceneCatalog& 
   if (ImGui::CollapsingHeader("Loops", ImGuiTreeNodeFlags_DefaultOpen)) loops_section(settings, change);
   if (ImGui::CollapsingHeader("Image", ImGuiTreeNodeFlags_DefaultOpen)) image_section(settings, change, summary.scene);
   if (ImGui::CollapsingHeader("Variants", ImGuiTreeNodeFlags_DefaultOpen)) variants_section(settings, change);
-  if (ImGui::CollapsingHeader("Diff", ImGuiTreeNodeFlags_DefaultOpen))
-    diff_section(settings, change, depth_scale);
+  if (ImGui::CollapsingHeader("Diff", ImGuiTreeNodeFlags_DefaultOpen)) diff_section(settings, change, depth_scale);
   if (ImGui::CollapsingHeader("Classroom", ImGuiTreeNodeFlags_DefaultOpen)) {
     float scale = ui_scale;
     ImGui::SliderFloat("UI scale", &scale, 0.75f, 3.0f, "%.2f");

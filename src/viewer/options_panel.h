@@ -11,17 +11,17 @@
 namespace rastray::viewer {
 
 struct OptionsChange {
-  std::optional<size_t> scene;   // the picker chose this catalog entry
-  bool rerender = false;         // loops, size or a renderer option changed
+  std::optional<size_t> scene;  // the picker chose this catalog entry
+  bool rerender = false;  // loops, size or a renderer option changed
   bool reset_camera = false;
-  bool show_changed = false;     // how panels are shown (no re-render needed)
+  bool show_changed = false;  // how panels are shown (no re-render needed)
   std::optional<float> ui_scale;
 };
 
 struct SceneSummary {
-  size_t current = 0;            // catalog index of the open scene
+  size_t current = 0;  // catalog index of the open scene
   const Scene* scene = nullptr;
-  std::string error;             // the last load failed: why
+  std::string error;  // the last load failed: why
   bool camera_moved = false;
 };
 

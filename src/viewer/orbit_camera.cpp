@@ -47,8 +47,8 @@ void OrbitCamera::pan(double dx, double dy, double panel_height) {
   glm::dvec3 right = glm::normalize(glm::cross(forward, camera_.up));
   glm::dvec3 up = glm::cross(right, forward);
   // The image plane at the target's distance spans 2 d tan(fovy/2) over the panel's height.
-  double world_per_pixel = 2.0 * distance() * std::tan(camera_.fovy_deg * std::numbers::pi / 360.0) /
-                           std::max(panel_height, 1.0);
+  double world_per_pixel =
+      2.0 * distance() * std::tan(camera_.fovy_deg * std::numbers::pi / 360.0) / std::max(panel_height, 1.0);
   glm::dvec3 move = (-dx * right + dy * up) * world_per_pixel;  // the scene follows the mouse
   camera_.eye += move;
   camera_.target += move;

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "renderers/registry.h"
 #include <imgui.h>
+#include "renderers/registry.h"
 
 namespace rastray::viewer {
 
@@ -51,7 +51,8 @@ PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& pa
     l.status = buf;
   } else {
     l.status = milliseconds(r.time_s) + (r.progressive ? " (row by row)" : "");
-    if (panel.renders() > 1) l.status += "   mean " + milliseconds(panel.mean_time_s()) + " over " + std::to_string(panel.renders());
+    if (panel.renders() > 1)
+      l.status += "   mean " + milliseconds(panel.mean_time_s()) + " over " + std::to_string(panel.renders());
   }
   return l;
 }
@@ -67,7 +68,8 @@ PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string&
 
 void draw_panel_label(const PanelLabel& label, float width) {
   const float line = ImGui::GetTextLineHeightWithSpacing();
-  ImGui::BeginChild("label", ImVec2(width, 3 * line), false, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::BeginChild("label", ImVec2(width, 3 * line), false,
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(label.colour));
   ImGui::TextUnformatted(label.title.c_str());
   ImGui::PopStyleColor();
@@ -104,8 +106,7 @@ void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width) {
   const Counters& k = f->counters;
   std::vector<std::string> items = {std::to_string(f->width) + "x" + std::to_string(f->height),
                                     "covered " + thousands(f->covered_count()) + " px",
-                                    "tests " + thousands(k.intersection_tests),
-                                    "shadow " + thousands(k.shadow_rays)};
+                                    "tests " + thousands(k.intersection_tests), "shadow " + thousands(k.shadow_rays)};
   if (k.bvh_nodes_visited) items.push_back("BVH nodes " + thousands(k.bvh_nodes_visited));
   if (k.depth_tests_passed || k.depth_tests_failed)
     items.push_back("depth +" + thousands(k.depth_tests_passed) + " -" + thousands(k.depth_tests_failed));
@@ -121,12 +122,14 @@ void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const 
   ImGui::PushFont(mono);
   char depth[64], colour[64];
   std::snprintf(depth, sizeof depth, "depth |d| mean %.2g max %.2g", report->depth_abs.mean, report->depth_abs.max);
-  if (std::isinf(report->color.psnr)) std::snprintf(colour, sizeof colour, "colour identical");
-  else std::snprintf(colour, sizeof colour, "colour max %.0f PSNR %.1f dB", report->color.max, report->color.psnr);
-  draw_flowing({"coverage mismatch " + thousands(report->coverage_mismatch),
-                "primitive mismatch " + thousands(report->prim_mismatch), depth, colour,
-                diff.report_final() ? "" : "(so far)"},
-               width);
+  if (std::isinf(report->color.psnr))
+    std::snprintf(colour, sizeof colour, "colour identical");
+  else
+    std::snprintf(colour, sizeof colour, "colour max %.0f PSNR %.1f dB", report->color.max, report->color.psnr);
+  draw_flowing(
+      {"coverage mismatch " + thousands(report->coverage_mismatch),
+       "primitive mismatch " + thousands(report->prim_mismatch), depth, colour, diff.report_final() ? "" : "(so far)"},
+      width);
   ImGui::PopFont();
 }
 

@@ -14,12 +14,12 @@ struct ImFont;
 namespace rastray::viewer {
 
 struct PanelLabel {
-  std::string title;        // "LEFT  raster"
+  std::string title;  // "LEFT  raster"
   unsigned colour = 0xFFFFFFFF;
-  std::string subtitle;     // what the loop is: "triangle -> pixel: edge functions, z-buffer"
-  std::string status;       // "38 ms", or the error (the progress bar's text when there is one)
+  std::string subtitle;  // what the loop is: "triangle -> pixel: edge functions, z-buffer"
+  std::string status;  // "38 ms", or the error (the progress bar's text when there is one)
   bool error = false;
-  float progress = -1;      // >= 0: a progress bar instead of the status
+  float progress = -1;  // >= 0: a progress bar instead of the status
 };
 
 // What the renderer's loop is, in a few words.

@@ -23,9 +23,9 @@ PanelInput image_panel(const char* id, ImTextureID texture, int image_width, int
   rect.scale = scale;
   ImVec2 size(std::round(image_width * scale), std::round(image_height * scale));
   ImGui::SetCursorScreenPos(rect.min);
-  ImGui::InvisibleButton(id, ImVec2(std::max(size.x, 1.0f), std::max(size.y, 1.0f)),
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                             ImGuiButtonFlags_MouseButtonMiddle);
+  ImGui::InvisibleButton(
+      id, ImVec2(std::max(size.x, 1.0f), std::max(size.y, 1.0f)),
+      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   if (texture)
     draw->AddImage(texture, rect.min, ImVec2(rect.min.x + size.x, rect.min.y + size.y));
@@ -74,10 +74,19 @@ void draw_polygon(const PanelRect& rect, const glm::dvec2* points, int count, Im
 void draw_pixel_rect(const PanelRect& rect, const glm::ivec4& box, ImU32 colour, float thickness) {
   Clip clip(rect);
   // At least a few screen pixels across, so a single frame pixel shows when the panel is scaled down.
-  ImVec2 a = rect.to_screen({double(box[0]), double(box[1])}), b = rect.to_screen({double(box[2] + 1), double(box[3] + 1)});
+  ImVec2 a = rect.to_screen({double(box[0]), double(box[1])}),
+         b = rect.to_screen({double(box[2] + 1), double(box[3] + 1)});
   const float min_size = 5;
-  if (b.x - a.x < min_size) { float c = 0.5f * (a.x + b.x); a.x = c - min_size / 2; b.x = c + min_size / 2; }
-  if (b.y - a.y < min_size) { float c = 0.5f * (a.y + b.y); a.y = c - min_size / 2; b.y = c + min_size / 2; }
+  if (b.x - a.x < min_size) {
+    float c = 0.5f * (a.x + b.x);
+    a.x = c - min_size / 2;
+    b.x = c + min_size / 2;
+  }
+  if (b.y - a.y < min_size) {
+    float c = 0.5f * (a.y + b.y);
+    a.y = c - min_size / 2;
+    b.y = c + min_size / 2;
+  }
   ImGui::GetWindowDrawList()->AddRect(ImVec2(a.x - 1, a.y - 1), ImVec2(b.x + 1, b.y + 1), colour, 0, 0, thickness);
 }
 
@@ -89,7 +98,8 @@ std::vector<ScreenSegment> draw_pin(const PanelRect& rect, int x, int y, ImU32 c
   const glm::dvec2 dirs[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
   std::vector<ScreenSegment> ticks;
   for (const glm::dvec2& d : dirs) ticks.push_back({centre + d * gap, centre + d * (gap + length)});
-  for (const ScreenSegment& t : ticks) draw->AddLine(rect.to_screen(t.a), rect.to_screen(t.b), IM_COL32(0, 0, 0, 200), 4);
+  for (const ScreenSegment& t : ticks)
+    draw->AddLine(rect.to_screen(t.a), rect.to_screen(t.b), IM_COL32(0, 0, 0, 200), 4);
   for (const ScreenSegment& t : ticks) draw->AddLine(rect.to_screen(t.a), rect.to_screen(t.b), colour, 2);
   return ticks;
 }

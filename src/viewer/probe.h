@@ -7,10 +7,10 @@
 //     and how many primitives (and BVH nodes) the ray was tested against.
 #pragma once
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
 #include <string>
-#include <glm/glm.hpp>
 
 #include "common/image/framebuffer.h"
 #include "common/scene/scene.h"
@@ -35,8 +35,8 @@ struct PixelProbe {
 class Prober {
  public:
   // The probe of `renderer`'s `frame`, rendered from `scene` with `options`, at pixel (x, y).
-  PixelProbe probe(const std::string& renderer, const std::shared_ptr<const Scene>& scene,
-                   const RenderOptions& options, const FrameBuffer& frame, int x, int y);
+  PixelProbe probe(const std::string& renderer, const std::shared_ptr<const Scene>& scene, const RenderOptions& options,
+                   const FrameBuffer& frame, int x, int y);
 
  private:
   // One explainer per renderer, kept while the scene object (each camera change makes a new one) and

@@ -1,7 +1,7 @@
 #include "viewer/probe_view.h"
 
-#include <cmath>
 #include <imgui.h>
+#include <cmath>
 
 #include "common/image/image_io.h"
 
@@ -10,7 +10,8 @@ namespace rastray::viewer {
 namespace {
 std::string primitive_name(uint32_t prim, const Scene* scene) {
   if (prim == kNoPrim) return "none";
-  if (scene && prim >= scene->triangles.size()) return std::to_string(prim) + " (sphere " + std::to_string(prim - scene->triangles.size()) + ")";
+  if (scene && prim >= scene->triangles.size())
+    return std::to_string(prim) + " (sphere " + std::to_string(prim - scene->triangles.size()) + ")";
   return std::to_string(prim) + " (triangle)";
 }
 
@@ -24,7 +25,8 @@ void edges(const EdgeProbe& e, const Scene* scene) {
   if (e.subpixel_bits > 0)
     ImGui::Text("  fixed point: 1/%d px grid, values in 1/%d px^2", 1 << e.subpixel_bits, 1 << (2 * e.subpixel_bits));
   for (int i = 0; i < 3; ++i)
-    ImGui::Text("  e%d = %+.6g  (edge v%d-v%d%s)", i, e.edge[i], (i + 1) % 3, (i + 2) % 3, e.tie_inside[i] ? ", top-left" : "");
+    ImGui::Text("  e%d = %+.6g  (edge v%d-v%d%s)", i, e.edge[i], (i + 1) % 3, (i + 2) % 3,
+                e.tie_inside[i] ? ", top-left" : "");
   double b0 = 1 - e.bary.x - e.bary.y;
   ImGui::Text("barycentrics  %.5f %.5f %.5f", b0, e.bary.x, e.bary.y);
   ImGui::Text("depth (1/z interpolated) %.7g", e.depth);

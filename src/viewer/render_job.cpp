@@ -4,8 +4,8 @@
 #include <chrono>
 #include <exception>
 
-#include "renderers/renderers.h"
 #include "renderers/registry.h"
+#include "renderers/renderers.h"
 
 namespace rastray::viewer {
 
@@ -71,8 +71,10 @@ void RenderJob::run() {
       working_ = true;
     }
     const RendererEntry* entry = find_renderer(request.renderer);
-    if (request.progressive && entry && entry->make_rows) render_progressive(request, *entry);
-    else render(request);
+    if (request.progressive && entry && entry->make_rows)
+      render_progressive(request, *entry);
+    else
+      render(request);
   }
 }
 

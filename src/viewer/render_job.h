@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "common/image/framebuffer.h"
+#include "common/scene/scene.h"
 #include "common/shading/render_options.h"
 #include "renderers/registry.h"
-#include "common/scene/scene.h"
 
 namespace rastray::viewer {
 
@@ -26,21 +26,21 @@ struct RenderRequest {
   std::string renderer;
   RenderOptions options;
   bool progressive = false;  // row by row (the naive loops; others ignore it)
-  uint64_t generation = 0;   // increases with every request; results carry it back
+  uint64_t generation = 0;  // increases with every request; results carry it back
 };
 
 struct RenderResult {
   uint64_t generation = 0;
   std::string renderer;
-  std::shared_ptr<const Scene> scene;        // what was rendered (its camera included), for the probe
+  std::shared_ptr<const Scene> scene;  // what was rendered (its camera included), for the probe
   RenderOptions options;
   std::shared_ptr<const FrameBuffer> frame;  // the frame so far (complete when `complete`)
-  double fraction = 0;                       // of the outer loop done, for the progress bar
+  double fraction = 0;  // of the outer loop done, for the progress bar
   bool progressive = false;
   bool complete = false;
-  double time_s = 0;                         // the renderer's own time so far
+  double time_s = 0;  // the renderer's own time so far
   std::vector<std::string> notes;
-  std::string error;                         // the render failed: this says why
+  std::string error;  // the render failed: this says why
 };
 
 class RenderJob {

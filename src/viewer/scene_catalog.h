@@ -9,7 +9,7 @@ namespace rastray::viewer {
 
 struct SceneEntry {
   std::string label;  // what the picker shows
-  std::string path;   // empty: the built-in default scene
+  std::string path;  // empty: the built-in default scene
 };
 
 class SceneCatalog {

@@ -1,9 +1,9 @@
 #include "viewer/step_controls.h"
 
+#include <imgui.h>
 #include <cstdio>
 #include <string>
 #include <vector>
-#include <imgui.h>
 
 #include "renderers/registry.h"
 #include "viewer/panel_labels.h"
@@ -24,9 +24,7 @@ LoopWords words_of(const std::string& loop) {
 }  // namespace
 
 namespace {
-bool key_pressed(ImGuiKey key) {
-  return !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(key));
-}
+bool key_pressed(ImGuiKey key) { return !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); }
 }  // namespace
 
 StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play) {
@@ -44,10 +42,12 @@ StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play)
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("space");
   ImGui::SameLine();
   if (ImGui::Button("Step inner")) session.step(StepUnit::Inner, 1, play);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("one test: a pixel of the triangle, or a primitive (node) for the pixel (down arrow)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("one test: a pixel of the triangle, or a primitive (node) for the pixel (down arrow)");
   ImGui::SameLine();
   if (ImGui::Button("Step outer")) session.step(StepUnit::Outer, 1, play);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("finish the current triangle (rasterizer) or pixel (raycaster) (right arrow)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("finish the current triangle (rasterizer) or pixel (raycaster) (right arrow)");
   ImGui::SameLine();
   if (ImGui::Button("Step block")) session.step(StepUnit::Block, 1, play);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("a row of pixels, a tile, or a primitive's pass over the screen");
@@ -63,18 +63,21 @@ StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play)
   ImGui::PushItemWidth(ImGui::GetFontSize() * 7);
   int unit = play.unit == StepUnit::Inner ? 0 : play.unit == StepUnit::Outer ? 1 : 2;
   const char* units[] = {"inner steps", "outer steps", "blocks"};
-  if (ImGui::Combo("play", &unit, units, 3)) play.unit = unit == 0 ? StepUnit::Inner : unit == 1 ? StepUnit::Outer : StepUnit::Block;
+  if (ImGui::Combo("play", &unit, units, 3))
+    play.unit = unit == 0 ? StepUnit::Inner : unit == 1 ? StepUnit::Outer : StepUnit::Block;
   ImGui::SameLine();
   ImGui::PushItemWidth(ImGui::GetFontSize() * 12);
   float speed = float(play.steps_per_second);
-  if (ImGui::SliderFloat("per second", &speed, 1.0f, 1e6f, "%.0f", ImGuiSliderFlags_Logarithmic)) play.steps_per_second = speed;
+  if (ImGui::SliderFloat("per second", &speed, 1.0f, 1e6f, "%.0f", ImGuiSliderFlags_Logarithmic))
+    play.steps_per_second = speed;
   ImGui::PopItemWidth();
   ImGui::PopItemWidth();
   ImGui::SameLine();
   ImGui::Checkbox("lockstep by work", &play.lockstep);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("the left loop takes the steps; the right runs until it has done as many tests\n"
-                      "(coverage, ray-primitive and BVH box tests): both loops at the same cost");
+    ImGui::SetTooltip(
+        "the left loop takes the steps; the right runs until it has done as many tests\n"
+        "(coverage, ray-primitive and BVH box tests): both loops at the same cost");
   if (session.running_to_end()) {
     ImGui::SameLine();
     ImGui::TextUnformatted("running to the end...");
@@ -98,8 +101,11 @@ void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono
   ImGui::PushFont(mono);
   char buf[160];
   std::vector<std::string> items;
-  if (at.inner_total) std::snprintf(buf, sizeof buf, "inner %llu / %llu %s", (unsigned long long)at.inner, (unsigned long long)at.inner_total, w.inner);
-  else std::snprintf(buf, sizeof buf, "inner %llu %s", (unsigned long long)at.inner, w.inner);
+  if (at.inner_total)
+    std::snprintf(buf, sizeof buf, "inner %llu / %llu %s", (unsigned long long)at.inner,
+                  (unsigned long long)at.inner_total, w.inner);
+  else
+    std::snprintf(buf, sizeof buf, "inner %llu %s", (unsigned long long)at.inner, w.inner);
   items.push_back(buf);
   if (at.prim != kNoPrim) items.push_back("primitive " + std::to_string(at.prim));
   if (at.triangle >= 0) items.push_back("raster triangle " + std::to_string(at.triangle));
@@ -115,7 +121,8 @@ void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono
   const Counters& k = cursor->frame().counters;
   std::snprintf(buf, sizeof buf, "tests %llu", (unsigned long long)k.intersection_tests);
   items.push_back(buf);
-  std::snprintf(buf, sizeof buf, "depth +%llu -%llu", (unsigned long long)k.depth_tests_passed, (unsigned long long)k.depth_tests_failed);
+  std::snprintf(buf, sizeof buf, "depth +%llu -%llu", (unsigned long long)k.depth_tests_passed,
+                (unsigned long long)k.depth_tests_failed);
   items.push_back(buf);
   std::snprintf(buf, sizeof buf, "shadow %llu", (unsigned long long)k.shadow_rays);
   items.push_back(buf);

@@ -8,7 +8,7 @@ struct ImFont;
 namespace rastray::viewer {
 
 struct StepControlsOutcome {
-  bool leave = false;    // back to full renders
+  bool leave = false;  // back to full renders
   bool restart = false;  // new cursors at the start
 };
 

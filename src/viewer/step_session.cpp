@@ -10,19 +10,26 @@ namespace rastray::viewer {
 
 const char* step_unit_name(StepUnit unit) {
   switch (unit) {
-    case StepUnit::Inner: return "inner";
-    case StepUnit::Outer: return "outer";
-    case StepUnit::Block: return "block";
-    case StepUnit::End: return "end";
+    case StepUnit::Inner:
+      return "inner";
+    case StepUnit::Outer:
+      return "outer";
+    case StepUnit::Block:
+      return "block";
+    case StepUnit::End:
+      return "end";
   }
   return "?";
 }
 
 const char* phase_name(CursorPhase phase) {
   switch (phase) {
-    case CursorPhase::Loop: return "loop";
-    case CursorPhase::Finish: return "finish (shadows and shading)";
-    case CursorPhase::Done: return "done";
+    case CursorPhase::Loop:
+      return "loop";
+    case CursorPhase::Finish:
+      return "finish (shadows and shading)";
+    case CursorPhase::Done:
+      return "done";
   }
   return "?";
 }

@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "common/step/loop_cursor.h"
-#include "common/shading/render_options.h"
 #include "common/scene/scene.h"
+#include "common/shading/render_options.h"
+#include "common/step/loop_cursor.h"
 
 namespace rastray::viewer {
 
@@ -31,9 +31,15 @@ class StepSession {
 
   // `count` steps of `unit` for both loops (in lockstep: the left steps, the right follows by work).
   void step(StepUnit unit, uint64_t count, const PlaySettings& play);
-  void play(bool on) { playing_ = on; carry_ = 0; }
+  void play(bool on) {
+    playing_ = on;
+    carry_ = 0;
+  }
   bool playing() const { return playing_; }
-  void run_to_end() { running_to_end_ = true; playing_ = false; }
+  void run_to_end() {
+    running_to_end_ = true;
+    playing_ = false;
+  }
   bool running_to_end() const { return running_to_end_; }
   // Advances by the time since the last frame, spending at most `budget_s` of it.
   void tick(double dt_s, const PlaySettings& play, double budget_s = 0.015);

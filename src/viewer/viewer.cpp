@@ -1,13 +1,13 @@
 #include "viewer/viewer.h"
 
+#include <malloc.h>
 #include <algorithm>
 #include <exception>
 #include <iostream>
-#include <malloc.h>
 
-#include "renderers/registry.h"
 #include "common/util/errors.h"
 #include "rastray/build_features.h"
+#include "renderers/registry.h"
 #include "viewer/scene_state.h"
 #include "viewer/viewer_app.h"
 #include "viewer/window.h"
@@ -32,7 +32,7 @@ glm::ivec2 window_size_for(const ViewerConfig& config, const Scene& scene) {
 // glibc hands blocks that large back to the kernel when freed, so each frame page-faults them in again
 // (134 k faults over a 20-step orbit); kept in the heap instead, the next frame reuses them (35 k).
 void keep_frame_buffers_in_the_heap() {
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);   // glibc's largest: blocks up to 32 MB come from the heap
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: blocks up to 32 MB come from the heap
   mallopt(M_TRIM_THRESHOLD, 512 << 20);  // and freed memory is not trimmed back below 512 MB of slack
 }
 }  // namespace

@@ -9,26 +9,26 @@
 namespace rastray::viewer {
 
 struct ViewerConfig {
-  std::string scene;                  // .json or .obj; empty: the built-in default scene
-  std::string left = "raster";        // renderer of the left panel
-  std::string right = "raytrace";     // renderer of the right panel
-  int width = 0, height = 0;          // frame size; 0: the scene camera's
+  std::string scene;  // .json or .obj; empty: the built-in default scene
+  std::string left = "raster";  // renderer of the left panel
+  std::string right = "raytrace";  // renderer of the right panel
+  int width = 0, height = 0;  // frame size; 0: the scene camera's
   int window_width = 0, window_height = 0;  // 0: fitted to the panels and the screen
   RenderOptions render;
-  float ui_scale = 0;                 // 0: the monitor's content scale
+  float ui_scale = 0;  // 0: the monitor's content scale
 
   // Screenshot mode: wait for the renders, draw `frames` frames, save the window as a PNG (and a JSON
   // sidecar beside it with the panel rectangles), then exit.
   std::string screenshot;
   int frames = 3;
-  int64_t step_outer = -1;            // >= 0: open in stepping mode, both loops advanced this many outer steps
-  bool lockstep = false;              // stepping: the right loop follows the left by work
-  std::string tab = "compare";        // "compare" or "playground": the tab shown first
-  std::string playground_test;        // the playground's test shown first (its name, lower case; empty: the first)
+  int64_t step_outer = -1;  // >= 0: open in stepping mode, both loops advanced this many outer steps
+  bool lockstep = false;  // stepping: the right loop follows the left by work
+  std::string tab = "compare";  // "compare" or "playground": the tab shown first
+  std::string playground_test;  // the playground's test shown first (its name, lower case; empty: the first)
   // The rate check (screenshot mode): orbit the camera this many times by 5 degrees, as a mouse drag does,
   // waiting for each re-render, and report the renderers' times.
   int orbit_steps = 0;
-  int pin_x = -1, pin_y = -1;         // >= 0: the probe pinned on this pixel from the start
+  int pin_x = -1, pin_y = -1;  // >= 0: the probe pinned on this pixel from the start
 };
 
 // Opens the window and runs until it is closed (or the screenshot is written). Returns the exit status:

@@ -1,12 +1,12 @@
 #include "viewer/viewer_app.h"
 
+#include <imgui.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <numeric>
 #include <thread>
-#include <imgui.h>
 
 #include "viewer/compare_tab.h"
 #include "viewer/gl/gl_include.h"
@@ -19,8 +19,8 @@
 namespace rastray::viewer {
 
 namespace {
-constexpr double kFrameInterval_s = 1.0 / 60;   // the UI's pace; the loops render on their own threads
-constexpr double kScreenshotTimeout_s = 600;    // screenshot mode gives up when the renders take longer
+constexpr double kFrameInterval_s = 1.0 / 60;  // the UI's pace; the loops render on their own threads
+constexpr double kScreenshotTimeout_s = 600;  // screenshot mode gives up when the renders take longer
 constexpr double kOrbitStepDegrees = 5;
 
 CompareSettings settings_from(const ViewerConfig& c) {
@@ -39,7 +39,10 @@ nlohmann::json rate_json(std::vector<double> samples) {
   if (samples.empty()) return nullptr;
   double sum = std::accumulate(samples.begin(), samples.end(), 0.0);
   auto [lo, hi] = std::minmax_element(samples.begin(), samples.end());
-  return {{"renders", samples.size()}, {"mean_ms", 1e3 * sum / samples.size()}, {"min_ms", 1e3 * *lo}, {"max_ms", 1e3 * *hi}};
+  return {{"renders", samples.size()},
+          {"mean_ms", 1e3 * sum / samples.size()},
+          {"min_ms", 1e3 * *lo},
+          {"max_ms", 1e3 * *hi}};
 }
 }  // namespace
 
@@ -153,9 +156,10 @@ bool ViewerApp::screenshot_step() {
   sidecar["ui_scale"] = gui_->scale();
   sidecar["gl"] = window_->gl_version();
   if (config_.orbit_steps > 0) {
-    sidecar["rate_check"] = {{"orbit_steps", config_.orbit_steps},
-                             {"left", {{"renderer", compare_->panel(0).result().renderer}, {"times", rate_json(rate_samples_[0])}}},
-                             {"right", {{"renderer", compare_->panel(1).result().renderer}, {"times", rate_json(rate_samples_[1])}}}};
+    sidecar["rate_check"] = {
+        {"orbit_steps", config_.orbit_steps},
+        {"left", {{"renderer", compare_->panel(0).result().renderer}, {"times", rate_json(rate_samples_[0])}}},
+        {"right", {{"renderer", compare_->panel(1).result().renderer}, {"times", rate_json(rate_samples_[1])}}}};
     std::cout << "rate check: " << sidecar["rate_check"].dump() << "\n";
   }
   write_screenshot(config_.screenshot, image, sidecar);

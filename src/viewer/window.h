@@ -1,9 +1,9 @@
 // The GLFW window with its OpenGL 3.3 core context, and the files dropped on it. GLFW's callbacks reach this
 // object through the window's user pointer (no global state).
 #pragma once
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-#include <glm/glm.hpp>
 
 struct GLFWwindow;
 

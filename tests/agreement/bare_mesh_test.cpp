@@ -3,9 +3,9 @@
 
 #include <filesystem>
 
-#include "renderers/renderers.h"
-#include "compare/diff.h"
 #include "common/scene/load/scene_loader.h"
+#include "compare/diff.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 
 namespace rastray {
@@ -28,9 +28,10 @@ TEST(AgreementBareMesh, WusonAt1024) {
   // Issue 2's bounds: coverage mismatch <= 1e-5 of covered pixels, mean relative depth difference <= 1e-6.
   EXPECT_LE(double(d.coverage_mismatch), 1e-5 * double(d.covered_a));
   EXPECT_LE(d.depth_rel.mean, 1e-6);
-  std::printf("Wuson 1024x1024: covered %llu, coverage mismatch %llu, prim mismatch %llu, depth rel mean %.3g max %.3g\n",
-              (unsigned long long)d.covered_a, (unsigned long long)d.coverage_mismatch,
-              (unsigned long long)d.prim_mismatch, d.depth_rel.mean, d.depth_rel.max);
+  std::printf(
+      "Wuson 1024x1024: covered %llu, coverage mismatch %llu, prim mismatch %llu, depth rel mean %.3g max %.3g\n",
+      (unsigned long long)d.covered_a, (unsigned long long)d.coverage_mismatch, (unsigned long long)d.prim_mismatch,
+      d.depth_rel.mean, d.depth_rel.max);
 }
 
 }  // namespace

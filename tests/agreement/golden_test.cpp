@@ -5,8 +5,8 @@
 
 #include <cstdlib>
 
-#include "renderers/renderers.h"
 #include "common/image/image_io.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
 
@@ -62,9 +62,8 @@ std::vector<GoldenCase> cases() {
   return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Assets, Golden, ::testing::ValuesIn(cases()), [](const auto& info) {
-  return info.param.scene + "_" + info.param.renderer;
-});
+INSTANTIATE_TEST_SUITE_P(Assets, Golden, ::testing::ValuesIn(cases()),
+                         [](const auto& info) { return info.param.scene + "_" + info.param.renderer; });
 
 }  // namespace
 }  // namespace rastray

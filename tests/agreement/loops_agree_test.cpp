@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "renderers/renderers.h"
 #include "compare/diff.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
 
@@ -111,7 +111,8 @@ INSTANTIATE_TEST_SUITE_P(Loops, AgreementAnalytic,
                          ::testing::Values("raster", "raster-naive", "raytrace", "raytrace-naive"),
                          [](const auto& info) {
                            std::string n = info.param;
-                           for (char& c : n) if (c == '-') c = '_';
+                           for (char& c : n)
+                             if (c == '-') c = '_';
                            return n;
                          });
 

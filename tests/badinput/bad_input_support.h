@@ -3,12 +3,12 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "support/test_support.h"
 
@@ -70,7 +70,8 @@ inline ::testing::AssertionResult one_line(const std::string& err) {
 inline void expect_bad_input(const CommandResult& r, std::initializer_list<std::string> fragments) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(one_line(r.err));
-  for (const std::string& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "missing \"" << f << "\" in: " << r.err;
+  for (const std::string& f : fragments)
+    EXPECT_NE(r.err.find(f), std::string::npos) << "missing \"" << f << "\" in: " << r.err;
 }
 
 // Exit 0 and exactly one warning line on stderr containing every fragment.
@@ -78,7 +79,8 @@ inline void expect_one_warning(const CommandResult& r, std::initializer_list<std
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(one_line(r.err));
   EXPECT_EQ(r.err.rfind("warning: ", 0), 0u) << r.err;
-  for (const std::string& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "missing \"" << f << "\" in: " << r.err;
+  for (const std::string& f : fragments)
+    EXPECT_NE(r.err.find(f), std::string::npos) << "missing \"" << f << "\" in: " << r.err;
 }
 
 // Names in a folder that look like a result set's staging area (".rastray.tmp-XXXXXX", or
@@ -87,7 +89,8 @@ inline std::vector<std::string> temp_files_in(const std::filesystem::path& dir) 
   std::vector<std::string> found;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     std::string name = e.path().filename().string();
-    if (name.find(".tmp-") != std::string::npos || name.find(".rastray.commit-") != std::string::npos) found.push_back(name);
+    if (name.find(".tmp-") != std::string::npos || name.find(".rastray.commit-") != std::string::npos)
+      found.push_back(name);
   }
   return found;
 }
@@ -102,8 +105,8 @@ inline CommandResult render_keeping_previous(const std::filesystem::path& scene,
                                              const std::string& extra_args = "") {
   const std::string previous = "previous output, not a PNG";
   write_bytes(dir / "out.png", previous);
-  CommandResult r = run_cli("render " + quote(scene) + " --renderer raytrace --size 32x24 --out " + quote(dir / "out.png") +
-                            " " + extra_args);
+  CommandResult r = run_cli("render " + quote(scene) + " --renderer raytrace --size 32x24 --out " +
+                            quote(dir / "out.png") + " " + extra_args);
   if (r.exit_code != 0) {
     EXPECT_EQ(read_bytes(dir / "out.png"), previous) << "a failed run touched its output";
   }

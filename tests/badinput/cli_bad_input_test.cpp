@@ -27,7 +27,8 @@ TEST(BadSize, TooLargeSaysWhatItWouldNeed) {
   // Refused before allocating: this returns at once instead of trying for 1 TB.
   expect_size_refused("100000x100000", {"--size 100000x100000: a side of 100000 pixels, over the limit of 65536"});
   expect_size_refused("70000x10", {"--size 70000x10: a side of 70000 pixels, over the limit of 65536"});
-  expect_size_refused("99999999999999999999x1", {"--size 99999999999999999999x1: a side has more digits than any image could"});
+  expect_size_refused("99999999999999999999x1",
+                      {"--size 99999999999999999999x1: a side has more digits than any image could"});
 }
 
 // compare refuses a bad --size before it creates its --out folder; so do step and the sizes of a JSON camera.
@@ -86,10 +87,13 @@ TEST(BadOutput, FolderThatCannotBeWritten) {
   auto dir = temp_dir();
   std::filesystem::create_directory(dir / "locked");
   std::filesystem::permissions(dir / "locked", std::filesystem::perms::owner_all | std::filesystem::perms::group_read |
-                                                   std::filesystem::perms::group_exec | std::filesystem::perms::others_read |
+                                                   std::filesystem::perms::group_exec |
+                                                   std::filesystem::perms::others_read |
                                                    std::filesystem::perms::others_exec);
   std::filesystem::permissions(dir, std::filesystem::perms::all);
-  if (!running_as_root()) std::filesystem::permissions(dir / "locked", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  if (!running_as_root())
+    std::filesystem::permissions(dir / "locked",
+                                 std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
   CommandResult r = run_cli_unprivileged("compare --size 16x12 --out " + quote(dir / "locked"), dir);
   expect_bad_input(r, {"locked: the folder cannot be written (Permission denied)"});
   EXPECT_TRUE(std::filesystem::is_empty(dir / "locked"));
@@ -100,12 +104,14 @@ TEST(BadOutput, RenderIntoAFolderThatCannotBeWritten) {
   auto dir = temp_dir();
   std::filesystem::create_directory(dir / "locked");
   std::filesystem::permissions(dir, std::filesystem::perms::all);
-  std::filesystem::permissions(dir / "locked", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec |
-                                                   std::filesystem::perms::group_read | std::filesystem::perms::group_exec |
-                                                   std::filesystem::perms::others_read | std::filesystem::perms::others_exec);
-  CommandResult r = run_cli_unprivileged("render --renderer raytrace --size 16x12 --out " + quote(dir / "locked" / "out.png") +
-                                             " " + quote(asset("scenes/default.json")),
-                                         dir);
+  std::filesystem::permissions(dir / "locked",
+                               std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec |
+                                   std::filesystem::perms::group_read | std::filesystem::perms::group_exec |
+                                   std::filesystem::perms::others_read | std::filesystem::perms::others_exec);
+  CommandResult r =
+      run_cli_unprivileged("render --renderer raytrace --size 16x12 --out " + quote(dir / "locked" / "out.png") + " " +
+                               quote(asset("scenes/default.json")),
+                           dir);
   expect_bad_input(r, {"out.png: ", "Permission denied"});
   EXPECT_TRUE(std::filesystem::is_empty(dir / "locked"));
 }
@@ -120,8 +126,8 @@ TEST(BadOutput, BadSceneCreatesNoOutputFolder) {
 
 TEST(BadOutput, RenderIntoAMissingFolder) {
   auto dir = temp_dir();
-  CommandResult r = run_cli("render --renderer raytrace --size 16x12 --out " + quote(dir / "missing" / "out.png") + " " +
-                            quote(asset("scenes/default.json")));
+  CommandResult r = run_cli("render --renderer raytrace --size 16x12 --out " + quote(dir / "missing" / "out.png") +
+                            " " + quote(asset("scenes/default.json")));
   expect_bad_input(r, {"out.png"});
   EXPECT_FALSE(std::filesystem::exists(dir / "missing"));
 }

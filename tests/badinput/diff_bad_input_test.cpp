@@ -2,8 +2,8 @@
 // means "different"), one line naming the file, and no --out written.
 #include <gtest/gtest.h>
 
-#include <limits>
 #include <sys/stat.h>
+#include <limits>
 
 #include "badinput/bad_input_support.h"
 #include "common/image/image_io.h"
@@ -173,7 +173,8 @@ TEST(BadDiff, NotAnExr) {
 
 TEST(BadDiff, OutIntoAMissingFolder) {
   DiffFiles f = write_pair();
-  CommandResult r = run_cli("diff " + quote(f.a) + " " + quote(f.b) + " --out " + quote(f.dir / "missing" / "heat.png"));
+  CommandResult r =
+      run_cli("diff " + quote(f.a) + " " + quote(f.b) + " --out " + quote(f.dir / "missing" / "heat.png"));
   expect_bad_input(r, {"heat.png: ", "missing"});
   EXPECT_FALSE(std::filesystem::exists(f.dir / "missing"));
 }

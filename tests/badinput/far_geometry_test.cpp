@@ -46,8 +46,9 @@ struct Rendered {
 Rendered render(const std::filesystem::path& scene, const std::string& renderer, const std::string& size,
                 const std::string& extra = "") {
   auto dir = scene.parent_path();
-  CommandResult r = run_cli("render " + quote(scene) + " --renderer " + renderer + " --size " + size + " --threads 2 --out " +
-                            quote(dir / "out.png") + " --depth " + quote(dir / "depth.pfm") + " --json " + extra);
+  CommandResult r =
+      run_cli("render " + quote(scene) + " --renderer " + renderer + " --size " + size + " --threads 2 --out " +
+              quote(dir / "out.png") + " --depth " + quote(dir / "depth.pfm") + " --json " + extra);
   Rendered out{r.exit_code, r.err};
   if (r.exit_code != 0) return out;
   nlohmann::json j = nlohmann::json::parse(r.out);
@@ -130,7 +131,8 @@ TEST(FarGeometry, CompareAccuracyAndBenchSurviveIt) {
   EXPECT_EQ(nlohmann::json::parse(c.out).at("diff").at("coverage_mismatch").get<long>(), 0);
   CommandResult a = run_cli("accuracy " + quote(dir / "far.json") + " --size 32x24 --json --out " + quote(dir / "acc"));
   EXPECT_EQ(a.exit_code, 0) << a.err;
-  CommandResult b = run_cli("bench " + quote(dir / "far.json") + " --size 32x24 --runs 1 --warmup 0 --json --loops raster");
+  CommandResult b =
+      run_cli("bench " + quote(dir / "far.json") + " --size 32x24 --runs 1 --warmup 0 --json --loops raster");
   EXPECT_EQ(b.exit_code, 0) << b.err;
 }
 
@@ -142,14 +144,15 @@ TEST(FarGeometry, StepOnAFarTriangleCountsPixelsOnTheScreen) {
   write_bytes(dir / "reach.json", triangle_scene("[[0, -1, -1], [1e8, -1, -1], [0, 1, -1]]"));
   for (const char* scene : {"far.json", "reach.json"}) {
     SCOPED_TRACE(scene);
-    CommandResult r = run_cli("step " + quote(dir / scene) + " --renderer raster --size 64x48 --outer 0 --inner 5 --json --out " +
-                              quote(dir / "frame.png"));
+    CommandResult r =
+        run_cli("step " + quote(dir / scene) + " --renderer raster --size 64x48 --outer 0 --inner 5 --json --out " +
+                quote(dir / "frame.png"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const uint64_t inner_total = nlohmann::json::parse(r.out).at("inner_total").get<uint64_t>();
     EXPECT_LE(inner_total, uint64_t(64 * 48));
     // The whole triangle as one step: before, a walk over 2^31 x 2^31 pixels that never ended.
-    CommandResult whole = run_cli("step " + quote(dir / scene) + " --renderer raster --size 64x48 --outer 1 --json --out " +
-                                  quote(dir / "frame.png"));
+    CommandResult whole = run_cli("step " + quote(dir / scene) +
+                                  " --renderer raster --size 64x48 --outer 1 --json --out " + quote(dir / "frame.png"));
     ASSERT_EQ(whole.exit_code, 0) << whole.err;
     EXPECT_EQ(nlohmann::json::parse(whole.out).at("outer").get<uint64_t>(), 1u);
   }
@@ -160,7 +163,8 @@ TEST(FarGeometry, StepOnAFarTriangleCountsPixelsOnTheScreen) {
 TEST(FarGeometry, CoordinatesBeyondTheSceneExtentAreRefusedAtLoad) {
   auto dir = temp_dir();
   write_bytes(dir / "huge.json", triangle_scene("[[3e38, -1, -1], [3e38, 1, -1], [-3e38, 1, -2]]"));
-  write_bytes(dir / "eye.json", triangle_scene("[[0, 0, -1], [1, 0, -1], [0, 1, -1]]", "", "[0, 0, 2e18]", "[0, 0, 0]"));
+  write_bytes(dir / "eye.json",
+              triangle_scene("[[0, 0, -1], [1, 0, -1], [0, 1, -1]]", "", "[0, 0, 2e18]", "[0, 0, 0]"));
   write_bytes(dir / "huge.obj", "v 0 0 0\nv 3e38 0 0\nv 0 -3e38 0\nf 1 2 3\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"huge.json", "huge.json: meshes[0].positions[0]: expected finite numbers within +-1e18"},

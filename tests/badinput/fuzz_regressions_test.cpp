@@ -39,11 +39,14 @@ TEST(FuzzRegression, DiffInputErrorFromStbStaysOnOneLine) {
   auto dir = temp_dir();
   write_png(dir / "a.png", Image8(2, 2));
   write_bytes(dir / "b.png", png_with_unknown_chunk());
-  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "b.png")), {"b.png: ", "\\x0AEND PNG chunk not known"});
+  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "b.png")),
+                   {"b.png: ", "\\x0AEND PNG chunk not known"});
 }
 
 std::string be32(uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; }
-std::string chunk(const std::string& type, const std::string& data) { return be32(uint32_t(data.size())) + type + data + be32(0); }
+std::string chunk(const std::string& type, const std::string& data) {
+  return be32(uint32_t(data.size())) + type + data + be32(0);
+}
 
 // fuzz_diff_png: an empty IDAT chunk made stb_image memcpy zero bytes to a null buffer (undefined
 // behaviour inside stb, see tests/fuzz/CMakeLists.txt). The file is still read, or refused cleanly.
@@ -51,8 +54,8 @@ TEST(FuzzRegression, PngWithAnEmptyIdatChunkIsRead) {
   auto dir = temp_dir();
   // 1x1 grey, 8 bits: one filter byte and one sample, stored (uncompressed) in a zlib stream.
   std::string zlib = "\x78\x01\x01\x02\x00\xfd\xff\x00\x80\x00\x82\x00\x81"s;
-  std::string png = "\x89PNG\r\n\x1a\n"s + chunk("IHDR", be32(1) + be32(1) + "\x08\x00\x00\x00\x00"s) + chunk("IDAT", "") +
-                    chunk("IDAT", zlib) + chunk("IEND", "");
+  std::string png = "\x89PNG\r\n\x1a\n"s + chunk("IHDR", be32(1) + be32(1) + "\x08\x00\x00\x00\x00"s) +
+                    chunk("IDAT", "") + chunk("IDAT", zlib) + chunk("IEND", "");
   write_bytes(dir / "a.png", png);
   write_bytes(dir / "b.png", png);
   CommandResult r = run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "b.png"));
@@ -61,17 +64,20 @@ TEST(FuzzRegression, PngWithAnEmptyIdatChunkIsRead) {
 
 TEST(FuzzRegression, PngCutAfterAnEmptyIdatChunkIsRefused) {
   auto dir = temp_dir();
-  std::string png = "\x89PNG\r\n\x1a\n"s + chunk("IHDR", be32(1) + be32(2) + "\x08\x06\x00\x00\x00"s) + be32(0) + "IDATx";
+  std::string png =
+      "\x89PNG\r\n\x1a\n"s + chunk("IHDR", be32(1) + be32(2) + "\x08\x06\x00\x00\x00"s) + be32(0) + "IDATx";
   write_png(dir / "a.png", Image8(1, 2));
   write_bytes(dir / "b.png", png);
-  expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "b.png")),
-                   {"b.png: truncated PNG: the IDAT chunk at byte 33 needs 0 + 4 bytes (data and CRC), the file has 1 left"});
+  expect_bad_input(
+      run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "b.png")),
+      {"b.png: truncated PNG: the IDAT chunk at byte 33 needs 0 + 4 bytes (data and CRC), the file has 1 left"});
 }
 
 // fuzz_diff_png: a 95-byte PNG whose IDAT chunk claims 2 GB made stb_image allocate 2 GB before
 // finding the data missing. Chunks are now checked against the file size first (common/image/png_header_check.h).
 std::string png_with_lying_idat() {
-  return "\x89PNG\r\n\x1a\n"s + chunk("IHDR", be32(8) + be32(1) + "\x01\x00\x00\x00\x00"s) + be32(0x7a000000u) + "IDATx\x9c";
+  return "\x89PNG\r\n\x1a\n"s + chunk("IHDR", be32(8) + be32(1) + "\x01\x00\x00\x00\x00"s) + be32(0x7a000000u) +
+         "IDATx\x9c";
 }
 
 TEST(FuzzRegression, PngChunkClaimingMoreThanTheFileIsRefusedBeforeAllocating) {
@@ -79,12 +85,15 @@ TEST(FuzzRegression, PngChunkClaimingMoreThanTheFileIsRefusedBeforeAllocating) {
   write_png(dir / "a.png", Image8(8, 1));
   write_bytes(dir / "b.png", png_with_lying_idat());
   expect_bad_input(run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "b.png")),
-                   {"b.png: truncated PNG: the IDAT chunk at byte 33 needs 2046820352 + 4 bytes (data and CRC), the file has 2 left"});
+                   {"b.png: truncated PNG: the IDAT chunk at byte 33 needs 2046820352 + 4 bytes (data and CRC), the "
+                    "file has 2 left"});
 }
 
 TEST(FuzzRegression, TextureChunkClaimingMoreThanTheFileIsRefused) {
   auto dir = temp_dir();
-  write_bytes(dir / "scene.json", R"({"materials": {"m": {"texture": "tex.png"}}, "spheres": [{"center": [0, 0, 0], "radius": 1, "material": "m"}]})");
+  write_bytes(
+      dir / "scene.json",
+      R"({"materials": {"m": {"texture": "tex.png"}}, "spheres": [{"center": [0, 0, 0], "radius": 1, "material": "m"}]})");
   write_bytes(dir / "tex.png", png_with_lying_idat());
   expect_bad_input(render_keeping_previous(dir / "scene.json", dir), {"tex.png: truncated PNG: the IDAT chunk"});
 }

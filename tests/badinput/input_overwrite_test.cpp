@@ -20,7 +20,8 @@ class Inputs {
     std::filesystem::create_directories((dir_ / texture).parent_path());
     write_png(dir_ / texture, Image8(4, 4));
     write_bytes(dir_ / "m.mtl", "newmtl t\nKd 1 1 1\nmap_Kd " + texture + "\n");
-    write_bytes(dir_ / "m.obj", "mtllib m.mtl\nusemtl t\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n");
+    write_bytes(dir_ / "m.obj",
+                "mtllib m.mtl\nusemtl t\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n");
     write_bytes(dir_ / "scene.json",
                 "{\"camera\": {\"eye\": [0, 0, 3], \"target\": [0, 0, 0], \"width\": 16, \"height\": 12},"
                 " \"meshes\": [{\"obj\": \"m.obj\"}], \"lights\": [{\"position\": [0, 0, 3]}]}");
@@ -59,7 +60,8 @@ TEST(InputOverwrite, DiffOutOntoAnImage) {
 
 TEST(InputOverwrite, DiffOutOntoADepth) {
   Inputs i;
-  std::string diff = "diff " + i("a.png") + " " + i("b.png") + " --depth-a " + i("da.pfm") + " --depth-b " + i("db.pfm");
+  std::string diff =
+      "diff " + i("a.png") + " " + i("b.png") + " --depth-a " + i("da.pfm") + " --depth-b " + i("db.pfm");
   i.expect_refused(diff + " --out " + i("da.pfm"), "da.pfm", "da.pfm");
   i.expect_refused(diff + " --out " + i("db.pfm"), "db.pfm", "db.pfm");
 }
@@ -112,12 +114,14 @@ TEST(InputOverwrite, StepOutputs) {
 
 TEST(InputOverwrite, AccuracyAndBenchFolders) {
   Inputs i("acc/accuracy.png");
-  i.expect_refused("accuracy " + i("scene.json") + " --size 16x12 --out " + i("acc"), "acc/accuracy.png", "accuracy.png");
+  i.expect_refused("accuracy " + i("scene.json") + " --size 16x12 --out " + i("acc"), "acc/accuracy.png",
+                   "accuracy.png");
   // The scene file is bench.json in the folder bench writes.
   std::filesystem::create_directory(i.dir() / "b");
   std::filesystem::copy_file(i.dir() / "scene.json", i.dir() / "b" / "bench.json");
   const std::string scene = read_bytes(i.dir() / "b" / "bench.json");
-  CommandResult r = run_cli("bench " + i("b/bench.json") + " --size 16x12 --runs 1 --warmup 0 --no-naive --out " + i("b"));
+  CommandResult r =
+      run_cli("bench " + i("b/bench.json") + " --size 16x12 --runs 1 --warmup 0 --no-naive --out " + i("b"));
   expect_bad_input(r, {"b/bench.json is the input", "(it would be overwritten)"});
   EXPECT_EQ(read_bytes(i.dir() / "b" / "bench.json"), scene);
 }

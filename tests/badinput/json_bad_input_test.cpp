@@ -26,7 +26,9 @@ TEST(BadJson, SyntaxErrorGivesLineAndColumn) {
                     {"bad.json: line 2, column 36: JSON syntax error", "expected '}'"});
 }
 
-TEST(BadJson, TrailingComma) { expect_json_error("{" + kSphere + ",\n}", {"bad.json: line 2, column 1: JSON syntax error"}); }
+TEST(BadJson, TrailingComma) {
+  expect_json_error("{" + kSphere + ",\n}", {"bad.json: line 2, column 1: JSON syntax error"});
+}
 
 TEST(BadJson, WrongType) {
   expect_json_error("{" + kSphere + R"(, "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "fovy": "wide"}})",
@@ -39,7 +41,8 @@ TEST(BadJson, WrongType) {
 TEST(BadJson, MissingRequiredField) {
   expect_json_error("{" + kSphere + R"(, "camera": {"target": [0, 0, 0]}})",
                     {"bad.json: camera.eye: expected an array of 3 numbers, got nothing"});
-  expect_json_error(R"({"spheres": [{"center": [0, 0, 0]}]})", {"bad.json: spheres[0].radius: expected a number, got nothing"});
+  expect_json_error(R"({"spheres": [{"center": [0, 0, 0]}]})",
+                    {"bad.json: spheres[0].radius: expected a number, got nothing"});
 }
 
 TEST(BadJson, UnknownFieldIsOneWarningNamingIt) {
@@ -47,7 +50,9 @@ TEST(BadJson, UnknownFieldIsOneWarningNamingIt) {
   expect_one_warning(r, {"bad.json: lihgts: unknown field, ignored"});
 }
 
-TEST(BadJson, NothingToDraw) { expect_json_error("{" + kCamera + "}", {"bad.json: the scene has no triangles and no spheres"}); }
+TEST(BadJson, NothingToDraw) {
+  expect_json_error("{" + kCamera + "}", {"bad.json: the scene has no triangles and no spheres"});
+}
 
 TEST(BadJson, CameraEyeEqualsTarget) {
   expect_json_error("{" + kSphere + R"(, "camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}})",
@@ -56,21 +61,24 @@ TEST(BadJson, CameraEyeEqualsTarget) {
 
 TEST(BadJson, CameraUpParallelToTheView) {
   expect_json_error("{" + kSphere + R"(, "camera": {"eye": [0, 5, 0], "target": [0, 0, 0]}})",
-                    {"bad.json: camera.up: expected a direction not parallel to the view (target - eye = [0.0,-5.0,0.0]), got [0.0,1.0,0.0] (the default)"});
+                    {"bad.json: camera.up: expected a direction not parallel to the view (target - eye = "
+                     "[0.0,-5.0,0.0]), got [0.0,1.0,0.0] (the default)"});
   expect_json_error("{" + kSphere + R"(, "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 0, 0]}})",
                     {"bad.json: camera.up: expected a non-zero direction"});
 }
 
 TEST(BadJson, CameraTooLargeToRender) {
-  expect_json_error("{" + kSphere + R"(, "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "width": 16384, "height": 16384}})",
-                    {"bad.json: camera.width: 16384x16384: would need about 26.8 GB"});
+  expect_json_error(
+      "{" + kSphere + R"(, "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "width": 16384, "height": 16384}})",
+      {"bad.json: camera.width: 16384x16384: would need about 26.8 GB"});
 }
 
 TEST(BadJson, InfinityAndNaN) {
   // JSON has no NaN or Infinity literals; a number too large for a double overflows.
   expect_json_error(R"({"spheres": [{"center": [0, 0, 0], "radius": 1e999}]})",
                     {"bad.json: line 1, column 46: the number 1e999 is out of range, expected a finite number"});
-  expect_json_error(R"({"spheres": [{"center": [0, NaN, 0], "radius": 1}]})", {"bad.json: line 1, column 29: JSON syntax error"});
+  expect_json_error(R"({"spheres": [{"center": [0, NaN, 0], "radius": 1}]})",
+                    {"bad.json: line 1, column 29: JSON syntax error"});
   expect_json_error(R"({"spheres": [{"center": [0, 0, 0], "radius": 1e300}]})",
                     {"bad.json: spheres[0].radius: expected a finite number (within +-3.4e38), got 1e+300"});
   expect_json_error(R"({"meshes": [{"positions": [[0,0,0],[1,0,0],[0,1e200,0]], "triangles": [[0,1,2]]}]})",
@@ -78,9 +86,10 @@ TEST(BadJson, InfinityAndNaN) {
 }
 
 TEST(BadJson, TransformThatOverflows) {
-  expect_json_error(R"({"meshes": [{"positions": [[0,0,0],[1,0,0],[0,1e17,0]], "triangles": [[0,1,2]],
+  expect_json_error(
+      R"({"meshes": [{"positions": [[0,0,0],[1,0,0],[0,1e17,0]], "triangles": [[0,1,2]],
                         "transform": {"scale": 100}}]})",
-                    {"bad.json: meshes[0].transform: expected a shape and transform that keep every vertex within +-1e18"});
+      {"bad.json: meshes[0].transform: expected a shape and transform that keep every vertex within +-1e18"});
 }
 
 TEST(BadJson, Utf16) {
@@ -97,7 +106,8 @@ TEST(BadJson, MissingSceneFile) {
 }
 
 TEST(BadJson, MissingObjItRefersTo) {
-  expect_json_error(R"({"meshes": [{"obj": "nowhere.obj"}]})", {"bad.json: meshes[0].obj: ", "nowhere.obj: no such file"});
+  expect_json_error(R"({"meshes": [{"obj": "nowhere.obj"}]})",
+                    {"bad.json: meshes[0].obj: ", "nowhere.obj: no such file"});
 }
 
 TEST(BadJson, FileNameWithNul) {
@@ -106,13 +116,15 @@ TEST(BadJson, FileNameWithNul) {
 
 // Regressions: each of these crashed or ended with exit status 1 before it was checked.
 TEST(BadJson, UvGridWithMoreCellsThanTexelsWasADivisionByZero) {
-  expect_json_error("{" + kSphere + R"(, "materials": {"m": {"texture": {"procedural": "uv_grid", "size": 4, "cells": 8}}}})",
-                    {"bad.json: materials.m.texture.cells: expected an integer from 1 to 4, got 8"});
+  expect_json_error(
+      "{" + kSphere + R"(, "materials": {"m": {"texture": {"procedural": "uv_grid", "size": 4, "cells": 8}}}})",
+      {"bad.json: materials.m.texture.cells: expected an integer from 1 to 4, got 8"});
 }
 
 TEST(BadJson, ProceduralTextureSizeIsCheckedBeforeAllocating) {
-  expect_json_error("{" + kSphere + R"(, "materials": {"m": {"texture": {"procedural": "checker", "size": 1000000000}}}})",
-                    {"bad.json: materials.m.texture.size: expected an integer from 1 to 4096"});
+  expect_json_error(
+      "{" + kSphere + R"(, "materials": {"m": {"texture": {"procedural": "checker", "size": 1000000000}}}})",
+      {"bad.json: materials.m.texture.size: expected an integer from 1 to 4096"});
 }
 
 TEST(BadJson, RotateThatIsNotAnArrayWasAnUncaughtTypeError) {
@@ -122,7 +134,8 @@ TEST(BadJson, RotateThatIsNotAnArrayWasAnUncaughtTypeError) {
 
 TEST(BadJson, ShapeTooFineIsRefusedBeforeMakingIt) {
   expect_json_error(R"({"meshes": [{"shape": "torus", "major_segments": 4096, "minor_segments": 4096}]})",
-                    {"bad.json: meshes[0].major_segments: this would make 33554432 triangles, more than the limit of 4194304 for one shape"});
+                    {"bad.json: meshes[0].major_segments: this would make 33554432 triangles, more than the limit of "
+                     "4194304 for one shape"});
   expect_json_error(R"({"meshes": [{"shape": "grid", "cells": 0}]})",
                     {"bad.json: meshes[0].cells: expected an integer from 1 to 4096, got 0"});
 }

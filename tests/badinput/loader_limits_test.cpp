@@ -32,7 +32,8 @@ TEST(LoaderLimits, PfmSidesWhoseProductWrapsAreRefused) {
   CommandResult r = diff_with_depth(dir, header + std::string(30 - header.size(), '\0'));
   expect_bad_input(r, {"b.pfm", "absurd image size 4294967296x4294967296"});
   // One side alone past 2^28, the other 1: refused by the side, not by the product.
-  expect_bad_input(diff_with_depth(dir, "Pf\n268435457 1\n-1\n" + std::string(8, '\0')), {"b.pfm", "absurd image size"});
+  expect_bad_input(diff_with_depth(dir, "Pf\n268435457 1\n-1\n" + std::string(8, '\0')),
+                   {"b.pfm", "absurd image size"});
 }
 
 TEST(LoaderLimits, PfmHeaderControlBytesAreEscaped) {
@@ -47,8 +48,9 @@ TEST(LoaderLimits, PfmHeaderControlBytesAreEscaped) {
 // A textured quad: mesh.obj uses material "wood" from mesh.mtl, which has `mtl_extra` after its Kd.
 void write_quad(const std::filesystem::path& dir, const std::string& mtl_extra, const std::string& obj_extra = "") {
   write_bytes(dir / "mesh.obj",
-              obj_extra + "mtllib mesh.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
-                          "usemtl wood\nf 1/1 2/2 3/3 4/4\n");
+              obj_extra +
+                  "mtllib mesh.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                  "usemtl wood\nf 1/1 2/2 3/3 4/4\n");
   write_bytes(dir / "mesh.mtl", "newmtl wood\nKd 0.8 0.6 0.4\n" + mtl_extra);
 }
 
@@ -136,7 +138,8 @@ TEST(LoaderLimits, TexturesOfUnusedMaterialsAreNotRead) {
   write_quad(dir, "newmtl unused\nmap_Kd broken.png\n");
   CommandResult r = render(dir / "mesh.obj", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  write_bytes(dir / "scene.json", R"({"materials": {"unused": {"texture": "broken.png"}, "lost": {"texture": "lost.png"}},
+  write_bytes(dir / "scene.json",
+              R"({"materials": {"unused": {"texture": "broken.png"}, "lost": {"texture": "lost.png"}},
     "spheres": [{"center": [0, 0, 0], "radius": 1}], "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}})");
   r = render(dir / "scene.json", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -155,23 +158,25 @@ TEST(LoaderLimits, TexturesPastTheMemoryLimitAreRefusedBeforeDecoding) {
               "mtllib mesh.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
               "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 4/4\n");
   write_bytes(dir / "mesh.mtl", "newmtl a\nmap_Kd first.png\nnewmtl b\nmap_Kd second.png\n");
-  expect_bad_input(render(dir / "mesh.obj", dir), {"second.png: a 8192x8192 texture needs 768.0 MiB",
-                                                   "texture memory limit of 1.0 GiB"});
+  expect_bad_input(render(dir / "mesh.obj", dir),
+                   {"second.png: a 8192x8192 texture needs 768.0 MiB", "texture memory limit of 1.0 GiB"});
   // The same through a JSON scene, with procedural textures counted too: 768 + 192 MiB fit, 192 more do not.
   write_bytes(dir / "scene.json", R"({"materials": {"a": {"texture": "first.png"},
       "b": {"texture": {"procedural": "checker", "size": 4096}}, "c": {"texture": {"procedural": "uv_grid", "size": 4096}}},
     "spheres": [{"center": [0, 0, 0], "radius": 1, "material": "a"}, {"center": [3, 0, 0], "radius": 1, "material": "b"},
                 {"center": [-3, 0, 0], "radius": 1, "material": "c"}],
     "camera": {"eye": [0, 0, 9], "target": [0, 0, 0]}})");
-  expect_bad_input(render(dir / "scene.json", dir), {"scene.json: materials.c.texture: a 4096x4096 texture needs 192.0 MiB",
-                                                     "960.0 MiB of the scene's other textures", "texture memory limit of 1.0 GiB"});
+  expect_bad_input(render(dir / "scene.json", dir),
+                   {"scene.json: materials.c.texture: a 4096x4096 texture needs 192.0 MiB",
+                    "960.0 MiB of the scene's other textures", "texture memory limit of 1.0 GiB"});
 }
 
 TEST(LoaderLimits, AGifTextureSaysWhatItIsAndWhatIsExpected) {
   auto dir = temp_dir();
   write_bytes(dir / "wood.gif", "GIF89a\x04\x00\x04\x00\x80\x00\x00"s + std::string(40, '\x01'));
   write_quad(dir, "map_Kd wood.gif\n");
-  expect_bad_input(render(dir / "mesh.obj", dir), {"wood.gif: a GIF image that cannot be", "expected a PNG or JPEG texture"});
+  expect_bad_input(render(dir / "mesh.obj", dir),
+                   {"wood.gif: a GIF image that cannot be", "expected a PNG or JPEG texture"});
 }
 
 // `rastray check --json` of one triangle repeated `copies` times.

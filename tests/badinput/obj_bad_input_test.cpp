@@ -1,8 +1,8 @@
 // Bad OBJ files: each gives exit status 2 and one line naming the file, the line and what was expected.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <sys/stat.h>
+#include <cmath>
 
 #include "badinput/bad_input_support.h"
 #include "common/scene/load/scene_loader.h"
@@ -25,9 +25,13 @@ TEST(BadObj, MalformedNumberNamesLineAndToken) {
   expect_obj_error("v 0 0 0\nv 1 abc 0\nv 0 1 0\nf 1 2 3\n", {"bad.obj:2:", "\"abc\" is not a number", "x y z"});
 }
 
-TEST(BadObj, NumberWithTwoPoints) { expect_obj_error("v 0 0 0\nv 1.2.3 0 0\nv 0 1 0\nf 1 2 3\n", {"bad.obj:2:", "\"1.2.3\""}); }
+TEST(BadObj, NumberWithTwoPoints) {
+  expect_obj_error("v 0 0 0\nv 1.2.3 0 0\nv 0 1 0\nf 1 2 3\n", {"bad.obj:2:", "\"1.2.3\""});
+}
 
-TEST(BadObj, TooFewCoordinates) { expect_obj_error("v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", {"bad.obj:1:", "got 2 number(s)"}); }
+TEST(BadObj, TooFewCoordinates) {
+  expect_obj_error("v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", {"bad.obj:1:", "got 2 number(s)"});
+}
 
 TEST(BadObj, NaNAndInfinityAreRefused) {
   expect_obj_error("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", {"bad.obj:2:", "\"nan\" is not finite"});
@@ -46,9 +50,13 @@ TEST(BadObj, InfinityInTheMtl) {
   expect_bad_input(render_keeping_previous(dir / "bad.obj", dir), {"bad.mtl:2:", "Kd: \"inf\" is not finite"});
 }
 
-TEST(BadObj, IndexZero) { expect_obj_error(triangle_obj("f 0 1 2\n"), {"bad.obj:5:", "vertex index 0", "counts from 1"}); }
+TEST(BadObj, IndexZero) {
+  expect_obj_error(triangle_obj("f 0 1 2\n"), {"bad.obj:5:", "vertex index 0", "counts from 1"});
+}
 
-TEST(BadObj, IndexPastTheEnd) { expect_obj_error(triangle_obj("f 1 2 9\n"), {"bad.obj:5:", "vertex 9 does not exist, the file has 3"}); }
+TEST(BadObj, IndexPastTheEnd) {
+  expect_obj_error(triangle_obj("f 1 2 9\n"), {"bad.obj:5:", "vertex 9 does not exist, the file has 3"});
+}
 
 TEST(BadObj, NegativeIndexBeforeTheStart) {
   expect_obj_error("v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n",
@@ -56,7 +64,8 @@ TEST(BadObj, NegativeIndexBeforeTheStart) {
 }
 
 TEST(BadObj, TextureAndNormalIndicesAreCheckedToo) {
-  expect_obj_error(triangle_obj("vt 0 0\nf 1/2 2/1 3/1\n"), {"bad.obj:6:", "texture coordinate 2 does not exist, the file has 1"});
+  expect_obj_error(triangle_obj("vt 0 0\nf 1/2 2/1 3/1\n"),
+                   {"bad.obj:6:", "texture coordinate 2 does not exist, the file has 1"});
   expect_obj_error(triangle_obj("f 1//1 2//1 3//1\n"), {"bad.obj:5:", "normal 1 does not exist, the file has 0"});
 }
 
@@ -73,7 +82,8 @@ TEST(BadObj, FaceWithFewerThanThreeVertices) {
 
 TEST(BadObj, FaceWithTooManyVertices) {
   std::string obj;
-  for (int i = 0; i < 1100; ++i) obj += "v " + std::to_string(std::cos(i * 0.0057)) + " " + std::to_string(std::sin(i * 0.0057)) + " 0\n";
+  for (int i = 0; i < 1100; ++i)
+    obj += "v " + std::to_string(std::cos(i * 0.0057)) + " " + std::to_string(std::sin(i * 0.0057)) + " 0\n";
   obj += "f";
   for (int i = 1; i <= 1100; ++i) (obj += ' ') += std::to_string(i);  // not " " + ...: a false -Wrestrict in g++ 12
   expect_obj_error(obj + "\n", {"bad.obj:1101:", "a face of 1100 vertices, at most 1024"});
@@ -83,9 +93,13 @@ TEST(BadObj, EmptyFile) { expect_obj_error("", {"bad.obj: empty file, expected O
 
 TEST(BadObj, OnlyComments) { expect_obj_error("# nothing here\n\n", {"bad.obj: no vertices and no faces"}); }
 
-TEST(BadObj, VerticesButNoFaces) { expect_obj_error("v 0 0 0\nv 1 0 0\n", {"bad.obj: no faces, expected at least one 'f' line"}); }
+TEST(BadObj, VerticesButNoFaces) {
+  expect_obj_error("v 0 0 0\nv 1 0 0\n", {"bad.obj: no faces, expected at least one 'f' line"});
+}
 
-TEST(BadObj, EveryFaceDegenerate) { expect_obj_error("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", {"bad.obj: every face has zero area"}); }
+TEST(BadObj, EveryFaceDegenerate) {
+  expect_obj_error("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", {"bad.obj: every face has zero area"});
+}
 
 TEST(BadObj, Utf16WithByteOrderMark) {
   std::string utf16 = "\xFF\xFE";
@@ -130,7 +144,8 @@ TEST(BadObj, AFifoIsRefusedWithoutWaiting) {
 // What is accepted: the lenient parts of the format still load, with one warning where something is ignored.
 TEST(ObjAccepted, CommentsContinuationsCrlfAndRelativeIndices) {
   auto dir = temp_dir();
-  write_bytes(dir / "ok.obj", "# a quad\r\nv 0 0 0 # trailing comment\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 \\\r\n 0\r\nf -4 -3 -2 -1\r\n");
+  write_bytes(dir / "ok.obj",
+              "# a quad\r\nv 0 0 0 # trailing comment\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 \\\r\n 0\r\nf -4 -3 -2 -1\r\n");
   CommandResult r = render_keeping_previous(dir / "ok.obj", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
@@ -151,8 +166,10 @@ TEST(ObjAccepted, UnknownStatementsAreOneWarning) {
   write_bytes(dir / "odd.obj", triangle_obj("frobnicate 1 2\nwibble\nl 1 2\n"));
   CommandResult r = render_keeping_previous(dir / "odd.obj", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("odd.obj:5: 2 unknown statement(s) ignored (first: \"frobnicate\")"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("odd.obj:7: 1 statement(s) rastray does not draw were ignored (first: 'l')"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("odd.obj:5: 2 unknown statement(s) ignored (first: \"frobnicate\")"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("odd.obj:7: 1 statement(s) rastray does not draw were ignored (first: 'l')"), std::string::npos)
+      << r.err;
 }
 
 }  // namespace

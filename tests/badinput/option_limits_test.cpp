@@ -12,7 +12,7 @@ namespace rastray::test {
 namespace {
 
 struct BadCommandLine {
-  std::string args;                    // "{D}" stands for the test's scratch folder
+  std::string args;  // "{D}" stands for the test's scratch folder
   std::vector<std::string> fragments;  // the key words of the one line on stderr
 };
 
@@ -44,7 +44,8 @@ void expect_all_refused(const std::vector<BadCommandLine>& rows) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(one_line(r.err));
     EXPECT_EQ(r.err.rfind("rastray: ", 0), 0u) << r.err;
-    for (const std::string& f : row.fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "missing \"" << f << "\" in: " << r.err;
+    for (const std::string& f : row.fragments)
+      EXPECT_NE(r.err.find(f), std::string::npos) << "missing \"" << f << "\" in: " << r.err;
     EXPECT_EQ(names_in(dir), before) << "a refused command created something";
   }
 }
@@ -154,7 +155,8 @@ TEST(OptionLimits, SizeMessagesNameTheOptionAndAUsefulUnit) {
   // 100000x1 needs 10 MB: the refusal is about the side, not "about 0.0 GB".
   auto dir = temp_dir();
   write_bytes(dir / "m.obj", triangle_obj());
-  CommandResult r = run_cli("render " + quote(dir / "m.obj") + " --size 100000x1 --renderer raytrace --out " + quote(dir / "r.png"));
+  CommandResult r =
+      run_cli("render " + quote(dir / "m.obj") + " --size 100000x1 --renderer raytrace --out " + quote(dir / "r.png"));
   EXPECT_EQ(r.err.find("0.0 GB"), std::string::npos) << r.err;
 }
 
@@ -162,9 +164,11 @@ TEST(OptionLimits, SizeMessagesNameTheOptionAndAUsefulUnit) {
 TEST(OptionLimits, OneSideLimitForSizeAndCamera) {
   auto dir = temp_dir();
   auto scene = [&](int width, int height) {
-    write_bytes(dir / "s.json", "{\"camera\": {\"eye\": [0, 0, 3], \"target\": [0, 0, 0], \"width\": " + std::to_string(width) +
-                                    ", \"height\": " + std::to_string(height) + "}, \"spheres\": [{\"center\": [0, 0, 0], \"radius\": 1}]}");
-    return run_cli("render " + quote(dir / "s.json") + " --renderer raytrace --threads 2 --out " + quote(dir / "r.png"));
+    write_bytes(dir / "s.json", "{\"camera\": {\"eye\": [0, 0, 3], \"target\": [0, 0, 0], \"width\": " +
+                                    std::to_string(width) + ", \"height\": " + std::to_string(height) +
+                                    "}, \"spheres\": [{\"center\": [0, 0, 0], \"radius\": 1}]}");
+    return run_cli("render " + quote(dir / "s.json") + " --renderer raytrace --threads 2 --out " +
+                   quote(dir / "r.png"));
   };
   CommandResult wide = scene(20000, 2);  // a side over 16384, 4 MB of frame
   EXPECT_EQ(wide.exit_code, 0) << wide.err;
@@ -178,8 +182,8 @@ TEST(OptionLimits, FullStandardOutputIsAFailure) {
   write_png(dir / "a.png", Image8(4, 4));
   auto err = dir / "err";
   for (const std::string& args : {"diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --json",
-                                 "diff " + quote(dir / "a.png") + " " + quote(dir / "a.png"),
-                                 "compare --size 16x12 --json --out " + quote(dir / "out")}) {
+                                  "diff " + quote(dir / "a.png") + " " + quote(dir / "a.png"),
+                                  "compare --size 16x12 --json --out " + quote(dir / "out")}) {
     SCOPED_TRACE(args);
     std::string cmd = std::string("\"") + RASTRAY_CLI + "\" " + args + " >/dev/full 2>" + quote(err) + " </dev/null";
     int status = std::system(cmd.c_str());

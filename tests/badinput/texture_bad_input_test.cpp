@@ -11,7 +11,8 @@ namespace rastray::test {
 namespace {
 
 // A textured quad: mesh.obj uses material "wood" from mesh.mtl, whose map_Kd is `texture`.
-void write_textured_quad(const std::filesystem::path& dir, const std::string& texture, const std::string& mtl_extra = "") {
+void write_textured_quad(const std::filesystem::path& dir, const std::string& texture,
+                         const std::string& mtl_extra = "") {
   write_bytes(dir / "mesh.obj",
               "mtllib mesh.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
               "usemtl wood\nf 1/1 2/2 3/3 4/4\n");
@@ -49,9 +50,8 @@ TEST(Materials, UnreadableMtlIsAWarning) {
   write_textured_quad(dir, "wood.png");
   write_small_png(dir / "wood.png");
   std::filesystem::permissions(dir / "mesh.mtl", std::filesystem::perms::none);
-  CommandResult r = run_cli_unprivileged("render " + quote(dir / "mesh.obj") + " --renderer raytrace --size 32x24 --out " +
-                                             quote(dir / "out.png"),
-                                         dir);
+  CommandResult r = run_cli_unprivileged(
+      "render " + quote(dir / "mesh.obj") + " --renderer raytrace --size 32x24 --out " + quote(dir / "out.png"), dir);
   expect_one_warning(r, {"mesh.mtl: cannot be read (Permission denied)", "default grey"});
 }
 
@@ -101,9 +101,8 @@ TEST(Textures, UnreadableTextureIsAWarning) {
   write_textured_quad(dir, "wood.png");
   write_small_png(dir / "wood.png");
   std::filesystem::permissions(dir / "wood.png", std::filesystem::perms::none);
-  CommandResult r = run_cli_unprivileged("render " + quote(dir / "mesh.obj") + " --renderer raytrace --size 32x24 --out " +
-                                             quote(dir / "out.png"),
-                                         dir);
+  CommandResult r = run_cli_unprivileged(
+      "render " + quote(dir / "mesh.obj") + " --renderer raytrace --size 32x24 --out " + quote(dir / "out.png"), dir);
   expect_one_warning(r, {"wood.png: cannot be read (Permission denied)", "diffuse colour"});
 }
 
@@ -127,7 +126,8 @@ TEST(Textures, ZeroByZeroTextureIsAnError) {
   auto dir = temp_dir();
   write_textured_quad(dir, "wood.png");
   write_bytes(dir / "wood.png", png_claiming(0, 0));
-  expect_bad_input(render_keeping_previous(dir / "mesh.obj", dir), {"wood.png: the image is 0x0, expected at least 1x1"});
+  expect_bad_input(render_keeping_previous(dir / "mesh.obj", dir),
+                   {"wood.png: the image is 0x0, expected at least 1x1"});
 }
 
 TEST(Textures, TextureOverTheLimitIsRefusedBeforeDecoding) {

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "support/test_support.h"
 
@@ -21,8 +21,8 @@ TEST(CliAccuracy, EveryVariantMeasuredAndTheSweepFindsAcne) {
   // The rasterizer's pixel-loop variants are among the rows.
   std::set<std::string> labels;
   for (const auto& v : j["variants"]) labels.insert(v["label"].get<std::string>());
-  for (const char* label : {"raster float edges", "raster fixed4", "raster fixed8", "raster top-left off", "raster affine",
-                            "raster z float", "raster z reversed", "raster z 24-bit"})
+  for (const char* label : {"raster float edges", "raster fixed4", "raster fixed8", "raster top-left off",
+                            "raster affine", "raster z float", "raster z reversed", "raster z 24-bit"})
     EXPECT_TRUE(labels.count(label)) << label;
   for (const char* f : {"accuracy.json", "accuracy.csv"}) EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {

@@ -5,15 +5,15 @@
 // loaded and the render has begun. No test guesses how long start-up takes on a loaded machine.
 #include <gtest/gtest.h>
 
+#include <poll.h>
+#include <pty.h>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstring>
 #include <map>
-#include <poll.h>
-#include <pty.h>
-#include <thread>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "badinput/bad_input_support.h"
 #include "common/image/image_io.h"
@@ -65,7 +65,8 @@ class CliOnTerminal {
   bool wait_for_output(const std::string& text, std::chrono::seconds limit) {
     auto deadline = Clock::now() + limit;
     while (output_.find(text) == std::string::npos) {
-      if (Clock::now() > deadline || !read_some(std::chrono::milliseconds(100))) return output_.find(text) != std::string::npos;
+      if (Clock::now() > deadline || !read_some(std::chrono::milliseconds(100)))
+        return output_.find(text) != std::string::npos;
     }
     return true;
   }
@@ -88,8 +89,7 @@ class CliOnTerminal {
     reaped_ = true;
     // What is left on the terminal; it reports end of file once the CLI's side is closed.
     auto drain_deadline = Clock::now() + std::chrono::seconds(5);
-    while (read_some(std::chrono::milliseconds(50)) && Clock::now() < drain_deadline) {
-    }
+    while (read_some(std::chrono::milliseconds(50)) && Clock::now() < drain_deadline) {}
     return status;
   }
 
@@ -100,7 +100,9 @@ class CliOnTerminal {
       std::this_thread::sleep_for(timeout);
       return false;
     }
-    struct pollfd p {master_, POLLIN, 0};
+    struct pollfd p {
+      master_, POLLIN, 0
+    };
     int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
     if (ready <= 0) return ready == 0 || errno == EINTR;
     char buffer[4096];
@@ -123,8 +125,8 @@ class CliOnTerminal {
 // What the CLI prints (on a terminal) once it has started to render.
 constexpr const char* kRendering = "rendering";
 
-const std::vector<std::string> kCompareOutputs = {"left.png",        "right.png",          "left_depth.pfm", "right_depth.pfm",
-                                                  "depth_diff.png", "side_by_side.png", "summary.json"};
+const std::vector<std::string> kCompareOutputs = {
+    "left.png", "right.png", "left_depth.pfm", "right_depth.pfm", "depth_diff.png", "side_by_side.png", "summary.json"};
 
 // Every output in `dir` is complete: PNGs decode, depths match the image size, the summary parses.
 void expect_complete_outputs(const std::filesystem::path& dir) {
@@ -153,7 +155,8 @@ void expect_complete_outputs(const std::filesystem::path& dir) {
 
 std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
   std::map<std::string, std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) files[e.path().filename().string()] = read_bytes(e.path());
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    files[e.path().filename().string()] = read_bytes(e.path());
   return files;
 }
 
@@ -203,8 +206,8 @@ TEST_P(InterruptedRender, RenderKeepsItsPreviousPng) {
   auto dir = temp_dir();
   write_png(dir / "out.png", Image8(8, 8, glm::u8vec3(1, 2, 3)));
   std::string before = read_bytes(dir / "out.png");
-  interrupt_while_rendering({"render", "--renderer", "raytrace-naive", "--size", "800x600", "--out", (dir / "out.png").string(),
-                             (asset("scenes/default.json")).string()},
+  interrupt_while_rendering({"render", "--renderer", "raytrace-naive", "--size", "800x600", "--out",
+                             (dir / "out.png").string(), (asset("scenes/default.json")).string()},
                             sig);
   EXPECT_EQ(read_bytes(dir / "out.png"), before);
   EXPECT_TRUE(temp_files_in(dir).empty());

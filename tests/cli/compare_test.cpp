@@ -27,11 +27,13 @@ TEST(CliCompare, WritesEveryFileAndTheSummaryFields) {
   EXPECT_EQ(s["width"], 160);
   EXPECT_EQ(s["height"], 120);
   for (const char* side : {"left", "right"})
-    for (const char* k : {"renderer", "time_s", "covered", "counters"}) EXPECT_TRUE(s[side].contains(k)) << side << "." << k;
+    for (const char* k : {"renderer", "time_s", "covered", "counters"})
+      EXPECT_TRUE(s[side].contains(k)) << side << "." << k;
   EXPECT_EQ(s["left"]["renderer"], "raster");
   EXPECT_EQ(s["right"]["renderer"], "raytrace");
   const nlohmann::json& d = s["diff"];
-  for (const char* k : {"coverage_mismatch", "prim_mismatch", "depth_abs", "depth_rel", "color"}) EXPECT_TRUE(d.contains(k)) << k;
+  for (const char* k : {"coverage_mismatch", "prim_mismatch", "depth_abs", "depth_rel", "color"})
+    EXPECT_TRUE(d.contains(k)) << k;
   for (const char* k : {"mean", "rms", "max", "p99"}) EXPECT_TRUE(d["depth_abs"].contains(k)) << k;
   for (const char* k : {"mean", "max"}) EXPECT_TRUE(d["depth_rel"].contains(k)) << k;
   for (const char* k : {"max", "psnr"}) EXPECT_TRUE(d["color"].contains(k)) << k;
@@ -49,8 +51,8 @@ TEST(CliCompare, SceneLineCountsTrianglesDroppedAtLoad) {
   const int dropped = s["degenerate_skipped"].get<int>();
   ASSERT_GT(dropped, 0);
   const std::string expected = std::to_string(s["triangles"].get<int>()) + " triangles, " +
-                               std::to_string(s["spheres"].get<int>()) + " spheres (" + std::to_string(dropped) + " of " +
-                               std::to_string(s["triangles"].get<int>() + dropped) + " dropped as zero-area)";
+                               std::to_string(s["spheres"].get<int>()) + " spheres (" + std::to_string(dropped) +
+                               " of " + std::to_string(s["triangles"].get<int>() + dropped) + " dropped as zero-area)";
   EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
 }
 

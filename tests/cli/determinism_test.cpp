@@ -4,10 +4,10 @@
 
 #include <cstring>
 
-#include "renderers/renderers.h"
-#include "common/scene/scene_builder.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/scene/scene_builder.h"
 #include "common/scene/shapes.h"
+#include "renderers/renderers.h"
 
 namespace rastray {
 namespace {
@@ -87,7 +87,8 @@ INSTANTIATE_TEST_SUITE_P(FourLoops, Determinism,
                                            LoopCase{"raster-naive", 64, 48}, LoopCase{"raytrace-naive", 64, 48}),
                          [](const ::testing::TestParamInfo<LoopCase>& info) {
                            std::string name = info.param.renderer;
-                           for (char& ch : name) if (ch == '-') ch = '_';
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
                            return name;
                          });
 

@@ -16,8 +16,9 @@ class CliDiff : public ::testing::Test {
  protected:
   void SetUp() override {
     dir = test::temp_dir();
-    auto r = test::run_cli("render " + q(test::asset("scenes/cornell_box.json")) + " --renderer raytrace --size 64x64 --out " +
-                           q(dir / "a.png") + " --depth " + q(dir / "a.pfm"));
+    auto r =
+        test::run_cli("render " + q(test::asset("scenes/cornell_box.json")) +
+                      " --renderer raytrace --size 64x64 --out " + q(dir / "a.png") + " --depth " + q(dir / "a.pfm"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     r = test::run_cli("render " + q(test::asset("scenes/cornell_box.json")) + " --renderer raster --size 64x64 --out " +
                       q(dir / "b.png") + " --depth " + q(dir / "b.exr"));
@@ -42,8 +43,9 @@ TEST_F(CliDiff, DifferentImagesExitOneUnlessWithinTolerance) {
 }
 
 TEST_F(CliDiff, DepthsAcrossFormatsAndAHeatmap) {
-  auto r = test::run_cli("diff " + q(dir / "a.png") + " " + q(dir / "b.png") + " --depth-a " + q(dir / "a.pfm") +
-                         " --depth-b " + q(dir / "b.exr") + " --tolerance 255 --out " + q(dir / "heat.png") + " --json");
+  auto r =
+      test::run_cli("diff " + q(dir / "a.png") + " " + q(dir / "b.png") + " --depth-a " + q(dir / "a.pfm") +
+                    " --depth-b " + q(dir / "b.exr") + " --tolerance 255 --out " + q(dir / "heat.png") + " --json");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["coverage_known"].get<bool>());
@@ -59,7 +61,8 @@ TEST_F(CliDiff, BadInputExitsTwo) {
   r = test::run_cli("diff " + q(dir / "a.png") + " " + q(dir / "missing.png"));
   EXPECT_EQ(r.exit_code, 2);
   // Different sizes are bad input too.
-  auto small = test::run_cli("render " + q(test::asset("scenes/cornell_box.json")) + " --size 32x32 --out " + q(dir / "s.png"));
+  auto small =
+      test::run_cli("render " + q(test::asset("scenes/cornell_box.json")) + " --size 32x32 --out " + q(dir / "s.png"));
   ASSERT_EQ(small.exit_code, 0);
   r = test::run_cli("diff " + q(dir / "a.png") + " " + q(dir / "s.png"));
   EXPECT_EQ(r.exit_code, 2);
@@ -79,8 +82,8 @@ TEST_F(CliDiff, DepthToleranceMustBeANumber) {
 // render checks both outputs' folders before it renders: a --depth it cannot write leaves no --out behind.
 TEST(CliRender, AnUnwritableDepthPathWritesNothing) {
   auto dir = test::temp_dir();
-  auto r = test::run_cli("render " + q(test::asset("scenes/cornell_box.json")) + " --size 32x32 --out " + q(dir / "ok.png") +
-                         " --depth " + q(dir / "missing" / "d.pfm"));
+  auto r = test::run_cli("render " + q(test::asset("scenes/cornell_box.json")) + " --size 32x32 --out " +
+                         q(dir / "ok.png") + " --depth " + q(dir / "missing" / "d.pfm"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "ok.png"));
@@ -88,8 +91,9 @@ TEST(CliRender, AnUnwritableDepthPathWritesNothing) {
 
 TEST(CliRender, WritesPngAndDepthOfTheRequestedSize) {
   auto dir = test::temp_dir();
-  auto r = test::run_cli("render " + q(test::asset("scenes/textured_cube.json")) + " --renderer raster --size 80x60 --out " +
-                         q(dir / "c.png") + " --depth " + q(dir / "c.pfm") + " --json");
+  auto r =
+      test::run_cli("render " + q(test::asset("scenes/textured_cube.json")) + " --renderer raster --size 80x60 --out " +
+                    q(dir / "c.png") + " --depth " + q(dir / "c.pfm") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ImageRGBA8 png = read_png(dir / "c.png");
   EXPECT_EQ(png.width, 80);

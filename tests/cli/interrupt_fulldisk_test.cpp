@@ -8,20 +8,20 @@
 // repeats one).
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
-#include <fcntl.h>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 #include <sstream>
-#include <sys/mount.h>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
-#include <nlohmann/json.hpp>
 
 #include "badinput/bad_input_support.h"
 #include "common/image/image_io.h"
@@ -41,8 +41,8 @@ struct CliRun {
 
 // The CLI with its own default signal handling, stdout and stderr into files; `sig` is sent `delay`
 // seconds after the start (0: never). Started directly, not through a shell, so the signal reaches it.
-CliRun run_cli_interrupted(const std::vector<std::string>& args, const std::filesystem::path& logs, int sig, double delay,
-                        const std::string& display = "") {
+CliRun run_cli_interrupted(const std::vector<std::string>& args, const std::filesystem::path& logs, int sig,
+                           double delay, const std::string& display = "") {
   std::vector<std::string> all = {RASTRAY_CLI};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -55,7 +55,8 @@ CliRun run_cli_interrupted(const std::vector<std::string>& args, const std::file
     sigset_t none;
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none, nullptr);
-    int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
+        e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(o, 1);
     ::dup2(e, 2);
     if (!display.empty()) ::setenv("DISPLAY", display.c_str(), 1);
@@ -106,10 +107,13 @@ Files snapshot(const std::filesystem::path& root) {
   Files files;
   std::error_code ec;
   if (!std::filesystem::exists(root, ec)) return files;
-  for (auto it = std::filesystem::recursive_directory_iterator(root, ec); !ec && it != decltype(it)(); it.increment(ec)) {
+  for (auto it = std::filesystem::recursive_directory_iterator(root, ec); !ec && it != decltype(it)();
+       it.increment(ec)) {
     std::string relative = std::filesystem::relative(it->path(), root).string();
-    if (it->is_directory()) files[relative + "/"] = "";
-    else files[relative] = read_bytes(it->path());
+    if (it->is_directory())
+      files[relative + "/"] = "";
+    else
+      files[relative] = read_bytes(it->path());
   }
   return files;
 }
@@ -149,22 +153,26 @@ Files finished_commit(const Files& now) {
 }
 
 bool killed_in_commit(const Files& now) {
-  return std::any_of(now.begin(), now.end(), [](const auto& f) { return f.first.find(".rastray.commit-") != std::string::npos; });
+  return std::any_of(now.begin(), now.end(),
+                     [](const auto& f) { return f.first.find(".rastray.commit-") != std::string::npos; });
 }
 
 void restore(const std::filesystem::path& root, const Files& files) {
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root);
   for (const auto& [name, bytes] : files) {
-    if (name.back() == '/') std::filesystem::create_directories(root / name);
-    else write_bytes(root / name, bytes);
+    if (name.back() == '/')
+      std::filesystem::create_directories(root / name);
+    else
+      write_bytes(root / name, bytes);
   }
 }
 
 // A file is complete in its own format (a new file whose bytes depend on timings is checked this way).
 bool complete(const std::filesystem::path& name, const std::string& bytes) {
   std::string ext = name.extension().string();
-  std::filesystem::path path = std::filesystem::temp_directory_path() / ("rastray-complete-check-" + std::to_string(::getpid()) + ext);
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("rastray-complete-check-" + std::to_string(::getpid()) + ext);
   write_bytes(path, bytes);
   try {
     if (ext == ".png") return read_png(path).width > 0;
@@ -178,7 +186,9 @@ bool complete(const std::filesystem::path& name, const std::string& bytes) {
 }
 
 enum class State { Old, New, Mixed };
-const char* state_name(State s) { return s == State::Old ? "the old set" : s == State::New ? "the new set" : "a MIXED set"; }
+const char* state_name(State s) {
+  return s == State::Old ? "the old set" : s == State::New ? "the new set" : "a MIXED set";
+}
 
 // One command's two result sets: `old_files` as it was before the run, `new_files` from a run to the end.
 // Files in `varying` hold timings: a new one must be complete and differ from the old, not equal the reference.
@@ -220,23 +230,52 @@ std::vector<Command> commands(const std::filesystem::path& w, const std::filesys
     return args;
   };
   std::vector<Command> c;
-  c.push_back({"render", sized({"render", scene, "--renderer", "raytrace", "--out", W + "/img.png", "--depth", W + "/img.pfm"}, "160x120"),
-               sized({"render", scene, "--renderer", "raytrace", "--out", W + "/img.png", "--depth", W + "/img.pfm"}, "16x12"), {}});
-  c.push_back({"compare", sized({"compare", "--left", "raytrace", "--right", "raster", "--out", W + "/out"}, "160x120"),
-               sized({"compare", "--left", "raytrace", "--right", "raster", "--out", W + "/out"}, "16x12"), {"summary.json"}});
-  c.push_back({"step-frames", sized({"step", "--renderer", "raytrace", "--every", "300", "--frames", W + "/frames", "--gif", W + "/a.gif"}, "40x30"),
-               sized({"step", "--renderer", "raytrace", "--every", "100", "--frames", W + "/frames", "--gif", W + "/a.gif"}, "40x30"), {}});
-  c.push_back({"step-single", sized({"step", "--renderer", "raster-naive", "--outer", "5", "--out", W + "/s.png", "--trace", W + "/t.jsonl"}, "96x72"),
-               sized({"step", "--renderer", "raster-naive", "--outer", "2", "--out", W + "/s.png", "--trace", W + "/t.jsonl"}, "32x24"), {}});
-  c.push_back({"accuracy", {"accuracy", "--size", "24x18", "--out", W + "/acc"}, {"accuracy", "--size", "16x12", "--out", W + "/acc"},
+  c.push_back(
+      {"render",
+       sized({"render", scene, "--renderer", "raytrace", "--out", W + "/img.png", "--depth", W + "/img.pfm"},
+             "160x120"),
+       sized({"render", scene, "--renderer", "raytrace", "--out", W + "/img.png", "--depth", W + "/img.pfm"}, "16x12"),
+       {}});
+  c.push_back({"compare",
+               sized({"compare", "--left", "raytrace", "--right", "raster", "--out", W + "/out"}, "160x120"),
+               sized({"compare", "--left", "raytrace", "--right", "raster", "--out", W + "/out"}, "16x12"),
+               {"summary.json"}});
+  c.push_back(
+      {"step-frames",
+       sized({"step", "--renderer", "raytrace", "--every", "300", "--frames", W + "/frames", "--gif", W + "/a.gif"},
+             "40x30"),
+       sized({"step", "--renderer", "raytrace", "--every", "100", "--frames", W + "/frames", "--gif", W + "/a.gif"},
+             "40x30"),
+       {}});
+  c.push_back(
+      {"step-single",
+       sized({"step", "--renderer", "raster-naive", "--outer", "5", "--out", W + "/s.png", "--trace", W + "/t.jsonl"},
+             "96x72"),
+       sized({"step", "--renderer", "raster-naive", "--outer", "2", "--out", W + "/s.png", "--trace", W + "/t.jsonl"},
+             "32x24"),
+       {}});
+  c.push_back({"accuracy",
+               {"accuracy", "--size", "24x18", "--out", W + "/acc"},
+               {"accuracy", "--size", "16x12", "--out", W + "/acc"},
                {"accuracy.json", "accuracy.csv", "accuracy.png", "accuracy_tolerance.png"}});
-  c.push_back({"bench", sized({"bench", "--runs", "1", "--warmup", "0", "--no-naive", "--loops", "raster,raytrace", "--out", W + "/b"}, "48x48"),
-               sized({"bench", "--runs", "1", "--warmup", "0", "--no-naive", "--loops", "raster,raytrace", "--out", W + "/b"}, "16x16"),
-               {"bench.json", "bench.csv"}});
-  c.push_back({"diff", {"diff", in + "/a.png", in + "/b.png", "--out", W + "/heat.png"},
-               {"diff", in + "/c.png", in + "/d.png", "--out", W + "/heat.png"}, {}, false, 1});
-  c.push_back({"view", sized({"view", "--frames", "1", "--screenshot", W + "/v.png"}, "64x48"),
-               sized({"view", "--frames", "1", "--screenshot", W + "/v.png"}, "32x24"), {"v.png", "v.json"}, true});
+  c.push_back(
+      {"bench",
+       sized({"bench", "--runs", "1", "--warmup", "0", "--no-naive", "--loops", "raster,raytrace", "--out", W + "/b"},
+             "48x48"),
+       sized({"bench", "--runs", "1", "--warmup", "0", "--no-naive", "--loops", "raster,raytrace", "--out", W + "/b"},
+             "16x16"),
+       {"bench.json", "bench.csv"}});
+  c.push_back({"diff",
+               {"diff", in + "/a.png", in + "/b.png", "--out", W + "/heat.png"},
+               {"diff", in + "/c.png", in + "/d.png", "--out", W + "/heat.png"},
+               {},
+               false,
+               1});
+  c.push_back({"view",
+               sized({"view", "--frames", "1", "--screenshot", W + "/v.png"}, "64x48"),
+               sized({"view", "--frames", "1", "--screenshot", W + "/v.png"}, "32x24"),
+               {"v.png", "v.json"},
+               true});
   return c;
 }
 
@@ -258,7 +297,8 @@ class XServer {
  public:
   XServer() {
     if (std::system("command -v Xvfb >/dev/null 2>&1") != 0) return;
-    for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) start(":" + std::to_string(200 + (::getpid() * 7 + attempt) % 700));
+    for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt)
+      start(":" + std::to_string(200 + (::getpid() * 7 + attempt) % 700));
   }
   ~XServer() { stop(); }
   // A display for one viewer run: a fresh server each time (under ctest an idle Xvfb was seen to end
@@ -283,16 +323,18 @@ class XServer {
       ::dup2(null, 1);
       ::dup2(null, 2);
       std::string fd = std::to_string(fds[1]);
-      ::execlp("Xvfb", "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-screen", "0", "1600x900x24", "-nolisten", "tcp",
-               nullptr);
+      ::execlp("Xvfb", "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-screen", "0", "1600x900x24", "-nolisten",
+               "tcp", nullptr);
       ::_exit(127);
     }
     ::close(fds[1]);
     char buffer[16] = {};
     ssize_t n = ::read(fds[0], buffer, sizeof buffer - 1);
     ::close(fds[0]);
-    if (n > 0) display_ = display;
-    else stop();
+    if (n > 0)
+      display_ = display;
+    else
+      stop();
   }
   void stop() {
     if (pid_ > 0) {
@@ -310,7 +352,9 @@ class XServer {
 // all: the ctest leaves them out, the long run (or RASTRAY_INTERRUPT_VIEW=1) has them.
 bool viewer_wanted() { return std::getenv("RASTRAY_INTERRUPT_RUNS") || std::getenv("RASTRAY_INTERRUPT_VIEW"); }
 
-bool viewer_built() { return run_cli("view --help").exit_code == 0 && run_cli("view --help").out.find("screenshot") != std::string::npos; }
+bool viewer_built() {
+  return run_cli("view --help").exit_code == 0 && run_cli("view --help").out.find("screenshot") != std::string::npos;
+}
 
 // RASTRAY_INTERRUPT_ONLY=render,compare: only these commands (a long run in parts).
 bool selected(const Command& c) {
@@ -328,7 +372,8 @@ int runs_per_command() {
 // ------------------------------------------------------------------ the interrupt test
 
 struct Tally {
-  int runs = 0, interrupted = 0, completed = 0, old_sets = 0, new_sets = 0, mixed = 0, in_commit = 0, leftovers = 0, swept = 0;
+  int runs = 0, interrupted = 0, completed = 0, old_sets = 0, new_sets = 0, mixed = 0, in_commit = 0, leftovers = 0,
+      swept = 0;
 };
 
 class InterruptAndFullDisk : public ::testing::Test {
@@ -367,14 +412,16 @@ class InterruptAndFullDisk : public ::testing::Test {
     for (int pass = 0; pass < 2; ++pass) {
       auto start = Clock::now();
       CliRun done = run(c, c.new_args, 0, 0, x);
-      EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
+      EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status)
+          << c.name << ": " << describe(done);
       seconds = std::max(seconds, std::chrono::duration<double>(Clock::now() - start).count());
     }
     sets.new_files = snapshot(w_);
     std::filesystem::remove_all(w_);
     std::filesystem::create_directories(w_);
     CliRun done = run(c, c.old_args, 0, 0, x);
-    EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status) << c.name << ": " << describe(done);
+    EXPECT_TRUE(WIFEXITED(done.status) && WEXITSTATUS(done.status) == c.done_status)
+        << c.name << ": " << describe(done);
     sets.old_files = snapshot(w_);
     sets.varying = c.varying;
     EXPECT_TRUE(temporaries(sets.new_files).empty() && temporaries(sets.old_files).empty());
@@ -399,7 +446,9 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
     if (!selected(c)) continue;
     if (c.needs_display && !viewer) {
       std::printf("%-12s skipped: %s\n", c.name.c_str(),
-                  !viewer_wanted() ? "set RASTRAY_INTERRUPT_VIEW=1" : viewer_built() ? "Xvfb did not start" : "no viewer in this build");
+                  !viewer_wanted() ? "set RASTRAY_INTERRUPT_VIEW=1"
+                  : viewer_built() ? "Xvfb did not start"
+                                   : "no viewer in this build");
       continue;
     }
     SCOPED_TRACE(c.name);
@@ -410,7 +459,8 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
       const int sig = std::array{SIGINT, SIGTERM, SIGKILL}[i % 3];
       // Half the moments anywhere in the run, half from 60 % of it to a little past its end, where the
       // files are written (a run takes a little more or less time each time).
-      double u = i % 2 ? std::uniform_real_distribution<double>(0.6, 1.15)(random) : std::uniform_real_distribution<double>(0, 1.0)(random);
+      double u = i % 2 ? std::uniform_real_distribution<double>(0.6, 1.15)(random)
+                       : std::uniform_real_distribution<double>(0, 1.0)(random);
       restore(w_, sets.old_files);
       CliRun r = run(c, c.new_args, sig, u * whole, x);
       if (no_display(r)) {
@@ -428,8 +478,8 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
         state = State::New;
       }
       std::vector<std::string> left = temporaries(now);
-      SCOPED_TRACE("signal " + std::to_string(sig) + " at " + std::to_string(u * whole) + " s of " + std::to_string(whole) + " s: " +
-                   describe(r) + ", " + state_name(state));
+      SCOPED_TRACE("signal " + std::to_string(sig) + " at " + std::to_string(u * whole) + " s of " +
+                   std::to_string(whole) + " s: " + describe(r) + ", " + state_name(state));
       ++t.runs;
       t.old_sets += state == State::Old;
       t.new_sets += state == State::New;
@@ -440,7 +490,8 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
         EXPECT_EQ(WTERMSIG(r.status), sig);
       } else {
         ++t.completed;
-        EXPECT_EQ(WEXITSTATUS(r.status), c.done_status) << "an interrupt must end the run by the signal, or come too late to matter";
+        EXPECT_EQ(WEXITSTATUS(r.status), c.done_status)
+            << "an interrupt must end the run by the signal, or come too late to matter";
         EXPECT_EQ(state, State::New);
       }
       if (!left.empty()) {
@@ -451,16 +502,19 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
         EXPECT_TRUE(WIFEXITED(next.status) && WEXITSTATUS(next.status) == c.done_status) << describe(next);
         std::vector<std::string> still = temporaries(snapshot(w_));
         EXPECT_TRUE(still.empty()) << "the next run did not sweep " << still.front();
-        if (still.empty()) ++t.swept;
-        else ++t.leftovers;
+        if (still.empty())
+          ++t.swept;
+        else
+          ++t.leftovers;
       }
       if (HasFailure()) break;
     }
-    std::printf("%-12s %4d runs: %3d ended by the signal, %3d completed first; %3d old sets, %3d new, %d mixed "
-                "(%d killed inside the commit, completed by the next run); %d killed runs left a staging folder "
-                "(swept by the next run), %d leftovers\n",
-                c.name.c_str(), t.runs, t.interrupted, t.completed, t.old_sets, t.new_sets, t.mixed, t.in_commit, t.swept,
-                t.leftovers);
+    std::printf(
+        "%-12s %4d runs: %3d ended by the signal, %3d completed first; %3d old sets, %3d new, %d mixed "
+        "(%d killed inside the commit, completed by the next run); %d killed runs left a staging folder "
+        "(swept by the next run), %d leftovers\n",
+        c.name.c_str(), t.runs, t.interrupted, t.completed, t.old_sets, t.new_sets, t.mixed, t.in_commit, t.swept,
+        t.leftovers);
     std::fflush(stdout);
     if (HasFailure()) break;
   }
@@ -531,7 +585,9 @@ TEST_F(InterruptAndFullDisk, AFullDiskLeavesTheOldSetAndSaysSo) {
         continue;
       }
       EXPECT_TRUE(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 1) << describe(r);
-      EXPECT_TRUE(r.err.find("No space left on device") != std::string::npos || r.err.find("cut short") != std::string::npos) << r.err;
+      EXPECT_TRUE(r.err.find("No space left on device") != std::string::npos ||
+                  r.err.find("cut short") != std::string::npos)
+          << r.err;
       EXPECT_TRUE(one_line(r.err));
       EXPECT_EQ(r.err.rfind("rastray", 0), 0u) << r.err;  // "rastray: ", or the viewer's "rastray view: "
       EXPECT_EQ(snapshot(w_on_disk), before) << "a failed write changed the folder";

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
-#include <map>
 #include <sys/file.h>
 #include <unistd.h>
+#include <map>
 
 #include "badinput/bad_input_support.h"
-#include "common/util/errors.h"
 #include "common/image/image_io.h"
+#include "common/util/errors.h"
 #include "common/util/output_set.h"
 
 namespace rastray::test {
@@ -53,7 +53,8 @@ TEST(OutputSets, ACompareWithoutItsThirdSideRemovesTheFilesOnlyTheEarlierSetHad)
 TEST(OutputSets, StepFramesRemovesOnlyTheFramesItWrote) {
   auto dir = temp_dir();
   auto frames = dir / "frames";
-  std::string step = "step " + default_scene() + " --renderer raytrace --size 40x30 --frames " + quote(frames) + " --every ";
+  std::string step =
+      "step " + default_scene() + " --renderer raytrace --size 40x30 --frames " + quote(frames) + " --every ";
   ASSERT_EQ(run_cli(step + "100").exit_code, 0);  // 13 frames: none, 100, ..., 1200 pixels
   ASSERT_TRUE(std::filesystem::exists(frames / "frame_00012.png"));
   write_bytes(frames / "frame_00099.png", "the user's own file");
@@ -87,7 +88,8 @@ TEST(OutputSets, APathThroughAFileSaysSo) {
   auto dir = temp_dir();
   write_bytes(dir / "afile", "x");
   std::string render = "render " + default_scene() + " --renderer raster --size 8x6 --out ";
-  expect_bad_input(run_cli(render + quote(dir / "afile" / "x.png")), {"its folder", "afile", "is a file, not a folder"});
+  expect_bad_input(run_cli(render + quote(dir / "afile" / "x.png")),
+                   {"its folder", "afile", "is a file, not a folder"});
   expect_bad_input(run_cli(render + quote(dir / "afile" / "sub" / "x.png")), {"runs through", "afile", "is a file"});
   expect_bad_input(run_cli("compare --size 8x6 --out " + quote(dir / "afile" / "out")), {"its parent", "is a file"});
   expect_bad_input(run_cli(render + quote(dir / "nowhere" / "x.png")), {"nowhere", "does not exist"});

@@ -11,7 +11,8 @@ namespace {
 std::string q(const std::filesystem::path& p) { return "\"" + p.string() + "\""; }
 
 nlohmann::json compare(const std::string& scene, const std::string& options) {
-  auto r = test::run_cli("compare " + q(test::asset("scenes/" + scene)) + " --json --out " + q(test::temp_dir()) + " " + options);
+  auto r = test::run_cli("compare " + q(test::asset("scenes/" + scene)) + " --json --out " + q(test::temp_dir()) + " " +
+                         options);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return nlohmann::json::parse(r.out)["diff"];
 }
@@ -32,14 +33,16 @@ TEST(CliRasterVariants, AffineAndFixedPointChangeTheFrame) {
   double psnr = compare("textured_cube.json", "--size 160x120")["color"]["psnr"];
   double affine = compare("textured_cube.json", "--size 160x120 --affine")["color"]["psnr"];
   EXPECT_LT(affine, psnr - 3);
-  nlohmann::json exact = compare("default.json", "--size 320x240"), fixed4 = compare("default.json", "--size 320x240 --edge-functions fixed4");
+  nlohmann::json exact = compare("default.json", "--size 320x240"),
+                 fixed4 = compare("default.json", "--size 320x240 --edge-functions fixed4");
   EXPECT_GT(fixed4["coverage_mismatch"].get<uint64_t>() + fixed4["prim_mismatch"].get<uint64_t>(),
             exact["coverage_mismatch"].get<uint64_t>() + exact["prim_mismatch"].get<uint64_t>());
   compare("default.json", "--size 64x48 --no-top-left --edge-functions fixed8 --depth-format int24");
 }
 
 TEST(CliRasterVariants, BadValuesExitTwoNamingTheOption) {
-  for (const char* bad : {"--edge-functions fixed9", "--edge-functions Double", "--depth-format z16", "--depth-format"}) {
+  for (const char* bad :
+       {"--edge-functions fixed9", "--edge-functions Double", "--depth-format z16", "--depth-format"}) {
     auto r = test::run_cli(std::string("compare --size 32x32 --out ") + q(test::temp_dir()) + " " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     std::string option = std::string(bad).substr(0, std::string(bad).find(' '));

@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "common/image/compose.h"
-#include "common/util/errors.h"
 #include "common/image/heatmap.h"
+#include "common/util/errors.h"
 
 namespace rastray {
 namespace {
@@ -34,14 +34,14 @@ std::pair<FrameBuffer, FrameBuffer> row_of(const std::vector<Pixel>& pixels) {
 
 TEST(HeatmapColors, SpecialPixelsExactlyAsDocumented) {
   auto [a, b] = row_of({
-      {1, 5.0f, 1, 5.0f},          // equal
-      {1, 5.0f, kNoPrim, kInf},    // a only
-      {kNoPrim, kInf, 2, 5.0f},    // b only
+      {1, 5.0f, 1, 5.0f},  // equal
+      {1, 5.0f, kNoPrim, kInf},  // a only
+      {kNoPrim, kInf, 2, 5.0f},  // b only
       {kNoPrim, kInf, kNoPrim, kInf},  // neither
-      {1, 5.0f, 2, 5.0f},          // prim differs, same depth
-      {1, 6.0f, 1, 5.0f},          // a farther by the full scale
-      {1, 4.0f, 1, 5.0f},          // a nearer by the full scale
-      {1, 6.0f, 2, 5.0f},          // prim differs but depth differs a lot: depth colour wins
+      {1, 5.0f, 2, 5.0f},  // prim differs, same depth
+      {1, 6.0f, 1, 5.0f},  // a farther by the full scale
+      {1, 4.0f, 1, 5.0f},  // a nearer by the full scale
+      {1, 6.0f, 2, 5.0f},  // prim differs but depth differs a lot: depth colour wins
   });
   Image8 h = depth_heatmap(a, b);  // auto scale: max |a - b| = 1
   EXPECT_EQ(h.width, 8);
@@ -126,7 +126,7 @@ TEST(HeatmapMarks, LonePixelsAreEnlargedOverNeutralPixelsOnly) {
   }
   b.prim[a.index(3, 2)] = kNoPrim;  // hit in a only, in the middle
   b.depth[a.index(3, 2)] = kInf;
-  b.depth[a.index(4, 2)] = 5.5f;    // a depth difference right beside it
+  b.depth[a.index(4, 2)] = 5.5f;  // a depth difference right beside it
   HeatmapOptions options;
   options.mark_radius = 1;
   Image8 marked = depth_diff_image(a, b, options);

@@ -10,9 +10,9 @@
 
 #include <tinyexr.h>
 
-#include "common/util/errors.h"
-#include "common/image/image_io.h"
 #include "common/image/font.h"
+#include "common/image/image_io.h"
+#include "common/util/errors.h"
 #include "support/test_support.h"
 
 namespace rastray {
@@ -70,8 +70,8 @@ std::vector<std::string> files_in(const std::filesystem::path& dir) {
 TEST(ImageSrgb, KnownValues) {
   EXPECT_EQ(srgb_encode(0.0f), 0);
   EXPECT_EQ(srgb_encode(1.0f), 255);
-  EXPECT_EQ(srgb_encode(0.5f), 188);   // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354 -> 187.5 -> 188
-  EXPECT_EQ(srgb_encode(0.002f), 7);   // linear segment: 12.92 * 0.002 * 255 = 6.59 -> 7
+  EXPECT_EQ(srgb_encode(0.5f), 188);  // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354 -> 187.5 -> 188
+  EXPECT_EQ(srgb_encode(0.002f), 7);  // linear segment: 12.92 * 0.002 * 255 = 6.59 -> 7
   EXPECT_EQ(srgb_encode(0.216f), 128);  // mid grey (128 decodes to 0.2159)
   EXPECT_EQ(srgb_encode(-1.0f), 0);
   EXPECT_EQ(srgb_encode(7.0f), 255);
@@ -94,7 +94,8 @@ TEST(ImageSrgb, LookupEqualsTheFormulaExactly) {
   };
   const uint32_t one = std::bit_cast<uint32_t>(1.0f);
   int wrong = 0;
-  for (uint32_t bits = 0; bits <= one; bits += 61) wrong += srgb_encode(std::bit_cast<float>(bits)) != formula(std::bit_cast<float>(bits));
+  for (uint32_t bits = 0; bits <= one; bits += 61)
+    wrong += srgb_encode(std::bit_cast<float>(bits)) != formula(std::bit_cast<float>(bits));
   for (int v = 1; v < 256; ++v) {
     // The first float that encodes to v, by bisection against the formula.
     uint32_t lo = 0, hi = one;

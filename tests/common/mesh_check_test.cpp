@@ -3,9 +3,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/scene/load/scene_loader.h"
 #include "common/scene/mesh_check.h"
 #include "common/scene/scene_builder.h"
-#include "common/scene/load/scene_loader.h"
 #include "common/scene/shapes.h"
 #include "support/test_support.h"
 
@@ -20,13 +20,14 @@ Scene with_meshes(const std::vector<std::pair<MeshData, glm::dmat4>>& meshes) {
 }
 
 TEST(MeshCheck, ClosedMeshesAreClean) {
-  for (const MeshData& m : {shapes::box({1, 2, 3}), shapes::torus(1, 0.3, 24, 12), shapes::uv_sphere({0, 0, 0}, 1, 16)}) {
+  for (const MeshData& m :
+       {shapes::box({1, 2, 3}), shapes::torus(1, 0.3, 24, 12), shapes::uv_sphere({0, 0, 0}, 1, 16)}) {
     MeshCheck c = check_mesh(with_meshes({{m, glm::dmat4(1)}}));
     EXPECT_TRUE(c.degenerate.empty());
     EXPECT_TRUE(c.non_manifold_edges.empty());
     EXPECT_TRUE(c.self_intersections.empty());
     EXPECT_EQ(c.boundary_edges, 0u);  // closed: every edge has two faces (seam vertices are welded)
-    EXPECT_GT(c.candidate_pairs, 0u); // neighbours' boxes overlap and went to the exact test
+    EXPECT_GT(c.candidate_pairs, 0u);  // neighbours' boxes overlap and went to the exact test
   }
   MeshCheck cube = check_mesh(load_scene(test::asset("meshes/cube.obj")));
   EXPECT_TRUE(cube.self_intersections.empty());
@@ -38,8 +39,8 @@ TEST(MeshCheck, InterpenetratingBoxesAreFoundAndOnlyAcrossTheBoxes) {
   MeshCheck c = check_mesh(s);
   ASSERT_FALSE(c.self_intersections.empty());
   for (const auto& pair : c.self_intersections) {
-    EXPECT_LT(pair[0], 12u);   // one from the first box ...
-    EXPECT_GE(pair[1], 12u);   // ... and one from the second
+    EXPECT_LT(pair[0], 12u);  // one from the first box ...
+    EXPECT_GE(pair[1], 12u);  // ... and one from the second
   }
 }
 

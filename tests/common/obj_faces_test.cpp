@@ -3,11 +3,11 @@
 // overlapping), faces that cross themselves keep tinyobjloader's triangles with a warning.
 #include <gtest/gtest.h>
 
+#include <tiny_obj_loader.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <tiny_obj_loader.h>
 
 #include "common/geometry/geometry_test_util.h"
 #include "common/geometry/polygon2d.h"
@@ -190,10 +190,10 @@ bool simple_q(const std::vector<glm::dvec2>& p) {
 // ear is dropped unnoticed: ear cut into n - 2 triangles that tile the face. Among them, a dart whose
 // shorter diagonal runs outside it: tinyobjloader's two triangles overlapped.
 TEST(ObjFaces, ConcaveFacesBecomeTrianglesThatTileThem) {
-  std::vector<std::vector<glm::dvec2>> faces = {{{0, 0}, {2, 1}, {4, 0}, {2, 6}},  // the dart
-                                                {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}},
-                                                {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1}, {3, 3}, {2, 3},
-                                                 {2, 1}, {1, 1}, {1, 3}, {0, 3}}};
+  std::vector<std::vector<glm::dvec2>> faces = {
+      {{0, 0}, {2, 1}, {4, 0}, {2, 6}},  // the dart
+      {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}},
+      {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}};
   Rng rng(17);
   while (faces.size() < 60) {  // star-shaped, usually concave
     int n = rng.integer(5, 14);
@@ -225,7 +225,8 @@ TEST(ObjFaces, ConcaveFacesBecomeTrianglesThatTileThem) {
   std::vector<glm::vec3> dart = {{0, 0, 0}, {2, 1, 0}, {4, 0, 0}, {2, 6, 0}};
   auto old = tinyobj_triangles(dart);
   int signs = 0;
-  for (const auto& t : old) signs += geometry::orient2d(glm::dvec2(dart[t[0]]), glm::dvec2(dart[t[1]]), glm::dvec2(dart[t[2]]));
+  for (const auto& t : old)
+    signs += geometry::orient2d(glm::dvec2(dart[t[0]]), glm::dvec2(dart[t[1]]), glm::dvec2(dart[t[2]]));
   EXPECT_EQ(signs, 0);
 }
 
@@ -280,7 +281,8 @@ TEST(ObjFaces, FacesCrossingThemselvesKeepTinyobjloadersTrianglesAndWarn) {
   EXPECT_EQ(scene_triangles(s), tinyobjloader_triangles(text));
   ASSERT_EQ(s.warnings.size(), 4u);
   // The faces are on lines 46 to 55 (45 vertex lines first).
-  EXPECT_NE(s.warnings[0].find("crossing.obj:46: f: a face of 4 vertices crosses itself or has no area"), std::string::npos)
+  EXPECT_NE(s.warnings[0].find("crossing.obj:46: f: a face of 4 vertices crosses itself or has no area"),
+            std::string::npos)
       << s.warnings[0];
   EXPECT_NE(s.warnings[1].find("crossing.obj:47: f: a face of 5 vertices"), std::string::npos) << s.warnings[1];
   EXPECT_NE(s.warnings[3].find("and 7 more faces that cross themselves"), std::string::npos) << s.warnings[3];

@@ -3,15 +3,17 @@
 
 #include <cmath>
 
-#include "common/util/errors.h"
-#include "common/scene/scene_builder.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/scene/scene_builder.h"
+#include "common/util/errors.h"
 #include "support/test_support.h"
 
 namespace rastray {
 namespace {
 
-Scene parse(const std::string& json) { return parse_scene_json(json, test::source_dir() / "assets" / "scenes", "t.json"); }
+Scene parse(const std::string& json) {
+  return parse_scene_json(json, test::source_dir() / "assets" / "scenes", "t.json");
+}
 
 const char* kTriangle = R"({"meshes": [{"positions": [[0,0,0],[1,0,0],[0,1,0]], "triangles": [[0,1,2]]}],
   "camera": {"eye": [0,0,5], "target": [0,0,0]}})";
@@ -39,7 +41,8 @@ TEST(SceneJson, UnknownFieldIsAWarningNamingIt) {
 
 TEST(SceneJson, WrongTypeNamesTheField) {
   try {
-    parse(R"({"meshes": [], "spheres": [{"center": [0,0,0], "radius": 1}], "camera": {"eye": [0,0,5], "target": [0,0,0], "fovy": "wide"}})");
+    parse(
+        R"({"meshes": [], "spheres": [{"center": [0,0,0], "radius": 1}], "camera": {"eye": [0,0,5], "target": [0,0,0], "fovy": "wide"}})");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "t.json: camera.fovy: expected a number, got a string");
@@ -64,15 +67,17 @@ TEST(SceneJson, TransformMovesTheMesh) {
 }
 
 TEST(SceneJson, DegenerateTrianglesAreDroppedAndCounted) {
-  Scene s = parse(R"({"meshes": [{"positions": [[0,0,0],[1,0,0],[2,0,0],[0,1,0]], "triangles": [[0,1,2],[0,0,3],[0,1,3]]}],
+  Scene s =
+      parse(R"({"meshes": [{"positions": [[0,0,0],[1,0,0],[2,0,0],[0,1,0]], "triangles": [[0,1,2],[0,0,3],[0,1,3]]}],
     "camera": {"eye": [0,0,5], "target": [0,0,0]}})");
   EXPECT_EQ(s.triangles.size(), 1u);
   EXPECT_EQ(s.degenerate_triangles, 2);
 }
 
 TEST(SceneJson, CameraLookingAlongUpIsRejected) {
-  EXPECT_THROW(parse(R"({"spheres": [{"center": [0,0,0], "radius": 1}], "camera": {"eye": [0,5,0], "target": [0,0,0]}})"),
-               InputError);
+  EXPECT_THROW(
+      parse(R"({"spheres": [{"center": [0,0,0], "radius": 1}], "camera": {"eye": [0,5,0], "target": [0,0,0]}})"),
+      InputError);
 }
 
 TEST(SceneObj, CubeWithMtlAndTexture) {

@@ -21,7 +21,8 @@ TEST(Texture, NearestPicksTheTexelAndWraps) {
   Texture t = four_texels();
   EXPECT_EQ(t.sample({0.25f, 0.75f}, TextureFilter::Nearest), glm::vec3(1, 0, 0));  // top left (v up)
   EXPECT_EQ(t.sample({0.75f, 0.25f}, TextureFilter::Nearest), glm::vec3(1, 1, 1));  // bottom right
-  EXPECT_EQ(t.sample({1.25f, -0.75f}, TextureFilter::Nearest), glm::vec3(0, 0, 1));  // wrapped to (0.25, 0.25): bottom left
+  EXPECT_EQ(t.sample({1.25f, -0.75f}, TextureFilter::Nearest),
+            glm::vec3(0, 0, 1));  // wrapped to (0.25, 0.25): bottom left
 }
 
 // NaN or infinite uv: a finite texel, whichever filter (the float-to-int conversion would be undefined).

@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "compare/diff.h"
 #include "common/util/errors.h"
+#include "compare/diff.h"
 
 namespace rastray {
 namespace {
@@ -133,9 +133,8 @@ TEST(DiffFrameBuffer, JsonHasExactlyTheDocumentedFields) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   std::sort(keys.begin(), keys.end());
-  EXPECT_EQ(keys, (std::vector<std::string>{"color", "coverage_known", "coverage_mismatch", "covered_a",
-                                            "covered_b", "depth_abs", "depth_rel", "pixels", "prim_known",
-                                            "prim_mismatch"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"color", "coverage_known", "coverage_mismatch", "covered_a", "covered_b",
+                                            "depth_abs", "depth_rel", "pixels", "prim_known", "prim_mismatch"}));
   EXPECT_EQ(j["depth_abs"].size(), 4u);
   EXPECT_TRUE(j["depth_abs"].contains("p99"));
   EXPECT_EQ(j["depth_rel"].size(), 2u);

@@ -39,7 +39,7 @@ MismatchClass class_at(const Scene& s, int x, uint32_t pa, uint32_t pb) {
 TEST(MismatchClasses, FillRuleEdgeOnlyExactlyOnTheSharedEdge) {
   Scene s = two_triangles("0");
   EXPECT_EQ(class_at(s, 2, 0, 1), MismatchClass::FillRuleEdge);  // centre on the shared edge
-  EXPECT_EQ(class_at(s, 1, 0, 1), MismatchClass::DepthTie);      // a pixel away: the same depth, not an edge
+  EXPECT_EQ(class_at(s, 1, 0, 1), MismatchClass::DepthTie);  // a pixel away: the same depth, not an edge
   EXPECT_EQ(class_at(s, 2, 0, kNoPrim), MismatchClass::FillRuleEdge);  // covered by one side only, on its edge
   EXPECT_EQ(class_at(s, 1, 0, kNoPrim), MismatchClass::Other);
   // The edge 1e-5 to the side is 6e-6 px from the centre: near, but not on it. The tie rules did not
@@ -106,7 +106,8 @@ TEST(MismatchClasses, LitWhereTheOccluderBlocksIsALightLeakOnTheWrongSide) {
   EXPECT_EQ(r.count[size_t(MismatchClass::ShadowAcne)], 0u);
   EXPECT_EQ(r.count[size_t(MismatchClass::Other)], 0u);
   EXPECT_EQ(r.shadow_wrong_left, 0u);
-  EXPECT_EQ(r.shadow_wrong_right, r.count[size_t(MismatchClass::LightLeak)] + r.count[size_t(MismatchClass::ShadowEdge)]);
+  EXPECT_EQ(r.shadow_wrong_right,
+            r.count[size_t(MismatchClass::LightLeak)] + r.count[size_t(MismatchClass::ShadowEdge)]);
   // With the sides swapped, the same pixels, the left side wrong.
   MismatchReport swapped = classify_mismatches(s, f.wrong, f.truth, 1);
   EXPECT_EQ(swapped.count, r.count);

@@ -4,9 +4,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "compare/diff.h"
-#include "common/util/errors.h"
 #include "common/image/image_io.h"
+#include "common/util/errors.h"
+#include "compare/diff.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     png = read_png(path);
   } catch (const InputError& e) {
-    if (std::string(e.what()).find('\n') != std::string::npos) fuzz::invariant_failed(std::string("multi-line error: ") + e.what());
+    if (std::string(e.what()).find('\n') != std::string::npos)
+      fuzz::invariant_failed(std::string("multi-line error: ") + e.what());
     return 0;
   }
   if (png.width <= 0 || png.height <= 0 || png.rgba.size() != size_t(png.width) * png.height * 4)

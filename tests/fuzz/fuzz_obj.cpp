@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/util/errors.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/util/errors.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -14,8 +14,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<std::string_view> parts = fuzz::split(data, size, "\n=====\n", 3);
   const char* names[3] = {"mesh.obj", "mesh.mtl", "tex.png"};
   for (size_t i = 0; i < 3; ++i) {
-    if (i < parts.size()) fuzz::write_file(dir / names[i], parts[i]);
-    else std::filesystem::remove(dir / names[i]);
+    if (i < parts.size())
+      fuzz::write_file(dir / names[i], parts[i]);
+    else
+      std::filesystem::remove(dir / names[i]);
   }
   try {
     Scene scene = load_scene(dir / "mesh.obj");
@@ -28,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (const std::string& w : scene.warnings)
       if (w.find('\n') != std::string::npos) fuzz::invariant_failed("a warning of more than one line: " + w);
   } catch (const InputError& e) {
-    if (std::string(e.what()).find('\n') != std::string::npos) fuzz::invariant_failed(std::string("multi-line error: ") + e.what());
+    if (std::string(e.what()).find('\n') != std::string::npos)
+      fuzz::invariant_failed(std::string("multi-line error: ") + e.what());
   }
   return 0;
 }

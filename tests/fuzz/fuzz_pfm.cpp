@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/util/errors.h"
 #include "common/image/image_io.h"
+#include "common/util/errors.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (depth.depth.size() != size_t(depth.width) * size_t(depth.height)) fuzz::invariant_failed("depth size");
     if (depth.depth.size() * 4 > size) fuzz::invariant_failed("more floats than the file holds");
   } catch (const InputError& e) {
-    if (std::string(e.what()).find('\n') != std::string::npos) fuzz::invariant_failed(std::string("multi-line error: ") + e.what());
+    if (std::string(e.what()).find('\n') != std::string::npos)
+      fuzz::invariant_failed(std::string("multi-line error: ") + e.what());
   }
   return 0;
 }

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "common/util/errors.h"
 #include "common/image/image_io.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/util/errors.h"
 #include "fuzz_support.h"
 
 namespace {
@@ -16,7 +16,8 @@ const std::filesystem::path& scene_dir() {
   static const std::filesystem::path dir = [] {
     using namespace rastray;
     std::filesystem::path d = fuzz::scratch_dir();
-    fuzz::write_file(d / "mesh.obj", "mtllib mesh.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nusemtl m\nf 1/1 2/2 3/3\n");
+    fuzz::write_file(d / "mesh.obj",
+                     "mtllib mesh.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nusemtl m\nf 1/1 2/2 3/3\n");
     fuzz::write_file(d / "mesh.mtl", "newmtl m\nKd 1 0.5 0.2\nmap_Kd tex.png\n");
     write_png(d / "tex.png", Image8(2, 2, glm::u8vec3(30, 60, 90)));
     return d;
@@ -42,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (m.texture >= int(scene.textures.size())) fuzz::invariant_failed("material texture index");
     if (scene.camera.width <= 0 || scene.camera.height <= 0) fuzz::invariant_failed("camera size");
   } catch (const InputError& e) {
-    if (std::string(e.what()).find('\n') != std::string::npos) fuzz::invariant_failed(std::string("multi-line error: ") + e.what());
+    if (std::string(e.what()).find('\n') != std::string::npos)
+      fuzz::invariant_failed(std::string("multi-line error: ") + e.what());
   }
   return 0;
 }

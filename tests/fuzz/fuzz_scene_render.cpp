@@ -10,16 +10,16 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-#include <nlohmann/json.hpp>
 
+#include "common/scene/load/scene_loader.h"
+#include "common/shading/drawn_triangles.h"
+#include "common/util/errors.h"
+#include "fuzz_support.h"
 #include "renderers/loop_cursors.h"
 #include "renderers/renderers.h"
-#include "common/util/errors.h"
-#include "common/scene/load/scene_loader.h"
-#include "fuzz_support.h"
-#include "common/shading/drawn_triangles.h"
 
 namespace {
 using rastray::fuzz::invariant_failed;
@@ -43,10 +43,14 @@ double positive(FuzzedDataProvider& in) {
 // fovy: tiny (1e-12 up), ordinary, or up to 179.99 degrees.
 double fovy(FuzzedDataProvider& in) {
   switch (in.ConsumeIntegralInRange(0, 3)) {
-    case 0: return std::pow(10.0, in.ConsumeFloatingPointInRange(-12.0, 0.0));
-    case 1: return 179.99;
-    case 2: return in.ConsumeFloatingPointInRange(1e-3, 179.99);
-    default: return 45.0;
+    case 0:
+      return std::pow(10.0, in.ConsumeFloatingPointInRange(-12.0, 0.0));
+    case 1:
+      return 179.99;
+    case 2:
+      return in.ConsumeFloatingPointInRange(1e-3, 179.99);
+    default:
+      return 45.0;
   }
 }
 
@@ -95,7 +99,8 @@ void check_frame(const rastray::FrameBuffer& f, const std::string& renderer) {
   if (f.width != 32 || f.height != 24) invariant_failed(renderer + ": frame size");
   for (size_t i = 0; i < f.prim.size(); ++i) {
     const bool covered = f.prim[i] != rastray::kNoPrim;
-    if (covered && !(std::isfinite(f.depth[i]) && f.depth[i] > 0)) invariant_failed(renderer + ": covered, depth not finite");
+    if (covered && !(std::isfinite(f.depth[i]) && f.depth[i] > 0))
+      invariant_failed(renderer + ": covered, depth not finite");
     if (!covered && f.depth[i] != rastray::kNoDepth) invariant_failed(renderer + ": empty pixel with a depth");
   }
 }
@@ -107,7 +112,8 @@ void step_fast_cursor(const rastray::Scene& scene, const rastray::RenderOptions&
   const uint64_t pixels = uint64_t(scene.camera.width) * uint64_t(scene.camera.height);
   for (int i = 0; i < 64 && cursor->advance(StepUnit::Inner); ++i) {
     const CursorPosition p = cursor->position();
-    if (p.inner_total > 2 * pixels || p.inner > p.inner_total) invariant_failed("raster cursor: pixel counts out of range");
+    if (p.inner_total > 2 * pixels || p.inner > p.inner_total)
+      invariant_failed("raster cursor: pixel counts out of range");
   }
   cursor->advance(StepUnit::Outer, 8);
   cursor->advance(StepUnit::End);
@@ -124,7 +130,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     scene = parse_scene_json(text, fuzz::scratch_dir(), "fuzz.json");
   } catch (const InputError& e) {
-    if (std::string(e.what()).find('\n') != std::string::npos) invariant_failed(std::string("multi-line error: ") + e.what());
+    if (std::string(e.what()).find('\n') != std::string::npos)
+      invariant_failed(std::string("multi-line error: ") + e.what());
     return 0;  // exit status 2: refused at load
   }
   // The rasterizer's automatic sphere tessellation, from the sphere's size on screen (inf through a tiny fovy).

@@ -1,9 +1,9 @@
 #include "fuzz_support.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <unistd.h>
 
 namespace rastray::fuzz {
 

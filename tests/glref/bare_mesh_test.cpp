@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "renderers/renderers.h"
-#include "compare/diff.h"
 #include "common/scene/load/scene_loader.h"
+#include "compare/diff.h"
 #include "glref_test_util.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 
 namespace rastray {
@@ -47,11 +47,12 @@ TEST_P(GlrefBareMesh, RasterAndGlAgreeAt1024) {
       worst = std::max(worst, edges.distance_to_edge(x, y, kNoPrim, kNoPrim));
     }
   EXPECT_LE(worst, test::kSnapBand);
-  std::printf("%s 1024x1024 (%s): covered %llu, coverage mismatch %llu (%.2g of covered, farthest %.2g px from an edge), "
-              "prim mismatch %llu, depth rel mean %.3g max %.3g\n",
-              GetParam().c_str(), snaps ? "llvmpipe" : "other driver", (unsigned long long)d.covered_a,
-              (unsigned long long)d.coverage_mismatch, double(d.coverage_mismatch) / double(d.covered_a), worst,
-              (unsigned long long)d.prim_mismatch, d.depth_rel.mean, d.depth_rel.max);
+  std::printf(
+      "%s 1024x1024 (%s): covered %llu, coverage mismatch %llu (%.2g of covered, farthest %.2g px from an edge), "
+      "prim mismatch %llu, depth rel mean %.3g max %.3g\n",
+      GetParam().c_str(), snaps ? "llvmpipe" : "other driver", (unsigned long long)d.covered_a,
+      (unsigned long long)d.coverage_mismatch, double(d.coverage_mismatch) / double(d.covered_a), worst,
+      (unsigned long long)d.prim_mismatch, d.depth_rel.mean, d.depth_rel.max);
 }
 
 INSTANTIATE_TEST_SUITE_P(AssimpTestModels, GlrefBareMesh, ::testing::Values("WusonOBJ", "spider"));

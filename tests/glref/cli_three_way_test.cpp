@@ -50,8 +50,9 @@ TEST(GlrefCli, ThreeWayRefusesGlAsLeftOrRight) {
 
 TEST(GlrefCli, RenderWithGl) {
   auto dir = test::temp_dir();
-  auto r = test::run_cli("render \"" + test::asset("scenes/default.json").string() + "\" --renderer gl --size 64x48 --out \"" +
-                         (dir / "gl.png").string() + "\" --depth \"" + (dir / "gl.pfm").string() + "\" --json");
+  auto r = test::run_cli("render \"" + test::asset("scenes/default.json").string() +
+                         "\" --renderer gl --size 64x48 --out \"" + (dir / "gl.png").string() + "\" --depth \"" +
+                         (dir / "gl.pfm").string() + "\" --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["renderer"], "gl");

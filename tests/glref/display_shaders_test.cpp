@@ -4,11 +4,11 @@
 
 #include <cstdlib>
 
-#include "renderers/renderers.h"
 #include "common/image/heatmap.h"
 #include "common/image/image_io.h"
 #include "common/scene/load/scene_loader.h"
 #include "glref/gl_images.h"
+#include "renderers/renderers.h"
 
 namespace rastray {
 namespace {

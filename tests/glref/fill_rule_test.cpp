@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "renderers/renderers.h"
 #include "glref/glref.h"
+#include "renderers/renderers.h"
 
 namespace rastray {
 namespace {
@@ -106,7 +106,7 @@ TEST(GlrefFillRule, ShallowDiagonalBothWindings) {
 // shared vertex itself, all on centres; each centre has exactly one owner, the same in both.
 TEST(GlrefFillRule, FanAroundPixelCentre) {
   glm::dvec2 o(8.5, 8.5);
-  std::vector<glm::dvec2> ring = {{2.5, 2.5}, {8.5, 2.5}, {14.5, 2.5}, {14.5, 8.5},
+  std::vector<glm::dvec2> ring = {{2.5, 2.5},   {8.5, 2.5},  {14.5, 2.5}, {14.5, 8.5},
                                   {14.5, 14.5}, {8.5, 14.5}, {2.5, 14.5}, {2.5, 8.5}};
   std::vector<Corners> fan;
   for (size_t i = 0; i < ring.size(); ++i) fan.push_back(Corners{o, ring[i], ring[(i + 1) % ring.size()]});

@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "renderers/renderers.h"
-#include "compare/diff.h"
 #include "common/scene/load/scene_loader.h"
+#include "compare/diff.h"
 #include "glref_test_util.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 
 namespace rastray {
@@ -56,10 +56,11 @@ TEST_P(GlrefLlvmpipeArithmetic, Fixed8RasterMeetsTheCoverageBound) {
   // Depth: snapped vertices move the interpolated depth by up to 1/512 px of slope; GL's float depth adds
   // its quantization (measured mean 0.7e-6 .. 5.3e-6).
   EXPECT_LE(d.depth_rel.mean, 1e-5) << name;
-  std::printf("%s %dx%d raster fixed8 vs llvmpipe: covered %llu, coverage mismatch %llu (%.2g), prim mismatch %llu, "
-              "depth rel mean %.3g\n",
-              name.c_str(), kSize, kSize, (unsigned long long)d.covered_a, (unsigned long long)d.coverage_mismatch,
-              double(d.coverage_mismatch) / double(d.covered_a), (unsigned long long)d.prim_mismatch, d.depth_rel.mean);
+  std::printf(
+      "%s %dx%d raster fixed8 vs llvmpipe: covered %llu, coverage mismatch %llu (%.2g), prim mismatch %llu, "
+      "depth rel mean %.3g\n",
+      name.c_str(), kSize, kSize, (unsigned long long)d.covered_a, (unsigned long long)d.coverage_mismatch,
+      double(d.coverage_mismatch) / double(d.covered_a), (unsigned long long)d.prim_mismatch, d.depth_rel.mean);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GlrefLlvmpipeArithmetic, ::testing::ValuesIn(cases()), [](const auto& info) {

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "renderers/renderers.h"
 #include "common/scene/load/scene_loader.h"
 #include "glref/glref.h"
 #include "glref/shader_library.h"
+#include "renderers/renderers.h"
 #include "support/test_support.h"
 
 namespace rastray {
@@ -78,9 +78,7 @@ TEST(GlrefShaders, BuiltInWhenTheSourceTreeIsGone) {
 
 TEST(GlrefShaders, EnvironmentFolderWinsAndMustHoldTheFile) {
   auto dir = test::temp_dir();
-  {
-    std::ofstream(dir / "display.frag") << "#version 330 core\n// a local edit\n";
-  }
+  { std::ofstream(dir / "display.frag") << "#version 330 core\n// a local edit\n"; }
   ScopedEnv env(dir.string());
   glref::ShaderText s = glref::load_shader("display.frag");
   EXPECT_EQ(s.origin, (dir / "display.frag").string());
@@ -101,9 +99,7 @@ TEST(GlrefShaders, CompileErrorNamesTheFile) {
   auto dir = test::temp_dir();
   for (const std::string& name : shader_files())
     std::filesystem::copy_file(test::source_dir() / "shaders" / name, dir / name);
-  {
-    std::ofstream(dir / "scene.frag") << "#version 330 core\nvoid main() { this is not glsl; }\n";
-  }
+  { std::ofstream(dir / "scene.frag") << "#version 330 core\nvoid main() { this is not glsl; }\n"; }
   ScopedEnv env(dir.string());
   Scene scene = default_scene();
   resize_camera(scene, 32, 24);
@@ -124,7 +120,8 @@ TEST(GlrefShaders, NotesNameTheShaderOrigin) {
   resize_camera(scene, 32, 24);
   RenderRun run = render_with("gl", scene, RenderOptions{});
   bool found = false;
-  for (const std::string& n : run.notes) found = found || n.find("shaders: " + (test::source_dir() / "shaders").string()) == 0;
+  for (const std::string& n : run.notes)
+    found = found || n.find("shaders: " + (test::source_dir() / "shaders").string()) == 0;
   EXPECT_TRUE(found);
 }
 

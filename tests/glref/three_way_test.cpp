@@ -4,10 +4,10 @@
 
 #include <cstdio>
 
-#include "renderers/renderers.h"
 #include "compare/diff.h"
 #include "glref/gl_depth.h"
 #include "glref_test_util.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 
 namespace rastray {
@@ -77,14 +77,16 @@ TEST_P(GlrefThreeWay, RasterRaytraceAndGlAgree) {
   // raytrace vs gl: analytic spheres against their tessellation (as raster vs raytrace), shadow rays against
   // a shadow map: coverage equal but within the band and at sphere silhouettes.
   DiffReport tg = diff(raytrace, gl);
-  EXPECT_LE(double(tg.coverage_mismatch), 1e-4 * double(tg.covered_a) + 8.0 * double(scene.spheres.size())) << GetParam();
+  EXPECT_LE(double(tg.coverage_mismatch), 1e-4 * double(tg.covered_a) + 8.0 * double(scene.spheres.size()))
+      << GetParam();
   EXPECT_LE(tg.depth_rel.mean, scene.spheres.empty() ? 1e-4 : 2e-4) << GetParam();
 
-  std::printf("%s %dx%d: raster-gl coverage %llu prim %llu, same-prim depth rel mean %.3g max %.3g (step %.2g); "
-              "raytrace-gl coverage %llu prim %llu depth rel mean %.3g\n",
-              GetParam().c_str(), kSize, kSize, (unsigned long long)rg.coverage_mismatch,
-              (unsigned long long)rg.prim_mismatch, same.mean, same.max, step, (unsigned long long)tg.coverage_mismatch,
-              (unsigned long long)tg.prim_mismatch, tg.depth_rel.mean);
+  std::printf(
+      "%s %dx%d: raster-gl coverage %llu prim %llu, same-prim depth rel mean %.3g max %.3g (step %.2g); "
+      "raytrace-gl coverage %llu prim %llu depth rel mean %.3g\n",
+      GetParam().c_str(), kSize, kSize, (unsigned long long)rg.coverage_mismatch, (unsigned long long)rg.prim_mismatch,
+      same.mean, same.max, step, (unsigned long long)tg.coverage_mismatch, (unsigned long long)tg.prim_mismatch,
+      tg.depth_rel.mean);
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, GlrefThreeWay, ::testing::ValuesIn(test::asset_scene_names()),

@@ -42,7 +42,8 @@ Counts count_coverage(int n, const std::vector<RasterTriangle>& tris, const Pixe
     int made = setup_triangle(t, t.prim, view, st, rules);
     for (int k = 0; k < made; ++k)
       for (int y = st[k].y0; y <= st[k].y1; ++y)
-        for (int x = st[k].x0; x <= st[k].x1; ++x) count[size_t(y) * n + x] += coverage(st[k], {x + 0.5, y + 0.5}, rules.edges).inside;
+        for (int x = st[k].x0; x <= st[k].x1; ++x)
+          count[size_t(y) * n + x] += coverage(st[k], {x + 0.5, y + 0.5}, rules.edges).inside;
   }
   Counts c;
   for (int k : count) {
@@ -103,7 +104,7 @@ TEST(RasterEdgeArithmetic, TopLeftRuleInFixedPoint) {
   EXPECT_EQ(on.holes, size_t(n * n - 25));
   rules.top_left = false;
   Counts off = count_coverage(n, tris, rules);
-  EXPECT_EQ(off.doubles, 6u);                // (0.5, 0.5) ... (5.5, 5.5)
+  EXPECT_EQ(off.doubles, 6u);  // (0.5, 0.5) ... (5.5, 5.5)
   EXPECT_EQ(off.holes, size_t(n * n - 36));  // the bottom and right edges now count too: all 36 centres
 }
 

@@ -26,7 +26,8 @@ std::string draw(int n, const std::vector<std::array<glm::dvec2, 3>>& tris) {
   }
   std::string out;
   for (int y = 0; y < n; ++y) {
-    for (int x = 0; x < n; ++x) out += owner[y * n + x] < 0 ? '.' : owner[y * n + x] == 99 ? '#' : char('0' + owner[y * n + x]);
+    for (int x = 0; x < n; ++x)
+      out += owner[y * n + x] < 0 ? '.' : owner[y * n + x] == 99 ? '#' : char('0' + owner[y * n + x]);
     out += y + 1 < n ? " " : "";
   }
   return out;
@@ -34,8 +35,7 @@ std::string draw(int n, const std::vector<std::array<glm::dvec2, 3>>& tris) {
 
 TEST(RasterFillRule, ScreenMatchesWorldWithPixelCamera) {
   // Centres on the top and left edges count, those on the hypotenuse (a bottom-right edge) do not.
-  EXPECT_EQ(draw(4, {{glm::dvec2(0.5, 0.5), glm::dvec2(3.5, 0.5), glm::dvec2(0.5, 3.5)}}),
-            "000. 00.. 0... ....");
+  EXPECT_EQ(draw(4, {{glm::dvec2(0.5, 0.5), glm::dvec2(3.5, 0.5), glm::dvec2(0.5, 3.5)}}), "000. 00.. 0... ....");
 }
 
 // Two triangles sharing the diagonal of a 5 x 5 square whose corners sit on pixel centres: every centre on

@@ -5,11 +5,11 @@
 
 #include <algorithm>
 #include <cstring>
-#include <random>
 #include <glm/gtc/matrix_transform.hpp>
+#include <random>
 
-#include "common/scene/scene_builder.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/scene/scene_builder.h"
 #include "common/scene/shapes.h"
 #include "raytrace/bvh.h"
 #include "raytrace/wide_bvh.h"
@@ -62,7 +62,9 @@ std::vector<geometry::Ray> rays_at_vertices(const Scene& scene, int n, uint32_t 
   for (int i = 0; i < n; ++i) {
     const Triangle& t = scene.triangles[rng() % scene.triangles.size()];
     glm::dvec3 a(scene.positions[t.v[0]]), b(scene.positions[t.v[1]]);
-    glm::dvec3 target = i % 3 == 0 ? a : i % 3 == 1 ? 0.5 * (a + b) : a + 0.3 * (b - a) + glm::dvec3(unit(), unit(), unit()) * 0.01;
+    glm::dvec3 target = i % 3 == 0   ? a
+                        : i % 3 == 1 ? 0.5 * (a + b)
+                                     : a + 0.3 * (b - a) + glm::dvec3(unit(), unit(), unit()) * 0.01;
     glm::dvec3 origin = target + 5.0 * glm::dvec3(unit(), unit(), unit());
     rays.push_back({origin, target - origin});
   }
@@ -103,7 +105,8 @@ TEST(Bvh, WideTreeIsTheSameForAnyThreadCount) {
   size_t different = 0;
   for (size_t i = 0; i < one.nodes().size(); ++i) {
     const auto &a = one.nodes()[i], &b = two.nodes()[i];
-    different += std::memcmp(a.bounds, b.bounds, sizeof a.bounds) != 0 || std::memcmp(a.child, b.child, sizeof a.child) != 0;
+    different +=
+        std::memcmp(a.bounds, b.bounds, sizeof a.bounds) != 0 || std::memcmp(a.child, b.child, sizeof a.child) != 0;
   }
   for (size_t i = 0; i < one.leaves().size(); ++i) {
     const auto &a = one.leaves()[i], &b = two.leaves()[i];

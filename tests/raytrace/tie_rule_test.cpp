@@ -29,16 +29,16 @@ CameraFrame centre_camera() {
 }
 
 TEST(RaytraceTieRule, VerticalEdgeGoesToTheRightTriangleLikeTheLeftEdgeRule) {
-  Case c{{0, -1, -1}, {0, 1, -1}, {1, 0, -1},     // right of the edge
-         {0, 1, -1}, {0, -1, -1}, {-1, 0, -1}};   // left of it
+  Case c{{0, -1, -1}, {0, 1, -1},  {1, 0, -1},  // right of the edge
+         {0, 1, -1},  {0, -1, -1}, {-1, 0, -1}};  // left of it
   CameraFrame cam = centre_camera();
   geometry::Ray ray{cam.eye, {0, 0, -1}, cam.right, -cam.up};
   EXPECT_EQ(owner(ray, c), 0);  // nudged right: inside the right triangle, whose left edge this is
 }
 
 TEST(RaytraceTieRule, HorizontalEdgeGoesToTheTriangleBelowLikeTheTopEdgeRule) {
-  Case c{{-1, 0, -1}, {1, 0, -1}, {0, 1, -1},     // above the edge (y up)
-         {1, 0, -1}, {-1, 0, -1}, {0, -1, -1}};   // below it
+  Case c{{-1, 0, -1}, {1, 0, -1},  {0, 1, -1},  // above the edge (y up)
+         {1, 0, -1},  {-1, 0, -1}, {0, -1, -1}};  // below it
   CameraFrame cam = centre_camera();
   geometry::Ray ray{cam.eye, {0, 0, -1}, cam.right, -cam.up};
   // Nudged right: still on the edge (it is horizontal), so the second nudge, down, decides.

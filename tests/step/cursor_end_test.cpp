@@ -89,7 +89,8 @@ TEST_P(StepEnd, DoneIsFinal) {
   auto cursor = make_cursor(GetParam(), scene, RenderOptions{});
   cursor->advance(StepUnit::End);
   FrameBuffer before = cursor->frame();
-  for (StepUnit u : {StepUnit::Inner, StepUnit::Outer, StepUnit::Block, StepUnit::End}) EXPECT_FALSE(cursor->advance(u));
+  for (StepUnit u : {StepUnit::Inner, StepUnit::Outer, StepUnit::Block, StepUnit::End})
+    EXPECT_FALSE(cursor->advance(u));
   EXPECT_FALSE(cursor->advance_to_work(cursor->work() + 100));
   EXPECT_TRUE(same_frame(cursor->frame(), before));
   EXPECT_EQ(cursor->position().phase, CursorPhase::Done);
@@ -97,7 +98,8 @@ TEST_P(StepEnd, DoneIsFinal) {
 
 INSTANTIATE_TEST_SUITE_P(Loops, StepEnd, testing::ValuesIn(kLoops), [](const auto& info) {
   std::string n = info.param;
-  for (char& c : n) if (c == '-') c = '_';
+  for (char& c : n)
+    if (c == '-') c = '_';
   return n;
 });
 

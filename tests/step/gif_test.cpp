@@ -51,7 +51,8 @@ std::vector<uint8_t> lzw_decode(const std::vector<uint8_t>& data, int min_code_s
     if (prev < 0) {
       entry = table.at(size_t(code));
     } else {
-      if (code < int(table.size())) entry = table[size_t(code)];
+      if (code < int(table.size()))
+        entry = table[size_t(code)];
       else if (code == int(table.size())) {
         entry = table[size_t(prev)];
         entry.push_back(table[size_t(prev)][0]);
@@ -135,7 +136,7 @@ DecodedGif decode_gif(const std::vector<uint8_t>& f) {
 TEST(StepGif, LzwRoundTrips) {
   std::mt19937 random(7);
   std::vector<std::vector<uint8_t>> cases = {{}, {42}, std::vector<uint8_t>(100000, 0), {}, {}};
-  for (int i = 0; i < 300000; ++i) cases[3].push_back(uint8_t(random()));      // many table resets
+  for (int i = 0; i < 300000; ++i) cases[3].push_back(uint8_t(random()));  // many table resets
   for (int i = 0; i < 300000; ++i) cases[4].push_back(uint8_t(random() % 3));  // long strings
   for (const auto& indices : cases) {
     std::vector<uint8_t> blocks = gif_lzw(indices);

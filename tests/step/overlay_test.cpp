@@ -1,7 +1,7 @@
 // What `rastray step` draws: the frame so far, zoomed, the current pixel ringed, the current triangle
 // outlined (its edges where the triangle is), and nothing over the finished frame.
-#include "common/step/cursor_overlay.h"
 #include "common/image/font.h"
+#include "common/step/cursor_overlay.h"
 #include "step_test_util.h"
 
 namespace rastray {

@@ -80,11 +80,14 @@ TEST_P(StepRaytracePrefix, FirstKPixelsFinalRestBackground) {
       const FrameBuffer& f = cursor->frame();
       size_t wrong_done = 0, wrong_rest = 0;
       for (size_t i = 0; i < pixels; ++i) {
-        bool same = f.prim[i] == final_frame.prim[i] && std::memcmp(&f.depth[i], &final_frame.depth[i], sizeof(float)) == 0 &&
+        bool same = f.prim[i] == final_frame.prim[i] &&
+                    std::memcmp(&f.depth[i], &final_frame.depth[i], sizeof(float)) == 0 &&
                     std::memcmp(&f.color[i], &final_frame.color[i], sizeof(glm::vec3)) == 0;
         bool background = f.prim[i] == kNoPrim && f.depth[i] == kNoDepth && f.color[i] == scene.background;
-        if (i < k) wrong_done += !same;
-        else wrong_rest += !background;
+        if (i < k)
+          wrong_done += !same;
+        else
+          wrong_rest += !background;
       }
       EXPECT_EQ(wrong_done, 0u) << "of the first k pixels, differ from the final image";
       EXPECT_EQ(wrong_rest, 0u) << "of the others, are not background";

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "renderers/renderers.h"
 #include "common/scene/load/scene_loader.h"
+#include "renderers/renderers.h"
 #include "support/test_support.h"
 
 namespace rastray {

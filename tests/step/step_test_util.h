@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "renderers/renderers.h"
-#include "common/step/loop_cursor.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/step/loop_cursor.h"
 #include "raster/raster_cursors.h"
 #include "raytrace/raytrace_cursors.h"
+#include "renderers/renderers.h"
 #include "support/test_support.h"
 
 namespace rastray::step_test {

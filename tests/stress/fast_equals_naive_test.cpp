@@ -25,9 +25,8 @@ const Variant kVariants[] = {{"watertight_double", RayTriangleMethod::Watertight
                              {"planar_float", RayTriangleMethod::Planar, Precision::Float}};
 
 // Every stress scene (the million sub-pixel triangles at 8x6: the naive loop tests them all per pixel).
-const char* kStressScenes[] = {"slivers",    "pixel_centre_grid", "grazing",     "offset_1e5",
-                               "offset_1e7", "depth_range",       "coplanar",    "near_plane",
-                               "shadow_acne", "million_subpixel"};
+const char* kStressScenes[] = {"slivers",     "pixel_centre_grid", "grazing",    "offset_1e5",  "offset_1e7",
+                               "depth_range", "coplanar",          "near_plane", "shadow_acne", "million_subpixel"};
 
 using Param = std::tuple<std::string, int>;
 class FastEqualsNaive : public ::testing::TestWithParam<Param> {};
@@ -36,7 +35,7 @@ TEST_P(FastEqualsNaive, RaytraceIsRaytraceNaiveBitForBit) {
   const auto& [scene_name, v] = GetParam();
   const bool huge = scene_name == "million_subpixel";
   Scene scene = scene_name.rfind("asset:", 0) == 0 ? test::asset_scene(scene_name.substr(6), 64, 48)
-                                                    : test::stress_scene(scene_name, huge ? 8 : 64, huge ? 6 : 48);
+                                                   : test::stress_scene(scene_name, huge ? 8 : 64, huge ? 6 : 48);
   RenderOptions o;
   o.threads = 2;
   o.ray_triangle = kVariants[v].method;

@@ -2,17 +2,17 @@
 // affine interpolation and the depth buffer's format, each against the property it is there to show.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
-#include "renderers/renderers.h"
-#include "compare/diff.h"
 #include "common/scene/load/scene_loader.h"
-#include "raster/edge_arithmetic.h"
 #include "common/shading/drawn_triangles.h"
+#include "compare/diff.h"
+#include "raster/edge_arithmetic.h"
 #include "raster/triangle_setup.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
 
@@ -21,10 +21,14 @@ namespace {
 
 const char* edge_name(EdgeFunctions e) {
   switch (e) {
-    case EdgeFunctions::Double: return "double";
-    case EdgeFunctions::Float: return "float";
-    case EdgeFunctions::Fixed4: return "fixed4";
-    case EdgeFunctions::Fixed8: return "fixed8";
+    case EdgeFunctions::Double:
+      return "double";
+    case EdgeFunctions::Float:
+      return "float";
+    case EdgeFunctions::Fixed4:
+      return "fixed4";
+    case EdgeFunctions::Fixed8:
+      return "fixed8";
   }
   return "?";
 }
@@ -77,7 +81,8 @@ TEST(RasterVariantsPixelCentreGrid, ExactArithmeticCoversEachPixelOnce) {
     rules.edges = e;
     std::vector<int> count = coverage_counts(s, rules);
     const auto [holes, doubles] = tally(count);
-    std::printf("edges %s, top-left on: %zu holes, %zu double hits of %zu pixels\n", edge_name(e), holes, doubles, count.size());
+    std::printf("edges %s, top-left on: %zu holes, %zu double hits of %zu pixels\n", edge_name(e), holes, doubles,
+                count.size());
     if (e != EdgeFunctions::Float) {
       EXPECT_EQ(holes, 0u) << edge_name(e);
       EXPECT_EQ(doubles, 0u) << edge_name(e);
@@ -165,7 +170,8 @@ TEST(RasterVariantsDepthRange, ReversedFloatZResolvesWhatFloatAnd24BitZFight) {
   Scene s = test::stress_scene("depth_range");
   FrameBuffer exact = render_with("raster", s, with_depth(DepthFormat::EyeDouble)).frame;
   // The near plane's pixels: the second quad's two triangles (primitives 2 and 3) in the exact frame.
-  const uint64_t near_quad = std::count_if(exact.prim.begin(), exact.prim.end(), [](uint32_t p) { return p == 2 || p == 3; });
+  const uint64_t near_quad =
+      std::count_if(exact.prim.begin(), exact.prim.end(), [](uint32_t p) { return p == 2 || p == 3; });
   ASSERT_GT(near_quad, 400u);
   std::map<DepthFormat, uint64_t> mismatches;
   for (DepthFormat f : {DepthFormat::Float, DepthFormat::ReversedFloat, DepthFormat::Int24}) {
@@ -202,7 +208,8 @@ TEST(RasterVariantsAffine, SwimsOnlyWhereDepthVaries) {
   EXPECT_EQ(d.prim_mismatch, 0u);
   EXPECT_EQ(d.depth_abs.max, 0.0);
   EXPECT_GT(d.color.max, 16.0);  // the texture visibly displaced
-  std::printf("textured cube, affine vs perspective-correct: colour max %.0f, PSNR %.1f dB\n", d.color.max, d.color.psnr);
+  std::printf("textured cube, affine vs perspective-correct: colour max %.0f, PSNR %.1f dB\n", d.color.max,
+              d.color.psnr);
 }
 
 // Every rasterizer variant on every stress scene: no NaN in colour or depth.

@@ -3,14 +3,14 @@
 
 #include <cmath>
 
-#include "renderers/renderers.h"
-#include "compare/diff.h"
-#include "common/util/errors.h"
 #include "common/geometry/ray_triangle.h"
-#include "common/shading/primitive_hit.h"
 #include "common/scene/load/scene_loader.h"
 #include "common/shading/drawn_triangles.h"
+#include "common/shading/primitive_hit.h"
+#include "common/util/errors.h"
+#include "compare/diff.h"
 #include "raster/triangle_setup.h"
+#include "renderers/renderers.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
 
@@ -26,9 +26,9 @@ RenderOptions variant(RayTriangleMethod m, Precision p) {
 }
 
 const std::vector<std::pair<RayTriangleMethod, Precision>> kMethods = {
-    {RayTriangleMethod::Watertight, Precision::Double}, {RayTriangleMethod::Watertight, Precision::Float},
+    {RayTriangleMethod::Watertight, Precision::Double},     {RayTriangleMethod::Watertight, Precision::Float},
     {RayTriangleMethod::MollerTrumbore, Precision::Double}, {RayTriangleMethod::MollerTrumbore, Precision::Float},
-    {RayTriangleMethod::Planar, Precision::Double}, {RayTriangleMethod::Planar, Precision::Float}};
+    {RayTriangleMethod::Planar, Precision::Double},         {RayTriangleMethod::Planar, Precision::Float}};
 
 // Every stress scene, every fast loop, every ray-triangle variant: no NaN, no crash.
 class StressNoNan : public ::testing::TestWithParam<std::string> {};
@@ -77,7 +77,8 @@ TEST(StressPixelCentreGrid, EveryPixelExactlyOnceInBothLoops) {
     int made = raster::setup_triangle(tris[t], t, cam, st);
     for (int k = 0; k < made; ++k)
       for (int y = st[k].y0; y <= st[k].y1; ++y)
-        for (int x = st[k].x0; x <= st[k].x1; ++x) raster_count[size_t(y) * cam.width + x] += raster::coverage(st[k], {x + 0.5, y + 0.5}).inside;
+        for (int x = st[k].x0; x <= st[k].x1; ++x)
+          raster_count[size_t(y) * cam.width + x] += raster::coverage(st[k], {x + 0.5, y + 0.5}).inside;
     for (int y = 0; y < cam.height; ++y)
       for (int x = 0; x < cam.width; ++x)
         ray_count[size_t(y) * cam.width + x] += bool(intersect_primitive(s, test, t, camera_ray(cam, x, y), 0, 100));
@@ -103,7 +104,8 @@ TEST(StressPixelCentreGrid, OtherMethodsPrintTheirCracks) {
     for (int y = 0; y < cam.height; ++y) {
       for (int x = 0; x < cam.width; ++x) {
         int n = 0;
-        for (uint32_t t = 0; t < s.triangles.size(); ++t) n += bool(intersect_primitive(s, test, t, camera_ray(cam, x, y), 0, 100));
+        for (uint32_t t = 0; t < s.triangles.size(); ++t)
+          n += bool(intersect_primitive(s, test, t, camera_ray(cam, x, y), 0, 100));
         misses += n == 0;
         doubles += n > 1;
       }

@@ -7,8 +7,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "common/scene/scene_builder.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/scene/scene_builder.h"
 #include "common/scene/shapes.h"
 #include "support/test_support.h"
 

@@ -1,11 +1,11 @@
 // Scenes the tests build: asset scenes at a chosen size, and small analytic scenes.
 #pragma once
+#include <gtest/gtest.h>
 #include <string>
 #include <vector>
-#include <gtest/gtest.h>
 
-#include "common/scene/camera.h"
 #include "common/image/framebuffer.h"
+#include "common/scene/camera.h"
 #include "common/scene/scene.h"
 
 namespace rastray::test {

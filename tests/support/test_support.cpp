@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace rastray::test {
 
@@ -15,7 +15,8 @@ std::filesystem::path asset(const std::string& relative) { return source_dir() /
 std::filesystem::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "unnamed";
-  for (char& c : name) if (c == '/') c = '_';
+  for (char& c : name)
+    if (c == '/') c = '_';
   auto dir = std::filesystem::path(RASTRAY_BINARY_DIR) / "test_output" / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -37,8 +38,8 @@ CommandResult run_cli(const std::string& args) {
   static int counter = 0;
   std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   auto out = dir / ("out_" + tag), err = dir / ("err_" + tag);
-  std::string cmd = std::string("\"") + RASTRAY_CLI + "\" " + args + " >\"" + out.string() + "\" 2>\"" +
-                    err.string() + "\" </dev/null";
+  std::string cmd = std::string("\"") + RASTRAY_CLI + "\" " + args + " >\"" + out.string() + "\" 2>\"" + err.string() +
+                    "\" </dev/null";
   int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

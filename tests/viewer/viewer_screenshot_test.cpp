@@ -8,10 +8,10 @@
 // colours must agree exactly, its interpolated ramp within 3 levels.
 #include <gtest/gtest.h>
 
-#include "renderers/renderers.h"
 #include "common/image/heatmap.h"
 #include "common/scene/load/scene_loader.h"
 #include "raytrace/raytrace_cursors.h"
+#include "renderers/renderers.h"
 #include "support/test_support.h"
 #include "viewer/viewer_test_util.h"
 
@@ -26,7 +26,8 @@ std::string q(const std::filesystem::path& p) { return "\"" + p.string() + "\"";
 class ViewerScreenshot : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb): no X server to run the viewer in";
+    if (!test::have_xvfb_run())
+      GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb): no X server to run the viewer in";
     dir = test::temp_dir();
     scene_path = test::asset("scenes/default.json");
   }
@@ -41,12 +42,13 @@ class ViewerScreenshot : public ::testing::Test {
 
 TEST_F(ViewerScreenshot, PanelsMatchTheCliRenders) {
   std::string log;
-  int status = test::run_viewer(q(scene_path) + " --size 320x240 --left raster --right raytrace --frames 3 --screenshot " +
-                                    q(dir / "shot.png"),
-                                log);
+  int status = test::run_viewer(
+      q(scene_path) + " --size 320x240 --left raster --right raytrace --frames 3 --screenshot " + q(dir / "shot.png"),
+      log);
   ASSERT_EQ(status, 0) << log;
   test::Screenshot shot = test::read_screenshot(dir / "shot.png");
-  for (const auto& p : shot.sidecar["panels"]) EXPECT_EQ(p["scale"].get<double>(), 1.0) << p.dump() << ": not drawn 1:1";
+  for (const auto& p : shot.sidecar["panels"])
+    EXPECT_EQ(p["scale"].get<double>(), 1.0) << p.dump() << ": not drawn 1:1";
 
   Image8 left = shot.panel("left"), right = shot.panel("right"), heat = shot.panel("diff");
   ASSERT_EQ(left.width, 320);
@@ -77,13 +79,17 @@ TEST_F(ViewerScreenshot, PanelsMatchTheCliRenders) {
     for (int x = 0; x < 320; ++x) {
       glm::u8vec3 want = expected.get(x, y), got = heat.get(x, y);
       bool special = std::find(std::begin(specials), std::end(specials), want) != std::end(specials);
-      if (special) special_wrong += want != got;
-      else ramp_worst = std::max({ramp_worst, std::abs(int(want.r) - got.r), std::abs(int(want.g) - got.g), std::abs(int(want.b) - got.b)});
+      if (special)
+        special_wrong += want != got;
+      else
+        ramp_worst = std::max(
+            {ramp_worst, std::abs(int(want.r) - got.r), std::abs(int(want.g) - got.g), std::abs(int(want.b) - got.b)});
     }
   EXPECT_EQ(special_wrong, 0);
   EXPECT_LE(ramp_worst, 3);
-  std::cout << "left: max " << l.max_difference << " levels, " << 100 * l.identical_fraction << "% identical; right: max "
-            << r.max_difference << ", " << 100 * r.identical_fraction << "% identical; heatmap ramp max " << ramp_worst << "\n";
+  std::cout << "left: max " << l.max_difference << " levels, " << 100 * l.identical_fraction
+            << "% identical; right: max " << r.max_difference << ", " << 100 * r.identical_fraction
+            << "% identical; heatmap ramp max " << ramp_worst << "\n";
 }
 
 TEST_F(ViewerScreenshot, StepOuterShowsTheCursorsPartialFrame) {
@@ -121,8 +127,9 @@ TEST_F(ViewerScreenshot, StepOuterShowsTheCursorsPartialFrame) {
   EXPECT_LE(r.max_difference, kMaxLevels);
   EXPECT_GE(r.identical_fraction, kMinIdentical);
   // And it is partial: the rows below the cursor are still the background, the rows above are not.
-  Image8 background(width, height, glm::u8vec3(srgb_encode(scene.background.r), srgb_encode(scene.background.g),
-                                               srgb_encode(scene.background.b)));
+  Image8 background(
+      width, height,
+      glm::u8vec3(srgb_encode(scene.background.r), srgb_encode(scene.background.g), srgb_encode(scene.background.b)));
   size_t painted_below = 0, painted_above = 0, expected_above = 0;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
@@ -160,9 +167,9 @@ namespace {
 TEST_F(ViewerScreenshot, NaiveLoopsFillInProgressivelyAndEndAtTheCliFrame) {
   // Small, so the naive loops (every pixel against every primitive) take a second or two.
   std::string log;
-  int status = test::run_viewer(q(scene_path) + " --size 96x72 --left raster-naive --right raytrace-naive --screenshot " +
-                                    q(dir / "naive.png"),
-                                log);
+  int status = test::run_viewer(
+      q(scene_path) + " --size 96x72 --left raster-naive --right raytrace-naive --screenshot " + q(dir / "naive.png"),
+      log);
   ASSERT_EQ(status, 0) << log;
   test::Screenshot shot = test::read_screenshot(dir / "naive.png");
   for (int side = 0; side < 2; ++side) {

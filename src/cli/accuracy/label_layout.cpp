@@ -13,7 +13,8 @@ struct Box {
 };
 
 double overlap(const Box& a, const Box& b) {
-  double w = std::min(a.right, b.right) - std::max(a.left, b.left), h = std::min(a.top, b.top) - std::max(a.bottom, b.bottom);
+  double w = std::min(a.right, b.right) - std::max(a.left, b.left),
+         h = std::min(a.top, b.top) - std::max(a.bottom, b.bottom);
   return w > 0 && h > 0 ? w * h : 0.0;
 }
 
@@ -45,15 +46,17 @@ std::vector<PlacedLabel> layout_labels(const std::vector<std::pair<double, doubl
   std::vector<Group> groups;
   for (size_t i = 0; i < points.size(); ++i) {
     auto [x, y] = points[i];
-    auto near = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
-      return std::hypot(g.x - x, g.y - y) < 2 * m.marker_radius;
-    });
-    if (near != groups.end()) near->names.push_back(names[i]);
-    else groups.push_back({x, y, {names[i]}});
+    auto near = std::find_if(groups.begin(), groups.end(),
+                             [&](const Group& g) { return std::hypot(g.x - x, g.y - y) < 2 * m.marker_radius; });
+    if (near != groups.end())
+      near->names.push_back(names[i]);
+    else
+      groups.push_back({x, y, {names[i]}});
   }
   // Every marker is an obstacle; labels placed so far are too.
   std::vector<Box> taken;
-  for (const auto& [x, y] : points) taken.push_back({x - m.marker_radius, y - m.marker_radius, x + m.marker_radius, y + m.marker_radius});
+  for (const auto& [x, y] : points)
+    taken.push_back({x - m.marker_radius, y - m.marker_radius, x + m.marker_radius, y + m.marker_radius});
   // The largest blocks first: they have the fewest places to go.
   std::vector<PlacedLabel> labels;
   for (const Group& g : groups) {
@@ -65,7 +68,8 @@ std::vector<PlacedLabel> layout_labels(const std::vector<std::pair<double, doubl
   }
   std::vector<size_t> order(labels.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return labels[a].lines.size() > labels[b].lines.size(); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return labels[a].lines.size() > labels[b].lines.size(); });
 
   // Directions, beside the point first: right, upper right, lower right, above, below, left, upper left, lower left.
   const double dirs[8][2] = {{1, 0}, {0.7, 0.7}, {0.7, -0.7}, {0, 1}, {0, -1}, {-1, 0}, {-0.7, 0.7}, {-0.7, -0.7}};

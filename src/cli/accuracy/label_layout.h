@@ -14,11 +14,11 @@ struct LabelMetrics {
 };
 
 struct PlacedLabel {
-  double x = 0, y = 0;               // the point the label belongs to (the group's first)
-  double left = 0, bottom = 0;       // the text block's lower left corner
+  double x = 0, y = 0;  // the point the label belongs to (the group's first)
+  double left = 0, bottom = 0;  // the text block's lower left corner
   double right = 0, top = 0;
-  std::vector<std::string> lines;    // top to bottom
-  bool leader = false;               // away from its point: draw a line to it
+  std::vector<std::string> lines;  // top to bottom
+  bool leader = false;  // away from its point: draw a line to it
 };
 
 // points[i] in plot-area pixels, names[i] its label.

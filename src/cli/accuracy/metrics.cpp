@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "compare/diff.h"
 #include "common/image/image_io.h"
+#include "compare/diff.h"
 
 namespace rastray::cli {
 
@@ -37,11 +37,15 @@ AccuracyMetrics measure(const FrameBuffer& frame, const FrameBuffer& exact, cons
 }
 
 nlohmann::json to_json(const AccuracyMetrics& m) {
-  return {{"coverage_mismatch", m.coverage_mismatch}, {"prim_mismatch", m.prim_mismatch},
-          {"depth_rel_mean", m.depth_rel_mean}, {"depth_rel_max", m.depth_rel_max},
-          {"depth_ulps_mean", m.depth_ulps_mean}, {"depth_ulps_max", m.depth_ulps_max},
+  return {{"coverage_mismatch", m.coverage_mismatch},
+          {"prim_mismatch", m.prim_mismatch},
+          {"depth_rel_mean", m.depth_rel_mean},
+          {"depth_rel_max", m.depth_rel_max},
+          {"depth_ulps_mean", m.depth_ulps_mean},
+          {"depth_ulps_max", m.depth_ulps_max},
           {"psnr", std::isfinite(m.psnr) ? nlohmann::json(m.psnr) : nlohmann::json("inf")},
-          {"shadow_darker", m.shadow_darker}, {"shadow_brighter", m.shadow_brighter}};
+          {"shadow_darker", m.shadow_darker},
+          {"shadow_brighter", m.shadow_brighter}};
 }
 
 }  // namespace rastray::cli

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <numeric>
+#include <sstream>
 
 namespace rastray::cli {
 
@@ -80,8 +80,9 @@ void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::
     gp << "set lmargin at screen " << kAreaLeft[panel] << "\nset rmargin at screen " << kAreaRight[panel] << "\n";
     gp << "set xrange [" << x_lo << ":" << x_hi << "]\nset yrange [" << y_lo << ":" << y_hi << "]\n";
     gp << "set format x '%g'\nset format y " << (colour ? "'%g'" : "'10^{%L}'") << "\n";
-    gp << "set ylabel " << quote(colour ? "colour RMS error vs 64-spp reference (8-bit steps)"
-                                        : "coverage + primitive mismatches (fraction of pixels; 1e-7: none)")
+    gp << "set ylabel "
+       << quote(colour ? "colour RMS error vs 64-spp reference (8-bit steps)"
+                       : "coverage + primitive mismatches (fraction of pixels; 1e-7: none)")
        << "\nset title " << quote(colour ? "colour error against time" : "visibility error against time")
        << " offset 0,1.2\n";
     // Labels: placed in the plot area's pixels, written in graph coordinates (0..1 over the area).
@@ -134,14 +135,19 @@ void plot_sweep(OutputSet& set, const std::filesystem::path& png, const std::vec
   std::filesystem::path tmp = set.stage_path(png);
   std::ostringstream gp;
   gp << "set terminal pngcairo size 1400,560 font 'Sans,10'\nset output " << quote(tmp.string()) << "\n";
-  gp << "set multiplot layout 1,2 title 'shadow tolerance: too small gives acne (darker), too large detaches shadows (brighter)' font 'Sans,12'\n";
+  gp << "set multiplot layout 1,2 title 'shadow tolerance: too small gives acne (darker), too large detaches shadows "
+        "(brighter)' font 'Sans,12'\n";
   gp << "set logscale x\nset logscale y\nset grid\nset ylabel 'pixels (+1)'\nset key top center\n";
   for (int panel = 0; panel < 2; ++panel) {
     const auto& pts = panel == 0 ? epsilon : bias;
-    gp << "set xlabel " << quote(panel == 0 ? "raycaster shadow-ray epsilon (world units, fixed)" : "rasterizer shadow-map bias (relative)")
-       << "\nset title " << quote(panel == 0 ? "raytrace: shadow-ray epsilon" : "raster: shadow-map depth bias") << "\n";
+    gp << "set xlabel "
+       << quote(panel == 0 ? "raycaster shadow-ray epsilon (world units, fixed)"
+                           : "rasterizer shadow-map bias (relative)")
+       << "\nset title " << quote(panel == 0 ? "raytrace: shadow-ray epsilon" : "raster: shadow-map depth bias")
+       << "\n";
     gp << "$s" << panel << " << EOD\n";
-    for (const SweepPoint& p : pts) gp << std::max(p.tolerance, 1e-9) << " " << p.darker + 1 << " " << p.brighter + 1 << "\n";
+    for (const SweepPoint& p : pts)
+      gp << std::max(p.tolerance, 1e-9) << " " << p.darker + 1 << " " << p.brighter + 1 << "\n";
     gp << "EOD\nplot $s" << panel << " using 1:2 with linespoints lw 2 pt 7 title 'darker than reference (acne)', "
        << "$s" << panel << " using 1:3 with linespoints lw 2 pt 5 title 'brighter than reference (leak / detached)'\n";
   }

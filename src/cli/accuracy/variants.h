@@ -8,7 +8,7 @@
 namespace rastray::cli {
 
 struct Variant {
-  std::string label;     // short, for the plot
+  std::string label;  // short, for the plot
   std::string renderer;  // raster, raytrace, ...
   RenderOptions options;
 };

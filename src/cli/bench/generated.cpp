@@ -5,10 +5,10 @@
 #include <cstdlib>
 #include <random>
 
-#include "common/util/errors.h"
-#include "common/scene/scene_builder.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/scene/scene_builder.h"
 #include "common/scene/shapes.h"
+#include "common/util/errors.h"
 
 namespace rastray::bench {
 

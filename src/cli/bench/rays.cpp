@@ -16,7 +16,8 @@ std::vector<ShadowRay> visible_shadow_rays(const Scene& scene, const raytrace::B
       if (!hit) continue;
       SurfaceHit surface = surface_at(scene, *hit, ray, cam);
       for (size_t l = 0; l < scene.lights.size(); ++l)
-        if (needs_shadow_test(scene, features, surface, l)) rays.push_back(shadow_ray(surface, scene.lights[l], options));
+        if (needs_shadow_test(scene, features, surface, l))
+          rays.push_back(shadow_ray(surface, scene.lights[l], options));
     }
   return rays;
 }

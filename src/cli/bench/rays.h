@@ -5,12 +5,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/scene/camera.h"
 #include "common/image/framebuffer.h"
-#include "common/util/parallel.h"
+#include "common/scene/camera.h"
+#include "common/scene/scene.h"
 #include "common/shading/primitive_hit.h"
 #include "common/shading/render_options.h"
-#include "common/scene/scene.h"
+#include "common/util/parallel.h"
 #include "raytrace/bvh.h"
 
 namespace rastray::bench {

@@ -8,9 +8,12 @@ namespace rastray::bench {
 
 std::string time_text(double s) {
   char buf[32];
-  if (s >= 1) std::snprintf(buf, sizeof buf, "%.2f s", s);
-  else if (s >= 1e-3) std::snprintf(buf, sizeof buf, "%.1f ms", s * 1e3);
-  else std::snprintf(buf, sizeof buf, "%.0f us", s * 1e6);
+  if (s >= 1)
+    std::snprintf(buf, sizeof buf, "%.2f s", s);
+  else if (s >= 1e-3)
+    std::snprintf(buf, sizeof buf, "%.1f ms", s * 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f us", s * 1e6);
   return buf;
 }
 
@@ -50,16 +53,18 @@ std::vector<Target> targets(const SceneBench& b) {
   ratio("raster", "raster frame, ours / gl", 1.0, 2.0);
   for (const char* loop : {"raster", "raytrace"}) {
     const Row* r = find(b, loop);
-    if (r && r->speedup()) t.push_back({std::string(loop) + " frame, 1 thread / " + std::to_string(b.threads) + " threads",
-                                        *r->speedup(), 1.8, false, 0});
+    if (r && r->speedup())
+      t.push_back({std::string(loop) + " frame, 1 thread / " + std::to_string(b.threads) + " threads", *r->speedup(),
+                   1.8, false, 0});
   }
   return t;
 }
 
 void print_table(std::ostream& out, const SceneBench& b) {
-  out << b.scene << ": " << b.triangles << " triangles" << (b.spheres ? ", " + std::to_string(b.spheres) + " spheres" : "")
-      << ", " << b.width << "x" << b.height << ", " << b.threads << " thread" << (b.threads > 1 ? "s" : "")
-      << " (median [min - max] of " << (b.rows.empty() ? 0 : b.rows.front().ours_time.runs) << " runs)\n";
+  out << b.scene << ": " << b.triangles << " triangles"
+      << (b.spheres ? ", " + std::to_string(b.spheres) + " spheres" : "") << ", " << b.width << "x" << b.height << ", "
+      << b.threads << " thread" << (b.threads > 1 ? "s" : "") << " (median [min - max] of "
+      << (b.rows.empty() ? 0 : b.rows.front().ours_time.runs) << " runs)\n";
   out << std::left << std::setw(34) << "loop" << std::setw(32) << "ours" << std::setw(24) << "peer" << std::setw(32)
       << "peer time" << std::setw(10) << "ours/peer" << std::setw(12) << "ours 1 thr" << std::setw(9) << "speed-up"
       << "peer 1 thr\n";
@@ -77,10 +82,12 @@ void print_table(std::ostream& out, const SceneBench& b) {
   for (const std::string& n : b.notes) out << "  note: " << n << "\n";
   for (const Target& t : targets(b)) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "  target %-44s %.2f (%s %.1f: %s", t.what.c_str(), t.value, t.at_most ? "<=" : ">=",
-                  t.limit, t.met() ? "met" : "not met");
+    std::snprintf(buf, sizeof buf, "  target %-44s %.2f (%s %.1f: %s", t.what.c_str(), t.value,
+                  t.at_most ? "<=" : ">=", t.limit, t.met() ? "met" : "not met");
     out << buf;
-    if (t.milestone > 0) out << "; milestone " << (t.at_most ? "<= " : ">= ") << t.milestone << ": " << (t.milestone_met() ? "met" : "not met");
+    if (t.milestone > 0)
+      out << "; milestone " << (t.at_most ? "<= " : ">= ") << t.milestone << ": "
+          << (t.milestone_met() ? "met" : "not met");
     out << ")\n";
   }
 }
@@ -101,12 +108,14 @@ nlohmann::json bench_json(const SceneBench& b) {
   }
   nlohmann::json t = nlohmann::json::array();
   for (const Target& x : targets(b)) {
-    nlohmann::json j = {{"what", x.what}, {"value", x.value}, {"limit", x.limit}, {"at_most", x.at_most}, {"met", x.met()}};
+    nlohmann::json j = {
+        {"what", x.what}, {"value", x.value}, {"limit", x.limit}, {"at_most", x.at_most}, {"met", x.met()}};
     if (x.milestone > 0) j["milestone"] = {{"limit", x.milestone}, {"met", x.milestone_met()}};
     t.push_back(j);
   }
-  return {{"scene", b.scene}, {"triangles", b.triangles}, {"spheres", b.spheres}, {"width", b.width},
-          {"height", b.height}, {"threads", b.threads}, {"rows", rows}, {"targets", t}, {"notes", b.notes}};
+  return {{"scene", b.scene},   {"triangles", b.triangles}, {"spheres", b.spheres}, {"width", b.width},
+          {"height", b.height}, {"threads", b.threads},     {"rows", rows},         {"targets", t},
+          {"notes", b.notes}};
 }
 
 std::string csv_header() {
@@ -120,13 +129,15 @@ std::string csv_rows(const SceneBench& b) {
   auto opt = [](std::optional<double> v) { return v ? std::to_string(*v) : std::string(); };
   auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
   for (const Row& r : b.rows) {
-    out << quoted(b.scene) << "," << b.triangles << "," << b.width << "," << b.height << "," << b.threads << "," << r.loop
-        << "," << quoted(r.ours) << "," << r.ours_time.median << "," << r.ours_time.min << "," << r.ours_time.max << ","
-        << quoted(r.peer) << ",";
-    if (r.peer_time) out << r.peer_time->median << "," << r.peer_time->min << "," << r.peer_time->max;
-    else out << ",,";
-    out << "," << opt(r.ratio()) << "," << (r.ours_1t ? std::to_string(r.ours_1t->median) : "") << "," << opt(r.speedup())
-        << "," << (r.peer_1t ? std::to_string(r.peer_1t->median) : "") << "\n";
+    out << quoted(b.scene) << "," << b.triangles << "," << b.width << "," << b.height << "," << b.threads << ","
+        << r.loop << "," << quoted(r.ours) << "," << r.ours_time.median << "," << r.ours_time.min << ","
+        << r.ours_time.max << "," << quoted(r.peer) << ",";
+    if (r.peer_time)
+      out << r.peer_time->median << "," << r.peer_time->min << "," << r.peer_time->max;
+    else
+      out << ",,";
+    out << "," << opt(r.ratio()) << "," << (r.ours_1t ? std::to_string(r.ours_1t->median) : "") << ","
+        << opt(r.speedup()) << "," << (r.peer_1t ? std::to_string(r.peer_1t->median) : "") << "\n";
   }
   return out.str();
 }

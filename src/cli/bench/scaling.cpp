@@ -13,16 +13,16 @@
 #include "cli/cli_common.h"
 #include "cli/gnuplot.h"
 #include "cli/peers/embree_peer.h"
-#include "renderers/renderers.h"
 #include "common/image/image_io.h"
 #include "raytrace/bvh.h"
+#include "renderers/renderers.h"
 
 namespace rastray::bench {
 
 namespace {
 
-const std::vector<std::string> kSeries = {"raster", "gl", "raytrace", "raytrace-visibility", "embree", "raster-naive",
-                                          "raytrace-naive"};
+const std::vector<std::string> kSeries = {"raster", "gl",           "raytrace",      "raytrace-visibility",
+                                          "embree", "raster-naive", "raytrace-naive"};
 
 struct Context {
   const ScalingOptions& o;
@@ -47,8 +47,10 @@ double visibility_seconds(const Scene& scene, const SuiteOptions& o, const peers
   Stats s = measure(1, runs, [&] {
     if (device) {
       peers::EmbreeScene e(*device, scene);
-      primary_visibility(scene, threads, prim, [&](const geometry::Ray& r, double t0, double t1, int) { return e.intersect(r, t0, t1); });
-      count_occluded(shadow, threads, [&](const geometry::Ray& r, double t0, double t1, int) { return e.occluded(r, t0, t1); });
+      primary_visibility(scene, threads, prim,
+                         [&](const geometry::Ray& r, double t0, double t1, int) { return e.intersect(r, t0, t1); });
+      count_occluded(shadow, threads,
+                     [&](const geometry::Ray& r, double t0, double t1, int) { return e.occluded(r, t0, t1); });
     } else {
       raytrace::Bvh bvh(scene, threads);
       primary_visibility(scene, threads, prim, [&](const geometry::Ray& r, double t0, double t1, int w) {
@@ -68,7 +70,8 @@ void measure_point(Context& c, const std::string& sweep, size_t triangles, int s
   const size_t pixels = size_t(side) * side, tris = scene.triangles.size();
   const SuiteOptions& o = c.o.suite;
   int runs = std::min(o.runs, 3);
-  cli::progress("bench --scaling: " + sweep + " " + std::to_string(tris) + " triangles, " + std::to_string(side) + "^2");
+  cli::progress("bench --scaling: " + sweep + " " + std::to_string(tris) + " triangles, " + std::to_string(side) +
+                "^2");
   for (const std::string& series : kSeries) {
     ScalingPoint p{sweep, series, tris, pixels, std::nullopt, ""};
     bool naive = series.find("naive") != std::string::npos;
@@ -84,9 +87,10 @@ void measure_point(Context& c, const std::string& sweep, size_t triangles, int s
       try {
         // Naive loops: no warm-up (their first run warms as much as it needs), but three runs still, as a single
         // run on a shared machine may land on a disturbance and bend the slope the plot is there to show.
-        p.seconds = measure_reported(naive ? 0 : 1, runs, [&] {
-                      return series == "gl" ? gl_frame_seconds(scene, o.render) : render_with(series, scene, o.render).time_s;
-                    }).median;
+        p.seconds =
+            measure_reported(naive ? 0 : 1, runs, [&] {
+              return series == "gl" ? gl_frame_seconds(scene, o.render) : render_with(series, scene, o.render).time_s;
+            }).median;
       } catch (const std::exception& e) {
         p.skipped = e.what();
         if (series == "gl") c.gl = false;
@@ -119,7 +123,7 @@ std::string plot_script(const ScalingOptions& o, const std::string& data, const 
   g << "set terminal pngcairo size 1600,700 font ',11'\nset output '" << png << "'\n"
     << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\nset key bottom right\n"
     << "set ylabel 'time (s)'\nset multiplot layout 1,2\n";
-  const char* styles[] = {"lw 2 lc rgb '#1f77b4'", "lw 2 dt 2 lc rgb '#1f77b4'", "lw 2 lc rgb '#d62728'",
+  const char* styles[] = {"lw 2 lc rgb '#1f77b4'",      "lw 2 dt 2 lc rgb '#1f77b4'", "lw 2 lc rgb '#d62728'",
                           "lw 2 dt 3 lc rgb '#d62728'", "lw 2 dt 2 lc rgb '#ff7f0e'", "lw 2 lc rgb '#2ca02c'",
                           "lw 2 lc rgb '#9467bd'"};
   auto panel = [&](int block0, const std::string& title, const std::string& xlabel) {
@@ -130,7 +134,8 @@ std::string plot_script(const ScalingOptions& o, const std::string& data, const 
     g << "\n";
   };
   panel(0, "time against triangles, " + std::to_string(o.triangles_side) + "^2 pixels", "triangles");
-  panel(int(kSeries.size()), "time against pixels, sphere of " + std::to_string(o.pixels_triangles) + " triangles", "pixels");
+  panel(int(kSeries.size()), "time against pixels, sphere of " + std::to_string(o.pixels_triangles) + " triangles",
+        "pixels");
   g << "unset multiplot\n";
   return g.str();
 }
@@ -139,15 +144,19 @@ std::string plot_script(const ScalingOptions& o, const std::string& data, const 
 
 Scaling run_scaling(const ScalingOptions& options) {
   Context c{options, nullptr, is_renderer("gl"), {}};
-  if (peers::embree_available()) c.embree = std::make_unique<peers::EmbreeDevice>(resolve_threads(options.suite.render.threads));
-  else c.result.notes.push_back(peers::embree_version());
+  if (peers::embree_available())
+    c.embree = std::make_unique<peers::EmbreeDevice>(resolve_threads(options.suite.render.threads));
+  else
+    c.result.notes.push_back(peers::embree_version());
   if (!c.gl) c.result.notes.push_back("gl unavailable: this build has no GL reference renderer");
   for (size_t t : options.triangle_counts) measure_point(c, "triangles", t, options.triangles_side);
   for (int side : options.sides) measure_point(c, "pixels", options.pixels_triangles, side);
-  c.result.notes.push_back("naive loops skipped where triangles x pixels > " + std::to_string(size_t(options.naive_budget)) +
-                           " (they would take more than a few seconds each); every point is the median of up to 3 runs (the "
-                           "naive ones without a warm-up run)");
-  c.result.notes.push_back("embree = its build + primary rays + shadow rays; raytrace-visibility = the same three for our BVH");
+  c.result.notes.push_back(
+      "naive loops skipped where triangles x pixels > " + std::to_string(size_t(options.naive_budget)) +
+      " (they would take more than a few seconds each); every point is the median of up to 3 runs (the "
+      "naive ones without a warm-up run)");
+  c.result.notes.push_back(
+      "embree = its build + primary rays + shadow rays; raytrace-visibility = the same three for our BVH");
 
   return c.result;
 }
@@ -160,12 +169,13 @@ void add_scaling_files(OutputSet& set, const std::filesystem::path& dir, const S
   std::ostringstream csv;
   csv << "sweep,series,triangles,pixels,seconds,skipped\n";
   for (const ScalingPoint& p : s.points)
-    csv << p.sweep << "," << p.series << "," << p.triangles << "," << p.pixels << "," << (p.seconds ? std::to_string(*p.seconds) : "")
-        << ",\"" << p.skipped << "\"\n";
+    csv << p.sweep << "," << p.series << "," << p.triangles << "," << p.pixels << ","
+        << (p.seconds ? std::to_string(*p.seconds) : "") << ",\"" << p.skipped << "\"\n";
   set.add(dir / "scaling.csv", csv.str());
   if (cli::gnuplot_available()) {
     cli::plot_into(set, dir / "scaling.png",
-                   plot_script(options, set.stage_path(dir / "scaling.dat").string(), set.stage_path(dir / "scaling.png").string()));
+                   plot_script(options, set.stage_path(dir / "scaling.dat").string(),
+                               set.stage_path(dir / "scaling.png").string()));
     s.plot = (dir / "scaling.png").string();
   } else {
     s.notes.push_back("gnuplot not found: wrote scaling.dat and scaling.gp only (apt install gnuplot-nox)");

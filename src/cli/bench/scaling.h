@@ -4,11 +4,11 @@
 // O(P log T) of the BVH show as slopes.
 #pragma once
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "cli/bench/suite.h"
 #include "common/util/output_set.h"
@@ -20,20 +20,20 @@ struct ScalingOptions {
   std::vector<size_t> triangle_counts = {100, 316, 1000, 3162, 10000, 31623, 100000, 316228, 1000000};
   // The sweeps are sized so that the naive loops have a few points each under the budget: the triangle
   // sweep at 256^2, the pixel sweep on a sphere of 100 triangles.
-  int triangles_side = 256;            // the image side of the triangle sweep
+  int triangles_side = 256;  // the image side of the triangle sweep
   std::vector<int> sides = {256, 362, 512, 724, 1024, 1448, 2048};
-  size_t pixels_triangles = 100;       // the mesh of the pixel sweep
-  double naive_budget = 7e7;           // naive loops: points with triangles x pixels above this are skipped (~3 s)
+  size_t pixels_triangles = 100;  // the mesh of the pixel sweep
+  double naive_budget = 7e7;  // naive loops: points with triangles x pixels above this are skipped (~3 s)
 };
 
 // One measured (or skipped) point of one series.
 struct ScalingPoint {
-  std::string sweep;   // "triangles" or "pixels"
+  std::string sweep;  // "triangles" or "pixels"
   std::string series;  // raster, raytrace, raster-naive, raytrace-naive, gl, embree, raytrace-visibility
   size_t triangles = 0;
   size_t pixels = 0;
   std::optional<double> seconds;  // median; empty when skipped
-  std::string skipped;            // why
+  std::string skipped;  // why
 };
 
 struct Scaling {

@@ -8,9 +8,9 @@
 #include "cli/bench/rays.h"
 #include "cli/cli_common.h"
 #include "cli/peers/embree_peer.h"
-#include "renderers/renderers.h"
 #include "common/scene/load/scene_loader.h"
 #include "raytrace/bvh.h"
+#include "renderers/renderers.h"
 
 namespace rastray::bench {
 
@@ -32,9 +32,12 @@ namespace {
 
 std::string count_text(double n) {
   char buf[32];
-  if (n >= 1e6) std::snprintf(buf, sizeof buf, "%.2fM", n / 1e6);
-  else if (n >= 1e3) std::snprintf(buf, sizeof buf, "%.1fk", n / 1e3);
-  else std::snprintf(buf, sizeof buf, "%.0f", n);
+  if (n >= 1e6)
+    std::snprintf(buf, sizeof buf, "%.2fM", n / 1e6);
+  else if (n >= 1e3)
+    std::snprintf(buf, sizeof buf, "%.1fk", n / 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f", n);
   return buf;
 }
 
@@ -82,8 +85,16 @@ Row build_row(RayBench& b) {
 void scalar_row(RayBench& b, const std::vector<uint32_t>& ours_prim, std::optional<Stats> peer_time, SceneBench& out) {
   const raytrace::Bvh& bvh = *b.bvh;
   if (!bvh.uses_wide_path(b.test) || !b.o.wants("primary-scalar")) return;
-  Row scalar{"primary-scalar", "primary rays, scalar teaching path", "raytrace BVH scalar", {}, {}, "embree rtcIntersect1",
-             {}, {}, b.embree_note, ""};
+  Row scalar{"primary-scalar",
+             "primary rays, scalar teaching path",
+             "raytrace BVH scalar",
+             {},
+             {},
+             "embree rtcIntersect1",
+             {},
+             {},
+             b.embree_note,
+             ""};
   auto scalar_closest = [&](const geometry::Ray& ray, double t0, double t1, int w) {
     auto h = bvh.closest_scalar(ray, t0, t1, b.test, b.counters[size_t(w)].counters);
     return h ? h->prim : kNoPrim;
@@ -110,8 +121,12 @@ void primary_rows(RayBench& b, SceneBench& out) {
     auto h = bvh.closest(ray, t0, t1, b.test, b.counters[size_t(w)].counters);
     return h ? h->prim : kNoPrim;
   };
-  auto peer_closest = [&](const geometry::Ray& ray, double t0, double t1, int) { return b.embree->intersect(ray, t0, t1); };
-  Row primary{"primary", "primary rays (closest hit)", "raytrace BVH", {}, {}, "embree rtcIntersect1", {}, {}, b.embree_note, ""};
+  auto peer_closest = [&](const geometry::Ray& ray, double t0, double t1, int) {
+    return b.embree->intersect(ray, t0, t1);
+  };
+  Row primary{
+      "primary", "primary rays (closest hit)", "raytrace BVH", {}, {}, "embree rtcIntersect1", {}, {}, b.embree_note,
+      ""};
   primary.ours_time = measure(o.warmup, o.runs, [&] { primary_visibility(scene, threads, ours_prim, ours_closest); });
   if (o.one_thread && threads > 1)
     primary.ours_1t = measure(o.warmup, o.runs, [&] { primary_visibility(scene, 1, ours_prim, ours_closest); });
@@ -150,11 +165,13 @@ void shadow_row(RayBench& b, SceneBench& out) {
   };
   auto peer_any = [&](const geometry::Ray& ray, double t0, double t1, int) { return b.embree->occluded(ray, t0, t1); };
   row.ours_time = measure(o.warmup, o.runs, [&] { ours_blocked = count_occluded(shadow, threads, ours_any); });
-  if (o.one_thread && threads > 1) row.ours_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, ours_any); });
+  if (o.one_thread && threads > 1)
+    row.ours_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, ours_any); });
   row.note = count_text(double(shadow.size())) + " rays, " + count_text(double(ours_blocked)) + " occluded";
   if (b.embree) {
     row.peer_time = measure(o.warmup, o.runs, [&] { peer_blocked = count_occluded(shadow, threads, peer_any); });
-    if (o.one_thread && threads > 1) row.peer_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, peer_any); });
+    if (o.one_thread && threads > 1)
+      row.peer_1t = measure(o.warmup, o.runs, [&] { count_occluded(shadow, 1, peer_any); });
     row.note += " (Embree: " + count_text(double(peer_blocked)) + ")";
   }
   out.rows.push_back(row);
@@ -165,8 +182,10 @@ void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
   const RenderOptions& r = o.render;
   const int threads = resolve_threads(r.threads);
   RayBench b{scene, o, threads, geometry::RayTriangleTest{r.ray_triangle, r.precision}, {}, {}, {}, {}, {}};
-  if (peers::embree_available()) b.device = std::make_unique<peers::EmbreeDevice>(threads);
-  else b.embree_note = peers::embree_version();
+  if (peers::embree_available())
+    b.device = std::make_unique<peers::EmbreeDevice>(threads);
+  else
+    b.embree_note = peers::embree_version();
   out.rows.push_back(build_row(b));
   b.counters.resize(size_t(threads));
   primary_rows(b, out);
@@ -186,8 +205,10 @@ void frame_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
     cli::progress("bench: gl frame");
     try {
       raster.peer_time = measure_reported(o.warmup, o.runs, [&] { return gl_frame_seconds(scene, o.render); });
-      raster.peer_note = "steady state: shadow maps + main pass + read back, without the per-call context, upload and "
-                         "shader compile; LP_NUM_THREADS = " + std::to_string(resolve_threads(o.render.threads));
+      raster.peer_note =
+          "steady state: shadow maps + main pass + read back, without the per-call context, upload and "
+          "shader compile; LP_NUM_THREADS = " +
+          std::to_string(resolve_threads(o.render.threads));
     } catch (const std::exception& e) {
       raster.peer_note = std::string("gl unavailable: ") + e.what();
     }
@@ -212,8 +233,10 @@ void naive_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
   double scale = std::min(1.0, std::sqrt(o.naive_budget / (prims * pixels)));
   int w = int(scene.camera.width * scale), h = int(scene.camera.height * scale);
   if (w < 16 || h < 16) {
-    out.notes.push_back("naive loops skipped: " + count_text(prims) + " primitives would leave an image under 16x16 "
-                        "within the budget of " + count_text(o.naive_budget) + " triangle-pixel tests");
+    out.notes.push_back("naive loops skipped: " + count_text(prims) +
+                        " primitives would leave an image under 16x16 "
+                        "within the budget of " +
+                        count_text(o.naive_budget) + " triangle-pixel tests");
     return;
   }
   Scene small = scene;
@@ -222,11 +245,20 @@ void naive_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
   int runs = std::min(o.runs, 3);
   for (std::string loop : {"raster", "raytrace"}) {
     cli::progress("bench: " + loop + "-naive");
-    Row row{loop + "-naive", loop + "-naive frame at " + size, loop + "-naive", {}, {}, loop + " (ours, fast) at " + size,
-            {}, {}, "", ""};
+    Row row{loop + "-naive",
+            loop + "-naive frame at " + size,
+            loop + "-naive",
+            {},
+            {},
+            loop + " (ours, fast) at " + size,
+            {},
+            {},
+            "",
+            ""};
     row.ours_time = measure_reported(0, runs, [&] { return frame_seconds(loop + "-naive", small, o.render); });
     row.peer_time = measure_reported(o.warmup, runs, [&] { return frame_seconds(loop, small, o.render); });
-    row.note = "ratio = naive / fast: what " + std::string(loop == "raster" ? "tiles and edge functions buy" : "the BVH buys");
+    row.note =
+        "ratio = naive / fast: what " + std::string(loop == "raster" ? "tiles and edge functions buy" : "the BVH buys");
     out.rows.push_back(row);
   }
 }
@@ -237,8 +269,10 @@ double gl_frame_seconds(const Scene& scene, const RenderOptions& options) {
   RenderRun run = render_with("gl", scene, options);
   for (const std::string& note : run.notes) {
     double setup = 0, maps = 0, main = 0, read = 0;
-    if (std::sscanf(note.c_str(), "time: context, upload and shader compile %lf s, shadow maps %lf s, main pass %lf s, read back %lf s",
-                    &setup, &maps, &main, &read) == 4)
+    if (std::sscanf(
+            note.c_str(),
+            "time: context, upload and shader compile %lf s, shadow maps %lf s, main pass %lf s, read back %lf s",
+            &setup, &maps, &main, &read) == 4)
       return maps + main + read;
   }
   return run.time_s;

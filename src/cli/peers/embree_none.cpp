@@ -10,7 +10,9 @@ namespace {
 }  // namespace
 
 bool embree_available() { return false; }
-std::string embree_version() { return "embree unavailable: not found when this build was configured (install libembree-dev)"; }
+std::string embree_version() {
+  return "embree unavailable: not found when this build was configured (install libembree-dev)";
+}
 
 EmbreeDevice::EmbreeDevice(int) { unavailable(); }
 EmbreeDevice::~EmbreeDevice() = default;

@@ -1,10 +1,10 @@
 // The Embree peer, built when CMake found Embree 3 (RASTRAY_EMBREE).
 #include "cli/peers/embree_peer.h"
 
+#include <embree3/rtcore.h>
 #include <cstring>
 #include <stdexcept>
 #include <string>
-#include <embree3/rtcore.h>
 
 #include "common/image/framebuffer.h"
 

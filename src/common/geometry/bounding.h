@@ -3,8 +3,8 @@
 // 1990) or centred on the box, whichever is smaller. The sphere's radius is rounded up so every input
 // point is inside it in exact arithmetic, not only in floating point.
 #pragma once
-#include <span>
 #include <glm/glm.hpp>
+#include <span>
 
 #include "common/geometry/boxes.h"
 

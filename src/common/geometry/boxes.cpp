@@ -55,7 +55,7 @@ std::optional<SlabHit> ray_box_naive(const Ray& ray, const Box3& box, double t_m
     double t_near = (box.lo[i] - ray.origin[i]) * inv, t_far = (box.hi[i] - ray.origin[i]) * inv;
     if (t_near > t_far) std::swap(t_near, t_far);
     t0 = t_near > t0 ? t_near : t0;  // NaN (0 * inf) is skipped here...
-    t1 = t_far < t1 ? t_far : t1;    // ...but with dir = -0 the other end is -inf: a false miss
+    t1 = t_far < t1 ? t_far : t1;  // ...but with dir = -0 the other end is -inf: a false miss
     if (t0 > t1) return std::nullopt;  // no slack: rounding loses grazing hits
   }
   return SlabHit{t0, t1};

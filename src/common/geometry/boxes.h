@@ -4,8 +4,8 @@
 // never multiplies 0 by infinity, and t_far is enlarged by 2 gamma(3) so rounding never loses a hit.
 // docs/stiff_cases.md, case 4.
 #pragma once
-#include <optional>
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "common/geometry/ray.h"
 

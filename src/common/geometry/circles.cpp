@@ -13,9 +13,9 @@ constexpr double kEps = 0x1p-53;
 // Adds sign * (hi + lo)^2, exactly, to the expansion acc (length n); returns the new length.
 int add_square(double hi, double lo, double sign, double* acc, int n, double* tmp) {
   double terms[6];
-  exact::two_product(hi, hi, terms[1], terms[0]);      // hi^2
+  exact::two_product(hi, hi, terms[1], terms[0]);  // hi^2
   exact::two_product(hi, 2 * lo, terms[3], terms[2]);  // 2 hi lo (doubling is exact)
-  exact::two_product(lo, lo, terms[5], terms[4]);      // lo^2
+  exact::two_product(lo, lo, terms[5], terms[4]);  // lo^2
   for (double t : terms) {
     n = exact::grow_expansion(n, acc, sign * t, tmp);
     std::copy(tmp, tmp + n, acc);
@@ -70,8 +70,8 @@ bool circles_overlap(const glm::dvec2& c1, double r1, const glm::dvec2& c2, doub
 }
 
 bool spheres_overlap(const glm::dvec3& c1, double r1, const glm::dvec3& c2, double r2) {
-  double big = std::max({std::abs(c1.x), std::abs(c1.y), std::abs(c1.z), std::abs(c2.x), std::abs(c2.y),
-                         std::abs(c2.z), r1, r2});
+  double big = std::max(
+      {std::abs(c1.x), std::abs(c1.y), std::abs(c1.z), std::abs(c2.x), std::abs(c2.y), std::abs(c2.z), r1, r2});
   double k = scale_for(big);
   double a[3] = {c1.x * k, c1.y * k, c1.z * k}, b[3] = {c2.x * k, c2.y * k, c2.z * k};
   return overlap_sign<3>(a, b, r1 * k, r2 * k) <= 0;

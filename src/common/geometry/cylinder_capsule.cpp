@@ -23,7 +23,7 @@ std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, dou
   if (A > 0) {  // not parallel to the axis: the side
     double B = glm::dot(op, dp), C = glm::dot(op, op) - rr;
     double l = glm::length(op - (B / A) * dp);  // distance of the (projected) line from the axis
-    double disc = (r - l) * (r + l);             // r^2 - l^2 = (B^2 - A C) / A, without cancellation
+    double disc = (r - l) * (r + l);  // r^2 - l^2 = (B^2 - A C) / A, without cancellation
     if (disc >= 0) {
       double q = -(B + std::copysign(std::sqrt(A * disc), B));  // B and the root add, never cancel
       double roots[2] = {q != 0 ? C / q : 0.0, q / A};

@@ -4,8 +4,8 @@
 // cap discs. Capsules meet iff their axis segments come within r1 + r2: closest points of two
 // segments after Ericson, "Real-Time Collision Detection", 2005, section 5.1.9.
 #pragma once
-#include <optional>
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "common/geometry/ray.h"
 
@@ -30,9 +30,9 @@ struct Capsule {
   double radius = 0;
 };
 struct SegmentClosest {
-  double s = 0, t = 0;          // closest points p0 + s (p1 - p0) and q0 + t (q1 - q0), s, t in [0, 1]
+  double s = 0, t = 0;  // closest points p0 + s (p1 - p0) and q0 + t (q1 - q0), s, t in [0, 1]
   glm::dvec3 c0{0}, c1{0};
-  double dist2 = 0;             // |c0 - c1|^2
+  double dist2 = 0;  // |c0 - c1|^2
 };
 // The closest points of the segments p0p1 and q0q1 (either may have zero length).
 SegmentClosest closest_points_segments(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,

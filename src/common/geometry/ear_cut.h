@@ -5,8 +5,8 @@
 // whose areas sum to the polygon's (docs/stiff_cases.md, case 8). No allocation: the caller gives the buffers.
 #pragma once
 #include <array>
-#include <span>
 #include <glm/glm.hpp>
+#include <span>
 
 namespace rastray::geometry {
 

@@ -42,7 +42,10 @@ bool intervals_overlap_mid_radius(const MidRadius<T>& a, const MidRadius<T>& b) 
   double ma = a.mid, mb = b.mid, ra = a.rad, rb = b.rad;
   double big = std::max({std::abs(ma), std::abs(mb), std::abs(ra), std::abs(rb)});
   if (big > 0x1p1020) {  // keep every partial sum of four terms finite; a power of two scales exactly
-    ma *= 0x1p-3; mb *= 0x1p-3; ra *= 0x1p-3; rb *= 0x1p-3;
+    ma *= 0x1p-3;
+    mb *= 0x1p-3;
+    ra *= 0x1p-3;
+    rb *= 0x1p-3;
   }
   // |ma - mb| <= ra + rb  <=>  (ma - mb) - ra - rb <= 0  and  (mb - ma) - ra - rb <= 0.
   return sign_of_sum(ma, -mb, -ra, -rb) <= 0 && sign_of_sum(mb, -ma, -ra, -rb) <= 0;

@@ -50,7 +50,8 @@ bool segments_intersect_2d(const glm::dvec2& a0, const glm::dvec2& a1, const glm
   int o3 = orient2d(b0, b1, a0), o4 = orient2d(b0, b1, a1);
   if (o1 == 0 && o2 == 0 && o3 == 0 && o4 == 0) {
     // All four points on one line (or a segment is a point): the 1D extents must overlap.
-    return std::max(std::min(a0.x, a1.x), std::min(b0.x, b1.x)) <= std::min(std::max(a0.x, a1.x), std::max(b0.x, b1.x)) &&
+    return std::max(std::min(a0.x, a1.x), std::min(b0.x, b1.x)) <=
+               std::min(std::max(a0.x, a1.x), std::max(b0.x, b1.x)) &&
            std::max(std::min(a0.y, a1.y), std::min(b0.y, b1.y)) <= std::min(std::max(a0.y, a1.y), std::max(b0.y, b1.y));
   }
   // Each segment's ends on opposite closed sides of the other's line.

@@ -3,8 +3,8 @@
 // (docs/stiff_cases.md, case 3), so near-parallel lines are reported as parallel below a relative threshold;
 // whether two segments meet is decided only by exact orient2d signs (predicates.h).
 #pragma once
-#include <optional>
 #include <glm/glm.hpp>
+#include <optional>
 
 namespace rastray::geometry {
 
@@ -13,7 +13,7 @@ namespace rastray::geometry {
 inline constexpr double kParallelSin2d = 2.5e-12;
 
 struct LineLineHit2 {
-  double t = 0, s = 0;   // p + t u == q + s w
+  double t = 0, s = 0;  // p + t u == q + s w
   glm::dvec2 point{0};
 };
 

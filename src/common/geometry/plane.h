@@ -4,8 +4,8 @@
 // Both blow up near parallel (t ~ 1/cos, the point ~ 1/|n1 x n2|, docs/stiff_cases.md, cases 10 and 11), so each
 // reports "parallel" below a relative threshold: scale-free, unlike an absolute epsilon.
 #pragma once
-#include <optional>
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "common/geometry/ray.h"
 
@@ -42,7 +42,7 @@ std::optional<double> ray_plane(const Ray& ray, const Plane& plane, double t_min
 
 struct PlanePlaneLine {
   glm::dvec3 point{0};  // the point of the line closest to the origin
-  glm::dvec3 dir{0};    // n1 x n2, not normalized
+  glm::dvec3 dir{0};  // n1 x n2, not normalized
 };
 // The line where two planes meet, or nothing when |sin(n1, n2)| <= parallel_sin.
 std::optional<PlanePlaneLine> plane_plane(const Plane& a, const Plane& b, double parallel_sin = kParallelSin3d);

@@ -47,8 +47,10 @@ int direction_changes(std::span<const glm::dvec2> poly, int axis) {
     double a = poly[i][axis], b = poly[next(i, poly.size())][axis];
     int s = (b > a) - (b < a);
     if (s == 0) continue;
-    if (first == 0) first = s;
-    else if (s != last) ++changes;
+    if (first == 0)
+      first = s;
+    else if (s != last)
+      ++changes;
     last = s;
   }
   return changes + (last != first ? 1 : 0);

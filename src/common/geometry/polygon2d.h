@@ -3,8 +3,8 @@
 // exactly when one edge's line has the whole other polygon strictly outside. Decided by exact orient2d
 // signs; a flat (collinear) polygon falls back to edge tests plus containment.
 #pragma once
-#include <span>
 #include <glm/glm.hpp>
+#include <span>
 
 namespace rastray::geometry {
 
@@ -20,7 +20,7 @@ bool point_in_convex_polygon(const glm::dvec2& p, std::span<const glm::dvec2> po
 struct ConvexOverlap {
   bool overlap = false;
   int polygon = -1;  // when disjoint: 0 if an edge of `a` separates, 1 if an edge of `b` does (-1: flat input)
-  int edge = -1;     // that edge, from vertex `edge` to vertex `edge + 1`
+  int edge = -1;  // that edge, from vertex `edge` to vertex `edge + 1`
 };
 // Do the closed convex polygons share a point? When not, the separating edge (the witness).
 ConvexOverlap convex_polygons_intersect(std::span<const glm::dvec2> a, std::span<const glm::dvec2> b);

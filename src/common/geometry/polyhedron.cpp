@@ -20,9 +20,9 @@ std::optional<ConvexHit> ray_convex_polyhedron(const Ray& ray, std::span<const P
       continue;
     }
     double t = gap / nw;  // where the ray crosses this face's plane
-    if (nw < 0) {         // entering (moving against the outward normal)
+    if (nw < 0) {  // entering (moving against the outward normal)
       if (t > hit.t_enter) hit.t_enter = t, hit.face_enter = int(i);
-    } else {              // leaving
+    } else {  // leaving
       if (t < hit.t_exit) hit.t_exit = t, hit.face_exit = int(i);
     }
     if (hit.t_enter > hit.t_exit) return std::nullopt;

@@ -3,9 +3,9 @@
 // Haines, "Fast Ray-Convex Polyhedron Intersection", Graphics Gems II, 1991). Floating point: each
 // t = (d - n.o) / n.w carries a rounding error bounded in the tests (polyhedron_test.cpp).
 #pragma once
+#include <glm/glm.hpp>
 #include <optional>
 #include <span>
-#include <glm/glm.hpp>
 
 #include "common/geometry/plane.h"
 #include "common/geometry/ray.h"

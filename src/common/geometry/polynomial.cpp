@@ -27,8 +27,10 @@ double refine(const double* c, const double* dc, int n, double lo, double hi, do
   for (int it = 0; it < 200; ++it) {
     double fx = poly_eval(c, n, x);
     if (fx == 0) return x;
-    if (opposite(fx, flo)) hi = x;  // keep the bracket around the sign change
-    else lo = x, flo = fx;
+    if (opposite(fx, flo))
+      hi = x;  // keep the bracket around the sign change
+    else
+      lo = x, flo = fx;
     double d = poly_eval(dc, n - 1, x);
     double xn = d != 0 ? x - fx / d : lo - 1;  // Newton, unless it leaves the bracket
     if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);

@@ -44,8 +44,7 @@ double orient2d_naive(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2
 
 double orient3d_naive(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
   glm::dvec3 ad = a - d, bd = b - d, cd = c - d;
-  return ad.z * (bd.x * cd.y - bd.y * cd.x) + bd.z * (cd.x * ad.y - cd.y * ad.x) +
-         cd.z * (ad.x * bd.y - ad.y * bd.x);
+  return ad.z * (bd.x * cd.y - bd.y * cd.x) + bd.z * (cd.x * ad.y - cd.y * ad.x) + cd.z * (ad.x * bd.y - ad.y * bd.x);
 }
 
 int orient2d_exact(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {

@@ -81,9 +81,9 @@ std::optional<glm::dvec2> ray_sphere_roots_fast(const Ray& ray, const glm::dvec3
   glm::dvec3 f = ray.origin - center;
   double a = glm::dot(ray.dir, ray.dir);
   if (a == 0) return std::nullopt;
-  double b = glm::dot(f, ray.dir);                 // half the linear coefficient
+  double b = glm::dot(f, ray.dir);  // half the linear coefficient
   double c = glm::dot(f, f) - radius * radius;
-  glm::dvec3 perp = f - (b / a) * ray.dir;         // f minus its projection on d: the closest approach
+  glm::dvec3 perp = f - (b / a) * ray.dir;  // f minus its projection on d: the closest approach
   double disc = radius * radius - glm::dot(perp, perp);  // Hearn-Baker: (b^2 - ac)/a without cancellation
   if (disc < 0) return std::nullopt;
   double q = -(b + std::copysign(std::sqrt(a * disc), b));  // stable: b and the root add, never cancel

@@ -20,7 +20,7 @@ std::optional<TriangleHit> ray_triangle_planar(const Ray& ray, const glm::dvec3&
   V3<Real> n = glm::cross(e1, e2);
   Real n_dot_d = glm::dot(n, d);
   if (n_dot_d == Real(0)) return std::nullopt;  // ray parallel to the plane
-  Real t = glm::dot(n, p0 - o) / n_dot_d;        // plane n.(x - p0) = 0 at x = o + t d
+  Real t = glm::dot(n, p0 - o) / n_dot_d;  // plane n.(x - p0) = 0 at x = o + t d
   if (!in_range(double(t), t_min, t_max)) return std::nullopt;
   V3<Real> w = o + t * d - p0;  // the hit in the plane's coordinates (origin p0, axes e1, e2)
   Real d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
@@ -38,12 +38,12 @@ std::optional<TriangleHit> ray_triangle_moller(const Ray& ray, const glm::dvec3&
                                                const glm::dvec3& p2d, double t_min, double t_max) {
   V3<Real> o(ray.origin), d(ray.dir), p0(p0d), e1 = V3<Real>(p1d) - p0, e2 = V3<Real>(p2d) - p0;
   V3<Real> p = glm::cross(d, e2);
-  Real det = glm::dot(e1, p);                   // det [-d, e1, e2]
+  Real det = glm::dot(e1, p);  // det [-d, e1, e2]
   // Parallel or degenerate: only det == 0 is rejected, no absolute epsilon (docs/stiff_cases.md, case 14).
   if (det == Real(0)) return std::nullopt;
   Real inv_det = Real(1) / det;
   V3<Real> s = o - p0;
-  Real b1 = glm::dot(s, p) * inv_det;           // Cramer's rule for b1
+  Real b1 = glm::dot(s, p) * inv_det;  // Cramer's rule for b1
   if (b1 < 0 || b1 > 1) return std::nullopt;
   V3<Real> q = glm::cross(s, e1);
   Real b2 = glm::dot(d, q) * inv_det;
@@ -90,8 +90,7 @@ Sheared<Real> shear_edges(Real ax, Real ay, Real bx, Real by, Real cx, Real cy) 
 
 template <class Real>
 std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dvec3& p0d, const glm::dvec3& p1d,
-                                                   const glm::dvec3& p2d, double t_min, double t_max,
-                                                   bool tie_rule) {
+                                                   const glm::dvec3& p2d, double t_min, double t_max, bool tie_rule) {
   V3<Real> d(ray.dir);
   // The axis where the direction is largest becomes z; swap x, y to keep the winding.
   glm::dvec3 ad = glm::abs(ray.dir);
@@ -102,8 +101,8 @@ std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dv
   Real sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = Real(1) / d[kz];
   V3<Real> o(ray.origin);
   V3<Real> a = V3<Real>(p0d) - o, b = V3<Real>(p1d) - o, c = V3<Real>(p2d) - o;
-  Sheared<Real> e = shear_edges<Real>(a[kx] - sx * a[kz], a[ky] - sy * a[kz], b[kx] - sx * b[kz],
-                                      b[ky] - sy * b[kz], c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
+  Sheared<Real> e = shear_edges<Real>(a[kx] - sx * a[kz], a[ky] - sy * a[kz], b[kx] - sx * b[kz], b[ky] - sy * b[kz],
+                                      c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
   double u = e.u, v = e.v, w = e.w;
   // A zero edge value in float may be rounding: redo that edge function in double (exact there:
   // products of floats are exact in double). Per edge, not all three at once as Woop et al. and pbrt
@@ -148,12 +147,10 @@ template std::optional<TriangleHit> ray_triangle_moller<float>(const Ray&, const
                                                                const glm::dvec3&, double, double);
 template std::optional<TriangleHit> ray_triangle_moller<double>(const Ray&, const glm::dvec3&, const glm::dvec3&,
                                                                 const glm::dvec3&, double, double);
-template std::optional<TriangleHit> ray_triangle_watertight<float>(const Ray&, const glm::dvec3&,
-                                                                   const glm::dvec3&, const glm::dvec3&, double,
-                                                                   double, bool);
-template std::optional<TriangleHit> ray_triangle_watertight<double>(const Ray&, const glm::dvec3&,
-                                                                    const glm::dvec3&, const glm::dvec3&, double,
-                                                                    double, bool);
+template std::optional<TriangleHit> ray_triangle_watertight<float>(const Ray&, const glm::dvec3&, const glm::dvec3&,
+                                                                   const glm::dvec3&, double, double, bool);
+template std::optional<TriangleHit> ray_triangle_watertight<double>(const Ray&, const glm::dvec3&, const glm::dvec3&,
+                                                                    const glm::dvec3&, double, double, bool);
 
 std::optional<TriangleHit> RayTriangleTest::operator()(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
                                                        const glm::dvec3& p2, double t_min, double t_max) const {

@@ -4,8 +4,8 @@
 //   watertight  Woop, Benthin & Wald, "Watertight Ray/Triangle Intersection", JCGT 2013.
 // Every renderer calls these; there is no second copy of ray-triangle anywhere.
 #pragma once
-#include <optional>
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "common/geometry/ray.h"
 namespace rastray {

@@ -5,8 +5,8 @@
 // bisection-safeguarded Newton (polynomial.h). Tangent rays and thin tori (r << R) are not missed the
 // way fixed-step marching or unguarded Newton miss them.
 #pragma once
-#include <optional>
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "common/geometry/ray.h"
 
@@ -15,8 +15,8 @@ namespace rastray::geometry {
 struct Torus {
   glm::dvec3 center{0};
   glm::dvec3 axis{0, 0, 1};  // unit length
-  double major = 1;          // R: centre to tube centre
-  double minor = 0.25;       // r: tube radius, 0 < r (r > R gives a spindle torus)
+  double major = 1;  // R: centre to tube centre
+  double minor = 0.25;  // r: tube radius, 0 < r (r > R gives a spindle torus)
 };
 
 // The implicit function in the torus frame: negative inside the tube, zero on the surface.

@@ -40,7 +40,9 @@ bool point_on_segment_3d(const glm::dvec3& c, const glm::dvec3& a, const glm::dv
 }
 
 // Sign pattern helpers for the three vertices' sides of a plane.
-bool all_same_strict(const int s[3]) { return (s[0] > 0 && s[1] > 0 && s[2] > 0) || (s[0] < 0 && s[1] < 0 && s[2] < 0); }
+bool all_same_strict(const int s[3]) {
+  return (s[0] > 0 && s[1] > 0 && s[2] > 0) || (s[0] < 0 && s[1] < 0 && s[2] < 0);
+}
 bool all_zero(const int s[3]) { return s[0] == 0 && s[1] == 0 && s[2] == 0; }
 // The vertex alone on its (strict) side with the other two on the opposite closed side, or -1.
 int lone_vertex(const int s[3]) {
@@ -86,7 +88,7 @@ int plane_stage(const glm::dvec3* a, const glm::dvec3* b, int sa[3], int sb[3]) 
   // Side of plane a for each vertex of b (+1 along a's normal), then the other way round.
   for (int i = 0; i < 3; ++i) sb[i] = -orient3d(a[0], a[1], a[2], b[i]);
   if (all_same_strict(sb)) return 0;  // b entirely on one side of plane a
-  if (all_zero(sb)) {                 // coplanar, or a is degenerate (then every side is zero)
+  if (all_zero(sb)) {  // coplanar, or a is degenerate (then every side is zero)
     int ka = projection_axis(a[0], a[1], a[2]);
     if (ka < 0) return edges_meet_triangle(a, b[0], b[1], b[2]) ? 1 : 0;  // a degenerate triangle is its edges
     if (projection_axis(b[0], b[1], b[2]) < 0) return edges_meet_triangle(b, a[0], a[1], a[2]) ? 1 : 0;
@@ -140,10 +142,11 @@ bool segments_intersect_3d(const glm::dvec3& p, const glm::dvec3& q, const glm::
 bool segment_triangle_intersect_3d(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& a, const glm::dvec3& b,
                                    const glm::dvec3& c) {
   int k = projection_axis(a, b, c);
-  if (k < 0) return segments_intersect_3d(p, q, a, b) || segments_intersect_3d(p, q, b, c) || segments_intersect_3d(p, q, c, a);
+  if (k < 0)
+    return segments_intersect_3d(p, q, a, b) || segments_intersect_3d(p, q, b, c) || segments_intersect_3d(p, q, c, a);
   int sp = orient3d(a, b, c, p), sq = orient3d(a, b, c, q);
   if (sp * sq > 0) return false;  // both ends strictly on one side of the plane
-  if (sp == 0 && sq == 0) {       // in the plane: 2D, ends inside or edges crossing
+  if (sp == 0 && sq == 0) {  // in the plane: 2D, ends inside or edges crossing
     glm::dvec2 P = drop(p, k), Q = drop(q, k), A = drop(a, k), B = drop(b, k), C = drop(c, k);
     return point_in_triangle_2d(P, A, B, C) || point_in_triangle_2d(Q, A, B, C) || segments_intersect_2d(P, Q, A, B) ||
            segments_intersect_2d(P, Q, B, C) || segments_intersect_2d(P, Q, C, A);
@@ -151,7 +154,7 @@ bool segment_triangle_intersect_3d(const glm::dvec3& p, const glm::dvec3& q, con
   // The segment meets the plane at one point; it is inside when the line pq passes every edge of the
   // triangle on the same side (the three tetrahedra p q e0 e1 have no two opposite signs).
   int s1 = orient3d(p, q, a, b), s2 = orient3d(p, q, b, c), s3 = orient3d(p, q, c, a);
-  bool neg = s1 < 0 || s2 < 0 || s3 < 0, pos = s1 > 0 || s2 > 0 || s3 > 0;
+  bool neg = s1 < 0 || s2 < 0 || s3<0, pos = s1> 0 || s2 > 0 || s3 > 0;
   return !(neg && pos);
 }
 
@@ -207,7 +210,7 @@ bool triangles_intersect_3d_excluding_shared(const glm::dvec3& a0, const glm::dv
   if (shared == 0) return triangles_intersect_3d(a0, a1, a2, b0, b1, b2);
   int ka = projection_axis(a0, a1, a2), kb = projection_axis(b0, b1, b2);
   if (ka < 0 || kb < 0) return false;  // degenerate: reported as such, not as an intersection
-  if (shared >= 3) return true;        // the same triangle twice
+  if (shared >= 3) return true;  // the same triangle twice
   if (shared == 2) {
     // Neighbours across edge vw meet elsewhere only when coplanar with third vertices on one side.
     const glm::dvec3 &v = a[ia[0]], &w = a[ia[1]], &x = a[3 - ia[0] - ia[1]], &y = b[3 - ib[0] - ib[1]];
@@ -219,7 +222,8 @@ bool triangles_intersect_3d_excluding_shared(const glm::dvec3& a0, const glm::dv
   const glm::dvec3& v = a[ia[0]];
   const glm::dvec3 &ax = a[(ia[0] + 1) % 3], &ay = a[(ia[0] + 2) % 3];
   const glm::dvec3 &bx = b[(ib[0] + 1) % 3], &by = b[(ib[0] + 2) % 3];
-  if (segment_triangle_intersect_3d(ax, ay, b0, b1, b2) || segment_triangle_intersect_3d(bx, by, a0, a1, a2)) return true;
+  if (segment_triangle_intersect_3d(ax, ay, b0, b1, b2) || segment_triangle_intersect_3d(bx, by, a0, a1, a2))
+    return true;
   // Does the edge from v to x start into the corner (v; e1, e2) of a triangle with projection axis k?
   auto into_corner = [](const glm::dvec3& v, const glm::dvec3& x, const glm::dvec3& e1, const glm::dvec3& e2, int k) {
     if (orient3d(v, e1, e2, x) != 0) return false;  // leaves the plane at v

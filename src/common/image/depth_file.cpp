@@ -25,5 +25,4 @@ DepthImage read_depth(const std::filesystem::path& path) {
   fail(path, "unknown depth format \"" + ext + "\" (expected .pfm or .exr)");
 }
 
-
 }  // namespace rastray

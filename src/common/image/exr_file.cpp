@@ -1,8 +1,8 @@
 // EXR depth files through tinyexr (linked as a system library): one FLOAT channel "Z".
+#include <tinyexr.h>
 #include <cstring>
 #include <memory>
 #include <string>
-#include <tinyexr.h>
 
 #include "common/image/depth_file.h"
 #include "common/image/exr_header_check.h"
@@ -16,7 +16,8 @@ std::string exr_message(int code, const char* err) {
   std::string message = err ? err : ("tinyexr error " + std::to_string(code));
   if (err) FreeEXRErrorMessage(err);
   while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back()))) message.pop_back();
-  for (char& c : message) if (c == '\n' || c == '\r') c = ' ';  // tinyexr joins messages with newlines: keep one line
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';  // tinyexr joins messages with newlines: keep one line
   return message;
 }
 
@@ -76,14 +77,15 @@ DepthImage read_exr(const std::filesystem::path& path) {
   InitEXRHeader(&header);
   std::unique_ptr<EXRHeader, int (*)(EXRHeader*)> header_guard(&header, FreeEXRHeader);
   const char* err = nullptr;
-  if (int code = ParseEXRHeaderFromMemory(&header, &version, bytes.data(), bytes.size(), &err);
-      code != TINYEXR_SUCCESS)
+  if (int code = ParseEXRHeaderFromMemory(&header, &version, bytes.data(), bytes.size(), &err); code != TINYEXR_SUCCESS)
     fail(path, "bad EXR header (" + exr_message(code, err) + ")");
   if (header.tiled) fail(path, "tiled EXR is not supported");
   // tinyexr 1.0.1's PIZ decoder copies the chunk's bitmap without checking it is in the file: a
   // 488-byte file made it read past a heap buffer (fuzz_exr). rastray writes ZIP.
   if (header.compression_type == TINYEXR_COMPRESSIONTYPE_PIZ)
-    fail(path, "PIZ-compressed EXR is not supported (its decoder is not safe on damaged files); save it with ZIP or no compression");
+    fail(path,
+         "PIZ-compressed EXR is not supported (its decoder is not safe on damaged files); save it with ZIP or no "
+         "compression");
   int64_t width = int64_t(header.data_window.max_x) - header.data_window.min_x + 1;
   int64_t height = int64_t(header.data_window.max_y) - header.data_window.min_y + 1;
   check_size(path, width, height);
@@ -99,11 +101,12 @@ DepthImage read_exr(const std::filesystem::path& path) {
     stored_bytes += uint64_t(width) * uint64_t(height) * (header.pixel_types[c] == TINYEXR_PIXELTYPE_HALF ? 2 : 4);
   }
   if (stored_bytes > 4096 * uint64_t(bytes.size()))
-    fail(path, std::to_string(width) + "x" + std::to_string(height) + " pixels in " + std::to_string(header.num_channels) +
-                   " channel(s) cannot be held by " + std::to_string(bytes.size()) + " bytes (truncated or corrupt EXR)");
+    fail(path, std::to_string(width) + "x" + std::to_string(height) + " pixels in " +
+                   std::to_string(header.num_channels) + " channel(s) cannot be held by " +
+                   std::to_string(bytes.size()) + " bytes (truncated or corrupt EXR)");
   if (values > 2 * kMaxImagePixels)
-    fail(path, std::to_string(header.num_channels) + " channels of " + std::to_string(width) + "x" + std::to_string(height) +
-                   " pixels, more than the 2^29 values rastray reads from one EXR");
+    fail(path, std::to_string(header.num_channels) + " channels of " + std::to_string(width) + "x" +
+                   std::to_string(height) + " pixels, more than the 2^29 values rastray reads from one EXR");
   for (int c = 0; c < header.num_channels; ++c)
     if (header.pixel_types[c] == TINYEXR_PIXELTYPE_HALF) header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
 
@@ -129,6 +132,5 @@ DepthImage read_exr(const std::filesystem::path& path) {
   check_depth_values(path, depth);
   return depth;
 }
-
 
 }  // namespace rastray

@@ -19,7 +19,8 @@ size_t string_end(const uint8_t* bytes, size_t size, size_t at, size_t limit) {
 
 std::string exr_header_problem(const uint8_t* bytes, size_t size) {
   if (size < 8) return "truncated EXR: " + std::to_string(size) + " bytes";
-  if (!(bytes[0] == 0x76 && bytes[1] == 0x2f && bytes[2] == 0x31 && bytes[3] == 0x01)) return "not an EXR (no EXR magic number)";
+  if (!(bytes[0] == 0x76 && bytes[1] == 0x2f && bytes[2] == 0x31 && bytes[3] == 0x01))
+    return "not an EXR (no EXR magic number)";
   bool multipart_or_deep = (bytes[5] & 0x18) != 0;  // version flags: bit 11 deep, bit 12 multi-part
   if (multipart_or_deep) return "";
   const size_t kMaxName = 255;  // long names (flag bit 10) allow 255, short ones 31
@@ -28,10 +29,12 @@ std::string exr_header_problem(const uint8_t* bytes, size_t size) {
     if (at >= size) return "bad EXR header: it ends before the end of its attributes";
     if (bytes[at] == 0) return "";  // the header's terminating NUL
     size_t name_end = string_end(bytes, size, at, kMaxName);
-    if (name_end == std::string::npos) return "bad EXR header: an attribute name at byte " + std::to_string(at) + " has no end";
+    if (name_end == std::string::npos)
+      return "bad EXR header: an attribute name at byte " + std::to_string(at) + " has no end";
     std::string name(reinterpret_cast<const char*>(bytes + at), name_end - at);
     size_t type_end = string_end(bytes, size, name_end + 1, kMaxName);
-    if (type_end == std::string::npos) return "bad EXR header: the type of attribute " + printable(name) + " has no end";
+    if (type_end == std::string::npos)
+      return "bad EXR header: the type of attribute " + printable(name) + " has no end";
     size_t length_at = type_end + 1;
     if (size - length_at < 4) return "bad EXR header: attribute " + printable(name) + " is cut short";
     uint32_t length = uint32_t(bytes[length_at]) | uint32_t(bytes[length_at + 1]) << 8 |

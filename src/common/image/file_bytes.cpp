@@ -37,8 +37,7 @@ void check_size(const std::filesystem::path& path, int64_t width, int64_t height
   // at most 2^28 the product is at most 2^56 and exact.
   bool sides_fit = width > 0 && height > 0 && uint64_t(width) <= kMaxImagePixels && uint64_t(height) <= kMaxImagePixels;
   if (!sides_fit || uint64_t(width) * uint64_t(height) > kMaxImagePixels)
-    fail(path, "absurd image size " + std::to_string(width) + "x" + std::to_string(height) +
-                   " (at most 2^28 pixels)");
+    fail(path, "absurd image size " + std::to_string(width) + "x" + std::to_string(height) + " (at most 2^28 pixels)");
 }
 
 std::string lower_extension(const std::filesystem::path& path) {
@@ -46,7 +45,6 @@ std::string lower_extension(const std::filesystem::path& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
-
 
 void write_file_atomically(const std::filesystem::path& path, const void* data, size_t size) {
   OutputSet set;

@@ -12,7 +12,7 @@ namespace rastray {
 
 namespace {
 
-constexpr int kLinePitch = 12;   // stb_easy_font's line advance, in font units
+constexpr int kLinePitch = 12;  // stb_easy_font's line advance, in font units
 constexpr int kGlyphHeight = 10;  // cap height 7 plus descenders, in font units
 
 // stb_easy_font indexes its tables by (c - 32), so only printable ASCII and '\n' may reach it.

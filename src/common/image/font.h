@@ -1,7 +1,7 @@
 // Bitmap text (stb_easy_font) drawn into an Image8, scaled by an integer factor.
 #pragma once
-#include <string>
 #include <glm/glm.hpp>
+#include <string>
 
 #include "common/image/image_io.h"
 

@@ -8,7 +8,8 @@ namespace rastray {
 std::string frame_size_problem(long long width, long long height) {
   if (width <= 0 || height <= 0) return "width and height must be at least 1";
   if (width > kMaxImageSide || height > kMaxImageSide)
-    return "a side of " + std::to_string(std::max(width, height)) + " pixels, over the limit of " + std::to_string(kMaxImageSide);
+    return "a side of " + std::to_string(std::max(width, height)) + " pixels, over the limit of " +
+           std::to_string(kMaxImageSide);
   double need = double(width) * double(height) * kFrameBytesPerPixel;
   if (need <= kMaxFrameBytes) return "";
   char text[160];

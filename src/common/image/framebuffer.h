@@ -1,9 +1,9 @@
 // What every renderer fills: linear colour, eye-space depth, primitive id, and counters.
 #pragma once
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <limits>
 #include <vector>
-#include <glm/glm.hpp>
 
 #include "common/util/huge_pages.h"
 
@@ -14,13 +14,13 @@ inline constexpr float kNoDepth = std::numeric_limits<float>::infinity();
 
 // Work counters; summed over threads, so they do not depend on the thread count.
 struct Counters {
-  uint64_t intersection_tests = 0;   // ray-triangle / ray-sphere / coverage tests
+  uint64_t intersection_tests = 0;  // ray-triangle / ray-sphere / coverage tests
   uint64_t depth_tests_passed = 0;
   uint64_t depth_tests_failed = 0;
-  uint64_t shadow_rays = 0;          // or shadow-map lookups in the rasterizer
+  uint64_t shadow_rays = 0;  // or shadow-map lookups in the rasterizer
   uint64_t bvh_nodes_visited = 0;
-  uint64_t triangles_setup = 0;      // triangles that reached the pixel loop
-  uint64_t triangles_culled = 0;     // degenerate, off screen or clipped away entirely
+  uint64_t triangles_setup = 0;  // triangles that reached the pixel loop
+  uint64_t triangles_culled = 0;  // degenerate, off screen or clipped away entirely
 
   Counters& operator+=(const Counters& o) {
     intersection_tests += o.intersection_tests;
@@ -37,8 +37,8 @@ struct Counters {
 struct FrameBuffer {
   int width = 0, height = 0;
   std::vector<glm::vec3> color;  // linear RGB
-  std::vector<float> depth;      // eye-space depth, +inf where nothing is hit
-  std::vector<uint32_t> prim;    // primitive id, kNoPrim where nothing is hit
+  std::vector<float> depth;  // eye-space depth, +inf where nothing is hit
+  std::vector<uint32_t> prim;  // primitive id, kNoPrim where nothing is hit
   Counters counters;
 
   FrameBuffer() = default;

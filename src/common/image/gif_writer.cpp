@@ -39,12 +39,18 @@ void measure(Box& box, const std::vector<Bin>& hist) {
   box.count = 0;
   for (int b : box.bins) {
     int c[3] = {b >> 10, (b >> 5) & 31, b & 31};
-    for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], c[a]); hi[a] = std::max(hi[a], c[a]); }
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a]);
+    }
     box.count += hist[b].count;
   }
   box.extent = -1;
   for (int a = 0; a < 3; ++a)
-    if (hi[a] - lo[a] > box.extent) { box.extent = hi[a] - lo[a]; box.widest_axis = a; }
+    if (hi[a] - lo[a] > box.extent) {
+      box.extent = hi[a] - lo[a];
+      box.widest_axis = a;
+    }
 }
 
 }  // namespace
@@ -54,7 +60,8 @@ IndexedImage quantize(const Image8& image, const std::vector<glm::u8vec3>& exact
   out.palette = exact;
   const size_t pixels = size_t(image.width) * image.height;
   auto exact_index = [&](glm::u8vec3 c) -> int {
-    for (size_t k = 0; k < exact.size(); ++k) if (exact[k] == c) return int(k);
+    for (size_t k = 0; k < exact.size(); ++k)
+      if (exact[k] == c) return int(k);
     return -1;
   };
   std::vector<Bin> hist(1 << 15);
@@ -67,7 +74,8 @@ IndexedImage quantize(const Image8& image, const std::vector<glm::u8vec3>& exact
   }
   // Median cut: split the box with the most pixels times extent (a proxy of its error) at its median, until full.
   std::vector<Box> boxes(1);
-  for (int b = 0; b < (1 << 15); ++b) if (hist[size_t(b)].count) boxes[0].bins.push_back(b);
+  for (int b = 0; b < (1 << 15); ++b)
+    if (hist[size_t(b)].count) boxes[0].bins.push_back(b);
   measure(boxes[0], hist);
   const size_t budget = 256 - exact.size();
   while (boxes.size() < budget) {
@@ -76,10 +84,12 @@ IndexedImage quantize(const Image8& image, const std::vector<glm::u8vec3>& exact
       if (b.extent > 0 && (!pick || b.count * uint64_t(b.extent) > pick->count * uint64_t(pick->extent))) pick = &b;
     if (!pick) break;
     int shift = pick->widest_axis == 0 ? 10 : pick->widest_axis == 1 ? 5 : 0;
-    std::sort(pick->bins.begin(), pick->bins.end(), [&](int a, int b) { return ((a >> shift) & 31) < ((b >> shift) & 31); });
+    std::sort(pick->bins.begin(), pick->bins.end(),
+              [&](int a, int b) { return ((a >> shift) & 31) < ((b >> shift) & 31); });
     uint64_t half = pick->count / 2, seen = 0;
     size_t cut = 0;
-    while (cut + 1 < pick->bins.size() && seen + hist[size_t(pick->bins[cut])].count <= half) seen += hist[size_t(pick->bins[cut++])].count;
+    while (cut + 1 < pick->bins.size() && seen + hist[size_t(pick->bins[cut])].count <= half)
+      seen += hist[size_t(pick->bins[cut++])].count;
     cut = std::max<size_t>(cut, 1);
     Box right;
     right.bins.assign(pick->bins.begin() + long(cut), pick->bins.end());
@@ -98,7 +108,8 @@ IndexedImage quantize(const Image8& image, const std::vector<glm::u8vec3>& exact
       n += hist[size_t(b)].count;
       bin_index[size_t(b)] = int16_t(out.palette.size());
     }
-    out.palette.push_back(glm::u8vec3(uint8_t((s[0] + n / 2) / n), uint8_t((s[1] + n / 2) / n), uint8_t((s[2] + n / 2) / n)));
+    out.palette.push_back(
+        glm::u8vec3(uint8_t((s[0] + n / 2) / n), uint8_t((s[1] + n / 2) / n), uint8_t((s[2] + n / 2) / n)));
   }
   if (out.palette.empty()) out.palette.push_back(glm::u8vec3(0));
   out.index.resize(pixels);
@@ -179,8 +190,8 @@ GifEncoder::GifEncoder(int width, int height, std::vector<glm::u8vec3> exact)
   put16(out_, width);
   put16(out_, height);
   out_.push_back(0x70);  // no global colour table; 8 bits of colour resolution
-  out_.push_back(0);     // background colour index
-  out_.push_back(0);     // pixel aspect ratio: unspecified
+  out_.push_back(0);  // background colour index
+  out_.push_back(0);  // pixel aspect ratio: unspecified
   // NETSCAPE2.0 application extension: loop forever.
   put(out_, {0x21, 0xff, 0x0b, 'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0', 0x03, 0x01, 0x00, 0x00, 0x00});
 }

@@ -2,8 +2,8 @@
 // looping forever. For the stepping slides (`rastray step --gif`).
 #pragma once
 #include <cstdint>
-#include <vector>
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "common/image/image_io.h"
 
@@ -29,7 +29,7 @@ class GifEncoder {
 // The palette and the index of every pixel: exact colours first, then median-cut boxes of the rest.
 struct IndexedImage {
   std::vector<glm::u8vec3> palette;  // at most 256
-  std::vector<uint8_t> index;        // per pixel, row 0 first
+  std::vector<uint8_t> index;  // per pixel, row 0 first
 };
 IndexedImage quantize(const Image8& image, const std::vector<glm::u8vec3>& exact);
 

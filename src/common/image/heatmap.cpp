@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "common/util/errors.h"
 #include "common/image/font.h"
+#include "common/util/errors.h"
 
 namespace rastray {
 
@@ -44,7 +44,8 @@ Lab to_lab(glm::u8vec3 c) {
 
 glm::u8vec3 from_lab(const Lab& lab) {
   double fy = (lab.L + 16) / 116;
-  double x = kWhiteX * lab_f_inverse(fy + lab.a / 500), y = lab_f_inverse(fy), z = kWhiteZ * lab_f_inverse(fy - lab.b / 200);
+  double x = kWhiteX * lab_f_inverse(fy + lab.a / 500), y = lab_f_inverse(fy),
+         z = kWhiteZ * lab_f_inverse(fy - lab.b / 200);
   // XYZ -> linear sRGB, then the sRGB transfer function (clamped).
   double r = 3.2404542 * x - 1.5371385 * y - 0.4985314 * z;
   double g = -0.9692660 * x + 1.8760108 * y + 0.0415560 * z;
@@ -118,9 +119,12 @@ Image8 heatmap_of(const DepthPair& p, double scale, int mark_radius) {
       size_t i = size_t(y) * p.width + x;
       bool ha = p.hit_a(i), hb = p.hit_b(i);
       glm::u8vec3 c;
-      if (!ha && !hb) c = kHeatMissBoth;
-      else if (!hb) c = kHeatOnlyA;
-      else if (!ha) c = kHeatOnlyB;
+      if (!ha && !hb)
+        c = kHeatMissBoth;
+      else if (!hb)
+        c = kHeatOnlyA;
+      else if (!ha)
+        c = kHeatOnlyB;
       else {
         float da = p.depth_a[i], db = p.depth_b[i];
         double d = da == db ? 0.0 : double(da) - double(db);  // a non-finite d saturates the map
@@ -219,7 +223,8 @@ Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& 
   int title_h = int(title.size()) * line, legend_h = int(legend.size()) * line;
   int label_half = text_height("0", fs) / 2 + fs;
   int min_bar_h = 60 * fs;  // below this the image grows taller than the heatmap
-  int height = std::max(heatmap.height, pad + title_h + pad + label_half + min_bar_h + label_half + pad + legend_h + pad);
+  int height =
+      std::max(heatmap.height, pad + title_h + pad + label_half + min_bar_h + label_half + pad + legend_h + pad);
 
   Image8 out(heatmap.width + column_w, height, kPanelBackground);
   out.blit(heatmap, 0, 0);
@@ -237,9 +242,8 @@ Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& 
   for (const auto& t : ticks) {
     int ty = bar_top + int(std::lround((1 - t.t) / 2 * (bar_h - 1)));
     int label_top = ty - text_height("0", fs) / 2, label_bottom = label_top + text_height("0", fs);
-    bool overlaps = std::any_of(used.begin(), used.end(), [&](auto r) {
-      return label_top < r.second + fs && label_bottom + fs > r.first;
-    });
+    bool overlaps = std::any_of(used.begin(), used.end(),
+                                [&](auto r) { return label_top < r.second + fs && label_bottom + fs > r.first; });
     if (overlaps) continue;
     used.push_back({label_top, label_bottom});
     out.fill_rect(x0 + bar_w, ty - fs / 2, tick_len, std::max(1, fs / 2 + 1), kText);

@@ -14,8 +14,8 @@
 // Scale: symmetric symlog, t = log10(1 + |d|/d0) / log10(1 + scale/d0) with d0 = scale/1000, so
 // three decades below the scale stay visible; |d| >= scale (or a non-finite d) saturates.
 #pragma once
-#include <string>
 #include <glm/glm.hpp>
+#include <string>
 
 #include "common/image/framebuffer.h"
 #include "common/image/image_io.h"
@@ -32,8 +32,8 @@ inline constexpr glm::u8vec3 kHeatMissBoth{16, 16, 16};
 inline constexpr double kHeatLinearFraction = 1e-3;  // d0 = scale * kHeatLinearFraction
 
 struct HeatmapOptions {
-  double scale = 0;          // |a - b| that saturates; <= 0: auto_heatmap_scale(a, b)
-  int mark_radius = -1;      // depth_diff_image only; < 0: height / 384 (2 px at 768 rows)
+  double scale = 0;  // |a - b| that saturates; <= 0: auto_heatmap_scale(a, b)
+  int mark_radius = -1;  // depth_diff_image only; < 0: height / 384 (2 px at 768 rows)
   std::string name_a = "a";  // names in the colour bar title and legend
   std::string name_b = "b";
 };

@@ -1,8 +1,8 @@
 // The images rastray reads and writes: 8-bit RGB, 8-bit RGBA (as read from a PNG) and eye-space depth.
 #pragma once
 #include <cstdint>
-#include <vector>
 #include <glm/glm.hpp>
+#include <vector>
 
 namespace rastray {
 
@@ -17,9 +17,9 @@ struct Image8 {
   size_t offset(int x, int y) const { return (size_t(y) * width + x) * 3; }
   bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
   glm::u8vec3 get(int x, int y) const;
-  void set(int x, int y, glm::u8vec3 c);                  // ignores pixels outside the image
+  void set(int x, int y, glm::u8vec3 c);  // ignores pixels outside the image
   void fill_rect(int x, int y, int w, int h, glm::u8vec3 c);  // clipped to the image
-  void blit(const Image8& src, int x, int y);             // copies src with its top-left at (x, y), clipped
+  void blit(const Image8& src, int x, int y);  // copies src with its top-left at (x, y), clipped
 };
 
 // 8-bit RGBA as read from a PNG, row 0 at the top, 4 bytes per pixel.

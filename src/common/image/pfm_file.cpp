@@ -53,7 +53,7 @@ PfmHeader parse_pfm_header(const std::filesystem::path& path, const std::vector<
   if (*end != '\0' || !std::isfinite(scale) || scale == 0.0)
     fail(path, "bad header: scale " + rastray::quoted(scale_text) + " is not a non-zero number");
   header.little_endian = scale < 0;  // the sign of the scale gives the byte order; |scale| is ignored
-  header.data_offset = pos + 1;      // exactly one whitespace byte ends the header
+  header.data_offset = pos + 1;  // exactly one whitespace byte ends the header
   check_size(path, header.width, header.height);
   return header;
 }
@@ -62,8 +62,8 @@ PfmHeader parse_pfm_header(const std::filesystem::path& path, const std::vector<
 
 void check_depth_buffer(const std::filesystem::path& path, const DepthImage& depth) {
   if (depth.width <= 0 || depth.height <= 0 || depth.depth.size() != size_t(depth.width) * depth.height)
-    throw std::invalid_argument(name_of(path) + ": depth buffer does not match " + std::to_string(depth.width) +
-                                "x" + std::to_string(depth.height));
+    throw std::invalid_argument(name_of(path) + ": depth buffer does not match " + std::to_string(depth.width) + "x" +
+                                std::to_string(depth.height));
 }
 // A depth is a distance, +inf where nothing is hit (what rastray writes); NaN and -inf are no depth,
 // and diff would otherwise count them silently as uncovered pixels.
@@ -71,8 +71,8 @@ void check_depth_values(const std::filesystem::path& path, const DepthImage& dep
   for (size_t i = 0; i < depth.depth.size(); ++i) {
     float v = depth.depth[i];
     if (std::isnan(v) || (std::isinf(v) && v < 0))
-      fail(path, "pixel (" + std::to_string(i % size_t(depth.width)) + ", " + std::to_string(i / size_t(depth.width)) + ") is " +
-                     (std::isnan(v) ? "NaN" : "-inf") + ", expected a depth (or +inf where nothing is hit)");
+      fail(path, "pixel (" + std::to_string(i % size_t(depth.width)) + ", " + std::to_string(i / size_t(depth.width)) +
+                     ") is " + (std::isnan(v) ? "NaN" : "-inf") + ", expected a depth (or +inf where nothing is hit)");
   }
 }
 
@@ -102,8 +102,7 @@ DepthImage read_pfm(const std::filesystem::path& path) {
   size_t available = bytes.size() >= header.data_offset ? bytes.size() - header.data_offset : 0;
   if (available < count * 4)
     fail(path, "truncated: expected " + std::to_string(header.width) + "x" + std::to_string(header.height) +
-                   " floats (" + std::to_string(count * 4) + " bytes), found " + std::to_string(available) +
-                   " bytes");
+                   " floats (" + std::to_string(count * 4) + " bytes), found " + std::to_string(available) + " bytes");
   DepthImage depth{int(header.width), int(header.height), std::vector<float>(count)};
   const uint8_t* data = bytes.data() + header.data_offset;
   for (int64_t row = 0; row < header.height; ++row) {
@@ -118,6 +117,5 @@ DepthImage read_pfm(const std::filesystem::path& path) {
   check_depth_values(path, depth);
   return depth;
 }
-
 
 }  // namespace rastray

@@ -1,10 +1,10 @@
 #include "common/image/png_file.h"
 
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
 #include <cstring>
 #include <memory>
 #include <string>
-#include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
 
 #include "common/image/file_bytes.h"
 #include "common/image/png_header_check.h"
@@ -46,16 +46,14 @@ void write_png(const std::filesystem::path& path, const ImageRGBA8& image) {
   write_file_atomically(path, bytes.data(), bytes.size());
 }
 
-void write_png(const std::filesystem::path& path, int width, int height,
-               const std::vector<glm::vec3>& linear_rgb) {
+void write_png(const std::filesystem::path& path, int width, int height, const std::vector<glm::vec3>& linear_rgb) {
   write_png(path, encode_srgb(width, height, linear_rgb));
 }
 
 ImageRGBA8 read_png(const std::filesystem::path& path) {
   std::vector<uint8_t> bytes = read_bytes(path);
   static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0)
-    fail(path, "not a PNG (no PNG signature)");
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) fail(path, "not a PNG (no PNG signature)");
   if (bytes.size() > size_t(INT32_MAX)) fail(path, "file too large");
   // Chunks that claim more bytes than the file holds would make stb allocate what they claim.
   if (std::string problem = png_structure_problem(bytes.data(), bytes.size()); !problem.empty()) fail(path, problem);

@@ -3,8 +3,8 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
-#include <vector>
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "common/image/image8.h"
 

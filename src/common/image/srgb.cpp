@@ -28,8 +28,10 @@ std::array<float, 255> srgb_steps() {
     uint32_t lo = 0, hi = std::bit_cast<uint32_t>(1.0f);  // encode(lo) <= k < k + 1 <= encode(hi)
     while (hi - lo > 1) {
       uint32_t mid = lo + (hi - lo) / 2;
-      if (srgb_encode_by_formula(std::bit_cast<float>(mid)) > k) hi = mid;
-      else lo = mid;
+      if (srgb_encode_by_formula(std::bit_cast<float>(mid)) > k)
+        hi = mid;
+      else
+        lo = mid;
     }
     step[k] = std::bit_cast<float>(hi);
   }

@@ -1,8 +1,8 @@
 // The sRGB transfer function (IEC 61966-2-1): linear colour to the 8-bit values a PNG holds, and back.
 #pragma once
 #include <cstdint>
-#include <vector>
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "common/image/framebuffer.h"
 #include "common/image/image8.h"

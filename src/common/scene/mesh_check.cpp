@@ -55,7 +55,8 @@ Copies group_copies(const Scene& scene, const std::vector<uint32_t>& weld, MeshC
   }
   std::vector<uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return std::tie(key[a], a) < std::tie(key[b], b); });
+  std::sort(order.begin(), order.end(),
+            [&](uint32_t a, uint32_t b) { return std::tie(key[a], a) < std::tie(key[b], b); });
   Copies c{std::vector<uint32_t>(n), std::vector<size_t>(n, 0)};
   std::vector<uint32_t> group_firsts;
   for (size_t i = 0; i < n; ++i) {
@@ -127,7 +128,8 @@ void find_intersections(const Scene& scene, const Copies& copies, uint64_t max_p
       ++result.candidate_pairs;
       const Triangle& s = scene.triangles[order[i]];
       const Triangle& t = scene.triangles[order[j]];
-      if (!geometry::triangles_intersect_3d_excluding_shared(p(s.v[0]), p(s.v[1]), p(s.v[2]), p(t.v[0]), p(t.v[1]), p(t.v[2])))
+      if (!geometry::triangles_intersect_3d_excluding_shared(p(s.v[0]), p(s.v[1]), p(s.v[2]), p(t.v[0]), p(t.v[1]),
+                                                             p(t.v[2])))
         continue;
       ++result.self_intersection_count;
       intersecting[order[i]] = intersecting[order[j]] = true;

@@ -2,9 +2,9 @@
 // Immutable once loaded; everything downstream takes `const Scene&`.
 #pragma once
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-#include <glm/glm.hpp>
 
 #include "common/scene/camera.h"
 #include "common/scene/texture.h"
@@ -42,7 +42,7 @@ struct Features {
   bool textures = false;
   bool vertex_normals = false;  // false: flat shading from the geometric normal
   bool uvs = false;
-  bool shadows = false;         // any light that casts shadows
+  bool shadows = false;  // any light that casts shadows
   bool spheres = false;
   bool specular = false;
 };
@@ -50,20 +50,20 @@ struct Features {
 struct Scene {
   std::string name;
   std::vector<glm::vec3> positions;  // world space
-  std::vector<glm::vec3> normals;    // per vertex, empty when the scene has none
-  std::vector<glm::vec2> uvs;        // per vertex, empty when the scene has none
+  std::vector<glm::vec3> normals;  // per vertex, empty when the scene has none
+  std::vector<glm::vec2> uvs;  // per vertex, empty when the scene has none
   std::vector<Triangle> triangles;
   std::vector<Sphere> spheres;
-  std::vector<Material> materials;   // never empty
+  std::vector<Material> materials;  // never empty
   std::vector<Texture> textures;
   std::vector<PointLight> lights;
   Camera camera;
   glm::vec3 ambient{0.05f};
   glm::vec3 background{0.0f};
-  int degenerate_triangles = 0;      // dropped at load (zero area)
+  int degenerate_triangles = 0;  // dropped at load (zero area)
   std::vector<uint32_t> degenerate_inputs;  // their numbers among all input triangles, in load order
-  std::vector<uint32_t> input_index;        // per kept triangle: its number among all input triangles
-  std::vector<std::string> warnings; // said at load: unknown fields, missing textures, ...
+  std::vector<uint32_t> input_index;  // per kept triangle: its number among all input triangles
+  std::vector<std::string> warnings;  // said at load: unknown fields, missing textures, ...
   std::vector<std::string> input_files;  // every file the load read or named: scene, OBJs, .mtl, textures
 
   // Primitive ids: triangles are 0..T-1, sphere s is T+s.

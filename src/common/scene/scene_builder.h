@@ -1,7 +1,7 @@
 // Appending meshes to a Scene while it is being loaded (the only code that mutates one).
 #pragma once
-#include <vector>
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "common/scene/scene.h"
 

@@ -25,11 +25,11 @@ MeshData box(glm::dvec3 size) {
   glm::dvec3 h = size * 0.5;
   // Each face: corner, edge u, edge v with u x v pointing outward.
   const glm::dvec3 faces[6][3] = {
-      {{-h.x, -h.y, h.z}, {size.x, 0, 0}, {0, size.y, 0}},   // +z
+      {{-h.x, -h.y, h.z}, {size.x, 0, 0}, {0, size.y, 0}},  // +z
       {{h.x, -h.y, -h.z}, {-size.x, 0, 0}, {0, size.y, 0}},  // -z
-      {{h.x, -h.y, h.z}, {0, 0, -size.z}, {0, size.y, 0}},   // +x
+      {{h.x, -h.y, h.z}, {0, 0, -size.z}, {0, size.y, 0}},  // +x
       {{-h.x, -h.y, -h.z}, {0, 0, size.z}, {0, size.y, 0}},  // -x
-      {{-h.x, h.y, h.z}, {size.x, 0, 0}, {0, 0, -size.z}},   // +y
+      {{-h.x, h.y, h.z}, {size.x, 0, 0}, {0, 0, -size.z}},  // +y
       {{-h.x, -h.y, -h.z}, {size.x, 0, 0}, {0, 0, size.z}},  // -y
   };
   for (const auto& f : faces) {

@@ -5,8 +5,11 @@
 namespace rastray {
 
 namespace {
-int wrap(int i, int n) { int m = i % n; return m < 0 ? m + n : m; }
+int wrap(int i, int n) {
+  int m = i % n;
+  return m < 0 ? m + n : m;
 }
+}  // namespace
 
 glm::vec3 Texture::sample(glm::vec2 uv, TextureFilter filter) const {
   // A non-finite uv (no loader makes one, but interpolation over a degenerate triangle could) samples the
@@ -23,7 +26,8 @@ glm::vec3 Texture::sample(glm::vec2 uv, TextureFilter filter) const {
   int x0 = int(std::floor(sx)), y0 = int(std::floor(sy));
   float ax = sx - x0, ay = sy - y0;
   glm::vec3 top = glm::mix(texel(wrap(x0, width), wrap(y0, height)), texel(wrap(x0 + 1, width), wrap(y0, height)), ax);
-  glm::vec3 bottom = glm::mix(texel(wrap(x0, width), wrap(y0 + 1, height)), texel(wrap(x0 + 1, width), wrap(y0 + 1, height)), ax);
+  glm::vec3 bottom =
+      glm::mix(texel(wrap(x0, width), wrap(y0 + 1, height)), texel(wrap(x0 + 1, width), wrap(y0 + 1, height)), ax);
   return glm::mix(top, bottom, ay);
 }
 

@@ -1,8 +1,8 @@
 // An RGB texture in linear float, sampled with wrap-around UVs (v = 0 at the bottom row).
 #pragma once
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-#include <glm/glm.hpp>
 
 namespace rastray {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "common/util/huge_pages.h"
 #include "common/scene/shapes.h"
+#include "common/util/huge_pages.h"
 
 namespace rastray {
 
@@ -37,7 +37,8 @@ std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFra
   for (size_t s = 0; s < spheres.size(); ++s)
     for (const glm::uvec3& t : spheres[s].triangles)
       out.push_back({{spheres[s].positions[t.x], spheres[s].positions[t.y], spheres[s].positions[t.z]},
-                     scene.sphere_prim(s), int(s)});
+                     scene.sphere_prim(s),
+                     int(s)});
   return out;
 }
 

@@ -7,8 +7,8 @@
 
 namespace rastray {
 
-std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim,
-                                                const geometry::Ray& ray, double t_min, double t_max) {
+std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geometry::RayTriangleTest& test,
+                                                uint32_t prim, const geometry::Ray& ray, double t_min, double t_max) {
   if (prim < scene.triangles.size()) {
     const Triangle& tri = scene.triangles[prim];
     auto h = test(ray, scene.positions[tri.v[0]], scene.positions[tri.v[1]], scene.positions[tri.v[2]], t_min, t_max);

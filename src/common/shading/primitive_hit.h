@@ -3,11 +3,11 @@
 #pragma once
 #include <optional>
 
-#include "common/scene/camera.h"
 #include "common/geometry/ray.h"
 #include "common/geometry/ray_triangle.h"
-#include "common/shading/render_options.h"
+#include "common/scene/camera.h"
 #include "common/scene/scene.h"
+#include "common/shading/render_options.h"
 #include "common/shading/surface.h"
 
 namespace rastray {
@@ -25,8 +25,8 @@ inline bool closer(double t, uint32_t prim, const PrimitiveHit& best) {
 }
 
 // Primitive `prim` (triangle or sphere) against the ray, within (t_min, t_max).
-std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim,
-                                                const geometry::Ray& ray, double t_min, double t_max);
+std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geometry::RayTriangleTest& test,
+                                                uint32_t prim, const geometry::Ray& ray, double t_min, double t_max);
 
 // The surface at a ray hit; depth is eye-space depth.
 SurfaceHit surface_at(const Scene& scene, const PrimitiveHit& hit, const geometry::Ray& ray, const CameraFrame& cam);

@@ -10,8 +10,8 @@ glm::vec3 albedo(const Scene& scene, const SurfaceHit& hit, TextureFilter filter
   return m.diffuse * scene.textures[m.texture].sample(hit.uv, filter);
 }
 
-glm::vec3 shade(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye,
-                std::span<const float> light_visible, TextureFilter filter) {
+glm::vec3 shade(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye, std::span<const float> light_visible,
+                TextureFilter filter) {
   const Material& m = scene.materials[hit.material];
   glm::vec3 kd = albedo(scene, hit, filter);
   glm::vec3 color = scene.ambient * kd;
@@ -22,7 +22,7 @@ glm::vec3 shade(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye
     glm::vec3 l = glm::normalize(light.position - hit.position);
     float n_dot_l = glm::dot(hit.normal, l);
     if (n_dot_l <= 0.0f) continue;  // light behind the surface
-    glm::vec3 c = kd * n_dot_l;     // Lambert: kd (n . l)
+    glm::vec3 c = kd * n_dot_l;  // Lambert: kd (n . l)
     if (m.shininess > 0 && (m.specular.x > 0 || m.specular.y > 0 || m.specular.z > 0)) {
       glm::vec3 h = glm::normalize(l + v);  // Blinn's half vector
       c += m.specular * std::pow(std::max(0.0f, glm::dot(hit.normal, h)), m.shininess);

@@ -8,11 +8,11 @@
 namespace rastray {
 
 struct SurfaceHit {
-  uint32_t prim = 0;       // primitive id (triangle index, or T + sphere index)
-  glm::dvec2 bary{0};      // barycentrics (b1, b2) of vertices 1 and 2; b0 = 1 - b1 - b2
-  double depth = 0;        // eye-space depth
-  glm::vec3 position{0};   // world space
-  glm::vec3 normal{0};     // unit shading normal, facing the viewer
+  uint32_t prim = 0;  // primitive id (triangle index, or T + sphere index)
+  glm::dvec2 bary{0};  // barycentrics (b1, b2) of vertices 1 and 2; b0 = 1 - b1 - b2
+  double depth = 0;  // eye-space depth
+  glm::vec3 position{0};  // world space
+  glm::vec3 normal{0};  // unit shading normal, facing the viewer
   glm::vec3 geometric_normal{0};  // unit, facing the viewer
   glm::vec2 uv{0};
   int material = 0;

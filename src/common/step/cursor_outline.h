@@ -1,13 +1,13 @@
 // What a cursor outlines on screen: a triangle, a sphere or a box, projected by the camera.
 #pragma once
+#include <glm/glm.hpp>
 #include <optional>
 #include <span>
 #include <vector>
-#include <glm/glm.hpp>
 
 #include "common/scene/camera.h"
-#include "common/step/loop_cursor.h"
 #include "common/scene/scene.h"
+#include "common/step/loop_cursor.h"
 
 namespace rastray {
 

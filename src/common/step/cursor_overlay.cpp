@@ -11,8 +11,8 @@ namespace rastray {
 namespace {
 
 constexpr glm::u8vec3 kOutline{255, 214, 0};  // the current triangle or node box
-constexpr glm::u8vec3 kBox{0, 170, 230};      // the pixels the current triangle tests
-constexpr glm::u8vec3 kMarker{255, 0, 255};   // the current pixel
+constexpr glm::u8vec3 kBox{0, 170, 230};  // the pixels the current triangle tests
+constexpr glm::u8vec3 kMarker{255, 0, 255};  // the current pixel
 
 // Liang-Barsky: the part of segment a-b inside [lo, hi]^2, or false.
 bool clip_segment(glm::dvec2& a, glm::dvec2& b, glm::dvec2 lo, glm::dvec2 hi) {
@@ -26,8 +26,10 @@ bool clip_segment(glm::dvec2& a, glm::dvec2& b, glm::dvec2 lo, glm::dvec2 hi) {
       continue;
     }
     double r = q[i] / p[i];
-    if (p[i] < 0) t0 = std::max(t0, r);
-    else t1 = std::min(t1, r);
+    if (p[i] < 0)
+      t0 = std::max(t0, r);
+    else
+      t1 = std::min(t1, r);
   }
   if (t0 > t1) return false;
   glm::dvec2 start = a + t0 * d;
@@ -60,9 +62,12 @@ void draw_rect(Image8& image, int x0, int y0, int x1, int y1, glm::u8vec3 c) {  
 
 std::string count_text(uint64_t n) {
   char buf[32];
-  if (n < 10000) std::snprintf(buf, sizeof buf, "%llu", static_cast<unsigned long long>(n));
-  else if (n < 10000000) std::snprintf(buf, sizeof buf, "%.1fk", n / 1e3);
-  else std::snprintf(buf, sizeof buf, "%.1fM", n / 1e6);
+  if (n < 10000)
+    std::snprintf(buf, sizeof buf, "%llu", static_cast<unsigned long long>(n));
+  else if (n < 10000000)
+    std::snprintf(buf, sizeof buf, "%.1fk", n / 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.1fM", n / 1e6);
   return buf;
 }
 
@@ -99,19 +104,25 @@ std::string cursor_caption(const LoopCursor& cursor, int max_width) {
   if (p.phase == CursorPhase::Finish) return loop + " loop done, shadows and shading next, " + tests;
   bool raster = loop.rfind("raster", 0) == 0;
   // The parts, most telling first: where the loop is, the last test's outcome, what it tested, the cost.
-  std::string progress = (raster ? (loop == "raster:" ? "tri " : "prim ") : "px ") + count_text(p.outer) + "/" +
-                         count_text(p.outer_total);
+  std::string progress =
+      (raster ? (loop == "raster:" ? "tri " : "prim ") : "px ") + count_text(p.outer) + "/" + count_text(p.outer_total);
   std::string outcome;
   const LastTest& t = cursor.last_test();
   if (t.performed && p.inner > 0) {
-    if (t.node_entered) outcome = *t.node_entered ? "box hit" : "box miss";
-    else if (!t.covered) outcome = raster ? "outside" : "miss";
-    else outcome = t.depth_passed.value_or(false) ? (raster ? "z pass" : "closer") : (raster ? "z fail" : "farther");
+    if (t.node_entered)
+      outcome = *t.node_entered ? "box hit" : "box miss";
+    else if (!t.covered)
+      outcome = raster ? "outside" : "miss";
+    else
+      outcome = t.depth_passed.value_or(false) ? (raster ? "z pass" : "closer") : (raster ? "z fail" : "farther");
   }
   std::string what;
-  if (raster && p.x >= 0) what = "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")";
-  else if (p.node >= 0) what = "node " + std::to_string(p.node);
-  else if (p.prim != kNoPrim) what = "prim " + std::to_string(p.prim);
+  if (raster && p.x >= 0)
+    what = "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")";
+  else if (p.node >= 0)
+    what = "node " + std::to_string(p.node);
+  else if (p.prim != kNoPrim)
+    what = "prim " + std::to_string(p.prim);
   // Fewer parts at each level: without what was tested, without the cost, without the outcome.
   auto join = [&](int level) {
     std::string s = loop + " " + progress;

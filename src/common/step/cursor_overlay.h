@@ -1,12 +1,12 @@
 // A cursor's state drawn for a class: the frame so far with the current triangle (or BVH node box) outlined,
 // the pixels it tests boxed, and the current pixel marked; and a one-line caption.
 #pragma once
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-#include <glm/glm.hpp>
 
-#include "common/step/loop_cursor.h"
 #include "common/image/image_io.h"
+#include "common/step/loop_cursor.h"
 
 namespace rastray {
 

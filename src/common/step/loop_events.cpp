@@ -9,11 +9,16 @@ namespace rastray {
 
 const char* event_name(EventKind kind) {
   switch (kind) {
-    case EventKind::Visit: return "visit";
-    case EventKind::Coverage: return "coverage";
-    case EventKind::Depth: return "depth";
-    case EventKind::Write: return "write";
-    case EventKind::Shadow: return "shadow";
+    case EventKind::Visit:
+      return "visit";
+    case EventKind::Coverage:
+      return "coverage";
+    case EventKind::Depth:
+      return "depth";
+    case EventKind::Write:
+      return "write";
+    case EventKind::Shadow:
+      return "shadow";
   }
   return "?";
 }
@@ -21,11 +26,16 @@ const char* event_name(EventKind kind) {
 namespace {
 const char* outcome_name(const LoopEvent& e) {
   switch (e.kind) {
-    case EventKind::Visit: return e.node >= 0 ? "entered" : nullptr;  // a triangle or pixel visit has no outcome
-    case EventKind::Coverage: return "covered";
-    case EventKind::Depth: return "passed";
-    case EventKind::Write: return nullptr;
-    case EventKind::Shadow: return "occluded";
+    case EventKind::Visit:
+      return e.node >= 0 ? "entered" : nullptr;  // a triangle or pixel visit has no outcome
+    case EventKind::Coverage:
+      return "covered";
+    case EventKind::Depth:
+      return "passed";
+    case EventKind::Write:
+      return nullptr;
+    case EventKind::Shadow:
+      return "occluded";
   }
   return nullptr;
 }

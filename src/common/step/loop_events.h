@@ -16,16 +16,16 @@ const char* event_name(EventKind kind);
 
 struct LoopEvent {
   EventKind kind = EventKind::Visit;
-  uint64_t work = 0;          // the cursor's work (tests performed) when the event happened
-  uint32_t prim = kNoPrim;    // the primitive concerned, kNoPrim when none
-  int64_t triangle = -1;      // the fast rasterizer's triangle index (spheres are many triangles), -1 when none
-  int64_t node = -1;          // a BVH node (visit), -1 when none
-  int x = -1, y = -1;         // the pixel concerned, -1 when none
-  int light = -1;             // shadow: which light
+  uint64_t work = 0;  // the cursor's work (tests performed) when the event happened
+  uint32_t prim = kNoPrim;  // the primitive concerned, kNoPrim when none
+  int64_t triangle = -1;  // the fast rasterizer's triangle index (spheres are many triangles), -1 when none
+  int64_t node = -1;  // a BVH node (visit), -1 when none
+  int x = -1, y = -1;  // the pixel concerned, -1 when none
+  int light = -1;  // shadow: which light
   // coverage: pixel centre inside / ray hit the primitive; depth: passed; visit of a node: its box was entered;
   // shadow: the light is occluded.
   bool outcome = false;
-  double t = std::numeric_limits<double>::quiet_NaN();      // ray parameter, when the loop tests rays
+  double t = std::numeric_limits<double>::quiet_NaN();  // ray parameter, when the loop tests rays
   double depth = std::numeric_limits<double>::quiet_NaN();  // eye-space depth, when known
 };
 
@@ -49,8 +49,8 @@ class EventTrace {
     }
   }
   const std::deque<LoopEvent>& events() const { return events_; }
-  uint64_t seen() const { return seen_; }                       // recorded or not
-  uint64_t dropped() const { return seen_ - events_.size(); }   // not kept because of the limit
+  uint64_t seen() const { return seen_; }  // recorded or not
+  uint64_t dropped() const { return seen_ - events_.size(); }  // not kept because of the limit
   size_t limit() const { return limit_; }
 
  private:

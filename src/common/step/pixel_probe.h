@@ -2,27 +2,27 @@
 // Each renderer explains its pixels (raster/raster_probe.cpp, raytrace/raytrace_probe.cpp); the viewer shows it.
 #pragma once
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
-#include <glm/glm.hpp>
 
 #include "common/image/framebuffer.h"
 
 namespace rastray {
 
-struct EdgeProbe {          // the fast rasterizer at one pixel centre
+struct EdgeProbe {  // the fast rasterizer at one pixel centre
   uint32_t prim = kNoPrim;
-  int64_t triangle = -1;    // index among the rasterizer's triangles (a tessellated sphere is many)
-  glm::dvec2 screen[3];     // its screen vertices (after near clipping), pixels, y down
+  int64_t triangle = -1;  // index among the rasterizer's triangles (a tessellated sphere is many)
+  glm::dvec2 screen[3];  // its screen vertices (after near clipping), pixels, y down
   double edge[3] = {0, 0, 0};
   bool tie_inside[3] = {false, false, false};  // top-left rule: does an edge value of 0 count on edge i
   double depth = 0;
   glm::dvec2 bary{0};
-  int covering = 0;         // screen triangles covering this centre (each a depth test)
-  int subpixel_bits = 0;    // fixed-point edges: the edge values are in units of 2^-2bits px^2 (0: pixels^2)
+  int covering = 0;  // screen triangles covering this centre (each a depth test)
+  int subpixel_bits = 0;  // fixed-point edges: the edge values are in units of 2^-2bits px^2 (0: pixels^2)
 };
 
-struct RayProbe {           // a ray-testing loop at one pixel
+struct RayProbe {  // a ray-testing loop at one pixel
   bool hit = false;
   uint32_t prim = kNoPrim;
   double t = 0, depth = 0;

@@ -1,7 +1,7 @@
 #include "common/util/held_signals.h"
 
-#include <initializer_list>
 #include <pthread.h>
+#include <initializer_list>
 
 namespace rastray {
 

@@ -23,7 +23,7 @@ inline void advise_huge_pages(const void* p, size_t bytes) {
   if (bytes < kHugePageMinBytes) return;
   const uintptr_t huge = kHugePageBytes;
   uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + huge - 1) & ~(huge - 1);  // round up to a 2 MB boundary
-  uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(huge - 1);        // and down
+  uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(huge - 1);  // and down
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 #else
   (void)p;

@@ -1,11 +1,11 @@
 #include "common/util/input_file.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 #include "common/util/errors.h"
 
@@ -37,10 +37,14 @@ std::string kind_of(mode_t mode) {
 
 std::string byte_size_text(uint64_t bytes) {
   char text[64];
-  if (bytes < 1024) std::snprintf(text, sizeof text, "%llu bytes", (unsigned long long)bytes);
-  else if (bytes < (1ull << 20)) std::snprintf(text, sizeof text, "%.1f KiB", bytes / 1024.0);
-  else if (bytes < (1ull << 30)) std::snprintf(text, sizeof text, "%.1f MiB", bytes / double(1ull << 20));
-  else std::snprintf(text, sizeof text, "%.1f GiB", bytes / double(1ull << 30));
+  if (bytes < 1024)
+    std::snprintf(text, sizeof text, "%llu bytes", (unsigned long long)bytes);
+  else if (bytes < (1ull << 20))
+    std::snprintf(text, sizeof text, "%.1f KiB", bytes / 1024.0);
+  else if (bytes < (1ull << 30))
+    std::snprintf(text, sizeof text, "%.1f MiB", bytes / double(1ull << 20));
+  else
+    std::snprintf(text, sizeof text, "%.1f GiB", bytes / double(1ull << 30));
   return text;
 }
 
@@ -58,7 +62,8 @@ std::string read_input_file(const std::filesystem::path& path, const std::string
   if (!S_ISREG(info.st_mode)) fail(path, "is " + kind_of(info.st_mode) + ", expected " + kind);
   uint64_t size = uint64_t(info.st_size);
   if (size > max_bytes)
-    fail(path, "is " + byte_size_text(size) + ", larger than the limit of " + byte_size_text(max_bytes) + " for " + kind);
+    fail(path,
+         "is " + byte_size_text(size) + ", larger than the limit of " + byte_size_text(max_bytes) + " for " + kind);
   std::string bytes(size_t(size), '\0');
   size_t done = 0;
   while (done < bytes.size()) {

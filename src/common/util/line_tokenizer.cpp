@@ -78,9 +78,13 @@ void for_each_line(std::string_view text, const std::function<void(const TextLin
     bool continues = !physical.empty() && physical.back() == '\\';
     if (continues) physical.remove_suffix(1);
     for (size_t i = 0; i < physical.size();) {
-      while (i < physical.size() && (physical[i] == ' ' || physical[i] == '\t' || physical[i] == '\f' || physical[i] == '\v')) ++i;
+      while (i < physical.size() &&
+             (physical[i] == ' ' || physical[i] == '\t' || physical[i] == '\f' || physical[i] == '\v'))
+        ++i;
       size_t start = i;
-      while (i < physical.size() && physical[i] != ' ' && physical[i] != '\t' && physical[i] != '\f' && physical[i] != '\v') ++i;
+      while (i < physical.size() && physical[i] != ' ' && physical[i] != '\t' && physical[i] != '\f' &&
+             physical[i] != '\v')
+        ++i;
       if (i > start) line.tokens.push_back(physical.substr(start, i - start));
     }
     continuing = continues && pos < text.size();

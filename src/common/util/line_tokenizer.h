@@ -16,8 +16,8 @@ std::string_view checked_text(std::string_view bytes, const std::string& file, c
 
 // One logical line: a trailing backslash continues it on the next physical line.
 struct TextLine {
-  int number = 0;                        // 1-based, of its first physical line
-  std::string_view text;                 // without the line ending (continuations: the first line only)
+  int number = 0;  // 1-based, of its first physical line
+  std::string_view text;  // without the line ending (continuations: the first line only)
   std::vector<std::string_view> tokens;  // separated by spaces and tabs, all physical lines joined
 };
 // Calls `visit` for every logical line; lines end in \n, \r\n or a lone \r.

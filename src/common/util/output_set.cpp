@@ -1,12 +1,12 @@
 #include "common/util/output_set.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "common/util/errors.h"
 
@@ -125,7 +125,8 @@ std::filesystem::path OutputSet::scratch_path(const std::filesystem::path& folde
 std::vector<std::string> OutputSet::stale_names() {
   std::vector<std::string> stale;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(manifest_, ec) || std::filesystem::file_size(manifest_, ec) > (1u << 20)) return stale;
+  if (!std::filesystem::is_regular_file(manifest_, ec) || std::filesystem::file_size(manifest_, ec) > (1u << 20))
+    return stale;
   std::ifstream in(manifest_);
   std::filesystem::path folder = folder_of(manifest_);
   for (std::string line; std::getline(in, line);) {
@@ -138,7 +139,8 @@ std::vector<std::string> OutputSet::stale_names() {
 }
 
 void OutputSet::add_manifest() {
-  std::string list = "# these files were written together by one rastray run; the next run into this folder replaces them\n";
+  std::string list =
+      "# these files were written together by one rastray run; the next run into this folder replaces them\n";
   for (const Member& m : members_)
     if (m.stage->folder() == folder_of(manifest_) && m.name != manifest_.filename().string()) list += m.name + "\n";
   add(manifest_, list);
@@ -150,7 +152,8 @@ std::vector<bool> OutputSet::existing_targets() const {
   for (size_t i = 0; i < members_.size(); ++i) {
     struct stat st {};
     existed[i] = exists_at(members_[i].stage->folder_fd(), members_[i].name, st);
-    if (existed[i] && S_ISDIR(st.st_mode)) throw InputError(members_[i].target.string() + ": is a folder, expected a file");
+    if (existed[i] && S_ISDIR(st.st_mode))
+      throw InputError(members_[i].target.string() + ": is a folder, expected a file");
   }
   return existed;
 }
@@ -164,7 +167,8 @@ std::vector<bool> OutputSet::keep_old_files(const std::vector<bool>& existed) co
     if (!existed[i]) continue;
     kept[i] = ::linkat(m.stage->folder_fd(), m.name.c_str(), m.stage->old_fd(), m.name.c_str(), 0) == 0;
     if (!kept[i] && errno != EPERM && errno != EOPNOTSUPP && errno != EMLINK)
-      throw std::runtime_error(m.target.string() + ": cannot keep the old file while replacing it: " + error_text(errno));
+      throw std::runtime_error(m.target.string() +
+                               ": cannot keep the old file while replacing it: " + error_text(errno));
   }
   return kept;
 }
@@ -177,8 +181,10 @@ void OutputSet::move_in(const std::vector<bool>& existed, const std::vector<bool
     int error = errno;
     for (size_t j = 0; j < i; ++j) {
       const Member& back = members_[j];
-      if (kept[j]) ::renameat(back.stage->old_fd(), back.name.c_str(), back.stage->folder_fd(), back.name.c_str());
-      else if (!existed[j]) ::unlinkat(back.stage->folder_fd(), back.name.c_str(), 0);
+      if (kept[j])
+        ::renameat(back.stage->old_fd(), back.name.c_str(), back.stage->folder_fd(), back.name.c_str());
+      else if (!existed[j])
+        ::unlinkat(back.stage->folder_fd(), back.name.c_str(), 0);
     }
     throw std::runtime_error(m.target.string() + ": cannot move the new file into place: " + error_text(error));
   }

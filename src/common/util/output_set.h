@@ -31,7 +31,9 @@ class OutputSet {
   // termination signal is pending, InputError for a bad path, std::runtime_error when writing fails.
   void add(const std::filesystem::path& target, const void* data, size_t size);
   void add(const std::filesystem::path& target, const std::string& text) { add(target, text.data(), text.size()); }
-  void add(const std::filesystem::path& target, const std::vector<uint8_t>& bytes) { add(target, bytes.data(), bytes.size()); }
+  void add(const std::filesystem::path& target, const std::vector<uint8_t>& bytes) {
+    add(target, bytes.data(), bytes.size());
+  }
   // For a program that writes a file itself (gnuplot): where it should write target's new content, and
   // adopt(target) once it has.
   std::filesystem::path stage_path(const std::filesystem::path& target);

@@ -1,13 +1,13 @@
 #include "common/util/staging_folder.h"
 
-#include <cerrno>
-#include <csignal>
-#include <cstring>
 #include <fcntl.h>
-#include <fstream>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <fstream>
 #include <utility>
 #include <vector>
 
@@ -22,7 +22,8 @@ std::string error_text(int error) { return std::strerror(error); }
 // A folder that is not there or not ours to write is the user's path; anything else (a full disk) is not.
 [[noreturn]] void fail_in(const std::filesystem::path& folder, const std::filesystem::path& target, int error) {
   std::string message = target.string() + ": cannot create file in " + folder.string() + ": " + error_text(error);
-  if (error == ENOENT || error == ENOTDIR || error == EACCES || error == EPERM || error == EROFS) throw InputError(message);
+  if (error == ENOENT || error == ENOTDIR || error == EACCES || error == EPERM || error == EROFS)
+    throw InputError(message);
   throw std::runtime_error(message);
 }
 
@@ -62,8 +63,8 @@ void finish_commit(const std::filesystem::path& folder, const std::filesystem::p
     std::ifstream stale(area / "stale");
     for (std::string name; std::getline(stale, name);) {
       struct stat st {};
-      if (!name.empty() && name.find('/') == std::string::npos && ::fstatat(folder_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
-          !S_ISDIR(st.st_mode))
+      if (!name.empty() && name.find('/') == std::string::npos &&
+          ::fstatat(folder_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISDIR(st.st_mode))
         ::unlinkat(folder_fd, name.c_str(), 0);
     }
   }
@@ -84,9 +85,8 @@ void sweep_stale_staging(const std::filesystem::path& folder) {
     if (ours && std::filesystem::is_directory(status) && is_abandoned(it->path())) {
       if (name.rfind(kCommittingPrefix, 0) == 0) finish_commit(folder, it->path());
       stale.push_back(it->path());
-    }
-    else if (pid_t pid = old_temporary_pid(name); pid > 0 && std::filesystem::is_regular_file(status) &&
-                                                   ::kill(pid, 0) != 0 && errno == ESRCH)
+    } else if (pid_t pid = old_temporary_pid(name);
+               pid > 0 && std::filesystem::is_regular_file(status) && ::kill(pid, 0) != 0 && errno == ESRCH)
       stale.push_back(it->path());
   }
   for (const std::filesystem::path& p : stale) std::filesystem::remove_all(p, ec);
@@ -113,7 +113,8 @@ void StagingFolder::create(const std::filesystem::path& target) {
     area_fd_ = ::open(area_.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (area_fd_ >= 0 && ::flock(area_fd_, LOCK_EX) == 0) {
       // Another run's sweep may have taken it for stale between mkdtemp and flock: then it is gone, try again.
-      struct stat locked {}, named {};
+      struct stat locked {
+      }, named{};
       if (::fstat(area_fd_, &locked) == 0 && ::lstat(area_.c_str(), &named) == 0 && locked.st_ino == named.st_ino &&
           locked.st_dev == named.st_dev)
         break;

@@ -8,7 +8,8 @@ void RepeatedWarning::add(std::string message) {
 
 void RepeatedWarning::flush_into(std::vector<std::string>& warnings, const std::string& where) const {
   warnings.insert(warnings.end(), shown_.begin(), shown_.end());
-  if (count_ > shown_.size()) warnings.push_back(where + ": and " + std::to_string(count_ - shown_.size()) + " more " + kind_);
+  if (count_ > shown_.size())
+    warnings.push_back(where + ": and " + std::to_string(count_ - shown_.size()) + " more " + kind_);
 }
 
 void limit_warnings(std::vector<std::string>& warnings, const std::string& where) {

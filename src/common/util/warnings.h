@@ -7,8 +7,8 @@
 
 namespace rastray {
 
-inline constexpr size_t kShownRepeats = 3;   // of one kind of warning
-inline constexpr size_t kMaxWarnings = 20;   // of all kinds together, from one scene
+inline constexpr size_t kShownRepeats = 3;  // of one kind of warning
+inline constexpr size_t kMaxWarnings = 20;  // of all kinds together, from one scene
 
 // One kind of warning: keeps the first kShownRepeats messages and counts the rest.
 class RepeatedWarning {

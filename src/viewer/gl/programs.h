@@ -9,12 +9,12 @@ namespace rastray::viewer::gl {
 struct Programs {
   Programs();  // throws std::runtime_error with the compile log when a shader fails
 
-  ShaderProgram display;     // linear colour -> 8-bit sRGB, as the PNGs are encoded
-  ShaderProgram depth;       // eye depth as grey
-  ShaderProgram prim;        // primitive ids in hashed colours
-  ShaderProgram heatmap;     // signed depth difference, coverage and primitive mismatches (heatmap.h's map)
+  ShaderProgram display;  // linear colour -> 8-bit sRGB, as the PNGs are encoded
+  ShaderProgram depth;  // eye depth as grey
+  ShaderProgram prim;  // primitive ids in hashed colours
+  ShaderProgram heatmap;  // signed depth difference, coverage and primitive mismatches (heatmap.h's map)
   ShaderProgram color_diff;  // per-pixel colour difference
-  ShaderProgram mismatch;    // coverage and primitive-id mismatches over a dimmed image
+  ShaderProgram mismatch;  // coverage and primitive-id mismatches over a dimmed image
 };
 
 }  // namespace rastray::viewer::gl

@@ -17,11 +17,15 @@ const char* builtin_shader(const std::string& name) {
 namespace {
 std::string info_log(GLuint object, bool is_program) {
   GLint length = 0;
-  if (is_program) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-  else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  if (is_program)
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  else
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   std::vector<char> log(size_t(std::max(length, 1)));
-  if (is_program) glGetProgramInfoLog(object, length, nullptr, log.data());
-  else glGetShaderInfoLog(object, length, nullptr, log.data());
+  if (is_program)
+    glGetProgramInfoLog(object, length, nullptr, log.data());
+  else
+    glGetShaderInfoLog(object, length, nullptr, log.data());
   return std::string(log.data());
 }
 
@@ -53,8 +57,8 @@ ShaderProgram::ShaderProgram(const std::string& vertex_file, const std::string& 
   GLint ok = 0;
   glGetProgramiv(program_.get(), GL_LINK_STATUS, &ok);
   if (!ok)
-    throw std::runtime_error("viewer: shaders/" + vertex_file + " + " + fragment_file + " do not link: " +
-                             info_log(program_.get(), true));
+    throw std::runtime_error("viewer: shaders/" + vertex_file + " + " + fragment_file +
+                             " do not link: " + info_log(program_.get(), true));
 }
 
 }  // namespace rastray::viewer::gl

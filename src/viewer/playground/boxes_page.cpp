@@ -59,8 +59,9 @@ class BoxesTest final : public PlaygroundTest {
       ImGui::Text("   %s", c1 && c2 ? (gap == 0 ? "touching on this axis" : "overlap on this axis")
                                     : "apart on this axis: a separating axis");
     }
-    ImGui::TextWrapped("Overlap needs every axis to overlap; one axis apart separates them. Closed boxes: "
-                       "touching counts.");
+    ImGui::TextWrapped(
+        "Overlap needs every axis to overlap; one axis apart separates them. Closed boxes: "
+        "touching counts.");
     ImGui::Separator();
     bool in_a = g::point_in_box(p_, a), in_b = g::point_in_box(p_, b);
     ImGui::Text("p = %s", format_point(p_).c_str());

@@ -88,7 +88,8 @@ bool Canvas::handle(const char* label, glm::dvec2& p, ImU32 colour) {
   bool lit = near || index == active_handle_;
   draw_->AddCircleFilled(s, radius * (lit ? 1.25f : 1.0f), colour);
   draw_->AddCircle(s, radius * (lit ? 1.25f : 1.0f), IM_COL32(255, 255, 255, 230), 0, 1.5f);
-  draw_->AddText(ImVec2(s.x + radius + 3, s.y - radius - ImGui::GetFontSize() * 0.6f), IM_COL32(235, 235, 235, 255), label);
+  draw_->AddText(ImVec2(s.x + radius + 3, s.y - radius - ImGui::GetFontSize() * 0.6f), IM_COL32(235, 235, 235, 255),
+                 label);
   return moved;
 }
 
@@ -135,8 +136,10 @@ void Canvas::fill_circle(const glm::dvec2& centre, double radius, ImU32 colour) 
 
 void Canvas::rect(const glm::dvec2& lo, const glm::dvec2& hi, ImU32 colour, bool filled, float thickness) const {
   ImVec2 a = to_screen({lo.x, hi.y}), b = to_screen({hi.x, lo.y});
-  if (filled) draw_->AddRectFilled(a, b, colour);
-  else draw_->AddRect(a, b, colour, 0, 0, thickness * ui_scale_);
+  if (filled)
+    draw_->AddRectFilled(a, b, colour);
+  else
+    draw_->AddRect(a, b, colour, 0, 0, thickness * ui_scale_);
 }
 
 void Canvas::marker(const glm::dvec2& p, ImU32 colour) const {

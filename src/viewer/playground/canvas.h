@@ -1,10 +1,10 @@
 // The playground's drawing surface: world coordinates (x right, y up, as on a blackboard) mapped onto a
 // screen rectangle, a grid with labelled axes, and points one drags with the mouse.
 #pragma once
+#include <imgui.h>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-#include <glm/glm.hpp>
-#include <imgui.h>
 
 namespace rastray::viewer {
 
@@ -43,9 +43,9 @@ class Canvas {
   float ui_scale_ = 1;
   ImDrawList* draw_ = nullptr;
   bool hovered_ = false;
-  int next_handle_ = 0;        // handles are numbered in the order they are drawn, frame after frame
-  int active_handle_ = -1;     // the one being dragged
-  int pick_ = -1;              // this frame's nearest handle under a fresh click
+  int next_handle_ = 0;  // handles are numbered in the order they are drawn, frame after frame
+  int active_handle_ = -1;  // the one being dragged
+  int pick_ = -1;  // this frame's nearest handle under a fresh click
   float pick_distance_ = 0;
 };
 

@@ -55,10 +55,10 @@ class CirclesTest final : public PlaygroundTest {
     number("|c1 - c2|^2", glm::dot(e, e));
     number("(r1 + r2)^2", (r1 + r2) * (r1 + r2));
     bool naive = g::circles_overlap_naive(glm::vec2(c1_), float(r1), glm::vec2(c2_), float(r2));
-    ImGui::Text("float, squared: %s%s", naive ? "overlap" : "apart",
-                naive == overlap ? "" : "   (wrong: rounding)");
-    ImGui::TextWrapped("The squares overflow a float near 1.8e19 and round tangent circles either way; the "
-                       "library scales by a power of two and decides exactly.");
+    ImGui::Text("float, squared: %s%s", naive ? "overlap" : "apart", naive == overlap ? "" : "   (wrong: rounding)");
+    ImGui::TextWrapped(
+        "The squares overflow a float near 1.8e19 and round tangent circles either way; the "
+        "library scales by a power of two and decides exactly.");
   }
 
  private:

@@ -2,9 +2,9 @@
 // the library's answer, and the quantities it is computed from. Each page is its own *_page.cpp; the tab
 // lists them.
 #pragma once
-#include <string>
-#include <glm/glm.hpp>
 #include <imgui.h>
+#include <glm/glm.hpp>
+#include <string>
 
 #include "viewer/playground/canvas.h"
 
@@ -15,9 +15,9 @@ class PlaygroundTest {
   virtual ~PlaygroundTest() = default;
   virtual const char* name() const = 0;
   virtual const char* function() const = 0;  // the geometry library's function(s) it shows
-  virtual void reset() = 0;                   // the shapes back to their starting place
+  virtual void reset() = 0;  // the shapes back to their starting place
   virtual void draw_shapes(Canvas& canvas) = 0;
-  virtual void draw_numbers() = 0;            // the answer and the quantities (mono font pushed)
+  virtual void draw_numbers() = 0;  // the answer and the quantities (mono font pushed)
 };
 
 namespace playground {

@@ -1,8 +1,8 @@
 #include "viewer/playground/playground_tab.h"
 
+#include <imgui.h>
 #include <cctype>
 #include <cmath>
-#include <imgui.h>
 
 #include "viewer/playground/pages.h"
 
@@ -39,7 +39,8 @@ void PlaygroundTab::draw(float ui_scale, ImFont* mono) {
     if (ImGui::Selectable(tests_[size_t(i)]->name(), i == current_)) current_ = i;
   ImGui::Separator();
   ImGui::Checkbox("snap to the 0.5 grid", &canvas_.snap);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("exact positions make the degenerate cases: collinear, touching, on an edge");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("exact positions make the degenerate cases: collinear, touching, on an edge");
   ImGui::SameLine();
   if (ImGui::Button("Reset shapes")) test.reset();
   ImGui::TextDisabled("drag the round handles");

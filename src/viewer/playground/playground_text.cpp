@@ -6,7 +6,8 @@ namespace rastray::viewer::playground {
 
 void answer(bool yes, const char* yes_text, const char* no_text) {
   ImGui::SetWindowFontScale(1.5f);
-  ImGui::TextColored(yes ? ImVec4(0.45f, 0.95f, 0.45f, 1) : ImVec4(1.0f, 0.45f, 0.4f, 1), "%s", yes ? yes_text : no_text);
+  ImGui::TextColored(yes ? ImVec4(0.45f, 0.95f, 0.45f, 1) : ImVec4(1.0f, 0.45f, 0.4f, 1), "%s",
+                     yes ? yes_text : no_text);
   ImGui::SetWindowFontScale(1.0f);
 }
 

@@ -21,8 +21,10 @@ bool convex(const std::vector<glm::dvec2>& p) {
   for (size_t i = 0; i < p.size(); ++i) {
     int s = g::orient2d(p[i], p[(i + 1) % p.size()], p[(i + 2) % p.size()]);
     if (s == 0) continue;
-    if (seen == 0) seen = s;
-    else if (s != seen) return false;
+    if (seen == 0)
+      seen = s;
+    else if (s != seen)
+      return false;
   }
   return true;
 }
@@ -80,8 +82,9 @@ class PolygonsTest final : public PlaygroundTest {
       }
       ImGui::Text("(inside of %c is the %s side)", side, inner > 0 ? "+" : "-");
     } else if (r.overlap) {
-      ImGui::TextWrapped("No edge of A or B has the other polygon entirely outside its line: no separating "
-                         "axis, so they share a point.");
+      ImGui::TextWrapped(
+          "No edge of A or B has the other polygon entirely outside its line: no separating "
+          "axis, so they share a point.");
     }
     ImGui::Separator();
     bool in_a = g::point_in_convex_polygon(p_, a_), in_b = g::point_in_convex_polygon(p_, b_);

@@ -15,10 +15,14 @@ double cross(const glm::dvec2& u, const glm::dvec2& w) { return u.x * w.y - u.y 
 
 const char* relation_name(g::SegmentRelation r) {
   switch (r) {
-    case g::SegmentRelation::Disjoint: return "disjoint";
-    case g::SegmentRelation::Crossing: return "crossing";
-    case g::SegmentRelation::Touching: return "touching (an end on the other)";
-    case g::SegmentRelation::CollinearOverlap: return "collinear, overlapping";
+    case g::SegmentRelation::Disjoint:
+      return "disjoint";
+    case g::SegmentRelation::Crossing:
+      return "crossing";
+    case g::SegmentRelation::Touching:
+      return "touching (an end on the other)";
+    case g::SegmentRelation::CollinearOverlap:
+      return "collinear, overlapping";
   }
   return "?";
 }

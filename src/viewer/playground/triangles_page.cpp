@@ -63,8 +63,9 @@ class TrianglesTest final : public PlaygroundTest {
     number("2 area(a0,a1,a2)", area);
     if (area != 0) {
       ImGui::Text("barycentrics e/area    %.4f  %.4f  %.4f", e[0] / area, e[1] / area, e[2] / area);
-      ImGui::TextWrapped("Inside when all three have the sign of the area (on an edge: a zero). The rasterizer "
-                         "evaluates exactly these at every pixel centre.");
+      ImGui::TextWrapped(
+          "Inside when all three have the sign of the area (on an edge: a zero). The rasterizer "
+          "evaluates exactly these at every pixel centre.");
     } else {
       ImGui::TextUnformatted("A is degenerate (zero area): it is its edges");
     }

@@ -47,9 +47,15 @@ TEST(GeometryBounding, SphereContainsEveryPointExactly) {
     for (int i = 0; i < n; ++i) {
       glm::dvec3 p = rng.vec3(-1, 1);
       switch (it % 4) {
-        case 1: p.z = 0; break;                     // flat
-        case 2: p = p.x * glm::dvec3(1, 2, 3); break;  // collinear
-        case 3: if (i > 0 && rng.integer(0, 1)) p = (pts[i - 1] - offset) / scale; break;  // repeats
+        case 1:
+          p.z = 0;
+          break;  // flat
+        case 2:
+          p = p.x * glm::dvec3(1, 2, 3);
+          break;  // collinear
+        case 3:
+          if (i > 0 && rng.integer(0, 1)) p = (pts[i - 1] - offset) / scale;
+          break;  // repeats
       }
       pts[i] = offset + scale * p;
     }
@@ -73,7 +79,10 @@ TEST(GeometryBounding, SphereContainsEveryPointExactly) {
     too_big += sp.radius > half_diag * (1 + 1e-12) + 2 * std::sqrt(3.0) * centre_ulp;
     if (diam > 1e6 * centre_ulp) worst_ratio = std::max(worst_ratio, sp.radius / (0.5 * diam));
   }
-  std::printf("  bounding sphere radius / (diameter / 2), worst: %.3f (the optimum is <= 1.225 by Jung's theorem; Ritter's pass is not optimal)\n", worst_ratio);
+  std::printf(
+      "  bounding sphere radius / (diameter / 2), worst: %.3f (the optimum is <= 1.225 by Jung's theorem; Ritter's "
+      "pass is not optimal)\n",
+      worst_ratio);
   EXPECT_EQ(outside, 0);
   EXPECT_EQ(too_small, 0);
   EXPECT_EQ(too_big, 0);

@@ -16,7 +16,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST(GeometryBoxes, OverlapHandCases) {
   Box2 a{{0, 0}, {1, 1}};
-  EXPECT_TRUE(boxes_overlap(a, Box2{{1, 1}, {2, 2}}));   // corner touching
+  EXPECT_TRUE(boxes_overlap(a, Box2{{1, 1}, {2, 2}}));  // corner touching
   EXPECT_TRUE(boxes_overlap(a, Box2{{0.2, 0.2}, {0.3, 0.3}}));  // inside
   EXPECT_FALSE(boxes_overlap(a, Box2{{1.5, 0}, {2, 1}}));
   EXPECT_FALSE(boxes_overlap(a, Box2{{0, std::nextafter(1.0, 2.0)}, {1, 2}}));  // an ulp apart
@@ -35,10 +35,10 @@ TEST(GeometryBoxes, RayBoxHandCases) {
   EXPECT_EQ(h->t_near, 4);
   EXPECT_GE(h->t_far, 6);  // enlarged by exactly the slack: 2 gamma(3) ~ 6.7e-16 relative...
   EXPECT_LE(h->t_far, 6 * (1 + 1e-15));  // ...which 1e-15 bounds
-  EXPECT_FALSE(ray_box(Ray{{0, 0, 5}, {0, 0, 1}}, b, 0, kInf));   // pointing away
+  EXPECT_FALSE(ray_box(Ray{{0, 0, 5}, {0, 0, 1}}, b, 0, kInf));  // pointing away
   EXPECT_FALSE(ray_box(Ray{{0, 3, 5}, {0, 0, -1}}, b, 0, kInf));  // passes beside
-  EXPECT_FALSE(ray_box(Ray{{0, 0, 5}, {0, 0, -1}}, b, 0, 3.9));   // stops short
-  EXPECT_TRUE(ray_box(Ray{{0, 0, 0}, {1, 2, 3}}, b, 0, kInf));    // starts inside
+  EXPECT_FALSE(ray_box(Ray{{0, 0, 5}, {0, 0, -1}}, b, 0, 3.9));  // stops short
+  EXPECT_TRUE(ray_box(Ray{{0, 0, 0}, {1, 2, 3}}, b, 0, kInf));  // starts inside
   // Origin on the slab plane x = -1 with a zero x direction: 0 * inf is NaN. The ray lies in the
   // face's plane: touching, for +0 and -0 alike.
   EXPECT_TRUE(ray_box(Ray{{-1, 0, 5}, {0.0, 0, -1}}, b, 0, kInf));

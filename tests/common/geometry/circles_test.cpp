@@ -14,12 +14,12 @@ using test::Rng;
 
 TEST(GeometryCircles, HandCases) {
   EXPECT_TRUE(circles_overlap({0, 0}, 1, {1.5, 0}, 1));
-  EXPECT_TRUE(circles_overlap({0, 0}, 1, {2, 0}, 1));    // externally tangent
+  EXPECT_TRUE(circles_overlap({0, 0}, 1, {2, 0}, 1));  // externally tangent
   EXPECT_FALSE(circles_overlap({0, 0}, 1, {std::nextafter(2.0, 3.0), 0}, 1));
-  EXPECT_TRUE(circles_overlap({0, 0}, 3, {1, 0}, 1));    // one inside the other (discs overlap)
-  EXPECT_TRUE(circles_overlap({0, 0}, 0, {0, 0}, 0));    // two equal points
+  EXPECT_TRUE(circles_overlap({0, 0}, 3, {1, 0}, 1));  // one inside the other (discs overlap)
+  EXPECT_TRUE(circles_overlap({0, 0}, 0, {0, 0}, 0));  // two equal points
   EXPECT_FALSE(circles_overlap({0, 0}, 0, {0, 1e-300}, 0));
-  EXPECT_TRUE(spheres_overlap({0, 0, 0}, 1, {1, 2, 2}, 2));   // |c| = 3 = r1 + r2: tangent
+  EXPECT_TRUE(spheres_overlap({0, 0, 0}, 1, {1, 2, 2}, 2));  // |c| = 3 = r1 + r2: tangent
   EXPECT_FALSE(spheres_overlap({0, 0, 0}, 1, {1, 2, 2}, std::nextafter(2.0, 0.0)));
 }
 
@@ -44,8 +44,10 @@ TEST(GeometryCircles, MatchExactRationals) {
     double scale = std::ldexp(1.0, rng.integer(-400, 400));
     glm::dvec3 c1 = rng.vec3(-1, 1) * scale, c2;
     double r1 = rng.uniform(0, 1) * scale, r2 = rng.uniform(0, 1) * scale;
-    if (i % 2) c2 = rng.vec3(-1, 1) * scale;
-    else c2 = c1 + (r1 + r2) * rng.unit3();
+    if (i % 2)
+      c2 = rng.vec3(-1, 1) * scale;
+    else
+      c2 = c1 + (r1 + r2) * rng.unit3();
     Q dx = Q(c1.x) - Q(c2.x), dy = Q(c1.y) - Q(c2.y), dz = Q(c1.z) - Q(c2.z), rr = Q(r1) + Q(r2);
     bool ref3 = dx * dx + dy * dy + dz * dz <= rr * rr;
     bool ref2 = dx * dx + dy * dy <= rr * rr;
@@ -53,7 +55,8 @@ TEST(GeometryCircles, MatchExactRationals) {
     disagree += spheres_overlap(c1, r1, c2, r2) != ref3;
     disagree += circles_overlap(glm::dvec2(c1), r1, glm::dvec2(c2), r2) != ref2;
   }
-  std::printf("  nearly tangent spheres: %d of 10000 truly overlap (the rest miss by rounding)\n", near_tangent_overlap);
+  std::printf("  nearly tangent spheres: %d of 10000 truly overlap (the rest miss by rounding)\n",
+              near_tangent_overlap);
   EXPECT_EQ(disagree, 0);
 }
 

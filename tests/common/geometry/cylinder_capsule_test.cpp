@@ -28,13 +28,13 @@ TEST(GeometryCylinder, HandCases) {
   h = ray_cylinder(Ray{{0.5, 0, -5}, {0, 0, 1}}, c, 0, kInf);
   ASSERT_TRUE(h);
   EXPECT_EQ(h->part, CylinderPart::Cap0);
-  EXPECT_FALSE(ray_cylinder(Ray{{5, 0, 3}, {-1, 0, 0}}, c, 0, kInf));   // above the top
-  EXPECT_FALSE(ray_cylinder(Ray{{5, 2, 1}, {-1, 0, 0}}, c, 0, kInf));   // beside
-  EXPECT_FALSE(ray_cylinder(Ray{{2, 0, 5}, {0, 0, -1}}, c, 0, kInf));   // parallel, outside the radius
-  h = ray_cylinder(Ray{{0, 0, 1}, {1, 0, 0}}, c, 0, kInf);              // from inside
+  EXPECT_FALSE(ray_cylinder(Ray{{5, 0, 3}, {-1, 0, 0}}, c, 0, kInf));  // above the top
+  EXPECT_FALSE(ray_cylinder(Ray{{5, 2, 1}, {-1, 0, 0}}, c, 0, kInf));  // beside
+  EXPECT_FALSE(ray_cylinder(Ray{{2, 0, 5}, {0, 0, -1}}, c, 0, kInf));  // parallel, outside the radius
+  h = ray_cylinder(Ray{{0, 0, 1}, {1, 0, 0}}, c, 0, kInf);  // from inside
   ASSERT_TRUE(h);
   EXPECT_EQ(h->t, 1);
-  h = ray_cylinder(Ray{{1, 0, 5}, {0, 0, -1}}, c, 0, kInf);             // down the side's surface: the cap rim
+  h = ray_cylinder(Ray{{1, 0, 5}, {0, 0, -1}}, c, 0, kInf);  // down the side's surface: the cap rim
   ASSERT_TRUE(h);
   EXPECT_EQ(h->t, 3);
   EXPECT_FALSE(ray_cylinder(Ray{{5, 0, 1}, {-1, 0, 0}}, Cylinder{{0, 0, 0}, {0, 0, 0}, 1}, 0, kInf));  // no axis
@@ -92,7 +92,7 @@ TEST(GeometryCylinder, AimedRaysWithinUlps) {
     if (i % 3) {  // the side
       target = c.p0 + rng.uniform(0.01, 0.99) * axis + c.radius * radial;
       normal = radial;
-    } else {      // a cap
+    } else {  // a cap
       bool top = i % 2;
       target = (top ? c.p1 : c.p0) + rng.uniform(0, 0.99) * c.radius * radial;
       normal = top ? a : -a;

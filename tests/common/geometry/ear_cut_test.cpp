@@ -69,7 +69,7 @@ bool inside_polygon(const glm::dvec2& p, std::span<const glm::dvec2> poly) {
     glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
     if ((a.y > p.y) == (b.y > p.y)) continue;  // the edge does not straddle the horizontal through p
     if (a.y > b.y) std::swap(a, b);
-    if (orient2d(a, b, p) > 0) in = !in;       // p left of the upward edge: the ray to +x crosses it
+    if (orient2d(a, b, p) > 0) in = !in;  // p left of the upward edge: the ray to +x crosses it
   }
   return in;
 }
@@ -114,8 +114,8 @@ TEST(GeometryEarCut, HandCases) {
   EXPECT_EQ(n, 7);
   EXPECT_EQ(check_triangulation(messy, out, n), 0);
   // A comb: many reflex vertices, ears only at the teeth.
-  const std::array<glm::dvec2, 12> comb{{{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1},
-                                          {1, 1}, {1, 3}, {0, 3}}};
+  const std::array<glm::dvec2, 12> comb{
+      {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}};
   n = ear_cut(comb, work, out);
   EXPECT_EQ(check_triangulation(comb, out, n), 0);
   // Buffers too small; fewer than three vertices.
@@ -132,8 +132,8 @@ TEST(GeometryEarCut, HandCases) {
 // twice), as OBJ exporters write a face with a hole (Debian's assimp-testmodels, concave_polygon.obj).
 // A copy of an ear's corner blocks the ear only if its edges run into it; the ring of triangles tiles.
 TEST(GeometryEarCut, KeyholeTouchingItselfAtTheBridge) {
-  std::vector<glm::dvec2> keyhole = {{0, 0}, {6, 0}, {6, 6}, {3, 6}, {3, 4}, {4, 4}, {4, 2}, {2, 2},
-                                     {2, 4}, {3, 4}, {3, 6}, {0, 6}};
+  std::vector<glm::dvec2> keyhole = {{0, 0}, {6, 0}, {6, 6}, {3, 6}, {3, 4}, {4, 4},
+                                     {4, 2}, {2, 2}, {2, 4}, {3, 4}, {3, 6}, {0, 6}};
   for (int pass = 0; pass < 2; ++pass) {
     for (size_t start = 0; start < keyhole.size(); ++start) {  // every rotation: each vertex cut first
       std::vector<glm::dvec2> poly(keyhole.begin() + long(start), keyhole.end());
@@ -174,7 +174,7 @@ TEST(GeometryEarCut, RandomConcaveWithCollinearAndRepeated) {
     int f = 0;
     for (int i = 0; i < m; ++i) {
       full[f++] = poly[i];
-      if (rng.integer(0, 4) == 0) full[f++] = poly[i];                               // repeated
+      if (rng.integer(0, 4) == 0) full[f++] = poly[i];  // repeated
       if (rng.integer(0, 3) == 0) full[f++] = 0.5 * (poly[i] + poly[(i + 1) % m]);  // collinear
     }
     std::span<const glm::dvec2> s(full.data(), f);

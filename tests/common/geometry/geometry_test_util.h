@@ -88,7 +88,8 @@ inline Q orient3d_q(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& 
 
 // Exact reference: solve a0 + t (a1 - a0) = b0 + s (b1 - b0) in rationals; for parallel segments,
 // collinearity and 1D overlap of the projections on the longer axis.
-inline bool segments_intersect_q(const glm::dvec2& a0, const glm::dvec2& a1, const glm::dvec2& b0, const glm::dvec2& b1) {
+inline bool segments_intersect_q(const glm::dvec2& a0, const glm::dvec2& a1, const glm::dvec2& b0,
+                                 const glm::dvec2& b1) {
   Q ux = Q(a1.x) - Q(a0.x), uy = Q(a1.y) - Q(a0.y), wx = Q(b1.x) - Q(b0.x), wy = Q(b1.y) - Q(b0.y);
   Q px = Q(b0.x) - Q(a0.x), py = Q(b0.y) - Q(a0.y);
   Q den = ux * wy - uy * wx;
@@ -120,7 +121,8 @@ inline bool point_in_triangle_q(const glm::dvec2& p, const glm::dvec2& a, const 
   Q bx = Q(b.x) - Q(a.x), by = Q(b.y) - Q(a.y), cx = Q(c.x) - Q(a.x), cy = Q(c.y) - Q(a.y);
   Q px = Q(p.x) - Q(a.x), py = Q(p.y) - Q(a.y);
   Q den = bx * cy - by * cx;
-  if (den == 0) return segments_intersect_q(p, p, a, b) || segments_intersect_q(p, p, b, c) || segments_intersect_q(p, p, c, a);
+  if (den == 0)
+    return segments_intersect_q(p, p, a, b) || segments_intersect_q(p, p, b, c) || segments_intersect_q(p, p, c, a);
   Q beta = (px * cy - py * cx) / den, gamma = (bx * py - by * px) / den;
   return beta >= 0 && gamma >= 0 && beta + gamma <= 1;
 }

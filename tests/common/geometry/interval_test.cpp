@@ -15,13 +15,13 @@ using test::Rng;
 
 TEST(GeometryInterval, HandCases) {
   Interval<double> a{1, 2};
-  EXPECT_TRUE(point_in_interval(1.0, a));   // closed: ends count
+  EXPECT_TRUE(point_in_interval(1.0, a));  // closed: ends count
   EXPECT_TRUE(point_in_interval(1.5, a));
   EXPECT_FALSE(point_in_interval(2.0000000001, a));
-  EXPECT_TRUE(intervals_overlap(a, {2, 3}));   // touching
+  EXPECT_TRUE(intervals_overlap(a, {2, 3}));  // touching
   EXPECT_TRUE(intervals_overlap(a, {1.2, 1.3}));  // inside
   EXPECT_FALSE(intervals_overlap(a, {std::nextafter(2.0, 3.0), 3}));  // one ulp apart
-  EXPECT_TRUE(intervals_overlap(a, {2, 2}));   // degenerate interval on the end
+  EXPECT_TRUE(intervals_overlap(a, {2, 2}));  // degenerate interval on the end
   auto m = to_mid_radius(a);
   EXPECT_EQ(m.mid, 1.5);
   EXPECT_EQ(m.rad, 0.5);

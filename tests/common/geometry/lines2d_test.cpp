@@ -23,9 +23,9 @@ TEST(GeometryLines2d, LineLineHandCases) {
   ASSERT_TRUE(h);
   EXPECT_DOUBLE_EQ(h->t, 1);
   EXPECT_DOUBLE_EQ(h->point.x, 2);
-  EXPECT_FALSE(line_line_2d({0, 0}, {1, 1}, {0, 1}, {2, 2}));      // parallel
-  EXPECT_FALSE(line_line_2d({0, 0}, {1, 1}, {3, 3}, {-1, -1}));    // coincident
-  EXPECT_FALSE(line_line_2d({0, 0}, {0, 0}, {3, 3}, {-1, 1}));     // no direction
+  EXPECT_FALSE(line_line_2d({0, 0}, {1, 1}, {0, 1}, {2, 2}));  // parallel
+  EXPECT_FALSE(line_line_2d({0, 0}, {1, 1}, {3, 3}, {-1, -1}));  // coincident
+  EXPECT_FALSE(line_line_2d({0, 0}, {0, 0}, {3, 3}, {-1, 1}));  // no direction
   EXPECT_FALSE(line_line_2d({0, 0}, {1, 0}, {0, 1}, {1, 1e-13}));  // below the relative threshold
   EXPECT_TRUE(line_line_2d({0, 0}, {1e-150, 0}, {0, 1}, {0, 1e-150}));  // tiny but perpendicular: scale-free
   // (1e-200 would underflow: the products in n.u leave the double range, a limit of double itself)
@@ -38,16 +38,16 @@ TEST(GeometryLines2d, SegmentHandCases) {
   using R = SegmentRelation;
   EXPECT_EQ(segment_segment_2d({0, 0}, {2, 2}, {0, 2}, {2, 0}).relation, R::Crossing);
   EXPECT_EQ(segment_segment_2d({0, 0}, {2, 2}, {0, 2}, {2, 0}).point, glm::dvec2(1, 1));
-  EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {1, 0}, {1, 5}).relation, R::Touching);   // T junction
+  EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {1, 0}, {1, 5}).relation, R::Touching);  // T junction
   EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {1, 0}, {1, 5}).point, glm::dvec2(1, 0));
-  EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {2, 0}, {3, 1}).relation, R::Touching);   // shared end
+  EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {2, 0}, {3, 1}).relation, R::Touching);  // shared end
   EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {1, 0}, {3, 0}).relation, R::CollinearOverlap);
   EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {3, 0}, {4, 0}).relation, R::Disjoint);  // collinear, apart
   EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {0, 1}, {2, 1}).relation, R::Disjoint);  // parallel
-  EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {1, 1}, {1, 0.5}).relation, R::Disjoint); // would cross if longer
-  EXPECT_TRUE(segments_intersect_2d({1, 0}, {1, 0}, {0, 0}, {2, 0}));   // point on segment
+  EXPECT_EQ(segment_segment_2d({0, 0}, {2, 0}, {1, 1}, {1, 0.5}).relation, R::Disjoint);  // would cross if longer
+  EXPECT_TRUE(segments_intersect_2d({1, 0}, {1, 0}, {0, 0}, {2, 0}));  // point on segment
   EXPECT_FALSE(segments_intersect_2d({1, 1e-300}, {1, 1e-300}, {0, 0}, {2, 0}));  // point just off it
-  EXPECT_TRUE(segments_intersect_2d({1, 1}, {1, 1}, {1, 1}, {1, 1}));   // two equal points
+  EXPECT_TRUE(segments_intersect_2d({1, 1}, {1, 1}, {1, 1}, {1, 1}));  // two equal points
   EXPECT_TRUE(point_on_segment_2d({0.5, 0.5}, {0, 0}, {1, 1}));
   EXPECT_FALSE(point_on_segment_2d({1.5, 1.5}, {0, 0}, {1, 1}));
 }

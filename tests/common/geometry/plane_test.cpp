@@ -25,9 +25,9 @@ TEST(GeometryPlane, HandCases) {
   ASSERT_TRUE(h);
   EXPECT_EQ(h->t, 2);
   EXPECT_EQ(h->point, glm::dvec3(0, 0, 1));
-  EXPECT_FALSE(line_plane({0, 0, 5}, {1, 0, 0}, p));            // parallel
-  EXPECT_FALSE(line_plane({0, 0, 1}, {1, 1, 0}, p));            // in the plane
-  EXPECT_FALSE(line_plane({0, 0, 5}, {1, 0, 1e-13}, p));        // below the relative threshold
+  EXPECT_FALSE(line_plane({0, 0, 5}, {1, 0, 0}, p));  // parallel
+  EXPECT_FALSE(line_plane({0, 0, 1}, {1, 1, 0}, p));  // in the plane
+  EXPECT_FALSE(line_plane({0, 0, 5}, {1, 0, 1e-13}, p));  // below the relative threshold
   EXPECT_TRUE(line_plane({0, 0, 5e-150}, {1e-150, 0, -1e-150}, Plane{{0, 0, 1e-150}, 0}));  // scale-free
   EXPECT_TRUE(ray_plane(Ray{{0, 0, 5}, {0, 0, -1}}, p, 0, 10));
   EXPECT_FALSE(ray_plane(Ray{{0, 0, 5}, {0, 0, 1}}, p, 0, 10));  // behind the origin

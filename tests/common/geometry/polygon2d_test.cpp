@@ -29,7 +29,7 @@ TEST(GeometryPolygon2d, IsConvexHandCases) {
   for (int k = 0; k < 5; ++k) star.emplace_back(std::cos(k * 4 * M_PI / 5), std::sin(k * 4 * M_PI / 5));
   EXPECT_FALSE(is_convex_polygon(star));
   EXPECT_FALSE(is_convex_polygon(V{{0, 0}, {1, 1}, {2, 2}, {3, 3}}));  // flat
-  EXPECT_FALSE(is_convex_polygon(V{{1, 1}, {1, 1}, {1, 1}}));          // a point
+  EXPECT_FALSE(is_convex_polygon(V{{1, 1}, {1, 1}, {1, 1}}));  // a point
 }
 
 TEST(GeometryPolygon2d, HandCases) {
@@ -117,8 +117,7 @@ TEST(GeometryPolygon2d, MatchExactRationals) {
       std::span<const glm::dvec2> own = r.polygon == 0 ? sa : sb, other = r.polygon == 0 ? sb : sa;
       glm::dvec2 p = own[r.edge], q = own[(r.edge + 1) % own.size()];
       int w = convex_polygon_winding(own);
-      for (const auto& v : other)
-        witness_bad += test::sign_of(test::orient2d_q(p, q, v)) * w >= 0;
+      for (const auto& v : other) witness_bad += test::sign_of(test::orient2d_q(p, q, v)) * w >= 0;
     }
     glm::dvec2 pt = grid ? rng.grid2(8) : rng.vec2(-1.5, 1.5);
     disagree += point_in_convex_polygon(pt, sa) != convex_overlap_q(a, na, &pt, 1);

@@ -16,7 +16,8 @@ using test::Rng;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 0x1p-53;
 
-const std::array<Plane, 6> kCube{{{{1, 0, 0}, 1}, {{-1, 0, 0}, 1}, {{0, 1, 0}, 1}, {{0, -1, 0}, 1}, {{0, 0, 1}, 1}, {{0, 0, -1}, 1}}};
+const std::array<Plane, 6> kCube{
+    {{{1, 0, 0}, 1}, {{-1, 0, 0}, 1}, {{0, 1, 0}, 1}, {{0, -1, 0}, 1}, {{0, 0, 1}, 1}, {{0, 0, -1}, 1}}};
 
 TEST(GeometryPolyhedron, HandCases) {
   EXPECT_TRUE(point_in_convex_polyhedron({0, 0, 0}, kCube));
@@ -28,9 +29,9 @@ TEST(GeometryPolyhedron, HandCases) {
   EXPECT_EQ(h->t_exit, 6);
   EXPECT_EQ(h->face_enter, 4);  // z = 1
   EXPECT_EQ(h->face_exit, 5);
-  EXPECT_FALSE(ray_convex_polyhedron(Ray{{0, 2, 5}, {0, 0, -1}}, kCube, 0, kInf));   // beside
-  EXPECT_FALSE(ray_convex_polyhedron(Ray{{0, 0, 5}, {0, 0, 1}}, kCube, 0, kInf));    // away
-  EXPECT_FALSE(ray_convex_polyhedron(Ray{{0, 2, 5}, {1, 0, 0}}, kCube, 0, kInf));    // parallel, outside
+  EXPECT_FALSE(ray_convex_polyhedron(Ray{{0, 2, 5}, {0, 0, -1}}, kCube, 0, kInf));  // beside
+  EXPECT_FALSE(ray_convex_polyhedron(Ray{{0, 0, 5}, {0, 0, 1}}, kCube, 0, kInf));  // away
+  EXPECT_FALSE(ray_convex_polyhedron(Ray{{0, 2, 5}, {1, 0, 0}}, kCube, 0, kInf));  // parallel, outside
   auto inside = ray_convex_polyhedron(Ray{{0, 0, 0}, {1, 0, 0}}, kCube, 0, kInf);  // from inside
   ASSERT_TRUE(inside);
   EXPECT_EQ(inside->face_enter, -1);  // bounded by t_min
@@ -80,8 +81,9 @@ TEST(GeometryPolyhedron, MatchExactRationalsWithinBounds) {
       }
       Q t = gap / nw;
       double td = static_cast<double>(t);
-      double bound = 2 * (g3 * std::abs(td) * glm::dot(glm::abs(pl.n), glm::abs(ray.dir)) +
-                          g4 * (std::abs(pl.d) + glm::dot(glm::abs(pl.n), glm::abs(ray.origin)))) /
+      double bound = 2 *
+                     (g3 * std::abs(td) * glm::dot(glm::abs(pl.n), glm::abs(ray.dir)) +
+                      g4 * (std::abs(pl.d) + glm::dot(glm::abs(pl.n), glm::abs(ray.origin)))) /
                      std::abs(static_cast<double>(nw));
       if (nw < 0 && t > t0) t0 = t, e0 = bound;
       if (nw > 0 && (t1_inf || t < t1)) t1 = t, t1_inf = false, e1 = bound;
@@ -103,13 +105,15 @@ TEST(GeometryPolyhedron, MatchExactRationalsWithinBounds) {
     for (const Plane& pl : poly) {
       Q v = Q(pl.n.x) * Q(p.x) + Q(pl.n.y) * Q(p.y) + Q(pl.n.z) * Q(p.z) - Q(pl.d);
       pref &= v <= 0;
-      ptie |= std::abs(static_cast<double>(v)) <= 2 * (g3 * glm::dot(glm::abs(pl.n), glm::abs(p)) + kEps * std::abs(pl.d));
+      ptie |=
+          std::abs(static_cast<double>(v)) <= 2 * (g3 * glm::dot(glm::abs(pl.n), glm::abs(p)) + kEps * std::abs(pl.d));
     }
     point_wrong += !ptie && point_in_convex_polyhedron(p, poly) != pref;
   }
-  std::printf("  ray vs convex polyhedron: %d of %d rays hit; decisions differing from exact: %d far from ties, "
-              "%d within rounding of a tie\n",
-              hits, n, decision_wrong, ambiguous);
+  std::printf(
+      "  ray vs convex polyhedron: %d of %d rays hit; decisions differing from exact: %d far from ties, "
+      "%d within rounding of a tie\n",
+      hits, n, decision_wrong, ambiguous);
   EXPECT_GT(hits, n / 5);
   EXPECT_EQ(decision_wrong, 0);
   EXPECT_EQ(t_outside_bound, 0);

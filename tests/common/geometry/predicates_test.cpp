@@ -19,10 +19,10 @@ using test::sign_of;
 int sign_of_double(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
 
 TEST(GeometryPredicates, Orient2dHandCases) {
-  EXPECT_EQ(orient2d({0, 0}, {1, 0}, {0, 1}), 1);    // counterclockwise
-  EXPECT_EQ(orient2d({0, 0}, {0, 1}, {1, 0}), -1);   // clockwise
-  EXPECT_EQ(orient2d({0, 0}, {1, 1}, {3, 3}), 0);    // collinear
-  EXPECT_EQ(orient2d({0, 0}, {0, 0}, {3, 3}), 0);    // repeated point
+  EXPECT_EQ(orient2d({0, 0}, {1, 0}, {0, 1}), 1);  // counterclockwise
+  EXPECT_EQ(orient2d({0, 0}, {0, 1}, {1, 0}), -1);  // clockwise
+  EXPECT_EQ(orient2d({0, 0}, {1, 1}, {3, 3}), 0);  // collinear
+  EXPECT_EQ(orient2d({0, 0}, {0, 0}, {3, 3}), 0);  // repeated point
   EXPECT_EQ(orient2d({1e150, 1e150}, {-1e150, 1e150}, {0, -1e150}), 1);  // huge, products still finite
   EXPECT_EQ(orient2d({1e-150, 1e-150}, {-1e-150, 1e-150}, {0, -1e-150}), 1);  // tiny, products still normal
   // Collinear in exact arithmetic although the double differences round: 0.1 is not 1/10.
@@ -31,10 +31,10 @@ TEST(GeometryPredicates, Orient2dHandCases) {
 
 TEST(GeometryPredicates, Orient3dHandCases) {
   glm::dvec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  EXPECT_EQ(orient3d(a, b, c, {0, 0, -1}), 1);   // below abc (abc ccw seen from above): positive
+  EXPECT_EQ(orient3d(a, b, c, {0, 0, -1}), 1);  // below abc (abc ccw seen from above): positive
   EXPECT_EQ(orient3d(a, b, c, {0, 0, 1}), -1);
-  EXPECT_EQ(orient3d(a, b, c, {5, 7, 0}), 0);    // in the plane
-  EXPECT_EQ(orient3d(a, a, c, {5, 7, 3}), 0);    // degenerate face
+  EXPECT_EQ(orient3d(a, b, c, {5, 7, 0}), 0);  // in the plane
+  EXPECT_EQ(orient3d(a, a, c, {5, 7, 3}), 0);  // degenerate face
   EXPECT_EQ(orient3d(b, a, c, {0, 0, -1}), -1);  // swapping two vertices flips the sign
 }
 
@@ -106,9 +106,10 @@ TEST(GeometryPredicates, NearCollinearGridMatchesGmp) {
       wrong_naive += sign_of_double(orient2d_naive(p, q, r)) != ref;
     }
   long long fallbacks = predicate_stats().orient2d_exact - before.orient2d_exact;
-  std::printf("  near-collinear grid (%s reference): exact wrong %d of %d; plain double wrong %d (%.1f%%); "
-              "filter fell back to exact in %.1f%% of cells\n",
-              test::kExactName, wrong_exact, cells, wrong_naive, 100.0 * wrong_naive / cells, 100.0 * fallbacks / cells);
+  std::printf(
+      "  near-collinear grid (%s reference): exact wrong %d of %d; plain double wrong %d (%.1f%%); "
+      "filter fell back to exact in %.1f%% of cells\n",
+      test::kExactName, wrong_exact, cells, wrong_naive, 100.0 * wrong_naive / cells, 100.0 * fallbacks / cells);
   EXPECT_EQ(wrong_exact, 0);
   // The grid is the textbook failure: if plain double were right here the test would show nothing.
   EXPECT_GT(wrong_naive, cells / 20);

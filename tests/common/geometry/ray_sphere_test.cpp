@@ -25,15 +25,15 @@ TEST(GeometryRaySphere, HandCases) {
   ASSERT_TRUE(roots);
   EXPECT_EQ(roots->x, 2);
   EXPECT_EQ(roots->y, 3);
-  EXPECT_FALSE(ray_sphere(Ray{{0, 2, 5}, {0, 0, -1}}, {0, 0, 0}, 1, 0, 1e30));    // passes beside
-  EXPECT_FALSE(ray_sphere(Ray{{0, 0, 5}, {0, 0, 1}}, {0, 0, 0}, 1, 0, 1e30));     // pointing away
-  EXPECT_EQ(*ray_sphere(Ray{{0, 0, 0}, {0, 0, 1}}, {0, 0, 0}, 1, 0, 1e30), 1);    // from inside: the far root
-  auto tangent = ray_sphere_roots(Ray{{0, 1, 5}, {0, 0, -1}}, {0, 0, 0}, 1);      // grazing: a double root
+  EXPECT_FALSE(ray_sphere(Ray{{0, 2, 5}, {0, 0, -1}}, {0, 0, 0}, 1, 0, 1e30));  // passes beside
+  EXPECT_FALSE(ray_sphere(Ray{{0, 0, 5}, {0, 0, 1}}, {0, 0, 0}, 1, 0, 1e30));  // pointing away
+  EXPECT_EQ(*ray_sphere(Ray{{0, 0, 0}, {0, 0, 1}}, {0, 0, 0}, 1, 0, 1e30), 1);  // from inside: the far root
+  auto tangent = ray_sphere_roots(Ray{{0, 1, 5}, {0, 0, -1}}, {0, 0, 0}, 1);  // grazing: a double root
   ASSERT_TRUE(tangent);
   EXPECT_EQ(tangent->x, 5);
   EXPECT_EQ(tangent->y, 5);
-  EXPECT_FALSE(ray_sphere_roots(Ray{{0, 0, 5}, {0, 0, 0}}, {0, 0, 0}, 1));        // no direction
-  EXPECT_FALSE(ray_sphere(Ray{{0, 0, 5}, {0, 0, -1}}, {0, 0, 0}, 1, 0, 3.5));     // beyond t_max
+  EXPECT_FALSE(ray_sphere_roots(Ray{{0, 0, 5}, {0, 0, 0}}, {0, 0, 0}, 1));  // no direction
+  EXPECT_FALSE(ray_sphere(Ray{{0, 0, 5}, {0, 0, -1}}, {0, 0, 0}, 1, 0, 3.5));  // beyond t_max
 }
 
 // Reference roots in 50 digits from the same double inputs (the cancellation in b^2 - ac costs at
@@ -97,11 +97,13 @@ TEST(GeometryRaySphere, StableRootWithinOnePointSixUlps) {
       ++n;
     }
     double max_lib = *std::max_element(err_lib, err_lib + n), max_far = *std::max_element(err_far, err_far + n);
-    double max_plain = *std::max_element(err_plain, err_plain + n), max_text = *std::max_element(err_text, err_text + n);
-    std::printf("  D = %-6g near-root ulps: library median %.2f max %.2f (far root max %.2f) | plain Hearn-Baker "
-                "median %.2f max %.2f | textbook median %.1f max %.0f\n",
-                D, percentile(err_lib, n, 0.5), max_lib, max_far, percentile(err_plain, n, 0.5), max_plain,
-                percentile(err_text, n, 0.5), max_text);
+    double max_plain = *std::max_element(err_plain, err_plain + n),
+           max_text = *std::max_element(err_text, err_text + n);
+    std::printf(
+        "  D = %-6g near-root ulps: library median %.2f max %.2f (far root max %.2f) | plain Hearn-Baker "
+        "median %.2f max %.2f | textbook median %.1f max %.0f\n",
+        D, percentile(err_lib, n, 0.5), max_lib, max_far, percentile(err_plain, n, 0.5), max_plain,
+        percentile(err_text, n, 0.5), max_text);
     EXPECT_GT(n, kN * 9 / 10);
     // Medians: the library's at most 1 ulp (measured 0.25); the textbook formula's above 30 from D = 100 on
     // (measured 82, 645, 7 685: its cancellation grows like D^2), so these rays do show the stiff case.
@@ -135,8 +137,9 @@ TEST(GeometryRaySphere, SurfaceOriginNearRootHasTheRoundedOriginsSign) {
     double got_plain = !fast ? 0.0 : std::abs(fast->x) < std::abs(fast->y) ? fast->x : fast->y;
     wrong_plain += (got_plain > 0) != (small > 0);
   }
-  std::printf("  origin on the surface: sign of the t~0 root wrong in %.1f%% (compensated), %.1f%% (plain) of %d rays\n",
-              100.0 * wrong / n, 100.0 * wrong_plain / n, n);
+  std::printf(
+      "  origin on the surface: sign of the t~0 root wrong in %.1f%% (compensated), %.1f%% (plain) of %d rays\n",
+      100.0 * wrong / n, 100.0 * wrong_plain / n, n);
   EXPECT_GT(n, 4500);  // nearly every ray has its t ~ 0 root (a few tangent ones round to no root)
   EXPECT_EQ(wrong, 0);
   EXPECT_GE(wrong_plain, n / 20);

@@ -76,16 +76,17 @@ bool tetrahedra_meet_q(const Tetrahedron& a, const Tetrahedron& b) {
 TEST(GeometryTetrahedron, HandCases) {
   const Tetrahedron t{{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}}};
   EXPECT_TRUE(point_in_tetrahedron({0.5, 0.5, 0.5}, t));
-  EXPECT_TRUE(point_in_tetrahedron({1, 1, 0}, t));   // on a face's edge
-  EXPECT_TRUE(point_in_tetrahedron({0, 0, 2}, t));   // a vertex
+  EXPECT_TRUE(point_in_tetrahedron({1, 1, 0}, t));  // on a face's edge
+  EXPECT_TRUE(point_in_tetrahedron({0, 0, 2}, t));  // a vertex
   EXPECT_FALSE(point_in_tetrahedron({1, 1, -1e-300}, t));  // just below the bottom face
   EXPECT_FALSE(point_in_tetrahedron({1, 1, 0.1}, t));
   const Tetrahedron swapped{{{2, 0, 0}, {0, 0, 0}, {0, 2, 0}, {0, 0, 2}}};  // other orientation
   EXPECT_TRUE(point_in_tetrahedron({0.5, 0.5, 0.5}, swapped));
-  const Tetrahedron flat{{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 0}}};     // a square
+  const Tetrahedron flat{{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 0}}};  // a square
   EXPECT_TRUE(point_in_tetrahedron({1.5, 1.5, 0}, flat));
   EXPECT_FALSE(point_in_tetrahedron({1.5, 1.5, 1e-300}, flat));
-  EXPECT_TRUE(tetrahedra_intersect(t, Tetrahedron{{{0.1, 0.1, 0.1}, {0.2, 0.1, 0.1}, {0.1, 0.2, 0.1}, {0.1, 0.1, 0.2}}}));  // inside
+  EXPECT_TRUE(tetrahedra_intersect(
+      t, Tetrahedron{{{0.1, 0.1, 0.1}, {0.2, 0.1, 0.1}, {0.1, 0.2, 0.1}, {0.1, 0.1, 0.2}}}));  // inside
   EXPECT_TRUE(tetrahedra_intersect(t, Tetrahedron{{{2, 0, 0}, {3, 0, 0}, {2, 1, 0}, {2, 0, 1}}}));  // sharing a vertex
   EXPECT_TRUE(tetrahedra_intersect(t, Tetrahedron{{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, -2}}}));  // sharing a face
   EXPECT_FALSE(tetrahedra_intersect(t, Tetrahedron{{{3, 3, 3}, {4, 3, 3}, {3, 4, 3}, {3, 3, 4}}}));

@@ -29,7 +29,7 @@ TEST(GeometryPolynomial, RootsHandCases) {
   // 1e-12: Horner's error bound at x = 4 is 4 eps sum |c_i| 4^i ~ 7.5e-13, over |p'(4)| = 6 a root
   // error of ~1.2e-13 at most; the others are smaller.
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(roots[i], i + 1, 1e-12);
-  EXPECT_EQ(polynomial_roots(quartic, 4, 1.5, 2.5, roots), 1);   // only the root inside the interval
+  EXPECT_EQ(polynomial_roots(quartic, 4, 1.5, 2.5, roots), 1);  // only the root inside the interval
   const double tangent[3] = {1, -2, 1};  // (x - 1)^2: a double root, no sign change
   ASSERT_EQ(polynomial_roots(tangent, 2, -3, 3, roots), 1);
   EXPECT_EQ(roots[0], 1);
@@ -70,12 +70,12 @@ TEST(GeometryTorus, HandCases) {
   auto h = ray_torus(Ray{{-5, 0, 0}, {1, 0, 0}}, t, 0, kInf);  // through the centre, in the plane
   ASSERT_TRUE(h);
   EXPECT_NEAR(*h, 5 - 1.25, 1e-12);  // a simple root of a well-scaled quartic: ~1e-15, 1e-12 generous
-  h = ray_torus(Ray{{-5, 0, 0}, {1, 0, 0}}, t, 3.8, kInf);      // skipping the first wall
+  h = ray_torus(Ray{{-5, 0, 0}, {1, 0, 0}}, t, 3.8, kInf);  // skipping the first wall
   ASSERT_TRUE(h);
   EXPECT_NEAR(*h, 5 - 0.75, 1e-12);
-  EXPECT_FALSE(ray_torus(Ray{{0, 0, 5}, {0, 0, -1}}, t, 0, kInf));   // down the hole
-  EXPECT_FALSE(ray_torus(Ray{{-5, 0, 0.3}, {1, 0, 0}}, t, 0, kInf)); // above the tube
-  EXPECT_FALSE(ray_torus(Ray{{-5, 5, 0}, {1, 0, 0}}, t, 0, kInf));   // outside the bounding sphere
+  EXPECT_FALSE(ray_torus(Ray{{0, 0, 5}, {0, 0, -1}}, t, 0, kInf));  // down the hole
+  EXPECT_FALSE(ray_torus(Ray{{-5, 0, 0.3}, {1, 0, 0}}, t, 0, kInf));  // above the tube
+  EXPECT_FALSE(ray_torus(Ray{{-5, 5, 0}, {1, 0, 0}}, t, 0, kInf));  // outside the bounding sphere
   // Tangent: the line z = r touches the top of the tube at x = -R and x = +R (double roots). A
   // sign-change search misses it; isolation finds the extremum that touches zero.
   h = ray_torus(Ray{{-5, 0, 0.25}, {1, 0, 0}}, t, 0, kInf);
@@ -83,7 +83,7 @@ TEST(GeometryTorus, HandCases) {
   EXPECT_NEAR(*h, 4, 1e-6);  // a double root is only determined to ~sqrt(eps)
   EXPECT_FALSE(ray_torus_marching(Ray{{-5, 0, 0.25}, {1, 0, 0}}, t));  // marching misses the touch
   EXPECT_FALSE(ray_torus(Ray{{-5, 0, 0.25 * (1 + 1e-6)}, {1, 0, 0}}, t, 0, kInf));  // just above: miss
-  EXPECT_TRUE(ray_torus(Ray{{-5, 0, 0.25 * (1 - 1e-6)}, {1, 0, 0}}, t, 0, kInf));   // just below: hit
+  EXPECT_TRUE(ray_torus(Ray{{-5, 0, 0.25 * (1 - 1e-6)}, {1, 0, 0}}, t, 0, kInf));  // just below: hit
   // A tilted, moved torus and a non-unit direction.
   Torus m{{10, -3, 2}, glm::normalize(glm::dvec3(1, 1, 0)), 2, 0.5};
   // Straight down at the centre: the axis is horizontal, so the ray crosses the ring's tube.
@@ -156,10 +156,11 @@ TEST(GeometryTorus, AimedRaysHitAccurately) {
     worst = std::max(worst, rel);
     inaccurate += rel > 1e-9;
   }
-  std::printf("  ray-torus: %d aimed rays (r/R 0.5 .. 0.001), worst relative t error %.1e; 32-step marching misses "
-              "%.0f%% / %.0f%% / %.0f%% / %.0f%% at r/R = 0.5 / 0.1 / 0.01 / 0.001\n",
-              n, worst, 400.0 * marching_misses[0] / n, 400.0 * marching_misses[1] / n, 400.0 * marching_misses[2] / n,
-              400.0 * marching_misses[3] / n);
+  std::printf(
+      "  ray-torus: %d aimed rays (r/R 0.5 .. 0.001), worst relative t error %.1e; 32-step marching misses "
+      "%.0f%% / %.0f%% / %.0f%% / %.0f%% at r/R = 0.5 / 0.1 / 0.01 / 0.001\n",
+      n, worst, 400.0 * marching_misses[0] / n, 400.0 * marching_misses[1] / n, 400.0 * marching_misses[2] / n,
+      400.0 * marching_misses[3] / n);
   EXPECT_EQ(misses, 0);
   EXPECT_EQ(beyond_target, 0);
   EXPECT_EQ(inaccurate, 0);

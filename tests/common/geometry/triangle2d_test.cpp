@@ -18,9 +18,9 @@ using test::Rng;
 TEST(GeometryTriangle2d, PointHandCases) {
   glm::dvec2 a(0, 0), b(4, 0), c(0, 4);
   EXPECT_TRUE(point_in_triangle_2d({1, 1}, a, b, c));
-  EXPECT_TRUE(point_in_triangle_2d({1, 1}, a, c, b));    // either winding
-  EXPECT_TRUE(point_in_triangle_2d({2, 2}, a, b, c));    // on the hypotenuse
-  EXPECT_TRUE(point_in_triangle_2d({0, 0}, a, b, c));    // on a vertex
+  EXPECT_TRUE(point_in_triangle_2d({1, 1}, a, c, b));  // either winding
+  EXPECT_TRUE(point_in_triangle_2d({2, 2}, a, b, c));  // on the hypotenuse
+  EXPECT_TRUE(point_in_triangle_2d({0, 0}, a, b, c));  // on a vertex
   EXPECT_FALSE(point_in_triangle_2d({2, std::nextafter(2.0, 3.0)}, a, b, c));
   EXPECT_FALSE(point_in_triangle_2d({-1, 1}, a, b, c));
   EXPECT_FALSE(point_strictly_in_triangle_2d({2, 2}, a, b, c));
@@ -33,15 +33,15 @@ TEST(GeometryTriangle2d, PointHandCases) {
 
 TEST(GeometryTriangle2d, TriangleHandCases) {
   glm::dvec2 a(0, 0), b(4, 0), c(0, 4);
-  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {1, 1}, {2, 1}, {1, 2}));     // one inside the other: no edge meets
-  EXPECT_TRUE(triangles_intersect_2d({1, 1}, {2, 1}, {1, 2}, a, b, c));     // and the other way round
-  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {4, 0}, {0, 4}, {4, 4}));     // sharing an edge
-  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {4, 0}, {5, 0}, {5, 1}));     // sharing a vertex
-  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {2, 2}, {3, 3}, {2, 5}));     // a vertex on an edge
+  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {1, 1}, {2, 1}, {1, 2}));  // one inside the other: no edge meets
+  EXPECT_TRUE(triangles_intersect_2d({1, 1}, {2, 1}, {1, 2}, a, b, c));  // and the other way round
+  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {4, 0}, {0, 4}, {4, 4}));  // sharing an edge
+  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {4, 0}, {5, 0}, {5, 1}));  // sharing a vertex
+  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {2, 2}, {3, 3}, {2, 5}));  // a vertex on an edge
   EXPECT_FALSE(triangles_intersect_2d(a, b, c, {2.5, 2}, {3, 3}, {2, 5}));  // just beside it
-  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {-1, 1}, {5, 1}, {-1, 2}));   // crossing edges, no vertex inside
-  EXPECT_TRUE(triangles_intersect_2d(a, b, c, a, b, c));                    // identical
-  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {1, 1}, {1, 1}, {1, 1}));     // a point inside
+  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {-1, 1}, {5, 1}, {-1, 2}));  // crossing edges, no vertex inside
+  EXPECT_TRUE(triangles_intersect_2d(a, b, c, a, b, c));  // identical
+  EXPECT_TRUE(triangles_intersect_2d(a, b, c, {1, 1}, {1, 1}, {1, 1}));  // a point inside
 }
 
 // Random, small-integer-grid (touching, shared, degenerate) and nearly-touching triangles against
@@ -102,12 +102,12 @@ TEST(GeometryTriangle2d, InteriorsOverlapHandCases) {
   EXPECT_FALSE(triangle_interiors_overlap_2d(a, b, c, {4, 0}, {0, 4}, {4, 4}));  // sharing an edge
   EXPECT_FALSE(triangle_interiors_overlap_2d(a, b, c, {4, 0}, {5, 0}, {5, 1}));  // sharing a vertex
   EXPECT_FALSE(triangle_interiors_overlap_2d(a, b, c, {2, 2}, {3, 3}, {2, 5}));  // a vertex on an edge
-  EXPECT_FALSE(triangle_interiors_overlap_2d(a, b, c, {1, 0}, {3, 0}, {2, -1})); // along a part of an edge
-  EXPECT_TRUE(triangle_interiors_overlap_2d(a, b, c, {1, 0}, {3, 0}, {2, 1}));   // inside, on an edge
-  EXPECT_TRUE(triangle_interiors_overlap_2d(a, b, c, {1, 1}, {2, 1}, {1, 2}));   // one inside the other
-  EXPECT_TRUE(triangle_interiors_overlap_2d({1, 1}, {1, 2}, {2, 1}, a, b, c));   // other way round, clockwise
-  EXPECT_TRUE(triangle_interiors_overlap_2d(a, b, c, {-1, 1}, {5, 1}, {-1, 2})); // crossing, no vertex inside
-  EXPECT_TRUE(triangle_interiors_overlap_2d(a, b, c, a, c, b));                  // the same triangle
+  EXPECT_FALSE(triangle_interiors_overlap_2d(a, b, c, {1, 0}, {3, 0}, {2, -1}));  // along a part of an edge
+  EXPECT_TRUE(triangle_interiors_overlap_2d(a, b, c, {1, 0}, {3, 0}, {2, 1}));  // inside, on an edge
+  EXPECT_TRUE(triangle_interiors_overlap_2d(a, b, c, {1, 1}, {2, 1}, {1, 2}));  // one inside the other
+  EXPECT_TRUE(triangle_interiors_overlap_2d({1, 1}, {1, 2}, {2, 1}, a, b, c));  // other way round, clockwise
+  EXPECT_TRUE(triangle_interiors_overlap_2d(a, b, c, {-1, 1}, {5, 1}, {-1, 2}));  // crossing, no vertex inside
+  EXPECT_TRUE(triangle_interiors_overlap_2d(a, b, c, a, c, b));  // the same triangle
   EXPECT_FALSE(triangle_interiors_overlap_2d(a, b, c, {1, 1}, {2, 1}, {3, 1}));  // flat: no interior
 }
 

@@ -120,23 +120,23 @@ bool meet_beyond_shared_q(const glm::dvec3 a[3], const glm::dvec3 b[3]) {
 // ---- Hand cases. ----
 TEST(GeometryTriangle3d, HandCases) {
   const glm::dvec3 a0(0, 0, 0), a1(4, 0, 0), a2(0, 4, 0);
-  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {1, 1, -1}, {1, 1, 1}, {2, 1, 0}));    // piercing
-  EXPECT_FALSE(triangles_intersect_3d(a0, a1, a2, {1, 1, 1}, {1, 1, 2}, {2, 1, 1}));    // above
-  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {1, 1, 0}, {1, 1, 2}, {2, 1, 2}));     // a vertex touches
-  EXPECT_FALSE(triangles_intersect_3d(a0, a1, a2, {3, 3, 0}, {3, 3, 2}, {4, 3, 2}));    // touches the plane outside
-  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {2, 2, 0}, {2, 2, 2}, {3, 3, 2}));     // touches the hypotenuse
-  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {1, 1, 0}, {2, 1, 0}, {1, 2, 0}));     // coplanar, inside
-  EXPECT_FALSE(triangles_intersect_3d(a0, a1, a2, {3, 3, 0}, {5, 3, 0}, {3, 5, 0}));    // coplanar, apart
-  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {4, 0, 0}, {0, 4, 0}, {4, 4, 0}));     // coplanar, shared edge
+  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {1, 1, -1}, {1, 1, 1}, {2, 1, 0}));  // piercing
+  EXPECT_FALSE(triangles_intersect_3d(a0, a1, a2, {1, 1, 1}, {1, 1, 2}, {2, 1, 1}));  // above
+  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {1, 1, 0}, {1, 1, 2}, {2, 1, 2}));  // a vertex touches
+  EXPECT_FALSE(triangles_intersect_3d(a0, a1, a2, {3, 3, 0}, {3, 3, 2}, {4, 3, 2}));  // touches the plane outside
+  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {2, 2, 0}, {2, 2, 2}, {3, 3, 2}));  // touches the hypotenuse
+  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {1, 1, 0}, {2, 1, 0}, {1, 2, 0}));  // coplanar, inside
+  EXPECT_FALSE(triangles_intersect_3d(a0, a1, a2, {3, 3, 0}, {5, 3, 0}, {3, 5, 0}));  // coplanar, apart
+  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {4, 0, 0}, {0, 4, 0}, {4, 4, 0}));  // coplanar, shared edge
   EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {-1, 1, -1}, {5, 1, -1}, {2, 1, 3}));  // crossing through both edges
-  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {1, 1, 0}, {1, 1, 0}, {1, 1, 5}));     // degenerate, touching
+  EXPECT_TRUE(triangles_intersect_3d(a0, a1, a2, {1, 1, 0}, {1, 1, 0}, {1, 1, 5}));  // degenerate, touching
   EXPECT_FALSE(triangles_intersect_3d(a0, a1, a2, {1, 1, 1e-300}, {1, 1, 1}, {1, 1, 5}));  // degenerate, just above
   // Nearly coplanar: Möller's absolute 1e-6 snap would call these touching; exact signs do not.
   EXPECT_FALSE(triangles_intersect_3d(a0, a1, a2, {1, 1, 1e-9}, {2, 1, 1e-9}, {1, 2, 2e-9}));
   EXPECT_TRUE(point_in_triangle_3d({1, 1, 0}, a0, a1, a2));
   EXPECT_FALSE(point_in_triangle_3d({1, 1, 1e-300}, a0, a1, a2));
   EXPECT_TRUE(segment_triangle_intersect_3d({1, 1, -1}, {1, 1, 1}, a0, a1, a2));
-  EXPECT_TRUE(segment_triangle_intersect_3d({1, 1, 0}, {1, 1, 1}, a0, a1, a2));   // end on the face
+  EXPECT_TRUE(segment_triangle_intersect_3d({1, 1, 0}, {1, 1, 1}, a0, a1, a2));  // end on the face
   EXPECT_FALSE(segment_triangle_intersect_3d({1, 1, 0.5}, {1, 1, 1}, a0, a1, a2));
   EXPECT_TRUE(segment_triangle_intersect_3d({-1, 1, 0}, {5, 1, 0}, a0, a1, a2));  // in the plane, across
   EXPECT_TRUE(segments_intersect_3d({0, 0, 0}, {2, 2, 2}, {0, 2, 0}, {2, 0, 2}));
@@ -149,18 +149,21 @@ TEST(GeometryTriangle3d, HandCases) {
 TEST(GeometryTriangle3d, ExcludingSharedHandCases) {
   const glm::dvec3 v(0, 0, 0), x(1, 0, 0), y(0, 1, 0);
   // Neighbours across edge v-x.
-  EXPECT_FALSE(triangles_intersect_3d_excluding_shared(v, x, y, x, v, {0.5, -1, 0.3}));   // a fold
-  EXPECT_FALSE(triangles_intersect_3d_excluding_shared(v, x, y, x, v, {0.5, -1, 0}));     // flat, opposite sides
-  EXPECT_TRUE(triangles_intersect_3d_excluding_shared(v, x, y, x, v, {0.5, 0.2, 0}));     // folded back onto it
-  EXPECT_TRUE(triangles_intersect_3d(v, x, y, x, v, {0.5, -1, 0.3}));                     // the plain test: they touch
+  EXPECT_FALSE(triangles_intersect_3d_excluding_shared(v, x, y, x, v, {0.5, -1, 0.3}));  // a fold
+  EXPECT_FALSE(triangles_intersect_3d_excluding_shared(v, x, y, x, v, {0.5, -1, 0}));  // flat, opposite sides
+  EXPECT_TRUE(triangles_intersect_3d_excluding_shared(v, x, y, x, v, {0.5, 0.2, 0}));  // folded back onto it
+  EXPECT_TRUE(triangles_intersect_3d(v, x, y, x, v, {0.5, -1, 0.3}));  // the plain test: they touch
   // Sharing vertex v only.
   EXPECT_FALSE(triangles_intersect_3d_excluding_shared(v, x, y, v, {-1, 0, 0}, {0, -1, 0.5}));  // fan neighbours
   EXPECT_TRUE(triangles_intersect_3d_excluding_shared(v, x, y, v, {0.2, 0.2, -1}, {0.2, 0.3, 1}));  // cuts through
-  EXPECT_TRUE(triangles_intersect_3d_excluding_shared(v, x, y, v, {0.5, 0.5, 0}, {0.2, 0.6, 1}));   // an edge in the face
-  EXPECT_FALSE(triangles_intersect_3d_excluding_shared(v, x, y, v, {-0.5, -0.5, 0}, {-0.2, -0.6, 1}));  // edge points away
-  EXPECT_TRUE(triangles_intersect_3d_excluding_shared(v, x, y, y, v, x));   // a duplicate face
+  EXPECT_TRUE(
+      triangles_intersect_3d_excluding_shared(v, x, y, v, {0.5, 0.5, 0}, {0.2, 0.6, 1}));  // an edge in the face
+  EXPECT_FALSE(
+      triangles_intersect_3d_excluding_shared(v, x, y, v, {-0.5, -0.5, 0}, {-0.2, -0.6, 1}));  // edge points away
+  EXPECT_TRUE(triangles_intersect_3d_excluding_shared(v, x, y, y, v, x));  // a duplicate face
   EXPECT_FALSE(triangles_intersect_3d_excluding_shared(v, x, {2, 0, 0}, v, {0, 0, 1}, {0, 1, 1}));  // degenerate
-  EXPECT_FALSE(triangles_intersect_3d_excluding_shared(v, x, y, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}));  // none shared, apart
+  EXPECT_FALSE(
+      triangles_intersect_3d_excluding_shared(v, x, y, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}));  // none shared, apart
 }
 
 // Random (doubles), small-integer-grid (coplanar, touching, shared, degenerate) and nearly-touching
@@ -173,7 +176,8 @@ TEST(GeometryTriangle3d, MatchExactIntersectionSet) {
     glm::dvec3 t[6];
     int kind = i % 4;
     for (auto& p : t) p = kind == 0 ? rng.vec3(-1, 1) : kind == 1 ? rng.grid3(2) : rng.grid3(4);
-    if (kind == 2) for (int k = 3; k < 6; ++k) t[k].z = t[0].z;  // many coplanar pairs
+    if (kind == 2)
+      for (int k = 3; k < 6; ++k) t[k].z = t[0].z;  // many coplanar pairs
     if (kind == 3) {  // b's vertex on a (up to rounding), the others either side
       glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
       double u = rng.uniform(0, 1), w = rng.uniform(0, 1 - u);
@@ -192,9 +196,10 @@ TEST(GeometryTriangle3d, MatchExactIntersectionSet) {
     Q3 seg[3] = {qb[0], qb[1], qb[1]};
     seg_disagree += segment_triangle_intersect_3d(t[3], t[4], t[0], t[1], t[2]) != triangles_meet_q(qa, seg);
   }
-  std::printf("  tri-tri 3D (%d pairs, %d meet): exact wrong %d; Moller with double intervals wrong %d; "
-              "segment-triangle wrong %d\n",
-              n, hits, disagree, moller_disagree, seg_disagree);
+  std::printf(
+      "  tri-tri 3D (%d pairs, %d meet): exact wrong %d; Moller with double intervals wrong %d; "
+      "segment-triangle wrong %d\n",
+      n, hits, disagree, moller_disagree, seg_disagree);
   EXPECT_GT(hits, n / 5);
   EXPECT_LT(hits, n - n / 5);
   EXPECT_EQ(disagree, 0);

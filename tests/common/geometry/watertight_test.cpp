@@ -32,14 +32,14 @@ TEST(GeometryRayTriangle, HandCasesAllMethods) {
       SCOPED_TRACE(int(method) * 2 + int(precision));
       auto h = test(Ray{{0.25, 0.5, 2}, {0, 0, -1}}, p0, p1, p2, 0, kInf);
       ASSERT_TRUE(h);
-      EXPECT_NEAR(h->t, 2, 1e-6);   // float methods: a few float ulps of 2
+      EXPECT_NEAR(h->t, 2, 1e-6);  // float methods: a few float ulps of 2
       EXPECT_NEAR(h->b1, 0.25, 1e-6);  // likewise a few float ulps
       EXPECT_NEAR(h->b2, 0.5, 1e-6);
-      EXPECT_TRUE(test(Ray{{0.25, 0.5, -2}, {0, 0, 1}}, p0, p1, p2, 0, kInf));   // from behind: no culling
+      EXPECT_TRUE(test(Ray{{0.25, 0.5, -2}, {0, 0, 1}}, p0, p1, p2, 0, kInf));  // from behind: no culling
       EXPECT_FALSE(test(Ray{{0.75, 0.5, 2}, {0, 0, -1}}, p0, p1, p2, 0, kInf));  // outside the hypotenuse
-      EXPECT_FALSE(test(Ray{{0.25, 0.5, 2}, {0, 0, 1}}, p0, p1, p2, 0, kInf));   // pointing away
-      EXPECT_FALSE(test(Ray{{0.25, 0.5, 2}, {0, 0, -1}}, p0, p1, p2, 0, 1.5));   // beyond t_max
-      EXPECT_FALSE(test(Ray{{-1, 0.5, 0}, {1, 0, 0}}, p0, p1, p2, 0, kInf));     // in the plane
+      EXPECT_FALSE(test(Ray{{0.25, 0.5, 2}, {0, 0, 1}}, p0, p1, p2, 0, kInf));  // pointing away
+      EXPECT_FALSE(test(Ray{{0.25, 0.5, 2}, {0, 0, -1}}, p0, p1, p2, 0, 1.5));  // beyond t_max
+      EXPECT_FALSE(test(Ray{{-1, 0.5, 0}, {1, 0, 0}}, p0, p1, p2, 0, kInf));  // in the plane
       EXPECT_FALSE(test(Ray{{0.25, 0.5, 2}, {0, 0, -1}}, p0, p1, {2, 0, 0}, 0, kInf));  // degenerate
       // docs/stiff_cases.md, case 14: a triangle of side 2e-4 (det ~ 1e-8) is lost by an absolute det epsilon of 1e-6.
       const double s = 2e-4;
@@ -93,8 +93,10 @@ struct Mesh {
             };
             int q[4] = {corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)};  // ccw seen along +a
             std::array<int, 3> t0, t1;
-            if ((u + v) % 2) t0 = {q[0], q[1], q[2]}, t1 = {q[0], q[2], q[3]};
-            else t0 = {q[0], q[1], q[3]}, t1 = {q[1], q[2], q[3]};
+            if ((u + v) % 2)
+              t0 = {q[0], q[1], q[2]}, t1 = {q[0], q[2], q[3]};
+            else
+              t0 = {q[0], q[1], q[3]}, t1 = {q[1], q[2], q[3]};
             if (side == 0) std::swap(t0[1], t0[2]), std::swap(t1[1], t1[2]);  // outward on the -a face
             for (const auto& tr : {t0, t1}) {
               tri[t] = tr;
@@ -110,21 +112,30 @@ struct Mesh {
 };
 
 enum Variant { kPlanarF, kPlanarD, kMollerF, kMollerD, kWatertightF, kWatertightD, kNoTieF, kNoTieD, kVariants };
-constexpr const char* kVariantName[kVariants] = {"planar float",     "planar double",     "Moller-Trumbore float",
-                                                 "Moller-Trumbore double", "watertight float", "watertight double",
-                                                 "watertight float, no tie rule", "watertight double, no tie rule"};
+constexpr const char* kVariantName[kVariants] = {
+    "planar float",     "planar double",     "Moller-Trumbore float",         "Moller-Trumbore double",
+    "watertight float", "watertight double", "watertight float, no tie rule", "watertight double, no tie rule"};
 
 bool hit(Variant v, const Ray& r, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   switch (v) {
-    case kPlanarF: return ray_triangle_planar<float>(r, a, b, c, 0, kInf).has_value();
-    case kPlanarD: return ray_triangle_planar<double>(r, a, b, c, 0, kInf).has_value();
-    case kMollerF: return ray_triangle_moller<float>(r, a, b, c, 0, kInf).has_value();
-    case kMollerD: return ray_triangle_moller<double>(r, a, b, c, 0, kInf).has_value();
-    case kWatertightF: return ray_triangle_watertight<float>(r, a, b, c, 0, kInf, true).has_value();
-    case kWatertightD: return ray_triangle_watertight<double>(r, a, b, c, 0, kInf, true).has_value();
-    case kNoTieF: return ray_triangle_watertight<float>(r, a, b, c, 0, kInf, false).has_value();
-    case kNoTieD: return ray_triangle_watertight<double>(r, a, b, c, 0, kInf, false).has_value();
-    default: return false;
+    case kPlanarF:
+      return ray_triangle_planar<float>(r, a, b, c, 0, kInf).has_value();
+    case kPlanarD:
+      return ray_triangle_planar<double>(r, a, b, c, 0, kInf).has_value();
+    case kMollerF:
+      return ray_triangle_moller<float>(r, a, b, c, 0, kInf).has_value();
+    case kMollerD:
+      return ray_triangle_moller<double>(r, a, b, c, 0, kInf).has_value();
+    case kWatertightF:
+      return ray_triangle_watertight<float>(r, a, b, c, 0, kInf, true).has_value();
+    case kWatertightD:
+      return ray_triangle_watertight<double>(r, a, b, c, 0, kInf, true).has_value();
+    case kNoTieF:
+      return ray_triangle_watertight<float>(r, a, b, c, 0, kInf, false).has_value();
+    case kNoTieD:
+      return ray_triangle_watertight<double>(r, a, b, c, 0, kInf, false).has_value();
+    default:
+      return false;
   }
 }
 
@@ -246,7 +257,8 @@ TEST(GeometryWatertight, DispatchMatchesAndTimingPrinted) {
             const auto& tr = mesh.tri[t];
             count += test(r, mesh.pos[tr[0]], mesh.pos[tr[1]], mesh.pos[tr[2]], 0, kInf).has_value();
           }
-        ns = std::min(ns, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls);
+        ns = std::min(ns,
+                      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls);
       }
       for (int i = 0; i < 64; ++i)
         for (int t = 0; t < kTris; t += 7) {

@@ -58,8 +58,12 @@ bool triangles_tile_polygon(std::span<const glm::dvec2> poly, std::span<const st
     if (o != 0) proper.push_back(t);
   }
   // Pairs whose x ranges overlap, by a sweep over the triangles sorted by their left end.
-  auto lo = [&](size_t t) { return std::min({poly[triangles[t][0]].x, poly[triangles[t][1]].x, poly[triangles[t][2]].x}); };
-  auto hi = [&](size_t t) { return std::max({poly[triangles[t][0]].x, poly[triangles[t][1]].x, poly[triangles[t][2]].x}); };
+  auto lo = [&](size_t t) {
+    return std::min({poly[triangles[t][0]].x, poly[triangles[t][1]].x, poly[triangles[t][2]].x});
+  };
+  auto hi = [&](size_t t) {
+    return std::max({poly[triangles[t][0]].x, poly[triangles[t][1]].x, poly[triangles[t][2]].x});
+  };
   std::sort(proper.begin(), proper.end(), [&](size_t a, size_t b) { return lo(a) < lo(b); });
   for (size_t a = 0; a < proper.size(); ++a) {
     const auto& ta = triangles[proper[a]];

@@ -5,15 +5,15 @@
 // or has no area) keeps tinyobjloader's triangles, and the loader warns about it.
 #pragma once
 #include <array>
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
-#include <glm/glm.hpp>
 
 namespace rastray {
 
 enum class FaceCut {
-  Convex,     // tinyobjloader's triangles (tinyobj_triangulation.h)
-  EarCut,     // concave (or touching itself): ear cut, the triangles tile the face
+  Convex,  // tinyobjloader's triangles (tinyobj_triangulation.h)
+  EarCut,  // concave (or touching itself): ear cut, the triangles tile the face
   NotSimple,  // crossing itself or flat: tinyobjloader's triangles, which may overlap
 };
 

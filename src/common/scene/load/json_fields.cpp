@@ -96,7 +96,8 @@ glm::dvec3 JsonFields::vec3(const std::string& key, glm::dvec3 fallback) {
   if (!v.is_array() || v.size() != 3) fail(key, "an array of 3 numbers");
   glm::dvec3 r;
   for (int i = 0; i < 3; ++i) {
-    if (!v[i].is_number() || !fits_float(v[i].get<double>())) fail(key, "an array of 3 finite numbers (within +-3.4e38)");
+    if (!v[i].is_number() || !fits_float(v[i].get<double>()))
+      fail(key, "an array of 3 finite numbers (within +-3.4e38)");
     r[i] = v[i].get<double>();
   }
   return r;

@@ -1,10 +1,10 @@
 // Reading typed fields from a JSON object with errors that name the file and the field path.
 #pragma once
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
-#include <glm/glm.hpp>
-#include <nlohmann/json.hpp>
 
 namespace rastray {
 
@@ -22,7 +22,7 @@ class JsonFields {
   glm::dvec3 vec3(const std::string& key, glm::dvec3 fallback);
   glm::dvec3 required_vec3(const std::string& key);
   const nlohmann::json& raw(const std::string& key);  // marks it used; null when absent
-  std::string field(const std::string& key) const;    // "file: path.key" for messages
+  std::string field(const std::string& key) const;  // "file: path.key" for messages
   [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
   // Warns about every key that no accessor asked for.
   void finish();

@@ -1,16 +1,16 @@
 #include "common/scene/load/obj_loader.h"
 
+#include <tiny_obj_loader.h>
 #include <cmath>
 #include <map>
 #include <set>
-#include <tiny_obj_loader.h>
 
-#include "common/util/errors.h"
-#include "common/util/input_file.h"
 #include "common/scene/load/face_triangulation.h"
 #include "common/scene/load/obj_validate.h"
 #include "common/scene/scene_builder.h"
 #include "common/scene/scene_extent.h"
+#include "common/util/errors.h"
+#include "common/util/input_file.h"
 #include "common/util/line_tokenizer.h"
 #include "common/util/warnings.h"
 
@@ -64,7 +64,8 @@ struct FaceCorners {
     mesh.normals.push_back(n);
     glm::vec2 uv(0);
     if (ix.texcoord_index >= 0 && 2 * size_t(ix.texcoord_index) + 1 < attrib.texcoords.size())
-      uv = glm::vec2(attrib.texcoords[2 * size_t(ix.texcoord_index)], attrib.texcoords[2 * size_t(ix.texcoord_index) + 1]);
+      uv = glm::vec2(attrib.texcoords[2 * size_t(ix.texcoord_index)],
+                     attrib.texcoords[2 * size_t(ix.texcoord_index) + 1]);
     mesh.uvs.push_back(uv);
     return it->second;
   }
@@ -77,7 +78,8 @@ struct Libraries {
   std::string names;  // for messages: "a.mtl, b.mtl"
 };
 
-Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_path, std::vector<std::string>& warnings) {
+Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_path,
+                         std::vector<std::string>& warnings) {
   Libraries libs;
   std::set<std::filesystem::path> seen;
   const std::string file = obj_path.string();
@@ -113,7 +115,8 @@ std::vector<int> load_used_textures(const std::vector<tinyobj::material_t>& mate
   uint64_t bytes = texture_bytes(scene.textures);
   for (size_t m = 0; m < materials.size(); ++m) {
     if (!used[m] || materials[m].diffuse_texname.empty() || !ids.emplace(texture_path(m), -1).second) continue;
-    if (std::optional<std::string> warning = missing_texture_warning(texture_path(m), file + ": material " + shortened(materials[m].name))) {
+    if (std::optional<std::string> warning =
+            missing_texture_warning(texture_path(m), file + ": material " + shortened(materials[m].name))) {
       missing.add(*warning);
       continue;
     }
@@ -145,11 +148,11 @@ void warn_undefined_materials(const ObjScan& scan, const Libraries& libs, const 
   bool library_lost = libs.names.empty() && !scan.libraries.empty();
   if (material_override < 0 && !undefined.empty() && !library_lost) {
     std::string more = undefined.size() > 1 ? " (and " + std::to_string(undefined.size() - 1) + " more)" : "";
-    scene.warnings.push_back(where(file, undefined[0]->line) + ": usemtl " + shortened(undefined[0]->name) + more + ": " +
-                             (libs.names.empty() ? "no mtllib names a material library" : "not defined in " + libs.names) +
-                             "; those faces are drawn in the default grey");
+    scene.warnings.push_back(
+        where(file, undefined[0]->line) + ": usemtl " + shortened(undefined[0]->name) + more + ": " +
+        (libs.names.empty() ? "no mtllib names a material library" : "not defined in " + libs.names) +
+        "; those faces are drawn in the default grey");
   }
-
 }
 
 // tinyobjloader parses only the checked text; one mtllib line (first, so every usemtl finds its
@@ -161,11 +164,11 @@ void parse_checked(const ObjScan& scan, const Libraries& libs, const std::string
   std::string obj_text = (libs.text.empty() ? "" : "mtllib materials.mtl\n") + scan.text;
   if (!reader.ParseFromString(obj_text, libs.text, config)) {
     std::string err = reader.Error();
-    for (char& c : err) if (c == '\n') c = ' ';
+    for (char& c : err)
+      if (c == '\n') c = ' ';
     while (!err.empty() && err.back() == ' ') err.pop_back();
     throw InputError(file + ": could not be parsed as OBJ (" + (err.empty() ? "tinyobjloader failed" : err) + ")");
   }
-
 }
 
 // Materials from the .mtl; the textures of those some face uses (none with an override) through stb_image.
@@ -220,9 +223,9 @@ void cut_faces(const tinyobj::ObjReader& reader, const FaceCutter& c, FaceCorner
       if (uint8_t(n) != shape.mesh.num_face_vertices[f] || first + n > ids.size())
         throw std::logic_error(file + ": tinyobjloader's face " + std::to_string(face) + " is not the scan's");
       int mid = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
-      int material = material_override >= 0 ? material_override
+      int material = material_override >= 0                            ? material_override
                      : (mid >= 0 && size_t(mid) < material_ids.size()) ? material_ids[mid]
-                                                                      : 0;
+                                                                       : 0;
       FaceTriangles cut = triangulate_face(corners.positions(&ids[first], n));
       if (cut.cut == FaceCut::NotSimple)
         not_simple.add(where(file, scan.polygons[polygon].line) + ": f: a face of " + std::to_string(n) +

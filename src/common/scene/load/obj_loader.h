@@ -4,8 +4,8 @@
 #pragma once
 #include <filesystem>
 
-#include "common/scene/scene.h"
 #include "common/scene/load/texture_file.h"  // load_texture_file
+#include "common/scene/scene.h"
 
 namespace rastray {
 

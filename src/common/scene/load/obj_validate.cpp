@@ -3,8 +3,8 @@
 #include <map>
 #include <set>
 
-#include "common/util/errors.h"
 #include "common/scene/scene_extent.h"
+#include "common/util/errors.h"
 #include "common/util/line_tokenizer.h"
 
 namespace rastray {
@@ -13,15 +13,15 @@ namespace {
 
 // Statements of the OBJ format rastray does not draw (points, lines, free-form geometry, ...).
 const std::set<std::string_view> kUndrawnStatements = {
-    "l", "p", "vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole",
-    "scrv", "sp", "end", "con", "mg", "bevel", "c_interp", "d_interp", "lod", "shadow_obj",
-    "trace_obj", "ctech", "stech", "maplib", "usemap", "vw", "t", "call", "csh"};
+    "l",          "p",         "vp",    "cstype", "deg",    "bmat",   "step", "curv",  "curv2",    "surf",     "parm",
+    "trim",       "hole",      "scrv",  "sp",     "end",    "con",    "mg",   "bevel", "c_interp", "d_interp", "lod",
+    "shadow_obj", "trace_obj", "ctech", "stech",  "maplib", "usemap", "vw",   "t",     "call",     "csh"};
 
 // MTL statements rastray's shading does not use but whose arguments are numbers, and the texture
 // statements whose options (-s, -o, -bm, ...) are numbers. Their numbers are not read, yet a NaN or an
 // infinity among them is refused, as in every other number rastray reads: the file is broken there.
-const std::set<std::string_view> kUnusedMtlNumbers = {"Ka", "Ke", "Tf", "d", "Tr", "Ni", "illum", "Pr", "Pm", "Ps",
-                                                       "Pc", "Pcr", "aniso", "anisor", "sharpness"};
+const std::set<std::string_view> kUnusedMtlNumbers = {"Ka", "Ke", "Tf", "d",   "Tr",    "Ni",     "illum",    "Pr",
+                                                      "Pm", "Ps", "Pc", "Pcr", "aniso", "anisor", "sharpness"};
 bool is_texture_statement(std::string_view k) {
   return k.substr(0, 4) == "map_" || k == "bump" || k == "disp" || k == "decal" || k == "refl" || k == "norm";
 }
@@ -75,9 +75,12 @@ class ObjScanner {
     for_each_line(text, [&](const TextLine& line) {
       if (line.tokens.empty()) return;
       std::string_view k = line.tokens[0];
-      if (k == "v") ++total_.v;
-      else if (k == "vt") ++total_.vt;
-      else if (k == "vn") ++total_.vn;
+      if (k == "v")
+        ++total_.v;
+      else if (k == "vt")
+        ++total_.vt;
+      else if (k == "vn")
+        ++total_.vn;
     });
     // Pass 2: check each statement and write what tinyobjloader is to parse: all vertex data first,
     // then the elements. tinyobjloader triangulates a group's faces when the group ends, and drops
@@ -157,14 +160,16 @@ class ObjScanner {
       int32_t index = 0;
       std::string problem = parse_int32(parts[k], index);
       if (!problem.empty()) fail(line, "f: " + std::string(names[k]) + " index " + quoted(parts[k]) + " " + problem);
-      if (index == 0) fail(line, "f: " + std::string(names[k]) + " index 0, expected an index from 1 (OBJ counts from 1) or a negative relative one");
+      if (index == 0)
+        fail(line, "f: " + std::string(names[k]) +
+                       " index 0, expected an index from 1 (OBJ counts from 1) or a negative relative one");
       int64_t absolute = index > 0 ? index : int64_t(above[k]) + index + 1;
       if (index > 0 && index > totals[k])
         fail(line, "f: " + std::string(names[k]) + " " + std::to_string(index) + " does not exist, the file has " +
                        std::to_string(totals[k]));
       if (index < 0 && absolute < 1)
-        fail(line, "f: relative " + std::string(names[k]) + " " + std::to_string(index) + " reaches before the first, only " +
-                       std::to_string(above[k]) + " are defined above this line");
+        fail(line, "f: relative " + std::string(names[k]) + " " + std::to_string(index) +
+                       " reaches before the first, only " + std::to_string(above[k]) + " are defined above this line");
       out += std::to_string(absolute);
     }
     return out;
@@ -275,8 +280,10 @@ MtlScan scan_mtl(std::string_view bytes, const std::string& file) {
     } else if (keyword == "map_Kd") {
       drop_comment(tokens);
       if (tokens.size() < 2) fail("map_Kd: expected a texture file name");
-      if (!in_material) orphans.add(line.number, keyword);
-      else scan.text += "map_Kd " + join(tokens, 1);
+      if (!in_material)
+        orphans.add(line.number, keyword);
+      else
+        scan.text += "map_Kd " + join(tokens, 1);
     }
     // Everything else (Ka, Ke, d, illum, bump, ...) is not used by rastray's shading; its numbers are checked.
     if (kUnusedMtlNumbers.count(keyword) || is_texture_statement(keyword)) {

@@ -27,11 +27,11 @@ struct ObjPolygon {
 };
 
 struct ObjScan {
-  std::string text;                       // the checked statements: v, vt, vn first, then o, g, usemtl, f
-  std::vector<ObjLibrary> libraries;      // mtllib names, in order
+  std::string text;  // the checked statements: v, vt, vn first, then o, g, usemtl, f
+  std::vector<ObjLibrary> libraries;  // mtllib names, in order
   std::vector<ObjLibrary> material_uses;  // the first usemtl line of each material name
-  std::vector<std::string> warnings;      // one line each, "file.obj:LINE: ..."
-  std::vector<ObjPolygon> polygons;      // the faces of more than three corners, in order
+  std::vector<std::string> warnings;  // one line each, "file.obj:LINE: ..."
+  std::vector<ObjPolygon> polygons;  // the faces of more than three corners, in order
   size_t faces = 0;
 };
 
@@ -42,7 +42,7 @@ ObjScan scan_obj(std::string_view bytes, const std::string& file);
 // NaN, infinity or beyond-float number in Ka, d, Ni, ... or in a texture statement's options is refused.
 struct MtlScan {
   std::string text;
-  std::vector<std::string> materials;        // newmtl names, in order
+  std::vector<std::string> materials;  // newmtl names, in order
   std::vector<std::string> warnings;
 };
 MtlScan scan_mtl(std::string_view bytes, const std::string& file);

@@ -1,22 +1,22 @@
 // The JSON scene format (documented in the README): camera, materials, textures, meshes, spheres, lights.
 #include <cmath>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <sstream>
-#include <glm/gtc/matrix_transform.hpp>
 
-#include "common/util/errors.h"
 #include "common/image/frame_limits.h"
-#include "common/util/input_file.h"
 #include "common/scene/load/json_fields.h"
 #include "common/scene/load/obj_loader.h"
+#include "common/scene/load/scene_loader.h"
+#include "common/scene/load/texture_file.h"
 #include "common/scene/procedural_texture.h"
 #include "common/scene/scene_builder.h"
 #include "common/scene/scene_extent.h"
-#include "common/scene/load/scene_loader.h"
 #include "common/scene/shapes.h"
+#include "common/util/errors.h"
+#include "common/util/input_file.h"
 #include "common/util/line_tokenizer.h"
-#include "common/scene/load/texture_file.h"
 #include "common/util/warnings.h"
 
 namespace rastray {
@@ -27,7 +27,12 @@ namespace {
 std::string line_column(const std::string& text, size_t offset) {
   int line = 1, col = 1;
   for (size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
   }
   return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
@@ -60,10 +65,10 @@ struct SceneParser {
   // A material's texture, made or read only once the geometry shows the material is used (texture_file.h).
   struct PendingTexture {
     int material = -1;
-    std::string material_field;    // "scene.json: materials.wood", for messages
-    std::filesystem::path path;    // a texture file, or else
-    std::string procedural;        // "checker" or "uv_grid"
-    int size = 0, divisions = 0;   // squares or cells
+    std::string material_field;  // "scene.json: materials.wood", for messages
+    std::filesystem::path path;  // a texture file, or else
+    std::string procedural;  // "checker" or "uv_grid"
+    int size = 0, divisions = 0;  // squares or cells
     glm::vec3 color_a{0}, color_b{0};
   };
   std::vector<PendingTexture> pending;
@@ -95,7 +100,8 @@ struct SceneParser {
 
   void materials(const nlohmann::json& v) {
     if (v.is_null()) return;
-    if (!v.is_object()) throw InputError(file + ": materials: expected an object of named materials, got " + json_type_name(v));
+    if (!v.is_object())
+      throw InputError(file + ": materials: expected an object of named materials, got " + json_type_name(v));
     for (auto it = v.begin(); it != v.end(); ++it) {
       const std::string name = shortened(it.key());  // for messages: a key can be megabytes long
       JsonFields f(*it, file, "materials." + name, scene.warnings);
@@ -183,10 +189,12 @@ struct SceneParser {
     if (!r.is_null()) {
       if (!r.is_array()) tf.fail("rotate", "[x, y, z, degrees] or a list of them");
       bool single = !r.empty() && r[0].is_number();
-      std::vector<nlohmann::json> rotations = single ? std::vector<nlohmann::json>{r} : r.get<std::vector<nlohmann::json>>();
+      std::vector<nlohmann::json> rotations =
+          single ? std::vector<nlohmann::json>{r} : r.get<std::vector<nlohmann::json>>();
       for (const auto& rot : rotations) {
         if (!rot.is_array() || rot.size() != 4) tf.fail("rotate", "[x, y, z, degrees] or a list of them");
-        for (const auto& x : rot) if (!x.is_number() || !fits_float(x.get<double>())) tf.fail("rotate", "finite numbers");
+        for (const auto& x : rot)
+          if (!x.is_number() || !fits_float(x.get<double>())) tf.fail("rotate", "finite numbers");
         glm::dvec3 axis(rot[0].get<double>(), rot[1].get<double>(), rot[2].get<double>());
         if (glm::length(axis) == 0) tf.fail("rotate", "a non-zero axis");
         m = glm::rotate(m, glm::radians(rot[3].get<double>()), glm::normalize(axis));
@@ -210,7 +218,8 @@ struct SceneParser {
         throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected [x, y, z]");
       glm::dvec3 v(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
       if (!within_scene_extent(v))
-        throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected finite numbers " + kSceneExtentText);
+        throw InputError(f.field("positions") + "[" + std::to_string(i) + "]: expected finite numbers " +
+                         kSceneExtentText);
       mesh.positions.push_back(v);
     }
     for (size_t i = 0; i < tris.size(); ++i) {
@@ -234,7 +243,8 @@ struct SceneParser {
     }
     const nlohmann::json& normals = f.raw("normals");
     if (!normals.is_null()) {
-      if (!normals.is_array() || normals.size() != mesh.positions.size()) f.fail("normals", "one [x, y, z] per position");
+      if (!normals.is_array() || normals.size() != mesh.positions.size())
+        f.fail("normals", "one [x, y, z] per position");
       for (const auto& n : normals) {
         if (!n.is_array() || n.size() != 3 || !n[0].is_number() || !n[1].is_number() || !n[2].is_number() ||
             !fits_float3(glm::dvec3(n[0].get<double>(), n[1].get<double>(), n[2].get<double>())))
@@ -261,7 +271,8 @@ struct SceneParser {
       return shapes::torus(major, minor, n, m);
     }
     if (kind == "quad")
-      return shapes::quad(f.required_vec3("corner"), f.required_vec3("u"), f.required_vec3("v"), f.number("uv_scale", 1));
+      return shapes::quad(f.required_vec3("corner"), f.required_vec3("u"), f.required_vec3("v"),
+                          f.number("uv_scale", 1));
     if (kind == "grid") {
       int cells = integer_in(f, "cells", 8, 1, 4096);
       check_triangle_budget(f, "cells", 2ll * cells * cells);
@@ -324,8 +335,7 @@ struct SceneParser {
       s.center = glm::vec3(f.required_vec3("center"));
       s.radius = float(f.required_number("radius"));
       if (!(s.radius > 0)) f.fail("radius", "a number > 0 (and above 1e-38)");
-      if (!within_scene_extent(glm::dvec3(s.center)))
-        f.fail("center", std::string("coordinates ") + kSceneExtentText);
+      if (!within_scene_extent(glm::dvec3(s.center))) f.fail("center", std::string("coordinates ") + kSceneExtentText);
       if (!within_scene_extent(s.radius)) f.fail("radius", std::string("a radius ") + kSceneExtentText);
       s.material = material_ref(f, "material", 0);
       f.finish();
@@ -362,7 +372,8 @@ struct SceneParser {
     c.far_plane = f.number("far", 1000);
     if (!(c.fovy_deg > 0 && c.fovy_deg < 180)) f.fail("fovy", "degrees between 0 and 180");
     if (std::string problem = frame_size_problem(c.width, c.height); !problem.empty())
-      throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + ": " + problem);
+      throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + ": " +
+                       problem);
     if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) f.fail("near", "0 < near < far");
     if (!within_scene_extent(c.eye)) f.fail("eye", std::string("coordinates ") + kSceneExtentText);
     if (!within_scene_extent(c.target)) f.fail("target", std::string("coordinates ") + kSceneExtentText);
@@ -396,8 +407,9 @@ struct SceneParser {
     }
     f.finish();
     if (scene.triangles.empty() && scene.spheres.empty())
-      throw InputError(file + (scene.degenerate_triangles > 0 ? ": every triangle has zero area and there are no spheres"
-                                                              : ": the scene has no triangles and no spheres"));
+      throw InputError(file + (scene.degenerate_triangles > 0
+                                   ? ": every triangle has zero area and there are no spheres"
+                                   : ": the scene has no triangles and no spheres"));
     finish_scene(scene);
   }
 };
@@ -416,7 +428,8 @@ Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& ba
     // nlohmann quotes what it last read, which can be a whole megabyte-long string: shortened.
     size_t quote = msg.find("last read: '"), end = msg.rfind('\'');
     if (quote != std::string::npos && end > quote + 12)
-      msg = msg.substr(0, quote + 12) + shortened(std::string_view(msg).substr(quote + 12, end - quote - 12)) + msg.substr(end);
+      msg = msg.substr(0, quote + 12) + shortened(std::string_view(msg).substr(quote + 12, end - quote - 12)) +
+            msg.substr(end);
     throw InputError(origin + ": " + line_column(text, e.byte > 0 ? e.byte - 1 : 0) + ": JSON " + printable(msg));
   } catch (const nlohmann::json::out_of_range& e) {
     // A number too large for a double ("number overflow parsing '1e999'"): find it to say where.

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <limits>
 
-#include "common/util/errors.h"
-#include "common/util/input_file.h"
 #include "common/scene/load/obj_loader.h"
 #include "common/scene/scene_builder.h"
+#include "common/util/errors.h"
+#include "common/util/input_file.h"
 #include "common/util/warnings.h"
 #include "rastray/default_scene_json.h"
 
@@ -38,7 +38,8 @@ Scene load_scene(const std::filesystem::path& path) {
     return scene;
   }
   if (ext != ".json") throw InputError(path.string() + ": expected a .json scene or an .obj mesh");
-  Scene scene = parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string());
+  Scene scene =
+      parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string());
   scene.input_files.push_back(path.string());
   return scene;
 }
@@ -59,8 +60,8 @@ void frame_bare_mesh(Scene& scene, int width, int height) {
   Camera& c = scene.camera;
   c.fovy_deg = 45.0;
   c.up = glm::dvec3(0, 1, 0);
-  c.target = 0.5 * (lo + hi);                        // the bounding-box centre
-  double r = 0.5 * glm::length(hi - lo);             // half the diagonal
+  c.target = 0.5 * (lo + hi);  // the bounding-box centre
+  double r = 0.5 * glm::length(hi - lo);  // half the diagonal
   if (r == 0) r = 1;
   double distance = r / std::sin(glm::radians(c.fovy_deg) / 2);  // the bounding sphere fills the view
   c.eye = c.target + glm::normalize(glm::dvec3(0.3, 0.4, 1.0)) * distance;

@@ -1,12 +1,12 @@
 #include "common/scene/load/texture_file.h"
 
+#include <stb/stb_image.h>
 #include <cmath>
 #include <memory>
-#include <stb/stb_image.h>
 
+#include "common/image/png_header_check.h"
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
-#include "common/image/png_header_check.h"
 #include "common/util/line_tokenizer.h"
 
 namespace rastray {
@@ -26,7 +26,8 @@ uint32_t big_endian32(const std::string& b, size_t at) {
 std::string size_text(long long w, long long h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 void check_texture_size(const std::filesystem::path& path, long long w, long long h) {
-  if (w <= 0 || h <= 0) throw InputError(path.string() + ": the image is " + size_text(w, h) + ", expected at least 1x1");
+  if (w <= 0 || h <= 0)
+    throw InputError(path.string() + ": the image is " + size_text(w, h) + ", expected at least 1x1");
   if (w > kMaxTextureSide || h > kMaxTextureSide)
     throw InputError(path.string() + ": the image is " + size_text(w, h) + ", larger than the texture limit of " +
                      size_text(kMaxTextureSide, kMaxTextureSide));
@@ -113,8 +114,9 @@ uint64_t texture_bytes(const std::vector<Texture>& textures) {
 uint64_t charge_texture(uint64_t used, long long width, long long height, const std::string& what) {
   uint64_t bytes = uint64_t(width) * uint64_t(height) * kTextureBytesPerTexel;  // sides <= 8192: no overflow
   if (used + bytes > kMaxTextureBytes)
-    throw InputError(what + ": a " + size_text(width, height) + " texture needs " + byte_size_text(bytes) + ", and with the " +
-                     byte_size_text(used) + " of the scene's other textures that passes the texture memory limit of " +
+    throw InputError(what + ": a " + size_text(width, height) + " texture needs " + byte_size_text(bytes) +
+                     ", and with the " + byte_size_text(used) +
+                     " of the scene's other textures that passes the texture memory limit of " +
                      byte_size_text(kMaxTextureBytes));
   return used + bytes;
 }

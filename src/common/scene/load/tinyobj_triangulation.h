@@ -5,9 +5,9 @@
 // tinyobjloader's own output.
 #pragma once
 #include <array>
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
-#include <glm/glm.hpp>
 
 namespace rastray {
 
