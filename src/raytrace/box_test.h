@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "common/geometry/ray_exact.h"
 #include "common/geometry/ray_triangle.h"
 #include "raytrace/bvh.h"
 
@@ -28,7 +29,9 @@ inline constexpr double kGamma3 =
 //    scene by the fast-equals-naive test (tests/raytrace/fast_equals_naive_test.cpp).
 struct BoxSlack {
   double grow_relative = 0;  // each box grows by this times (max |origin| + max |corner|) on every side
-  double t_scale = 1 + 2 * kGamma3;  // a box is entered when it starts before (closest t so far) * t_scale
+  // A box is entered when it starts before (closest t so far) * t_scale: the slab test's rounding, plus the
+  // window in which closer() orders two hits exactly (a hit a little beyond the closest may still win).
+  double t_scale = 1 + 2 * kGamma3 + 4 * geometry::kDepthTieRelative;
 };
 
 inline BoxSlack box_slack(const geometry::RayTriangleTest& test) {
@@ -37,7 +40,7 @@ inline BoxSlack box_slack(const geometry::RayTriangleTest& test) {
   const double grow = test.method == RayTriangleMethod::Watertight ? std::ldexp(1.0, -16)
                       : f                                          ? std::ldexp(1.0, -10)
                                                                    : std::ldexp(1.0, -36);
-  return {grow, 1 + 4 * grow};
+  return {grow, 1 + 4 * grow + 4 * geometry::kDepthTieRelative};
 }
 
 // Slab test: is the box entered within (t_min, t_max)? NaN-safe: an axis with a zero direction component

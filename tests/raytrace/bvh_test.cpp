@@ -24,8 +24,8 @@ const geometry::RayTriangleTest kWatertight{RayTriangleMethod::Watertight, Preci
 std::optional<PrimitiveHit> naive_closest(const Scene& scene, const geometry::Ray& ray, double t_min, double t_max) {
   std::optional<PrimitiveHit> best;
   for (uint32_t p = 0; p < scene.primitive_count(); ++p) {
-    auto h = intersect_primitive(scene, kWatertight, p, ray, t_min, best ? best->t : t_max);
-    if (h && (!best || closer(h->t, h->prim, *best))) best = h;
+    auto h = intersect_primitive(scene, kWatertight, p, ray, t_min, t_max);
+    if (h && (!best || closer(scene, ray, *h, *best))) best = h;
   }
   return best;
 }

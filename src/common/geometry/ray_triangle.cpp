@@ -1,7 +1,11 @@
 #include "common/geometry/ray_triangle.h"
 
 #include <cmath>
+#include <array>
+#include <type_traits>
 #include <utility>
+
+#include "common/geometry/ray_exact.h"
 
 namespace rastray::geometry {
 
@@ -72,6 +76,49 @@ inline bool tie_inside(const glm::dvec3& p, const glm::dvec3& q, const Ray& ray,
   return nudge * inside_sign > 0;
 }
 
+// The hit from the three edge values: scaled distance T = u az + v bz + w cz (az = sz a_z), compared with
+// t times |det| without dividing; then t and the barycentrics.
+inline std::optional<TriangleHit> finish_watertight(glm::dvec3 edges, double det, glm::dvec3 scaled_z, double t_min,
+                                                    double t_max) {
+  const double u = edges[0], v = edges[1], w = edges[2];
+  double t_scaled = u * scaled_z[0] + v * scaled_z[1] + w * scaled_z[2];
+  double abs_det = std::abs(det), signed_t = det < 0 ? -t_scaled : t_scaled;
+  if (!(signed_t > t_min * abs_det && signed_t < t_max * abs_det)) return std::nullopt;
+  double inv_det = 1.0 / det;
+  return TriangleHit{t_scaled * inv_det, v * inv_det, w * inv_det};
+}
+
+// The watertight test's frame for one ray: axes (kx, ky, kz) and shear (sx, sy).
+struct ShearFrame {
+  glm::ivec3 axes;
+  glm::dvec2 shear;
+};
+
+// The inside test in double with exact sides where rounding could flip one: p the vertices, rel the same
+// relative to the origin, edges the sheared edge values (u, v, w). False: the ray misses.
+bool edges_decided_exactly(const Ray& ray, const std::array<glm::dvec3, 3>& p, const std::array<glm::dvec3, 3>& rel,
+                           const ShearFrame& f, glm::dvec3 edges) {
+  const glm::ivec3 axes = f.axes;
+  const glm::dvec2 shear = f.shear;
+  const double det = edges[0] + edges[1] + edges[2];
+  glm::dvec3 mx, my;
+  for (int k = 0; k < 3; ++k) {
+    mx[k] = std::abs(rel[k][axes.x]) + std::abs(shear.x * rel[k][axes.z]);
+    my[k] = std::abs(rel[k][axes.y]) + std::abs(shear.y * rel[k][axes.z]);
+  }
+  // Edge k is opposite vertex k: u (k = 0) is c -> b, v is a -> c, w is b -> a.
+  int side[3];
+  for (int k = 0; k < 3; ++k) {
+    int q = (k + 2) % 3, r = (k + 1) % 3;
+    double bound = kShearedEdgeBound * (mx[q] * my[r] + my[q] * mx[r]);
+    double e = edges[k];
+    side[k] = e > bound ? 1 : -e > bound ? -1 : ray_edge_side(ray, p[q], p[r]);
+  }
+  if (side[0] == 0 || side[0] != side[1] || side[1] != side[2]) return false;  // outside an edge, or degenerate
+  // The facing must agree with the sides (it can only disagree on a triangle thinner than its rounding).
+  return (det > 0 ? 1 : det < 0 ? -1 : 0) == side[0];
+}
+
 // The three edge functions of the sheared triangle, in Real.
 template <class Real>
 struct Sheared {
@@ -117,9 +164,16 @@ std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dv
       if (w == 0) w = ed.w;
     }
   }
+  double det = u + v + w;
+  if constexpr (std::is_same_v<Real, double>) {
+    if (tie_rule) {
+      // Double with the tie rule: an edge value within its rounding bound of zero takes the exact side.
+      if (!edges_decided_exactly(ray, {p0d, p1d, p2d}, {a, b, c}, {{kx, ky, kz}, {sx, sy}}, {u, v, w})) return std::nullopt;
+      return finish_watertight({u, v, w}, det, {sz * a[kz], sz * b[kz], sz * c[kz]}, t_min, t_max);
+    }
+  }
   // Mixed signs: the ray passes outside one edge.
   if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return std::nullopt;
-  double det = u + v + w;
   if (det == 0) return std::nullopt;  // degenerate in projection, or the ray in the plane
   if (tie_rule && (u == 0 || v == 0 || w == 0)) {
     // The ray passes exactly through an edge (or a vertex: two edges): decide as the nudged ray would.
@@ -130,13 +184,7 @@ std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dv
     if (v == 0 && !tie_inside(ad, cd, ray, kx, ky, kz, inside)) return std::nullopt;
     if (w == 0 && !tie_inside(bd, ad, ray, kx, ky, kz, inside)) return std::nullopt;
   }
-  // Scaled hit distance T = det * t, compared without dividing.
-  double az = double(sz * a[kz]), bz = double(sz * b[kz]), cz = double(sz * c[kz]);
-  double t_scaled = u * az + v * bz + w * cz;
-  double abs_det = std::abs(det), signed_t = det < 0 ? -t_scaled : t_scaled;
-  if (!(signed_t > t_min * abs_det && signed_t < t_max * abs_det)) return std::nullopt;
-  double inv_det = 1.0 / det;
-  return TriangleHit{t_scaled * inv_det, v * inv_det, w * inv_det};
+  return finish_watertight({u, v, w}, det, {double(sz * a[kz]), double(sz * b[kz]), double(sz * c[kz])}, t_min, t_max);
 }
 
 template std::optional<TriangleHit> ray_triangle_planar<float>(const Ray&, const glm::dvec3&, const glm::dvec3&,

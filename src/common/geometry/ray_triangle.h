@@ -35,6 +35,12 @@ std::optional<TriangleHit> ray_triangle_watertight(const Ray& ray, const glm::dv
                                                    const glm::dvec3& p2, double t_min, double t_max,
                                                    bool tie_rule = true);
 
+// The double watertight test's edge values are within kShearedEdgeBound * (Mx_q My_r + My_q Mx_r) of the exact
+// ones, M a sheared coordinate's magnitude before cancellation (|x| + |s z|): the vertex relative to the origin,
+// the shear and the 2x2 product each round (about 8 roundings deep; 32 leaves headroom). Within it, the
+// test takes the exact side of the edge (ray_exact.h): the rasterizer decides the same edges the same way.
+inline constexpr double kShearedEdgeBound = 32 * 0x1p-53;
+
 // The method and precision chosen at run time (RenderOptions::ray_triangle / precision).
 struct RayTriangleTest {
   RayTriangleMethod method = RayTriangleMethod::Watertight;

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "common/geometry/ray.h"
+#include "common/geometry/ray_exact.h"
 #include "common/geometry/ray_triangle.h"
 #include "common/scene/camera.h"
 #include "common/scene/scene.h"
@@ -19,9 +20,14 @@ struct PrimitiveHit {
   static constexpr uint32_t kNoPrimitive = 0xFFFFFFFFu;
 };
 
-// Is `a` closer than `b`? Equal t: the lower primitive id wins, in every loop, so ties are deterministic.
-inline bool closer(double t, uint32_t prim, const PrimitiveHit& best) {
-  return t < best.t || (t == best.t && prim < best.prim);
+// Does hit h come before `best` on the ray? The smaller t, where the two t are far enough apart for their
+// rounding not to matter (ray_exact.h, depths_too_close). Closer than that: two triangles in the exact order
+// of their planes along the ray, and exactly equal planes to the lower primitive id, in every loop, so ties
+// are decided the same way whatever the order of the tests (a sphere: its rounded t, equal to the lower id).
+bool closer_exact(const Scene& scene, const geometry::Ray& ray, const PrimitiveHit& h, const PrimitiveHit& best);
+inline bool closer(const Scene& scene, const geometry::Ray& ray, const PrimitiveHit& h, const PrimitiveHit& best) {
+  if (!geometry::depths_too_close(h.t, best.t)) return h.t < best.t;
+  return closer_exact(scene, ray, h, best);
 }
 
 // Primitive `prim` (triangle or sphere) against the ray, within (t_min, t_max).
