@@ -102,6 +102,8 @@ void add_three_way_images(const std::filesystem::path& out, const Image8& left_p
                        {"b_role", y.role},
                        {"image", file},
                        {"diff", to_json(diff(x.run->frame, y.run->frame))}});
+    // The referee judged the left-right pair (the mismatch classes are of that pair).
+    if (x.role == "left" && y.role == "right") r.pairs.back()["diff"]["referee"] = referee_json(r.classes);
   }
   set.add(out / "side_by_side_diffs.png", png_bytes(side_by_side(diff_panels)));
 }
@@ -149,6 +151,7 @@ nlohmann::json summary_json(const CompareArgs& a, const CompareResult& r) {
       {"write_s", r.write_s},
       {"warnings", scene.warnings},
   };
+  summary["diff"]["referee"] = referee_json(r.classes);
   if (a.three_way) {
     summary["gl"] = run_json(r.gl);
     summary["pairs"] = r.pairs;
@@ -214,6 +217,10 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
   std::printf("  mismatch classes:");
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
     if (r.classes.count[c]) std::printf(" %s %llu", kMismatchNames[c], (unsigned long long)r.classes.count[c]);
+  // Who is right where they differ: the exact first hit of the pixel's ray, the exact shadow rays.
+  std::printf("\n  referee (exact):");
+  for (size_t v = 1; v < size_t(Verdict::Count); ++v)
+    std::printf(" %s %llu", kVerdictNames[v], (unsigned long long)r.classes.verdicts[v]);
   std::printf("\n  skipped: ");
   auto skipped = skipped_stages(scene.features());
   for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());

@@ -85,6 +85,7 @@ struct Context {
   Features features;
   CameraFrame cam;
   ShadowTruth truth;
+  VisibilityReferee referee;
   const FrameBuffer &a, &b;
 };
 
@@ -114,7 +115,7 @@ void exact_visibility(const Context& k, int x, int y, uint8_t* out) {
     if (needs_shadow_test(k.scene, k.features, e->surface, l)) out[l] = k.truth.blocked(e->p, prim, l) ? 0 : 1;
 }
 
-struct Verdict {
+struct ShadowVerdict {
   MismatchClass c = MismatchClass::None;
   int wrong = -1;  // for shadow classes: 0 the left side, 1 the right side
 };
@@ -123,7 +124,7 @@ struct Verdict {
 // exact shadow rays at the pixel centre give the right colour; the side farther from it is wrong. Dark
 // where the point is lit is acne, lit where it is blocked a leak, unless the exact visibility of a light
 // changes within kEdgeReach pixels: then an exact shadow edge runs there, and the sides draw it elsewhere.
-Verdict classify_shadow(const Context& k, const std::vector<uint8_t>& vis, int x, int y) {
+ShadowVerdict classify_shadow(const Context& k, const std::vector<uint8_t>& vis, int x, int y) {
   const size_t n = k.scene.lights.size(), i = k.a.index(x, y);
   const uint8_t* here = &vis[i * n];
   std::optional<ExactPoint> e = exact_point(k, k.a.prim[i], x, y);
@@ -146,8 +147,61 @@ Verdict classify_shadow(const Context& k, const std::vector<uint8_t>& vis, int x
   return {luminance(w) < luminance(r) ? MismatchClass::ShadowAcne : MismatchClass::LightLeak, wrong};
 }
 
+// "Near the deciding edge": within 1/16 px, the snapping of the coarsest edge variant (fixed4: a vertex moves
+// by up to 1/32 px) and far above any rounding of the double or float edge functions at these frame sizes.
+constexpr double kEdgeNear = 1.0 / 16;
+
+// Distance on the screen from c to the nearest edge of s.
+double edge_distance(const ScreenTriangle& s, const glm::dvec2& c) {
+  double best = INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    glm::dvec2 a = s[k], ab = s[(k + 1) % 3] - a;
+    double len2 = glm::dot(ab, ab);
+    double u = len2 > 0 ? std::clamp(glm::dot(c - a, ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, glm::length(c - (a + u * ab)));
+  }
+  return best;
+}
+
+bool near_an_edge_of(const Context& k, uint32_t prim, const glm::dvec2& c) {
+  if (prim == kNoPrim) return false;
+  std::optional<ScreenTriangle> s = screen_triangle(k.scene, k.cam, prim);
+  return s && edge_distance(*s, c) <= kEdgeNear;
+}
+
+struct Judged {
+  MismatchClass c = MismatchClass::None;
+  Verdict verdict = Verdict::None;
+};
+
+Verdict verdict_of(const ExactHit& truth, uint32_t pa, uint32_t pb) {
+  if (truth.tie()) return Verdict::Tie;
+  return pa == truth.prim ? Verdict::LeftRight : pb == truth.prim ? Verdict::RightRight : Verdict::BothWrong;
+}
+
+// Two different primitives (or one side none), no sphere: the referee's answer, then why a side missed it.
+// A wrong side either shows a primitive the ray does not exactly meet, or misses the one it meets (an edge
+// decision: edge_rounding when the edge runs within kEdgeNear of the centre), or shows one that the ray meets
+// behind the true first hit (a depth decision: depth_rounding when the depths are within kTieRelative).
+MismatchClass why_different(const Context& k, const ExactHit& truth, int x, int y, bool same_depth) {
+  if (truth.edge_tie) return MismatchClass::FillRuleEdge;
+  if (truth.depth_tie) return MismatchClass::DepthTie;
+  const size_t i = k.a.index(x, y);
+  const glm::dvec2 centre(x + 0.5, y + 0.5);
+  bool edge = false, depth = false;
+  for (uint32_t shown : {k.a.prim[i], k.b.prim[i]}) {
+    if (shown == truth.prim) continue;
+    if (shown != kNoPrim && k.referee.covers(shown, x, y)) {
+      depth = depth || same_depth;
+    } else {
+      edge = edge || near_an_edge_of(k, shown, centre) || near_an_edge_of(k, truth.prim, centre);
+    }
+  }
+  return edge ? MismatchClass::EdgeRounding : depth ? MismatchClass::DepthRounding : MismatchClass::Other;
+}
+
 // Everything but the shadow classes; `shadow` is set for a pixel they decide.
-MismatchClass classify(const Context& k, int x, int y, bool& shadow) {
+Judged classify(const Context& k, int x, int y, bool& shadow) {
   const Scene& scene = k.scene;
   const CameraFrame& cam = k.cam;
   const FrameBuffer &a = k.a, &b = k.b;
@@ -155,31 +209,27 @@ MismatchClass classify(const Context& k, int x, int y, bool& shadow) {
   uint32_t pa = a.prim[i], pb = b.prim[i];
   bool ha = pa != kNoPrim, hb = pb != kNoPrim;
   shadow = false;
-  if (!ha && !hb) return MismatchClass::None;
+  if (!ha && !hb) return {};
   if (is_sphere(scene, pa) || is_sphere(scene, pb)) {
     bool differs = pa != pb || std::abs(a.depth[i] - b.depth[i]) > kTieRelative * std::abs(a.depth[i]) ||
                    color_difference(a.color[i], b.color[i]) > kColorSteps;
-    return differs ? MismatchClass::Tessellation : MismatchClass::None;
+    if (!differs) return {};
+    return {MismatchClass::Tessellation, pa != pb ? verdict_of(k.referee.first_hit(x, y), pa, pb) : Verdict::None};
   }
-  const glm::dvec2 centre(x + 0.5, y + 0.5);
   if (ha != hb) {
-    // Covered on one side only: the covering surface at a clip plane, or a pixel centre exactly on its edge.
+    // Covered on one side only: the covering surface at a clip plane, or an edge decision.
     float z = ha ? a.depth[i] : b.depth[i];
-    uint32_t p = ha ? pa : pb;
-    if (z <= cam.near_plane * (1 + 1e-3) || z >= cam.far_plane * (1 - 1e-3)) return MismatchClass::Clipping;
-    std::optional<ScreenTriangle> s = screen_triangle(scene, cam, p);
-    return s && on_any_edge(*s, centre) ? MismatchClass::FillRuleEdge : MismatchClass::Other;
+    if (z <= cam.near_plane * (1 + 1e-3) || z >= cam.far_plane * (1 - 1e-3)) return {MismatchClass::Clipping};
   }
   double da = a.depth[i], db = b.depth[i];
   bool same_depth = std::abs(da - db) <= kTieRelative * std::max(std::abs(da), std::abs(db));
   if (pa != pb) {
-    std::optional<ScreenTriangle> sa = screen_triangle(scene, cam, pa), sb = screen_triangle(scene, cam, pb);
-    if (sa && sb && on_shared_edge(*sa, *sb, centre)) return MismatchClass::FillRuleEdge;
-    return same_depth ? MismatchClass::DepthTie : MismatchClass::Other;
+    ExactHit truth = k.referee.first_hit(x, y);
+    return {why_different(k, truth, x, y, ha && hb && same_depth), verdict_of(truth, pa, pb)};
   }
-  if (!same_depth) return MismatchClass::DepthQuantization;
+  if (!same_depth) return {MismatchClass::DepthQuantization};
   shadow = color_difference(a.color[i], b.color[i]) > kColorSteps;
-  return MismatchClass::None;
+  return {};
 }
 
 // Rows [0, height) in parallel.
@@ -192,17 +242,21 @@ void for_rows(int height, int threads, const std::function<void(int)>& row) {
 }  // namespace
 
 MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads) {
-  Context k{scene, scene.features(), CameraFrame(scene.camera), ShadowTruth(scene), a, b};
+  const CameraFrame cam(scene.camera);
+  Context k{scene, scene.features(), cam, ShadowTruth(scene), VisibilityReferee(scene, cam), a, b};
   MismatchReport r;
   const size_t pixels = a.prim.size(), lights = scene.lights.size();
   r.pixel.assign(pixels, MismatchClass::None);
+  r.verdict.assign(pixels, Verdict::None);
   std::vector<uint8_t> shadow(pixels, 0), needed(pixels, 0), vis(pixels * lights, kUntested);
   std::vector<int8_t> wrong(pixels, -1);
   // 1. Every class but the shadow ones; the shadow pixels are marked.
   for_rows(a.height, threads, [&](int y) {
     for (int x = 0; x < a.width; ++x) {
       bool s = false;
-      r.pixel[a.index(x, y)] = classify(k, x, y, s);
+      Judged j = classify(k, x, y, s);
+      r.pixel[a.index(x, y)] = j.c;
+      r.verdict[a.index(x, y)] = j.verdict;
       shadow[a.index(x, y)] = s;
     }
   });
@@ -222,13 +276,16 @@ MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, con
   for_rows(a.height, threads, [&](int y) {
     for (int x = 0; x < a.width; ++x) {
       if (!shadow[a.index(x, y)]) continue;
-      Verdict v = classify_shadow(k, vis, x, y);
+      ShadowVerdict v = classify_shadow(k, vis, x, y);
       r.pixel[a.index(x, y)] = v.c;
       wrong[a.index(x, y)] = int8_t(v.wrong);
+      if (v.wrong >= 0) r.verdict[a.index(x, y)] = v.wrong == 0 ? Verdict::RightRight : Verdict::LeftRight;
     }
   });
   for (size_t i = 0; i < pixels; ++i) {
     ++r.count[size_t(r.pixel[i])];
+    ++r.verdicts[size_t(r.verdict[i])];
+    ++r.favours[size_t(r.pixel[i])][size_t(r.verdict[i])];
     r.shadow_wrong_left += wrong[i] == 0;
     r.shadow_wrong_right += wrong[i] == 1;
   }
@@ -239,6 +296,21 @@ nlohmann::json to_json(const MismatchReport& report) {
   nlohmann::json j = nlohmann::json::object();
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c) j[kMismatchNames[c]] = report.count[c];
   j["shadow_wrong_side"] = {{"left", report.shadow_wrong_left}, {"right", report.shadow_wrong_right}};
+  // Each class's pixels by verdict (classes with pixels only).
+  nlohmann::json favours = nlohmann::json::object();
+  for (size_t c = 1; c < size_t(MismatchClass::Count); ++c) {
+    if (report.count[c] == 0) continue;
+    nlohmann::json f = nlohmann::json::object();
+    for (size_t v = 1; v < size_t(Verdict::Count); ++v) f[kVerdictNames[v]] = report.favours[c][v];
+    favours[kMismatchNames[c]] = f;
+  }
+  j["favours"] = favours;
+  return j;
+}
+
+nlohmann::json referee_json(const MismatchReport& report) {
+  nlohmann::json j = nlohmann::json::object();
+  for (size_t v = 1; v < size_t(Verdict::Count); ++v) j[kVerdictNames[v]] = report.verdicts[v];
   return j;
 }
 
@@ -248,6 +320,10 @@ glm::u8vec3 mismatch_color(MismatchClass c) {
       return {255, 220, 0};
     case MismatchClass::DepthTie:
       return {0, 200, 255};
+    case MismatchClass::EdgeRounding:
+      return {255, 150, 150};
+    case MismatchClass::DepthRounding:
+      return {150, 120, 255};
     case MismatchClass::DepthQuantization:
       return {60, 90, 255};
     case MismatchClass::Clipping:
@@ -280,6 +356,11 @@ Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a) {
   const std::string wrong = "shadow wrong: left " + std::to_string(report.shadow_wrong_left) + ", right " +
                             std::to_string(report.shadow_wrong_right);
   legend_w = std::max(legend_w, text_width(wrong, scale) + 16 * scale);
+  // The referee's verdicts on the pixels where the two sides show different primitives or shadows.
+  std::string verdicts = "referee:";
+  for (size_t v = 1; v < size_t(Verdict::Count); ++v)
+    verdicts += std::string(" ") + kVerdictNames[v] + " " + std::to_string(report.verdicts[v]);
+  legend_w = std::max(legend_w, text_width(verdicts, scale) + 16 * scale);
   Image8 img(a.width + legend_w, std::max(a.height, 200), glm::u8vec3(32));
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
@@ -302,6 +383,7 @@ Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a) {
     draw_text(img, x0 + 14 * scale, y + scale, labels[c], {230, 230, 230}, scale);
   }
   draw_text(img, x0, 6 * scale + int(MismatchClass::Count) * line + 8 * scale, wrong, {230, 230, 230}, scale);
+  draw_text(img, x0, 6 * scale + (int(MismatchClass::Count) + 1) * line + 8 * scale, verdicts, {230, 230, 230}, scale);
   return img;
 }
 

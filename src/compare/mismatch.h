@@ -9,13 +9,18 @@
 #include "common/image/framebuffer.h"
 #include "common/image/image_io.h"
 #include "common/scene/scene.h"
+#include "compare/referee.h"
 
 namespace rastray {
 
+// Where the two sides show different primitives, the referee (referee.h) says what the pixel's camera ray
+// exactly hits, and the class says why a side differs from it:
 enum class MismatchClass : uint8_t {
   None,  // the pixels agree
-  FillRuleEdge,  // the pixel centre lies exactly on an edge (exact orient2d): the tie rules decided differently
-  DepthTie,  // two primitives at the same depth (coplanar, self-intersecting): the tie went the other way
+  FillRuleEdge,  // the exact answer is a tie: the ray passes exactly through an edge, the tie rules differ
+  DepthTie,  // the exact answer is a tie: two planes exactly equal there, the lower-id rule was not applied
+  EdgeRounding,  // not a tie, but within 1/16 px of the deciding edge: a side's edge arithmetic got it wrong
+  DepthRounding,  // not a tie, both cover it at depths within 1e-6: a side's depth arithmetic ordered them wrong
   DepthQuantization,  // the same primitive at depths further apart than float rounding (the depth format)
   Clipping,  // one side's surface is at the near or far plane
   // Same surface, same depth, another colour: the two shadow tests decided otherwise. Which side is right
@@ -29,15 +34,21 @@ enum class MismatchClass : uint8_t {
 };
 
 inline constexpr std::array<const char*, size_t(MismatchClass::Count)> kMismatchNames = {
-    "none",        "fill_rule_edge", "depth_tie",   "depth_quantization", "clipping",
-    "shadow_acne", "light_leak",     "shadow_edge", "tessellation",       "other"};
+    "none",        "fill_rule_edge", "depth_tie",   "edge_rounding", "depth_rounding", "depth_quantization",
+    "clipping",    "shadow_acne",    "light_leak",  "shadow_edge",   "tessellation",   "other"};
 
 struct MismatchReport {
   std::vector<MismatchClass> pixel;  // per pixel
+  std::vector<Verdict> verdict;  // per pixel: which side the referee (or the exact shadow rays) favours
   std::array<uint64_t, size_t(MismatchClass::Count)> count{};
+  std::array<uint64_t, size_t(Verdict::Count)> verdicts{};  // pixels by verdict
+  // favours[class][verdict]: how each class's pixels were judged.
+  std::array<std::array<uint64_t, size_t(Verdict::Count)>, size_t(MismatchClass::Count)> favours{};
   // Of the shadow pixels (acne, leak, edge), how many each side got wrong against the exact shadow rays.
   uint64_t shadow_wrong_left = 0, shadow_wrong_right = 0;
 };
+// diff.referee of summary.json: the pixels by verdict.
+nlohmann::json referee_json(const MismatchReport& report);
 
 // Classifies every pixel where a and b (both of `scene` through its camera) differ; `threads` as
 // RenderOptions::threads (0: all cores).

@@ -162,7 +162,7 @@ class FastCursor final : public LoopCursor {
     const uint32_t prim = triangles_[next_].prim;
     x_ = walk_.x;
     y_ = walk_.y;
-    const PixelPass pass{triangles_, cam_.near_plane, cam_.far_plane, false, rules_};
+    const PixelPass pass{triangles_, cam_.near_plane, cam_.far_plane, false, rules_, &cam_};
     ZTest z = draw_pixel(t, prim, x_, y_, pass, {vb_, frame_.counters});
     ++inner_;
     note(z, prim);

@@ -52,6 +52,45 @@ int last_pixel(double hi, int pixels) {
   return i <= pixels - 1 ? int(std::max(i, -1.0)) : i > pixels - 1 ? pixels - 1 : -1;
 }
 
+// Which source edge screen edge i (vertex i + 1 to i + 2) lies on: the barycentric both its ends have zero,
+// + 3 when it runs against the source edge's direction; -1 when it lies on none (a cut or a diagonal).
+int8_t source_edge(const ClipVertex v[3], int i) {
+  const ClipVertex &from = v[(i + 1) % 3], &to = v[(i + 2) % 3];
+  for (int k = 0; k < 3; ++k) {
+    if (from.bary[k] != 0 || to.bary[k] != 0) continue;
+    const int head = (k + 2) % 3;  // the source edge runs from vertex k + 1 to vertex k + 2
+    return int8_t(to.bary[head] > from.bary[head] ? k : k + 3);
+  }
+  return -1;
+}
+
+// A bound on |edge value - its value on the exactly projected vertices at the raycaster's rounded pixel ray|,
+// for the default double edge functions. Each screen vertex is off by at most eps_v pixels: the eye-space
+// transform (relative to |p - eye|, scaled by the perspective divide's derivative), the divide and the
+// viewport map (relative to |s|); the pixel's ray direction by eps_d (its rounding, in pixels). An edge value
+// (b - a) x (p - a) then moves by at most (2 eps_v + 2 eps_d) D + a few roundings of D^2, D the triangle's
+// screen extent (|b - a|, |p - a| <= D). 64 units of rounding per term: generous, a loose bound only costs
+// exact decisions.
+float edge_bound(const ClipVertex v[3], const ScreenTriangle& t, const CameraFrame& view) {
+  constexpr double k = 64 * 0x1p-53;
+  const double focal = view.height * 0.5 / view.tan_half_fovy;  // pixels per unit at depth 1
+  const double frame = double(view.width) + double(view.height);
+  double eps_v = 0;
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec3& e = v[i].eye;
+    const double spread = 1 + (std::abs(e.x) + std::abs(e.y)) / e.z;  // |d s / d eye| times depth, per unit
+    const double eye_distance = std::abs(e.x) + std::abs(e.y) + e.z;
+    eps_v = std::max(eps_v, eye_distance * focal * spread / e.z + std::abs(t.s[i].x) + std::abs(t.s[i].y) + frame);
+  }
+  const double eps_d = focal + frame;
+  const double extent = std::max({t.s[0].x, t.s[1].x, t.s[2].x}) - std::min({t.s[0].x, t.s[1].x, t.s[2].x}) +
+                        std::max({t.s[0].y, t.s[1].y, t.s[2].y}) - std::min({t.s[0].y, t.s[1].y, t.s[2].y});
+  const double bound = k * (4 * extent * (eps_v + eps_d) + 8 * extent * extent);
+  // Rounded up to float (the loop compares the double edge value with it): never below the double bound.
+  const float f = float(bound);
+  return double(f) >= bound ? f : std::nextafter(f, INFINITY);
+}
+
 // Projects three clipped vertices and fills the edge set-up; false when nothing can be drawn.
 bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, const PixelRules& rules,
             ScreenTriangle& t) {
@@ -90,7 +129,10 @@ bool finish(const ClipVertex v[3], uint32_t index, const CameraFrame& view, cons
     glm::dvec2 a = t.s[(i + 1) % 3], b = t.s[(i + 2) % 3];
     double ex = double(t.sign) * (b.x - a.x), ey = double(t.sign) * (b.y - a.y);
     t.tie_inside[i] = !rules.top_left || ey < 0 || (ey == 0 && ex > 0);  // rule off: every zero counts
+    // Exact decisions only with the rule: they break an exact tie the way the top-left rule does.
+    t.world_edge[i] = rules.top_left && bits == 0 && rules.edges == EdgeFunctions::Double ? source_edge(v, i) : -1;
   }
+  t.edge_bound = edge_bound(v, t, view);
   double min_x = std::min({t.s[0].x, t.s[1].x, t.s[2].x}), max_x = std::max({t.s[0].x, t.s[1].x, t.s[2].x});
   double min_y = std::min({t.s[0].y, t.s[1].y, t.s[2].y}), max_y = std::max({t.s[0].y, t.s[1].y, t.s[2].y});
   // Pixel centres x + 0.5 inside [min_x, max_x], clamped to the screen (the guard band is the double range).

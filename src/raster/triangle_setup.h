@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "common/scene/camera.h"
@@ -12,7 +13,7 @@
 
 namespace rastray::raster {
 
-// A triangle on the screen, ready for the pixel loop. 144 bytes (a million-triangle mesh sets up a million
+// A triangle on the screen, ready for the pixel loop. 152 bytes (a million-triangle mesh sets up a million
 // of these): only what the pixel loop reads, no field wider than it needs.
 struct ScreenTriangle {
   glm::dvec2 s[3];  // screen position of each vertex (x right, y down, pixels)
@@ -22,8 +23,24 @@ struct ScreenTriangle {
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixel bounding box, clamped to the screen, inclusive
   int8_t sign = 1;  // +1 or -1 so that inside is positive whatever the winding
   bool tie_inside[3];  // edge i (opposite vertex i): does a pixel centre exactly on it count?
+  // Edge i lies on the source triangle's edge world_edge[i] % 3 (opposite that vertex; + 3 when it runs the
+  // other way), or -1 (the near plane's cut, a clipped quad's diagonal, or no exact decisions wanted).
+  int8_t world_edge[3];
+  // |edge value| <= edge_bound: the projection's rounding could give the value the wrong sign, so the pixel
+  // loop asks the raycaster's exact question instead (zbuffer.h, edges_decided_exactly).
+  float edge_bound;
 };
-static_assert(sizeof(ScreenTriangle) == 144, "ScreenTriangle is meant to stay compact");
+static_assert(sizeof(ScreenTriangle) == 152, "ScreenTriangle is meant to stay compact");
+
+// The world endpoints (a, b) of screen edge i's source edge, in the screen edge's direction (from vertex
+// i + 1 to vertex i + 2). Only for world_edge[i] >= 0.
+inline void world_edge_points(const ScreenTriangle& t, const RasterTriangle& source, int i, glm::dvec3& a,
+                              glm::dvec3& b) {
+  const int k = t.world_edge[i] % 3;
+  a = source.p[(k + 1) % 3];
+  b = source.p[(k + 2) % 3];
+  if (t.world_edge[i] >= 3) std::swap(a, b);
+}
 
 // Clips triangle `index` against the near plane and projects it: 0, 1 or 2 screen triangles.
 // Triangles of zero screen area or entirely off screen give none. `rules` (edge_arithmetic.h): fixed-point

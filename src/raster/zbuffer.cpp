@@ -99,7 +99,8 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob
 
   // The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box. The body
   // (default or a variant's) is chosen once here, so the default loop is the same code as without variants.
-  const PixelPass pass{triangles, job.view.near_plane, job.view.far_plane, job.depth_only, job.rules};
+  const PixelPass pass{triangles,  job.view.near_plane, job.view.far_plane, job.depth_only, job.rules,
+                       job.depth_only ? nullptr : &job.view};
   std::vector<Counters> per_worker(workers);
   with_pixel_body(pass, [&](auto draw) {
     parallel_for(tiles, 1, workers, [&](size_t b, size_t e, int worker) {

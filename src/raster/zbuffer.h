@@ -1,10 +1,12 @@
 // The fast rasterizer's pixel loop: screen triangles binned into tiles, edge functions, z-buffer.
 #pragma once
 #include <array>
+#include <cmath>
 #include <limits>
 #include <type_traits>
 #include <vector>
 
+#include "common/geometry/ray_exact.h"
 #include "common/image/framebuffer.h"
 #include "common/scene/camera.h"
 #include "common/shading/drawn_triangles.h"
@@ -53,7 +55,23 @@ struct PixelPass {
   double near_plane, far_plane;
   bool depth_only;
   PixelRules rules;
+  // The camera whose pixel rays decide, exactly, what rounding leaves too close to call (edges within their
+  // bound, depths within kDepthTieRelative): the raycaster's questions on the raycaster's numbers, so the two
+  // loops can only disagree where the exact answer is a tie. Null: rounded answers only (the shadow maps).
+  const CameraFrame* exact_view = nullptr;
 };
+
+// Coverage decided again where an edge value is within t.edge_bound of zero: on such an edge, the side of the
+// source edge the pixel's camera ray passes (geometry/ray_exact.h, tie rule included); elsewhere as rounded.
+bool inside_exactly(const ScreenTriangle& t, const Coverage& c, int x, int y, const PixelPass& pass);
+inline bool near_an_edge(const ScreenTriangle& t, const Coverage& c) {
+  const double bound = t.edge_bound;
+  return (t.world_edge[0] >= 0 && std::abs(c.e[0]) <= bound) || (t.world_edge[1] >= 0 && std::abs(c.e[1]) <= bound) ||
+         (t.world_edge[2] >= 0 && std::abs(c.e[2]) <= bound);
+}
+// Does triangle `t` come before the pixel's stored triangle `stored` (a RasterTriangle index), their depths too
+// close to call? Their planes along the pixel's camera ray, exactly; equal planes: the lower primitive id.
+bool in_front_exactly(const ScreenTriangle& t, uint32_t stored, int x, int y, const PixelPass& pass);
 
 // Where a pixel body writes: the visibility buffer and the counts of tests.
 struct PixelTarget {
@@ -69,12 +87,17 @@ inline ZTest draw_pixel_default(const ScreenTriangle& t, uint32_t prim, int x, i
   Counters& k = target.counters;
   ++k.intersection_tests;
   Coverage c = coverage(t, {x + 0.5, y + 0.5});
+  if (pass.exact_view && near_an_edge(t, c)) c.inside = inside_exactly(t, c, x, y, pass);
   if (!c.inside) return {};
   Interpolated v = interpolate(t, c);
   size_t i = size_t(y) * vb.width + x;
-  // Depth test: closer wins; an equal depth goes to the lower primitive id, as in the raycaster.
+  // Depth test: closer wins; an equal depth goes to the lower primitive id, as in the raycaster; depths too
+  // close to call are ordered exactly (as the raycasters' closer() does).
   uint32_t current = vb.source[i] == kNoPrim ? kNoPrim : pass.triangles[vb.source[i]].prim;
-  bool passed = v.depth < pass.far_plane && (v.depth < vb.depth[i] || (v.depth == vb.depth[i] && prim < current));
+  bool passed = v.depth < pass.far_plane &&
+                (pass.exact_view && current != kNoPrim && geometry::depths_too_close(v.depth, vb.depth[i])
+                     ? in_front_exactly(t, vb.source[i], x, y, pass)
+                     : v.depth < vb.depth[i] || (v.depth == vb.depth[i] && prim < current));
   if (!passed) {
     ++k.depth_tests_failed;
     return {true, false, v.depth};

@@ -40,14 +40,18 @@ TEST(CliAccuracy, EveryVariantMeasuredAndTheSweepFindsAcne) {
   EXPECT_EQ(eps[5]["epsilon"], 1e-3);
 }
 
+// Each class where its cause is: the default loops decide near-ties exactly, so the edge and depth classes
+// come from the variants that round (float edge functions, no top-left rule).
 TEST(CliCompareClasses, EachSceneShowsItsCause) {
   struct Case {
-    std::string scene, expected_class;
+    std::string scene, options, expected_class;
   };
-  for (const Case& c : {Case{"stress/coplanar.json", "depth_tie"}, Case{"cornell_box.json", "tessellation"},
-                        Case{"cornell_box.json", "shadow_edge"}, Case{"cornell_box.json", "fill_rule_edge"}}) {
+  for (const Case& c : {Case{"stress/pixel_centre_grid.json", "--edge-functions float", "edge_rounding"},
+                        Case{"stress/pixel_centre_grid.json", "--no-top-left", "fill_rule_edge"},
+                        Case{"cornell_box.json", "--size 160x120", "tessellation"},
+                        Case{"cornell_box.json", "--size 160x120", "shadow_edge"}}) {
     auto dir = test::temp_dir();
-    auto r = test::run_cli("compare " + q(test::asset("scenes/" + c.scene)) + " --size 160x120 --json --out " + q(dir));
+    auto r = test::run_cli("compare " + q(test::asset("scenes/" + c.scene)) + " " + c.options + " --json --out " + q(dir));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     auto j = nlohmann::json::parse(r.out);
     EXPECT_GT(j["mismatch_classes"][c.expected_class].get<int>(), 0) << c.scene << " " << c.expected_class;

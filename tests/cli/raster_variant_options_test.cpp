@@ -18,13 +18,16 @@ nlohmann::json compare(const std::string& scene, const std::string& options) {
 }
 
 // --depth-format reaches the depth test: on near 1e-3 / far 1e6 float z loses the near quad (~530 pixels)
-// to the far one, reversed float z keeps it (the exact eye depth's few silhouette pixels at most).
+// to the far one, reversed float z keeps it. The default body decides near-ties exactly (0 mismatches); a
+// variant body rounds, so reversed z keeps the few edge and depth-tie picks rounding makes (16 measured;
+// 32 allowed), far below the 400 of float z.
 TEST(CliRasterVariants, DepthFormatReachesTheDepthTest) {
   uint64_t eye = compare("stress/depth_range.json", "")["prim_mismatch"];
   uint64_t flat = compare("stress/depth_range.json", "--depth-format float")["prim_mismatch"];
   uint64_t reversed = compare("stress/depth_range.json", "--depth-format reversed")["prim_mismatch"];
   EXPECT_GE(flat, 400u);
-  EXPECT_LE(reversed, eye + 4);
+  EXPECT_EQ(eye, 0u);
+  EXPECT_LE(reversed, 32u);
 }
 
 // --affine moves the texture on the cube seen at an angle; --edge-functions fixed4 moves edges by up to 1/32

@@ -24,8 +24,9 @@ Scene two_triangles(const std::string& x) {
     "triangles": [[0,1,2],[1,0,3]]}], "camera": {"eye": [0,0,5], "target": [0,0,0], "width": 5, "height": 5}})");
 }
 
-// Frames where pixel (x, 2) shows primitive pa on the left and pb on the right (kNoPrim: not covered).
-MismatchClass class_at(const Scene& s, int x, uint32_t pa, uint32_t pb) {
+// Frames where pixel (x, 2) shows primitive pa on the left and pb on the right (kNoPrim: not covered): the
+// class and the referee's verdict there.
+MismatchReport report_at(const Scene& s, int x, uint32_t pa, uint32_t pb) {
   FrameBuffer a(5, 5), b(5, 5);
   size_t i = a.index(x, 2);
   a.prim[i] = pa, b.prim[i] = pb;
@@ -33,20 +34,45 @@ MismatchClass class_at(const Scene& s, int x, uint32_t pa, uint32_t pb) {
   if (pa == kNoPrim) a.depth[i] = INFINITY;
   if (pb == kNoPrim) b.depth[i] = INFINITY;
   a.color[i] = b.color[i] = glm::vec3(0.5f);
-  return classify_mismatches(s, a, b, 1).pixel[i];
+  return classify_mismatches(s, a, b, 1);
 }
+MismatchClass class_at(const Scene& s, int x, uint32_t pa, uint32_t pb) { return report_at(s, x, pa, pb).pixel[x + 10]; }
+Verdict verdict_at(const Scene& s, int x, uint32_t pa, uint32_t pb) { return report_at(s, x, pa, pb).verdict[x + 10]; }
 
 TEST(MismatchClasses, FillRuleEdgeOnlyExactlyOnTheSharedEdge) {
   Scene s = two_triangles("0");
   EXPECT_EQ(class_at(s, 2, 0, 1), MismatchClass::FillRuleEdge);  // centre on the shared edge
-  EXPECT_EQ(class_at(s, 1, 0, 1), MismatchClass::DepthTie);  // a pixel away: the same depth, not an edge
+  EXPECT_EQ(verdict_at(s, 2, 0, 1), Verdict::Tie);
+  // A pixel away triangle 1 does not reach: neither an edge nor a depth decision, and the left is right.
+  EXPECT_EQ(class_at(s, 1, 0, 1), MismatchClass::Other);
+  EXPECT_EQ(verdict_at(s, 1, 0, 1), Verdict::LeftRight);
   EXPECT_EQ(class_at(s, 2, 0, kNoPrim), MismatchClass::FillRuleEdge);  // covered by one side only, on its edge
   EXPECT_EQ(class_at(s, 1, 0, kNoPrim), MismatchClass::Other);
-  // The edge 1e-5 to the side is 6e-6 px from the centre: near, but not on it. The tie rules did not
-  // decide this pixel; the loops' arithmetic did (the old 1e-3 px heuristic called it fill_rule_edge).
+  EXPECT_EQ(verdict_at(s, 1, kNoPrim, 0), Verdict::RightRight);
+  // The edge 1e-5 to the side is 6e-6 px from the centre: near, but not on it. No tie rule decided this
+  // pixel: the right side's arithmetic put the centre on the wrong side of the edge (triangle 0 has it).
   Scene off = two_triangles("1e-5");
-  EXPECT_EQ(class_at(off, 2, 0, 1), MismatchClass::DepthTie);
-  EXPECT_EQ(class_at(off, 2, 0, kNoPrim), MismatchClass::Other);
+  EXPECT_EQ(class_at(off, 2, 0, 1), MismatchClass::EdgeRounding);
+  EXPECT_EQ(verdict_at(off, 2, 0, 1), Verdict::LeftRight);
+  EXPECT_EQ(class_at(off, 2, 1, 0), MismatchClass::EdgeRounding);
+  EXPECT_EQ(verdict_at(off, 2, 1, 0), Verdict::RightRight);
+  EXPECT_EQ(class_at(off, 2, 0, kNoPrim), MismatchClass::EdgeRounding);
+}
+
+// Two coplanar triangles overlapping (one plane z = 0, exactly): the exact answer is a depth tie, whichever
+// id a side shows. Lift the second by 1e-6 toward the eye and it is not a tie: the nearer one is right.
+TEST(MismatchClasses, DepthTieOnlyForExactlyEqualPlanes) {
+  auto overlap = [](const std::string& z) {
+    return parse(R"({"meshes": [{"positions": [[-2,-2,0],[2,-2,0],[0,2,0],[-2,-1,)" + z + R"(],[2,-1,)" + z +
+                 R"(],[0,3,)" + z + R"(]], "triangles": [[0,1,2],[3,4,5]]}],
+      "camera": {"eye": [0,0,5], "target": [0,0,0], "width": 5, "height": 5}})");
+  };
+  Scene flat = overlap("0");
+  EXPECT_EQ(class_at(flat, 2, 0, 1), MismatchClass::DepthTie);
+  EXPECT_EQ(verdict_at(flat, 2, 0, 1), Verdict::Tie);
+  Scene lifted = overlap("1e-6");  // triangle 1 a millionth nearer the eye: it is in front
+  EXPECT_EQ(class_at(lifted, 2, 0, 1), MismatchClass::DepthRounding);
+  EXPECT_EQ(verdict_at(lifted, 2, 0, 1), Verdict::RightRight);
 }
 
 // A floor, a horizontal triangle above it and a light above that: the triangle's shadow on the floor,
