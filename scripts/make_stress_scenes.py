@@ -147,9 +147,55 @@ def shadow_acne():
         "spheres": [{"center": [1.2, 0.5, 0.5], "radius": 0.5, "material": "white"}],
         "lights": [{"position": [-12, 0.6, -2], "shadows": True}]})
 
+def needle_fan(size=511):
+    """Needles around an apex exactly on the centre pixel's centre, seen head on: every shared edge runs along
+    a lattice line of pixel centres in exact arithmetic, and the camera's rounded tan(fovy/2) moves it 1e-15 to
+    1e-13 px off them, so the rasterizer's projected edges and the raycaster's rays disagree by rounding
+    unless both decide such pixels exactly (docs/stiff_cases.md, case 16)."""
+    w = 2.0 ** -8  # world units per pixel at depth 1: coordinates k * w are exact in float
+    fovy = math.degrees(2 * math.atan(size * w / 2))
+    dirs = sorted({(q // math.gcd(q, p), p // math.gcd(q, p)) for q in range(-9, 10) for p in range(-9, 10)
+                   if (q, p) != (0, 0)}, key=lambda v: math.atan2(v[1], v[0]))
+    reach = 40  # the rim, in lattice steps along each direction (off screen for the long directions)
+    pos = [[0.0, 0.0, 0.0]] + [[q * reach * w, p * reach * w, 0.0] for q, p in dirs]
+    tris = [[0, 1 + k, 1 + (k + 1) % len(dirs)] for k in range(len(dirs))]
+    write("needle_fan", {
+        "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fovy": fovy, "width": size, "height": size,
+                   "near": 0.01, "far": 10},
+        "materials": {"white": WHITE},
+        "meshes": [{"positions": pos, "triangles": tris, "material": "white"}],
+        "lights": [{"position": [0, 0, 1], "shadows": False}]})
+
+
+def coplanar_fan(name="coplanar_fan", scale=1.0):
+    """Concave polygons cut as a fan from their first corner, so the triangles overlap: one in the plane y = 0
+    (its planes exactly equal: every overlap is a depth tie, decided by the lower id) and one tilted, its float
+    corners off each other's planes by rounding (no ties: the exact order decides). `scale` moves and sizes
+    everything by a power of ten (1e-6 and 1e6 variants)."""
+    def star(n, r_out, r_in):
+        return [[(r_out if k % 2 == 0 else r_in) * math.cos(math.pi * k / n),
+                 (r_out if k % 2 == 0 else r_in) * math.sin(math.pi * k / n)] for k in range(2 * n)]
+    flat = [[x - 0.95, 0.0, z] for x, z in star(7, 1.0, 0.35)]
+    tilt = [[x + 0.95, 0.6 + 0.45 * x + 0.3 * z, z] for x, z in star(5, 1.0, 0.3)]
+    def fan(points):
+        return [[0, k, k + 1] for k in range(1, len(points) - 1)]
+    def scaled(v):
+        return [c * scale for c in v]
+    write(name, {
+        "camera": {"eye": scaled([0, 2.5, 3.2]), "target": scaled([0, 0.3, 0]), "fovy": 55, "width": 160,
+                   "height": 120, "near": 0.05 * scale, "far": 50 * scale},
+        "materials": {"a": {"diffuse": [0.9, 0.5, 0.2]}, "b": {"diffuse": [0.3, 0.6, 0.9]}},
+        "meshes": [{"positions": [scaled(p) for p in flat], "triangles": fan(flat), "material": "a"},
+                   {"positions": [scaled(p) for p in tilt], "triangles": fan(tilt), "material": "b"}],
+        "lights": [{"position": scaled([1.5, 4, 2]), "shadows": True}]})
+
 
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
+    needle_fan()
+    coplanar_fan()
+    coplanar_fan("coplanar_fan_1e-6", 1e-6)
+    coplanar_fan("coplanar_fan_1e6", 1e6)
     slivers()
     pixel_centre_grid()
     million_subpixel()

@@ -35,7 +35,7 @@ inline NaiveTest test_pixel(const FrameContext& f, uint32_t prim, int x, int y, 
   // The whole near-far range, then the depth test in t by closer() (equal t: the lower id), as the raycasters:
   // the winner never depends on the order the primitives come in.
   auto h = intersect_primitive(f.scene, f.test, prim, ray, f.cam.near_plane / forward, f.cam.far_plane / forward);
-  if (h && (!best || closer(f.scene, ray, *h, *best))) {
+  if (h && (!best || closer(f.scene, f.test, ray, *h, *best))) {
     best = h;
     ++k.depth_tests_passed;
     return {true, true, h->t};

@@ -22,7 +22,7 @@ struct AllPrimitives {
     // its own arithmetic (watertight: t_scaled against t_max * det), which can disagree with comparing the
     // divided t's when two hits are within rounding of each other, so the BVH's order would pick another.
     auto h = intersect_primitive(scene, test, p, ray, t_min, t_max);
-    if (h && (!best || closer(scene, ray, *h, *best))) best = h;
+    if (h && (!best || closer(scene, test, ray, *h, *best))) best = h;
     return h;
   }
 

@@ -60,7 +60,7 @@ std::optional<PrimitiveHit> Bvh::closest_scalar(const geometry::Ray& ray, double
           ++counters.intersection_tests;
           // The whole range, then closer(): which hit wins never depends on the order they are found in.
           auto h = intersect_primitive(scene_, test, prims_[i], ray, t_min, t_max);
-          if (h && (!found || closer(scene_, ray, *h, best))) {
+          if (h && (!found || closer(scene_, test, ray, *h, best))) {
             best = *h;
             found = true;
           }

@@ -35,7 +35,7 @@ const BvhWalk::Visit& BvhWalk::step(Counters& counters) {
       uint32_t prim = bvh_.prims()[i];
       // The whole range, then closer(), as bvh.cpp: the winner does not depend on the order of the tests.
       auto h = intersect_primitive(scene_, test_, prim, ray_, t_min_, t_max_);
-      bool wins = h && (!best_ || closer(scene_, ray_, *h, *best_));
+      bool wins = h && (!best_ || closer(scene_, test_, ray_, *h, *best_));
       if (wins) best_ = h;
       visit_.tests.push_back({prim, h, wins});
     }

@@ -256,7 +256,7 @@ __attribute__((target("avx2"))) void leaf_closest(const Scene& scene, const Wide
       double inv_det = 1.0 / det;
       h = PrimitiveHit{leaf.prim[i], t_scaled * inv_det, lanes.v[i] * inv_det, lanes.w[i] * inv_det};
     }
-    if (h && (!found || closer(scene, ray, *h, best))) {
+    if (h && (!found || closer(scene, kTest, ray, *h, best))) {
       best = *h;
       found = true;
     }

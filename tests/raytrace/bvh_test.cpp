@@ -25,7 +25,7 @@ std::optional<PrimitiveHit> naive_closest(const Scene& scene, const geometry::Ra
   std::optional<PrimitiveHit> best;
   for (uint32_t p = 0; p < scene.primitive_count(); ++p) {
     auto h = intersect_primitive(scene, kWatertight, p, ray, t_min, t_max);
-    if (h && (!best || closer(scene, ray, *h, *best))) best = h;
+    if (h && (!best || closer(scene, kWatertight, ray, *h, *best))) best = h;
   }
   return best;
 }

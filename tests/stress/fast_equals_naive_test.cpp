@@ -25,8 +25,9 @@ const Variant kVariants[] = {{"watertight_double", RayTriangleMethod::Watertight
                              {"planar_float", RayTriangleMethod::Planar, Precision::Float}};
 
 // Every stress scene (the million sub-pixel triangles at 8x6: the naive loop tests them all per pixel).
-const char* kStressScenes[] = {"slivers",     "pixel_centre_grid", "grazing",    "offset_1e5",  "offset_1e7",
-                               "depth_range", "coplanar",          "near_plane", "shadow_acne", "million_subpixel"};
+const char* kStressScenes[] = {"slivers",     "pixel_centre_grid", "grazing",      "offset_1e5",        "offset_1e7",
+                               "depth_range", "coplanar",          "near_plane",   "shadow_acne",       "million_subpixel",
+                               "needle_fan",  "coplanar_fan",      "coplanar_fan_1e-6", "coplanar_fan_1e6"};
 
 using Param = std::tuple<std::string, int>;
 class FastEqualsNaive : public ::testing::TestWithParam<Param> {};
@@ -57,7 +58,7 @@ std::vector<Param> all_params() {
 INSTANTIATE_TEST_SUITE_P(EveryVariant, FastEqualsNaive, ::testing::ValuesIn(all_params()), [](const auto& info) {
   std::string s = std::get<0>(info.param);
   for (char& c : s)
-    if (c == ':') c = '_';
+    if (c == ':' || c == '-') c = '_';
   return s + "_" + kVariants[std::get<1>(info.param)].name;
 });
 

@@ -48,6 +48,11 @@ struct RayTriangleTest {
 
   std::optional<TriangleHit> operator()(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
                                         const glm::dvec3& p2, double t_min, double t_max) const;
+  // Does this test decide near-ties exactly (edges, and the order of hits within kDepthTieRelative)? Only the
+  // double watertight test: its t is within ~1e-15 of the exact one, so ordering the close ones exactly keeps
+  // "closer" a consistent order. A float or Moller-Trumbore t can be off by more than the window, and mixing
+  // exact and rounded comparisons could then make the winner depend on the order of the tests.
+  bool exact_ties() const { return method == RayTriangleMethod::Watertight && precision == Precision::Double; }
 };
 
 }  // namespace rastray::geometry

@@ -25,9 +25,11 @@ struct PrimitiveHit {
 // of their planes along the ray, and exactly equal planes to the lower primitive id, in every loop, so ties
 // are decided the same way whatever the order of the tests (a sphere: its rounded t, equal to the lower id).
 bool closer_exact(const Scene& scene, const geometry::Ray& ray, const PrimitiveHit& h, const PrimitiveHit& best);
-inline bool closer(const Scene& scene, const geometry::Ray& ray, const PrimitiveHit& h, const PrimitiveHit& best) {
-  if (!geometry::depths_too_close(h.t, best.t)) return h.t < best.t;
-  return closer_exact(scene, ray, h, best);
+// Only for a test with exact_ties(); the others compare their rounded t (equal t: the lower id).
+inline bool closer(const Scene& scene, const geometry::RayTriangleTest& test, const geometry::Ray& ray,
+                   const PrimitiveHit& h, const PrimitiveHit& best) {
+  if (test.exact_ties() && geometry::depths_too_close(h.t, best.t)) return closer_exact(scene, ray, h, best);
+  return h.t < best.t || (h.t == best.t && h.prim < best.prim);
 }
 
 // Primitive `prim` (triangle or sphere) against the ray, within (t_min, t_max).
