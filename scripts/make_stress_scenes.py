@@ -148,6 +148,30 @@ def shadow_acne():
         "lights": [{"position": [-12, 0.6, -2], "shadows": True}]})
 
 
+def shadow_offset(name, d, s=1.0):
+    """A torus, a box and a sphere mesh standing on a floor, lit from the side by a low light (long shadows),
+    every position (camera, light, geometry) scaled by s about the origin, then moved by (d, d, d)."""
+    at = lambda p: [p[0] * s + d, p[1] * s + d, p[2] * s + d]
+    scaled = lambda v: [x * s for x in v]
+    def mesh(shape, material, translate, rotate=None):
+        transform = {"translate": at(translate), "scale": s}
+        if rotate:
+            transform["rotate"] = rotate
+        return dict(shape, material=material, transform=transform)
+    write(name, {
+        "camera": {"eye": at([0.5, 2.6, 4.2]), "target": at([0, 0.4, 0]), "fovy": 45, "width": 128, "height": 96,
+                   "near": 0.1 * s, "far": 30 * s},
+        "materials": {"white": WHITE, "red": {"diffuse": [0.8, 0.25, 0.2]}, "blue": {"diffuse": [0.2, 0.35, 0.8]}},
+        "meshes": [
+            {"shape": "quad", "corner": at([-4, 0, 4]), "u": scaled([8, 0, 0]), "v": scaled([0, 0, -8]), "material": "white"},
+            # Upright, its lowest point on the floor: centre 0.8 up, major radius 0.6, minor 0.2.
+            mesh({"shape": "torus", "major_radius": 0.6, "minor_radius": 0.2, "major_segments": 32, "minor_segments": 12},
+                 "red", [-0.2, 0.8, -0.4], [1, 0, 0, 90]),
+            mesh({"shape": "box", "size": [0.5, 0.7, 0.5]}, "blue", [0.9, 0.35, 0.3], [0, 1, 0, 25]),
+            mesh({"shape": "uv_sphere", "radius": 0.35, "segments": 16}, "white", [-1.3, 0.35, 0.6])],
+        "lights": [{"position": at([-5, 1.1, 1.5]), "shadows": True}]})
+
+
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
     slivers()
@@ -160,6 +184,10 @@ def main():
     coplanar()
     near_plane()
     shadow_acne()
+    for label, d in [("0", 0.0), ("1e3", 1e3), ("1e4", 1e4), ("1e5", 1e5), ("1e6", 1e6), ("1e7", 1e7)]:
+        shadow_offset("shadow_offset_" + label, d)
+    shadow_offset("shadow_scale_1e-6", 0.0, 1e-6)
+    shadow_offset("shadow_scale_1e6", 0.0, 1e6)
     (OUT / "nan_vertex.obj").write_text("# a vertex with a NaN coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n")
     (OUT / "inf_vertex.obj").write_text("# a vertex with an infinite coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n")
 

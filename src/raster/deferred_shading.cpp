@@ -39,21 +39,22 @@ void shade_pixel(const DeferredShading& s, const VisibilityBuffer& vb, size_t i,
                  FrameBuffer& frame, Counters& counters) {
   const RasterTriangle& t = s.triangles[vb.source[i]];
   SurfaceHit surface;
+  glm::dvec3 point;  // where the shadow map is looked up, in double: float would be 0.5 off at 10^7
   if (t.sphere < 0) {
     surface = triangle_surface(s.scene, t.prim, vb.bary[i], s.cam.eye);
+    point = surface.point;
   } else {
     // A tessellated sphere: the point on its triangle, shaded as the analytic sphere there.
     glm::dvec2 b = vb.bary[i];
-    glm::dvec3 p = (1.0 - b.x - b.y) * t.p[0] + b.x * t.p[1] + b.y * t.p[2];
-    surface = sphere_surface(s.scene, size_t(t.sphere), p, s.cam.eye);
+    point = (1.0 - b.x - b.y) * t.p[0] + b.x * t.p[1] + b.y * t.p[2];
+    surface = sphere_surface(s.scene, size_t(t.sphere), point, s.cam.eye);
   }
   surface.depth = vb.depth[i];
   for (size_t l = 0; l < s.scene.lights.size(); ++l) {
     visible[l] = 1.0f;
     if (!needs_shadow_test(s.scene, s.features, surface, l) || !s.shadow_maps[l]) continue;
     ++counters.shadow_rays;
-    if (!s.shadow_maps[l]->lit(glm::dvec3(surface.position), glm::dvec3(surface.geometric_normal),
-                               s.options.shadow_bias))
+    if (!s.shadow_maps[l]->lit(point, glm::dvec3(surface.geometric_normal), s.options.shadow_bias))
       visible[l] = 0.0f;
   }
   frame.color[i] = shade(s.scene, surface, s.cam.eye, visible, s.options.texture_filter);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/geometry/ray_sphere.h"
+#include "common/shading/rounding_bound.h"
 
 namespace rastray {
 
@@ -29,16 +30,50 @@ SurfaceHit surface_at(const Scene& scene, const PrimitiveHit& hit, const geometr
   return s;
 }
 
+namespace {
+// The point moved off its surface, to the light's side of the geometric normal, by the point's error bound
+// seen along the normal, dot(|n|, err): no rounding the bound covers can put it behind its own surface.
+// Each coordinate is then stepped one double away from the point so the sum's own rounding cannot undo it.
+glm::dvec3 offset_origin(const glm::dvec3& p, const glm::dvec3& normal, const glm::dvec3& err,
+                         const glm::dvec3& light) {
+  glm::dvec3 n = glm::dot(normal, light - p) >= 0 ? normal : -normal;
+  double d = glm::dot(glm::abs(n), err);
+  glm::dvec3 o = p + d * n;
+  for (int k = 0; k < 3; ++k) {
+    if (n[k] > 0) o[k] = std::nextafter(o[k], HUGE_VAL);
+    if (n[k] < 0) o[k] = std::nextafter(o[k], -HUGE_VAL);
+  }
+  return o;
+}
+
+// The point's error bound for the ray test the options pick: in float, the same roundings at float's size
+// (conservative: the interpolation was in double) plus the origin's own rounding to float.
+glm::dvec3 origin_error(const SurfaceHit& hit, const RenderOptions& options) {
+  if (options.precision != Precision::Float) return hit.point_error;
+  return hit.point_error * (kFloatRoundoff / kDoubleRoundoff) + gamma(2, kFloatRoundoff) * glm::abs(hit.point);
+}
+}  // namespace
+
 ShadowRay shadow_ray(const SurfaceHit& hit, const PointLight& light, const RenderOptions& options) {
   ShadowRay s;
+  s.t_max = 1.0 - 1e-4;
+  const glm::dvec3 l(light.position);
+  if (options.shadow_offset == ShadowOffset::Bound) {
+    // Off the surface by its error bound, so the ray can start at t = 0: nothing between the point and the
+    // light is skipped but what lies within that bound (docs/stiff_cases.md, case 15).
+    glm::dvec3 o = offset_origin(hit.point, glm::dvec3(hit.geometric_normal), origin_error(hit, options), l);
+    s.ray = {o, l - o};
+    s.t_min = 0;
+    return s;
+  }
+  // The teaching knob: from the float point, skip t < epsilon (world units) of the way.
   glm::dvec3 p(hit.position);
-  s.ray = {p, glm::dvec3(light.position) - p};
+  s.ray = {p, l - p};
   double length = glm::length(s.ray.dir);
   double eps = options.shadow_epsilon;
   // Scaled tolerance: float positions carry error proportional to their magnitude (docs/stiff_cases.md, case 15).
   if (options.shadow_epsilon_scaled) eps *= std::max(1.0, std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
   s.t_min = length > 0 ? eps / length : 0;
-  s.t_max = 1.0 - 1e-4;
   return s;
 }
 

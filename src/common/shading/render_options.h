@@ -13,11 +13,16 @@ enum class EdgeFunctions { Double, Float, Fixed4, Fixed8 };
 // What the fast rasterizer's depth test compares: the interpolated eye depth in double (default), or window
 // depth stored as float z, reversed float z (near 1, far 0) or a 24-bit integer.
 enum class DepthFormat { EyeDouble, Float, ReversedFloat, Int24 };
+// Where the raycaster's shadow rays start: off the surface by the hit point's rounding-error bound, from
+// t = 0 (default), or at t = shadow_epsilon from the point itself (the classic tolerance, to experiment with).
+enum class ShadowOffset { Bound, Epsilon };
 
 struct RenderOptions {
   int threads = 0;  // 0: all cores
-  // Shadows: the raycaster starts shadow rays at t = shadow_epsilon (scaled by the hit's magnitude
-  // when shadow_epsilon_scaled); the rasterizer's shadow map compares with shadow_bias.
+  // Shadows: the raycaster starts shadow rays off the surface by the hit's error bound, or (Epsilon) at
+  // t = shadow_epsilon (scaled by the hit's magnitude when shadow_epsilon_scaled); the rasterizer's shadow
+  // map compares with shadow_bias.
+  ShadowOffset shadow_offset = ShadowOffset::Bound;
   double shadow_epsilon = 1e-4;
   bool shadow_epsilon_scaled = true;
   double shadow_bias = 2e-3;  // relative to the light-space depth

@@ -1,7 +1,10 @@
 #include "common/shading/surface.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "common/shading/rounding_bound.h"
 
 namespace rastray {
 
@@ -11,6 +14,25 @@ void face_viewer(SurfaceHit& h, const glm::dvec3& eye) {
   glm::vec3 to_eye = glm::vec3(eye) - h.position;
   if (glm::dot(h.geometric_normal, to_eye) < 0) h.geometric_normal = -h.geometric_normal;
   if (glm::dot(h.normal, h.geometric_normal) < 0) h.normal = -h.normal;
+}
+
+// Per axis, how far P = b0 P0 + b1 P1 + b2 P2 (b0 = (1 - b1) - b2, all in double) may lie from the exact
+// combination of the float vertices, and the rounding of a ray test from P against this triangle.
+glm::dvec3 triangle_point_error(const glm::dvec3 (&p)[3], const glm::dvec3& point, glm::dvec2 bary) {
+  const double b1 = bary.x, b2 = bary.y, b0 = 1.0 - b1 - b2;
+  // n = 3: per axis one product and two sums; b0's own two roundings add up to u(|1 - b1| + |b0|) times |P0|.
+  glm::dvec3 err = gamma(3) * (glm::abs(b0 * p[0]) + glm::abs(b1 * p[1]) + glm::abs(b2 * p[2])) +
+                   gamma(2) * (std::abs(1.0 - b1) + std::abs(b0)) * glm::abs(p[0]);
+  // A shadow ray from P meets the triangle's own plane at t ~ 0, computed from the vertices relative to P:
+  // n = 24 covers the deepest chain in the watertight t (shear, edge values, scaled distance, division; the
+  // Moller and plane tests are shorter), relative to the largest vertex coordinate seen from P. For a well
+  // shaped triangle: a sliver's edge values lose more (docs/stiff_cases.md, case 14).
+  double extent = 0;
+  for (const glm::dvec3& v : p) {
+    glm::dvec3 d = glm::abs(v - point);
+    extent = std::max({extent, d.x, d.y, d.z});
+  }
+  return err + glm::dvec3(gamma(24) * extent);
 }
 }  // namespace
 
@@ -24,6 +46,8 @@ SurfaceHit triangle_surface(const Scene& scene, uint32_t tri, glm::dvec2 bary, c
   glm::dvec3 p0 = scene.positions[t.v[0]], p1 = scene.positions[t.v[1]], p2 = scene.positions[t.v[2]];
   glm::dvec3 p = b0 * p0 + bary.x * p1 + bary.y * p2;  // P = b0 P0 + b1 P1 + b2 P2
   h.position = glm::vec3(p);
+  h.point = p;
+  h.point_error = triangle_point_error({p0, p1, p2}, p, bary);
   h.geometric_normal = glm::vec3(glm::normalize(glm::cross(p1 - p0, p2 - p0)));
   if (!scene.normals.empty()) {
     glm::vec3 n = float(b0) * scene.normals[t.v[0]] + float(bary.x) * scene.normals[t.v[1]] +
@@ -46,7 +70,12 @@ SurfaceHit sphere_surface(const Scene& scene, size_t s, const glm::dvec3& point,
   h.prim = scene.sphere_prim(s);
   h.material = sp.material;
   h.position = glm::vec3(point);
-  glm::dvec3 n = glm::normalize(point - glm::dvec3(sp.center));
+  const glm::dvec3 c(sp.center);
+  glm::dvec3 n = glm::normalize(point - c);
+  // Projected onto the sphere, C + r n: its error depends on the centre and radius only, not on where the
+  // ray came from. n = 8: the difference, the length (dot, sqrt), the division, the product and the sum.
+  h.point = c + double(sp.radius) * n;
+  h.point_error = gamma(8) * (glm::abs(c) + glm::dvec3(std::abs(double(sp.radius))));
   h.normal = h.geometric_normal = glm::vec3(n);
   // u around the y axis, v from the south pole (0) to the north pole (1).
   double u = 0.5 + std::atan2(n.z, n.x) / (2 * std::numbers::pi);

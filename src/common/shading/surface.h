@@ -12,6 +12,11 @@ struct SurfaceHit {
   glm::dvec2 bary{0};  // barycentrics (b1, b2) of vertices 1 and 2; b0 = 1 - b1 - b2
   double depth = 0;  // eye-space depth
   glm::vec3 position{0};  // world space
+  // The point in double, as computed (a sphere's projected onto the sphere), and a per-axis bound on its
+  // distance from the true surface, including the rounding a double ray test started there makes on this
+  // surface's own intersection: the shadow ray starts that far off the surface (shadow_ray()).
+  glm::dvec3 point{0};
+  glm::dvec3 point_error{0};
   glm::vec3 normal{0};  // unit shading normal, facing the viewer
   glm::vec3 geometric_normal{0};  // unit, facing the viewer
   glm::vec2 uv{0};
