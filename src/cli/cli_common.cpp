@@ -17,10 +17,25 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--size", o.size, "image size WxH (default: the scene's camera)");
   app.add_option("--threads", o.render.threads, "worker threads (default 0: all cores)")
       ->check(integer_in(0, kMaxThreads));
-  app.add_option("--shadow-epsilon", o.render.shadow_epsilon, "raycaster shadow-ray tolerance (world units)")
+  app.add_option("--shadow-offset", o.shadow_offset,
+                 "where the raycaster's shadow rays start: bound (off the surface by the hit point's rounding-error "
+                 "bound; the default) or epsilon (at --shadow-epsilon; the default once either epsilon option is given)");
+  app.add_option_function<double>(
+         "--shadow-epsilon",
+         [&o](double eps) {
+           o.render.shadow_epsilon = eps;
+           o.epsilon_given = true;
+         },
+         "raycaster shadow-ray tolerance of --shadow-offset epsilon (world units, default 1e-4, scaled by the "
+         "hit point's magnitude)")
       ->check(number_at_least(0));
-  app.add_flag("!--shadow-epsilon-fixed", o.render.shadow_epsilon_scaled,
-               "use the shadow epsilon as is, not scaled by the hit point's magnitude");
+  app.add_flag_function(
+      "--shadow-epsilon-fixed",
+      [&o](int64_t) {
+        o.render.shadow_epsilon_scaled = false;
+        o.epsilon_given = true;
+      },
+      "use the shadow epsilon as is, not scaled by the hit point's magnitude (selects --shadow-offset epsilon)");
   app.add_option("--shadow-bias", o.render.shadow_bias, "rasterizer shadow-map depth bias (relative)")
       ->check(number_at_least(0));
   app.add_option("--shadow-map-size", o.render.shadow_map_size,
@@ -75,6 +90,14 @@ void resolve_common_options(CommonOptions& o) {
     o.render.edge_functions = EdgeFunctions::Fixed8;
   else
     throw InputError("--edge-functions " + o.edge_functions + ": expected double, float, fixed4 or fixed8");
+  if (o.shadow_offset.empty())
+    o.render.shadow_offset = o.epsilon_given ? ShadowOffset::Epsilon : ShadowOffset::Bound;
+  else if (o.shadow_offset == "bound")
+    o.render.shadow_offset = ShadowOffset::Bound;
+  else if (o.shadow_offset == "epsilon")
+    o.render.shadow_offset = ShadowOffset::Epsilon;
+  else
+    throw InputError("--shadow-offset " + o.shadow_offset + ": expected bound or epsilon");
   if (o.depth_format == "eye")
     o.render.depth_format = DepthFormat::EyeDouble;
   else if (o.depth_format == "float")

@@ -20,6 +20,8 @@ struct CommonOptions {
   std::string texture_filter = "bilinear";
   std::string edge_functions = "double";
   std::string depth_format = "eye";
+  std::string shadow_offset;  // "bound", "epsilon"; empty: epsilon if epsilon_given, else bound
+  bool epsilon_given = false;  // --shadow-epsilon or --shadow-epsilon-fixed on the command line
 };
 void add_common_options(CLI::App& app, CommonOptions& options);
 // Checks the string options and folds them into options.render; throws InputError.

@@ -111,6 +111,7 @@ void measure_variants(const AccuracyArgs& a, AccuracyResult& r) {
 void tolerance_sweep(AccuracyResult& r) {
   for (double eps : {0.0, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 3e-2, 1e-1, 3e-1}) {
     RenderOptions o = r.base;
+    o.shadow_offset = ShadowOffset::Epsilon;
     o.shadow_epsilon = eps;
     o.shadow_epsilon_scaled = false;
     AccuracyMetrics m = measure(render_with("raytrace", r.scene, o).frame, r.exact.frame, r.colour.frame);

@@ -151,18 +151,24 @@ void variants_section(CompareSettings& s, OptionsChange& change) {
   change.rerender |= enum_combo("precision", o.precision, {{Precision::Double, "double"}, {Precision::Float, "float"}});
   change.rerender |= enum_combo("texture filter", o.texture_filter,
                                 {{TextureFilter::Bilinear, "bilinear"}, {TextureFilter::Nearest, "nearest"}});
-  float eps = float(o.shadow_epsilon);
-  if (ImGui::SliderFloat("shadow ε", &eps, 1e-8f, 1e-1f, "%.1e", ImGuiSliderFlags_Logarithmic)) {
-    o.shadow_epsilon = eps;
-    change.rerender = true;
-  }
+  change.rerender |= enum_combo("shadow rays", o.shadow_offset,
+                                {{ShadowOffset::Bound, "off by the error bound"}, {ShadowOffset::Epsilon, "at t = ε"}});
   help_marker(
-      "Raycaster: shadow rays start at t = ε (scaled by the hit point's magnitude unless fixed). "
-      "Too small and the surface shadows itself: shadow acne.");
-  bool fixed = !o.shadow_epsilon_scaled;
-  if (ImGui::Checkbox("ε fixed (not scaled)", &fixed)) {
-    o.shadow_epsilon_scaled = !fixed;
-    change.rerender = true;
+      "Raycaster: where shadow rays start. Error bound (default): off the surface by the bound on the hit "
+      "point's rounding, from t = 0, right at any distance from the origin. ε: from the point itself, "
+      "skipping t < ε (scaled by the hit point's magnitude unless fixed): too small and the surface "
+      "shadows itself (shadow acne), too large and shadows come loose.");
+  if (o.shadow_offset == ShadowOffset::Epsilon) {
+    float eps = float(o.shadow_epsilon);
+    if (ImGui::SliderFloat("shadow ε", &eps, 1e-8f, 1e-1f, "%.1e", ImGuiSliderFlags_Logarithmic)) {
+      o.shadow_epsilon = eps;
+      change.rerender = true;
+    }
+    bool fixed = !o.shadow_epsilon_scaled;
+    if (ImGui::Checkbox("ε fixed (not scaled)", &fixed)) {
+      o.shadow_epsilon_scaled = !fixed;
+      change.rerender = true;
+    }
   }
   float bias = float(o.shadow_bias);
   if (ImGui::SliderFloat("shadow bias", &bias, 1e-7f, 1e-1f, "%.1e", ImGuiSliderFlags_Logarithmic)) {

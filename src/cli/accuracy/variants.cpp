@@ -23,7 +23,12 @@ std::vector<Variant> accuracy_variants(const RenderOptions& base, bool naive) {
           });
     }
   }
-  add("rt eps fixed", "raytrace", [](RenderOptions& o) { o.shadow_epsilon_scaled = false; });
+  // The shadow rays' classic tolerance instead of the error-bound offset: scaled (main's former default), fixed.
+  add("rt eps scaled", "raytrace", [](RenderOptions& o) { o.shadow_offset = ShadowOffset::Epsilon; });
+  add("rt eps fixed", "raytrace", [](RenderOptions& o) {
+    o.shadow_offset = ShadowOffset::Epsilon;
+    o.shadow_epsilon_scaled = false;
+  });
   add("rt nearest tex", "raytrace", [](RenderOptions& o) { o.texture_filter = TextureFilter::Nearest; });
   // The rasterizer: its defaults, tessellation levels, texture filter, shadow-map resolution.
   add("raster", "raster", same);
