@@ -96,6 +96,16 @@ TEST(StressShadowOffsets, At1e7TheShadowIsTheRoundedGeometrys) {
   EXPECT_LE(f.vs_rounded, f.shadowed / 50);
 }
 
+// Scaled about the origin by 1e-6 or 1e6, float's relative rounding is the same as at scale 1: only rounding
+// may move the shadow (1e6 and 1e-6 are not powers of two, so the vertices round differently: measured 0).
+// Main's scaled epsilon, 1e-4 at least, was longer than the whole 1e-6 scene: every shadow lost.
+TEST(StressShadowOffsets, ScaledScenesKeepTheirShadow) {
+  for (const char* name : {"shadow_scale_1e-6", "shadow_scale_1e6"}) {
+    Figures f = measure(name, 0.0, "raytrace");
+    EXPECT_LE(f.vs_origin, kSlack) << name;
+  }
+}
+
 // The rasterizer's shadow map at every offset, looked up from the point in double: as the raycaster, the
 // moved scene's shadow is the rounded scene's (the same slack; measured 0 to 2 up to 1e6, 14 of 2 159 at 1e7,
 // where the lattice ties of the raycaster's test occur for texels too). From the float point, main's lookup
