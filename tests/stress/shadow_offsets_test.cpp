@@ -71,8 +71,8 @@ Figures measure(const std::string& name, double d, const std::string& renderer) 
 // Slack: the moved scene is the rounded one translated by D, so only the rays' own rounding can tell them
 // apart: camera and shadow rays start ~D * 2^-53 from where they would at D = 0 (1e-10 at 1e6), which flips
 // a pixel only when its ray passes that close to an edge or a silhouette. Measured: 0 to 2 pixels of the
-// ~1 500-pixel shadow; 8 leaves room for another rounding of the tie cases without hiding a lost shadow
-// (main's scaled epsilon lost 5 to 1 500).
+// ~1 500-pixel shadow; 8 leaves room for other tie cases without hiding a lost shadow (with the scaled
+// epsilon the moved scenes differed from the rounded ones by 24, 168, 1 515 and 1 663 pixels).
 constexpr size_t kSlack = 8;
 
 TEST(StressShadowOffsets, RaytracedShadowFollowsTheRoundedGeometryUpTo1e6) {
