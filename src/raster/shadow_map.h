@@ -17,6 +17,7 @@ class CubeShadowMap {
   // Is `point` (with unit geometric normal `normal`) lit? Its depth along the face axis against the stored
   // depth, with a relative bias, looked up from the point pushed off the surface by 1.5 texels along the
   // normal ("normal offset": the texel's footprint no longer reaches back into the surface at grazing light).
+  // The point in double: as a float it is up to 0.5 off at 1e7 from the origin (docs/stiff_cases.md, case 15).
   bool lit(const glm::dvec3& point, const glm::dvec3& normal, double bias) const;
 
  private:

@@ -43,7 +43,8 @@ TEST_P(StressNoNan, InEveryVariant) {
 }
 INSTANTIATE_TEST_SUITE_P(Scenes, StressNoNan,
                          ::testing::Values("slivers", "pixel_centre_grid", "grazing", "offset_1e5", "offset_1e7",
-                                           "depth_range", "coplanar", "near_plane", "shadow_acne"));
+                                           "depth_range", "coplanar", "near_plane", "shadow_acne",
+                                           "shadow_offset_1e7", "shadow_scale_1e-6"));
 
 // Zero-area, repeated-vertex and collinear triangles are skipped with a count; slivers 1e-6 wide stay and
 // are hit by rays aimed inside them.
