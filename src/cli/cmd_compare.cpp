@@ -57,6 +57,7 @@ std::vector<std::string> compare_files(bool three_way) {
 struct CompareResult {
   Scene scene;
   double load_s = 0, write_s = 0;
+  double classify_s = 0;  // the mismatch classes with the referee and the exact shadow rays
   RenderRun left, right, gl;  // gl: with --three-way
   DiffReport report;
   MismatchReport classes;
@@ -74,7 +75,9 @@ void render_and_compare(const CompareArgs& a, CompareResult& r) {
     r.gl = render_with("gl", r.scene, a.common.render);
   }
   r.report = diff(r.left.frame, r.right.frame);
+  auto classify_start = std::chrono::steady_clock::now();
   r.classes = classify_mismatches(r.scene, r.left.frame, r.right.frame, a.common.render.threads);
+  r.classify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - classify_start).count();
 }
 
 // --three-way: the three renderers side by side, and each pair's diff (a - b as the heatmap's sign).
@@ -148,6 +151,7 @@ nlohmann::json summary_json(const CompareArgs& a, const CompareResult& r) {
       {"diff", to_json(r.report)},
       {"mismatch_classes", to_json(r.classes)},
       {"load_s", r.load_s},
+      {"classify_s", r.classify_s},
       {"write_s", r.write_s},
       {"warnings", scene.warnings},
   };
@@ -218,7 +222,7 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
     if (r.classes.count[c]) std::printf(" %s %llu", kMismatchNames[c], (unsigned long long)r.classes.count[c]);
   // Who is right where they differ: the exact first hit of the pixel's ray, the exact shadow rays.
-  std::printf("\n  referee (exact):");
+  std::printf("\n  referee (exact, %.3f s with the classes):", r.classify_s);
   for (size_t v = 1; v < size_t(Verdict::Count); ++v)
     std::printf(" %s %llu", kVerdictNames[v], (unsigned long long)r.classes.verdicts[v]);
   std::printf("\n  skipped: ");

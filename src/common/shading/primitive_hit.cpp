@@ -63,7 +63,10 @@ ShadowRay shadow_ray(const SurfaceHit& hit, const PointLight& light, const Rende
     // light is skipped but what lies within that bound (docs/stiff_cases.md, case 15).
     glm::dvec3 o = offset_origin(hit.point, glm::dvec3(hit.geometric_normal), origin_error(hit, options), l);
     s.ray = {o, l - o};
-    s.t_min = 0;
+    // Not 0: the watertight test's t is not conservative near 0 (pbrt-v4 bounds it there), so a triangle in the
+    // surface's own plane -- the other half of a quad -- can be "hit" at t ~ 1e-15 by rounding. The first
+    // kShadowStart of the way is skipped: a fraction, so it moves and scales with the scene, as the offset does.
+    s.t_min = kShadowStart;
     return s;
   }
   // The teaching knob: from the float point, skip t < epsilon (world units) of the way.
