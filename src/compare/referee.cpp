@@ -114,7 +114,8 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
   }
   // An edge tie: the winner has the ray only by the tie rule, or a triangle the rule gave the ray away from
   // lies in front of it (or nothing else is hit).
-  best.edge_tie = best_on_boundary || nearest_touch <= best_t * (1 + geometry::kDepthTieRelative);
+  const bool touched = nearest_touch < std::numeric_limits<double>::infinity();
+  best.edge_tie = best_on_boundary || (touched && nearest_touch <= best_t * (1 + geometry::kDepthTieRelative));
   return best;
 }
 
