@@ -84,9 +84,10 @@ struct Context {
   const Scene& scene;
   Features features;
   CameraFrame cam;
-  ShadowTruth truth;
-  VisibilityReferee referee;
   const FrameBuffer &a, &b;
+  // Built only when a pixel needs them (boxes of every primitive): nothing to pay where the sides agree.
+  std::optional<ShadowTruth> truth;
+  std::optional<VisibilityReferee> referee;
 };
 
 // The exact surface point at a pixel centre (the pixel's ray against its primitive, in double).
@@ -112,7 +113,7 @@ void exact_visibility(const Context& k, int x, int y, uint8_t* out) {
   std::optional<ExactPoint> e = exact_point(k, prim, x, y);
   if (!e) return;
   for (size_t l = 0; l < n; ++l)
-    if (needs_shadow_test(k.scene, k.features, e->surface, l)) out[l] = k.truth.blocked(e->p, prim, l) ? 0 : 1;
+    if (needs_shadow_test(k.scene, k.features, e->surface, l)) out[l] = k.truth->blocked(e->p, prim, l) ? 0 : 1;
 }
 
 struct ShadowVerdict {
@@ -191,7 +192,7 @@ MismatchClass why_different(const Context& k, const ExactHit& truth, int x, int 
   bool edge = false, depth = false;
   for (uint32_t shown : {k.a.prim[i], k.b.prim[i]}) {
     if (shown == truth.prim) continue;
-    if (shown != kNoPrim && k.referee.covers(shown, x, y)) {
+    if (shown != kNoPrim && k.referee->covers(shown, x, y)) {
       depth = depth || same_depth;
     } else {
       edge = edge || near_an_edge_of(k, shown, centre) || near_an_edge_of(k, truth.prim, centre);
@@ -214,7 +215,7 @@ Judged classify(const Context& k, int x, int y, bool& shadow) {
     bool differs = pa != pb || std::abs(a.depth[i] - b.depth[i]) > kTieRelative * std::abs(a.depth[i]) ||
                    color_difference(a.color[i], b.color[i]) > kColorSteps;
     if (!differs) return {};
-    return {MismatchClass::Tessellation, pa != pb ? verdict_of(k.referee.first_hit(x, y), pa, pb) : Verdict::None};
+    return {MismatchClass::Tessellation, pa != pb ? verdict_of(k.referee->first_hit(x, y), pa, pb) : Verdict::None};
   }
   if (ha != hb) {
     // Covered on one side only: the covering surface at a clip plane, or an edge decision.
@@ -224,7 +225,7 @@ Judged classify(const Context& k, int x, int y, bool& shadow) {
   double da = a.depth[i], db = b.depth[i];
   bool same_depth = std::abs(da - db) <= kTieRelative * std::max(std::abs(da), std::abs(db));
   if (pa != pb) {
-    ExactHit truth = k.referee.first_hit(x, y);
+    ExactHit truth = k.referee->first_hit(x, y);
     return {why_different(k, truth, x, y, ha && hb && same_depth), verdict_of(truth, pa, pb)};
   }
   if (!same_depth) return {MismatchClass::DepthQuantization};
@@ -243,7 +244,8 @@ void for_rows(int height, int threads, const std::function<void(int)>& row) {
 
 MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads) {
   const CameraFrame cam(scene.camera);
-  Context k{scene, scene.features(), cam, ShadowTruth(scene), VisibilityReferee(scene, cam), a, b};
+  Context k{scene, scene.features(), cam, a, b, std::nullopt, std::nullopt};
+  if (a.prim != b.prim) k.referee.emplace(scene, cam);
   MismatchReport r;
   const size_t pixels = a.prim.size(), lights = scene.lights.size();
   r.pixel.assign(pixels, MismatchClass::None);
@@ -262,6 +264,7 @@ MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, con
   });
   // 2. The exact visibility of the lights at the shadow pixels and their neighbours (rays against every
   // primitive: only where needed).
+  if (std::find(shadow.begin(), shadow.end(), uint8_t(1)) != shadow.end()) k.truth.emplace(scene);
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
       if (shadow[a.index(x, y)])
