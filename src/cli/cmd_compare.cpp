@@ -76,7 +76,9 @@ void render_and_compare(const CompareArgs& a, CompareResult& r) {
   }
   r.report = diff(r.left.frame, r.right.frame);
   auto classify_start = std::chrono::steady_clock::now();
-  r.classes = classify_mismatches(r.scene, r.left.frame, r.right.frame, a.common.render.threads);
+  // gl runs OpenGL's vertex shader in float: its depth differences are that rounding, not a depth format.
+  const SideFacts sides{a.left == "gl", a.right == "gl"};
+  r.classes = classify_mismatches(r.scene, r.left.frame, r.right.frame, a.common.render.threads, sides);
   r.classify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - classify_start).count();
 }
 

@@ -85,6 +85,7 @@ struct Context {
   Features features;
   CameraFrame cam;
   const FrameBuffer &a, &b;
+  SideFacts sides;
   // Built only when a pixel needs them (boxes of every primitive): nothing to pay where the sides agree.
   std::optional<ShadowTruth> truth;
   std::optional<VisibilityReferee> referee;
@@ -189,16 +190,21 @@ MismatchClass why_different(const Context& k, const ExactHit& truth, int x, int 
   if (truth.depth_tie) return MismatchClass::DepthTie;
   const size_t i = k.a.index(x, y);
   const glm::dvec2 centre(x + 0.5, y + 0.5);
-  bool edge = false, depth = false;
-  for (uint32_t shown : {k.a.prim[i], k.b.prim[i]}) {
+  bool edge = false, depth = false, float_side_wrong = false;
+  for (int side = 0; side < 2; ++side) {
+    const uint32_t shown = side == 0 ? k.a.prim[i] : k.b.prim[i];
     if (shown == truth.prim) continue;
+    float_side_wrong = float_side_wrong || (side == 0 ? k.sides.left_float_vertices : k.sides.right_float_vertices);
     if (shown != kNoPrim && k.referee->covers(shown, x, y)) {
       depth = depth || same_depth;
     } else {
       edge = edge || near_an_edge_of(k, shown, centre) || near_an_edge_of(k, truth.prim, centre);
     }
   }
-  return edge ? MismatchClass::EdgeRounding : depth ? MismatchClass::DepthRounding : MismatchClass::Other;
+  if (edge) return MismatchClass::EdgeRounding;
+  if (depth) return MismatchClass::DepthRounding;
+  // Farther than an edge's rounding from the truth: a side whose vertices were moved by float is the cause.
+  return float_side_wrong ? MismatchClass::FloatTransform : MismatchClass::Other;
 }
 
 // Everything but the shadow classes; `shadow` is set for a pixel they decide.
@@ -228,7 +234,10 @@ Judged classify(const Context& k, int x, int y, bool& shadow) {
     ExactHit truth = k.referee->first_hit(x, y);
     return {why_different(k, truth, x, y, ha && hb && same_depth), verdict_of(truth, pa, pb)};
   }
-  if (!same_depth) return {MismatchClass::DepthQuantization};
+  if (!same_depth) {
+    const bool float_vertices = k.sides.left_float_vertices || k.sides.right_float_vertices;
+    return {float_vertices ? MismatchClass::FloatTransform : MismatchClass::DepthQuantization};
+  }
   shadow = color_difference(a.color[i], b.color[i]) > kColorSteps;
   return {};
 }
@@ -242,9 +251,10 @@ void for_rows(int height, int threads, const std::function<void(int)>& row) {
 
 }  // namespace
 
-MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads) {
+MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads,
+                                   SideFacts sides) {
   const CameraFrame cam(scene.camera);
-  Context k{scene, scene.features(), cam, a, b, std::nullopt, std::nullopt};
+  Context k{scene, scene.features(), cam, a, b, sides, std::nullopt, std::nullopt};
   if (a.prim != b.prim) k.referee.emplace(scene, cam);
   MismatchReport r;
   const size_t pixels = a.prim.size(), lights = scene.lights.size();
@@ -329,6 +339,8 @@ glm::u8vec3 mismatch_color(MismatchClass c) {
       return {150, 120, 255};
     case MismatchClass::DepthQuantization:
       return {60, 90, 255};
+    case MismatchClass::FloatTransform:
+      return {120, 160, 200};
     case MismatchClass::Clipping:
       return {255, 120, 0};
     case MismatchClass::ShadowAcne:

@@ -22,6 +22,7 @@ enum class MismatchClass : uint8_t {
   EdgeRounding,  // not a tie, but within 1/16 px of the deciding edge: a side's edge arithmetic got it wrong
   DepthRounding,  // not a tie, both cover it at depths within 1e-6: a side's depth arithmetic ordered them wrong
   DepthQuantization,  // the same primitive at depths further apart than float rounding (the depth format)
+  FloatTransform,  // the same, with a side that transforms its vertices in float (gl): their rounding moved it
   Clipping,  // one side's surface is at the near or far plane
   // Same surface, same depth, another colour: the two shadow tests decided otherwise. Which side is right
   // comes from the pixel's shadow rays traced again exactly (shadow_truth.h):
@@ -35,7 +36,13 @@ enum class MismatchClass : uint8_t {
 
 inline constexpr std::array<const char*, size_t(MismatchClass::Count)> kMismatchNames = {
     "none",        "fill_rule_edge", "depth_tie",   "edge_rounding", "depth_rounding", "depth_quantization",
-    "clipping",    "shadow_acne",    "light_leak",  "shadow_edge",   "tessellation",   "other"};
+    "float_transform", "clipping",   "shadow_acne", "light_leak",    "shadow_edge",    "tessellation",
+    "other"};
+
+// What the classifier knows of the two sides beyond their frames.
+struct SideFacts {
+  bool left_float_vertices = false, right_float_vertices = false;  // the vertex transform runs in float (gl)
+};
 
 struct MismatchReport {
   std::vector<MismatchClass> pixel;  // per pixel
@@ -52,7 +59,8 @@ nlohmann::json referee_json(const MismatchReport& report);
 
 // Classifies every pixel where a and b (both of `scene` through its camera) differ; `threads` as
 // RenderOptions::threads (0: all cores).
-MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads = 0);
+MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads = 0,
+                                   SideFacts sides = {});
 nlohmann::json to_json(const MismatchReport& report);
 // The categorical overlay: agreeing pixels as dimmed grey of a, each class in its own colour, with a legend.
 Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a);
