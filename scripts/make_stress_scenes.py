@@ -151,7 +151,7 @@ def needle_fan(size=511):
     """Needles around an apex exactly on the centre pixel's centre, seen head on: every shared edge runs along
     a lattice line of pixel centres in exact arithmetic, and the camera's rounded tan(fovy/2) moves it 1e-15 to
     1e-13 px off them, so the rasterizer's projected edges and the raycaster's rays disagree by rounding
-    unless both decide such pixels exactly (docs/stiff_cases.md, case 16)."""
+    unless both decide such pixels exactly (docs/stiff_cases.md, case 24)."""
     w = 2.0 ** -8  # world units per pixel at depth 1: coordinates k * w are exact in float
     fovy = math.degrees(2 * math.atan(size * w / 2))
     dirs = sorted({(q // math.gcd(q, p), p // math.gcd(q, p)) for q in range(-9, 10) for p in range(-9, 10)

@@ -2,7 +2,7 @@
 // different triangles only where the referee (compare/referee.h) says the exact answer is a tie -- and since
 // both break ties by the same rule, not even there. Spheres are left out (the rasterizer tessellates them).
 // Before the loops decided near-ties exactly, needle_fan had 2 076 primitive and 1 647 coverage mismatches,
-// coplanar_fan 201, coplanar 412 (docs/stiff_cases.md, case 16).
+// coplanar_fan 201, coplanar 412 (docs/stiff_cases.md, case 24).
 #include <gtest/gtest.h>
 
 #include "compare/mismatch.h"

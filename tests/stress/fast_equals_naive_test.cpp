@@ -27,7 +27,8 @@ const Variant kVariants[] = {{"watertight_double", RayTriangleMethod::Watertight
 // Every stress scene (the million sub-pixel triangles at 8x6: the naive loop tests them all per pixel).
 const char* kStressScenes[] = {"slivers",     "pixel_centre_grid", "grazing",      "offset_1e5",        "offset_1e7",
                                "depth_range", "coplanar",          "near_plane",   "shadow_acne",       "million_subpixel",
-                               "needle_fan",  "coplanar_fan",      "coplanar_fan_1e-6", "coplanar_fan_1e6"};
+                               "needle_fan",  "coplanar_fan",      "coplanar_fan_1e-6", "coplanar_fan_1e6",
+                               "shadow_offset_0", "shadow_offset_1e6", "shadow_offset_1e7", "shadow_scale_1e-6"};
 
 using Param = std::tuple<std::string, int>;
 class FastEqualsNaive : public ::testing::TestWithParam<Param> {};
