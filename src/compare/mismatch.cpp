@@ -5,9 +5,8 @@
 #include <functional>
 #include <optional>
 
-#include "common/geometry/predicates.h"
 #include "common/geometry/ray_triangle.h"
-#include "common/image/font.h"
+#include "common/image/srgb.h"
 #include "common/scene/camera.h"
 #include "common/shading/primitive_hit.h"
 #include "common/shading/shading.h"
@@ -37,30 +36,6 @@ std::optional<ScreenTriangle> screen_triangle(const Scene& scene, const CameraFr
     s[k] = {(e.x / (z * cam.tan_half_fovy * cam.aspect) + 1.0) * sx, (1.0 - e.y / (z * cam.tan_half_fovy)) * sy};
   }
   return s;
-}
-
-// Does c lie exactly on the closed segment ab? (Exact orient2d, then the segment's box.)
-bool on_segment(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-  return geometry::orient2d(a, b, c) == 0 && std::min(a.x, b.x) <= c.x && c.x <= std::max(a.x, b.x) &&
-         std::min(a.y, b.y) <= c.y && c.y <= std::max(a.y, b.y);
-}
-
-bool on_any_edge(const ScreenTriangle& s, const glm::dvec2& c) {
-  for (int k = 0; k < 3; ++k)
-    if (on_segment(s[k], s[(k + 1) % 3], c)) return true;
-  return false;
-}
-
-// Does c lie exactly on an edge the two screen triangles share (the same two screen points)?
-bool on_shared_edge(const ScreenTriangle& a, const ScreenTriangle& b, const glm::dvec2& c) {
-  for (int i = 0; i < 3; ++i) {
-    const glm::dvec2 &p = a[i], &q = a[(i + 1) % 3];
-    for (int j = 0; j < 3; ++j) {
-      const glm::dvec2 &u = b[j], &v = b[(j + 1) % 3];
-      if (((p == u && q == v) || (p == v && q == u)) && on_segment(p, q, c)) return true;
-    }
-  }
-  return false;
 }
 
 bool is_sphere(const Scene& scene, uint32_t prim) { return prim != kNoPrim && prim >= scene.triangles.size(); }
@@ -325,81 +300,6 @@ nlohmann::json referee_json(const MismatchReport& report) {
   nlohmann::json j = nlohmann::json::object();
   for (size_t v = 1; v < size_t(Verdict::Count); ++v) j[kVerdictNames[v]] = report.verdicts[v];
   return j;
-}
-
-glm::u8vec3 mismatch_color(MismatchClass c) {
-  switch (c) {
-    case MismatchClass::FillRuleEdge:
-      return {255, 220, 0};
-    case MismatchClass::DepthTie:
-      return {0, 200, 255};
-    case MismatchClass::EdgeRounding:
-      return {255, 150, 150};
-    case MismatchClass::DepthRounding:
-      return {150, 120, 255};
-    case MismatchClass::DepthQuantization:
-      return {60, 90, 255};
-    case MismatchClass::FloatTransform:
-      return {120, 160, 200};
-    case MismatchClass::Clipping:
-      return {255, 120, 0};
-    case MismatchClass::ShadowAcne:
-      return {0, 230, 90};
-    case MismatchClass::LightLeak:
-      return {255, 255, 255};
-    case MismatchClass::ShadowEdge:
-      return {170, 255, 0};
-    case MismatchClass::Tessellation:
-      return {255, 0, 220};
-    case MismatchClass::Other:
-      return {255, 40, 40};
-    default:
-      return {0, 0, 0};
-  }
-}
-
-Image8 mismatch_overlay(const MismatchReport& report, const FrameBuffer& a) {
-  // The legend is as wide as its widest label ("depth_quantization 123456" at the frame's text scale).
-  const int scale = std::max(1, a.height / 300), line = 14 * scale, x0 = a.width + 8 * scale;
-  std::vector<std::string> labels(static_cast<size_t>(MismatchClass::Count));
-  int legend_w = text_width("mismatch classes", scale) + 16 * scale;
-  for (size_t c = 1; c < labels.size(); ++c) {
-    labels[c] = std::string(kMismatchNames[c]) + " " + std::to_string(report.count[c]);
-    legend_w = std::max(legend_w, 14 * scale + text_width(labels[c], scale) + 16 * scale);
-  }
-  // Against the exact shadow rays, the side that got each shadow pixel wrong.
-  const std::string wrong = "shadow wrong: left " + std::to_string(report.shadow_wrong_left) + ", right " +
-                            std::to_string(report.shadow_wrong_right);
-  legend_w = std::max(legend_w, text_width(wrong, scale) + 16 * scale);
-  // The referee's verdicts on the pixels where the two sides show different primitives or shadows.
-  std::string verdicts = "referee:";
-  for (size_t v = 1; v < size_t(Verdict::Count); ++v)
-    verdicts += std::string(" ") + kVerdictNames[v] + " " + std::to_string(report.verdicts[v]);
-  legend_w = std::max(legend_w, text_width(verdicts, scale) + 16 * scale);
-  Image8 img(a.width + legend_w, std::max(a.height, 200), glm::u8vec3(32));
-  for (int y = 0; y < a.height; ++y) {
-    for (int x = 0; x < a.width; ++x) {
-      size_t i = a.index(x, y);
-      MismatchClass c = report.pixel[i];
-      if (c != MismatchClass::None) {
-        img.set(x, y, mismatch_color(c));
-      } else {
-        // Agreeing pixels: the left image's luminance, dimmed, so the classes stand out.
-        glm::vec3 col = a.color[i];
-        uint8_t g = uint8_t(srgb_encode(0.2126f * col.r + 0.7152f * col.g + 0.0722f * col.b) / 3 + 20);
-        img.set(x, y, {g, g, g});
-      }
-    }
-  }
-  draw_text(img, x0, 6 * scale, "mismatch classes", {255, 255, 255}, scale);
-  for (size_t c = 1; c < size_t(MismatchClass::Count); ++c) {
-    int y = 6 * scale + int(c) * line + 4 * scale;
-    img.fill_rect(x0, y, 10 * scale, 10 * scale, mismatch_color(MismatchClass(c)));
-    draw_text(img, x0 + 14 * scale, y + scale, labels[c], {230, 230, 230}, scale);
-  }
-  draw_text(img, x0, 6 * scale + int(MismatchClass::Count) * line + 8 * scale, wrong, {230, 230, 230}, scale);
-  draw_text(img, x0, 6 * scale + (int(MismatchClass::Count) + 1) * line + 8 * scale, verdicts, {230, 230, 230}, scale);
-  return img;
 }
 
 }  // namespace rastray

@@ -12,11 +12,6 @@ namespace rastray {
 
 namespace {
 
-geometry::TrianglePoints points_of(const Scene& scene, uint32_t prim) {
-  const Triangle& t = scene.triangles[prim];
-  return {glm::dvec3(scene.positions[t.v[0]]), glm::dvec3(scene.positions[t.v[1]]), glm::dvec3(scene.positions[t.v[2]])};
-}
-
 // Where the ray meets the triangle's plane, in double: only for the near/far range and for spheres.
 double plane_t(const geometry::Ray& ray, const geometry::TrianglePoints& p) {
   glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
@@ -75,7 +70,7 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
     tied = false;
     if (best.prim == kNoPrim) return true;
     if (p && best.prim < triangles) {
-      int order = geometry::compare_plane_hits(ray, *p, points_of(scene_, best.prim));
+      int order = geometry::compare_plane_hits(ray, *p, triangle_points(scene_, best.prim));
       tied = order == 0;
       return order < 0 || (tied && prim < best.prim);
     }
@@ -87,7 +82,7 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
     bool on_boundary = false, tied = false;
     std::optional<geometry::TrianglePoints> p;
     if (prim < triangles) {
-      p = points_of(scene_, prim);
+      p = triangle_points(scene_, prim);
       Crossing c = crossing(ray, *p);
       if (!c.touches) continue;
       t = plane_t(ray, *p);
@@ -127,7 +122,7 @@ bool VisibilityReferee::covers(uint32_t prim, int x, int y) const {
     const Sphere& s = scene_.spheres[prim - scene_.triangles.size()];
     return geometry::ray_sphere(ray, s.center, s.radius, t_min, t_max).has_value();
   }
-  const geometry::TrianglePoints p = points_of(scene_, prim);
+  const geometry::TrianglePoints p = triangle_points(scene_, prim);
   const double t = plane_t(ray, p);
   return crossing(ray, p).touches && t > t_min && t < t_max;
 }

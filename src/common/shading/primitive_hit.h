@@ -25,6 +25,8 @@ struct PrimitiveHit {
 // of their planes along the ray, and exactly equal planes to the lower primitive id, in every loop, so ties
 // are decided the same way whatever the order of the tests (a sphere: its rounded t, equal to the lower id).
 bool closer_exact(const Scene& scene, const geometry::Ray& ray, const PrimitiveHit& h, const PrimitiveHit& best);
+// Triangle `prim`'s three vertices in double (the float positions, exactly), for the exact decisions.
+geometry::TrianglePoints triangle_points(const Scene& scene, uint32_t prim);
 // Only for a test with exact_ties(); the others compare their rounded t (equal t: the lower id).
 inline bool closer(const Scene& scene, const geometry::RayTriangleTest& test, const geometry::Ray& ray,
                    const PrimitiveHit& h, const PrimitiveHit& best) {
