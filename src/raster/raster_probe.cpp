@@ -6,6 +6,9 @@
 #include "raster/edge_arithmetic.h"
 #include "raster/pixel_rules.h"
 #include "raster/triangle_setup.h"
+#include "raster/zbuffer.h"
+#include "common/geometry/ray_exact.h"
+#include "common/shading/primitive_hit.h"
 
 namespace rastray::raster {
 
@@ -31,6 +34,10 @@ class EdgeExplainer : public PixelExplainer {
         const ScreenTriangle& t = screen[s];
         if (x < t.x0 || x > t.x1 || y < t.y0 || y > t.y1) continue;
         Coverage c = coverage(t, centre, rules.edges);
+        // The default loop's exact decisions (zbuffer.h), as the z-buffer took them.
+        const PixelPass pass{triangles_, cam_.near_plane, cam_.far_plane, false, rules, &cam_};
+        const bool exact = rules.default_body() && near_an_edge(t, c);
+        if (exact) c.inside = inside_exactly(t, c, x, y, pass);
         if (!c.inside) continue;
         Interpolated at = rules.perspective ? interpolate(t, c) : interpolate_affine(t, c);
         if (!(at.depth >= cam_.near_plane && at.depth <= cam_.far_plane)) continue;
@@ -44,6 +51,7 @@ class EdgeExplainer : public PixelExplainer {
         have = true;
         best_matches_frame = matches;
         best = describe(t, c, at, k, best.covering, rules);
+        if (exact) mark_exact_edges(t, c, x, y, best);
       }
     }
     return {best, std::nullopt};
@@ -66,6 +74,18 @@ class EdgeExplainer : public PixelExplainer {
     e.depth = at.depth;
     e.bary = at.bary;
     return e;
+  }
+
+  // Which edges of t the loop decided exactly at (x, y), and how.
+  void mark_exact_edges(const ScreenTriangle& t, const Coverage& c, int x, int y, EdgeProbe& e) const {
+    const geometry::Ray ray = camera_ray(cam_, x, y);
+    for (int i = 0; i < 3; ++i) {
+      if (t.world_edge[i] < 0 || std::abs(c.e[i]) > t.edge_bound) continue;
+      glm::dvec3 a, b;
+      world_edge_points(t, triangles_[t.source], i, a, b);
+      e.decided_exactly[i] = true;
+      e.exact_inside[i] = t.sign * geometry::ray_edge_side(ray, a, b) > 0;
+    }
   }
 
   std::shared_ptr<const Scene> scene_;

@@ -16,6 +16,10 @@ struct EdgeProbe {  // the fast rasterizer at one pixel centre
   glm::dvec2 screen[3];  // its screen vertices (after near clipping), pixels, y down
   double edge[3] = {0, 0, 0};
   bool tie_inside[3] = {false, false, false};  // top-left rule: does an edge value of 0 count on edge i
+  // Edge i's value was within its rounding bound of 0, so the loop asked the exact question instead (the side
+  // of the source edge the pixel's camera ray passes); exact_inside[i] is its answer.
+  bool decided_exactly[3] = {false, false, false};
+  bool exact_inside[3] = {false, false, false};
   double depth = 0;
   glm::dvec2 bary{0};
   int covering = 0;  // screen triangles covering this centre (each a depth test)
