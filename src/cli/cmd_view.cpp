@@ -19,6 +19,7 @@ namespace rastray::cli {
 namespace {
 struct ViewArgs {
   std::string scene, left = "raster", right = "raytrace", window, screenshot, tab = "compare", probe;
+  std::string diff_mode = "depth";
   int frames = 3, orbit_steps = 0;
   long long step_outer = -1;
   float ui_scale = 0;
@@ -47,6 +48,7 @@ int run_view(ViewArgs& a) {
   if (!a.window.empty()) std::tie(c.window_width, c.window_height) = parse_size(a.window, "--window");
   c.render = a.common.render;
   c.ui_scale = a.ui_scale;
+  c.diff_mode = a.diff_mode;
   c.screenshot = a.screenshot;
   c.frames = a.frames;
   c.step_outer = a.step_outer;
@@ -78,6 +80,14 @@ Command add_view(CLI::App& app) {
   sub->add_option("--window", args->window, "window size WxH (default: fitted to the panels and the screen)");
   sub->add_option("--ui-scale", args->ui_scale, "UI scale for projectors, 0.5 to 4 (default: the monitor's)")
       ->check(number_in(0.5, 4.0));
+  sub->add_option("--diff-mode", args->diff_mode,
+                  "the diff panel's mode first: depth (signed), colour, mismatch, or referee (who is right: the "
+                  "exact referee's classes and verdicts)")
+      ->check([](const std::string& m) {
+        return m == "depth" || m == "colour" || m == "mismatch" || m == "referee"
+                   ? std::string()
+                   : "expected depth, colour, mismatch or referee";
+      });
   sub->add_option("--screenshot", args->screenshot,
                   "wait for the renders, draw --frames frames, save the window as this PNG (panel rectangles in a "
                   ".json beside it) and exit");

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "common/image/heatmap.h"
+#include "viewer/panel_labels.h"
+#include "viewer/referee_view.h"
 
 namespace rastray::viewer {
 
@@ -132,6 +134,46 @@ void draw_colour_key(DiffMode mode, double depth_scale, float color_gain, float 
                 {kHeatPrimMismatch, "other primitive"}},
                width);
       break;
+    case DiffMode::Referee:
+      break;  // draw_referee_key: it needs the judgement
+  }
+}
+
+void draw_referee_key(const RefereeResult* judged, const std::string& status, float width,
+                      const ColourBarLabels& names) {
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+  if (!judged) {
+    ImGui::TextWrapped("the exact referee, once both frames are final: %s", status.c_str());
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  const MismatchReport& r = judged->report;
+  std::vector<Swatch> classes;
+  for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
+    if (r.count[c]) classes.push_back({mismatch_color(MismatchClass(c)), class_words(MismatchClass(c)) + " " +
+                                                                             std::to_string(r.count[c])});
+  ImGui::TextWrapped(classes.empty() ? "the two frames show the same primitive and shadow on every pixel"
+                                     : "where they differ, why (pixels):");
+  ImGui::PopTextWrapPos();
+  swatches(classes, width);
+  // The verdicts, in words: which side the exact first hit (or the exact shadow rays) agrees with.
+  std::vector<std::string> verdicts;
+  for (Verdict v : {Verdict::LeftRight, Verdict::RightRight, Verdict::BothWrong, Verdict::Tie})
+    verdicts.push_back(verdict_words(v, names.left, names.right) + ": " + std::to_string(r.verdicts[size_t(v)]) +
+                       (v == Verdict::Tie ? "" : " ·"));
+  draw_flowing(verdicts, width);
+  // Classed pixels without a verdict: both sides show the same primitive; its depth (or shading) differs.
+  uint64_t classed = 0;
+  for (size_t c = 1; c < size_t(MismatchClass::Count); ++c) classed += r.count[c];
+  uint64_t judged_pixels = 0;
+  for (size_t v = 1; v < size_t(Verdict::Count); ++v) judged_pixels += r.verdicts[v];
+  if (classed > judged_pixels) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+    ImGui::TextWrapped("no verdict on %llu: both show the same primitive, at another depth or shade",
+                       (unsigned long long)(classed - judged_pixels));
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
   }
 }
 

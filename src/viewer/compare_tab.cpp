@@ -11,6 +11,7 @@
 #include "viewer/options_panel.h"
 #include "viewer/panel_labels.h"
 #include "viewer/probe_view.h"
+#include "viewer/referee_view.h"
 #include "viewer/step_controls.h"
 
 namespace rastray::viewer {
@@ -92,7 +93,8 @@ bool CompareTab::settled() const {
   for (const auto& p : panels_)
     if (!p->complete() || p->submitted_generation() != generation_ || p->result().generation != generation_)
       return false;
-  return diff_.report() && diff_.report_final();
+  bool judged = settings_.diff.mode != DiffMode::Referee || diff_.referee();
+  return diff_.report() && diff_.report_final() && judged;
 }
 
 // ---- stepping ---------------------------------------------------------------------------------------
@@ -218,7 +220,7 @@ void CompareTab::draw_panels(ImFont* mono) {
       label = loop_label(panel, stepping_ ? stepping_->renderer(panel) : panels_[panel]->result().renderer,
                          *panels_[panel], stepping_ != nullptr);
     else
-      label = diff_label(settings_.diff.mode, settings_.left, settings_.right);
+      label = diff_label(settings_.diff.mode, settings_.left, settings_.right, diff_.referee_status());
     draw_panel_label(label, width);
     GLuint texture = panel < 2 ? panels_[panel]->texture() : diff_.texture();
     int tw = panel < 2 ? panels_[panel]->width() : diff_.width();
@@ -297,6 +299,7 @@ void CompareTab::draw_below_panels(ImFont* mono) {
   }
   ImGui::Text("Probe (%s): %s", pinned_ ? "pinned" : "hover",
               pinned_ ? "click the pixel again to unpin" : "click to pin");
+  draw_referee_probe();
   if (ImGui::BeginTable("probe", 2, ImGuiTableFlags_SizingStretchSame | ImGuiTableFlags_BordersInnerV)) {
     for (int side = 0; side < 2; ++side) {
       ImGui::TableNextColumn();
@@ -307,6 +310,26 @@ void CompareTab::draw_below_panels(ImFont* mono) {
     }
     ImGui::EndTable();
   }
+}
+
+// Who is right at the probed pixel, when the "who is right" mode has judged the frames shown.
+void CompareTab::draw_referee_probe() const {
+  const RefereeResult* judged = diff_.referee();
+  if (!judged || !probed_pixel_) return;
+  const FrameBuffer& f = *judged->left;
+  const glm::ivec2 p = *probed_pixel_;
+  if (p.x < 0 || p.y < 0 || p.x >= f.width || p.y >= f.height) return;
+  const size_t i = f.index(p.x, p.y);
+  MismatchClass c = judged->report.pixel[i];
+  ImGui::SameLine();
+  if (c == MismatchClass::None) {
+    ImGui::TextDisabled("   referee: the two agree here");
+    return;
+  }
+  glm::u8vec3 col = mismatch_color(c);
+  ImGui::TextColored(ImVec4(col.r / 255.0f, col.g / 255.0f, col.b / 255.0f, 1), "   referee: %s, %s",
+                     class_words(c).c_str(),
+                     verdict_words(judged->report.verdict[i], settings_.left, settings_.right).c_str());
 }
 
 nlohmann::json CompareTab::describe() const {
@@ -345,6 +368,8 @@ nlohmann::json CompareTab::describe() const {
       p["mode"] = diff_mode_name(settings_.diff.mode);
       p["depth_scale"] = diff_.scale();
       if (diff_.report()) p["report"] = to_json(*diff_.report());
+      if (const RefereeResult* r = diff_.referee())
+        p["referee"] = {{"classes", to_json(r->report)}, {"verdicts", referee_json(r->report)}, {"seconds", r->seconds}};
     }
     panels.push_back(p);
   }

@@ -54,6 +54,7 @@ class CompareTab {
   void handle_input(const PanelInput& in, const PanelRect& rect);
   void update_probes();
   void draw_below_panels(ImFont* mono);
+  void draw_referee_probe() const;
   float panel_scale(float avail_w, float avail_h, int w, int h) const;
   void stop_stepping();
 

@@ -1,6 +1,9 @@
 #include "viewer/diff_panel.h"
 
+#include <cstdio>
+
 #include "common/image/heatmap.h"
+#include "viewer/referee_view.h"
 
 namespace rastray::viewer {
 
@@ -12,13 +15,49 @@ const char* diff_mode_name(DiffMode mode) {
       return "colour difference";
     case DiffMode::Mismatches:
       return "coverage / primitive mismatches";
+    case DiffMode::Referee:
+      return "who is right (the exact referee)";
   }
   return "?";
+}
+
+DiffMode diff_mode_from_word(const std::string& word) {
+  if (word == "colour") return DiffMode::Color;
+  if (word == "mismatch") return DiffMode::Mismatches;
+  if (word == "referee") return DiffMode::Referee;
+  return DiffMode::SignedDepth;
+}
+
+std::string DiffPanel::referee_status() const {
+  if (const RefereeResult* r = referee()) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "judged in %.0f ms", r->seconds * 1000);
+    return buf;
+  }
+  return referee_.running() ? "judging..." : "waiting for both frames";
+}
+
+bool DiffPanel::update_referee(const LoopPanel& a, const LoopPanel& b) {
+  const RenderResult &ra = a.result(), &rb = b.result();
+  // Final frames of one scene (the same camera): a progressive frame under way is not judged.
+  if (a.complete() && b.complete() && ra.scene && ra.scene == rb.scene) {
+    RefereeInputs in;
+    in.scene = ra.scene;
+    in.left = ra.frame;
+    in.right = rb.frame;
+    in.sides = {ra.renderer == "gl", rb.renderer == "gl"};  // gl transforms its vertices in float
+    in.threads = ra.options.threads;
+    referee_.request(std::move(in));
+  }
+  return referee_.poll();
 }
 
 void DiffPanel::update(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings, bool inputs_changed) {
   const FrameBuffer* fa = a.frame();
   const FrameBuffer* fb = b.frame();
+  referee_mode_ = settings.mode == DiffMode::Referee;
+  shown_[0] = fa;
+  shown_[1] = fb;
   if (!fa || !fb || fa->width != fb->width || fa->height != fb->height) {
     report_.reset();
     return;
@@ -26,7 +65,9 @@ void DiffPanel::update(const LoopPanel& a, const LoopPanel& b, const DiffSetting
   stale_ = stale_ || inputs_changed;
   bool settings_changed = settings.mode != drawn_.mode || settings.auto_scale != drawn_.auto_scale ||
                           settings.scale != drawn_.scale || settings.color_gain != drawn_.color_gain;
-  if (!stale_ && !settings_changed) return;
+  // The referee only in its own mode (it is the one costly view); its judgement redraws the panel.
+  bool judged = referee_mode_ && update_referee(a, b);
+  if (!stale_ && !settings_changed && !judged) return;
   // The numbers: at once when both frames are final, otherwise a few times a second (they cost a pass
   // over both frames, and a frame under way changes every moment).
   bool final_inputs = a.complete() && b.complete();
@@ -77,6 +118,11 @@ void DiffPanel::draw(const LoopPanel& a, const LoopPanel& b, const DiffSettings&
         gl::bind_sampler(p, "u_prim_b", 1, tb.prim());
         gl::bind_sampler(p, "u_color_a", 2, ta.color());
       });
+      break;
+    }
+    case DiffMode::Referee: {
+      const RefereeResult* r = referee();
+      target_.upload(referee_image(r ? &r->report : nullptr, *a.frame()));
       break;
     }
   }

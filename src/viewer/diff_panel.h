@@ -3,20 +3,26 @@
 // computed on the CPU from both frames.
 //   signed depth  heatmap.frag: a - b on a diverging map (heatmap.h's colours), mismatches in loud colours;
 //   colour        the largest per-channel difference of the 8-bit sRGB pixels, amplified;
-//   mismatches    coverage (hit by one side only) and primitive-id mismatches over a dimmed image.
+//   mismatches    coverage (hit by one side only) and primitive-id mismatches over a dimmed image;
+//   who is right  the exact referee's mismatch classes (compare/mismatch.h), drawn on the CPU once both
+//                 frames are final (referee_job.h, referee_view.h), with its verdicts in the key.
 #pragma once
 #include <chrono>
+#include <string>
 #include <optional>
 
 #include "compare/diff.h"
 #include "viewer/gl/image_pass.h"
 #include "viewer/gl/programs.h"
 #include "viewer/loop_panel.h"
+#include "viewer/referee_job.h"
 
 namespace rastray::viewer {
 
-enum class DiffMode { SignedDepth, Color, Mismatches };
+enum class DiffMode { SignedDepth, Color, Mismatches, Referee };
 const char* diff_mode_name(DiffMode mode);
+// The --diff-mode words: depth, colour, mismatch, referee. Anything else: SignedDepth.
+DiffMode diff_mode_from_word(const std::string& word);
 
 struct DiffSettings {
   DiffMode mode = DiffMode::SignedDepth;
@@ -41,9 +47,16 @@ class DiffPanel {
   bool report_final() const { return report_final_; }
   double scale() const { return scale_; }  // the depth scale in use
   double auto_scale() const { return auto_scale_; }
+  // Who is right: the referee's judgement of the two frames shown, once it is there (nullptr in the
+  // other modes, and while the frames are under way or being judged).
+  const RefereeResult* referee() const { return referee_mode_ ? referee_.result_for(shown_[0], shown_[1]) : nullptr; }
+  // "judged in 12 ms", "judging...", "waiting for both frames".
+  std::string referee_status() const;
 
  private:
   void draw(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings);
+  // Asks for the referee when both frames are final and not yet judged; true when a judgement arrived.
+  bool update_referee(const LoopPanel& a, const LoopPanel& b);
 
   const gl::Programs& programs_;
   gl::ImageTarget target_;
@@ -53,6 +66,9 @@ class DiffPanel {
   double scale_ = 1, auto_scale_ = 1;
   DiffSettings drawn_;
   std::chrono::steady_clock::time_point last_report_{};
+  RefereeJob referee_;
+  bool referee_mode_ = false;
+  const FrameBuffer* shown_[2] = {nullptr, nullptr};  // the frames the panel shows now
 };
 
 }  // namespace rastray::viewer

@@ -217,6 +217,11 @@ void diff_section(CompareSettings& s, OptionsChange& change, double scale_in_use
   change.show_changed |= ImGui::RadioButton("colour", &mode, int(DiffMode::Color));
   ImGui::SameLine();
   change.show_changed |= ImGui::RadioButton("mismatch", &mode, int(DiffMode::Mismatches));
+  change.show_changed |= ImGui::RadioButton("who is right", &mode, int(DiffMode::Referee));
+  help_marker(
+      "The exact referee, once both frames are final: each pixel where the two loops show different "
+      "primitives or shadows, coloured by why they differ, and which side is right there (what the "
+      "pixel's ray exactly hits first, or the exact shadow rays).");
   d.mode = DiffMode(mode);
   if (d.mode == DiffMode::SignedDepth) {
     change.show_changed |= ImGui::Checkbox("automatic scale", &d.auto_scale);

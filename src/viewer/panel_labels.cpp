@@ -57,12 +57,13 @@ PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& pa
   return l;
 }
 
-PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string& right) {
+PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string& right,
+                      const std::string& referee_status) {
   PanelLabel l;
-  l.title = "DIFF  left - right";
+  l.title = mode == DiffMode::Referee ? "DIFF  who is right" : "DIFF  left - right";
   l.colour = IM_COL32(235, 235, 235, 255);
   l.subtitle = left + " vs " + right;
-  l.status = diff_mode_name(mode);
+  l.status = mode == DiffMode::Referee ? "exact referee: " + referee_status : diff_mode_name(mode);
   return l;
 }
 
@@ -116,7 +117,10 @@ void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width) {
 
 void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const ColourBarLabels& names, ImFont* mono,
                      float width) {
-  draw_colour_key(settings.mode, diff.scale(), settings.color_gain, width, names);
+  if (settings.mode == DiffMode::Referee)
+    draw_referee_key(diff.referee(), diff.referee_status(), width, names);
+  else
+    draw_colour_key(settings.mode, diff.scale(), settings.color_gain, width, names);
   const auto& report = diff.report();
   if (!report) return;
   ImGui::PushFont(mono);

@@ -26,7 +26,9 @@ struct PanelLabel {
 const char* loop_description(const std::string& renderer);
 
 PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& panel, bool stepping);
-PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string& right);
+// `referee_status`: the referee's progress, shown in the "who is right" mode.
+PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string& right,
+                      const std::string& referee_status);
 // Three lines, clipped to `width`, so the three panels' images line up.
 void draw_panel_label(const PanelLabel& label, float width);
 

@@ -16,6 +16,7 @@ struct ViewerConfig {
   int window_width = 0, window_height = 0;  // 0: fitted to the panels and the screen
   RenderOptions render;
   float ui_scale = 0;  // 0: the monitor's content scale
+  std::string diff_mode = "depth";  // the diff panel's mode first: depth, colour, mismatch or referee (who is right)
 
   // Screenshot mode: wait for the renders, draw `frames` frames, save the window as a PNG (and a JSON
   // sidecar beside it with the panel rectangles), then exit.

@@ -30,6 +30,7 @@ CompareSettings settings_from(const ViewerConfig& c) {
   s.width = c.width;
   s.height = c.height;
   s.options = c.render;
+  s.diff.mode = diff_mode_from_word(c.diff_mode);
   return s;
 }
 

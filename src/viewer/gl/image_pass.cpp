@@ -55,6 +55,14 @@ void ImageTarget::draw(const ShaderProgram& program, const std::function<void()>
   glActiveTexture(GL_TEXTURE0);
 }
 
+void ImageTarget::upload(const Image8& image) {
+  if (!texture_ || image.width != width_ || image.height != height_) return;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of 3-byte pixels are not 4-byte aligned
+  glBindTexture(GL_TEXTURE_2D, texture_.get());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
 void bind_sampler(const ShaderProgram& program, const char* name, int unit, GLuint texture) {
   glActiveTexture(GLenum(GL_TEXTURE0 + unit));
   glBindTexture(GL_TEXTURE_2D, texture);

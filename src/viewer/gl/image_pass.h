@@ -3,6 +3,7 @@
 #pragma once
 #include <functional>
 
+#include "common/image/image8.h"
 #include "viewer/gl/gl_handles.h"
 #include "viewer/gl/shader_program.h"
 
@@ -15,6 +16,9 @@ class ImageTarget {
   // Binds the target, runs `set_uniforms` with `program` in use, draws, restores the default framebuffer.
   // display.vert's u_flip_y is set so that ImGui, which puts uv (0,0) at the top-left, shows row 0 on top.
   void draw(const ShaderProgram& program, const std::function<void()>& set_uniforms);
+  // Replaces the content with `image` (its size: call resize first), computed on the CPU instead of drawn.
+  // Its row 0 becomes texel row 0, which ImGui shows on top, as draw() arranges for the shaders' images.
+  void upload(const Image8& image);
   // Magnification/minification filter for showing: nearest at 1:1 and up, linear when shown smaller.
   void set_filter(bool smooth);
 
