@@ -86,7 +86,7 @@ Command add_view(CLI::App& app) {
       ->check([](const std::string& m) {
         return m == "depth" || m == "colour" || m == "mismatch" || m == "referee"
                    ? std::string()
-                   : "expected depth, colour, mismatch or referee";
+                   : "expected depth, colour, mismatch or referee, got " + m;
       });
   sub->add_option("--screenshot", args->screenshot,
                   "wait for the renders, draw --frames frames, save the window as this PNG (panel rectangles in a "

@@ -150,8 +150,9 @@ void draw_referee_key(const RefereeResult* judged, const std::string& status, fl
   const MismatchReport& r = judged->report;
   std::vector<Swatch> classes;
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
-    if (r.count[c]) classes.push_back({mismatch_color(MismatchClass(c)), class_words(MismatchClass(c)) + " " +
-                                                                             std::to_string(r.count[c])});
+    if (r.count[c])
+      classes.push_back(
+          {mismatch_color(MismatchClass(c)), class_words(MismatchClass(c)) + " " + std::to_string(r.count[c])});
   ImGui::TextWrapped(classes.empty() ? "the two frames show the same primitive and shadow on every pixel"
                                      : "where they differ, why (pixels):");
   ImGui::PopTextWrapPos();

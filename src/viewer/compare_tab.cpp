@@ -369,7 +369,8 @@ nlohmann::json CompareTab::describe() const {
       p["depth_scale"] = diff_.scale();
       if (diff_.report()) p["report"] = to_json(*diff_.report());
       if (const RefereeResult* r = diff_.referee())
-        p["referee"] = {{"classes", to_json(r->report)}, {"verdicts", referee_json(r->report)}, {"seconds", r->seconds}};
+        p["referee"] = {
+            {"classes", to_json(r->report)}, {"verdicts", referee_json(r->report)}, {"seconds", r->seconds}};
     }
     panels.push_back(p);
   }

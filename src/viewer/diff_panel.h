@@ -8,8 +8,8 @@
 //                 frames are final (referee_job.h, referee_view.h), with its verdicts in the key.
 #pragma once
 #include <chrono>
-#include <string>
 #include <optional>
+#include <string>
 
 #include "compare/diff.h"
 #include "viewer/gl/image_pass.h"

@@ -63,7 +63,7 @@ PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string&
   l.title = mode == DiffMode::Referee ? "DIFF  who is right" : "DIFF  left - right";
   l.colour = IM_COL32(235, 235, 235, 255);
   l.subtitle = left + " vs " + right;
-  l.status = mode == DiffMode::Referee ? "exact referee: " + referee_status : diff_mode_name(mode);
+  l.status = mode == DiffMode::Referee ? referee_status : diff_mode_name(mode);
   return l;
 }
 

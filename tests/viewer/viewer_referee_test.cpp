@@ -25,8 +25,10 @@ TEST(ViewerReferee, WhoIsRightShowsTheRefereesClassesAndVerdicts) {
   if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
   const std::filesystem::path dir = test::temp_dir(), scene_path = test::asset("scenes/default.json");
   std::string log;
-  int status = test::run_viewer(q(scene_path) + " --size 320x240 --left raster --right raytrace --diff-mode referee "
-                                                "--screenshot " + q(dir / "referee.png"),
+  int status = test::run_viewer(q(scene_path) +
+                                    " --size 320x240 --left raster --right raytrace --diff-mode referee "
+                                    "--screenshot " +
+                                    q(dir / "referee.png"),
                                 log);
   ASSERT_EQ(status, 0) << log;
   test::Screenshot shot = test::read_screenshot(dir / "referee.png");
@@ -66,7 +68,8 @@ TEST(ViewerReferee, WhoIsRightShowsTheRefereesClassesAndVerdicts) {
 TEST(ViewerCli, AnUnknownDiffModeIsBadInput) {
   auto r = test::run_cli("view --diff-mode who --screenshot /tmp/never.png");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("--diff-mode"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--diff-mode: expected depth, colour, mismatch or referee, got who"), std::string::npos)
+      << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
