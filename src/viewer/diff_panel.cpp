@@ -39,8 +39,8 @@ std::string DiffPanel::referee_status() const {
 
 bool DiffPanel::update_referee(const LoopPanel& a, const LoopPanel& b) {
   const RenderResult &ra = a.result(), &rb = b.result();
-  // Final frames of one scene (the same camera): a progressive frame under way is not judged.
-  if (a.complete() && b.complete() && ra.scene && ra.scene == rb.scene) {
+  // Final frames of one request (the same scene and camera): a progressive frame under way is not judged.
+  if (a.complete() && b.complete() && ra.scene && ra.scene == rb.scene && ra.generation == rb.generation) {
     RefereeInputs in;
     in.scene = ra.scene;
     in.left = ra.frame;
