@@ -24,9 +24,13 @@ void edges(const EdgeProbe& e, const Scene* scene) {
   ImGui::Text("edge values (inside >= 0; 0 counts on top-left edges)");
   if (e.subpixel_bits > 0)
     ImGui::Text("  fixed point: 1/%d px grid, values in 1/%d px^2", 1 << e.subpixel_bits, 1 << (2 * e.subpixel_bits));
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < 3; ++i) {
     ImGui::Text("  e%d = %+.6g  (edge v%d-v%d%s)", i, e.edge[i], (i + 1) % 3, (i + 2) % 3,
                 e.tie_inside[i] ? ", top-left" : "");
+    // Too close to 0 to trust: the loop asked the raycaster's exact question (docs/conventions.md).
+    if (e.decided_exactly[i])
+      ImGui::Text("       within rounding of 0: decided exactly, %s", e.exact_inside[i] ? "inside" : "outside");
+  }
   double b0 = 1 - e.bary.x - e.bary.y;
   ImGui::Text("barycentrics  %.5f %.5f %.5f", b0, e.bary.x, e.bary.y);
   ImGui::Text("depth (1/z interpolated) %.7g", e.depth);
