@@ -55,9 +55,7 @@ VisibilityReferee::VisibilityReferee(const Scene& scene, const CameraFrame& cam)
 }
 
 ExactHit VisibilityReferee::first_hit(int x, int y) const {
-  const geometry::Ray ray = camera_ray(cam_, x, y);
-  const double forward = glm::dot(ray.dir, cam_.forward);
-  const double t_min = cam_.near_plane / forward, t_max = cam_.far_plane / forward;
+  const auto [ray, t_min, t_max] = primary_ray(cam_, x, y);
   const glm::dvec3 inv = 1.0 / ray.dir;
   const uint32_t triangles = uint32_t(scene_.triangles.size());
   ExactHit best;
@@ -115,9 +113,7 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
 }
 
 bool VisibilityReferee::covers(uint32_t prim, int x, int y) const {
-  const geometry::Ray ray = camera_ray(cam_, x, y);
-  const double forward = glm::dot(ray.dir, cam_.forward);
-  const double t_min = cam_.near_plane / forward, t_max = cam_.far_plane / forward;
+  const auto [ray, t_min, t_max] = primary_ray(cam_, x, y);
   if (prim >= scene_.triangles.size()) {
     const Sphere& s = scene_.spheres[prim - scene_.triangles.size()];
     return geometry::ray_sphere(ray, s.center, s.radius, t_min, t_max).has_value();

@@ -29,12 +29,12 @@ struct NaiveTest {
 // The inner iteration: primitive `prim` against the ray of pixel (x, y), keeping the closer hit in `best`.
 inline NaiveTest test_pixel(const FrameContext& f, uint32_t prim, int x, int y, std::optional<PrimitiveHit>& best,
                             Counters& k) {
-  geometry::Ray ray = camera_ray(f.cam, x, y);
-  double forward = glm::dot(ray.dir, f.cam.forward);
+  const PrimaryRay r = primary_ray(f.cam, x, y);
+  const geometry::Ray& ray = r.ray;
   ++k.intersection_tests;
   // The whole near-far range, then the depth test in t by closer() (equal t: the lower id), as the raycasters:
   // the winner never depends on the order the primitives come in.
-  auto h = intersect_primitive(f.scene, f.test, prim, ray, f.cam.near_plane / forward, f.cam.far_plane / forward);
+  auto h = intersect_primitive(f.scene, f.test, prim, ray, r.t_min, r.t_max);
   if (h && (!best || closer(f.scene, f.test, ray, *h, *best))) {
     best = h;
     ++k.depth_tests_passed;

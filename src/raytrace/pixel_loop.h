@@ -14,17 +14,6 @@
 
 namespace rastray::raytrace {
 
-// The ray through the centre of pixel (x, y) and its t range: the near and far planes.
-struct PrimaryRay {
-  geometry::Ray ray;
-  double t_min = 0, t_max = 0;
-};
-inline PrimaryRay primary_ray(const CameraFrame& cam, int x, int y) {
-  geometry::Ray ray = camera_ray(cam, x, y);
-  double forward = glm::dot(ray.dir, cam.forward);  // t * forward = eye depth; clip at near and far
-  return {ray, cam.near_plane / forward, cam.far_plane / forward};
-}
-
 // The end of a pixel whose closest hit is known: shadow rays, shading, the frame write.
 // work.visible[l] is left 1 when light l reaches the point, 0 when it is occluded.
 template <class Accel>

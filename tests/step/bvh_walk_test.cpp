@@ -20,7 +20,7 @@ TEST(StepBvhWalk, ReplaysClosestNodeForNode) {
     size_t mismatches = 0, hits = 0;
     for (int y = 0; y < scene.camera.height; ++y) {
       for (int x = 0; x < scene.camera.width; ++x) {
-        raytrace::PrimaryRay r = raytrace::primary_ray(cam, x, y);
+        PrimaryRay r = primary_ray(cam, x, y);
         Counters closest_counts, walk_counts;
         // The walk replays the teaching path; closest() may take the 4-wide path, which counts its own nodes.
         auto hit = bvh.closest_scalar(r.ray, r.t_min, r.t_max, test, closest_counts);

@@ -64,7 +64,7 @@ Counters walked(const Scene& scene) {
   Counters k;
   for (int y = 0; y < scene.camera.height; ++y)
     for (int x = 0; x < scene.camera.width; ++x) {
-      raytrace::PrimaryRay r = raytrace::primary_ray(cam, x, y);
+      PrimaryRay r = primary_ray(cam, x, y);
       walk.start(r.ray, r.t_min, r.t_max, geometry::RayTriangleTest{RayTriangleMethod::Watertight, Precision::Double});
       while (!walk.done()) walk.step(k);
     }

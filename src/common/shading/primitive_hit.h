@@ -60,6 +60,17 @@ inline geometry::Ray camera_ray(const CameraFrame& cam, int x, int y) {
   return {cam.eye, cam.pixel_direction(x, y), cam.right, -cam.up};
 }
 
+// The same ray and its t range: the near and far planes (every loop that traces camera rays, and the referee).
+struct PrimaryRay {
+  geometry::Ray ray;
+  double t_min = 0, t_max = 0;
+};
+inline PrimaryRay primary_ray(const CameraFrame& cam, int x, int y) {
+  geometry::Ray ray = camera_ray(cam, x, y);
+  double forward = glm::dot(ray.dir, cam.forward);  // t * forward = eye depth; clip at near and far
+  return {ray, cam.near_plane / forward, cam.far_plane / forward};
+}
+
 }  // namespace rastray
 
 namespace rastray {
