@@ -41,13 +41,13 @@ std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geomet
 // The surface at a ray hit; depth is eye-space depth.
 SurfaceHit surface_at(const Scene& scene, const PrimitiveHit& hit, const geometry::Ray& ray, const CameraFrame& cam);
 
-// The shadow ray from a visible point toward light `light`: origin at the point, direction to the light
-// (unnormalized), t in (t_min, t_max) with t_max = 1 - 1e-4 so the light itself never occludes.
 // The bound offset's shadow rays start this fraction of the way to the light (shadow_ray). It covers the
 // rounding of a coplanar neighbour's t for rays down to ~1e-6 rad from its plane, and is the same fraction the
 // referee's exact shadow rays start at (compare/shadow_truth.h).
 inline constexpr double kShadowStart = 1e-9;
 
+// The shadow ray from a visible point toward light `light`: origin at the point, direction to the light
+// (unnormalized), t in (t_min, t_max) with t_max = 1 - 1e-4 so the light itself never occludes.
 struct ShadowRay {
   geometry::Ray ray;
   double t_min = 0, t_max = 1;
