@@ -55,7 +55,10 @@ VisibilityReferee::VisibilityReferee(const Scene& scene, const CameraFrame& cam)
 }
 
 ExactHit VisibilityReferee::first_hit(int x, int y) const {
-  const auto [ray, t_min, t_max] = primary_ray(cam_, x, y);
+  // Named, not a structured binding: the lambda below captures the ray (clang refuses to capture a binding).
+  const PrimaryRay pixel = primary_ray(cam_, x, y);
+  const geometry::Ray& ray = pixel.ray;
+  const double t_min = pixel.t_min, t_max = pixel.t_max;
   const glm::dvec3 inv = 1.0 / ray.dir;
   const uint32_t triangles = uint32_t(scene_.triangles.size());
   ExactHit best;
