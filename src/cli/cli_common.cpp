@@ -55,9 +55,29 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
                "rasterizer: a pixel centre exactly on an edge counts for both triangles (no top-left rule)");
   app.add_flag("!--affine", o.render.perspective_correct,
                "rasterizer: affine (screen-space) interpolation of uv and normals instead of perspective-correct");
+  app.add_option("--accel", o.accel,
+                 "raycaster acceleration: none (every primitive), sphere or box (one bound per object first), grid, "
+                 "kdtree, bvh-median or bvh (binned SAH, the default)");
+  app.add_option("--raster-traversal", o.raster_traversal,
+                 "rasterizer pixel traversal: screen (every pixel), bbox, tiles (the default) or hierarchical");
   app.add_option("--depth-format", o.depth_format,
                  "rasterizer depth buffer: eye (double eye depth), float, reversed (reversed float z) or int24");
 }
+
+namespace {
+
+// The value named `text` in `names`; throws InputError naming `option` and the choices.
+template <class E, size_t N>
+E enum_named(const std::string& text, const std::pair<E, std::string_view> (&names)[N], const std::string& option) {
+  std::string choices;
+  for (const auto& [e, n] : names) {
+    if (n == text) return e;
+    choices += (choices.empty() ? "" : ", ") + std::string(n);
+  }
+  throw InputError(option + " " + text + ": expected one of " + choices);
+}
+
+}  // namespace
 
 void resolve_common_options(CommonOptions& o) {
   if (o.ray_triangle == "watertight")
@@ -108,6 +128,8 @@ void resolve_common_options(CommonOptions& o) {
     o.render.depth_format = DepthFormat::Int24;
   else
     throw InputError("--depth-format " + o.depth_format + ": expected eye, float, reversed or int24");
+  o.render.accel = enum_named(o.accel, kAccelNames, "--accel");
+  o.render.raster_traversal = enum_named(o.raster_traversal, kRasterTraversalNames, "--raster-traversal");
   // The numbers (--threads, --spp, ...) were checked on their text as the command line was parsed.
 }
 
@@ -172,7 +194,8 @@ nlohmann::json run_json(const RenderRun& run) {
         {"shadow_rays", k.shadow_rays},
         {"bvh_nodes_visited", k.bvh_nodes_visited},
         {"triangles_setup", k.triangles_setup},
-        {"triangles_culled", k.triangles_culled}}},
+        {"triangles_culled", k.triangles_culled},
+        {"block_tests", k.block_tests}}},
   };
   if (!run.notes.empty()) j["notes"] = run.notes;
   return j;

@@ -20,6 +20,8 @@ struct CommonOptions {
   std::string texture_filter = "bilinear";
   std::string edge_functions = "double";
   std::string depth_format = "eye";
+  std::string accel = "bvh";
+  std::string raster_traversal = "tiles";
   std::string shadow_offset;  // "bound", "epsilon"; empty: epsilon if epsilon_given, else bound
   bool epsilon_given = false;  // --shadow-epsilon or --shadow-epsilon-fixed on the command line
 };

@@ -94,7 +94,8 @@ Json state_json(const LoopCursor& c) {
         {"shadow_rays", k.shadow_rays},
         {"bvh_nodes_visited", k.bvh_nodes_visited},
         {"triangles_setup", k.triangles_setup},
-        {"triangles_culled", k.triangles_culled}}},
+        {"triangles_culled", k.triangles_culled},
+        {"block_tests", k.block_tests}}},
   };
   if (p.triangle >= 0) j["triangle"] = p.triangle;
   if (p.node >= 0) j["node"] = p.node;

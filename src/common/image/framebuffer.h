@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include "common/image/cost_map.h"
+#include "common/image/counters.h"
 #include "common/util/huge_pages.h"
 
 namespace rastray {
@@ -12,38 +14,19 @@ namespace rastray {
 inline constexpr uint32_t kNoPrim = 0xFFFFFFFFu;
 inline constexpr float kNoDepth = std::numeric_limits<float>::infinity();
 
-// Work counters; summed over threads, so they do not depend on the thread count.
-struct Counters {
-  uint64_t intersection_tests = 0;  // ray-triangle / ray-sphere / coverage tests
-  uint64_t depth_tests_passed = 0;
-  uint64_t depth_tests_failed = 0;
-  uint64_t shadow_rays = 0;  // or shadow-map lookups in the rasterizer
-  uint64_t bvh_nodes_visited = 0;
-  uint64_t triangles_setup = 0;  // triangles that reached the pixel loop
-  uint64_t triangles_culled = 0;  // degenerate, off screen or clipped away entirely
-
-  Counters& operator+=(const Counters& o) {
-    intersection_tests += o.intersection_tests;
-    depth_tests_passed += o.depth_tests_passed;
-    depth_tests_failed += o.depth_tests_failed;
-    shadow_rays += o.shadow_rays;
-    bvh_nodes_visited += o.bvh_nodes_visited;
-    triangles_setup += o.triangles_setup;
-    triangles_culled += o.triangles_culled;
-    return *this;
-  }
-};
-
 struct FrameBuffer {
   int width = 0, height = 0;
   std::vector<glm::vec3> color;  // linear RGB
   std::vector<float> depth;  // eye-space depth, +inf where nothing is hit
   std::vector<uint32_t> prim;  // primitive id, kNoPrim where nothing is hit
   Counters counters;
+  CostMap cost;  // per-pixel work, only when RenderOptions::cost_map asked for it
 
   FrameBuffer() = default;
   // Large frames on huge pages (common/util/huge_pages.h): a 1024x768 frame is 15 MB, 3 800 page faults otherwise.
   FrameBuffer(int w, int h, glm::vec3 background = glm::vec3(0)) : width(w), height(h) {
+    cost.width = w;
+    cost.height = h;
     const size_t n = size_t(w) * h;
     assign_on_huge_pages(color, n, background);
     assign_on_huge_pages(depth, n, kNoDepth);

@@ -37,6 +37,12 @@ struct Triangle {
   int material = 0;
 };
 
+// One object of the scene: a run of consecutive triangles (one mesh entry of the scene file). The object-bound
+// rungs of the acceleration ladder test its bounding sphere or box before its triangles.
+struct MeshRange {
+  uint32_t first = 0, count = 0;
+};
+
 // What a scene uses; renderers skip the stages it does not.
 struct Features {
   bool textures = false;
@@ -54,6 +60,7 @@ struct Scene {
   std::vector<glm::vec2> uvs;  // per vertex, empty when the scene has none
   std::vector<Triangle> triangles;
   std::vector<Sphere> spheres;
+  std::vector<MeshRange> meshes;  // the triangles' objects, in order; triangles in none form one more object
   std::vector<Material> materials;  // never empty
   std::vector<Texture> textures;
   std::vector<PointLight> lights;

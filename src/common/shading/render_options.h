@@ -1,6 +1,8 @@
 // Options every renderer understands. Defaults give the robust, agreeing configuration.
 #pragma once
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "common/geometry/ray_triangle.h"
 #include "common/scene/texture.h"
@@ -16,6 +18,30 @@ enum class DepthFormat { EyeDouble, Float, ReversedFloat, Int24 };
 // Where the raycaster's shadow rays start: off the surface by the hit point's rounding-error bound, from
 // t = 0 (default), or at t = shadow_epsilon from the point itself (the classic tolerance, to experiment with).
 enum class ShadowOffset { Bound, Epsilon };
+// The raycaster's acceleration ladder (raytrace/accel/): every primitive; a bounding sphere or box per object
+// first; a uniform grid; an SAH kd-tree; a BVH split at the object median; the binned-SAH BVH (default).
+enum class AccelStructure { None, Sphere, Box, Grid, KdTree, BvhMedian, Bvh };
+// The fast rasterizer's pixel traversal: every pixel of the screen, the triangle's bounding box, tiles with
+// whole-tile rejection (default), or coarse-to-fine blocks.
+enum class RasterTraversal { Screen, BBox, Tiles, Hierarchical };
+
+// The names the command line, the viewer and summary.json use for the two ladders.
+inline constexpr std::pair<AccelStructure, std::string_view> kAccelNames[] = {
+    {AccelStructure::None, "none"},       {AccelStructure::Sphere, "sphere"},
+    {AccelStructure::Box, "box"},         {AccelStructure::Grid, "grid"},
+    {AccelStructure::KdTree, "kdtree"},   {AccelStructure::BvhMedian, "bvh-median"},
+    {AccelStructure::Bvh, "bvh"}};
+inline constexpr std::pair<RasterTraversal, std::string_view> kRasterTraversalNames[] = {
+    {RasterTraversal::Screen, "screen"},
+    {RasterTraversal::BBox, "bbox"},
+    {RasterTraversal::Tiles, "tiles"},
+    {RasterTraversal::Hierarchical, "hierarchical"}};
+template <class E, size_t N>
+constexpr std::string_view name_of(E value, const std::pair<E, std::string_view> (&names)[N]) {
+  for (const auto& [e, n] : names)
+    if (e == value) return n;
+  return "?";
+}
 
 struct RenderOptions {
   int threads = 0;  // 0: all cores
@@ -36,6 +62,9 @@ struct RenderOptions {
   bool top_left_rule = true;  // off: a pixel centre exactly on an edge counts for both triangles
   bool perspective_correct = true;  // off: affine (screen-space) barycentrics for uv and normals; depth stays correct
   DepthFormat depth_format = DepthFormat::EyeDouble;
+  AccelStructure accel = AccelStructure::Bvh;  // the raycaster's (raytrace); the naive loops ignore it
+  RasterTraversal raster_traversal = RasterTraversal::Tiles;  // the fast rasterizer's camera pass
+  bool cost_map = false;  // record per pixel the work spent there (FrameBuffer::cost)
   int samples_per_pixel = 1;  // 1, 4, 16, 64: an s x s grid; colour is the mean, depth and ids the centre's
   bool progress = false;  // report progress on stderr
 

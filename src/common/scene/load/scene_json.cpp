@@ -311,6 +311,7 @@ struct SceneParser {
       int material = material_ref(f, "material", -1);
       glm::dmat4 to_world = transform(f);
       size_t first = scene.positions.size();
+      const uint32_t first_triangle = uint32_t(scene.triangles.size());
       if (f.has("obj")) {
         std::filesystem::path obj = resolve(f, "obj", f.string("obj", ""));
         if (std::optional<std::string> why = missing_or_unreadable(obj))
@@ -322,6 +323,8 @@ struct SceneParser {
         append_mesh(scene, mesh, to_world, material < 0 ? 0 : material);
       }
       check_normals(f, first);
+      if (scene.triangles.size() > first_triangle)
+        scene.meshes.push_back({first_triangle, uint32_t(scene.triangles.size() - first_triangle)});
       f.finish();
     }
   }
