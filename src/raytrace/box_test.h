@@ -59,6 +59,22 @@ inline bool ray_box(const glm::dvec3& origin, const glm::dvec3& inv_dir, const B
   return true;
 }
 
+// The same slab test, answering where the box is entered: the entry distance (clamped to t_min), or +inf when
+// the box is not entered within (t_min, t_max). Cells and nodes visited in order of entry use it.
+inline double ray_box_entry(const glm::dvec3& origin, const glm::dvec3& inv_dir, const Bounds& b, double t_min,
+                            double t_max, double grow = 0) {
+  for (int a = 0; a < 3; ++a) {
+    double t0 = (double(b.lo[a]) - grow - origin[a]) * inv_dir[a];
+    double t1 = (double(b.hi[a]) + grow - origin[a]) * inv_dir[a];
+    if (t0 > t1) std::swap(t0, t1);
+    t1 *= 1 + 2 * kGamma3;
+    t_min = t0 > t_min ? t0 : t_min;
+    t_max = t1 < t_max ? t1 : t_max;
+    if (t_min > t_max) return std::numeric_limits<double>::infinity();
+  }
+  return t_min;
+}
+
 // The absolute growth of box b for a ray from `origin` under `slack` (0 for the default test).
 inline double box_growth(const BoxSlack& slack, const glm::dvec3& origin, const Bounds& b) {
   if (slack.grow_relative == 0) return 0;

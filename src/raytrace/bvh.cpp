@@ -17,8 +17,8 @@ bool is_default_test(const geometry::RayTriangleTest& test) {
 
 }  // namespace
 
-Bvh::Bvh(const Scene& scene, int threads, Traversal traversal) : scene_(scene) {
-  depth_ = build_bvh(scene, threads, nodes_, prims_);
+Bvh::Bvh(const Scene& scene, int threads, Traversal traversal, BvhSplit split) : scene_(scene) {
+  depth_ = build_bvh(scene, threads, nodes_, prims_, split);
   if (traversal == Traversal::Fastest && WideBvh::supported() && !prims_.empty())
     wide_ = std::make_shared<const WideBvh>(scene, nodes_, prims_, threads);
 }

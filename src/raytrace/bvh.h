@@ -53,12 +53,21 @@ static_assert(sizeof(BvhNode) == 32, "BvhNode is meant to be 32 bytes");
 
 class WideBvh;
 
+// How build_bvh splits a node: the binned surface area heuristic (default), or half the primitives on each side
+// along the longest axis of their centroids (the object median: the ladder's "bvh-median" rung, which shows
+// what the SAH buys on meshes of very unequal triangles).
+enum class BvhSplit { Sah, Median };
+
+// A box that surely holds primitive `prim`: a triangle's float corners, a sphere's box rounded outward.
+Bounds primitive_bounds(const Scene& scene, uint32_t prim);
+
 class Bvh {
  public:
   enum class Traversal { Fastest, Scalar };
   // Builds over all of the scene's primitives with up to `threads` threads (0: all cores). Traversal::Scalar
   // keeps closest/occluded on the teaching path whatever the CPU (the bench compares the two).
-  explicit Bvh(const Scene& scene, int threads = 1, Traversal traversal = Traversal::Fastest);
+  explicit Bvh(const Scene& scene, int threads = 1, Traversal traversal = Traversal::Fastest,
+               BvhSplit split = BvhSplit::Sah);
 
   // The closest primitive hit in (t_min, t_max), ties to the lower id (as the naive loop).
   std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max,
@@ -89,7 +98,8 @@ class Bvh {
 
 // The binned SAH build of bvh_build.cpp: fills `nodes` (depth first, root at 0) and `prims` (leaf ranges
 // index it), returns the depth. Deterministic: the same tree for every thread count.
-int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std::vector<uint32_t>& prims);
+int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std::vector<uint32_t>& prims,
+              BvhSplit split = BvhSplit::Sah);
 
 // The largest depth build_bvh makes (it splits at the object median below a fixed depth); traversal stacks
 // are sized from it.

@@ -106,7 +106,7 @@ struct Range {
 
 class Builder {
  public:
-  explicit Builder(std::vector<PrimRef>& refs) : refs_(refs) {}
+  Builder(std::vector<PrimRef>& refs, BvhSplit split) : refs_(refs), split_(split) {}
 
   // Builds `r` as a subtree whose root goes at out.size(); returns its depth.
   int build(const Range& r, int depth, std::vector<BvhNode>& out, int threads) {
@@ -121,7 +121,7 @@ class Builder {
       return depth;
     }
     Range left, right;
-    int axis = depth < kMedianDepth ? sah_split(r, left, right) : -1;
+    int axis = split_ == BvhSplit::Sah && depth < kMedianDepth ? sah_split(r, left, right) : -1;
     if (axis < 0) axis = median_split(r, left, right);
     out[index].axis = uint8_t(axis);
 
@@ -251,11 +251,21 @@ class Builder {
   }
 
   std::vector<PrimRef>& refs_;
+  BvhSplit split_;
 };
 
 }  // namespace
 
-int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std::vector<uint32_t>& prims) {
+Bounds primitive_bounds(const Scene& scene, uint32_t prim) {
+  PrimRef r = make_ref(scene, prim);
+  Bounds b;
+  b.lo = glm::vec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]);
+  b.hi = glm::vec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]);
+  return b;
+}
+
+int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std::vector<uint32_t>& prims,
+              BvhSplit split) {
   const uint32_t n = uint32_t(scene.primitive_count());
   threads = resolve_threads(threads);
   nodes.clear();
@@ -283,7 +293,7 @@ int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std:
     root.centroids.grow(p.centroids);
   }
   reserve_on_huge_pages(nodes, n);  // about 0.8 n nodes with leaves of up to 4: one allocation, no copy
-  int depth = Builder(refs).build(root, 1, nodes, threads);
+  int depth = Builder(refs, split).build(root, 1, nodes, threads);
   prims.resize(n);
   for (uint32_t i = 0; i < n; ++i) prims[i] = refs[i].prim;
   return depth;

@@ -33,13 +33,36 @@ void shade_hit(const FrameContext& f, const Accel& accel, const geometry::Ray& r
   work.frame.prim[i] = hit.prim;
 }
 
-// One whole pixel: the closest hit along its ray, then shade_hit. Returns the hit.
+// One whole pixel: the closest hit along its ray, then shade_hit. Returns the hit. With options.cost_map the
+// pixel's share of the counters goes into the frame's cost maps (start_ray_cost): the primary ray's tests and
+// node visits, then its shadow rays'.
 template <class Accel>
 std::optional<PrimitiveHit> trace_pixel(const FrameContext& f, const Accel& accel, int x, int y, PixelWork& work) {
   PrimaryRay r = primary_ray(f.cam, x, y);
-  auto hit = accel.closest(r.ray, r.t_min, r.t_max, f.test, work.counters);
+  if (!f.options.cost_map) {
+    auto hit = accel.closest(r.ray, r.t_min, r.t_max, f.test, work.counters);
+    if (hit) shade_hit(f, accel, r.ray, *hit, x, y, work);
+    return hit;
+  }
+  Counters& k = work.counters;
+  const uint64_t tests0 = k.intersection_tests, nodes0 = k.bvh_nodes_visited;
+  auto hit = accel.closest(r.ray, r.t_min, r.t_max, f.test, k);
+  const uint64_t tests1 = k.intersection_tests, nodes1 = k.bvh_nodes_visited;
   if (hit) shade_hit(f, accel, r.ray, *hit, x, y, work);
+  CostMap& cost = work.frame.cost;
+  const size_t i = work.frame.index(x, y);
+  cost.of(CostKind::PrimaryTests)[i] = uint32_t(tests1 - tests0);
+  cost.of(CostKind::PrimaryNodes)[i] = uint32_t(nodes1 - nodes0);
+  cost.of(CostKind::ShadowTests)[i] = uint32_t(k.intersection_tests - tests1);
+  cost.of(CostKind::ShadowNodes)[i] = uint32_t(k.bvh_nodes_visited - nodes1);
   return hit;
+}
+
+// The raycasters' cost maps, all zero, when options.cost_map asks for them.
+inline void start_ray_cost(const RenderOptions& options, FrameBuffer& frame) {
+  if (!options.cost_map) return;
+  for (CostKind k : {CostKind::PrimaryTests, CostKind::PrimaryNodes, CostKind::ShadowTests, CostKind::ShadowNodes})
+    frame.cost.start(k);
 }
 
 // Pixels [first, end) in scan order, on one worker: for each pixel, the body.

@@ -14,6 +14,7 @@ namespace rastray::raytrace {
 FrameBuffer render_naive(const Scene& scene, const RenderOptions& options) {
   FrameBuffer frame(scene.camera.width, scene.camera.height, scene.background);
   FrameContext f(scene, options);
+  start_ray_cost(options, frame);
   trace_pixels(f, AllPrimitives{scene}, 0, size_t(f.width()) * size_t(f.height()), frame);
   return frame;
 }
@@ -24,7 +25,9 @@ namespace {
 class NaiveRows : public ProgressiveRows {
  public:
   NaiveRows(const Scene& scene, const RenderOptions& options)
-      : f_(scene, options), frame_(scene.camera.width, scene.camera.height, scene.background) {}
+      : f_(scene, options), frame_(scene.camera.width, scene.camera.height, scene.background) {
+    start_ray_cost(options, frame_);
+  }
 
   void render_rows(int y0, int y1) override {
     const size_t width = size_t(f_.width());

@@ -1,0 +1,71 @@
+#include "raytrace/accel/accelerator.h"
+
+#include "raytrace/accel/kd_tree.h"
+#include "raytrace/accel/object_bounds.h"
+#include "raytrace/accel/uniform_grid.h"
+#include "raytrace/all_primitives.h"
+#include "raytrace/bvh.h"
+
+namespace rastray::raytrace {
+
+namespace {
+
+// The bottom rung: no structure, every primitive.
+class NoAccel : public Accelerator {
+ public:
+  explicit NoAccel(const Scene& scene) : all_{scene} {}
+  std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max,
+                                      const geometry::RayTriangleTest& test, Counters& counters) const override {
+    return all_.closest(ray, t_min, t_max, test, counters);
+  }
+  bool occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
+                Counters& counters) const override {
+    return all_.occluded(ray, t_min, t_max, test, counters);
+  }
+  size_t memory_bytes() const override { return 0; }
+  std::string describe() const override { return "every primitive"; }
+
+ private:
+  AllPrimitives all_;
+};
+
+// The two BVH rungs.
+class BvhAccel : public Accelerator {
+ public:
+  BvhAccel(const Scene& scene, int threads, BvhSplit split) : bvh_(scene, threads, Bvh::Traversal::Fastest, split) {}
+  std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max,
+                                      const geometry::RayTriangleTest& test, Counters& counters) const override {
+    return bvh_.closest(ray, t_min, t_max, test, counters);
+  }
+  bool occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
+                Counters& counters) const override {
+    return bvh_.occluded(ray, t_min, t_max, test, counters);
+  }
+  size_t memory_bytes() const override {
+    return bvh_.nodes().size() * sizeof(BvhNode) + bvh_.prims().size() * sizeof(uint32_t);
+  }
+  std::string describe() const override {
+    return std::to_string(bvh_.nodes().size()) + " nodes, depth " + std::to_string(bvh_.depth());
+  }
+  const Bvh& bvh() const { return bvh_; }
+
+ private:
+  Bvh bvh_;
+};
+
+}  // namespace
+
+std::unique_ptr<Accelerator> make_accelerator(const Scene& scene, AccelStructure accel, int threads) {
+  switch (accel) {
+    case AccelStructure::None: return std::make_unique<NoAccel>(scene);
+    case AccelStructure::Sphere: return std::make_unique<ObjectBounds>(scene, ObjectBounds::Volume::Sphere);
+    case AccelStructure::Box: return std::make_unique<ObjectBounds>(scene, ObjectBounds::Volume::Box);
+    case AccelStructure::Grid: return std::make_unique<UniformGrid>(scene);
+    case AccelStructure::KdTree: return std::make_unique<KdTree>(scene);
+    case AccelStructure::BvhMedian: return std::make_unique<BvhAccel>(scene, threads, BvhSplit::Median);
+    case AccelStructure::Bvh: break;
+  }
+  return std::make_unique<BvhAccel>(scene, threads, BvhSplit::Sah);
+}
+
+}  // namespace rastray::raytrace
