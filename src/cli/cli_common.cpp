@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/option_checks.h"
+#include "common/image/cost_image.h"
 #include "common/image/frame_limits.h"
 #include "common/scene/load/scene_loader.h"
 #include "common/util/errors.h"
@@ -181,6 +182,22 @@ nlohmann::json finite_json(double v) {
   return v;
 }
 
+nlohmann::json cost_json(const CostMap& cost) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int k = 0; k < kCostKinds; ++k) {
+    const std::vector<uint32_t>& counts = cost.per_pixel[size_t(k)];
+    if (counts.empty()) continue;
+    CostFigures f = cost_figures(counts);
+    j[std::string(kCostKindNames[size_t(k)])] = {{"mean", f.mean}, {"p99", f.p99}, {"max", f.max}, {"total", f.total}};
+  }
+  const Counters& e = cost.elsewhere;
+  j["elsewhere"] = {{"intersection_tests", e.intersection_tests},
+                    {"depth_tests", e.depth_tests_passed + e.depth_tests_failed},
+                    {"bvh_nodes_visited", e.bvh_nodes_visited},
+                    {"block_tests", e.block_tests}};
+  return j;
+}
+
 nlohmann::json run_json(const RenderRun& run) {
   const Counters& k = run.frame.counters;
   nlohmann::json j = {
@@ -198,6 +215,7 @@ nlohmann::json run_json(const RenderRun& run) {
         {"block_tests", k.block_tests}}},
   };
   if (!run.notes.empty()) j["notes"] = run.notes;
+  if (run.frame.cost.recorded()) j["cost"] = cost_json(run.frame.cost);
   return j;
 }
 

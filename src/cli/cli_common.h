@@ -37,7 +37,9 @@ Scene load_scene_for(const std::string& path, const std::string& size, double& l
 
 // Progress lines on stderr, only when it is a terminal.
 void progress(const std::string& message);
-// The summary of one renderer's run for summary.json.
+// The cost maps' figures per kind ({mean, p99, max, total}) and the work done at no pixel.
+nlohmann::json cost_json(const CostMap& cost);
+// The summary of one renderer's run for summary.json (with "cost" when the run recorded its cost maps).
 nlohmann::json run_json(const RenderRun& run);
 // Prints a one-screen JSON object (--json) to stdout.
 void print_json(const nlohmann::json& j);

@@ -1,5 +1,6 @@
 // rastray compare: two renderers on one scene, their images, depths, the diff and a summary;
 // with --three-way the GL reference as a third, and the diffs of all three pairs.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "cli/input_identity.h"
 #include "cli/output_dir.h"
 #include "common/image/compose.h"
+#include "common/image/cost_image.h"
 #include "common/image/heatmap.h"
 #include "common/image/image_io.h"
 #include "common/util/errors.h"
@@ -46,7 +48,8 @@ void check_three_way(const CompareArgs& a) {
 std::vector<std::string> compare_files(bool three_way) {
   std::vector<std::string> files = {"left.png",         "right.png",      "left_depth.pfm",
                                     "right_depth.pfm",  "depth_diff.png", "mismatch_classes.png",
-                                    "side_by_side.png", "summary.json"};
+                                    "side_by_side.png", "left_cost.png",  "right_cost.png",
+                                    "summary.json"};
   if (three_way)
     files.insert(files.end(), {"gl.png", "gl_depth.pfm", "depth_diff_left_right.png", "depth_diff_left_gl.png",
                                "depth_diff_right_gl.png", "side_by_side_diffs.png"});
@@ -113,6 +116,28 @@ void add_three_way_images(const std::filesystem::path& out, const Image8& left_p
   set.add(out / "side_by_side_diffs.png", png_bytes(side_by_side(diff_panels)));
 }
 
+// left_cost.png and right_cost.png: each side's work per pixel on one shared log scale, so a colour means the
+// same count on both (a renderer that counts nothing per pixel, gl, gets no file).
+void add_cost_images(const CompareArgs& a, const CompareResult& r, OutputSet& set) {
+  const std::vector<uint32_t> left = total_cost(r.left.frame.cost), right = total_cost(r.right.frame.cost);
+  uint32_t max = 0;
+  for (const auto* v : {&left, &right})
+    if (!v->empty()) max = std::max(max, *std::max_element(v->begin(), v->end()));
+  const std::pair<const char*, const RenderRun*> sides[] = {{"left", &r.left}, {"right", &r.right}};
+  for (const auto& [role, run] : sides) {
+    const CostMap& cost = run->frame.cost;
+    if (!cost.recorded()) continue;
+    const std::vector<uint32_t>& total = role == std::string("left") ? left : right;
+    const CostFigures f = cost_figures(total);
+    const std::vector<std::string> title = {std::string(role) + ": " + run->renderer, total_cost_words(cost),
+                                            "per pixel (log scale)",
+                                            "mean " + std::to_string(int(std::lround(f.mean))) + ", max " +
+                                                std::to_string(f.max)};
+    set.add(std::filesystem::path(a.out) / (std::string(role) + "_cost.png"),
+            png_bytes(cost_image(total, cost.width, cost.height, max, title)));
+  }
+}
+
 // Stage 3: every image of the result into `set`.
 void add_images(const CompareArgs& a, CompareResult& r, OutputSet& set) {
   const std::filesystem::path out(a.out);
@@ -127,6 +152,7 @@ void add_images(const CompareArgs& a, CompareResult& r, OutputSet& set) {
   set.add(out / "right_depth.pfm", depth_bytes("right_depth.pfm", depth_image(r.right.frame)));
   set.add(out / "depth_diff.png", png_bytes(heatmap));
   set.add(out / "mismatch_classes.png", png_bytes(mismatch_overlay(r.classes, r.left.frame)));
+  add_cost_images(a, r, set);
   if (a.three_way) {
     add_three_way_images(out, left_png, right_png, r, set);
   } else {
@@ -233,19 +259,21 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
   std::printf("%s\n", skipped.empty() ? "nothing" : "");
   if (a.three_way)
     std::printf(
-        "wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, depth_diff.png, "
+        "wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, {left,right}_cost.png, depth_diff.png, "
         "depth_diff_{left_right,left_gl,right_gl}.png, mismatch_classes.png, side_by_side.png, side_by_side_diffs.png, "
         "summary.json\n",
         a.out.c_str());
   else
     std::printf(
-        "wrote %s/{left,right}.png, {left,right}_depth.pfm, depth_diff.png, mismatch_classes.png, "
-        "side_by_side.png, summary.json\n",
+        "wrote %s/{left,right}.png, {left,right}_depth.pfm, {left,right}_cost.png, depth_diff.png, "
+        "mismatch_classes.png, side_by_side.png, summary.json\n",
         a.out.c_str());
 }
 
 int run_compare(CompareArgs& a) {
   resolve_common_options(a.common);
+  a.common.render.cost_map = true;  // left_cost.png, right_cost.png and summary.json's "cost"
+
   renderer_named(a.left);  // an unknown name is refused before the scene is read
   renderer_named(a.right);
   check_three_way(a);
