@@ -12,7 +12,8 @@ void write_pixel(const FrameContext& f, const PrimitiveHit& hit, const SurfaceHi
   frame.prim[i] = hit.prim;
 }
 
-std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, FrameBuffer& frame) {
+std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, FrameBuffer& frame,
+                                uint32_t* shadow_tests) {
   const Scene& scene = f.scene;
   const RenderOptions& options = f.options;
   const Camera& c = scene.camera;
@@ -44,6 +45,7 @@ std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, Fr
         for (size_t i = i0; i < i1; ++i) {
           if (!rays[i] || visible[i * lights + l] == 0.0f) continue;
           ++counters[worker].intersection_tests;
+          if (shadow_tests) ++shadow_tests[i];  // the band's own pixels: no other worker writes them
           if (intersect_primitive(scene, test, p, rays[i]->ray, rays[i]->t_min, rays[i]->t_max))
             visible[i * lights + l] = 0.0f;
         }

@@ -46,9 +46,12 @@ inline NaiveTest test_pixel(const FrameContext& f, uint32_t prim, int x, int y, 
 }
 
 // The loop over primitives [first, count), for each pixel of rows [y0, y1), into `best` (raster_naive.cpp).
-void naive_visibility_rows(const FrameContext& f, int y0, int y1, uint32_t first, HitBuffer& best, Counters& k);
+// With `primary_tests` (a cost map, one count per pixel), each pixel's ray tests are counted there too.
+void naive_visibility_rows(const FrameContext& f, int y0, int y1, uint32_t first, HitBuffer& best, Counters& k,
+                           uint32_t* primary_tests = nullptr);
 // The same for every row: each worker owns a band of rows and runs the whole loop order on it.
-void naive_visibility(const FrameContext& f, uint32_t first, HitBuffer& best, Counters& counters);
+void naive_visibility(const FrameContext& f, uint32_t first, HitBuffer& best, Counters& counters,
+                      uint32_t* primary_tests = nullptr);
 
 // Colour, depth and primitive of pixel i from its hit, its surface and the lights that reach it.
 void write_pixel(const FrameContext& f, const PrimitiveHit& hit, const SurfaceHit& surface,
@@ -57,6 +60,8 @@ void write_pixel(const FrameContext& f, const PrimitiveHit& hit, const SurfaceHi
 // After the loop, for every covered pixel: the visible surface; the shadow pass (for each light, for each
 // primitive, for each pixel still lit, rows in parallel); shading. Adds its counts to frame.counters.
 // Returns the light visibility, pixel-major: [i * lights + l] is 1 when light l reaches pixel i, else 0.
-std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, FrameBuffer& frame);
+// With `shadow_tests` (a cost map), each pixel's shadow-ray tests are counted there too.
+std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, FrameBuffer& frame,
+                                uint32_t* shadow_tests = nullptr);
 
 }  // namespace rastray::raster

@@ -6,17 +6,37 @@
 
 namespace rastray::raster {
 
+namespace {
+// What the cost maps do not hold: the frame's counters but the camera pass's coverage and depth tests, which
+// are all at pixels (the maps); the shadow maps' passes, whole-block tests, set-up and lookups are elsewhere.
+Counters counted_elsewhere(const Counters& frame, const Counters& camera_pass) {
+  Counters k = frame;
+  k.intersection_tests -= camera_pass.intersection_tests;
+  k.depth_tests_passed -= camera_pass.depth_tests_passed;
+  k.depth_tests_failed -= camera_pass.depth_tests_failed;
+  return k;
+}
+}  // namespace
+
 FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
   const Camera& c = scene.camera;
   CameraFrame cam(c);
   Features features = scene.features();
   FrameBuffer frame(c.width, c.height, scene.background);
   std::vector<RasterTriangle> triangles = raster_triangles(scene, cam, options);
-  VisibilityBuffer vb = rasterize({triangles, cam, options.threads, false, pixel_rules(options)}, frame.counters);
+  PixelCostMaps maps{};
+  if (options.cost_map)
+    maps = {frame.cost.start(CostKind::EdgeTests).data(), frame.cost.start(CostKind::DepthTests).data()};
+  Counters camera_pass;
+  VisibilityBuffer vb = rasterize({triangles, cam, options.threads, false, pixel_rules(options),
+                                   options.raster_traversal, options.cost_map ? &maps : nullptr},
+                                  camera_pass);
+  frame.counters += camera_pass;
   // Shadow maps only for lights that cast shadows, and only when the scene has any.
   ShadowMaps shadow_maps = build_shadow_maps(scene, features, triangles, options, frame.counters);
   // Shading: once per covered pixel, by the same function as every renderer.
   shade_visible_pixels({scene, cam, features, options, triangles, shadow_maps}, vb, frame);
+  if (options.cost_map) frame.cost.elsewhere = counted_elsewhere(frame.counters, camera_pass);
   return frame;
 }
 

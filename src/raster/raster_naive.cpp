@@ -11,18 +11,23 @@
 
 namespace rastray::raster {
 
-void naive_visibility_rows(const FrameContext& f, int y0, int y1, uint32_t first, HitBuffer& best, Counters& k) {
+void naive_visibility_rows(const FrameContext& f, int y0, int y1, uint32_t first, HitBuffer& best, Counters& k,
+                           uint32_t* primary_tests) {
   for (uint32_t p = first; p < f.primitives(); ++p)
     for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < f.width(); ++x) test_pixel(f, p, x, y, best[f.index(x, y)], k);
+      for (int x = 0; x < f.width(); ++x) {
+        test_pixel(f, p, x, y, best[f.index(x, y)], k);
+        if (primary_tests) ++primary_tests[f.index(x, y)];
+      }
 }
 
-void naive_visibility(const FrameContext& f, uint32_t first, HitBuffer& best, Counters& counters) {
+void naive_visibility(const FrameContext& f, uint32_t first, HitBuffer& best, Counters& counters,
+                      uint32_t* primary_tests) {
   int workers = resolve_threads(f.options.threads);
   std::vector<Counters> per_worker(workers);
   size_t band = (size_t(f.height()) + workers - 1) / workers;  // one band of rows per worker
   parallel_for(size_t(f.height()), band, workers, [&](size_t y0, size_t y1, int worker) {
-    naive_visibility_rows(f, int(y0), int(y1), first, best, per_worker[worker]);
+    naive_visibility_rows(f, int(y0), int(y1), first, best, per_worker[worker], primary_tests);
   });
   for (const Counters& k : per_worker) counters += k;
 }
@@ -31,8 +36,15 @@ FrameBuffer render_naive(const Scene& scene, const RenderOptions& options) {
   FrameContext f(scene, options);
   FrameBuffer frame(f.width(), f.height(), scene.background);
   HitBuffer best(size_t(f.width()) * f.height());
-  naive_visibility(f, 0, best, frame.counters);  // for each primitive, for each pixel
-  finish_naive(f, best, frame);  // shadows (loops swapped too), shading
+  // Cost maps: every ray test of this loop is at a pixel, the camera ray's or its point's shadow ray.
+  uint32_t* primary_tests = options.cost_map ? frame.cost.start(CostKind::PrimaryTests).data() : nullptr;
+  uint32_t* shadow_tests = options.cost_map ? frame.cost.start(CostKind::ShadowTests).data() : nullptr;
+  naive_visibility(f, 0, best, frame.counters, primary_tests);  // for each primitive, for each pixel
+  finish_naive(f, best, frame, shadow_tests);  // shadows (loops swapped too), shading
+  if (options.cost_map) {
+    frame.cost.elsewhere = frame.counters;  // the depth tests, shadow rays, ...: no map holds them
+    frame.cost.elsewhere.intersection_tests = 0;  // all in the two maps
+  }
   return frame;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/util/parallel.h"
+#include "raster/pixel_walk.h"
 
 namespace rastray::raster {
 
@@ -39,6 +40,38 @@ ScreenTriangles setup_triangles(const std::vector<RasterTriangle>& triangles, co
 }
 
 namespace {
+
+// The pixel body's view of a job: the exact decisions only where colours follow (not for depth-only maps).
+PixelPass pixel_pass(const DrawJob& job) {
+  return {job.triangles, job.view.near_plane, job.view.far_plane, job.depth_only, job.rules,
+          job.depth_only ? nullptr : &job.view};
+}
+
+// The part of rectangle r in triangle t's box.
+PixelRect intersect(const PixelRect& r, const ScreenTriangle& t) {
+  return {std::max(r.x0, t.x0), std::max(r.y0, t.y0), std::min(r.x1, t.x1), std::min(r.y1, t.y1)};
+}
+
+// How the tiled loop walks a triangle's box within a tile. Rejection needs the default double edge functions
+// (its margin is their edge_bound); the variants walk the whole box.
+enum class TileWalk { Box, Rejecting, Hierarchical };
+TileWalk tile_walk(const DrawJob& job) {
+  if (!job.rules.default_body()) return TileWalk::Box;
+  return job.traversal == RasterTraversal::Hierarchical ? TileWalk::Hierarchical : TileWalk::Rejecting;
+}
+
+// One pixel by the body `draw`, and with cost maps its counts at the pixel: one coverage test, and a depth
+// test when covered (as the body counts them into the counters).
+template <class Draw>
+inline void draw_counted(const Draw& draw, const ScreenTriangle& t, uint32_t prim, int x, int y,
+                         const PixelTarget& target, const PixelCostMaps* cost) {
+  const ZTest z = draw(t, prim, x, y, target);
+  if (cost) {
+    const size_t i = size_t(y) * target.vb.width + x;
+    ++cost->edge_tests[i];
+    cost->depth_tests[i] += z.covered;
+  }
+}
 
 // Binning and the tiled pixel loop over screen triangles however they are stored, in chunks: chunks is how
 // many, and for_each_in_chunk(c, f) calls f(made, screen) for every source triangle of chunk c in order,
@@ -97,12 +130,12 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob
     }
   });
 
-  // The pixel loop, tiles in parallel: for each triangle of the tile, for each pixel of its box. The body
-  // (default or a variant's) is chosen once here, so the default loop is the same code as without variants.
-  const PixelPass pass{triangles,  job.view.near_plane, job.view.far_plane, job.depth_only, job.rules,
-                       job.depth_only ? nullptr : &job.view};
+  // The pixel loop, tiles in parallel: for each triangle of the tile, the pixels of its box in the tile that
+  // the walk visits. The body (default or a variant's) is chosen once here, so the default loop is the same
+  // code as without variants.
+  const PixelPass pass = pixel_pass(job);
   std::vector<Counters> per_worker(workers);
-  with_pixel_body(pass, [&](auto draw) {
+  auto draw_tiles = [&](auto draw, auto walk) {
     parallel_for(tiles, 1, workers, [&](size_t b, size_t e, int worker) {
       // Counts into a local, added once a tile: per-worker Counters side by side share a cache line, and
       // bumping them per pixel from two threads would make the line bounce between the cores.
@@ -112,16 +145,78 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob
         int tx0 = int(tile % tiles_x) * kTileSize, ty0 = int(tile / tiles_x) * kTileSize;
         int tx1 = std::min(tx0 + kTileSize, vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.height) - 1;
         for (size_t j = tile_begin[tile]; j < tile_begin[tile + 1]; ++j) {
-          const ScreenTriangle* t = binned[j];
-          const uint32_t prim = triangles[t->source].prim;
-          for (int y = std::max(ty0, t->y0); y <= std::min(ty1, t->y1); ++y)
-            for (int x = std::max(tx0, t->x0); x <= std::min(tx1, t->x1); ++x) draw(*t, prim, x, y, target);
+          const ScreenTriangle& t = *binned[j];
+          const uint32_t prim = triangles[t.source].prim;
+          walk(t, intersect({tx0, ty0, tx1, ty1}, t), k,
+               [&](int x, int y) { draw_counted(draw, t, prim, x, y, target, job.cost); });
         }
       }
       per_worker[worker] += k;
     });
+  };
+  // One instance of the loop for each walk: chosen once, as the body.
+  with_pixel_body(pass, [&](auto draw) {
+    switch (tile_walk(job)) {
+      case TileWalk::Box:
+        return draw_tiles(draw, [](const ScreenTriangle&, const PixelRect& r, Counters&, auto visit) {
+          walk_rect(r, visit);
+        });
+      case TileWalk::Rejecting:
+        return draw_tiles(draw, [](const ScreenTriangle& t, const PixelRect& r, Counters& k, auto visit) {
+          walk_rect_rejecting(t, r, k, visit);
+        });
+      case TileWalk::Hierarchical:
+        return draw_tiles(draw, [](const ScreenTriangle& t, const PixelRect& r, Counters& k, auto visit) {
+          walk_hierarchical(t, r, k, visit);
+        });
+    }
   });
   for (const Counters& k : per_worker) counters += k;
+}
+
+// The untiled traversals (screen, bbox): the rows in bands, in parallel; each band runs every screen triangle
+// in order over the band's row of the screen, or over the band's rows of the triangle's box. Chunks as above.
+template <class ForEachInChunk>
+void draw_in_bands(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob& job, VisibilityBuffer& vb,
+                   Counters& counters) {
+  for (size_t c = 0; c < chunks; ++c)
+    for_each_in_chunk(c, [&](int made, const ScreenTriangle*) {
+      if (made == 0) ++counters.triangles_culled;
+      counters.triangles_setup += made;
+    });
+  const bool whole_screen = job.traversal == RasterTraversal::Screen;
+  const int workers = resolve_threads(job.threads);
+  const size_t band = std::max<size_t>(1, (size_t(vb.height) + 4 * workers - 1) / (4 * workers));  // 4 a worker
+  const PixelPass pass = pixel_pass(job);
+  std::vector<Counters> per_worker(workers);
+  with_pixel_body(pass, [&](auto draw) {
+    parallel_for(size_t(vb.height), band, workers, [&](size_t y0, size_t y1, int worker) {
+      Counters k;  // added once a band (see the tiled loop)
+      const PixelTarget target{vb, k};
+      const PixelRect rows{0, int(y0), vb.width - 1, int(y1) - 1};
+      for (size_t c = 0; c < chunks; ++c)
+        for_each_in_chunk(c, [&](int made, const ScreenTriangle* screen) {
+          for (int m = 0; m < made; ++m) {
+            const ScreenTriangle& t = screen[m];
+            const uint32_t prim = job.triangles[t.source].prim;
+            walk_rect(whole_screen ? rows : intersect(rows, t),
+                      [&](int x, int y) { draw_counted(draw, t, prim, x, y, target, job.cost); });
+          }
+        });
+      per_worker[worker] += k;
+    });
+  });
+  for (const Counters& k : per_worker) counters += k;
+}
+
+// The job's traversal: binned into tiles, or bands of rows.
+template <class ForEachInChunk>
+void draw_triangles(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob& job, VisibilityBuffer& vb,
+                    Counters& counters) {
+  if (job.traversal == RasterTraversal::Screen || job.traversal == RasterTraversal::BBox)
+    draw_in_bands(chunks, for_each_in_chunk, job, vb, counters);
+  else
+    bin_and_draw(chunks, for_each_in_chunk, job, vb, counters);
 }
 
 // render()'s set-up, compact: a run of consecutive triangles keeps only the screen triangles they made (one
@@ -143,7 +238,7 @@ void draw_binned(const ScreenTriangles& setup, size_t first, const DrawJob& job,
     const size_t begin = first + c * kSetupRun, end = std::min(triangles.size(), begin + kSetupRun);
     for (size_t i = begin; i < end; ++i) f(int(setup.made[i]), setup.triangles[i].data());
   };
-  bin_and_draw(chunks, each, job, vb, counters);
+  draw_triangles(chunks, each, job, vb, counters);
 }
 
 VisibilityBuffer rasterize(const DrawJob& job, Counters& counters, const std::vector<uint32_t>* subset) {
@@ -177,7 +272,7 @@ VisibilityBuffer rasterize(const DrawJob& job, Counters& counters, const std::ve
       screen += n;
     }
   };
-  bin_and_draw(runs.size(), each, job, vb, counters);
+  draw_triangles(runs.size(), each, job, vb, counters);
   return vb;
 }
 

@@ -174,19 +174,29 @@ inline ZTest draw_pixel(const ScreenTriangle& t, uint32_t prim, int x, int y, co
   return z;
 }
 
+// Per-pixel counts of a draw (RenderOptions::cost_map), one per pixel of the view: the pixel body's coverage
+// tests and depth tests at each pixel (FrameBuffer::cost's EdgeTests and DepthTests maps).
+struct PixelCostMaps {
+  uint32_t* edge_tests;
+  uint32_t* depth_tests;
+};
+
 // One draw of a list of triangles: the triangles, the view they are seen by, the threads, whether only depths
-// are kept (shadow maps: no barycentrics), and the rules (the default is the robust loop; the shadow maps keep it).
+// are kept (shadow maps: no barycentrics), the rules (the default is the robust loop; the shadow maps keep it),
+// which pixels each triangle visits, and where to count per pixel (null: nowhere).
 struct DrawJob {
   const std::vector<RasterTriangle>& triangles;
   const CameraFrame& view;
   int threads = 1;
   bool depth_only = false;
   PixelRules rules = {};
+  RasterTraversal traversal = RasterTraversal::Tiles;
+  const PixelCostMaps* cost = nullptr;
 };
 
-// The binned, tiled pixel loop (tiles in parallel) over triangles [first, end) of `setup` (set up with the
-// job's rules), into `vb`; counts set-up, culling and tests into `counters`. Per pixel the triangles come in
-// their order, as one by one.
+// The pixel loop over triangles [first, end) of `setup` (set up with the job's rules), into `vb`, by the job's
+// traversal: binned into tiles (tiles in parallel), or every triangle over bands of rows (bands in parallel);
+// counts set-up, culling and tests into `counters`. Per pixel the triangles come in their order, as one by one.
 void draw_binned(const ScreenTriangles& setup, size_t first, const DrawJob& job, VisibilityBuffer& vb,
                  Counters& counters);
 
