@@ -1,10 +1,13 @@
 // The fast rasterizer's cursor: zbuffer.h's pixel body over each triangle's bounding box, triangle by
-// triangle, one thread. Per pixel the triangles arrive in the same (scene) order as in the tiled loop, so the
-// visibility buffer, and after the Finish phase the frame, are render_fast's bit for bit.
+// triangle, one thread, in the tiles traversal's order and with its whole-tile rejection (whatever
+// RenderOptions::raster_traversal says: the other traversals visit other pixels, not other results). Per
+// pixel the triangles arrive in the same (scene) order as in the tiled loop, so the visibility buffer, and
+// after the Finish phase the frame, are render_fast's bit for bit.
 #include <algorithm>
 
 #include "common/shading/drawn_triangles.h"
 #include "raster/deferred_shading.h"
+#include "raster/pixel_walk.h"
 #include "raster/raster_cursors.h"
 #include "raster/zbuffer.h"
 
@@ -12,18 +15,24 @@ namespace rastray::raster {
 
 namespace {
 
-// The pixels of a screen triangle's box in the tiled loop's order: tiles in rows, rows within a tile.
+// The pixels of a screen triangle's box in the tiled loop's order: tiles in rows, rows within a tile; with
+// `rejecting` (the tiles traversal's default body), the tiles the edge functions rule out are skipped whole,
+// as the tiled loop skips them (their corner tests counted into *counters).
 struct TiledBoxWalk {
+  const ScreenTriangle* t = nullptr;
+  bool rejecting = false;
+  Counters* counters = nullptr;
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // the box, inclusive
   int tx = 0, ty = 0;  // the current tile
   int x = 0, y = 0;  // the current pixel
 
-  void start(const ScreenTriangle& t) {
-    x0 = t.x0, y0 = t.y0, x1 = t.x1, y1 = t.y1;
+  // At the box's first pixel in a tile not ruled out; false when there is none.
+  bool start(const ScreenTriangle& triangle) {
+    t = &triangle;
+    x0 = t->x0, y0 = t->y0, x1 = t->x1, y1 = t->y1;
     tx = x0 / kTileSize;
     ty = y0 / kTileSize;
-    x = x0;
-    y = y0;
+    return enter_tile();
   }
   int tile_x0() const { return std::max(x0, tx * kTileSize); }
   int tile_y0() const { return std::max(y0, ty * kTileSize); }
@@ -34,20 +43,44 @@ struct TiledBoxWalk {
     if (++x <= tile_x1()) return true;
     x = tile_x0();
     if (++y <= tile_y1()) return true;
+    return next_tile() && enter_tile();
+  }
+
+ private:
+  bool next_tile() {
     if (++tx > x1 / kTileSize) {  // the next row of tiles
       tx = x0 / kTileSize;
       if (++ty > y1 / kTileSize) return false;
     }
+    return true;
+  }
+  // From the current tile on, the first one not ruled out, at its first pixel; false when none is left.
+  bool enter_tile() {
+    while (rejecting && rect_outside(*t, {tile_x0(), tile_y0(), tile_x1(), tile_y1()}, *counters))
+      if (!next_tile()) return false;
     x = tile_x0();
     y = tile_y0();
     return true;
   }
 };
 
-// The pixels of a screen triangle's box. The set-up keeps the box on the screen (x0 <= x1 within the width,
-// y0 <= y1 within the height), so this is at most width * height; the differences are taken in 64 bits.
-uint64_t box_pixels(const ScreenTriangle& t) {
-  return uint64_t(int64_t(t.x1) - t.x0 + 1) * uint64_t(int64_t(t.y1) - t.y0 + 1);
+// The pixels of a screen triangle's box the walk visits: all of them, or with `rejecting` those of the tiles
+// not ruled out. The set-up keeps the box on the screen (x0 <= x1 within the width, y0 <= y1 within the
+// height), so this is at most width * height; the differences are taken in 64 bits.
+uint64_t walked_pixels(const ScreenTriangle& t, bool rejecting) {
+  auto area = [](const PixelRect& r) {
+    return uint64_t(int64_t(r.x1) - r.x0 + 1) * uint64_t(int64_t(r.y1) - r.y0 + 1);
+  };
+  if (!rejecting) return area({t.x0, t.y0, t.x1, t.y1});
+  uint64_t n = 0;
+  Counters uncounted;  // a look ahead, not the loop's work
+  for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
+    for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) {
+      const PixelRect r{std::max(t.x0, tx * kTileSize), std::max(t.y0, ty * kTileSize),
+                        std::min(t.x1, tx * kTileSize + kTileSize - 1), std::min(t.y1, ty * kTileSize + kTileSize - 1)};
+      if (!rect_outside(t, r, uncounted)) n += area(r);
+    }
+  return n;
 }
 
 class FastCursor final : public LoopCursor {
@@ -66,6 +99,9 @@ class FastCursor final : public LoopCursor {
         preview_{scene_, cam_, features_, options_, triangles_, no_shadows_},
         lit_(scene.lights.size(), 1.0f) {
     if (triangles_.empty()) phase_ = CursorPhase::Finish;
+    // As the tiles traversal: whole tiles rejected with the default body (the others walk every box).
+    walk_.rejecting = rules_.default_body();
+    walk_.counters = &frame_.counters;
   }
 
   std::string loop() const override { return "raster"; }
@@ -81,7 +117,7 @@ class FastCursor final : public LoopCursor {
     if (current_ >= 0 && size_t(current_) < screen_.made.size()) {
       const std::array<ScreenTriangle, 2>& s = screen_.triangles[size_t(current_)];
       int made = screen_.made[size_t(current_)];
-      for (int k = 0; k < made; ++k) p.inner_total += box_pixels(s[k]);
+      for (int k = 0; k < made; ++k) p.inner_total += walked_pixels(s[k], walk_.rejecting);
       p.prim = triangles_[size_t(current_)].prim;
       p.triangle = current_;
       if (made > 0) {
@@ -168,10 +204,8 @@ class FastCursor final : public LoopCursor {
     note(z, prim);
     if (z.passed && preview_on_) shade_pixel(preview_, vb_, size_t(y_) * frame_.width + x_, lit_, frame_, scratch_);
     if (!walk_.next()) {
-      if (++sub_ < screen_.made[next_])
-        walk_.start(screen_.triangles[next_][size_t(sub_)]);
-      else
-        end_triangle();
+      ++sub_;
+      start_walk();
     }
     return true;
   }
@@ -186,9 +220,16 @@ class FastCursor final : public LoopCursor {
     record(e);
     sub_ = 0;
     inner_ = 0;
-    if (made == 0) return end_triangle();
-    walk_.start(screen_.triangles[next_][0]);
     in_triangle_ = true;
+    start_walk();
+  }
+
+  // The walk of screen triangle sub_ of the current triangle, or of the next one with a pixel to visit; the
+  // triangle ends when none is left.
+  void start_walk() {
+    for (; sub_ < screen_.made[next_]; ++sub_)
+      if (walk_.start(screen_.triangles[next_][size_t(sub_)])) return;
+    end_triangle();
   }
 
   void end_triangle() {

@@ -46,8 +46,8 @@ inline void walk_rect_rejecting(const ScreenTriangle& t, const PixelRect& r, Cou
   if (!rect_outside(t, r, k)) walk_rect(r, visit);
 }
 
-// Coarse to fine: r (within one tile) rejected whole (unless it lies in one block), else its kBlockSize blocks (on the screen's block grid)
-// each rejected or walked pixel by pixel.
+// Coarse to fine: r (within one tile) rejected whole (unless it lies in one block), else its kBlockSize
+// blocks (on the screen's block grid) each rejected or walked pixel by pixel.
 template <class Visit>
 inline void walk_hierarchical(const ScreenTriangle& t, const PixelRect& r, Counters& k, Visit visit) {
   const bool one_block = r.x0 / kBlockSize == r.x1 / kBlockSize && r.y0 / kBlockSize == r.y1 / kBlockSize;

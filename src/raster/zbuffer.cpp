@@ -43,8 +43,8 @@ namespace {
 
 // The pixel body's view of a job: the exact decisions only where colours follow (not for depth-only maps).
 PixelPass pixel_pass(const DrawJob& job) {
-  return {job.triangles, job.view.near_plane, job.view.far_plane, job.depth_only, job.rules,
-          job.depth_only ? nullptr : &job.view};
+  return {job.triangles,  job.view.near_plane, job.view.far_plane,
+          job.depth_only, job.rules,           job.depth_only ? nullptr : &job.view};
 }
 
 // The part of rectangle r in triangle t's box.
@@ -158,9 +158,8 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob
   with_pixel_body(pass, [&](auto draw) {
     switch (tile_walk(job)) {
       case TileWalk::Box:
-        return draw_tiles(draw, [](const ScreenTriangle&, const PixelRect& r, Counters&, auto visit) {
-          walk_rect(r, visit);
-        });
+        return draw_tiles(
+            draw, [](const ScreenTriangle&, const PixelRect& r, Counters&, auto visit) { walk_rect(r, visit); });
       case TileWalk::Rejecting:
         return draw_tiles(draw, [](const ScreenTriangle& t, const PixelRect& r, Counters& k, auto visit) {
           walk_rect_rejecting(t, r, k, visit);

@@ -99,7 +99,8 @@ std::vector<ScreenTriangle> camera_screen_triangles(const Scene& scene, const Re
   const CameraFrame cam(scene.camera);
   const ScreenTriangles s = setup_triangles(raster_triangles(scene, cam, options), cam, 1, pixel_rules(options));
   std::vector<ScreenTriangle> out;
-  for (size_t i = 0; i < s.triangles.size(); ++i) out.insert(out.end(), s.triangles[i].begin(), s.triangles[i].begin() + s.made[i]);
+  for (size_t i = 0; i < s.triangles.size(); ++i)
+    out.insert(out.end(), s.triangles[i].begin(), s.triangles[i].begin() + s.made[i]);
   return out;
 }
 
