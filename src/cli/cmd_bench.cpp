@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "cli/bench/accel_sweep.h"
 #include "cli/bench/generated.h"
 #include "cli/bench/report.h"
 #include "cli/bench/scaling.h"
@@ -28,15 +29,17 @@ namespace {
 struct BenchArgs {
   std::vector<std::string> scenes, loops;
   std::string out;
-  bool json = false, scaling = false, no_naive = false;
+  bool json = false, scaling = false, no_naive = false, accel_sweep = false;
   int runs = 5, warmup = 1;
   double naive_budget = 2e7;
   CommonOptions common;
 };
 
 // The files bench writes into its --out folder (the scaling ones with --scaling).
-const std::vector<std::string> kBenchFiles = {"bench.json", "bench.csv",   "scaling.dat",
-                                              "scaling.gp", "scaling.csv", "scaling.png"};
+const std::vector<std::string> kBenchFiles = {"bench.json",      "bench.csv",      "scaling.dat",
+                                              "scaling.gp",      "scaling.csv",    "scaling.png",
+                                              "accel_sweep.dat", "accel_sweep.gp", "accel_sweep.csv",
+                                              "accel_sweep.png"};
 
 int run_bench(BenchArgs& a) {
   if (a.common.size.empty()) a.common.size = "1024x1024";
@@ -71,8 +74,9 @@ int run_bench(BenchArgs& a) {
 
   nlohmann::json all = nlohmann::json::array();
   std::string csv = bench::csv_header();
-  if (a.scenes.empty() && !a.scaling) a.scenes.push_back("");
-  const std::string folder = a.out.empty() && a.scaling ? "out/bench" : a.out;  // where --scaling writes without --out
+  const bool sweeps = a.scaling || a.accel_sweep;
+  if (a.scenes.empty() && !sweeps) a.scenes.push_back("");
+  const std::string folder = a.out.empty() && sweeps ? "out/bench" : a.out;  // where the sweeps write without --out
   refuse_folder_onto_input(a.out.empty() ? "--scaling" : "--out", folder, kBenchFiles, a.scenes);
   for (const std::string& name : a.scenes) {
     std::optional<Scene> generated = bench::generated_scene(name, width, height);
@@ -93,9 +97,13 @@ int run_bench(BenchArgs& a) {
   scaling.suite = options;
   bench::Scaling scaled;
   if (a.scaling) scaled = bench::run_scaling(scaling);
+  bench::AccelSweepOptions sweep_options;
+  sweep_options.suite = options;
+  bench::AccelSweep sweep;
+  if (a.accel_sweep) sweep = bench::run_accel_sweep(sweep_options);
   // What goes to files is one result set, made once the measuring is over: all new, or (a failure, a full
   // disk, Ctrl-C) all as it was. --scaling without --out writes its files into out/bench.
-  std::filesystem::path out(a.out.empty() && a.scaling ? "out/bench" : a.out);
+  std::filesystem::path out(folder);
   if (!out.empty()) {
     OutputSet set(out / ".rastray-bench.files");
     if (a.out.empty()) set.create_folder(out.parent_path());
@@ -104,6 +112,10 @@ int run_bench(BenchArgs& a) {
       bench::add_scaling_files(set, out, scaling, scaled);  // sets scaled.plot, which bench.json reports
       j["scaling"] = bench::scaling_json(scaled);
     }
+    if (a.accel_sweep) {
+      bench::add_accel_sweep_files(set, out, sweep);
+      j["accel_sweep"] = bench::accel_sweep_json(sweep);
+    }
     if (!a.out.empty()) {
       set.add(out / "bench.json", j.dump(2) + "\n");
       set.add(out / "bench.csv", csv);
@@ -111,6 +123,7 @@ int run_bench(BenchArgs& a) {
     set.commit();
   }
   if (a.scaling && !a.json) bench::print_scaling(std::cout, scaled);
+  if (a.accel_sweep && !a.json) bench::print_accel_sweep(std::cout, sweep);
   if (!a.out.empty() && !a.json)
     std::cout << "wrote " << (out / "bench.json").string() << " and " << (out / "bench.csv").string() << "\n";
   if (a.json) print_json(j);
@@ -123,10 +136,13 @@ Command add_bench(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("bench", "time our loops beside Embree and Mesa (llvmpipe) on the same scenes");
   sub->add_option("scenes", args->scenes,
                   "scenes (.json, .obj, or generated: sphere:N, soup:N); default: the built-in scene");
-  sub->add_option("--out", args->out, "folder for bench.json, bench.csv (and the scaling plot and data)");
+  sub->add_option("--out", args->out, "folder for bench.json, bench.csv (and the sweeps' plots and data)");
   sub->add_flag("--json", args->json, "print the results as JSON instead of tables");
   sub->add_flag("--scaling", args->scaling,
                 "also time generated meshes of 1e2..1e6 triangles and 256^2..2048^2 pixels");
+  sub->add_flag("--accel-sweep", args->accel_sweep,
+                "also time every rung of both ladders (--accel, --raster-traversal) on spheres of 1e2..1e6 "
+                "triangles, the built-in scene, a real mesh and the classic failure cases: accel_sweep.png/.csv");
   sub->add_option("--runs", args->runs, "timed runs per measurement (median, min and max shown; default 5)")
       ->check(integer_in(1, 1000));
   sub->add_option("--warmup", args->warmup, "untimed runs before them (default 1)")->check(integer_in(0, 100));

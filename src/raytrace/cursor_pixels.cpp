@@ -2,6 +2,7 @@
 #include <optional>
 
 #include "common/step/cursor_outline.h"
+#include "raytrace/accel/accelerator.h"
 #include "raytrace/all_primitives.h"
 #include "raytrace/bvh.h"
 #include "raytrace/cursor_bvh_walk.h"
@@ -19,15 +20,18 @@ class PixelCursor final : public LoopCursor {
         all_{scene},
         frame_(scene.camera.width, scene.camera.height, scene.background),
         visible_(scene.lights.size()) {
-    if (use_bvh) {
+    if (use_bvh && options.accel == AccelStructure::Bvh) {
       bvh_.emplace(scene, options.threads);
       walk_.emplace(scene, *bvh_);
+    } else if (use_bvh) {
+      // Another rung of the ladder: its traversal is not stepped, so one step is one whole pixel.
+      accel_ = make_accelerator(scene, options.accel, options.threads);
     }
     pixels_ = uint64_t(frame_.width) * uint64_t(frame_.height);
     if (pixels_ == 0) phase_ = CursorPhase::Done;
   }
 
-  std::string loop() const override { return bvh_ ? "raytrace" : "raytrace-naive"; }
+  std::string loop() const override { return bvh_ || accel_ ? "raytrace" : "raytrace-naive"; }
   const FrameBuffer& frame() const override { return frame_; }
   const LastTest& last_test() const override { return last_; }
 
@@ -37,7 +41,7 @@ class PixelCursor final : public LoopCursor {
     p.outer = pixel_;
     p.outer_total = pixels_;
     p.inner = inner_;
-    p.inner_total = bvh_ ? 0 : f_.scene.primitive_count();
+    p.inner_total = bvh_ || accel_ ? 0 : f_.scene.primitive_count();
     p.prim = prim_;
     p.node = node_;
     p.x = x_;
@@ -55,12 +59,13 @@ class PixelCursor final : public LoopCursor {
   CursorPhase phase() const override { return phase_; }
 
   void step_inner() override {
+    if (accel_) return whole_pixel();
     uint64_t tests = tests_;
     while (phase_ == CursorPhase::Loop && tests_ == tests) advance_one();
   }
 
   void step_outer() override {
-    if (!in_pixel_ && !tracing()) return whole_pixel();  // the loop body as render() runs it
+    if (accel_ || (!in_pixel_ && !tracing())) return whole_pixel();  // the loop body as render() runs it
     if (!in_pixel_) begin_pixel();
     if (bvh_ && !tracing()) return end_pixel();  // the body finishes the pixel; the walk is only for show
     while (in_pixel_) advance_one();
@@ -83,6 +88,8 @@ class PixelCursor final : public LoopCursor {
     // The remaining pixels by render()'s own loop: rows in parallel.
     if (bvh_)
       trace_pixels(f_, *bvh_, pixel_, pixels_, frame_);
+    else if (accel_)
+      trace_pixels(f_, *accel_, pixel_, pixels_, frame_);
     else
       trace_pixels(f_, all_, pixel_, pixels_, frame_);
     committed_ = frame_.counters;
@@ -95,6 +102,7 @@ class PixelCursor final : public LoopCursor {
 
   // One test (a primitive, or a BVH node) of the pixel under way, beginning and ending pixels as needed.
   void advance_one() {
+    if (accel_) return whole_pixel();
     if (!in_pixel_) begin_pixel();
     if (tests_left()) {
       if (bvh_)
@@ -171,8 +179,9 @@ class PixelCursor final : public LoopCursor {
   void whole_pixel() {
     x_ = int(pixel_ % uint64_t(frame_.width));
     y_ = int(pixel_ / uint64_t(frame_.width));
-    std::optional<PrimitiveHit> hit =
-        bvh_ ? trace_pixel(f_, *bvh_, x_, y_, work_) : trace_pixel(f_, all_, x_, y_, work_);
+    std::optional<PrimitiveHit> hit = bvh_     ? trace_pixel(f_, *bvh_, x_, y_, work_)
+                                      : accel_ ? trace_pixel(f_, *accel_, x_, y_, work_)
+                                               : trace_pixel(f_, all_, x_, y_, work_);
     last_ = LastTest{};
     last_.performed = true;
     last_.covered = hit.has_value();
@@ -209,6 +218,7 @@ class PixelCursor final : public LoopCursor {
   AllPrimitives all_;
   std::optional<Bvh> bvh_;
   std::optional<BvhWalk> walk_;
+  std::unique_ptr<Accelerator> accel_;  // --accel other than bvh
   FrameBuffer frame_;
   std::vector<float> visible_;
   Counters committed_, walk_counters_;  // the body's counts; the walk's, shown until the pixel ends

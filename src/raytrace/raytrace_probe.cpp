@@ -2,6 +2,7 @@
 // naive rasterizer's per-pixel answer is the same, its loops swapped) or through the BVH.
 #include "raytrace/raytrace.h"
 
+#include "raytrace/accel/accelerator.h"
 #include "raytrace/all_primitives.h"
 #include "raytrace/bvh.h"
 #include "raytrace/pixel_loop.h"
@@ -14,7 +15,9 @@ class RayExplainer : public PixelExplainer {
  public:
   RayExplainer(std::shared_ptr<const Scene> scene, const RenderOptions& options, bool use_bvh)
       : scene_(std::move(scene)), options_(options), cam_(scene_->camera) {
-    if (use_bvh) bvh_ = std::make_unique<Bvh>(*scene_, 0);  // it keeps a reference to the scene we hold
+    // They keep a reference to the scene we hold.
+    if (use_bvh && options.accel == AccelStructure::Bvh) bvh_ = std::make_unique<Bvh>(*scene_, 0);
+    if (use_bvh && options.accel != AccelStructure::Bvh) accel_ = make_accelerator(*scene_, options.accel, 0);
   }
 
   PixelExplanation explain(uint32_t /*frame_prim*/, int x, int y) const override {
@@ -22,11 +25,12 @@ class RayExplainer : public PixelExplainer {
     PrimaryRay r = primary_ray(cam_, x, y);
     RayProbe probe;
     Counters k;
-    std::optional<PrimitiveHit> hit = bvh_ ? bvh_->closest(r.ray, r.t_min, r.t_max, test, k)
-                                           : AllPrimitives{*scene_}.closest(r.ray, r.t_min, r.t_max, test, k);
+    std::optional<PrimitiveHit> hit = bvh_     ? bvh_->closest(r.ray, r.t_min, r.t_max, test, k)
+                                      : accel_ ? accel_->closest(r.ray, r.t_min, r.t_max, test, k)
+                                               : AllPrimitives{*scene_}.closest(r.ray, r.t_min, r.t_max, test, k);
     probe.primitives_tested = k.intersection_tests;
     probe.nodes_visited = k.bvh_nodes_visited;
-    probe.through_bvh = bvh_ != nullptr;
+    probe.through_bvh = bvh_ != nullptr || accel_ != nullptr;
     if (hit) {
       probe.hit = true;
       probe.prim = hit->prim;
@@ -42,6 +46,7 @@ class RayExplainer : public PixelExplainer {
   RenderOptions options_;
   CameraFrame cam_;
   std::unique_ptr<Bvh> bvh_;
+  std::unique_ptr<Accelerator> accel_;  // --accel other than bvh
 };
 
 }  // namespace

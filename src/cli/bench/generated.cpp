@@ -44,6 +44,47 @@ Scene soup_scene(size_t triangles, int width, int height) {
   return framed(m, "soup:" + std::to_string(triangles), width, height);
 }
 
+Scene stadium_scene(size_t triangles, int width, int height) {
+  int s = std::max(4, int(std::lround(1 + std::sqrt(1.0 + double(triangles)))));
+  Scene scene = framed(shapes::uv_sphere(glm::dvec3(0), 1.0, s), "stadium:" + std::to_string(triangles), width,
+                       height);
+  // The stadium, added after framing so the camera stays on the sphere: a floor and 64 walls at radius 200.
+  MeshData stadium;
+  auto quad = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, glm::dvec3 d) {
+    uint32_t i = uint32_t(stadium.positions.size());
+    stadium.positions.insert(stadium.positions.end(), {a, b, c, d});
+    stadium.triangles.push_back({i, i + 1, i + 2});
+    stadium.triangles.push_back({i, i + 2, i + 3});
+  };
+  quad({-200, -1.5, -200}, {-200, -1.5, 200}, {200, -1.5, 200}, {200, -1.5, -200});
+  const double pi = 3.14159265358979323846;
+  for (int k = 0; k < 64; ++k) {
+    double a0 = 2 * pi * k / 64, a1 = 2 * pi * (k + 1) / 64;
+    glm::dvec3 p0(200 * std::cos(a0), -1.5, 200 * std::sin(a0)), p1(200 * std::cos(a1), -1.5, 200 * std::sin(a1));
+    quad(p0, p1, p1 + glm::dvec3(0, 50, 0), p0 + glm::dvec3(0, 50, 0));
+  }
+  const uint32_t ball = uint32_t(scene.triangles.size());
+  append_mesh(scene, stadium, glm::dmat4(1.0), 0);
+  finish_scene(scene);
+  scene.meshes = {{0, ball}, {ball, uint32_t(scene.triangles.size()) - ball}};  // two objects for sphere/box
+  scene.camera.far_plane = 1000;
+  return scene;
+}
+
+Scene unequal_scene(size_t triangles, int width, int height) {
+  std::mt19937 rng(20261217u);
+  auto unit = [&] { return double(rng()) / 4294967296.0; };
+  MeshData m;
+  auto triangle = [&](glm::dvec3 c, double edge) {
+    uint32_t i = uint32_t(m.positions.size());
+    for (int k = 0; k < 3; ++k) m.positions.push_back(c + edge * (glm::dvec3(unit(), unit(), unit()) - 0.5));
+    m.triangles.push_back({i, i + 1, i + 2});
+  };
+  for (size_t t = 0; t < triangles; ++t) triangle(0.1 * glm::dvec3(unit(), unit(), unit()), 1e-3);
+  for (size_t t = 0; t < std::max<size_t>(1, triangles / 100); ++t) triangle(glm::dvec3(unit(), unit(), unit()), 1.0);
+  return framed(m, "unequal:" + std::to_string(triangles), width, height);
+}
+
 std::optional<Scene> generated_scene(const std::string& arg, int width, int height) {
   auto colon = arg.find(':');
   if (colon == std::string::npos) return std::nullopt;

@@ -13,6 +13,12 @@ Scene sphere_scene(size_t triangles, int width, int height);
 // `triangles` random triangles in the unit cube, each about the size a mesh of that count would have
 // (edges ~ 2 N^(-1/2)), from a fixed seed: the same soup every run.
 Scene soup_scene(size_t triangles, int width, int height);
+// The teapot in a stadium: a UV sphere of `triangles` triangles (radius 1, seen from close by) inside a
+// stadium 200 times its size (a floor and a ring of 64 wall quads): the uniform grid's classic failure.
+Scene stadium_scene(size_t triangles, int width, int height);
+// Very unequal triangles: `triangles` tiny ones (edge ~1e-3) packed into a corner of the unit cube, and
+// one in a hundred of that count large (edge ~1) spread over it: the object-median BVH's classic failure.
+Scene unequal_scene(size_t triangles, int width, int height);
 // "sphere:N" / "soup:N" (N may be written 1e6) -> the scene; std::nullopt when `arg` is not of that form.
 // Throws InputError for a malformed or out-of-range N.
 std::optional<Scene> generated_scene(const std::string& arg, int width, int height);
