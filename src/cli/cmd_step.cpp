@@ -1,5 +1,6 @@
 // rastray step: a loop run as a cursor. The frame after K outer and J inner iterations (or N tests), a
 // numbered sequence of frames (and an animated GIF), or two loops side by side at the same cost.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
 #include "common/image/compose.h"
+#include "common/image/cost_image.h"
 #include "common/image/frame_limits.h"
 #include "common/image/gif_writer.h"
 #include "common/image/image_io.h"
@@ -29,7 +31,7 @@ struct StepArgs {
   uint64_t outer = 0, inner = 0, work = 0, every = 0;
   size_t trace_limit = 100000;
   int zoom = 1, delay = 10, max_frames = 1000;
-  bool json = false, plain = false;
+  bool json = false, plain = false, cost = false;
   CommonOptions common;
 };
 
@@ -109,13 +111,28 @@ int caption_width(const LoopCursor& c, const StepArgs& a) {
   return height < 400 ? c.frame().width * a.zoom - 8 : 0;
 }
 
-// The picture of one cursor: its frame with the overlay under a caption, or the bare frame (--plain).
+// --cost: the work each pixel has cost so far, on a log scale up to `max`, with its colour bar.
+Image8 cost_panel(const LoopCursor& c, uint32_t max) {
+  const CostMap& cost = c.frame().cost;
+  return cost_image(total_cost(cost), cost.width, cost.height, std::max<uint32_t>(max, 1),
+                    {total_cost_words(cost), "per pixel so far", "(log scale)"});
+}
+uint32_t cost_max(const LoopCursor& c) { return cost_figures(total_cost(c.frame().cost)).max; }
+
+// The picture of one cursor: its frame with the overlay under a caption, or the bare frame (--plain); with
+// --cost, its cost so far instead.
 Image8 picture(const LoopCursor& c, const StepArgs& a) {
+  if (a.cost) return side_by_side({{cursor_caption(c, caption_width(c, a)), cost_panel(c, cost_max(c))}});
   if (a.plain) return encode_srgb(c.frame());
   return side_by_side({{cursor_caption(c, caption_width(c, a)), cursor_image(c, a.zoom)}});
 }
 
 Image8 pair_picture(const LoopCursor& left, const LoopCursor& right, const StepArgs& a) {
+  if (a.cost) {  // one scale for both, so a colour is the same count on each side
+    const uint32_t max = std::max(cost_max(left), cost_max(right));
+    return side_by_side({{cursor_caption(left, caption_width(left, a)), cost_panel(left, max)},
+                         {cursor_caption(right, caption_width(right, a)), cost_panel(right, max)}});
+  }
   if (a.plain)
     return side_by_side({{left.loop(), encode_srgb(left.frame())}, {right.loop(), encode_srgb(right.frame())}});
   return side_by_side({{cursor_caption(left, caption_width(left, a)), cursor_image(left, a.zoom)},
@@ -165,6 +182,7 @@ class FrameSink {
 
 void check_args(StepArgs& a) {
   resolve_common_options(a.common);
+  a.common.render.cost_map = a.cost;
   bool pair = !a.left.empty() || !a.right.empty();
   bool sequence = !a.frames.empty() || !a.gif.empty();
   if (pair && (a.left.empty() || a.right.empty())) throw InputError("--left and --right: give both (or --renderer)");
@@ -344,6 +362,8 @@ Command add_step(CLI::App& app) {
       ->check(integer_in(2, 1000000));
   sub->add_option("--zoom", args->zoom, "draw each pixel as ZxZ (default 1)")->check(integer_in(1, 64));
   sub->add_flag("--plain", args->plain, "the bare frame: no outline, marker or caption");
+  sub->add_flag("--cost", args->cost,
+                "show the work each pixel has cost so far (log scale) instead of the image, in every frame");
   sub->add_flag("--json", args->json, "print the cursor's state as JSON");
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_step(*args) : -1; };

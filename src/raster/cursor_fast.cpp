@@ -4,6 +4,7 @@
 // pixel the triangles arrive in the same (scene) order as in the tiled loop, so the visibility buffer, and
 // after the Finish phase the frame, are render_fast's bit for bit.
 #include <algorithm>
+#include <optional>
 
 #include "common/shading/drawn_triangles.h"
 #include "raster/deferred_shading.h"
@@ -102,6 +103,9 @@ class FastCursor final : public LoopCursor {
     // As the tiles traversal: whole tiles rejected with the default body (the others walk every box).
     walk_.rejecting = rules_.default_body();
     walk_.counters = &frame_.counters;
+    // The cost so far, per pixel, when asked (rastray step --cost): the edge and depth tests done there.
+    if (options.cost_map)
+      cost_ = PixelCostMaps{frame_.cost.start(CostKind::EdgeTests).data(), frame_.cost.start(CostKind::DepthTests).data()};
   }
 
   std::string loop() const override { return "raster"; }
@@ -170,7 +174,9 @@ class FastCursor final : public LoopCursor {
     while (phase_ == CursorPhase::Loop && (tracing() || in_triangle_)) advance_one();
     // The remaining triangles by render_fast's own loop: binned, tiled, in parallel.
     if (phase_ == CursorPhase::Loop) {
-      draw_binned(screen_, next_, {triangles_, cam_, options_.threads, false, rules_}, vb_, frame_.counters);
+      draw_binned(screen_, next_,
+                  {triangles_, cam_, options_.threads, false, rules_, RasterTraversal::Tiles, cost_ ? &*cost_ : nullptr},
+                  vb_, frame_.counters);
       next_ = triangles_.size();
     }
     phase_ = CursorPhase::Finish;
@@ -200,6 +206,11 @@ class FastCursor final : public LoopCursor {
     y_ = walk_.y;
     const PixelPass pass{triangles_, cam_.near_plane, cam_.far_plane, false, rules_, &cam_};
     ZTest z = draw_pixel(t, prim, x_, y_, pass, {vb_, frame_.counters});
+    if (cost_) {
+      const size_t i = size_t(y_) * frame_.width + x_;
+      ++cost_->edge_tests[i];
+      cost_->depth_tests[i] += z.covered;  // a covered centre goes to the depth test
+    }
     ++inner_;
     note(z, prim);
     if (z.passed && preview_on_) shade_pixel(preview_, vb_, size_t(y_) * frame_.width + x_, lit_, frame_, scratch_);
@@ -301,6 +312,7 @@ class FastCursor final : public LoopCursor {
   int x_ = -1, y_ = -1;
   bool preview_on_ = true;
   LastTest last_;
+  std::optional<PixelCostMaps> cost_;  // with options.cost_map: into frame_.cost
 };
 
 }  // namespace

@@ -29,6 +29,7 @@ class PixelCursor final : public LoopCursor {
     }
     pixels_ = uint64_t(frame_.width) * uint64_t(frame_.height);
     if (pixels_ == 0) phase_ = CursorPhase::Done;
+    start_ray_cost(options, frame_);  // the cost so far, per pixel (rastray step --cost)
   }
 
   std::string loop() const override { return bvh_ || accel_ ? "raytrace" : "raytrace-naive"; }
@@ -170,7 +171,13 @@ class PixelCursor final : public LoopCursor {
       hit = trace_pixel(f_, *bvh_, x_, y_, work_);
     } else {
       hit = best_;
+      const uint64_t primary_tests = committed_.intersection_tests;
       if (hit) shade_hit(f_, all_, ray_.ray, *hit, x_, y_, work_);
+      if (f_.options.cost_map) {  // the naive inner loop tested every primitive, then the shadow rays
+        const size_t i = frame_.index(x_, y_);
+        frame_.cost.of(CostKind::PrimaryTests)[i] = uint32_t(f_.scene.primitive_count());
+        frame_.cost.of(CostKind::ShadowTests)[i] = uint32_t(committed_.intersection_tests - primary_tests);
+      }
     }
     close_pixel(hit);
   }
