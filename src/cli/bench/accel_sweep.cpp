@@ -38,6 +38,8 @@ bool every_primitive(const std::string& rung) {
 
 double mean_of(const std::vector<uint32_t>& v) { return cost_figures(v).mean; }
 
+constexpr double kSlowFrame = 2.0;  // seconds: a frame this slow is timed once
+
 struct Context {
   const AccelSweepOptions& o;
   AccelSweep result;
@@ -69,12 +71,17 @@ void measure_rung(Context& c, const std::string& label, const Scene& scene, cons
     p.build_s = measure(1, runs, [&] { raytrace::make_accelerator(scene, o.accel, threads); }).median;
     p.memory_bytes = raytrace::make_accelerator(scene, o.accel, threads)->memory_bytes();
   }
-  p.frame_s = measure_reported(1, runs, [&] { return render_with(renderer, scene, o).time_s; }).median;
-  // The work per pixel, from one more frame with the cost maps (not timed: recording them costs a little).
+  // The work per pixel, from a first frame with the cost maps; it is also the warm-up, and for a frame of more
+  // than kSlowFrame seconds (the failure cases) the only run timed.
   o.cost_map = true;
-  const CostMap cost = render_with(renderer, scene, o).frame.cost;
+  RenderRun first = render_with(renderer, scene, o);
+  const CostMap& cost = first.frame.cost;
   p.tests_per_pixel = mean_of(cost.of(ray ? CostKind::PrimaryTests : CostKind::EdgeTests));
   p.nodes_per_pixel = mean_of(cost.of(CostKind::PrimaryNodes));
+  o.cost_map = false;
+  p.frame_s = first.time_s > kSlowFrame ? first.time_s
+                                        : measure_reported(0, runs, [&] { return render_with(renderer, scene, o).time_s; })
+                                              .median;
   p.shadow_per_pixel = mean_of(cost.of(CostKind::ShadowTests));
   c.result.points.push_back(p);
 }
@@ -184,8 +191,9 @@ AccelSweep run_accel_sweep(const AccelSweepOptions& options) {
   }
   measure_scene(c, "stadium:100000", stadium_scene(100000, side, side));
   measure_scene(c, "unequal:100000", unequal_scene(100000, side, side));
-  c.result.notes.push_back("every point: the median of up to 3 runs after a warm-up; the raycaster's frame time "
-                           "includes building its structure; tests and nodes per pixel are the primary ray's");
+  c.result.notes.push_back("every point: the median of up to 3 runs after a warm-up (frames over 2 s: the warm-up "
+                           "alone, with the cost maps on); the raycaster's frame time includes building its "
+                           "structure; tests and nodes per pixel are the primary ray's");
   c.result.notes.push_back("none, sphere, box and raster:screen are skipped where triangles x pixels > " +
                            std::to_string(size_t(options.every_pixel_budget)));
   return c.result;

@@ -80,8 +80,8 @@ Scene unequal_scene(size_t triangles, int width, int height) {
     for (int k = 0; k < 3; ++k) m.positions.push_back(c + edge * (glm::dvec3(unit(), unit(), unit()) - 0.5));
     m.triangles.push_back({i, i + 1, i + 2});
   };
-  for (size_t t = 0; t < triangles; ++t) triangle(0.1 * glm::dvec3(unit(), unit(), unit()), 1e-3);
-  for (size_t t = 0; t < std::max<size_t>(1, triangles / 100); ++t) triangle(glm::dvec3(unit(), unit(), unit()), 1.0);
+  for (size_t t = 0; t < triangles; ++t) triangle(glm::dvec3(unit(), unit(), unit()), 1e-2);
+  for (size_t t = 0; t < std::max<size_t>(1, triangles / 100); ++t) triangle(glm::dvec3(unit(), unit(), unit()), 0.5);
   return framed(m, "unequal:" + std::to_string(triangles), width, height);
 }
 
@@ -89,12 +89,14 @@ std::optional<Scene> generated_scene(const std::string& arg, int width, int heig
   auto colon = arg.find(':');
   if (colon == std::string::npos) return std::nullopt;
   std::string kind = arg.substr(0, colon), count = arg.substr(colon + 1);
-  if (kind != "sphere" && kind != "soup") return std::nullopt;
+  if (kind != "sphere" && kind != "soup" && kind != "stadium" && kind != "unequal") return std::nullopt;
   char* end = nullptr;
   double n = std::strtod(count.c_str(), &end);
   if (count.empty() || *end != '\0' || !(n >= 1 && n <= 2e7))
     throw InputError(arg + ": expected " + kind + ":N with N a triangle count from 1 to 2e7 (e.g. " + kind + ":1e6)");
   size_t triangles = size_t(std::llround(n));
+  if (kind == "stadium") return stadium_scene(triangles, width, height);
+  if (kind == "unequal") return unequal_scene(triangles, width, height);
   return kind == "sphere" ? sphere_scene(triangles, width, height) : soup_scene(triangles, width, height);
 }
 

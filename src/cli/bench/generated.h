@@ -16,10 +16,11 @@ Scene soup_scene(size_t triangles, int width, int height);
 // The teapot in a stadium: a UV sphere of `triangles` triangles (radius 1, seen from close by) inside a
 // stadium 200 times its size (a floor and a ring of 64 wall quads): the uniform grid's classic failure.
 Scene stadium_scene(size_t triangles, int width, int height);
-// Very unequal triangles: `triangles` tiny ones (edge ~1e-3) packed into a corner of the unit cube, and
-// one in a hundred of that count large (edge ~1) spread over it: the object-median BVH's classic failure.
+// Very unequal triangles: `triangles` small ones (edge ~1e-2) and one in a hundred of that count large
+// (edge ~0.5), all spread over the unit cube: the object-median BVH's classic failure (every node holds a
+// few large triangles, so every box spans most of the cube).
 Scene unequal_scene(size_t triangles, int width, int height);
-// "sphere:N" / "soup:N" (N may be written 1e6) -> the scene; std::nullopt when `arg` is not of that form.
+// "sphere:N" / "soup:N" / "stadium:N" / "unequal:N" (N may be written 1e6) -> the scene; std::nullopt when `arg` is not of that form.
 // Throws InputError for a malformed or out-of-range N.
 std::optional<Scene> generated_scene(const std::string& arg, int width, int height);
 
