@@ -32,7 +32,8 @@ ALLOWED = {
 # What the upper layers may see of a renderer: its public headers, not its internals.
 PUBLIC = {
     "raster": {"raster/raster.h", "raster/raster_cursors.h"},
-    "raytrace": {"raytrace/raytrace.h", "raytrace/raytrace_cursors.h", "raytrace/bvh.h"},
+    "raytrace": {"raytrace/raytrace.h", "raytrace/raytrace_cursors.h", "raytrace/bvh.h",
+                 "raytrace/accel/accelerator.h"},
     "glref": {"glref/glref.h"},
     "viewer": {"viewer/viewer.h"},
 }

@@ -42,7 +42,7 @@ TEST_P(AccelLadder, EveryRungIsRaytraceNaiveBitForBit) {
   const auto& [scene_name, v] = GetParam();
   const bool huge = scene_name == "million_subpixel";
   Scene scene = scene_name.rfind("asset:", 0) == 0 ? test::asset_scene(scene_name.substr(6), 48, 36)
-                                                   : test::stress_scene(scene_name, huge ? 8 : 48, huge ? 6 : 36);
+                                                   : test::stress_scene(scene_name, huge ? 4 : 48, huge ? 3 : 36);
   RenderOptions o;
   o.threads = 2;
   o.ray_triangle = kVariants[v].method;

@@ -159,7 +159,7 @@ std::optional<double> fitted_slope(const AccelSweep& s, const std::string& rung,
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (const AccelPoint& p : s.points) {
-    if (!is_sphere_point(p) || p.rung != rung || !p.frame_s || p.triangles < 1000) continue;
+    if (!is_sphere_point(p) || p.rung != rung || !p.frame_s) continue;
     const double v = y == "frame_s" ? *p.frame_s : p.tests_per_pixel;
     if (!(v > 0)) continue;
     const double lx = std::log10(double(p.triangles)), ly = std::log10(v);
@@ -242,7 +242,7 @@ void print_accel_sweep(std::ostream& out, const AccelSweep& s) {
                     p.shadow_per_pixel);
     out << line;
   }
-  out << "\nfitted slopes over the spheres of 1e3 triangles and more (log-log; time, tests per pixel):\n";
+  out << "\nfitted slopes over the spheres (log-log; time, tests per pixel):\n";
   for (const std::string& rung : rung_names()) {
     auto a = fitted_slope(s, rung, "frame_s"), b = fitted_slope(s, rung, "tests_per_pixel");
     char line[120];

@@ -19,7 +19,7 @@ namespace rastray::bench {
 struct AccelSweepOptions {
   SuiteOptions suite;
   int side = 256;  // image side for every scene
-  std::vector<size_t> triangle_counts = {100, 1000, 10000, 100000, 1000000};
+  std::vector<size_t> triangle_counts = {100, 316, 1000, 3162, 10000, 100000, 1000000};
   // Rungs that test every primitive at every pixel (none, sphere, box on one object; the screen rasterizer)
   // are skipped where triangles x pixels is above this (a few seconds a run).
   double every_pixel_budget = 3e8;
@@ -50,8 +50,8 @@ AccelSweep run_accel_sweep(const AccelSweepOptions& options);
 void add_accel_sweep_files(OutputSet& set, const std::filesystem::path& dir, AccelSweep& s);
 void print_accel_sweep(std::ostream& out, const AccelSweep& s);
 nlohmann::json accel_sweep_json(const AccelSweep& s);
-// The least-squares slope of log y against log x over the sweep's sphere points of `rung` (1e3 triangles and
-// more), `y` one of "frame_s" or "tests_per_pixel"; nullopt with fewer than two points.
+// The least-squares slope of log y against log x over every measured sphere point of `rung`, `y` one of
+// "frame_s" or "tests_per_pixel"; nullopt with fewer than two points.
 std::optional<double> fitted_slope(const AccelSweep& s, const std::string& rung, const std::string& y);
 
 }  // namespace rastray::bench

@@ -110,11 +110,20 @@ struct Pending {
   double t_enter;
 };
 
+// One query's ray and range, and the slack its ray-triangle test needs of the boxes.
+struct RayQuery {
+  const geometry::Ray& ray;
+  double t_min, t_max;
+  BoxSlack slack;
+};
+
 // The traversal both queries share: visit_leaf(node) for each leaf the ray enters before limit(), near first;
 // stops when it returns true.
 template <class VisitLeaf, class Limit>
-void traverse(const KdTree& kd, const geometry::Ray& ray, double t_min, double t_max, const BoxSlack& slack,
-              Counters& counters, VisitLeaf visit_leaf, Limit limit) {
+void traverse(const KdTree& kd, const RayQuery& q, Counters& counters, VisitLeaf visit_leaf, Limit limit) {
+  const geometry::Ray& ray = q.ray;
+  const double t_min = q.t_min, t_max = q.t_max;
+  const BoxSlack& slack = q.slack;
   const glm::dvec3 inv_dir = 1.0 / ray.dir;
   const auto& nodes = kd.nodes();
   Pending stack[160];
@@ -157,7 +166,7 @@ std::optional<PrimitiveHit> KdTree::closest(const geometry::Ray& ray, double t_m
       if (!recent.seen(prims_[i])) all.test_one(prims_[i], ray, t_min, t_max, test, best, counters);
     return false;
   };
-  traverse(*this, ray, t_min, t_max, slack, counters, visit, [&] { return best ? best->t * slack.t_scale : t_max; });
+  traverse(*this, {ray, t_min, t_max, slack}, counters, visit, [&] { return best ? best->t * slack.t_scale : t_max; });
   return best;
 }
 
@@ -173,7 +182,7 @@ bool KdTree::occluded(const geometry::Ray& ray, double t_min, double t_max, cons
     }
     return false;
   };
-  traverse(*this, ray, t_min, t_max, box_slack(test), counters, visit, [&] { return t_max; });
+  traverse(*this, {ray, t_min, t_max, box_slack(test)}, counters, visit, [&] { return t_max; });
   return hit;
 }
 
