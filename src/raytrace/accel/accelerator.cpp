@@ -1,5 +1,7 @@
 #include "raytrace/accel/accelerator.h"
 
+#include <utility>
+
 #include "raytrace/accel/kd_tree.h"
 #include "raytrace/accel/object_bounds.h"
 #include "raytrace/accel/uniform_grid.h"
@@ -10,47 +12,44 @@ namespace rastray::raytrace {
 
 namespace {
 
-// The bottom rung: no structure, every primitive.
-class NoAccel : public Accelerator {
+// A structure with closest() and occluded() of its own, behind Accelerator's virtual functions.
+template <class Inner>
+class Forwarding : public Accelerator {
  public:
-  explicit NoAccel(const Scene& scene) : all_{scene} {}
+  template <class... Args>
+  explicit Forwarding(Args&&... args) : inner_(std::forward<Args>(args)...) {}
   std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max,
                                       const geometry::RayTriangleTest& test, Counters& counters) const override {
-    return all_.closest(ray, t_min, t_max, test, counters);
+    return inner_.closest(ray, t_min, t_max, test, counters);
   }
   bool occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
                 Counters& counters) const override {
-    return all_.occluded(ray, t_min, t_max, test, counters);
+    return inner_.occluded(ray, t_min, t_max, test, counters);
   }
+
+ protected:
+  Inner inner_;
+};
+
+// The bottom rung: no structure, every primitive.
+class NoAccel : public Forwarding<AllPrimitives> {
+ public:
+  explicit NoAccel(const Scene& scene) : Forwarding(AllPrimitives{scene}) {}
   size_t memory_bytes() const override { return 0; }
   std::string describe() const override { return "every primitive"; }
-
- private:
-  AllPrimitives all_;
 };
 
 // The two BVH rungs.
-class BvhAccel : public Accelerator {
+class BvhAccel : public Forwarding<Bvh> {
  public:
-  BvhAccel(const Scene& scene, int threads, BvhSplit split) : bvh_(scene, threads, Bvh::Traversal::Fastest, split) {}
-  std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max,
-                                      const geometry::RayTriangleTest& test, Counters& counters) const override {
-    return bvh_.closest(ray, t_min, t_max, test, counters);
-  }
-  bool occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
-                Counters& counters) const override {
-    return bvh_.occluded(ray, t_min, t_max, test, counters);
-  }
+  BvhAccel(const Scene& scene, int threads, BvhSplit split)
+      : Forwarding(scene, threads, Bvh::Traversal::Fastest, split) {}
   size_t memory_bytes() const override {
-    return bvh_.nodes().size() * sizeof(BvhNode) + bvh_.prims().size() * sizeof(uint32_t);
+    return inner_.nodes().size() * sizeof(BvhNode) + inner_.prims().size() * sizeof(uint32_t);
   }
   std::string describe() const override {
-    return std::to_string(bvh_.nodes().size()) + " nodes, depth " + std::to_string(bvh_.depth());
+    return std::to_string(inner_.nodes().size()) + " nodes, depth " + std::to_string(inner_.depth());
   }
-  const Bvh& bvh() const { return bvh_; }
-
- private:
-  Bvh bvh_;
 };
 
 }  // namespace
