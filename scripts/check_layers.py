@@ -32,7 +32,10 @@ ALLOWED = {
 # What the upper layers may see of a renderer: its public headers, not its internals.
 PUBLIC = {
     "raster": {"raster/raster.h", "raster/raster_cursors.h"},
-    "raytrace": {"raytrace/raytrace.h", "raytrace/raytrace_cursors.h", "raytrace/bvh.h"},
+    # The acceleration structures' headers and their slab test: the viewer draws the structures and walks them.
+    "raytrace": {"raytrace/raytrace.h", "raytrace/raytrace_cursors.h", "raytrace/bvh.h", "raytrace/box_test.h",
+                 "raytrace/accel/accelerator.h", "raytrace/accel/object_bounds.h", "raytrace/accel/uniform_grid.h",
+                 "raytrace/accel/kd_tree.h"},
     "glref": {"glref/glref.h"},
     "viewer": {"viewer/viewer.h"},
 }

@@ -19,8 +19,8 @@ namespace rastray::cli {
 namespace {
 struct ViewArgs {
   std::string scene, left = "raster", right = "raytrace", window, screenshot, tab = "compare", probe;
-  std::string diff_mode = "depth";
-  int frames = 3, orbit_steps = 0;
+  std::string diff_mode = "depth", show_left = "colour", show_right = "colour";
+  int frames = 3, orbit_steps = 0, structure = -1;
   long long step_outer = -1;
   float ui_scale = 0;
   bool lockstep = false;
@@ -49,6 +49,9 @@ int run_view(ViewArgs& a) {
   c.render = a.common.render;
   c.ui_scale = a.ui_scale;
   c.diff_mode = a.diff_mode;
+  c.show_left = a.show_left;
+  c.show_right = a.show_right;
+  c.structure_depth = a.structure;
   c.screenshot = a.screenshot;
   c.frames = a.frames;
   c.step_outer = a.step_outer;
@@ -88,6 +91,20 @@ Command add_view(CLI::App& app) {
                    ? std::string()
                    : "expected depth, colour, mismatch or referee, got " + m;
       });
+  auto show_check = [](const std::string& m) {
+    return m == "colour" || m == "depth" || m == "ids" || m == "cost" ? std::string()
+                                                                      : "expected colour, depth, ids or cost, got " + m;
+  };
+  sub->add_option("--show-left", args->show_left,
+                  "what the left panel shows first: colour, depth, ids (primitive ids) or cost (the work per pixel, "
+                  "viridis on a log scale; renders with the cost maps on)")
+      ->check(show_check);
+  sub->add_option("--show-right", args->show_right, "what the right panel shows first (as --show-left)")
+      ->check(show_check);
+  sub->add_option("--structure", args->structure,
+                  "the structure overlay on from the start: the raycaster's --accel structure over its panel (BVH "
+                  "and kd-tree nodes at this depth, 0 to 12), the rasterizer's 32x32 tiles over its panel")
+      ->check(integer_in(0, 12));
   sub->add_option("--screenshot", args->screenshot,
                   "wait for the renders, draw --frames frames, save the window as this PNG (panel rectangles in a "
                   ".json beside it) and exit");

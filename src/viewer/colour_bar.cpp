@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/image/cost_image.h"
 #include "common/image/heatmap.h"
 #include "viewer/panel_labels.h"
 #include "viewer/referee_view.h"
@@ -137,6 +138,47 @@ void draw_colour_key(DiffMode mode, double depth_scale, float color_gain, float 
     case DiffMode::Referee:
       break;  // draw_referee_key: it needs the judgement
   }
+}
+
+void draw_cost_key(const std::string& what, uint32_t max, float width) {
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+  if (what.empty()) {
+    ImGui::TextWrapped("no cost map: this loop records none (or its frame is still coming)");
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  ImGui::TextWrapped("work per pixel: %s, log scale", what.c_str());
+  ImGui::PopTextWrapPos();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float bar_h = ImGui::GetTextLineHeight() * 0.9f;
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  constexpr int kSteps = 128;
+  for (int i = 0; i < kSteps; ++i) {
+    float x0 = p.x + width * i / kSteps, x1 = p.x + width * (i + 1) / kSteps;
+    draw->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 0.5f, p.y + bar_h), to_imgui(viridis((i + 0.5) / kSteps)));
+  }
+  draw->AddRect(p, ImVec2(p.x + width, p.y + bar_h), IM_COL32(200, 200, 200, 255));
+  // Ticks at 0, 1, 10, 100, ... and max, on cost_position's log scale; labels left to right, skipping any
+  // that would run into the one before (max's label always shows, at the right end).
+  std::vector<std::pair<double, std::string>> ticks = {{0, "0"}};
+  for (double v = 1; v < max; v *= 10) ticks.push_back({v, v >= 1e6 ? std::to_string(int(v / 1e6)) + "M"
+                                                                    : v >= 1e3 ? std::to_string(int(v / 1e3)) + "k"
+                                                                               : std::to_string(int(v))});
+  ticks.push_back({double(max), "max " + std::to_string(max)});
+  const float pad = ImGui::CalcTextSize("  ").x, label_y = p.y + bar_h + 5;
+  const float max_w = ImGui::CalcTextSize(ticks.back().second.c_str()).x;
+  float last_end = -1e9f;
+  for (size_t i = 0; i < ticks.size(); ++i) {
+    const bool last = i + 1 == ticks.size();
+    float x = p.x + float(cost_position(ticks[i].first, max)) * width;
+    draw->AddLine(ImVec2(x, p.y + bar_h), ImVec2(x, p.y + bar_h + 4), IM_COL32(230, 230, 230, 255));
+    float tw = ImGui::CalcTextSize(ticks[i].second.c_str()).x;
+    float x0 = std::clamp(x - tw / 2, p.x, p.x + width - tw);
+    if (!last && (x0 < last_end + pad || x0 + tw + pad > p.x + width - max_w)) continue;
+    draw->AddText(ImVec2(x0, label_y), IM_COL32(230, 230, 230, 255), ticks[i].second.c_str());
+    last_end = x0 + tw;
+  }
+  ImGui::Dummy(ImVec2(width, bar_h + 6 + ImGui::GetTextLineHeight()));
 }
 
 void draw_referee_key(const RefereeResult* judged, const std::string& status, float width,

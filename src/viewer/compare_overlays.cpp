@@ -23,6 +23,11 @@ void CompareTab::overlay_box(int panel, const glm::ivec4& box, unsigned colour, 
 
 void CompareTab::draw_overlays(int panel) {
   overlays_[panel] = {};
+  if (settings_.structure.show && panel < 2 && !stepping_) {
+    const std::string& renderer = panels_[panel]->result().renderer;
+    if (renderer == "raytrace") draw_structure(panel);
+    if (renderer == "raster") draw_tiles(panel);
+  }
   if (stepping_) {
     for (int side = 0; side < 2; ++side) {
       if (panel != side && panel != 2) continue;

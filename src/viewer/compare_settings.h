@@ -11,6 +11,14 @@ namespace rastray::viewer {
 
 enum class PanelZoom { Fit, Actual, Double };
 
+// The structure overlay: the raycaster's acceleration structure over its panel, the rasterizer's tiles
+// over its panel; tree nodes (BVH, kd-tree) at `depth`.
+inline constexpr int kMaxStructureDepth = 12;
+struct StructureSettings {
+  bool show = false;
+  int depth = 4;
+};
+
 struct CompareSettings {
   std::string left = "raster", right = "raytrace";
   int width = 0, height = 0;  // 0: the scene camera's
@@ -18,6 +26,7 @@ struct CompareSettings {
   bool progressive = true;  // the naive loops row by row, shown as they come
   ShowMode show_left = ShowMode::Color, show_right = ShowMode::Color;
   DiffSettings diff;
+  StructureSettings structure;
   PanelZoom zoom = PanelZoom::Fit;  // Fit shrinks the panels only when they do not fit at 1:1
 };
 

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/image/cost_image.h"
 #include "renderers/loop_cursors.h"
 #include "renderers/registry.h"
+#include "viewer/colour_bar.h"
 #include "viewer/compare_colours.h"
 #include "viewer/options_panel.h"
 #include "viewer/panel_labels.h"
@@ -56,6 +58,7 @@ void CompareTab::submit_if_due(int side) {
   request.scene = std::move(scene);
   request.renderer = renderer;
   request.options = settings_.options;
+  request.options.cost_map |= cost_rendering_;
   const RendererEntry* entry = find_renderer(renderer);
   request.progressive = settings_.progressive && entry && entry->make_rows;
   request.generation = generation_;
@@ -65,6 +68,11 @@ void CompareTab::submit_if_due(int side) {
 void CompareTab::update_renders(double dt_s) {
   panels_[0]->set_show_mode(settings_.show_left);
   panels_[1]->set_show_mode(settings_.show_right);
+  // A cost view needs the cost maps: render once more with them on (they stay on while one is shown).
+  if (cost_wanted() != cost_rendering_) {
+    cost_rendering_ = cost_wanted();
+    if (cost_rendering_) rerender();
+  }
   if (stepping_) {
     stepping_->tick(dt_s, play_);
     since_upload_s_ += dt_s;
@@ -231,6 +239,10 @@ void CompareTab::draw_panels(ImFont* mono) {
     draw_overlays(panel);
     if (panel < 2) {
       draw_loop_stats(*panels_[panel], mono, width);
+      if (panels_[panel]->show_mode() == ShowMode::Cost) {
+        const FrameBuffer* f = panels_[panel]->frame();
+        draw_cost_key(f && f->cost.recorded() ? total_cost_words(f->cost) : "", panels_[panel]->cost_max(), width);
+      }
     } else {
       ColourBarLabels names_ab{settings_.left, settings_.right};
       draw_diff_stats(diff_, settings_.diff, names_ab, mono, width);
@@ -307,6 +319,7 @@ void CompareTab::draw_below_panels(ImFont* mono) {
       ImGui::TextUnformatted(side == 0 ? "LEFT" : "RIGHT");
       ImGui::PopStyleColor();
       if (probes_[side]) draw_probe(*probes_[side], probe_scenes_[side].get(), mono);
+      draw_structure_probe(side);
     }
     ImGui::EndTable();
   }
@@ -364,6 +377,20 @@ nlohmann::json CompareTab::describe() const {
       p["renders"] = lp.renders();
       p["partial_frames"] = lp.partial_frames();
       p["progressive"] = lp.result().progressive;
+      p["options"] = {{"accel", std::string(name_of(lp.result().options.accel, kAccelNames))},
+                      {"raster_traversal",
+                       std::string(name_of(lp.result().options.raster_traversal, kRasterTraversalNames))},
+                      {"cost_map", lp.result().options.cost_map}};
+      if (lp.show_mode() == ShowMode::Cost) p["cost_max"] = lp.cost_max();
+      if (settings_.structure.show && walks_[i])
+        p["structure"] = {{"describe", structure_.describe()},
+                          {"depth", settings_.structure.depth},
+                          {"shapes", walks_[i]->shapes},
+                          {"pixel", {walks_[i]->pixel.x, walks_[i]->pixel.y}},
+                          {"entered", walks_[i]->walk.entered},
+                          {"entered_drawn", walks_[i]->entered_drawn},
+                          {"missed", walks_[i]->walk.missed},
+                          {"primitives", walks_[i]->walk.primitives}};
     } else {
       p["mode"] = diff_mode_name(settings_.diff.mode);
       p["depth_scale"] = diff_.scale();

@@ -15,6 +15,7 @@
 #include "viewer/probe.h"
 #include "viewer/scene_state.h"
 #include "viewer/step_session.h"
+#include "viewer/structure_view.h"
 
 struct ImFont;
 
@@ -51,6 +52,15 @@ class CompareTab {
   void draw_overlays(int panel);
   void overlay_segments(int panel, const std::vector<ScreenSegment>& segments, unsigned colour);
   void overlay_box(int panel, const glm::ivec4& box, unsigned colour, float thickness);  // x0, y0, x1, y1 inclusive
+  // The structure overlay (structure_overlay.cpp): the raycaster's structure, the rasterizer's tiles.
+  void draw_structure(int panel);
+  void draw_tiles(int panel);
+  void update_walk(int side);
+  void draw_structure_probe(int side) const;
+  // The cost maps are wanted by a cost view, and by the structure overlay's probe (the render's exact counts).
+  bool cost_wanted() const {
+    return settings_.show_left == ShowMode::Cost || settings_.show_right == ShowMode::Cost || settings_.structure.show;
+  }
   void handle_input(const PanelInput& in, const PanelRect& rect);
   void update_probes();
   void draw_below_panels(ImFont* mono);
@@ -70,6 +80,18 @@ class CompareTab {
     std::vector<glm::ivec4> boxes;  // x0, y0, x1, y1 inclusive
   };
   std::array<Overlays, 3> overlays_;
+  // The structure overlay: the structure, the probed ray's walk through it per side (and what it was for).
+  StructureView structure_;
+  struct Walk {
+    RayWalk walk;
+    std::shared_ptr<const Scene> scene;
+    glm::ivec2 pixel{-1};
+    AccelStructure accel = AccelStructure::Bvh;
+    size_t shapes = 0;  // drawn, for the sidecar
+    size_t entered_drawn = 0;  // of those, entered by the ray
+  };
+  std::array<std::optional<Walk>, 2> walks_;
+  bool cost_rendering_ = false;  // renders ask for the cost maps (a panel shows its cost)
   uint64_t generation_ = 1;
   std::array<bool, 2> frame_changed_{true, true};
 

@@ -1,6 +1,9 @@
 #include "viewer/loop_panel.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "common/image/cost_image.h"
 
 namespace rastray::viewer {
 
@@ -12,8 +15,17 @@ const char* show_mode_name(ShowMode mode) {
       return "depth";
     case ShowMode::PrimitiveIds:
       return "primitive ids";
+    case ShowMode::Cost:
+      return "cost";
   }
   return "?";
+}
+
+ShowMode show_mode_from_word(const std::string& word) {
+  if (word == "depth") return ShowMode::Depth;
+  if (word == "ids") return ShowMode::PrimitiveIds;
+  if (word == "cost") return ShowMode::Cost;
+  return ShowMode::Color;
 }
 
 void LoopPanel::submit(RenderRequest request) {
@@ -75,7 +87,20 @@ void LoopPanel::upload(const FrameBuffer& frame) {
     }
   near_ = std::isfinite(lo) ? lo : 0;
   far_ = std::isfinite(hi) ? hi : 1;
+  update_cost_picture(frame);
   redraw();
+}
+
+void LoopPanel::update_cost_picture(const FrameBuffer& frame) {
+  cost_max_ = 0;
+  cost_picture_ = {};
+  if (!frame.cost.recorded() || frame.cost.width != frame.width || frame.cost.height != frame.height) return;
+  std::vector<uint32_t> total = total_cost(frame.cost);
+  cost_max_ = total.empty() ? 0 : *std::max_element(total.begin(), total.end());
+  cost_picture_ = Image8(frame.width, frame.height);
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x)
+      cost_picture_.set(x, y, viridis(cost_position(total[frame.index(x, y)], cost_max_)));
 }
 
 void LoopPanel::redraw() {
@@ -93,6 +118,13 @@ void LoopPanel::redraw() {
       break;
     case ShowMode::PrimitiveIds:
       target_.draw(programs_.prim, [&] { gl::bind_sampler(programs_.prim, "u_prim", 0, textures_.prim()); });
+      break;
+    case ShowMode::Cost:
+      // No cost map (the loop records none, or it is still rendering with them off): a dark panel.
+      if (cost_picture_.width == textures_.width() && cost_picture_.height == textures_.height())
+        target_.upload(cost_picture_);
+      else
+        target_.upload(Image8(textures_.width(), textures_.height(), glm::u8vec3(30, 30, 34)));
       break;
   }
 }

@@ -1,9 +1,11 @@
-// One side of the comparison: a renderer's frame on the GPU, shown as its colour, depth or primitive ids.
+// One side of the comparison: a renderer's frame on the GPU, shown as its colour, depth, primitive ids or
+// cost (the work per pixel, FrameBuffer::cost, on viridis over a log scale: cost_image.h's map).
 // The frame comes from the panel's RenderJob (render mode) or from a stepping cursor (step mode).
 #pragma once
 #include <memory>
 #include <string>
 
+#include "common/image/image8.h"
 #include "viewer/gl/frame_textures.h"
 #include "viewer/gl/image_pass.h"
 #include "viewer/gl/programs.h"
@@ -11,8 +13,10 @@
 
 namespace rastray::viewer {
 
-enum class ShowMode { Color, Depth, PrimitiveIds };
+enum class ShowMode { Color, Depth, PrimitiveIds, Cost };
 const char* show_mode_name(ShowMode mode);
+// The command line's words (--show-left): colour, depth, ids, cost; anything else is colour.
+ShowMode show_mode_from_word(const std::string& word);
 
 class LoopPanel {
  public:
@@ -47,6 +51,8 @@ class LoopPanel {
   int height() const { return textures_.height(); }
   double depth_near() const { return near_; }
   double depth_far() const { return far_; }
+  // The cost view's scale: the largest total cost of a pixel of the frame shown (0: none recorded).
+  uint32_t cost_max() const { return cost_max_; }
 
   // Mean renderer time of the complete renders so far at this size (for the label and the rate check).
   double mean_time_s() const { return renders_ ? total_time_s_ / renders_ : 0; }
@@ -61,6 +67,7 @@ class LoopPanel {
  private:
   void upload(const FrameBuffer& frame);
   void redraw();
+  void update_cost_picture(const FrameBuffer& frame);
 
   const gl::Programs& programs_;
   RenderJob job_;
@@ -72,6 +79,8 @@ class LoopPanel {
   gl::ImageTarget target_;
   ShowMode mode_ = ShowMode::Color;
   double near_ = 0, far_ = 1;
+  Image8 cost_picture_;  // the cost view, computed on the CPU at upload (empty: the frame has no cost map)
+  uint32_t cost_max_ = 0;
   int renders_ = 0;
   int partial_frames_ = 0, partial_count_ = 0;
   double total_time_s_ = 0;

@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 #include <thread>
 
 #include "renderers/renderers.h"
@@ -40,6 +41,21 @@ bool enum_combo(const char* label, E& value, std::initializer_list<std::pair<E, 
         changed = true;
       }
     }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+// A combo over a ladder's names (kAccelNames, kRasterTraversalNames); true when the choice changed.
+template <class E, size_t N>
+bool names_combo(const char* label, E& value, const std::pair<E, std::string_view> (&names)[N]) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, std::string(name_of(value, names)).c_str())) {
+    for (const auto& [v, name] : names)
+      if (ImGui::Selectable(std::string(name).c_str(), v == value) && v != value) {
+        value = v;
+        changed = true;
+      }
     ImGui::EndCombo();
   }
   return changed;
@@ -99,6 +115,15 @@ void loops_section(CompareSettings& s, OptionsChange& change) {
   help_marker(
       "The naive loops take seconds: with this on they render a few rows at a time and the panel fills "
       "in as they go (the naive rasterizer's rows without shadows until its shadow pass at the end).");
+  change.rerender |= names_combo("acceleration", s.options.accel, kAccelNames);
+  help_marker(
+      "The raycaster's (raytrace) ladder: every primitive; a bounding sphere or box per object first; a "
+      "uniform grid; an SAH kd-tree; a BVH split at the object median; the binned-SAH BVH. Same image on "
+      "every rung; show \"cost\" to see the work per pixel, tick \"structure\" to see the structure.");
+  change.rerender |= names_combo("traversal", s.options.raster_traversal, kRasterTraversalNames);
+  help_marker(
+      "Rasterizer (raster): how its pixel loop finds a triangle's pixels: every pixel of the screen per triangle, its bounding box, "
+      "32x32 tiles with whole-tile rejection, or coarse-to-fine blocks.");
   int max_threads = int(std::max(1u, std::thread::hardware_concurrency())) * 2;
   change.rerender |=
       ImGui::SliderInt("threads", &s.options.threads, 0, max_threads, s.options.threads == 0 ? "all cores" : "%d");
@@ -134,9 +159,24 @@ void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene
     ImGui::EndCombo();
   }
   std::initializer_list<std::pair<ShowMode, const char*>> shows = {
-      {ShowMode::Color, "colour"}, {ShowMode::Depth, "depth"}, {ShowMode::PrimitiveIds, "primitive ids"}};
+      {ShowMode::Color, "colour"},
+      {ShowMode::Depth, "depth"},
+      {ShowMode::PrimitiveIds, "primitive ids"},
+      {ShowMode::Cost, "cost (work per pixel)"}};
   change.show_changed |= enum_combo("show left", s.show_left, shows);
   change.show_changed |= enum_combo("show right", s.show_right, shows);
+  help_marker(
+      "cost: per pixel, the tests the loop spent there (primitive tests and node or cell visits of the "
+      "pixel's ray and its shadow rays; the rasterizer's edge and depth tests), on viridis over a log "
+      "scale. Switching to it re-renders with the cost maps on.");
+  change.show_changed |= ImGui::Checkbox("structure", &s.structure.show);
+  help_marker(
+      "Over the raycaster's panel, its acceleration structure projected: the BVH's or kd-tree's nodes at "
+      "the chosen depth, the grid's non-empty cells, the objects' boxes or spheres; bright where the probed "
+      "pixel's ray enters them before its hit. Over the rasterizer's panel, its 32x32 tiles.");
+  const AccelStructure a = s.options.accel;
+  if (s.structure.show && (a == AccelStructure::KdTree || a == AccelStructure::BvhMedian || a == AccelStructure::Bvh))
+    change.show_changed |= ImGui::SliderInt("structure depth", &s.structure.depth, 0, kMaxStructureDepth);
   change.show_changed |= enum_combo(
       "panel size", s.zoom,
       {{PanelZoom::Fit, "fit the window"}, {PanelZoom::Actual, "1:1 pixels"}, {PanelZoom::Double, "2:1 pixels"}});

@@ -17,6 +17,8 @@ PixelProbe Prober::probe(const std::string& renderer, const std::shared_ptr<cons
   p.depth = frame.depth[i];
   p.prim = frame.prim[i];
   p.color = frame.color[i];
+  for (int k = 0; k < kCostKinds; ++k)
+    if (frame.cost.per_pixel[k].size() == frame.color.size()) p.cost[k] = frame.cost.per_pixel[k][i];
   if (!scene || scene->camera.width != frame.width || scene->camera.height != frame.height) {
     p.note = "the frame is from another scene or size";
     return p;

@@ -6,6 +6,7 @@
 //   ray-testing loops (raytrace, raytrace-naive, raster-naive): the closest hit t, its barycentrics and depth,
 //     and how many primitives (and BVH nodes) the ray was tested against.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
@@ -29,6 +30,8 @@ struct PixelProbe {
   // What the loop computed there, recomputed.
   std::optional<EdgeProbe> edges;
   std::optional<RayProbe> ray;
+  // The frame's cost maps there (FrameBuffer::cost), per kind; nothing for a kind not recorded.
+  std::array<std::optional<uint32_t>, kCostKinds> cost;
   std::string note;  // e.g. why nothing could be recomputed
 };
 

@@ -37,6 +37,24 @@ void edges(const EdgeProbe& e, const Scene* scene) {
   ImGui::Text("covering triangles  %d (each a depth test)", e.covering);
 }
 
+// The render's own counts at the pixel: "cost: primary 12 tests, 9 nodes; shadow 4 tests, 3 nodes".
+std::string cost_words(const PixelProbe& p) {
+  auto count = [&](CostKind k) { return p.cost[size_t(k)].value_or(0); };
+  auto has = [&](CostKind k) { return p.cost[size_t(k)].has_value(); };
+  std::string out;
+  auto add = [&](const char* what, CostKind tests, CostKind nodes, const char* tests_word) {
+    if (!has(tests) && !has(nodes)) return;
+    out += (out.empty() ? "" : "; ") + std::string(what) + " " + std::to_string(count(tests)) + " " + tests_word;
+    if (has(nodes)) out += ", " + std::to_string(count(nodes)) + " nodes";
+  };
+  add("primary", CostKind::PrimaryTests, CostKind::PrimaryNodes, "tests");
+  add("shadow", CostKind::ShadowTests, CostKind::ShadowNodes, "tests");
+  if (has(CostKind::EdgeTests)) out += (out.empty() ? "" : "; ") + std::to_string(count(CostKind::EdgeTests)) + " edge tests";
+  if (has(CostKind::DepthTests))
+    out += (out.empty() ? "" : "; ") + std::to_string(count(CostKind::DepthTests)) + " depth tests";
+  return out;
+}
+
 void ray(const RayProbe& r, const Scene* scene, bool bvh) {
   if (r.hit) {
     ImGui::Text("closest hit %s", primitive_name(r.prim, scene).c_str());
@@ -65,6 +83,8 @@ void draw_probe(const PixelProbe& p, const Scene* scene, ImFont* mono) {
     ImGui::Text("frame: depth %.7g  prim %u  colour %d %d %d", p.depth, p.prim, c.r, c.g, c.b);
   if (p.edges) edges(*p.edges, scene);
   if (p.ray) ray(*p.ray, scene, p.ray->through_bvh);
+  std::string cost = cost_words(p);
+  if (!cost.empty()) ImGui::TextWrapped("cost: %s", cost.c_str());
   if (!p.note.empty()) ImGui::TextDisabled("%s", p.note.c_str());
   ImGui::PopFont();
 }

@@ -17,6 +17,8 @@ struct ViewerConfig {
   RenderOptions render;
   float ui_scale = 0;  // 0: the monitor's content scale
   std::string diff_mode = "depth";  // the diff panel's mode first: depth, colour, mismatch or referee (who is right)
+  std::string show_left = "colour", show_right = "colour";  // what each panel shows first: colour, depth, ids, cost
+  int structure_depth = -1;  // >= 0: the structure overlay on from the start, tree nodes at this depth
 
   // Screenshot mode: wait for the renders, draw `frames` frames, save the window as a PNG (and a JSON
   // sidecar beside it with the panel rectangles), then exit.

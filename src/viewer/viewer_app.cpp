@@ -31,6 +31,12 @@ CompareSettings settings_from(const ViewerConfig& c) {
   s.height = c.height;
   s.options = c.render;
   s.diff.mode = diff_mode_from_word(c.diff_mode);
+  s.show_left = show_mode_from_word(c.show_left);
+  s.show_right = show_mode_from_word(c.show_right);
+  if (c.structure_depth >= 0) {
+    s.structure.show = true;
+    s.structure.depth = std::min(c.structure_depth, kMaxStructureDepth);
+  }
   return s;
 }
 

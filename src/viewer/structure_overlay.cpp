@@ -1,0 +1,116 @@
+// The compare tab's structure overlay: over a raytrace panel its acceleration structure projected by the
+// frame's camera (nodes or cells the probed pixel's ray enters before its hit in bright green, the others
+// faint), over a raster panel its 32x32 tiles (the probed pixel's tile bright); the probe's lines about the
+// ray's walk. Each drawn segment is kept in overlays_ for the screenshot's description.
+#include <imgui.h>
+#include <algorithm>
+
+#include "common/shading/primitive_hit.h"
+#include "common/step/cursor_outline.h"
+#include "viewer/compare_colours.h"
+#include "viewer/compare_tab.h"
+
+namespace rastray::viewer {
+
+namespace {
+// What the structure's shapes are called, for the probe.
+const char* shape_words(AccelStructure a) {
+  switch (a) {
+    case AccelStructure::Grid: return "non-empty cells";
+    case AccelStructure::KdTree: return "kd-tree cells";
+    case AccelStructure::Sphere: return "objects' spheres";
+    case AccelStructure::Box: return "objects' boxes";
+    default: return "BVH boxes";
+  }
+}
+}  // namespace
+
+void CompareTab::update_walk(int side) {
+  const RenderResult& res = panels_[side]->result();
+  std::optional<glm::ivec2> target = pinned_ ? pinned_ : hover_;
+  glm::ivec2 pixel = target.value_or(glm::ivec2(-1));
+  Walk& w = walks_[side] ? *walks_[side] : walks_[side].emplace();
+  if (w.scene == res.scene && w.pixel == pixel && w.accel == res.options.accel) return;
+  w = Walk{};
+  w.scene = res.scene;
+  w.pixel = pixel;
+  w.accel = res.options.accel;
+  const Scene& scene = *res.scene;
+  if (pixel.x < 0 || pixel.y < 0 || pixel.x >= scene.camera.width || pixel.y >= scene.camera.height) return;
+  PrimaryRay r = primary_ray(CameraFrame(scene.camera), pixel.x, pixel.y);
+  // Up to the pixel's hit, as the probe found it (every rung finds the same one), or the far plane.
+  const std::optional<PixelProbe>& probe = probes_[side];
+  double t_end = probe && probe->x == pixel.x && probe->y == pixel.y && probe->ray && probe->ray->hit ? probe->ray->t
+                                                                                                       : r.t_max;
+  w.walk = structure_.walk(r.ray, r.t_min, t_end);
+}
+
+void CompareTab::draw_structure(int side) {
+  const RenderResult& res = panels_[side]->result();
+  if (!res.scene || !res.frame) return;
+  structure_.update(res.scene, res.options.accel, settings_.options.threads);
+  update_walk(side);
+  Walk& w = *walks_[side];
+  std::vector<uint32_t> entered = w.walk.entered;
+  std::sort(entered.begin(), entered.end());
+  const CameraFrame cam(res.scene->camera);
+  std::vector<ScreenSegment> faint, bright;
+  std::vector<StructureShape> shapes = structure_.shapes(settings_.structure.depth);
+  w.shapes = shapes.size();
+  w.entered_drawn = 0;
+  for (const StructureShape& s : shapes) {
+    bool in = std::binary_search(entered.begin(), entered.end(), s.id);
+    w.entered_drawn += in;
+    std::vector<ScreenSegment>& out = in ? bright : faint;
+    if (s.sphere)
+      outline_sphere(cam, s.centre, s.radius, out);
+    else
+      outline_box(cam, s.lo, s.hi, out);
+  }
+  draw_segments(rects_[side], faint, kStructureColour, 1.0f);
+  draw_segments(rects_[side], bright, kStructureEnteredColour, 2.0f);
+  auto& o = overlays_[side].segments;
+  o.insert(o.end(), faint.begin(), faint.end());
+  o.insert(o.end(), bright.begin(), bright.end());
+}
+
+void CompareTab::draw_tiles(int side) {
+  const FrameBuffer* f = panels_[side]->frame();
+  if (!f) return;
+  std::vector<ScreenSegment> lines;
+  for (int x = kRasterTileSize; x < f->width; x += kRasterTileSize) lines.push_back({{x, 0}, {x, f->height}});
+  for (int y = kRasterTileSize; y < f->height; y += kRasterTileSize) lines.push_back({{0, y}, {f->width, y}});
+  draw_segments(rects_[side], lines, kStructureColour, 1.0f);
+  auto& o = overlays_[side].segments;
+  o.insert(o.end(), lines.begin(), lines.end());
+  std::optional<glm::ivec2> target = pinned_ ? pinned_ : hover_;
+  if (!target) return;
+  glm::ivec2 t0 = *target / kRasterTileSize * kRasterTileSize;
+  glm::ivec4 tile(t0.x, t0.y, std::min(t0.x + kRasterTileSize, f->width) - 1,
+                  std::min(t0.y + kRasterTileSize, f->height) - 1);
+  overlay_box(side, tile, kStructureEnteredColour, 2.0f);
+}
+
+void CompareTab::draw_structure_probe(int side) const {
+  if (!settings_.structure.show || stepping_) return;
+  const std::string& renderer = panels_[side]->result().renderer;
+  if (renderer == "raster") {
+    if (probed_pixel_)
+      ImGui::TextDisabled("tile (%d, %d) of %dx%d pixels", probed_pixel_->x / kRasterTileSize,
+                          probed_pixel_->y / kRasterTileSize, kRasterTileSize, kRasterTileSize);
+    return;
+  }
+  if (renderer != "raytrace" || !walks_[side] || !structure_.built()) return;
+  const Walk& w = *walks_[side];
+  ImGui::TextWrapped("structure: %s", structure_.describe().c_str());
+  if (w.pixel.x < 0 || w.accel == AccelStructure::None) return;
+  std::string first;
+  for (size_t i = 0; i < std::min<size_t>(8, w.walk.entered.size()); ++i)
+    first += " #" + std::to_string(w.walk.entered[i]);
+  if (w.walk.entered.size() > 8) first += " ...";
+  ImGui::TextWrapped("up to its hit the ray enters %zu %s (%s), misses %llu tested; %llu primitives listed in them",
+                     w.walk.entered.size(), shape_words(w.accel), first.empty() ? "none" : first.c_str() + 1,
+                     (unsigned long long)w.walk.missed, (unsigned long long)w.walk.primitives);
+}
+
+}  // namespace rastray::viewer
