@@ -62,14 +62,14 @@ inline std::vector<bool> overlay_mask(const nlohmann::json& panel) {
 // Is xvfb-run on the PATH? (The viewer tests skip without it.)
 inline bool have_xvfb_run() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
-// Runs `rastray view ARGS` under xvfb-run with a 1600x900 screen; returns the exit status, with stdout and
-// stderr in `log`.
-inline int run_viewer(const std::string& args, std::string& log) {
+// Runs `rastray view ARGS` under xvfb-run with a 1600x900 screen (or `screen`, WxH, for larger windows);
+// returns the exit status, with stdout and stderr in `log`.
+inline int run_viewer(const std::string& args, std::string& log, const std::string& screen = "1600x900") {
   auto dir = std::filesystem::path(RASTRAY_BINARY_DIR) / "test_output" / "viewer_capture";
   std::filesystem::create_directories(dir);
   static int counter = 0;  // one test binary, one thread
   auto log_path = dir / ("log_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1600x900x24\" \"") + RASTRAY_CLI + "\" view " + args +
+  std::string cmd = std::string("xvfb-run -a -s \"-screen 0 " + screen + "x24\" \"") + RASTRAY_CLI + "\" view " + args +
                     " >\"" + log_path.string() + "\" 2>&1 </dev/null";
   int status = std::system(cmd.c_str());
   std::ifstream in(log_path);
