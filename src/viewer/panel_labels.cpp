@@ -37,6 +37,11 @@ PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& pa
   l.title = std::string(side == 0 ? "LEFT  " : "RIGHT  ") + (renderer.empty() ? "..." : renderer);
   l.colour = side == 0 ? IM_COL32(255, 165, 40, 255) : IM_COL32(90, 200, 255, 255);
   l.subtitle = loop_description(renderer);
+  // The fast loops' rungs, when they are not the defaults the descriptions name (stepping walks the BVH).
+  if (renderer == "raytrace" && r.frame && !stepping && r.options.accel != AccelStructure::Bvh)
+    l.subtitle = "pixel → triangle: " + std::string(name_of(r.options.accel, kAccelNames)) + ", closest hit";
+  if (renderer == "raster" && r.frame && !stepping && r.options.raster_traversal != RasterTraversal::Tiles)
+    l.subtitle += " (" + std::string(name_of(r.options.raster_traversal, kRasterTraversalNames)) + ")";
   if (stepping) {
     l.status = "stepping (see below)";
   } else if (!r.error.empty()) {
@@ -108,7 +113,7 @@ void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width) {
   std::vector<std::string> items = {std::to_string(f->width) + "x" + std::to_string(f->height),
                                     "covered " + thousands(f->covered_count()) + " px",
                                     "tests " + thousands(k.intersection_tests), "shadow " + thousands(k.shadow_rays)};
-  if (k.bvh_nodes_visited) items.push_back("BVH nodes " + thousands(k.bvh_nodes_visited));
+  if (k.bvh_nodes_visited) items.push_back("nodes " + thousands(k.bvh_nodes_visited));  // or cells, boxes
   if (k.depth_tests_passed || k.depth_tests_failed)
     items.push_back("depth +" + thousands(k.depth_tests_passed) + " -" + thousands(k.depth_tests_failed));
   draw_flowing(items, width);

@@ -36,6 +36,9 @@ PixelProbe Prober::probe(const std::string& renderer, const std::shared_ptr<cons
     cached->options = options;
   }
   PixelExplanation e = cached->explainer->explain(p.prim, x, y);
+  if (renderer == "raytrace" && options.accel != AccelStructure::Bvh)
+    p.note = "tests recomputed through the BVH; the cost line is the " +
+             std::string(name_of(options.accel, kAccelNames)) + " render's own";
   p.edges = e.edges;
   p.ray = e.ray;
   return p;

@@ -108,9 +108,12 @@ void CompareTab::draw_structure_probe(int side) const {
   for (size_t i = 0; i < std::min<size_t>(8, w.walk.entered.size()); ++i)
     first += " #" + std::to_string(w.walk.entered[i]);
   if (w.walk.entered.size() > 8) first += " ...";
-  ImGui::TextWrapped("up to its hit the ray enters %zu %s (%s), misses %llu tested; %llu primitives listed in them",
+  std::string missed = w.accel == AccelStructure::Grid ? "" : ", misses " + std::to_string(w.walk.missed) + " tested";
+  // A grid or kd-tree lists a primitive in every cell it overlaps: there the count is of listings.
+  const bool repeats = w.accel == AccelStructure::Grid || w.accel == AccelStructure::KdTree;
+  ImGui::TextWrapped("up to its hit the ray enters %zu %s (%s)%s; %llu primitive%s in them",
                      w.walk.entered.size(), shape_words(w.accel), first.empty() ? "none" : first.c_str() + 1,
-                     (unsigned long long)w.walk.missed, (unsigned long long)w.walk.primitives);
+                     missed.c_str(), (unsigned long long)w.walk.primitives, repeats ? " listings" : "s");
 }
 
 }  // namespace rastray::viewer

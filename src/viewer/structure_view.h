@@ -40,7 +40,9 @@ struct StructureShape {
 struct RayWalk {
   std::vector<uint32_t> entered;  // ids of the nodes, non-empty cells or objects it enters, in visit order
   uint64_t missed = 0;  // boxes (or spheres) tested and not entered: children of entered nodes, objects
-  uint64_t primitives = 0;  // primitives listed in the leaves, cells or objects it enters
+  // Primitives listed in the leaves, cells or objects it enters (a grid's or kd-tree's primitive once per
+  // cell that lists it; their queries test it once).
+  uint64_t primitives = 0;
 };
 
 class StructureView {

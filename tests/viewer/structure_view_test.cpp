@@ -1,0 +1,69 @@
+// The structure overlay's walk (viewer/structure_view.h) against the structures' own traversals: on every
+// pixel of the default scene it is the lower bound its header says it is -- no more primitives than the
+// real query tests (on the rungs that list each primitive once) -- and when the ray hits, it enters a leaf (cell, object) with primitives in it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "common/scene/load/scene_loader.h"
+#include "common/shading/primitive_hit.h"
+#include "raytrace/accel/accelerator.h"
+#include "support/test_support.h"
+#include "viewer/structure_view.h"
+
+namespace rastray {
+namespace {
+
+class StructureWalk : public ::testing::TestWithParam<AccelStructure> {};
+
+TEST_P(StructureWalk, IsALowerBoundOfTheRealQueryAndReachesTheHit) {
+  auto scene = std::make_shared<Scene>(load_scene(test::asset("scenes/default.json")));
+  resize_camera(*scene, 64, 48);
+  viewer::StructureView view;
+  view.update(scene, GetParam(), 1);
+  ASSERT_TRUE(view.built());
+  EXPECT_FALSE(view.shapes(3).empty());
+  auto accel = raytrace::make_accelerator(*scene, GetParam(), 1);
+  const CameraFrame cam(scene->camera);
+  const geometry::RayTriangleTest test{};
+  int hits = 0;
+  const bool listed_repeatedly = GetParam() == AccelStructure::Grid || GetParam() == AccelStructure::KdTree;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) {
+      PrimaryRay r = primary_ray(cam, x, y);
+      Counters k;
+      std::optional<PrimitiveHit> hit = accel->closest(r.ray, r.t_min, r.t_max, test, k);
+      viewer::RayWalk w = view.walk(r.ray, r.t_min, hit ? hit->t : r.t_max);
+      // The grid and the kd-tree list a primitive in every cell it overlaps and their queries test it once
+      // (recent_prims.h), so there the walk's count of listings may exceed the tests.
+      if (!listed_repeatedly) EXPECT_LE(w.primitives, k.intersection_tests) << "pixel " << x << ", " << y;
+      if (hit) {
+        ++hits;
+        EXPECT_FALSE(w.entered.empty()) << "pixel " << x << ", " << y;
+        EXPECT_GE(w.primitives, 1u) << "pixel " << x << ", " << y << ": no entered leaf lists the hit";
+      }
+    }
+  EXPECT_GT(hits, 64 * 48 / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rungs, StructureWalk,
+                         ::testing::Values(AccelStructure::Sphere, AccelStructure::Box, AccelStructure::Grid,
+                                           AccelStructure::KdTree, AccelStructure::BvhMedian, AccelStructure::Bvh),
+                         [](const auto& info) {
+                           std::string n(name_of(info.param, kAccelNames));
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(ViewerCli, AnUnknownShowModeOrStructureDepthIsBadInput) {
+  for (const char* args :
+       {"view --show-left costs --screenshot /tmp/never.png", "view --structure 13 --screenshot /tmp/never.png"}) {
+    auto r = test::run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("rastray: ", 0), 0u) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace rastray
