@@ -56,9 +56,12 @@ INSTANTIATE_TEST_SUITE_P(Rungs, StructureWalk,
                          });
 
 TEST(ViewerCli, AnUnknownShowModeOrStructureDepthIsBadInput) {
-  for (const char* args :
-       {"view --show-left costs --screenshot /tmp/never.png", "view --structure 13 --screenshot /tmp/never.png"}) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"view --show-left costs --screenshot /tmp/never.png", "--show-left: expected colour, depth, ids or cost"},
+      {"view --structure 13 --screenshot /tmp/never.png", "--structure: expected an integer from 0 to 12"}};
+  for (const auto& [args, message] : cases) {
     auto r = test::run_cli(args);
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("rastray: ", 0), 0u) << r.err;
