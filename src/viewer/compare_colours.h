@@ -10,8 +10,8 @@ inline constexpr ImU32 kPinColour = IM_COL32(255, 255, 255, 255);
 inline constexpr ImU32 kHoverColour = IM_COL32(255, 255, 255, 140);
 inline constexpr ImU32 kStepPixelColour = IM_COL32(255, 60, 60, 255);
 inline constexpr ImU32 kStepBoxColour = IM_COL32(255, 255, 120, 110);
-inline constexpr ImU32 kStructureColour = IM_COL32(235, 235, 235, 120);  // a node, cell or tile
-inline constexpr ImU32 kStructureEnteredColour = IM_COL32(120, 255, 80, 255);  // one the probed ray enters
+inline constexpr ImU32 kStructureColour = IM_COL32(235, 235, 235, 120);  // a tile (a node: viridis by visits)
+inline constexpr ImU32 kStructureEnteredColour = IM_COL32(255, 80, 210, 255);  // one the probed ray enters
 
 inline ImU32 side_colour(int side) { return side == 0 ? kLeftColour : kRightColour; }
 

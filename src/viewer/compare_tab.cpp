@@ -390,7 +390,10 @@ nlohmann::json CompareTab::describe() const {
                           {"entered", walks_[i]->walk.entered},
                           {"entered_drawn", walks_[i]->entered_drawn},
                           {"missed", walks_[i]->walk.missed},
-                          {"primitives", walks_[i]->walk.primitives}};
+                          {"primitives", walks_[i]->walk.primitives},
+                          {"visit_rays", visits_[i].counts.rays},
+                          {"visits_max", visits_[i].counts.max},
+                          {"root_visits", visits_[i].counts.entered.count(0) ? visits_[i].counts.entered.at(0) : 0}};
     } else {
       p["mode"] = diff_mode_name(settings_.diff.mode);
       p["depth_scale"] = diff_.scale();

@@ -91,6 +91,12 @@ class CompareTab {
     size_t entered_drawn = 0;  // of those, entered by the ray
   };
   std::array<std::optional<Walk>, 2> walks_;
+  struct Visits {
+    VisitCounts counts;
+    std::shared_ptr<const FrameBuffer> frame;  // what they were counted on
+    AccelStructure accel = AccelStructure::Bvh;
+  };
+  std::array<Visits, 2> visits_;
   bool cost_rendering_ = false;  // renders ask for the cost maps (a panel shows its cost)
   uint64_t generation_ = 1;
   std::array<bool, 2> frame_changed_{true, true};

@@ -1,10 +1,11 @@
 // The compare tab's structure overlay: over a raytrace panel its acceleration structure projected by the
-// frame's camera (nodes or cells the probed pixel's ray enters before its hit in bright green, the others
-// faint), over a raster panel its 32x32 tiles (the probed pixel's tile bright); the probe's lines about the
+// frame's camera (nodes or cells the probed pixel's ray enters before its hit in bright magenta, the others
+// on viridis by how many of the frame's rays enter them), over a raster panel its 32x32 tiles (the probed pixel's tile bright); the probe's lines about the
 // ray's walk. Each drawn segment is kept in overlays_ for the screenshot's description.
 #include <imgui.h>
 #include <algorithm>
 
+#include "common/image/cost_image.h"
 #include "common/shading/primitive_hit.h"
 #include "common/step/cursor_outline.h"
 #include "viewer/compare_colours.h"
@@ -13,6 +14,8 @@
 namespace rastray::viewer {
 
 namespace {
+constexpr size_t kVisitRays = 4096;  // primary rays sampled for the overlay's visit counts
+
 // What the structure's shapes are called, for the probe.
 const char* shape_words(AccelStructure a) {
   switch (a) {
@@ -54,24 +57,36 @@ void CompareTab::draw_structure(int side) {
   std::vector<uint32_t> entered = w.walk.entered;
   std::sort(entered.begin(), entered.end());
   const CameraFrame cam(res.scene->camera);
-  std::vector<ScreenSegment> faint, bright;
+  Visits& v = visits_[side];
+  if (v.frame != res.frame || v.accel != res.options.accel) {
+    v.counts = structure_.visits(*res.scene, *res.frame, kVisitRays);
+    v.frame = res.frame;
+    v.accel = res.options.accel;
+  }
+  std::vector<ScreenSegment> bright;
+  auto& o = overlays_[side].segments;
   std::vector<StructureShape> shapes = structure_.shapes(settings_.structure.depth);
   w.shapes = shapes.size();
   w.entered_drawn = 0;
   for (const StructureShape& s : shapes) {
-    bool in = std::binary_search(entered.begin(), entered.end(), s.id);
-    w.entered_drawn += in;
-    std::vector<ScreenSegment>& out = in ? bright : faint;
+    std::vector<ScreenSegment> edges;
     if (s.sphere)
-      outline_sphere(cam, s.centre, s.radius, out);
+      outline_sphere(cam, s.centre, s.radius, edges);
     else
-      outline_box(cam, s.lo, s.hi, out);
+      outline_box(cam, s.lo, s.hi, edges);
+    o.insert(o.end(), edges.begin(), edges.end());
+    if (std::binary_search(entered.begin(), entered.end(), s.id)) {
+      ++w.entered_drawn;
+      bright.insert(bright.end(), edges.begin(), edges.end());
+      continue;
+    }
+    // The others by how many of the frame's rays enter them: viridis on the log scale, fainter when fewer.
+    auto it = v.counts.entered.find(s.id);
+    double t = cost_position(it == v.counts.entered.end() ? 0 : it->second, v.counts.max);
+    glm::u8vec3 c = viridis(t);
+    draw_segments(rects_[side], edges, IM_COL32(c.r, c.g, c.b, int(90 + 165 * t)), 1.0f + float(t));
   }
-  draw_segments(rects_[side], faint, kStructureColour, 1.0f);
   draw_segments(rects_[side], bright, kStructureEnteredColour, 2.0f);
-  auto& o = overlays_[side].segments;
-  o.insert(o.end(), faint.begin(), faint.end());
-  o.insert(o.end(), bright.begin(), bright.end());
 }
 
 void CompareTab::draw_tiles(int side) {

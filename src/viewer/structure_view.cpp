@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/geometry/ray_sphere.h"
+#include "common/shading/primitive_hit.h"
 #include "raytrace/accel/kd_tree.h"
 #include "raytrace/accel/object_bounds.h"
 #include "raytrace/accel/uniform_grid.h"
@@ -235,6 +236,29 @@ RayWalk StructureView::walk(const geometry::Ray& ray, double t_min, double t_end
     }
   }
   return w;
+}
+
+}  // namespace rastray::viewer
+
+namespace rastray::viewer {
+
+VisitCounts StructureView::visits(const Scene& scene, const FrameBuffer& frame, size_t max_rays) const {
+  VisitCounts v;
+  if (!built() || frame.width <= 0 || frame.height <= 0) return v;
+  const CameraFrame cam(scene.camera);
+  // Every stride-th pixel each way: about max_rays of them.
+  const int stride =
+      std::max(1, int(std::ceil(std::sqrt(double(frame.width) * frame.height / double(std::max<size_t>(1, max_rays))))));
+  for (int y = stride / 2; y < frame.height; y += stride)
+    for (int x = stride / 2; x < frame.width; x += stride) {
+      PrimaryRay r = primary_ray(cam, x, y);
+      const float depth = frame.depth[frame.index(x, y)];
+      // The hit's t from its eye depth (t * forward = depth), a little beyond for the float rounding of the depth.
+      double t_end = std::isfinite(depth) ? double(depth) / glm::dot(r.ray.dir, cam.forward) * (1 + 1e-6) : r.t_max;
+      for (uint32_t id : walk(r.ray, r.t_min, t_end).entered) v.max = std::max(v.max, ++v.entered[id]);
+      ++v.rays;
+    }
+  return v;
 }
 
 }  // namespace rastray::viewer

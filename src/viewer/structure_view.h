@@ -10,9 +10,11 @@
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "common/geometry/ray.h"
+#include "common/image/framebuffer.h"
 #include "common/scene/scene.h"
 #include "common/shading/render_options.h"
 
@@ -45,6 +47,14 @@ struct RayWalk {
   uint64_t primitives = 0;
 };
 
+// How often each shape is entered by the frame's primary rays (a sample of them, on a regular pixel grid),
+// each ray up to the frame's depth there: the "overall" colour of the overlay.
+struct VisitCounts {
+  std::unordered_map<uint32_t, uint32_t> entered;  // shape id -> rays that enter it
+  uint32_t max = 0;  // the largest count
+  size_t rays = 0;  // rays sampled
+};
+
 class StructureView {
  public:
   static constexpr size_t kMaxShapes = 4000;  // drawn at most (a grid's non-empty cells can be far more)
@@ -63,6 +73,8 @@ class StructureView {
   std::vector<StructureShape> shapes(int depth) const;
   // The ray in (t_min, t_end): t_end is its hit's t (or the far plane's) when known.
   RayWalk walk(const geometry::Ray& ray, double t_min, double t_end) const;
+  // Walks about `max_rays` of `frame`'s primary rays (scene: the camera it was rendered with).
+  VisitCounts visits(const Scene& scene, const FrameBuffer& frame, size_t max_rays) const;
 
  private:
   std::shared_ptr<const Scene> scene_;

@@ -122,6 +122,10 @@ TEST_P(ViewerCost, StructureOverlayDrawsTheBvhAndTheTiles) {
   EXPECT_GE(st["shapes"].get<int>(), 4);  // a depth-3 cut of a 2 137-node tree: up to 8 boxes
   ASSERT_FALSE(st["entered"].empty());
   EXPECT_EQ(st["entered"][0].get<uint32_t>(), 0u) << "the walk starts at the root";
+  // The overall colours: a sample of the frame's rays, and in a tree no node is entered by more than the root.
+  EXPECT_GT(st["visit_rays"].get<int>(), 1000);
+  EXPECT_GT(st["root_visits"].get<int>(), 0);
+  EXPECT_EQ(st["root_visits"].get<int>(), st["visits_max"].get<int>());
 
   // The walk reaches the leaf that holds the primitive the pixel shows.
   const uint32_t prim = ray_frame.prim[ray_frame.index(px, py)];
