@@ -87,6 +87,7 @@ class CompareTab {
     std::shared_ptr<const Scene> scene;
     glm::ivec2 pixel{-1};
     AccelStructure accel = AccelStructure::Bvh;
+    double t_end = 0;  // how far it walked
     size_t shapes = 0;  // drawn, for the sidecar
     size_t entered_drawn = 0;  // of those, entered by the ray
   };

@@ -31,21 +31,24 @@ const char* shape_words(AccelStructure a) {
 void CompareTab::update_walk(int side) {
   const RenderResult& res = panels_[side]->result();
   std::optional<glm::ivec2> target = pinned_ ? pinned_ : hover_;
-  glm::ivec2 pixel = target.value_or(glm::ivec2(-1));
+  const glm::ivec2 pixel = target.value_or(glm::ivec2(-1));
+  const Scene& scene = *res.scene;
+  const bool inside = pixel.x >= 0 && pixel.y >= 0 && pixel.x < scene.camera.width && pixel.y < scene.camera.height;
+  PrimaryRay r = inside ? primary_ray(CameraFrame(scene.camera), pixel.x, pixel.y) : PrimaryRay{};
+  // Up to the pixel's hit, as the probe found it (every rung finds the same one), or the far plane. The probe
+  // comes a frame after the pixel does: the walk is redone then.
+  const std::optional<PixelProbe>& probe = probes_[side];
+  const double t_end = probe && probe->x == pixel.x && probe->y == pixel.y && probe->ray && probe->ray->hit
+                           ? probe->ray->t
+                           : r.t_max;
   Walk& w = walks_[side] ? *walks_[side] : walks_[side].emplace();
-  if (w.scene == res.scene && w.pixel == pixel && w.accel == res.options.accel) return;
+  if (w.scene == res.scene && w.pixel == pixel && w.accel == res.options.accel && w.t_end == t_end) return;
   w = Walk{};
   w.scene = res.scene;
   w.pixel = pixel;
   w.accel = res.options.accel;
-  const Scene& scene = *res.scene;
-  if (pixel.x < 0 || pixel.y < 0 || pixel.x >= scene.camera.width || pixel.y >= scene.camera.height) return;
-  PrimaryRay r = primary_ray(CameraFrame(scene.camera), pixel.x, pixel.y);
-  // Up to the pixel's hit, as the probe found it (every rung finds the same one), or the far plane.
-  const std::optional<PixelProbe>& probe = probes_[side];
-  double t_end = probe && probe->x == pixel.x && probe->y == pixel.y && probe->ray && probe->ray->hit ? probe->ray->t
-                                                                                                       : r.t_max;
-  w.walk = structure_.walk(r.ray, r.t_min, t_end);
+  w.t_end = t_end;
+  if (inside) w.walk = structure_.walk(r.ray, r.t_min, t_end);
 }
 
 void CompareTab::draw_structure(int side) {

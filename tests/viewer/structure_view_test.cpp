@@ -37,6 +37,9 @@ TEST_P(StructureWalk, IsALowerBoundOfTheRealQueryAndReachesTheHit) {
       // The grid and the kd-tree list a primitive in every cell it overlaps and their queries test it once
       // (recent_prims.h), so there the walk's count of listings may exceed the tests.
       if (!listed_repeatedly) EXPECT_LE(w.primitives, k.intersection_tests) << "pixel " << x << ", " << y;
+      // The kd-tree's query is the same walk, near cell first, stopping at the hit: it visits no fewer cells.
+      if (GetParam() == AccelStructure::KdTree)
+        EXPECT_LE(w.entered.size(), k.bvh_nodes_visited) << "pixel " << x << ", " << y;
       if (hit) {
         ++hits;
         EXPECT_FALSE(w.entered.empty()) << "pixel " << x << ", " << y;

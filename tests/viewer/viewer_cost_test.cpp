@@ -11,6 +11,7 @@
 
 #include "common/image/cost_image.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/shading/primitive_hit.h"
 #include "raster/zbuffer.h"
 #include "raytrace/bvh.h"
 #include "renderers/renderers.h"
@@ -127,6 +128,19 @@ TEST_P(ViewerCost, StructureOverlayDrawsTheBvhAndTheTiles) {
   EXPECT_GT(st["root_visits"].get<int>(), 0);
   EXPECT_EQ(st["root_visits"].get<int>(), st["visits_max"].get<int>());
 
+  // The walk is the probed pixel's ray up to its hit (not to the far plane: the probe comes a frame after
+  // the pixel, and the walk must be redone then).
+  {
+    auto shared = std::make_shared<const Scene>(scene);
+    viewer::StructureView view;
+    view.update(shared, AccelStructure::Bvh, 1);
+    PrimaryRay r = primary_ray(CameraFrame(scene.camera), px, py);
+    Counters k;
+    std::optional<PrimitiveHit> hit =
+        raytrace::Bvh(scene, 1).closest(r.ray, r.t_min, r.t_max, geometry::RayTriangleTest{}, k);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(st["entered"].get<std::vector<uint32_t>>(), view.walk(r.ray, r.t_min, hit->t).entered);
+  }
   // The walk reaches the leaf that holds the primitive the pixel shows.
   const uint32_t prim = ray_frame.prim[ray_frame.index(px, py)];
   ASSERT_GE(prim, kFloorTriangles);
