@@ -53,7 +53,9 @@ void CompareTab::update_walk(int side) {
 
 void CompareTab::draw_structure(int side) {
   const RenderResult& res = panels_[side]->result();
-  if (!res.scene || !res.frame) return;
+  // A frame of another rung than the one chosen (its re-render is under way): no overlay until it comes, so
+  // that the two panels never take turns rebuilding the one structure.
+  if (!res.scene || !res.frame || res.options.accel != settings_.options.accel) return;
   structure_.update(res.scene, res.options.accel, settings_.options.threads);
   update_walk(side);
   Walk& w = *walks_[side];
