@@ -161,9 +161,10 @@ void draw_cost_key(const std::string& what, uint32_t max, float width) {
   // Ticks at 0, 1, 10, 100, ... and max, on cost_position's log scale; labels left to right, skipping any
   // that would run into the one before (max's label always shows, at the right end).
   std::vector<std::pair<double, std::string>> ticks = {{0, "0"}};
-  for (double v = 1; v < max; v *= 10) ticks.push_back({v, v >= 1e6 ? std::to_string(int(v / 1e6)) + "M"
-                                                                    : v >= 1e3 ? std::to_string(int(v / 1e3)) + "k"
-                                                                               : std::to_string(int(v))});
+  for (double v = 1; v < max; v *= 10)
+    ticks.push_back({v, v >= 1e6   ? std::to_string(int(v / 1e6)) + "M"
+                        : v >= 1e3 ? std::to_string(int(v / 1e3)) + "k"
+                                   : std::to_string(int(v))});
   ticks.push_back({double(max), "max " + std::to_string(max)});
   const float pad = ImGui::CalcTextSize("  ").x, label_y = p.y + bar_h + 5;
   const float max_w = ImGui::CalcTextSize(ticks.back().second.c_str()).x;

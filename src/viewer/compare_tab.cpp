@@ -377,10 +377,10 @@ nlohmann::json CompareTab::describe() const {
       p["renders"] = lp.renders();
       p["partial_frames"] = lp.partial_frames();
       p["progressive"] = lp.result().progressive;
-      p["options"] = {{"accel", std::string(name_of(lp.result().options.accel, kAccelNames))},
-                      {"raster_traversal",
-                       std::string(name_of(lp.result().options.raster_traversal, kRasterTraversalNames))},
-                      {"cost_map", lp.result().options.cost_map}};
+      p["options"] = {
+          {"accel", std::string(name_of(lp.result().options.accel, kAccelNames))},
+          {"raster_traversal", std::string(name_of(lp.result().options.raster_traversal, kRasterTraversalNames))},
+          {"cost_map", lp.result().options.cost_map}};
       if (lp.show_mode() == ShowMode::Cost) p["cost_max"] = lp.cost_max();
       if (settings_.structure.show && walks_[i])
         p["structure"] = {{"describe", structure_.describe()},

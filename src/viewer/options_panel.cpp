@@ -122,8 +122,8 @@ void loops_section(CompareSettings& s, OptionsChange& change) {
       "every rung; show \"cost\" to see the work per pixel, tick \"structure\" to see the structure.");
   change.rerender |= names_combo("traversal", s.options.raster_traversal, kRasterTraversalNames);
   help_marker(
-      "Rasterizer (raster): how its pixel loop finds a triangle's pixels: every pixel of the screen per triangle, its bounding box, "
-      "32x32 tiles with whole-tile rejection, or coarse-to-fine blocks.");
+      "Rasterizer (raster): how its pixel loop finds a triangle's pixels: every pixel of the screen per "
+      "triangle, its bounding box, 32x32 tiles with whole-tile rejection, or coarse-to-fine blocks.");
   int max_threads = int(std::max(1u, std::thread::hardware_concurrency())) * 2;
   change.rerender |=
       ImGui::SliderInt("threads", &s.options.threads, 0, max_threads, s.options.threads == 0 ? "all cores" : "%d");
@@ -158,11 +158,10 @@ void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene
     }
     ImGui::EndCombo();
   }
-  std::initializer_list<std::pair<ShowMode, const char*>> shows = {
-      {ShowMode::Color, "colour"},
-      {ShowMode::Depth, "depth"},
-      {ShowMode::PrimitiveIds, "primitive ids"},
-      {ShowMode::Cost, "cost (work per pixel)"}};
+  std::initializer_list<std::pair<ShowMode, const char*>> shows = {{ShowMode::Color, "colour"},
+                                                                   {ShowMode::Depth, "depth"},
+                                                                   {ShowMode::PrimitiveIds, "primitive ids"},
+                                                                   {ShowMode::Cost, "cost (work per pixel)"}};
   change.show_changed |= enum_combo("show left", s.show_left, shows);
   change.show_changed |= enum_combo("show right", s.show_right, shows);
   help_marker(

@@ -49,7 +49,8 @@ std::string cost_words(const PixelProbe& p) {
   };
   add("primary", CostKind::PrimaryTests, CostKind::PrimaryNodes, "tests");
   add("shadow", CostKind::ShadowTests, CostKind::ShadowNodes, "tests");
-  if (has(CostKind::EdgeTests)) out += (out.empty() ? "" : "; ") + std::to_string(count(CostKind::EdgeTests)) + " edge tests";
+  if (has(CostKind::EdgeTests))
+    out += (out.empty() ? "" : "; ") + std::to_string(count(CostKind::EdgeTests)) + " edge tests";
   if (has(CostKind::DepthTests))
     out += (out.empty() ? "" : "; ") + std::to_string(count(CostKind::DepthTests)) + " depth tests";
   return out;

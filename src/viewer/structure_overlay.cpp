@@ -1,7 +1,7 @@
 // The compare tab's structure overlay: over a raytrace panel its acceleration structure projected by the
 // frame's camera (nodes or cells the probed pixel's ray enters before its hit in bright magenta, the others
-// on viridis by how many of the frame's rays enter them), over a raster panel its 32x32 tiles (the probed pixel's tile bright); the probe's lines about the
-// ray's walk. Each drawn segment is kept in overlays_ for the screenshot's description.
+// on viridis by how many of the frame's rays enter them), over a raster panel its 32x32 tiles (the probed
+// pixel's tile bright); the probe's lines about the ray's walk. Each drawn segment is kept in overlays_ for the screenshot's description.
 #include <imgui.h>
 #include <algorithm>
 
@@ -19,11 +19,16 @@ constexpr size_t kVisitRays = 4096;  // primary rays sampled for the overlay's v
 // What the structure's shapes are called, for the probe.
 const char* shape_words(AccelStructure a) {
   switch (a) {
-    case AccelStructure::Grid: return "non-empty cells";
-    case AccelStructure::KdTree: return "kd-tree cells";
-    case AccelStructure::Sphere: return "objects' spheres";
-    case AccelStructure::Box: return "objects' boxes";
-    default: return "BVH boxes";
+    case AccelStructure::Grid:
+      return "non-empty cells";
+    case AccelStructure::KdTree:
+      return "kd-tree cells";
+    case AccelStructure::Sphere:
+      return "objects' spheres";
+    case AccelStructure::Box:
+      return "objects' boxes";
+    default:
+      return "BVH boxes";
   }
 }
 }  // namespace
@@ -38,9 +43,8 @@ void CompareTab::update_walk(int side) {
   // Up to the pixel's hit, as the probe found it (every rung finds the same one), or the far plane. The probe
   // comes a frame after the pixel does: the walk is redone then.
   const std::optional<PixelProbe>& probe = probes_[side];
-  const double t_end = probe && probe->x == pixel.x && probe->y == pixel.y && probe->ray && probe->ray->hit
-                           ? probe->ray->t
-                           : r.t_max;
+  const double t_end =
+      probe && probe->x == pixel.x && probe->y == pixel.y && probe->ray && probe->ray->hit ? probe->ray->t : r.t_max;
   Walk& w = walks_[side] ? *walks_[side] : walks_[side].emplace();
   if (w.scene == res.scene && w.pixel == pixel && w.accel == res.options.accel && w.t_end == t_end) return;
   w = Walk{};
@@ -131,9 +135,9 @@ void CompareTab::draw_structure_probe(int side) const {
   std::string missed = w.accel == AccelStructure::Grid ? "" : ", misses " + std::to_string(w.walk.missed) + " tested";
   // A grid or kd-tree lists a primitive in every cell it overlaps: there the count is of listings.
   const bool repeats = w.accel == AccelStructure::Grid || w.accel == AccelStructure::KdTree;
-  ImGui::TextWrapped("up to its hit the ray enters %zu %s (%s)%s; %llu primitive%s in them",
-                     w.walk.entered.size(), shape_words(w.accel), first.empty() ? "none" : first.c_str() + 1,
-                     missed.c_str(), (unsigned long long)w.walk.primitives, repeats ? " listings" : "s");
+  ImGui::TextWrapped("up to its hit the ray enters %zu %s (%s)%s; %llu primitive%s in them", w.walk.entered.size(),
+                     shape_words(w.accel), first.empty() ? "none" : first.c_str() + 1, missed.c_str(),
+                     (unsigned long long)w.walk.primitives, repeats ? " listings" : "s");
 }
 
 }  // namespace rastray::viewer

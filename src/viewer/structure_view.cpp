@@ -70,8 +70,8 @@ void StructureView::update(const std::shared_ptr<const Scene>& scene, AccelStruc
     case AccelStructure::Sphere:
     case AccelStructure::Box:
       objects_ = std::make_unique<raytrace::ObjectBounds>(*scene_, accel == AccelStructure::Sphere
-                                                                        ? raytrace::ObjectBounds::Volume::Sphere
-                                                                        : raytrace::ObjectBounds::Volume::Box);
+                                                                       ? raytrace::ObjectBounds::Volume::Sphere
+                                                                       : raytrace::ObjectBounds::Volume::Box);
       break;
     case AccelStructure::Grid: {
       grid_ = std::make_unique<raytrace::UniformGrid>(*scene_);
@@ -247,8 +247,8 @@ VisitCounts StructureView::visits(const Scene& scene, const FrameBuffer& frame, 
   if (!built() || frame.width <= 0 || frame.height <= 0) return v;
   const CameraFrame cam(scene.camera);
   // Every stride-th pixel each way: about max_rays of them.
-  const int stride =
-      std::max(1, int(std::ceil(std::sqrt(double(frame.width) * frame.height / double(std::max<size_t>(1, max_rays))))));
+  const int stride = std::max(
+      1, int(std::ceil(std::sqrt(double(frame.width) * frame.height / double(std::max<size_t>(1, max_rays))))));
   for (int y = stride / 2; y < frame.height; y += stride)
     for (int x = stride / 2; x < frame.width; x += stride) {
       PrimaryRay r = primary_ray(cam, x, y);

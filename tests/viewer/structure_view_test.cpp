@@ -1,6 +1,7 @@
 // The structure overlay's walk (viewer/structure_view.h) against the structures' own traversals: on every
 // pixel of the default scene it is the lower bound its header says it is -- no more primitives than the
-// real query tests (on the rungs that list each primitive once) -- and when the ray hits, it enters a leaf (cell, object) with primitives in it.
+// real query tests (on the rungs that list each primitive once), no more cells than the kd-tree's query
+// visits -- and when the ray hits, it enters a leaf (cell, object) with primitives in it.
 #include <gtest/gtest.h>
 
 #include <algorithm>

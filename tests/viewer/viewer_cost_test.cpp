@@ -1,12 +1,12 @@
 // The viewer's cost view and structure overlay in a real X server, at the two window sizes a classroom
 // projector and a laptop give (1280x720, 1920x1080):
-//   - `--show-right cost`: the raycaster's panel is exactly its cost map on viridis over the log scale
-//     (cost_image.h's map; the picture is computed on the CPU and uploaded as it is, so byte for byte), the
-//     torus (4 096 triangles in a BVH) costs more than the floor (2), and the key's colour bar is drawn;
+//   - `--show-right cost --accel grid`: the raycaster's panel is exactly its grid's cost map on viridis over
+//     the log scale (cost_image.h's map; the picture is computed on the CPU and uploaded as it is, so byte
+//     for byte), the torus (4 096 triangles) costs more than the floor (2), and the key's colour bar is drawn;
 //   - `--structure 3`: the BVH's boxes are drawn over the raycaster's panel where the sidecar says (the
 //     panel differs from the CLI's render only near the listed segments, and on hundreds of pixels), the
-//     probed ray's walk reaches the leaf holding the primitive the pixel shows, and the rasterizer's panel
-//     shows its tile grid.
+//     probed ray's walk is its ray up to its hit and reaches the leaf holding the primitive the pixel shows,
+//     the overall colours come from a sample of the frame's rays, and the rasterizer's panel shows its tiles.
 #include <gtest/gtest.h>
 
 #include "common/image/cost_image.h"
@@ -60,13 +60,18 @@ class ViewerCost : public ::testing::TestWithParam<const char*> {
 };
 
 TEST_P(ViewerCost, CostViewIsTheCostMapOnViridis) {
-  test::Screenshot shot = shoot("--left raster --right raytrace --show-right cost");
+  // The ladders' options reach the panels' renders: the grid's cost map, not the default BVH's.
+  test::Screenshot shot =
+      shoot("--left raster --right raytrace --show-right cost --accel grid --raster-traversal bbox");
   const auto& side = shot.sidecar["panels"][1];
   ASSERT_EQ(side["show"], "cost") << side.dump();
   EXPECT_TRUE(side["options"]["cost_map"].get<bool>());
+  EXPECT_EQ(side["options"]["accel"], "grid");
+  EXPECT_EQ(shot.sidecar["panels"][0]["options"]["raster_traversal"], "bbox");
 
   RenderOptions options;
   options.cost_map = true;
+  options.accel = AccelStructure::Grid;
   FrameBuffer frame = render_with("raytrace", scene, options).frame;
   std::vector<uint32_t> total = total_cost(frame.cost);
   const uint32_t max = *std::max_element(total.begin(), total.end());
