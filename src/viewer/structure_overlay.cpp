@@ -1,7 +1,8 @@
 // The compare tab's structure overlay: over a raytrace panel its acceleration structure projected by the
 // frame's camera (nodes or cells the probed pixel's ray enters before its hit in bright magenta, the others
 // on viridis by how many of the frame's rays enter them), over a raster panel its 32x32 tiles (the probed
-// pixel's tile bright); the probe's lines about the ray's walk. Each drawn segment is kept in overlays_ for the screenshot's description.
+// pixel's tile bright); the probe's lines about the ray's walk. Each drawn segment is kept in overlays_ for
+// the screenshot's description.
 #include <imgui.h>
 #include <algorithm>
 
