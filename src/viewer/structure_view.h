@@ -4,8 +4,8 @@
 // primary ray enters before its hit, by the structures' own conservative slab test (raytrace/box_test.h).
 //
 // The walk is the set of boxes a closest-hit traversal cannot skip once it knows the hit: the lower bound of
-// the real traversal, which may open a few more before it has found the hit. The renderer's exact counts at
-// the pixel are its cost map's (the probe shows both).
+// the real traversal, which may open a few more before it has found the hit (the BVH's binary one: its fast
+// path counts 8-wide nodes). The renderer's exact counts at the pixel are its cost map's (the probe shows both).
 #pragma once
 #include <glm/glm.hpp>
 #include <memory>

@@ -9,6 +9,7 @@
 #include "common/scene/load/scene_loader.h"
 #include "common/shading/primitive_hit.h"
 #include "raytrace/accel/accelerator.h"
+#include "raytrace/bvh.h"
 #include "support/test_support.h"
 #include "viewer/structure_view.h"
 
@@ -27,6 +28,11 @@ TEST_P(StructureWalk, IsALowerBoundOfTheRealQueryAndReachesTheHit) {
   auto accel = raytrace::make_accelerator(*scene, GetParam(), 1);
   const CameraFrame cam(scene->camera);
   const geometry::RayTriangleTest test{};
+  std::unique_ptr<raytrace::Bvh> scalar;
+  if (GetParam() == AccelStructure::Bvh || GetParam() == AccelStructure::BvhMedian)
+    scalar = std::make_unique<raytrace::Bvh>(
+        *scene, 1, raytrace::Bvh::Traversal::Scalar,
+        GetParam() == AccelStructure::Bvh ? raytrace::BvhSplit::Sah : raytrace::BvhSplit::Median);
   int hits = 0;
   const bool listed_repeatedly = GetParam() == AccelStructure::Grid || GetParam() == AccelStructure::KdTree;
   for (int y = 0; y < 48; ++y)
@@ -41,6 +47,12 @@ TEST_P(StructureWalk, IsALowerBoundOfTheRealQueryAndReachesTheHit) {
       // The kd-tree's query is the same walk, near cell first, stopping at the hit: it visits no fewer cells.
       if (GetParam() == AccelStructure::KdTree)
         EXPECT_LE(w.entered.size(), k.bvh_nodes_visited) << "pixel " << x << ", " << y;
+      // So is the BVH's teaching path (the fast path counts 8-wide nodes, fewer than the binary boxes).
+      if (scalar) {
+        Counters ks;
+        scalar->closest_scalar(r.ray, r.t_min, r.t_max, test, ks);
+        EXPECT_LE(w.entered.size(), ks.bvh_nodes_visited) << "pixel " << x << ", " << y;
+      }
       if (hit) {
         ++hits;
         EXPECT_FALSE(w.entered.empty()) << "pixel " << x << ", " << y;
