@@ -17,6 +17,8 @@ PixelProbe Prober::probe(const std::string& renderer, const std::shared_ptr<cons
   p.depth = frame.depth[i];
   p.prim = frame.prim[i];
   p.color = frame.color[i];
+  for (int k = 0; k < kCostKinds; ++k)
+    if (frame.cost.per_pixel[k].size() == frame.color.size()) p.cost[k] = frame.cost.per_pixel[k][i];
   if (!scene || scene->camera.width != frame.width || scene->camera.height != frame.height) {
     p.note = "the frame is from another scene or size";
     return p;
@@ -34,6 +36,9 @@ PixelProbe Prober::probe(const std::string& renderer, const std::shared_ptr<cons
     cached->options = options;
   }
   PixelExplanation e = cached->explainer->explain(p.prim, x, y);
+  if (renderer == "raytrace" && options.accel != AccelStructure::Bvh)
+    p.note = "tests recomputed through the BVH; the cost line is the " +
+             std::string(name_of(options.accel, kAccelNames)) + " render's own";
   p.edges = e.edges;
   p.ray = e.ray;
   return p;
