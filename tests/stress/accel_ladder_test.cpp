@@ -41,6 +41,11 @@ class AccelLadder : public ::testing::TestWithParam<Param> {};
 TEST_P(AccelLadder, EveryRungIsRaytraceNaiveBitForBit) {
   const auto& [scene_name, v] = GetParam();
   const bool huge = scene_name == "million_subpixel";
+#if defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer the seven structures' builds over a million triangles take more than the test's ten
+  // minutes; the Release suite runs it (about 10 s).
+  if (huge) GTEST_SKIP() << "the million-triangle scene runs in the Release suite only";
+#endif
   Scene scene = scene_name.rfind("asset:", 0) == 0 ? test::asset_scene(scene_name.substr(6), 48, 36)
                                                    : test::stress_scene(scene_name, huge ? 4 : 48, huge ? 3 : 36);
   RenderOptions o;
