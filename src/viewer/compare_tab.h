@@ -21,6 +21,18 @@ struct ImFont;
 
 namespace rastray::viewer {
 
+// The probed ray's walk through the structure overlay's structure, and what it was for. (At namespace scope:
+// nested in CompareTab, clang cannot default-construct it inside std::optional while the class is defined.)
+struct ProbedWalk {
+  RayWalk walk;
+  std::shared_ptr<const Scene> scene;
+  glm::ivec2 pixel{-1};
+  AccelStructure accel = AccelStructure::Bvh;
+  double t_end = 0;  // how far it walked
+  size_t shapes = 0;  // drawn, for the sidecar
+  size_t entered_drawn = 0;  // of those, entered by the ray
+};
+
 class CompareTab {
  public:
   CompareTab(const gl::Programs& programs, SceneState scene, CompareSettings settings);
@@ -82,16 +94,7 @@ class CompareTab {
   std::array<Overlays, 3> overlays_;
   // The structure overlay: the structure, the probed ray's walk through it per side (and what it was for).
   StructureView structure_;
-  struct Walk {
-    RayWalk walk;
-    std::shared_ptr<const Scene> scene;
-    glm::ivec2 pixel{-1};
-    AccelStructure accel = AccelStructure::Bvh;
-    double t_end = 0;  // how far it walked
-    size_t shapes = 0;  // drawn, for the sidecar
-    size_t entered_drawn = 0;  // of those, entered by the ray
-  };
-  std::array<std::optional<Walk>, 2> walks_;
+  std::array<std::optional<ProbedWalk>, 2> walks_;
   struct Visits {
     VisitCounts counts;
     std::shared_ptr<const FrameBuffer> frame;  // what they were counted on

@@ -46,9 +46,9 @@ void CompareTab::update_walk(int side) {
   const std::optional<PixelProbe>& probe = probes_[side];
   const double t_end =
       probe && probe->x == pixel.x && probe->y == pixel.y && probe->ray && probe->ray->hit ? probe->ray->t : r.t_max;
-  Walk& w = walks_[side] ? *walks_[side] : walks_[side].emplace();
+  ProbedWalk& w = walks_[side] ? *walks_[side] : walks_[side].emplace();
   if (w.scene == res.scene && w.pixel == pixel && w.accel == res.options.accel && w.t_end == t_end) return;
-  w = Walk{};
+  w = ProbedWalk{};
   w.scene = res.scene;
   w.pixel = pixel;
   w.accel = res.options.accel;
@@ -63,7 +63,7 @@ void CompareTab::draw_structure(int side) {
   if (!res.scene || !res.frame || res.options.accel != settings_.options.accel) return;
   structure_.update(res.scene, res.options.accel, settings_.options.threads);
   update_walk(side);
-  Walk& w = *walks_[side];
+  ProbedWalk& w = *walks_[side];
   std::vector<uint32_t> entered = w.walk.entered;
   std::sort(entered.begin(), entered.end());
   const CameraFrame cam(res.scene->camera);
@@ -126,7 +126,7 @@ void CompareTab::draw_structure_probe(int side) const {
     return;
   }
   if (renderer != "raytrace" || !walks_[side] || !structure_.built()) return;
-  const Walk& w = *walks_[side];
+  const ProbedWalk& w = *walks_[side];
   ImGui::TextWrapped("structure: %s", structure_.describe().c_str());
   if (w.pixel.x < 0 || w.accel == AccelStructure::None) return;
   std::string first;
