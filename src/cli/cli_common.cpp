@@ -44,6 +44,20 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->check(integer_in(0, 8192));
   app.add_option("--sphere-segments", o.render.sphere_segments, "rasterizer sphere tessellation (0: automatic)")
       ->check(integer_in(0, 4096));
+  app.add_option("--tessellation", o.render.tessellation,
+                 "rasterizer: segments around every torus, cylinder and capsule (and sphere, unless "
+                 "--sphere-segments); 0: automatic, chords within 0.02 px")
+      ->check(integer_in(0, 4096));
+  app.add_option("--root-finder", o.root_finder,
+                 "raycaster's torus roots: isolate (the default: derivative isolation, tangent roots kept), "
+                 "closed-form (Ferrari), sturm, newton (from the bound's entry) or march (sphere tracing)");
+  app.add_option("--root-tolerance", o.render.roots.tolerance,
+                 "stop refining a root at this fraction of the bounded chord (default 1e-12)")
+      ->check(number_at_least(0));
+  app.add_option("--root-steps", o.render.roots.max_steps, "at most this many newton iterations or march steps")
+      ->check(integer_in(1, 1000000));
+  app.add_option("--bound", o.bound,
+                 "bounding volume the torus ray is clipped to first: none, sphere (the default) or box");
   app.add_option("--ray-triangle", o.ray_triangle, "watertight, moller or planar");
   app.add_option("--precision", o.precision, "double or float (ray-triangle arithmetic)");
   app.add_option("--texture-filter", o.texture_filter, "bilinear or nearest");
@@ -131,6 +145,8 @@ void resolve_common_options(CommonOptions& o) {
     throw InputError("--depth-format " + o.depth_format + ": expected eye, float, reversed or int24");
   o.render.accel = enum_named(o.accel, kAccelNames, "--accel");
   o.render.raster_traversal = enum_named(o.raster_traversal, kRasterTraversalNames, "--raster-traversal");
+  o.render.roots.method = enum_named(o.root_finder, kRootFinderNames, "--root-finder");
+  o.render.roots.bound = enum_named(o.bound, kRootBoundNames, "--bound");
   // The numbers (--threads, --spp, ...) were checked on their text as the command line was parsed.
 }
 

@@ -22,6 +22,8 @@ struct CommonOptions {
   std::string depth_format = "eye";
   std::string accel = "bvh";
   std::string raster_traversal = "tiles";
+  std::string root_finder = "isolate";
+  std::string bound = "sphere";
   std::string shadow_offset;  // "bound", "epsilon"; empty: epsilon if epsilon_given, else bound
   bool epsilon_given = false;  // --shadow-epsilon or --shadow-epsilon-fixed on the command line
 };

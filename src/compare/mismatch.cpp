@@ -38,7 +38,8 @@ std::optional<ScreenTriangle> screen_triangle(const Scene& scene, const CameraFr
   return s;
 }
 
-bool is_sphere(const Scene& scene, uint32_t prim) { return prim != kNoPrim && prim >= scene.triangles.size(); }
+// A sphere, torus, cylinder or capsule: the rasterizer draws it as a tessellation.
+bool is_tessellated(const Scene& scene, uint32_t prim) { return prim != kNoPrim && prim >= scene.triangles.size(); }
 
 int color_difference(const glm::vec3& a, const glm::vec3& b) {
   int m = 0;
@@ -192,7 +193,7 @@ Judged classify(const Context& k, int x, int y, bool& shadow) {
   bool ha = pa != kNoPrim, hb = pb != kNoPrim;
   shadow = false;
   if (!ha && !hb) return {};
-  if (is_sphere(scene, pa) || is_sphere(scene, pb)) {
+  if (is_tessellated(scene, pa) || is_tessellated(scene, pb)) {
     bool differs = pa != pb || std::abs(a.depth[i] - b.depth[i]) > kTieRelative * std::abs(a.depth[i]) ||
                    color_difference(a.color[i], b.color[i]) > kColorSteps;
     if (!differs) return {};

@@ -6,6 +6,7 @@
 
 #include "common/geometry/ray_exact.h"
 #include "common/geometry/ray_sphere.h"
+#include "common/scene/analytic_shape.h"
 #include "common/shading/primitive_hit.h"
 
 namespace rastray {
@@ -52,6 +53,10 @@ VisibilityReferee::VisibilityReferee(const Scene& scene, const CameraFrame& cam)
   }
   for (const Sphere& s : scene.spheres) boxes_.push_back(grown(glm::dvec3(s.center) - double(s.radius),
                                                                glm::dvec3(s.center) + double(s.radius)));
+  for (const AnalyticShape& s : scene.analytic) {
+    geometry::Box3 box = shape_box(s);
+    boxes_.push_back(grown(box.lo, box.hi));
+  }
 }
 
 ExactHit VisibilityReferee::first_hit(int x, int y) const {
@@ -94,8 +99,7 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
       }
       on_boundary = c.on_boundary;
     } else {
-      const Sphere& s = scene_.spheres[prim - triangles];
-      std::optional<double> hit = geometry::ray_sphere(ray, s.center, s.radius, t_min, t_max);
+      std::optional<double> hit = analytic_hit(prim, ray, t_min, t_max);
       if (!hit) continue;
       t = *hit;
     }
@@ -117,13 +121,16 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
 
 bool VisibilityReferee::covers(uint32_t prim, int x, int y) const {
   const auto [ray, t_min, t_max] = primary_ray(cam_, x, y);
-  if (prim >= scene_.triangles.size()) {
-    const Sphere& s = scene_.spheres[prim - scene_.triangles.size()];
-    return geometry::ray_sphere(ray, s.center, s.radius, t_min, t_max).has_value();
-  }
+  if (prim >= scene_.triangles.size()) return analytic_hit(prim, ray, t_min, t_max).has_value();
   const geometry::TrianglePoints p = triangle_points(scene_, prim);
   const double t = plane_t(ray, p);
   return crossing(ray, p).touches && t > t_min && t < t_max;
+}
+
+std::optional<double> VisibilityReferee::analytic_hit(uint32_t prim, const geometry::Ray& ray, double t_min,
+                                                     double t_max) const {
+  if (const Sphere* s = scene_.sphere_of(prim)) return geometry::ray_sphere(ray, s->center, s->radius, t_min, t_max);
+  return intersect_shape_reference(*scene_.analytic_of(prim), ray, t_min, t_max);
 }
 
 Verdict VisibilityReferee::judge(int x, int y, uint32_t left, uint32_t right) const {

@@ -33,12 +33,15 @@ class VisibilityReferee {
   VisibilityReferee(const Scene& scene, const CameraFrame& cam);
   // The exact first hit of pixel (x, y)'s camera ray within the camera's near and far planes.
   ExactHit first_hit(int x, int y) const;
-  // Does the ray exactly meet primitive prim (its closed triangle, or the sphere) within the planes?
+  // Does the ray exactly meet primitive prim (its closed triangle, sphere or shape) within the planes?
   bool covers(uint32_t prim, int x, int y) const;
   // The verdict where the left side shows `left` and the right side `right` (two different primitives).
   Verdict judge(int x, int y, uint32_t left, uint32_t right) const;
 
  private:
+  // A sphere's stable root, or a torus's, cylinder's or capsule's reference root (analytic_shape.h).
+  std::optional<double> analytic_hit(uint32_t prim, const geometry::Ray& ray, double t_min, double t_max) const;
+
   const Scene& scene_;
   const CameraFrame cam_;
   std::vector<geometry::Box3> boxes_;  // of every primitive

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/geometry/ray_triangle.h"
+#include "common/scene/analytic_shape.h"
 #include "common/shading/primitive_hit.h"
 
 namespace rastray {
@@ -16,6 +17,11 @@ ShadowTruth::ShadowTruth(const Scene& scene) : scene_(scene) {
   for (const Sphere& s : scene.spheres) {
     glm::dvec3 c(s.center), r(s.radius);
     boxes_.push_back({c - r, c + r});
+  }
+  for (const AnalyticShape& s : scene.analytic) {  // grown as the referee's: the slab test rounds
+    geometry::Box3 box = shape_box(s);
+    glm::dvec3 pad = 1e-9 * (glm::abs(box.lo) + glm::abs(box.hi) + 1.0);
+    boxes_.push_back({box.lo - pad, box.hi + pad});
   }
 }
 

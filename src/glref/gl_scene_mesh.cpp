@@ -1,5 +1,7 @@
 #include "glref/gl_scene_mesh.h"
 
+#include "common/scene/analytic_shape.h"
+
 namespace rastray::glref {
 
 namespace {
@@ -23,7 +25,9 @@ SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>
     glm::dvec3 cross = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
     double length = glm::length(cross);
     glm::dvec3 face = length > 0 ? cross / length : glm::dvec3(0);  // a sphere's pole triangles may be slivers
-    int material = t.sphere >= 0 ? scene.spheres[size_t(t.sphere)].material : scene.triangles[t.prim].material;
+    int material = t.sphere >= 0     ? scene.spheres[size_t(t.sphere)].material
+                   : t.analytic >= 0 ? scene.analytic[size_t(t.analytic)].material
+                                     : scene.triangles[t.prim].material;
     for (int k = 0; k < 3; ++k) {
       GlVertex& v = mesh.vertices[i * 3 + k];
       store(v.position, t.p[k]);
@@ -31,7 +35,9 @@ SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>
       store(v.normal, glm::vec3(face));
       v.uv[0] = v.uv[1] = 0;
       v.prim = t.prim;
-      if (t.sphere < 0) {
+      if (t.analytic >= 0) {  // the shape's own normal at the vertex (which lies on the surface)
+        store(v.normal, glm::vec3(shape_normal(scene.analytic[size_t(t.analytic)], t.p[k])));
+      } else if (t.sphere < 0) {
         uint32_t index = scene.triangles[t.prim].v[k];
         if (!scene.normals.empty()) store(v.normal, scene.normals[index]);
         if (!scene.uvs.empty()) {

@@ -287,10 +287,10 @@ void add_scene_notes(const Scene& scene, const RenderOptions& options, const Sce
                     " and a 1.5-texel normal offset, as the raster's");
   else
     notes.push_back("shadows: none (the scene has no shadowing light)");
-  if (!scene.spheres.empty())
-    notes.push_back("spheres: drawn as the raster's tessellation (" +
+  if (!scene.spheres.empty() || !scene.analytic.empty())
+    notes.push_back("spheres, tori, cylinders, capsules: drawn as the raster's tessellation (" +
                     std::to_string(gpu.triangles.size() - scene.triangles.size()) +
-                    " triangles), shaded with the analytic normal");
+                    " triangles), shaded with the analytic normal (a shape's at its vertices, interpolated)");
   notes.push_back("shaders: " + gpu.program.origin());
   if (options.threads > 0)
     notes.push_back("threads: Mesa runs its own (llvmpipe reads LP_NUM_THREADS from the environment), not --threads");

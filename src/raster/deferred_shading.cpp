@@ -40,14 +40,14 @@ void shade_pixel(const DeferredShading& s, const VisibilityBuffer& vb, size_t i,
   const RasterTriangle& t = s.triangles[vb.source[i]];
   SurfaceHit surface;
   glm::dvec3 point;  // where the shadow map is looked up, in double: float would be 0.5 off at 10^7
-  if (t.sphere < 0) {
+  if (!t.tessellated()) {
     surface = triangle_surface(s.scene, t.prim, vb.bary[i], s.cam.eye);
     point = surface.point;
   } else {
-    // A tessellated sphere: the point on its triangle, shaded as the analytic sphere there.
+    // A tessellated sphere or shape: the point on its triangle, shaded as the analytic surface there.
     glm::dvec2 b = vb.bary[i];
     point = (1.0 - b.x - b.y) * t.p[0] + b.x * t.p[1] + b.y * t.p[2];
-    surface = sphere_surface(s.scene, size_t(t.sphere), point, s.cam.eye);
+    surface = analytic_or_triangle_surface(s.scene, PrimitiveHit{t.prim, 0, 0, 0}, point, s.cam.eye);
   }
   surface.depth = vb.depth[i];
   for (size_t l = 0; l < s.scene.lights.size(); ++l) {

@@ -12,7 +12,9 @@ namespace rastray::raytrace {
 namespace {
 
 bool is_default_test(const geometry::RayTriangleTest& test) {
-  return test.method == RayTriangleMethod::Watertight && test.precision == Precision::Double;
+  // The wide path's scalar fallback (ties, analytic surfaces) uses the default test, root finder included.
+  return test.method == RayTriangleMethod::Watertight && test.precision == Precision::Double &&
+         test.roots == geometry::RootFinding{};
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include <thread>
 #include <utility>
 
+#include "common/scene/analytic_shape.h"
 #include "common/util/huge_pages.h"
 #include "common/util/parallel.h"
 #include "raytrace/bvh.h"
@@ -80,14 +81,21 @@ PrimRef make_ref(const Scene& scene, uint32_t prim) {
       lo = glm::min(lo, scene.positions[v]);
       hi = glm::max(hi, scene.positions[v]);
     }
-  } else {
+  } else if (const Sphere* s = scene.sphere_of(prim)) {
     // In double, then rounded outward to float: far from the origin a float centre +- r would round back
     // onto the centre (at 10^7 floats are 1 apart) and the box would miss the sphere.
-    const Sphere& s = scene.spheres[prim - scene.triangles.size()];
-    const double r = double(s.radius) * (1 + 1e-5);  // a little room for the rounding of the analytic root
+    const double r = double(s->radius) * (1 + 1e-5);  // a little room for the rounding of the analytic root
     for (int a = 0; a < 3; ++a) {
-      lo[a] = float_below(double(s.center[a]) - r);
-      hi[a] = float_above(double(s.center[a]) + r);
+      lo[a] = float_below(double(s->center[a]) - r);
+      hi[a] = float_above(double(s->center[a]) + r);
+    }
+  } else {
+    // A torus, cylinder or capsule: its exact box, grown by 1e-5 of its size for the rounding of the root.
+    geometry::Box3 box = shape_box(*scene.analytic_of(prim));
+    glm::dvec3 pad = 1e-5 * (box.hi - box.lo);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = float_below(box.lo[a] - pad[a]);
+      hi[a] = float_above(box.hi[a] + pad[a]);
     }
   }
   return PrimRef{{Float4{lo.x, lo.y, lo.z, 0}, Float4{hi.x, hi.y, hi.z, 0}}, prim};

@@ -21,7 +21,7 @@ class RayExplainer : public PixelExplainer {
   }
 
   PixelExplanation explain(uint32_t /*frame_prim*/, int x, int y) const override {
-    geometry::RayTriangleTest test{options_.ray_triangle, options_.precision};
+    geometry::RayTriangleTest test{options_.ray_triangle, options_.precision, options_.roots};
     PrimaryRay r = primary_ray(cam_, x, y);
     RayProbe probe;
     Counters k;

@@ -46,6 +46,7 @@ bool same_geometry(const Scene& a, const Scene& b) {
   return a.positions == b.positions &&
          std::equal(a.triangles.begin(), a.triangles.end(), b.triangles.begin(), b.triangles.end(), same_triangle) &&
          std::equal(a.spheres.begin(), a.spheres.end(), b.spheres.begin(), b.spheres.end(), same_sphere) &&
+         a.analytic == b.analytic &&
          std::equal(a.meshes.begin(), a.meshes.end(), b.meshes.begin(), b.meshes.end(), same_mesh);
 }
 

@@ -51,7 +51,7 @@ TEST(BadJson, UnknownFieldIsOneWarningNamingIt) {
 }
 
 TEST(BadJson, NothingToDraw) {
-  expect_json_error("{" + kCamera + "}", {"bad.json: the scene has no triangles and no spheres"});
+  expect_json_error("{" + kCamera + "}", {"bad.json: the scene has no triangles, spheres, tori, cylinders or capsules"});
 }
 
 TEST(BadJson, CameraEyeEqualsTarget) {

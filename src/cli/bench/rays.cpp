@@ -5,7 +5,7 @@ namespace rastray::bench {
 std::vector<ShadowRay> visible_shadow_rays(const Scene& scene, const raytrace::Bvh& bvh, const RenderOptions& options) {
   const CameraFrame cam(scene.camera);
   const Features features = scene.features();
-  const geometry::RayTriangleTest test{options.ray_triangle, options.precision};
+  const geometry::RayTriangleTest test{options.ray_triangle, options.precision, options.roots};
   Counters counters;
   std::vector<ShadowRay> rays;
   for (int y = 0; y < scene.camera.height; ++y)

@@ -35,7 +35,7 @@ struct Context {
 // for our BVH, so the two curves compare like with like.
 double visibility_seconds(const Scene& scene, const SuiteOptions& o, const peers::EmbreeDevice* device) {
   const int threads = resolve_threads(o.render.threads);
-  const geometry::RayTriangleTest test{o.render.ray_triangle, o.render.precision};
+  const geometry::RayTriangleTest test{o.render.ray_triangle, o.render.precision, o.render.roots};
   std::vector<ShadowRay> shadow;
   {
     raytrace::Bvh bvh(scene, threads);

@@ -181,7 +181,7 @@ void shadow_row(RayBench& b, SceneBench& out) {
 void ray_rows(const Scene& scene, const SuiteOptions& o, SceneBench& out) {
   const RenderOptions& r = o.render;
   const int threads = resolve_threads(r.threads);
-  RayBench b{scene, o, threads, geometry::RayTriangleTest{r.ray_triangle, r.precision}, {}, {}, {}, {}, {}};
+  RayBench b{scene, o, threads, geometry::RayTriangleTest{r.ray_triangle, r.precision, r.roots}, {}, {}, {}, {}, {}};
   if (peers::embree_available())
     b.device = std::make_unique<peers::EmbreeDevice>(threads);
   else

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/geometry/ray_sphere.h"
+
 namespace rastray::geometry {
 
 std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, double t_min, double t_max) {
@@ -33,7 +35,7 @@ std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, dou
       }
     }
   }
-  if (ds != 0) {  // the two cap discs, planes s = 0 and s = h
+  if (cyl.caps && ds != 0) {  // the two cap discs, planes s = 0 and s = h
     for (int cap = 0; cap < 2; ++cap) {
       double t = ((cap ? h : 0.0) - os) / ds;
       glm::dvec3 w = op + t * dp;
@@ -41,6 +43,92 @@ std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, dou
     }
   }
   return best;
+}
+
+namespace {
+// Where p lies against the axis: its height s along the unit axis a from p0, and its offset from the axis.
+struct AxisCoordinates {
+  glm::dvec3 a, radial;
+  double s = 0, h = 0;
+};
+AxisCoordinates axis_coordinates(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p) {
+  AxisCoordinates c;
+  glm::dvec3 axis = p1 - p0;
+  c.h = glm::length(axis);
+  c.a = c.h > 0 ? axis / c.h : glm::dvec3(0, 0, 1);
+  c.s = glm::dot(p - p0, c.a);
+  c.radial = (p - p0) - c.s * c.a;
+  return c;
+}
+glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
+  double l = glm::length(v);
+  return l > 0 ? v / l : fallback;
+}
+// Any unit vector perpendicular to a.
+glm::dvec3 perpendicular(const glm::dvec3& a) {
+  return glm::normalize(glm::cross(a, std::abs(a.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+}
+// The cylinder part nearest p: the side, or (with caps) the disc at s = 0 or s = h.
+CylinderPart nearest_part(const Cylinder& cyl, const AxisCoordinates& c) {
+  double side = std::abs(glm::length(c.radial) - cyl.radius);
+  if (!cyl.caps) return CylinderPart::Side;
+  double cap0 = std::abs(c.s), cap1 = std::abs(c.s - c.h);
+  if (side <= cap0 && side <= cap1) return CylinderPart::Side;
+  return cap0 <= cap1 ? CylinderPart::Cap0 : CylinderPart::Cap1;
+}
+}  // namespace
+
+glm::dvec3 cylinder_normal(const Cylinder& cyl, const glm::dvec3& p) {
+  AxisCoordinates c = axis_coordinates(cyl.p0, cyl.p1, p);
+  switch (nearest_part(cyl, c)) {
+    case CylinderPart::Cap0: return -c.a;
+    case CylinderPart::Cap1: return c.a;
+    default: return unit_or(c.radial, perpendicular(c.a));
+  }
+}
+
+glm::dvec3 cylinder_project(const Cylinder& cyl, const glm::dvec3& p) {
+  AxisCoordinates c = axis_coordinates(cyl.p0, cyl.p1, p);
+  double s = std::clamp(c.s, 0.0, c.h);
+  glm::dvec3 radial = c.radial;
+  switch (nearest_part(cyl, c)) {
+    case CylinderPart::Cap0: s = 0; break;
+    case CylinderPart::Cap1: s = c.h; break;
+    default: radial = cyl.radius * unit_or(c.radial, perpendicular(c.a));
+  }
+  if (glm::length(radial) > cyl.radius) radial = cyl.radius * glm::normalize(radial);
+  return cyl.p0 + s * c.a + radial;
+}
+
+std::optional<double> ray_capsule(const Ray& ray, const Capsule& cap, double t_min, double t_max) {
+  std::optional<double> best;
+  auto consider = [&](std::optional<double> t) {
+    if (t && (!best || *t < *best)) best = t;
+  };
+  if (auto side = ray_cylinder(ray, Cylinder{cap.p0, cap.p1, cap.radius, false}, t_min, t_max)) consider(side->t);
+  glm::dvec3 axis = cap.p1 - cap.p0;
+  for (int end = 0; end < 2; ++end) {
+    const glm::dvec3& c = end ? cap.p1 : cap.p0;
+    auto roots = ray_sphere_roots(ray, c, cap.radius);
+    if (!roots) continue;
+    for (double t : {roots->x, roots->y}) {
+      if (!(t > t_min && t < t_max)) continue;
+      // Only the half-sphere beyond its end of the segment (the other half lies inside the tube).
+      double s = glm::dot(ray.origin + t * ray.dir - c, axis);
+      if (end ? s >= 0 : s <= 0) consider(t);
+    }
+  }
+  return best;
+}
+
+glm::dvec3 capsule_normal(const Capsule& cap, const glm::dvec3& p) {
+  SegmentClosest c = closest_points_segments(cap.p0, cap.p1, p, p);
+  return unit_or(p - c.c0, perpendicular(unit_or(cap.p1 - cap.p0, glm::dvec3(0, 0, 1))));
+}
+
+glm::dvec3 capsule_project(const Capsule& cap, const glm::dvec3& p) {
+  SegmentClosest c = closest_points_segments(cap.p0, cap.p1, p, p);
+  return c.c0 + cap.radius * capsule_normal(cap, p);
 }
 
 SegmentClosest closest_points_segments(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,

@@ -11,10 +11,12 @@
 
 namespace rastray::geometry {
 
-// The solid cylinder of radius `radius` around the segment p0p1, closed by two discs.
+// The cylinder of radius `radius` around the segment p0p1, closed by two discs (or an open tube, caps false).
 struct Cylinder {
   glm::dvec3 p0{0}, p1{0, 0, 1};
   double radius = 1;
+  bool caps = true;
+  bool operator==(const Cylinder&) const = default;
 };
 enum class CylinderPart { Side, Cap0, Cap1 };
 struct CylinderHit {
@@ -24,11 +26,22 @@ struct CylinderHit {
 // The nearest t in (t_min, t_max) where the ray meets the cylinder's surface, and which part it hit.
 std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, double t_min, double t_max);
 
+// The point of the cylinder's surface nearest p (side or cap), and the outward unit normal there.
+glm::dvec3 cylinder_project(const Cylinder& cyl, const glm::dvec3& p);
+glm::dvec3 cylinder_normal(const Cylinder& cyl, const glm::dvec3& p);
+
 // All points within `radius` of the segment p0p1.
 struct Capsule {
   glm::dvec3 p0{0}, p1{0};
   double radius = 0;
+  bool operator==(const Capsule&) const = default;
 };
+// The nearest t in (t_min, t_max) where the ray meets the capsule's surface: the open tube's quadratic,
+// then the two end spheres' (each only where it is not inside the tube).
+std::optional<double> ray_capsule(const Ray& ray, const Capsule& cap, double t_min, double t_max);
+// The point of the capsule's surface nearest p: out from the segment's nearest point by the radius; its normal.
+glm::dvec3 capsule_project(const Capsule& cap, const glm::dvec3& p);
+glm::dvec3 capsule_normal(const Capsule& cap, const glm::dvec3& p);
 struct SegmentClosest {
   double s = 0, t = 0;  // closest points p0 + s (p1 - p0) and q0 + t (q1 - q0), s, t in [0, 1]
   glm::dvec3 c0{0}, c1{0};

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "common/geometry/ray.h"
+#include "common/geometry/root_finding.h"
 namespace rastray {
 // The three methods and two precisions (the geometry owns them; RenderOptions names them).
 enum class RayTriangleMethod { Watertight, MollerTrumbore, Planar };
@@ -45,6 +46,7 @@ inline constexpr double kShearedEdgeBound = 32 * 0x1p-53;
 struct RayTriangleTest {
   RayTriangleMethod method = RayTriangleMethod::Watertight;
   Precision precision = Precision::Double;
+  RootFinding roots{};  // the analytic surfaces' root finder (the torus's quartic); triangles ignore it
 
   std::optional<TriangleHit> operator()(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
                                         const glm::dvec3& p2, double t_min, double t_max) const;

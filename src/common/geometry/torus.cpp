@@ -4,20 +4,132 @@
 #include <cmath>
 
 #include "common/geometry/polynomial.h"
+#include "common/geometry/quartic.h"
 #include "common/geometry/ray_sphere.h"
+#include "common/geometry/sturm.h"
 
 namespace rastray::geometry {
 
 namespace {
 // An orthonormal frame (e1, e2, axis) for the torus, e1 from the coordinate axis least parallel to it.
-void frame(const glm::dvec3& axis, glm::dvec3& e1, glm::dvec3& e2) {
-  glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+template <class V>
+void frame(const V& axis, V& e1, V& e2) {
+  V helper = std::abs(axis.x) < 0.9 ? V(1, 0, 0) : V(0, 1, 0);
   e1 = glm::normalize(glm::cross(axis, helper));
   e2 = glm::cross(axis, e1);
 }
 
-glm::dvec3 to_local(const glm::dvec3& v, const glm::dvec3& e1, const glm::dvec3& e2, const glm::dvec3& axis) {
+template <class V>
+V to_local(const V& v, const V& e1, const V& e2, const V& axis) {
   return {glm::dot(v, e1), glm::dot(v, e2), glm::dot(v, axis)};
+}
+
+// The ray in the torus frame with a unit direction: the point at u is o + u d, u = t * len.
+struct LocalRay {
+  glm::dvec3 o, d;
+  double len = 0;
+};
+
+LocalRay local_ray(const Ray& ray, const Torus& torus) {
+  LocalRay l;
+  l.len = glm::length(ray.dir);
+  glm::dvec3 e1, e2;
+  frame(torus.axis, e1, e2);
+  l.o = to_local(ray.origin - torus.center, e1, e2, torus.axis);
+  l.d = to_local(ray.dir / l.len, e1, e2, torus.axis);
+  return l;
+}
+
+double local_distance(const glm::dvec3& q, double R, double r) {
+  return std::hypot(std::hypot(q.x, q.y) - R, q.z) - r;
+}
+
+// The part [u_lo, u_hi] of the ray's range [u_min, u_max] inside the bounding volume; nothing when it misses.
+std::optional<glm::dvec2> bounded_chord(const LocalRay& l, double R, double r, RootBound bound, double u_min,
+                                        double u_max) {
+  glm::dvec2 chord;
+  if (bound == RootBound::Sphere) {
+    auto c = ray_sphere_roots(Ray{l.o, l.d}, glm::dvec3(0), R + r);
+    if (!c) return std::nullopt;
+    chord = *c;
+  } else if (bound == RootBound::Box) {  // slabs of the box |x|, |y| <= R + r, |z| <= r
+    chord = {-INFINITY, INFINITY};
+    const double half[3] = {R + r, R + r, r};
+    for (int a = 0; a < 3; ++a) {
+      if (l.d[a] == 0) {
+        if (std::abs(l.o[a]) > half[a]) return std::nullopt;
+        continue;
+      }
+      double t0 = (-half[a] - l.o[a]) / l.d[a], t1 = (half[a] - l.o[a]) / l.d[a];
+      chord.x = std::max(chord.x, std::min(t0, t1));
+      chord.y = std::min(chord.y, std::max(t0, t1));
+    }
+    // Widened by the slabs' rounding so a root on the box's face is kept.
+    double pad = 1e-12 * (glm::length(l.o) + R + r);
+    chord += glm::dvec2(-pad, pad);
+  } else {  // no bound: the whole range, up to where the ray is past every point of the torus
+    chord = {u_min, glm::length(l.o) + R + r};
+  }
+  double lo = std::max(chord.x, u_min), hi = std::min(chord.y, u_max);
+  if (!(lo <= hi)) return std::nullopt;
+  return glm::dvec2(lo, hi);
+}
+
+// (|p|^2 + R^2 - r^2)^2 - 4 R^2 (px^2 + py^2) along p(s) = e + s d (|d| = 1): |p|^2 = s^2 + g1 s + g0 and
+// px^2 + py^2 = h2 s^2 + h1 s + h0.
+void quartic_along(const glm::dvec3& e, const glm::dvec3& d, double R, double r, double* c) {
+  double g1 = 2 * glm::dot(e, d), g0 = glm::dot(e, e) + R * R - r * r;
+  double h2 = d.x * d.x + d.y * d.y, h1 = 2 * (e.x * d.x + e.y * d.y), h0 = e.x * e.x + e.y * e.y;
+  double k = 4 * R * R;
+  c[0] = g0 * g0 - k * h0;
+  c[1] = 2 * g1 * g0 - k * h1;
+  c[2] = g1 * g1 + 2 * g0 - k * h2;
+  c[3] = 2 * g1;
+  c[4] = 1;
+}
+
+// The first root in [0, span] of the quartic c, by a method that works on the polynomial.
+std::optional<double> first_polynomial_root(const double* c, double span, const RootFinding& f, RootStats& stats) {
+  double roots[4];
+  int n = 0;
+  switch (f.method) {
+    case RootFinder::Isolate: n = polynomial_roots(c, 4, 0.0, span, roots); break;
+    case RootFinder::Sturm: n = sturm_roots(c, 4, 0.0, span, f.tolerance * span, roots, &stats.steps); break;
+    case RootFinder::ClosedForm: n = quartic_roots_closed_form(c, roots); break;
+    case RootFinder::Newton: {
+      // From the volume's entry, no bracket: it converges to whichever root its path leads to, or to none.
+      double s = 0, dc[4] = {c[1], 2 * c[2], 3 * c[3], 4 * c[4]};
+      for (int i = 0; i < f.max_steps; ++i) {
+        ++stats.steps;
+        double slope = poly_eval(dc, 3, s);
+        if (slope == 0) return std::nullopt;
+        double step = poly_eval(c, 4, s) / slope;
+        s -= step;
+        if (std::abs(step) <= f.tolerance * span) {
+          roots[n++] = s;
+          break;
+        }
+      }
+      break;
+    }
+    case RootFinder::March: break;  // not on the polynomial (march_torus)
+  }
+  for (int i = 0; i < n; ++i)
+    if (roots[i] >= 0 && roots[i] <= span) return roots[i];
+  return std::nullopt;
+}
+
+// Sphere tracing from e along d: step by the distance to the surface until within the tolerance of it.
+std::optional<double> march_torus(const glm::dvec3& e, const glm::dvec3& d, double R, double r, double span,
+                                  const RootFinding& f, RootStats& stats) {
+  double s = 0, eps = f.tolerance * span;
+  for (int i = 0; i < f.max_steps && s <= span; ++i) {
+    ++stats.steps;
+    double dist = local_distance(e + s * d, R, r);
+    if (std::abs(dist) <= eps) return s;
+    s += std::abs(dist);
+  }
+  return std::nullopt;
 }
 }  // namespace
 
@@ -30,37 +142,84 @@ double torus_implicit(const Torus& torus, const glm::dvec3& p) {
   return g * g - 4 * R * R * (q.x * q.x + q.y * q.y);
 }
 
-std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min, double t_max) {
-  double len = glm::length(ray.dir);
-  if (!(len > 0)) return std::nullopt;
+double torus_distance(const Torus& torus, const glm::dvec3& p) {
   glm::dvec3 e1, e2;
   frame(torus.axis, e1, e2);
-  // The ray in the torus frame, unit direction: u = t * len.
-  glm::dvec3 o = to_local(ray.origin - torus.center, e1, e2, torus.axis);
-  glm::dvec3 d = to_local(ray.dir / len, e1, e2, torus.axis);
+  return local_distance(to_local(p - torus.center, e1, e2, torus.axis), torus.major, torus.minor);
+}
+
+glm::dvec3 torus_normal(const Torus& torus, const glm::dvec3& p) {
+  // From the nearest point of the tube's centre circle, C + R * (p - C)_perp / |(p - C)_perp|, out to p.
+  glm::dvec3 v = p - torus.center;
+  glm::dvec3 radial = v - glm::dot(v, torus.axis) * torus.axis;
+  double len = glm::length(radial);
+  glm::dvec3 ring = len > 0 ? torus.center + torus.major * (radial / len) : torus.center;
+  glm::dvec3 n = p - ring;
+  double nl = glm::length(n);
+  return nl > 0 ? n / nl : torus.axis;
+}
+
+glm::dvec3 torus_project(const Torus& torus, const glm::dvec3& p) {
+  glm::dvec3 n = torus_normal(torus, p);
+  glm::dvec3 v = p - torus.center;
+  glm::dvec3 radial = v - glm::dot(v, torus.axis) * torus.axis;
+  double len = glm::length(radial);
+  glm::dvec3 ring = len > 0 ? torus.center + torus.major * (radial / len) : torus.center;
+  return ring + torus.minor * n;
+}
+
+std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min, double t_max,
+                                const RootFinding& finding, RootStats* stats) {
+  RootStats local;
+  RootStats& st = stats ? *stats : local;
+  LocalRay l = local_ray(ray, torus);
+  if (!(l.len > 0)) return std::nullopt;
   double R = torus.major, r = torus.minor;
-  // Bounding primitive: the sphere of radius R + r; its chord is the only place roots can be.
-  auto chord = ray_sphere_roots(Ray{o, d}, glm::dvec3(0), R + r);
-  if (!chord) return std::nullopt;
-  double u_lo = std::max(chord->x, t_min * len), u_hi = std::min(chord->y, t_max * len);
-  if (!(u_lo <= u_hi)) return std::nullopt;
-  // Restart at the chord's start: p(s) = e + s d with |e| <= R + r keeps the coefficients small.
-  double u0 = u_lo;
-  glm::dvec3 e = o + u0 * d;
-  double span = u_hi - u0;
-  // (|p|^2 + R^2 - r^2)^2 - 4 R^2 (px^2 + py^2), with |p|^2 = s^2 + g1 s + g0 (|d| = 1) and
-  // px^2 + py^2 = h2 s^2 + h1 s + h0.
-  double g1 = 2 * glm::dot(e, d), g0 = glm::dot(e, e) + R * R - r * r;
-  double h2 = d.x * d.x + d.y * d.y, h1 = 2 * (e.x * d.x + e.y * d.y), h0 = e.x * e.x + e.y * e.y;
-  double k = 4 * R * R;
-  double c[5] = {g0 * g0 - k * h0, 2 * g1 * g0 - k * h1, g1 * g1 + 2 * g0 - k * h2, 2 * g1, 1};
-  double roots[4];
-  int n = polynomial_roots(c, 4, 0.0, span, roots);
-  for (int i = 0; i < n; ++i) {
-    double t = (u0 + roots[i]) / len;
-    if (t > t_min && t < t_max) return t;
+  auto chord = bounded_chord(l, R, r, finding.bound, t_min * l.len, t_max * l.len);
+  if (!chord) {
+    st.bound_rejected = true;
+    return std::nullopt;
   }
+  // Restart at the chord's start: p(s) = e + s d with |e| about R + r keeps the coefficients small.
+  double u0 = chord->x, span = chord->y - chord->x;
+  glm::dvec3 e = l.o + u0 * l.d;
+  std::optional<double> s;
+  if (finding.method == RootFinder::March) {
+    s = march_torus(e, l.d, R, r, span, finding, st);
+  } else {
+    double c[5];
+    quartic_along(e, l.d, R, r, c);
+    s = first_polynomial_root(c, span, finding, st);
+  }
+  if (!s) return std::nullopt;
+  double t = (u0 + *s) / l.len;
+  if (t > t_min && t < t_max) return t;
   return std::nullopt;
+}
+
+std::optional<double> ray_torus_reference(const Ray& ray, const Torus& torus, double t_min, double t_max) {
+  auto t = ray_torus(ray, torus, t_min, t_max);
+  if (!t) return std::nullopt;
+  using L = long double;
+  using LV = glm::vec<3, L>;
+  LV axis(torus.axis), e1, e2;
+  frame(axis, e1, e2);
+  LV o = to_local(LV(ray.origin) - LV(torus.center), e1, e2, axis);
+  LV d = to_local(LV(ray.dir), e1, e2, axis);
+  L R = torus.major, r = torus.minor, k = 4 * R * R;
+  // f(t) = (|p|^2 + R^2 - r^2)^2 - 4 R^2 (px^2 + py^2) and f'(t), p = o + t d, all in long double.
+  L x = *t;
+  for (int i = 0; i < 60; ++i) {
+    LV p = o + x * d;
+    L g = glm::dot(p, p) + R * R - r * r, h = p.x * p.x + p.y * p.y;
+    L f = g * g - k * h;
+    L df = 2 * g * 2 * glm::dot(p, d) - k * 2 * (p.x * d.x + p.y * d.y);
+    if (df == 0) break;
+    L step = f / df;
+    x -= step;
+    if (std::abs(step) <= 1e-19L * std::abs(x)) break;
+  }
+  return double(x);
 }
 
 }  // namespace rastray::geometry

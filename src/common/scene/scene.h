@@ -4,8 +4,11 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "common/geometry/cylinder_capsule.h"
+#include "common/geometry/torus.h"
 #include "common/scene/camera.h"
 #include "common/scene/texture.h"
 
@@ -31,6 +34,14 @@ struct Sphere {
   int material = 0;
 };
 
+// A torus, a cylinder or a capsule: the raycaster solves it (the torus by root finding), the rasterizer and
+// the GL reference draw a tessellation of it, as they do for spheres.
+struct AnalyticShape {
+  std::variant<geometry::Torus, geometry::Cylinder, geometry::Capsule> shape;
+  int material = 0;
+  bool operator==(const AnalyticShape&) const = default;
+};
+
 // One triangle: indices into the scene's vertex arrays and a material.
 struct Triangle {
   uint32_t v[3];
@@ -50,6 +61,7 @@ struct Features {
   bool uvs = false;
   bool shadows = false;  // any light that casts shadows
   bool spheres = false;
+  bool analytic = false;  // tori, cylinders, capsules
   bool specular = false;
 };
 
@@ -60,6 +72,7 @@ struct Scene {
   std::vector<glm::vec2> uvs;  // per vertex, empty when the scene has none
   std::vector<Triangle> triangles;
   std::vector<Sphere> spheres;
+  std::vector<AnalyticShape> analytic;
   std::vector<MeshRange> meshes;  // the triangles' objects, in order; triangles in none form one more object
   std::vector<Material> materials;  // never empty
   std::vector<Texture> textures;
@@ -73,9 +86,20 @@ struct Scene {
   std::vector<std::string> warnings;  // said at load: unknown fields, missing textures, ...
   std::vector<std::string> input_files;  // every file the load read or named: scene, OBJs, .mtl, textures
 
-  // Primitive ids: triangles are 0..T-1, sphere s is T+s.
+  // Primitive ids: triangles are 0..T-1, sphere s is T+s, analytic shape a is T+S+a.
   uint32_t sphere_prim(size_t s) const { return uint32_t(triangles.size() + s); }
-  size_t primitive_count() const { return triangles.size() + spheres.size(); }
+  uint32_t analytic_prim(size_t a) const { return uint32_t(triangles.size() + spheres.size() + a); }
+  size_t primitive_count() const { return triangles.size() + spheres.size() + analytic.size(); }
+  bool is_triangle(uint32_t prim) const { return prim < triangles.size(); }
+  // The sphere or analytic shape primitive `prim` is, or null when it is another kind.
+  const Sphere* sphere_of(uint32_t prim) const {
+    return prim >= triangles.size() && prim - triangles.size() < spheres.size() ? &spheres[prim - triangles.size()]
+                                                                                : nullptr;
+  }
+  const AnalyticShape* analytic_of(uint32_t prim) const {
+    size_t first = triangles.size() + spheres.size();
+    return prim >= first && prim - first < analytic.size() ? &analytic[prim - first] : nullptr;
+  }
   Features features() const;
 };
 

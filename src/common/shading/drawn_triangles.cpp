@@ -4,20 +4,41 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/scene/analytic_meshes.h"
+#include "common/scene/analytic_shape.h"
 #include "common/scene/shapes.h"
 #include "common/util/huge_pages.h"
 
 namespace rastray {
 
-int sphere_segments(const Sphere& sphere, const CameraFrame& cam, const RenderOptions& options) {
-  if (options.sphere_segments > 0) return options.sphere_segments;
-  double distance = std::max(glm::length(glm::dvec3(sphere.center) - cam.eye) - sphere.radius, 1e-6);
-  double radius_px = sphere.radius / distance / cam.tan_half_fovy * cam.height * 0.5;
+namespace {
+// Segments around a circle of `radius` whose nearest point is `distance` from the eye, for chords within
+// 0.02 px on screen, clamped to 16..512.
+int circle_segments(double radius, double distance, const CameraFrame& cam) {
+  distance = std::max(distance, 1e-6);
+  double radius_px = radius / distance / cam.tan_half_fovy * cam.height * 0.5;
   // Chord sagitta r (1 - cos(pi/n)) ~ r pi^2 / (2 n^2) <= 0.02 px  =>  n >= pi sqrt(r / 0.04).
   // Clamped in double before the conversion: a sphere seen through a tiny fovy is astronomically many pixels
   // across (or inf, NaN), beyond any int.
   double n = std::ceil(std::numbers::pi * std::sqrt(std::max(radius_px, 1.0) / 0.04));
   return n >= 16 ? int(std::min(n, 512.0)) : n < 16 ? 16 : 512;
+}
+}  // namespace
+
+int sphere_segments(const Sphere& sphere, const CameraFrame& cam, const RenderOptions& options) {
+  if (options.sphere_segments > 0) return options.sphere_segments;
+  if (options.tessellation > 0) return options.tessellation;
+  return circle_segments(sphere.radius, glm::length(glm::dvec3(sphere.center) - cam.eye) - sphere.radius, cam);
+}
+
+int analytic_segments(const AnalyticShape& shape, const CameraFrame& cam, const RenderOptions& options) {
+  if (options.tessellation > 0) return options.tessellation;
+  // The circle around the axis is the shape's widest (the torus's big circle, the cylinder's rim), seen from
+  // the nearest corner of its box: its sagitta is the largest on screen.
+  geometry::Box3 box = shape_box(shape);
+  glm::dvec3 nearest = glm::clamp(cam.eye, box.lo, box.hi);
+  double radius = 0.5 * glm::length(box.hi - box.lo);
+  return circle_segments(radius, glm::length(nearest - cam.eye), cam);
 }
 
 std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFrame& cam, const RenderOptions& options) {
@@ -27,6 +48,11 @@ std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFra
   for (const Sphere& sp : scene.spheres) {
     spheres.push_back(shapes::uv_sphere(glm::dvec3(sp.center), sp.radius, sphere_segments(sp, cam, options)));
     count += spheres.back().triangles.size();
+  }
+  std::vector<MeshData> analytic;
+  for (const AnalyticShape& shape : scene.analytic) {
+    analytic.push_back(shapes::analytic_mesh(shape, analytic_segments(shape, cam, options)));
+    count += analytic.back().triangles.size();
   }
   std::vector<RasterTriangle> out;
   reserve_on_huge_pages(out, count);
@@ -39,6 +65,12 @@ std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFra
       out.push_back({{spheres[s].positions[t.x], spheres[s].positions[t.y], spheres[s].positions[t.z]},
                      scene.sphere_prim(s),
                      int(s)});
+  for (size_t a = 0; a < analytic.size(); ++a)
+    for (const glm::uvec3& t : analytic[a].triangles)
+      out.push_back({{analytic[a].positions[t.x], analytic[a].positions[t.y], analytic[a].positions[t.z]},
+                     scene.analytic_prim(a),
+                     -1,
+                     int(a)});
   return out;
 }
 

@@ -20,7 +20,7 @@ struct FrameContext {
   geometry::RayTriangleTest test;
 
   FrameContext(const Scene& s, const RenderOptions& o)
-      : scene(s), options(o), cam(s.camera), features(s.features()), test{o.ray_triangle, o.precision} {}
+      : scene(s), options(o), cam(s.camera), features(s.features()), test{o.ray_triangle, o.precision, o.roots} {}
 
   int width() const { return scene.camera.width; }
   int height() const { return scene.camera.height; }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/geometry/ray_sphere.h"
+#include "common/scene/analytic_shape.h"
 #include "common/shading/rounding_bound.h"
 
 namespace rastray {
@@ -16,16 +17,25 @@ std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geomet
     if (!h) return std::nullopt;
     return PrimitiveHit{prim, h->t, h->b1, h->b2};
   }
-  const Sphere& s = scene.spheres[prim - scene.triangles.size()];
-  auto t = geometry::ray_sphere(ray, s.center, s.radius, t_min, t_max);
+  std::optional<double> t;
+  if (const Sphere* s = scene.sphere_of(prim))
+    t = geometry::ray_sphere(ray, s->center, s->radius, t_min, t_max);
+  else
+    t = intersect_shape(*scene.analytic_of(prim), ray, t_min, t_max, test.roots);
   if (!t) return std::nullopt;
   return PrimitiveHit{prim, *t, 0, 0};
 }
 
+SurfaceHit analytic_or_triangle_surface(const Scene& scene, const PrimitiveHit& hit, const glm::dvec3& point,
+                                        const glm::dvec3& eye) {
+  if (scene.is_triangle(hit.prim)) return triangle_surface(scene, hit.prim, {hit.b1, hit.b2}, eye);
+  const size_t first_analytic = scene.triangles.size() + scene.spheres.size();
+  if (hit.prim < first_analytic) return sphere_surface(scene, hit.prim - scene.triangles.size(), point, eye);
+  return analytic_surface(scene, hit.prim - first_analytic, point, eye);
+}
+
 SurfaceHit surface_at(const Scene& scene, const PrimitiveHit& hit, const geometry::Ray& ray, const CameraFrame& cam) {
-  SurfaceHit s = hit.prim < scene.triangles.size()
-                     ? triangle_surface(scene, hit.prim, {hit.b1, hit.b2}, cam.eye)
-                     : sphere_surface(scene, hit.prim - scene.triangles.size(), ray.origin + hit.t * ray.dir, cam.eye);
+  SurfaceHit s = analytic_or_triangle_surface(scene, hit, ray.origin + hit.t * ray.dir, cam.eye);
   s.depth = hit.t * glm::dot(ray.dir, cam.forward);  // eye-space depth: t times the view-axis component
   return s;
 }

@@ -34,10 +34,14 @@ inline bool closer(const Scene& scene, const geometry::RayTriangleTest& test, co
   return h.t < best.t || (h.t == best.t && h.prim < best.prim);
 }
 
-// Primitive `prim` (triangle or sphere) against the ray, within (t_min, t_max).
+// Primitive `prim` (triangle, sphere or analytic shape) against the ray, within (t_min, t_max).
 std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geometry::RayTriangleTest& test,
                                                 uint32_t prim, const geometry::Ray& ray, double t_min, double t_max);
 
+// The surface of the hit primitive at `point`: a triangle's at its barycentrics, a sphere's or analytic shape's
+// at the point projected onto it. Depth is left 0.
+SurfaceHit analytic_or_triangle_surface(const Scene& scene, const PrimitiveHit& hit, const glm::dvec3& point,
+                                        const glm::dvec3& eye);
 // The surface at a ray hit; depth is eye-space depth.
 SurfaceHit surface_at(const Scene& scene, const PrimitiveHit& hit, const geometry::Ray& ray, const CameraFrame& cam);
 

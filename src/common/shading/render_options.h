@@ -36,6 +36,15 @@ inline constexpr std::pair<RasterTraversal, std::string_view> kRasterTraversalNa
     {RasterTraversal::BBox, "bbox"},
     {RasterTraversal::Tiles, "tiles"},
     {RasterTraversal::Hierarchical, "hierarchical"}};
+// The torus's root finders and the bounding volume first (geometry/root_finding.h).
+inline constexpr std::pair<geometry::RootFinder, std::string_view> kRootFinderNames[] = {
+    {geometry::RootFinder::Isolate, "isolate"},
+    {geometry::RootFinder::ClosedForm, "closed-form"},
+    {geometry::RootFinder::Sturm, "sturm"},
+    {geometry::RootFinder::Newton, "newton"},
+    {geometry::RootFinder::March, "march"}};
+inline constexpr std::pair<geometry::RootBound, std::string_view> kRootBoundNames[] = {
+    {geometry::RootBound::None, "none"}, {geometry::RootBound::Sphere, "sphere"}, {geometry::RootBound::Box, "box"}};
 template <class E, size_t N>
 constexpr std::string_view name_of(E value, const std::pair<E, std::string_view> (&names)[N]) {
   for (const auto& [e, n] : names)
@@ -54,6 +63,8 @@ struct RenderOptions {
   double shadow_bias = 2e-3;  // relative to the light-space depth
   int shadow_map_size = 0;  // per cube face side; 0: the frame's larger side, clamped to 256..2048
   int sphere_segments = 0;  // rasterizer's sphere tessellation; 0: chosen from screen size
+  int tessellation = 0;  // segments around every analytic shape (and sphere, unless sphere_segments); 0: auto
+  geometry::RootFinding roots{};  // the raycaster's root finder for the torus, and the bound it clips to first
   RayTriangleMethod ray_triangle = RayTriangleMethod::Watertight;
   Precision precision = Precision::Double;
   TextureFilter texture_filter = TextureFilter::Bilinear;

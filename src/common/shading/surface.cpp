@@ -85,4 +85,56 @@ SurfaceHit sphere_surface(const Scene& scene, size_t s, const glm::dvec3& point,
   return h;
 }
 
+namespace {
+// The angle of p - origin around the unit axis, as u in [0, 1).
+double around_axis(const glm::dvec3& p, const glm::dvec3& origin, const glm::dvec3& axis) {
+  glm::dvec3 e1 = glm::normalize(glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+  glm::dvec3 v = p - origin;
+  return 0.5 + std::atan2(glm::dot(v, glm::cross(axis, e1)), glm::dot(v, e1)) / (2 * std::numbers::pi);
+}
+
+struct ShapePoint {
+  glm::dvec3 point, normal;
+  glm::dvec2 uv;
+  double magnitude;  // |centre| + size: the scale of the roundings in the projection
+};
+
+ShapePoint shape_point(const geometry::Torus& t, const glm::dvec3& p) {
+  glm::dvec3 q = geometry::torus_project(t, p), n = geometry::torus_normal(t, p);
+  double v = 0.5 + std::asin(glm::clamp(glm::dot(n, t.axis), -1.0, 1.0)) / std::numbers::pi;
+  return {q, n, {around_axis(q, t.center, t.axis), v}, glm::length(t.center) + t.major + t.minor};
+}
+ShapePoint shape_point(const geometry::Cylinder& c, const glm::dvec3& p) {
+  glm::dvec3 q = geometry::cylinder_project(c, p), axis = glm::normalize(c.p1 - c.p0);
+  double h = glm::length(c.p1 - c.p0);
+  return {q, geometry::cylinder_normal(c, p), {around_axis(q, c.p0, axis), glm::dot(q - c.p0, axis) / h},
+          std::max(glm::length(c.p0), glm::length(c.p1)) + c.radius};
+}
+ShapePoint shape_point(const geometry::Capsule& c, const glm::dvec3& p) {
+  glm::dvec3 q = geometry::capsule_project(c, p), d = c.p1 - c.p0;
+  double h2 = glm::dot(d, d);
+  glm::dvec3 axis = h2 > 0 ? d / std::sqrt(h2) : glm::dvec3(0, 0, 1);
+  return {q, geometry::capsule_normal(c, p),
+          {around_axis(q, c.p0, axis), h2 > 0 ? glm::clamp(glm::dot(q - c.p0, d) / h2, 0.0, 1.0) : 0.5},
+          std::max(glm::length(c.p0), glm::length(c.p1)) + c.radius};
+}
+}  // namespace
+
+SurfaceHit analytic_surface(const Scene& scene, size_t a, const glm::dvec3& point, const glm::dvec3& eye) {
+  const AnalyticShape& shape = scene.analytic[a];
+  ShapePoint sp = std::visit([&](const auto& s) { return shape_point(s, point); }, shape.shape);
+  SurfaceHit h;
+  h.prim = scene.analytic_prim(a);
+  h.material = shape.material;
+  h.position = glm::vec3(sp.point);
+  h.point = sp.point;
+  // The projection is some 30 roundings deep (frames, lengths, divisions), each at most an ulp of the
+  // magnitude; 64 leaves headroom for the root's own rounding a shadow ray meets when it leaves the surface.
+  h.point_error = glm::dvec3(gamma(64) * sp.magnitude);
+  h.normal = h.geometric_normal = glm::vec3(sp.normal);
+  h.uv = glm::vec2(sp.uv);
+  face_viewer(h, eye);
+  return h;
+}
+
 }  // namespace rastray

@@ -27,5 +27,8 @@ struct SurfaceHit {
 SurfaceHit triangle_surface(const Scene& scene, uint32_t tri, glm::dvec2 bary, const glm::dvec3& eye);
 // A sphere point: the normal is analytic, uv the spherical angles.
 SurfaceHit sphere_surface(const Scene& scene, size_t sphere, const glm::dvec3& point, const glm::dvec3& eye);
+// A torus, cylinder or capsule point: `point` projected onto the surface, the analytic normal there, uv the
+// angle around the axis and the position along the profile.
+SurfaceHit analytic_surface(const Scene& scene, size_t shape, const glm::dvec3& point, const glm::dvec3& eye);
 
 }  // namespace rastray

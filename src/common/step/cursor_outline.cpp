@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/scene/analytic_shape.h"
+
 namespace rastray {
 
 std::optional<glm::dvec2> project_to_screen(const CameraFrame& cam, const glm::dvec3& p) {
@@ -46,9 +48,11 @@ void outline_primitive(const Scene& scene, const CameraFrame& cam, uint32_t prim
     const Triangle& t = scene.triangles[prim];
     glm::dvec3 p[3] = {scene.positions[t.v[0]], scene.positions[t.v[1]], scene.positions[t.v[2]]};
     outline_polygon(cam, p, out);
-  } else if (prim < scene.primitive_count()) {
-    const Sphere& s = scene.spheres[prim - scene.triangles.size()];
-    outline_sphere(cam, glm::dvec3(s.center), s.radius, out);
+  } else if (const Sphere* s = scene.sphere_of(prim)) {
+    outline_sphere(cam, glm::dvec3(s->center), s->radius, out);
+  } else if (const AnalyticShape* shape = scene.analytic_of(prim)) {
+    geometry::Box3 box = shape_box(*shape);  // a torus, cylinder or capsule: its box
+    outline_box(cam, box.lo, box.hi, out);
   }
 }
 

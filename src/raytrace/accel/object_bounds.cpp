@@ -19,16 +19,21 @@ ObjectBounds::Object object_over(const Scene& scene, uint32_t first, uint32_t co
   ObjectBounds::Object o{first, count, {}, {}, 0};
   for (uint32_t p = first; p < first + count; ++p) o.box.grow(primitive_bounds(scene, p));
   o.center = 0.5 * (glm::dvec3(o.box.lo) + glm::dvec3(o.box.hi));
-  if (count == 1 && first >= scene.triangles.size()) o.center = glm::dvec3(scene.spheres[first - scene.triangles.size()].center);
+  if (count == 1 && scene.sphere_of(first)) o.center = glm::dvec3(scene.sphere_of(first)->center);
   // The farthest vertex (or sphere surface) from the centre: every point of the object is within it.
   double r = 0;
   for (uint32_t p = first; p < first + count; ++p) {
     if (p < scene.triangles.size()) {
       for (uint32_t v : scene.triangles[p].v) r = std::max(r, glm::length(glm::dvec3(scene.positions[v]) - o.center));
-    } else {
-      const Sphere& s = scene.spheres[p - scene.triangles.size()];
+    } else if (const Sphere* s = scene.sphere_of(p)) {
       // Room for the rounding of the analytic root, as the BVH's sphere boxes have (primitive_bounds).
-      r = std::max(r, glm::length(glm::dvec3(s.center) - o.center) + double(s.radius) * (1 + 1e-5));
+      r = std::max(r, glm::length(glm::dvec3(s->center) - o.center) + double(s->radius) * (1 + 1e-5));
+    } else {  // a torus, cylinder or capsule: the farthest corner of its padded box
+      Bounds b = primitive_bounds(scene, p);
+      for (int c = 0; c < 8; ++c) {
+        glm::dvec3 corner(c & 1 ? b.hi.x : b.lo.x, c & 2 ? b.hi.y : b.lo.y, c & 4 ? b.hi.z : b.lo.z);
+        r = std::max(r, glm::length(corner - o.center));
+      }
     }
   }
   o.radius = r * (1 + kSpherePad);

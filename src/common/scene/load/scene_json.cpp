@@ -126,6 +126,8 @@ struct SceneParser {
       if (t.material >= 0 && size_t(t.material) < used.size()) used[t.material] = true;
     for (const Sphere& s : scene.spheres)
       if (s.material >= 0 && size_t(s.material) < used.size()) used[s.material] = true;
+    for (const AnalyticShape& s : scene.analytic)
+      if (s.material >= 0 && size_t(s.material) < used.size()) used[s.material] = true;
     uint64_t bytes = texture_bytes(scene.textures);
     RepeatedWarning missing("missing or unreadable textures (their materials use their diffuse colour)");
     std::map<std::filesystem::path, bool> present;  // each file once
@@ -346,6 +348,61 @@ struct SceneParser {
     }
   }
 
+  // A point field within the scene's extent.
+  glm::dvec3 point(JsonFields& f, const std::string& key) {
+    glm::dvec3 p = f.required_vec3(key);
+    if (!within_scene_extent(p)) f.fail(key, std::string("coordinates ") + kSceneExtentText);
+    return p;
+  }
+  double radius(JsonFields& f, const std::string& key) {
+    double r = f.required_number(key);
+    if (!(r > 0) || !within_scene_extent(r)) f.fail(key, std::string("a number > 0 ") + kSceneExtentText);
+    return r;
+  }
+
+  // tori, cylinders, capsules: each entry of the array `key` read by `one` into an analytic shape.
+  template <class Read>
+  void analytic_shapes(const nlohmann::json& v, const std::string& key, Read one) {
+    if (v.is_null()) return;
+    if (!v.is_array()) throw InputError(file + ": " + key + ": expected an array, got " + json_type_name(v));
+    for (size_t i = 0; i < v.size(); ++i) {
+      JsonFields f(v[i], file, key + "[" + std::to_string(i) + "]", scene.warnings);
+      AnalyticShape s{one(f), 0};
+      s.material = material_ref(f, "material", 0);
+      f.finish();
+      scene.analytic.push_back(s);
+    }
+  }
+
+  void analytic_shapes(JsonFields& root) {
+    analytic_shapes(root.raw("tori"), "tori", [this](JsonFields& f) {
+      geometry::Torus t;
+      t.center = point(f, "center");
+      glm::dvec3 axis = f.vec3("axis", glm::dvec3(0, 1, 0));
+      if (!(glm::length(axis) > 0) || !std::isfinite(glm::length(axis))) f.fail("axis", "a non-zero direction");
+      t.axis = glm::normalize(axis);
+      t.major = radius(f, "major_radius");
+      t.minor = radius(f, "minor_radius");
+      return decltype(AnalyticShape::shape)(t);
+    });
+    analytic_shapes(root.raw("cylinders"), "cylinders", [this](JsonFields& f) {
+      geometry::Cylinder c;
+      c.p0 = point(f, "a");
+      c.p1 = point(f, "b");
+      if (!(glm::length(c.p1 - c.p0) > 0)) f.fail("b", "a point different from a");
+      c.radius = radius(f, "radius");
+      c.caps = f.boolean("caps", true);
+      return decltype(AnalyticShape::shape)(c);
+    });
+    analytic_shapes(root.raw("capsules"), "capsules", [this](JsonFields& f) {
+      geometry::Capsule c;
+      c.p0 = point(f, "a");
+      c.p1 = point(f, "b");
+      c.radius = radius(f, "radius");
+      return decltype(AnalyticShape::shape)(c);
+    });
+  }
+
   void lights(const nlohmann::json& v) {
     if (v.is_null()) return;
     if (!v.is_array()) throw InputError(file + ": lights: expected an array, got " + json_type_name(v));
@@ -398,6 +455,7 @@ struct SceneParser {
     materials(f.raw("materials"));
     meshes(f.raw("meshes"));
     spheres(f.raw("spheres"));
+    analytic_shapes(f);
     lights(f.raw("lights"));
     load_used_textures();
     scene.ambient = glm::vec3(f.vec3("ambient", glm::dvec3(0.05)));
@@ -409,10 +467,10 @@ struct SceneParser {
       frame_bare_mesh(scene, 640, 480);
     }
     f.finish();
-    if (scene.triangles.empty() && scene.spheres.empty())
+    if (scene.triangles.empty() && scene.spheres.empty() && scene.analytic.empty())
       throw InputError(file + (scene.degenerate_triangles > 0
-                                   ? ": every triangle has zero area and there are no spheres"
-                                   : ": the scene has no triangles and no spheres"));
+                                   ? ": every triangle has zero area and there are no spheres or other shapes"
+                                   : ": the scene has no triangles, spheres, tori, cylinders or capsules"));
     finish_scene(scene);
   }
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/scene/analytic_shape.h"
 #include "common/scene/load/obj_loader.h"
 #include "common/scene/scene_builder.h"
 #include "common/util/errors.h"
@@ -56,6 +57,11 @@ void frame_bare_mesh(Scene& scene, int width, int height) {
     lo = glm::min(lo, glm::dvec3(s.center) - double(s.radius));
     hi = glm::max(hi, glm::dvec3(s.center) + double(s.radius));
   }
+  for (const AnalyticShape& s : scene.analytic) {
+    geometry::Box3 box = shape_box(s);
+    lo = glm::min(lo, box.lo);
+    hi = glm::max(hi, box.hi);
+  }
   if (!(lo.x <= hi.x)) lo = hi = glm::dvec3(0);
   Camera& c = scene.camera;
   c.fovy_deg = 45.0;
@@ -88,6 +94,7 @@ Features Scene::features() const {
   f.uvs = !uvs.empty();
   for (const PointLight& l : lights) f.shadows = f.shadows || l.casts_shadows;
   f.spheres = !spheres.empty();
+  f.analytic = !analytic.empty();
   return f;
 }
 
@@ -98,6 +105,7 @@ std::vector<std::string> feature_names(const Features& f) {
   if (f.uvs) names.push_back("uvs");
   if (f.shadows) names.push_back("shadows");
   if (f.spheres) names.push_back("spheres");
+  if (f.analytic) names.push_back("analytic_surfaces");
   if (f.specular) names.push_back("specular");
   return names;
 }
@@ -109,6 +117,7 @@ std::vector<std::string> skipped_stages(const Features& f) {
   if (!f.uvs) skipped.push_back("uv interpolation");
   if (!f.shadows) skipped.push_back("shadows (no shadow map, no shadow rays)");
   if (!f.spheres) skipped.push_back("spheres (no tessellation, no ray-sphere tests)");
+  if (!f.analytic) skipped.push_back("tori, cylinders, capsules (no root finding)");
   if (!f.specular) skipped.push_back("specular highlights");
   return skipped;
 }
