@@ -5,6 +5,7 @@
 
 #include "cli/accuracy/metrics.h"
 #include "cli/accuracy/plot.h"
+#include "cli/accuracy/roots.h"
 #include "cli/accuracy/variants.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
@@ -20,7 +21,7 @@ namespace rastray::cli {
 namespace {
 struct AccuracyArgs {
   std::string scene, out = "out/accuracy", size = "320x240";
-  bool naive = false, json = false;
+  bool naive = false, json = false, roots = false;
   int threads = 2;
 };
 
@@ -167,6 +168,7 @@ void print_report(const AccuracyArgs& a, const AccuracyResult& r) {
 }
 
 int run_accuracy(AccuracyArgs& a) {
+  if (a.roots) return run_roots({a.scene, a.out, a.size, a.threads, a.json});
   AccuracyResult r;
   double load_s = 0;
   r.scene = load_scene_for(a.scene, a.size, load_s);
@@ -194,6 +196,9 @@ Command add_accuracy(CLI::App& app) {
       ->check(integer_in(0, kMaxThreads));
   sub->add_flag("--naive", args->naive, "also run the two naive loops (slow)");
   sub->add_flag("--json", args->json, "print the report as JSON");
+  sub->add_flag("--roots", args->roots,
+                "instead: the torus root finders and the tessellation levels on the scene's analytic shapes, and "
+                "the finders on the stiff tori (roots.json, roots.csv, roots.png)");
   return [sub, args] { return sub->parsed() ? run_accuracy(*args) : -1; };
 }
 

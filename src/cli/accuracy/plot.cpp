@@ -11,8 +11,6 @@
 namespace rastray::cli {
 
 namespace {
-constexpr double kFloor = 1e-7;  // zero errors are drawn on this floor of the log axis
-
 std::string quote(const std::string& s) { return gnuplot_quote(s); }
 }  // namespace
 
@@ -53,13 +51,13 @@ bool is_raycaster(const std::string& label) { return label.rfind("rt ", 0) == 0 
 }  // namespace
 
 void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::vector<PlotPoint>& points,
-                   const std::string& title) {
+                   const std::string& title, const PlotAxes& axes) {
   std::filesystem::path tmp = set.stage_path(png);
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << kCanvasWidth << "," << kCanvasHeight << " font 'Sans,10'\nset output "
      << quote(tmp.string()) << "\n";
   gp << "set multiplot title " << quote(title) << " font 'Sans,13'\n";
-  gp << "set logscale xy\nset grid\nset xlabel 'run time (ms, 2 threads)'\n";
+  gp << "set logscale xy\nset grid\nset xlabel " << quote(axes.time_label) << "\n";
   gp << "set key horizontal at graph 1, graph 1.035 right font 'Sans,10'\n";
   gp << "set tmargin at screen " << kAreaTop << "\nset bmargin at screen " << kAreaBottom << "\n";
   double t_lo = INFINITY, t_hi = 0;
@@ -70,7 +68,8 @@ void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::
   const auto [x_lo, x_hi] = log_range(t_lo, t_hi);
   for (int panel = 0; panel < 2; ++panel) {
     bool colour = panel == 0;
-    auto error = [&](const PlotPoint& p) { return std::max(kFloor, colour ? p.colour_error : p.geometry_error); };
+    const double floor = colour ? axes.left_floor : axes.right_floor;
+    auto error = [&](const PlotPoint& p) { return std::max(floor, colour ? p.colour_error : p.geometry_error); };
     double e_lo = INFINITY, e_hi = 0;
     for (const PlotPoint& p : points) {
       e_lo = std::min(e_lo, error(p));
@@ -79,12 +78,9 @@ void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::
     const auto [y_lo, y_hi] = log_range(e_lo, e_hi);
     gp << "set lmargin at screen " << kAreaLeft[panel] << "\nset rmargin at screen " << kAreaRight[panel] << "\n";
     gp << "set xrange [" << x_lo << ":" << x_hi << "]\nset yrange [" << y_lo << ":" << y_hi << "]\n";
-    gp << "set format x '%g'\nset format y " << (colour ? "'%g'" : "'10^{%L}'") << "\n";
-    gp << "set ylabel "
-       << quote(colour ? "colour RMS error vs 64-spp reference (8-bit steps)"
-                       : "coverage + primitive mismatches (fraction of pixels; 1e-7: none)")
-       << "\nset title " << quote(colour ? "colour error against time" : "visibility error against time")
-       << " offset 0,1.2\n";
+    gp << "set format x '%g'\nset format y " << (colour && floor >= 1e-7 ? "'%g'" : "'10^{%L}'") << "\n";
+    gp << "set ylabel " << quote(colour ? axes.left_label : axes.right_label) << "\nset title "
+       << quote(colour ? axes.left_title : axes.right_title) << " offset 0,1.2\n";
     // Labels: placed in the plot area's pixels, written in graph coordinates (0..1 over the area).
     LabelMetrics m;
     m.width = (kAreaRight[panel] - kAreaLeft[panel]) * kCanvasWidth;

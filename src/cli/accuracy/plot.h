@@ -21,9 +21,20 @@ struct SweepPoint {
 // Lowest error for its time: a point is on the front when no faster point has a lower error.
 std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colour);
 
+// What the two panels of the error-against-time plot show: the left one colour_error, the right one
+// geometry_error (the defaults: `rastray accuracy`'s).
+struct PlotAxes {
+  std::string left_title = "colour error against time";
+  std::string left_label = "colour RMS error vs 64-spp reference (8-bit steps)";
+  std::string right_title = "visibility error against time";
+  std::string right_label = "coverage + primitive mismatches (fraction of pixels; 1e-7: none)";
+  std::string time_label = "run time (ms, 2 threads)";
+  double left_floor = 1e-7, right_floor = 1e-7;  // zero errors are drawn on this floor of the log axis
+};
+
 // Both need gnuplot (gnuplot_available()); they throw when it fails (plot_into).
 void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::vector<PlotPoint>& points,
-                   const std::string& title);
+                   const std::string& title, const PlotAxes& axes = {});
 void plot_sweep(OutputSet& set, const std::filesystem::path& png, const std::vector<SweepPoint>& epsilon,
                 const std::vector<SweepPoint>& bias);
 
