@@ -35,8 +35,11 @@ SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>
       store(v.normal, glm::vec3(face));
       v.uv[0] = v.uv[1] = 0;
       v.prim = t.prim;
-      if (t.analytic >= 0) {  // the shape's own normal at the vertex (which lies on the surface)
-        store(v.normal, glm::vec3(shape_normal(scene.analytic[size_t(t.analytic)], t.p[k])));
+      if (t.analytic >= 0) {
+        // The shape's own normal at the vertex, taken a thousandth of the way in toward the triangle's centre:
+        // a vertex on a cylinder's rim is on the side and on the cap, and the triangle says which it belongs to.
+        glm::dvec3 inside = t.p[k] + 1e-3 * ((t.p[0] + t.p[1] + t.p[2]) / 3.0 - t.p[k]);
+        store(v.normal, glm::vec3(shape_normal(scene.analytic[size_t(t.analytic)], inside)));
       } else if (t.sphere < 0) {
         uint32_t index = scene.triangles[t.prim].v[k];
         if (!scene.normals.empty()) store(v.normal, scene.normals[index]);

@@ -65,10 +65,29 @@ TEST_P(GlrefThreeWay, RasterRaytraceAndGlAgree) {
     }
   // Depth where both see the same primitive: within GL's quantization. Rounding d to float is half a step;
   // llvmpipe also interpolates d in float across the triangle, a few ulps more: 4 steps at the farthest depth.
-  test::SamePrimDepth same = test::same_prim_depth(raster, gl);
   double step = relative_depth_step(scene, gl);
+  // A tessellated shape is many triangles under one id: within the snap band of an edge between two of them,
+  // the two rasterizers may take the neighbour, whose plane is steep there (a cylinder's cap seen edge-on, the
+  // triangles at a silhouette). Those pixels must lie within the band; the bounds below hold for the rest.
+  size_t band = 0;
+  FrameBuffer gl_outside_band = gl;
+  for (size_t i = 0; i < raster.prim.size(); ++i) {
+    if (raster.prim[i] == kNoPrim || raster.prim[i] != gl.prim[i] || raster.prim[i] < scene.triangles.size()) continue;
+    double rel = std::fabs(raster.depth[i] - gl.depth[i]) / std::max(raster.depth[i], gl.depth[i]);
+    if (rel <= 4 * step) continue;
+    const int x = int(i % kSize), y = int(i / kSize);
+    EXPECT_LE(edges.distance_to_edge(x, y, raster.prim[i], raster.prim[i]), test::kSnapBand)
+        << GetParam() << ": pixel " << x << "," << y << " same shape, depth rel " << rel;
+    gl_outside_band.prim[i] = kNoPrim;
+    ++band;
+  }
+  EXPECT_LE(double(band), 1e-3 * double(rg.covered_a)) << GetParam();
+  test::SamePrimDepth same = test::same_prim_depth(raster, gl_outside_band);
   EXPECT_LE(same.max, 4 * step) << GetParam();
-  EXPECT_LE(same.mean, step) << GetParam();
+  // The mean: half a step of rounding, plus llvmpipe's float interpolation of the depth plane, which across a
+  // triangle spanning the frame (the torus scene's floor, seen at a grazing angle, alone: 1.4 steps) is biased
+  // by about a step: 2 steps.
+  EXPECT_LE(same.mean, 2 * step) << GetParam();
   EXPECT_LE(rg.depth_rel.mean, 1e-4) << GetParam();  // silhouette pixels where the prim differs included
   // Colour: the same shading formula in float; the differences are shadow-map texels that the two
   // rasterizers fill differently near an edge (the same snapping, seen from the light): under 1% of pixels.

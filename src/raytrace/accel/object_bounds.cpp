@@ -61,6 +61,8 @@ ObjectBounds::ObjectBounds(const Scene& scene, Volume volume) : scene_(scene), v
     t = end;
   }
   for (size_t s = 0; s < scene.spheres.size(); ++s) objects_.push_back(object_over(scene, scene.sphere_prim(s), 1));
+  for (size_t a = 0; a < scene.analytic.size(); ++a)
+    objects_.push_back(object_over(scene, scene.analytic_prim(a), 1));
 }
 
 std::string ObjectBounds::describe() const {
