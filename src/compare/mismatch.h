@@ -29,7 +29,7 @@ enum class MismatchClass : uint8_t {
   ShadowAcne,  // one side dark where the point is lit, no shadow edge near: the surface shadowed itself
   LightLeak,  // one side lit where an occluder blocks the light, no shadow edge near
   ShadowEdge,  // an exact shadow edge runs within 3 pixels: the two draw the outline elsewhere
-  Tessellation,  // a sphere: the rasterizer's tessellation against the raycaster's analytic surface
+  Tessellation,  // a sphere, torus, cylinder or capsule: the rasterizer's tessellation against the analytic surface
   Other,  // none of the above
   Count
 };

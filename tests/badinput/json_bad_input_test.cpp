@@ -50,6 +50,24 @@ TEST(BadJson, UnknownFieldIsOneWarningNamingIt) {
   expect_one_warning(r, {"bad.json: lihgts: unknown field, ignored"});
 }
 
+TEST(BadJson, AnalyticShapes) {
+  expect_json_error(R"({"tori": [{"center": [0, 0, 0], "major_radius": 1, "minor_radius": -0.1}]})",
+                    {"bad.json: tori[0].minor_radius: expected a number > 0"});
+  expect_json_error(R"({"tori": [{"center": [0, 0, 0], "axis": [0, 0, 0], "major_radius": 1, "minor_radius": 0.1}]})",
+                    {"bad.json: tori[0].axis: expected a non-zero direction"});
+  expect_json_error(R"({"tori": [{"center": [0, 0], "major_radius": 1, "minor_radius": 0.1}]})",
+                    {"bad.json: tori[0].center: expected an array of 3 numbers"});
+  expect_json_error(R"({"cylinders": [{"a": [0, 1, 0], "b": [0, 1, 0], "radius": 0.5}]})",
+                    {"bad.json: cylinders[0].b: expected a point different from a"});
+  expect_json_error(R"({"cylinders": [{"a": [0, 0, 0], "b": [0, 1, 0], "radius": 0.5, "caps": "yes"}]})",
+                    {"bad.json: cylinders[0].caps: expected"});
+  expect_json_error(R"({"capsules": [{"a": [0, 0, 0], "b": [0, 1, 0]}]})",
+                    {"bad.json: capsules[0].radius: expected a number, got nothing"});
+  expect_json_error(R"({"capsules": [{"a": [0, 0, 1e300], "b": [0, 1, 0], "radius": 1}]})",
+                    {"bad.json: capsules[0].a: expected an array of 3 finite numbers"});
+  expect_json_error(R"({"capsules": {"a": [0, 0, 0]}})", {"bad.json: capsules: expected an array, got an object"});
+}
+
 TEST(BadJson, NothingToDraw) {
   expect_json_error("{" + kCamera + "}", {"bad.json: the scene has no triangles, spheres, tori, cylinders or capsules"});
 }
