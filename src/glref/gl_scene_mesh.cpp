@@ -1,6 +1,7 @@
 #include "glref/gl_scene_mesh.h"
 
 #include "common/scene/analytic_shape.h"
+#include "common/shading/surface.h"
 
 namespace rastray::glref {
 
@@ -38,8 +39,12 @@ SceneMesh build_scene_mesh(const Scene& scene, const std::vector<RasterTriangle>
       if (t.analytic >= 0) {
         // The shape's own normal at the vertex, taken a thousandth of the way in toward the triangle's centre:
         // a vertex on a cylinder's rim is on the side and on the cap, and the triangle says which it belongs to.
+        // Its uv the same way: on the texture's seam the triangle says which side's u the vertex takes.
         glm::dvec3 inside = t.p[k] + 1e-3 * ((t.p[0] + t.p[1] + t.p[2]) / 3.0 - t.p[k]);
+        SurfaceHit at = analytic_surface(scene, size_t(t.analytic), inside, inside);
         store(v.normal, glm::vec3(shape_normal(scene.analytic[size_t(t.analytic)], inside)));
+        v.uv[0] = at.uv.x;
+        v.uv[1] = at.uv.y;
       } else if (t.sphere < 0) {
         uint32_t index = scene.triangles[t.prim].v[k];
         if (!scene.normals.empty()) store(v.normal, scene.normals[index]);

@@ -101,8 +101,14 @@ struct ShapePoint {
 
 ShapePoint shape_point(const geometry::Torus& t, const glm::dvec3& p) {
   glm::dvec3 q = geometry::torus_project(t, p), n = geometry::torus_normal(t, p);
-  double v = 0.5 + std::asin(glm::clamp(glm::dot(n, t.axis), -1.0, 1.0)) / std::numbers::pi;
-  return {q, n, {around_axis(q, t.center, t.axis), v}, glm::length(t.center) + t.major + t.minor};
+  // v once around the tube, the angle phi of n = cos(phi) out + sin(phi) axis (0 at the outer equator);
+  // u round(R / r) times around the axis, so the texture's cells come out about square.
+  glm::dvec3 radial = (q - t.center) - glm::dot(q - t.center, t.axis) * t.axis;
+  double out_len = glm::length(radial);
+  glm::dvec3 out = out_len > 0 ? radial / out_len : glm::dvec3(0);
+  double v = 0.5 + std::atan2(glm::dot(n, t.axis), glm::dot(n, out)) / (2 * std::numbers::pi);
+  double turns = std::max(1.0, std::round(t.major / t.minor));
+  return {q, n, {turns * around_axis(q, t.center, t.axis), v}, glm::length(t.center) + t.major + t.minor};
 }
 ShapePoint shape_point(const geometry::Cylinder& c, const glm::dvec3& p) {
   glm::dvec3 q = geometry::cylinder_project(c, p), axis = glm::normalize(c.p1 - c.p0);
