@@ -12,6 +12,7 @@
 #include "common/scene/load/scene_loader.h"
 #include "common/util/errors.h"
 #include "rastray/build_features.h"
+#include "viewer/lab/lab_names.h"
 #include "viewer/viewer.h"
 
 namespace rastray::cli {
@@ -57,7 +58,13 @@ int run_view(ViewArgs& a) {
   c.step_outer = a.step_outer;
   c.lockstep = a.lockstep;
   c.tab = a.tab.substr(0, a.tab.find(':'));
-  if (a.tab.find(':') != std::string::npos) c.playground_test = a.tab.substr(a.tab.find(':') + 1);
+  std::string page = a.tab.find(':') != std::string::npos ? a.tab.substr(a.tab.find(':') + 1) : "";
+  if (c.tab == "lab") {
+    c.lab_stiff = page.ends_with(":stiff");  // lab:PAGE:stiff (the form was checked as it was parsed)
+    c.lab_page = page.substr(0, page.find(':'));
+  } else {
+    c.playground_test = page;
+  }
   c.orbit_steps = a.orbit_steps;
   if (!a.probe.empty())
     std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
@@ -71,6 +78,25 @@ int run_view(ViewArgs& a) {
   } else {
     return viewer::run_viewer(c);
   }
+}
+}  // namespace
+
+namespace {
+// --tab's form: compare, playground[:TEST], lab[:PAGE[:stiff|:default]] with PAGE a lab page or "all".
+std::string check_tab(const std::string& t) {
+  std::string tab = t.substr(0, t.find(':'));
+  if (tab == "compare" || tab == "playground") return {};
+  if (tab != "lab") return "expected compare, playground[:TEST] or lab[:PAGE[:stiff]], got " + t;
+  if (t.size() == 3) return {};
+  std::string rest = t.substr(4), page = rest.substr(0, rest.find(':'));
+  std::string preset = rest.find(':') == std::string::npos ? "default" : rest.substr(rest.find(':') + 1);
+  if (page != "all" && !viewer::is_lab_page(page)) {
+    std::string names;
+    for (std::string_view p : viewer::kLabPages) names += std::string(names.empty() ? "" : ", ") + std::string(p);
+    return "no lab page " + page + " (expected all or one of " + names + ")";
+  }
+  if (preset != "default" && preset != "stiff") return "expected lab:PAGE:stiff or lab:PAGE:default, got " + t;
+  return {};
 }
 }  // namespace
 
@@ -114,14 +140,11 @@ Command add_view(CLI::App& app) {
   sub->add_option("--step-outer", args->step_outer, "open in stepping mode with both loops this many outer steps in")
       ->check(integer_in(0, kMaxSteps));
   sub->add_flag("--lockstep", args->lockstep, "stepping: the right loop follows the left by work (as many tests)");
-  sub->add_option(
-         "--tab", args->tab,
-         "tab shown first: compare, playground, or playground:TEST (segments, boxes, circles, triangles, polygons)")
-      ->check([](const std::string& t) {
-        std::string tab = t.substr(0, t.find(':'));
-        return tab == "compare" || tab == "playground" ? std::string()
-                                                       : "expected compare, playground or playground:TEST";
-      });
+  sub->add_option("--tab", args->tab,
+                  "tab shown first: compare, playground, playground:TEST (segments, boxes, circles, triangles, "
+                  "polygons), lab, lab:PAGE or lab:PAGE:stiff (the intersection lab's page, its stiff preset; "
+                  "with --screenshot, lab:all shoots every page, default and stiff, to FILE-PAGE[-stiff].png)")
+      ->check(check_tab);
   sub->add_option("--orbit-steps", args->orbit_steps,
                   "with --screenshot: the rate check; orbit the camera N times by 5 degrees, waiting for each "
                   "re-render, and print the renderers' times")

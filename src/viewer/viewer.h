@@ -26,8 +26,12 @@ struct ViewerConfig {
   int frames = 3;
   int64_t step_outer = -1;  // >= 0: open in stepping mode, both loops advanced this many outer steps
   bool lockstep = false;  // stepping: the right loop follows the left by work
-  std::string tab = "compare";  // "compare" or "playground": the tab shown first
+  std::string tab = "compare";  // "compare", "playground" or "lab": the tab shown first
   std::string playground_test;  // the playground's test shown first (its name, lower case; empty: the first)
+  // The intersection lab's page shown first (viewer/lab/lab_names.h; empty: the first) and its preset. In
+  // screenshot mode "all" shoots every page, default then stiff, to FILE-PAGE.png and FILE-PAGE-stiff.png.
+  std::string lab_page;
+  bool lab_stiff = false;
   // The rate check (screenshot mode): orbit the camera this many times by 5 degrees, as a mouse drag does,
   // waiting for each re-render, and report the renderers' times.
   int orbit_steps = 0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <numeric>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "viewer/gl/gl_include.h"
 #include "viewer/gl/programs.h"
 #include "viewer/gui.h"
+#include "viewer/lab/lab_tab.h"
 #include "viewer/playground/playground_tab.h"
 #include "viewer/screenshot.h"
 #include "viewer/window.h"
@@ -63,6 +65,8 @@ ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_wi
   playground_ = std::make_unique<PlaygroundTab>();
   if (!config.playground_test.empty() && !playground_->select(config.playground_test))
     std::cerr << "rastray view: no playground test named " << config.playground_test << "; showing the first\n";
+  lab_ = std::make_unique<LabTab>();
+  if (!config.lab_page.empty() && config.lab_page != "all") lab_->select(config.lab_page, config.lab_stiff);
   compare_->set_lockstep(config.lockstep);
   if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
   if (config.pin_x >= 0 && config.pin_y >= 0) compare_->pin(config.pin_x, config.pin_y);
@@ -103,14 +107,20 @@ void ViewerApp::draw_frame(double dt_s) {
                    ImGuiWindowFlags_NoBringToFrontOnFocus);
   std::optional<float> new_scale;
   if (ImGui::BeginTabBar("tabs")) {
-    ImGuiTabItemFlags compare_flags = 0, playground_flags = 0;
-    if (first_frame_) (config_.tab == "playground" ? playground_flags : compare_flags) = ImGuiTabItemFlags_SetSelected;
+    ImGuiTabItemFlags compare_flags = 0, playground_flags = 0, lab_flags = 0;
+    if (first_frame_)
+      (config_.tab == "playground" ? playground_flags : config_.tab == "lab" ? lab_flags : compare_flags) =
+          ImGuiTabItemFlags_SetSelected;
     if (ImGui::BeginTabItem("Loops side by side", nullptr, compare_flags)) {
       new_scale = compare_->draw(gui_->scale(), gui_->mono_font(), dt_s);
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Geometry playground", nullptr, playground_flags)) {
       playground_->draw(gui_->scale(), gui_->mono_font());
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Intersection lab", nullptr, lab_flags)) {
+      lab_->draw(gui_->scale(), gui_->mono_font());
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
@@ -133,7 +143,7 @@ void ViewerApp::record_rate_sample() {
 }
 
 bool ViewerApp::screenshot_step() {
-  bool on_compare = config_.tab != "playground";
+  bool on_compare = config_.tab == "compare";
   bool settled = !on_compare || compare_->settled();
   if (waited_s_ > kScreenshotTimeout_s) {
     std::cerr << "rastray view: the renders did not finish within " << kScreenshotTimeout_s << " s; no screenshot\n";
@@ -154,14 +164,7 @@ bool ViewerApp::screenshot_step() {
 
   glm::ivec2 fb = window_->framebuffer_size();
   Image8 image = read_framebuffer(fb.x, fb.y);
-  glm::ivec2 ws = window_->window_size();
-  nlohmann::json sidecar = on_compare ? compare_->describe() : nlohmann::json::object();
-  sidecar["tab"] = on_compare ? "compare" : "playground";
-  sidecar["window"] = {{"width", ws.x}, {"height", ws.y}};
-  sidecar["framebuffer"] = {{"width", fb.x}, {"height", fb.y}};
-  sidecar["frames_after_settled"] = settled_frames_;
-  sidecar["ui_scale"] = gui_->scale();
-  sidecar["gl"] = window_->gl_version();
+  nlohmann::json sidecar = screenshot_sidecar(on_compare);
   if (config_.orbit_steps > 0) {
     sidecar["rate_check"] = {
         {"orbit_steps", config_.orbit_steps},
@@ -169,11 +172,36 @@ bool ViewerApp::screenshot_step() {
         {"right", {{"renderer", compare_->panel(1).result().renderer}, {"times", rate_json(rate_samples_[1])}}}};
     std::cout << "rate check: " << sidecar["rate_check"].dump() << "\n";
   }
-  write_screenshot(config_.screenshot, image, sidecar);
-  std::cout << "wrote " << config_.screenshot << " (" << fb.x << "x" << fb.y << ") and "
-            << sidecar_path(config_.screenshot).string() << "\n";
+  std::string path = lab_all() ? lab_shot_path() : config_.screenshot;
+  write_screenshot(path, image, sidecar);
+  std::cout << "wrote " << path << " (" << fb.x << "x" << fb.y << ") and " << sidecar_path(path).string() << "\n";
   exit_status_ = 0;
+  if (lab_all() && ++lab_shot_ < 2 * lab_->page_count()) {  // the next page (or this one's stiff preset)
+    lab_->select(lab_->page_name(lab_shot_ / 2), lab_shot_ % 2 == 1);
+    settled_frames_ = 0;
+    return false;
+  }
   return true;
+}
+
+nlohmann::json ViewerApp::screenshot_sidecar(bool on_compare) const {
+  nlohmann::json sidecar = on_compare ? compare_->describe() : nlohmann::json::object();
+  if (config_.tab == "lab") sidecar["lab"] = lab_->describe();
+  sidecar["tab"] = on_compare ? "compare" : config_.tab;
+  glm::ivec2 ws = window_->window_size(), fb = window_->framebuffer_size();
+  sidecar["window"] = {{"width", ws.x}, {"height", ws.y}};
+  sidecar["framebuffer"] = {{"width", fb.x}, {"height", fb.y}};
+  sidecar["frames_after_settled"] = settled_frames_;
+  sidecar["ui_scale"] = gui_->scale();
+  sidecar["gl"] = window_->gl_version();
+  return sidecar;
+}
+
+// FILE.png -> FILE-PAGE.png, or FILE-PAGE-stiff.png for the stiff preset.
+std::string ViewerApp::lab_shot_path() const {
+  std::filesystem::path p(config_.screenshot);
+  std::string stem = p.stem().string() + "-" + lab_->page_name(lab_shot_ / 2) + (lab_shot_ % 2 ? "-stiff" : "");
+  return (p.parent_path() / (stem + p.extension().string())).string();
 }
 
 }  // namespace rastray::viewer

@@ -2,6 +2,8 @@
 // are final, draw N more frames, save the window and its sidecar, exit).
 #pragma once
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "viewer/viewer.h"
@@ -12,6 +14,7 @@ class Window;
 class Gui;
 class CompareTab;
 class PlaygroundTab;
+class LabTab;
 class SceneState;
 namespace gl {
 struct Programs;
@@ -28,6 +31,10 @@ class ViewerApp {
   // Screenshot mode, after each frame: true when the program should exit (status in exit_status_).
   bool screenshot_step();
   void record_rate_sample();
+  // Screenshot mode on the lab with page "all": the next shot's (page, stiff) and where it goes.
+  bool lab_all() const { return config_.tab == "lab" && config_.lab_page == "all"; }
+  std::string lab_shot_path() const;
+  nlohmann::json screenshot_sidecar(bool on_compare) const;
 
   ViewerConfig config_;
   std::unique_ptr<Window> window_;
@@ -35,6 +42,7 @@ class ViewerApp {
   std::unique_ptr<gl::Programs> programs_;
   std::unique_ptr<CompareTab> compare_;
   std::unique_ptr<PlaygroundTab> playground_;
+  std::unique_ptr<LabTab> lab_;
   bool first_frame_ = true;
   int settled_frames_ = 0;
   int exit_status_ = 0;
@@ -42,6 +50,7 @@ class ViewerApp {
   int orbit_steps_left_ = 0;
   uint64_t sampled_generation_ = 0;
   std::vector<double> rate_samples_[2];
+  int lab_shot_ = 0;  // lab "all": shots taken so far (two a page: default, stiff)
 };
 
 }  // namespace rastray::viewer

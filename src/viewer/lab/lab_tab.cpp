@@ -1,0 +1,125 @@
+#include "viewer/lab/lab_tab.h"
+
+#include <imgui.h>
+#include <cmath>
+#include <stdexcept>
+
+#include "viewer/lab/lab_names.h"
+#include "viewer/lab/lab_pages.h"
+
+namespace rastray::viewer {
+
+LabTab::LabTab() {
+  pages_.push_back(make_interval_page());
+  pages_.push_back(make_earcut_page());
+  pages_.push_back(make_tritri2d_page());
+  pages_.push_back(make_rayplane_page());
+  pages_.push_back(make_raytri_page());
+  pages_.push_back(make_raysphere_page());
+  pages_.push_back(make_raybox_page());
+  pages_.push_back(make_raytorus_page());
+  pages_.push_back(make_planeplane_page());
+  pages_.push_back(make_tritri3d_page());
+  pages_.push_back(make_boxbox_page());
+  pages_.push_back(make_spheresphere_page());
+  pages_.push_back(make_tetra_page());
+  pages_.push_back(make_polyhedron_page());
+  pages_.push_back(make_capsule_page());
+  pages_.push_back(make_bounds_page());
+  for (size_t i = 0; i < pages_.size(); ++i)  // the CLI checks names against the list: keep them one
+    if (i >= kLabPages.size() || kLabPages[i] != pages_[i]->name())
+      throw std::logic_error("lab page " + std::string(pages_[i]->name()) + " is not in lab_names.h at its place");
+  show(0, false);
+}
+
+LabTab::~LabTab() = default;
+
+std::string LabTab::page_name(int i) const { return pages_[size_t(i)]->name(); }
+
+void LabTab::show(int index, bool stiff) {
+  current_ = index;
+  LabPage& page = *pages_[size_t(index)];
+  page.stiff_on = stiff;
+  if (stiff)
+    page.stiff();
+  else
+    page.reset();
+  page.look(view_);
+}
+
+bool LabTab::select(const std::string& name, bool stiff) {
+  for (size_t i = 0; i < pages_.size(); ++i)
+    if (name == pages_[i]->name()) {
+      show(int(i), stiff);
+      return true;
+    }
+  return false;
+}
+
+nlohmann::json LabTab::describe() const {
+  const LabPage& page = *pages_[size_t(current_)];
+  return {{"page", page.name()},
+          {"title", page.title()},
+          {"preset", page.stiff_on ? "stiff" : "default"},
+          {"numbers", last_.values()},
+          {"inputs", last_.inputs()},
+          {"view", {{"x", view_rect_[0]}, {"y", view_rect_[1]}, {"width", view_rect_[2]}, {"height", view_rect_[3]}}}};
+}
+
+void LabTab::draw(float ui_scale, ImFont* mono) {
+  LabPage& page = *pages_[size_t(current_)];
+  const float column = std::round(500 * ui_scale);
+  ImGui::BeginChild("lab controls", ImVec2(column, 0), true);
+  ImGui::SetNextItemWidth(std::round(190 * ui_scale));
+  if (ImGui::BeginCombo("page", page.name())) {
+    for (int i = 0; i < int(pages_.size()); ++i)
+      if (ImGui::Selectable(pages_[size_t(i)]->name(), i == current_)) show(i, false);
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("previous", ImGuiDir_Left) && current_ > 0) show(current_ - 1, false);
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("next", ImGuiDir_Right) && current_ + 1 < int(pages_.size())) show(current_ + 1, false);
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) show(current_, false);
+  ImGui::SameLine();
+  if (ImGui::Button("Stiff preset")) show(current_, true);
+  LabPage& shown = *pages_[size_t(current_)];
+  if (shown.stiff_on) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
+    ImGui::TextWrapped("stiff: %s", shown.stiff_text());
+    ImGui::PopStyleColor();
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("%s", shown.function());
+  ImGui::TextWrapped("%s", shown.three_d() ? "drag a handle; drag elsewhere to orbit, the wheel zooms" : "drag a handle");
+  ImGui::PopStyleColor();
+  ImGui::Separator();
+  ImGui::PushFont(mono);
+  Readout readout;
+  shown.draw_numbers(readout);
+  last_ = std::move(readout);
+  ImGui::PopFont();
+  ImGui::EndChild();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  ImGui::Text("%s", shown.title());
+  ImVec2 at = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
+  const ImVec2 origin = ImGui::GetMainViewport()->Pos;
+  view_rect_[0] = at.x - origin.x;
+  view_rect_[1] = at.y - origin.y;
+  view_rect_[2] = avail.x;
+  view_rect_[3] = avail.y;
+  if (shown.three_d()) {
+    view_.begin("lab view", avail, ui_scale);
+    shown.draw_3d(view_);
+    view_.end();
+  } else {
+    canvas_.begin("lab canvas", avail, shown.extent(), ui_scale);
+    shown.draw_2d(canvas_);
+    canvas_.end();
+  }
+  ImGui::EndGroup();
+}
+
+}  // namespace rastray::viewer

@@ -1,0 +1,42 @@
+// The intersection lab tab: the lecture's intersection tests in its order, one page at a time, each with
+// handles to drag, a stiff preset, and the lecture's quantities computed by the geometry library.
+#pragma once
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "viewer/lab/readout.h"
+#include "viewer/lab/view3d.h"
+#include "viewer/playground/canvas.h"
+
+struct ImFont;
+
+namespace rastray::viewer {
+
+class LabPage;
+
+class LabTab {
+ public:
+  LabTab();
+  ~LabTab();
+  void draw(float ui_scale, ImFont* mono);
+  // Shows page `name` (lab_names.h) in its default or stiff configuration; false when there is none.
+  bool select(const std::string& name, bool stiff);
+  int page_count() const { return int(pages_.size()); }
+  std::string page_name(int i) const;
+  // For the screenshot's sidecar: the page, the preset, what the last frame showed, and the view's rectangle.
+  nlohmann::json describe() const;
+
+ private:
+  void show(int index, bool stiff);
+
+  std::vector<std::unique_ptr<LabPage>> pages_;
+  int current_ = 0;
+  Canvas canvas_;
+  View3d view_;
+  Readout last_;  // the numbers of the last frame drawn
+  float view_rect_[4] = {0, 0, 0, 0};  // x, y, width, height in window pixels
+};
+
+}  // namespace rastray::viewer

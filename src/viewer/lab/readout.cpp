@@ -1,0 +1,78 @@
+#include "viewer/lab/readout.h"
+
+#include <imgui.h>
+#include <cmath>
+#include <cstdio>
+
+namespace rastray::viewer {
+
+nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::string format_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%+.10g", v);
+  return buf;
+}
+
+namespace {
+nlohmann::json json_vec(const double* v, int n) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < n; ++i) a.push_back(json_number(v[i]));
+  return a;
+}
+}  // namespace
+
+void Readout::answer(const char* key, bool yes, const char* yes_text, const char* no_text) {
+  ImGui::SetWindowFontScale(1.4f);
+  ImGui::TextColored(yes ? ImVec4(0.45f, 0.95f, 0.45f, 1) : ImVec4(1.0f, 0.45f, 0.4f, 1), "%s",
+                     yes ? yes_text : no_text);
+  ImGui::SetWindowFontScale(1.0f);
+  values_[key] = yes;
+}
+
+void Readout::number(const char* key, double value) {
+  ImGui::Text("%-22s %s", key, format_number(value).c_str());
+  values_[key] = json_number(value);
+}
+
+void Readout::integer(const char* key, long long value) {
+  ImGui::Text("%-22s %lld", key, value);
+  values_[key] = value;
+}
+
+void Readout::flag(const char* key, bool value, const char* yes_text, const char* no_text) {
+  ImGui::Text("%-22s %s", key, value ? yes_text : no_text);
+  values_[key] = value;
+}
+
+void Readout::vec(const char* key, const glm::dvec3& v) {
+  ImGui::Text("%-22s (%.6g, %.6g, %.6g)", key, v.x, v.y, v.z);
+  values_[key] = json_vec(&v.x, 3);
+}
+
+void Readout::vec(const char* key, const glm::dvec2& v) {
+  ImGui::Text("%-22s (%.6g, %.6g)", key, v.x, v.y);
+  values_[key] = json_vec(&v.x, 2);
+}
+
+void Readout::missing(const char* key, const char* why) {
+  ImGui::Text("%-22s -- %s", key, why);
+  values_[key] = nullptr;
+}
+
+void Readout::raw(const char* key, nlohmann::json value) { values_[key] = std::move(value); }
+
+void Readout::input(const char* key, const glm::dvec3& v) { inputs_[key] = json_vec(&v.x, 3); }
+void Readout::input(const char* key, const glm::dvec2& v) { inputs_[key] = json_vec(&v.x, 2); }
+void Readout::input(const char* key, double v) { inputs_[key] = json_number(v); }
+
+void Readout::heading(const char* text) {
+  ImGui::Separator();
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
+
+void Readout::note(const char* text) { ImGui::TextWrapped("%s", text); }
+
+}  // namespace rastray::viewer

@@ -1,0 +1,43 @@
+// The numbers beside a lab page's view: each line is drawn (mono font) and recorded under its key, so the
+// screenshot's sidecar holds exactly the values shown (full precision; NaN and infinities as null) and a
+// test can hold them to the geometry library.
+#pragma once
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace rastray::viewer {
+
+class Readout {
+ public:
+  // The answer in large coloured words (green yes, red no), recorded as a boolean.
+  void answer(const char* key, bool yes, const char* yes_text, const char* no_text);
+  void number(const char* key, double value);
+  void integer(const char* key, long long value);
+  void flag(const char* key, bool value, const char* yes_text = "yes", const char* no_text = "no");
+  void vec(const char* key, const glm::dvec3& v);
+  void vec(const char* key, const glm::dvec2& v);
+  void missing(const char* key, const char* why);  // shown as "key  -- why", recorded as null
+  void raw(const char* key, nlohmann::json value);  // recorded only (lists, indices)
+
+  // The page's configuration (its handles), recorded under "inputs" and not drawn.
+  void input(const char* key, const glm::dvec3& v);
+  void input(const char* key, const glm::dvec2& v);
+  void input(const char* key, double v);
+
+  void heading(const char* text);  // a separator and a dim title
+  void note(const char* text);  // wrapped prose, not recorded
+
+  const nlohmann::json& values() const { return values_; }
+  const nlohmann::json& inputs() const { return inputs_; }
+
+ private:
+  nlohmann::json values_ = nlohmann::json::object(), inputs_ = nlohmann::json::object();
+};
+
+// A double for the JSON: itself when finite, null otherwise.
+nlohmann::json json_number(double v);
+// A number as the readout shows it: 10 significant digits, "inf", "nan".
+std::string format_number(double v);
+
+}  // namespace rastray::viewer
