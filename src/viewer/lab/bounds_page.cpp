@@ -49,7 +49,7 @@ class BoundsPage final : public LabPage {
   }
 
   void draw_numbers(Readout& r) override {
-    for (size_t i = 0; i < points_.size(); ++i) r.input(("v" + std::to_string(i)).c_str(), points_[i]);
+    for (size_t i = 0; i < points_.size(); ++i) r.input(indexed("v", i).c_str(), points_[i]);
     g::BoundingSphere s = g::bounding_sphere(points_);
     g::Box3 b = g::bounding_box(points_);
     RayCounts c = count_rays(s, b);

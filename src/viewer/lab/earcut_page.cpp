@@ -47,7 +47,7 @@ class EarCutPage final : public LabPage {
 
   void draw_numbers(Readout& r) override {
     cut();
-    for (size_t i = 0; i < poly_.size(); ++i) r.input(("v" + std::to_string(i)).c_str(), poly_[i]);
+    for (size_t i = 0; i < poly_.size(); ++i) r.input(indexed("v", i).c_str(), poly_[i]);
     if (ImGui::Button("Step")) steps_ = std::min(steps_ + 1, count_);
     ImGui::SameLine();
     if (ImGui::Button("Back")) steps_ = std::max(steps_ - 1, 0);

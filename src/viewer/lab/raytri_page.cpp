@@ -41,13 +41,13 @@ class RayTriPage final : public LabPage {
     glm::dvec3 end = hit ? o_ + hit->t * d_ : o_ + 1.5 * d_;
     v.line(o_, end, kRay, 1.5f);
     if (hit) v.marker(end, kHit);
-    for (int i = 0; i < 3; ++i) v.handle(("p" + std::to_string(i)).c_str(), p_[size_t(i)], kShapeA);
+    for (int i = 0; i < 3; ++i) v.handle(indexed("p", i).c_str(), p_[size_t(i)], kShapeA);
     v.handle("o", o_, kRay);
     v.direction_handle("d", o_, d_, kRay);
   }
 
   void draw_numbers(Readout& r) override {
-    for (int i = 0; i < 3; ++i) r.input(("p" + std::to_string(i)).c_str(), p_[size_t(i)]);
+    for (int i = 0; i < 3; ++i) r.input(indexed("p", i).c_str(), p_[size_t(i)]);
     r.input("o", o_);
     r.input("d", d_);
     bool exact = g::ray_crosses_triangle(ray(), {p_[0], p_[1], p_[2]});

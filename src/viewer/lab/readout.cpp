@@ -6,6 +6,12 @@
 
 namespace rastray::viewer {
 
+std::string indexed(const char* prefix, long long i) {
+  std::string s = prefix;  // appended, not "literal" + string: GCC 12 warns falsely (-Wrestrict) on that
+  s += std::to_string(i);
+  return s;
+}
+
 nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 std::string format_number(double v) {

@@ -35,6 +35,8 @@ class Readout {
   nlohmann::json values_ = nlohmann::json::object(), inputs_ = nlohmann::json::object();
 };
 
+// prefix followed by the number i ("a" 2: "a2"), for the names of handles and keys.
+std::string indexed(const char* prefix, long long i);
 // A double for the JSON: itself when finite, null otherwise.
 nlohmann::json json_number(double v);
 // A number as the readout shows it: 10 significant digits, "inf", "nan".

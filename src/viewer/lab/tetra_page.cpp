@@ -39,14 +39,14 @@ class TetraPage final : public LabPage {
   void draw_3d(View3d& v) override {
     draw_tet(v, a_, kShapeA);
     draw_tet(v, b_, kShapeB);
-    for (int i = 0; i < 4; ++i) v.handle(("a" + std::to_string(i)).c_str(), a_[size_t(i)], kShapeA);
-    for (int i = 0; i < 4; ++i) v.handle(("b" + std::to_string(i)).c_str(), b_[size_t(i)], kShapeB);
+    for (int i = 0; i < 4; ++i) v.handle(indexed("a", i).c_str(), a_[size_t(i)], kShapeA);
+    for (int i = 0; i < 4; ++i) v.handle(indexed("b", i).c_str(), b_[size_t(i)], kShapeB);
     v.handle("p", p_, kPoint);
   }
 
   void draw_numbers(Readout& r) override {
-    for (int i = 0; i < 4; ++i) r.input(("a" + std::to_string(i)).c_str(), a_[size_t(i)]);
-    for (int i = 0; i < 4; ++i) r.input(("b" + std::to_string(i)).c_str(), b_[size_t(i)]);
+    for (int i = 0; i < 4; ++i) r.input(indexed("a", i).c_str(), a_[size_t(i)]);
+    for (int i = 0; i < 4; ++i) r.input(indexed("b", i).c_str(), b_[size_t(i)]);
     r.input("p", p_);
     r.answer("tetrahedra meet", g::tetrahedra_intersect(a_, b_), "A and B meet", "A and B are apart");
     r.heading("p against A's faces: det[f0-p; f1-p; f2-p] (orient3d) vs the opposite vertex's");
@@ -56,7 +56,7 @@ class TetraPage final : public LabPage {
       const glm::dvec3 &f0 = a_[size_t(i + 1) % 4], &f1 = a_[size_t(i + 2) % 4], &f2 = a_[size_t(i + 3) % 4];
       double naive = g::orient3d_naive(f0, f1, f2, p_);
       int exact = g::orient3d(f0, f1, f2, p_), opposite = g::orient3d(f0, f1, f2, a_[size_t(i)]);
-      std::string face = "face " + std::to_string((i + 1) % 4) + std::to_string((i + 2) % 4) + std::to_string((i + 3) % 4);
+      std::string face = indexed("face ", (i + 1) % 4) + std::to_string((i + 2) % 4) + std::to_string((i + 3) % 4);
       ImGui::Text("%-10s %+-14.4g %+-6d %+-8d", face.c_str(), naive, exact, opposite);
       r.raw((face + " naive").c_str(), json_number(naive));
       r.raw((face + " exact").c_str(), exact);

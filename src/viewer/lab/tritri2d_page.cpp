@@ -41,13 +41,13 @@ class TriTri2dPage final : public LabPage {
     c.fill_convex(ccw(b_), kFillB);
     c.polygon({a_[0], a_[1], a_[2]}, kShapeA, 3);
     c.polygon({b_[0], b_[1], b_[2]}, kShapeB, 3);
-    for (int i = 0; i < 3; ++i) c.handle(("a" + std::to_string(i)).c_str(), a_[size_t(i)], kShapeA);
-    for (int i = 0; i < 3; ++i) c.handle(("b" + std::to_string(i)).c_str(), b_[size_t(i)], kShapeB);
+    for (int i = 0; i < 3; ++i) c.handle(indexed("a", i).c_str(), a_[size_t(i)], kShapeA);
+    for (int i = 0; i < 3; ++i) c.handle(indexed("b", i).c_str(), b_[size_t(i)], kShapeB);
   }
 
   void draw_numbers(Readout& r) override {
-    for (int i = 0; i < 3; ++i) r.input(("a" + std::to_string(i)).c_str(), a_[size_t(i)]);
-    for (int i = 0; i < 3; ++i) r.input(("b" + std::to_string(i)).c_str(), b_[size_t(i)]);
+    for (int i = 0; i < 3; ++i) r.input(indexed("a", i).c_str(), a_[size_t(i)]);
+    for (int i = 0; i < 3; ++i) r.input(indexed("b", i).c_str(), b_[size_t(i)]);
     bool overlap = g::triangles_intersect_2d(a_[0], a_[1], a_[2], b_[0], b_[1], b_[2]);
     r.answer("overlap", overlap, "A and B overlap", "A and B are apart");
     r.heading("1. edge tests: do any of the 3 x 3 edge pairs cross?");
@@ -62,7 +62,7 @@ class TriTri2dPage final : public LabPage {
     r.integer("winding of A", wa);
     bool naive_strict = true;
     for (int i = 0; i < 3; ++i) {
-      std::string key = "edge a" + std::to_string(i) + "a" + std::to_string((i + 1) % 3);
+      std::string key = indexed("edge a", i) + "a" + std::to_string((i + 1) % 3);
       double naive = g::orient2d_naive(a_[size_t(i)], a_[size_t(i + 1) % 3], b_[0]);
       int exact = g::orient2d(a_[size_t(i)], a_[size_t(i + 1) % 3], b_[0]);
       r.number((key + " naive").c_str(), naive);

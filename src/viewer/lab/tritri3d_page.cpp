@@ -45,24 +45,24 @@ class TriTri3dPage final : public LabPage {
         if (t.on_b) v.line(o + t.on_b->lo * dir, o + t.on_b->hi * dir, kShapeB, 3);
       }
     }
-    for (int i = 0; i < 3; ++i) v.handle(("a" + std::to_string(i)).c_str(), a_[size_t(i)], kShapeA);
-    for (int i = 0; i < 3; ++i) v.handle(("b" + std::to_string(i)).c_str(), b_[size_t(i)], kShapeB);
+    for (int i = 0; i < 3; ++i) v.handle(indexed("a", i).c_str(), a_[size_t(i)], kShapeA);
+    for (int i = 0; i < 3; ++i) v.handle(indexed("b", i).c_str(), b_[size_t(i)], kShapeB);
   }
 
   void draw_numbers(Readout& r) override {
-    for (int i = 0; i < 3; ++i) r.input(("a" + std::to_string(i)).c_str(), a_[size_t(i)]);
-    for (int i = 0; i < 3; ++i) r.input(("b" + std::to_string(i)).c_str(), b_[size_t(i)]);
+    for (int i = 0; i < 3; ++i) r.input(indexed("a", i).c_str(), a_[size_t(i)]);
+    for (int i = 0; i < 3; ++i) r.input(indexed("b", i).c_str(), b_[size_t(i)]);
     bool exact = g::triangles_intersect_3d(a_[0], a_[1], a_[2], b_[0], b_[1], b_[2]);
     r.answer("intersect", exact, "A and B meet (exact)", "A and B are apart (exact)");
     g::TriTriLine t = g::tri_tri_line(a_, b_);
     r.heading("1. vertices against the other plane: distance (double), half_space_side (exact)");
     for (int i = 0; i < 3; ++i) {
-      std::string k = "a" + std::to_string(i) + " to plane B";
+      std::string k = indexed("a", i) + " to plane B";
       r.number(k.c_str(), t.dist_a[size_t(i)]);
       r.integer((k + " sign").c_str(), g::half_space_side(b_[0], b_[1], b_[2], a_[size_t(i)]));
     }
     for (int i = 0; i < 3; ++i) {
-      std::string k = "b" + std::to_string(i) + " to plane A";
+      std::string k = indexed("b", i) + " to plane A";
       r.number(k.c_str(), t.dist_b[size_t(i)]);
       r.integer((k + " sign").c_str(), g::half_space_side(a_[0], a_[1], a_[2], b_[size_t(i)]));
     }
