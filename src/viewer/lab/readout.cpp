@@ -16,7 +16,7 @@ nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(
 
 std::string format_number(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%+.10g", v);
+  std::snprintf(buf, sizeof buf, "%+.12g", v);
   return buf;
 }
 
@@ -44,6 +44,12 @@ void Readout::number(const char* key, double value) {
 void Readout::integer(const char* key, long long value) {
   ImGui::Text("%-22s %lld", key, value);
   values_[key] = value;
+}
+
+void Readout::number_sign(const char* key, double value, int exact_sign) {
+  ImGui::Text("%-22s %-19s exact %+d", key, format_number(value).c_str(), exact_sign);
+  values_[key] = json_number(value);
+  values_[std::string(key) + " sign"] = exact_sign;
 }
 
 void Readout::flag(const char* key, bool value, const char* yes_text, const char* no_text) {

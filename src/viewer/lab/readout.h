@@ -14,6 +14,8 @@ class Readout {
   void answer(const char* key, bool yes, const char* yes_text, const char* no_text);
   void number(const char* key, double value);
   void integer(const char* key, long long value);
+  // A rounded value and its exact sign on one line: recorded as `key` and `key sign`.
+  void number_sign(const char* key, double value, int exact_sign);
   void flag(const char* key, bool value, const char* yes_text = "yes", const char* no_text = "no");
   void vec(const char* key, const glm::dvec3& v);
   void vec(const char* key, const glm::dvec2& v);
@@ -39,7 +41,7 @@ class Readout {
 std::string indexed(const char* prefix, long long i);
 // A double for the JSON: itself when finite, null otherwise.
 nlohmann::json json_number(double v);
-// A number as the readout shows it: 10 significant digits, "inf", "nan".
+// A number as the readout shows it: 12 significant digits, "inf", "nan".
 std::string format_number(double v);
 
 }  // namespace rastray::viewer

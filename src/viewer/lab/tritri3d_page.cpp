@@ -22,6 +22,7 @@ class TriTri3dPage final : public LabPage {
   const char* title() const override { return "Triangle-triangle in 3D: two planes, their line, two intervals"; }
   const char* function() const override { return "tri_tri_line, triangles_intersect_3d(_moller), orient3d"; }
   const char* stiff_text() const override { return "B's vertex on A's edge up to rounding: Moller's double interval ends say apart, the exact signs say they meet"; }
+  void look(View3d& v) const override { v.look(stiff_on ? glm::dvec3(2.5, 1.8, 1) : glm::dvec3(0), stiff_on ? 14 : 22); }
   void reset() override {
     a_ = {glm::dvec3{-4, -3, 0}, {4, -2, 0}, {0, 4, 0}};
     b_ = {glm::dvec3{-1, 0, -2}, {3, 1, 2.5}, {0, 2.5, 1.5}};
@@ -54,17 +55,18 @@ class TriTri3dPage final : public LabPage {
     for (int i = 0; i < 3; ++i) r.input(indexed("b", i).c_str(), b_[size_t(i)]);
     bool exact = g::triangles_intersect_3d(a_[0], a_[1], a_[2], b_[0], b_[1], b_[2]);
     r.answer("intersect", exact, "A and B meet (exact)", "A and B are apart (exact)");
+    r.flag("Moller, double ends", g::triangles_intersect_3d_moller(a_[0], a_[1], a_[2], b_[0], b_[1], b_[2]), "meet",
+           "apart");
+    r.flag("exact (signs only)", exact, "meet", "apart");
     g::TriTriLine t = g::tri_tri_line(a_, b_);
     r.heading("1. vertices against the other plane: distance (double), half_space_side (exact)");
     for (int i = 0; i < 3; ++i) {
       std::string k = indexed("a", i) + " to plane B";
-      r.number(k.c_str(), t.dist_a[size_t(i)]);
-      r.integer((k + " sign").c_str(), g::half_space_side(b_[0], b_[1], b_[2], a_[size_t(i)]));
+      r.number_sign(k.c_str(), t.dist_a[size_t(i)], g::half_space_side(b_[0], b_[1], b_[2], a_[size_t(i)]));
     }
     for (int i = 0; i < 3; ++i) {
       std::string k = indexed("b", i) + " to plane A";
-      r.number(k.c_str(), t.dist_b[size_t(i)]);
-      r.integer((k + " sign").c_str(), g::half_space_side(a_[0], a_[1], a_[2], b_[size_t(i)]));
+      r.number_sign(k.c_str(), t.dist_b[size_t(i)], g::half_space_side(a_[0], a_[1], a_[2], b_[size_t(i)]));
     }
     r.heading("2. the planes' line o + v t");
     if (!t.line) {
@@ -83,9 +85,6 @@ class TriTri3dPage final : public LabPage {
     } else {
       r.missing("A's interval", "a triangle is on one side of the other's plane");
     }
-    r.flag("Moller, double ends", g::triangles_intersect_3d_moller(a_[0], a_[1], a_[2], b_[0], b_[1], b_[2]), "meet",
-           "apart");
-    r.flag("exact (signs only)", exact, "meet", "apart");
   }
 
  private:
