@@ -12,7 +12,6 @@
 #include "common/scene/load/scene_loader.h"
 #include "common/util/errors.h"
 #include "rastray/build_features.h"
-#include "viewer/lab/lab_names.h"
 #include "viewer/viewer.h"
 
 namespace rastray::cli {

@@ -1,12 +1,25 @@
 // rastray view: the classroom viewer's entry point. This header has no GL, GLFW or ImGui in it, so the CLI
 // can include it in every build; run_viewer is defined only when build::kViewer is true.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "common/shading/render_options.h"
 
 namespace rastray::viewer {
+
+// The intersection lab's pages, in the lecture's order, by the short names `--tab lab:NAME` takes (the lab tab
+// holds its pages in this order; the CLI checks names against it in every build).
+inline constexpr std::array<std::string_view, 16> kLabPages = {
+    "interval", "earcut",     "tritri2d", "rayplane", "raytri",  "raysphere", "raybox",  "raytorus",
+    "planeplane", "tritri3d", "boxbox",   "spheresphere", "tetra", "polyhedron", "capsule", "bounds"};
+inline bool is_lab_page(std::string_view name) {
+  for (std::string_view p : kLabPages)
+    if (p == name) return true;
+  return false;
+}
 
 struct ViewerConfig {
   std::string scene;  // .json or .obj; empty: the built-in default scene
@@ -28,7 +41,7 @@ struct ViewerConfig {
   bool lockstep = false;  // stepping: the right loop follows the left by work
   std::string tab = "compare";  // "compare", "playground" or "lab": the tab shown first
   std::string playground_test;  // the playground's test shown first (its name, lower case; empty: the first)
-  // The intersection lab's page shown first (viewer/lab/lab_names.h; empty: the first) and its preset. In
+  // The intersection lab's page shown first (kLabPages; empty: the first) and its preset. In
   // screenshot mode "all" shoots every page, default then stiff, to FILE-PAGE.png and FILE-PAGE-stiff.png.
   std::string lab_page;
   bool lab_stiff = false;

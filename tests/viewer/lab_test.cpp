@@ -33,7 +33,7 @@
 #include "common/geometry/triangle2d.h"
 #include "common/geometry/triangle3d.h"
 #include "support/test_support.h"
-#include "viewer/lab/lab_names.h"
+#include "viewer/viewer.h"
 #include "viewer/viewer_test_util.h"
 
 namespace rastray {

@@ -13,7 +13,7 @@ namespace rastray::viewer {
 class LabPage {
  public:
   virtual ~LabPage() = default;
-  virtual const char* name() const = 0;  // short, lower case: `--tab lab:NAME` (lab_names.h)
+  virtual const char* name() const = 0;  // short, lower case: `--tab lab:NAME` (kLabPages in viewer.h)
   virtual const char* title() const = 0;
   virtual const char* function() const = 0;  // the geometry library's functions it shows
   virtual void reset() = 0;  // the default configuration

@@ -1,4 +1,4 @@
-// The lab's pages, one factory each, in the lecture's order (lab_names.h lists their names).
+// The lab's pages, one factory each, in the lecture's order (kLabPages in viewer.h lists their names).
 #pragma once
 #include <memory>
 

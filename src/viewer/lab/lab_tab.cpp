@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "viewer/lab/lab_names.h"
 #include "viewer/lab/lab_pages.h"
+#include "viewer/viewer.h"
 
 namespace rastray::viewer {
 
@@ -28,7 +28,7 @@ LabTab::LabTab() {
   pages_.push_back(make_bounds_page());
   for (size_t i = 0; i < pages_.size(); ++i)  // the CLI checks names against the list: keep them one
     if (i >= kLabPages.size() || kLabPages[i] != pages_[i]->name())
-      throw std::logic_error("lab page " + std::string(pages_[i]->name()) + " is not in lab_names.h at its place");
+      throw std::logic_error("lab page " + std::string(pages_[i]->name()) + " is not in kLabPages (viewer.h) at its place");
   show(0, false);
 }
 

@@ -21,7 +21,7 @@ class LabTab {
   LabTab();
   ~LabTab();
   void draw(float ui_scale, ImFont* mono);
-  // Shows page `name` (lab_names.h) in its default or stiff configuration; false when there is none.
+  // Shows page `name` (kLabPages) in its default or stiff configuration; false when there is none.
   bool select(const std::string& name, bool stiff);
   int page_count() const { return int(pages_.size()); }
   std::string page_name(int i) const;
