@@ -77,7 +77,7 @@ class EarCutPage final : public LabPage {
     r.raw("triangles", list);
     r.number("sum of ear areas", area);
     r.note("An ear is a convex corner (interior angle < pi) whose triangle holds no other vertex; a concave "
-           "polygon has at least one corner > pi, never an ear while it is a corner.");
+           "polygon has at least one corner > pi (reflex), never an ear while it stays reflex.");
   }
 
  private:

@@ -1,7 +1,7 @@
 // Convex polyhedra as half-spaces n.x <= d: a point is inside when it is inside every plane; a ray is
 // clipped plane by plane (t = (d - n.o) / n.w; entering where n.w < 0, leaving where n.w > 0), hit iff the
 // largest entry <= the smallest exit. Every face's plane separates the inside from a point outside it.
-// The stiff preset slides the ray inside one face's plane: n.w = 0 and d - n.o = 0, so t = 0 / 0.
+// The stiff preset runs the ray along an edge, in two faces' planes: n.w = 0 and d - n.o = 0, so t = 0 / 0.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -21,7 +21,7 @@ class PolyhedronPage final : public LabPage {
   const char* name() const override { return "polyhedron"; }
   const char* title() const override { return "Convex polyhedron (octahedron) by half-spaces"; }
   const char* function() const override { return "point_in_convex_polyhedron, ray_convex_polyhedron"; }
-  const char* stiff_text() const override { return "the ray in a face's plane: t = 0 / 0 for that plane"; }
+  const char* stiff_text() const override { return "the ray along an edge, in two faces' planes: t = 0 / 0 for both"; }
   void reset() override {
     size_ = 3;
     o_ = {-7, -3, 2};
