@@ -31,14 +31,14 @@ class CapsulePage final : public LabPage {
   const char* function() const override { return "closest_points_segments, capsules_intersect, ray_cylinder"; }
   const char* stiff_text() const override { return "parallel segments: the textbook solve is 0 / 0"; }
   void reset() override {
-    a0_ = {-4, -2, 0};
-    a1_ = {3, 1, 1};
+    a0_ = {-1, -4, 0};
+    a1_ = {1, 4, 1};
     ra_ = 1;
-    b0_ = {-1, 3, -2};
-    b1_ = {1, -3, 3};
+    b0_ = {-4, 1, -1};
+    b1_ = {4, -1, 4};
     rb_ = 0.8;
     o_ = {-6, 5, 4};
-    d_ = {1, -0.8, -0.6};
+    d_ = {3, -2.5, -1.75};  // at the middle of A's axis
   }
   void stiff() override {
     reset();

@@ -22,7 +22,7 @@ class PlanePlanePage final : public LabPage {
   void reset() override {
     p1_ = {0, 0, 0};
     n1_ = {0.2, -0.1, 3};
-    p2_ = {1, 1, 0.5};
+    p2_ = {2, 3, 1};
     n2_ = {2.5, 1, 0.4};
   }
   void stiff() override {

@@ -25,8 +25,8 @@ class RayTriPage final : public LabPage {
   const char* stiff_text() const override { return "a sliver triangle, the ray aimed at its long edge"; }
   void reset() override {
     p_ = {glm::dvec3{-4, -3, 0}, {4, -2, 0.5}, {0, 4, -0.5}};
-    o_ = {1, -1, 8};
-    d_ = {-0.3, 0.4, -1};
+    o_ = {1, -1, 6};
+    d_ = {-0.9, 1.5, -6};  // through (0.1, 0.5, 0), inside
   }
   void stiff() override {
     p_ = {glm::dvec3{-4.1, -0.7, 0.3}, {4.3, 0.9, -0.1}, {0.1, 0.1 + 1e-6, 0.1 + 3e-7}};
