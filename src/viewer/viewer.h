@@ -13,8 +13,8 @@ namespace rastray::viewer {
 // The intersection lab's pages, in the lecture's order, by the short names `--tab lab:NAME` takes (the lab tab
 // holds its pages in this order; the CLI checks names against it in every build).
 inline constexpr std::array<std::string_view, 16> kLabPages = {
-    "interval", "earcut",     "tritri2d", "rayplane", "raytri",  "raysphere", "raybox",  "raytorus",
-    "planeplane", "tritri3d", "boxbox",   "spheresphere", "tetra", "polyhedron", "capsule", "bounds"};
+    "interval",   "earcut",   "tritri2d", "rayplane",     "raytri", "raysphere",  "raybox",  "raytorus",
+    "planeplane", "tritri3d", "boxbox",   "spheresphere", "tetra",  "polyhedron", "capsule", "bounds"};
 inline bool is_lab_page(std::string_view name) {
   for (std::string_view p : kLabPages)
     if (p == name) return true;

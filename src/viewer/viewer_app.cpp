@@ -109,8 +109,9 @@ void ViewerApp::draw_frame(double dt_s) {
   if (ImGui::BeginTabBar("tabs")) {
     ImGuiTabItemFlags compare_flags = 0, playground_flags = 0, lab_flags = 0;
     if (first_frame_)
-      (config_.tab == "playground" ? playground_flags : config_.tab == "lab" ? lab_flags : compare_flags) =
-          ImGuiTabItemFlags_SetSelected;
+      (config_.tab == "playground" ? playground_flags
+       : config_.tab == "lab"      ? lab_flags
+                                   : compare_flags) = ImGuiTabItemFlags_SetSelected;
     if (ImGui::BeginTabItem("Loops side by side", nullptr, compare_flags)) {
       new_scale = compare_->draw(gui_->scale(), gui_->mono_font(), dt_s);
       ImGui::EndTabItem();

@@ -123,16 +123,15 @@ void check_raytri(const Page& p) {
   glm::dvec3 q[3] = {v3(p.in["p0"]), v3(p.in["p1"]), v3(p.in["p2"])};
   g::Ray ray{v3(p.in["o"]), v3(p.in["d"])};
   EXPECT_EQ(p.n["exact"], g::ray_crosses_triangle(ray, {q[0], q[1], q[2]}));
-  using Test = std::optional<g::TriangleHit> (*)(const g::Ray&, const glm::dvec3&, const glm::dvec3&,
-                                                 const glm::dvec3&, double, double);
+  using Test = std::optional<g::TriangleHit> (*)(const g::Ray&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&,
+                                                 double, double);
   const std::pair<const char*, Test> methods[] = {
       {"planar double", g::ray_triangle_planar<double>},
       {"planar float", g::ray_triangle_planar<float>},
       {"moller double", g::ray_triangle_moller<double>},
       {"moller float", g::ray_triangle_moller<float>},
-      {"watertight double", [](auto& r, auto& a, auto& b, auto& c, double lo, double hi) {
-         return g::ray_triangle_watertight<double>(r, a, b, c, lo, hi);
-       }},
+      {"watertight double", [](auto& r, auto& a, auto& b, auto& c, double lo,
+                               double hi) { return g::ray_triangle_watertight<double>(r, a, b, c, lo, hi); }},
       {"watertight float", [](auto& r, auto& a, auto& b, auto& c, double lo, double hi) {
          return g::ray_triangle_watertight<float>(r, a, b, c, lo, hi);
        }}};
@@ -244,7 +243,8 @@ void check_tritri3d(const Page& p) {
 
 void check_boxbox(const Page& p) {
   glm::dvec3 al = v3(p.in["A lo"]), ah = v3(p.in["A hi"]), bl = v3(p.in["B lo"]), bh = v3(p.in["B hi"]);
-  bool overlap = g::boxes_overlap(g::Box3{glm::min(al, ah), glm::max(al, ah)}, g::Box3{glm::min(bl, bh), glm::max(bl, bh)});
+  bool overlap =
+      g::boxes_overlap(g::Box3{glm::min(al, ah), glm::max(al, ah)}, g::Box3{glm::min(bl, bh), glm::max(bl, bh)});
   EXPECT_EQ(p.n["overlap"], overlap);
   if (p.stiff) {
     EXPECT_TRUE(overlap && p.n["float mid/radius, all axes"] == false);
@@ -324,11 +324,11 @@ void check_bounds(const Page& p) {
 
 const std::map<std::string, std::function<void(const Page&)>>& checks() {
   static const std::map<std::string, std::function<void(const Page&)>> m = {
-      {"interval", check_interval},     {"earcut", check_earcut},       {"tritri2d", check_tritri2d},
-      {"rayplane", check_rayplane},     {"raytri", check_raytri},       {"raysphere", check_raysphere},
-      {"raybox", check_raybox},         {"raytorus", check_raytorus},   {"planeplane", check_planeplane},
-      {"tritri3d", check_tritri3d},     {"boxbox", check_boxbox},       {"spheresphere", check_spheresphere},
-      {"tetra", check_tetra},           {"polyhedron", check_polyhedron}, {"capsule", check_capsule},
+      {"interval", check_interval}, {"earcut", check_earcut},         {"tritri2d", check_tritri2d},
+      {"rayplane", check_rayplane}, {"raytri", check_raytri},         {"raysphere", check_raysphere},
+      {"raybox", check_raybox},     {"raytorus", check_raytorus},     {"planeplane", check_planeplane},
+      {"tritri3d", check_tritri3d}, {"boxbox", check_boxbox},         {"spheresphere", check_spheresphere},
+      {"tetra", check_tetra},       {"polyhedron", check_polyhedron}, {"capsule", check_capsule},
       {"bounds", check_bounds}};
   return m;
 }
@@ -348,10 +348,10 @@ TEST(ViewerLab, EveryPageShowsTheLibrarysNumbers) {
   if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
   auto dir = test::temp_dir();
   std::string log;
-  ASSERT_EQ(test::run_viewer("--tab lab:all --window 1280x720 --frames 2 --screenshot \"" + (dir / "lab.png").string() +
-                                 "\"",
-                             log, "1280x720"),
-            0)
+  ASSERT_EQ(
+      test::run_viewer("--tab lab:all --window 1280x720 --frames 2 --screenshot \"" + (dir / "lab.png").string() + "\"",
+                       log, "1280x720"),
+      0)
       << log;
   ASSERT_EQ(checks().size(), viewer::kLabPages.size());
   for (std::string_view name : viewer::kLabPages)

@@ -9,8 +9,9 @@ PlaneFrame plane_frame(const glm::dvec3& origin, const glm::dvec3& normal) {
   f.origin = origin;
   f.n = normal / glm::length(normal);
   glm::dvec3 a = glm::abs(f.n);
-  glm::dvec3 axis = a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0) : a.y <= a.z ? glm::dvec3(0, 1, 0)
-                                                                                  : glm::dvec3(0, 0, 1);
+  glm::dvec3 axis = a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0)
+                    : a.y <= a.z             ? glm::dvec3(0, 1, 0)
+                                             : glm::dvec3(0, 0, 1);
   f.u = glm::normalize(axis - glm::dot(axis, f.n) * f.n);  // Gram-Schmidt: the axis minus its n part
   f.w = glm::cross(f.n, f.u);
   return f;

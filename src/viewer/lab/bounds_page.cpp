@@ -33,8 +33,12 @@ class BoundsPage final : public LabPage {
   BoundsPage() { reset(); }
   const char* name() const override { return "bounds"; }
   const char* title() const override { return "Bounding sphere and box around a small mesh"; }
-  const char* function() const override { return "bounding_box, bounding_sphere, ray_box, ray_sphere_roots, ray_sphere_textbook"; }
-  const char* stiff_text() const override { return "the mesh 1e8 from the rays' origins: the textbook sphere test loses hits"; }
+  const char* function() const override {
+    return "bounding_box, bounding_sphere, ray_box, ray_sphere_roots, ray_sphere_textbook";
+  }
+  const char* stiff_text() const override {
+    return "the mesh 1e8 from the rays' origins: the textbook sphere test loses hits";
+  }
   void look(View3d& v) const override { v.look(offset_, 22); }
   void reset() override { build({0, 0, 0}); }
   void stiff() override { build({1e8, 0, 0}); }

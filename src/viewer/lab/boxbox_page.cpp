@@ -18,8 +18,12 @@ class BoxBoxPage final : public LabPage {
   BoxBoxPage() { reset(); }
   const char* name() const override { return "boxbox"; }
   const char* title() const override { return "Box-box: intervals on every axis"; }
-  const char* function() const override { return "boxes_overlap, intervals_overlap, intervals_overlap_mid_radius(_naive)"; }
-  const char* stiff_text() const override { return "boxes touching on x at float coordinates: float mid/radius says apart"; }
+  const char* function() const override {
+    return "boxes_overlap, intervals_overlap, intervals_overlap_mid_radius(_naive)";
+  }
+  const char* stiff_text() const override {
+    return "boxes touching on x at float coordinates: float mid/radius says apart";
+  }
   void look(View3d& v) const override { v.look(glm::dvec3(stiff_on ? -0.5 : 0, 0, 0), stiff_on ? 6 : 22); }
   void reset() override {
     a_lo_ = {-4, -3, -1};
@@ -58,7 +62,8 @@ class BoxBoxPage final : public LabPage {
       std::string k = axis[i];
       g::Interval<double> ia{a.lo[i], a.hi[i]}, ib{b.lo[i], b.hi[i]};
       r.heading((k + ": A [" + format_number(ia.lo) + ", " + format_number(ia.hi) + "]  B [" + format_number(ib.lo) +
-                 ", " + format_number(ib.hi) + "]").c_str());
+                 ", " + format_number(ib.hi) + "]")
+                    .c_str());
       r.flag((k + " endpoint form").c_str(), g::intervals_overlap(ia, ib), "overlap", "apart: separating axis");
       g::Interval<float> fa{float(ia.lo), float(ia.hi)}, fb{float(ib.lo), float(ib.hi)};
       bool naive = g::intervals_overlap_mid_radius_naive(g::MidRadius<float>{(fa.lo + fa.hi) / 2, (fa.hi - fa.lo) / 2},

@@ -20,7 +20,9 @@ class IntervalPage final : public LabPage {
   const char* function() const override {
     return "point_in_interval, intervals_overlap, to_mid_radius, intervals_overlap_mid_radius(_naive)";
   }
-  const char* stiff_text() const override { return "touching float intervals: the float midpoint/radius rounds them apart"; }
+  const char* stiff_text() const override {
+    return "touching float intervals: the float midpoint/radius rounds them apart";
+  }
   bool three_d() const override { return false; }
   double extent() const override { return stiff_on ? 1.2 : 7.5; }
   void reset() override { set(-5, 1, -1, 4.5, 2); }

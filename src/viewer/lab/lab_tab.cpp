@@ -28,7 +28,8 @@ LabTab::LabTab() {
   pages_.push_back(make_bounds_page());
   for (size_t i = 0; i < pages_.size(); ++i)  // the CLI checks names against the list: keep them one
     if (i >= kLabPages.size() || kLabPages[i] != pages_[i]->name())
-      throw std::logic_error("lab page " + std::string(pages_[i]->name()) + " is not in kLabPages (viewer.h) at its place");
+      throw std::logic_error("lab page " + std::string(pages_[i]->name()) +
+                             " is not in kLabPages (viewer.h) at its place");
   show(0, false);
 }
 
@@ -92,7 +93,8 @@ void LabTab::draw(float ui_scale, ImFont* mono) {
   }
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
   ImGui::TextWrapped("%s", shown.function());
-  ImGui::TextWrapped("%s", shown.three_d() ? "drag a handle; drag elsewhere to orbit, the wheel zooms" : "drag a handle");
+  ImGui::TextWrapped("%s",
+                     shown.three_d() ? "drag a handle; drag elsewhere to orbit, the wheel zooms" : "drag a handle");
   ImGui::PopStyleColor();
   ImGui::Separator();
   ImGui::PushFont(mono);

@@ -18,7 +18,9 @@ class PlanePlanePage final : public LabPage {
   const char* name() const override { return "planeplane"; }
   const char* title() const override { return "Plane-plane: the shared line o + v t"; }
   const char* function() const override { return "plane_plane (threshold 1e-6 on |sin|, and none)"; }
-  const char* stiff_text() const override { return "planes 1e-9 rad from parallel: one ulp of n2 moves the line's point far"; }
+  const char* stiff_text() const override {
+    return "planes 1e-9 rad from parallel: one ulp of n2 moves the line's point far";
+  }
   void reset() override {
     p1_ = {0, 0, 0};
     n1_ = {0.2, -0.1, 3};

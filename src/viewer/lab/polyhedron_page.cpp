@@ -34,7 +34,8 @@ class PolyhedronPage final : public LabPage {
   }
 
   void draw_3d(View3d& v) override {
-    const glm::dvec3 tips[6] = {{size_, 0, 0}, {-size_, 0, 0}, {0, size_, 0}, {0, -size_, 0}, {0, 0, size_}, {0, 0, -size_}};
+    const glm::dvec3 tips[6] = {{size_, 0, 0},  {-size_, 0, 0}, {0, size_, 0},
+                                {0, -size_, 0}, {0, 0, size_},  {0, 0, -size_}};
     for (int i = 0; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j)
         if (i / 2 != j / 2) v.line(tips[i], tips[j], kShapeB, 2);
@@ -60,7 +61,10 @@ class PolyhedronPage final : public LabPage {
     for (const g::Plane& pl : p) {
       double nw = glm::dot(pl.n, d_), t = (pl.d - glm::dot(pl.n, o_)) / nw;
       ImGui::Text("(%+g,%+g,%+g)  %+-9.3g %-13s %s", pl.n.x, pl.n.y, pl.n.z, nw, format_number(t).c_str(),
-                  nw < 0 ? "enters" : nw > 0 ? "leaves" : std::isnan(t) ? "0/0: in the plane" : "parallel");
+                  nw < 0          ? "enters"
+                  : nw > 0        ? "leaves"
+                  : std::isnan(t) ? "0/0: in the plane"
+                                  : "parallel");
       ts.push_back(json_number(t));
     }
     r.raw("plane t", ts);

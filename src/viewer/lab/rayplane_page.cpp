@@ -81,13 +81,18 @@ class RayPlanePage final : public LabPage {
     r.heading("naive vs robust");
     r.number("cos(l, n)", glm::dot(l_, normal_) / (glm::length(l_) * glm::length(normal_)));
     auto world = g::line_plane(s_, l_, g::Plane{normal_, glm::dot(normal_, origin_)}, 0.0);
-    if (world) r.number("t world, no threshold", world->t);
-    else r.missing("t world, no threshold", "exactly parallel");
+    if (world)
+      r.number("t world, no threshold", world->t);
+    else
+      r.missing("t world, no threshold", "exactly parallel");
     if (world) r.number("relative difference", std::abs(fr.t - world->t) / std::abs(world->t));
-    if (robust) r.number("line_plane t", robust->t);
-    else r.missing("line_plane t", "parallel: |cos| <= 4e-12");
-    r.note("Two roundings of the same formula agree to eps / |cos|: near parallel t is noise, so the library "
-           "calls the line parallel below |cos| = 4e-12.");
+    if (robust)
+      r.number("line_plane t", robust->t);
+    else
+      r.missing("line_plane t", "parallel: |cos| <= 4e-12");
+    r.note(
+        "Two roundings of the same formula agree to eps / |cos|: near parallel t is noise, so the library "
+        "calls the line parallel below |cos| = 4e-12.");
   }
 
  private:

@@ -77,8 +77,9 @@ class RaySpherePage final : public LabPage {
     } else {
       r.missing("t0 stable", "no real root");
     }
-    r.note("The stable roots are within 1.6 ulps of the true ones (ray_sphere.h), so their distance from the "
-           "textbook's is the textbook's error to about 2 ulps.");
+    r.note(
+        "The stable roots are within 1.6 ulps of the true ones (ray_sphere.h), so their distance from the "
+        "textbook's is the textbook's error to about 2 ulps.");
   }
 
  private:

@@ -98,8 +98,10 @@ class RayTorusPage final : public LabPage {
       roots.push_back(s.roots[i]);
     }
     r.raw("roots", roots);
-    if (hit) r.number("ray_torus t", *hit);
-    else r.missing("ray_torus t", "miss");
+    if (hit)
+      r.number("ray_torus t", *hit);
+    else
+      r.missing("ray_torus t", "miss");
     r.heading("naive: march 32 steps over t in [0, 20], look for a sign change");
     int step = march();
     r.integer("march: first change after step", step);
@@ -148,12 +150,13 @@ class RayTorusPage final : public LabPage {
       range = std::max(range, std::abs(ys[i]));
     }
     auto to_screen = [&](double t, double y) {
-      return ImVec2(lo.x + float((t - t0) / (t1 - t0)) * size.x, lo.y + size.y * 0.5f - float(y / range) * size.y * 0.45f);
+      return ImVec2(lo.x + float((t - t0) / (t1 - t0)) * size.x,
+                    lo.y + size.y * 0.5f - float(y / range) * size.y * 0.45f);
     };
     dl->AddLine(to_screen(t0, 0), to_screen(t1, 0), IM_COL32(120, 120, 135, 255));
     for (int i = 0; i < kSamples; ++i)
-      dl->AddLine(to_screen(t0 + (t1 - t0) * i / kSamples, ys[i]), to_screen(t0 + (t1 - t0) * (i + 1) / kSamples, ys[i + 1]),
-                  kRay, 1.5f * v.ui_scale());
+      dl->AddLine(to_screen(t0 + (t1 - t0) * i / kSamples, ys[i]),
+                  to_screen(t0 + (t1 - t0) * (i + 1) / kSamples, ys[i + 1]), kRay, 1.5f * v.ui_scale());
     for (int i = 0; i < s.count; ++i) dl->AddCircleFilled(to_screen(s.roots[i], 0), 4 * v.ui_scale(), kHit);
     char label[96];
     std::snprintf(label, sizeof label, "quartic along the ray, t in [%.4g, %.4g]", t0, t1);

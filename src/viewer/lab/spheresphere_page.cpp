@@ -21,7 +21,9 @@ class SphereSpherePage final : public LabPage {
   const char* title() const override { return "Sphere-sphere: |c1 - c2| <= r1 + r2"; }
   const char* function() const override { return "spheres_overlap (exact); the float squared test for comparison"; }
   const char* stiff_text() const override { return "spheres 5e20 apart: the float squares overflow to inf"; }
-  void look(View3d& v) const override { v.look(stiff_on ? glm::dvec3(1.5, 2, 0) * kHuge : glm::dvec3(0), stiff_on ? 18 * kHuge : 22); }
+  void look(View3d& v) const override {
+    v.look(stiff_on ? glm::dvec3(1.5, 2, 0) * kHuge : glm::dvec3(0), stiff_on ? 18 * kHuge : 22);
+  }
   void reset() override {
     c1_ = {-3, -1, 0};
     r1_ = 2.5;

@@ -21,7 +21,9 @@ class TetraPage final : public LabPage {
   const char* title() const override { return "Point-tetrahedron and tetrahedron-tetrahedron by half-spaces"; }
   const char* function() const override { return "orient3d(_naive), point_in_tetrahedron, tetrahedra_intersect"; }
   const char* stiff_text() const override { return "p a rounding error outside a face: the plain determinant is 0"; }
-  void look(View3d& v) const override { v.look(stiff_on ? glm::dvec3(1.5, 1.5, 0.8) : glm::dvec3(0), stiff_on ? 12 : 22); }
+  void look(View3d& v) const override {
+    v.look(stiff_on ? glm::dvec3(1.5, 1.5, 0.8) : glm::dvec3(0), stiff_on ? 12 : 22);
+  }
   void reset() override {
     a_ = {glm::dvec3{-4, -3, -1}, {3, -3, -1}, {0, 4, -1}, {0, 0, 4}};
     b_ = {glm::dvec3{1, 0, 1}, {6, 1, 0}, {3, 5, 2}, {3, 1, 5}};

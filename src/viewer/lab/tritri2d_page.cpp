@@ -54,7 +54,8 @@ class TriTri2dPage final : public LabPage {
     int crossings = 0;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        crossings += g::segments_intersect_2d(a_[size_t(i)], a_[size_t(i + 1) % 3], b_[size_t(j)], b_[size_t(j + 1) % 3]);
+        crossings +=
+            g::segments_intersect_2d(a_[size_t(i)], a_[size_t(i + 1) % 3], b_[size_t(j)], b_[size_t(j + 1) % 3]);
     r.integer("edge pairs crossing", crossings);
     r.flag("edge test alone", crossings > 0, "overlap", "apart (wrong if one is inside)");
     r.heading("2. half-planes: b0 against A's edges (orient2d; inside: the winding's sign)");

@@ -21,8 +21,13 @@ class TriTri3dPage final : public LabPage {
   const char* name() const override { return "tritri3d"; }
   const char* title() const override { return "Triangle-triangle in 3D: two planes, their line, two intervals"; }
   const char* function() const override { return "tri_tri_line, triangles_intersect_3d(_moller), orient3d"; }
-  const char* stiff_text() const override { return "B's vertex on A's edge up to rounding: Moller's double interval ends say apart, the exact signs say they meet"; }
-  void look(View3d& v) const override { v.look(stiff_on ? glm::dvec3(2.5, 1.8, 1) : glm::dvec3(0), stiff_on ? 14 : 22); }
+  const char* stiff_text() const override {
+    return "B's vertex on A's edge up to rounding: Moller's double interval ends say apart, the exact signs say they "
+           "meet";
+  }
+  void look(View3d& v) const override {
+    v.look(stiff_on ? glm::dvec3(2.5, 1.8, 1) : glm::dvec3(0), stiff_on ? 14 : 22);
+  }
   void reset() override {
     a_ = {glm::dvec3{-4, -3, 0}, {4, -2, 0}, {0, 4, 0}};
     b_ = {glm::dvec3{-1, 0, -2}, {3, 1, 2.5}, {0, 2.5, 1.5}};
