@@ -27,6 +27,7 @@
 #include "common/geometry/ray_triangle.h"
 #include "common/geometry/slabs.h"
 #include "common/geometry/tetrahedron.h"
+#include "common/geometry/textbook.h"
 #include "common/geometry/torus.h"
 #include "common/geometry/torus_quartic.h"
 #include "common/geometry/tri_tri_line.h"
@@ -62,8 +63,7 @@ void check_interval(const Page& p) {
   EXPECT_EQ(num(p.n["rB"]), mb.rad);
   EXPECT_EQ(p.n["mid/radius exact"], g::intervals_overlap_mid_radius(ma, mb));
   g::Interval<float> fa{float(a.x), float(a.y)}, fb{float(b.x), float(b.y)};
-  bool naive = g::intervals_overlap_mid_radius_naive(g::MidRadius<float>{(fa.lo + fa.hi) / 2, (fa.hi - fa.lo) / 2},
-                                                     g::MidRadius<float>{(fb.lo + fb.hi) / 2, (fb.hi - fb.lo) / 2});
+  bool naive = g::intervals_overlap_mid_radius_naive(g::to_mid_radius_textbook(fa), g::to_mid_radius_textbook(fb));
   EXPECT_EQ(p.n["float naive mid/rad"], naive);
   EXPECT_EQ(p.n["float robust mid/rad"], g::intervals_overlap_mid_radius(g::to_mid_radius(fa), g::to_mid_radius(fb)));
   if (p.stiff) {
@@ -204,6 +204,9 @@ void check_raytorus(const Page& p) {
   ASSERT_TRUE(hit);
   EXPECT_NEAR(num(p.n["ray_torus t"]), *hit, 0);
   EXPECT_NEAR(*hit, roots[0] + entry, 1e-9 * *hit);  // two root finders on the same quartic (torus_test's bound)
+  double world[5];
+  g::torus_quartic(ray, torus, world);
+  EXPECT_EQ(p.n["march: first change after step"], g::march_sign_change(world, 4, 0, 20, 32));
   if (p.stiff) {
     EXPECT_EQ(p.n["march finds a root"], false);
   }
@@ -254,6 +257,8 @@ void check_boxbox(const Page& p) {
 void check_spheresphere(const Page& p) {
   bool exact = g::spheres_overlap(v3(p.in["c1"]), num(p.in["r1"]), v3(p.in["c2"]), num(p.in["r2"]));
   EXPECT_EQ(p.n["overlap"], exact);
+  EXPECT_EQ(p.n["float squared test"], g::spheres_overlap_textbook(glm::vec3(v3(p.in["c1"])), float(num(p.in["r1"])),
+                                                                   glm::vec3(v3(p.in["c2"])), float(num(p.in["r2"]))));
   if (p.stiff) {
     EXPECT_TRUE(!exact && p.n["float squared test"] == true);  // inf <= inf
   }
@@ -296,6 +301,12 @@ void check_capsule(const Page& p) {
   bool meet = g::capsules_intersect(g::Capsule{v3(p.in["a0"]), v3(p.in["a1"]), num(p.in["ra"])},
                                     g::Capsule{v3(p.in["b0"]), v3(p.in["b1"]), num(p.in["rb"])});
   EXPECT_EQ(p.n["capsules meet"], meet);
+  double textbook = g::segment_distance_textbook(v3(p.in["a0"]), v3(p.in["a1"]), v3(p.in["b0"]), v3(p.in["b1"]));
+  if (std::isnan(textbook)) {
+    EXPECT_TRUE(p.n["textbook distance"].is_null());
+  } else {
+    EXPECT_EQ(num(p.n["textbook distance"]), textbook);
+  }
   if (p.stiff) {
     EXPECT_TRUE(meet && p.n["textbook: meet"] == false && p.n["textbook distance"].is_null());
   }

@@ -5,6 +5,7 @@
 
 #include "common/geometry/boxes.h"
 #include "common/geometry/interval.h"
+#include "common/geometry/textbook.h"
 #include "viewer/lab/lab_pages.h"
 
 namespace rastray::viewer {
@@ -66,8 +67,7 @@ class BoxBoxPage final : public LabPage {
                     .c_str());
       r.flag((k + " endpoint form").c_str(), g::intervals_overlap(ia, ib), "overlap", "apart: separating axis");
       g::Interval<float> fa{float(ia.lo), float(ia.hi)}, fb{float(ib.lo), float(ib.hi)};
-      bool naive = g::intervals_overlap_mid_radius_naive(g::MidRadius<float>{(fa.lo + fa.hi) / 2, (fa.hi - fa.lo) / 2},
-                                                         g::MidRadius<float>{(fb.lo + fb.hi) / 2, (fb.hi - fb.lo) / 2});
+      bool naive = g::intervals_overlap_mid_radius_naive(g::to_mid_radius_textbook(fa), g::to_mid_radius_textbook(fb));
       naive_all = naive_all && naive;
       r.flag((k + " float mid/radius").c_str(), naive, "overlap", "apart");
     }

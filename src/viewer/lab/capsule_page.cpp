@@ -2,10 +2,10 @@
 // points of two segments (Ericson 5.1.9, with its parallel branch), and a ray against a capped cylinder.
 // The stiff preset makes the segments parallel: the textbook line-line solve divides by a e - b^2 = 0 and
 // its distance is NaN, so the capsules "never meet"; the library's parallel branch handles it.
-#include <algorithm>
 #include <cmath>
 
 #include "common/geometry/cylinder_capsule.h"
+#include "common/geometry/textbook.h"
 #include "viewer/lab/lab_pages.h"
 
 namespace rastray::viewer {
@@ -14,21 +14,14 @@ namespace {
 using namespace lab;
 namespace g = geometry;
 
-// The textbook closest points of two segments: the lines' closest points, clamped, no parallel branch.
-double naive_segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0, const glm::dvec3& q1) {
-  glm::dvec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  double a = glm::dot(d1, d1), b = glm::dot(d1, d2), c = glm::dot(d1, r), e = glm::dot(d2, d2), f = glm::dot(d2, r);
-  double s = std::clamp((b * f - c * e) / (a * e - b * b), 0.0, 1.0);  // 0 / 0 for parallel segments
-  double t = std::clamp((b * s + f) / e, 0.0, 1.0);
-  return glm::length(p0 + s * d1 - (q0 + t * d2));
-}
-
 class CapsulePage final : public LabPage {
  public:
   CapsulePage() { reset(); }
   const char* name() const override { return "capsule"; }
   const char* title() const override { return "Cylinders and capsules: closest segment-segment distance"; }
-  const char* function() const override { return "closest_points_segments, capsules_intersect, ray_cylinder"; }
+  const char* function() const override {
+    return "closest_points_segments, capsules_intersect, segment_distance_textbook, ray_cylinder";
+  }
   const char* stiff_text() const override { return "parallel segments: the textbook solve is 0 / 0"; }
   void reset() override {
     a0_ = {-1, -4, 0};
@@ -85,7 +78,7 @@ class CapsulePage final : public LabPage {
     r.number("distance", std::sqrt(c.dist2));
     r.number("ra + rb", ra_ + rb_);
     r.heading("naive vs robust");
-    double naive = naive_segment_distance(a0_, a1_, b0_, b1_);
+    double naive = g::segment_distance_textbook(a0_, a1_, b0_, b1_);
     r.number("textbook distance", naive);
     r.flag("textbook: meet", naive <= ra_ + rb_);
     r.flag("capsules_intersect", meet);

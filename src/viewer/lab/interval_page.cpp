@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "common/geometry/interval.h"
+#include "common/geometry/textbook.h"
 #include "viewer/lab/lab_pages.h"
 
 namespace rastray::viewer {
@@ -18,7 +19,7 @@ class IntervalPage final : public LabPage {
   const char* name() const override { return "interval"; }
   const char* title() const override { return "Point in interval, interval-interval (1D)"; }
   const char* function() const override {
-    return "point_in_interval, intervals_overlap, to_mid_radius, intervals_overlap_mid_radius(_naive)";
+    return "point_in_interval, intervals_overlap, to_mid_radius(_textbook), intervals_overlap_mid_radius(_naive)";
   }
   const char* stiff_text() const override {
     return "touching float intervals: the float midpoint/radius rounds them apart";
@@ -68,7 +69,7 @@ class IntervalPage final : public LabPage {
     r.flag("mid/radius exact", g::intervals_overlap_mid_radius(ma, mb), "overlap", "apart");
     r.heading("the same in float: textbook (lo+hi)/2, (hi-lo)/2 vs derived + exact");
     g::Interval<float> af{float(a.lo), float(a.hi)}, bf{float(b.lo), float(b.hi)};
-    g::MidRadius<float> na{(af.lo + af.hi) / 2, (af.hi - af.lo) / 2}, nb{(bf.lo + bf.hi) / 2, (bf.hi - bf.lo) / 2};
+    g::MidRadius<float> na = g::to_mid_radius_textbook(af), nb = g::to_mid_radius_textbook(bf);
     r.flag("float endpoint", g::intervals_overlap(af, bf), "overlap", "apart");
     r.flag("float naive mid/rad", g::intervals_overlap_mid_radius_naive(na, nb), "overlap", "apart");
     r.flag("float robust mid/rad", g::intervals_overlap_mid_radius(g::to_mid_radius(af), g::to_mid_radius(bf)),

@@ -10,6 +10,7 @@
 
 #include "common/geometry/polynomial.h"
 #include "common/geometry/ray_sphere.h"
+#include "common/geometry/textbook.h"
 #include "common/geometry/torus.h"
 #include "common/geometry/torus_quartic.h"
 #include "viewer/lab/lab_pages.h"
@@ -34,7 +35,9 @@ class RayTorusPage final : public LabPage {
   RayTorusPage() { reset(); }
   const char* name() const override { return "raytorus"; }
   const char* title() const override { return "Ray-torus: bounding sphere, then the quartic"; }
-  const char* function() const override { return "ray_sphere_roots, torus_quartic, polynomial_roots, ray_torus"; }
+  const char* function() const override {
+    return "ray_sphere_roots, torus_quartic, polynomial_roots, ray_torus, march_sign_change";
+  }
   const char* stiff_text() const override { return "a thin torus (r/R = 0.01): a 32-step march steps over the tube"; }
   void look(View3d& v) const override { v.look(glm::dvec3(0), stiff_on ? 10 : 18); }
   void reset() override {
@@ -123,13 +126,7 @@ class RayTorusPage final : public LabPage {
   int march() const {
     double c[5];
     g::torus_quartic(g::Ray{o_, d_}, torus(), c);
-    double prev = g::poly_eval(c, 4, 0);
-    for (int i = 1; i <= kMarchSteps; ++i) {
-      double f = g::poly_eval(c, 4, kMarchEnd * i / kMarchSteps);
-      if ((f < 0) != (prev < 0)) return i - 1;
-      prev = f;
-    }
-    return -1;
+    return g::march_sign_change(c, 4, 0, kMarchEnd, kMarchSteps);
   }
   // The quartic over the sphere's range, on a signed log scale, in the view's lower right corner.
   void graph(View3d& v, const TorusSolve& s) const {

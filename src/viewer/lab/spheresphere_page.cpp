@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/geometry/circles.h"
+#include "common/geometry/textbook.h"
 #include "viewer/lab/lab_pages.h"
 
 namespace rastray::viewer {
@@ -19,7 +20,7 @@ class SphereSpherePage final : public LabPage {
   SphereSpherePage() { reset(); }
   const char* name() const override { return "spheresphere"; }
   const char* title() const override { return "Sphere-sphere: |c1 - c2| <= r1 + r2"; }
-  const char* function() const override { return "spheres_overlap (exact); the float squared test for comparison"; }
+  const char* function() const override { return "spheres_overlap (exact), spheres_overlap_textbook (float squares)"; }
   const char* stiff_text() const override { return "spheres 5e20 apart: the float squares overflow to inf"; }
   void look(View3d& v) const override {
     v.look(stiff_on ? glm::dvec3(1.5, 2, 0) * kHuge : glm::dvec3(0), stiff_on ? 18 * kHuge : 22);
@@ -61,7 +62,8 @@ class SphereSpherePage final : public LabPage {
     float lhs = glm::dot(d, d), rhs = (float(r1_) + float(r2_)) * (float(r1_) + float(r2_));
     r.number("|c1 - c2|^2 (float)", lhs);
     r.number("(r1 + r2)^2 (float)", rhs);
-    r.flag("float squared test", lhs <= rhs, "overlap", "apart");
+    r.flag("float squared test", g::spheres_overlap_textbook(glm::vec3(c1_), float(r1_), glm::vec3(c2_), float(r2_)),
+           "overlap", "apart");
     r.flag("spheres_overlap", exact, "overlap", "apart");
   }
 
