@@ -123,6 +123,7 @@ void check_raytri(const Page& p) {
   glm::dvec3 q[3] = {v3(p.in["p0"]), v3(p.in["p1"]), v3(p.in["p2"])};
   g::Ray ray{v3(p.in["o"]), v3(p.in["d"])};
   EXPECT_EQ(p.n["exact"], g::ray_crosses_triangle(ray, {q[0], q[1], q[2]}));
+  EXPECT_EQ(p.n["edge p1p2"], g::ray_edge_orientation(ray.origin, ray.dir, q[1], q[2]));
   using Test = std::optional<g::TriangleHit> (*)(const g::Ray&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&,
                                                  double, double);
   const std::pair<const char*, Test> methods[] = {
