@@ -289,6 +289,13 @@ void check_polyhedron(const Page& p) {
   EXPECT_EQ(num(p.n["t_exit"]), hit->t_exit);
   EXPECT_EQ(p.n["face_enter"], hit->face_enter);
   EXPECT_EQ(p.n["o inside"], g::point_in_convex_polyhedron(ray.origin, planes));
+  glm::dvec3 q = v3(p.in["q"]);
+  EXPECT_EQ(p.n["q inside"], g::point_in_convex_polyhedron(q, planes));
+  int separating = p.n["separating plane for q"];  // -1 exactly when q is inside; else q is outside that plane
+  EXPECT_EQ(separating < 0, g::point_in_convex_polyhedron(q, planes));
+  if (separating >= 0) {
+    EXPECT_GT(glm::dot(planes[size_t(separating)].n, q), size);
+  }
   if (p.stiff) {
     EXPECT_TRUE(p.n["plane t"][0].is_null());  // 0 / 0 for the plane the ray slides in
   }

@@ -1,6 +1,6 @@
 // Convex polyhedra as half-spaces n.x <= d: a point is inside when it is inside every plane; a ray is
 // clipped plane by plane (t = (d - n.o) / n.w; entering where n.w < 0, leaving where n.w > 0), hit iff the
-// largest entry <= the smallest exit. Every face's plane separates the inside from a point outside it.
+// largest entry <= the smallest exit. A point outside is separated from it by a plane it is strictly outside of.
 // The stiff preset runs the ray along an edge, in two faces' planes: n.w = 0 and d - n.o = 0, so t = 0 / 0.
 #include <cmath>
 #include <string>
@@ -25,11 +25,13 @@ class PolyhedronPage final : public LabPage {
   void reset() override {
     size_ = 3;
     o_ = {-7, -3, 2};
+    q_ = {2.5, 2.5, 1.5};
     d_ = {3, 1.2, -0.8};
   }
   void stiff() override {
     size_ = 3;
     o_ = {4, -1, 0};  // on the plane x + y + z = 3
+    q_ = {1, 1, 1};  // on it too: inside (closed)
     d_ = {-1, 1, 0};  // along it
   }
 
@@ -44,17 +46,25 @@ class PolyhedronPage final : public LabPage {
     if (hit) v.line(o_ + hit->t_enter * d_, o_ + hit->t_exit * d_, kHit, 4);
     v.radius_handle("size", {0, 0, 0}, size_, {0, 0, 1}, kShapeB);
     v.handle("o", o_, kRay);
+    v.handle("q", q_, kPoint);
     v.direction_handle("d", o_, d_, kRay);
   }
 
   void draw_numbers(Readout& r) override {
     r.input("size", size_);
+    r.input("q", q_);
     r.input("o", o_);
     r.input("d", d_);
     std::vector<g::Plane> p = planes();
     auto hit = g::ray_convex_polyhedron(g::Ray{o_, d_}, p, 0, 1e30);
     r.answer("hit", hit.has_value(), "the ray enters the octahedron", "the ray misses the octahedron");
     r.flag("o inside", g::point_in_convex_polyhedron(o_, p));
+    r.flag("q inside", g::point_in_convex_polyhedron(q_, p));
+    int separating = -1;  // the first plane with q strictly outside it separates q from the polyhedron
+    for (size_t i = 0; i < p.size() && separating < 0; ++i)
+      if (glm::dot(p[i].n, q_) > p[i].d) separating = int(i);
+    r.integer("separating plane for q", separating);
+    if (separating >= 0) r.number("n.q - d there", glm::dot(p[size_t(separating)].n, q_) - p[size_t(separating)].d);
     r.heading("each plane n.x <= d: n.w, t = (d - n.o) / n.w");
     ImGui::TextDisabled("%-12s %-9s %-13s %s", "n", "n.w", "t", "");
     nlohmann::json ts = nlohmann::json::array();
@@ -85,7 +95,7 @@ class PolyhedronPage final : public LabPage {
     return p;
   }
   double size_ = 3;
-  glm::dvec3 o_, d_;
+  glm::dvec3 o_, d_, q_;
 };
 }  // namespace
 
