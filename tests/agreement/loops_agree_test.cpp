@@ -43,8 +43,9 @@ TEST_P(AgreementPerScene, FastRasterizerMatchesNaiveVisibility) {
   FrameBuffer fast = render_with("raster", scene, two_threads()).frame;
   DiffReport d = diff(naive, fast);
   // A tessellated silhouette is off by at most 0.02 px, so only a pixel whose centre is that close to the
-  // circle can flip: a handful per sphere. Without spheres the edge arithmetic differs only below 1e-12 px.
-  uint64_t allowed = scene.spheres.empty() ? 0 : 4 * scene.spheres.size();
+  // circle can flip: a handful per sphere (or torus, cylinder, capsule). Without them the edge arithmetic
+  // differs only below 1e-12 px.
+  uint64_t allowed = 4 * (scene.spheres.size() + scene.analytic.size());
   EXPECT_LE(d.coverage_mismatch, allowed);
   EXPECT_FALSE(test::has_nan(fast));
 }
@@ -58,14 +59,15 @@ TEST_P(AgreementPerScene, RasterAgreesWithRaytrace) {
   EXPECT_FALSE(test::has_nan(raster));
   EXPECT_FALSE(test::has_nan(raytrace));
   DiffReport d = diff(raster, raytrace);
-  uint64_t allowed = scene.spheres.empty() ? 0 : 8 * scene.spheres.size();
+  const size_t tessellated = scene.spheres.size() + scene.analytic.size();
+  uint64_t allowed = 8 * tessellated;
   EXPECT_LE(d.coverage_mismatch, allowed) << GetParam();
-  if (scene.spheres.empty()) {
+  if (tessellated == 0) {
     // Both compute depth in double from the same float vertices; the float depth buffer rounds each
     // once (half an ulp, 6e-8 relative), so a relative mean above 1e-7 would be a real disagreement.
     EXPECT_LE(d.depth_rel.mean, 1e-7) << GetParam();
   } else {
-    // The tessellated sphere lies inside the true one by the chord sagitta (~1e-4 relative on the sphere),
+    // A tessellated sphere (or shape) lies inside the true one by the chord sagitta (~1e-4 relative on it),
     // and the few silhouette pixels where it and the true sphere see different surfaces differ by up to ~0.5
     // relative each: about 1 pixel in 10^4 of those, so the mean stays below 1e-4.
     EXPECT_LE(d.depth_rel.mean, 1e-4) << GetParam();
