@@ -7,6 +7,7 @@
 #include "common/geometry/quartic.h"
 #include "common/geometry/ray_sphere.h"
 #include "common/geometry/sturm.h"
+#include "common/geometry/torus_quartic.h"
 
 namespace rastray::geometry {
 
@@ -73,19 +74,6 @@ std::optional<glm::dvec2> bounded_chord(const LocalRay& l, double R, double r, R
   double lo = std::max(chord.x, u_min), hi = std::min(chord.y, u_max);
   if (!(lo <= hi)) return std::nullopt;
   return glm::dvec2(lo, hi);
-}
-
-// (|p|^2 + R^2 - r^2)^2 - 4 R^2 (px^2 + py^2) along p(s) = e + s d (|d| = 1): |p|^2 = s^2 + g1 s + g0 and
-// px^2 + py^2 = h2 s^2 + h1 s + h0.
-void quartic_along(const glm::dvec3& e, const glm::dvec3& d, double R, double r, double* c) {
-  double g1 = 2 * glm::dot(e, d), g0 = glm::dot(e, e) + R * R - r * r;
-  double h2 = d.x * d.x + d.y * d.y, h1 = 2 * (e.x * d.x + e.y * d.y), h0 = e.x * e.x + e.y * e.y;
-  double k = 4 * R * R;
-  c[0] = g0 * g0 - k * h0;
-  c[1] = 2 * g1 * g0 - k * h1;
-  c[2] = g1 * g1 + 2 * g0 - k * h2;
-  c[3] = 2 * g1;
-  c[4] = 1;
 }
 
 // The first root in [0, span] of the quartic c, by a method that works on the polynomial.
@@ -187,8 +175,8 @@ std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min
   if (finding.method == RootFinder::March) {
     s = march_torus(e, l.d, R, r, span, finding, st);
   } else {
-    double c[5];
-    quartic_along(e, l.d, R, r, c);
+    double c[5];  // the quartic along e + s d in the torus's own frame (torus_quartic.h)
+    torus_quartic(Ray{e, l.d}, Torus{glm::dvec3(0), glm::dvec3(0, 0, 1), R, r}, c);
     s = first_polynomial_root(c, span, finding, st);
   }
   if (!s) return std::nullopt;
