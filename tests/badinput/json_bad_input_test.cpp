@@ -58,7 +58,7 @@ TEST(BadJson, AnalyticShapes) {
   expect_json_error(R"({"tori": [{"center": [0, 0], "major_radius": 1, "minor_radius": 0.1}]})",
                     {"bad.json: tori[0].center: expected an array of 3 numbers"});
   expect_json_error(R"({"cylinders": [{"a": [0, 1, 0], "b": [0, 1, 0], "radius": 0.5}]})",
-                    {"bad.json: cylinders[0].b: expected a point different from a"});
+                    {"bad.json: cylinders[0].b: expected a point more than 1e-150 from a"});
   expect_json_error(R"({"cylinders": [{"a": [0, 0, 0], "b": [0, 1, 0], "radius": 0.5, "caps": "yes"}]})",
                     {"bad.json: cylinders[0].caps: expected"});
   expect_json_error(R"({"capsules": [{"a": [0, 0, 0], "b": [0, 1, 0]}]})",

@@ -44,7 +44,30 @@ TEST_P(StressNoNan, InEveryVariant) {
 INSTANTIATE_TEST_SUITE_P(Scenes, StressNoNan,
                          ::testing::Values("slivers", "pixel_centre_grid", "grazing", "offset_1e5", "offset_1e7",
                                            "depth_range", "coplanar", "near_plane", "shadow_acne",
-                                           "shadow_offset_1e7", "shadow_scale_1e-6"));
+                                           "shadow_offset_1e7", "shadow_scale_1e-6", "torus_thin", "torus_1e5",
+                                           "analytic_extremes"));
+
+// The stiff analytic shapes (a torus with r / R = 1e-3, tori 1e5 from the origin, and degenerate extremes:
+// radii of 1e-30 and 1e17, a spindle torus, a zero-length capsule, a 1e-140-long cylinder) under every root
+// finder and bound: no NaN, no crash, no hang (every finder's loop is bounded).
+TEST(StressAnalytic, EveryRootFinderAndBound) {
+  for (const char* name : {"torus_thin", "torus_1e5", "analytic_extremes"}) {
+    Scene s = test::stress_scene(name, 48, 36);
+    for (const auto& [finder, finder_name] : kRootFinderNames)
+      for (const auto& [bound, bound_name] : kRootBoundNames) {
+        RenderOptions o;
+        o.threads = 2;
+        o.roots.method = finder;
+        o.roots.bound = bound;
+        EXPECT_FALSE(test::has_nan(render_with("raytrace", s, o).frame)) << name << " " << finder_name << " " << bound_name;
+      }
+    for (int level : {3, 8, 64}) {
+      RenderOptions o;
+      o.tessellation = level;
+      EXPECT_FALSE(test::has_nan(render_with("raster", s, o).frame)) << name << " tessellation " << level;
+    }
+  }
+}
 
 // Zero-area, repeated-vertex and collinear triangles are skipped with a count; slivers 1e-6 wide stay and
 // are hit by rays aimed inside them.

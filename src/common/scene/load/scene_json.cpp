@@ -1,4 +1,5 @@
 // The JSON scene format (documented in the README): camera, materials, textures, meshes, spheres, lights.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -379,8 +380,9 @@ struct SceneParser {
       geometry::Torus t;
       t.center = point(f, "center");
       glm::dvec3 axis = f.vec3("axis", glm::dvec3(0, 1, 0));
-      if (!(glm::length(axis) > 0) || !std::isfinite(glm::length(axis))) f.fail("axis", "a non-zero direction");
-      t.axis = glm::normalize(axis);
+      double largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
+      if (!(largest > 0)) f.fail("axis", "a non-zero direction");
+      t.axis = glm::normalize(axis / largest);  // scaled first: the length of a tiny axis would underflow
       t.major = radius(f, "major_radius");
       t.minor = radius(f, "minor_radius");
       return decltype(AnalyticShape::shape)(t);
@@ -389,7 +391,8 @@ struct SceneParser {
       geometry::Cylinder c;
       c.p0 = point(f, "a");
       c.p1 = point(f, "b");
-      if (!(glm::length(c.p1 - c.p0) > 0)) f.fail("b", "a point different from a");
+      // The axis's length is a square root of squares: below 1e-150 they underflow to 0.
+      if (!(glm::length(c.p1 - c.p0) > 1e-150)) f.fail("b", "a point more than 1e-150 from a");
       c.radius = radius(f, "radius");
       c.caps = f.boolean("caps", true);
       return decltype(AnalyticShape::shape)(c);
