@@ -59,6 +59,28 @@ ShapeHits trace_shapes(const Scene& s, Hit hit) {
   return h;
 }
 
+// How many of the camera rays tested against a torus its bound rejected before any root finding.
+struct BoundCount {
+  uint64_t tested = 0, rejected = 0;
+};
+BoundCount bound_count(const Scene& s, const geometry::RootFinding& finding) {
+  const CameraFrame cam(s.camera);
+  BoundCount n;
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const PrimaryRay r = primary_ray(cam, x, y);
+      for (const AnalyticShape& shape : s.analytic) {
+        auto* torus = std::get_if<geometry::Torus>(&shape.shape);
+        if (!torus) continue;
+        geometry::RootStats stats;
+        geometry::ray_torus(r.ray, *torus, r.t_min, r.t_max, finding, &stats);
+        ++n.tested;
+        n.rejected += stats.bound_rejected;
+      }
+    }
+  return n;
+}
+
 struct Errors {
   uint64_t silhouette = 0;  // pixels hit on one side only
   double rel_mean = 0, rel_max = 0, ulps_mean = 0, ulps_max = 0;  // where both hit
@@ -120,8 +142,10 @@ struct RootsResult {
 };
 
 void add_row(RootsResult& r, const std::string& label, const std::string& renderer, double time_s, const Errors& e,
-             double pixels) {
+             double pixels, std::optional<BoundCount> bound = std::nullopt) {
   r.rows.push_back({{"label", label},
+                    {"torus_rays", bound ? nlohmann::json(bound->tested) : nlohmann::json()},
+                    {"bound_rejected", bound ? nlohmann::json(bound->rejected) : nlohmann::json()},
                     {"renderer", renderer},
                     {"time_s", time_s},
                     {"silhouette_px", e.silhouette},
@@ -134,8 +158,10 @@ void add_row(RootsResult& r, const std::string& label, const std::string& render
   std::snprintf(line, sizeof line, "%s,%s,%.6f,%llu,%.4g,%.4g,%.4g,%.4g\n", label.c_str(), renderer.c_str(), time_s,
                 (unsigned long long)e.silhouette, e.rel_mean, e.rel_max, e.ulps_mean, e.ulps_max);
   r.csv += line;
-  std::printf("%-22s %9.2f %10llu %11.3g %11.3g %11.3g\n", label.c_str(), time_s * 1e3,
-              (unsigned long long)e.silhouette, e.rel_mean, e.rel_max, e.ulps_max);
+  std::printf("%-22s %9.2f %10llu %11.3g %11.3g %11.3g %9s\n", label.c_str(), time_s * 1e3,
+              (unsigned long long)e.silhouette, e.rel_mean, e.rel_max, e.ulps_max,
+              bound ? (std::to_string(100 * bound->rejected / std::max<uint64_t>(1, bound->tested)) + " %").c_str()
+                    : "");
 }
 
 // The root finders on the stiff tori: a table and JSON rows.
@@ -181,8 +207,8 @@ int run_roots(const RootsArgs& a) {
     return intersect_shape_reference(s, ray, lo, hi);
   });
   RootsResult r;
-  std::printf("%-22s %9s %10s %11s %11s %11s\n", "variant", "time ms", "silhouette", "depth rel", "rel max",
-              "ulps max");
+  std::printf("%-22s %9s %10s %11s %11s %11s %9s\n", "variant", "time ms", "silhouette", "depth rel", "rel max",
+              "ulps max", "rejected");
   for (const RootVariant& v : root_variants()) {
     progress("variant: " + v.label);
     RenderOptions o = base;
@@ -191,7 +217,7 @@ int run_roots(const RootsArgs& a) {
     ShapeHits mine = trace_shapes(shapes, [&](const AnalyticShape& s, const geometry::Ray& ray, double lo, double hi) {
       return intersect_shape(s, ray, lo, hi, v.finding);
     });
-    add_row(r, v.label, "raytrace", run.time_s, errors_of(mine.depth, ref), pixels);
+    add_row(r, v.label, "raytrace", run.time_s, errors_of(mine.depth, ref), pixels, bound_count(shapes, v.finding));
   }
   for (int level = 8; level <= 1024; level *= 2) {
     std::string label = "raster tess " + std::to_string(level);

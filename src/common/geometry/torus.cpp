@@ -49,10 +49,14 @@ double local_distance(const glm::dvec3& q, double R, double r) {
 std::optional<glm::dvec2> bounded_chord(const LocalRay& l, double R, double r, RootBound bound, double u_min,
                                         double u_max) {
   glm::dvec2 chord;
+  // Both volumes' chords are widened by their rounding, so a root on the volume's surface is kept.
+  const double pad = 1e-12 * (glm::length(l.o) + R + r);
   if (bound == RootBound::Sphere) {
-    auto c = ray_sphere_roots(Ray{l.o, l.d}, glm::dvec3(0), R + r);
+    // Plain Hearn-Baker: a few ulps off (ray_sphere.h), far inside the pad, and ~15x cheaper than the
+    // compensated roots, which a bound does not need.
+    auto c = ray_sphere_roots_fast(Ray{l.o, l.d}, glm::dvec3(0), (R + r) * (1 + 1e-12));
     if (!c) return std::nullopt;
-    chord = *c;
+    chord = *c + glm::dvec2(-pad, pad);
   } else if (bound == RootBound::Box) {  // slabs of the box |x|, |y| <= R + r, |z| <= r
     chord = {-INFINITY, INFINITY};
     const double half[3] = {R + r, R + r, r};
@@ -65,8 +69,6 @@ std::optional<glm::dvec2> bounded_chord(const LocalRay& l, double R, double r, R
       chord.x = std::max(chord.x, std::min(t0, t1));
       chord.y = std::min(chord.y, std::max(t0, t1));
     }
-    // Widened by the slabs' rounding so a root on the box's face is kept.
-    double pad = 1e-12 * (glm::length(l.o) + R + r);
     chord += glm::dvec2(-pad, pad);
   } else {  // no bound: the whole range, up to where the ray is past every point of the torus
     chord = {u_min, glm::length(l.o) + R + r};
