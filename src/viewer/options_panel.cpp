@@ -182,6 +182,29 @@ void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene
       {{PanelZoom::Fit, "fit the window"}, {PanelZoom::Actual, "1:1 pixels"}, {PanelZoom::Double, "2:1 pixels"}});
 }
 
+// Tori, cylinders and capsules: the rasterizer's tessellation, the raycaster's root finder and bound.
+void analytic_section(RenderOptions& o, OptionsChange& change) {
+  change.rerender |=
+      ImGui::SliderInt("tessellation", &o.tessellation, 0, 1024, o.tessellation == 0 ? "auto" : "%d");
+  help_marker(
+      "The rasterizer (and gl) draw tori, cylinders and capsules as this many segments around their axis "
+      "(and spheres, unless sphere segments is set); auto keeps the chords within 0.02 px. Lower it and the "
+      "silhouettes turn into polygons: the coverage mismatches the diff calls tessellation.");
+  change.rerender |= names_combo("root finder", o.roots.method, kRootFinderNames);
+  help_marker(
+      "Raycaster: how the torus's quartic is solved along the ray. isolate (default): the derivative's roots "
+      "split the chord into pieces with one root each, tangent roots kept; closed-form: Ferrari's formula in "
+      "double (cancels near tangents); sturm: a Sturm sequence counts roots, bisection separates them; "
+      "newton: from the bound's entry, no isolation (lands on far roots); march: sphere tracing (misses "
+      "grazing rays when the steps run out).");
+  change.rerender |= names_combo("bound", o.roots.bound, kRootBoundNames);
+  help_marker(
+      "Raycaster: the volume a torus ray is clipped to before any root finding: none, the bounding sphere "
+      "(R + r) or the box (R + r wide, r high, tighter for a thin torus). A ray that misses it costs nothing.");
+  if (o.roots.method == geometry::RootFinder::Newton || o.roots.method == geometry::RootFinder::March)
+    change.rerender |= ImGui::SliderInt("root steps", &o.roots.max_steps, 4, 4096, "%d", ImGuiSliderFlags_Logarithmic);
+}
+
 void variants_section(CompareSettings& s, OptionsChange& change) {
   RenderOptions& o = s.options;
   change.rerender |= enum_combo("ray-triangle", o.ray_triangle,
@@ -223,25 +246,7 @@ void variants_section(CompareSettings& s, OptionsChange& change) {
   change.rerender |=
       ImGui::SliderInt("sphere segments", &o.sphere_segments, 0, 256, o.sphere_segments == 0 ? "auto" : "%d");
   help_marker("The rasterizer draws spheres as a tessellation; auto keeps the chords within 0.02 px.");
-  change.rerender |=
-      ImGui::SliderInt("tessellation", &o.tessellation, 0, 1024, o.tessellation == 0 ? "auto" : "%d");
-  help_marker(
-      "The rasterizer (and gl) draw tori, cylinders and capsules as this many segments around their axis "
-      "(and spheres, unless sphere segments is set); auto keeps the chords within 0.02 px. Lower it and the "
-      "silhouettes turn into polygons: the coverage mismatches the diff calls tessellation.");
-  change.rerender |= names_combo("root finder", o.roots.method, kRootFinderNames);
-  help_marker(
-      "Raycaster: how the torus's quartic is solved along the ray. isolate (default): the derivative's roots "
-      "split the chord into pieces with one root each, tangent roots kept; closed-form: Ferrari's formula in "
-      "double (cancels near tangents); sturm: a Sturm sequence counts roots, bisection separates them; "
-      "newton: from the bound's entry, no isolation (lands on far roots); march: sphere tracing (misses "
-      "grazing rays when the steps run out).");
-  change.rerender |= names_combo("bound", o.roots.bound, kRootBoundNames);
-  help_marker(
-      "Raycaster: the volume a torus ray is clipped to before any root finding: none, the bounding sphere "
-      "(R + r) or the box (R + r wide, r high, tighter for a thin torus). A ray that misses it costs nothing.");
-  if (o.roots.method == geometry::RootFinder::Newton || o.roots.method == geometry::RootFinder::March)
-    change.rerender |= ImGui::SliderInt("root steps", &o.roots.max_steps, 4, 4096, "%d", ImGuiSliderFlags_Logarithmic);
+  analytic_section(o, change);
   change.rerender |= enum_combo("edge functions", o.edge_functions,
                                 {{EdgeFunctions::Double, "double (exact)"},
                                  {EdgeFunctions::Float, "float"},

@@ -136,13 +136,15 @@ std::vector<RootVariant> root_variants() {
 }
 
 struct RootsResult {
+  double pixels = 0;  // of the frame: the silhouette error's denominator
   nlohmann::json rows = nlohmann::json::array(), stiff = nlohmann::json::array();
   std::vector<PlotPoint> points;
   std::string csv = "label,renderer,time_s,silhouette_px,depth_rel_mean,depth_rel_max,depth_ulps_mean,depth_ulps_max\n";
 };
 
 void add_row(RootsResult& r, const std::string& label, const std::string& renderer, double time_s, const Errors& e,
-             double pixels, std::optional<BoundCount> bound = std::nullopt) {
+             std::optional<BoundCount> bound = std::nullopt) {
+  const double pixels = r.pixels;
   r.rows.push_back({{"label", label},
                     {"torus_rays", bound ? nlohmann::json(bound->tested) : nlohmann::json()},
                     {"bound_rejected", bound ? nlohmann::json(bound->rejected) : nlohmann::json()},
@@ -207,6 +209,7 @@ int run_roots(const RootsArgs& a) {
     return intersect_shape_reference(s, ray, lo, hi);
   });
   RootsResult r;
+  r.pixels = pixels;
   std::printf("%-22s %9s %10s %11s %11s %11s %9s\n", "variant", "time ms", "silhouette", "depth rel", "rel max",
               "ulps max", "rejected");
   for (const RootVariant& v : root_variants()) {
@@ -217,7 +220,7 @@ int run_roots(const RootsArgs& a) {
     ShapeHits mine = trace_shapes(shapes, [&](const AnalyticShape& s, const geometry::Ray& ray, double lo, double hi) {
       return intersect_shape(s, ray, lo, hi, v.finding);
     });
-    add_row(r, v.label, "raytrace", run.time_s, errors_of(mine.depth, ref), pixels, bound_count(shapes, v.finding));
+    add_row(r, v.label, "raytrace", run.time_s, errors_of(mine.depth, ref), bound_count(shapes, v.finding));
   }
   for (int level = 8; level <= 1024; level *= 2) {
     std::string label = "raster tess " + std::to_string(level);
@@ -228,7 +231,7 @@ int run_roots(const RootsArgs& a) {
     std::vector<double> depth(run.frame.depth.begin(), run.frame.depth.end());
     for (size_t i = 0; i < depth.size(); ++i)
       if (run.frame.prim[i] == kMiss) depth[i] = INFINITY;
-    add_row(r, label, "raster", run.time_s, errors_of(depth, ref), pixels);
+    add_row(r, label, "raster", run.time_s, errors_of(depth, ref));
   }
   stiff_table(r);
 

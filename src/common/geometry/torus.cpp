@@ -110,8 +110,9 @@ std::optional<double> first_polynomial_root(const double* c, double span, const 
 }
 
 // Sphere tracing from e along d: step by the distance to the surface until within the tolerance of it.
-std::optional<double> march_torus(const glm::dvec3& e, const glm::dvec3& d, double R, double r, double span,
+std::optional<double> march_torus(const glm::dvec3& e, const glm::dvec3& d, const glm::dvec2& radii, double span,
                                   const RootFinding& f, RootStats& stats) {
+  const double R = radii.x, r = radii.y;
   double s = 0, eps = f.tolerance * span;
   for (int i = 0; i < f.max_steps && s <= span; ++i) {
     ++stats.steps;
@@ -175,7 +176,7 @@ std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min
   glm::dvec3 e = l.o + u0 * l.d;
   std::optional<double> s;
   if (finding.method == RootFinder::March) {
-    s = march_torus(e, l.d, R, r, span, finding, st);
+    s = march_torus(e, l.d, {R, r}, span, finding, st);
   } else {
     double c[5];  // the quartic along e + s d in the torus's own frame (torus_quartic.h)
     torus_quartic(Ray{e, l.d}, Torus{glm::dvec3(0), glm::dvec3(0, 0, 1), R, r}, c);

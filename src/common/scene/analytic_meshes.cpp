@@ -42,11 +42,11 @@ void revolve(const glm::dvec3& origin, const glm::dvec3& axis, const std::vector
 }
 
 // A circular arc of the profile: centre (rho, z), radius r, angles a0..a1, `steps` chords.
-void arc(std::vector<ProfilePoint>& out, double rho, double z, double r, double a0, double a1, int steps) {
+void arc(std::vector<ProfilePoint>& out, const glm::dvec2& centre, double r, double a0, double a1, int steps) {
   for (int k = 0; k <= steps; ++k) {
     double a = a0 + (a1 - a0) * k / steps;
     double c = std::cos(a), s = std::sin(a);
-    out.push_back({std::max(0.0, rho + r * c), z + r * s, c, s});
+    out.push_back({std::max(0.0, centre.x + r * c), centre.y + r * s, c, s});
   }
 }
 }  // namespace
@@ -55,7 +55,7 @@ MeshData torus_mesh(const geometry::Torus& t, int segments) {
   // Equal sagittas: (R + r) / n^2 = r / m^2 around the big circle and the tube.
   int tube = std::max(8, int(std::ceil(segments * std::sqrt(t.minor / (t.major + t.minor)))));
   std::vector<ProfilePoint> profile;
-  arc(profile, t.major, 0, t.minor, -kPi, kPi, tube);
+  arc(profile, {t.major, 0}, t.minor, -kPi, kPi, tube);
   MeshData m;
   revolve(t.center, glm::normalize(t.axis), profile, segments, m);
   return m;
@@ -79,8 +79,8 @@ MeshData capsule_mesh(const geometry::Capsule& c, int segments) {
   glm::dvec3 a = h > 0 ? axis / h : glm::dvec3(0, 0, 1);
   int rings = std::max(2, segments / 4);
   std::vector<ProfilePoint> profile;
-  arc(profile, 0, 0, c.radius, -kPi / 2, 0, rings);  // the end sphere at p0, from its pole to the tube
-  arc(profile, 0, h, c.radius, 0, kPi / 2, rings);  // then the one at p1, up to its pole
+  arc(profile, {0, 0}, c.radius, -kPi / 2, 0, rings);  // the end sphere at p0, from its pole to the tube
+  arc(profile, {0, h}, c.radius, 0, kPi / 2, rings);  // then the one at p1, up to its pole
   MeshData m;
   revolve(c.p0, a, profile, segments, m);
   return m;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/image/frame_limits.h"
+#include "common/scene/load/analytic_fields.h"
 #include "common/scene/load/json_fields.h"
 #include "common/scene/load/obj_loader.h"
 #include "common/scene/load/scene_loader.h"
@@ -349,19 +350,7 @@ struct SceneParser {
     }
   }
 
-  // A point field within the scene's extent.
-  glm::dvec3 point(JsonFields& f, const std::string& key) {
-    glm::dvec3 p = f.required_vec3(key);
-    if (!within_scene_extent(p)) f.fail(key, std::string("coordinates ") + kSceneExtentText);
-    return p;
-  }
-  double radius(JsonFields& f, const std::string& key) {
-    double r = f.required_number(key);
-    if (!(r > 0) || !within_scene_extent(r)) f.fail(key, std::string("a number > 0 ") + kSceneExtentText);
-    return r;
-  }
-
-  // tori, cylinders, capsules: each entry of the array `key` read by `one` into an analytic shape.
+  // tori, cylinders, capsules: each entry of the array `key` read by `one` (analytic_fields.h).
   template <class Read>
   void analytic_shapes(const nlohmann::json& v, const std::string& key, Read one) {
     if (v.is_null()) return;
@@ -373,37 +362,6 @@ struct SceneParser {
       f.finish();
       scene.analytic.push_back(s);
     }
-  }
-
-  void analytic_shapes(JsonFields& root) {
-    analytic_shapes(root.raw("tori"), "tori", [this](JsonFields& f) {
-      geometry::Torus t;
-      t.center = point(f, "center");
-      glm::dvec3 axis = f.vec3("axis", glm::dvec3(0, 1, 0));
-      double largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
-      if (!(largest > 0)) f.fail("axis", "a non-zero direction");
-      t.axis = glm::normalize(axis / largest);  // scaled first: the length of a tiny axis would underflow
-      t.major = radius(f, "major_radius");
-      t.minor = radius(f, "minor_radius");
-      return decltype(AnalyticShape::shape)(t);
-    });
-    analytic_shapes(root.raw("cylinders"), "cylinders", [this](JsonFields& f) {
-      geometry::Cylinder c;
-      c.p0 = point(f, "a");
-      c.p1 = point(f, "b");
-      // The axis's length is a square root of squares: below 1e-150 they underflow to 0.
-      if (!(glm::length(c.p1 - c.p0) > 1e-150)) f.fail("b", "a point more than 1e-150 from a");
-      c.radius = radius(f, "radius");
-      c.caps = f.boolean("caps", true);
-      return decltype(AnalyticShape::shape)(c);
-    });
-    analytic_shapes(root.raw("capsules"), "capsules", [this](JsonFields& f) {
-      geometry::Capsule c;
-      c.p0 = point(f, "a");
-      c.p1 = point(f, "b");
-      c.radius = radius(f, "radius");
-      return decltype(AnalyticShape::shape)(c);
-    });
   }
 
   void lights(const nlohmann::json& v) {
@@ -458,7 +416,9 @@ struct SceneParser {
     materials(f.raw("materials"));
     meshes(f.raw("meshes"));
     spheres(f.raw("spheres"));
-    analytic_shapes(f);
+    analytic_shapes(f.raw("tori"), "tori", read_torus);
+    analytic_shapes(f.raw("cylinders"), "cylinders", read_cylinder);
+    analytic_shapes(f.raw("capsules"), "capsules", read_capsule);
     lights(f.raw("lights"));
     load_used_textures();
     scene.ambient = glm::vec3(f.vec3("ambient", glm::dvec3(0.05)));
