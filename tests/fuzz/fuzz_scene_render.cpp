@@ -1,6 +1,6 @@
 // Scenes at the edges of the number line, rendered: the fuzz bytes choose a camera (eye, target, up, fovy from
-// 1e-12 to 179.99 degrees, near and far), a few triangles, spheres and lights with magnitudes from 1e-30 to
-// 3e38, and the variants; the scene is written as JSON and loaded by parse_scene_json, the path `rastray
+// 1e-12 to 179.99 degrees, near and far), a few triangles, spheres, tori, cylinders, capsules and lights with
+// magnitudes from 1e-30 to 3e38, and the variants (the root finder and bound among them); the scene is written as JSON and loaded by parse_scene_json, the path `rastray
 // render scene.json` takes, so an InputError is the exit-2 case. A 32x24 frame on one thread is then drawn by
 // each renderer (all four, or only $RASTRAY_FUZZ_RENDERER), and the fast rasterizer's cursor is stepped as
 // `rastray step` does. A crash, a sanitizer report, a hang or a broken invariant is a finding.
@@ -70,6 +70,13 @@ nlohmann::json scene_json(FuzzedDataProvider& in) {
   if (triangle_count > 0) s["meshes"] = {{{"positions", positions}, {"triangles", triangles}}};
   const int sphere_count = in.ConsumeIntegralInRange(triangle_count > 0 ? 0 : 1, 2);
   for (int i = 0; i < sphere_count; ++i) s["spheres"].push_back({{"center", point(in)}, {"radius", positive(in)}});
+  // At most one torus, cylinder and capsule, every field from the bytes (a spindle torus, a radius of 1e-30).
+  if (in.ConsumeBool())
+    s["tori"].push_back({{"center", point(in)}, {"axis", point(in)}, {"major_radius", positive(in)},
+                         {"minor_radius", positive(in)}});
+  if (in.ConsumeBool())
+    s["cylinders"].push_back({{"a", point(in)}, {"b", point(in)}, {"radius", positive(in)}, {"caps", in.ConsumeBool()}});
+  if (in.ConsumeBool()) s["capsules"].push_back({{"a", point(in)}, {"b", point(in)}, {"radius", positive(in)}});
   const int light_count = in.ConsumeIntegralInRange(0, 2);
   for (int i = 0; i < light_count; ++i) s["lights"].push_back({{"position", point(in)}});
   return s;
@@ -84,6 +91,10 @@ rastray::RenderOptions options(FuzzedDataProvider& in) {
   // hang). The automatic level itself is computed for every sphere in LLVMFuzzerTestOneInput.
   o.shadow_map_size = 16;
   o.sphere_segments = in.ConsumeIntegralInRange(3, 24);
+  o.tessellation = in.ConsumeIntegralInRange(3, 24);
+  o.roots.method = geometry::RootFinder(in.ConsumeIntegralInRange(0, 4));
+  o.roots.bound = geometry::RootBound(in.ConsumeIntegralInRange(0, 2));
+  o.roots.max_steps = in.ConsumeIntegralInRange(1, 64);
   o.edge_functions = EdgeFunctions(in.ConsumeIntegralInRange(0, 3));
   o.depth_format = DepthFormat(in.ConsumeIntegralInRange(0, 3));
   o.top_left_rule = in.ConsumeBool();
@@ -137,9 +148,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // The rasterizer's automatic sphere tessellation, from the sphere's size on screen (inf through a tiny fovy).
   RenderOptions automatic = o;
   automatic.sphere_segments = 0;
+  automatic.tessellation = 0;
   for (const Sphere& s : scene.spheres) {
     const int n = sphere_segments(s, CameraFrame(scene.camera), automatic);
     if (n < 16 || n > 512) invariant_failed("automatic sphere tessellation out of range");
+  }
+  for (const AnalyticShape& s : scene.analytic) {
+    const int n = analytic_segments(s, CameraFrame(scene.camera), automatic);
+    if (n < 16 || n > 512) invariant_failed("automatic shape tessellation out of range");
   }
   const char* only = std::getenv("RASTRAY_FUZZ_RENDERER");
   for (const char* renderer : {"raster", "raster-naive", "raytrace", "raytrace-naive"}) {
