@@ -5,6 +5,8 @@
 #include <optional>
 #include <random>
 
+#include "common/geometry/axis_frame.h"
+
 namespace rastray::cli {
 
 namespace {
@@ -12,9 +14,7 @@ namespace {
 std::vector<geometry::Ray> rays_at(const geometry::Torus& t, const glm::dvec3& eye, int count, uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> angle(0, 2 * M_PI), offset(-1.2, 1.2);
-  glm::dvec3 e1 = glm::normalize(glm::cross(t.axis, std::abs(t.axis.x) < 0.9 ? glm::dvec3(1, 0, 0)
-                                                                               : glm::dvec3(0, 1, 0)));
-  glm::dvec3 e2 = glm::cross(t.axis, e1);
+  const auto [e1, e2] = geometry::axis_frame(t.axis);
   std::vector<geometry::Ray> rays;
   for (int i = 0; i < count; ++i) {
     double u = angle(rng), v = angle(rng), k = offset(rng);  // k r from the tube's centre circle

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/geometry/axis_frame.h"
 #include "common/geometry/ray_sphere.h"
 
 namespace rastray::geometry {
@@ -66,7 +67,7 @@ glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
 }
 // Any unit vector perpendicular to a.
 glm::dvec3 perpendicular(const glm::dvec3& a) {
-  return glm::normalize(glm::cross(a, std::abs(a.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+  return axis_frame(a).e1;
 }
 // The cylinder part nearest p: the side, or (with caps) the disc at s = 0 or s = h.
 CylinderPart nearest_part(const Cylinder& cyl, const AxisCoordinates& c) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/geometry/axis_frame.h"
 #include "common/geometry/polynomial.h"
 #include "common/geometry/quartic.h"
 #include "common/geometry/ray_sphere.h"
@@ -12,12 +13,12 @@
 namespace rastray::geometry {
 
 namespace {
-// An orthonormal frame (e1, e2, axis) for the torus, e1 from the coordinate axis least parallel to it.
+// The torus's frame (e1, e2, axis) (axis_frame.h).
 template <class V>
 void frame(const V& axis, V& e1, V& e2) {
-  V helper = std::abs(axis.x) < 0.9 ? V(1, 0, 0) : V(0, 1, 0);
-  e1 = glm::normalize(glm::cross(axis, helper));
-  e2 = glm::cross(axis, e1);
+  AxisFrame<V> f = axis_frame(axis);
+  e1 = f.e1;
+  e2 = f.e2;
 }
 
 template <class V>
@@ -139,24 +140,24 @@ double torus_distance(const Torus& torus, const glm::dvec3& p) {
   return local_distance(to_local(p - torus.center, e1, e2, torus.axis), torus.major, torus.minor);
 }
 
-glm::dvec3 torus_normal(const Torus& torus, const glm::dvec3& p) {
-  // From the nearest point of the tube's centre circle, C + R * (p - C)_perp / |(p - C)_perp|, out to p.
+namespace {
+// The point of the tube's centre circle nearest p: C + R (p - C)_perp / |(p - C)_perp| (C itself on the axis).
+glm::dvec3 nearest_ring_point(const Torus& torus, const glm::dvec3& p) {
   glm::dvec3 v = p - torus.center;
   glm::dvec3 radial = v - glm::dot(v, torus.axis) * torus.axis;
   double len = glm::length(radial);
-  glm::dvec3 ring = len > 0 ? torus.center + torus.major * (radial / len) : torus.center;
-  glm::dvec3 n = p - ring;
+  return len > 0 ? torus.center + torus.major * (radial / len) : torus.center;
+}
+}  // namespace
+
+glm::dvec3 torus_normal(const Torus& torus, const glm::dvec3& p) {
+  glm::dvec3 n = p - nearest_ring_point(torus, p);  // out from the ring to p
   double nl = glm::length(n);
   return nl > 0 ? n / nl : torus.axis;
 }
 
 glm::dvec3 torus_project(const Torus& torus, const glm::dvec3& p) {
-  glm::dvec3 n = torus_normal(torus, p);
-  glm::dvec3 v = p - torus.center;
-  glm::dvec3 radial = v - glm::dot(v, torus.axis) * torus.axis;
-  double len = glm::length(radial);
-  glm::dvec3 ring = len > 0 ? torus.center + torus.major * (radial / len) : torus.center;
-  return ring + torus.minor * n;
+  return nearest_ring_point(torus, p) + torus.minor * torus_normal(torus, p);
 }
 
 std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min, double t_max,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/geometry/axis_frame.h"
+
 namespace rastray::shapes {
 
 namespace {
@@ -19,8 +21,7 @@ struct ProfilePoint {
 // seam's vertices doubled so uv runs 0..1. Triangles that a zero radius collapses (the poles) are left out.
 void revolve(const glm::dvec3& origin, const glm::dvec3& axis, const std::vector<ProfilePoint>& profile,
              int segments, MeshData& m) {
-  glm::dvec3 e1 = glm::normalize(glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
-  glm::dvec3 e2 = glm::cross(axis, e1);
+  const auto [e1, e2] = geometry::axis_frame(axis);
   const uint32_t base = uint32_t(m.positions.size()), rows = uint32_t(profile.size());
   for (int i = 0; i <= segments; ++i) {
     double u = 2 * kPi * (i % segments) / segments;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/geometry/axis_frame.h"
 #include "common/shading/rounding_bound.h"
 
 namespace rastray {
@@ -88,9 +89,9 @@ SurfaceHit sphere_surface(const Scene& scene, size_t s, const glm::dvec3& point,
 namespace {
 // The angle of p - origin around the unit axis, as u in [0, 1).
 double around_axis(const glm::dvec3& p, const glm::dvec3& origin, const glm::dvec3& axis) {
-  glm::dvec3 e1 = glm::normalize(glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+  const geometry::AxisFrame<glm::dvec3> f = geometry::axis_frame(axis);
   glm::dvec3 v = p - origin;
-  return 0.5 + std::atan2(glm::dot(v, glm::cross(axis, e1)), glm::dot(v, e1)) / (2 * std::numbers::pi);
+  return 0.5 + std::atan2(glm::dot(v, f.e2), glm::dot(v, f.e1)) / (2 * std::numbers::pi);
 }
 
 struct ShapePoint {

@@ -3,6 +3,7 @@
 // and its error grows like eps / sin^2 (residuals n.o - d far from zero); plane_plane then reports parallel.
 #include <cmath>
 
+#include "common/geometry/axis_frame.h"
 #include "common/geometry/plane.h"
 #include "viewer/lab/lab_pages.h"
 
@@ -91,8 +92,7 @@ class PlanePlanePage final : public LabPage {
   static g::Plane plane(const glm::dvec3& p, const glm::dvec3& n) { return {n, glm::dot(n, p)}; }
   static void draw_plane(View3d& v, const glm::dvec3& p, const glm::dvec3& n, ImU32 colour) {
     glm::dvec3 nu = glm::normalize(n);
-    glm::dvec3 helper = std::abs(nu.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-    glm::dvec3 u = glm::normalize(glm::cross(nu, helper)), w = glm::cross(nu, u);
+    const auto [u, w] = geometry::axis_frame(nu);
     v.plane(p, u, w, 6, colour);
   }
   glm::dvec3 p1_, n1_, p2_, n2_;

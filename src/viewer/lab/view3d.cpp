@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/geometry/axis_frame.h"
+
 namespace rastray::viewer {
 
 namespace {
@@ -173,8 +175,7 @@ void View3d::triangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3
 
 void View3d::circle(const glm::dvec3& centre, const glm::dvec3& normal, double radius, ImU32 colour) const {
   glm::dvec3 n = glm::normalize(normal);
-  glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-  glm::dvec3 u = glm::normalize(glm::cross(n, helper)), w = glm::cross(n, u);
+  const auto [u, w] = geometry::axis_frame(n);
   constexpr int kSegments = 64;
   for (int i = 0; i < kSegments; ++i) {
     double a0 = 2 * std::numbers::pi * i / kSegments, a1 = 2 * std::numbers::pi * (i + 1) / kSegments;
