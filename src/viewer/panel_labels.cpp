@@ -42,13 +42,14 @@ PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& pa
     l.subtitle = "pixel → triangle: " + std::string(name_of(r.options.accel, kAccelNames)) + ", closest hit";
   if (renderer == "raster" && r.frame && !stepping && r.options.raster_traversal != RasterTraversal::Tiles)
     l.subtitle += " (" + std::string(name_of(r.options.raster_traversal, kRasterTraversalNames)) + ")";
-  // The analytic shapes' settings, when not the defaults: the root finder on the ray side, the level on the other.
+  // The analytic shapes' settings, when not the defaults, on the status line (the subtitle is full at 1280 px):
+  // the root finder on the ray side, the level on the other.
   const bool rays = renderer.rfind("raytrace", 0) == 0;
-  if (r.frame && rays && !(r.options.roots == geometry::RootFinding{}))
-    l.subtitle += "; torus roots: " + std::string(name_of(r.options.roots.method, kRootFinderNames)) + ", bound " +
-                  std::string(name_of(r.options.roots.bound, kRootBoundNames));
-  if (r.frame && !rays && r.options.tessellation > 0)
-    l.subtitle += "; " + std::to_string(r.options.tessellation) + " segments";
+  std::string shapes;
+  if (rays && !(r.options.roots == geometry::RootFinding{}))
+    shapes = "   torus roots: " + std::string(name_of(r.options.roots.method, kRootFinderNames)) + ", bound " +
+             std::string(name_of(r.options.roots.bound, kRootBoundNames));
+  if (!rays && r.options.tessellation > 0) shapes = "   " + std::to_string(r.options.tessellation) + " segments";
   if (stepping) {
     l.status = "stepping (see below)";
   } else if (!r.error.empty()) {
@@ -65,6 +66,7 @@ PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& pa
     l.status = milliseconds(r.time_s) + (r.progressive ? " (row by row)" : "");
     if (panel.renders() > 1)
       l.status += "   mean " + milliseconds(panel.mean_time_s()) + " over " + std::to_string(panel.renders());
+    l.status += shapes;
   }
   return l;
 }
