@@ -37,6 +37,7 @@ uniform int u_light_shadow_layer[MAX_LIGHTS];
 uniform sampler2DArray u_shadow_maps;
 uniform int u_shadow_size;
 uniform float u_shadow_bias;
+uniform float u_shadow_normal_offset;  // texels
 uniform vec3 u_face_right[6];
 uniform vec3 u_face_up[6];
 uniform vec3 u_face_forward[6];
@@ -44,13 +45,13 @@ uniform vec3 u_face_forward[6];
 const float kPi = 3.14159265358979323846;
 
 // Is `p` (unit geometric normal gn) lit by the light whose faces start at `layer`? As CubeShadowMap::lit:
-// the point pushed 1.5 texels off the surface toward the light, the face of the largest axis, the texel
+// the point pushed u_shadow_normal_offset texels off the surface toward the light, the face of the largest axis, the texel
 // under it, and a relative bias on the comparison.
 bool lit(int layer, vec3 light, vec3 p, vec3 gn) {
   vec3 to_light = light - p;
   float texel = 2.0 * length(to_light) / float(u_shadow_size);  // texel side at this distance (90-degree faces)
   vec3 n = dot(gn, to_light) >= 0.0 ? gn : -gn;
-  vec3 d = p + n * (1.5 * texel) - light;
+  vec3 d = p + n * (u_shadow_normal_offset * texel) - light;
   vec3 a = abs(d);
   int face = a.x >= a.y && a.x >= a.z ? (d.x > 0.0 ? 0 : 1) : a.y >= a.z ? (d.y > 0.0 ? 2 : 3) : (d.z > 0.0 ? 4 : 5);
   float depth = dot(d, u_face_forward[face]);

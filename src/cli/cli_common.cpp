@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <charconv>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "common/image/cost_image.h"
 #include "common/image/frame_limits.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/shading/option_settings.h"
 #include "common/util/errors.h"
 
 namespace rastray::cli {
@@ -39,6 +41,10 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       "use the shadow epsilon as is, not scaled by the hit point's magnitude (selects --shadow-offset epsilon)");
   app.add_option("--shadow-bias", o.render.shadow_bias, "rasterizer shadow-map depth bias (relative)")
       ->check(number_at_least(0));
+  app.add_option("--shadow-normal-offset", o.render.shadow_normal_offset,
+                 "rasterizer: shadow-map lookups start this many texels off the surface along its normal (default "
+                 "1.5; 0 with --shadow-bias 0 shows the map's acne)")
+      ->check(number_in(0, 1000));
   app.add_option("--shadow-map-size", o.render.shadow_map_size,
                  "shadow-map texels per cube face side (0: the frame's larger side, 256..2048)")
       ->check(integer_in(0, 8192));
@@ -79,75 +85,37 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
                  "rasterizer depth buffer: eye (double eye depth), float, reversed (reversed float z) or int24");
 }
 
-namespace {
-
-// The value named `text` in `names`; throws InputError naming `option` and the choices.
-template <class E, size_t N>
-E enum_named(const std::string& text, const std::pair<E, std::string_view> (&names)[N], const std::string& option) {
-  std::string choices;
-  for (const auto& [e, n] : names) {
-    if (n == text) return e;
-    choices += (choices.empty() ? "" : ", ") + std::string(n);
-  }
-  throw InputError(option + " " + text + ": expected one of " + choices);
-}
-
-}  // namespace
-
 void resolve_common_options(CommonOptions& o) {
-  if (o.ray_triangle == "watertight")
-    o.render.ray_triangle = RayTriangleMethod::Watertight;
-  else if (o.ray_triangle == "moller")
-    o.render.ray_triangle = RayTriangleMethod::MollerTrumbore;
-  else if (o.ray_triangle == "planar")
-    o.render.ray_triangle = RayTriangleMethod::Planar;
-  else
-    throw InputError("--ray-triangle " + o.ray_triangle + ": expected watertight, moller or planar");
-  if (o.precision == "double")
-    o.render.precision = Precision::Double;
-  else if (o.precision == "float")
-    o.render.precision = Precision::Float;
-  else
-    throw InputError("--precision " + o.precision + ": expected double or float");
-  if (o.texture_filter == "bilinear")
-    o.render.texture_filter = TextureFilter::Bilinear;
-  else if (o.texture_filter == "nearest")
-    o.render.texture_filter = TextureFilter::Nearest;
-  else
-    throw InputError("--texture-filter " + o.texture_filter + ": expected bilinear or nearest");
-  if (o.edge_functions == "double")
-    o.render.edge_functions = EdgeFunctions::Double;
-  else if (o.edge_functions == "float")
-    o.render.edge_functions = EdgeFunctions::Float;
-  else if (o.edge_functions == "fixed4")
-    o.render.edge_functions = EdgeFunctions::Fixed4;
-  else if (o.edge_functions == "fixed8")
-    o.render.edge_functions = EdgeFunctions::Fixed8;
-  else
-    throw InputError("--edge-functions " + o.edge_functions + ": expected double, float, fixed4 or fixed8");
+  // The choices by the option table every side shares (common/shading/option_settings.h).
+  const std::pair<const char*, const std::string*> choices[] = {
+      {"ray-triangle", &o.ray_triangle}, {"precision", &o.precision},         {"texture-filter", &o.texture_filter},
+      {"edge-functions", &o.edge_functions}, {"depth-format", &o.depth_format}, {"accel", &o.accel},
+      {"raster-traversal", &o.raster_traversal}, {"root-finder", &o.root_finder}, {"bound", &o.bound}};
+  for (const auto& [key, value] : choices) apply_setting(o.render, {key, *value}, "--" + std::string(key) + " " + *value);
   if (o.shadow_offset.empty())
     o.render.shadow_offset = o.epsilon_given ? ShadowOffset::Epsilon : ShadowOffset::Bound;
-  else if (o.shadow_offset == "bound")
-    o.render.shadow_offset = ShadowOffset::Bound;
-  else if (o.shadow_offset == "epsilon")
-    o.render.shadow_offset = ShadowOffset::Epsilon;
   else
-    throw InputError("--shadow-offset " + o.shadow_offset + ": expected bound or epsilon");
-  if (o.depth_format == "eye")
-    o.render.depth_format = DepthFormat::EyeDouble;
-  else if (o.depth_format == "float")
-    o.render.depth_format = DepthFormat::Float;
-  else if (o.depth_format == "reversed")
-    o.render.depth_format = DepthFormat::ReversedFloat;
-  else if (o.depth_format == "int24")
-    o.render.depth_format = DepthFormat::Int24;
-  else
-    throw InputError("--depth-format " + o.depth_format + ": expected eye, float, reversed or int24");
-  o.render.accel = enum_named(o.accel, kAccelNames, "--accel");
-  o.render.raster_traversal = enum_named(o.raster_traversal, kRasterTraversalNames, "--raster-traversal");
-  o.render.roots.method = enum_named(o.root_finder, kRootFinderNames, "--root-finder");
-  o.render.roots.bound = enum_named(o.bound, kRootBoundNames, "--bound");
+    apply_setting(o.render, {"shadow-offset", o.shadow_offset}, "--shadow-offset " + o.shadow_offset);
   // The numbers (--threads, --spp, ...) were checked on their text as the command line was parsed.
+}
+
+void add_side_options(CLI::App& app, SideSettings& sides) {
+  std::string keys;
+  for (std::string_view k : setting_keys()) keys += (keys.empty() ? "" : ", ") + std::string(k);
+  app.add_option("--left-set", sides.left,
+                 "KEY=VALUE: a renderer option for the left side alone (repeatable; the keys: " + keys + ")")
+      ->allow_extra_args(false)
+      ->take_all();
+  app.add_option("--right-set", sides.right, "KEY=VALUE: a renderer option for the right side alone (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
+}
+
+std::array<RenderOptions, 2> side_options(const RenderOptions& shared, const SideSettings& sides) {
+  std::array<RenderOptions, 2> out = {shared, shared};
+  apply_settings(out[0], sides.left, "--left-set");
+  apply_settings(out[1], sides.right, "--right-set");
+  return out;
 }
 
 std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
@@ -230,9 +198,28 @@ nlohmann::json run_json(const RenderRun& run) {
         {"triangles_culled", k.triangles_culled},
         {"block_tests", k.block_tests}}},
   };
+  nlohmann::json stages = nlohmann::json::array();
+  for (const StageTime& t : run.frame.stages) stages.push_back({{"name", t.name}, {"seconds", t.seconds}});
+  j["stages"] = stages;
   if (!run.notes.empty()) j["notes"] = run.notes;
   if (run.frame.cost.recorded()) j["cost"] = cost_json(run.frame.cost);
   return j;
+}
+
+nlohmann::json run_json(const RenderRun& run, const RenderOptions& side, const RenderOptions& shared) {
+  nlohmann::json j = run_json(run);
+  j["settings"] = settings_that_differ(side, shared);
+  return j;
+}
+
+std::string stages_words(const StageTimes& stages) {
+  std::string words;
+  for (const StageTime& t : stages) {
+    char ms[32];
+    std::snprintf(ms, sizeof ms, " %.1f ms", 1e3 * t.seconds);
+    words += (words.empty() ? "" : " · ") + t.name + ms;
+  }
+  return words;
 }
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }

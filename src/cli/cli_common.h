@@ -2,7 +2,9 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <array>
 #include <string>
+#include <vector>
 
 #include "common/scene/scene.h"
 #include "common/shading/render_options.h"
@@ -31,6 +33,15 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 // Checks the string options and folds them into options.render; throws InputError.
 void resolve_common_options(CommonOptions& options);
 
+// --left-set / --right-set KEY=VALUE (each repeatable): one side's options on top of the shared ones, so one
+// renderer can run with two settings side by side (keys as the options without "--": shadow-epsilon=0).
+struct SideSettings {
+  std::vector<std::string> left, right;
+};
+void add_side_options(CLI::App& app, SideSettings& sides);
+// The left and right sides' options: the shared ones with each side's settings applied; throws InputError.
+std::array<RenderOptions, 2> side_options(const RenderOptions& shared, const SideSettings& sides);
+
 // "WxH" -> (W, H), refusing sizes that are zero, negative or would not fit in memory (before allocating);
 // errors name `option` (--size, --window).
 std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size");
@@ -43,6 +54,10 @@ void progress(const std::string& message);
 nlohmann::json cost_json(const CostMap& cost);
 // The summary of one renderer's run for summary.json (with "cost" when the run recorded its cost maps).
 nlohmann::json run_json(const RenderRun& run);
+// The same, with "settings": where this side's options differ from the shared ones (KEY=VALUE).
+nlohmann::json run_json(const RenderRun& run, const RenderOptions& side, const RenderOptions& shared);
+// A run's stages on one line: "set-up 1.2 ms · main pass 30.4 ms · ...".
+std::string stages_words(const StageTimes& stages);
 // Prints a one-screen JSON object (--json) to stdout.
 void print_json(const nlohmann::json& j);
 // JSON has no infinity: non-finite numbers become the strings "inf", "-inf", "nan".

@@ -19,6 +19,7 @@
 #include "common/util/output_set.h"
 #include "compare/diff.h"
 #include "compare/mismatch.h"
+#include "common/shading/option_settings.h"
 
 namespace rastray::cli {
 
@@ -28,6 +29,8 @@ struct CompareArgs {
   bool json = false;
   bool three_way = false;  // also the GL reference, and the three pairwise diffs
   CommonOptions common;
+  SideSettings sides;
+  std::array<RenderOptions, 2> options;  // left, right: the shared options with --left-set / --right-set
 };
 
 // One renderer's output under its role in the file names: "left", "right" or "gl".
@@ -70,9 +73,9 @@ struct CompareResult {
 // Stage 1 and 2: the scene through both renderers (and gl), then their diff and mismatch classes.
 void render_and_compare(const CompareArgs& a, CompareResult& r) {
   progress("rendering left: " + a.left);
-  r.left = render_with(a.left, r.scene, a.common.render);
+  r.left = render_with(a.left, r.scene, a.options[0]);
   progress("rendering right: " + a.right);
-  r.right = render_with(a.right, r.scene, a.common.render);
+  r.right = render_with(a.right, r.scene, a.options[1]);
   if (a.three_way) {
     progress("rendering third: gl");
     r.gl = render_with("gl", r.scene, a.common.render);
@@ -86,14 +89,20 @@ void render_and_compare(const CompareArgs& a, CompareResult& r) {
 }
 
 // --three-way: the three renderers side by side, and each pair's diff (a - b as the heatmap's sign).
-void add_three_way_images(const std::filesystem::path& out, const Image8& left_png, const Image8& right_png,
+// A side's renderer, with what its --left-set / --right-set changed: "raytrace (shadow-epsilon=0)".
+std::string side_name(const CompareArgs& a, int side) {
+  std::string words = settings_words(a.options[size_t(side)], a.common.render);
+  return (side == 0 ? a.left : a.right) + (words.empty() ? "" : " (" + words + ")");
+}
+
+void add_three_way_images(const CompareArgs& a, const std::filesystem::path& out, const Image8& left_png, const Image8& right_png,
                           CompareResult& r, OutputSet& set) {
   Image8 gl_png = encode_srgb(r.gl.frame);
   set.add(out / "gl.png", png_bytes(gl_png));
   set.add(out / "gl_depth.pfm", depth_bytes("gl_depth.pfm", depth_image(r.gl.frame)));
   set.add(out / "side_by_side.png",
           png_bytes(side_by_side(
-              {{"left: " + r.left.renderer, left_png}, {"right: " + r.right.renderer, right_png}, {"gl", gl_png}})));
+              {{"left: " + side_name(a, 0), left_png}, {"right: " + side_name(a, 1), right_png}, {"gl", gl_png}})));
   const Side l{"left", &r.left}, rt{"right", &r.right}, g{"gl", &r.gl};
   std::vector<std::pair<std::string, Image8>> diff_panels;
   for (const auto& [x, y] : {std::pair{l, rt}, std::pair{l, g}, std::pair{rt, g}}) {
@@ -154,10 +163,10 @@ void add_images(const CompareArgs& a, CompareResult& r, OutputSet& set) {
   set.add(out / "mismatch_classes.png", png_bytes(mismatch_overlay(r.classes, r.left.frame)));
   add_cost_images(a, r, set);
   if (a.three_way) {
-    add_three_way_images(out, left_png, right_png, r, set);
+    add_three_way_images(a, out, left_png, right_png, r, set);
   } else {
-    set.add(out / "side_by_side.png", png_bytes(side_by_side({{"left: " + a.left, left_png},
-                                                              {"right: " + a.right, right_png},
+    set.add(out / "side_by_side.png", png_bytes(side_by_side({{"left: " + side_name(a, 0), left_png},
+                                                              {"right: " + side_name(a, 1), right_png},
                                                               {"depth difference (left - right)", heatmap}})));
   }
 }
@@ -174,8 +183,8 @@ nlohmann::json summary_json(const CompareArgs& a, const CompareResult& r) {
       {"degenerate_skipped", scene.degenerate_triangles},
       {"features", feature_names(features)},
       {"skipped", skipped_stages(features)},
-      {"left", run_json(r.left)},
-      {"right", run_json(r.right)},
+      {"left", run_json(r.left, a.options[0], a.common.render)},
+      {"right", run_json(r.right, a.options[1], a.common.render)},
       {"diff", to_json(r.report)},
       {"mismatch_classes", to_json(r.classes)},
       {"load_s", r.load_s},
@@ -208,6 +217,7 @@ nlohmann::json write_outputs(const CompareArgs& a, CompareResult& r) {
 
 void print_run(const std::string& name, const RenderRun& run) {
   std::printf("  %-15s %8.3f s  %zu pixels covered\n", name.c_str(), run.time_s, run.frame.covered_count());
+  std::printf("    %s\n", stages_words(run.frame.stages).c_str());
 }
 
 // The other two pairs of --three-way, a line each.
@@ -236,8 +246,8 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
     std::printf(" (%d of %zu dropped as zero-area)", scene.degenerate_triangles,
                 scene.triangles.size() + size_t(scene.degenerate_triangles));
   std::printf("\n");
-  print_run(a.left, r.left);
-  print_run(a.right, r.right);
+  print_run(side_name(a, 0), r.left);
+  print_run(side_name(a, 1), r.right);
   if (a.three_way) print_run("gl", r.gl);
   std::printf("  %scoverage mismatch %llu, primitive mismatch %llu, depth |diff| mean %.3g max %.3g, rel mean %.3g\n",
               a.three_way ? (a.left + " vs " + a.right + ": ").c_str() : "",
@@ -273,6 +283,7 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
 int run_compare(CompareArgs& a) {
   resolve_common_options(a.common);
   a.common.render.cost_map = true;  // left_cost.png, right_cost.png and summary.json's "cost"
+  a.options = side_options(a.common.render, a.sides);
 
   renderer_named(a.left);  // an unknown name is refused before the scene is read
   renderer_named(a.right);
@@ -304,6 +315,7 @@ Command add_compare(CLI::App& app) {
       "also render with gl (OSMesa) and diff all three pairs: gl.png, depth_diff_{left_right,left_gl,right_gl}.png, "
       "summary.json \"pairs\"");
   add_common_options(*sub, args->common);
+  add_side_options(*sub, args->sides);
   return [sub, args] { return sub->parsed() ? run_compare(*args) : -1; };
 }
 

@@ -7,6 +7,7 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/input_identity.h"
+#include "cli/lessons.h"
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
 #include "common/scene/load/scene_loader.h"
@@ -24,7 +25,11 @@ struct ViewArgs {
   long long step_outer = -1;
   float ui_scale = 0;
   bool lockstep = false;
+  std::string lesson;  // a lesson's name, or "all" (with --screenshot)
+  bool list_lessons = false, present = false;
+  std::vector<std::string> scene_folders;
   CommonOptions common;
+  SideSettings sides;
 };
 
 // --screenshot writes a PNG and a .json beside it: neither may be one of the scene's files. The scene is
@@ -37,6 +42,33 @@ void refuse_screenshot_onto_input(const ViewArgs& a) {
                            inputs);
 }
 
+// --lessons: one line per lesson, in order.
+int print_lessons(const std::vector<viewer::Lesson>& lessons) {
+  for (size_t i = 0; i < lessons.size(); ++i)
+    std::printf("%2zu  %-22s %s\n", i + 1, lessons[i].name.c_str(), lessons[i].title.c_str());
+  return 0;
+}
+
+// --lesson NAME: its index among the lessons (or "all" with --screenshot); throws InputError naming the choices.
+void choose_lesson(const ViewArgs& a, viewer::ViewerConfig& c) {
+  if (a.lesson.empty()) return;
+  if (a.lesson == "all") {
+    if (a.screenshot.empty()) throw InputError("--lesson all: shoots every lesson, so it needs --screenshot FILE.png");
+    c.lesson_all = true;
+    c.lesson = 0;
+    return;
+  }
+  std::string names;
+  for (size_t i = 0; i < c.lessons.size(); ++i) {
+    if (c.lessons[i].name == a.lesson) {
+      c.lesson = int(i);
+      return;
+    }
+    names += (names.empty() ? "" : ", ") + c.lessons[i].name;
+  }
+  throw InputError("--lesson " + a.lesson + ": no such lesson (expected one of " + names + ")");
+}
+
 int run_view(ViewArgs& a) {
   // Every argument is checked first, also where this rastray has no viewer.
   resolve_common_options(a.common);
@@ -46,7 +78,7 @@ int run_view(ViewArgs& a) {
   c.right = a.right;
   if (!a.common.size.empty()) std::tie(c.width, c.height) = parse_size(a.common.size);
   if (!a.window.empty()) std::tie(c.window_width, c.window_height) = parse_size(a.window, "--window");
-  c.render = a.common.render;
+  c.render = side_options(a.common.render, a.sides);
   c.ui_scale = a.ui_scale;
   c.diff_mode = a.diff_mode;
   c.show_left = a.show_left;
@@ -65,6 +97,14 @@ int run_view(ViewArgs& a) {
     c.playground_test = page;
   }
   c.orbit_steps = a.orbit_steps;
+  c.present = a.present;
+  for (const std::string& f : a.scene_folders) {
+    if (!std::filesystem::is_directory(f)) throw InputError("--scenes " + f + ": expected a folder of scene files");
+    c.scene_folders.push_back(f);
+  }
+  c.lessons = read_lessons(lessons_folder(), scenes_folder(), a.common.render);
+  if (a.list_lessons) return print_lessons(c.lessons);
+  choose_lesson(a, c);
   if (!a.probe.empty())
     std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
   refuse_screenshot_onto_input(a);
@@ -109,12 +149,12 @@ Command add_view(CLI::App& app) {
   sub->add_option("--ui-scale", args->ui_scale, "UI scale for projectors, 0.5 to 4 (default: the monitor's)")
       ->check(number_in(0.5, 4.0));
   sub->add_option("--diff-mode", args->diff_mode,
-                  "the diff panel's mode first: depth (signed), colour, mismatch, or referee (who is right: the "
-                  "exact referee's classes and verdicts)")
+                  "the diff panel's mode first: depth (signed), colour, mismatch, referee (who is right: the "
+                  "exact referee's classes and verdicts) or shadows (lit or shadowed on each side)")
       ->check([](const std::string& m) {
-        return m == "depth" || m == "colour" || m == "mismatch" || m == "referee"
+        return m == "depth" || m == "colour" || m == "mismatch" || m == "referee" || m == "shadows"
                    ? std::string()
-                   : "expected depth, colour, mismatch or referee, got " + m;
+                   : "expected depth, colour, mismatch, referee or shadows, got " + m;
       });
   auto show_check = [](const std::string& m) {
     return m == "colour" || m == "depth" || m == "ids" || m == "cost" ? std::string()
@@ -150,7 +190,19 @@ Command add_view(CLI::App& app) {
       ->check(integer_in(0, 10000));
   sub->add_option("--probe", args->probe, "pin the probe on frame pixel X,Y from the start (as a click there does)")
       ->check(pixel_pair());
+  sub->add_option("--lesson", args->lesson,
+                  "open a lesson: a prepared scene, renderers, variants, view and caption for one part of the "
+                  "lecture (--lessons lists them; Page Down / Page Up walk through them; with --screenshot, all "
+                  "shoots every lesson to FILE-NAME.png)");
+  sub->add_flag("--lessons", args->list_lessons, "list the lessons in their order and exit");
+  sub->add_flag("--present", args->present,
+                "the projector layout: no controls, the panels fill the window, the probe and the stepping stay "
+                "on screen (key P toggles it)");
+  sub->add_option("--scenes", args->scene_folders, "a folder of scenes for the scene menu (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
   add_common_options(*sub, args->common);
+  add_side_options(*sub, args->sides);
   return [sub, args] { return sub->parsed() ? run_view(*args) : -1; };
 }
 

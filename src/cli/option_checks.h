@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include "common/util/number_text.h"
+
 namespace rastray::cli {
 
 // --threads of every command: 0 (all cores) to this many worker threads.
@@ -27,9 +29,8 @@ CLI::Validator samples_per_pixel_in(int most);
 // A pixel "X,Y": two integers from 0 to 65535.
 CLI::Validator pixel_pair();
 
-// "" when `text` is a decimal integer from lo to hi, else what is wrong ("expected ..., got TEXT").
-std::string integer_problem(const std::string& text, long long lo, long long hi);
-// "" when `text` is a finite decimal number from lo to hi, else what is wrong.
-std::string number_problem(const std::string& text, double lo, double hi);
+// The text checks themselves (common/util/number_text.h).
+using rastray::integer_problem;
+using rastray::number_problem;
 
 }  // namespace rastray::cli

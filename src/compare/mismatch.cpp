@@ -194,10 +194,12 @@ Judged classify(const Context& k, int x, int y, bool& shadow) {
   shadow = false;
   if (!ha && !hb) return {};
   if (is_tessellated(scene, pa) || is_tessellated(scene, pb)) {
-    bool differs = pa != pb || std::abs(a.depth[i] - b.depth[i]) > kTieRelative * std::abs(a.depth[i]) ||
-                   color_difference(a.color[i], b.color[i]) > kColorSteps;
-    if (!differs) return {};
-    return {MismatchClass::Tessellation, pa != pb ? verdict_of(k.referee->first_hit(x, y), pa, pb) : Verdict::None};
+    // Another primitive or another depth: a tessellation against the surface. The same surface at the same
+    // depth in another colour (two raycasters, say) is a shadow question, classed below.
+    bool moved = pa != pb || std::abs(a.depth[i] - b.depth[i]) > kTieRelative * std::abs(a.depth[i]);
+    if (moved)
+      return {MismatchClass::Tessellation, pa != pb ? verdict_of(k.referee->first_hit(x, y), pa, pb) : Verdict::None};
+    if (color_difference(a.color[i], b.color[i]) <= kColorSteps) return {};
   }
   if (ha != hb) {
     // Covered on one side only: the covering surface at a clip plane, or an edge decision.

@@ -152,6 +152,7 @@ void set_lights(const Program& p, const Scene& scene, const ShadowMaps& maps, co
   p.set_array("u_face_forward", forward, 6);
   p.set("u_shadow_size", maps.size);
   p.set("u_shadow_bias", float(options.shadow_bias));
+  p.set("u_shadow_normal_offset", float(options.shadow_normal_offset));
   p.set("u_shadow_maps", 0);
   p.set("u_texture", 1);
 }
@@ -284,7 +285,7 @@ void add_scene_notes(const Scene& scene, const RenderOptions& options, const Sce
   if (maps.lights > 0)
     notes.push_back("shadows: GL cube shadow maps, " + std::to_string(maps.size) + "^2 per face, " +
                     std::to_string(maps.lights) + " light(s); relative bias " + format("%g", options.shadow_bias) +
-                    " and a 1.5-texel normal offset, as the raster's");
+                    " and a " + format("%g", options.shadow_normal_offset) + "-texel normal offset, as the raster's");
   else
     notes.push_back("shadows: none (the scene has no shadowing light)");
   if (!scene.spheres.empty() || !scene.analytic.empty())
@@ -327,6 +328,7 @@ GlFrame render(const Scene& scene, const RenderOptions& options) {
   auto read_start = Clock::now();
   GlFrame out;
   out.frame = FrameBuffer(c.width, c.height, scene.background);
+  out.frame.shadows_recorded = false;  // the fragment shader's shadow tests are not read back
   const DepthRead depth = read_back(context, cam, samples, out.frame);
   out.frame.counters.triangles_setup = gpu.triangles.size();
   const double read_s = since(read_start);

@@ -54,12 +54,14 @@ void shade_pixel(const DeferredShading& s, const VisibilityBuffer& vb, size_t i,
     visible[l] = 1.0f;
     if (!needs_shadow_test(s.scene, s.features, surface, l) || !s.shadow_maps[l]) continue;
     ++counters.shadow_rays;
-    if (!s.shadow_maps[l]->lit(point, glm::dvec3(surface.geometric_normal), s.options.shadow_bias))
+    if (!s.shadow_maps[l]->lit(point, glm::dvec3(surface.geometric_normal), s.options.shadow_bias,
+                                s.options.shadow_normal_offset))
       visible[l] = 0.0f;
   }
   frame.color[i] = shade(s.scene, surface, s.cam.eye, visible, s.options.texture_filter);
   frame.depth[i] = float(vb.depth[i]);
   frame.prim[i] = t.prim;
+  frame.set_shadowed(i, visible);
 }
 
 void shade_visible_pixels(const DeferredShading& s, const VisibilityBuffer& vb, FrameBuffer& frame,

@@ -10,6 +10,7 @@ void write_pixel(const FrameContext& f, const PrimitiveHit& hit, const SurfaceHi
   frame.color[i] = shade(f.scene, surface, f.cam.eye, light_visible, f.options.texture_filter);
   frame.depth[i] = float(surface.depth);
   frame.prim[i] = hit.prim;
+  frame.set_shadowed(i, light_visible);
 }
 
 std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, FrameBuffer& frame,

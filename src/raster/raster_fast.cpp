@@ -18,12 +18,18 @@ Counters counted_elsewhere(const Counters& frame, const Counters& camera_pass) {
 }
 }  // namespace
 
+// Its stages (FrameBuffer::stages): frame buffers; triangle set-up (projection, clipping, the analytic shapes'
+// tessellations); the visibility pass (coverage and depth of every triangle); the cube shadow maps; shading
+// (one per covered pixel, with its shadow-map lookups).
 FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
+  StageClock clock;
   const Camera& c = scene.camera;
   CameraFrame cam(c);
   Features features = scene.features();
   FrameBuffer frame(c.width, c.height, scene.background);
+  clock.lap(frame.stages, "frame buffers");
   std::vector<RasterTriangle> triangles = raster_triangles(scene, cam, options);
+  clock.lap(frame.stages, "triangle set-up");
   PixelCostMaps maps{};
   if (options.cost_map)
     maps = {frame.cost.start(CostKind::EdgeTests).data(), frame.cost.start(CostKind::DepthTests).data()};
@@ -32,10 +38,13 @@ FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
                                    options.raster_traversal, options.cost_map ? &maps : nullptr},
                                   camera_pass);
   frame.counters += camera_pass;
+  clock.lap(frame.stages, "visibility pass");
   // Shadow maps only for lights that cast shadows, and only when the scene has any.
   ShadowMaps shadow_maps = build_shadow_maps(scene, features, triangles, options, frame.counters);
+  clock.lap(frame.stages, "shadow maps");
   // Shading: once per covered pixel, by the same function as every renderer.
   shade_visible_pixels({scene, cam, features, options, triangles, shadow_maps}, vb, frame);
+  clock.lap(frame.stages, "shading");
   if (options.cost_map) frame.cost.elsewhere = counted_elsewhere(frame.counters, camera_pass);
   return frame;
 }

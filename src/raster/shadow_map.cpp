@@ -72,26 +72,32 @@ CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::
   }
 }
 
-bool CubeShadowMap::lit(const glm::dvec3& surface_point, const glm::dvec3& normal, double bias) const {
+CubeShadowMap::Lookup CubeShadowMap::lookup(const glm::dvec3& surface_point, const glm::dvec3& normal, double bias,
+                                            double normal_offset) const {
+  Lookup out;
   glm::dvec3 to_light = light_ - surface_point;
   double distance = glm::length(to_light);
   double texel = 2.0 * distance / size_;  // a texel's side at this distance (90-degree faces)
   glm::dvec3 n = glm::dot(normal, to_light) >= 0 ? normal : -normal;
-  glm::dvec3 point = surface_point + n * (1.5 * texel);
+  out.offset = normal_offset * texel;
+  glm::dvec3 point = surface_point + n * out.offset;
   glm::dvec3 d = point - light_;
   glm::dvec3 a = glm::abs(d);
   // The face whose axis has the largest component of the direction to the point.
   int face = a.x >= a.y && a.x >= a.z ? (d.x > 0 ? 0 : 1) : a.y >= a.z ? (d.y > 0 ? 2 : 3) : (d.z > 0 ? 4 : 5);
-  if (depth_[face].empty()) return true;  // nothing in this face's view can shadow the point
+  if (depth_[face].empty()) return out;  // nothing in this face's view can shadow the point
   const CameraFrame& f = faces_[face];
   glm::dvec3 e = f.to_eye(point);
   double depth = -e.z;
-  if (depth <= 0) return true;
-  int x = texel_index((e.x / depth + 1.0) * 0.5 * size_, size_);
-  int y = texel_index((1.0 - e.y / depth) * 0.5 * size_, size_);
-  float stored = depth_[face][size_t(y) * size_ + x];
+  if (depth <= 0) return out;
+  out.face = face;
+  out.x = texel_index((e.x / depth + 1.0) * 0.5 * size_, size_);
+  out.y = texel_index((1.0 - e.y / depth) * 0.5 * size_, size_);
+  out.stored = depth_[face][size_t(out.y) * size_ + out.x];
+  out.compared = depth;
   // Biased comparison: the surface's own depth in the map must not shadow it (shadow acne otherwise).
-  return depth <= double(stored) * (1.0 + bias);
+  out.lit = depth <= out.stored * (1.0 + bias);
+  return out;
 }
 
 }  // namespace rastray::raster

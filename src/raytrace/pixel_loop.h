@@ -31,6 +31,7 @@ void shade_hit(const FrameContext& f, const Accel& accel, const geometry::Ray& r
   work.frame.color[i] = shade(f.scene, surface, f.cam.eye, work.visible, f.options.texture_filter);
   work.frame.depth[i] = float(surface.depth);
   work.frame.prim[i] = hit.prim;
+  work.frame.set_shadowed(i, work.visible);
 }
 
 // One whole pixel: the closest hit along its ray, then shade_hit. Returns the hit. With options.cost_map the

@@ -5,21 +5,27 @@
 #include "raytrace/bvh.h"
 #include "raytrace/pixel_loop.h"
 #include "raytrace/raytrace.h"
+#include "raytrace/staged_pixel_loop.h"
 
 namespace rastray::raytrace {
 
+// Its stages (FrameBuffer::stages): frame buffers; the acceleration structure's build; primary rays (the
+// closest hit of every pixel); shadow rays; shading (the surface at the hit, Blinn-Phong).
 FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
+  StageClock clock;
   FrameBuffer frame(scene.camera.width, scene.camera.height, scene.background);
   FrameContext f(scene, options);
   start_ray_cost(options, frame);
-  const size_t pixels = size_t(f.width()) * size_t(f.height());
+  clock.lap(frame.stages, "frame buffers");
   if (options.accel == AccelStructure::Bvh) {
     // The default rung called directly, not through Accelerator's virtual functions.
     Bvh bvh(scene, options.threads);
-    trace_pixels(f, bvh, 0, pixels, frame);
+    clock.lap(frame.stages, "BVH build");
+    trace_frame_in_stages(f, bvh, frame);
   } else {
     std::unique_ptr<Accelerator> accel = make_accelerator(scene, options.accel, options.threads);
-    trace_pixels(f, *accel, 0, pixels, frame);
+    clock.lap(frame.stages, std::string(name_of(options.accel, kAccelNames)) + " build");
+    trace_frame_in_stages(f, *accel, frame);
   }
   return frame;
 }

@@ -23,6 +23,12 @@ RenderRun render_with(const std::string& name, const Scene& scene, const RenderO
   auto start = std::chrono::steady_clock::now();
   entry.render(scene, options, run);
   run.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // What no stage holds (the frame's allocation, a renderer that times no stages) is said too.
+  const double rest = run.time_s - stage_sum(run.frame.stages);
+  if (run.frame.stages.empty())
+    run.frame.stages.push_back({"the whole loop", run.time_s});
+  else if (rest > 0)
+    run.frame.stages.push_back({"other", rest});
   return run;
 }
 

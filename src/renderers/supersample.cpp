@@ -29,6 +29,7 @@ RenderRun render_supersampled(const std::string& name, const Scene& scene, const
   }
   run.frame.counters += big.frame.counters;
   run.time_s += big.time_s;
+  for (StageTime& t : big.frame.stages) run.frame.stages.push_back({"samples: " + t.name, t.seconds});
   run.notes.push_back(std::to_string(options.samples_per_pixel) +
                       " samples per pixel (colour); depth and ids at centres");
   return run;

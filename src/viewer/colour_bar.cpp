@@ -1,5 +1,7 @@
 #include "viewer/colour_bar.h"
 
+#include "viewer/shadow_view.h"
+
 #include <imgui.h>
 #include <algorithm>
 #include <cmath>
@@ -46,7 +48,14 @@ void swatches(const std::vector<Swatch>& items, float width) {
     ImGui::GetWindowDrawList()->AddRect(p, ImVec2(p.x + h, p.y + h), IM_COL32(200, 200, 200, 255));
     ImGui::Dummy(ImVec2(h, h));
     ImGui::SameLine();
-    ImGui::TextUnformatted(items[i].text.c_str());
+    if (w > width) {  // wider than the column alone: wrapped beside its square, never cut
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width - h - gap);
+      ImGui::TextWrapped("%s", items[i].text.c_str());
+      ImGui::PopTextWrapPos();
+      x = width;
+    } else {
+      ImGui::TextUnformatted(items[i].text.c_str());
+    }
   }
 }
 
@@ -137,6 +146,15 @@ void draw_colour_key(DiffMode mode, double depth_scale, float color_gain, float 
       break;
     case DiffMode::Referee:
       break;  // draw_referee_key: it needs the judgement
+    case DiffMode::Shadows:
+      swatches({{kShadowLitBoth, "lit on both"},
+                {kShadowBoth, "shadow on both"},
+                {kShadowLeftOnly, "shadow: left only"},
+                {kShadowRightOnly, "shadow: right only"},
+                {kShadowOtherLights, "other lights"},
+                {kShadowNothing, "no common surface"}},
+               width);
+      break;
   }
 }
 

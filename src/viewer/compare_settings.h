@@ -1,6 +1,7 @@
 // What the instructor has chosen in the side-by-side tab: the two loops, the frame size, the renderer
 // options (every variant the CLI has), how the panels and the diff are shown.
 #pragma once
+#include <array>
 #include <string>
 
 #include "common/shading/render_options.h"
@@ -22,7 +23,10 @@ struct StructureSettings {
 struct CompareSettings {
   std::string left = "raster", right = "raytrace";
   int width = 0, height = 0;  // 0: the scene camera's
-  RenderOptions options;
+  // Each side's renderer options: the same on both unless a lesson, --left-set / --right-set or the
+  // variants' "set for" choice made them differ.
+  std::array<RenderOptions, 2> options;
+  int variants_for = 2;  // which side the Variants section edits: 0 left, 1 right, 2 both (the right follows the left)
   bool progressive = true;  // the naive loops row by row, shown as they come
   ShowMode show_left = ShowMode::Color, show_right = ShowMode::Color;
   DiffSettings diff;

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "common/image/cost_image.h"
+#include "common/shading/option_settings.h"
 #include "renderers/loop_cursors.h"
 #include "renderers/registry.h"
 #include "viewer/colour_bar.h"
@@ -51,13 +52,13 @@ void CompareTab::submit_if_due(int side) {
   // A fast render under way finishes first (it takes a fraction of a second); then the newest request goes.
   // A progressive one is cut short at its next chunk.
   if (panel.busy() && !panel.progressive_running()) return;
-  std::shared_ptr<const Scene> scene = scene_.render_scene(settings_.width, settings_.height);
+  std::shared_ptr<const Scene> scene = scene_.render_scene(frame_size().x, frame_size().y);
   if (!scene) return;
   const std::string& renderer = side == 0 ? settings_.left : settings_.right;
   RenderRequest request;
   request.scene = std::move(scene);
   request.renderer = renderer;
-  request.options = settings_.options;
+  request.options = settings_.options[size_t(side)];
   request.options.cost_map |= cost_rendering_;
   const RendererEntry* entry = find_renderer(renderer);
   request.progressive = settings_.progressive && entry && entry->make_rows;
@@ -109,7 +110,7 @@ bool CompareTab::settled() const {
 
 void CompareTab::start_stepping(uint64_t outer) {
   stop_stepping();
-  std::shared_ptr<const Scene> scene = scene_.render_scene(settings_.width, settings_.height);
+  std::shared_ptr<const Scene> scene = scene_.render_scene(frame_size().x, frame_size().y);
   if (!scene) return;
   stepping_ = std::make_unique<StepSession>(scene, settings_.left, settings_.right, settings_.options);
   if (outer > 0) stepping_->step(StepUnit::Outer, outer, play_);
@@ -140,7 +141,7 @@ void CompareTab::update_probes() {
     probe_scenes_[side].reset();
     if (!target || !frames[side]) continue;
     std::shared_ptr<const Scene> scene = stepping_ ? stepping_->scene() : panels_[side]->result().scene;
-    const RenderOptions& options = stepping_ ? settings_.options : panels_[side]->result().options;
+    const RenderOptions& options = stepping_ ? settings_.options[size_t(side)] : panels_[side]->result().options;
     const std::string& renderer = stepping_ ? stepping_->renderer(side) : panels_[side]->result().renderer;
     probes_[side] = prober_.probe(renderer, scene, options, *frames[side], target->x, target->y);
     probe_scenes_[side] = scene;
@@ -152,7 +153,9 @@ void CompareTab::update_probes() {
 std::optional<float> CompareTab::draw(float ui_scale, ImFont* mono, double dt_s) {
   update_renders(dt_s);
   OptionsChange change;
-  if (controls_visible_) {
+  if (present_) {
+    // The projector layout: no controls column at all (P brings it back).
+  } else if (controls_visible_) {
     ImGui::BeginChild("controls", ImVec2(std::round(330 * ui_scale), 0), true);
     if (ImGui::SmallButton("◀ hide controls")) controls_visible_ = false;
     SceneSummary summary{scene_.current(), scene_.base(), scene_.error(), scene_.camera().moved()};
@@ -165,8 +168,8 @@ std::optional<float> CompareTab::draw(float ui_scale, ImFont* mono, double dt_s)
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("show the controls");
     ImGui::EndChild();
   }
-  ImGui::SameLine();
-  ImGui::BeginChild("panels", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
+  if (!present_) ImGui::SameLine();
+  ImGui::BeginChild("panels", ImVec2(0, 0), false, present_ ? ImGuiWindowFlags_NoScrollbar : ImGuiWindowFlags_HorizontalScrollbar);
   draw_panels(mono);
   draw_below_panels(mono);
   ImGui::EndChild();
@@ -190,30 +193,86 @@ std::optional<float> CompareTab::draw(float ui_scale, ImFont* mono, double dt_s)
   return change.ui_scale;
 }
 
+void CompareTab::set_present(bool on) {
+  if (present_ == on) return;
+  present_ = on;
+  if (!on && present_size_.x > 0) {
+    present_size_ = glm::ivec2(0);
+    rerender();
+    if (stepping_) start_stepping(uint64_t(std::max<int64_t>(preset_outer_steps_, 0)));
+  }
+}
+
+void CompareTab::fit_present_size(float panel_w, float panel_h) {
+  const Scene* base = scene_.base();
+  if (!base || panel_w < 16 || panel_h < 16) return;
+  // As many pixels as the chosen size (or the scene's) has, in the panel's shape.
+  const double chosen = settings_.width > 0 ? double(settings_.width) * settings_.height
+                                            : double(base->camera.width) * base->camera.height;
+  const double aspect = double(panel_w) / panel_h;
+  glm::ivec2 size(int(std::lround(std::sqrt(chosen * aspect))), 0);
+  size.y = std::max(1, int(std::lround(size.x / aspect)));
+  size.x = std::max(1, size.x);
+  // Kept while within 3 % (a resize by a few pixels does not re-render).
+  const glm::ivec2 now = present_size_;
+  if (now.x > 0 && std::abs(size.x - now.x) <= now.x * 0.03 && std::abs(size.y - now.y) <= now.y * 0.03) return;
+  if (pinned_ && now.x > 0) *pinned_ = glm::ivec2(glm::dvec2(*pinned_) * glm::dvec2(size) / glm::dvec2(now));
+  if (pinned_ && now.x == 0) {
+    glm::ivec2 from = settings_.width > 0 ? glm::ivec2(settings_.width, settings_.height)
+                                          : glm::ivec2(base->camera.width, base->camera.height);
+    *pinned_ = glm::ivec2(glm::dvec2(*pinned_) * glm::dvec2(size) / glm::dvec2(from));
+  }
+  present_size_ = size;
+  rerender();
+  if (stepping_) start_stepping(uint64_t(std::max<int64_t>(preset_outer_steps_, 0)));
+}
+
 float CompareTab::panel_scale(float avail_w, float avail_h, int w, int h) const {
+  if (present_) {
+    const float gap = ImGui::GetStyle().ItemSpacing.x;
+    return std::max(0.1f, std::min((avail_w - 2 * gap - 2) / (3.0f * w), avail_h / float(h)));  // fill, both ways
+  }
   if (settings_.zoom == PanelZoom::Actual) return 1;
   if (settings_.zoom == PanelZoom::Double) return 2;
   const float gap = ImGui::GetStyle().ItemSpacing.x;
   float fit = std::min((avail_w - 2 * gap - 2) / (3.0f * w), avail_h / float(h));
-  return std::clamp(fit, 0.1f, 1.0f);  // shrink to fit, never enlarge: 1:1 is the honest size
+  // Shrink to fit; enlarge only by whole factors, so each frame pixel stays a square block of screen pixels.
+  return fit >= 2 ? std::floor(fit) : std::clamp(fit, 0.1f, 1.0f);
 }
 
 void CompareTab::draw_panels(ImFont* mono) {
-  std::shared_ptr<const Scene> scene = scene_.render_scene(settings_.width, settings_.height);
-  int w = panels_[0]->width() ? panels_[0]->width() : (scene ? scene->camera.width : 320);
-  int h = panels_[0]->height() ? panels_[0]->height() : (scene ? scene->camera.height : 240);
   const float line = ImGui::GetTextLineHeightWithSpacing();
   ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float gap = ImGui::GetStyle().ItemSpacing.x;
+  // The labels over the panels: as high as the longest one needs at the column's width.
+  std::array<PanelLabel, 3> labels;
+  for (int panel = 0; panel < 3; ++panel) {
+    labels[size_t(panel)] =
+        panel < 2 ? loop_label(panel, stepping_ ? stepping_->renderer(panel) : panels_[panel]->result().renderer,
+                               *panels_[panel], stepping_ != nullptr,
+                               settings_words(settings_.options[size_t(panel)], settings_.options[size_t(1 - panel)]))
+                  : diff_label(settings_.diff.mode, settings_.left, settings_.right, diff_.referee_status());
+    if (present_) labels[size_t(panel)].subtitle.clear();  // the projector layout: title and status only
+  }
+  const float column = std::floor((avail.x - 2 * gap) / 3 - 2);
+  label_needed_ = 0;
+  for (const PanelLabel& l : labels) label_needed_ = std::max(label_needed_, panel_label_height(l, column));
   // Room below the panels for their numbers, the key, the stepping controls and the probe; at least half
-  // the height stays for the panels themselves, whatever the UI scale.
-  const float labels = 3 * line, below = std::min(line * 17, avail.y * 0.5f);
-  float scale = panel_scale(avail.x, avail.y - labels - below, w, h);
+  // the height stays for the panels themselves, whatever the UI scale. The projector layout keeps a box of
+  // its own for the controls and the probe (a quarter of the height) and four lines for the numbers.
+  const float stats = 0;  // the numbers under the panels are in `below`'s reckoning (or the projector's box)
+  const float below = present_ ? std::max(avail.y * 0.2f, 5 * line) : std::min(line * 17, avail.y * 0.5f);
+  label_height_ = present_ ? label_needed_ : std::max(3 * line, std::min(label_needed_, 5 * line));
+  if (present_) fit_present_size(column, avail.y - label_height_ - stats - below);
+  std::shared_ptr<const Scene> scene = scene_.render_scene(frame_size().x, frame_size().y);
+  int w = panels_[0]->width() ? panels_[0]->width() : (scene ? scene->camera.width : 320);
+  int h = panels_[0]->height() ? panels_[0]->height() : (scene ? scene->camera.height : 240);
+  float scale = panel_scale(avail.x, avail.y - label_height_ - stats - below, w, h);
   bool smooth = scale < 1;
   for (auto& p : panels_) p->set_smooth(smooth);
   diff_.set_smooth(smooth);
   // Each panel's column: its image, or a third of the width if that is wider (room for the words).
-  const float gap = ImGui::GetStyle().ItemSpacing.x;
-  const float width = std::max(std::round(w * scale), std::floor((avail.x - 2 * gap) / 3 - 2));
+  const float width = std::max(std::round(w * scale), column);
 
   hover_.reset();
   // A table of three fixed columns: whatever does not fit a column is clipped, never pushing the next one.
@@ -223,13 +282,7 @@ void CompareTab::draw_panels(ImFont* mono) {
     ImGui::TableNextColumn();
     ImGui::PushID(panel);
     const char* names[] = {"##left", "##right", "##diff"};
-    PanelLabel label;
-    if (panel < 2)
-      label = loop_label(panel, stepping_ ? stepping_->renderer(panel) : panels_[panel]->result().renderer,
-                         *panels_[panel], stepping_ != nullptr);
-    else
-      label = diff_label(settings_.diff.mode, settings_.left, settings_.right, diff_.referee_status());
-    draw_panel_label(label, width);
+    draw_panel_label(labels[size_t(panel)], width, label_height_);
     GLuint texture = panel < 2 ? panels_[panel]->texture() : diff_.texture();
     int tw = panel < 2 ? panels_[panel]->width() : diff_.width();
     int th = panel < 2 ? panels_[panel]->height() : diff_.height();
@@ -237,19 +290,24 @@ void CompareTab::draw_panels(ImFont* mono) {
     PanelInput in = image_panel(names[panel], shown ? texture_id(texture) : ImTextureID{}, w, h, scale, rects_[panel]);
     handle_input(in, rects_[panel]);
     draw_overlays(panel);
-    if (panel < 2) {
-      draw_loop_stats(*panels_[panel], mono, width);
-      if (panels_[panel]->show_mode() == ShowMode::Cost) {
-        const FrameBuffer* f = panels_[panel]->frame();
-        draw_cost_key(f && f->cost.recorded() ? total_cost_words(f->cost) : "", panels_[panel]->cost_max(), width);
-      }
-    } else {
-      ColourBarLabels names_ab{settings_.left, settings_.right};
-      draw_diff_stats(diff_, settings_.diff, names_ab, mono, width);
-    }
+    if (!present_) draw_panel_numbers(panel, mono, width);  // the projector layout: in the box below
     ImGui::PopID();
   }
   ImGui::EndTable();
+}
+
+// Under a panel: a loop's counters, stage times and cost key, or the diff's key and figures.
+void CompareTab::draw_panel_numbers(int panel, ImFont* mono, float width) {
+  if (panel < 2) {
+    draw_loop_stats(*panels_[panel], mono, width);
+    if (panels_[panel]->show_mode() == ShowMode::Cost) {
+      const FrameBuffer* f = panels_[panel]->frame();
+      draw_cost_key(f && f->cost.recorded() ? total_cost_words(f->cost) : "", panels_[panel]->cost_max(), width);
+    }
+  } else {
+    ColourBarLabels names_ab{settings_.left, settings_.right};
+    draw_diff_stats(diff_, settings_.diff, names_ab, mono, width);
+  }
 }
 
 void CompareTab::handle_input(const PanelInput& in, const PanelRect& rect) {
@@ -278,6 +336,41 @@ void CompareTab::handle_input(const PanelInput& in, const PanelRect& rect) {
 
 void CompareTab::draw_below_panels(ImFont* mono) {
   ImGui::Separator();
+  if (present_) {
+    // The projector layout: the controls and the probe in a box filling the rest (scrolled inside if long).
+    below_rect_.min = ImGui::GetCursorScreenPos();
+    ImVec2 room = ImGui::GetContentRegionAvail();
+    below_rect_.image_width = int(room.x);
+    below_rect_.image_height = int(room.y);
+    ImGui::BeginChild("below panels", ImVec2(0, 0), false);
+    // Two columns: the stepping controls, the probe and the loops' numbers under the two loops; the diff's
+    // key and figures under the diff panel.
+    if (ImGui::BeginTable("below columns", 2, ImGuiTableFlags_SizingStretchProp)) {
+      ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthStretch, 2.0f);
+      ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthStretch, 1.0f);
+      ImGui::TableNextColumn();
+      draw_below_contents(mono);
+      if (ImGui::BeginTable("loop numbers", 2, ImGuiTableFlags_SizingStretchSame)) {
+        for (int panel = 0; panel < 2; ++panel) {
+          ImGui::TableNextColumn();
+          ImGui::PushID(panel);
+          draw_panel_numbers(panel, mono, ImGui::GetContentRegionAvail().x);
+          ImGui::PopID();
+        }
+        ImGui::EndTable();
+      }
+      ImGui::TableNextColumn();
+      draw_panel_numbers(2, mono, ImGui::GetContentRegionAvail().x);
+      ImGui::EndTable();
+    }
+    ImGui::EndChild();
+    return;
+  }
+  below_rect_ = PanelRect{};
+  draw_below_contents(mono);
+}
+
+void CompareTab::draw_below_contents(ImFont* mono) {
   if (stepping_) {
     StepControlsOutcome out = draw_step_controls(*stepping_, play_);
     if (ImGui::BeginTable("cursors", 2, ImGuiTableFlags_SizingStretchSame)) {
@@ -405,6 +498,16 @@ nlohmann::json CompareTab::describe() const {
     panels.push_back(p);
   }
   nlohmann::json out = {{"panels", panels}, {"scene", scene_.catalog().entries()[scene_.current()].label}};
+  // The layout: the labels' boxes against what their words need, and the box below the panels (projector layout).
+  out["layout"] = {{"present", present_},
+                   {"label_height", label_height_ * fb_scale.y},
+                   {"label_needed", label_needed_ * fb_scale.y},
+                   {"frame", {frame_size().x, frame_size().y}}};
+  if (present_)
+    out["layout"]["below"] = {{"x", int(std::lround(below_rect_.min.x * fb_scale.x))},
+                              {"y", int(std::lround(below_rect_.min.y * fb_scale.y))},
+                              {"width", int(std::lround(below_rect_.image_width * fb_scale.x))},
+                              {"height", int(std::lround(below_rect_.image_height * fb_scale.y))}};
   if (stepping_) {
     nlohmann::json sides = nlohmann::json::array();
     for (int side = 0; side < 2; ++side) {

@@ -44,6 +44,9 @@ class CompareTab {
   // Enters step mode with both loops advanced `outer` outer steps (the --step-outer preset).
   void start_stepping(uint64_t outer);
   void set_lockstep(bool on) { play_.lockstep = on; }
+  // The projector layout: no controls; the panels fill the tab, their frames shaped like the panels (as many
+  // pixels as the chosen size has); the stepping controls and the probe below them in a box of their own.
+  void set_present(bool on);
   // Orbits the camera by `degrees` about the up axis (the rate check drives it, as a mouse drag would).
   void orbit_by(double degrees);
   // Pins the probe on frame pixel (x, y), as a click there does.
@@ -76,8 +79,14 @@ class CompareTab {
   void handle_input(const PanelInput& in, const PanelRect& rect);
   void update_probes();
   void draw_below_panels(ImFont* mono);
+  void draw_below_contents(ImFont* mono);
+  void draw_panel_numbers(int panel, ImFont* mono, float width);
   void draw_referee_probe() const;
   float panel_scale(float avail_w, float avail_h, int w, int h) const;
+  // The frame size the loops render at: the chosen one, or in the projector layout the panels' shape.
+  glm::ivec2 frame_size() const { return present_size_.x > 0 ? present_size_ : glm::ivec2(settings_.width, settings_.height); }
+  // Projector layout: the frame size whose shape fills a panel `panel_w` x `panel_h`, with the chosen size's pixel count.
+  void fit_present_size(float panel_w, float panel_h);
   void stop_stepping();
 
   const gl::Programs& programs_;
@@ -112,6 +121,10 @@ class CompareTab {
   std::optional<glm::ivec2> probed_pixel_;
 
   bool controls_visible_ = true;
+  bool present_ = false;
+  glm::ivec2 present_size_{0};  // the projector layout's frame size (0: the chosen one)
+  float label_height_ = 0, label_needed_ = 0;  // the panels' label boxes: given, and needed by the longest label
+  PanelRect below_rect_;  // where the stepping controls and the probe were drawn (the projector layout's box)
   std::unique_ptr<StepSession> stepping_;
   PlaySettings play_;
   int64_t preset_outer_steps_ = -1;

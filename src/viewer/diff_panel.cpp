@@ -17,6 +17,8 @@ const char* diff_mode_name(DiffMode mode) {
       return "coverage / primitive mismatches";
     case DiffMode::Referee:
       return "who is right (the exact referee)";
+    case DiffMode::Shadows:
+      return "shadows: lit or shadowed on each side";
   }
   return "?";
 }
@@ -25,6 +27,7 @@ DiffMode diff_mode_from_word(const std::string& word) {
   if (word == "colour") return DiffMode::Color;
   if (word == "mismatch") return DiffMode::Mismatches;
   if (word == "referee") return DiffMode::Referee;
+  if (word == "shadows") return DiffMode::Shadows;
   return DiffMode::SignedDepth;
 }
 
@@ -125,6 +128,9 @@ void DiffPanel::draw(const LoopPanel& a, const LoopPanel& b, const DiffSettings&
       target_.upload(referee_image(r ? &r->report : nullptr, *a.frame()));
       break;
     }
+    case DiffMode::Shadows:
+      target_.upload(shadow_diff_image(*a.frame(), *b.frame(), shadow_counts_));
+      break;
   }
 }
 

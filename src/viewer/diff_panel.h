@@ -4,6 +4,7 @@
 //   signed depth  heatmap.frag: a - b on a diverging map (heatmap.h's colours), mismatches in loud colours;
 //   colour        the largest per-channel difference of the 8-bit sRGB pixels, amplified;
 //   mismatches    coverage (hit by one side only) and primitive-id mismatches over a dimmed image;
+//   shadows       lit or in shadow on each side, and where they differ (shadow_view.h), on the CPU;
 //   who is right  the exact referee's mismatch classes (compare/mismatch.h), drawn on the CPU once both
 //                 frames are final (referee_job.h, referee_view.h), with its verdicts in the key.
 #pragma once
@@ -16,12 +17,13 @@
 #include "viewer/gl/programs.h"
 #include "viewer/loop_panel.h"
 #include "viewer/referee_job.h"
+#include "viewer/shadow_view.h"
 
 namespace rastray::viewer {
 
-enum class DiffMode { SignedDepth, Color, Mismatches, Referee };
+enum class DiffMode { SignedDepth, Color, Mismatches, Referee, Shadows };
 const char* diff_mode_name(DiffMode mode);
-// The --diff-mode words: depth, colour, mismatch, referee. Anything else: SignedDepth.
+// The --diff-mode words: depth, colour, mismatch, referee, shadows. Anything else: SignedDepth.
 DiffMode diff_mode_from_word(const std::string& word);
 
 struct DiffSettings {
@@ -50,6 +52,8 @@ class DiffPanel {
   // Who is right: the referee's judgement of the two frames shown, once it is there (nullptr in the
   // other modes, and while the frames are under way or being judged).
   const RefereeResult* referee() const { return referee_mode_ ? referee_.result_for(shown_[0], shown_[1]) : nullptr; }
+  // The shadow mode's counts (of the frames drawn last in that mode).
+  const ShadowCounts& shadow_counts() const { return shadow_counts_; }
   // "judged in 12 ms", "judging...", "waiting for both frames".
   std::string referee_status() const;
 
@@ -68,6 +72,7 @@ class DiffPanel {
   std::chrono::steady_clock::time_point last_report_{};
   RefereeJob referee_;
   bool referee_mode_ = false;
+  ShadowCounts shadow_counts_;
   const FrameBuffer* shown_[2] = {nullptr, nullptr};  // the frames the panel shows now
 };
 

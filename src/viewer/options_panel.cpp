@@ -6,6 +6,7 @@
 #include <string_view>
 #include <thread>
 
+#include "common/shading/option_settings.h"
 #include "renderers/renderers.h"
 
 namespace rastray::viewer {
@@ -103,7 +104,7 @@ void scene_section(OptionsChange& change, const SceneCatalog& catalog, const Sce
       "click pins the probe on a pixel.");
 }
 
-void loops_section(CompareSettings& s, OptionsChange& change) {
+void loops_section(CompareSettings& s, RenderOptions& o, OptionsChange& change) {
   std::vector<std::string> names = renderer_names();
   change.rerender |= string_combo("left", s.left, names);
   change.rerender |= string_combo("right", s.right, names);
@@ -116,18 +117,21 @@ void loops_section(CompareSettings& s, OptionsChange& change) {
   help_marker(
       "The naive loops take seconds: with this on they render a few rows at a time and the panel fills "
       "in as they go (the naive rasterizer's rows without shadows until its shadow pass at the end).");
-  change.rerender |= names_combo("acceleration", s.options.accel, kAccelNames);
+  change.rerender |= names_combo("acceleration", o.accel, kAccelNames);
   help_marker(
       "The raycaster's (raytrace) ladder: every primitive; a bounding sphere or box per object first; a "
       "uniform grid; an SAH kd-tree; a BVH split at the object median; the binned-SAH BVH. Same image on "
       "every rung; show \"cost\" to see the work per pixel, tick \"structure\" to see the structure.");
-  change.rerender |= names_combo("traversal", s.options.raster_traversal, kRasterTraversalNames);
+  change.rerender |= names_combo("traversal", o.raster_traversal, kRasterTraversalNames);
   help_marker(
       "Rasterizer (raster): how its pixel loop finds a triangle's pixels: every pixel of the screen per "
       "triangle, its bounding box, 32x32 tiles with whole-tile rejection, or coarse-to-fine blocks.");
   int max_threads = int(std::max(1u, std::thread::hardware_concurrency())) * 2;
-  change.rerender |=
-      ImGui::SliderInt("threads", &s.options.threads, 0, max_threads, s.options.threads == 0 ? "all cores" : "%d");
+  if (ImGui::SliderInt("threads", &s.options[0].threads, 0, max_threads,
+                       s.options[0].threads == 0 ? "all cores" : "%d")) {
+    s.options[1].threads = s.options[0].threads;  // both sides: a time compares the loops, not the thread counts
+    change.rerender = true;
+  }
 }
 
 void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene) {
@@ -174,7 +178,7 @@ void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene
       "Over the raycaster's panel, its acceleration structure projected: the BVH's or kd-tree's nodes at "
       "the chosen depth, the grid's non-empty cells, the objects' boxes or spheres; bright where the probed "
       "pixel's ray enters them before its hit. Over the rasterizer's panel, its 32x32 tiles.");
-  const AccelStructure a = s.options.accel;
+  const AccelStructure a = s.options[1].accel;
   if (s.structure.show && (a == AccelStructure::KdTree || a == AccelStructure::BvhMedian || a == AccelStructure::Bvh))
     change.show_changed |= ImGui::SliderInt("structure depth", &s.structure.depth, 0, kMaxStructureDepth);
   change.show_changed |= enum_combo(
@@ -205,8 +209,30 @@ void analytic_section(RenderOptions& o, OptionsChange& change) {
     change.rerender |= ImGui::SliderInt("root steps", &o.roots.max_steps, 4, 4096, "%d", ImGuiSliderFlags_Logarithmic);
 }
 
-void variants_section(CompareSettings& s, OptionsChange& change) {
-  RenderOptions& o = s.options;
+// Which side the variants go to: both (the right follows the left), the left or the right alone; and what
+// each side has that the other has not.
+void sides_choice(CompareSettings& s, OptionsChange& change) {
+  ImGui::TextUnformatted("set for");
+  for (auto [side, name] : {std::pair{2, "both"}, std::pair{0, "left"}, std::pair{1, "right"}}) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(name, s.variants_for == side) && s.variants_for != side) {
+      s.variants_for = side;
+      if (side == 2 && !(s.options[1] == s.options[0])) {
+        s.options[1] = s.options[0];  // both again: the right takes the left's settings
+        change.rerender = true;
+      }
+    }
+  }
+  help_marker(
+      "both: a change goes to the two loops. left or right: to that side alone, so one renderer can run with "
+      "two settings side by side (e.g. raytrace and raytrace with shadow epsilon 0 on the left only).");
+  for (int side = 0; side < 2; ++side) {
+    std::string own = settings_words(s.options[size_t(side)], s.options[size_t(1 - side)]);
+    if (!own.empty()) ImGui::TextWrapped("%s only: %s", side == 0 ? "left" : "right", own.c_str());
+  }
+}
+
+void variants_section(RenderOptions& o, OptionsChange& change) {
   change.rerender |= enum_combo("ray-triangle", o.ray_triangle,
                                 {{RayTriangleMethod::Watertight, "watertight (Woop et al.)"},
                                  {RayTriangleMethod::MollerTrumbore, "Moller-Trumbore"},
@@ -239,8 +265,17 @@ void variants_section(CompareSettings& s, OptionsChange& change) {
     change.rerender = true;
   }
   help_marker(
-      "Rasterizer: the shadow map's depth comparison tolerance, relative to the light-space depth. "
-      "The same acne as ε, by the other loop.");
+      "Rasterizer: the shadow map's depth comparison tolerance, relative to the light-space depth: its "
+      "tolerance against acne, as ε is the raycaster's. With the normal offset below it the map shows no "
+      "acne even at bias 0; set both to 0 to see the map's own acne.");
+  float offset = float(o.shadow_normal_offset);
+  if (ImGui::SliderFloat("normal offset", &offset, 0.0f, 8.0f, "%.2f texels")) {
+    o.shadow_normal_offset = offset;
+    change.rerender = true;
+  }
+  help_marker(
+      "Rasterizer: each shadow-map lookup starts this many texels off the surface along its normal "
+      "(default 1.5), so a texel's footprint never reaches back into the surface at grazing light.");
   change.rerender |= enum_combo("shadow map", o.shadow_map_size,
                                 {{0, "auto"}, {256, "256"}, {512, "512"}, {1024, "1024"}, {2048, "2048"}});
   change.rerender |=
@@ -282,10 +317,13 @@ void diff_section(CompareSettings& s, OptionsChange& change, double scale_in_use
   ImGui::SameLine();
   change.show_changed |= ImGui::RadioButton("mismatch", &mode, int(DiffMode::Mismatches));
   change.show_changed |= ImGui::RadioButton("who is right", &mode, int(DiffMode::Referee));
+  ImGui::SameLine();
+  change.show_changed |= ImGui::RadioButton("shadows", &mode, int(DiffMode::Shadows));
   help_marker(
       "The exact referee, once both frames are final: each pixel where the two loops show different "
       "primitives or shadows, coloured by why they differ, and which side is right there (what the "
-      "pixel's ray exactly hits first, or the exact shadow rays).");
+      "pixel's ray exactly hits first, or the exact shadow rays). shadows: lit or in shadow on each side, in "
+      "the side's colour where only that side is in shadow (the depth diff cannot show these).");
   d.mode = DiffMode(mode);
   if (d.mode == DiffMode::SignedDepth) {
     change.show_changed |= ImGui::Checkbox("automatic scale", &d.auto_scale);
@@ -312,9 +350,15 @@ OptionsChange draw_options_panel(CompareSettings& settings, const SceneCatalog& 
   OptionsChange change;
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.58f);
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) scene_section(change, catalog, summary);
-  if (ImGui::CollapsingHeader("Loops", ImGuiTreeNodeFlags_DefaultOpen)) loops_section(settings, change);
+  // The side the Variants (and the ladders' rungs) go to; "both" edits the left and copies it to the right.
+  RenderOptions& edited = settings.options[settings.variants_for == 1 ? 1 : 0];
+  if (ImGui::CollapsingHeader("Loops", ImGuiTreeNodeFlags_DefaultOpen)) loops_section(settings, edited, change);
   if (ImGui::CollapsingHeader("Image", ImGuiTreeNodeFlags_DefaultOpen)) image_section(settings, change, summary.scene);
-  if (ImGui::CollapsingHeader("Variants", ImGuiTreeNodeFlags_DefaultOpen)) variants_section(settings, change);
+  if (ImGui::CollapsingHeader("Variants", ImGuiTreeNodeFlags_DefaultOpen)) {
+    sides_choice(settings, change);
+    variants_section(edited, change);
+  }
+  if (settings.variants_for == 2) settings.options[1] = settings.options[0];
   if (ImGui::CollapsingHeader("Diff", ImGuiTreeNodeFlags_DefaultOpen)) diff_section(settings, change, depth_scale);
   if (ImGui::CollapsingHeader("Classroom", ImGuiTreeNodeFlags_DefaultOpen)) {
     float scale = ui_scale;

@@ -1,5 +1,6 @@
 #include "viewer/panel_labels.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -31,12 +32,15 @@ const char* loop_description(const std::string& renderer) {
   return e ? e->description.data() : "";  // the table's words are string literals
 }
 
-PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& panel, bool stepping) {
+PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& panel, bool stepping,
+                      const std::string& own) {
   const RenderResult& r = panel.result();
   PanelLabel l;
   l.title = std::string(side == 0 ? "LEFT  " : "RIGHT  ") + (renderer.empty() ? "..." : renderer);
   l.colour = side == 0 ? IM_COL32(255, 165, 40, 255) : IM_COL32(90, 200, 255, 255);
   l.subtitle = loop_description(renderer);
+  // What this side alone was set to (--left-set, a lesson, the variants' "set for"), in the title.
+  if (!own.empty()) l.title += "   " + own;
   // The fast loops' rungs, when they are not the defaults the descriptions name (stepping walks the BVH).
   if (renderer == "raytrace" && r.frame && !stepping && r.options.accel != AccelStructure::Bvh)
     l.subtitle = "pixel → triangle: " + std::string(name_of(r.options.accel, kAccelNames)) + ", closest hit";
@@ -81,21 +85,38 @@ PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string&
   return l;
 }
 
-void draw_panel_label(const PanelLabel& label, float width) {
-  const float line = ImGui::GetTextLineHeightWithSpacing();
-  ImGui::BeginChild("label", ImVec2(width, 3 * line), false,
+float panel_label_height(const PanelLabel& label, float width) {
+  const float spacing = ImGui::GetStyle().ItemSpacing.y;
+  float h = 0;
+  int lines = 0;
+  for (const std::string* text : {&label.title, &label.subtitle, &label.status}) {
+    if (text->empty()) continue;
+    h += ImGui::CalcTextSize(text->c_str(), nullptr, false, width).y + spacing;
+    ++lines;
+  }
+  return std::max(h, lines * ImGui::GetTextLineHeightWithSpacing());
+}
+
+void draw_panel_label(const PanelLabel& label, float width, float height) {
+  ImGui::BeginChild("label", ImVec2(width, height), false,
                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::PushTextWrapPos(width);
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(label.colour));
-  ImGui::TextUnformatted(label.title.c_str());
+  ImGui::TextWrapped("%s", label.title.c_str());
   ImGui::PopStyleColor();
-  ImGui::TextUnformatted(label.subtitle.c_str());
+  if (!label.subtitle.empty()) ImGui::TextWrapped("%s", label.subtitle.c_str());
   if (label.progress >= 0) {
     ImGui::ProgressBar(label.progress, ImVec2(width, ImGui::GetTextLineHeight()), label.status.c_str());
   } else if (label.error) {
-    ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", label.status.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
+    ImGui::TextWrapped("%s", label.status.c_str());
+    ImGui::PopStyleColor();
   } else {
-    ImGui::TextDisabled("%s", label.status.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", label.status.c_str());
+    ImGui::PopStyleColor();
   }
+  ImGui::PopTextWrapPos();
   ImGui::EndChild();
 }
 
@@ -110,7 +131,14 @@ void draw_flowing(const std::vector<std::string>& items, float width) {
     } else {
       x = w;
     }
-    ImGui::TextUnformatted(items[i].c_str());
+    if (w > width) {
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+      ImGui::TextWrapped("%s", items[i].c_str());  // wider than the column alone: wrapped, never cut
+      ImGui::PopTextWrapPos();
+      x = width;
+    } else {
+      ImGui::TextUnformatted(items[i].c_str());
+    }
   }
 }
 
@@ -119,14 +147,29 @@ void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width) {
   if (!f) return;
   ImGui::PushFont(mono);
   const Counters& k = f->counters;
+  // The counters in words: the rasterizer's "tests" are pixel coverage tests and its "shadow" counts are
+  // shadow-map lookups; a raycaster's are ray-primitive tests and shadow rays.
+  const std::string& renderer = panel.result().renderer;
+  const bool raster = renderer == "raster" || renderer == "gl";
   std::vector<std::string> items = {std::to_string(f->width) + "x" + std::to_string(f->height),
-                                    "covered " + thousands(f->covered_count()) + " px",
-                                    "tests " + thousands(k.intersection_tests), "shadow " + thousands(k.shadow_rays)};
-  if (k.bvh_nodes_visited) items.push_back("nodes " + thousands(k.bvh_nodes_visited));  // or cells, boxes
+                                    "covered " + thousands(f->covered_count()) + " px"};
+  items.push_back((raster ? "coverage tests " : "ray-primitive tests ") + thousands(k.intersection_tests));
+  if (k.shadow_rays) items.push_back((raster ? "shadow-map lookups " : "shadow rays ") + thousands(k.shadow_rays));
+  if (k.bvh_nodes_visited) items.push_back("structure steps " + thousands(k.bvh_nodes_visited));  // nodes, cells
   if (k.depth_tests_passed || k.depth_tests_failed)
-    items.push_back("depth +" + thousands(k.depth_tests_passed) + " -" + thousands(k.depth_tests_failed));
+    items.push_back("depth tests: " + thousands(k.depth_tests_passed) + " won, " + thousands(k.depth_tests_failed) +
+                    " behind");
   draw_flowing(items, width);
   ImGui::PopFont();
+  // Where the time went (FrameBuffer::stages), so a slow side says why.
+  if (panel.complete() && f->stages.size() > 1) {
+    std::vector<std::string> stages;
+    for (const StageTime& t : f->stages)
+      if (t.seconds >= 0.0005 || t.name != "other") stages.push_back(t.name + " " + milliseconds(t.seconds));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    draw_flowing(stages, width);
+    ImGui::PopStyleColor();
+  }
 }
 
 void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const ColourBarLabels& names, ImFont* mono,
@@ -137,6 +180,19 @@ void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const 
     draw_colour_key(settings.mode, diff.scale(), settings.color_gain, width, names);
   const auto& report = diff.report();
   if (!report) return;
+  if (settings.mode == DiffMode::Shadows) {
+    const ShadowCounts& k = diff.shadow_counts();
+    ImGui::PushFont(mono);
+    if (!k.known)
+      ImGui::TextWrapped("a side records no shadows (gl's are inside its shader)");
+    else
+      draw_flowing({"shadow on the left only " + thousands(k.left_only) + " px",
+                    "on the right only " + thousands(k.right_only) + " px", "on both " + thousands(k.shadow_both) + " px",
+                    "lit on both " + thousands(k.lit_both) + " px"},
+                   width);
+    ImGui::PopFont();
+    return;
+  }
   ImGui::PushFont(mono);
   char depth[64], colour[64];
   std::snprintf(depth, sizeof depth, "depth |d| mean %.2g max %.2g", report->depth_abs.mean, report->depth_abs.max);

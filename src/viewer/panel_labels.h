@@ -25,12 +25,16 @@ struct PanelLabel {
 // What the renderer's loop is, in a few words.
 const char* loop_description(const std::string& renderer);
 
-PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& panel, bool stepping);
+PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& panel, bool stepping,
+                      const std::string& own = "");
 // `referee_status`: the referee's progress, shown in the "who is right" mode.
 PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string& right,
                       const std::string& referee_status);
 // Three lines, clipped to `width`, so the three panels' images line up.
-void draw_panel_label(const PanelLabel& label, float width);
+// The label's height at `width`: title, subtitle and status each wrapped to the width.
+float panel_label_height(const PanelLabel& label, float width);
+// Draws it in a box `height` high (at least panel_label_height: nothing is cut).
+void draw_panel_label(const PanelLabel& label, float width, float height);
 
 // Words left to right, as many to a line as fit `width`.
 void draw_flowing(const std::vector<std::string>& items, float width);

@@ -15,12 +15,22 @@ std::string lower(std::string s) {
 
 SceneCatalog::SceneCatalog(const std::filesystem::path& scenes_dir) {
   entries_.push_back({"default (built in)", ""});
+  add_folder(scenes_dir);
+}
+
+void SceneCatalog::add_folder(const std::filesystem::path& folder) {
+  // Every scene file in the folder and its subfolders (assets/scenes/stress/...), labelled by its path in it.
   std::error_code ec;
   std::vector<std::filesystem::path> found;
-  for (const auto& e : std::filesystem::directory_iterator(scenes_dir, ec))
-    if (e.is_regular_file() && lower(e.path().extension().string()) == ".json") found.push_back(e.path());
+  for (auto it = std::filesystem::recursive_directory_iterator(folder, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file(ec) && lower(it->path().extension().string()) == ".json") found.push_back(it->path());
   std::sort(found.begin(), found.end());
-  for (const auto& p : found) entries_.push_back({p.filename().string(), p.string()});
+  for (const auto& p : found) {
+    bool listed = false;
+    for (const SceneEntry& e : entries_) listed |= e.path == p.string();
+    if (!listed) entries_.push_back({std::filesystem::relative(p, folder, ec).generic_string(), p.string()});
+  }
 }
 
 size_t SceneCatalog::add(const std::string& path) {

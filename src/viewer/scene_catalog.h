@@ -1,4 +1,4 @@
-// The scenes the picker offers: the built-in default, every assets/scenes/*.json of the source tree, the
+// The scenes the picker offers: the built-in default, every .json under assets/scenes of the source tree, the
 // scene given on the command line, and any .obj or .json dropped on the window.
 #pragma once
 #include <filesystem>
@@ -14,8 +14,10 @@ struct SceneEntry {
 
 class SceneCatalog {
  public:
-  // Lists the built-in scene and `scenes_dir`/*.json (sorted), if that folder exists.
+  // Lists the built-in scene and every .json under `scenes_dir` and its subfolders (sorted), if it exists.
   explicit SceneCatalog(const std::filesystem::path& scenes_dir);
+  // Adds every .json under `folder` (and its subfolders) not listed yet, labelled by its path in the folder.
+  void add_folder(const std::filesystem::path& folder);
   // Adds `path` (unless listed already) and returns its index.
   size_t add(const std::string& path);
   const std::vector<SceneEntry>& entries() const { return entries_; }

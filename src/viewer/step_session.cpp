@@ -35,9 +35,10 @@ const char* phase_name(CursorPhase phase) {
 }
 
 StepSession::StepSession(std::shared_ptr<const Scene> scene, const std::string& left, const std::string& right,
-                         const RenderOptions& options)
+                         const std::array<RenderOptions, 2>& options)
     : scene_(std::move(scene)), renderers_{left, right} {
-  for (int side = 0; side < 2; ++side) cursors_[side] = make_loop_cursor(renderers_[side], *scene_, options);
+  for (int side = 0; side < 2; ++side)
+    cursors_[side] = make_loop_cursor(renderers_[side], *scene_, options[size_t(side)]);
 }
 
 bool StepSession::done() const {

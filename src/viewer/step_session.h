@@ -23,7 +23,7 @@ class StepSession {
  public:
   // A side whose renderer has no cursor stays empty (cursor(side) == nullptr).
   StepSession(std::shared_ptr<const Scene> scene, const std::string& left, const std::string& right,
-              const RenderOptions& options);
+              const std::array<RenderOptions, 2>& options);
 
   LoopCursor* cursor(int side) const { return cursors_[side].get(); }
   const std::string& renderer(int side) const { return renderers_[side]; }

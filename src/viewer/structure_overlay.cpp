@@ -60,8 +60,12 @@ void CompareTab::draw_structure(int side) {
   const RenderResult& res = panels_[side]->result();
   // A frame of another rung than the one chosen (its re-render is under way): no overlay until it comes, so
   // that the two panels never take turns rebuilding the one structure.
-  if (!res.scene || !res.frame || res.options.accel != settings_.options.accel) return;
-  structure_.update(res.scene, res.options.accel, settings_.options.threads);
+  if (!res.scene || !res.frame || res.options.accel != settings_.options[size_t(side)].accel) return;
+  // Two raycasters on two rungs: the one structure is the right side's (never rebuilt by turns).
+  if (side == 0 && settings_.options[0].accel != settings_.options[1].accel && panels_[1]->result().frame &&
+      panels_[1]->result().renderer == res.renderer)
+    return;
+  structure_.update(res.scene, res.options.accel, settings_.options[size_t(side)].threads);
   update_walk(side);
   ProbedWalk& w = *walks_[side];
   std::vector<uint32_t> entered = w.walk.entered;

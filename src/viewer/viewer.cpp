@@ -39,7 +39,7 @@ void keep_frame_buffers_in_the_heap() {
 
 int run_viewer(const ViewerConfig& config) {
   for (const std::string& r : {config.left, config.right}) renderer_named(r);  // an unknown name: the CLI's InputError
-  SceneState scene(SceneCatalog(std::filesystem::path(build::kSourceDir) / "assets" / "scenes"));
+  SceneState scene(ViewerApp::catalog_for(config));
   bool opened = config.scene.empty() ? scene.open(0) : scene.open_path(config.scene);
   if (!opened) throw InputError(scene.error());
   for (const std::string& w : scene.base()->warnings) std::cerr << "warning: " << w << "\n";

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/shading/render_options.h"
 
@@ -21,13 +22,33 @@ inline bool is_lab_page(std::string_view name) {
   return false;
 }
 
+// One part of the lecture as a prepared state of the viewer: what a lesson file in assets/lessons/ says
+// (docs/lessons.md). The command line reads the files (cli/lessons.h); the viewer applies them.
+struct Lesson {
+  std::string name;  // what --lesson takes: the file's name without its number and .json
+  std::string title, caption;  // a short title; two or three sentences, shown above the panels
+  std::string file;  // where it was read from
+  std::string tab = "compare";  // "compare", "playground" or "lab"
+  std::string page;  // the playground's test or the lab's page
+  bool lab_stiff = false;
+  std::string scene;  // a path; empty: the built-in default scene
+  std::string left = "raster", right = "raytrace";
+  int width = 0, height = 0;  // 0: the scene camera's
+  std::array<RenderOptions, 2> render;  // left, right
+  std::string diff_mode = "depth", show_left = "colour", show_right = "colour";
+  int structure_depth = -1;
+  int64_t step_outer = -1;  // >= 0: stepping, both loops advanced this many outer steps
+  bool lockstep = false;
+  int pin_x = -1, pin_y = -1;  // >= 0: the probe pinned there
+};
+
 struct ViewerConfig {
   std::string scene;  // .json or .obj; empty: the built-in default scene
   std::string left = "raster";  // renderer of the left panel
   std::string right = "raytrace";  // renderer of the right panel
   int width = 0, height = 0;  // frame size; 0: the scene camera's
   int window_width = 0, window_height = 0;  // 0: fitted to the panels and the screen
-  RenderOptions render;
+  std::array<RenderOptions, 2> render;  // the left and right panels' options (--left-set / --right-set)
   float ui_scale = 0;  // 0: the monitor's content scale
   std::string diff_mode = "depth";  // the diff panel's mode first: depth, colour, mismatch or referee (who is right)
   std::string show_left = "colour", show_right = "colour";  // what each panel shows first: colour, depth, ids, cost
@@ -49,6 +70,13 @@ struct ViewerConfig {
   // waiting for each re-render, and report the renderers' times.
   int orbit_steps = 0;
   int pin_x = -1, pin_y = -1;  // >= 0: the probe pinned on this pixel from the start
+  std::vector<std::string> scene_folders;  // more folders of scenes for the scene menu (--scenes)
+  // The lessons (the Lessons menu; Page Down / Page Up walk them) and the one to open with (-1: none). In
+  // screenshot mode `lesson_all` shoots every lesson to FILE-NAME.png.
+  std::vector<Lesson> lessons;
+  int lesson = -1;
+  bool lesson_all = false;
+  bool present = false;  // the projector layout: no controls, the panels fill the window (key P toggles it)
 };
 
 // Opens the window and runs until it is closed (or the screenshot is written). Returns the exit status:

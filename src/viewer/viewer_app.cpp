@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +16,9 @@
 #include "viewer/gui.h"
 #include "viewer/lab/lab_tab.h"
 #include "viewer/playground/playground_tab.h"
+#include "rastray/build_features.h"
+#include "viewer/scene_catalog.h"
+#include "viewer/scene_state.h"
 #include "viewer/screenshot.h"
 #include "viewer/window.h"
 
@@ -25,13 +29,16 @@ constexpr double kFrameInterval_s = 1.0 / 60;  // the UI's pace; the loops rende
 constexpr double kScreenshotTimeout_s = 600;  // screenshot mode gives up when the renders take longer
 constexpr double kOrbitStepDegrees = 5;
 
-CompareSettings settings_from(const ViewerConfig& c) {
+// The side-by-side tab's settings from the command line's words, or a lesson's (the same fields).
+template <class Config>
+CompareSettings settings_from(const Config& c) {
   CompareSettings s;
   s.left = c.left;
   s.right = c.right;
   s.width = c.width;
   s.height = c.height;
   s.options = c.render;
+  s.variants_for = c.render[0] == c.render[1] ? 2 : 0;
   s.diff.mode = diff_mode_from_word(c.diff_mode);
   s.show_left = show_mode_from_word(c.show_left);
   s.show_right = show_mode_from_word(c.show_right);
@@ -41,6 +48,8 @@ CompareSettings settings_from(const ViewerConfig& c) {
   }
   return s;
 }
+
+bool key_pressed(ImGuiKey key) { return !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); }
 
 // The re-renders after camera moves (the first render, at the home view, is left out: it warms up).
 nlohmann::json rate_json(std::vector<double> samples) {
@@ -55,8 +64,14 @@ nlohmann::json rate_json(std::vector<double> samples) {
 }
 }  // namespace
 
+SceneCatalog ViewerApp::catalog_for(const ViewerConfig& config) {
+  SceneCatalog catalog(std::filesystem::path(build::kSourceDir) / "assets" / "scenes");
+  for (const std::string& folder : config.scene_folders) catalog.add_folder(folder);
+  return catalog;
+}
+
 ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_width, int window_height)
-    : config_(config) {
+    : config_(config), tab_(config.tab), present_(config.present) {
   window_ = std::make_unique<Window>(window_width, window_height, "rastray view: one scene, two loops");
   float scale = config.ui_scale > 0 ? config.ui_scale : window_->content_scale();
   gui_ = std::make_unique<Gui>(*window_, scale);
@@ -71,6 +86,25 @@ ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_wi
   if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
   if (config.pin_x >= 0 && config.pin_y >= 0) compare_->pin(config.pin_x, config.pin_y);
   orbit_steps_left_ = config.screenshot.empty() ? 0 : config.orbit_steps;
+  if (config.lesson >= 0) open_lesson(config.lesson);
+}
+
+void ViewerApp::open_lesson(int index) {
+  if (index < 0 || index >= int(config_.lessons.size())) return;
+  const Lesson& l = config_.lessons[size_t(index)];
+  lesson_ = index;
+  SceneState scene(catalog_for(config_));
+  bool opened = l.scene.empty() ? scene.open(0) : scene.open_path(l.scene);
+  if (!opened) std::cerr << "rastray view: lesson " << l.name << ": " << scene.error() << "\n";
+  compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings_from(l));
+  compare_->set_lockstep(l.lockstep);
+  if (l.step_outer >= 0) compare_->start_stepping(uint64_t(l.step_outer));
+  if (l.pin_x >= 0 && l.pin_y >= 0) compare_->pin(l.pin_x, l.pin_y);
+  compare_->set_present(present_);
+  if (l.tab == "lab") lab_->select(l.page, l.lab_stiff);
+  if (l.tab == "playground" && !l.page.empty()) playground_->select(l.page);
+  tab_ = l.tab;
+  select_tab_ = true;
 }
 
 ViewerApp::~ViewerApp() = default;
@@ -104,23 +138,39 @@ void ViewerApp::draw_frame(double dt_s) {
   ImGui::SetNextWindowSize(viewport->Size);
   ImGui::Begin("rastray", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_MenuBar);
+  handle_keys();
+  draw_menu_bar();
+  draw_caption();
   std::optional<float> new_scale;
-  if (ImGui::BeginTabBar("tabs")) {
+  if (present_) {
+    // The projector layout: the tab shown, without the tab bar (P brings the controls back).
+    if (tab_ == "playground")
+      playground_->draw(gui_->scale(), gui_->mono_font());
+    else if (tab_ == "lab")
+      lab_->draw(gui_->scale(), gui_->mono_font());
+    else
+      new_scale = compare_->draw(gui_->scale(), gui_->mono_font(), dt_s);
+    select_tab_ = true;  // back in the tab bar: the same tab
+  } else if (ImGui::BeginTabBar("tabs")) {
     ImGuiTabItemFlags compare_flags = 0, playground_flags = 0, lab_flags = 0;
-    if (first_frame_)
-      (config_.tab == "playground" ? playground_flags
-       : config_.tab == "lab"      ? lab_flags
-                                   : compare_flags) = ImGuiTabItemFlags_SetSelected;
+    if (select_tab_)
+      (tab_ == "playground" ? playground_flags
+       : tab_ == "lab"      ? lab_flags
+                            : compare_flags) = ImGuiTabItemFlags_SetSelected;
+    select_tab_ = false;
     if (ImGui::BeginTabItem("Loops side by side", nullptr, compare_flags)) {
+      tab_ = "compare";
       new_scale = compare_->draw(gui_->scale(), gui_->mono_font(), dt_s);
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Geometry playground", nullptr, playground_flags)) {
+      tab_ = "playground";
       playground_->draw(gui_->scale(), gui_->mono_font());
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Intersection lab", nullptr, lab_flags)) {
+      tab_ = "lab";
       lab_->draw(gui_->scale(), gui_->mono_font());
       ImGui::EndTabItem();
     }
@@ -137,6 +187,61 @@ void ViewerApp::draw_frame(double dt_s) {
   gui_->end_frame();
 }
 
+void ViewerApp::handle_keys() {
+  // ImGui 1.86 names no letter keys but A, C, V, X, Y, Z: its GLFW back end indexes keys by GLFW's codes,
+  // and GLFW_KEY_P is 'P'.
+  if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('P')) {
+    present_ = !present_;
+    compare_->set_present(present_);
+  }
+  const int n = int(config_.lessons.size());
+  if (n == 0 || !config_.screenshot.empty()) return;
+  if (key_pressed(ImGuiKey_PageDown)) open_lesson(lesson_ < 0 ? 0 : std::min(lesson_ + 1, n - 1));
+  if (key_pressed(ImGuiKey_PageUp)) open_lesson(lesson_ < 0 ? 0 : std::max(lesson_ - 1, 0));
+}
+
+void ViewerApp::draw_menu_bar() {
+  if (!ImGui::BeginMenuBar()) return;
+  if (ImGui::BeginMenu("Lessons")) {
+    for (size_t i = 0; i < config_.lessons.size(); ++i) {
+      std::string item = std::to_string(i + 1) + ". " + config_.lessons[i].title;
+      if (ImGui::MenuItem(item.c_str(), nullptr, int(i) == lesson_)) open_lesson(int(i));
+    }
+    if (config_.lessons.empty()) ImGui::TextDisabled("no lessons in assets/lessons");
+    ImGui::EndMenu();
+  }
+  if (ImGui::MenuItem("Present", "P", present_)) {
+    present_ = !present_;
+    compare_->set_present(present_);
+  }
+  if (lesson_ >= 0) {
+    ImGui::TextDisabled("  lesson %d of %zu   Page Down: next   Page Up: previous", lesson_ + 1,
+                        config_.lessons.size());
+  } else if (!config_.lessons.empty()) {
+    ImGui::TextDisabled("  Page Down: the first lesson");
+  }
+  ImGui::EndMenuBar();
+}
+
+// The open lesson's title and caption, above the tabs, wrapped to the window.
+void ViewerApp::draw_caption() {
+  if (lesson_ < 0) return;
+  const Lesson& l = config_.lessons[size_t(lesson_)];
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.85f, 0.45f, 1));
+  ImGui::TextUnformatted(l.title.c_str());
+  ImGui::PopStyleColor();
+  ImGui::SameLine();
+  // At most three lines in the projector layout: a long caption in a smaller type (down to 0.6 of it).
+  const float room = ImGui::GetContentRegionAvail().x, lines = 3 * ImGui::GetTextLineHeightWithSpacing();
+  const float needed = ImGui::CalcTextSize(l.caption.c_str(), nullptr, false, room).y;
+  const float type = present_ && needed > lines ? std::max(0.6f, std::sqrt(lines / needed)) : 1.0f;
+  ImGui::SetWindowFontScale(type);
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextWrapped("%s", l.caption.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::SetWindowFontScale(1.0f);
+}
+
 void ViewerApp::record_rate_sample() {
   if (compare_->generation() == sampled_generation_) return;
   sampled_generation_ = compare_->generation();
@@ -144,7 +249,7 @@ void ViewerApp::record_rate_sample() {
 }
 
 bool ViewerApp::screenshot_step() {
-  bool on_compare = config_.tab == "compare";
+  bool on_compare = tab_ == "compare";
   bool settled = !on_compare || compare_->settled();
   if (waited_s_ > kScreenshotTimeout_s) {
     std::cerr << "rastray view: the renders did not finish within " << kScreenshotTimeout_s << " s; no screenshot\n";
@@ -173,10 +278,15 @@ bool ViewerApp::screenshot_step() {
         {"right", {{"renderer", compare_->panel(1).result().renderer}, {"times", rate_json(rate_samples_[1])}}}};
     std::cout << "rate check: " << sidecar["rate_check"].dump() << "\n";
   }
-  std::string path = lab_all() ? lab_shot_path() : config_.screenshot;
+  std::string path = config_.lesson_all ? lesson_shot_path() : lab_all() ? lab_shot_path() : config_.screenshot;
   write_screenshot(path, image, sidecar);
   std::cout << "wrote " << path << " (" << fb.x << "x" << fb.y << ") and " << sidecar_path(path).string() << "\n";
   exit_status_ = 0;
+  if (config_.lesson_all && lesson_ + 1 < int(config_.lessons.size())) {  // the next lesson
+    open_lesson(lesson_ + 1);
+    settled_frames_ = 0;
+    return false;
+  }
   if (lab_all() && ++lab_shot_ < 2 * lab_->page_count()) {  // the next page (or this one's stiff preset)
     lab_->select(lab_->page_name(lab_shot_ / 2), lab_shot_ % 2 == 1);
     settled_frames_ = 0;
@@ -187,8 +297,12 @@ bool ViewerApp::screenshot_step() {
 
 nlohmann::json ViewerApp::screenshot_sidecar(bool on_compare) const {
   nlohmann::json sidecar = on_compare ? compare_->describe() : nlohmann::json::object();
-  if (config_.tab == "lab") sidecar["lab"] = lab_->describe();
-  sidecar["tab"] = on_compare ? "compare" : config_.tab;
+  if (tab_ == "lab") sidecar["lab"] = lab_->describe();
+  sidecar["tab"] = tab_;
+  sidecar["present"] = present_;
+  if (lesson_ >= 0)
+    sidecar["lesson"] = {{"index", lesson_}, {"name", config_.lessons[size_t(lesson_)].name},
+                         {"title", config_.lessons[size_t(lesson_)].title}};
   glm::ivec2 ws = window_->window_size(), fb = window_->framebuffer_size();
   sidecar["window"] = {{"width", ws.x}, {"height", ws.y}};
   sidecar["framebuffer"] = {{"width", fb.x}, {"height", fb.y}};
@@ -196,6 +310,13 @@ nlohmann::json ViewerApp::screenshot_sidecar(bool on_compare) const {
   sidecar["ui_scale"] = gui_->scale();
   sidecar["gl"] = window_->gl_version();
   return sidecar;
+}
+
+// FILE.png -> FILE-NAME.png for the lesson open.
+std::string ViewerApp::lesson_shot_path() const {
+  std::filesystem::path p(config_.screenshot);
+  std::string stem = p.stem().string() + "-" + config_.lessons[size_t(lesson_)].name;
+  return (p.parent_path() / (stem + p.extension().string())).string();
 }
 
 // FILE.png -> FILE-PAGE.png, or FILE-PAGE-stiff.png for the stiff preset.

@@ -20,14 +20,25 @@ namespace gl {
 struct Programs;
 }
 
+class SceneCatalog;
+
 class ViewerApp {
  public:
   ViewerApp(const ViewerConfig& config, SceneState scene, int window_width, int window_height);
   ~ViewerApp();
   int run();
+  // The scene menu's catalog: the built-in scene, assets/scenes (with its subfolders), --scenes folders.
+  static SceneCatalog catalog_for(const ViewerConfig& config);
 
  private:
   void draw_frame(double dt_s);
+  // Opens lesson `index` (config_.lessons): a new side-by-side tab in the lesson's state, the lab's or the
+  // playground's page, the tab shown; the caption above.
+  void open_lesson(int index);
+  void draw_menu_bar();
+  void draw_caption();
+  void handle_keys();
+  std::string lesson_shot_path() const;
   // Screenshot mode, after each frame: true when the program should exit (status in exit_status_).
   bool screenshot_step();
   void record_rate_sample();
@@ -51,6 +62,10 @@ class ViewerApp {
   uint64_t sampled_generation_ = 0;
   std::vector<double> rate_samples_[2];
   int lab_shot_ = 0;  // lab "all": shots taken so far (two a page: default, stiff)
+  std::string tab_;  // the tab shown: "compare", "playground" or "lab" (a lesson changes it)
+  bool select_tab_ = true;  // select tab_ in the next frame (the first, and after a lesson opened)
+  int lesson_ = -1;  // the lesson open, -1: none
+  bool present_ = false;  // the projector layout
 };
 
 }  // namespace rastray::viewer

@@ -1,4 +1,4 @@
-// The viewer's scene picker: the built-in scene first, then assets/scenes/*.json sorted; a dropped file is
+// The viewer's scene picker: the built-in scene first, then every .json under assets/scenes sorted; a dropped file is
 // added once, however its path is spelled.
 #include <gtest/gtest.h>
 
@@ -17,6 +17,17 @@ TEST(ViewerSceneCatalog, ListsTheBuiltInSceneThenTheAssetScenes) {
     EXPECT_EQ(std::filesystem::path(e[i].path).extension(), ".json");
     if (i > 1) EXPECT_LT(e[i - 1].path, e[i].path);
   }
+}
+
+TEST(ViewerSceneCatalog, ListsTheSubfoldersScenesByTheirPathInTheFolder) {
+  SceneCatalog catalog(test::asset("scenes"));
+  bool acne = false;
+  for (const SceneEntry& e : catalog.entries()) acne |= e.label == "stress/shadow_acne.json";
+  EXPECT_TRUE(acne) << "the stress scenes are in the menu";
+  // Another folder adds its scenes once, however often it is added.
+  size_t before = catalog.entries().size();
+  catalog.add_folder(test::asset("scenes/stress"));
+  EXPECT_EQ(catalog.entries().size(), before);
 }
 
 TEST(ViewerSceneCatalog, ADroppedFileIsAddedOnce) {

@@ -7,6 +7,7 @@
 
 #include "common/image/cost_map.h"
 #include "common/image/counters.h"
+#include "common/image/stage_times.h"
 #include "common/util/huge_pages.h"
 
 namespace rastray {
@@ -21,6 +22,11 @@ struct FrameBuffer {
   std::vector<uint32_t> prim;  // primitive id, kNoPrim where nothing is hit
   Counters counters;
   CostMap cost;  // per-pixel work, only when RenderOptions::cost_map asked for it
+  // Per pixel, bit l set when light l is blocked there (the first 8 lights): what the shadow diff shows.
+  // shadows_recorded is false for a renderer that cannot say (gl).
+  std::vector<uint8_t> shadowed;
+  bool shadows_recorded = true;
+  StageTimes stages;  // the renderer's stages, in order (render_with adds what falls between them)
 
   FrameBuffer() = default;
   // Large frames on huge pages (common/util/huge_pages.h): a 1024x768 frame is 15 MB, 3 800 page faults otherwise.
@@ -31,9 +37,17 @@ struct FrameBuffer {
     assign_on_huge_pages(color, n, background);
     assign_on_huge_pages(depth, n, kNoDepth);
     assign_on_huge_pages(prim, n, kNoPrim);
+    shadowed.assign(n, 0);
   }
 
   size_t index(int x, int y) const { return size_t(y) * width + x; }
+  // Records which lights the shading at pixel i saw blocked (visible[l] == 0).
+  template <class Visible>
+  void set_shadowed(size_t i, const Visible& visible) {
+    uint8_t bits = 0;
+    for (size_t l = 0; l < visible.size() && l < 8; ++l) bits |= uint8_t(visible[l] == 0.0f) << l;
+    shadowed[i] = bits;
+  }
   bool covered(size_t i) const { return prim[i] != kNoPrim; }
   size_t covered_count() const {
     size_t n = 0;

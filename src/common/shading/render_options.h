@@ -61,6 +61,9 @@ struct RenderOptions {
   double shadow_epsilon = 1e-4;
   bool shadow_epsilon_scaled = true;
   double shadow_bias = 2e-3;  // relative to the light-space depth
+  // The rasterizer's lookup point is pushed off the surface by this many shadow-map texels along the normal
+  // ("normal offset"); 0 with bias 0 shows the shadow map's own acne.
+  double shadow_normal_offset = 1.5;
   int shadow_map_size = 0;  // per cube face side; 0: the frame's larger side, clamped to 256..2048
   int sphere_segments = 0;  // rasterizer's sphere tessellation; 0: chosen from screen size
   int tessellation = 0;  // segments around every analytic shape (and sphere, unless sphere_segments); 0: auto
