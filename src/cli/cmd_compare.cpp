@@ -19,6 +19,7 @@
 #include "common/util/output_set.h"
 #include "compare/diff.h"
 #include "compare/mismatch.h"
+#include "compare/mismatch_words.h"
 
 namespace rastray::cli {
 
@@ -246,9 +247,15 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
   std::printf("  colour max %.0f/255, PSNR %s dB\n", report.color.max,
               std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
   print_pairs(r.pairs);
+  // Each class in words with its summary.json name: "exact edge tie (fill_rule_edge) 12".
   std::printf("  mismatch classes:");
+  const char* sep = " ";
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
-    if (r.classes.count[c]) std::printf(" %s %llu", kMismatchNames[c], (unsigned long long)r.classes.count[c]);
+    if (r.classes.count[c]) {
+      std::printf("%s%s %llu", sep, mismatch_title_and_name(MismatchClass(c)).c_str(),
+                  (unsigned long long)r.classes.count[c]);
+      sep = ", ";
+    }
   // Who is right where they differ: the exact first hit of the pixel's ray, the exact shadow rays.
   std::printf("\n  referee (exact, %.3f s with the classes):", r.classify_s);
   for (size_t v = 1; v < size_t(Verdict::Count); ++v)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/image/srgb.h"
+#include "compare/mismatch_words.h"
 
 namespace rastray::viewer {
 
@@ -41,10 +42,6 @@ std::string verdict_words(Verdict v, const std::string& left, const std::string&
   }
 }
 
-std::string class_words(MismatchClass c) {
-  std::string s = kMismatchNames[size_t(c)];
-  std::replace(s.begin(), s.end(), '_', ' ');
-  return s;
-}
+std::string class_words(MismatchClass c) { return mismatch_title(c); }
 
 }  // namespace rastray::viewer

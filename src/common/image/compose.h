@@ -1,5 +1,6 @@
-// Panels side by side, each under a label band: "raster | raytrace | depth diff".
+// Panels side by side, each under a caption band: "raster | raytrace | depth diff".
 #pragma once
+#include <glm/glm.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -8,8 +9,26 @@
 
 namespace rastray {
 
-// Panels left to right, tops aligned, a small dark gap between them; above each panel a dark
-// band with its label in white, the font scaled with the tallest panel (shrunk to fit the panel).
+// Where side_by_side puts one panel and its caption, in pixels of the output image.
+struct PanelPlace {
+  int column_x = 0, column_width = 0;  // the panel's column: as wide as its image or its caption, the wider
+  int image_x = 0, image_y = 0;  // the image's top-left, centred in its column under the band
+  int font_scale = 1;
+  std::vector<std::string> lines;  // the caption, wrapped at spaces when one line does not fit
+  int text_x = 0, text_y = 0, text_width = 0, text_height = 0;  // the extent of the caption's text
+};
+struct SideBySideLayout {
+  int width = 1, height = 1, band_height = 0;
+  std::vector<PanelPlace> panels;
+};
+
+// The layout for panels of these sizes and captions: the font scales with the tallest panel (768 rows: 3),
+// shrinks down to 1 to fit a narrow panel, then the caption wraps at spaces, and a word wider than its
+// panel widens the column, so no caption is ever clipped.
+SideBySideLayout side_by_side_layout(const std::vector<std::pair<std::string, glm::ivec2>>& panels);
+
+// Panels left to right, tops aligned, a small gap between them; above each panel a dark band with its
+// caption in white (side_by_side_layout).
 Image8 side_by_side(const std::vector<std::pair<std::string, Image8>>& panels);
 
 }  // namespace rastray

@@ -204,11 +204,16 @@ Image8 depth_heatmap(const DepthImage& a, const DepthImage& b, double scale) {
 Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& options) {
   int fs = std::max(1, (heatmap.height + 100) / 250);  // font scale grows with the image, as in side_by_side
   int pad = 6 * fs, line = text_height("Ag", fs) + 3 * fs;
-  std::vector<std::string> title = {"depth " + options.name_a + " - " + options.name_b,
-                                    scale > 0 ? "scale " + tick_label(scale).substr(1) : "no difference"};
-  std::vector<LegendEntry> legend = {{kHeatOnlyA, "hit in " + options.name_a + " only"},
+  // What the values are, in words with their unit: eye-space depth (distance along the view axis) in scene units.
+  std::vector<std::string> title = {"depth difference", options.name_a + " - " + options.name_b,
+                                    "eye depth, scene units",
+                                    scale > 0 ? "log scale up to +-" + tick_label(scale).substr(1) : "no difference"};
+  std::vector<LegendEntry> legend = {{kHeatEqual, "equal depth"},
+                                     {kHeatPositiveEnd, options.name_a + " farther"},
+                                     {kHeatNegativeEnd, options.name_a + " nearer"},
+                                     {kHeatOnlyA, "hit in " + options.name_a + " only"},
                                      {kHeatOnlyB, "hit in " + options.name_b + " only"},
-                                     {kHeatPrimMismatch, "prim id differs"},
+                                     {kHeatPrimMismatch, "other primitive, same depth"},
                                      {kHeatMissBoth, "missed by both"}};
   std::vector<Tick> ticks = ticks_for(scale);
 

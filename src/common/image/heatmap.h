@@ -54,7 +54,8 @@ double auto_heatmap_scale(const DepthImage& a, const DepthImage& b);
 Image8 depth_heatmap(const FrameBuffer& a, const FrameBuffer& b, double scale = 0);
 Image8 depth_heatmap(const DepthImage& a, const DepthImage& b, double scale = 0);
 
-// Appends a colour bar (ticks at 0, +-scale/1000 .. +-scale) and a legend of the special colours
+// Appends a colour bar of the signed eye-depth difference a - b in scene units (ticks at 0, +-scale/1000 ..
+// +-scale), titled with its names and unit, and a legend of grey (equal), the two ramp ends and the special colours
 // at the right of `heatmap`; the result is at least as tall as the heatmap.
 Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& options = {});
 

@@ -1,0 +1,62 @@
+// The mismatch classes in words (mismatch_words.h), and their colours kept apart from depth_diff.png's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "common/image/heatmap.h"
+#include "common/image/srgb.h"
+#include "compare/mismatch.h"
+#include "compare/mismatch_words.h"
+
+namespace rastray {
+namespace {
+
+TEST(MismatchWords, EveryClassHasAShortTitleAndOneLine) {
+  std::set<std::string> titles;
+  for (size_t c = 0; c < size_t(MismatchClass::Count); ++c) {
+    const std::string title = mismatch_title(MismatchClass(c)), line = mismatch_explanation(MismatchClass(c));
+    EXPECT_FALSE(title.empty()) << kMismatchNames[c];
+    EXPECT_LE(title.size(), kMismatchTitleMax) << title;
+    EXPECT_GT(line.size(), title.size()) << title;
+    EXPECT_LE(line.size(), kMismatchExplanationMax) << line;
+    EXPECT_EQ(line.find('\n'), std::string::npos) << line;
+    EXPECT_TRUE(titles.insert(title).second) << "two classes called " << title;
+  }
+  EXPECT_EQ(mismatch_title_and_name(MismatchClass::FillRuleEdge), "exact edge tie (fill_rule_edge)");
+  // The machine names stay what summary.json has always said.
+  EXPECT_STREQ(kMismatchNames[size_t(MismatchClass::FillRuleEdge)], "fill_rule_edge");
+}
+
+// CIE 1976 L*a*b* (D65) of an 8-bit sRGB colour, for the distances between colours below.
+glm::dvec3 lab(glm::u8vec3 c) {
+  auto f = [](double t) { return t > 216.0 / 24389 ? std::cbrt(t) : t * 24389 / 3132 + 4.0 / 29; };
+  double r = srgb_decode(c.r), g = srgb_decode(c.g), b = srgb_decode(c.b);
+  double x = (0.4124564 * r + 0.3575761 * g + 0.1804375 * b) / 0.95047;
+  double y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
+  double z = (0.0193339 * r + 0.1191920 * g + 0.9503041 * b) / 1.08883;
+  return {116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
+}
+double delta_e(glm::u8vec3 a, glm::u8vec3 b) { return glm::length(lab(a) - lab(b)); }
+
+// One colour, one meaning: no class colour is grey ("agree"), another class's colour, or a colour that
+// depth_diff.png uses (its loud marks and every step of its red and blue ramps). 25 CIELAB units apart at
+// least: about ten times a just-noticeable difference, so two colours are told apart beside a legend.
+TEST(MismatchWords, ClassColoursDoNotMeanAnythingElse) {
+  constexpr double kApart = 25;
+  for (size_t c = 1; c < size_t(MismatchClass::Count); ++c) {
+    const glm::u8vec3 colour = mismatch_color(MismatchClass(c));
+    const char* name = kMismatchNames[c];
+    for (size_t o = c + 1; o < size_t(MismatchClass::Count); ++o)
+      EXPECT_GE(delta_e(colour, mismatch_color(MismatchClass(o))), kApart) << name << " vs " << kMismatchNames[o];
+    for (int g = 0; g <= 128; ++g) EXPECT_GE(delta_e(colour, glm::u8vec3(g)), kApart) << name << " vs grey " << g;
+    for (glm::u8vec3 mark : {kHeatOnlyA, kHeatOnlyB, kHeatPrimMismatch, kHeatMissBoth})
+      EXPECT_GE(delta_e(colour, mark), kApart) << name << " vs a depth_diff.png mark";
+    for (int i = -100; i <= 100; ++i)
+      EXPECT_GE(delta_e(colour, diverging_color(i / 100.0)), kApart) << name << " vs the depth ramp at " << i / 100.0;
+  }
+}
+
+}  // namespace
+}  // namespace rastray
