@@ -18,12 +18,24 @@ def write(name, scene):
 
 
 def slivers():
-    """Aspect ratio 1e6 slivers next to zero-area, repeated-vertex and collinear triangles."""
+    """Aspect ratio 1e6 slivers, a fan of needles from aspect 80 to 2.5e4 that cover pixels here and there
+    (a dotted line where a needle is thinner than a pixel), and zero-area, repeated-vertex and collinear
+    triangles."""
     pos, tris = [], []
     for k in range(8):
         x = -1.0 + k * 0.25
         base = len(pos)
-        pos += [[x, -1.0, 0.0], [x + 1e-6, -1.0, 0.0], [x, 1.0, 0.0]]  # 2 long, 1e-6 wide
+        pos += [[x, -1.0, 0.0], [x + 1e-6, -1.0, 0.0], [x, 1.0, 0.0]]  # 2 long, 1e-6 wide: too thin to cover
+        tris.append([base, base + 1, base + 2])
+    # The needles: from one apex, 2.6 long, their far ends 3e-2 down to 1e-4 wide, behind the first slivers.
+    apex, length, z = [-1.3, -1.3], 2.6, -0.2
+    for k, width in enumerate([3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4]):
+        angle = math.radians(15 + 12 * k)
+        d, n = [math.cos(angle), math.sin(angle)], [-math.sin(angle), math.cos(angle)]
+        end = [apex[i] + length * d[i] for i in range(2)]
+        base = len(pos)
+        pos += [apex + [z], [end[i] - width / 2 * n[i] for i in range(2)] + [z],
+                [end[i] + width / 2 * n[i] for i in range(2)] + [z]]
         tris.append([base, base + 1, base + 2])
     base = len(pos)
     pos += [[0, 0, 0.1], [0, 0, 0.1], [0.5, 0.5, 0.1],      # repeated vertex

@@ -32,6 +32,10 @@ rastray_test_binary(rastray_tests_raster raster rastray_raster)
 rastray_test_binary(rastray_tests_raytrace raytrace rastray_raytrace)
 rastray_test_binary(rastray_tests_agreement agreement rastray_raster rastray_raytrace rastray_renderers)
 rastray_test_binary(rastray_tests_cli cli rastray_renderers)
+# The accuracy command's pure parts (the Pareto rule, the timing rounds), tested as units.
+target_sources(rastray_tests_cli PRIVATE ${CMAKE_SOURCE_DIR}/src/cli/accuracy/pareto.cpp
+                                         ${CMAKE_SOURCE_DIR}/src/cli/accuracy/timing.cpp)
+target_include_directories(rastray_tests_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
 rastray_test_binary(rastray_tests_step step rastray_renderers)
 rastray_test_binary(rastray_tests_stress stress rastray_renderers)
 rastray_test_binary(rastray_tests_badinput badinput rastray_renderers)

@@ -1,4 +1,5 @@
 // rastray accuracy: every variant of the two loops against a reference, error against run time.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -6,6 +7,7 @@
 #include "cli/accuracy/metrics.h"
 #include "cli/accuracy/plot.h"
 #include "cli/accuracy/roots.h"
+#include "cli/accuracy/timing.h"
 #include "cli/accuracy/variants.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
@@ -23,6 +25,7 @@ struct AccuracyArgs {
   std::string scene, out = "out/accuracy", size = "320x240";
   bool naive = false, json = false, roots = false;
   int threads = 2;
+  TimingRule timing;  // --rounds sets timing.max_rounds
 };
 
 // RMS colour error in 8-bit steps from a PSNR in dB: psnr = 20 log10(255 / rms).
@@ -36,12 +39,13 @@ struct AccuracyResult {
   nlohmann::json rows = nlohmann::json::array();  // a row per variant
   std::vector<PlotPoint> points;
   std::string csv =
-      "label,renderer,time_s,coverage_mismatch,prim_mismatch,depth_rel_mean,depth_rel_max,depth_ulps_mean,"
+      "label,renderer,time_s,time_q1_s,time_q3_s,time_min_s,time_max_s,time_runs,coverage_mismatch,prim_mismatch,depth_rel_mean,depth_rel_max,depth_ulps_mean,"
       "depth_ulps_max,psnr,shadow_darker,shadow_brighter\n";
   std::vector<SweepPoint> eps_points, bias_points;
   nlohmann::json sweep = {{"epsilon", nlohmann::json::array()}, {"bias", nlohmann::json::array()}};
   nlohmann::json report;
   bool plots = false;  // gnuplot was found and drew them
+  double timing_s = 0;  // the interleaved timing rounds, in all
 };
 
 // Stage 1, the references: the robust raycaster at pixel centres (visibility, depth) and at 64 samples (colour).
@@ -53,58 +57,59 @@ void render_references(AccuracyResult& r) {
   r.colour = render_with("raytrace", r.scene, many);
 }
 
-// The fastest of several runs: the first pays for cold caches and page faults, and on a shared machine any one
-// run can lose a slice to another process. At least two, up to five while they take under half a second in all
-// (the naive loops run once).
-RenderRun fastest_run(const Variant& v, const Scene& scene) {
-  RenderRun run = render_with(v.renderer, scene, v.options);
-  if (v.renderer.find("naive") == std::string::npos) {
-    double spent = run.time_s;
-    for (int runs = 1; runs < 2 || (runs < 5 && spent < 0.5); ++runs) {
-      RenderRun again = render_with(v.renderer, scene, v.options);
-      spent += again.time_s;
-      if (again.time_s < run.time_s) run = std::move(again);
-    }
-  }
-  return run;
+// One variant's errors against the references, from its first run (which also warms the caches for the timing).
+AccuracyMetrics errors_of(const Variant& v, const AccuracyResult& r) {
+  AccuracyMetrics m = measure(render_with(v.renderer, r.scene, v.options).frame, r.exact.frame, r.colour.frame);
+  // Shadow disagreement is judged against the one-sample reference: anti-aliased edges would count.
+  if (v.options.samples_per_pixel > 1) m.shadow_darker = m.shadow_brighter = 0;
+  return m;
 }
 
-// One variant measured against the references: its JSON row, plot point and CSV line, and its table row printed.
-void measure_variant(const Variant& v, AccuracyResult& r) {
-  progress("variant: " + v.label);
-  const RenderRun run = fastest_run(v, r.scene);
+// One variant's JSON row, plot point and CSV line, and its table row printed.
+void add_variant(const Variant& v, const AccuracyMetrics& m, const TimeRange& t, AccuracyResult& r) {
   const double pixels = double(r.scene.camera.width) * r.scene.camera.height;
-  AccuracyMetrics m = measure(run.frame, r.exact.frame, r.colour.frame);
   nlohmann::json row = to_json(m);
   if (v.options.samples_per_pixel > 1) {
-    // Shadow disagreement is judged against the one-sample reference: anti-aliased edges would count.
     row["shadow_darker"] = nullptr;
     row["shadow_brighter"] = nullptr;
-    m.shadow_darker = m.shadow_brighter = 0;
   }
   row["label"] = v.label;
   row["renderer"] = v.renderer;
-  row["time_s"] = run.time_s;
+  row["time_s"] = t.median;
+  row["time_range_s"] = to_json(t);
   r.rows.push_back(row);
-  r.points.push_back(
-      {v.label, run.time_s * 1e3, rms_from_psnr(m.psnr), double(m.coverage_mismatch + m.prim_mismatch) / pixels});
-  char line[512];
-  std::snprintf(line, sizeof line, "%s,%s,%.6f,%llu,%llu,%.4g,%.4g,%.4g,%.4g,%.3f,%llu,%llu\n", v.label.c_str(),
-                v.renderer.c_str(), run.time_s, (unsigned long long)m.coverage_mismatch,
-                (unsigned long long)m.prim_mismatch, m.depth_rel_mean, m.depth_rel_max, m.depth_ulps_mean,
-                m.depth_ulps_max, m.psnr, (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
+  r.points.push_back({v.label, t.median * 1e3, rms_from_psnr(m.psnr), double(m.coverage_mismatch + m.prim_mismatch) / pixels,
+                      t.q1 * 1e3, t.q3 * 1e3});
+  char line[640];
+  std::snprintf(line, sizeof line, "%s,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%llu,%llu,%.4g,%.4g,%.4g,%.4g,%.3f,%llu,%llu\n",
+                v.label.c_str(), v.renderer.c_str(), t.median, t.q1, t.q3, t.min, t.max, t.runs,
+                (unsigned long long)m.coverage_mismatch, (unsigned long long)m.prim_mismatch, m.depth_rel_mean,
+                m.depth_rel_max, m.depth_ulps_mean, m.depth_ulps_max, m.psnr, (unsigned long long)m.shadow_darker,
+                (unsigned long long)m.shadow_brighter);
   r.csv += line;
-  std::printf("%-20s %9.1f %9llu %9llu %10.2e %10.3g %8.2f %8llu %8llu\n", v.label.c_str(), run.time_s * 1e3,
-              (unsigned long long)m.coverage_mismatch, (unsigned long long)m.prim_mismatch, m.depth_rel_mean,
-              m.depth_ulps_max, m.psnr, (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
+  std::printf("%-20s %9.1f %7.1f-%-7.1f %4d %9llu %9llu %10.2e %10.3g %8.2f %8llu %8llu\n", v.label.c_str(),
+              t.median * 1e3, t.q1 * 1e3, t.q3 * 1e3, t.runs, (unsigned long long)m.coverage_mismatch,
+              (unsigned long long)m.prim_mismatch, m.depth_rel_mean, m.depth_ulps_max, m.psnr,
+              (unsigned long long)m.shadow_darker, (unsigned long long)m.shadow_brighter);
 }
 
-// Stage 2: every variant measured, the table printed as they come.
+// Stage 2: every variant's errors, then their times as the median of interleaved rounds (timing.h), the table.
 void measure_variants(const AccuracyArgs& a, AccuracyResult& r) {
-  std::vector<Variant> variants = accuracy_variants(r.base, a.naive);
-  std::printf("%-20s %9s %9s %9s %10s %10s %8s %8s %8s\n", "variant", "time ms", "coverage", "prim", "depth rel",
-              "ulps max", "PSNR dB", "darker", "brighter");
-  for (const Variant& v : variants) measure_variant(v, r);
+  const std::vector<Variant> variants = accuracy_variants(r.base, a.naive);
+  std::vector<AccuracyMetrics> errors;
+  for (const Variant& v : variants) {
+    progress("variant: " + v.label);
+    errors.push_back(errors_of(v, r));
+  }
+  progress("timing: " + std::to_string(variants.size()) + " variants in interleaved rounds");
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<TimeRange> times = interleaved_times(
+      variants.size(), [&](size_t i) { return render_with(variants[i].renderer, r.scene, variants[i].options).time_s; },
+      a.timing);
+  r.timing_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%-20s %9s %15s %4s %9s %9s %10s %10s %8s %8s %8s\n", "variant", "time ms", "IQR ms", "runs",
+              "coverage", "prim", "depth rel", "ulps max", "PSNR dB", "darker", "brighter");
+  for (size_t i = 0; i < variants.size(); ++i) add_variant(variants[i], errors[i], times[i], r);
 }
 
 // Stage 3, the tolerance sweep: the raycaster's fixed epsilon and the rasterizer's bias, from far too small to
@@ -138,6 +143,9 @@ nlohmann::json report_json(const AccuracyArgs& a, const AccuracyResult& r) {
        {{"visibility", "raytrace, watertight, double, pixel centres"},
         {"colour", "raytrace, watertight, double, 64 samples per pixel"},
         {"time_s", r.exact.time_s + r.colour.time_s}}},
+      {"timing",
+       {{"rule", timing_rule_words(a.timing)},
+        {"time_s", r.timing_s}}},
       {"variants", r.rows},
       {"tolerance_sweep", r.sweep},
   };
@@ -194,6 +202,9 @@ Command add_accuracy(CLI::App& app) {
   sub->add_option("--size", args->size, "image size (default 320x240)");
   sub->add_option("--threads", args->threads, "worker threads (default 2; 0: all cores)")
       ->check(integer_in(0, kMaxThreads));
+  sub->add_option("--rounds", args->timing.max_rounds,
+                  "timing rounds at most (default 15; 3 to 1000): each variant's time is the median of interleaved runs")
+      ->check(integer_in(3, 1000));
   sub->add_flag("--naive", args->naive, "also run the two naive loops (slow)");
   sub->add_flag("--json", args->json, "print the report as JSON");
   sub->add_flag("--roots", args->roots,

@@ -1,6 +1,7 @@
 // rastray accuracy and the mismatch classes of rastray compare.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -14,7 +15,8 @@ std::string q(const std::filesystem::path& p) { return "\"" + p.string() + "\"";
 
 TEST(CliAccuracy, EveryVariantMeasuredAndTheSweepFindsAcne) {
   auto dir = test::temp_dir();
-  auto r = test::run_cli("accuracy --size 96x72 --out " + q(dir) + " --json");
+  // 3 rounds keep the test quick (the default runs up to 15, until each variant's range is small).
+  auto r = test::run_cli("accuracy --size 96x72 --rounds 3 --out " + q(dir) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out.substr(r.out.find('{'), r.out.rfind('}') - r.out.find('{') + 1));
   ASSERT_GE(j["variants"].size(), 20u);
@@ -24,7 +26,26 @@ TEST(CliAccuracy, EveryVariantMeasuredAndTheSweepFindsAcne) {
   for (const char* label : {"raster float edges", "raster fixed4", "raster fixed8", "raster top-left off",
                             "raster affine", "raster z float", "raster z reversed", "raster z 24-bit"})
     EXPECT_TRUE(labels.count(label)) << label;
+  // Each time is the median of interleaved runs, with its range: min <= q1 <= median <= q3 <= max, 3 runs at least.
+  for (const auto& v : j["variants"]) {
+    const auto& t = v["time_range_s"];
+    const std::string label = v["label"];
+    ASSERT_TRUE(t.is_object()) << label;
+    EXPECT_GE(t["runs"].get<int>(), 3) << label;
+    EXPECT_EQ(v["time_s"].get<double>(), t["median"].get<double>()) << label;
+    EXPECT_GT(t["min"].get<double>(), 0) << label;
+    EXPECT_LE(t["min"].get<double>(), t["q1"].get<double>()) << label;
+    EXPECT_LE(t["q1"].get<double>(), t["median"].get<double>()) << label;
+    EXPECT_LE(t["median"].get<double>(), t["q3"].get<double>()) << label;
+    EXPECT_LE(t["q3"].get<double>(), t["max"].get<double>()) << label;
+  }
+  EXPECT_TRUE(j["timing"]["rule"].is_string());
   for (const char* f : {"accuracy.json", "accuracy.csv"}) EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // The CSV has the range too.
+  std::ifstream csv(dir / "accuracy.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("label,renderer,time_s,time_q1_s,time_q3_s,time_min_s,time_max_s,time_runs,", 0), 0u) << header;
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     EXPECT_TRUE(std::filesystem::exists(dir / "accuracy.png"));
     EXPECT_TRUE(std::filesystem::exists(dir / "accuracy_tolerance.png"));
@@ -38,6 +59,16 @@ TEST(CliAccuracy, EveryVariantMeasuredAndTheSweepFindsAcne) {
   const auto& eps = j["tolerance_sweep"]["epsilon"];
   EXPECT_GT(eps.front()["darker"].get<int>(), 10 * std::max(1, eps[5]["darker"].get<int>()));
   EXPECT_EQ(eps[5]["epsilon"], 1e-3);
+}
+
+// --rounds below 3 would give no range: refused before anything runs, one line naming the option.
+TEST(CliAccuracy, TooFewRoundsRefused) {
+  auto dir = test::temp_dir();
+  auto r = test::run_cli("accuracy --size 16x12 --rounds 2 --out " + q(dir / "acc"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--rounds"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "acc"));
 }
 
 // Each class where its cause is: the default loops decide near-ties exactly, so the edge and depth classes

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "common/geometry/ray_triangle.h"
 #include "common/scene/load/scene_loader.h"
@@ -69,21 +70,34 @@ TEST(StressAnalytic, EveryRootFinderAndBound) {
   }
 }
 
-// Zero-area, repeated-vertex and collinear triangles are skipped with a count; slivers 1e-6 wide stay and
-// are hit by rays aimed inside them.
+// Zero-area, repeated-vertex and collinear triangles are skipped with a count; slivers 1e-6 wide and the
+// needles (aspect 80 to 2.5e4) stay and are hit by rays aimed inside them.
 TEST(StressSlivers, DegenerateSkippedSliversKeptAndHit) {
   Scene s = test::stress_scene("slivers");
   EXPECT_EQ(s.degenerate_triangles, 3);
-  ASSERT_EQ(s.triangles.size(), 8u);
+  ASSERT_EQ(s.triangles.size(), 14u);
   geometry::RayTriangleTest test;
-  for (uint32_t t = 0; t < 8; ++t) {
+  for (uint32_t t = 0; t < s.triangles.size(); ++t) {
     const Triangle& tri = s.triangles[t];
     glm::dvec3 a = s.positions[tri.v[0]], b = s.positions[tri.v[1]], c = s.positions[tri.v[2]];
-    glm::dvec3 inside = (a + b + c) / 3.0;  // the centroid: 3e-7 from the long edges
+    glm::dvec3 inside = (a + b + c) / 3.0;  // the centroid: 3e-7 from a sliver's long edges
     geometry::Ray ray{inside + glm::dvec3(0, 0, 3), {0, 0, -1}};
     auto h = intersect_primitive(s, test, t, ray, 0, 10);
     ASSERT_TRUE(h) << "sliver " << t;
     EXPECT_FALSE(std::isnan(h->b1) || std::isnan(h->b2));
+  }
+}
+
+// The scene shows something: the needles cover pixel centres at its own size and at 48x36, the same ones
+// in both loops (they sample pixel centres, and a needle's centres are far from its edges' rounding).
+TEST(StressSlivers, NeedlesCoverPixelsAtEverySize) {
+  for (auto [w, h, at_least] : {std::tuple{0, 0, 200}, std::tuple{48, 36, 4}}) {
+    Scene s = w ? test::stress_scene("slivers", w, h) : test::stress_scene("slivers");
+    RenderOptions o;
+    o.threads = 2;
+    const FrameBuffer raster = render_with("raster", s, o).frame, ray = render_with("raytrace", s, o).frame;
+    EXPECT_GE(raster.covered_count(), size_t(at_least)) << s.camera.width << "x" << s.camera.height;
+    EXPECT_EQ(raster.covered_count(), ray.covered_count()) << s.camera.width << "x" << s.camera.height;
   }
 }
 

@@ -14,24 +14,6 @@ namespace {
 std::string quote(const std::string& s) { return gnuplot_quote(s); }
 }  // namespace
 
-std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colour) {
-  std::vector<size_t> order(points.size());
-  std::iota(order.begin(), order.end(), 0);
-  auto err = [&](size_t i) { return colour ? points[i].colour_error : points[i].geometry_error; };
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return points[a].time_ms < points[b].time_ms || (points[a].time_ms == points[b].time_ms && err(a) < err(b));
-  });
-  std::vector<size_t> front;
-  double best = INFINITY;
-  for (size_t i : order) {
-    if (err(i) < best) {
-      front.push_back(i);
-      best = err(i);
-    }
-  }
-  return front;
-}
-
 namespace {
 // The accuracy plot's canvas and its panels' plot areas, fixed (in screen fractions), and the axis ranges
 // set, so that the label positions computed here land where gnuplot draws the points.
@@ -62,8 +44,8 @@ void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::
   gp << "set tmargin at screen " << kAreaTop << "\nset bmargin at screen " << kAreaBottom << "\n";
   double t_lo = INFINITY, t_hi = 0;
   for (const PlotPoint& p : points) {
-    t_lo = std::min(t_lo, p.time_ms);
-    t_hi = std::max(t_hi, p.time_ms);
+    t_lo = std::min(t_lo, p.lo());
+    t_hi = std::max(t_hi, p.hi());
   }
   const auto [x_lo, x_hi] = log_range(t_lo, t_hi);
   for (int panel = 0; panel < 2; ++panel) {
@@ -90,10 +72,13 @@ void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::
     m.marker_radius = 5;
     std::vector<std::pair<double, double>> at;
     std::vector<std::string> names;
-    for (const PlotPoint& p : points) {
+    const std::vector<size_t> noise = within_noise_of(points, colour);
+    for (size_t i = 0; i < points.size(); ++i) {
+      const PlotPoint& p = points[i];
       at.push_back({std::log10(p.time_ms / x_lo) / std::log10(x_hi / x_lo) * m.width,
                     std::log10(error(p) / y_lo) / std::log10(y_hi / y_lo) * m.height});
-      names.push_back(p.label);
+      // Off the front only because a better point is as fast within the timing noise: said on its label.
+      names.push_back(noise[i] == SIZE_MAX ? p.label : p.label + " (within noise of " + points[noise[i]].label + ")");
     }
     gp << "unset label\nunset arrow\n";
     for (const PlacedLabel& l : layout_labels(at, names, m)) {
@@ -112,15 +97,17 @@ void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::
     for (int loop = 0; loop < 2; ++loop) {
       gp << "$points" << panel << loop << " << EOD\n";
       for (const PlotPoint& p : points)
-        if (is_raycaster(p.label) == (loop == 1)) gp << p.time_ms << " " << error(p) << "\n";
+        if (is_raycaster(p.label) == (loop == 1))
+          gp << p.time_ms << " " << error(p) << " " << p.lo() << " " << p.hi() << "\n";
       gp << "EOD\n";
     }
     gp << "$front" << panel << " << EOD\n";
     for (size_t i : pareto_front(points, colour)) gp << points[i].time_ms << " " << error(points[i]) << "\n";
     gp << "EOD\n";
     gp << "plot $front" << panel << " using 1:2 with lines lw 2 lc rgb '#d62728' title 'Pareto front', "
-       << "$points" << panel << "0 using 1:2 with points pt 7 ps 1.1 lc rgb '#1f77b4' title 'rasterizer variant', "
-       << "$points" << panel << "1 using 1:2 with points pt 5 ps 1.0 lc rgb '#ff7f0e' title 'raycaster variant'\n";
+       << "$points" << panel << "0 using 1:2:3:4 with xerrorbars pt 7 ps 1.1 lc rgb '#1f77b4' title " << quote(axes.raster_key)
+       << ", $points" << panel << "1 using 1:2:3:4 with xerrorbars pt 5 ps 1.0 lc rgb '#ff7f0e' title "
+       << quote(axes.raycaster_key) << "\n";
   }
   gp << "unset multiplot\n";
   plot_into(set, png, gp.str());

@@ -5,21 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "cli/accuracy/pareto.h"
 #include "common/util/output_set.h"
 
 namespace rastray::cli {
 
-struct PlotPoint {
-  std::string label;
-  double time_ms, colour_error, geometry_error;
-};
 struct SweepPoint {
   double tolerance;
   double darker, brighter;
 };
-
-// Lowest error for its time: a point is on the front when no faster point has a lower error.
-std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colour);
 
 // What the two panels of the error-against-time plot show: the left one colour_error, the right one
 // geometry_error (the defaults: `rastray accuracy`'s).
@@ -28,7 +22,8 @@ struct PlotAxes {
   std::string left_label = "colour RMS error vs 64-spp reference (8-bit steps)";
   std::string right_title = "visibility error against time";
   std::string right_label = "coverage + primitive mismatches (fraction of pixels; 1e-7: none)";
-  std::string time_label = "run time (ms, 2 threads)";
+  std::string time_label = "run time (ms, 2 threads; median, bar: interquartile range of interleaved runs)";
+  std::string raster_key = "rasterizer variant", raycaster_key = "raycaster variant";
   double left_floor = 1e-7, right_floor = 1e-7;  // zero errors are drawn on this floor of the log axis
 };
 
