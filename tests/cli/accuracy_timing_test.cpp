@@ -71,6 +71,13 @@ TEST(AccuracyPareto, OverlappingRangesAreWithinNoise) {
   EXPECT_EQ(within_noise_of(apart, true)[1], 4u);
 }
 
+// Errors within 0.1 % are the same error: the float variant's 7.5001 does not buy it a place on the front.
+TEST(AccuracyPareto, ErrorsWithinATenthOfAPercentAreEqual) {
+  const std::vector<PlotPoint> pts = {point("rt f64", 7.5, 9.5, 9.4, 9.6), point("rt f32", 7.4999, 15.7, 15.6, 15.8),
+                                      point("rt 4spp", 1.8, 44, 43.8, 44.1)};
+  EXPECT_EQ(pareto_front(pts, true), (std::vector<size_t>{0, 2}));
+}
+
 // Without ranges the rule is the classic front: no faster point has a lower error.
 TEST(AccuracyPareto, WithoutRangesTheClassicFront) {
   const std::vector<PlotPoint> pts = {{"a", 10, 5, 0}, {"b", 20, 3, 0}, {"c", 30, 4, 0}, {"d", 40, 1, 0},

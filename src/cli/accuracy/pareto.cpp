@@ -1,6 +1,7 @@
 #include "cli/accuracy/pareto.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace rastray::cli {
@@ -8,12 +9,14 @@ namespace rastray::cli {
 namespace {
 double error_of(const PlotPoint& p, bool colour) { return colour ? p.colour_error : p.geometry_error; }
 bool overlap(const PlotPoint& a, const PlotPoint& b) { return a.lo() <= b.hi() && b.lo() <= a.hi(); }
+// Errors within 0.1 % of each other are the same error (float variants differ from the exact ones by a few 1e-6
+// in their colour error: nothing anyone sees).
+bool same_error(double a, double b) { return std::fabs(a - b) <= kSameError * std::max(std::fabs(a), std::fabs(b)); }
 }  // namespace
 
 bool dominates(const PlotPoint& j, const PlotPoint& i, bool colour) {
   const double ej = error_of(j, colour), ei = error_of(i, colour);
-  if (ej < ei) return j.lo() <= i.hi();  // better, and not measurably slower
-  if (ej > ei) return false;
+  if (!same_error(ej, ei)) return ej < ei && j.lo() <= i.hi();  // better, and not measurably slower
   if (j.hi() < i.lo()) return true;  // as good, measurably faster
   return overlap(j, i) && j.time_ms < i.time_ms;  // as good, as fast within noise: the lower median stays
 }
@@ -22,7 +25,7 @@ std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colo
   // Of two points with the same error and the same median, neither dominates: the first one stays.
   auto puts_off = [&](size_t j, size_t i) {
     return dominates(points[j], points[i], colour) ||
-           (j < i && error_of(points[j], colour) == error_of(points[i], colour) &&
+           (j < i && same_error(error_of(points[j], colour), error_of(points[i], colour)) &&
             points[j].time_ms == points[i].time_ms);
   };
   std::vector<size_t> front;

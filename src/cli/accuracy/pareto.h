@@ -16,11 +16,13 @@ struct PlotPoint {
   double hi() const { return time_hi_ms < 0 ? time_ms : time_hi_ms; }
 };
 
+inline constexpr double kSameError = 1e-3;  // errors within this fraction of each other count as equal
+
 // Lowest error for its time, with the timing noise: point j puts point i off the front when j's error is
 // lower and j is not measurably slower (j's time range starts at or below the end of i's), or their errors are
 // equal and j is faster (measurably, or within noise with the lower median). So a point stays on the front only
 // when it is measurably faster than every point with a lower error. Without ranges: the classic front (no
-// faster point has a lower error). Indices in order of time.
+// faster point has a lower error). Errors within kSameError are equal. Indices in order of time.
 bool dominates(const PlotPoint& j, const PlotPoint& i, bool colour);
 std::vector<size_t> pareto_front(const std::vector<PlotPoint>& points, bool colour);
 // For each point off the front because a point of the front is as fast within noise and better: that point (of

@@ -48,6 +48,9 @@ void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::
     t_hi = std::max(t_hi, p.hi());
   }
   const auto [x_lo, x_hi] = log_range(t_lo, t_hi);
+  // Times with a noise range get it as a horizontal error bar; times alone (the roots plot) plain points.
+  const bool ranges = std::any_of(points.begin(), points.end(), [](const PlotPoint& p) { return p.lo() < p.hi(); });
+  const std::string style = ranges ? "using 1:2:3:4 with xerrorbars" : "using 1:2 with points";
   for (int panel = 0; panel < 2; ++panel) {
     bool colour = panel == 0;
     const double floor = colour ? axes.left_floor : axes.right_floor;
@@ -105,9 +108,9 @@ void plot_accuracy(OutputSet& set, const std::filesystem::path& png, const std::
     for (size_t i : pareto_front(points, colour)) gp << points[i].time_ms << " " << error(points[i]) << "\n";
     gp << "EOD\n";
     gp << "plot $front" << panel << " using 1:2 with lines lw 2 lc rgb '#d62728' title 'Pareto front', "
-       << "$points" << panel << "0 using 1:2:3:4 with xerrorbars pt 7 ps 1.1 lc rgb '#1f77b4' title " << quote(axes.raster_key)
-       << ", $points" << panel << "1 using 1:2:3:4 with xerrorbars pt 5 ps 1.0 lc rgb '#ff7f0e' title "
-       << quote(axes.raycaster_key) << "\n";
+       << "$points" << panel << "0 " << style << " pt 7 ps 1.1 lc rgb '#1f77b4' title " << quote(axes.raster_key)
+       << ", $points" << panel << "1 " << style << " pt 5 ps 1.0 lc rgb '#ff7f0e' title " << quote(axes.raycaster_key)
+       << "\n";
   }
   gp << "unset multiplot\n";
   plot_into(set, png, gp.str());
