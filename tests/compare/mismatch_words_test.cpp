@@ -60,3 +60,32 @@ TEST(MismatchWords, ClassColoursDoNotMeanAnythingElse) {
 
 }  // namespace
 }  // namespace rastray
+
+namespace rastray {
+namespace {
+
+// The legend of mismatch_classes.png is never cut off: at every frame size the image is tall enough for all of
+// its lines (at 64x48 the shadow and referee lines used to fall below the 200-row image), so the bottom rows are
+// background only, and every class's title is there.
+TEST(MismatchOverlay, TheLegendFitsAtEverySize) {
+  for (glm::ivec2 size : {glm::ivec2(64, 48), glm::ivec2(160, 120), glm::ivec2(1024, 768)}) {
+    FrameBuffer a(size.x, size.y);
+    MismatchReport report;
+    report.pixel.assign(size_t(size.x) * size.y, MismatchClass::None);
+    report.count[size_t(MismatchClass::FloatTransform)] = 123456;  // the widest title with a wide count
+    report.verdicts[1] = report.verdicts[2] = 987654;
+    const Image8 img = mismatch_overlay(report, a);
+    const int scale = std::max(1, size.y / 300);
+    int text_rows_at_bottom = 0;
+    for (int y = img.height - 2 * scale; y < img.height; ++y)
+      for (int x = size.x; x < img.width; ++x) text_rows_at_bottom += img.get(x, y) != glm::u8vec3(32);
+    EXPECT_EQ(text_rows_at_bottom, 0) << size.x << "x" << size.y;
+    int right_column = 0;  // nor cut at the right: the last columns are background
+    for (int y = 0; y < img.height; ++y)
+      for (int x = img.width - 2 * scale; x < img.width; ++x) right_column += img.get(x, y) != glm::u8vec3(32);
+    EXPECT_EQ(right_column, 0) << size.x << "x" << size.y;
+  }
+}
+
+}  // namespace
+}  // namespace rastray
