@@ -119,24 +119,30 @@ Image8 cost_panel(const LoopCursor& c, uint32_t max) {
 }
 uint32_t cost_max(const LoopCursor& c) { return cost_figures(total_cost(c.frame().cost)).max; }
 
+// Step's pictures keep one size from frame to frame (a GIF's frames must agree): captions clip to their panel.
+constexpr CaptionFit kStepCaptions = CaptionFit::ClipToPanel;
+
 // The picture of one cursor: its frame with the overlay under a caption, or the bare frame (--plain); with
 // --cost, its cost so far instead.
 Image8 picture(const LoopCursor& c, const StepArgs& a) {
-  if (a.cost) return side_by_side({{cursor_caption(c, caption_width(c, a)), cost_panel(c, cost_max(c))}});
+  if (a.cost) return side_by_side({{cursor_caption(c, caption_width(c, a)), cost_panel(c, cost_max(c))}}, kStepCaptions);
   if (a.plain) return encode_srgb(c.frame());
-  return side_by_side({{cursor_caption(c, caption_width(c, a)), cursor_image(c, a.zoom)}});
+  return side_by_side({{cursor_caption(c, caption_width(c, a)), cursor_image(c, a.zoom)}}, kStepCaptions);
 }
 
 Image8 pair_picture(const LoopCursor& left, const LoopCursor& right, const StepArgs& a) {
   if (a.cost) {  // one scale for both, so a colour is the same count on each side
     const uint32_t max = std::max(cost_max(left), cost_max(right));
     return side_by_side({{cursor_caption(left, caption_width(left, a)), cost_panel(left, max)},
-                         {cursor_caption(right, caption_width(right, a)), cost_panel(right, max)}});
+                         {cursor_caption(right, caption_width(right, a)), cost_panel(right, max)}},
+                        kStepCaptions);
   }
   if (a.plain)
-    return side_by_side({{left.loop(), encode_srgb(left.frame())}, {right.loop(), encode_srgb(right.frame())}});
+    return side_by_side({{left.loop(), encode_srgb(left.frame())}, {right.loop(), encode_srgb(right.frame())}},
+                        kStepCaptions);
   return side_by_side({{cursor_caption(left, caption_width(left, a)), cursor_image(left, a.zoom)},
-                       {cursor_caption(right, caption_width(right, a)), cursor_image(right, a.zoom)}});
+                       {cursor_caption(right, caption_width(right, a)), cursor_image(right, a.zoom)}},
+                      kStepCaptions);
 }
 
 // Writes the frames into DIR and/or one GIF as one result set (common/util/output_set.h): the folder and the

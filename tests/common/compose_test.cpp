@@ -78,3 +78,19 @@ TEST(ComposeSideBySide, DrawnCaptionPixelsStayInTheirExtent) {
 
 }  // namespace
 }  // namespace rastray
+
+namespace rastray {
+namespace {
+
+// step's frames: ClipToPanel keeps the picture's size whatever the caption (a GIF's frames must agree).
+TEST(ComposeSideBySide, ClipToPanelKeepsTheSizeForAnyCaption) {
+  const SideBySideLayout a = side_by_side_layout({{"raytrace: px 1/1200", {40, 30}}}, CaptionFit::ClipToPanel);
+  const SideBySideLayout b = side_by_side_layout({{"raytrace: done, 12k tests", {40, 30}}}, CaptionFit::ClipToPanel);
+  EXPECT_EQ(a.width, 40);
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.panels[0].lines.size(), 1u);
+}
+
+}  // namespace
+}  // namespace rastray

@@ -34,7 +34,8 @@ std::string joined(const std::vector<std::string>& lines) {
 }
 }  // namespace
 
-SideBySideLayout side_by_side_layout(const std::vector<std::pair<std::string, glm::ivec2>>& panels) {
+SideBySideLayout side_by_side_layout(const std::vector<std::pair<std::string, glm::ivec2>>& panels,
+                                     CaptionFit fit) {
   int max_h = 0;
   for (const auto& [label, size] : panels) max_h = std::max(max_h, size.y);
   const int fs = std::max(1, (max_h + 100) / 250);  // 768 rows: font scale 3, about 30 px tall
@@ -45,12 +46,15 @@ SideBySideLayout side_by_side_layout(const std::vector<std::pair<std::string, gl
     PanelPlace p;
     p.font_scale = fs;
     while (p.font_scale > 1 && text_width(label, p.font_scale) + 2 * pad > size.x) --p.font_scale;
-    p.lines = text_width(label, p.font_scale) + 2 * pad <= size.x ? std::vector<std::string>{label}
-                                                                   : wrap_words(label, size.x - 2 * pad, 1);
+    const bool fits = text_width(label, p.font_scale) + 2 * pad <= size.x;
+    p.lines = fits || fit == CaptionFit::ClipToPanel ? std::vector<std::string>{label}
+                                                     : wrap_words(label, size.x - 2 * pad, 1);
     for (const std::string& l : p.lines) p.text_width = std::max(p.text_width, text_width(l, p.font_scale));
     p.text_height = text_height(joined(p.lines), p.font_scale);
-    p.column_width = std::max(size.x, p.text_width + 2 * pad);
-    out.band_height = std::max(out.band_height, p.text_height + 2 * pad);
+    p.column_width = fit == CaptionFit::Wrap ? std::max(size.x, p.text_width + 2 * pad) : size.x;
+    // The band: as tall as the tallest caption; ClipToPanel keeps it at one line of the full scale.
+    const int band_text = fit == CaptionFit::Wrap ? p.text_height : text_height("Ag", fs);
+    out.band_height = std::max(out.band_height, band_text + 2 * pad);
     out.panels.push_back(p);
   }
   int x = 0;
@@ -68,15 +72,16 @@ SideBySideLayout side_by_side_layout(const std::vector<std::pair<std::string, gl
   return out;
 }
 
-Image8 side_by_side(const std::vector<std::pair<std::string, Image8>>& panels) {
+Image8 side_by_side(const std::vector<std::pair<std::string, Image8>>& panels, CaptionFit fit) {
   std::vector<std::pair<std::string, glm::ivec2>> sizes;
   for (const auto& [label, image] : panels) sizes.push_back({label, {image.width, image.height}});
-  const SideBySideLayout layout = side_by_side_layout(sizes);
+  const SideBySideLayout layout = side_by_side_layout(sizes, fit);
   Image8 out(layout.width, layout.height, kGap);
   for (size_t i = 0; i < panels.size(); ++i) {
     const PanelPlace& p = layout.panels[i];
-    out.fill_rect(p.column_x, 0, p.column_width, layout.band_height, kBand);
-    draw_text(out, p.text_x, p.text_y, joined(p.lines), kLabel, p.font_scale);
+    Image8 band(p.column_width, layout.band_height, kBand);  // drawn apart so a clipped caption stays in its column
+    draw_text(band, p.text_x - p.column_x, p.text_y, joined(p.lines), kLabel, p.font_scale);
+    out.blit(band, p.column_x, 0);
     out.blit(panels[i].second, p.image_x, p.image_y);
   }
   return out;

@@ -22,13 +22,18 @@ struct SideBySideLayout {
   std::vector<PanelPlace> panels;
 };
 
-// The layout for panels of these sizes and captions: the font scales with the tallest panel (768 rows: 3),
-// shrinks down to 1 to fit a narrow panel, then the caption wraps at spaces, and a word wider than its
-// panel widens the column, so no caption is ever clipped.
-SideBySideLayout side_by_side_layout(const std::vector<std::pair<std::string, glm::ivec2>>& panels);
+// How captions fit: wrapped and never clipped (compare's images), or on one line clipped to the panel so that
+// the picture's size depends on the panels alone (step's frames, which a GIF needs all of one size).
+enum class CaptionFit { Wrap, ClipToPanel };
+
+// The layout for panels of these sizes and captions: the font scales with the tallest panel (768 rows: 3)
+// and shrinks down to 1 to fit a narrow panel; then (Wrap) the caption wraps at spaces, and a word wider
+// than its panel widens the column, so no caption is ever clipped.
+SideBySideLayout side_by_side_layout(const std::vector<std::pair<std::string, glm::ivec2>>& panels,
+                                     CaptionFit fit = CaptionFit::Wrap);
 
 // Panels left to right, tops aligned, a small gap between them; above each panel a dark band with its
 // caption in white (side_by_side_layout).
-Image8 side_by_side(const std::vector<std::pair<std::string, Image8>>& panels);
+Image8 side_by_side(const std::vector<std::pair<std::string, Image8>>& panels, CaptionFit fit = CaptionFit::Wrap);
 
 }  // namespace rastray
