@@ -209,13 +209,15 @@ Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& 
                                     "eye depth, scene units",
                                     scale > 0 ? "log scale up to +-" + tick_label(scale).substr(1) : "no difference"};
   std::vector<LegendEntry> legend = {{kHeatEqual, "equal depth"},
-                                     {kHeatPositiveEnd, options.name_a + " farther"},
-                                     {kHeatNegativeEnd, options.name_a + " nearer"},
                                      {kHeatOnlyA, "hit in " + options.name_a + " only"},
                                      {kHeatOnlyB, "hit in " + options.name_b + " only"},
                                      {kHeatPrimMismatch, "other primitive, same depth"},
                                      {kHeatMissBoth, "missed by both"}};
   std::vector<Tick> ticks = ticks_for(scale);
+  if (ticks.size() > 2) {  // the bar's ends say which way: red, a farther; blue, a nearer
+    ticks[0].label += " " + options.name_a + " farther";
+    ticks[1].label += " " + options.name_a + " nearer";
+  }
 
   // Column width: the widest of the title, the bar with its labels, and the legend.
   int bar_w = 10 * fs, tick_len = 4 * fs, swatch = text_height("A", fs);

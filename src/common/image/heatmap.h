@@ -55,7 +55,8 @@ Image8 depth_heatmap(const FrameBuffer& a, const FrameBuffer& b, double scale = 
 Image8 depth_heatmap(const DepthImage& a, const DepthImage& b, double scale = 0);
 
 // Appends a colour bar of the signed eye-depth difference a - b in scene units (ticks at 0, +-scale/1000 ..
-// +-scale), titled with its names and unit, and a legend of grey (equal), the two ramp ends and the special colours
+// +-scale; the ends say "a farther", "a nearer"), titled with its names and unit, and a legend of grey (equal) and
+// the special colours
 // at the right of `heatmap`; the result is at least as tall as the heatmap.
 Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& options = {});
 
