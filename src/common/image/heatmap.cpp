@@ -204,13 +204,20 @@ Image8 depth_heatmap(const DepthImage& a, const DepthImage& b, double scale) {
 Image8 with_colorbar(const Image8& heatmap, double scale, const HeatmapOptions& options) {
   int fs = std::max(1, (heatmap.height + 100) / 250);  // font scale grows with the image, as in side_by_side
   int pad = 6 * fs, line = text_height("Ag", fs) + 3 * fs;
-  std::vector<std::string> title = {"depth " + options.name_a + " - " + options.name_b,
-                                    scale > 0 ? "scale " + tick_label(scale).substr(1) : "no difference"};
-  std::vector<LegendEntry> legend = {{kHeatOnlyA, "hit in " + options.name_a + " only"},
+  // What the values are, in words with their unit: eye-space depth (distance along the view axis) in scene units.
+  std::vector<std::string> title = {"depth difference", options.name_a + " - " + options.name_b,
+                                    "eye depth, scene units",
+                                    scale > 0 ? "log scale up to +-" + tick_label(scale).substr(1) : "no difference"};
+  std::vector<LegendEntry> legend = {{kHeatEqual, "equal depth"},
+                                     {kHeatOnlyA, "hit in " + options.name_a + " only"},
                                      {kHeatOnlyB, "hit in " + options.name_b + " only"},
-                                     {kHeatPrimMismatch, "prim id differs"},
+                                     {kHeatPrimMismatch, "other primitive, same depth"},
                                      {kHeatMissBoth, "missed by both"}};
   std::vector<Tick> ticks = ticks_for(scale);
+  if (ticks.size() > 2) {  // the bar's ends say which way: red, a farther; blue, a nearer
+    ticks[0].label += " " + options.name_a + " farther";
+    ticks[1].label += " " + options.name_a + " nearer";
+  }
 
   // Column width: the widest of the title, the bar with its labels, and the legend.
   int bar_w = 10 * fs, tick_len = 4 * fs, swatch = text_height("A", fs);
