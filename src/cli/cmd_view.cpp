@@ -58,6 +58,12 @@ void choose_lesson(const ViewArgs& a, viewer::ViewerConfig& c) {
     c.lesson = 0;
     return;
   }
+  // An instructor's own lesson file, by its path: added after the lessons that come with rastray.
+  if (a.lesson.ends_with(".json") || a.lesson.find('/') != std::string::npos) {
+    c.lessons.push_back(read_lesson(a.lesson, scenes_folder(), a.common.render));
+    c.lesson = int(c.lessons.size()) - 1;
+    return;
+  }
   std::string names;
   for (size_t i = 0; i < c.lessons.size(); ++i) {
     if (c.lessons[i].name == a.lesson) {
@@ -192,8 +198,9 @@ Command add_view(CLI::App& app) {
       ->check(pixel_pair());
   sub->add_option("--lesson", args->lesson,
                   "open a lesson: a prepared scene, renderers, variants, view and caption for one part of the "
-                  "lecture (--lessons lists them; Page Down / Page Up walk through them; with --screenshot, all "
-                  "shoots every lesson to FILE-NAME.png)");
+                  "lecture, by name (--lessons lists them) or as a lesson file of your own (PATH.json; "
+                  "docs/lessons.md); Page Down / Page Up walk through them; with --screenshot, all shoots every "
+                  "lesson to FILE-NAME.png");
   sub->add_flag("--lessons", args->list_lessons, "list the lessons in their order and exit");
   sub->add_flag("--present", args->present,
                 "the projector layout: no controls, the panels fill the window, the probe and the stepping stay "

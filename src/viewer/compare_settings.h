@@ -10,7 +10,9 @@
 
 namespace rastray::viewer {
 
-enum class PanelZoom { Fit, Actual, Double };
+// Fit: 1:1, or shrunk to fit; Fill: also enlarged by the largest whole factor that fits (each frame pixel a
+// square block: a lesson's 160x120 frame is not a stamp); Actual: 1:1; Double: 2:1.
+enum class PanelZoom { Fit, Fill, Actual, Double };
 
 // The structure overlay: the raycaster's acceleration structure over its panel, the rasterizer's tiles
 // over its panel; tree nodes (BVH, kd-tree) at `depth`.

@@ -236,8 +236,9 @@ float CompareTab::panel_scale(float avail_w, float avail_h, int w, int h) const 
   if (settings_.zoom == PanelZoom::Double) return 2;
   const float gap = ImGui::GetStyle().ItemSpacing.x;
   float fit = std::min((avail_w - 2 * gap - 2) / (3.0f * w), avail_h / float(h));
-  // Shrink to fit; enlarge only by whole factors, so each frame pixel stays a square block of screen pixels.
-  return fit >= 2 ? std::floor(fit) : std::clamp(fit, 0.1f, 1.0f);
+  // Shrink to fit; Fill also enlarges, by whole factors only, so each frame pixel stays a square block.
+  if (settings_.zoom == PanelZoom::Fill && fit >= 2) return std::floor(fit);
+  return std::clamp(fit, 0.1f, 1.0f);
 }
 
 void CompareTab::draw_panels(ImFont* mono) {
@@ -252,7 +253,11 @@ void CompareTab::draw_panels(ImFont* mono) {
                                *panels_[panel], stepping_ != nullptr,
                                settings_words(settings_.options[size_t(panel)], settings_.options[size_t(1 - panel)]))
                   : diff_label(settings_.diff.mode, settings_.left, settings_.right, diff_.referee_status());
-    if (present_) labels[size_t(panel)].subtitle.clear();  // the projector layout: title and status only
+    if (present_) {  // the projector layout: the title and the status on one line (wrapped if need be)
+      PanelLabel& l = labels[size_t(panel)];
+      l.subtitle.clear();
+      if (l.progress < 0 && !l.error) l.title += "   " + l.status, l.status.clear();
+    }
   }
   const float column = std::floor((avail.x - 2 * gap) / 3 - 2);
   label_needed_ = 0;
@@ -261,7 +266,8 @@ void CompareTab::draw_panels(ImFont* mono) {
   // the height stays for the panels themselves, whatever the UI scale. The projector layout keeps a box of
   // its own for the controls and the probe (a quarter of the height) and four lines for the numbers.
   const float stats = 0;  // the numbers under the panels are in `below`'s reckoning (or the projector's box)
-  const float below = present_ ? std::max(avail.y * 0.2f, 5 * line) : std::min(line * 17, avail.y * 0.5f);
+  const float window_h = ImGui::GetMainViewport()->Size.y;
+  const float below = present_ ? std::max(window_h * 0.18f, 5 * line) : std::min(line * 17, avail.y * 0.5f);
   label_height_ = present_ ? label_needed_ : std::max(3 * line, std::min(label_needed_, 5 * line));
   if (present_) fit_present_size(column, avail.y - label_height_ - stats - below);
   std::shared_ptr<const Scene> scene = scene_.render_scene(frame_size().x, frame_size().y);
@@ -375,9 +381,9 @@ void CompareTab::draw_below_contents(ImFont* mono) {
     StepControlsOutcome out = draw_step_controls(*stepping_, play_);
     if (ImGui::BeginTable("cursors", 2, ImGuiTableFlags_SizingStretchSame)) {
       ImGui::TableNextColumn();
-      draw_cursor_state("LEFT", stepping_->cursor(0), mono);
+      draw_cursor_state("LEFT", stepping_->cursor(0), mono, stepping_->scene().get());
       ImGui::TableNextColumn();
-      draw_cursor_state("RIGHT", stepping_->cursor(1), mono);
+      draw_cursor_state("RIGHT", stepping_->cursor(1), mono, stepping_->scene().get());
       ImGui::EndTable();
     }
     if (out.leave)
@@ -489,6 +495,11 @@ nlohmann::json CompareTab::describe() const {
                           {"root_visits", visits_[i].counts.entered.count(0) ? visits_[i].counts.entered.at(0) : 0}};
     } else {
       p["mode"] = diff_mode_name(settings_.diff.mode);
+      if (settings_.diff.mode == DiffMode::Shadows) {
+        const ShadowCounts& k = diff_.shadow_counts();
+        p["shadows"] = {{"known", k.known},         {"left_only", k.left_only}, {"right_only", k.right_only},
+                        {"both", k.shadow_both},    {"lit_both", k.lit_both},   {"other_lights", k.other_lights}};
+      }
       p["depth_scale"] = diff_.scale();
       if (diff_.report()) p["report"] = to_json(*diff_.report());
       if (const RefereeResult* r = diff_.referee())

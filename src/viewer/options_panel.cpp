@@ -183,7 +183,10 @@ void image_section(CompareSettings& s, OptionsChange& change, const Scene* scene
     change.show_changed |= ImGui::SliderInt("structure depth", &s.structure.depth, 0, kMaxStructureDepth);
   change.show_changed |= enum_combo(
       "panel size", s.zoom,
-      {{PanelZoom::Fit, "fit the window"}, {PanelZoom::Actual, "1:1 pixels"}, {PanelZoom::Double, "2:1 pixels"}});
+      {{PanelZoom::Fit, "fit the window"},
+       {PanelZoom::Fill, "fill (whole factors)"},
+       {PanelZoom::Actual, "1:1 pixels"},
+       {PanelZoom::Double, "2:1 pixels"}});
 }
 
 // Tori, cylinders and capsules: the rasterizer's tessellation, the raycaster's root finder and bound.

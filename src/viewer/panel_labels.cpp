@@ -105,7 +105,9 @@ void draw_panel_label(const PanelLabel& label, float width, float height) {
   ImGui::TextWrapped("%s", label.title.c_str());
   ImGui::PopStyleColor();
   if (!label.subtitle.empty()) ImGui::TextWrapped("%s", label.subtitle.c_str());
-  if (label.progress >= 0) {
+  if (label.progress < 0 && !label.error && label.status.empty()) {
+    // nothing more: the status is in the title
+  } else if (label.progress >= 0) {
     ImGui::ProgressBar(label.progress, ImVec2(width, ImGui::GetTextLineHeight()), label.status.c_str());
   } else if (label.error) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));

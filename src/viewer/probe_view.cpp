@@ -75,7 +75,7 @@ void ray(const RayProbe& r, const Scene* scene, bool bvh) {
 
 void draw_probe(const PixelProbe& p, const Scene* scene, ImFont* mono) {
   ImGui::SameLine();
-  ImGui::Text(" %s  pixel (%d, %d)", p.renderer.c_str(), p.x, p.y);
+  ImGui::TextWrapped(" %s  pixel (%d, %d)", p.renderer.c_str(), p.x, p.y);
   ImGui::PushFont(mono);
   glm::u8vec3 c(srgb_encode(p.color.r), srgb_encode(p.color.g), srgb_encode(p.color.b));
   if (p.prim == kNoPrim)

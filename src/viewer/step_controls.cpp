@@ -85,7 +85,7 @@ StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play)
   return out;
 }
 
-void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono) {
+void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono, const Scene* scene) {
   if (!cursor) {
     ImGui::Text("%s: this loop cannot be stepped", label);
     return;
@@ -98,6 +98,10 @@ void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono
   std::snprintf(overlay, sizeof overlay, "%llu / %llu %s", (unsigned long long)at.outer,
                 (unsigned long long)at.outer_total, w.outer);
   ImGui::ProgressBar(cursor->done() ? 1.0f : fraction, ImVec2(-1, 0), overlay);
+  // The rasterizer's triangles are the scene's and its tessellations': say which are which.
+  if (scene && std::string(w.outer) == "triangles" && at.outer_total > scene->triangles.size())
+    ImGui::TextDisabled("%zu in the scene + %llu from tessellating its spheres and shapes", scene->triangles.size(),
+                        (unsigned long long)(at.outer_total - scene->triangles.size()));
   ImGui::PushFont(mono);
   char buf[160];
   std::vector<std::string> items;
@@ -119,18 +123,24 @@ void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono
     items.push_back("last test: " + s);
   }
   const Counters& k = cursor->frame().counters;
-  std::snprintf(buf, sizeof buf, "tests %llu", (unsigned long long)k.intersection_tests);
+  // The counters in words (a rasterizer's tests are coverage tests, its shadow counts shadow-map lookups).
+  const bool raster = cursor->loop() == "raster";
+  std::snprintf(buf, sizeof buf, "%s %llu", raster ? "coverage tests" : "ray-primitive tests",
+                (unsigned long long)k.intersection_tests);
   items.push_back(buf);
-  std::snprintf(buf, sizeof buf, "depth +%llu -%llu", (unsigned long long)k.depth_tests_passed,
-                (unsigned long long)k.depth_tests_failed);
-  items.push_back(buf);
-  std::snprintf(buf, sizeof buf, "shadow %llu", (unsigned long long)k.shadow_rays);
-  items.push_back(buf);
-  if (k.bvh_nodes_visited) {
-    std::snprintf(buf, sizeof buf, "nodes %llu", (unsigned long long)k.bvh_nodes_visited);
+  if (k.depth_tests_passed || k.depth_tests_failed) {
+    std::snprintf(buf, sizeof buf, "depth tests: %llu won, %llu behind", (unsigned long long)k.depth_tests_passed,
+                  (unsigned long long)k.depth_tests_failed);
     items.push_back(buf);
   }
-  std::snprintf(buf, sizeof buf, "work %llu", (unsigned long long)cursor->work());
+  std::snprintf(buf, sizeof buf, "%s %llu", raster ? "shadow-map lookups" : "shadow rays",
+                (unsigned long long)k.shadow_rays);
+  items.push_back(buf);
+  if (k.bvh_nodes_visited) {
+    std::snprintf(buf, sizeof buf, "BVH nodes %llu", (unsigned long long)k.bvh_nodes_visited);
+    items.push_back(buf);
+  }
+  std::snprintf(buf, sizeof buf, "work %llu tests", (unsigned long long)cursor->work());
   items.push_back(buf);
   draw_flowing(items, ImGui::GetContentRegionAvail().x);
   ImGui::PopFont();

@@ -96,7 +96,9 @@ void ViewerApp::open_lesson(int index) {
   SceneState scene(catalog_for(config_));
   bool opened = l.scene.empty() ? scene.open(0) : scene.open_path(l.scene);
   if (!opened) std::cerr << "rastray view: lesson " << l.name << ": " << scene.error() << "\n";
-  compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings_from(l));
+  CompareSettings settings = settings_from(l);
+  settings.zoom = PanelZoom::Fill;  // a lesson's small frame enlarged to fill the window
+  compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings);
   compare_->set_lockstep(l.lockstep);
   if (l.step_outer >= 0) compare_->start_stepping(uint64_t(l.step_outer));
   if (l.pin_x >= 0 && l.pin_y >= 0) compare_->pin(l.pin_x, l.pin_y);

@@ -59,7 +59,7 @@ TEST(ViewerReferee, WhoIsRightShowsTheRefereesClassesAndVerdicts) {
     for (int x = 0; x < 320; ++x) expected.set(x, y, overlay.get(x, y));
   test::ImageAgreement agree = test::compare_images(shown, expected);
   EXPECT_EQ(agree.max_difference, 0);
-  // A pixel on the sphere: tessellation magenta.
+  // A pixel on the sphere: tessellation sky blue.
   glm::u8vec3 probed = shown.get(230, 100), magenta = mismatch_color(MismatchClass::Tessellation);
   EXPECT_EQ(probed, magenta) << int(probed.r) << " " << int(probed.g) << " " << int(probed.b);
   EXPECT_EQ(report.pixel[a.index(230, 100)], MismatchClass::Tessellation);
@@ -68,7 +68,7 @@ TEST(ViewerReferee, WhoIsRightShowsTheRefereesClassesAndVerdicts) {
 TEST(ViewerCli, AnUnknownDiffModeIsBadInput) {
   auto r = test::run_cli("view --diff-mode who --screenshot /tmp/never.png");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("--diff-mode: expected depth, colour, mismatch or referee, got who"), std::string::npos)
+  EXPECT_NE(r.err.find("--diff-mode: expected depth, colour, mismatch, referee or shadows, got who"), std::string::npos)
       << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }

@@ -24,6 +24,9 @@ struct Screenshot {
   nlohmann::json sidecar;
   // The rectangle of panel `name` ("left", "right", "diff") as an image; fails the test if it is missing.
   Image8 panel(const std::string& name) const;
+  // The same at one screen pixel per frame pixel: a panel magnified by a whole factor (the viewer enlarges a
+  // small frame so) is read at the centre of each frame pixel's block.
+  Image8 frame(const std::string& name) const;
 };
 
 struct ImageAgreement {
@@ -98,6 +101,21 @@ inline Image8 Screenshot::panel(const std::string& name) const {
     Image8 out(w, h);
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) out.set(i, j, image.get(x + i, y + j));
+    return out;
+  }
+  ADD_FAILURE() << "the sidecar has no panel " << name;
+  return {};
+}
+
+inline Image8 Screenshot::frame(const std::string& name) const {
+  for (const auto& p : sidecar.at("panels")) {
+    if (p.at("name") != name) continue;
+    const int x = p.at("x"), y = p.at("y"), w = p.at("frame_width"), h = p.at("frame_height");
+    const double scale = p.at("scale");
+    Image8 out(w, h);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+        out.set(i, j, image.get(x + int((i + 0.5) * scale), y + int((j + 0.5) * scale)));
     return out;
   }
   ADD_FAILURE() << "the sidecar has no panel " << name;
