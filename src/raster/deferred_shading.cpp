@@ -35,20 +35,20 @@ ShadowMaps build_shadow_maps(const Scene& scene, const Features& features, const
   return maps;
 }
 
+ShadingPoint shading_point(const Scene& scene, const CameraFrame& cam, const RasterTriangle& t, glm::dvec2 bary) {
+  if (!t.tessellated()) {
+    SurfaceHit surface = triangle_surface(scene, t.prim, bary, cam.eye);
+    return {surface, surface.point};
+  }
+  // A tessellated sphere or shape: the point on its triangle, shaded as the analytic surface there.
+  glm::dvec3 point = (1.0 - bary.x - bary.y) * t.p[0] + bary.x * t.p[1] + bary.y * t.p[2];
+  return {analytic_or_triangle_surface(scene, PrimitiveHit{t.prim, 0, 0, 0}, point, cam.eye), point};
+}
+
 void shade_pixel(const DeferredShading& s, const VisibilityBuffer& vb, size_t i, std::span<float> visible,
                  FrameBuffer& frame, Counters& counters) {
   const RasterTriangle& t = s.triangles[vb.source[i]];
-  SurfaceHit surface;
-  glm::dvec3 point;  // where the shadow map is looked up, in double: float would be 0.5 off at 10^7
-  if (!t.tessellated()) {
-    surface = triangle_surface(s.scene, t.prim, vb.bary[i], s.cam.eye);
-    point = surface.point;
-  } else {
-    // A tessellated sphere or shape: the point on its triangle, shaded as the analytic surface there.
-    glm::dvec2 b = vb.bary[i];
-    point = (1.0 - b.x - b.y) * t.p[0] + b.x * t.p[1] + b.y * t.p[2];
-    surface = analytic_or_triangle_surface(s.scene, PrimitiveHit{t.prim, 0, 0, 0}, point, s.cam.eye);
-  }
+  auto [surface, point] = shading_point(s.scene, s.cam, t, vb.bary[i]);
   surface.depth = vb.depth[i];
   for (size_t l = 0; l < s.scene.lights.size(); ++l) {
     visible[l] = 1.0f;

@@ -9,6 +9,7 @@
 #include "common/scene/camera.h"
 #include "common/scene/scene.h"
 #include "common/shading/drawn_triangles.h"
+#include "common/shading/primitive_hit.h"
 #include "common/shading/render_options.h"
 #include "raster/shadow_map.h"
 #include "raster/zbuffer.h"
@@ -29,6 +30,14 @@ struct DeferredShading {
   const std::vector<RasterTriangle>& triangles;
   const ShadowMaps& shadow_maps;  // a light without a map is taken as reaching every point
 };
+
+// The surface a visibility-buffer sample of triangle t shows (barycentrics `bary`), and the point its shadow
+// maps are looked up from (in double: as a float it would be 0.5 off at 10^7).
+struct ShadingPoint {
+  SurfaceHit surface;
+  glm::dvec3 point;
+};
+ShadingPoint shading_point(const Scene& scene, const CameraFrame& cam, const RasterTriangle& t, glm::dvec2 bary);
 
 // Covered pixel i of the visibility buffer: its surface, shadow-map lookups into visible[l] (1 lit, 0 in
 // shadow), shading, and the write of colour, depth and primitive into the frame.

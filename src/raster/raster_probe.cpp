@@ -3,6 +3,7 @@
 #include "raster/raster.h"
 
 #include "common/shading/drawn_triangles.h"
+#include "raster/deferred_shading.h"
 #include "raster/edge_arithmetic.h"
 #include "raster/pixel_rules.h"
 #include "raster/triangle_setup.h"
@@ -20,7 +21,10 @@ class EdgeExplainer : public PixelExplainer {
       : scene_(std::move(scene)),
         options_(options),
         cam_(scene_->camera),
-        triangles_(raster_triangles(*scene_, cam_, options)) {}
+        triangles_(raster_triangles(*scene_, cam_, options)) {
+    Counters k;
+    shadow_maps_ = build_shadow_maps(*scene_, scene_->features(), triangles_, options_, k);
+  }
 
   PixelExplanation explain(uint32_t frame_prim, int x, int y) const override {
     const PixelRules rules = pixel_rules(options_);
@@ -54,10 +58,38 @@ class EdgeExplainer : public PixelExplainer {
         if (exact) mark_exact_edges(t, c, x, y, best);
       }
     }
-    return {best, std::nullopt};
+    if (!have) return {best, std::nullopt, {}};
+    return {best, std::nullopt, shadows(triangles_[size_t(best.triangle)], best.bary)};
   }
 
  private:
+  // Each light's shadow-map lookup at the surface the pixel shows, as the deferred shading makes it.
+  std::vector<ShadowProbe> shadows(const RasterTriangle& t, glm::dvec2 bary) const {
+    std::vector<ShadowProbe> out;
+    const Features features = scene_->features();
+    const ShadingPoint at = shading_point(*scene_, cam_, t, bary);
+    for (size_t l = 0; l < scene_->lights.size(); ++l) {
+      ShadowProbe p;
+      p.light = int(l);
+      if (needs_shadow_test(*scene_, features, at.surface, l) && shadow_maps_[l]) {
+        const CubeShadowMap::Lookup k = shadow_maps_[l]->lookup(at.point, glm::dvec3(at.surface.geometric_normal),
+                                                                options_.shadow_bias, options_.shadow_normal_offset);
+        p.tested = true;
+        p.lit = k.lit;
+        p.face = k.face;
+        p.texel_x = k.x;
+        p.texel_y = k.y;
+        p.stored = k.stored;
+        p.compared = k.compared;
+        p.bias = options_.shadow_bias;
+        p.normal_offset_texels = options_.shadow_normal_offset;
+        p.normal_offset = k.offset;
+      }
+      out.push_back(p);
+    }
+    return out;
+  }
+
   // The probe of RasterTriangle k (screen triangle t) at the pixel: its edges, tie rules, depth, barycentrics.
   EdgeProbe describe(const ScreenTriangle& t, const Coverage& c, const Interpolated& at, uint32_t k, int covering,
                      const PixelRules& rules) const {
@@ -92,6 +124,7 @@ class EdgeExplainer : public PixelExplainer {
   RenderOptions options_;
   CameraFrame cam_;
   std::vector<RasterTriangle> triangles_;
+  ShadowMaps shadow_maps_;  // built once, as the frame's
 };
 
 }  // namespace

@@ -36,9 +36,40 @@ class RayExplainer : public PixelExplainer {
       probe.prim = hit->prim;
       probe.t = hit->t;
       probe.bary = {hit->b1, hit->b2};
-      probe.depth = surface_at(*scene_, *hit, r.ray, cam_).depth;
+      SurfaceHit surface = surface_at(*scene_, *hit, r.ray, cam_);
+      probe.depth = surface.depth;
+      return {std::nullopt, probe, shadows(surface, test)};
     }
-    return {std::nullopt, probe};
+    return {std::nullopt, probe, {}};
+  }
+
+  // Each light's shadow ray from the surface, as the loop casts it (shade_hit), and its nearest occluder.
+  std::vector<ShadowProbe> shadows(const SurfaceHit& surface, const geometry::RayTriangleTest& test) const {
+    std::vector<ShadowProbe> out;
+    const Features features = scene_->features();
+    for (size_t l = 0; l < scene_->lights.size(); ++l) {
+      ShadowProbe p;
+      p.light = int(l);
+      p.by_ray = true;
+      if (needs_shadow_test(*scene_, features, surface, l)) {
+        ShadowRay s = shadow_ray(surface, scene_->lights[l], options_);
+        Counters k;
+        p.tested = true;
+        p.origin = s.ray.origin;
+        p.offset = glm::length(s.ray.origin - surface.point);
+        p.t_min = s.t_min;
+        p.t_max = s.t_max;
+        p.lit = !(bvh_     ? bvh_->occluded(s.ray, s.t_min, s.t_max, test, k)
+                  : accel_ ? accel_->occluded(s.ray, s.t_min, s.t_max, test, k)
+                           : AllPrimitives{*scene_}.occluded(s.ray, s.t_min, s.t_max, test, k));
+        if (auto blocker = AllPrimitives{*scene_}.closest(s.ray, s.t_min, s.t_max, test, k)) {
+          p.occluder = blocker->prim;
+          p.hit_t = blocker->t;
+        }
+      }
+      out.push_back(p);
+    }
+    return out;
   }
 
  private:

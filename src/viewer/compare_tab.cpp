@@ -251,7 +251,7 @@ void CompareTab::draw_panels(ImFont* mono) {
     labels[size_t(panel)] =
         panel < 2 ? loop_label(panel, stepping_ ? stepping_->renderer(panel) : panels_[panel]->result().renderer,
                                *panels_[panel], stepping_ != nullptr,
-                               settings_words(settings_.options[size_t(panel)], settings_.options[size_t(1 - panel)]))
+                               side_words(panel))
                   : diff_label(settings_.diff.mode, settings_.left, settings_.right, diff_.referee_status());
     if (present_) {  // the projector layout: the title and the status on one line (wrapped if need be)
       PanelLabel& l = labels[size_t(panel)];
@@ -302,6 +302,13 @@ void CompareTab::draw_panels(ImFont* mono) {
   ImGui::EndTable();
 }
 
+// What this side alone was set to, of the options its loop uses.
+std::string CompareTab::side_words(int side) const {
+  const std::string& renderer = side == 0 ? settings_.left : settings_.right;
+  const bool rays = renderer != "raster" && renderer != "gl";  // raster-naive tests rays per pixel
+  return settings_words(settings_.options[size_t(side)], settings_.options[size_t(1 - side)], rays);
+}
+
 // Under a panel: a loop's counters, stage times and cost key, or the diff's key and figures.
 void CompareTab::draw_panel_numbers(int panel, ImFont* mono, float width) {
   if (panel < 2) {
@@ -311,7 +318,9 @@ void CompareTab::draw_panel_numbers(int panel, ImFont* mono, float width) {
       draw_cost_key(f && f->cost.recorded() ? total_cost_words(f->cost) : "", panels_[panel]->cost_max(), width);
     }
   } else {
-    ColourBarLabels names_ab{settings_.left, settings_.right};
+    // The same renderer on both sides: the keys say which side, not the renderer twice.
+    const bool same = settings_.left == settings_.right;
+    ColourBarLabels names_ab{same ? "left" : settings_.left, same ? "right" : settings_.right};
     draw_diff_stats(diff_, settings_.diff, names_ab, mono, width);
   }
 }
@@ -481,6 +490,17 @@ nlohmann::json CompareTab::describe() const {
           {"raster_traversal", std::string(name_of(lp.result().options.raster_traversal, kRasterTraversalNames))},
           {"cost_map", lp.result().options.cost_map}};
       if (lp.show_mode() == ShowMode::Cost) p["cost_max"] = lp.cost_max();
+      // The probe's shadow tests at the probed pixel, per light (what the probe readout shows).
+      if (probes_[i]) {
+        nlohmann::json shadows = nlohmann::json::array();
+        for (const ShadowProbe& sp : probes_[i]->shadows)
+          shadows.push_back({{"light", sp.light},      {"tested", sp.tested},   {"lit", sp.lit},
+                             {"by_ray", sp.by_ray},    {"offset", sp.offset},   {"t_min", sp.t_min},
+                             {"occluder", sp.occluder == kNoPrim ? -1 : int64_t(sp.occluder)},
+                             {"face", sp.face},        {"bias", sp.bias},       {"normal_offset", sp.normal_offset},
+                             {"normal_offset_texels", sp.normal_offset_texels}});
+        p["probe"] = {{"x", probes_[i]->x}, {"y", probes_[i]->y}, {"shadows", shadows}};
+      }
       if (settings_.structure.show && walks_[i])
         p["structure"] = {{"describe", structure_.describe()},
                           {"depth", settings_.structure.depth},

@@ -81,6 +81,7 @@ class CompareTab {
   void draw_below_panels(ImFont* mono);
   void draw_below_contents(ImFont* mono);
   void draw_panel_numbers(int panel, ImFont* mono, float width);
+  std::string side_words(int side) const;
   void draw_referee_probe() const;
   float panel_scale(float avail_w, float avail_h, int w, int h) const;
   // The frame size the loops render at: the chosen one, or in the projector layout the panels' shape.

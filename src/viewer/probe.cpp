@@ -41,6 +41,7 @@ PixelProbe Prober::probe(const std::string& renderer, const std::shared_ptr<cons
              std::string(name_of(options.accel, kAccelNames)) + " render's own";
   p.edges = e.edges;
   p.ray = e.ray;
+  p.shadows = e.shadows;
   return p;
 }
 

@@ -4,7 +4,9 @@
 //   rasterizer (fast): the screen triangles whose edge functions cover the pixel centre, the three edge
 //     values (opposite vertex 0, 1, 2, scaled so inside >= 0), the perspective-correct depth and barycentrics;
 //   ray-testing loops (raytrace, raytrace-naive, raster-naive): the closest hit t, its barycentrics and depth,
-//     and how many primitives (and BVH nodes) the ray was tested against.
+//     and how many primitives (and BVH nodes) the ray was tested against;
+//   and for each light the shadow test at the surface: the shadow ray (origin, its offset, t range, the
+//     nearest occluder) or the shadow-map lookup (face, texel, stored and compared depth, bias, normal offset).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -30,6 +32,7 @@ struct PixelProbe {
   // What the loop computed there, recomputed.
   std::optional<EdgeProbe> edges;
   std::optional<RayProbe> ray;
+  std::vector<ShadowProbe> shadows;  // per light: the shadow ray or the shadow-map lookup at the surface
   // The frame's cost maps there (FrameBuffer::cost), per kind; nothing for a kind not recorded.
   std::array<std::optional<uint32_t>, kCostKinds> cost;
   std::string note;  // e.g. why nothing could be recomputed

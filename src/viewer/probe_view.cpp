@@ -71,6 +71,33 @@ void ray(const RayProbe& r, const Scene* scene, bool bvh) {
   else
     ImGui::Text("tested %llu primitives (every one)", (unsigned long long)r.primitives_tested);
 }
+// Each light's shadow test, in the loop's own terms.
+void shadows(const std::vector<ShadowProbe>& list, const Scene* scene) {
+  for (const ShadowProbe& s : list) {
+    if (!s.tested) {
+      ImGui::Text("light %d: no shadow test (faces away, or casts no shadow)", s.light);
+      continue;
+    }
+    const char* verdict = s.lit ? "lit" : "in shadow";
+    if (s.by_ray) {
+      ImGui::Text("light %d: shadow ray, %s", s.light, verdict);
+      // Its origin: off by the error bound, or the hit point rounded to float (epsilon's rule); t runs from
+      // 0 at the origin to 1 at the light.
+      ImGui::Text("  starts %.3g from the surface point; t in [%.3g, %.6g] of the way", s.offset, s.t_min, s.t_max);
+      if (s.occluder != kNoPrim)
+        ImGui::Text("  nearest occluder %s at t = %.6g", primitive_name(s.occluder, scene).c_str(), s.hit_t);
+      else
+        ImGui::TextUnformatted("  nothing between the surface and the light");
+    } else if (s.face >= 0) {
+      ImGui::Text("light %d: shadow map, %s", s.light, verdict);
+      ImGui::Text("  face %d, texel (%d, %d): stored %.7g", s.face, s.texel_x, s.texel_y, s.stored);
+      ImGui::Text("  compared %.7g <= stored x (1 + %.2g)?", s.compared, s.bias);
+      ImGui::Text("  looked up %.2f texels (%.3g) off the surface", s.normal_offset_texels, s.normal_offset);
+    } else {
+      ImGui::Text("light %d: shadow map, lit (nothing in that face's view)", s.light);
+    }
+  }
+}
 }  // namespace
 
 void draw_probe(const PixelProbe& p, const Scene* scene, ImFont* mono) {
@@ -84,6 +111,7 @@ void draw_probe(const PixelProbe& p, const Scene* scene, ImFont* mono) {
     ImGui::Text("frame: depth %.7g  prim %u  colour %d %d %d", p.depth, p.prim, c.r, c.g, c.b);
   if (p.edges) edges(*p.edges, scene);
   if (p.ray) ray(*p.ray, scene, p.ray->through_bvh);
+  shadows(p.shadows, scene);
   std::string cost = cost_words(p);
   if (!cost.empty()) ImGui::TextWrapped("cost: %s", cost.c_str());
   if (!p.note.empty()) ImGui::TextDisabled("%s", p.note.c_str());

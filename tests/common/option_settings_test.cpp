@@ -68,3 +68,21 @@ TEST(OptionSettings, BadTextNamesWhereItCameFrom) {
 
 }  // namespace
 }  // namespace rastray
+
+namespace rastray {
+namespace {
+
+// A side's label names only what its own loop uses: the tessellation is the rasterizer's, epsilon the rays'.
+TEST(OptionSettings, ASidesWordsKeepToItsKindOfLoop) {
+  RenderOptions a, b;
+  apply_settings(a, {"tessellation=12", "shadow-epsilon=0", "threads=2"}, "--left-set");
+  EXPECT_EQ(settings_words(a, b, false), "threads=2, tessellation=12");
+  EXPECT_EQ(settings_words(a, b, true), "threads=2, shadow-offset=epsilon, shadow-epsilon=0");
+  for (std::string_view key : setting_keys()) (void)setting_scope(key);  // every key has a scope
+  EXPECT_EQ(setting_scope("precision"), SettingScope::Rays);
+  EXPECT_EQ(setting_scope("depth-format"), SettingScope::Raster);
+  EXPECT_EQ(setting_scope("texture-filter"), SettingScope::Both);
+}
+
+}  // namespace
+}  // namespace rastray

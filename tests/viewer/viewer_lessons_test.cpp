@@ -54,13 +54,37 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
     ASSERT_TRUE(left && right && diff) << name;
     EXPECT_EQ((*left)["renderer"], lesson.value("left", "raster")) << name;
     EXPECT_EQ((*right)["renderer"], lesson.value("right", "raytrace")) << name;
-    EXPECT_GT(test::distinct_colours(shot.panel("left")), 8u) << name;
-    EXPECT_GT(test::distinct_colours(shot.panel("right")), 8u) << name;
+    // Not blank: a picture has many colours; a cost view at least two (every pixel of the screen traversal
+    // costs the same, so its panel is one colour and the frame's border).
+    const bool cost = lesson.value("show_left", "") == "cost";
+    EXPECT_GT(test::distinct_colours(shot.panel("left")), cost ? 1u : 8u) << name;
+    EXPECT_GT(test::distinct_colours(shot.panel("right")), cost ? 1u : 8u) << name;
     if (lesson.contains("step_outer")) {
       ASSERT_TRUE(s.contains("stepping")) << name;
       EXPECT_EQ(s["stepping"]["preset_outer_steps"], lesson["step_outer"]) << name;
     } else {
       EXPECT_TRUE((*left)["complete"].get<bool>() && (*right)["complete"].get<bool>()) << name;
+    }
+    if (name == "shadow_rays" || name == "shadow_map") {
+      // The probe's shadow test at the pinned pixel, in each loop's own terms: the shadow ray from the point
+      // rounded to float (within 5e-7 of it at a magnitude near 5) with t_min 0 (epsilon 0) against a t_min
+      // above 0 (1e-4, scaled, over the length to the light); the shadow-map lookup from the point itself
+      // (offset 0, bias 0) against 1.5 texels off the surface with bias 0.002.
+      const json &l = (*left)["probe"]["shadows"][0], &r = (*right)["probe"]["shadows"][0];
+      ASSERT_TRUE(l["tested"].get<bool>() && r["tested"].get<bool>()) << name;
+      if (name == "shadow_rays") {
+        EXPECT_TRUE(l["by_ray"].get<bool>() && r["by_ray"].get<bool>());
+        EXPECT_EQ(l["t_min"].get<double>(), 0.0);
+        EXPECT_LT(l["offset"].get<double>(), 5e-7);
+        EXPECT_GT(r["t_min"].get<double>(), 0.0);
+      } else {
+        EXPECT_FALSE(l["by_ray"].get<bool>() || r["by_ray"].get<bool>());
+        EXPECT_EQ(l["bias"].get<double>(), 0.0);
+        EXPECT_EQ(l["normal_offset"].get<double>(), 0.0);
+        EXPECT_EQ(r["normal_offset_texels"].get<double>(), 1.5);
+        EXPECT_GT(r["normal_offset"].get<double>(), 0.0);
+        EXPECT_GE(r["face"].get<int>(), 0);
+      }
     }
     if (lesson.value("diff", "") == "shadows") {
       // The shadow lessons put the acne on their left side (epsilon 0; bias and normal offset 0): thousands of

@@ -174,6 +174,16 @@ std::string keys_words() {
 
 }  // namespace
 
+SettingScope setting_scope(std::string_view key) {
+  for (std::string_view k : {"shadow-offset", "shadow-epsilon", "shadow-epsilon-fixed", "root-finder", "bound",
+                             "root-tolerance", "root-steps", "ray-triangle", "precision", "accel"})
+    if (k == key) return SettingScope::Rays;
+  for (std::string_view k : {"shadow-bias", "shadow-normal-offset", "shadow-map-size", "sphere-segments",
+                             "tessellation", "edge-functions", "top-left", "affine", "raster-traversal", "depth-format"})
+    if (k == key) return SettingScope::Raster;
+  return SettingScope::Both;
+}
+
 std::vector<std::string_view> setting_keys() {
   std::vector<std::string_view> keys;
   for (const SettingRule& r : rules()) keys.push_back(r.key);
@@ -218,6 +228,15 @@ std::vector<std::string> settings_that_differ(const RenderOptions& side, const R
 std::string settings_words(const RenderOptions& side, const RenderOptions& base) {
   std::string words;
   for (const std::string& s : settings_that_differ(side, base)) words += (words.empty() ? "" : ", ") + s;
+  return words;
+}
+
+std::string settings_words(const RenderOptions& side, const RenderOptions& base, bool rays) {
+  std::string words;
+  for (const std::string& s : settings_that_differ(side, base)) {
+    SettingScope scope = setting_scope(s.substr(0, s.find('=')));
+    if (scope == SettingScope::Both || (scope == SettingScope::Rays) == rays) words += (words.empty() ? "" : ", ") + s;
+  }
   return words;
 }
 

@@ -24,11 +24,18 @@ void apply_setting(RenderOptions& options, const OptionSetting& setting, const s
 // selects shadow-offset=epsilon unless the list sets shadow-offset itself.
 void apply_settings(RenderOptions& options, const std::vector<std::string>& settings, const std::string& option);
 
+// Which loops an option changes: the ray-testing loops (raytrace, raytrace-naive, raster-naive), the
+// triangle rasterizers (raster, gl), or both.
+enum class SettingScope { Rays, Raster, Both };
+SettingScope setting_scope(std::string_view key);
+
 // Every key, in the order of the help text.
 std::vector<std::string_view> setting_keys();
 // Where `side` differs from `base`, as KEY=VALUE texts in the table's order (what a side changed: its label).
 std::vector<std::string> settings_that_differ(const RenderOptions& side, const RenderOptions& base);
-// The same, joined by ", " ("" when they are the same).
+// The same, joined by ", " ("" when they are the same); with `rays` given, only the options that change
+// that kind of loop (a ray-testing one when true).
 std::string settings_words(const RenderOptions& side, const RenderOptions& base);
+std::string settings_words(const RenderOptions& side, const RenderOptions& base, bool rays);
 
 }  // namespace rastray

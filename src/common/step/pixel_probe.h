@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "common/image/framebuffer.h"
 
@@ -36,10 +37,28 @@ struct RayProbe {  // a ray-testing loop at one pixel
   bool through_bvh = false;
 };
 
-// What one renderer's loop did at a pixel: its edge functions, or its ray.
+// One light's shadow test at the pixel's surface point: a raycaster's shadow ray, or the rasterizer's
+// shadow-map lookup.
+struct ShadowProbe {
+  int light = 0;
+  bool tested = false;  // false: no test was needed (the surface faces away, or the light casts no shadows)
+  bool lit = true;
+  bool by_ray = false;
+  // The shadow ray: its origin, how far that is from the surface point, its t range, the nearest occluder.
+  glm::dvec3 origin{0};
+  double offset = 0, t_min = 0, t_max = 0, hit_t = 0;
+  uint32_t occluder = kNoPrim;
+  // The lookup: the cube face and texel, the depth stored there against the point's, the relative bias, and
+  // how far the point was pushed along its normal (texels and world units).
+  int face = -1, texel_x = 0, texel_y = 0;
+  double stored = 0, compared = 0, bias = 0, normal_offset_texels = 0, normal_offset = 0;
+};
+
+// What one renderer's loop did at a pixel: its edge functions, or its ray, and its shadow tests.
 struct PixelExplanation {
   std::optional<EdgeProbe> edges;
   std::optional<RayProbe> ray;
+  std::vector<ShadowProbe> shadows;  // per light, at the surface the pixel shows
 };
 
 // Explains pixels of one scene and option set; built once (it may build the renderer's triangles or BVH).
