@@ -1,5 +1,6 @@
 #include "viewer/colour_bar.h"
 
+#include "compare/mismatch_words.h"
 #include "viewer/shadow_view.h"
 
 #include <imgui.h>
@@ -29,6 +30,7 @@ std::string format_value(double v) {
 struct Swatch {
   glm::u8vec3 colour;
   std::string text;
+  std::string tooltip = {};  // shown when the swatch is hovered (what a class means)
 };
 
 // Colour squares with their meaning, as many to a line as fit `width`.
@@ -47,6 +49,7 @@ void swatches(const std::vector<Swatch>& items, float width) {
     ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + h, p.y + h), to_imgui(items[i].colour));
     ImGui::GetWindowDrawList()->AddRect(p, ImVec2(p.x + h, p.y + h), IM_COL32(200, 200, 200, 255));
     ImGui::Dummy(ImVec2(h, h));
+    const bool hovered = ImGui::IsItemHovered();
     ImGui::SameLine();
     if (w > width) {  // wider than the column alone: wrapped beside its square, never cut
       ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width - h - gap);
@@ -56,6 +59,7 @@ void swatches(const std::vector<Swatch>& items, float width) {
     } else {
       ImGui::TextUnformatted(items[i].text.c_str());
     }
+    if (!items[i].tooltip.empty() && (hovered || ImGui::IsItemHovered())) ImGui::SetTooltip("%s", items[i].tooltip.c_str());
   }
 }
 
@@ -213,7 +217,8 @@ void draw_referee_key(const RefereeResult* judged, const std::string& status, fl
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
     if (r.count[c])
       classes.push_back(
-          {mismatch_color(MismatchClass(c)), class_words(MismatchClass(c)) + " " + std::to_string(r.count[c])});
+          {mismatch_color(MismatchClass(c)), class_words(MismatchClass(c)) + " " + std::to_string(r.count[c]),
+           mismatch_explanation(MismatchClass(c))});
   ImGui::TextWrapped(classes.empty() ? "the two frames show the same primitive and shadow on every pixel"
                                      : "where they differ, why (pixels):");
   ImGui::PopTextWrapPos();

@@ -7,6 +7,7 @@
 
 #include "common/image/cost_image.h"
 #include "common/shading/option_settings.h"
+#include "compare/mismatch_words.h"
 #include "renderers/loop_cursors.h"
 #include "renderers/registry.h"
 #include "viewer/colour_bar.h"
@@ -451,6 +452,8 @@ void CompareTab::draw_referee_probe() const {
   ImGui::TextColored(ImVec4(col.r / 255.0f, col.g / 255.0f, col.b / 255.0f, 1), "   referee: %s, %s",
                      class_words(c).c_str(),
                      verdict_words(judged->report.verdict[i], settings_.left, settings_.right).c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("(%s)", mismatch_explanation(c));  // what the class means, in a line
 }
 
 nlohmann::json CompareTab::describe() const {
