@@ -49,8 +49,9 @@ int print_lessons(const std::vector<viewer::Lesson>& lessons) {
   return 0;
 }
 
-// --lesson NAME: its index among the lessons (or "all" with --screenshot); throws InputError naming the choices.
-void choose_lesson(const ViewArgs& a, viewer::ViewerConfig& c) {
+// --lesson NAME: its index among the lessons (or "all" with --screenshot); throws InputError naming the choices,
+// or the named lesson file's own error.
+void choose_lesson(const ViewArgs& a, viewer::ViewerConfig& c, const std::vector<LessonProblem>& problems) {
   if (a.lesson.empty()) return;
   if (a.lesson == "all") {
     if (a.screenshot.empty()) throw InputError("--lesson all: shoots every lesson, so it needs --screenshot FILE.png");
@@ -64,6 +65,8 @@ void choose_lesson(const ViewArgs& a, viewer::ViewerConfig& c) {
     c.lesson = int(c.lessons.size()) - 1;
     return;
   }
+  for (const LessonProblem& p : problems)
+    if (p.name == a.lesson) throw InputError(p.error);
   std::string names;
   for (size_t i = 0; i < c.lessons.size(); ++i) {
     if (c.lessons[i].name == a.lesson) {
@@ -108,9 +111,12 @@ int run_view(ViewArgs& a) {
     if (!std::filesystem::is_directory(f)) throw InputError("--scenes " + f + ": expected a folder of scene files");
     c.scene_folders.push_back(f);
   }
-  c.lessons = read_lessons(lessons_folder(), scenes_folder(), a.common.render);
+  std::vector<LessonProblem> problems;
+  c.lessons = read_lessons(lessons_folder(), scenes_folder(), a.common.render, problems);
+  for (const LessonProblem& p : problems)
+    if (p.name != a.lesson) std::cerr << "warning: " << p.error << " (left out of the Lessons menu)\n";
   if (a.list_lessons) return print_lessons(c.lessons);
-  choose_lesson(a, c);
+  choose_lesson(a, c, problems);
   if (!a.probe.empty())
     std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
   refuse_screenshot_onto_input(a);

@@ -1,6 +1,7 @@
 #include "cli/lessons.h"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_common.h"
@@ -61,7 +62,7 @@ struct LessonReader {
 const std::vector<std::string> kFields = {"title",      "caption",    "tab",        "scene",     "left",
                                           "right",      "size",       "set",        "left_set",  "right_set",
                                           "show_left",  "show_right", "diff",       "structure", "step_outer",
-                                          "lockstep",   "probe"};
+                                          "lockstep",   "probe",      "camera"};
 
 // "compare", "playground[:TEST]" or "lab:PAGE[:stiff]".
 void read_tab(const LessonReader& r, viewer::Lesson& l) {
@@ -97,6 +98,20 @@ void read_views(const LessonReader& r, viewer::Lesson& l) {
   }
 }
 
+// "camera": {"yaw": degrees, "pitch": degrees, "zoom": wheel clicks}, each optional, from the home view.
+void read_camera(const LessonReader& r, viewer::Lesson& l) {
+  if (!r.j.contains("camera")) return;
+  const nlohmann::json& c = r.j["camera"];
+  if (!c.is_object()) r.fail("camera", "an object {\"yaw\": degrees, \"pitch\": degrees, \"zoom\": clicks}");
+  for (const auto& [key, value] : c.items()) {
+    if (key != "yaw" && key != "pitch" && key != "zoom") r.fail("camera", "yaw, pitch or zoom, got \"" + key + "\"");
+    if (!value.is_number() || std::abs(value.get<double>()) > 360) r.fail("camera", key + " a number from -360 to 360");
+  }
+  l.camera_yaw = c.value("yaw", 0.0);
+  l.camera_pitch = c.value("pitch", 0.0);
+  l.camera_zoom = c.value("zoom", 0.0);
+}
+
 }  // namespace
 
 viewer::Lesson read_lesson(const std::filesystem::path& file, const std::filesystem::path& scenes,
@@ -115,9 +130,7 @@ viewer::Lesson read_lesson(const std::filesystem::path& file, const std::filesys
   LessonReader r{j, name};
   viewer::Lesson l;
   l.file = name;
-  std::string stem = file.stem().string();
-  size_t digits = stem.find_first_not_of("0123456789");
-  l.name = digits != std::string::npos && digits > 0 && stem[digits] == '_' ? stem.substr(digits + 1) : stem;
+  l.name = lesson_name(file);
   l.title = r.text("title", l.name);
   l.caption = r.text("caption", "");
   if (l.caption.empty()) r.fail("caption", "two or three sentences for the class");
@@ -145,18 +158,31 @@ viewer::Lesson read_lesson(const std::filesystem::path& file, const std::filesys
   apply_settings(l.render[0], r.texts("left_set"), name + ": \"left_set\"");
   apply_settings(l.render[1], r.texts("right_set"), name + ": \"right_set\"");
   read_views(r, l);
+  read_camera(r, l);
   return l;
 }
 
+std::string lesson_name(const std::filesystem::path& file) {
+  std::string stem = file.stem().string();
+  size_t digits = stem.find_first_not_of("0123456789");
+  return digits != std::string::npos && digits > 0 && stem[digits] == '_' ? stem.substr(digits + 1) : stem;
+}
+
 std::vector<viewer::Lesson> read_lessons(const std::filesystem::path& folder, const std::filesystem::path& scenes,
-                                         const RenderOptions& shared) {
+                                         const RenderOptions& shared, std::vector<LessonProblem>& problems) {
   std::vector<std::filesystem::path> files;
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(folder, ec))
     if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   std::vector<viewer::Lesson> lessons;
-  for (const auto& f : files) lessons.push_back(read_lesson(f, scenes, shared));
+  for (const auto& f : files) {
+    try {
+      lessons.push_back(read_lesson(f, scenes, shared));
+    } catch (const InputError& e) {
+      problems.push_back({lesson_name(f), e.what()});
+    }
+  }
   return lessons;
 }
 

@@ -14,9 +14,16 @@ namespace rastray::cli {
 // naming the file and the field.
 viewer::Lesson read_lesson(const std::filesystem::path& file, const std::filesystem::path& scenes,
                            const RenderOptions& shared);
-// Every *.json of `folder`, in name order.
+// A lesson file that could not be read: its name (as --lesson takes it) and the one-line error.
+struct LessonProblem {
+  std::string name, error;
+};
+// Every *.json of `folder`, in name order; a file that cannot be read is left out and said in `problems`
+// (one bad file of an instructor's must not keep the viewer from opening).
 std::vector<viewer::Lesson> read_lessons(const std::filesystem::path& folder, const std::filesystem::path& scenes,
-                                         const RenderOptions& shared);
+                                         const RenderOptions& shared, std::vector<LessonProblem>& problems);
+// The name --lesson takes for a lesson file: its name without the leading number and .json.
+std::string lesson_name(const std::filesystem::path& file);
 // The folder of the lessons that come with rastray, and of its scenes.
 std::filesystem::path lessons_folder();
 std::filesystem::path scenes_folder();

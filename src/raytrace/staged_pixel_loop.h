@@ -29,9 +29,15 @@ struct RowBuffers {
   std::vector<float> visible;  // pixel-major: visible[p * lights + l]
 };
 
+// Pixels [first, end) of the frame in scan order.
+struct PixelSpan {
+  size_t first, end;
+};
+
 template <class Accel>
-void trace_row_in_stages(const FrameContext& f, const Accel& accel, size_t first, size_t end, PixelWork& work,
-                         RowBuffers& row, RayStageSeconds& seconds) {
+void trace_row_in_stages(const FrameContext& f, const Accel& accel, PixelSpan span, PixelWork& work, RowBuffers& row,
+                         RayStageSeconds& seconds) {
+  const size_t first = span.first, end = span.end;
   using Clock = std::chrono::steady_clock;
   const size_t n = end - first, width = size_t(f.width()), lights = f.scene.lights.size();
   row.hits.resize(n);
@@ -91,10 +97,10 @@ void trace_row_in_stages(const FrameContext& f, const Accel& accel, size_t first
     work.frame.set_shadowed(i, work.visible);
   }
   auto t3 = Clock::now();
-  auto span = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  seconds.primary += span(t0, t1);
-  seconds.shadow += span(t1s, t2);
-  seconds.shading += span(t1, t1s) + span(t2, t3);
+  auto between = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  seconds.primary += between(t0, t1);
+  seconds.shadow += between(t1s, t2);
+  seconds.shading += between(t1, t1s) + between(t2, t3);
 }
 
 // Every pixel of the frame, rows handed to the workers as trace_pixels does; the loop's wall time is split
@@ -111,7 +117,7 @@ void trace_frame_in_stages(const FrameContext& f, const Accel& accel, FrameBuffe
     std::vector<float> visible(f.scene.lights.size());
     Counters local;
     PixelWork work{frame, local, visible};
-    trace_row_in_stages(f, accel, b, e, work, rows[worker], seconds[worker]);
+    trace_row_in_stages(f, accel, {b, e}, work, rows[worker], seconds[worker]);
     counters[worker] += local;
   });
   RayStageSeconds total;

@@ -45,6 +45,15 @@ void CompareTab::orbit_by(double degrees) {
   rerender();
 }
 
+void CompareTab::turn_camera(double yaw, double pitch, double zoom_clicks) {
+  if (yaw == 0 && pitch == 0 && zoom_clicks == 0) return;
+  double h = scene_.base() ? scene_.base()->camera.height : 480;
+  scene_.camera().orbit(yaw / 180.0 * h, pitch / 180.0 * h, h);  // 180 degrees across the panel's height
+  scene_.camera().zoom(zoom_clicks);
+  scene_.camera_changed();
+  rerender();
+}
+
 // ---- rendering --------------------------------------------------------------------------------------
 
 void CompareTab::submit_if_due(int side) {
@@ -192,54 +201,6 @@ std::optional<float> CompareTab::draw(float ui_scale, ImFont* mono, double dt_s)
   update_probes();
   frame_changed_ = {false, false};
   return change.ui_scale;
-}
-
-void CompareTab::set_present(bool on) {
-  if (present_ == on) return;
-  present_ = on;
-  if (!on && present_size_.x > 0) {
-    present_size_ = glm::ivec2(0);
-    rerender();
-    if (stepping_) start_stepping(uint64_t(std::max<int64_t>(preset_outer_steps_, 0)));
-  }
-}
-
-void CompareTab::fit_present_size(float panel_w, float panel_h) {
-  const Scene* base = scene_.base();
-  if (!base || panel_w < 16 || panel_h < 16) return;
-  // As many pixels as the chosen size (or the scene's) has, in the panel's shape.
-  const double chosen = settings_.width > 0 ? double(settings_.width) * settings_.height
-                                            : double(base->camera.width) * base->camera.height;
-  const double aspect = double(panel_w) / panel_h;
-  glm::ivec2 size(int(std::lround(std::sqrt(chosen * aspect))), 0);
-  size.y = std::max(1, int(std::lround(size.x / aspect)));
-  size.x = std::max(1, size.x);
-  // Kept while within 3 % (a resize by a few pixels does not re-render).
-  const glm::ivec2 now = present_size_;
-  if (now.x > 0 && std::abs(size.x - now.x) <= now.x * 0.03 && std::abs(size.y - now.y) <= now.y * 0.03) return;
-  if (pinned_ && now.x > 0) *pinned_ = glm::ivec2(glm::dvec2(*pinned_) * glm::dvec2(size) / glm::dvec2(now));
-  if (pinned_ && now.x == 0) {
-    glm::ivec2 from = settings_.width > 0 ? glm::ivec2(settings_.width, settings_.height)
-                                          : glm::ivec2(base->camera.width, base->camera.height);
-    *pinned_ = glm::ivec2(glm::dvec2(*pinned_) * glm::dvec2(size) / glm::dvec2(from));
-  }
-  present_size_ = size;
-  rerender();
-  if (stepping_) start_stepping(uint64_t(std::max<int64_t>(preset_outer_steps_, 0)));
-}
-
-float CompareTab::panel_scale(float avail_w, float avail_h, int w, int h) const {
-  if (present_) {
-    const float gap = ImGui::GetStyle().ItemSpacing.x;
-    return std::max(0.1f, std::min((avail_w - 2 * gap - 2) / (3.0f * w), avail_h / float(h)));  // fill, both ways
-  }
-  if (settings_.zoom == PanelZoom::Actual) return 1;
-  if (settings_.zoom == PanelZoom::Double) return 2;
-  const float gap = ImGui::GetStyle().ItemSpacing.x;
-  float fit = std::min((avail_w - 2 * gap - 2) / (3.0f * w), avail_h / float(h));
-  // Shrink to fit; Fill also enlarges, by whole factors only, so each frame pixel stays a square block.
-  if (settings_.zoom == PanelZoom::Fill && fit >= 2) return std::floor(fit);
-  return std::clamp(fit, 0.1f, 1.0f);
 }
 
 void CompareTab::draw_panels(ImFont* mono) {
@@ -454,112 +415,6 @@ void CompareTab::draw_referee_probe() const {
                      verdict_words(judged->report.verdict[i], settings_.left, settings_.right).c_str());
   ImGui::SameLine();
   ImGui::TextDisabled("(%s)", mismatch_explanation(c));  // what the class means, in a line
-}
-
-nlohmann::json CompareTab::describe() const {
-  nlohmann::json panels = nlohmann::json::array();
-  const char* names[] = {"left", "right", "diff"};
-  const ImVec2 fb_scale = ImGui::GetIO().DisplayFramebufferScale;
-  for (int i = 0; i < 3; ++i) {
-    const PanelRect& r = rects_[i];
-    nlohmann::json p = {
-        {"name", names[i]},
-        // Framebuffer (screenshot) pixels: the top-left, the size on screen, screen pixels per frame pixel.
-        {"x", int(std::lround(r.min.x * fb_scale.x))},
-        {"y", int(std::lround(r.min.y * fb_scale.y))},
-        {"width", int(std::lround(r.image_width * r.scale * fb_scale.x))},
-        {"height", int(std::lround(r.image_height * r.scale * fb_scale.y))},
-        {"scale", r.scale * fb_scale.x},
-        {"frame_width", r.image_width},
-        {"frame_height", r.image_height},
-    };
-    nlohmann::json segments = nlohmann::json::array(), boxes = nlohmann::json::array();
-    for (const ScreenSegment& g : overlays_[i].segments) segments.push_back({g.a.x, g.a.y, g.b.x, g.b.y});
-    for (const glm::ivec4& b : overlays_[i].boxes) boxes.push_back({b.x, b.y, b.z, b.w});
-    // Drawn over the frame (frame pixels): segments 2 screen pixels wide, boxes' outlines at least 5 px wide.
-    p["overlays"] = {{"segments", segments}, {"pixel_boxes", boxes}};
-    if (i < 2) {
-      const LoopPanel& lp = *panels_[i];
-      p["renderer"] = stepping_ ? stepping_->renderer(i) : lp.result().renderer;
-      p["show"] = show_mode_name(lp.show_mode());
-      p["complete"] = lp.complete();
-      p["time_s"] = lp.result().time_s;
-      p["mean_time_s"] = lp.mean_time_s();
-      p["renders"] = lp.renders();
-      p["partial_frames"] = lp.partial_frames();
-      p["progressive"] = lp.result().progressive;
-      p["options"] = {
-          {"accel", std::string(name_of(lp.result().options.accel, kAccelNames))},
-          {"raster_traversal", std::string(name_of(lp.result().options.raster_traversal, kRasterTraversalNames))},
-          {"cost_map", lp.result().options.cost_map}};
-      if (lp.show_mode() == ShowMode::Cost) p["cost_max"] = lp.cost_max();
-      // The probe's shadow tests at the probed pixel, per light (what the probe readout shows).
-      if (probes_[i]) {
-        nlohmann::json shadows = nlohmann::json::array();
-        for (const ShadowProbe& sp : probes_[i]->shadows)
-          shadows.push_back({{"light", sp.light},      {"tested", sp.tested},   {"lit", sp.lit},
-                             {"by_ray", sp.by_ray},    {"offset", sp.offset},   {"t_min", sp.t_min},
-                             {"occluder", sp.occluder == kNoPrim ? -1 : int64_t(sp.occluder)},
-                             {"face", sp.face},        {"bias", sp.bias},       {"normal_offset", sp.normal_offset},
-                             {"normal_offset_texels", sp.normal_offset_texels}});
-        p["probe"] = {{"x", probes_[i]->x}, {"y", probes_[i]->y}, {"shadows", shadows}};
-      }
-      if (settings_.structure.show && walks_[i])
-        p["structure"] = {{"describe", structure_.describe()},
-                          {"depth", settings_.structure.depth},
-                          {"shapes", walks_[i]->shapes},
-                          {"pixel", {walks_[i]->pixel.x, walks_[i]->pixel.y}},
-                          {"entered", walks_[i]->walk.entered},
-                          {"entered_drawn", walks_[i]->entered_drawn},
-                          {"missed", walks_[i]->walk.missed},
-                          {"primitives", walks_[i]->walk.primitives},
-                          {"visit_rays", visits_[i].counts.rays},
-                          {"visits_max", visits_[i].counts.max},
-                          {"root_visits", visits_[i].counts.entered.count(0) ? visits_[i].counts.entered.at(0) : 0}};
-    } else {
-      p["mode"] = diff_mode_name(settings_.diff.mode);
-      if (settings_.diff.mode == DiffMode::Shadows) {
-        const ShadowCounts& k = diff_.shadow_counts();
-        p["shadows"] = {{"known", k.known},         {"left_only", k.left_only}, {"right_only", k.right_only},
-                        {"both", k.shadow_both},    {"lit_both", k.lit_both},   {"other_lights", k.other_lights}};
-      }
-      p["depth_scale"] = diff_.scale();
-      if (diff_.report()) p["report"] = to_json(*diff_.report());
-      if (const RefereeResult* r = diff_.referee())
-        p["referee"] = {
-            {"classes", to_json(r->report)}, {"verdicts", referee_json(r->report)}, {"seconds", r->seconds}};
-    }
-    panels.push_back(p);
-  }
-  nlohmann::json out = {{"panels", panels}, {"scene", scene_.catalog().entries()[scene_.current()].label}};
-  // The layout: the labels' boxes against what their words need, and the box below the panels (projector layout).
-  out["layout"] = {{"present", present_},
-                   {"label_height", label_height_ * fb_scale.y},
-                   {"label_needed", label_needed_ * fb_scale.y},
-                   {"frame", {frame_size().x, frame_size().y}}};
-  if (present_)
-    out["layout"]["below"] = {{"x", int(std::lround(below_rect_.min.x * fb_scale.x))},
-                              {"y", int(std::lround(below_rect_.min.y * fb_scale.y))},
-                              {"width", int(std::lround(below_rect_.image_width * fb_scale.x))},
-                              {"height", int(std::lround(below_rect_.image_height * fb_scale.y))}};
-  if (stepping_) {
-    nlohmann::json sides = nlohmann::json::array();
-    for (int side = 0; side < 2; ++side) {
-      const LoopCursor* c = stepping_->cursor(side);
-      if (!c) {
-        sides.push_back(nullptr);
-        continue;
-      }
-      CursorPosition at = c->position();
-      sides.push_back({{"loop", c->loop()},
-                       {"outer", at.outer},
-                       {"outer_total", at.outer_total},
-                       {"work", c->work()},
-                       {"done", c->done()}});
-    }
-    out["stepping"] = {{"preset_outer_steps", preset_outer_steps_}, {"cursors", sides}};
-  }
-  return out;
 }
 
 }  // namespace rastray::viewer

@@ -49,6 +49,8 @@ class CompareTab {
   void set_present(bool on);
   // Orbits the camera by `degrees` about the up axis (the rate check drives it, as a mouse drag would).
   void orbit_by(double degrees);
+  // Turns the camera about the up axis and up or down (degrees) and zooms by wheel clicks (a lesson's view).
+  void turn_camera(double yaw, double pitch, double zoom_clicks);
   // Pins the probe on frame pixel (x, y), as a click there does.
   void pin(int x, int y) { pinned_ = glm::ivec2(x, y); }
 
@@ -82,6 +84,11 @@ class CompareTab {
   void draw_below_contents(ImFont* mono);
   void draw_panel_numbers(int panel, ImFont* mono, float width);
   std::string side_words(int side) const;
+  // The sidecar's parts (compare_sidecar.cpp).
+  nlohmann::json panel_geometry_json(int i) const;
+  void describe_loop(int i, nlohmann::json& p) const;
+  void describe_diff(nlohmann::json& p) const;
+  nlohmann::json stepping_json() const;
   void draw_referee_probe() const;
   float panel_scale(float avail_w, float avail_h, int w, int h) const;
   // The frame size the loops render at: the chosen one, or in the projector layout the panels' shape.

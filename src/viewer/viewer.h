@@ -40,6 +40,9 @@ struct Lesson {
   int64_t step_outer = -1;  // >= 0: stepping, both loops advanced this many outer steps
   bool lockstep = false;
   int pin_x = -1, pin_y = -1;  // >= 0: the probe pinned there
+  // The camera from the scene's home view: turned about the up axis and up or down (degrees), and moved
+  // toward the target by this many mouse-wheel clicks (negative: away).
+  double camera_yaw = 0, camera_pitch = 0, camera_zoom = 0;
 };
 
 struct ViewerConfig {

@@ -100,6 +100,7 @@ void ViewerApp::open_lesson(int index) {
   settings.zoom = PanelZoom::Fill;  // a lesson's small frame enlarged to fill the window
   compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings);
   compare_->set_lockstep(l.lockstep);
+  compare_->turn_camera(l.camera_yaw, l.camera_pitch, l.camera_zoom);
   if (l.step_outer >= 0) compare_->start_stepping(uint64_t(l.step_outer));
   if (l.pin_x >= 0 && l.pin_y >= 0) compare_->pin(l.pin_x, l.pin_y);
   compare_->set_present(present_);

@@ -49,6 +49,7 @@ TEST(CliLessons, ABadLessonFileIsOneLineNamingTheField) {
            Case{R"({"caption": "x", "size": "0x0"})", "field \"size\": expected WxH"},
            Case{R"({"caption": "x", "scene": "nowhere.json"})", "field \"scene\": expected a scene file"},
            Case{R"({"caption": "x", "probe": [1]})", "field \"probe\": expected [X, Y]"},
+           Case{R"({"caption": "x", "camera": {"roll": 3}})", "field \"camera\": expected yaw, pitch or zoom"},
            Case{R"({"caption": )", "not JSON"},
        }) {
     auto file = dir / "my_lesson.json";
