@@ -1,10 +1,14 @@
-// The side-by-side tab's panel sizes: the scale a frame is drawn at (fit, fill, 1:1, 2:1), and the projector
-// layout's frame shaped like its panel.
+// The side-by-side tab's panels: the scale a frame is drawn at (fit, fill, 1:1, 2:1), the projector layout's
+// frame shaped like its panel, and the words around a panel (its side's own settings, its numbers).
 #include <imgui.h>
 #include <algorithm>
 #include <cmath>
 
+#include "common/image/cost_image.h"
+#include "common/shading/option_settings.h"
+#include "viewer/colour_bar.h"
 #include "viewer/compare_tab.h"
+#include "viewer/panel_labels.h"
 
 namespace rastray::viewer {
 
@@ -54,6 +58,29 @@ float CompareTab::panel_scale(float avail_w, float avail_h, int w, int h) const 
   // Shrink to fit; Fill also enlarges, by whole factors only, so each frame pixel stays a square block.
   if (settings_.zoom == PanelZoom::Fill && fit >= 2) return std::floor(fit);
   return std::clamp(fit, 0.1f, 1.0f);
+}
+
+// What this side alone was set to, of the options its loop uses.
+std::string CompareTab::side_words(int side) const {
+  const std::string& renderer = side == 0 ? settings_.left : settings_.right;
+  const bool rays = renderer != "raster" && renderer != "gl";  // raster-naive tests rays per pixel
+  return settings_words(settings_.options[size_t(side)], settings_.options[size_t(1 - side)], rays);
+}
+
+// Under a panel: a loop's counters, stage times and cost key, or the diff's key and figures.
+void CompareTab::draw_panel_numbers(int panel, ImFont* mono, float width) {
+  if (panel < 2) {
+    draw_loop_stats(*panels_[panel], mono, width);
+    if (panels_[panel]->show_mode() == ShowMode::Cost) {
+      const FrameBuffer* f = panels_[panel]->frame();
+      draw_cost_key(f && f->cost.recorded() ? total_cost_words(f->cost) : "", panels_[panel]->cost_max(), width);
+    }
+  } else {
+    // The same renderer on both sides: the keys say which side, not the renderer twice.
+    const bool same = settings_.left == settings_.right;
+    ColourBarLabels names_ab{same ? "left" : settings_.left, same ? "right" : settings_.right};
+    draw_diff_stats(diff_, settings_.diff, names_ab, mono, width);
+  }
 }
 
 }  // namespace rastray::viewer

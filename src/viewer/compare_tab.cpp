@@ -264,29 +264,6 @@ void CompareTab::draw_panels(ImFont* mono) {
   ImGui::EndTable();
 }
 
-// What this side alone was set to, of the options its loop uses.
-std::string CompareTab::side_words(int side) const {
-  const std::string& renderer = side == 0 ? settings_.left : settings_.right;
-  const bool rays = renderer != "raster" && renderer != "gl";  // raster-naive tests rays per pixel
-  return settings_words(settings_.options[size_t(side)], settings_.options[size_t(1 - side)], rays);
-}
-
-// Under a panel: a loop's counters, stage times and cost key, or the diff's key and figures.
-void CompareTab::draw_panel_numbers(int panel, ImFont* mono, float width) {
-  if (panel < 2) {
-    draw_loop_stats(*panels_[panel], mono, width);
-    if (panels_[panel]->show_mode() == ShowMode::Cost) {
-      const FrameBuffer* f = panels_[panel]->frame();
-      draw_cost_key(f && f->cost.recorded() ? total_cost_words(f->cost) : "", panels_[panel]->cost_max(), width);
-    }
-  } else {
-    // The same renderer on both sides: the keys say which side, not the renderer twice.
-    const bool same = settings_.left == settings_.right;
-    ColourBarLabels names_ab{same ? "left" : settings_.left, same ? "right" : settings_.right};
-    draw_diff_stats(diff_, settings_.diff, names_ab, mono, width);
-  }
-}
-
 void CompareTab::handle_input(const PanelInput& in, const PanelRect& rect) {
   if (in.hover) hover_ = in.hover;
   if (in.clicked && in.hover) pinned_ = pinned_ == in.hover ? std::nullopt : in.hover;
