@@ -250,7 +250,9 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
   print_run(side_name(a, 0), r.left);
   print_run(side_name(a, 1), r.right);
   if (a.three_way) print_run("gl", r.gl);
-  std::printf("  %scoverage mismatch %llu, primitive mismatch %llu, depth |diff| mean %.3g max %.3g, rel mean %.3g\n",
+  std::printf(
+      "  %scoverage mismatch %llu px, primitive mismatch %llu px, eye depth |diff| mean %.3g max %.3g (scene units), "
+      "relative mean %.3g\n",
               a.three_way ? (a.left + " vs " + a.right + ": ").c_str() : "",
               (unsigned long long)report.coverage_mismatch, (unsigned long long)report.prim_mismatch,
               report.depth_abs.mean, report.depth_abs.max, report.depth_rel.mean);
