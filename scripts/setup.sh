@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config ccache
-  libglm-dev libstb-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libtinyexr-dev
+  libglm-dev libstb-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libtinyexr-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmp-dev libmpfr-dev libboost-dev
   libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth

@@ -9,6 +9,7 @@
 #include "common/image/frame_limits.h"
 #include "common/scene/load/analytic_fields.h"
 #include "common/scene/load/json_fields.h"
+#include "common/scene/load/mesh_file.h"
 #include "common/scene/load/obj_loader.h"
 #include "common/scene/load/scene_loader.h"
 #include "common/scene/load/texture_file.h"
@@ -316,11 +317,20 @@ struct SceneParser {
       glm::dmat4 to_world = transform(f);
       size_t first = scene.positions.size();
       const uint32_t first_triangle = uint32_t(scene.triangles.size());
-      if (f.has("obj")) {
-        std::filesystem::path obj = resolve(f, "obj", f.string("obj", ""));
-        if (std::optional<std::string> why = missing_or_unreadable(obj))
-          throw InputError(f.field("obj") + ": " + obj.string() + ": " + *why);
-        append_obj(scene, obj, to_world, material);
+      if (f.has("mesh") || f.has("obj")) {
+        // "obj" is the older name of "mesh"; either names a file of any mesh format (mesh_file.h).
+        if (f.has("mesh") && f.has("obj")) f.fail("obj", "either \"mesh\" or its older name \"obj\", not both");
+        const std::string key = f.has("mesh") ? "mesh" : "obj";
+        std::filesystem::path mesh_path = resolve(f, key, f.string(key, ""));
+        if (std::optional<std::string> why = missing_or_unreadable(mesh_path))
+          throw InputError(f.field(key) + ": " + mesh_path.string() + ": " + *why);
+        // Under "obj" a file of another extension is read as OBJ, as it always was.
+        if (!is_mesh_file(mesh_path) && key == "obj")
+          append_obj(scene, mesh_path, to_world, material);
+        else if (!is_mesh_file(mesh_path))
+          f.fail(key, std::string("the path of ") + kMeshFileKinds);
+        else
+          append_mesh_file(scene, mesh_path, to_world, material);
       } else {
         MeshData mesh = f.has("shape") ? shape(f, f.string("shape", "")) : inline_mesh(f, where);
         check_positions(f, mesh, to_world);

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "common/scene/analytic_shape.h"
-#include "common/scene/load/obj_loader.h"
+#include "common/scene/load/mesh_file.h"
 #include "common/scene/scene_builder.h"
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
@@ -25,11 +25,11 @@ std::string lower_extension(const std::filesystem::path& p) {
 
 Scene load_scene(const std::filesystem::path& path) {
   std::string ext = lower_extension(path);
-  if (ext == ".obj") {
+  if (is_mesh_file(path)) {
     Scene scene;
     scene.name = path.stem().string();
     scene.materials.push_back(Material{});
-    append_obj(scene, path, glm::dmat4(1.0), -1);
+    append_mesh_file(scene, path, glm::dmat4(1.0), -1);
     if (scene.triangles.empty())
       throw InputError(path.string() + ": every face has zero area (" + std::to_string(scene.degenerate_triangles) +
                        " dropped), nothing to draw");
@@ -38,7 +38,7 @@ Scene load_scene(const std::filesystem::path& path) {
     limit_warnings(scene.warnings, path.string());
     return scene;
   }
-  if (ext != ".json") throw InputError(path.string() + ": expected a .json scene or an .obj mesh");
+  if (ext != ".json") throw InputError(path.string() + ": expected a .json scene or " + kMeshFileKinds);
   Scene scene =
       parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string());
   scene.input_files.push_back(path.string());

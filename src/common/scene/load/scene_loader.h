@@ -1,4 +1,4 @@
-// Loading a Scene: a JSON scene file, or a bare .obj framed automatically (docs/conventions.md).
+// Loading a Scene: a JSON scene file, or a bare mesh file (mesh_file.h) framed automatically (docs/conventions.md).
 #pragma once
 #include <filesystem>
 #include <string>
@@ -7,7 +7,7 @@
 
 namespace rastray {
 
-// Loads a .json scene or a bare .obj; throws InputError naming the file, line or field.
+// Loads a .json scene or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb); throws InputError naming the file, line or field.
 Scene load_scene(const std::filesystem::path& path);
 // Parses scene JSON text; relative paths resolve against base_dir; `origin` names it in errors.
 Scene parse_scene_json(const std::string& text, const std::filesystem::path& base_dir, const std::string& origin);

@@ -53,8 +53,9 @@ struct CheckedImage {
   ImageSize size;
 };
 
-CheckedImage read_checked_image(const std::filesystem::path& path) {
-  CheckedImage image{read_input_file(path, "an image", kMaxTextureFileBytes), {}};
+// `path` names the image in messages (a file, or "model.glb: texture 0" for one inside a mesh file).
+CheckedImage check_image(std::string file_bytes, const std::filesystem::path& path) {
+  CheckedImage image{std::move(file_bytes), {}};
   const std::string& bytes = image.bytes;
   if (bytes.empty()) throw InputError(path.string() + ": empty file, expected an image");
   // A PNG states its size in the IHDR chunk: report 0x0 and huge sizes exactly, before decoding.
@@ -76,12 +77,11 @@ CheckedImage read_checked_image(const std::filesystem::path& path) {
   return image;
 }
 
-}  // namespace
+CheckedImage read_checked_image(const std::filesystem::path& path) {
+  return check_image(read_input_file(path, "an image", kMaxTextureFileBytes), path);
+}
 
-ImageSize texture_file_size(const std::filesystem::path& path) { return read_checked_image(path).size; }
-
-Texture load_texture_file(const std::filesystem::path& path) {
-  CheckedImage image = read_checked_image(path);
+Texture decode_checked(const CheckedImage& image, const std::filesystem::path& path) {
   const auto* data = reinterpret_cast<const stbi_uc*>(image.bytes.data());
   int w = 0, h = 0, channels = 0;
   std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
@@ -103,6 +103,31 @@ Texture load_texture_file(const std::filesystem::path& path) {
     t.texels[i] = glm::vec3(srgb_to_linear(p[3 * i] / 255.0f), srgb_to_linear(p[3 * i + 1] / 255.0f),
                             srgb_to_linear(p[3 * i + 2] / 255.0f));
   return t;
+}
+
+}  // namespace
+
+ImageSize texture_file_size(const std::filesystem::path& path) { return read_checked_image(path).size; }
+
+Texture load_texture_file(const std::filesystem::path& path) { return decode_checked(read_checked_image(path), path); }
+
+namespace {
+// An image in memory gets the file limit too, checked before the copy check_image keeps.
+void check_image_bytes(const std::string& bytes, const std::string& name) {
+  if (bytes.size() > kMaxTextureFileBytes)
+    throw InputError(name + ": " + byte_size_text(bytes.size()) + " of image data, more than the limit of " +
+                     byte_size_text(kMaxTextureFileBytes));
+}
+}  // namespace
+
+ImageSize texture_bytes_size(const std::string& bytes, const std::string& name) {
+  check_image_bytes(bytes, name);
+  return check_image(bytes, name).size;
+}
+
+Texture decode_texture_bytes(const std::string& bytes, const std::string& name) {
+  check_image_bytes(bytes, name);
+  return decode_checked(check_image(bytes, name), name);
 }
 
 uint64_t texture_bytes(const std::vector<Texture>& textures) {

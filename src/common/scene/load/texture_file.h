@@ -34,6 +34,11 @@ struct ImageSize {
 };
 ImageSize texture_file_size(const std::filesystem::path& path);
 
+// The same for an image held in memory (a texture embedded in a .glb or a data: URI), `name` naming it
+// in messages: its size after the checks, and the decoded texture.
+ImageSize texture_bytes_size(const std::string& bytes, const std::string& name);
+Texture decode_texture_bytes(const std::string& bytes, const std::string& name);
+
 // The texel memory of textures already loaded.
 uint64_t texture_bytes(const std::vector<Texture>& textures);
 

@@ -1,0 +1,116 @@
+#include "common/scene/load/assimp_materials.h"
+
+#include <assimp/material.h>
+#include <assimp/scene.h>
+#include <assimp/texture.h>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "common/scene/load/texture_file.h"
+#include "common/util/errors.h"
+#include "common/util/line_tokenizer.h"
+
+namespace rastray {
+
+namespace {
+
+std::string material_name(const aiMaterial& m, size_t index) {
+  aiString name;
+  if (m.Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS && name.length > 0) return shortened(name.C_Str());
+  return std::to_string(index);
+}
+
+// glTF's baseColorFactor where there is one, else the diffuse colour; a non-finite one is an error.
+glm::vec3 diffuse_colour(const aiMaterial& m, const std::string& where) {
+  aiColor4D c(0.8f, 0.8f, 0.8f, 1.0f);
+  if (m.Get(AI_MATKEY_BASE_COLOR, c) != aiReturn_SUCCESS) m.Get(AI_MATKEY_COLOR_DIFFUSE, c);
+  glm::vec3 rgb(c.r, c.g, c.b);
+  if (!std::isfinite(rgb.x) || !std::isfinite(rgb.y) || !std::isfinite(rgb.z))
+    throw InputError(where + ": the base colour is not finite");
+  return rgb;
+}
+
+// The base colour texture's path (glTF's baseColorTexture, else the diffuse texture), or "" for none.
+std::string texture_path(const aiMaterial& m) {
+  aiString path;
+  if (m.GetTexture(aiTextureType_BASE_COLOR, 0, &path) == aiReturn_SUCCESS && path.length > 0) return path.C_Str();
+  if (m.GetTexture(aiTextureType_DIFFUSE, 0, &path) == aiReturn_SUCCESS && path.length > 0) return path.C_Str();
+  return "";
+}
+
+// An embedded texture: compressed (PNG/JPEG bytes, mHeight == 0) decoded like a file, or raw BGRA8 texels.
+Texture embedded_texture(const aiTexture& t, const std::string& name, uint64_t& bytes) {
+  if (t.mHeight == 0) {
+    std::string data(reinterpret_cast<const char*>(t.pcData), t.mWidth);
+    ImageSize size = texture_bytes_size(data, name);
+    bytes = charge_texture(bytes, size.width, size.height, name);
+    return decode_texture_bytes(data, name);
+  }
+  if (t.mWidth > unsigned(kMaxTextureSide) || t.mHeight > unsigned(kMaxTextureSide))
+    throw InputError(name + ": an embedded texture of " + std::to_string(t.mWidth) + "x" + std::to_string(t.mHeight) +
+                     ", larger than the texture limit");
+  bytes = charge_texture(bytes, t.mWidth, t.mHeight, name);
+  Texture out;
+  out.name = name;
+  out.width = int(t.mWidth);
+  out.height = int(t.mHeight);
+  auto linear = [](unsigned char c) {  // sRGB-encoded 8-bit to linear (IEC 61966-2-1)
+    float v = c / 255.0f;
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+  };
+  for (size_t i = 0; i < size_t(t.mWidth) * t.mHeight; ++i)
+    out.texels.push_back(glm::vec3(linear(t.pcData[i].r), linear(t.pcData[i].g), linear(t.pcData[i].b)));
+  return out;
+}
+
+// The texture of one material: embedded, or a file beside the mesh. -1 when there is none or it is missing
+// (a warning); each texture is loaded once (`loaded` maps its path to the scene's texture index).
+int load_texture(const aiScene& ai, const std::string& tex, const std::filesystem::path& path, Scene& scene,
+                 std::map<std::string, int>& loaded) {
+  if (auto it = loaded.find(tex); it != loaded.end()) return it->second;
+  const std::string file = path.string();
+  uint64_t bytes = texture_bytes(scene.textures);
+  int id = -1;
+  if (const aiTexture* embedded = ai.GetEmbeddedTexture(tex.c_str())) {
+    scene.textures.push_back(embedded_texture(*embedded, file + ": embedded texture " + shortened(tex), bytes));
+    id = int(scene.textures.size()) - 1;
+  } else if (!tex.empty() && tex[0] == '*') {
+    throw InputError(file + ": texture " + shortened(tex) + ": no such embedded texture");
+  } else {
+    std::filesystem::path image = path.parent_path() / tex;
+    scene.input_files.push_back(image.string());
+    if (std::optional<std::string> warning = missing_texture_warning(image, file)) {
+      scene.warnings.push_back(*warning);
+    } else {
+      ImageSize size = texture_file_size(image);
+      charge_texture(bytes, size.width, size.height, image.string());
+      scene.textures.push_back(load_texture_file(image));
+      id = int(scene.textures.size()) - 1;
+    }
+  }
+  loaded[tex] = id;
+  return id;
+}
+
+}  // namespace
+
+std::vector<int> add_assimp_materials(const aiScene& ai, const std::vector<bool>& used,
+                                      const std::filesystem::path& path, Scene& scene) {
+  std::vector<int> ids(ai.mNumMaterials, 0);
+  std::map<std::string, int> loaded;
+  for (unsigned i = 0; i < ai.mNumMaterials && i < used.size(); ++i) {
+    if (!used[i] || !ai.mMaterials[i]) continue;
+    const aiMaterial& m = *ai.mMaterials[i];
+    Material mat;
+    mat.name = material_name(m, i);
+    mat.diffuse = diffuse_colour(m, path.string() + ": material " + mat.name);
+    mat.specular = glm::vec3(0);
+    if (std::string tex = texture_path(m); !tex.empty()) mat.texture = load_texture(ai, tex, path, scene, loaded);
+    scene.materials.push_back(mat);
+    ids[i] = int(scene.materials.size()) - 1;
+  }
+  return ids;
+}
+
+}  // namespace rastray
