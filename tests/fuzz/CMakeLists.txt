@@ -49,4 +49,17 @@ rastray_fuzz_target(fuzz_pfm)
 rastray_fuzz_target(fuzz_diff_png rastray_compare)
 rastray_fuzz_target(fuzz_exr rastray_fuzz_exr)
 rastray_fuzz_target(fuzz_scene_render rastray_renderers)
+rastray_fuzz_target(fuzz_mesh_formats)
+# Its seeds beyond the three small text files in the source tree: Debian's test models (assimp-testmodels),
+# copied into the build tree's corpus at configure time rather than committed. Binary STL, binary and text
+# PLY, OFF, .glb and a .gltf with its buffers and images in data: URIs; all under the 64 KiB -max_len.
+set(assimp_models /usr/share/assimp/models)
+if(EXISTS ${assimp_models})
+  foreach(model STL/triangle.stl PLY/cube.ply PLY/cube_binary.ply PLY/cube_uv.ply PLY/float-color.ply OFF/Cube.off
+                glTF2/BoxTextured-glTF-Binary/BoxTextured.glb glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf
+                glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb glTF2/BoxBadNormals-glTF-Binary/BoxBadNormals.glb)
+    string(REPLACE "/" "_" seed ${model})
+    configure_file(${assimp_models}/${model} ${CMAKE_CURRENT_BINARY_DIR}/corpus/fuzz_mesh_formats/debian_${seed} COPYONLY)
+  endforeach()
+endif()
 add_custom_target(fuzz_targets DEPENDS ${RASTRAY_FUZZ_TARGETS})

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "common/scene/load/ply_structure_check.h"
 #include "common/util/errors.h"
 #include "common/util/line_tokenizer.h"
 
@@ -41,49 +42,6 @@ void check_stl(const std::string& bytes, const std::string& file) {
   uint64_t n = little_endian32(bytes, 80);
   throw InputError(file + ": a binary STL whose header declares " + count_text(n) + " triangles (" +
                    count_text(84 + 50 * n) + " bytes), but the file has " + count_text(bytes.size()) + " bytes");
-}
-
-// The smallest size of one PLY property: its bytes in a binary file, a digit and a separator in text.
-uint64_t ply_property_bytes(const std::string& type, bool text) {
-  if (text) return 2;
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "double" || type == "float64") return 8;
-  return 4;  // int, uint, float and their sized names; an unknown type is Assimp's to refuse
-}
-
-// Each element declared in the header needs at least its properties' smallest sizes (a list at least its count).
-void check_ply(const std::string& bytes, const std::string& file) {
-  size_t end = bytes.find("end_header");
-  if (end == std::string::npos || bytes.compare(0, 3, "ply") != 0) return;  // Assimp says what is wrong
-  size_t body = bytes.find('\n', end);
-  uint64_t available = body == std::string::npos ? 0 : bytes.size() - body - 1;
-  std::istringstream header(bytes.substr(0, end));
-  std::string line;
-  bool text = false;
-  uint64_t needed = 0, count = 0;
-  while (std::getline(header, line)) {
-    std::istringstream words(line);
-    std::string keyword, a, b, c;
-    words >> keyword >> a >> b >> c;
-    if (keyword == "format") text = a == "ascii";
-    if (keyword == "element") {
-      std::optional<uint64_t> n = parse_count(b);
-      if (!n)
-        throw InputError(file + ": PLY header: element " + shortened(a) + ": count " + shortened(b) +
-                         " is not a whole number of at most 18 digits");
-      count = *n;
-    }
-    if (keyword == "property") needed += count * ply_property_bytes(a == "list" ? b : a, text);
-    // Checked at every line, so the sum stays below (available + 1) * 9 and cannot overflow.
-    // In text the last value may end the file without its separator, hence the + 1.
-    if (keyword == "element" && count > available + 1)
-      throw InputError(file + ": the PLY header declares " + count_text(count) + " " + shortened(a) + " elements, but " +
-                       count_text(available) + " bytes follow the header");
-    if (needed > available + 1)
-      throw InputError(file + ": the PLY header declares elements of at least " + count_text(needed) +
-                       " bytes, but " + count_text(available) + " bytes follow the header");
-  }
 }
 
 // After the OFF keyword (and comments), the vertex and face counts: a vertex takes at least 6 bytes
@@ -133,7 +91,7 @@ void check_glb(const std::string& bytes, const std::string& file) {
 
 void check_declared_sizes(const std::string& bytes, const std::string& extension, const std::string& file) {
   if (extension == ".stl") check_stl(bytes, file);
-  if (extension == ".ply") check_ply(bytes, file);
+  if (extension == ".ply" && bytes.compare(0, 3, "ply") == 0) check_ply_structure(bytes, file);
   if (extension == ".off") check_off(bytes, file);
   if (extension == ".glb") check_glb(bytes, file);
 }
