@@ -92,7 +92,10 @@ class DebianModel : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(DebianModel, LoopsAgreeOnCoverage) {
   SKIP_WITHOUT_MODELS();
+  auto start = std::chrono::steady_clock::now();
   Scene scene = load_scene(kModels / GetParam());
+  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s: %zu triangles, loaded in %.1f ms\n", GetParam(), scene.triangles.size(), ms);
   ASSERT_GT(scene.triangles.size(), 0u);
   Figures f = compare_figures(scene, 96, 72);
   EXPECT_GT(f.covered, 300u);  // the bare framing's bounding sphere leaves Wuson about 430 of 96x72 pixels
@@ -100,7 +103,7 @@ TEST_P(DebianModel, LoopsAgreeOnCoverage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, DebianModel,
-                         ::testing::Values("PLY/Wuson.ply", "STL/Wuson.stl", "OFF/Wuson.off", "STL/Spider_ascii.stl",
+                         ::testing::Values("OBJ/WusonOBJ.obj", "PLY/Wuson.ply", "STL/Wuson.stl", "OFF/Wuson.off", "STL/Spider_ascii.stl",
                                            "STL/Spider_binary.stl", "glTF2/BoxTextured-glTF/BoxTextured.gltf",
                                            "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
                                            "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf",
