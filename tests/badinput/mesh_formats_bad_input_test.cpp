@@ -93,6 +93,11 @@ TEST(BadMeshFormats, PlyDataIsWalkedBeforeAssimpReadsIt) {
   expect_mesh_error("short.ply", cube.substr(0, cube.size() - 3), {"the PLY data ends inside face 11 of the 12"});
   expect_mesh_error("index.ply", ascii_ply("0 0 0\n1 0 0\n0 1 0\n", 3, "3 0 1 3\n", 1),
                     {"PLY face 0: vertex 3 does not exist, the file has 3"});
+  // Assimp's triangulation aborted on this one (an assertion; found by fuzz_mesh_formats).
+  expect_mesh_error("empty_face.ply", ascii_ply("0 0 0\n1 0 0\n0 1 0\n", 3, "3 0 1 2\n0\n", 2),
+                    {"PLY face 1: a face needs at least 3 vertices, got 0"});
+  expect_mesh_error("line.ply", ascii_ply("0 0 0\n1 0 0\n0 1 0\n", 3, "2 0 1\n", 1),
+                    {"PLY face 0: a face needs at least 3 vertices, got 2"});
   expect_mesh_error("count.ply", ascii_ply("0 0 0\n1 0 0\n0 1 0\n", 3, "3.5 0 1 2\n", 1),
                     {"\"3.5\" is not a whole number where the header declares an integer"});
   expect_mesh_error("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float3 x\nend_header\n0\n",
@@ -138,9 +143,10 @@ TEST(BadMeshFormats, DeepNodeTreesAreRefused) {
 }
 
 TEST(BadMeshFormats, PointsAndLinesAreSkippedWithACount) {
+  SKIP_WITHOUT_MODELS();
   auto dir = temp_dir();
-  write_bytes(dir / "lines.ply", ascii_ply("0 0 0\n1 0 0\n0 1 0\n", 3, "3 0 1 2\n2 0 1\n2 1 2\n", 3));
-  expect_one_warning(render_keeping_previous(dir / "lines.ply", dir), {"lines.ply: 2 points and lines skipped"});
+  expect_one_warning(render_keeping_previous(kModels / "glTF2/IncorrectVertexArrays/Cube.gltf", dir),
+                     {"Cube.gltf: 70 points and lines skipped"});
 }
 
 TEST(BadMeshFormats, AMissingGltfTextureIsAWarning) {

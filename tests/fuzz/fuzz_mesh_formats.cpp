@@ -10,6 +10,11 @@
 #include "common/util/errors.h"
 #include "fuzz_support.h"
 
+// Assimp 5.2 leaks the mesh it was building when a loader throws (an ASCII STL with a broken vertex line, a
+// PLY number it cannot parse: found by this target in its first second); the leak is Assimp's, in Debian's
+// library, so it is suppressed here for the whole module, as scripts/lsan-suppressions.txt does for the tests.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\n"; }
+
 namespace {
 
 const char* extension_of(std::string_view bytes) {

@@ -196,6 +196,10 @@ void check_ply_structure(const std::string& bytes, const std::string& file) {
         if (*n < 0)
           throw InputError(file + ": PLY " + shortened(e.name) + " " + std::to_string(i) + ": a list of " +
                            std::to_string(*n) + " values");
+        // Assimp's triangulation aborts on a face of no vertices (an assertion, found by fuzz_mesh_formats).
+        if (is_face_index_list(e, p) && *n < 3)
+          throw InputError(file + ": PLY face " + std::to_string(i) + ": a face needs at least 3 vertices, got " +
+                           std::to_string(*n));
         for (long long k = 0; k < *n; ++k) {
           std::optional<long long> v = body.next(p.item);
           if (!v) body.ends_inside(e, i);
