@@ -125,6 +125,21 @@ TEST(BadMeshFormats, AssimpsErrorsBecomeOneLine) {
                     {"text.stl: "});
 }
 
+// Assimp's glTF importer read through a null pointer on a mimeType without '/' (found by fuzz_mesh_formats,
+// whose corpus keeps the input as mime_type_utf8_before_fix.glb).
+TEST(BadMeshFormats, GltfImageTypesAreCheckedBeforeAssimp) {
+  SKIP_WITHOUT_MODELS();
+  std::string glb = read_bytes(kModels / "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb");
+  size_t at = glb.find("image/png");
+  ASSERT_NE(at, std::string::npos);
+  std::string no_slash = glb, not_utf8 = glb;
+  no_slash.replace(at, 9, "imagexpng");  // the same length: the .glb's lengths still hold
+  not_utf8.replace(at, 9, "image\xd6\x8f\x91\x98");
+  expect_mesh_error("mime.glb", no_slash, {"images[0].mimeType: expected \"image/png\" or \"image/jpeg\", got \"imagexpng\""});
+  expect_mesh_error("utf8.glb", not_utf8, {"the glTF JSON is not valid", "ill-formed UTF-8"});
+  expect_mesh_error("text.gltf", "{\"asset\": ", {"the glTF JSON is not valid"});
+}
+
 TEST(BadMeshFormats, NonFiniteNumbersAreRefusedAsInObj) {
   SKIP_WITHOUT_MODELS();
   expect_model_error("glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", {"vertex 0: its position is not finite"});

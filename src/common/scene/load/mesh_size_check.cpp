@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "common/scene/load/gltf_check.h"
 #include "common/scene/load/ply_structure_check.h"
 #include "common/util/errors.h"
 #include "common/util/line_tokenizer.h"
@@ -83,6 +84,7 @@ void check_glb(const std::string& bytes, const std::string& file) {
     if (at + 8 + length > total)
       throw InputError(file + ": a .glb chunk at byte " + count_text(at) + " declares " + count_text(length) +
                        " bytes, past the file's " + count_text(total));
+    if (at == 12 && bytes.compare(16, 4, "JSON") == 0) check_gltf_json(bytes.substr(20, length), file);
     at += 8 + length;
   }
 }
@@ -94,6 +96,7 @@ void check_declared_sizes(const std::string& bytes, const std::string& extension
   if (extension == ".ply" && bytes.compare(0, 3, "ply") == 0) check_ply_structure(bytes, file);
   if (extension == ".off") check_off(bytes, file);
   if (extension == ".glb") check_glb(bytes, file);
+  if (extension == ".gltf") check_gltf_json(bytes, file);
 }
 
 }  // namespace rastray
