@@ -103,8 +103,9 @@ TEST_P(DebianModel, LoopsAgreeOnCoverage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, DebianModel,
-                         ::testing::Values("OBJ/WusonOBJ.obj", "PLY/Wuson.ply", "STL/Wuson.stl", "OFF/Wuson.off", "STL/Spider_ascii.stl",
-                                           "STL/Spider_binary.stl", "glTF2/BoxTextured-glTF/BoxTextured.gltf",
+                         ::testing::Values("OBJ/WusonOBJ.obj", "PLY/Wuson.ply", "STL/Wuson.stl", "OFF/Wuson.off",
+                                           "STL/Spider_ascii.stl", "STL/Spider_binary.stl",
+                                           "glTF2/BoxTextured-glTF/BoxTextured.gltf",
                                            "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
                                            "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf",
                                            "glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));

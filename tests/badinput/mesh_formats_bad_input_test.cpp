@@ -17,7 +17,8 @@ const std::filesystem::path kModels = "/usr/share/assimp/models";
   if (!std::filesystem::exists(kModels)) GTEST_SKIP() << kModels << " missing: apt-get install assimp-testmodels"
 
 // Writes `bytes` as `name` in a fresh folder, renders it, and checks the one-line error names the file.
-void expect_mesh_error(const std::string& name, const std::string& bytes, std::initializer_list<std::string> fragments) {
+void expect_mesh_error(const std::string& name, const std::string& bytes,
+                       std::initializer_list<std::string> fragments) {
   auto dir = temp_dir();
   write_bytes(dir / name, bytes);
   CommandResult r = render_keeping_previous(dir / name, dir);
@@ -135,14 +136,16 @@ TEST(BadMeshFormats, GltfImageTypesAreCheckedBeforeAssimp) {
   std::string no_slash = glb, not_utf8 = glb;
   no_slash.replace(at, 9, "imagexpng");  // the same length: the .glb's lengths still hold
   not_utf8.replace(at, 9, "image\xd6\x8f\x91\x98");
-  expect_mesh_error("mime.glb", no_slash, {"images[0].mimeType: expected \"image/png\" or \"image/jpeg\", got \"imagexpng\""});
+  expect_mesh_error("mime.glb", no_slash,
+                    {"images[0].mimeType: expected \"image/png\" or \"image/jpeg\", got \"imagexpng\""});
   expect_mesh_error("utf8.glb", not_utf8, {"the glTF JSON is not valid", "ill-formed UTF-8"});
   expect_mesh_error("text.gltf", "{\"asset\": ", {"the glTF JSON is not valid"});
 }
 
 TEST(BadMeshFormats, NonFiniteNumbersAreRefusedAsInObj) {
   SKIP_WITHOUT_MODELS();
-  expect_model_error("glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", {"vertex 0: its position is not finite"});
+  expect_model_error("glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
+                     {"vertex 0: its position is not finite"});
   expect_mesh_error("far.ply", ascii_ply("0 0 0\n1e19 0 0\n0 1 0\n", 3, "3 0 1 2\n", 1),
                     {"a vertex lands too far out", "within +-1e18"});
   // 1e30 squared passes float: the node's matrix, kept by Assimp in float, is infinite.
@@ -173,6 +176,20 @@ TEST(BadMeshFormats, AMissingGltfTextureIsAWarning) {
                      {"box.gltf: texture", "CesiumLogoFlat.png: no such file", "uses its diffuse colour"});
 }
 
+// A glTF's buffers and images are inputs: no output may overwrite them (a buffer named like a PNG here).
+TEST(BadMeshFormats, AGltfBufferIsAnInputNoOutputOverwrites) {
+  SKIP_WITHOUT_MODELS();
+  auto dir = temp_dir();
+  std::string gltf = read_bytes(kModels / "glTF2/BoxTextured-glTF/BoxTextured.gltf");
+  gltf.replace(gltf.find("BoxTextured0.bin"), 16, "buffer.png");
+  write_bytes(dir / "box.gltf", gltf);
+  std::filesystem::copy(kModels / "glTF2/BoxTextured-glTF/BoxTextured0.bin", dir / "buffer.png");
+  std::filesystem::copy(kModels / "glTF2/BoxTextured-glTF/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png");
+  CommandResult r = run_cli("render " + quote(dir / "box.gltf") + " --size 8x6 --out " + quote(dir / "buffer.png"));
+  expect_bad_input(r, {"buffer.png", "it would be overwritten"});
+  EXPECT_EQ(read_bytes(dir / "buffer.png"), read_bytes(kModels / "glTF2/BoxTextured-glTF/BoxTextured0.bin"));
+}
+
 TEST(BadMeshFormats, SceneJsonMeshKey) {
   SKIP_WITHOUT_MODELS();
   auto dir = temp_dir();
@@ -193,9 +210,9 @@ TEST(BadMeshFormats, TruncatedAndCorruptedModelsNeverCrash) {
   auto dir = temp_dir();
   std::mt19937 random(20);
   size_t loaded = 0, refused = 0;
-  for (const char* model : {"STL/Spider_binary.stl", "STL/triangle.stl", "PLY/cube_binary.ply", "PLY/cube_uv.ply",
-                            "OFF/Cube.off", "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
-                            "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
+  for (const char* model :
+       {"STL/Spider_binary.stl", "STL/triangle.stl", "PLY/cube_binary.ply", "PLY/cube_uv.ply", "OFF/Cube.off",
+        "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
     std::string bytes = read_bytes(kModels / model);
     std::filesystem::path path = dir / ("m" + std::filesystem::path(model).extension().string());
     std::vector<std::string> variants;

@@ -1,9 +1,9 @@
 #include "common/scene/load/assimp_loader.h"
 
 #include <assimp/DefaultIOSystem.h>
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <cmath>
 
 #include "common/scene/load/assimp_materials.h"
@@ -49,9 +49,11 @@ class CheckedIOSystem : public Assimp::DefaultIOSystem {
                 byte_size_text(kMaxMeshFileBytes);
       return nullptr;
     }
+    opened.push_back(file);
     return Assimp::DefaultIOSystem::Open(file, mode);
   }
   std::string refused;
+  std::vector<std::string> opened;  // inputs no output may overwrite (a glTF's .bin files)
 };
 
 // Assimp's error string on one line, without its trailing newline or dot.
@@ -158,8 +160,8 @@ struct MeshAppender {
       }
       for (unsigned k = 0; k < 3; ++k)
         if (face.mIndices[k] >= m.mNumVertices)
-          throw InputError(file + ": mesh " + shortened(m.mName.C_Str()) + ", face " + std::to_string(f) +
-                           ": vertex " + std::to_string(face.mIndices[k]) + " does not exist, the mesh has " +
+          throw InputError(file + ": mesh " + shortened(m.mName.C_Str()) + ", face " + std::to_string(f) + ": vertex " +
+                           std::to_string(face.mIndices[k]) + " does not exist, the mesh has " +
                            std::to_string(m.mNumVertices));
       mesh.triangles.push_back(glm::uvec3(base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]));
       mesh.materials.push_back(mat);
@@ -169,11 +171,13 @@ struct MeshAppender {
 
 // Triangulated (OFF and PLY polygons), checked by Assimp's own validation; vertices are not welded, so
 // each file's vertex order is its own (the agreement tests compare triangles by their positions).
-const aiScene* import(Assimp::Importer& importer, const std::filesystem::path& path) {
+const aiScene* import(Assimp::Importer& importer, const std::filesystem::path& path, Scene& scene) {
   auto* io = new CheckedIOSystem;  // the importer owns it
   importer.SetIOHandler(io);
   const aiScene* ai = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_ValidateDataStructure);
   const std::string file = path.string();
+  for (const std::string& opened : io->opened)
+    if (opened != file) scene.input_files.push_back(opened);
   if (!io->refused.empty()) throw InputError(file + ": " + io->refused);
   if (!ai)
     throw InputError(file + ": could not be read as " + format_name(lower_extension(path)) + " (" +
@@ -205,7 +209,7 @@ void append_assimp_mesh(Scene& scene, const std::filesystem::path& path, const g
   check_declared_sizes(read_input_file(path, "a " + format_name(ext) + " mesh", kMaxMeshFileBytes), ext, file);
   scene.input_files.push_back(file);
   Assimp::Importer importer;
-  const aiScene& ai = *import(importer, path);
+  const aiScene& ai = *import(importer, path, scene);
 
   NodeWalk walk{ai, file, {}, {}, 0};
   walk.visit(ai.mRootNode, glm::dmat4(1.0));
@@ -225,8 +229,10 @@ void append_assimp_mesh(Scene& scene, const std::filesystem::path& path, const g
                              " points and lines skipped (only triangles are drawn)");
   for (const glm::dvec3& p : mesh.positions)
     if (!within_scene_extent(glm::dvec3(to_world * glm::dvec4(p, 1.0))))
-      throw InputError(file + ": a vertex lands too far out after the node transforms and the mesh's transform, "
-                              "expected every vertex " + std::string(kSceneExtentText));
+      throw InputError(file +
+                       ": a vertex lands too far out after the node transforms and the mesh's transform, "
+                       "expected every vertex " +
+                       std::string(kSceneExtentText));
   // Meshes without normals get area-weighted ones, as OBJ faces without vn do.
   std::vector<glm::vec3> computed = area_weighted_normals(mesh.positions, mesh.triangles);
   for (size_t v = 0; v < mesh.normals.size(); ++v)

@@ -62,10 +62,14 @@ void parse_header_line(const std::string& line, const std::string& where, PlyHea
   if (keyword == "comment" || keyword == "obj_info") return;
   if (keyword == "format") {
     if (b != "1.0" || !c.empty()) fail("format ascii|binary_little_endian|binary_big_endian 1.0");
-    if (a == "ascii") h.format = PlyFormat::Text;
-    else if (a == "binary_little_endian") h.format = PlyFormat::LittleEndian;
-    else if (a == "binary_big_endian") h.format = PlyFormat::BigEndian;
-    else fail("format ascii|binary_little_endian|binary_big_endian 1.0");
+    if (a == "ascii")
+      h.format = PlyFormat::Text;
+    else if (a == "binary_little_endian")
+      h.format = PlyFormat::LittleEndian;
+    else if (a == "binary_big_endian")
+      h.format = PlyFormat::BigEndian;
+    else
+      fail("format ascii|binary_little_endian|binary_big_endian 1.0");
     has_format = true;
     return;
   }

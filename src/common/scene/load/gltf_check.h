@@ -1,0 +1,13 @@
+// A glTF document's JSON checked for what crashes Assimp 5.2 before Assimp reads it (found by
+// fuzz_mesh_formats): only the fields below; the rest is Assimp's to check, and it says what is wrong.
+#pragma once
+#include <string>
+
+namespace rastray {
+
+// The JSON of a .gltf, or of a .glb's first chunk. Throws InputError naming `file` when it is not valid
+// JSON in UTF-8 (as the spec asks; Assimp's parser takes ill-formed UTF-8), or an image's mimeType is not
+// "image/png" or "image/jpeg" (the two the spec allows; Assimp read past a null pointer on one without a '/').
+void check_gltf_json(const std::string& json, const std::string& file);
+
+}  // namespace rastray
