@@ -126,8 +126,8 @@ TEST(BadMeshFormats, AssimpsErrorsBecomeOneLine) {
                     {"text.stl: "});
 }
 
-// Assimp's glTF importer read through a null pointer on a mimeType without '/' (found by fuzz_mesh_formats,
-// whose corpus keeps the input as mime_type_utf8_before_fix.glb).
+// Assimp's glTF importer read through a null pointer on a mimeType without '/' (found by fuzz_mesh_formats in
+// BoxTextured.glb with the mimeType's bytes changed, as below).
 TEST(BadMeshFormats, GltfImageTypesAreCheckedBeforeAssimp) {
   SKIP_WITHOUT_MODELS();
   std::string glb = read_bytes(kModels / "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb");
