@@ -189,7 +189,7 @@ int run_accuracy(AccuracyArgs& a) {
 Command add_accuracy(CLI::App& app) {
   auto args = std::make_shared<AccuracyArgs>();
   CLI::App* sub = app.add_subcommand("accuracy", "every variant against a reference: error against run time, plots");
-  sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
+  sub->add_option("scene", args->scene, "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
   sub->add_option("--out", args->out, "output folder (default: out/accuracy)");
   sub->add_option("--size", args->size, "image size (default 320x240)");
   sub->add_option("--threads", args->threads, "worker threads (default 2; 0: all cores)")

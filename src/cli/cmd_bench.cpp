@@ -135,7 +135,7 @@ Command add_bench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "time our loops beside Embree and Mesa (llvmpipe) on the same scenes");
   sub->add_option("scenes", args->scenes,
-                  "scenes (.json, .obj, or generated: sphere:N, soup:N, stadium:N, unequal:N); default: the built-in scene");
+                  "scenes (.json, a mesh file, or generated: sphere:N, soup:N, stadium:N, unequal:N); default: the built-in scene");
   sub->add_option("--out", args->out, "folder for bench.json, bench.csv (and the sweeps' plots and data)");
   sub->add_flag("--json", args->json, "print the results as JSON instead of tables");
   sub->add_flag("--scaling", args->scaling,

@@ -126,7 +126,7 @@ Command add_check(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("check",
                                      "report degenerate triangles, non-manifold edges and self-intersections "
                                      "(exit 0 clean, 1 problems found, 2 bad input)");
-  sub->add_option("mesh", args->mesh, "an .obj mesh or a .json scene")->required();
+  sub->add_option("mesh", args->mesh, "a mesh (.obj, .ply, .stl, .off, .gltf, .glb) or a .json scene")->required();
   sub->add_option("--size", args->size, "image size for the pixel count (default 512x512)");
   sub->add_option("--threads", args->threads, "worker threads (default 0: all cores)")
       ->check(integer_in(0, kMaxThreads));

@@ -294,7 +294,7 @@ int run_compare(CompareArgs& a) {
 Command add_compare(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* sub = app.add_subcommand("compare", "render a scene with two loops and diff them");
-  sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
+  sub->add_option("scene", args->scene, "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
   sub->add_option("--left", args->left, "left renderer: raster, raster-naive, raytrace, raytrace-naive, gl");
   sub->add_option("--right", args->right, "right renderer");
   sub->add_option("--out", args->out, "output folder (default: out)");

@@ -77,7 +77,7 @@ int run_render(RenderArgs& a) {
 Command add_render(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "render a scene with one renderer");
-  sub->add_option("scene", args->scene, "scene .json or bare .obj")->required();
+  sub->add_option("scene", args->scene, "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb)")->required();
   sub->add_option("--renderer", args->renderer, "raster, raster-naive, raytrace, raytrace-naive or gl");
   sub->add_option("--out", args->out, "output PNG")->required();
   sub->add_option("--depth", args->depth, "also write eye-space depth (.pfm or .exr)");

@@ -336,7 +336,7 @@ Command add_step(CLI::App& app) {
   auto args = std::make_shared<StepArgs>();
   CLI::App* sub =
       app.add_subcommand("step", "run a loop step by step: a frame, a sequence of frames, or two in lockstep");
-  sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
+  sub->add_option("scene", args->scene, "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
   sub->add_option("--renderer", args->renderer, "the loop: raster, raster-naive, raytrace or raytrace-naive");
   sub->add_option("--left", args->left, "lockstep: the loop on the left");
   sub->add_option("--right", args->right, "lockstep: the loop on the right");

@@ -102,7 +102,7 @@ std::string check_tab(const std::string& t) {
 Command add_view(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* sub = app.add_subcommand("view", "open the classroom viewer: two loops side by side, the diff, stepping");
-  sub->add_option("scene", args->scene, "scene .json or bare .obj (default: the built-in scene)");
+  sub->add_option("scene", args->scene, "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
   sub->add_option("--left", args->left, "left renderer: raster, raster-naive, raytrace, raytrace-naive, gl");
   sub->add_option("--right", args->right, "right renderer");
   sub->add_option("--window", args->window, "window size WxH (default: fitted to the panels and the screen)");
