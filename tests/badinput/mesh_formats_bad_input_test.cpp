@@ -142,6 +142,19 @@ TEST(BadMeshFormats, GltfImageTypesAreCheckedBeforeAssimp) {
   expect_mesh_error("text.gltf", "{\"asset\": ", {"the glTF JSON is not valid"});
 }
 
+// Assimp read through a null pointer on a line loop with out-of-range indices (found by fuzz_mesh_formats in
+// BoxBadNormals.glb with mode 2 and its index bytes changed); line loops are refused before Assimp reads them.
+TEST(BadMeshFormats, GltfLineLoopsAreRefused) {
+  SKIP_WITHOUT_MODELS();
+  std::string glb = read_bytes(kModels / "glTF2/BoxBadNormals-glTF-Binary/BoxBadNormals.glb");
+  size_t at = glb.find("\"mode\":4");
+  ASSERT_NE(at, std::string::npos);
+  glb[at + 7] = '2';
+  size_t json = 20 + (uint8_t(glb[12]) | uint8_t(glb[13]) << 8);  // the BIN chunk's data follows the JSON chunk
+  for (size_t i = json + 8 + 576; i < json + 8 + 720; ++i) glb[i] = char(0x7f);  // every index far out of range
+  expect_mesh_error("loop.glb", glb, {"meshes[0].primitives[0].mode: 2 (a line loop) is not read"});
+}
+
 TEST(BadMeshFormats, NonFiniteNumbersAreRefusedAsInObj) {
   SKIP_WITHOUT_MODELS();
   expect_model_error("glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
