@@ -155,6 +155,22 @@ TEST(BadMeshFormats, GltfLineLoopsAreRefused) {
   expect_mesh_error("loop.glb", glb, {"meshes[0].primitives[0].mode: 2 (a line loop) is not read"});
 }
 
+// Assimp read one byte past the buffer for an accessor whose byteOffset pushed it out of its view (found by
+// fuzz_mesh_formats in BoxWithInfinites.glb with an accessor's byteOffset 0 made 1); the same for a view.
+TEST(BadMeshFormats, GltfAccessorsStayWithinTheirBuffers) {
+  SKIP_WITHOUT_MODELS();
+  std::string glb = read_bytes(kModels / "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb");
+  size_t at = glb.find("\"bufferView\":2,\"byteOffset\":0");
+  ASSERT_NE(at, std::string::npos);
+  std::string accessor = glb, view = glb;
+  accessor[at + 28] = '1';
+  expect_mesh_error("accessor.glb", accessor, {"accessors[2] needs 289 bytes of bufferViews[2], which has 288"});
+  size_t length = view.find("\"byteLength\":288", view.find("\"byteOffset\":432"));
+  ASSERT_NE(length, std::string::npos);
+  view[length + 13] = '9';  // 988 bytes from byte 432 of a 720-byte buffer
+  expect_mesh_error("view.glb", view, {"bufferViews[2] ends at byte 1420, past the 720 bytes of buffers[0]"});
+}
+
 TEST(BadMeshFormats, NonFiniteNumbersAreRefusedAsInObj) {
   SKIP_WITHOUT_MODELS();
   expect_model_error("glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
@@ -174,10 +190,20 @@ TEST(BadMeshFormats, DeepNodeTreesAreRefused) {
 }
 
 TEST(BadMeshFormats, PointsAndLinesAreSkippedWithACount) {
-  SKIP_WITHOUT_MODELS();
   auto dir = temp_dir();
-  expect_one_warning(render_keeping_previous(kModels / "glTF2/IncorrectVertexArrays/Cube.gltf", dir),
-                     {"Cube.gltf: 70 points and lines skipped"});
+  std::string gltf = gltf_with_nodes(R"([{"mesh":0}])");
+  std::string triangle = R"({"attributes":{"POSITION":0}})";
+  // The triangle again as points (mode 0: 3) and as lines (mode 1: the first two corners, 1 line).
+  gltf.replace(gltf.find(triangle), triangle.size(),
+               triangle + R"(,{"attributes":{"POSITION":0},"mode":0},{"attributes":{"POSITION":0},"mode":1})");
+  write_bytes(dir / "lines.gltf", gltf);
+  expect_one_warning(render_keeping_previous(dir / "lines.gltf", dir), {"lines.gltf: 4 points and lines skipped"});
+}
+
+// Debian's IncorrectVertexArrays is what its name says: a view past its buffer's end, where Assimp read on.
+TEST(BadMeshFormats, IncorrectVertexArraysIsRefused) {
+  SKIP_WITHOUT_MODELS();
+  expect_model_error("glTF2/IncorrectVertexArrays/Cube.gltf", {"bufferViews[2] ends at byte 936, past the 514 bytes"});
 }
 
 TEST(BadMeshFormats, AMissingGltfTextureIsAWarning) {

@@ -1,6 +1,9 @@
 #include "common/scene/load/gltf_check.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "common/util/errors.h"
 #include "common/util/line_tokenizer.h"
@@ -26,6 +29,69 @@ void check_primitive_modes(const nlohmann::json& doc, const std::string& file) {
   }
 }
 
+// A non-negative integer field below 2^40 (far past any 1 GiB file, so sums cannot overflow), or `fallback`
+// when absent; nullopt for one of another type (Assimp names that error).
+std::optional<uint64_t> size_field(const nlohmann::json& object, const char* key, uint64_t fallback) {
+  if (!object.contains(key)) return fallback;
+  const nlohmann::json& v = object[key];
+  if (!v.is_number_unsigned() || v.get<uint64_t>() >= (1ull << 40)) return std::nullopt;
+  return v.get<uint64_t>();
+}
+
+uint64_t component_bytes(uint64_t type) {
+  if (type == 5120 || type == 5121) return 1;
+  if (type == 5122 || type == 5123) return 2;
+  return 4;  // 5125, 5126; another type is Assimp's to refuse
+}
+
+uint64_t components(const std::string& type) {
+  if (type == "VEC2") return 2;
+  if (type == "VEC3") return 3;
+  if (type == "VEC4" || type == "MAT2") return 4;
+  if (type == "MAT3") return 9;
+  if (type == "MAT4") return 16;
+  return 1;
+}
+
+const nlohmann::json& array_field(const nlohmann::json& doc, const char* key) {
+  static const nlohmann::json empty = nlohmann::json::array();
+  return doc.contains(key) && doc[key].is_array() ? doc[key] : empty;
+}
+
+// Every accessor within its buffer view and every view within its buffer, as the spec asks: Assimp 5.2 read
+// past a buffer's end for an accessor whose byteOffset pushed it 1 byte out (found by fuzz_mesh_formats).
+void check_buffer_ranges(const nlohmann::json& doc, const std::string& file) {
+  const nlohmann::json &buffers = array_field(doc, "buffers"), &views = array_field(doc, "bufferViews");
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (!views[v].is_object()) continue;
+    std::optional<uint64_t> buffer = size_field(views[v], "buffer", ~0ull),
+                            offset = size_field(views[v], "byteOffset", 0),
+                            length = size_field(views[v], "byteLength", 0);
+    if (!buffer || !offset || !length || *buffer >= buffers.size() || !buffers[*buffer].is_object()) continue;
+    std::optional<uint64_t> size = size_field(buffers[*buffer], "byteLength", 0);
+    if (size && *offset + *length > *size)
+      throw InputError(file + ": bufferViews[" + std::to_string(v) + "] ends at byte " +
+                       std::to_string(*offset + *length) + ", past the " + std::to_string(*size) +
+                       " bytes of buffers[" + std::to_string(*buffer) + "]");
+  }
+  const nlohmann::json& accessors = array_field(doc, "accessors");
+  for (size_t a = 0; a < accessors.size(); ++a) {
+    const nlohmann::json& acc = accessors[a];
+    if (!acc.is_object() || !acc.contains("bufferView")) continue;
+    std::optional<uint64_t> view = size_field(acc, "bufferView", 0), offset = size_field(acc, "byteOffset", 0),
+                            count = size_field(acc, "count", 0), type = size_field(acc, "componentType", 5126);
+    if (!view || !offset || !count || !type || *view >= views.size() || !views[*view].is_object()) continue;
+    uint64_t element = component_bytes(*type) * components(acc.value("type", std::string("SCALAR")));
+    std::optional<uint64_t> stride = size_field(views[*view], "byteStride", element),
+                            length = size_field(views[*view], "byteLength", 0);
+    if (!stride || !length || *count == 0 || *stride > 1024) continue;  // the spec's strides are at most 252
+    uint64_t end = *offset + (*count - 1) * std::max(*stride, element) + element;  // below 2^51: no overflow
+    if (end > *length)
+      throw InputError(file + ": accessors[" + std::to_string(a) + "] needs " + std::to_string(end) +
+                       " bytes of bufferViews[" + std::to_string(*view) + "], which has " + std::to_string(*length));
+  }
+}
+
 }  // namespace
 
 void check_gltf_json(const std::string& json, const std::string& file) {
@@ -42,6 +108,7 @@ void check_gltf_json(const std::string& json, const std::string& file) {
   }
   if (!doc.is_object()) return;
   check_primitive_modes(doc, file);
+  check_buffer_ranges(doc, file);
   auto images = doc.find("images");
   if (images == doc.end() || !images->is_array()) return;
   for (size_t i = 0; i < images->size(); ++i) {

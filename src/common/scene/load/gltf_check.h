@@ -8,7 +8,8 @@ namespace rastray {
 // The JSON of a .gltf, or of a .glb's first chunk. Throws InputError naming `file` when it is not valid
 // JSON in UTF-8 (as the spec asks; Assimp's parser takes ill-formed UTF-8), or an image's mimeType is not
 // "image/png" or "image/jpeg" (the two the spec allows; Assimp read past a null pointer on one without a '/'),
-// or a primitive is a line loop (mode 2, on which Assimp read through a null pointer).
+// a primitive is a line loop (mode 2, on which Assimp read through a null pointer), or an accessor reaches
+// past its buffer view or a view past its buffer (where Assimp read past the buffer's end).
 void check_gltf_json(const std::string& json, const std::string& file);
 
 }  // namespace rastray
