@@ -182,11 +182,21 @@ TEST(BadMeshFormats, NonFiniteNumbersAreRefusedAsInObj) {
                     {"its transform is not finite"});
 }
 
+// Before the JSON was checked, Assimp overflowed its stack on a chain of 100 000 nodes and went past 10 GB
+// copying 2^22 paths through nodes shared by two parents; both are refused before Assimp reads the file.
 TEST(BadMeshFormats, DeepNodeTreesAreRefused) {
-  std::string nodes = "[";
-  for (int i = 0; i < 300; ++i) nodes += R"({"children":[)" + std::to_string(i + 1) + "]},";
-  nodes += R"({"mesh":0}])";
-  expect_mesh_error("deep.gltf", gltf_with_nodes(nodes), {"the node tree is deeper than 256 levels"});
+  auto chain = [](int n) {
+    std::string nodes = "[";
+    for (int i = 0; i < n; ++i) nodes += R"({"children":[)" + std::to_string(i + 1) + "]},";
+    return nodes + R"({"mesh":0}])";
+  };
+  expect_mesh_error("deep.gltf", gltf_with_nodes(chain(300)), {"the node tree is deeper than 256 levels"});
+  expect_mesh_error("chain.gltf", gltf_with_nodes(chain(100000)), {"the node tree is deeper than 256 levels"});
+  std::string shared = "[";
+  for (int i = 0; i < 22; ++i)
+    shared += R"({"children":[)" + std::to_string(i + 1) + "," + std::to_string(i + 1) + "]},";
+  expect_mesh_error("shared.gltf", gltf_with_nodes(shared + R"({"mesh":0}])"),
+                    {"its scenes place more than 1048576 nodes", "once per path"});
 }
 
 TEST(BadMeshFormats, PointsAndLinesAreSkippedWithACount) {

@@ -4,7 +4,9 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vector>
 
+#include "common/scene/load/assimp_loader.h"
 #include "common/util/errors.h"
 #include "common/util/line_tokenizer.h"
 
@@ -92,6 +94,45 @@ void check_buffer_ranges(const nlohmann::json& doc, const std::string& file) {
   }
 }
 
+// Nodes placed by the node graph: a node shared by several parents is copied by Assimp once per path (with a
+// 1 KB name each), so 22 levels of two children sharing one node took Assimp past 10 GB. Counted here per
+// node, memoized, before Assimp builds anything; deeper than kMaxNodeDepth is refused here too (Assimp
+// recurses as deep as the file goes). A cycle is left to Assimp, which names it.
+struct NodeCount {
+  const nlohmann::json& nodes;
+  const std::string& file;
+  std::vector<uint64_t> placed;  // per node: the nodes of its subtree, counting copies; 0: not yet counted
+  std::vector<bool> on_path;
+
+  uint64_t subtree(size_t n, int depth) {
+    if (n >= nodes.size() || on_path[n]) return 1;
+    if (depth > kMaxNodeDepth)
+      throw InputError(file + ": the node tree is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
+    if (placed[n]) return placed[n];
+    uint64_t total = 1;
+    on_path[n] = true;
+    const nlohmann::json& children = nodes[n].is_object() ? array_field(nodes[n], "children") : nodes[n];
+    for (const nlohmann::json& c : children)
+      if (c.is_number_unsigned()) total = std::min(total + subtree(c.get<size_t>(), depth + 1), kMaxNodePlacements + 1);
+    on_path[n] = false;
+    return placed[n] = total;
+  }
+};
+
+void check_node_placements(const nlohmann::json& doc, const std::string& file) {
+  const nlohmann::json& nodes = array_field(doc, "nodes");
+  NodeCount count{nodes, file, std::vector<uint64_t>(nodes.size(), 0), std::vector<bool>(nodes.size(), false)};
+  uint64_t total = 0;
+  for (const nlohmann::json& scene : array_field(doc, "scenes"))
+    if (scene.is_object())
+      for (const nlohmann::json& root : array_field(scene, "nodes"))
+        if (root.is_number_unsigned())
+          total = std::min(total + count.subtree(root.get<size_t>(), 1), kMaxNodePlacements + 1);
+  if (total > kMaxNodePlacements)
+    throw InputError(file + ": its scenes place more than " + std::to_string(kMaxNodePlacements) +
+                     " nodes (nodes shared by several parents are placed once per path), the limit for one glTF");
+}
+
 }  // namespace
 
 void check_gltf_json(const std::string& json, const std::string& file) {
@@ -109,6 +150,7 @@ void check_gltf_json(const std::string& json, const std::string& file) {
   if (!doc.is_object()) return;
   check_primitive_modes(doc, file);
   check_buffer_ranges(doc, file);
+  check_node_placements(doc, file);
   auto images = doc.find("images");
   if (images == doc.end() || !images->is_array()) return;
   for (size_t i = 0; i < images->size(); ++i) {
