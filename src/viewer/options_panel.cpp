@@ -82,7 +82,7 @@ void scene_section(OptionsChange& change, const SceneCatalog& catalog, const Sce
       if (ImGui::Selectable(entries[i].label.c_str(), i == summary.current) && i != summary.current) change.scene = i;
     ImGui::EndCombo();
   }
-  help_marker("The scenes in assets/scenes, and any .obj or .json file dropped on this window.");
+  help_marker("The scenes under assets/scenes (the stress scenes as stress/...), any folder given by --scenes, and any scene or mesh (.json, .obj, .ply, .stl, .off, .gltf, .glb) dropped on this window.");
   if (summary.scene) {
     const Scene& s = *summary.scene;
     ImGui::Text("%zu triangles, %zu spheres, %zu lights", s.triangles.size(), s.spheres.size(), s.lights.size());
@@ -96,7 +96,7 @@ void scene_section(OptionsChange& change, const SceneCatalog& catalog, const Sce
     ImGui::TextWrapped("%s", summary.error.c_str());
     ImGui::PopStyleColor();
   }
-  ImGui::TextDisabled("drop an .obj or .json here to add it");
+  ImGui::TextDisabled("drop a mesh or a .json scene here to add it");
   if (ImGui::Button(summary.camera_moved ? "Reset camera" : "Camera at home"))
     change.reset_camera = summary.camera_moved;
   help_marker(

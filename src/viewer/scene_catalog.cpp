@@ -44,13 +44,16 @@ size_t SceneCatalog::add(const std::string& path) {
     if (std::filesystem::weakly_canonical(entries_[i].path, ec) == canonical) return i;
   }
   std::filesystem::path p(path);
-  entries_.push_back({p.filename().string() + (lower(p.extension().string()) == ".obj" ? "  (mesh)" : ""), path});
+  entries_.push_back({p.filename().string() + (lower(p.extension().string()) != ".json" ? "  (mesh)" : ""), path});
   return entries_.size() - 1;
 }
 
 bool SceneCatalog::loadable(const std::filesystem::path& path) {
   std::string ext = lower(path.extension().string());
-  return ext == ".obj" || ext == ".json";
+  // A scene, or a mesh in any format the loaders read (OBJ by its own reader; PLY, STL, OFF, glTF by Assimp).
+  for (const char* e : {".json", ".obj", ".ply", ".stl", ".off", ".gltf", ".glb"})
+    if (ext == e) return true;
+  return false;
 }
 
 }  // namespace rastray::viewer

@@ -46,9 +46,11 @@ TEST(ViewerSceneCatalog, ADroppedFileIsAddedOnce) {
   EXPECT_EQ(catalog.entries().size(), before + 1);
 }
 
-TEST(ViewerSceneCatalog, OpensObjAndJsonOnly) {
+TEST(ViewerSceneCatalog, OpensScenesAndMeshesOnly) {
   EXPECT_TRUE(SceneCatalog::loadable("a/b/mesh.OBJ"));
   EXPECT_TRUE(SceneCatalog::loadable("scene.json"));
+  for (const char* mesh : {"bunny.ply", "part.STL", "cube.off", "box.gltf", "box.glb"})
+    EXPECT_TRUE(SceneCatalog::loadable(mesh)) << mesh;
   EXPECT_FALSE(SceneCatalog::loadable("texture.png"));
   EXPECT_FALSE(SceneCatalog::loadable("README"));
 }
