@@ -1,5 +1,8 @@
 #include "viewer/scene_catalog.h"
 
+#include "common/image/file_bytes.h"
+#include "common/scene/load/mesh_file.h"
+
 #include <algorithm>
 #include <cctype>
 #include <system_error>
@@ -49,11 +52,8 @@ size_t SceneCatalog::add(const std::string& path) {
 }
 
 bool SceneCatalog::loadable(const std::filesystem::path& path) {
-  std::string ext = lower(path.extension().string());
-  // A scene, or a mesh in any format the loaders read (OBJ by its own reader; PLY, STL, OFF, glTF by Assimp).
-  for (const char* e : {".json", ".obj", ".ply", ".stl", ".off", ".gltf", ".glb"})
-    if (ext == e) return true;
-  return false;
+  // A scene, or a mesh in any format the loaders read (common/scene/load/mesh_file.h).
+  return lower_extension(path) == ".json" || is_mesh_file(path);
 }
 
 }  // namespace rastray::viewer

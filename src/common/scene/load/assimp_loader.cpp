@@ -1,3 +1,4 @@
+#include "common/image/file_bytes.h"
 #include "common/scene/load/assimp_loader.h"
 
 #include <assimp/DefaultIOSystem.h>
@@ -7,6 +8,7 @@
 #include <cmath>
 
 #include "common/scene/load/assimp_materials.h"
+#include "common/scene/load/mesh_file.h"
 #include "common/scene/load/mesh_size_check.h"
 #include "common/scene/scene_builder.h"
 #include "common/scene/scene_extent.h"
@@ -17,12 +19,6 @@
 namespace rastray {
 
 namespace {
-
-std::string lower_extension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 std::string format_name(const std::string& ext) {
   if (ext == ".ply") return "PLY";

@@ -1,5 +1,6 @@
 #include "common/scene/load/mesh_file.h"
 
+#include "common/image/file_bytes.h"
 #include "common/scene/load/assimp_loader.h"
 #include "common/scene/load/obj_loader.h"
 #include "common/util/errors.h"
@@ -7,11 +8,6 @@
 namespace rastray {
 
 namespace {
-std::string lower_extension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 bool is_assimp_file(const std::filesystem::path& path) {
   std::string e = lower_extension(path);
   return e == ".ply" || e == ".stl" || e == ".off" || e == ".gltf" || e == ".glb";

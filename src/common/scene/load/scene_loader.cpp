@@ -1,3 +1,4 @@
+#include "common/image/file_bytes.h"
 #include "common/scene/load/scene_loader.h"
 
 #include <cmath>
@@ -15,12 +16,6 @@ namespace rastray {
 
 namespace {
 constexpr uint64_t kMaxSceneFileBytes = 256ull << 20;
-
-std::string lower_extension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 }  // namespace
 
 Scene load_scene(const std::filesystem::path& path) {
