@@ -1,7 +1,14 @@
 # rastray_glref: the scene drawn by Mesa through OSMesa (offscreen, llvmpipe) with the GLSL in shaders/.
 file(GLOB GLREF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(rastray_glref STATIC ${GLREF_SOURCES})
-target_link_libraries(rastray_glref PUBLIC rastray_common PRIVATE PkgConfig::OSMESA)
+# OSMesa is opened at run time (osmesa_library.h), not linked: only its headers, and the library's path.
+target_link_libraries(rastray_glref PUBLIC rastray_common PRIVATE ${CMAKE_DL_LIBS})
+target_include_directories(rastray_glref PRIVATE ${OSMESA_INCLUDE_DIRS})
+find_library(RASTRAY_OSMESA_PATH NAMES ${OSMESA_LIBRARIES} HINTS ${OSMESA_LIBRARY_DIRS})
+if(NOT RASTRAY_OSMESA_PATH)
+  set(RASTRAY_OSMESA_PATH "libOSMesa.so")
+endif()
+target_compile_definitions(rastray_glref PRIVATE RASTRAY_OSMESA_LIBRARY="${RASTRAY_OSMESA_PATH}")
 # The one switch renderers.cpp looks at to call into glref.
 target_compile_definitions(rastray_glref PUBLIC RASTRAY_HAVE_GLREF=1)
 

@@ -1,22 +1,21 @@
 #include "glref/gl_context.h"
 
-#include <GL/osmesa.h>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
 namespace rastray::glref {
 
-OffscreenContext::OffscreenContext() : buffer_(4, 0) {
+OffscreenContext::OffscreenContext() : osmesa_(open_osmesa()), buffer_(4, 0) {
   // 32 depth bits asked for the context's own buffer; the renderer's depth is an FBO attachment anyway.
-  context_ = OSMesaCreateContextExt(OSMESA_RGBA, 32, 0, 0, nullptr);
+  context_ = osmesa_.CreateContextExt(OSMESA_RGBA, 32, 0, 0, nullptr);
   if (!context_) throw std::runtime_error("gl: OSMesaCreateContextExt failed (is Mesa's libOSMesa working?)");
-  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-    OSMesaDestroyContext(context_);
+  if (!osmesa_.MakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    osmesa_.DestroyContext(context_);
     throw std::runtime_error("gl: OSMesaMakeCurrent failed");
   }
   try {
-    gl_ = load_gl_api(&OSMesaGetProcAddress);
+    gl_ = load_gl_api(osmesa_.GetProcAddress);
     int major = 0, minor = 0;
     gl_.GetIntegerv(GL_MAJOR_VERSION, &major);
     gl_.GetIntegerv(GL_MINOR_VERSION, &minor);
@@ -24,15 +23,15 @@ OffscreenContext::OffscreenContext() : buffer_(4, 0) {
     if (major * 10 + minor < 45 && !has_extension("GL_ARB_clip_control"))
       throw std::runtime_error("gl: glClipControl needed (OpenGL 4.5 or GL_ARB_clip_control), got " + version());
   } catch (...) {
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(context_);
+    osmesa_.MakeCurrent(nullptr, nullptr, 0, 0, 0);
+    osmesa_.DestroyContext(context_);
     throw;
   }
 }
 
 OffscreenContext::~OffscreenContext() {
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  OSMesaDestroyContext(context_);
+  osmesa_.MakeCurrent(nullptr, nullptr, 0, 0, 0);
+  osmesa_.DestroyContext(context_);
 }
 
 bool OffscreenContext::has_extension(const char* name) const {

@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "glref/gl_api.h"
-
-struct osmesa_context;  // OSMesaContext, from <GL/osmesa.h>
+#include "glref/osmesa_library.h"
 
 namespace rastray::glref {
 
@@ -30,7 +29,8 @@ class OffscreenContext {
   void check(const char* what) const;
 
  private:
-  osmesa_context* context_ = nullptr;
+  OsMesaLibrary osmesa_;  // opened, not linked (osmesa_library.h)
+  OSMesaContext context_ = nullptr;
   std::vector<uint8_t> buffer_;  // the 1x1 RGBA colour buffer OSMesaMakeCurrent requires
   GlApi gl_{};
 };

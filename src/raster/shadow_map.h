@@ -6,7 +6,7 @@
 #include "common/image/framebuffer.h"
 #include "common/scene/camera.h"
 #include "common/shading/drawn_triangles.h"
-#include "raster/uninitialized.h"
+#include "common/util/uninitialized.h"
 
 namespace rastray::raster {
 

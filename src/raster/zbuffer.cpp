@@ -226,6 +226,7 @@ struct SetupRun {
   std::vector<uint8_t> made;  // per triangle of the run
 };
 constexpr size_t kSetupRun = 4096;
+constexpr size_t kBatchRuns = 16;  // 65 536 triangles a batch
 
 }  // namespace
 
@@ -248,30 +249,36 @@ VisibilityBuffer rasterize(const DrawJob& job, Counters& counters, const std::ve
   // Set-up in parallel over runs of triangles (the subset's, when given); the others count as culled.
   const size_t count = subset ? subset->size() : triangles.size();
   counters.triangles_culled += triangles.size() - count;
-  std::vector<SetupRun> runs((count + kSetupRun - 1) / kSetupRun);
-  parallel_for(runs.size(), 1, resolve_threads(job.threads), [&](size_t b, size_t e, int) {
-    for (size_t r = b; r < e; ++r) {
-      const size_t begin = r * kSetupRun, end = std::min(count, begin + kSetupRun);
-      SetupRun& run = runs[r];
-      run.screen.reserve(end - begin);
-      run.made.resize(end - begin);
-      for (size_t j = begin; j < end; ++j) {
-        const uint32_t i = subset ? (*subset)[j] : uint32_t(j);
-        ScreenTriangle made[2];
-        int n = setup_triangle(triangles[i], i, view, made, rules);
-        run.made[j - begin] = uint8_t(n);
-        run.screen.insert(run.screen.end(), made, made + n);
+  // In batches of consecutive runs, each set up, binned and drawn before the next: a pixel still meets the
+  // triangles in scene order, so the buffer is the same bit for bit, but only one batch's screen triangles
+  // are held at a time (a million-triangle mesh: 10 MB instead of 152).
+  const size_t all_runs = (count + kSetupRun - 1) / kSetupRun;
+  for (size_t first_run = 0; first_run < all_runs; first_run += kBatchRuns) {
+    std::vector<SetupRun> runs(std::min(kBatchRuns, all_runs - first_run));
+    parallel_for(runs.size(), 1, resolve_threads(job.threads), [&](size_t b, size_t e, int) {
+      for (size_t r = b; r < e; ++r) {
+        const size_t begin = (first_run + r) * kSetupRun, end = std::min(count, begin + kSetupRun);
+        SetupRun& run = runs[r];
+        run.screen.reserve(end - begin);
+        run.made.resize(end - begin);
+        for (size_t j = begin; j < end; ++j) {
+          const uint32_t i = subset ? (*subset)[j] : uint32_t(j);
+          ScreenTriangle made[2];
+          int n = setup_triangle(triangles[i], i, view, made, rules);
+          run.made[j - begin] = uint8_t(n);
+          run.screen.insert(run.screen.end(), made, made + n);
+        }
       }
-    }
-  });
-  auto each = [&](size_t r, auto f) {
-    const ScreenTriangle* screen = runs[r].screen.data();
-    for (uint8_t n : runs[r].made) {
-      f(int(n), screen);
-      screen += n;
-    }
-  };
-  draw_triangles(runs.size(), each, job, vb, counters);
+    });
+    auto each = [&](size_t r, auto f) {
+      const ScreenTriangle* screen = runs[r].screen.data();
+      for (uint8_t n : runs[r].made) {
+        f(int(n), screen);
+        screen += n;
+      }
+    };
+    draw_triangles(runs.size(), each, job, vb, counters);
+  }
   return vb;
 }
 

@@ -14,7 +14,7 @@
 #include "raster/edge_arithmetic.h"
 #include "raster/pixel_rules.h"
 #include "raster/triangle_setup.h"
-#include "raster/uninitialized.h"
+#include "common/util/uninitialized.h"
 
 namespace rastray::raster {
 

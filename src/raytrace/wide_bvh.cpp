@@ -18,59 +18,55 @@
 
 namespace rastray::raytrace {
 
-// Step 1: collapse. The root of the wide tree is node 0.
+// Step 1: collapse. The root of the wide tree is node 0. The arrays are sized exactly first (a counting pass:
+// one wide leaf per binary leaf, and the nodes the collapse will make), then every node and leaf is written
+// once, in place: no array grows, and no subtree is built apart and copied over.
 WideBvh::WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, int threads)
     : scene_(scene) {
-  size_t binary_leaves = 0;
-  for (const BvhNode& n : nodes) binary_leaves += n.count > 0;
-  reserve_on_huge_pages(parts_.leaves, binary_leaves);  // one wide leaf per binary leaf
-  reserve_on_huge_pages(parts_.nodes, binary_leaves / 2 + 2);  // usually far fewer: up to 8 children a node
+  // A tree that is one leaf still gets a root node (with that leaf as its one child): traversal starts at a node.
+  const Count all = nodes[0].count > 0 ? Count{1, 1} : count_under(nodes, 0);
+  parts_.leaves.resize(all.leaves);  // uninitialized (common/util/uninitialized.h): each is written below
+  parts_.nodes.resize(all.nodes);
   threads = resolve_threads(threads);
   if (threads == 1 || nodes.size() < kParallelCollapseMin || nodes[0].count > 0) {
-    collapse(nodes, prims, 0, parts_);
+    Cursor at;
+    collapse(nodes, prims, 0, at);
     return;
   }
-  // Step 1b: the root's children's subtrees collapse on all threads, each into arrays of its own, which are
-  // then appended in child order: the arrays are the ones the recursion on one thread makes, element for element.
-  parts_.nodes.push_back(Node{});
+  // Step 1b: the root's children's subtrees collapse on all threads, each into its own stretch of the arrays,
+  // the stretches in child order: where the recursion on one thread would put them, element for element.
   Children kids = gather_children(nodes, 0);
-  std::vector<Parts> sub(size_t(kids.n));
+  Cursor start[kWidth];
+  Cursor next{1, 0};  // node 0 is the root
+  for (int i = 0; i < kids.n; ++i) {
+    start[i] = next;
+    const BvhNode& k = nodes[kids.binary[i]];
+    const Count c = k.count > 0 ? Count{0, 1} : count_under(nodes, kids.binary[i]);
+    next.node += int32_t(c.nodes);
+    next.leaf += int32_t(c.leaves);
+  }
+  int32_t child[kWidth];
   parallel_for(size_t(kids.n), 1, threads, [&](size_t b, size_t e, int) {
     for (size_t i = b; i < e; ++i) {
-      const size_t leaves = binary_leaves_under(nodes, kids.binary[i]);  // reserved, not touched: no regrowth
-      sub[i].leaves.reserve(leaves);
-      sub[i].nodes.reserve(leaves / 2 + 2);
       const BvhNode& k = nodes[kids.binary[i]];
-      if (k.count > 0)
-        make_leaf(k, prims, sub[i]);
-      else
-        collapse(nodes, prims, kids.binary[i], sub[i]);
+      Cursor at = start[i];
+      child[i] = k.count > 0 ? make_leaf(k, prims, at) : collapse(nodes, prims, kids.binary[i], at);
     }
   });
-  int32_t child[kWidth];
-  for (int i = 0; i < kids.n; ++i) child[i] = append(sub[size_t(i)]);
   fill_node(parts_.nodes[0], nodes, kids, child);
 }
 
-// Appends a subtree collapsed into its own arrays; returns its root's child index here (node or ~leaf).
-int32_t WideBvh::append(const Parts& sub) {
-  const int32_t node_offset = int32_t(parts_.nodes.size()), leaf_offset = int32_t(parts_.leaves.size());
-  parts_.leaves.insert(parts_.leaves.end(), sub.leaves.begin(), sub.leaves.end());
-  if (sub.nodes.empty()) return ~leaf_offset;  // the subtree is one leaf
-  for (Node n : sub.nodes) {
-    for (int32_t& c : n.child)
-      if (c >= 0)
-        c += node_offset;
-      else if (c != kEmpty)
-        c = ~(~c + leaf_offset);
-    parts_.nodes.push_back(n);
+// How many wide nodes and leaves the collapse of binary_node's subtree makes (binary_node an inner node).
+WideBvh::Count WideBvh::count_under(const std::vector<BvhNode>& nodes, uint32_t binary_node) {
+  if (nodes[binary_node].count > 0) return {0, 1};
+  Count c{1, 0};
+  const Children kids = gather_children(nodes, binary_node);
+  for (int i = 0; i < kids.n; ++i) {
+    const Count k = count_under(nodes, kids.binary[i]);
+    c.nodes += k.nodes;
+    c.leaves += k.leaves;
   }
-  return node_offset;
-}
-
-size_t WideBvh::binary_leaves_under(const std::vector<BvhNode>& nodes, uint32_t binary_node) {
-  const BvhNode& b = nodes[binary_node];
-  return b.count > 0 ? 1 : binary_leaves_under(nodes, binary_node + 1) + binary_leaves_under(nodes, b.first);
+  return c;
 }
 
 // Up to eight children of an inner binary node: open the largest inner child while there is room.
@@ -116,22 +112,20 @@ void WideBvh::fill_node(Node& node, const std::vector<BvhNode>& nodes, const Chi
 }
 
 int32_t WideBvh::collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node,
-                          Parts& out) const {
-  const int32_t index = int32_t(out.nodes.size());
-  out.nodes.push_back(Node{});
+                          Cursor& at) {
+  const int32_t index = at.node++;
   Children kids = gather_children(nodes, binary_node);
   int32_t child[kWidth];
   for (int i = 0; i < kids.n; ++i) {
     const BvhNode& k = nodes[kids.binary[i]];
-    child[i] = k.count > 0 ? make_leaf(k, prims, out) : collapse(nodes, prims, kids.binary[i], out);
+    child[i] = k.count > 0 ? make_leaf(k, prims, at) : collapse(nodes, prims, kids.binary[i], at);
   }
-  // out.nodes may have grown (and moved) in the recursion: fill the node by index now.
-  fill_node(out.nodes[size_t(index)], nodes, kids, child);
+  fill_node(parts_.nodes[size_t(index)], nodes, kids, child);
   return index;
 }
 
 // Step 2: a binary leaf's primitives as one block of lanes.
-int32_t WideBvh::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims, Parts& out) const {
+int32_t WideBvh::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims, Cursor& at) {
   Leaf l{};
   l.count = uint8_t(leaf.count);
   for (uint32_t i = 0; i < leaf.count; ++i) {
@@ -146,8 +140,9 @@ int32_t WideBvh::make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& pri
       for (int a = 0; a < 3; ++a) l.p[k][a][i] = p[a];
     }
   }
-  out.leaves.push_back(l);
-  return ~int32_t(out.leaves.size() - 1);
+  const int32_t index = at.leaf++;
+  parts_.leaves[size_t(index)] = l;
+  return ~index;
 }
 
 #if RASTRAY_X86

@@ -26,6 +26,7 @@
 #include "common/image/framebuffer.h"
 #include "common/scene/scene.h"
 #include "common/shading/primitive_hit.h"
+#include "common/util/uninitialized.h"
 #include "raytrace/bvh.h"
 
 namespace rastray::raytrace {
@@ -61,27 +62,32 @@ class WideBvh {
   };
   static constexpr int32_t kEmpty = INT32_MIN;
 
-  const std::vector<Node>& nodes() const { return parts_.nodes; }
-  const std::vector<Leaf>& leaves() const { return parts_.leaves; }
+  const std::vector<Node, Uninitialized<Node>>& nodes() const { return parts_.nodes; }
+  const std::vector<Leaf, Uninitialized<Leaf>>& leaves() const { return parts_.leaves; }
 
  private:
   // Below this many binary nodes the collapse stays on one thread (a thread costs more than it saves).
   static constexpr size_t kParallelCollapseMin = 65536;
-  struct Parts {  // a (sub)tree's wide nodes and leaves, its root first
-    std::vector<Node> nodes;
-    std::vector<Leaf> leaves;
+  struct Parts {  // the wide nodes and leaves, the root first; sized once, then written in place
+    std::vector<Node, Uninitialized<Node>> nodes;
+    std::vector<Leaf, Uninitialized<Leaf>> leaves;
   };
   struct Children {  // the binary nodes that become one wide node's lanes
     uint32_t binary[kWidth];
     int n = 0;
   };
-  static size_t binary_leaves_under(const std::vector<BvhNode>& nodes, uint32_t binary_node);
+  struct Count {  // wide nodes and leaves a subtree's collapse makes
+    size_t nodes = 0, leaves = 0;
+  };
+  struct Cursor {  // where the collapse writes its next node and leaf
+    int32_t node = 0, leaf = 0;
+  };
+  static Count count_under(const std::vector<BvhNode>& nodes, uint32_t binary_node);
   static Children gather_children(const std::vector<BvhNode>& nodes, uint32_t binary_node);
   static void fill_node(Node& node, const std::vector<BvhNode>& nodes, const Children& kids, const int32_t* child);
   int32_t collapse(const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, uint32_t binary_node,
-                   Parts& out) const;
-  int32_t make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims, Parts& out) const;
-  int32_t append(const Parts& sub);
+                   Cursor& at);
+  int32_t make_leaf(const BvhNode& leaf, const std::vector<uint32_t>& prims, Cursor& at);
 
   const Scene& scene_;
   Parts parts_;

@@ -9,7 +9,7 @@
 
 #include "common/util/huge_pages.h"
 
-namespace rastray::raster {
+namespace rastray {
 
 template <class T>
 struct Uninitialized : std::allocator<T> {
@@ -35,4 +35,4 @@ struct Uninitialized : std::allocator<T> {
   }
 };
 
-}  // namespace rastray::raster
+}  // namespace rastray
