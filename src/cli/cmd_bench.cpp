@@ -78,7 +78,8 @@ int run_bench(BenchArgs& a) {
   if (a.scenes.empty() && !sweeps) a.scenes.push_back("");
   const std::string folder = a.out.empty() && sweeps ? "out/bench" : a.out;  // where the sweeps write without --out
   refuse_folder_onto_input(a.out.empty() ? "--scaling" : "--out", folder, kBenchFiles, a.scenes);
-  for (const std::string& name : a.scenes) {
+  for (std::string name : a.scenes) {
+    if (name == "default") name.clear();  // the built-in scene by name, beside others in one run
     std::optional<Scene> generated = bench::generated_scene(name, width, height);
     double load_s = 0;
     Scene scene = generated ? std::move(*generated) : load_scene_for(name, a.common.size, load_s);
@@ -135,7 +136,7 @@ Command add_bench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "time our loops beside Embree and Mesa (llvmpipe) on the same scenes");
   sub->add_option("scenes", args->scenes,
-                  "scenes (.json, a mesh file, or generated: sphere:N, soup:N, stadium:N, unequal:N); default: the built-in scene");
+                  "scenes (.json, a mesh file, generated: sphere:N, soup:N, stadium:N, unequal:N, or default: the built-in scene, which is also what no scene means)");
   sub->add_option("--out", args->out, "folder for bench.json, bench.csv (and the sweeps' plots and data)");
   sub->add_flag("--json", args->json, "print the results as JSON instead of tables");
   sub->add_flag("--scaling", args->scaling,
