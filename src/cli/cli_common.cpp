@@ -169,7 +169,7 @@ nlohmann::json finite_json(double v) {
 nlohmann::json cost_json(const CostMap& cost) {
   nlohmann::json j = nlohmann::json::object();
   for (int k = 0; k < kCostKinds; ++k) {
-    const std::vector<uint32_t>& counts = cost.per_pixel[size_t(k)];
+    const CountPerPixel& counts = cost.per_pixel[size_t(k)];
     if (counts.empty()) continue;
     CostFigures f = cost_figures(counts);
     j[std::string(kCostKindNames[size_t(k)])] = {{"mean", f.mean}, {"p99", f.p99}, {"max", f.max}, {"total", f.total}};

@@ -1,10 +1,12 @@
 #include "compare/diff.h"
 
 #include <algorithm>
+#include <span>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <span>
 #include <vector>
 
 #include "common/util/errors.h"
@@ -60,17 +62,17 @@ void depth_statistics(DiffReport& report, std::vector<double>& abs_diffs, double
 template <class Hit>
 struct CoverageSide {
   Hit hit;
-  const std::vector<float>& depth;
+  std::span<const float> depth;
   const uint32_t* prim;
 };
 template <class Hit>
-CoverageSide(Hit, const std::vector<float>&, const uint32_t*) -> CoverageSide<Hit>;
+CoverageSide(Hit, std::span<const float>, const uint32_t*) -> CoverageSide<Hit>;
 
 // Coverage, primitive-id and depth fields of sides a and b over n pixels.
 template <class HitA, class HitB>
 void compare_coverage(DiffReport& report, size_t n, const CoverageSide<HitA>& a, const CoverageSide<HitB>& b) {
-  const std::vector<float>& depth_a = a.depth;
-  const std::vector<float>& depth_b = b.depth;
+  std::span<const float> depth_a = a.depth;
+  std::span<const float> depth_b = b.depth;
   const uint32_t* prim_a = a.prim;
   const uint32_t* prim_b = b.prim;
   std::vector<double> abs_diffs;

@@ -28,8 +28,8 @@ FrameBuffer render_at(const LoopCase& c, int threads) {
 }
 
 // Bitwise, so that -0 against +0 or two different NaNs count as different too.
-template <typename T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+template <typename T, typename A>
+bool same_bits(const std::vector<T, A>& a, const std::vector<T, A>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 

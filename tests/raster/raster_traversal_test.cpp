@@ -73,7 +73,7 @@ RenderOptions options_for(const Variant& v, RasterTraversal traversal, bool cost
 
 std::string traversal_name(RasterTraversal t) { return std::string(name_of(t, kRasterTraversalNames)); }
 
-uint64_t sum(const std::vector<uint32_t>& v) { return std::accumulate(v.begin(), v.end(), uint64_t(0)); }
+uint64_t sum(const CountPerPixel& v) { return std::accumulate(v.begin(), v.end(), uint64_t(0)); }
 
 TEST(RasterTraversal, EveryTraversalGivesTheScreenFrameBitForBit) {
   for (const auto& [name, scene] : all_scenes()) {
@@ -171,7 +171,7 @@ TEST(RasterTraversal, BoxTestsTheTrianglesWhoseBoxHoldsThePixel) {
     SCOPED_TRACE(name);
     const Scene scene = test::asset_scene(name, kWidth, kHeight);
     const RenderOptions o = options_for(kVariants[0], RasterTraversal::BBox, true);
-    std::vector<uint32_t> expected(size_t(kWidth) * kHeight, 0);
+    CountPerPixel expected(size_t(kWidth) * kHeight, 0);
     uint64_t area = 0;
     for (const ScreenTriangle& t : camera_screen_triangles(scene, o)) {
       area += uint64_t(t.x1 - t.x0 + 1) * uint64_t(t.y1 - t.y0 + 1);

@@ -11,7 +11,7 @@
 namespace rastray {
 namespace {
 
-uint64_t sum(const std::vector<uint32_t>& v) { return std::accumulate(v.begin(), v.end(), uint64_t(0)); }
+uint64_t sum(const CountPerPixel& v) { return std::accumulate(v.begin(), v.end(), uint64_t(0)); }
 
 void expect_sums_to_counters(const FrameBuffer& f, const std::string& what) {
   const CostMap& c = f.cost;

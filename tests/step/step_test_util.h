@@ -65,8 +65,8 @@ inline Scene without_shadows(Scene s) {
   return s;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+template <class T, class A>
+bool same_bits(const std::vector<T, A>& a, const std::vector<T, A>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 inline bool same_counters(const Counters& a, const Counters& b) { return std::memcmp(&a, &b, sizeof a) == 0; }

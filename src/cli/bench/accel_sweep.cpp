@@ -36,7 +36,7 @@ bool every_primitive(const std::string& rung) {
   return rung == "accel:none" || rung == "accel:sphere" || rung == "accel:box" || rung == "raster:screen";
 }
 
-double mean_of(const std::vector<uint32_t>& v) { return cost_figures(v).mean; }
+double mean_of(std::span<const uint32_t> v) { return cost_figures(v).mean; }
 
 constexpr double kSlowFrame = 2.0;  // seconds: a frame this slow is timed once
 

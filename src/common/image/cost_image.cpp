@@ -87,13 +87,13 @@ Image8 cost_image(const std::vector<uint32_t>& total, int width, int height, uin
   return out;
 }
 
-CostFigures cost_figures(const std::vector<uint32_t>& counts) {
+CostFigures cost_figures(std::span<const uint32_t> counts) {
   CostFigures f;
   if (counts.empty()) return f;
   f.total = std::accumulate(counts.begin(), counts.end(), uint64_t(0));
   f.mean = double(f.total) / double(counts.size());
   f.max = *std::max_element(counts.begin(), counts.end());
-  std::vector<uint32_t> sorted(counts);
+  std::vector<uint32_t> sorted(counts.begin(), counts.end());
   const size_t k = std::min(sorted.size() - 1, size_t(std::ceil(0.99 * double(sorted.size()))) - 1);
   std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
   f.p99 = sorted[k];

@@ -3,6 +3,7 @@
 #pragma once
 #include <glm/glm.hpp>
 #include <string>
+#include <span>
 #include <vector>
 
 #include "common/image/cost_map.h"
@@ -31,6 +32,6 @@ struct CostFigures {
   uint32_t p99 = 0, max = 0;
   uint64_t total = 0;
 };
-CostFigures cost_figures(const std::vector<uint32_t>& counts);
+CostFigures cost_figures(std::span<const uint32_t> counts);
 
 }  // namespace rastray

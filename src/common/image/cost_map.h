@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/image/counters.h"
+#include "common/util/huge_page_allocator.h"
 
 namespace rastray {
 
@@ -19,10 +20,13 @@ inline constexpr int kCostKinds = 6;
 inline constexpr std::array<std::string_view, kCostKinds> kCostKindNames = {
     "primary_tests", "primary_nodes", "shadow_tests", "shadow_nodes", "edge_tests", "depth_tests"};
 
+// One count per pixel, on whole huge pages when large (a 1024x1024 map is 4 MB: two faults, not a thousand).
+using CountPerPixel = std::vector<uint32_t, OnHugePages<uint32_t>>;
+
 struct CostMap {
   int width = 0, height = 0;
   // Per kind, one count per pixel; empty for a kind this renderer does not count.
-  std::array<std::vector<uint32_t>, kCostKinds> per_pixel;
+  std::array<CountPerPixel, kCostKinds> per_pixel;
   Counters elsewhere;  // work at no pixel: the counters minus the maps' sums
 
   bool recorded() const {
@@ -30,10 +34,10 @@ struct CostMap {
       if (!v.empty()) return true;
     return false;
   }
-  std::vector<uint32_t>& of(CostKind k) { return per_pixel[size_t(k)]; }
-  const std::vector<uint32_t>& of(CostKind k) const { return per_pixel[size_t(k)]; }
+  CountPerPixel& of(CostKind k) { return per_pixel[size_t(k)]; }
+  const CountPerPixel& of(CostKind k) const { return per_pixel[size_t(k)]; }
   // Allocates kind k's map, all zero.
-  std::vector<uint32_t>& start(CostKind k) {
+  CountPerPixel& start(CostKind k) {
     auto& v = of(k);
     v.assign(size_t(width) * height, 0);
     return v;

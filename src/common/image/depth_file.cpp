@@ -4,7 +4,7 @@
 
 namespace rastray {
 
-DepthImage depth_image(const FrameBuffer& fb) { return {fb.width, fb.height, fb.depth}; }
+DepthImage depth_image(const FrameBuffer& fb) { return {fb.width, fb.height, {fb.depth.begin(), fb.depth.end()}}; }
 
 std::vector<uint8_t> depth_bytes(const std::filesystem::path& path, const DepthImage& depth) {
   std::string ext = lower_extension(path);

@@ -8,7 +8,7 @@
 #include "common/image/cost_map.h"
 #include "common/image/counters.h"
 #include "common/image/stage_times.h"
-#include "common/util/huge_pages.h"
+#include "common/util/huge_page_allocator.h"
 
 namespace rastray {
 
@@ -17,9 +17,11 @@ inline constexpr float kNoDepth = std::numeric_limits<float>::infinity();
 
 struct FrameBuffer {
   int width = 0, height = 0;
-  std::vector<glm::vec3> color;  // linear RGB
-  std::vector<float> depth;  // eye-space depth, +inf where nothing is hit
-  std::vector<uint32_t> prim;  // primitive id, kNoPrim where nothing is hit
+  // On whole huge pages when large (common/util/huge_page_allocator.h): a 1024x1024 frame's first touch is
+  // ten 2 MB faults, not 5 000 of 4 KB.
+  std::vector<glm::vec3, OnHugePages<glm::vec3>> color;  // linear RGB
+  std::vector<float, OnHugePages<float>> depth;  // eye-space depth, +inf where nothing is hit
+  std::vector<uint32_t, OnHugePages<uint32_t>> prim;  // primitive id, kNoPrim where nothing is hit
   Counters counters;
   CostMap cost;  // per-pixel work, only when RenderOptions::cost_map asked for it
   // Per pixel, bit l set when light l is blocked there (the first 8 lights): what the shadow diff shows.
@@ -29,14 +31,13 @@ struct FrameBuffer {
   StageTimes stages;  // the renderer's stages, in order (render_with adds what falls between them)
 
   FrameBuffer() = default;
-  // Large frames on huge pages (common/util/huge_pages.h): a 1024x768 frame is 15 MB, 3 800 page faults otherwise.
   FrameBuffer(int w, int h, glm::vec3 background = glm::vec3(0)) : width(w), height(h) {
     cost.width = w;
     cost.height = h;
     const size_t n = size_t(w) * h;
-    assign_on_huge_pages(color, n, background);
-    assign_on_huge_pages(depth, n, kNoDepth);
-    assign_on_huge_pages(prim, n, kNoPrim);
+    color.assign(n, background);
+    depth.assign(n, kNoDepth);
+    prim.assign(n, kNoPrim);
     shadowed.assign(n, 0);
   }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <vector>
 
 #include "common/image/font.h"
@@ -58,8 +59,8 @@ glm::u8vec3 from_lab(const Lab& lab) {
 // Two depth layers with optional primitive ids; a pixel is hit by its prim id, else by a finite depth.
 struct DepthPair {
   int width, height;
-  const std::vector<float>& depth_a;
-  const std::vector<float>& depth_b;
+  std::span<const float> depth_a;
+  std::span<const float> depth_b;
   const uint32_t* prim_a = nullptr;
   const uint32_t* prim_b = nullptr;
 

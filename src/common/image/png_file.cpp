@@ -46,7 +46,7 @@ void write_png(const std::filesystem::path& path, const ImageRGBA8& image) {
   write_file_atomically(path, bytes.data(), bytes.size());
 }
 
-void write_png(const std::filesystem::path& path, int width, int height, const std::vector<glm::vec3>& linear_rgb) {
+void write_png(const std::filesystem::path& path, int width, int height, std::span<const glm::vec3> linear_rgb) {
   write_png(path, encode_srgb(width, height, linear_rgb));
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <span>
 #include <vector>
 
 #include "common/image/image8.h"
@@ -12,7 +13,7 @@ namespace rastray {
 
 void write_png(const std::filesystem::path& path, const Image8& image);
 void write_png(const std::filesystem::path& path, const ImageRGBA8& image);
-void write_png(const std::filesystem::path& path, int width, int height, const std::vector<glm::vec3>& linear_rgb);
+void write_png(const std::filesystem::path& path, int width, int height, std::span<const glm::vec3> linear_rgb);
 ImageRGBA8 read_png(const std::filesystem::path& path);
 // The bytes of a PNG, for writing several files as one result set (common/util/output_set.h).
 std::vector<uint8_t> png_bytes(const Image8& image);

@@ -52,7 +52,7 @@ float srgb_decode(uint8_t encoded) {
   return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
 }
 
-Image8 encode_srgb(int width, int height, const std::vector<glm::vec3>& linear_rgb) {
+Image8 encode_srgb(int width, int height, std::span<const glm::vec3> linear_rgb) {
   if (width < 0 || height < 0 || linear_rgb.size() != size_t(width) * height)
     throw std::invalid_argument("encode_srgb: colour buffer does not match " + std::to_string(width) + "x" +
                                 std::to_string(height));

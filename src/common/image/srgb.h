@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <span>
 #include <vector>
 
 #include "common/image/framebuffer.h"
@@ -14,7 +15,7 @@ uint8_t srgb_encode(float linear);
 // 8-bit sRGB -> linear [0,1] (inverse transfer function).
 float srgb_decode(uint8_t encoded);
 
-Image8 encode_srgb(int width, int height, const std::vector<glm::vec3>& linear_rgb);
+Image8 encode_srgb(int width, int height, std::span<const glm::vec3> linear_rgb);
 Image8 encode_srgb(const FrameBuffer& fb);
 
 }  // namespace rastray

@@ -1,18 +1,18 @@
 // Large buffers that a parallel loop fills: std::vector with an allocator whose resize() leaves the new
 // elements uninitialized, so the buffer is written once, by all threads, instead of zeroed on one thread
-// and then written again; a large one is asked onto huge pages when allocated (common/util/huge_pages.h), so
-// that first write faults 2 MB at a time where it can. Used as std::vector<T, Uninitialized<T>>.
+// and then written again; a large one starts on whole huge pages (common/util/huge_page_allocator.h), so
+// that first write faults 2 MB at a time. Used as std::vector<T, Uninitialized<T>>.
 #pragma once
 #include <memory>
 #include <new>
 #include <utility>
 
-#include "common/util/huge_pages.h"
+#include "common/util/huge_page_allocator.h"
 
 namespace rastray {
 
 template <class T>
-struct Uninitialized : std::allocator<T> {
+struct Uninitialized : OnHugePages<T> {
   template <class U>
   struct rebind {
     using other = Uninitialized<U>;
@@ -20,11 +20,6 @@ struct Uninitialized : std::allocator<T> {
   Uninitialized() = default;
   template <class U>
   Uninitialized(const Uninitialized<U>&) noexcept {}
-  T* allocate(std::size_t n) {
-    T* p = std::allocator<T>::allocate(n);
-    advise_huge_pages(p, n * sizeof(T));  // before the parallel fill touches it
-    return p;
-  }
   template <class U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
