@@ -33,6 +33,17 @@ std::optional<PrimitiveHit> Bvh::closest(const geometry::Ray& ray, double t_min,
   return closest_scalar(ray, t_min, t_max, test, counters);
 }
 
+void Bvh::closest_packet(const RayPacket& packet, const geometry::RayTriangleTest& test,
+                         std::optional<PrimitiveHit>* hits, Counters& counters) const {
+  int wide = 0;  // bit per ray: the ones the wide path can take
+  for (int r = 0; r < packet.count; ++r)
+    if (uses_wide_path(test) && WideBvh::traceable(packet.ray[r], packet.t_min[r]))
+      wide |= 1 << r;
+    else
+      hits[r] = closest_scalar(packet.ray[r], packet.t_min[r], packet.t_max[r], test, counters);
+  if (wide) wide_->closest_packet(packet, wide, hits, counters);
+}
+
 bool Bvh::occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
                    Counters& counters) const {
   if (uses_wide_path(test) && WideBvh::traceable(ray, t_min)) return wide_->occluded(ray, t_min, t_max, counters);

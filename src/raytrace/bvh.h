@@ -53,6 +53,14 @@ static_assert(sizeof(BvhNode) == 32, "BvhNode is meant to be 32 bytes");
 
 class WideBvh;
 
+// Up to eight rays traced together (closest_packet): coherent camera rays, e.g. eight pixels of a row.
+struct RayPacket {
+  static constexpr int kSize = 8;
+  geometry::Ray ray[kSize];
+  double t_min[kSize], t_max[kSize];
+  int count = 0;  // rays 0..count-1 are in use
+};
+
 // How build_bvh splits a node: the binned surface area heuristic (default), or half the primitives on each side
 // along the longest axis of their centroids (the object median: the ladder's "bvh-median" rung, which shows
 // what the SAH buys on meshes of very unequal triangles).
@@ -75,6 +83,11 @@ class Bvh {
   // Any primitive hit in (t_min, t_max): the shadow-ray query, stopping at the first.
   bool occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
                 Counters& counters) const;
+
+  // closest() for each of the packet's rays, bit for bit, into hits[0..count-1]. On the wide path the
+  // traceable rays walk the wide tree together (wide_bvh_packets.cpp); the others take closest_scalar.
+  void closest_packet(const RayPacket& packet, const geometry::RayTriangleTest& test, std::optional<PrimitiveHit>* hits,
+                      Counters& counters) const;
 
   // The teaching path, whatever the CPU: what the stepping cursor's BvhWalk replays node for node.
   std::optional<PrimitiveHit> closest_scalar(const geometry::Ray& ray, double t_min, double t_max,

@@ -16,6 +16,9 @@
 //     as geometry::ray_triangle_watertight<double>, lane by lane, so the same bits; lanes with a zero edge
 //     value (the tie rule) and spheres go to the scalar test.
 //
+//   Packets (wide_bvh_packets.cpp): up to eight coherent rays walk the tree together, one node load for all,
+//     each ray with its own active bit, box test and shrinking limit; its leaves as in step 5.
+//
 // The traversal is compiled for AVX2 (function attributes, not flags for the whole file) and used only
 // when the CPU has it (supported()); otherwise Bvh keeps the scalar path.
 #pragma once
@@ -45,6 +48,9 @@ class WideBvh {
   // As Bvh::closest / Bvh::occluded with the watertight test in double, for a traceable ray.
   std::optional<PrimitiveHit> closest(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const;
   bool occluded(const geometry::Ray& ray, double t_min, double t_max, Counters& counters) const;
+  // closest() for the packet's rays in `rays` (bit r: ray r, each traceable), walked together
+  // (wide_bvh_packets.cpp): hits[r] is what closest() gives ray r, bit for bit.
+  void closest_packet(const RayPacket& packet, int rays, std::optional<PrimitiveHit>* hits, Counters& counters) const;
 
   // Eight child boxes (lanes), bounds[lo/hi][axis][lane]; child >= 0 a node, < 0 the leaf ~child, kEmpty none
   // (an empty lane's box is inverted: lo = +inf, hi = -inf, so no ray enters it). 256 bytes.

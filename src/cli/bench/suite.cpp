@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/bench/packet_rows.h"
 #include "cli/bench/rays.h"
 #include "cli/cli_common.h"
 #include "cli/peers/embree_peer.h"
@@ -145,6 +146,7 @@ void primary_rows(RayBench& b, SceneBench& out) {
   }
   out.rows.push_back(primary);
   scalar_row(b, ours_prim, primary.peer_time, out);
+  packet_rows({scene, o, threads, b.test, bvh, b.embree.get(), b.embree_note, b.counters}, ours_prim, out);
 }
 
 // Shadow rays of the visible points, any-hit queries.
@@ -286,7 +288,9 @@ SceneBench bench_scene(const std::string& name, const Scene& scene, const SuiteO
   out.width = scene.camera.width;
   out.height = scene.camera.height;
   out.threads = resolve_threads(options.render.threads);
-  if (options.wants("build") || options.wants("primary") || options.wants("shadow")) ray_rows(scene, options, out);
+  if (options.wants("build") || options.wants("primary") || options.wants("primary-packets") ||
+      options.wants("primary-packets16") || options.wants("shadow"))
+    ray_rows(scene, options, out);
   if (options.wants("raster") || options.wants("raytrace")) frame_rows(scene, options, out);
   if (options.naive_budget > 0 && (options.wants("raster-naive") || options.wants("raytrace-naive")))
     naive_rows(scene, options, out);

@@ -19,6 +19,7 @@ EmbreeDevice::~EmbreeDevice() = default;
 EmbreeScene::EmbreeScene(const EmbreeDevice&, const Scene&) { unavailable(); }
 EmbreeScene::~EmbreeScene() = default;
 uint32_t EmbreeScene::intersect(const geometry::Ray&, double, double) const { unavailable(); }
+void EmbreeScene::intersect_packet(int, const PeerRays&, uint32_t*) const { unavailable(); }
 bool EmbreeScene::occluded(const geometry::Ray&, double, double) const { unavailable(); }
 
 }  // namespace rastray::peers

@@ -95,6 +95,42 @@ uint32_t EmbreeScene::intersect(const geometry::Ray& ray, double t_min, double t
   return rh.hit.geomID == sphere_geometry_ ? sphere_base_ + rh.hit.primID : rh.hit.primID;
 }
 
+namespace {
+// rtcIntersect8 / rtcIntersect16 on the packet: the rays as embree_ray rounds them, unused slots invalid.
+template <int N, class Packet, class Intersect>
+void intersect_n(RTCScene scene, uint32_t sphere_geometry, uint32_t sphere_base, const PeerRays& in, uint32_t* prim,
+                 Intersect intersect) {
+  alignas(64) int valid[N];
+  alignas(64) Packet rh;
+  for (int i = 0; i < N; ++i) {
+    valid[i] = i < in.count ? -1 : 0;
+    RTCRay r = i < in.count ? embree_ray(in.rays[i], in.t_min[i], in.t_max[i]) : embree_ray({}, 0, 0);
+    rh.ray.org_x[i] = r.org_x, rh.ray.org_y[i] = r.org_y, rh.ray.org_z[i] = r.org_z, rh.ray.tnear[i] = r.tnear;
+    rh.ray.dir_x[i] = r.dir_x, rh.ray.dir_y[i] = r.dir_y, rh.ray.dir_z[i] = r.dir_z, rh.ray.time[i] = 0;
+    rh.ray.tfar[i] = r.tfar, rh.ray.mask[i] = ~0u, rh.ray.id[i] = 0, rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // camera rays of neighbouring pixels
+  intersect(valid, scene, &context, &rh);
+  for (int i = 0; i < in.count; ++i) {
+    const unsigned g = rh.hit.geomID[i];
+    prim[i] = g == RTC_INVALID_GEOMETRY_ID ? kNoPrim : g == sphere_geometry ? sphere_base + rh.hit.primID[i]
+                                                                              : rh.hit.primID[i];
+  }
+}
+}  // namespace
+
+void EmbreeScene::intersect_packet(int size, const PeerRays& packet, uint32_t* prim) const {
+  RTCScene s = static_cast<RTCScene>(scene_);
+  if (size == 8)
+    intersect_n<8, RTCRayHit8>(s, sphere_geometry_, sphere_base_, packet, prim, rtcIntersect8);
+  else
+    intersect_n<16, RTCRayHit16>(s, sphere_geometry_, sphere_base_, packet, prim, rtcIntersect16);
+}
+
 bool EmbreeScene::occluded(const geometry::Ray& ray, double t_min, double t_max) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

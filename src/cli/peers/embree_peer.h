@@ -1,6 +1,7 @@
 // Embree 3 as the raycaster's peer in `rastray bench`: the scene's triangles (and its analytic spheres,
 // as Embree sphere points) in one Embree scene, queried one ray at a time (rtcIntersect1, rtcOccluded1),
-// the same single-ray queries our BVH answers. Without Embree in the build every call says so.
+// the same single-ray queries our BVH answers, or in packets of 8 or 16 coherent rays (rtcIntersect8,
+// rtcIntersect16). Without Embree in the build every call says so.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -10,6 +11,14 @@
 #include "common/scene/scene.h"
 
 namespace rastray::peers {
+
+// Up to 16 rays for a packet query: ray i is rays[i] over (t_min[i], t_max[i]).
+struct PeerRays {
+  const geometry::Ray* rays;
+  const double* t_min;
+  const double* t_max;
+  int count;
+};
 
 // True when this build links Embree; embree_version() is then e.g. "3.13.5", otherwise a reason.
 bool embree_available();
@@ -40,6 +49,9 @@ class EmbreeScene {
   // Closest hit in (t_min, t_max): our primitive id (triangles 0..T-1, spheres T+s) or kNoPrim.
   // The ray is rounded to float, which is all Embree takes.
   uint32_t intersect(const geometry::Ray& ray, double t_min, double t_max) const;
+  // intersect() for each of the packet's rays, through rtcIntersect8 (size 8) or rtcIntersect16 (size 16),
+  // flagged coherent; count <= size, the unused slots invalid. prim[i]: ray i's primitive or kNoPrim.
+  void intersect_packet(int size, const PeerRays& packet, uint32_t* prim) const;
   // Any hit in (t_min, t_max).
   bool occluded(const geometry::Ray& ray, double t_min, double t_max) const;
 
