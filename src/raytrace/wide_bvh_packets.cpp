@@ -64,11 +64,12 @@ __attribute__((target("avx2"))) bool make_slab_packet(const RayPacket& packet, i
 }
 
 // Step P2: child c's box against the eight rays; returns the rays that enter it within [t_min, limit].
-__attribute__((target("avx2"))) inline int box_rays(const WideBvh::Node& node, int c, const SlabPacket& p,
-                                                    __m256 t_min, __m256 limit, __m256& t_enter) {
+__attribute__((target("avx2"))) inline int box_rays(const WideBvh::Node& node, int c, const SlabPacket& p, __m256 t_min,
+                                                    __m256 limit, __m256& t_enter) {
   __m256 enter = t_min, exit = _mm256_set1_ps(INFINITY);
   for (int a = 0; a < 3; ++a) {
-    __m256 t_near = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(node.bounds[p.near[a]][a][c]), p.origin_near[a]), p.inv[a]);
+    __m256 t_near =
+        _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(node.bounds[p.near[a]][a][c]), p.origin_near[a]), p.inv[a]);
     __m256 t_far =
         _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(node.bounds[1 - p.near[a]][a][c]), p.origin_far[a]), p.inv[a]);
     enter = _mm256_max_ps(t_near, enter);  // as boxes8: a NaN distance leaves enter as it was
@@ -120,8 +121,8 @@ __attribute__((target("avx2"))) int enter_children(const WideBvh& bvh, const Wid
 }
 
 // Step P4: a leaf for each active ray.
-__attribute__((target("avx2"))) void packet_leaf(const Scene& scene, const WideBvh::Leaf& leaf,
-                                                 const RayPacket& packet, int rays, PacketState& s) {
+__attribute__((target("avx2"))) void packet_leaf(const Scene& scene, const WideBvh::Leaf& leaf, const RayPacket& packet,
+                                                 int rays, PacketState& s) {
   for (int m = rays; m; m &= m - 1) {
     const int r = __builtin_ctz(unsigned(m));
     if (!s.wray[r]) s.wray[r].emplace(packet.ray[r]);

@@ -117,8 +117,9 @@ void intersect_n(RTCScene scene, uint32_t sphere_geometry, uint32_t sphere_base,
   intersect(valid, scene, &context, &rh);
   for (int i = 0; i < in.count; ++i) {
     const unsigned g = rh.hit.geomID[i];
-    prim[i] = g == RTC_INVALID_GEOMETRY_ID ? kNoPrim : g == sphere_geometry ? sphere_base + rh.hit.primID[i]
-                                                                              : rh.hit.primID[i];
+    prim[i] = g == RTC_INVALID_GEOMETRY_ID ? kNoPrim
+              : g == sphere_geometry       ? sphere_base + rh.hit.primID[i]
+                                           : rh.hit.primID[i];
   }
 }
 }  // namespace
