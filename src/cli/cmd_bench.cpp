@@ -152,8 +152,8 @@ Command add_bench(CLI::App& app) {
       ->check(number_at_least(0));
   sub->add_flag("--no-naive", args->no_naive, "skip the naive loops");
   sub->add_option("--loops", args->loops,
-                  "only these rows: build primary primary-scalar primary-packets primary-packets16 shadow raster raytrace "
-                  "raster-naive raytrace-naive")
+                  "only these rows: build primary primary-scalar primary-packets primary-packets16 shadow raster "
+                  "raytrace raster-naive raytrace-naive")
       ->delimiter(',');
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_bench(*args) : -1; };
