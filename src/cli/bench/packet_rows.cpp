@@ -84,7 +84,7 @@ void packet_rows(const PacketBench& b, const std::vector<uint32_t>& single_prim,
   row.note = ours_prim == single_prim ? "the same primitive at every pixel as the single-ray wide path"
                                       : "DIFFERS from the single-ray wide path (a bug: the two paths must agree)";
   Row row16{"primary-packets16",
-            "primary rays, Embree packets of 16",
+            "primary rays, peer packets of 16",
             "raytrace BVH packets of 8",
             row.ours_time,
             row.ours_1t,

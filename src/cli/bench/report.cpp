@@ -49,7 +49,7 @@ std::vector<Target> targets(const SceneBench& b) {
     if (r && r->ratio()) t.push_back({what, *r->ratio(), limit, true, milestone});
   };
   ratio("primary", "primary rays, ours / embree", 1.0, 2.0);
-  ratio("primary-packets", "primary rays in packets of 8, ours / rtcIntersect8", 1.0, 0);
+  ratio("primary-packets", "primary rays, packets of 8, ours / embree", 1.0, 0);
   ratio("build", "BVH build, ours / embree commit", 1.5, 0);
   ratio("raster", "raster frame, ours / gl", 1.0, 2.0);
   for (const char* loop : {"raster", "raytrace"}) {
