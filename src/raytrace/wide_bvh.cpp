@@ -20,7 +20,7 @@ namespace rastray::raytrace {
 
 // Step 1: collapse. The root of the wide tree is node 0.
 WideBvh::WideBvh(const Scene& scene, const std::vector<BvhNode>& nodes, const std::vector<uint32_t>& prims, int threads)
-    : scene_(scene) {
+    : scene_(scene), bounds_(nodes[0].bounds) {
   size_t binary_leaves = 0;
   for (const BvhNode& n : nodes) binary_leaves += n.count > 0;
   reserve_on_huge_pages(parts_.leaves, binary_leaves);  // one wide leaf per binary leaf

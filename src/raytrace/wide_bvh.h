@@ -68,6 +68,8 @@ class WideBvh {
   static constexpr int32_t kEmpty = INT32_MIN;
 
   const std::vector<Node>& nodes() const { return parts_.nodes; }
+  // The binary root's box: every primitive's, so every child box of the wide tree is inside it.
+  const Bounds& bounds() const { return bounds_; }
   const std::vector<Leaf>& leaves() const { return parts_.leaves; }
 
  private:
@@ -91,6 +93,7 @@ class WideBvh {
 
   const Scene& scene_;
   Parts parts_;
+  Bounds bounds_;
 };
 
 }  // namespace rastray::raytrace

@@ -21,7 +21,8 @@
 // So each ray's hit is the single-ray path's, bit for bit.
 //
 // Counters on this path: bvh_nodes_visited counts, per ray, the wide nodes and leaves it was active in
-// (summed over the packet); intersection_tests the primitives of the leaves each ray was tested against.
+// (summed over the packet; a ray that misses the scene's box counts one, as its root); intersection_tests
+// the primitives of the leaves each ray was tested against.
 #include "raytrace/wide_bvh.h"
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -63,15 +64,15 @@ __attribute__((target("avx2"))) bool make_slab_packet(const RayPacket& packet, i
   return true;
 }
 
-// Step P2: child c's box against the eight rays; returns the rays that enter it within [t_min, limit].
-__attribute__((target("avx2"))) inline int box_rays(const WideBvh::Node& node, int c, const SlabPacket& p, __m256 t_min,
-                                                    __m256 limit, __m256& t_enter) {
+// Step P2: a box, bound(b, a) its lo (b = 0) or hi (b = 1) on axis a, against the eight rays; returns the rays
+// that enter it within [t_min, limit] and where they enter it.
+template <class Bound>
+__attribute__((target("avx2"))) inline int box_rays(Bound bound, const SlabPacket& p, __m256 t_min, __m256 limit,
+                                                    __m256& t_enter) {
   __m256 enter = t_min, exit = _mm256_set1_ps(INFINITY);
   for (int a = 0; a < 3; ++a) {
-    __m256 t_near =
-        _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(node.bounds[p.near[a]][a][c]), p.origin_near[a]), p.inv[a]);
-    __m256 t_far =
-        _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(node.bounds[1 - p.near[a]][a][c]), p.origin_far[a]), p.inv[a]);
+    __m256 t_near = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(bound(p.near[a], a)), p.origin_near[a]), p.inv[a]);
+    __m256 t_far = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(bound(1 - p.near[a], a)), p.origin_far[a]), p.inv[a]);
     enter = _mm256_max_ps(t_near, enter);  // as boxes8: a NaN distance leaves enter as it was
     exit = _mm256_min_ps(t_far, exit);
   }
@@ -103,7 +104,8 @@ __attribute__((target("avx2"))) int enter_children(const WideBvh& bvh, const Wid
   float key[WideBvh::kWidth];
   for (int c = 0; c < WideBvh::kWidth && n.child[c] != WideBvh::kEmpty; ++c) {  // empty lanes come last
     __m256 t_enter;
-    const int in = box_rays(n, c, p, t_min, limit, t_enter) & rays;
+    auto bound = [&](int b, int a) { return n.bounds[b][a][c]; };
+    const int in = box_rays(bound, p, t_min, limit, t_enter) & rays;
     if (!in) continue;
     prefetch_child(bvh, n.child[c]);
     alignas(32) float t[RayPacket::kSize];
@@ -146,16 +148,28 @@ __attribute__((target("avx2"))) void closest_packet_avx2(const Scene& scene, con
     }
     return;
   }
-  PacketState s;
-  alignas(32) float t_min[RayPacket::kSize];
+  alignas(32) float t_min[RayPacket::kSize], limit[RayPacket::kSize];
   for (int r = 0; r < RayPacket::kSize; ++r) {
     const bool in = rays >> r & 1;
     t_min[r] = in ? round_down(packet.t_min[r]) : 0.0f;
-    s.limit[r] = in ? box_limit(packet.t_max[r]) : -INFINITY;  // a ray not in the packet enters no box
-    s.best[r].t = in ? packet.t_max[r] : 0;
+    limit[r] = in ? box_limit(packet.t_max[r]) : -INFINITY;  // a ray not in the packet enters no box
   }
   const __m256 t_min8 = _mm256_load_ps(t_min);
-  __m256 limit8 = _mm256_load_ps(s.limit);
+  __m256 limit8 = _mm256_load_ps(limit), t_enter;
+  // Step P1b: the whole scene's box first (every child box is inside it, and the test is monotone in the
+  // bounds): a packet that misses it, as most do around a small mesh, is done after one box, not eight.
+  const Bounds& box = bvh.bounds();
+  auto bound = [&](int b, int a) { return b ? box.hi[a] : box.lo[a]; };
+  const int in_scene = box_rays(bound, p, t_min8, limit8, t_enter) & rays;
+  for (int m = rays & ~in_scene; m; m &= m - 1) hits[__builtin_ctz(unsigned(m))] = std::nullopt;
+  counters.bvh_nodes_visited += uint64_t(__builtin_popcount(unsigned(rays & ~in_scene)));  // as the root's visit
+  if (!in_scene) return;
+  rays = in_scene;
+  PacketState s;
+  for (int r = 0; r < RayPacket::kSize; ++r) {
+    s.limit[r] = limit[r];
+    s.best[r].t = rays >> r & 1 ? packet.t_max[r] : 0;
+  }
   uint64_t visited = 0, tests = 0;
   PacketEntry stack[kStack];
   int top = 0;
