@@ -5,6 +5,7 @@
 //   Step P1, the packet's slab data: lane r holds ray r's SlabRay numbers (1/d, the origin rounded outward).
 //     The near bound of an axis must be the same for every ray of the packet; a packet whose directions
 //     differ in sign on some axis (it straddles the image's centre line) takes the single-ray path ray by ray.
+//   Step P1b, the scene's box first (the binary root's): a packet that misses it is done after one box test.
 //   Step P2, a child box against all eight rays at once: the operations of boxes8 for one ray and eight
 //     boxes, here for one box and eight rays, lane by lane the same numbers; a ray takes part only while it
 //     is active, that is, while its own box tests have entered every node on the way down.
