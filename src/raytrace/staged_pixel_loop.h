@@ -3,13 +3,11 @@
 // functions, so the frame is the same bit for bit; only the order of the work within a row changes, so that a
 // clock read per stage and row (not per pixel) can tell where the time goes.
 #pragma once
-#include <algorithm>
 #include <array>
 #include <chrono>
 #include <optional>
 #include <vector>
 
-#include "raytrace/bvh.h"
 #include "raytrace/pixel_loop.h"
 
 namespace rastray::raytrace {
@@ -36,33 +34,6 @@ struct PixelSpan {
   size_t first, end;
 };
 
-// Accelerators that trace a packet of rays at once (Bvh::closest_packet).
-template <class Accel>
-concept TracesPackets = requires(const Accel& a, const RayPacket& p, const geometry::RayTriangleTest& t,
-                                 std::optional<PrimitiveHit>* h, Counters& k) {
-  a.closest_packet(p, t, h, k);
-};
-
-// Stage 1 in packets: the row's pixels eight at a time through closest_packet, each pixel the hit closest()
-// gives it. The counters then count, per ray, what the packet walk did for it: bvh_nodes_visited the wide
-// nodes and leaves the ray was active in, intersection_tests the primitives it was tested against.
-template <class Accel>
-void primary_packets(const FrameContext& f, const Accel& accel, PixelSpan span, Counters& k, RowBuffers& row) {
-  const size_t width = size_t(f.width());
-  RayPacket packet;
-  for (size_t p0 = 0; p0 < span.end - span.first; p0 += RayPacket::kSize) {
-    packet.count = int(std::min<size_t>(RayPacket::kSize, span.end - span.first - p0));
-    for (int r = 0; r < packet.count; ++r) {
-      const size_t i = span.first + p0 + size_t(r);
-      PrimaryRay ray = primary_ray(f.cam, int(i % width), int(i / width));
-      row.rays[p0 + size_t(r)] = packet.ray[r] = ray.ray;
-      packet.t_min[r] = ray.t_min;
-      packet.t_max[r] = ray.t_max;
-    }
-    accel.closest_packet(packet, f.test, &row.hits[p0], k);
-  }
-}
-
 template <class Accel>
 void trace_row_in_stages(const FrameContext& f, const Accel& accel, PixelSpan span, PixelWork& work, RowBuffers& row,
                          RayStageSeconds& seconds) {
@@ -76,14 +47,8 @@ void trace_row_in_stages(const FrameContext& f, const Accel& accel, PixelSpan sp
   const bool cost = f.options.cost_map;
   CostMap& map = work.frame.cost;
   auto t0 = Clock::now();
-  // 1. The closest hit of every pixel's primary ray: in packets when the accelerator has them and no cost map
-  // asks for each pixel's own counts.
-  bool packets = false;
-  if constexpr (TracesPackets<Accel>) {
-    packets = !cost;
-    if (packets) primary_packets(f, accel, span, k, row);
-  }
-  for (size_t p = 0; p < n && !packets; ++p) {
+  // 1. The closest hit of every pixel's primary ray.
+  for (size_t p = 0; p < n; ++p) {
     const size_t i = first + p;
     PrimaryRay r = primary_ray(f.cam, int(i % width), int(i / width));
     row.rays[p] = r.ray;
