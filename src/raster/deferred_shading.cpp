@@ -1,6 +1,7 @@
 #include "raster/deferred_shading.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "common/shading/cube_shadow_faces.h"
 #include "common/shading/primitive_hit.h"
@@ -22,17 +23,93 @@ double scene_radius(const std::vector<RasterTriangle>& triangles) {
 }  // namespace
 
 ShadowMaps build_shadow_maps(const Scene& scene, const Features& features, const std::vector<RasterTriangle>& triangles,
-                             const RenderOptions& options, Counters& counters) {
+                             const RenderOptions& options, Counters& counters, const LookedUpFrom* from) {
   ShadowMaps maps(scene.lights.size());
   if (!features.shadows) return maps;
   double radius = scene_radius(triangles);
-  const Camera& c = scene.camera;
-  int map_size = shadow_map_size(options, c);
+  int map_size = shadow_map_size(options, scene.camera);
+  std::vector<std::unique_ptr<CubeFaces>> faces(scene.lights.size());
+  std::vector<const CubeFaces*> each(scene.lights.size(), nullptr);
   for (size_t l = 0; l < scene.lights.size(); ++l)
-    if (scene.lights[l].casts_shadows)
-      maps[l] = std::make_unique<CubeShadowMap>(triangles, glm::dvec3(scene.lights[l].position), radius, map_size,
-                                                options.threads, counters);
+    if (scene.lights[l].casts_shadows) {
+      faces[l] = std::make_unique<CubeFaces>(glm::dvec3(scene.lights[l].position), radius, map_size);
+      each[l] = faces[l].get();
+    }
+  std::vector<FaceRects> rects(scene.lights.size(), whole_faces(map_size));
+  if (from) rects = looked_up_texels(scene, triangles, options, each, *from);
+  for (size_t l = 0; l < scene.lights.size(); ++l)
+    if (faces[l]) maps[l] = std::make_unique<CubeShadowMap>(triangles, *faces[l], rects[l], options.threads, counters);
   return maps;
+}
+
+namespace {
+void extend(PixelRect& r, int x, int y) {
+  r = {std::min(r.x0, x), std::min(r.y0, y), std::max(r.x1, x), std::max(r.y1, y)};
+}
+std::vector<FaceRects> no_texels(size_t lights) {
+  FaceRects none;
+  none.fill(PixelRect{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1});
+  return std::vector<FaceRects>(lights, none);
+}
+}  // namespace
+
+// The point and geometric normal a lookup of a visibility-buffer sample starts from, as shading_point() gives
+// them (the same expressions on the same numbers) but without the rest of the surface: a sphere's normal is
+// the direction from its centre, a scene triangle's the normalized cross product of its edges; a torus's,
+// cylinder's or capsule's point is projected onto the shape, so its normal comes from its whole surface.
+struct LookupStart {
+  glm::dvec3 point;
+  glm::vec3 geometric_normal;
+};
+LookupStart lookup_start(const Scene& scene, const CameraFrame& cam, const RasterTriangle& t, glm::dvec2 bary) {
+  const glm::dvec3 point = (1.0 - bary.x - bary.y) * t.p[0] + bary.x * t.p[1] + bary.y * t.p[2];
+  if (t.sphere >= 0) {
+    const glm::dvec3 c(scene.spheres[t.prim - scene.triangles.size()].center);
+    return {point, glm::vec3(glm::normalize(point - c))};
+  }
+  if (t.analytic < 0) return {point, glm::vec3(glm::normalize(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0])))};
+  auto [surface, at] = shading_point(scene, cam, t, bary);
+  return {at, surface.geometric_normal};
+}
+
+std::vector<FaceRects> looked_up_texels(const Scene& scene, const std::vector<RasterTriangle>& triangles,
+                                        const RenderOptions& options, const std::vector<const CubeFaces*>& faces,
+                                        const LookedUpFrom& from) {
+  const size_t lights = scene.lights.size(), width = size_t(from.vb.width);
+  const int workers = resolve_threads(options.threads);
+  std::vector<std::vector<FaceRects>> per_worker(size_t(workers), no_texels(lights));
+  // Every covered pixel, rows in parallel, whether shading will look it up or not (a superset: the test is
+  // on the shading normal, which this does not compute). The lookup flips the normal towards the light, so
+  // its sign (shading faces it to the viewer) matters only when the normal is exactly across the light's
+  // direction: then both signs' texels.
+  parallel_for(size_t(from.vb.height), 4, workers, [&](size_t y0, size_t y1, int worker) {
+    std::vector<FaceRects> rects = per_worker[size_t(worker)];
+    for (size_t i = y0 * width; i < y1 * width; ++i) {
+      if (from.vb.source[i] == kNoPrim) continue;
+      const LookupStart start = lookup_start(scene, from.cam, triangles[from.vb.source[i]], from.vb.bary[i]);
+      const glm::dvec3 normal(start.geometric_normal);
+      for (size_t l = 0; l < lights; ++l) {
+        if (!faces[l]) continue;
+        for (int sign = 0; sign < 2; ++sign) {
+          const CubeFaces::Texel t =
+              faces[l]->texel(start.point, sign ? -normal : normal, options.shadow_normal_offset);
+          if (t.face >= 0) extend(rects[l][size_t(t.face)], t.x, t.y);
+          if (glm::dot(normal, faces[l]->light() - start.point) != 0) break;
+        }
+      }
+    }
+    per_worker[size_t(worker)] = rects;
+  });
+  std::vector<FaceRects> all = no_texels(lights);
+  for (const std::vector<FaceRects>& w : per_worker)
+    for (size_t l = 0; l < lights; ++l)
+      for (size_t f = 0; f < 6; ++f) {
+        const PixelRect& r = w[l][f];
+        if (empty(r)) continue;
+        extend(all[l][f], r.x0, r.y0);
+        extend(all[l][f], r.x1, r.y1);
+      }
+  return all;
 }
 
 ShadingPoint shading_point(const Scene& scene, const CameraFrame& cam, const RasterTriangle& t, glm::dvec2 bary) {

@@ -18,9 +18,23 @@ namespace rastray::raster {
 
 using ShadowMaps = std::vector<std::unique_ptr<CubeShadowMap>>;  // per light; null: no shadow map
 
-// A shadow map for each light that casts shadows, when the scene has shadows; counts into `counters`.
+// The covered pixels of a visibility buffer and the camera they were seen by: the points shading looks up.
+struct LookedUpFrom {
+  const CameraFrame& cam;
+  const VisibilityBuffer& vb;
+};
+
+// A shadow map for each light that casts shadows, when the scene has shadows; counts into `counters`. With
+// `from`, each face is rendered only over the texels that shading of from.vb's covered pixels will look up
+// (a face none looks up: not at all); those texels hold the depths of the whole maps, so the frame is the same.
 ShadowMaps build_shadow_maps(const Scene& scene, const Features& features, const std::vector<RasterTriangle>& triangles,
-                             const RenderOptions& options, Counters& counters);
+                             const RenderOptions& options, Counters& counters, const LookedUpFrom* from = nullptr);
+
+// Per light (those with faces[l]), per face, a rectangle of texels holding every texel that shading of the
+// covered pixels of from.vb looks up in *faces[l] (the smallest one holding those of every covered pixel).
+std::vector<FaceRects> looked_up_texels(const Scene& scene, const std::vector<RasterTriangle>& triangles,
+                                        const RenderOptions& options, const std::vector<const CubeFaces*>& faces,
+                                        const LookedUpFrom& from);
 
 struct DeferredShading {
   const Scene& scene;

@@ -8,9 +8,16 @@
 namespace rastray::raster {
 
 VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads, bool keyed) {
+  return empty_visibility(PixelRect{0, 0, width - 1, height - 1}, depth_only, threads, keyed);
+}
+
+VisibilityBuffer empty_visibility(const PixelRect& r, bool depth_only, int threads, bool keyed) {
   VisibilityBuffer vb;
-  vb.width = width;
-  vb.height = height;
+  vb.width = std::max(0, r.x1 - r.x0 + 1);
+  vb.height = vb.width > 0 ? std::max(0, r.y1 - r.y0 + 1) : 0;
+  vb.x0 = r.x0;
+  vb.y0 = r.y0;
+  const int width = vb.width, height = vb.height;
   const size_t pixels = size_t(width) * height;
   vb.depth.resize(pixels);
   vb.source.resize(pixels);
@@ -51,6 +58,23 @@ PixelPass pixel_pass(const DrawJob& job) {
 PixelRect intersect(const PixelRect& r, const ScreenTriangle& t) {
   return {std::max(r.x0, t.x0), std::max(r.y0, t.y0), std::min(r.x1, t.x1), std::min(r.y1, t.y1)};
 }
+PixelRect clip(const PixelRect& a, const PixelRect& b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// The `made` screen triangles' boxes cut to `area`; those with nothing left are dropped. Returns how many stay.
+int clip_boxes(ScreenTriangle* made, int n, const PixelRect& area) {
+  int kept = 0;
+  for (int k = 0; k < n; ++k) {
+    ScreenTriangle t = made[k];
+    t.x0 = std::max(t.x0, area.x0);
+    t.y0 = std::max(t.y0, area.y0);
+    t.x1 = std::min(t.x1, area.x1);
+    t.y1 = std::min(t.y1, area.y1);
+    if (t.x0 <= t.x1 && t.y0 <= t.y1) made[kept++] = t;
+  }
+  return kept;
+}
 
 // How the tiled loop walks a triangle's box within a tile. Rejection needs the default double edge functions
 // (its margin is their edge_bound); the variants walk the whole box.
@@ -67,7 +91,7 @@ inline void draw_counted(const Draw& draw, const ScreenTriangle& t, uint32_t pri
                          const PixelTarget& target, const PixelCostMaps* cost) {
   const ZTest z = draw(t, prim, x, y, target);
   if (cost) {
-    const size_t i = size_t(y) * target.vb.width + x;
+    const size_t i = target.vb.index(x, y);  // the cost maps: the whole view's
     ++cost->edge_tests[i];
     cost->depth_tests[i] += z.covered;
   }
@@ -83,9 +107,10 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob
   const int tiles_x = (vb.width + kTileSize - 1) / kTileSize, tiles_y = (vb.height + kTileSize - 1) / kTileSize;
   const size_t tiles = size_t(tiles_x) * tiles_y;
   const int workers = resolve_threads(job.threads);
+  // Tiles from the buffer's corner (the view's, or the scissor's); every triangle's box lies within it.
   auto for_each_tile = [&](const ScreenTriangle& t, auto f) {
-    for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
-      for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) f(size_t(ty) * tiles_x + tx);
+    for (int ty = (t.y0 - vb.y0) / kTileSize; ty <= (t.y1 - vb.y0) / kTileSize; ++ty)
+      for (int tx = (t.x0 - vb.x0) / kTileSize; tx <= (t.x1 - vb.x0) / kTileSize; ++tx) f(size_t(ty) * tiles_x + tx);
   };
   // Binning, in parallel over groups of consecutive chunks and still in scene order: each screen triangle
   // goes to every tile its bounding box touches. Pass 1 counts per group and tile; a prefix sum over tiles,
@@ -142,8 +167,8 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob
       Counters k;
       const PixelTarget target{vb, k};
       for (size_t tile = b; tile < e; ++tile) {
-        int tx0 = int(tile % tiles_x) * kTileSize, ty0 = int(tile / tiles_x) * kTileSize;
-        int tx1 = std::min(tx0 + kTileSize, vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.height) - 1;
+        int tx0 = vb.x0 + int(tile % tiles_x) * kTileSize, ty0 = vb.y0 + int(tile / tiles_x) * kTileSize;
+        int tx1 = std::min(tx0 + kTileSize, vb.x0 + vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.y0 + vb.height) - 1;
         for (size_t j = tile_begin[tile]; j < tile_begin[tile + 1]; ++j) {
           const ScreenTriangle& t = *binned[j];
           const uint32_t prim = triangles[t.source].prim;
@@ -192,7 +217,7 @@ void draw_in_bands(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJo
     parallel_for(size_t(vb.height), band, workers, [&](size_t y0, size_t y1, int worker) {
       Counters k;  // added once a band (see the tiled loop)
       const PixelTarget target{vb, k};
-      const PixelRect rows{0, int(y0), vb.width - 1, int(y1) - 1};
+      const PixelRect rows{vb.x0, vb.y0 + int(y0), vb.x0 + vb.width - 1, vb.y0 + int(y1) - 1};
       for (size_t c = 0; c < chunks; ++c)
         for_each_in_chunk(c, [&](int made, const ScreenTriangle* screen) {
           for (int m = 0; m < made; ++m) {
@@ -244,7 +269,9 @@ VisibilityBuffer rasterize(const DrawJob& job, Counters& counters, const std::ve
   const std::vector<RasterTriangle>& triangles = job.triangles;
   const CameraFrame& view = job.view;
   const PixelRules& rules = job.rules;
-  VisibilityBuffer vb = empty_visibility(view.width, view.height, job.depth_only, job.threads, rules.keyed());
+  const PixelRect whole{0, 0, view.width - 1, view.height - 1};
+  const PixelRect area = job.scissor ? clip(*job.scissor, whole) : whole;
+  VisibilityBuffer vb = empty_visibility(area, job.depth_only, job.threads, rules.keyed());
   // Set-up in parallel over runs of triangles (the subset's, when given); the others count as culled.
   const size_t count = subset ? subset->size() : triangles.size();
   counters.triangles_culled += triangles.size() - count;
@@ -259,6 +286,7 @@ VisibilityBuffer rasterize(const DrawJob& job, Counters& counters, const std::ve
         const uint32_t i = subset ? (*subset)[j] : uint32_t(j);
         ScreenTriangle made[2];
         int n = setup_triangle(triangles[i], i, view, made, rules);
+        if (job.scissor) n = clip_boxes(made, n, area);
         run.made[j - begin] = uint8_t(n);
         run.screen.insert(run.screen.end(), made, made + n);
       }

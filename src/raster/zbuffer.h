@@ -13,6 +13,7 @@
 #include "raster/depth_format.h"
 #include "raster/edge_arithmetic.h"
 #include "raster/pixel_rules.h"
+#include "raster/pixel_walk.h"
 #include "raster/triangle_setup.h"
 #include "raster/uninitialized.h"
 
@@ -24,6 +25,8 @@ inline constexpr int kTileSize = 32;  // tile side in pixels: a tile's depths st
 // (Uninitialized: empty_visibility fills them, in parallel, with no zeroing first.)
 struct VisibilityBuffer {
   int width = 0, height = 0;
+  int x0 = 0, y0 = 0;  // the view's pixel held at index 0 (a scissored buffer holds only its rectangle)
+  size_t index(int x, int y) const { return size_t(y - y0) * size_t(width) + size_t(x - x0); }
   std::vector<double, Uninitialized<double>> depth;  // eye depth, +inf where empty
   std::vector<uint32_t, Uninitialized<uint32_t>> source;  // RasterTriangle index, kNoPrim where empty
   std::vector<glm::dvec2, Uninitialized<glm::dvec2>> bary;  // (b1, b2) of the RasterTriangle; empty when depth_only
@@ -32,6 +35,8 @@ struct VisibilityBuffer {
 };
 // An empty buffer: every depth and key +inf, every source kNoPrim, bary (0, 0); filled by `threads` threads.
 VisibilityBuffer empty_visibility(int width, int height, bool depth_only, int threads = 1, bool keyed = false);
+// The same over only the pixels of `r` (index(x, y) for x0 <= x <= x1, y0 <= y <= y1).
+VisibilityBuffer empty_visibility(const PixelRect& r, bool depth_only, int threads = 1, bool keyed = false);
 
 // Every triangle set up for the view, in parallel: 0, 1 or 2 screen triangles each, in the triangles' order.
 struct ScreenTriangles {
@@ -90,7 +95,7 @@ inline ZTest draw_pixel_default(const ScreenTriangle& t, uint32_t prim, int x, i
   if (pass.exact_view && near_an_edge(t, c)) c.inside = inside_exactly(t, c, x, y, pass);
   if (!c.inside) return {};
   Interpolated v = interpolate(t, c);
-  size_t i = size_t(y) * vb.width + x;
+  const size_t i = vb.index(x, y);
   // Depth test: closer wins; an equal depth goes to the lower primitive id, as in the raycaster; depths too
   // close to call are ordered exactly (as the raycasters' closer() does).
   uint32_t current = vb.source[i] == kNoPrim ? kNoPrim : pass.triangles[vb.source[i]].prim;
@@ -121,7 +126,7 @@ inline ZTest draw_pixel_variant(const ScreenTriangle& t, uint32_t prim, int x, i
   Coverage c = coverage_as<E>(t, {x + 0.5, y + 0.5});
   if (!c.inside) return {};
   Interpolated v = pass.rules.perspective ? interpolate(t, c) : interpolate_affine(t, c);
-  size_t i = size_t(y) * vb.width + x;
+  const size_t i = vb.index(x, y);
   uint32_t current = vb.source[i] == kNoPrim ? kNoPrim : pass.triangles[vb.source[i]].prim;
   const bool keyed = pass.rules.keyed();
   const float key = keyed ? depth_key(pass.rules.depth, v.depth, pass.near_plane, pass.far_plane) : 0.0f;
@@ -192,6 +197,10 @@ struct DrawJob {
   PixelRules rules = {};
   RasterTraversal traversal = RasterTraversal::Tiles;
   const PixelCostMaps* cost = nullptr;
+  // rasterize() only: just the pixels of this rectangle are drawn and kept (the buffer holds only them); null:
+  // the whole view.
+  // A pixel's depth does not depend on which other pixels are drawn, so those it holds are the full draw's.
+  const PixelRect* scissor = nullptr;
 };
 
 // The pixel loop over triangles [first, end) of `setup` (set up with the job's rules), into `vb`, by the job's
