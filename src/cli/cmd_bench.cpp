@@ -46,12 +46,13 @@ int run_bench(BenchArgs& a) {
   resolve_common_options(a.common);
   auto [width, height] = parse_size(a.common.size);
   for (const std::string& loop : a.loops) {
-    static const std::vector<std::string> known = {"build",  "primary",  "primary-scalar", "shadow",
-                                                   "raster", "raytrace", "raster-naive",   "raytrace-naive"};
+    static const std::vector<std::string> known = {"build",  "primary",  "primary-scalar", "shadow",        "raster",
+                                                   "raytrace", "raster-primary", "raster-naive", "raytrace-naive"};
     if (std::find(known.begin(), known.end(), loop) == known.end())
       throw InputError(
           "--loops " + loop +
-          ": expected build, primary, primary-scalar, shadow, raster, raytrace, raster-naive or raytrace-naive");
+          ": expected build, primary, primary-scalar, shadow, raster, raytrace, raster-primary, raster-naive or "
+          "raytrace-naive");
   }
   // --out is made only once every argument and scene has been checked, just before the first write.
   if (!a.out.empty()) check_output_dir(a.out);
@@ -150,7 +151,8 @@ Command add_bench(CLI::App& app) {
       ->check(number_at_least(0));
   sub->add_flag("--no-naive", args->no_naive, "skip the naive loops");
   sub->add_option("--loops", args->loops,
-                  "only these rows: build primary primary-scalar shadow raster raytrace raster-naive raytrace-naive")
+                  "only these rows: build primary primary-scalar shadow raster raytrace raster-primary raster-naive "
+                  "raytrace-naive")
       ->delimiter(',');
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_bench(*args) : -1; };

@@ -51,6 +51,10 @@ std::vector<Target> targets(const SceneBench& b) {
   ratio("primary", "primary rays, ours / embree", 1.0, 2.0);
   ratio("build", "BVH build, ours / embree commit", 1.5, 0);
   ratio("raster", "raster frame, ours / gl", 1.0, 2.0);
+  ratio("raster-primary", "raster primary pass / raytrace primary", 0.5, 0);
+  const Row *raster = find(b, "raster"), *raytrace = find(b, "raytrace");
+  if (raster && raytrace && raytrace->ours_time.median > 0)
+    t.push_back({"raster frame / raytrace frame", raster->ours_time.median / raytrace->ours_time.median, 1.0, true, 0});
   for (const char* loop : {"raster", "raytrace"}) {
     const Row* r = find(b, loop);
     if (r && r->speedup())

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/bench/raster_primary.h"
 #include "cli/bench/rays.h"
 #include "cli/cli_common.h"
 #include "cli/peers/embree_peer.h"
@@ -288,6 +289,7 @@ SceneBench bench_scene(const std::string& name, const Scene& scene, const SuiteO
   out.threads = resolve_threads(options.render.threads);
   if (options.wants("build") || options.wants("primary") || options.wants("shadow")) ray_rows(scene, options, out);
   if (options.wants("raster") || options.wants("raytrace")) frame_rows(scene, options, out);
+  if (options.wants("raster-primary")) raster_primary_row(scene, options, out);
   if (options.naive_budget > 0 && (options.wants("raster-naive") || options.wants("raytrace-naive")))
     naive_rows(scene, options, out);
   std::vector<Row> kept;

@@ -23,7 +23,7 @@ struct SuiteOptions {
 
 // One line of the table: our time, the peer's, and (optionally) both with one thread.
 struct Row {
-  std::string loop;  // key: build, primary, shadow, raster, raytrace, raster-naive, raytrace-naive
+  std::string loop;  // key: build, primary, shadow, raster, raytrace, raster-primary, raster-naive, raytrace-naive
   std::string label;  // what is timed, for the table
   std::string ours;  // our implementation's name
   Stats ours_time;
