@@ -39,10 +39,10 @@ FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
                                   camera_pass);
   frame.counters += camera_pass;
   clock.lap(frame.stages, "visibility pass");
-  // Shadow maps only for lights that cast shadows, and only when the scene has any; each face only over the
-  // texels the visible points look up.
-  const LookedUpFrom visible{cam, vb};
-  ShadowMaps shadow_maps = build_shadow_maps(scene, features, triangles, options, frame.counters, &visible);
+  // Shadow maps only for lights that cast shadows, and only when the scene has any. Whole faces: the maps
+  // cut to the texels the visible points look up (build_shadow_maps with LookedUpFrom) give the same frame,
+  // but finding those texels costs more than the texels saved (docs/performance.md, "Scissored shadow maps").
+  ShadowMaps shadow_maps = build_shadow_maps(scene, features, triangles, options, frame.counters);
   clock.lap(frame.stages, "shadow maps");
   // Shading: once per covered pixel, by the same function as every renderer.
   shade_visible_pixels({scene, cam, features, options, triangles, shadow_maps}, vb, frame);

@@ -93,20 +93,27 @@ TEST(ScissoredShadowMaps, EveryLookupReadsWhatTheWholeMapHolds) {
   EXPECT_LT(kept, whole / 2);  // and the scissor keeps well under half the texels (about a fifth today)
 }
 
-// The whole frame: render_fast (scissored maps) against the same camera pass shaded with whole maps.
+// The whole frame: the camera pass shaded with the scissored maps, and with whole maps (render_fast's).
 TEST(ScissoredShadowMaps, FrameIsBitIdenticalToWholeMaps) {
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.scene + " " + std::to_string(c.width) + "x" + std::to_string(c.height));
     const Scene scene = test::asset_scene(c.scene, c.width, c.height);
     const RenderOptions options = options_of(c);
-    const FrameBuffer fast = render_fast(scene, options);
     const CameraPass p = camera_pass(scene, options);
-    FrameBuffer whole(c.width, c.height, scene.background);
-    const ShadowMaps maps = build_shadow_maps(scene, p.features, p.triangles, options, whole.counters);
-    shade_visible_pixels({scene, p.cam, p.features, options, p.triangles, maps}, p.vb, whole);
-    ASSERT_EQ(fast.color.size(), whole.color.size());
+    auto shaded = [&](const LookedUpFrom* from) {
+      FrameBuffer f(c.width, c.height, scene.background);
+      const ShadowMaps maps = build_shadow_maps(scene, p.features, p.triangles, options, f.counters, from);
+      shade_visible_pixels({scene, p.cam, p.features, options, p.triangles, maps}, p.vb, f);
+      return f;
+    };
+    const LookedUpFrom from{p.cam, p.vb};
+    const FrameBuffer cut = shaded(&from), whole = shaded(nullptr);
+    ASSERT_EQ(cut.color.size(), whole.color.size());
+    EXPECT_EQ(0, std::memcmp(cut.color.data(), whole.color.data(), cut.color.size() * sizeof(glm::vec3)));
+    EXPECT_EQ(0, std::memcmp(cut.depth.data(), whole.depth.data(), cut.depth.size() * sizeof(float)));
+    // And render_fast's frame is that frame.
+    const FrameBuffer fast = render_fast(scene, options);
     EXPECT_EQ(0, std::memcmp(fast.color.data(), whole.color.data(), fast.color.size() * sizeof(glm::vec3)));
-    EXPECT_EQ(0, std::memcmp(fast.depth.data(), whole.depth.data(), fast.depth.size() * sizeof(float)));
   }
 }
 
