@@ -168,7 +168,8 @@ void bin_and_draw(size_t chunks, ForEachInChunk for_each_in_chunk, const DrawJob
       const PixelTarget target{vb, k};
       for (size_t tile = b; tile < e; ++tile) {
         int tx0 = vb.x0 + int(tile % tiles_x) * kTileSize, ty0 = vb.y0 + int(tile / tiles_x) * kTileSize;
-        int tx1 = std::min(tx0 + kTileSize, vb.x0 + vb.width) - 1, ty1 = std::min(ty0 + kTileSize, vb.y0 + vb.height) - 1;
+        int tx1 = std::min(tx0 + kTileSize, vb.x0 + vb.width) - 1,
+            ty1 = std::min(ty0 + kTileSize, vb.y0 + vb.height) - 1;
         for (size_t j = tile_begin[tile]; j < tile_begin[tile + 1]; ++j) {
           const ScreenTriangle& t = *binned[j];
           const uint32_t prim = triangles[t.source].prim;

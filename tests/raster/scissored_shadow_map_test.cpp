@@ -124,8 +124,8 @@ TEST(ScissoredShadowMaps, ScissorKeepsTheWholeDrawsDepths) {
   const std::vector<RasterTriangle> triangles = raster_triangles(scene, cam, RenderOptions{});
   Counters k;
   const VisibilityBuffer whole = rasterize({triangles, cam, 2, true}, k);
-  for (const PixelRect r : {PixelRect{0, 0, 89, 69}, PixelRect{7, 3, 40, 61}, PixelRect{33, 33, 33, 33},
-                            PixelRect{60, 10, 200, 300}}) {
+  for (const PixelRect r :
+       {PixelRect{0, 0, 89, 69}, PixelRect{7, 3, 40, 61}, PixelRect{33, 33, 33, 33}, PixelRect{60, 10, 200, 300}}) {
     DrawJob job{triangles, cam, 2, true};
     job.scissor = &r;
     const VisibilityBuffer cut = rasterize(job, k);

@@ -31,8 +31,16 @@ void raster_primary_row(const Scene& scene, const SuiteOptions& o, SceneBench& o
   const RenderOptions& r = o.render;
   const int threads = resolve_threads(r.threads);
   const CameraFrame cam(scene.camera);
-  Row row{"raster-primary", "raster primary pass (visibility)", "raster set-up + z-buffer", {}, {},
-          "raytrace primary rays (ours)", {}, {}, "", ""};
+  Row row{"raster-primary",
+          "raster primary pass (visibility)",
+          "raster set-up + z-buffer",
+          {},
+          {},
+          "raytrace primary rays (ours)",
+          {},
+          {},
+          "",
+          ""};
   size_t covered = 0;
   // What render_fast does before its shadow maps: the triangles set up (spheres tessellated), then the camera
   // pass, with the same rules and traversal.
