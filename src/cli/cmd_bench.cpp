@@ -48,12 +48,12 @@ int run_bench(BenchArgs& a) {
   for (const std::string& loop : a.loops) {
     static const std::vector<std::string> known = {
         "build",  "primary",  "primary-scalar", "primary-packets", "primary-packets16", "shadow",
-        "raster", "raytrace", "raster-naive",   "raytrace-naive"};
+        "raster", "raytrace", "raster-primary", "raster-naive",   "raytrace-naive"};
     if (std::find(known.begin(), known.end(), loop) == known.end())
       throw InputError(
           "--loops " + loop +
           ": expected build, primary, primary-scalar, primary-packets, primary-packets16, shadow, raster, raytrace, "
-          "raster-naive or raytrace-naive");
+          "raster-primary, raster-naive or raytrace-naive");
   }
   // --out is made only once every argument and scene has been checked, just before the first write.
   if (!a.out.empty()) check_output_dir(a.out);
@@ -154,7 +154,7 @@ Command add_bench(CLI::App& app) {
   sub->add_flag("--no-naive", args->no_naive, "skip the naive loops");
   sub->add_option("--loops", args->loops,
                   "only these rows: build primary primary-scalar primary-packets primary-packets16 shadow raster "
-                  "raytrace raster-naive raytrace-naive")
+                  "raytrace raster-primary raster-naive raytrace-naive")
       ->delimiter(',');
   add_common_options(*sub, args->common);
   return [sub, args] { return sub->parsed() ? run_bench(*args) : -1; };

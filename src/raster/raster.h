@@ -16,6 +16,9 @@ FrameBuffer render_naive(const Scene& scene, const RenderOptions& options);
 // Screen-space triangles: near-plane clipping, bounding boxes in tiles, edge functions with the top-left
 // rule, perspective-correct interpolation, z-buffer; spheres tessellated; shadows from a cube shadow map.
 FrameBuffer render_fast(const Scene& scene, const RenderOptions& options);
+// render_fast's primary pass alone, what the bench times: the triangle set-up (spheres tessellated) and the
+// camera's z-buffer pass, no shadow maps, no shading. Returns the pixels covered.
+size_t primary_pass(const Scene& scene, const RenderOptions& options);
 
 // The probe: the fast rasterizer's edge functions at a pixel centre (builds the triangles it draws once).
 std::unique_ptr<PixelExplainer> make_edge_explainer(std::shared_ptr<const Scene> scene, const RenderOptions& options);

@@ -1,4 +1,6 @@
 // The fast rasterizer: visibility by the tiled z-buffer, then one shading per covered pixel.
+#include <algorithm>
+
 #include "common/shading/drawn_triangles.h"
 #include "raster/deferred_shading.h"
 #include "raster/raster.h"
@@ -39,7 +41,9 @@ FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
                                   camera_pass);
   frame.counters += camera_pass;
   clock.lap(frame.stages, "visibility pass");
-  // Shadow maps only for lights that cast shadows, and only when the scene has any.
+  // Shadow maps only for lights that cast shadows, and only when the scene has any. Whole faces: the maps
+  // cut to the texels the visible points look up (build_shadow_maps with LookedUpFrom) give the same frame,
+  // but finding those texels costs more than the texels saved (docs/performance.md, "Scissored shadow maps").
   ShadowMaps shadow_maps = build_shadow_maps(scene, features, triangles, options, frame.counters);
   clock.lap(frame.stages, "shadow maps");
   // Shading: once per covered pixel, by the same function as every renderer.
@@ -47,6 +51,15 @@ FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
   clock.lap(frame.stages, "shading");
   if (options.cost_map) frame.cost.elsewhere = counted_elsewhere(frame.counters, camera_pass);
   return frame;
+}
+
+size_t primary_pass(const Scene& scene, const RenderOptions& options) {
+  const CameraFrame cam(scene.camera);
+  std::vector<RasterTriangle> triangles = raster_triangles(scene, cam, options);
+  Counters k;
+  VisibilityBuffer vb =
+      rasterize({triangles, cam, options.threads, false, pixel_rules(options), options.raster_traversal}, k);
+  return vb.source.size() - size_t(std::count(vb.source.begin(), vb.source.end(), kNoPrim));
 }
 
 }  // namespace rastray::raster

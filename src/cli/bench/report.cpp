@@ -50,8 +50,12 @@ std::vector<Target> targets(const SceneBench& b) {
   };
   ratio("primary", "primary rays, ours / embree", 1.0, 2.0);
   ratio("primary-packets", "primary rays, packets of 8, ours / embree", 1.0, 0);
-  ratio("build", "BVH build, ours / embree commit", 1.5, 0);
-  ratio("raster", "raster frame, ours / gl", 1.0, 2.0);
+  ratio("build", "BVH build, ours / embree commit", 1.0, 1.5);  // milestone: the earlier target
+  ratio("raster", "raster frame, ours / gl", 0.5, 1.0);  // milestone: the earlier target
+  ratio("raster-primary", "raster primary pass / raytrace primary", 0.5, 0);
+  const Row *raster = find(b, "raster"), *raytrace = find(b, "raytrace");
+  if (raster && raytrace && raytrace->ours_time.median > 0)
+    t.push_back({"raster frame / raytrace frame", raster->ours_time.median / raytrace->ours_time.median, 1.0, true, 0});
   for (const char* loop : {"raster", "raytrace"}) {
     const Row* r = find(b, loop);
     if (r && r->speedup())
