@@ -252,7 +252,7 @@ struct SetupRun {
   std::vector<uint8_t> made;  // per triangle of the run
 };
 constexpr size_t kSetupRun = 4096;
-constexpr size_t kBatchRuns = 16;  // 65 536 triangles a batch
+constexpr size_t kBatchRuns = 32;  // 131 072 triangles a batch
 
 }  // namespace
 
@@ -279,7 +279,7 @@ VisibilityBuffer rasterize(const DrawJob& job, Counters& counters, const std::ve
   counters.triangles_culled += triangles.size() - count;
   // In batches of consecutive runs, each set up, binned and drawn before the next: a pixel still meets the
   // triangles in scene order, so the buffer is the same bit for bit, but only one batch's screen triangles
-  // are held at a time (a million-triangle mesh: 10 MB instead of 152).
+  // are held at a time (a million-triangle mesh: 20 MB instead of 152; docs/performance.md weighs the cost).
   const size_t all_runs = (count + kSetupRun - 1) / kSetupRun;
   for (size_t first_run = 0; first_run < all_runs; first_run += kBatchRuns) {
     std::vector<SetupRun> runs(std::min(kBatchRuns, all_runs - first_run));
