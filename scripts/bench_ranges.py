@@ -29,6 +29,14 @@ def ratio(x):
     return f"{x:.2f}"
 
 
+def peer_speedup(row):
+    """The peer's one-thread time over its N-thread time, where the row has both."""
+    one, many = row.get("peer_1thread"), row.get("peer")
+    if not one or not many or not many.get("median_s"):
+        return None
+    return one["median_s"] / many["median_s"]
+
+
 def main(paths):
     runs = [json.load(open(p)) for p in paths]
     scenes = {}  # scene name -> loop -> list of rows, one per run
@@ -45,17 +53,18 @@ def main(paths):
     for name in order:
         loops = scenes[name]
         print(f"### {name}\n")
-        print("| loop | ours | peer | ours / peer | speed-up, 1 -> N threads |")
-        print("|---|---|---|---|---|")
+        print("| loop | ours | peer | ours / peer | speed-up, 1 -> N threads | peer's speed-up |")
+        print("|---|---|---|---|---|---|")
         for loop, rows in loops.items():
             first = rows[0]
             peer = first.get("peer") or {}
             print(f"| {first['label']} | {spread([r['ours']['median_s'] for r in rows], ms)} "
                   f"| {peer.get('name', '')} {spread([(r.get('peer') or {}).get('median_s') for r in rows], ms)} "
-                  f"| {spread([r.get('ratio') for r in rows], ratio)} | {spread([r.get('speedup') for r in rows], ratio)} |")
+                  f"| {spread([r.get('ratio') for r in rows], ratio)} | {spread([r.get('speedup') for r in rows], ratio)} "
+                  f"| {spread([peer_speedup(r) for r in rows], ratio)} |")
         if "raster" in loops and "raytrace" in loops:
             frame = [a["ours"]["median_s"] / b["ours"]["median_s"] for a, b in zip(loops["raster"], loops["raytrace"])]
-            print(f"| raster frame / raytrace frame | | | {spread(frame, ratio)} | |")
+            print(f"| raster frame / raytrace frame | | | {spread(frame, ratio)} | | |")
         print()
 
 
