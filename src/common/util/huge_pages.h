@@ -31,6 +31,17 @@ inline void advise_huge_pages(const void* p, size_t bytes) {
 #endif
 }
 
+// Asks for huge pages on [p, p + bytes), which starts on a 2 MB boundary and spans whole 2 MB pages
+// (huge_page_allocator.h makes such blocks), however small.
+inline void advise_whole_huge_pages(void* p, size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  madvise(p, bytes, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 // Reserves `count` elements in `v`, the reservation on huge pages.
 template <class T, class A>
 void reserve_on_huge_pages(std::vector<T, A>& v, size_t count) {
