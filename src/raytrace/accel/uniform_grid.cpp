@@ -135,8 +135,8 @@ std::optional<PrimitiveHit> UniformGrid::closest(const geometry::Ray& ray, doubl
   return best;
 }
 
-bool UniformGrid::occluded(const geometry::Ray& ray, double t_min, double t_max,
-                           const geometry::RayTriangleTest& test, Counters& counters) const {
+bool UniformGrid::occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
+                           Counters& counters) const {
   const BoxSlack slack = box_slack(test);
   RecentPrims recent;
   bool hit = false;
