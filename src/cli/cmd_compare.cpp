@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <numeric>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
@@ -21,6 +22,7 @@
 #include "compare/diff.h"
 #include "compare/mismatch.h"
 #include "compare/mismatch_words.h"
+#include "renderers/side_description.h"
 
 namespace rastray::cli {
 
@@ -83,9 +85,9 @@ void render_and_compare(const CompareArgs& a, CompareResult& r) {
   }
   r.report = diff(r.left.frame, r.right.frame);
   auto classify_start = std::chrono::steady_clock::now();
-  // gl runs OpenGL's vertex shader in float: its depth differences are that rounding, not a depth format.
-  const SideFacts sides{a.left == "gl", a.right == "gl"};
-  r.classes = classify_mismatches(r.scene, r.left.frame, r.right.frame, a.common.render.threads, sides);
+  // What each side is (a rasterizer, a raycaster, gl; its arithmetic): the classes follow from it.
+  const SideFacts sides{side_description(a.left, a.options[0]), side_description(a.right, a.options[1])};
+  r.classes = classify_mismatches(r.scene, r.left.frame, r.right.frame, sides, a.common.render.threads);
   r.classify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - classify_start).count();
 }
 
@@ -121,7 +123,11 @@ void add_three_way_images(const CompareArgs& a, const std::filesystem::path& out
                        {"image", file},
                        {"diff", to_json(diff(x.run->frame, y.run->frame))}});
     // The referee judged the left-right pair (the mismatch classes are of that pair).
-    if (x.role == "left" && y.role == "right") r.pairs.back()["diff"]["referee"] = referee_json(r.classes);
+    if (x.role == "left" && y.role == "right") {
+      r.pairs.back()["diff"]["referee"] = referee_json(r.classes);
+      r.pairs.back()["diff"]["referee_by_kind"] = referee_by_kind_json(r.classes);
+      r.pairs.back()["diff"]["depth_mismatch"] = r.classes.depth_mismatch;
+    }
   }
   set.add(out / "side_by_side_diffs.png", png_bytes(side_by_side(diff_panels)));
 }
@@ -194,6 +200,8 @@ nlohmann::json summary_json(const CompareArgs& a, const CompareResult& r) {
       {"warnings", scene.warnings},
   };
   summary["diff"]["referee"] = referee_json(r.classes);
+  summary["diff"]["referee_by_kind"] = referee_by_kind_json(r.classes);
+  summary["diff"]["depth_mismatch"] = r.classes.depth_mismatch;
   if (a.three_way) {
     summary["gl"] = run_json(r.gl);
     summary["pairs"] = r.pairs;
@@ -251,11 +259,11 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
   print_run(side_name(a, 1), r.right);
   if (a.three_way) print_run("gl", r.gl);
   std::printf(
-      "  %scoverage mismatch %llu px, primitive mismatch %llu px, eye depth |diff| mean %.3g max %.3g (scene units), "
-      "relative mean %.3g\n",
-              a.three_way ? (a.left + " vs " + a.right + ": ").c_str() : "",
-              (unsigned long long)report.coverage_mismatch, (unsigned long long)report.prim_mismatch,
-              report.depth_abs.mean, report.depth_abs.max, report.depth_rel.mean);
+      "  %scoverage mismatch %llu px, primitive mismatch %llu px, depth mismatch %llu px (same primitive, beyond "
+      "both rounding bounds), eye depth |diff| mean %.3g max %.3g (scene units), relative mean %.3g\n",
+      a.three_way ? (a.left + " vs " + a.right + ": ").c_str() : "", (unsigned long long)report.coverage_mismatch,
+      (unsigned long long)report.prim_mismatch, (unsigned long long)r.classes.depth_mismatch, report.depth_abs.mean,
+      report.depth_abs.max, report.depth_rel.mean);
   std::printf("  colour max %.0f/255, PSNR %s dB\n", report.color.max,
               std::isinf(report.color.psnr) ? "inf" : std::to_string(report.color.psnr).c_str());
   print_pairs(r.pairs);
@@ -272,6 +280,14 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
   std::printf("\n  referee (exact, %.3f s with the classes):", r.classify_s);
   for (size_t v = 1; v < size_t(Verdict::Count); ++v)
     std::printf(" %s %llu", kVerdictNames[v], (unsigned long long)r.classes.verdicts[v]);
+  // The same by kind of disagreement ("depth: left_right 12"), the kinds with judged pixels only.
+  for (size_t k = 1; k < size_t(Disagreement::Count); ++k) {
+    const auto& by = r.classes.by_kind[k];
+    if (std::accumulate(by.begin() + 1, by.end(), uint64_t(0)) == 0) continue;
+    std::printf("\n    %s:", kDisagreementNames[k]);
+    for (size_t v = 1; v < size_t(Verdict::Count); ++v)
+      if (by[v]) std::printf(" %s %llu", kVerdictNames[v], (unsigned long long)by[v]);
+  }
   std::printf("\n  skipped: ");
   auto skipped = skipped_stages(scene.features());
   for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());

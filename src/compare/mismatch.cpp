@@ -11,41 +11,12 @@
 #include "common/shading/primitive_hit.h"
 #include "common/shading/shading.h"
 #include "common/util/parallel.h"
+#include "compare/mismatch_pixel.h"
 #include "compare/shadow_truth.h"
 
 namespace rastray {
 
 namespace {
-
-constexpr double kTieRelative = 1e-6;  // "the same depth": relative difference below float rounding x 8
-constexpr int kColorSteps = 2;  // "the same colour": within two 8-bit steps
-
-using ScreenTriangle = std::array<glm::dvec2, 3>;
-
-// Triangle `t` on the screen, projected as the rasterizer projects it (raster/triangle_setup.cpp), so its
-// edges are the rasterizer's to the last bit; nothing for a sphere or a triangle the near plane clips
-// (the rasterizer draws the clipped polygon's edges then).
-std::optional<ScreenTriangle> screen_triangle(const Scene& scene, const CameraFrame& cam, uint32_t t) {
-  if (t >= scene.triangles.size()) return std::nullopt;
-  ScreenTriangle s;
-  const double sx = cam.width * 0.5, sy = cam.height * 0.5;
-  for (int k = 0; k < 3; ++k) {
-    glm::dvec3 e = cam.to_eye(glm::dvec3(scene.positions[scene.triangles[t].v[k]]));
-    double z = -e.z;
-    if (!(z > cam.near_plane)) return std::nullopt;
-    s[k] = {(e.x / (z * cam.tan_half_fovy * cam.aspect) + 1.0) * sx, (1.0 - e.y / (z * cam.tan_half_fovy)) * sy};
-  }
-  return s;
-}
-
-// A sphere, torus, cylinder or capsule: the rasterizer draws it as a tessellation.
-bool is_tessellated(const Scene& scene, uint32_t prim) { return prim != kNoPrim && prim >= scene.triangles.size(); }
-
-int color_difference(const glm::vec3& a, const glm::vec3& b) {
-  int m = 0;
-  for (int k = 0; k < 3; ++k) m = std::max(m, std::abs(int(srgb_encode(a[k])) - int(srgb_encode(b[k]))));
-  return m;
-}
 
 float luminance(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
@@ -61,7 +32,6 @@ struct Context {
   Features features;
   CameraFrame cam;
   const FrameBuffer &a, &b;
-  SideFacts sides;
   // Built only when a pixel needs them (boxes of every primitive): nothing to pay where the sides agree.
   std::optional<ShadowTruth> truth;
   std::optional<VisibilityReferee> referee;
@@ -125,101 +95,6 @@ ShadowVerdict classify_shadow(const Context& k, const std::vector<uint8_t>& vis,
   return {luminance(w) < luminance(r) ? MismatchClass::ShadowAcne : MismatchClass::LightLeak, wrong};
 }
 
-// "Near the deciding edge": within 1/16 px, the snapping of the coarsest edge variant (fixed4: a vertex moves
-// by up to 1/32 px) and far above any rounding of the double or float edge functions at these frame sizes.
-constexpr double kEdgeNear = 1.0 / 16;
-
-// Distance on the screen from c to the nearest edge of s.
-double edge_distance(const ScreenTriangle& s, const glm::dvec2& c) {
-  double best = INFINITY;
-  for (int k = 0; k < 3; ++k) {
-    glm::dvec2 a = s[k], ab = s[(k + 1) % 3] - a;
-    double len2 = glm::dot(ab, ab);
-    double u = len2 > 0 ? std::clamp(glm::dot(c - a, ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, glm::length(c - (a + u * ab)));
-  }
-  return best;
-}
-
-bool near_an_edge_of(const Context& k, uint32_t prim, const glm::dvec2& c) {
-  if (prim == kNoPrim) return false;
-  std::optional<ScreenTriangle> s = screen_triangle(k.scene, k.cam, prim);
-  return s && edge_distance(*s, c) <= kEdgeNear;
-}
-
-struct Judged {
-  MismatchClass c = MismatchClass::None;
-  Verdict verdict = Verdict::None;
-};
-
-Verdict verdict_of(const ExactHit& truth, uint32_t pa, uint32_t pb) {
-  if (truth.tie()) return Verdict::Tie;
-  return pa == truth.prim ? Verdict::LeftRight : pb == truth.prim ? Verdict::RightRight : Verdict::BothWrong;
-}
-
-// Two different primitives (or one side none), no sphere: the referee's answer, then why a side missed it.
-// A wrong side either shows a primitive the ray does not exactly meet, or misses the one it meets (an edge
-// decision: edge_rounding when the edge runs within kEdgeNear of the centre), or shows one that the ray meets
-// behind the true first hit (a depth decision: depth_rounding when the depths are within kTieRelative).
-MismatchClass why_different(const Context& k, const ExactHit& truth, int x, int y, bool same_depth) {
-  if (truth.edge_tie) return MismatchClass::FillRuleEdge;
-  if (truth.depth_tie) return MismatchClass::DepthTie;
-  const size_t i = k.a.index(x, y);
-  const glm::dvec2 centre(x + 0.5, y + 0.5);
-  bool edge = false, depth = false, float_side_wrong = false;
-  for (int side = 0; side < 2; ++side) {
-    const uint32_t shown = side == 0 ? k.a.prim[i] : k.b.prim[i];
-    if (shown == truth.prim) continue;
-    float_side_wrong = float_side_wrong || (side == 0 ? k.sides.left_float_vertices : k.sides.right_float_vertices);
-    if (shown != kNoPrim && k.referee->covers(shown, x, y)) {
-      depth = depth || same_depth;
-    } else {
-      edge = edge || near_an_edge_of(k, shown, centre) || near_an_edge_of(k, truth.prim, centre);
-    }
-  }
-  if (edge) return MismatchClass::EdgeRounding;
-  if (depth) return MismatchClass::DepthRounding;
-  // Farther than an edge's rounding from the truth: a side whose vertices were moved by float is the cause.
-  return float_side_wrong ? MismatchClass::FloatTransform : MismatchClass::Other;
-}
-
-// Everything but the shadow classes; `shadow` is set for a pixel they decide.
-Judged classify(const Context& k, int x, int y, bool& shadow) {
-  const Scene& scene = k.scene;
-  const CameraFrame& cam = k.cam;
-  const FrameBuffer &a = k.a, &b = k.b;
-  size_t i = a.index(x, y);
-  uint32_t pa = a.prim[i], pb = b.prim[i];
-  bool ha = pa != kNoPrim, hb = pb != kNoPrim;
-  shadow = false;
-  if (!ha && !hb) return {};
-  if (is_tessellated(scene, pa) || is_tessellated(scene, pb)) {
-    // Another primitive or another depth: a tessellation against the surface. The same surface at the same
-    // depth in another colour (two raycasters, say) is a shadow question, classed below.
-    bool moved = pa != pb || std::abs(a.depth[i] - b.depth[i]) > kTieRelative * std::abs(a.depth[i]);
-    if (moved)
-      return {MismatchClass::Tessellation, pa != pb ? verdict_of(k.referee->first_hit(x, y), pa, pb) : Verdict::None};
-    if (color_difference(a.color[i], b.color[i]) <= kColorSteps) return {};
-  }
-  if (ha != hb) {
-    // Covered on one side only: the covering surface at a clip plane, or an edge decision.
-    float z = ha ? a.depth[i] : b.depth[i];
-    if (z <= cam.near_plane * (1 + 1e-3) || z >= cam.far_plane * (1 - 1e-3)) return {MismatchClass::Clipping};
-  }
-  double da = a.depth[i], db = b.depth[i];
-  bool same_depth = std::abs(da - db) <= kTieRelative * std::max(std::abs(da), std::abs(db));
-  if (pa != pb) {
-    ExactHit truth = k.referee->first_hit(x, y);
-    return {why_different(k, truth, x, y, ha && hb && same_depth), verdict_of(truth, pa, pb)};
-  }
-  if (!same_depth) {
-    const bool float_vertices = k.sides.left_float_vertices || k.sides.right_float_vertices;
-    return {float_vertices ? MismatchClass::FloatTransform : MismatchClass::DepthQuantization};
-  }
-  shadow = color_difference(a.color[i], b.color[i]) > kColorSteps;
-  return {};
-}
-
 // Rows [0, height) in parallel.
 void for_rows(int height, int threads, const std::function<void(int)>& row) {
   parallel_for(size_t(height), 1, threads, [&](size_t y0, size_t y1, int) {
@@ -229,24 +104,28 @@ void for_rows(int height, int threads, const std::function<void(int)>& row) {
 
 }  // namespace
 
-MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b, int threads,
-                                   SideFacts sides) {
+MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, const FrameBuffer& b,
+                                   const SideFacts& sides, int threads) {
   const CameraFrame cam(scene.camera);
-  Context k{scene, scene.features(), cam, a, b, sides, std::nullopt, std::nullopt};
-  if (a.prim != b.prim) k.referee.emplace(scene, cam);
+  Context k{scene, scene.features(), cam, a, b, std::nullopt, std::nullopt};
+  if (a.prim != b.prim || a.depth != b.depth) k.referee.emplace(scene, cam);
+  const PixelContext pixel{scene, k.cam, a, b, sides, k.referee ? &*k.referee : nullptr};
   MismatchReport r;
+  r.sides = sides;
   const size_t pixels = a.prim.size(), lights = scene.lights.size();
   r.pixel.assign(pixels, MismatchClass::None);
   r.verdict.assign(pixels, Verdict::None);
+  r.kind.assign(pixels, Disagreement::None);
   std::vector<uint8_t> shadow(pixels, 0), needed(pixels, 0), vis(pixels * lights, kUntested);
   std::vector<int8_t> wrong(pixels, -1);
   // 1. Every class but the shadow ones; the shadow pixels are marked.
   for_rows(a.height, threads, [&](int y) {
     for (int x = 0; x < a.width; ++x) {
       bool s = false;
-      Judged j = classify(k, x, y, s);
+      Judged j = judge_visibility(pixel, x, y, s);
       r.pixel[a.index(x, y)] = j.c;
       r.verdict[a.index(x, y)] = j.verdict;
+      r.kind[a.index(x, y)] = s ? Disagreement::Shadow : j.kind;
       shadow[a.index(x, y)] = s;
     }
   });
@@ -277,6 +156,8 @@ MismatchReport classify_mismatches(const Scene& scene, const FrameBuffer& a, con
     ++r.count[size_t(r.pixel[i])];
     ++r.verdicts[size_t(r.verdict[i])];
     ++r.favours[size_t(r.pixel[i])][size_t(r.verdict[i])];
+    ++r.by_kind[size_t(r.kind[i])][size_t(r.verdict[i])];
+    r.depth_mismatch += r.kind[i] == Disagreement::Depth;
     r.shadow_wrong_left += wrong[i] == 0;
     r.shadow_wrong_right += wrong[i] == 1;
   }
@@ -296,12 +177,23 @@ nlohmann::json to_json(const MismatchReport& report) {
     favours[kMismatchNames[c]] = f;
   }
   j["favours"] = favours;
+  j["sides"] = {{"left", to_json(report.sides.left)}, {"right", to_json(report.sides.right)}};
   return j;
 }
 
 nlohmann::json referee_json(const MismatchReport& report) {
   nlohmann::json j = nlohmann::json::object();
   for (size_t v = 1; v < size_t(Verdict::Count); ++v) j[kVerdictNames[v]] = report.verdicts[v];
+  return j;
+}
+
+nlohmann::json referee_by_kind_json(const MismatchReport& report) {
+  nlohmann::json j = nlohmann::json::object();
+  for (size_t k = 1; k < size_t(Disagreement::Count); ++k) {
+    nlohmann::json v = nlohmann::json::object();
+    for (size_t d = 1; d < size_t(Verdict::Count); ++d) v[kVerdictNames[d]] = report.by_kind[k][d];
+    j[kDisagreementNames[k]] = v;
+  }
   return j;
 }
 

@@ -36,6 +36,12 @@ glm::u8vec3 mismatch_color(MismatchClass c) {
       return {150, 170, 0};  // olive
     case MismatchClass::Tessellation:
       return {110, 190, 255};  // sky blue
+    case MismatchClass::RootFinding:
+      return {0, 255, 0};  // bright green
+    case MismatchClass::FloatArithmetic:
+      return {70, 40, 10};  // dark brown
+    case MismatchClass::Traversal:
+      return {0, 0, 255};  // pure blue
     case MismatchClass::Other:
       return {120, 0, 170};  // purple
     default:

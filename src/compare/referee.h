@@ -2,12 +2,15 @@
 // shows none), what does the pixel's camera ray -- the raycaster's own double ray -- exactly hit first, on
 // the scene's own float vertices? Every edge side and every order of two planes is decided exactly
 // (common/geometry/ray_exact.h), so the answer is the true one for those numbers, and it says when the
-// true answer is a tie (the ray exactly through an edge, or two planes exactly equal there): then only a
-// tie rule, not arithmetic, decides. Spheres are hit in double (their silhouettes are the tessellation's
-// business, not the referee's). Every primitive is tested (a box test first): no BVH, which lives above
-// compare/ in the layers; it runs only where the two sides disagree.
+// true answer is a tie and which primitives are tied: the first hits of the ray turned infinitesimally to
+// either side of every edge it passes exactly (a tie rule may give it to any of them, and to nothing else),
+// and the primitives whose planes meet the ray exactly where one of those does. Spheres, tori, cylinders and
+// capsules are hit in double (a sphere's stable root, the others' reference roots: analytic_shape.h). Every
+// primitive is tested (a box test first): no BVH, which lives above compare/ in the layers; it runs only
+// where the two sides disagree.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "common/geometry/boxes.h"
@@ -18,15 +21,30 @@
 namespace rastray {
 
 struct ExactHit {
-  uint32_t prim = kNoPrim;  // the primitive the ray meets first (kNoPrim: none)
-  bool edge_tie = false;  // the ray passes exactly through the edge of a primitive that would be in front
-  bool depth_tie = false;  // the winner's plane and another's are exactly equal there
+  uint32_t prim = kNoPrim;  // the primitive the ray meets first with the loops' tie rule (kNoPrim: none)
+  bool edge_tie = false;  // the ray passes exactly through an edge, and turning it across gives another answer
+  bool depth_tie = false;  // two planes meet the ray at exactly the same point, in front
+  // What a tie rule can give the pixel, sorted (kNoPrim last: the background); {prim} when there is no tie.
+  std::vector<uint32_t> candidates;
   bool tie() const { return edge_tie || depth_tie; }
+  bool is_candidate(uint32_t p) const;
 };
 
 // Which side a disagreement favours.
 enum class Verdict : uint8_t { None, LeftRight, RightRight, BothWrong, Tie, Count };
 inline constexpr const char* kVerdictNames[] = {"none", "left_right", "right_right", "both_wrong", "tie"};
+// A tie only where the exact answer is a tie and both sides show one of its candidates; otherwise the side
+// showing the true first hit (or, at a tie, a candidate) is right.
+Verdict verdict_of(const ExactHit& truth, uint32_t left, uint32_t right);
+
+// The exact depth of one primitive at a pixel, with what its rounding depends on (compare/depth_bound.h).
+struct ExactDepth {
+  double depth = 0;  // eye depth of the ray's hit (a triangle's plane, a curved surface's reference root)
+  double cosine = 1;  // |cos| of the angle between the ray and the surface normal there
+  double magnitude = 0;  // the largest coordinate of the hit point or the eye
+  double extent = 0;  // the primitive's size: its box's largest side
+  double distance = 0;  // from the eye to the hit
+};
 
 class VisibilityReferee {
  public:
@@ -37,8 +55,15 @@ class VisibilityReferee {
   bool covers(uint32_t prim, int x, int y) const;
   // The verdict where the left side shows `left` and the right side `right` (two different primitives).
   Verdict judge(int x, int y, uint32_t left, uint32_t right) const;
+  // Where the pixel's ray meets primitive prim: a triangle's plane (in double, from the float vertices), a
+  // curved surface's nearest root within the planes; nothing when the ray misses a curved surface.
+  std::optional<ExactDepth> exact_depth(uint32_t prim, int x, int y) const;
 
  private:
+  struct Touch;
+  // Every primitive the ray meets within (t_min, t_max), front to back.
+  std::vector<Touch> touches(const geometry::Ray& ray, double t_min, double t_max) const;
+  bool in_front(const geometry::Ray& ray, const Touch& a, const Touch& b, int* order) const;
   // A sphere's stable root, or a torus's, cylinder's or capsule's reference root (analytic_shape.h).
   std::optional<double> analytic_hit(uint32_t prim, const geometry::Ray& ray, double t_min, double t_max) const;
 

@@ -13,6 +13,7 @@
 #include "common/step/loop_cursor.h"
 #include "common/step/pixel_probe.h"
 #include "common/step/progressive_rows.h"
+#include "compare/side.h"
 
 namespace rastray {
 
@@ -27,6 +28,7 @@ struct RendererEntry {
   std::string_view name;  // what --renderer, --left and --right accept
   LoopOrder order;
   bool naive;  // the lecture's loop as written: no bounding box, no acceleration structure
+  SideKind side;  // how it decides visibility, as compare's classes need it (renderers/side_description.h)
   std::string_view description;  // one line under a panel
   std::string_view outer_unit;  // what one step of the outer loop visits ("triangles", "pixels")
   std::string_view inner_unit;  // ... and of the inner loop

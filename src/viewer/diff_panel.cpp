@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "common/image/heatmap.h"
+#include "renderers/side_description.h"
 #include "viewer/referee_view.h"
 
 namespace rastray::viewer {
@@ -48,7 +49,12 @@ bool DiffPanel::update_referee(const LoopPanel& a, const LoopPanel& b) {
     in.scene = ra.scene;
     in.left = ra.frame;
     in.right = rb.frame;
-    in.sides = {ra.renderer == "gl", rb.renderer == "gl"};  // gl transforms its vertices in float
+    // What each side is, for the classes (a name this build lacks cannot have rendered a complete frame).
+    auto describe = [](const RenderResult& r) {
+      const RendererEntry* e = find_renderer(r.renderer);
+      return e ? side_description(*e, r.options) : SideDescription{};
+    };
+    in.sides = {describe(ra), describe(rb)};
     in.threads = ra.options.threads;
     referee_.request(std::move(in));
   }

@@ -26,7 +26,7 @@ void RefereeJob::start(RefereeInputs inputs) {
   running_ = std::async(std::launch::async, [in = std::move(inputs)] {
     auto t0 = std::chrono::steady_clock::now();
     RefereeResult r;
-    r.report = classify_mismatches(*in.scene, *in.left, *in.right, in.threads, in.sides);
+    r.report = classify_mismatches(*in.scene, *in.left, *in.right, in.sides, in.threads);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.left = in.left;
     r.right = in.right;

@@ -15,7 +15,7 @@ namespace rastray::viewer {
 struct RefereeInputs {
   std::shared_ptr<const Scene> scene;  // what both frames were rendered from (camera included)
   std::shared_ptr<const FrameBuffer> left, right;  // complete frames
-  SideFacts sides;  // which side transforms its vertices in float (gl)
+  SideFacts sides;  // what each side is (renderers/side_description.h)
   int threads = 0;  // as RenderOptions::threads
 };
 

@@ -7,10 +7,16 @@
 #include "compare/diff.h"
 #include "compare/mismatch.h"
 #include "renderers/renderers.h"
+#include "renderers/side_description.h"
 #include "support/scenes.h"
 
 namespace rastray {
 namespace {
+
+// The rasterizer with these options on the left, the raycaster with the defaults on the right.
+SideFacts sides(const RenderOptions& raster) {
+  return {side_description("raster", raster), side_description("raytrace", RenderOptions{})};
+}
 
 class AnalyticShapesAgree : public ::testing::TestWithParam<std::string> {};
 
@@ -25,7 +31,7 @@ TEST_P(AnalyticShapesAgree, CoverageDiffersOnlyByTessellationAndShrinksWithTheLe
     o.tessellation = level;
     const FrameBuffer raster = render_with("raster", scene, o).frame;
     DiffReport d = diff(raster, raytrace);
-    MismatchReport m = classify_mismatches(scene, raster, raytrace, 2);
+    MismatchReport m = classify_mismatches(scene, raster, raytrace, sides(o), 2);
     for (size_t i = 0; i < raster.prim.size(); ++i) {
       const bool covered_a = raster.prim[i] != kNoPrim, covered_b = raytrace.prim[i] != kNoPrim;
       if (covered_a == covered_b) continue;

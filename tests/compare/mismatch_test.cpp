@@ -17,6 +17,10 @@ namespace {
 
 Scene parse(const std::string& json) { return parse_scene_json(json, ".", "t.json"); }
 
+// Hand-made frames, said to come from two rasterizers with the default options (classes that need a
+// raycaster, a tessellation or float arithmetic do not apply).
+const SideFacts kRasterizers{{SideKind::Rasterizer, {}}, {SideKind::Rasterizer, {}}};
+
 // Two triangles sharing the edge x = `x` (world), seen head on by a 5x5 camera: for x = 0 the edge is
 // the screen column 2.5, the centre of pixel column 2, exactly.
 Scene two_triangles(const std::string& x) {
@@ -34,7 +38,7 @@ MismatchReport report_at(const Scene& s, int x, uint32_t pa, uint32_t pb) {
   if (pa == kNoPrim) a.depth[i] = INFINITY;
   if (pb == kNoPrim) b.depth[i] = INFINITY;
   a.color[i] = b.color[i] = glm::vec3(0.5f);
-  return classify_mismatches(s, a, b, 1);
+  return classify_mismatches(s, a, b, kRasterizers, 1);
 }
 MismatchClass class_at(const Scene& s, int x, uint32_t pa, uint32_t pb) { return report_at(s, x, pa, pb).pixel[x + 10]; }
 Verdict verdict_at(const Scene& s, int x, uint32_t pa, uint32_t pb) { return report_at(s, x, pa, pb).verdict[x + 10]; }
@@ -46,7 +50,11 @@ TEST(MismatchClasses, FillRuleEdgeOnlyExactlyOnTheSharedEdge) {
   // A pixel away triangle 1 does not reach: neither an edge nor a depth decision, and the left is right.
   EXPECT_EQ(class_at(s, 1, 0, 1), MismatchClass::Other);
   EXPECT_EQ(verdict_at(s, 1, 0, 1), Verdict::LeftRight);
-  EXPECT_EQ(class_at(s, 2, 0, kNoPrim), MismatchClass::FillRuleEdge);  // covered by one side only, on its edge
+  // Covered by one side only, on the shared edge: no tie, since the ray is inside the closed pair of triangles
+  // wherever a tie rule turns it; the background is no candidate, and the side showing it is wrong.
+  EXPECT_EQ(class_at(s, 2, 0, kNoPrim), MismatchClass::EdgeRounding);
+  EXPECT_EQ(verdict_at(s, 2, 0, kNoPrim), Verdict::LeftRight);
+  EXPECT_EQ(verdict_at(s, 2, kNoPrim, 1), Verdict::RightRight);
   EXPECT_EQ(class_at(s, 1, 0, kNoPrim), MismatchClass::Other);
   EXPECT_EQ(verdict_at(s, 1, kNoPrim, 0), Verdict::RightRight);
   // The edge 1e-5 to the side is 6e-6 px from the centre: near, but not on it. No tie rule decided this
@@ -126,7 +134,7 @@ ShadowFrames shadow_frames(const Scene& s, bool lit) {
 TEST(MismatchClasses, LitWhereTheOccluderBlocksIsALightLeakOnTheWrongSide) {
   Scene s = parse(kShadowScene);
   ShadowFrames f = shadow_frames(s, true);
-  MismatchReport r = classify_mismatches(s, f.truth, f.wrong, 1);
+  MismatchReport r = classify_mismatches(s, f.truth, f.wrong, kRasterizers, 1);
   EXPECT_GT(r.count[size_t(MismatchClass::LightLeak)], 10u);
   EXPECT_GT(r.count[size_t(MismatchClass::ShadowEdge)], 20u);
   EXPECT_EQ(r.count[size_t(MismatchClass::ShadowAcne)], 0u);
@@ -135,7 +143,7 @@ TEST(MismatchClasses, LitWhereTheOccluderBlocksIsALightLeakOnTheWrongSide) {
   EXPECT_EQ(r.shadow_wrong_right,
             r.count[size_t(MismatchClass::LightLeak)] + r.count[size_t(MismatchClass::ShadowEdge)]);
   // With the sides swapped, the same pixels, the left side wrong.
-  MismatchReport swapped = classify_mismatches(s, f.wrong, f.truth, 1);
+  MismatchReport swapped = classify_mismatches(s, f.wrong, f.truth, kRasterizers, 1);
   EXPECT_EQ(swapped.count, r.count);
   EXPECT_EQ(swapped.shadow_wrong_left, r.shadow_wrong_right);
 }
@@ -144,7 +152,7 @@ TEST(MismatchClasses, LitWhereTheOccluderBlocksIsALightLeakOnTheWrongSide) {
 TEST(MismatchClasses, DarkWhereThePointIsLitIsAcne) {
   Scene s = parse(kShadowScene);
   ShadowFrames f = shadow_frames(s, false);
-  MismatchReport r = classify_mismatches(s, f.truth, f.wrong, 1);
+  MismatchReport r = classify_mismatches(s, f.truth, f.wrong, kRasterizers, 1);
   EXPECT_GT(r.count[size_t(MismatchClass::ShadowAcne)], 1000u);
   EXPECT_GT(r.count[size_t(MismatchClass::ShadowEdge)], 20u);
   EXPECT_EQ(r.count[size_t(MismatchClass::LightLeak)], 0u);

@@ -7,6 +7,7 @@
 
 #include "compare/mismatch.h"
 #include "renderers/renderers.h"
+#include "renderers/side_description.h"
 #include "support/scenes.h"
 
 namespace rastray {
@@ -19,7 +20,8 @@ TEST_P(ExactOwnership, RasterAndRaytraceDifferOnlyOnSpheres) {
   RenderOptions o;
   o.threads = 2;
   FrameBuffer raster = render_with("raster", s, o).frame, raytrace = render_with("raytrace", s, o).frame;
-  MismatchReport r = classify_mismatches(s, raster, raytrace, 2);
+  const SideFacts sides{side_description("raster", o), side_description("raytrace", o)};
+  MismatchReport r = classify_mismatches(s, raster, raytrace, sides, 2);
   const uint32_t triangles = uint32_t(s.triangles.size());
   uint64_t differ = 0, not_tie = 0;
   for (size_t i = 0; i < raster.prim.size(); ++i) {

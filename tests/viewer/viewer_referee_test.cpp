@@ -7,6 +7,7 @@
 #include "common/scene/load/scene_loader.h"
 #include "compare/mismatch.h"
 #include "renderers/renderers.h"
+#include "renderers/side_description.h"
 #include "support/test_support.h"
 #include "viewer/viewer_test_util.h"
 
@@ -41,7 +42,8 @@ TEST(ViewerReferee, WhoIsRightShowsTheRefereesClassesAndVerdicts) {
   resize_camera(scene, 320, 240);
   RenderOptions options;
   FrameBuffer a = render_with("raster", scene, options).frame, b = render_with("raytrace", scene, options).frame;
-  MismatchReport report = classify_mismatches(scene, a, b);
+  const SideFacts sides{side_description("raster", options), side_description("raytrace", options)};
+  MismatchReport report = classify_mismatches(scene, a, b, sides);
   EXPECT_EQ(panel["referee"]["classes"], to_json(report));
   EXPECT_EQ(panel["referee"]["verdicts"], referee_json(report));
   // What the default scene shows (docs/conventions.md): the raycaster right wherever they dispute, the
