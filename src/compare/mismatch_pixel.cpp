@@ -82,8 +82,11 @@ MismatchClass why_wrong(const PixelContext& k, const ExactHit& truth, int w, int
   if (order && same_depth) return MismatchClass::DepthRounding;
   if (s.float_vertices()) return MismatchClass::FloatTransform;
   if (order && s.depth_format()) return MismatchClass::DepthQuantization;
-  if (is_curved(k.scene, decided) && s.kind == SideKind::RayCaster) return MismatchClass::RootFinding;
+  // A curved surface decided wrong by a ray caster: its root finder's, unless only its float arithmetic differs.
+  const bool curved_roots = is_curved(k.scene, decided) && s.kind == SideKind::RayCaster;
+  if (curved_roots && k.sides.left.options.roots != k.sides.right.options.roots) return MismatchClass::RootFinding;
   if (s.float_arithmetic()) return MismatchClass::FloatArithmetic;
+  if (curved_roots) return MismatchClass::RootFinding;
   // A raycaster's decisions away from edges and near-ties are exact: a primitive lost or gained is its traversal's.
   if (s.kind == SideKind::RayCaster) return MismatchClass::Traversal;
   return MismatchClass::Other;

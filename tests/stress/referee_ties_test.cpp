@@ -7,7 +7,8 @@
 // edge is not). On stress/pixel_centre_grid.json (every grid vertex on a pixel centre, so every edge through
 // a column or row of centres) with three rounding variants. Before the referee knew the tied candidates it
 // said "tie" 10 times with float edge functions (5 false: the rasterizer showed the background or a triangle
-// the ray does not touch), 4 times with --precision float (4 false), 5 with float Moller-Trumbore (5 false).
+// the ray does not touch), 4 times with --precision float (4 false), 5 with float Moller-Trumbore (5 false);
+// now 5 (0 false), 0 and 0, the other pixels on exact ties judged against the side showing a non-candidate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -126,7 +127,8 @@ struct Variant {
 };
 
 struct TieCount {
-  int ties = 0, false_ties = 0, missed = 0;
+  int on_ties = 0;  // disputed pixels whose exact answer is a tie (whatever the sides show)
+  int ties = 0, false_ties = 0, missed = 0;  // "tie" verdicts, those that are not, exact ties without one
 };
 
 TieCount check_ties(const Variant& v) {
@@ -146,6 +148,7 @@ TieCount check_ties(const Variant& v) {
       if (a.prim[i] == b.prim[i]) continue;
       const std::set<uint32_t> tied = tied_by_brute_force(s, cam, x, y);
       const bool exact_tie = tied.size() > 1 && tied.count(a.prim[i]) && tied.count(b.prim[i]);
+      n.on_ties += tied.size() > 1;
       if (r.verdict[i] == Verdict::Tie) {
         ++n.ties;
         n.false_ties += !exact_tie;
@@ -156,11 +159,13 @@ TieCount check_ties(const Variant& v) {
         EXPECT_FALSE(exact_tie) << v.name << ": pixel (" << x << ", " << y << ") is an exact tie";
       }
     }
-  std::printf("%s: %d ties, %d false, %d missed\n", v.name, n.ties, n.false_ties, n.missed);
+  std::printf("%s: %d disputed pixels on exact ties; %d tie verdicts, %d false, %d missed\n", v.name, n.on_ties,
+              n.ties, n.false_ties, n.missed);
   return n;
 }
 
-// Each variant has ties to check (so the test checks something), and none of them false.
+// Each variant disputes pixels whose exact answer is a tie (so the test checks something), no tie verdict is
+// false and no pixel where both sides show a tied candidate goes without one.
 TEST(RefereeTies, NoFalseTieOnThePixelCentreGrid) {
   const Variant variants[] = {
       {"edge-functions=float", [](RenderOptions& o) { o.edge_functions = EdgeFunctions::Float; },
@@ -179,6 +184,7 @@ TEST(RefereeTies, NoFalseTieOnThePixelCentreGrid) {
   };
   for (const Variant& v : variants) {
     TieCount n = check_ties(v);
+    EXPECT_GT(n.on_ties, 0) << v.name;
     EXPECT_EQ(n.false_ties, 0) << v.name;
     EXPECT_EQ(n.missed, 0) << v.name;
   }
