@@ -65,6 +65,15 @@ bool near_an_edge_of(const PixelContext& k, uint32_t prim, int x, int y) {
 
 const SideDescription& side_of(const PixelContext& k, int side) { return side == 0 ? k.sides.left : k.sides.right; }
 
+// Does side w's tessellation tell it apart from the other side? Not when both draw the same triangles
+// (shading/drawn_triangles.h: raster and gl at the same levels): then something else differs between them.
+bool tessellation_differs(const PixelContext& k, int w) {
+  const SideDescription &s = side_of(k, w), &other = side_of(k, 1 - w);
+  const bool same_triangles = other.tessellates() && other.options.tessellation == s.options.tessellation &&
+                              other.options.sphere_segments == s.options.sphere_segments;
+  return s.tessellates() && !same_triangles;
+}
+
 // Why side `w` (0 left, 1 right), showing no candidate of the exact answer `truth`, got it wrong. First which
 // decision: a false hit (the ray does not meet what it shows), a miss (it shows nothing), or an order (the ray
 // meets what it shows, behind the truth); then the cause that decision has on that kind of side.
@@ -76,7 +85,7 @@ MismatchClass why_wrong(const PixelContext& k, const ExactHit& truth, int w, int
   // The primitive whose decision was wrong: what it shows (a false hit), what it missed, or the curved one.
   const uint32_t decided = !order ? (shown != kNoPrim ? shown : truth.prim)
                                   : (is_curved(k.scene, shown) ? shown : truth.prim);
-  if (curved && s.tessellates()) return MismatchClass::Tessellation;
+  if (curved && tessellation_differs(k, w)) return MismatchClass::Tessellation;
   if (!order && (near_an_edge_of(k, shown, x, y) || near_an_edge_of(k, truth.prim, x, y)))
     return MismatchClass::EdgeRounding;
   if (order && same_depth) return MismatchClass::DepthRounding;
@@ -118,10 +127,11 @@ Judged judge_primitives(const PixelContext& k, int x, int y) {
 }
 
 // Why side `w`'s depth of a primitive is off by more than its rounding: its tessellation or root finder on a
-// curved surface, its float arithmetic on a triangle.
+// curved surface, its float arithmetic (or float vertices) on a triangle or on the tessellation both draw.
 MismatchClass why_depth_wrong(const PixelContext& k, int w, bool curved) {
   const SideDescription& s = side_of(k, w);
-  if (curved) return s.tessellates() ? MismatchClass::Tessellation : MismatchClass::RootFinding;
+  if (curved && s.tessellates()) return MismatchClass::Tessellation;
+  if (curved) return MismatchClass::RootFinding;
   if (s.float_vertices()) return MismatchClass::FloatTransform;
   if (s.float_arithmetic()) return MismatchClass::FloatArithmetic;
   return MismatchClass::Other;
@@ -144,8 +154,12 @@ std::optional<Judged> judge_depth(const PixelContext& k, int x, int y) {
   Judged j{MismatchClass::Other, Verdict::BothWrong, Disagreement::Depth};
   if (!wrong_a) j.verdict = Verdict::LeftRight;
   if (!wrong_b) j.verdict = Verdict::RightRight;
-  j.c = why_depth_wrong(k, wrong_a ? 0 : 1, curved);
-  if (j.c == MismatchClass::Other && wrong_a && wrong_b) j.c = why_depth_wrong(k, 1, curved);
+  // Both off a curved surface that both draw as the same triangles: the tessellation is common to them,
+  // what tells them apart is the other difference (gl's float vertices).
+  const bool shared = curved && wrong_a && wrong_b && !tessellation_differs(k, 0);
+  j.c = why_depth_wrong(k, wrong_a ? 0 : 1, curved && !shared);
+  if (j.c == MismatchClass::Other && wrong_a && wrong_b) j.c = why_depth_wrong(k, 1, curved && !shared);
+  if (j.c == MismatchClass::Other && shared) j.c = MismatchClass::Tessellation;
   return j;
 }
 
