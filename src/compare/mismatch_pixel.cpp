@@ -85,7 +85,9 @@ MismatchClass why_wrong(const PixelContext& k, const ExactHit& truth, int w, int
   // The primitive whose decision was wrong: what it shows (a false hit), what it missed, or the curved one.
   const uint32_t decided = !order ? (shown != kNoPrim ? shown : truth.prim)
                                   : (is_curved(k.scene, shown) ? shown : truth.prim);
-  if (curved && tessellation_differs(k, w)) return MismatchClass::Tessellation;
+  // Its tessellation, unless the other side draws the same triangles and this side moves them by float
+  // vertices: then the float transform is what it does differently (checked below).
+  if (curved && s.tessellates() && (tessellation_differs(k, w) || !s.float_vertices())) return MismatchClass::Tessellation;
   if (!order && (near_an_edge_of(k, shown, x, y) || near_an_edge_of(k, truth.prim, x, y)))
     return MismatchClass::EdgeRounding;
   if (order && same_depth) return MismatchClass::DepthRounding;
