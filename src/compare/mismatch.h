@@ -42,9 +42,10 @@ enum class MismatchClass : uint8_t {
 };
 
 inline constexpr std::array<const char*, size_t(MismatchClass::Count)> kMismatchNames = {
-    "none",         "fill_rule_edge",   "depth_tie",  "edge_rounding", "depth_rounding", "depth_quantization",
-    "float_transform", "clipping",      "shadow_acne", "light_leak",   "shadow_edge",    "tessellation",
-    "root_finding", "float_arithmetic", "traversal",  "other"};
+    "none",           "fill_rule_edge",     "depth_tie",       "edge_rounding",
+    "depth_rounding", "depth_quantization", "float_transform", "clipping",
+    "shadow_acne",    "light_leak",         "shadow_edge",     "tessellation",
+    "root_finding",   "float_arithmetic",   "traversal",       "other"};
 
 // What kind of disagreement a pixel is: what the referee judged there.
 enum class Disagreement : uint8_t {

@@ -83,11 +83,12 @@ MismatchClass why_wrong(const PixelContext& k, const ExactHit& truth, int w, int
   const bool order = shown != kNoPrim && truth.prim != kNoPrim && k.referee->covers(shown, x, y);
   const bool curved = is_curved(k.scene, shown) || is_curved(k.scene, truth.prim);
   // The primitive whose decision was wrong: what it shows (a false hit), what it missed, or the curved one.
-  const uint32_t decided = !order ? (shown != kNoPrim ? shown : truth.prim)
-                                  : (is_curved(k.scene, shown) ? shown : truth.prim);
+  const uint32_t decided =
+      !order ? (shown != kNoPrim ? shown : truth.prim) : (is_curved(k.scene, shown) ? shown : truth.prim);
   // Its tessellation, unless the other side draws the same triangles and this side moves them by float
   // vertices: then the float transform is what it does differently (checked below).
-  if (curved && s.tessellates() && (tessellation_differs(k, w) || !s.float_vertices())) return MismatchClass::Tessellation;
+  if (curved && s.tessellates() && (tessellation_differs(k, w) || !s.float_vertices()))
+    return MismatchClass::Tessellation;
   if (!order && (near_an_edge_of(k, shown, x, y) || near_an_edge_of(k, truth.prim, x, y)))
     return MismatchClass::EdgeRounding;
   if (order && same_depth) return MismatchClass::DepthRounding;
@@ -109,7 +110,8 @@ Judged judge_primitives(const PixelContext& k, int x, int y) {
   const uint32_t pa = k.a.prim[i], pb = k.b.prim[i];
   const bool ha = pa != kNoPrim, hb = pb != kNoPrim;
   const ExactHit truth = k.referee->first_hit(x, y);
-  Judged j{MismatchClass::Other, verdict_of(truth, pa, pb), ha != hb ? Disagreement::Coverage : Disagreement::Primitive};
+  Judged j{MismatchClass::Other, verdict_of(truth, pa, pb),
+           ha != hb ? Disagreement::Coverage : Disagreement::Primitive};
   if (ha != hb) {
     // Covered on one side only: the covering surface at a clip plane is the clipping's.
     const float z = ha ? k.a.depth[i] : k.b.depth[i];

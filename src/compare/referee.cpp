@@ -51,7 +51,9 @@ geometry::Ray turned(const geometry::Ray& ray, const glm::dvec3& first, const gl
 
 }  // namespace
 
-bool ExactHit::is_candidate(uint32_t p) const { return std::find(candidates.begin(), candidates.end(), p) != candidates.end(); }
+bool ExactHit::is_candidate(uint32_t p) const {
+  return std::find(candidates.begin(), candidates.end(), p) != candidates.end();
+}
 
 Verdict verdict_of(const ExactHit& truth, uint32_t left, uint32_t right) {
   const bool l = truth.is_candidate(left), r = truth.is_candidate(right);
@@ -79,8 +81,8 @@ VisibilityReferee::VisibilityReferee(const Scene& scene, const CameraFrame& cam)
     glm::dvec3 a(scene.positions[t.v[0]]), b(scene.positions[t.v[1]]), c(scene.positions[t.v[2]]);
     boxes_.push_back(grown(glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c))));
   }
-  for (const Sphere& s : scene.spheres) boxes_.push_back(grown(glm::dvec3(s.center) - double(s.radius),
-                                                               glm::dvec3(s.center) + double(s.radius)));
+  for (const Sphere& s : scene.spheres)
+    boxes_.push_back(grown(glm::dvec3(s.center) - double(s.radius), glm::dvec3(s.center) + double(s.radius)));
   for (const AnalyticShape& s : scene.analytic) {
     geometry::Box3 box = shape_box(s);
     boxes_.push_back(grown(box.lo, box.hi));
@@ -101,7 +103,7 @@ bool VisibilityReferee::in_front(const geometry::Ray& ray, const Touch& a, const
 }
 
 std::vector<VisibilityReferee::Touch> VisibilityReferee::touches(const geometry::Ray& ray, double t_min,
-                                                                double t_max) const {
+                                                                 double t_max) const {
   const glm::dvec3 inv = 1.0 / ray.dir;
   const uint32_t triangles = uint32_t(scene_.triangles.size());
   std::vector<Touch> all;
@@ -128,11 +130,9 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
   const std::vector<Touch> all = touches(ray, pixel.t_min, pixel.t_max);
   // The ray as the loops' tie rule turns it, then turned along both tie directions both ways, and toward and
   // away from every triangle whose boundary it passes in front of the first triangle it passes inside.
-  std::vector<geometry::Ray> variants = {ray,
-                                         turned(ray, ray.tie_first, ray.tie_second),
-                                         turned(ray, -ray.tie_first, ray.tie_second),
-                                         turned(ray, ray.tie_second, ray.tie_first),
-                                         turned(ray, -ray.tie_second, ray.tie_first)};
+  std::vector<geometry::Ray> variants = {
+      ray, turned(ray, ray.tie_first, ray.tie_second), turned(ray, -ray.tie_first, ray.tie_second),
+      turned(ray, ray.tie_second, ray.tie_first), turned(ray, -ray.tie_second, ray.tie_first)};
   const auto inside = std::find_if(all.begin(), all.end(), [](const Touch& t) { return !t.boundary; });
   for (auto it = all.begin(); it != all.end(); ++it) {
     int order = -1;
@@ -201,7 +201,7 @@ std::optional<ExactDepth> VisibilityReferee::exact_depth(uint32_t prim, int x, i
 }
 
 std::optional<double> VisibilityReferee::analytic_hit(uint32_t prim, const geometry::Ray& ray, double t_min,
-                                                     double t_max) const {
+                                                      double t_max) const {
   if (const Sphere* s = scene_.sphere_of(prim)) return geometry::ray_sphere(ray, s->center, s->radius, t_min, t_max);
   return intersect_shape_reference(*scene_.analytic_of(prim), ray, t_min, t_max);
 }

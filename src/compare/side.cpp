@@ -5,7 +5,8 @@
 namespace rastray {
 
 double SideDescription::point_roundoff() const {
-  const bool float_points = kind == SideKind::Gl || (kind == SideKind::RayCaster && options.precision == Precision::Float);
+  const bool float_points =
+      kind == SideKind::Gl || (kind == SideKind::RayCaster && options.precision == Precision::Float);
   return float_points ? kFloatRoundoff : kDoubleRoundoff;
 }
 
@@ -15,7 +16,8 @@ nlohmann::json to_json(const SideDescription& side) {
                       {"tessellates", side.tessellates()},
                       {"float_arithmetic", side.float_arithmetic()},
                       {"depth_format", side.depth_format()}};
-  if (side.kind == SideKind::RayCaster) j["root_finder"] = std::string(name_of(side.options.roots.method, kRootFinderNames));
+  if (side.kind == SideKind::RayCaster)
+    j["root_finder"] = std::string(name_of(side.options.roots.method, kRootFinderNames));
   return j;
 }
 

@@ -33,23 +33,23 @@ constexpr std::string_view kRasterOptions = "sphere segments, shadow bias, shado
 constexpr std::string_view kRayOptions = "ray-triangle method, precision, shadow epsilon, texture filter";
 
 const RendererEntry kEntries[] = {
-    {RendererId::Raster, "raster", LoopOrder::TriangleThenPixel, false, SideKind::Rasterizer, "triangle → pixel: edge functions, z-buffer",
-     "triangles", "pixels of its box",
+    {RendererId::Raster, "raster", LoopOrder::TriangleThenPixel, false, SideKind::Rasterizer,
+     "triangle → pixel: edge functions, z-buffer", "triangles", "pixels of its box",
      "edge functions, top-left rule, affine, depth format, sphere segments, shadow bias, shadow map size, "
      "texture filter",
      frame_only<raster::render_fast>, raster::make_fast_cursor, raster::make_edge_explainer, nullptr},
     {RendererId::RasterNaive, "raster-naive", LoopOrder::TriangleThenPixel, true, SideKind::RayCaster,
      "triangle → pixel: every pixel's ray test", "primitives", "pixels", kRayOptions, frame_only<raster::render_naive>,
      raster::make_naive_cursor, raytrace::make_naive_explainer, raster::make_naive_rows},
-    {RendererId::Raytrace, "raytrace", LoopOrder::PixelThenTriangle, false, SideKind::RayCaster, "pixel → triangle: BVH, closest hit",
-     "pixels", "BVH nodes and primitives", kRayOptions, frame_only<raytrace::render_fast>, raytrace::make_fast_cursor,
-     raytrace::make_fast_explainer, nullptr},
+    {RendererId::Raytrace, "raytrace", LoopOrder::PixelThenTriangle, false, SideKind::RayCaster,
+     "pixel → triangle: BVH, closest hit", "pixels", "BVH nodes and primitives", kRayOptions,
+     frame_only<raytrace::render_fast>, raytrace::make_fast_cursor, raytrace::make_fast_explainer, nullptr},
     {RendererId::RaytraceNaive, "raytrace-naive", LoopOrder::PixelThenTriangle, true, SideKind::RayCaster,
      "pixel → triangle: every primitive", "pixels", "primitives", kRayOptions, frame_only<raytrace::render_naive>,
      raytrace::make_naive_cursor, raytrace::make_naive_explainer, raytrace::make_naive_rows},
 #ifdef RASTRAY_HAVE_GLREF
-    {RendererId::Gl, "gl", LoopOrder::InsideMesa, false, SideKind::Gl, "OpenGL reference: Mesa llvmpipe (OSMesa)", "", "",
-     kRasterOptions, render_gl, nullptr, nullptr, nullptr},
+    {RendererId::Gl, "gl", LoopOrder::InsideMesa, false, SideKind::Gl, "OpenGL reference: Mesa llvmpipe (OSMesa)", "",
+     "", kRasterOptions, render_gl, nullptr, nullptr, nullptr},
 #endif
 };
 

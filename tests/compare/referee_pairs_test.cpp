@@ -23,7 +23,8 @@ const std::string kCamera = R"("camera": {"eye": [0,0,5], "target": [0,0,0], "wi
 
 TEST(RefereeCandidates, BehindASharedEdgeTheBackgroundIsNoCandidateBeyondASilhouetteItIs) {
   // Triangle 0 alone: its edge x = 0 through the centre is a silhouette.
-  Scene one = parse(R"({"meshes": [{"positions": [[0,-1,0],[0,1,0],[-1,0,0]], "triangles": [[0,1,2]]}], )" + kCamera + "}");
+  Scene one =
+      parse(R"({"meshes": [{"positions": [[0,-1,0],[0,1,0],[-1,0,0]], "triangles": [[0,1,2]]}], )" + kCamera + "}");
   VisibilityReferee r1(one, CameraFrame(one.camera));
   ExactHit h = r1.first_hit(2, 2);
   EXPECT_TRUE(h.edge_tie);
@@ -32,7 +33,8 @@ TEST(RefereeCandidates, BehindASharedEdgeTheBackgroundIsNoCandidateBeyondASilhou
   // Triangles 0 and 1 share that edge, and a third lies far off: the ray is inside the closed pair whichever
   // way a tie rule turns it.
   Scene two = parse(R"({"meshes": [{"positions": [[0,-1,0],[0,1,0],[-1,0,0],[1,0,0],[3,3,0],[4,3,0],[3,4,0]],
-    "triangles": [[0,1,2],[1,0,3],[4,5,6]]}], )" + kCamera + "}");
+    "triangles": [[0,1,2],[1,0,3],[4,5,6]]}], )" +
+                    kCamera + "}");
   VisibilityReferee r2(two, CameraFrame(two.camera));
   h = r2.first_hit(2, 2);
   EXPECT_TRUE(h.edge_tie);
@@ -64,7 +66,8 @@ constexpr size_t kCentre = 12;
 
 // The plane z = 0 seen head on at depth 5: the same triangle at two depths.
 TEST(MismatchPairs, TheSamePrimitiveAtAnotherDepthIsJudgedByTheExactDepth) {
-  Scene s = parse(R"({"meshes": [{"positions": [[-2,-2,0],[2,-2,0],[0,2,0]], "triangles": [[0,1,2]]}], )" + kCamera + "}");
+  Scene s =
+      parse(R"({"meshes": [{"positions": [[-2,-2,0],[2,-2,0],[0,2,0]], "triangles": [[0,1,2]]}], )" + kCamera + "}");
   // One float step apart: within both sides' rounding (the stored float alone is half a step each).
   MismatchReport r = centre(s, {kRaycaster, kRaycaster}, 0, 5.0f, 0, std::nextafter(5.0f, 6.0f));
   EXPECT_EQ(r.depth_mismatch, 0u);
@@ -102,7 +105,8 @@ TEST(MismatchPairs, ACurvedSurfaceIsTessellationOnlyWhereTheWrongSideTessellates
 // side's depth buffer format, float arithmetic, float vertices, or (an exact raycaster) its traversal.
 TEST(MismatchPairs, TheWrongOrderIsDepthQuantizationOnlyWithADepthFormat) {
   Scene s = parse(R"({"meshes": [{"positions": [[-2,-2,0],[2,-2,0],[0,2,0],[-2,-2,1e-4],[2,-2,1e-4],[0,2,1e-4]],
-    "triangles": [[0,1,2],[3,4,5]]}], )" + kCamera + "}");
+    "triangles": [[0,1,2],[3,4,5]]}], )" +
+                  kCamera + "}");
   auto right_wrong = [&](const SideDescription& right) {
     MismatchReport r = centre(s, {kRaycaster, right}, 1, 4.9999f, 0, 5.0f);
     EXPECT_EQ(r.verdict[kCentre], Verdict::LeftRight);

@@ -52,7 +52,8 @@ struct Pair {
 };
 Pair raycasters(const Scene& s, const RenderOptions& left, const RenderOptions& right) {
   Pair p{{}, render_with("raytrace", s, left).frame, render_with("raytrace", s, right).frame};
-  p.report = classify_mismatches(s, p.left, p.right, {side_description("raytrace", left), side_description("raytrace", right)}, 2);
+  p.report = classify_mismatches(s, p.left, p.right,
+                                 {side_description("raytrace", left), side_description("raytrace", right)}, 2);
   return p;
 }
 
@@ -85,7 +86,8 @@ TEST(RefereePairs, TwoRootFindersAreToldApartByRootFinding) {
   Pair newton = raycasters(s, isolate, finder(geometry::RootFinder::Newton));
   expect_raycaster_classes(newton, "newton");
   EXPECT_GT(newton.report.depth_mismatch, 50u);  // 114 as measured: the far root of the tube
-  EXPECT_EQ(newton.report.by_kind[size_t(Disagreement::Depth)][size_t(Verdict::LeftRight)], newton.report.depth_mismatch);
+  EXPECT_EQ(newton.report.by_kind[size_t(Disagreement::Depth)][size_t(Verdict::LeftRight)],
+            newton.report.depth_mismatch);
   EXPECT_EQ(newton.report.count[size_t(MismatchClass::RootFinding)], newton.report.depth_mismatch);
   Pair march = raycasters(s, isolate, finder(geometry::RootFinder::March, 16));
   expect_raycaster_classes(march, "march");

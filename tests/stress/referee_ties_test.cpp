@@ -2,7 +2,7 @@
 // exact answer really ties at that pixel. Checked by brute force in exact rational arithmetic (GMP), with
 // nothing of the referee's own code: the pixel's camera ray (the raycaster's double ray, the referee's input)
 // and every triangle near it as rationals, the triangles the ray touches at its front-most exact hit, and the
-// first hit of the ray turned by 2^-300 of its length in 32 directions around it (a tie rule can give a ray exactly on an
+// first hit of the ray turned by 2^-160 of its length in 32 directions around it (a tie rule can give a ray exactly on an
 // edge to either side of it: what lies beyond a silhouette edge is a candidate, what lies behind a shared
 // edge is not). On stress/pixel_centre_grid.json (every grid vertex on a pixel centre, so every edge through
 // a column or row of centres) with three rounding variants. Before the referee knew the tied candidates it
@@ -22,8 +22,8 @@
 
 #include "common/shading/primitive_hit.h"
 #include "compare/mismatch.h"
-#include "renderers/side_description.h"
 #include "renderers/renderers.h"
+#include "renderers/side_description.h"
 
 #include "support/scenes.h"
 
@@ -45,77 +45,95 @@ QVec cross(const QVec& a, const QVec& b) {
 }
 Q dot(const QVec& a, const QVec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-// Does the ray o + t d meet the closed triangle, and where (t exactly)? Edge signs det[a - o, b - o, d].
-std::optional<Q> touch(const QVec& o, const QVec& d, const std::array<QVec, 3>& p) {
+// A triangle seen from the ray's origin o, exactly: the edge normals c_k = (p_k - o) x (p_k+1 - o), whose dot
+// with a direction d is the sign of the side of edge k the ray o + t d passes (det[p_k - o, p_k+1 - o, d]),
+// and the plane, met at t = num / (n . d).
+struct Seen {
+  uint32_t id;
+  std::array<QVec, 3> c;
+  QVec n;
+  Q num;
+};
+Seen seen_from(uint32_t id, const QVec& o, const std::array<QVec, 3>& p) {
+  Seen s{id, {}, cross(sub(p[1], p[0]), sub(p[2], p[0])), 0};
+  for (int k = 0; k < 3; ++k) s.c[k] = cross(sub(p[k], o), sub(p[(k + 1) % 3], o));
+  s.num = dot(s.n, sub(p[0], o));
+  return s;
+}
+
+// Does the ray along d meet the closed triangle, and where (t exactly)?
+std::optional<Q> touch(const Seen& s, const QVec& d) {
   int pos = 0, neg = 0;
   for (int k = 0; k < 3; ++k) {
-    Q e = dot(cross(sub(p[k], o), sub(p[(k + 1) % 3], o)), d);
+    Q e = dot(s.c[k], d);
     pos += e > 0, neg += e < 0;
   }
   if ((pos > 0 && neg > 0) || pos + neg == 0) return std::nullopt;
-  QVec n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
-  Q den = dot(n, d);
+  Q den = dot(s.n, d);
   if (den == 0) return std::nullopt;
-  return dot(n, sub(p[0], o)) / den;
+  return s.num / den;
 }
 
 // The primitives a tie rule can give pixel (x, y): kNoPrim for the background.
 std::set<uint32_t> tied_by_brute_force(const Scene& s, const CameraFrame& cam, int x, int y) {
   const PrimaryRay pr = primary_ray(cam, x, y);
   const glm::dvec3 o = pr.ray.origin, d = pr.ray.dir;
-  // Only triangles the ray passes within 1e-6 (relative) of: a 2^-40 turn cannot reach any other.
-  std::vector<std::pair<uint32_t, std::array<QVec, 3>>> near;
+  const QVec qo = q(o), qd = q(d);
+  // Only triangles the ray does not pass clearly outside of (two edges of opposite signs beyond 1e-6,
+  // relative: far above double rounding here): the turn below cannot reach any other. And only where the ray
+  // passes within that of an edge are the turned rays needed at all.
+  std::vector<Seen> near;
+  bool near_an_edge = false;
   for (uint32_t t = 0; t < s.triangles.size(); ++t) {
     glm::dvec3 p[3];
+    double e[3], scale[3];
     for (int k = 0; k < 3; ++k) p[k] = glm::dvec3(s.positions[s.triangles[t].v[k]]);
-    bool out = false;
-    for (int k = 0; k < 3 && !out; ++k) {
+    for (int k = 0; k < 3; ++k) {
       glm::dvec3 a = p[k] - o, b = p[(k + 1) % 3] - o;
-      double e = glm::dot(glm::cross(a, b), d), scale = glm::length(a) * glm::length(b) * glm::length(d);
-      for (int m = 0; m < 3 && !out; ++m) {
-        glm::dvec3 a2 = p[m] - o, b2 = p[(m + 1) % 3] - o;
-        double e2 = glm::dot(glm::cross(a2, b2), d);
-        out = (e > 1e-6 * scale && e2 < -1e-6 * scale);
-      }
+      e[k] = glm::dot(glm::cross(a, b), d), scale[k] = 1e-6 * glm::length(a) * glm::length(b) * glm::length(d);
     }
-    if (!out) near.push_back({t, {q(p[0]), q(p[1]), q(p[2])}});
+    bool pos = false, neg = false, edge = false;
+    for (int k = 0; k < 3; ++k)
+      pos = pos || e[k] > scale[k], neg = neg || e[k] < -scale[k], edge = edge || std::abs(e[k]) <= scale[k];
+    if (pos && neg) continue;
+    near.push_back(seen_from(t, qo, {q(p[0]), q(p[1]), q(p[2])}));
+    near_an_edge = near_an_edge || edge;
   }
-  const QVec qo = q(o), qd = q(d);
   const Q t_min(pr.t_min), t_max(pr.t_max);
   std::set<uint32_t> tied;
-  // The front-most exact touch of the ray itself, and every triangle touched there.
-  auto first = [&](const QVec& dir, std::set<uint32_t>& into) {
+  // The front-most exact touch of a ray along `dir`, and every triangle touched there.
+  auto first = [&](const QVec& dir) {
     std::optional<Q> best;
     std::vector<std::pair<uint32_t, Q>> hits;
-    for (const auto& [t, p] : near)
-      if (std::optional<Q> h = touch(qo, dir, p); h && *h > t_min && *h < t_max) hits.push_back({t, *h});
+    for (const Seen& t : near)
+      if (std::optional<Q> h = touch(t, dir); h && *h > t_min && *h < t_max) hits.push_back({t.id, *h});
     for (const auto& h : hits) best = !best || h.second < *best ? h.second : *best;
-    if (!best) into.insert(kNoPrim);
+    if (!best) tied.insert(kNoPrim);
     for (const auto& h : hits)
-      if (h.second == *best) into.insert(h.first);
+      if (h.second == *best) tied.insert(h.first);
   };
-  first(qd, tied);
-  // The ray turned by 2^-40 (relative) toward 32 directions of the image plane.
-  const double pi = std::acos(-1.0);
-  // The turn: 2^-300 of the direction. Checked below to be small enough: it flips no edge determinant that is
-  // not exactly zero (|det| > turn * |d| * |(a - o) x (b - o)|_1 for every edge near the ray).
+  first(qd);
+  if (!near_an_edge) return tied;
+  // The turn: 2^-160 of the direction. Checked here to be small enough: it flips no edge determinant that is
+  // not exactly zero (|det| > turn * |d| * |c_k|_1 for every edge near the ray).
   static const Q kTurn = [] {
     Q e(1);
-    for (int k = 0; k < 300; ++k) e /= 2;
+    for (int k = 0; k < 160; ++k) e /= 2;
     return e;
   }();
   const Q turn_length = Q(glm::length(d)) * kTurn;
-  for (const auto& [t, p] : near)
-    for (int k = 0; k < 3; ++k) {
-      QVec c = cross(sub(p[k], qo), sub(p[(k + 1) % 3], qo));
-      Q e = dot(c, qd), c1 = abs(c.x) + abs(c.y) + abs(c.z);
-      EXPECT_TRUE(e == 0 || abs(e) > turn_length * c1) << "pixel (" << x << ", " << y << "): the turn is too large";
+  for (const Seen& t : near)
+    for (const QVec& c : t.c) {
+      Q e = dot(c, qd);
+      EXPECT_TRUE(e == 0 || abs(e) > turn_length * (abs(c.x) + abs(c.y) + abs(c.z)))
+          << "pixel (" << x << ", " << y << "): the turn is too large";
     }
+  // The ray turned toward 32 directions of the image plane.
+  const double pi = std::acos(-1.0);
   for (int k = 0; k < 32; ++k) {
     double angle = 2 * pi * (k + 0.37) / 32;
-    glm::dvec3 turn = std::cos(angle) * cam.right + std::sin(angle) * cam.up;
-    QVec qt = q(turn);
-    first({qd.x + turn_length * qt.x, qd.y + turn_length * qt.y, qd.z + turn_length * qt.z}, tied);
+    QVec qt = q(std::cos(angle) * cam.right + std::sin(angle) * cam.up);
+    first({qd.x + turn_length * qt.x, qd.y + turn_length * qt.y, qd.z + turn_length * qt.z});
   }
   return tied;
 }
@@ -159,8 +177,8 @@ TieCount check_ties(const Variant& v) {
         EXPECT_FALSE(exact_tie) << v.name << ": pixel (" << x << ", " << y << ") is an exact tie";
       }
     }
-  std::printf("%s: %d disputed pixels on exact ties; %d tie verdicts, %d false, %d missed\n", v.name, n.on_ties,
-              n.ties, n.false_ties, n.missed);
+  std::printf("%s: %d disputed pixels on exact ties; %d tie verdicts, %d false, %d missed\n", v.name, n.on_ties, n.ties,
+              n.false_ties, n.missed);
   return n;
 }
 
