@@ -115,8 +115,10 @@ Judged judge_primitives(const PixelContext& k, int x, int y) {
   if (ha != hb) {
     // Covered on one side only: the covering surface at a clip plane is the clipping's.
     const float z = ha ? k.a.depth[i] : k.b.depth[i];
-    if (z <= k.cam.near_plane * (1 + 1e-3) || z >= k.cam.far_plane * (1 - 1e-3)) j.c = MismatchClass::Clipping;
-    if (j.c == MismatchClass::Clipping) return j;
+    if (z <= k.cam.near_plane * (1 + 1e-3) || z >= k.cam.far_plane * (1 - 1e-3)) {
+      j.c = MismatchClass::Clipping;
+      return j;
+    }
   }
   if (j.verdict == Verdict::Tie) {
     j.c = truth.edge_tie ? MismatchClass::FillRuleEdge : MismatchClass::DepthTie;

@@ -102,6 +102,12 @@ bool VisibilityReferee::in_front(const geometry::Ray& ray, const Touch& a, const
   return s < 0 || (s == 0 && a.prim < b.prim);
 }
 
+bool VisibilityReferee::at_same_point(const geometry::Ray& ray, const Touch& a, const Touch& b) const {
+  int order = 0;
+  in_front(ray, a, b, &order);
+  return order == 0;
+}
+
 std::vector<VisibilityReferee::Touch> VisibilityReferee::touches(const geometry::Ray& ray, double t_min,
                                                                  double t_max) const {
   const glm::dvec3 inv = 1.0 / ray.dir;
@@ -135,8 +141,7 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
       turned(ray, ray.tie_second, ray.tie_first), turned(ray, -ray.tie_second, ray.tie_first)};
   const auto inside = std::find_if(all.begin(), all.end(), [](const Touch& t) { return !t.boundary; });
   for (auto it = all.begin(); it != all.end(); ++it) {
-    int order = -1;
-    if (it > inside && !(in_front(ray, *inside, *it, &order), order == 0)) break;
+    if (it > inside && !at_same_point(ray, *inside, *it)) break;
     if (!it->boundary) continue;
     const glm::dvec3 toward = (it->points[0] + it->points[1] + it->points[2]) / 3.0 - ray.origin;
     variants.push_back(turned(ray, toward, ray.tie_first));
@@ -149,9 +154,8 @@ ExactHit VisibilityReferee::first_hit(int x, int y) const {
     const Touch* first = nullptr;
     for (const Touch& t : all) {
       if (t.boundary && !geometry::ray_crosses_triangle(variants[v], t.points)) continue;
-      int order = 0;
-      if (first && (in_front(ray, *first, t, &order), order != 0)) break;
-      if (first) hit.depth_tie = true;
+      if (first && !at_same_point(ray, *first, t)) break;  // front to back: the rest are behind it
+      hit.depth_tie = hit.depth_tie || first;
       if (!first) first = &t;
       hit.candidates.push_back(t.prim);
     }

@@ -64,6 +64,7 @@ class VisibilityReferee {
   // Every primitive the ray meets within (t_min, t_max), front to back.
   std::vector<Touch> touches(const geometry::Ray& ray, double t_min, double t_max) const;
   bool in_front(const geometry::Ray& ray, const Touch& a, const Touch& b, int* order) const;
+  bool at_same_point(const geometry::Ray& ray, const Touch& a, const Touch& b) const;  // exactly: a depth tie
   // A sphere's stable root, or a torus's, cylinder's or capsule's reference root (analytic_shape.h).
   std::optional<double> analytic_hit(uint32_t prim, const geometry::Ray& ray, double t_min, double t_max) const;
 
