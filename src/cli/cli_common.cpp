@@ -150,14 +150,14 @@ Scene load_scene_for(const std::string& path, const std::string& size, double& l
   Scene scene = path.empty() ? default_scene() : load_scene(path);
   load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!size.empty()) resize_camera(scene, wh.first, wh.second);
-  for (const std::string& w : scene.warnings) std::cerr << "warning: " << w << "\n";
+  for (const std::string& w : scene.warnings) std::cerr << one_line("warning: " + w) << "\n";
   if (scene.degenerate_triangles > 0)
     std::cerr << "warning: " << scene.degenerate_triangles << " zero-area triangle(s) skipped\n";
   return scene;
 }
 
 void progress(const std::string& message) {
-  if (isatty(STDERR_FILENO)) std::cerr << message << "\n";
+  if (isatty(STDERR_FILENO)) std::cerr << one_line(message) << "\n";
 }
 
 nlohmann::json finite_json(double v) {

@@ -154,7 +154,9 @@ nlohmann::json report_json(const AccuracyArgs& a, const AccuracyResult& r) {
 // Stage 4: the report, the table and the plots as one result set: all new, or (a failure, Ctrl-C) all as they were.
 void write_outputs(const AccuracyArgs& a, AccuracyResult& r) {
   const std::filesystem::path out(a.out);
-  OutputSet set(out / ".rastray-accuracy.files");
+  OutputSet set(r.scene.input_files, {out / ".rastray-accuracy.files", [](const std::string& name) {
+                                        return name.rfind("accuracy", 0) == 0;  // accuracy.json, .csv, .png, _tolerance.png
+                                      }});
   set.create_folder(out);
   set.add(out / "accuracy.json", r.report.dump(2) + "\n");
   set.add(out / "accuracy.csv", r.csv);

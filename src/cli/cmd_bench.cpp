@@ -80,12 +80,14 @@ int run_bench(BenchArgs& a) {
   if (a.scenes.empty() && !sweeps) a.scenes.push_back("");
   const std::string folder = a.out.empty() && sweeps ? "out/bench" : a.out;  // where the sweeps write without --out
   refuse_folder_onto_input(a.out.empty() ? "--scaling" : "--out", folder, kBenchFiles, a.scenes);
+  std::vector<std::string> inputs = a.scenes;  // and every scene's files, for the result set
   for (std::string name : a.scenes) {
     if (name == "default") name.clear();  // the built-in scene by name, beside others in one run
     std::optional<Scene> generated = bench::generated_scene(name, width, height);
     double load_s = 0;
     Scene scene = generated ? std::move(*generated) : load_scene_for(name, a.common.size, load_s);
     refuse_folder_onto_input(a.out.empty() ? "--scaling" : "--out", folder, kBenchFiles, scene.input_files);
+    inputs.insert(inputs.end(), scene.input_files.begin(), scene.input_files.end());
     std::string label = name.empty() ? "default scene" : name;
     bench::SceneBench b = bench::bench_scene(label, scene, options);
     if (!a.json) {
@@ -108,7 +110,9 @@ int run_bench(BenchArgs& a) {
   // disk, Ctrl-C) all as it was. --scaling without --out writes its files into out/bench.
   std::filesystem::path out(folder);
   if (!out.empty()) {
-    OutputSet set(out / ".rastray-bench.files");
+    OutputSet set(inputs, {out / ".rastray-bench.files", [](const std::string& name) {
+                             return std::find(kBenchFiles.begin(), kBenchFiles.end(), name) != kBenchFiles.end();
+                           }});
     if (a.out.empty()) set.create_folder(out.parent_path());
     set.create_folder(out);
     if (a.scaling) {

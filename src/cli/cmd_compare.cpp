@@ -206,7 +206,10 @@ nlohmann::json summary_json(const CompareArgs& a, const CompareResult& r) {
 nlohmann::json write_outputs(const CompareArgs& a, CompareResult& r) {
   const std::filesystem::path out(a.out);
   auto write_start = std::chrono::steady_clock::now();
-  OutputSet set(out / ".rastray-compare.files");
+  const std::vector<std::string> ours = compare_files(true);  // what a compare writes, or an earlier one wrote
+  OutputSet set(r.scene.input_files, {out / ".rastray-compare.files", [ours](const std::string& name) {
+                                        return std::find(ours.begin(), ours.end(), name) != ours.end();
+                                      }});
   set.create_folder(out);
   add_images(a, r, set);
   r.write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();

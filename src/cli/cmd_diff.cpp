@@ -11,6 +11,7 @@
 #include "common/image/heatmap.h"
 #include "common/image/image_io.h"
 #include "common/util/errors.h"
+#include "common/util/output_set.h"
 #include "compare/diff.h"
 
 namespace rastray::cli {
@@ -19,13 +20,15 @@ namespace {
 struct DiffArgs {
   std::string a, b, depth_a, depth_b, out;
   double tolerance = 0;
+  int threads = 0;  // accepted and checked like every command's; the diff itself is one pass on one thread
   std::optional<double> depth_tolerance;  // not checked unless given
   bool json = false;
 };
 
 int run_diff(DiffArgs& d) {
   if (d.depth_a.empty() != d.depth_b.empty()) throw InputError("--depth-a and --depth-b go together");
-  refuse_output_onto_input("--out", d.out, {d.a, d.b, d.depth_a, d.depth_b});
+  const std::vector<std::string> inputs = {d.a, d.b, d.depth_a, d.depth_b};
+  refuse_output_onto_input("--out", d.out, inputs);
   Image8 a = drop_alpha(read_png(d.a)), b = drop_alpha(read_png(d.b));
   if (a.width != b.width || a.height != b.height)
     throw InputError(d.b + ": is " + std::to_string(b.width) + "x" + std::to_string(b.height) + ", " + d.a + " is " +
@@ -44,8 +47,9 @@ int run_diff(DiffArgs& d) {
   }
   DiffReport report = depths ? diff(a, b, &da, &db) : diff(a, b);
   if (!d.out.empty()) {
+    OutputSet set(inputs);
     if (depths) {
-      write_png(d.out, depth_diff_image(da, db));
+      set.add(d.out, png_bytes(depth_diff_image(da, db)));
     } else {
       // Without depth: the per-pixel colour difference, amplified x4, as grey.
       Image8 heat(a.width, a.height);
@@ -54,8 +58,9 @@ int run_diff(DiffArgs& d) {
         for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])));
         heat.rgb[i] = heat.rgb[i + 1] = heat.rgb[i + 2] = uint8_t(std::min(255, m * 4));
       }
-      write_png(d.out, heat);
+      set.add(d.out, png_bytes(heat));
     }
+    set.commit();
   }
   // Pass: colour within tolerance, no coverage mismatch, and depth within its tolerance when given.
   bool pass = report.color.max <= d.tolerance && report.coverage_mismatch == 0;
@@ -92,6 +97,8 @@ Command add_diff(CLI::App& app) {
       ->check(number_at_least(0));
   sub->add_option("--out", args->out, "write a difference image (PNG)");
   sub->add_flag("--json", args->json, "print the report as JSON");
+  sub->add_option("--threads", args->threads, "worker threads, 0 to 256 (taken by every command; diff uses one)")
+      ->check(integer_in(0, kMaxThreads));
   return [sub, args] { return sub->parsed() ? run_diff(*args) : -1; };
 }
 

@@ -54,7 +54,7 @@ int run_render(RenderArgs& a) {
   refuse_output_onto_input("--cost", a.cost, scene.input_files);
   progress("rendering: " + a.renderer);
   RenderRun run = render_with(a.renderer, scene, a.common.render);
-  OutputSet set;  // the image and its depth: both new, or (a full disk, Ctrl-C) both as they were
+  OutputSet set(scene.input_files);  // the image and its depth: both new, or (a full disk, Ctrl-C) both as they were
   set.add(out, png_bytes(encode_srgb(run.frame)));
   if (!a.depth.empty()) set.add(a.depth, depth_bytes(a.depth, depth_image(run.frame)));
   if (!a.cost.empty()) set.add(a.cost, png_bytes(cost_picture(run)));

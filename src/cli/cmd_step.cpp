@@ -145,14 +145,20 @@ Image8 pair_picture(const LoopCursor& left, const LoopCursor& right, const StepA
                       kStepCaptions);
 }
 
+// The frames FrameSink writes into --frames, and the only files there it ever removes.
+bool is_frame_name(const std::string& name) {
+  static const std::regex ours("frame_[0-9]{5}\\.png");
+  return std::regex_match(name, ours);
+}
+
 // Writes the frames into DIR and/or one GIF as one result set (common/util/output_set.h): the folder and the
 // GIF end up all new, or all as they were. Frames of the previous run into DIR that this one does not
 // write again are removed when the set is committed, and only those: the set's manifest lists them, and
 // a file rastray did not write is never touched.
 class FrameSink {
  public:
-  FrameSink(const StepArgs& a)
-      : args_(a), set_(a.frames.empty() ? std::filesystem::path() : frames_dir() / ".rastray-frames.files") {
+  FrameSink(const StepArgs& a, const std::vector<std::string>& inputs)
+      : args_(a), set_(inputs, frames_manifest(a)) {
     if (!a.frames.empty()) set_.create_folder(a.frames);
   }
   void add(const Image8& image, bool last) {
@@ -175,6 +181,10 @@ class FrameSink {
 
  private:
   std::filesystem::path frames_dir() const { return args_.frames; }
+  static SetManifest frames_manifest(const StepArgs& a) {
+    if (a.frames.empty()) return {};
+    return {std::filesystem::path(a.frames) / ".rastray-frames.files", is_frame_name};
+  }
   static std::vector<glm::u8vec3> gif_colors() {
     std::vector<glm::u8vec3> c = overlay_colors();
     c.insert(c.end(), {{255, 255, 255}, {24, 24, 24}, {64, 64, 64}});  // side_by_side's label, band and gap
@@ -223,7 +233,7 @@ void advance_frame(LoopCursor& c, const StepArgs& a) {
 }
 
 int run_sequence(StepArgs& a, const Scene& scene) {
-  FrameSink sink(a);
+  FrameSink sink(a, scene.input_files);
   Json j;
   std::unique_ptr<LoopCursor> left = make_cursor(a.left.empty() ? a.renderer : a.left, scene, a.common.render);
   std::unique_ptr<LoopCursor> right = a.right.empty() ? nullptr : make_cursor(a.right, scene, a.common.render);
@@ -266,7 +276,11 @@ int run_pair(StepArgs& a, const Scene& scene) {
   std::unique_ptr<LoopCursor> right = make_cursor(a.right, scene, a.common.render);
   left->advance_to_work(a.work);
   right->advance_to_work(a.work);
-  if (!a.out.empty()) write_png(a.out, pair_picture(*left, *right, a));
+  if (!a.out.empty()) {
+    OutputSet set(scene.input_files);
+    set.add(a.out, png_bytes(pair_picture(*left, *right, a)));
+    set.commit();
+  }
   Json j = {{"work", a.work}, {"left", state_json(*left)}, {"right", state_json(*right)}};
   if (a.json)
     std::cout << j.dump(2) << std::endl;
@@ -286,7 +300,7 @@ int run_single(StepArgs& a, const Scene& scene) {
   cursor->advance(StepUnit::Outer, a.outer);
   cursor->advance(StepUnit::Inner, a.inner);
   if (a.work) cursor->advance_to_work(a.work);
-  OutputSet set;  // the frame and the trace: both new, or both as they were
+  OutputSet set(scene.input_files);  // the frame and the trace: both new, or both as they were
   if (!a.out.empty()) set.add(a.out, png_bytes(picture(*cursor, a)));
   if (trace) set.add(a.trace, events_jsonl(*trace));
   set.commit();
@@ -310,9 +324,7 @@ void check_against_scene(const StepArgs& a, const Scene& scene) {
                        std::to_string(h) + ", over the limit of sides up to " + std::to_string(kMaxImageSide) +
                        " and " + std::to_string(kMaxImagePixels) + " pixels in all (use a smaller --zoom or --size)");
   }
-  static const std::regex ours("frame_[0-9]{5}\\.png");  // the frames FrameSink writes and removes
-  refuse_folder_onto_input(
-      "--frames", a.frames, [](const std::string& name) { return std::regex_match(name, ours); }, scene.input_files);
+  refuse_folder_onto_input("--frames", a.frames, is_frame_name, scene.input_files);
   for (const auto& [option, path] :
        {std::pair{"--out", a.out}, std::pair{"--gif", a.gif}, std::pair{"--trace", a.trace}})
     refuse_output_onto_input(option, path, scene.input_files);

@@ -32,14 +32,60 @@ struct ViewArgs {
   SideSettings sides;
 };
 
-// --screenshot writes a PNG and a .json beside it: neither may be one of the scene's files. The scene is
-// loaded here once more for its list of files (the viewer loads its own), only when a screenshot is asked for.
-void refuse_screenshot_onto_input(const ViewArgs& a) {
-  if (a.screenshot.empty() || a.scene.empty()) return;
-  std::vector<std::string> inputs = load_scene(a.scene).input_files;
-  refuse_output_onto_input("--screenshot", a.screenshot, inputs);
-  refuse_output_onto_input("--screenshot", std::filesystem::path(a.screenshot).replace_extension(".json").string(),
-                           inputs);
+// The files a lesson reads: the lesson file and its scene's files. The scene is loaded here (the viewer
+// loads its own), so a broken one is the lesson's error before any window opens: one line naming the lesson
+// file and its field "scene", then the scene's own error.
+std::vector<std::string> lesson_inputs(const viewer::Lesson& l) {
+  std::vector<std::string> files = {l.file};
+  if (l.scene.empty()) return files;  // the built-in scene
+  try {
+    std::vector<std::string> scene_files = load_scene(l.scene).input_files;
+    files.insert(files.end(), scene_files.begin(), scene_files.end());
+  } catch (const InputError& e) {
+    throw InputError(l.file + ": field \"scene\": " + e.what());
+  }
+  return files;
+}
+
+// What the viewer reads: the scene on the command line (loaded here only for a screenshot: a large mesh
+// is not read twice to be looked at) and the lessons it opens (the one chosen, or every one with --lesson
+// all). Paging to the other lessons by hand opens them as they come.
+std::vector<std::string> view_inputs(const ViewArgs& a, const viewer::ViewerConfig& c) {
+  std::vector<std::string> inputs;
+  if (!a.scene.empty() && !a.screenshot.empty()) inputs = load_scene(a.scene).input_files;
+  for (size_t i = 0; i < c.lessons.size(); ++i) {
+    if (!c.lesson_all && int(i) != c.lesson) continue;
+    std::vector<std::string> files = lesson_inputs(c.lessons[i]);
+    inputs.insert(inputs.end(), files.begin(), files.end());
+  }
+  return inputs;
+}
+
+// Every file --screenshot FILE.png can write: FILE.png, or FILE-NAME.png for each lesson (--lesson all), or
+// FILE-PAGE.png and FILE-PAGE-stiff.png for each lab page (--tab lab:all); each with its .json sidecar.
+std::vector<std::string> screenshot_files(const ViewArgs& a, const viewer::ViewerConfig& c) {
+  const std::filesystem::path p(a.screenshot);
+  auto named = [&](const std::string& suffix) {
+    return (p.parent_path() / (p.stem().string() + suffix + p.extension().string())).string();
+  };
+  std::vector<std::string> pngs = {a.screenshot};
+  if (c.lesson_all)
+    for (const viewer::Lesson& l : c.lessons) pngs.push_back(named("-" + l.name));
+  if (c.tab == "lab" && c.lab_page == "all")
+    for (std::string_view page : viewer::kLabPages)
+      for (const char* preset : {"", "-stiff"}) pngs.push_back(named("-" + std::string(page) + preset));
+  std::vector<std::string> files;
+  for (const std::string& png : pngs)
+    files.insert(files.end(), {png, std::filesystem::path(png).replace_extension(".json").string()});
+  return files;
+}
+
+// --screenshot's files may be none of the files the run reads (by identity: the same name, a hard link or a
+// symbolic link), and their folder must be writable; both before a window opens and renders.
+void refuse_screenshot_onto_input(const ViewArgs& a, const viewer::ViewerConfig& c) {
+  if (a.screenshot.empty()) return;
+  for (const std::string& file : screenshot_files(a, c)) refuse_output_onto_input("--screenshot", file, c.inputs);
+  check_output_file(a.screenshot);
 }
 
 // --lessons: one line per lesson, in order.
@@ -114,13 +160,13 @@ int run_view(ViewArgs& a) {
   std::vector<LessonProblem> problems;
   c.lessons = read_lessons(lessons_folder(), scenes_folder(), a.common.render, problems);
   for (const LessonProblem& p : problems)
-    if (p.name != a.lesson) std::cerr << "warning: " << p.error << " (left out of the Lessons menu)\n";
+    if (p.name != a.lesson) std::cerr << one_line("warning: " + p.error + " (left out of the Lessons menu)") << "\n";
   if (a.list_lessons) return print_lessons(c.lessons);
   choose_lesson(a, c, problems);
   if (!a.probe.empty())
     std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
-  refuse_screenshot_onto_input(a);
-  if (!a.screenshot.empty()) check_output_file(a.screenshot);  // before a window opens and renders
+  c.inputs = view_inputs(a, c);  // a broken lesson or scene is refused here, before any window
+  refuse_screenshot_onto_input(a, c);
   if constexpr (!build::kViewer) {
     std::cerr << "rastray view: this rastray was built without the viewer (it needs GLFW, Dear ImGui and epoxy when "
                  "it is configured: install libglfw3-dev libimgui-dev libepoxy-dev, configure with RASTRAY_VIEWER=ON "

@@ -8,6 +8,7 @@
 #include "common/shading/option_settings.h"
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
+#include "common/util/number_text.h"
 #include "rastray/build_features.h"
 
 namespace rastray::cli {
@@ -58,6 +59,58 @@ struct LessonReader {
     return out;
   }
 };
+
+// Where in a lesson the JSON reader stopped, as a field's path ("camera.yaw", "probe[0]"): nlohmann's
+// parser says only "number overflow" for a number beyond a double (1e400), not where it was.
+class FieldTracker : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string path, token;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return levels_.push_back({false, 0, ""}), true; }
+  bool key(string_t& k) override { return levels_.back().key = k, true; }
+  bool end_object() override { return levels_.pop_back(), value(); }
+  bool start_array(std::size_t) override { return levels_.push_back({true, 0, ""}), true; }
+  bool end_array() override { return levels_.pop_back(), value(); }
+  bool parse_error(std::size_t, const std::string& last_token, const nlohmann::detail::exception&) override {
+    token = last_token;
+    for (const Level& l : levels_)
+      path += l.array ? "[" + std::to_string(l.index) + "]" : (path.empty() ? "" : ".") + l.key;
+    return false;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    size_t index;  // of the element being read, in an array
+    std::string key;  // of the value being read, in an object
+  };
+  bool value() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+    return true;
+  }
+  std::vector<Level> levels_;
+};
+
+// The lesson's JSON; a syntax error, or a number no double holds, is an InputError naming the file.
+nlohmann::json parse_lesson(const std::string& text, const std::string& name) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(name + ": not JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::exception&) {
+    FieldTracker where;
+    nlohmann::json::sax_parse(text, &where);
+    throw InputError(name + (where.path.empty() ? "" : ": field \"" + shown_text(where.path) + "\"") +
+                     ": the number " + shown_text(where.token) + " is out of range, expected a finite number");
+  }
+}
 
 const std::vector<std::string> kFields = {"title",      "caption",    "tab",        "scene",     "left",
                                           "right",      "size",       "set",        "left_set",  "right_set",
@@ -117,16 +170,11 @@ void read_camera(const LessonReader& r, viewer::Lesson& l) {
 viewer::Lesson read_lesson(const std::filesystem::path& file, const std::filesystem::path& scenes,
                            const RenderOptions& shared) {
   const std::string name = file.string();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_input_file(file, "lesson", kMaxLessonBytes));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(name + ": not JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  nlohmann::json j = parse_lesson(read_input_file(file, "lesson", kMaxLessonBytes), name);
   if (!j.is_object()) throw InputError(name + ": expected a JSON object of the lesson's fields");
   for (const auto& [key, value] : j.items())
     if (std::find(kFields.begin(), kFields.end(), key) == kFields.end())
-      throw InputError(name + ": unknown field \"" + key + "\" (docs/lessons.md lists the fields)");
+      throw InputError(name + ": unknown field \"" + shown_text(key) + "\" (docs/lessons.md lists the fields)");
   LessonReader r{j, name};
   viewer::Lesson l;
   l.file = name;

@@ -9,6 +9,11 @@
 #include "cli/standard_output.h"
 #include "common/util/errors.h"
 
+namespace {
+// Every error goes out as one line, whatever names and values it quotes (a path with a newline in it).
+void print_message(const std::string& message) { std::cerr << rastray::one_line("rastray: " + message) << "\n"; }
+}  // namespace
+
 int main(int argc, char** argv) {
   rastray::cli::install_interrupt_handler();
   CLI::App app{"rastray: one scene, two loops (rasterizer and raycaster), one diff"};
@@ -25,10 +30,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // A bad command line is bad input: one line, like every other (CLI11 would add "Run with --help ...").
-    std::string message = e.what();
-    for (char& c : message)
-      if (c == '\n') c = ' ';
-    std::cerr << "rastray: " << message << "\n";
+    print_message(e.what());
     return 2;
   }
   try {
@@ -37,19 +39,19 @@ int main(int argc, char** argv) {
       if (status < 0) continue;
       // Results printed to a stdout that could not take them (a full disk, /dev/full) are lost: a failure.
       if (std::string problem = rastray::cli::standard_output_problem(); !problem.empty()) {
-        std::cerr << "rastray: standard output could not be written (" << problem << "): what it shows is incomplete\n";
+        print_message("standard output could not be written (" + problem + "): what it shows is incomplete");
         return 1;
       }
       return status;
     }
   } catch (const rastray::InputError& e) {
-    std::cerr << "rastray: " << e.what() << "\n";
+    print_message(e.what());
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "rastray: out of memory\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "rastray: " << e.what() << "\n";
+    print_message(e.what());
     return 1;
   }
   return 1;

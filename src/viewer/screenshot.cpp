@@ -24,8 +24,9 @@ std::filesystem::path sidecar_path(const std::filesystem::path& png) {
   return p.replace_extension(".json");
 }
 
-void write_screenshot(const std::filesystem::path& png, const Image8& image, const nlohmann::json& sidecar) {
-  OutputSet set;  // the picture and its sidecar: both new, or both as they were
+void write_screenshot(const std::filesystem::path& png, const Image8& image, const nlohmann::json& sidecar,
+                      const std::vector<std::string>& inputs) {
+  OutputSet set(inputs);  // the picture and its sidecar: both new, or both as they were
   set.add(png, png_bytes(image));
   set.add(sidecar_path(png), sidecar.dump(2) + "\n");
   set.commit();

@@ -14,6 +14,8 @@ Image8 read_framebuffer(int width, int height);
 // The sidecar's path: the PNG's with the extension .json.
 std::filesystem::path sidecar_path(const std::filesystem::path& png);
 // Writes the PNG and the sidecar as one result set (common/util/output_set.h): both new, or both as they were.
-void write_screenshot(const std::filesystem::path& png, const Image8& image, const nlohmann::json& sidecar);
+// `inputs` are the run's input files, which neither may replace.
+void write_screenshot(const std::filesystem::path& png, const Image8& image, const nlohmann::json& sidecar,
+                      const std::vector<std::string>& inputs);
 
 }  // namespace rastray::viewer

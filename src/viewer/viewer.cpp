@@ -42,7 +42,7 @@ int run_viewer(const ViewerConfig& config) {
   SceneState scene(ViewerApp::catalog_for(config));
   bool opened = config.scene.empty() ? scene.open(0) : scene.open_path(config.scene);
   if (!opened) throw InputError(scene.error());
-  for (const std::string& w : scene.base()->warnings) std::cerr << "warning: " << w << "\n";
+  for (const std::string& w : scene.base()->warnings) std::cerr << one_line("warning: " + w) << "\n";
   glm::ivec2 size = window_size_for(config, *scene.base());
   keep_frame_buffers_in_the_heap();
   try {
@@ -51,7 +51,7 @@ int run_viewer(const ViewerConfig& config) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    std::cerr << "rastray view: " << e.what() << "\n";
+    std::cerr << one_line(std::string("rastray view: ") + e.what()) << "\n";
     return 1;
   }
 }

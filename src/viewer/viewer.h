@@ -60,6 +60,7 @@ struct ViewerConfig {
   // Screenshot mode: wait for the renders, draw `frames` frames, save the window as a PNG (and a JSON
   // sidecar beside it with the panel rectangles), then exit.
   std::string screenshot;
+  std::vector<std::string> inputs;  // the run's input files (the scene's, the lessons'): no screenshot replaces one
   int frames = 3;
   int64_t step_outer = -1;  // >= 0: open in stepping mode, both loops advanced this many outer steps
   bool lockstep = false;  // stepping: the right loop follows the left by work

@@ -10,6 +10,7 @@
 #include <numeric>
 #include <thread>
 
+#include "common/util/errors.h"
 #include "viewer/compare_tab.h"
 #include "viewer/gl/gl_include.h"
 #include "viewer/gl/programs.h"
@@ -79,23 +80,30 @@ ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_wi
   compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings_from(config));
   playground_ = std::make_unique<PlaygroundTab>();
   if (!config.playground_test.empty() && !playground_->select(config.playground_test))
-    std::cerr << "rastray view: no playground test named " << config.playground_test << "; showing the first\n";
+    std::cerr << one_line("rastray view: no playground test named " + config.playground_test + "; showing the first")
+              << "\n";
   lab_ = std::make_unique<LabTab>();
   if (!config.lab_page.empty() && config.lab_page != "all") lab_->select(config.lab_page, config.lab_stiff);
   compare_->set_lockstep(config.lockstep);
   if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
   if (config.pin_x >= 0 && config.pin_y >= 0) compare_->pin(config.pin_x, config.pin_y);
   orbit_steps_left_ = config.screenshot.empty() ? 0 : config.orbit_steps;
-  if (config.lesson >= 0) open_lesson(config.lesson);
+  if (config.lesson >= 0) open_lesson(config.lesson, true);
 }
 
-void ViewerApp::open_lesson(int index) {
+void ViewerApp::open_lesson(int index, bool must_open) {
   if (index < 0 || index >= int(config_.lessons.size())) return;
   const Lesson& l = config_.lessons[size_t(index)];
-  lesson_ = index;
   SceneState scene(catalog_for(config_));
   bool opened = l.scene.empty() ? scene.open(0) : scene.open_path(l.scene);
-  if (!opened) std::cerr << "rastray view: lesson " << l.name << ": " << scene.error() << "\n";
+  if (!opened) {
+    // As on the command line: the lesson file and its field, then the scene's own one-line error.
+    std::string message = l.file + ": field \"scene\": " + scene.error();
+    if (must_open || !config_.screenshot.empty()) throw InputError(message);
+    std::cerr << one_line("warning: " + message + " (the lesson is not opened)") << "\n";
+    return;
+  }
+  lesson_ = index;
   CompareSettings settings = settings_from(l);
   settings.zoom = PanelZoom::Fill;  // a lesson's small frame enlarged to fill the window
   compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings);
@@ -282,7 +290,7 @@ bool ViewerApp::screenshot_step() {
     std::cout << "rate check: " << sidecar["rate_check"].dump() << "\n";
   }
   std::string path = config_.lesson_all ? lesson_shot_path() : lab_all() ? lab_shot_path() : config_.screenshot;
-  write_screenshot(path, image, sidecar);
+  write_screenshot(path, image, sidecar, config_.inputs);
   std::cout << "wrote " << path << " (" << fb.x << "x" << fb.y << ") and " << sidecar_path(path).string() << "\n";
   exit_status_ = 0;
   if (config_.lesson_all && lesson_ + 1 < int(config_.lessons.size())) {  // the next lesson

@@ -34,7 +34,9 @@ class ViewerApp {
   void draw_frame(double dt_s);
   // Opens lesson `index` (config_.lessons): a new side-by-side tab in the lesson's state, the lab's or the
   // playground's page, the tab shown; the caption above.
-  void open_lesson(int index);
+  // Opens lesson `index`. When its scene cannot be loaded: an InputError if `must_open` (the lesson the
+  // command line asked for) or in screenshot mode; otherwise one warning line, and the lesson open before stays.
+  void open_lesson(int index, bool must_open = false);
   void draw_menu_bar();
   void draw_caption();
   void handle_keys();

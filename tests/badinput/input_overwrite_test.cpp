@@ -133,5 +133,24 @@ TEST(InputOverwrite, ViewScreenshotAndItsSidecar) {
   i.expect_refused("view " + i("scene.json") + " --screenshot " + i("scene.png"), "scene.json", "scene.json");
 }
 
+// A lesson is read like a scene, and its files are the run's inputs too: the lesson file, its scene, the
+// scene's mesh and texture, by name, by hard link and by symbolic link. Before, `view --lesson l.json
+// --screenshot l.png` replaced the lesson with the sidecar l.json (exit 0), and so for its scene and texture.
+TEST(InputOverwrite, ViewLessonScreenshotOntoTheLessonsFiles) {
+  Inputs i;
+  const auto lesson = i.dir() / "l.json";
+  const std::string text = R"({"caption": "x", "scene": ")" + (i.dir() / "scene.json").string() + R"("})";
+  write_bytes(lesson, text);
+  std::filesystem::create_hard_link(i.dir() / "m.obj", i.dir() / "mesh.png");
+  std::filesystem::create_symlink(lesson, i.dir() / "soft.png");
+  const std::string view = "view --lesson " + i("l.json") + " --screenshot ";
+  i.expect_refused(view + i("l.png"), "l.json", "l.json");  // the sidecar
+  i.expect_refused(view + i("scene.png"), "scene.json", "scene.json");  // the lesson's scene, by its sidecar
+  i.expect_refused(view + i("tex.png"), "tex.png", "tex.png");  // its texture, by name
+  i.expect_refused(view + i("mesh.png"), "mesh.png", "m.obj");  // its mesh, by a hard link
+  i.expect_refused(view + i("soft.png"), "soft.png", "l.json");  // the lesson, by a symbolic link
+  EXPECT_EQ(read_bytes(lesson), text);
+}
+
 }  // namespace
 }  // namespace rastray::test

@@ -71,7 +71,14 @@ TEST(OptionLimits, ThreadsOneRuleForEveryCommand) {
       {"step --size 16x12 --renderer raster --outer 1 --threads -1 --out {D}/s.png", {"--threads", range}},
       {"bench --size 16x12 --threads 99999 --out {D}/bench", {"--threads", range}},
       {"compare --size 16x12 --threads 010 --out {D}/out", {"--threads", "got 010"}},  // no octal surprise (8)
+      // diff took no --threads at all ("The following argument was not expected"), though every command does.
+      {"diff {D}/a.png {D}/b.png --threads 257 --out {D}/d.png", {"--threads", range, "257"}},
+      {"diff {D}/a.png {D}/b.png --threads -1", {"--threads", range}},
   });
+  auto dir = temp_dir();
+  write_png(dir / "a.png", Image8(4, 4));
+  CommandResult r = run_cli("diff " + quote(dir / "a.png") + " " + quote(dir / "a.png") + " --threads 2");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 TEST(OptionLimits, StepCounts) {

@@ -130,9 +130,8 @@ Files without_temporaries(Files files) {
   return files;
 }
 
-// A SIGKILL inside a commit's renames leaves the files not moved yet in `.rastray.commit-XXXXXX/new/`
-// (and the names it was to remove in its `stale`); the next run into the folder finishes the move. The
-// folder as it will be then.
+// A SIGKILL inside a commit's renames leaves the files not moved yet in `.rastray.commit-TOKEN/new/`, listed
+// in its manifest; the next run into the folder moves them in and deletes nothing. The folder as it is then.
 Files finished_commit(const Files& now) {
   Files result = without_temporaries(now);
   for (const auto& [name, bytes] : now) {
@@ -142,14 +141,25 @@ Files finished_commit(const Files& now) {
     size_t slash = rest.find('/');
     if (slash == std::string::npos) continue;
     std::string inside = rest.substr(slash + 1);
-    if (inside.rfind("new/", 0) == 0 && inside.size() > 4 && inside.back() != '/') {
-      result[folder + inside.substr(4)] = bytes;
-    } else if (inside == "stale") {
-      std::istringstream names(bytes);
-      for (std::string n; std::getline(names, n);) result.erase(folder + n);
-    }
+    if (inside.rfind("new/", 0) == 0 && inside.size() > 4 && inside.back() != '/') result[folder + inside.substr(4)] = bytes;
   }
   return result;
+}
+
+// The files the killed commit was to remove (an earlier set's, which the new one does not have) stay after
+// the recovery, listed in the new set's manifest (.rastray-COMMAND.files): the next run of the command removes
+// them and writes its manifest anew. The folder as it is after that run, given the new set `new_set`.
+Files after_the_next_run(Files files, const Files& new_set) {
+  for (const auto& [name, bytes] : Files(files)) {
+    std::string file = std::filesystem::path(name).filename().string();
+    if (file.rfind(".rastray-", 0) != 0 || !file.ends_with(".files")) continue;
+    std::string folder = name.substr(0, name.size() - file.size());
+    std::istringstream listed(bytes);
+    for (std::string n; std::getline(listed, n);)
+      if (!n.empty() && n[0] != '#' && !new_set.count(folder + n)) files.erase(folder + n);
+    if (new_set.count(name)) files[name] = new_set.at(name);
+  }
+  return files;
 }
 
 bool killed_in_commit(const Files& now) {
@@ -472,7 +482,7 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
       if (state == State::Mixed && sig == SIGKILL && killed_in_commit(now)) {
         // Killed between the commit's first and last rename: the one window. What is left must be the
         // new set once the rest is moved in, as the next run does.
-        Files after = finished_commit(now);
+        Files after = after_the_next_run(finished_commit(now), sets.new_files);
         EXPECT_EQ(sets.classify(after), State::New) << "a commit cut short does not complete to the new set";
         ++t.in_commit;
         state = State::New;
@@ -500,8 +510,10 @@ TEST_F(InterruptAndFullDisk, EveryInterruptLeavesTheOldSetOrTheNewOne) {
         // Nothing can clean after SIGKILL: the next run into the folder sweeps what the killed one left.
         CliRun next = run(c, c.new_args, 0, 0, x);
         EXPECT_TRUE(WIFEXITED(next.status) && WEXITSTATUS(next.status) == c.done_status) << describe(next);
-        std::vector<std::string> still = temporaries(snapshot(w_));
+        Files swept = snapshot(w_);
+        std::vector<std::string> still = temporaries(swept);
         EXPECT_TRUE(still.empty()) << "the next run did not sweep " << still.front();
+        EXPECT_EQ(sets.classify(swept), State::New) << "the next run did not leave the new set";
         if (still.empty())
           ++t.swept;
         else

@@ -1,10 +1,13 @@
 // Result sets written all or nothing (common/util/output_set.h), and the output paths around them: a failure
 // on the last file of a set changes nothing, step --frames removes only frames it wrote, stale staging
-// folders of killed runs are swept, names up to 255 bytes are written, bad folders say what they are.
+// folders of killed runs are swept and their commits finished (but never over an input, and deleting
+// nothing), names up to 255 bytes are written, bad folders say what they are. Planted staging folders:
+// tests/badinput/planted_staging_test.cpp.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <map>
 
@@ -12,6 +15,7 @@
 #include "common/image/image_io.h"
 #include "common/util/errors.h"
 #include "common/util/output_set.h"
+#include "common/util/staging_manifest.h"
 
 namespace rastray::test {
 namespace {
@@ -104,38 +108,129 @@ TEST(OutputSets, AnOutputNameOf255BytesIsWritten) {
   EXPECT_TRUE(temp_files_in(dir).empty());
 }
 
+// Runs `work` in a child process, which must end by ::_exit(0) while its objects live (no destructor runs:
+// as a SIGKILL leaves things).
+template <class Work>
+void in_a_killed_run(Work work) {
+  std::fflush(nullptr);
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    work();
+    ::_exit(1);  // `work` returned
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
+
+// The commit of a[i] -> bytes in `dir`, killed after its first `renamed` renames: what OutputSet::commit
+// does, step by step (its staging folder's manifest, the rename to .rastray.commit-TOKEN, the moves).
+void killed_commit(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files,
+                   size_t renamed) {
+  in_a_killed_run([&] {
+    StagingFolder stage(dir, dir / files[0].first, {});
+    std::vector<StagedFile> staged;
+    for (const auto& [name, bytes] : files) {
+      int fd = ::openat(stage.new_fd(), name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0 || ::write(fd, bytes.data(), bytes.size()) != ssize_t(bytes.size())) ::_exit(1);
+      ::close(fd);
+      staged.push_back({name, 0, 0, content_hash(bytes.data(), bytes.size())});
+    }
+    stage.mark_committing(staged);
+    for (size_t i = 0; i < renamed; ++i)
+      if (::renameat(stage.new_fd(), files[i].first.c_str(), stage.folder_fd(), files[i].first.c_str()) != 0)
+        ::_exit(1);
+    ::_exit(0);  // killed here
+  });
+}
+
 TEST(OutputSets, TheNextRunSweepsTheStagingFolderOfAKilledOne) {
   auto dir = temp_dir();
-  auto stale = dir / ".rastray.tmp-dead01";  // as a SIGKILL leaves it: nobody holds its lock
-  std::filesystem::create_directories(stale / "new");
-  write_bytes(stale / "new" / "out.png", "half");
-  auto old_style = dir / ".out.png.tmp-999999999-abc";  // an earlier version's temporary, its process gone
-  write_bytes(old_style, "half");
+  write_bytes(dir / "out.png", "old");
+  in_a_killed_run([&] {
+    OutputSet set;
+    set.add(dir / "out.png", std::string("half of a set"));
+    ::_exit(0);  // killed before its commit
+  });
+  ASSERT_EQ(temp_files_in(dir).size(), 1u);
   auto live = dir / ".rastray.tmp-live01";  // a run still writing: it holds the lock
   std::filesystem::create_directories(live);
   int fd = ::open(live.c_str(), O_RDONLY | O_DIRECTORY);
   ASSERT_EQ(::flock(fd, LOCK_EX), 0);
-  write_png(dir / "out.png", Image8(2, 2));
-  EXPECT_FALSE(std::filesystem::exists(stale));
-  EXPECT_FALSE(std::filesystem::exists(old_style));
-  EXPECT_TRUE(std::filesystem::exists(live)) << "a live run's staging folder was removed";
+  ::testing::internal::CaptureStderr();
+  write_png(dir / "other.png", Image8(2, 2));
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "a live run's folder is not worth a warning";
+  EXPECT_EQ(read_bytes(dir / "out.png"), "old");
+  EXPECT_EQ(temp_files_in(dir), std::vector<std::string>{".rastray.tmp-live01"});
   ::close(fd);
 }
 
 TEST(OutputSets, TheNextRunFinishesACommitThatWasKilledHalfWay) {
   auto dir = temp_dir();
   write_bytes(dir / "a.txt", "old a");
-  write_bytes(dir / "b.txt", "new b");  // moved in before the kill
-  write_bytes(dir / "gone.txt", "of the previous set only");
-  auto committing = dir / ".rastray.commit-dead03";
-  std::filesystem::create_directories(committing / "new");
-  write_bytes(committing / "new" / "a.txt", "new a");  // not moved yet
-  write_bytes(committing / "stale", "gone.txt\n");
+  write_bytes(dir / "b.txt", "old b");
+  killed_commit(dir, {{"b.txt", "new b"}, {"a.txt", "new a"}}, 1);  // b.txt moved in, a.txt not yet
+  ASSERT_EQ(read_bytes(dir / "b.txt"), "new b");
+  ASSERT_EQ(read_bytes(dir / "a.txt"), "old a");
+  ::testing::internal::CaptureStderr();
   write_png(dir / "other.png", Image8(2, 2));  // any run writing into the folder
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
   EXPECT_EQ(read_bytes(dir / "a.txt"), "new a");
   EXPECT_EQ(read_bytes(dir / "b.txt"), "new b");
-  EXPECT_FALSE(std::filesystem::exists(dir / "gone.txt"));
   EXPECT_TRUE(temp_files_in(dir).empty());
+}
+
+TEST(OutputSets, AKilledCommitIsNotFinishedOverAnInputOfTheNextRun) {
+  auto dir = temp_dir();
+  write_bytes(dir / "a.txt", "old a");
+  killed_commit(dir, {{"a.txt", "new a"}}, 0);
+  ::testing::internal::CaptureStderr();
+  {
+    OutputSet set({(dir / "a.txt").string()});  // a run that reads a.txt
+    set.add(dir / "other.txt", std::string("x"));
+    set.commit();
+  }
+  std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("left as it is (moving its files in would replace a.txt, an input of this run)"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(read_bytes(dir / "a.txt"), "old a");
+  write_png(dir / "other.png", Image8(2, 2));  // a run that does not read it finishes the commit
+  EXPECT_EQ(read_bytes(dir / "a.txt"), "new a");
+  EXPECT_TRUE(temp_files_in(dir).empty());
+}
+
+TEST(OutputSets, TheFilesAKilledCommitWasToRemoveGoWithTheNextSet) {
+  // The recovery deletes nothing; the new manifest lists the earlier set's files the commit was to remove,
+  // so the next set of the same folder removes them (only names of the command's, never an input).
+  auto dir = temp_dir();
+  write_bytes(dir / "x1", "old x1");
+  write_bytes(dir / "x2", "old x2, not in the new set");
+  write_bytes(dir / ".m.files", "x1\nx2\n");
+  killed_commit(dir, {{".m.files", "x1\nx2\n"}, {"x1", "new x1"}}, 0);
+  SetManifest manifest{dir / ".m.files", [](const std::string& name) { return name[0] == 'x'; }};
+  {
+    OutputSet set({}, manifest);
+    set.add(dir / "y", std::string("other"));  // recovers the killed commit first
+    EXPECT_EQ(read_bytes(dir / "x1"), "new x1");
+    EXPECT_TRUE(std::filesystem::exists(dir / "x2")) << "the recovery deleted a file";
+    set.add(dir / "x1", std::string("newer x1"));
+    set.commit();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "x2"));
+  EXPECT_EQ(read_bytes(dir / "x1"), "newer x1");
+}
+
+TEST(OutputSets, APlantedManifestRemovesOnlyNamesOfTheCommand) {
+  auto dir = temp_dir();
+  write_bytes(dir / "thesis.tex", "mine");
+  write_bytes(dir / "x2", "an earlier set's");
+  write_bytes(dir / ".m.files", "thesis.tex\nx2\n");  // unpacked from an archive, say
+  OutputSet set({}, {dir / ".m.files", [](const std::string& name) { return name[0] == 'x'; }});
+  set.add(dir / "x1", std::string("new"));
+  set.commit();
+  EXPECT_EQ(read_bytes(dir / "thesis.tex"), "mine");
+  EXPECT_FALSE(std::filesystem::exists(dir / "x2"));
 }
 
 TEST(OutputSets, AnAbandonedSetLeavesTheOldFilesAndNothingElse) {

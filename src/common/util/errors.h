@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace rastray {
 
@@ -15,5 +16,10 @@ struct InputError : std::runtime_error {
 inline std::string where(const std::string& file, int line) {
   return line > 0 ? file + ":" + std::to_string(line) : file;
 }
+
+// A message as it may be printed: one line whatever names and values it quotes. Newlines, tabs and carriage
+// returns become \n, \t, \r; other control characters (C0, DEL, C1) and bytes that are not UTF-8 become \xNN.
+// Every line rastray prints on stderr goes through this, where it is printed.
+std::string one_line(std::string_view text);
 
 }  // namespace rastray

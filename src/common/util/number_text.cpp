@@ -19,10 +19,10 @@ bool decimal_digits(std::string_view s) {
 }  // namespace
 
 std::string shown_text(const std::string& text) {
-  std::string s = text.size() > 40 ? text.substr(0, 40) + "..." : text;
-  for (char& c : s)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-  return s;
+  if (text.size() <= 40) return text;
+  size_t cut = 40;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  return text.substr(0, cut) + "...";
 }
 
 std::string number_text(double v) {

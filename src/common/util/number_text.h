@@ -10,7 +10,8 @@ namespace rastray {
 std::string integer_problem(const std::string& text, long long lo, long long hi);
 // "" when `text` is a finite decimal number from lo to hi, else what is wrong.
 std::string number_problem(const std::string& text, double lo, double hi);
-// A value as the user typed it, cut short when it is long and with control characters shown as '?'.
+// A value as the user typed it, cut short when it is long (its control characters are escaped where the
+// message is printed: one_line, errors.h).
 std::string shown_text(const std::string& text);
 // A limit as people write it: 255, 0.5, 1e+15.
 std::string number_text(double v);

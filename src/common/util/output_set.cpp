@@ -21,8 +21,32 @@ std::filesystem::path folder_of(const std::filesystem::path& target) {
 }
 
 // A name a manifest may list: a plain file name in its folder.
-bool plain_name(const std::string& name) {
-  return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos;
+bool plain_name(const std::string& name) { return plain_file_name(name); }
+
+FileId id_of(const struct stat& st) { return {uint64_t(st.st_dev), uint64_t(st.st_ino)}; }
+
+// The identities of the files in `paths` that exist (after following links).
+std::vector<FileId> identities(const std::vector<std::string>& paths) {
+  std::vector<FileId> ids;
+  for (const std::string& p : paths) {
+    struct stat st {};
+    if (!p.empty() && ::stat(p.c_str(), &st) == 0) ids.push_back(id_of(st));
+  }
+  return ids;
+}
+
+// The checksum of the file `name` in the folder open as `fd`, read without following a link.
+uint64_t hash_of_file(int fd, const std::string& name, const std::filesystem::path& target) {
+  int file = ::openat(fd, name.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (file < 0) throw std::runtime_error(target.string() + ": was not written");
+  ContentHash hash;
+  std::vector<char> buffer(1 << 20);
+  ssize_t n = 0;
+  while ((n = ::read(file, buffer.data(), buffer.size())) > 0) hash.add(buffer.data(), size_t(n));
+  int error = errno;
+  ::close(file);
+  if (n < 0) throw std::runtime_error(target.string() + ": cannot be read back: " + error_text(error));
+  return hash.value();
 }
 
 bool exists_at(int folder_fd, const std::string& name, struct stat& st) {
@@ -42,7 +66,8 @@ void write_all(int fd, const std::filesystem::path& target, const void* data, si
 
 }  // namespace
 
-OutputSet::OutputSet(std::filesystem::path manifest) : manifest_(std::move(manifest)) {}
+OutputSet::OutputSet(const std::vector<std::string>& inputs, SetManifest manifest)
+    : inputs_(identities(inputs)), manifest_(std::move(manifest)) {}
 
 OutputSet::~OutputSet() {
   stages_.clear();  // removes every staging area (and the old files' links kept in them)
@@ -66,7 +91,7 @@ StagingFolder& OutputSet::stage_for(const std::filesystem::path& target) {
   std::filesystem::path folder = folder_of(target);
   for (const auto& stage : stages_)
     if (stage->folder() == folder) return *stage;
-  stages_.push_back(std::make_unique<StagingFolder>(folder, target));
+  stages_.push_back(std::make_unique<StagingFolder>(folder, target, inputs_));
   return *stages_.back();
 }
 
@@ -98,7 +123,7 @@ void OutputSet::add(const std::filesystem::path& target, const void* data, size_
     throw;
   }
   if (::close(fd) != 0) throw std::runtime_error(target.string() + ": write failed: " + error_text(errno));
-  member_for(target);  // a member only once its new content is complete
+  member_for(target).hash = content_hash(data, size);  // a member only once its new content is complete
 }
 
 std::filesystem::path OutputSet::stage_path(const std::filesystem::path& target) {
@@ -114,39 +139,64 @@ void OutputSet::adopt(const std::filesystem::path& target) {
   StagingFolder& stage = stage_for(target);
   if (!exists_at(stage.new_fd(), target.filename().string(), st) || !S_ISREG(st.st_mode))
     throw std::runtime_error(target.string() + ": was not written");
-  member_for(target);
+  uint64_t hash = hash_of_file(stage.new_fd(), target.filename().string(), target);
+  member_for(target).hash = hash;
 }
 
 std::filesystem::path OutputSet::scratch_path(const std::filesystem::path& folder, const std::string& name) {
   return stage_for(folder / "scratch").area() / name;
 }
 
-// The previous set's files (from its manifest) that this set does not write again.
+// The file `name` of the folder open as `folder_fd` is one of the run's inputs (itself, or where it links to).
+bool OutputSet::is_input(int folder_fd, const std::string& name) const {
+  struct stat st {};
+  for (int flags : {AT_SYMLINK_NOFOLLOW, 0})
+    if (::fstatat(folder_fd, name.c_str(), &st, flags) == 0 &&
+        std::find(inputs_.begin(), inputs_.end(), id_of(st)) != inputs_.end())
+      return true;
+  return false;
+}
+
+// The previous set's files (from its manifest) that this set does not write again: names of this command's
+// (a manifest found in the folder may have been put there by anyone: it cannot make rastray delete a file
+// the command does not write), the manifest's own name left out.
 std::vector<std::string> OutputSet::stale_names() {
   std::vector<std::string> stale;
+  const std::filesystem::path& file = manifest_.file;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(manifest_, ec) || std::filesystem::file_size(manifest_, ec) > (1u << 20))
+  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(file, ec)) ||
+      std::filesystem::file_size(file, ec) > (1u << 20))
     return stale;
-  std::ifstream in(manifest_);
-  std::filesystem::path folder = folder_of(manifest_);
+  std::ifstream in(file);
+  std::filesystem::path folder = folder_of(file);
   for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#' || !plain_name(line) || line == manifest_.filename().string()) continue;
+    if (line.empty() || line[0] == '#' || !plain_name(line) || line == file.filename().string()) continue;
+    if (!manifest_.ours || !manifest_.ours(line)) continue;
     bool rewritten = std::any_of(members_.begin(), members_.end(),
                                  [&](const Member& m) { return m.name == line && m.stage->folder() == folder; });
-    if (!rewritten) stale.push_back(line);
+    if (!rewritten && std::find(stale.begin(), stale.end(), line) == stale.end()) stale.push_back(line);
   }
   return stale;
 }
 
-void OutputSet::add_manifest() {
+// The new manifest: the set's files, and the stale ones still there, which the commit removes. Listed, they
+// are still removed by the next run if this one is killed before it removes them (a recovered commit
+// deletes nothing: staging_recovery.h).
+void OutputSet::add_manifest(const std::vector<std::string>& stale) {
+  const std::filesystem::path& file = manifest_.file;
   std::string list =
       "# these files were written together by one rastray run; the next run into this folder replaces them\n";
   for (const Member& m : members_)
-    if (m.stage->folder() == folder_of(manifest_) && m.name != manifest_.filename().string()) list += m.name + "\n";
-  add(manifest_, list);
+    if (m.stage->folder() == folder_of(file) && m.name != file.filename().string()) list += m.name + "\n";
+  int folder_fd = stage_for(file).folder_fd();
+  for (const std::string& name : stale) {
+    struct stat st {};
+    if (exists_at(folder_fd, name, st)) list += name + "\n";
+  }
+  add(file, list);
 }
 
-// Which targets exist now; a target that is a folder is refused before anything moves.
+// Which targets exist now; a target that is a folder or an input is refused before anything moves.
 std::vector<bool> OutputSet::existing_targets() const {
   std::vector<bool> existed(members_.size());
   for (size_t i = 0; i < members_.size(); ++i) {
@@ -154,6 +204,8 @@ std::vector<bool> OutputSet::existing_targets() const {
     existed[i] = exists_at(members_[i].stage->folder_fd(), members_[i].name, st);
     if (existed[i] && S_ISDIR(st.st_mode))
       throw InputError(members_[i].target.string() + ": is a folder, expected a file");
+    if (existed[i] && is_input(members_[i].stage->folder_fd(), members_[i].name))
+      throw InputError(members_[i].target.string() + ": is one of the run's inputs (it would be overwritten)");
   }
   return existed;
 }
@@ -190,26 +242,35 @@ void OutputSet::move_in(const std::vector<bool>& existed, const std::vector<bool
   }
 }
 
+// Each staging area's manifest lists its files with their checksums; then it is renamed to a commit.
+void OutputSet::mark_committing() const {
+  for (const auto& stage : stages_) {
+    std::vector<StagedFile> files;
+    for (const Member& m : members_)
+      if (m.stage == stage.get()) files.push_back({m.name, 0, 0, m.hash});
+    stage->mark_committing(files);
+  }
+}
+
 void OutputSet::commit() {
   HeldSignals::throw_if_interrupted();
   std::vector<std::string> stale;
-  if (!manifest_.empty()) {
+  if (!manifest_.file.empty()) {
     stale = stale_names();
-    add_manifest();
+    add_manifest(stale);
   }
   std::vector<bool> existed = existing_targets();
   std::vector<bool> kept = keep_old_files(existed);
-  // From here a killed run's next run finishes the move (StagingFolder::mark_committing).
-  std::string stale_list;
-  for (const std::string& name : stale) stale_list += name + "\n";
-  for (const auto& stage : stages_) stage->mark_committing(stage->folder() == folder_of(manifest_) ? stale_list : "");
+  // From here a killed run's next run finishes the move (staging_recovery.h).
+  mark_committing();
   move_in(existed, kept);
   committed_ = true;
-  // The previous set's files that this one does not have: removed, if they are still files.
-  int folder_fd = stale.empty() ? -1 : stage_for(manifest_).folder_fd();
+  // The previous set's files that this one does not have: removed, if they are still files and not inputs.
+  int folder_fd = stale.empty() ? -1 : stage_for(manifest_.file).folder_fd();
   for (const std::string& name : stale) {
     struct stat st {};
-    if (exists_at(folder_fd, name, st) && !S_ISDIR(st.st_mode)) ::unlinkat(folder_fd, name.c_str(), 0);
+    if (exists_at(folder_fd, name, st) && !S_ISDIR(st.st_mode) && !is_input(folder_fd, name))
+      ::unlinkat(folder_fd, name.c_str(), 0);
   }
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,12 +16,20 @@
 
 namespace rastray {
 
+// For a folder of outputs: a hidden file in it that lists the set's files, and which names the command
+// writes there. The next set written with the same manifest removes the files of this one it does not write
+// again, and no other file: only names `ours` accepts, never a folder, never one of the run's inputs.
+struct SetManifest {
+  std::filesystem::path file;  // empty: no manifest (the set's files are all the set has)
+  std::function<bool(const std::string&)> ours;
+};
+
 class OutputSet {
  public:
-  // `manifest`: for a folder of outputs, a hidden file in it that lists the set's files. The next set
-  // written with the same manifest removes the files of this one it does not write again, and no
-  // other file. Empty: no manifest (the set's files are all the set has).
-  explicit OutputSet(std::filesystem::path manifest = {});
+  // `inputs`: the run's input files. No file of the set, no file it removes and no file a recovered staging
+  // area of a killed run would move in may be one of them (the CLI refuses such outputs before it renders;
+  // this is the last guard, and the one that covers the recovery).
+  explicit OutputSet(const std::vector<std::string>& inputs = {}, SetManifest manifest = {});
   ~OutputSet();  // an uncommitted set removes what it staged; held signals are delivered after that
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
@@ -48,17 +57,21 @@ class OutputSet {
     StagingFolder* stage;
     std::string name;
     std::filesystem::path target;
+    uint64_t hash = 0;  // of the staged bytes, for the commit's manifest
   };
   StagingFolder& stage_for(const std::filesystem::path& target);
   Member& member_for(const std::filesystem::path& target);
+  bool is_input(int folder_fd, const std::string& name) const;
   std::vector<std::string> stale_names();
-  void add_manifest();
+  void add_manifest(const std::vector<std::string>& stale);
   std::vector<bool> existing_targets() const;
   std::vector<bool> keep_old_files(const std::vector<bool>& existed) const;
+  void mark_committing() const;
   void move_in(const std::vector<bool>& existed, const std::vector<bool>& kept) const;
 
   HeldSignals hold_;  // first: released last, after the staging areas are gone
-  std::filesystem::path manifest_;
+  std::vector<FileId> inputs_;
+  SetManifest manifest_;
   std::vector<std::unique_ptr<StagingFolder>> stages_;
   std::vector<Member> members_;
   std::vector<std::filesystem::path> created_folders_;
