@@ -64,6 +64,24 @@ void write_all(int fd, const std::filesystem::path& target, const void* data, si
   if (::fsync(fd) != 0) throw std::runtime_error(target.string() + ": write failed: " + error_text(errno));
 }
 
+// Writes `name` (the new content of `target`) in the folder open as `dir_fd`, flushed to disk.
+void write_file_at(int dir_fd, const std::string& name, const std::filesystem::path& target, const void* data,
+                   size_t size) {
+  int fd = ::openat(dir_fd, name.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    std::string message = target.string() + ": cannot create the file: " + error_text(errno);
+    if (errno == ENAMETOOLONG) throw InputError(message);
+    throw std::runtime_error(message);
+  }
+  try {
+    write_all(fd, target, data, size);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  if (::close(fd) != 0) throw std::runtime_error(target.string() + ": write failed: " + error_text(errno));
+}
+
 }  // namespace
 
 OutputSet::OutputSet(const std::vector<std::string>& inputs, SetManifest manifest)
@@ -110,19 +128,7 @@ void OutputSet::add(const std::filesystem::path& target, const void* data, size_
   std::string name = target.filename().string();
   if (!plain_name(name)) throw InputError(target.string() + ": expected a file name");
   StagingFolder& stage = stage_for(target);
-  int fd = ::openat(stage.new_fd(), name.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) {
-    std::string message = target.string() + ": cannot create the file: " + error_text(errno);
-    if (errno == ENAMETOOLONG) throw InputError(message);
-    throw std::runtime_error(message);
-  }
-  try {
-    write_all(fd, target, data, size);
-  } catch (...) {
-    ::close(fd);
-    throw;
-  }
-  if (::close(fd) != 0) throw std::runtime_error(target.string() + ": write failed: " + error_text(errno));
+  write_file_at(stage.new_fd(), name, target, data, size);
   member_for(target).hash = content_hash(data, size);  // a member only once its new content is complete
 }
 
@@ -179,21 +185,43 @@ std::vector<std::string> OutputSet::stale_names() {
   return stale;
 }
 
-// The new manifest: the set's files, and the stale ones still there, which the commit removes. Listed, they
-// are still removed by the next run if this one is killed before it removes them (a recovered commit
-// deletes nothing: staging_recovery.h).
-void OutputSet::add_manifest(const std::vector<std::string>& stale) {
+// The manifest's text: the set's files in the manifest's folder.
+std::string OutputSet::manifest_list() const {
   const std::filesystem::path& file = manifest_.file;
   std::string list =
       "# these files were written together by one rastray run; the next run into this folder replaces them\n";
   for (const Member& m : members_)
     if (m.stage->folder() == folder_of(file) && m.name != file.filename().string()) list += m.name + "\n";
-  int folder_fd = stage_for(file).folder_fd();
+  return list;
+}
+
+// The new manifest, with the stale files still there, which the commit removes: listed, they are removed by
+// the next run if this one is killed before it removes them (a recovered commit deletes nothing:
+// staging_recovery.h). True when it lists some.
+bool OutputSet::add_manifest(const std::vector<std::string>& stale) {
+  std::string list = manifest_list();
+  int folder_fd = stage_for(manifest_.file).folder_fd();
+  bool carried = false;
   for (const std::string& name : stale) {
     struct stat st {};
-    if (exists_at(folder_fd, name, st)) list += name + "\n";
+    if (exists_at(folder_fd, name, st)) list += name + "\n", carried = true;
   }
-  add(file, list);
+  add(manifest_.file, list);
+  return carried;
+}
+
+// Once the stale files are gone: the manifest again with the set's files only, by a small commit of its
+// own. Best effort: the set is in place, and a longer list only names files the next run finds gone.
+void OutputSet::rewrite_manifest() const {
+  const std::filesystem::path& file = manifest_.file;
+  const std::string name = file.filename().string(), list = manifest_list();
+  try {
+    StagingFolder stage(folder_of(file), file, inputs_);  // this set's areas are still locked: not swept
+    write_file_at(stage.new_fd(), name, file, list.data(), list.size());
+    stage.mark_committing({{name, 0, 0, content_hash(list.data(), list.size())}});
+    ::renameat(stage.new_fd(), name.c_str(), stage.folder_fd(), name.c_str());
+  } catch (const std::exception&) {
+  }
 }
 
 // Which targets exist now; a target that is a folder or an input is refused before anything moves.
@@ -255,9 +283,10 @@ void OutputSet::mark_committing() const {
 void OutputSet::commit() {
   HeldSignals::throw_if_interrupted();
   std::vector<std::string> stale;
+  bool carried = false;
   if (!manifest_.file.empty()) {
     stale = stale_names();
-    add_manifest(stale);
+    carried = add_manifest(stale);
   }
   std::vector<bool> existed = existing_targets();
   std::vector<bool> kept = keep_old_files(existed);
@@ -272,6 +301,7 @@ void OutputSet::commit() {
     if (exists_at(folder_fd, name, st) && !S_ISDIR(st.st_mode) && !is_input(folder_fd, name))
       ::unlinkat(folder_fd, name.c_str(), 0);
   }
+  if (carried) rewrite_manifest();
 }
 
 }  // namespace rastray

@@ -63,7 +63,9 @@ class OutputSet {
   Member& member_for(const std::filesystem::path& target);
   bool is_input(int folder_fd, const std::string& name) const;
   std::vector<std::string> stale_names();
-  void add_manifest(const std::vector<std::string>& stale);
+  std::string manifest_list() const;
+  bool add_manifest(const std::vector<std::string>& stale);
+  void rewrite_manifest() const;
   std::vector<bool> existing_targets() const;
   std::vector<bool> keep_old_files(const std::vector<bool>& existed) const;
   void mark_committing() const;
