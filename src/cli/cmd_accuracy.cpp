@@ -155,7 +155,8 @@ nlohmann::json report_json(const AccuracyArgs& a, const AccuracyResult& r) {
 void write_outputs(const AccuracyArgs& a, AccuracyResult& r) {
   const std::filesystem::path out(a.out);
   OutputSet set(r.scene.input_files, {out / ".rastray-accuracy.files", [](const std::string& name) {
-                                        return name.rfind("accuracy", 0) == 0;  // accuracy.json, .csv, .png, _tolerance.png
+                                        return name.rfind("accuracy", 0) ==
+                                               0;  // accuracy.json, .csv, .png, _tolerance.png
                                       }});
   set.create_folder(out);
   set.add(out / "accuracy.json", r.report.dump(2) + "\n");

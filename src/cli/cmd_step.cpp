@@ -157,8 +157,7 @@ bool is_frame_name(const std::string& name) {
 // a file rastray did not write is never touched.
 class FrameSink {
  public:
-  FrameSink(const StepArgs& a, const std::vector<std::string>& inputs)
-      : args_(a), set_(inputs, frames_manifest(a)) {
+  FrameSink(const StepArgs& a, const std::vector<std::string>& inputs) : args_(a), set_(inputs, frames_manifest(a)) {
     if (!a.frames.empty()) set_.create_folder(a.frames);
   }
   void add(const Image8& image, bool last) {

@@ -107,8 +107,8 @@ nlohmann::json parse_lesson(const std::string& text, const std::string& name) {
   } catch (const nlohmann::json::exception&) {
     FieldTracker where;
     nlohmann::json::sax_parse(text, &where);
-    throw InputError(name + (where.path.empty() ? "" : ": field \"" + shown_text(where.path) + "\"") +
-                     ": the number " + shown_text(where.token) + " is out of range, expected a finite number");
+    throw InputError(name + (where.path.empty() ? "" : ": field \"" + shown_text(where.path) + "\"") + ": the number " +
+                     shown_text(where.token) + " is out of range, expected a finite number");
   }
 }
 

@@ -11,13 +11,13 @@
 #include <thread>
 
 #include "common/util/errors.h"
+#include "rastray/build_features.h"
 #include "viewer/compare_tab.h"
 #include "viewer/gl/gl_include.h"
 #include "viewer/gl/programs.h"
 #include "viewer/gui.h"
 #include "viewer/lab/lab_tab.h"
 #include "viewer/playground/playground_tab.h"
-#include "rastray/build_features.h"
 #include "viewer/scene_catalog.h"
 #include "viewer/scene_state.h"
 #include "viewer/screenshot.h"

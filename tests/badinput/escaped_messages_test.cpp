@@ -13,7 +13,8 @@ namespace {
 TEST(EscapedMessages, OneLineIsWhatPrintingMakesOfAnyText) {
   EXPECT_EQ(rastray::one_line("a\nb\rc\td"), "a\\nb\\rc\\td");
   EXPECT_EQ(rastray::one_line(std::string("\x01\x1b[31m\x7f", 7)), "\\x01\\x1B[31m\\x7F");
-  EXPECT_EQ(rastray::one_line("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82");  // UTF-8 stays
+  EXPECT_EQ(rastray::one_line("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82"),
+            "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82");  // UTF-8 stays
   EXPECT_EQ(rastray::one_line("\xff\xc3"), "\\xFF\\xC3");  // not UTF-8 (a lone byte, a sequence cut short)
   EXPECT_EQ(rastray::one_line("\xc0\xaf \xed\xa0\x80"), "\\xC0\\xAF \\xED\\xA0\\x80");  // an overlong '/', a surrogate
   EXPECT_EQ(rastray::one_line("\xc2\x9b"), "\\xC2\\x9B");  // U+009B, a C1 control (CSI)
@@ -26,8 +27,8 @@ struct Row {
 };
 
 std::string expand(std::string text, const std::filesystem::path& dir) {
-  const std::pair<std::string, std::string> subs[] = {{"{D}", dir.string()}, {"{NL}", "\n"}, {"{TAB}", "\t"},
-                                                      {"{CR}", "\r"},       {"{ESC}", "\x1b"}, {"{FF}", "\xff"}};
+  const std::pair<std::string, std::string> subs[] = {{"{D}", dir.string()}, {"{NL}", "\n"},    {"{TAB}", "\t"},
+                                                      {"{CR}", "\r"},        {"{ESC}", "\x1b"}, {"{FF}", "\xff"}};
   for (const auto& [from, to] : subs)
     for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
   return text;

@@ -48,8 +48,9 @@ class Victim {
     std::filesystem::create_directories(dir_);
     write_png(dir_ / "t.png", Image8(4, 4));
     write_bytes(dir_ / "m.mtl", "newmtl a\nKd 1 1 1\nmap_Kd t.png\n");
-    write_bytes(dir_ / "m.obj", "mtllib m.mtl\nusemtl a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
-                                "f 1/1 2/2 3/3\n");
+    write_bytes(dir_ / "m.obj",
+                "mtllib m.mtl\nusemtl a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                "f 1/1 2/2 3/3\n");
     write_bytes(dir_ / "thesis.tex", "\\documentclass{book} four years of work");
     write_bytes(dir_ / "o.png", "an earlier render");
   }
@@ -82,8 +83,8 @@ class Victim {
     SCOPED_TRACE(why);
     write_bytes(dir_ / "o.png", "an earlier render");
     Files before = snapshot(dir_);
-    CommandResult r = run_cli("render " + quote(dir_ / "m.obj") + " --renderer raster --size 8x6 --out " +
-                              quote(dir_ / "o.png"));
+    CommandResult r =
+        run_cli("render " + quote(dir_ / "m.obj") + " --renderer raster --size 8x6 --out " + quote(dir_ / "o.png"));
     expect_one_warning(r, {".rastray.", "left as it is", why});
     Files after = snapshot(dir_);
     EXPECT_NE(after["o.png"], before["o.png"]);
@@ -176,9 +177,7 @@ TEST(PlantedStaging, ExtraOrChangedFilesInANewFolder) {
   write_bytes(a / "new" / "thesis.tex", "not in the manifest");
   v.expect_left_alone("new/thesis.tex is not in its manifest");
   std::filesystem::remove(a / "new" / "thesis.tex");
-  {
-    std::ofstream(a / "new" / "notes.txt", std::ios::in | std::ios::out | std::ios::binary) << "STAGED";
-  }
+  { std::ofstream(a / "new" / "notes.txt", std::ios::in | std::ios::out | std::ios::binary) << "STAGED"; }
   v.expect_left_alone("new/notes.txt is not the file that was staged there");
 }
 

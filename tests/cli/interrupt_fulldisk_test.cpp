@@ -141,7 +141,8 @@ Files finished_commit(const Files& now) {
     size_t slash = rest.find('/');
     if (slash == std::string::npos) continue;
     std::string inside = rest.substr(slash + 1);
-    if (inside.rfind("new/", 0) == 0 && inside.size() > 4 && inside.back() != '/') result[folder + inside.substr(4)] = bytes;
+    if (inside.rfind("new/", 0) == 0 && inside.size() > 4 && inside.back() != '/')
+      result[folder + inside.substr(4)] = bytes;
   }
   return result;
 }

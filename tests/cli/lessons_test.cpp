@@ -87,10 +87,10 @@ TEST(CliLessons, ALessonWithABrokenSceneIsOneLineAndExit2) {
     auto r = test::run_cli("view --lesson " + q(dir / "l.json") + extra);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_EQ(r.err.rfind("rastray: " + (dir / "l.json").string() + ": field \"scene\": " +
-                              (dir / "broken.json").string() + ":",
-                          0),
-              0u)
+    EXPECT_EQ(
+        r.err.rfind(
+            "rastray: " + (dir / "l.json").string() + ": field \"scene\": " + (dir / "broken.json").string() + ":", 0),
+        0u)
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "shot.png"));
   }

@@ -244,8 +244,8 @@ int run_roots(const RootsArgs& a) {
                            {"variants", r.rows},
                            {"stiff_tori", r.stiff}};
   const std::filesystem::path out(a.out);
-  OutputSet set(scene.input_files, {out / ".rastray-roots.files",
-                                    [](const std::string& name) { return name.rfind("roots.", 0) == 0; }});
+  OutputSet set(scene.input_files,
+                {out / ".rastray-roots.files", [](const std::string& name) { return name.rfind("roots.", 0) == 0; }});
   set.create_folder(out);
   set.add(out / "roots.json", report.dump(2) + "\n");
   set.add(out / "roots.csv", r.csv);

@@ -220,8 +220,7 @@ void OutputSet::rewrite_manifest() const {
     write_file_at(stage.new_fd(), name, file, list.data(), list.size());
     stage.mark_committing({{name, 0, 0, content_hash(list.data(), list.size())}});
     ::renameat(stage.new_fd(), name.c_str(), stage.folder_fd(), name.c_str());
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
 }
 
 // Which targets exist now; a target that is a folder or an input is refused before anything moves.

@@ -119,8 +119,8 @@ void StagingFolder::write_manifest(const StagingManifest& m) {
   int error = errno;
   if (fd >= 0) ::close(fd);
   if (!written || ::renameat(area_fd_, "manifest.next", area_fd_, kManifestName) != 0)
-    throw std::runtime_error(folder_.string() + ": cannot write in its staging folder: " +
-                             error_text(written ? errno : error));
+    throw std::runtime_error(folder_.string() +
+                             ": cannot write in its staging folder: " + error_text(written ? errno : error));
 }
 
 void StagingFolder::mark_committing(const std::vector<StagedFile>& files) {

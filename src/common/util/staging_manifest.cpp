@@ -138,7 +138,8 @@ std::string random_token() {
   while (got < sizeof bits) {
     ssize_t n = ::getrandom(bits + got, sizeof bits - got, 0);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error(std::string("no random numbers for a staging folder: ") + std::strerror(errno));
+    if (n <= 0)
+      throw std::runtime_error(std::string("no random numbers for a staging folder: ") + std::strerror(errno));
     got += size_t(n);
   }
   return hex(std::string_view(reinterpret_cast<const char*>(bits), sizeof bits));
@@ -199,7 +200,8 @@ std::optional<StagingManifest> parse_manifest(std::string_view text, std::string
     if (!ok) return problem = "line " + std::to_string(line_number + 1) + " of its manifest is wrong", std::nullopt;
   }
   if (seen.size() != 5) return problem = "its manifest lacks a line", std::nullopt;
-  if (!m.committing && !m.files.empty()) return problem = "its manifest lists files but is not committing", std::nullopt;
+  if (!m.committing && !m.files.empty())
+    return problem = "its manifest lists files but is not committing", std::nullopt;
   return m;
 }
 

@@ -63,7 +63,8 @@ std::optional<StagingManifest> read_manifest(int area_fd, std::string& problem) 
 // Why the area `name` (open and locked as `area_fd`) is not provably one this program made, or "".
 std::string not_ours(int folder_fd, const std::string& token, int area_fd, bool committing,
                      std::optional<StagingManifest>& manifest) {
-  struct stat area {}, folder{};
+  struct stat area {
+  }, folder{};
   if (!is_token(token)) return "its name does not end in a 128-bit token";
   if (::fstat(area_fd, &area) != 0 || ::fstat(folder_fd, &folder) != 0) return "it cannot be examined";
   if (area.st_uid != ::geteuid()) return "it belongs to another user";
@@ -105,12 +106,14 @@ std::string cannot_move_in(int folder_fd, int new_fd, const StagingManifest& m, 
     if (std::none_of(m.files.begin(), m.files.end(), [&](const StagedFile& f) { return f.name == name; }))
       return "new/" + name + " is not in its manifest";
   for (const StagedFile& f : m.files) {
-    struct stat staged {}, target{}, followed{};
+    struct stat staged {
+    }, target{}, followed{};
     if (::fstatat(new_fd, f.name.c_str(), &staged, AT_SYMLINK_NOFOLLOW) != 0) continue;  // moved in before the kill
     if (!still_as_staged(new_fd, f, staged)) return "new/" + f.name + " is not the file that was staged there";
     if (::fstatat(folder_fd, f.name.c_str(), &target, AT_SYMLINK_NOFOLLOW) == 0) {
       if (S_ISDIR(target.st_mode)) return f.name + " is a folder";
-      if (is_input(inputs, target) || (::fstatat(folder_fd, f.name.c_str(), &followed, 0) == 0 && is_input(inputs, followed)))
+      if (is_input(inputs, target) ||
+          (::fstatat(folder_fd, f.name.c_str(), &followed, 0) == 0 && is_input(inputs, followed)))
         return "moving its files in would replace " + f.name + ", an input of this run";
     }
     pending.push_back(f.name);
@@ -136,7 +139,8 @@ void finish_commit(const std::filesystem::path& folder, int folder_fd, const std
 // One entry of the folder named like a staging area: removed, recovered, or left alone with a warning.
 void sweep_area(const std::filesystem::path& folder, int folder_fd, const std::string& name, bool committing,
                 const std::vector<FileId>& inputs) {
-  struct stat named {}, opened{};
+  struct stat named {
+  }, opened{};
   if (::fstatat(folder_fd, name.c_str(), &named, AT_SYMLINK_NOFOLLOW) != 0) return;  // gone meanwhile
   if (!S_ISDIR(named.st_mode)) return warn_left_alone(folder, name, "not a folder");
   int fd = ::openat(folder_fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
