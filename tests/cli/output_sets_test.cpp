@@ -233,6 +233,18 @@ TEST(OutputSets, APlantedManifestRemovesOnlyNamesOfTheCommand) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x2"));
 }
 
+// The staged files' checksum is XXH64 (seed 0): its published values, and the same fed in pieces.
+TEST(OutputSets, TheStagedFilesChecksumIsXxh64) {
+  EXPECT_EQ(content_hash("", 0), 0xEF46DB3751D8E999ull);
+  EXPECT_EQ(content_hash("abc", 3), 0x44BC2CF5AD770999ull);
+  std::string text(1000, 'x');
+  for (size_t i = 0; i < text.size(); ++i) text[i] = char(i * 37 % 251);
+  ContentHash pieces;
+  for (size_t at = 0, step = 1; at < text.size(); at += step, step = step * 2 % 61 + 1)
+    pieces.add(text.data() + at, std::min(step, text.size() - at));
+  EXPECT_EQ(pieces.value(), content_hash(text.data(), text.size()));
+}
+
 TEST(OutputSets, AnAbandonedSetLeavesTheOldFilesAndNothingElse) {
   auto dir = temp_dir();
   write_bytes(dir / "a.txt", "old a");

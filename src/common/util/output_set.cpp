@@ -216,7 +216,7 @@ void OutputSet::rewrite_manifest() const {
   const std::filesystem::path& file = manifest_.file;
   const std::string name = file.filename().string(), list = manifest_list();
   try {
-    StagingFolder stage(folder_of(file), file, inputs_);  // this set's areas are still locked: not swept
+    StagingFolder stage(folder_of(file), file, inputs_, false);  // the folder was swept for this set
     write_file_at(stage.new_fd(), name, file, list.data(), list.size());
     stage.mark_committing({{name, 0, 0, content_hash(list.data(), list.size())}});
     ::renameat(stage.new_fd(), name.c_str(), stage.folder_fd(), name.c_str());

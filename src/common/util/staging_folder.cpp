@@ -65,12 +65,12 @@ void remove_area(int folder_fd, const std::string& name, int area_fd) {
 }
 
 StagingFolder::StagingFolder(const std::filesystem::path& folder, const std::filesystem::path& target,
-                             const std::vector<FileId>& inputs)
+                             const std::vector<FileId>& inputs, bool sweep)
     : folder_(folder.empty() ? std::filesystem::path(".") : folder) {
   try {
     folder_fd_ = ::open(folder_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (folder_fd_ < 0) fail_in(folder_, target, errno);
-    sweep_stale_staging(folder_, folder_fd_, inputs);
+    if (sweep) sweep_stale_staging(folder_, folder_fd_, inputs);
     create(target);
   } catch (...) {
     release();

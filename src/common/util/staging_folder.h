@@ -20,11 +20,11 @@ inline constexpr const char* kCommittingPrefix = ".rastray.commit-";
 
 class StagingFolder {
  public:
-  // Sweeps the areas of dead runs in `folder` (never replacing one of `inputs`, the run's input files), then
-  // makes and locks a fresh one. `target` names the file that asked for it, for messages. A folder that is
-  // missing or cannot be written is an InputError.
+  // Sweeps the areas of dead runs in `folder` (never replacing one of `inputs`, the run's input files; not
+  // when `sweep` is false, for a second area of one run), then makes and locks a fresh one. `target` names
+  // the file that asked for it, for messages. A folder that is missing or cannot be written is an InputError.
   StagingFolder(const std::filesystem::path& folder, const std::filesystem::path& target,
-                const std::vector<FileId>& inputs);
+                const std::vector<FileId>& inputs, bool sweep = true);
   ~StagingFolder();  // removes the area and everything left in it
   StagingFolder(const StagingFolder&) = delete;
   StagingFolder& operator=(const StagingFolder&) = delete;

@@ -20,8 +20,9 @@ struct FileId {
 };
 
 // A 64-bit checksum of a file's bytes, to see that a staged file is still the one written (the area's
-// identity above is what no copy can forge; this only catches a file changed since). Four lanes of the
-// multiply-rotate round of xxHash's XXH64 (Collet), then its final mix.
+// identity above is what no copy can forge; this only catches a file changed since). XXH64 with seed 0
+// (Yann Collet's xxHash: four lanes of a multiply-rotate round over 32-byte stripes, then a final mix),
+// about 9 GB/s here, so the 8 MB of a 1024x768 compare cost about a millisecond.
 class ContentHash {
  public:
   void add(const void* data, size_t size);
