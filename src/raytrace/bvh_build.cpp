@@ -12,6 +12,14 @@
 //   centroid box on the way: the children start with their bounds known, no extra pass.
 // Step 5, parallel subtrees: a large node's two halves are built on two threads into their own node arrays,
 //   then appended depth first, so the flat array is the one a single thread makes.
+//
+// Any finite float is fine (docs/stiff_cases.md, "float specials in the builders"): the bin scale and the
+// areas are computed on coordinates multiplied by a power of two that brings the node to about 1, so
+// bins / extent cannot overflow for a denormal extent nor an area underflow at 1e-30 or overflow near
+// FLT_MAX; a power of two changes no rounding, so ordinary scenes get the very tree they got before. Centroids
+// are halves added (no overflow) and clamped finite. Depth is bounded: below a depth chosen from the
+// primitive count every split is the object median, which always halves, so no tree is deeper than
+// kBvhMaxDepth.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -30,7 +38,8 @@ namespace {
 
 constexpr int kMaxBins = 16;
 constexpr uint32_t kMaxLeaf = 4;
-// Below this depth, split at the object median: 40 + log2(2^24) levels at most, within kBvhMaxDepth.
+// From this depth on, split at the object median (which halves a node: log2(n) more levels at most). Lowered for
+// more than 2^23 primitives so that the tree stays within kBvhMaxDepth (median_depth).
 constexpr int kMedianDepth = 40;
 constexpr uint32_t kForkMin = 16384;  // nodes smaller than this are not worth a thread
 
@@ -40,6 +49,18 @@ typedef int32_t Int4 __attribute__((vector_size(16)));
 inline Float4 min4(Float4 a, Float4 b) { return a < b ? a : b; }
 inline Float4 max4(Float4 a, Float4 b) { return a > b ? a : b; }
 constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kFloatMax = std::numeric_limits<float>::max();
+
+// The power of two that brings magnitude m to [1, 2) (m > 0), kept within 2^+-126 so that it is itself a
+// normal float: x * unit(m) rounds nowhere unless it underflows, and it is 1 for m in [1, 2).
+inline float unit_for(float m) {
+  if (!(m > 0) || !(m <= kFloatMax)) return 1.0f;
+  return std::ldexp(1.0f, std::clamp(-std::ilogb(m), -126, 126));
+}
+inline float largest_magnitude(Float4 lo, Float4 hi) {
+  Float4 m = max4(max4(lo, -lo), max4(hi, -hi));
+  return std::max({m[0], m[1], m[2]});
+}
 
 // A box as two rows of x, y, z and an unused lane: growing it is one vector min and one max.
 struct Box {
@@ -50,8 +71,10 @@ struct Box {
     hi = max4(hi, h);
   }
   void grow(const Box& b) { grow(b.lo, b.hi); }
-  float half_area() const {
-    Float4 d = max4(hi - lo, Float4{0, 0, 0, 0});
+  // Half the surface area of the box scaled by `unit` (a power of two, unit_for): in units where the node is
+  // about 1, so the products neither underflow nor overflow; the SAH compares areas only with each other.
+  float half_area(float unit) const {
+    Float4 d = max4(hi * unit - lo * unit, Float4{0, 0, 0, 0});
     return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
   }
 };
@@ -60,8 +83,13 @@ struct Box {
 struct PrimRef {
   Box box;
   uint32_t prim;
-  // Twice the centroid, lo + hi: binning compares these, the factor 2 is in the bin scale.
-  Float4 centroid2() const { return box.lo + box.hi; }
+  // The box's centre, as halves added (lo + hi overflows near FLT_MAX), clamped finite (a box reaching
+  // +-inf, or an inverted one): the centre only steers the split, any finite value keeps it well defined.
+  Float4 centroid() const {
+    const Float4 c = 0.5f * box.lo + 0.5f * box.hi;
+    const Float4 m = {kFloatMax, kFloatMax, kFloatMax, kFloatMax};
+    return min4(max4(c, -m), m);  // max4 first: a NaN lane becomes -FLT_MAX
+  }
 };
 
 // The float nearest below / above x: a float box that surely holds a value computed in double.
@@ -114,7 +142,8 @@ struct Range {
 
 class Builder {
  public:
-  Builder(std::vector<PrimRef>& refs, BvhSplit split) : refs_(refs), split_(split) {}
+  Builder(std::vector<PrimRef>& refs, BvhSplit split, int median_depth)
+      : refs_(refs), split_(split), median_depth_(median_depth) {}
 
   // Builds `r` as a subtree whose root goes at out.size(); returns its depth.
   int build(const Range& r, int depth, std::vector<BvhNode>& out, int threads) {
@@ -129,7 +158,7 @@ class Builder {
       return depth;
     }
     Range left, right;
-    int axis = split_ == BvhSplit::Sah && depth < kMedianDepth ? sah_split(r, left, right) : -1;
+    int axis = split_ == BvhSplit::Sah && depth < median_depth_ ? sah_split(r, left, right) : -1;
     if (axis < 0) axis = median_split(r, left, right);
     out[index].axis = uint8_t(axis);
 
@@ -159,22 +188,32 @@ class Builder {
   int sah_split(const Range& r, Range& left, Range& right) {
     const uint32_t count = r.end - r.begin;
     const int bins = int(std::min<uint32_t>(kMaxBins, count));
-    const Float4 lo = r.centroids.lo, extent = r.centroids.hi - r.centroids.lo;
+    // The centroids in units where their largest magnitude is about 1 (unit_for, per axis): there two different
+    // floats are at least 2^-25 apart, so bins / extent is finite even for a denormal extent, and
+    // (c - lo) * scale lies in [0, bins] (rounding can reach bins: clamped).
+    Float4 unit = {1, 1, 1, 1};
+    for (int a = 0; a < 3; ++a)
+      unit[a] = unit_for(std::max(std::fabs(r.centroids.lo[a]), std::fabs(r.centroids.hi[a])));
+    const Float4 lo = r.centroids.lo * unit, extent = r.centroids.hi * unit - lo;
     Float4 scale;
     for (int a = 0; a < 4; ++a) scale[a] = a < 3 && extent[a] > 0 ? float(bins) / extent[a] : 0.0f;
     const Int4 last = {bins - 1, bins - 1, bins - 1, bins - 1};
-    // Step 2: every centroid into its bin on all three axes at once (the largest lands on `bins`: clamped).
+    auto bin_of = [&](const PrimRef& ref) {
+      const Int4 b = __builtin_convertvector((ref.centroid() * unit - lo) * scale, Int4);
+      return b < last ? b : last;
+    };
+    // Step 2: every centroid into its bin on all three axes at once.
     Box bin_box[kMaxBins][3];
     uint32_t bin_count[kMaxBins][3] = {};
     for (uint32_t i = r.begin; i < r.end; ++i) {
       const PrimRef& ref = refs_[i];
-      Int4 b = __builtin_convertvector((ref.centroid2() - lo) * scale, Int4);
-      b = b < last ? b : last;
+      const Int4 b = bin_of(ref);
       for (int a = 0; a < 3; ++a) {
         bin_count[b[a]][a]++;
         bin_box[b[a]][a].grow(ref.box);
       }
     }
+    const float area_unit = unit_for(largest_magnitude(r.box.lo, r.box.hi));
     // Step 3: sweep the planes; right-to-left first stores the right sides' area x count.
     int best_axis = -1, best_bin = 0;
     float best_cost = std::numeric_limits<float>::infinity();
@@ -186,14 +225,15 @@ class Builder {
       for (int b = bins - 1; b > 0; --b) {
         side.grow(bin_box[b][a]);
         n += bin_count[b][a];
-        right_cost[b] = n ? side.half_area() * float(blocks(n)) : 0.0f;
+        right_cost[b] = n ? side.half_area(area_unit) * float(blocks(n)) : 0.0f;
       }
       side = Box{};
       n = 0;
       for (int b = 0; b < bins - 1; ++b) {
         side.grow(bin_box[b][a]);
         n += bin_count[b][a];
-        float cost = (n ? side.half_area() * float(blocks(n)) : 0.0f) + right_cost[b + 1];  // constant terms dropped
+        float cost =
+            (n ? side.half_area(area_unit) * float(blocks(n)) : 0.0f) + right_cost[b + 1];  // constants dropped
         if (n > 0 && n < count && cost < best_cost) {
           best_cost = cost;
           best_axis = a;
@@ -204,9 +244,7 @@ class Builder {
     if (best_axis < 0) return -1;
     // Step 4: partition around the plane, with the very bin formula of step 2.
     const int a = best_axis;
-    partition(r, left, right, [&](const PrimRef& ref) {
-      return std::min(bins - 1, int((ref.centroid2() - lo)[a] * scale[a])) <= best_bin;
-    });
+    partition(r, left, right, [&](const PrimRef& ref) { return bin_of(ref)[a] <= best_bin; });
     return left.end > r.begin && left.end < r.end ? a : -1;
   }
 
@@ -215,7 +253,7 @@ class Builder {
     Float4 extent = r.centroids.hi - r.centroids.lo;
     int a = extent[0] >= extent[1] && extent[0] >= extent[2] ? 0 : extent[1] >= extent[2] ? 1 : 2;
     uint32_t mid = r.begin + (r.end - r.begin) / 2;
-    auto key = [a](const PrimRef& x) { return x.centroid2()[a]; };
+    auto key = [a](const PrimRef& x) { return x.centroid()[a]; };
     std::nth_element(
         refs_.begin() + r.begin, refs_.begin() + mid, refs_.begin() + r.end,
         [&](const PrimRef& x, const PrimRef& y) { return key(x) < key(y) || (key(x) == key(y) && x.prim < y.prim); });
@@ -227,7 +265,7 @@ class Builder {
   }
 
   static void grow(Range& side, const PrimRef& ref) {
-    Float4 c = ref.centroid2();
+    Float4 c = ref.centroid();
     side.box.grow(ref.box);
     side.centroids.grow(c, c);
   }
@@ -260,7 +298,16 @@ class Builder {
 
   std::vector<PrimRef>& refs_;
   BvhSplit split_;
+  int median_depth_;
 };
+
+// The depth from which every split is the object median: kMedianDepth, or less for more than 2^24 primitives,
+// so that the halvings below it (ceil(log2 n) - 2 levels at most) end within kBvhMaxDepth.
+int median_depth(uint32_t n) {
+  int log2_n = 0;
+  while (log2_n < 32 && (uint64_t(1) << log2_n) < n) ++log2_n;
+  return std::min(kMedianDepth, kBvhMaxDepth - log2_n);
+}
 
 }  // namespace
 
@@ -290,7 +337,7 @@ int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std:
   parallel_for(n, 65536, threads, [&](size_t b, size_t e, int worker) {
     for (size_t i = b; i < e; ++i) {
       refs[i] = make_ref(scene, uint32_t(i));
-      Float4 c = refs[i].centroid2();
+      Float4 c = refs[i].centroid();
       partial[size_t(worker)].box.grow(refs[i].box);
       partial[size_t(worker)].centroids.grow(c, c);
     }
@@ -301,7 +348,7 @@ int build_bvh(const Scene& scene, int threads, std::vector<BvhNode>& nodes, std:
     root.centroids.grow(p.centroids);
   }
   reserve_on_huge_pages(nodes, n);  // about 0.8 n nodes with leaves of up to 4: one allocation, no copy
-  int depth = Builder(refs, split).build(root, 1, nodes, threads);
+  int depth = Builder(refs, split, median_depth(n)).build(root, 1, nodes, threads);
   prims.resize(n);
   for (uint32_t i = 0; i < n; ++i) prims[i] = refs[i].prim;
   return depth;
