@@ -4,6 +4,7 @@ meshes described procedurally ("shape": "grid") so nothing big is committed.
 Run from the repository root: python3 scripts/make_stress_scenes.py"""
 import json
 import math
+import random
 from pathlib import Path
 
 OUT = Path(__file__).resolve().parent.parent / "assets" / "scenes" / "stress"
@@ -226,6 +227,52 @@ def shadow_offset(name, d, s=1.0):
         "lights": [{"position": at([-5, 1.1, 1.5]), "shadows": True}]})
 
 
+def float_specials():
+    """Every float special through the builders (docs/stiff_cases.md, "float specials in the builders"): a
+    denormal coordinate, signed zeros, and whole scenes at 1e-38, 1e-36 and 1e-30, where a node's extent is so
+    small that bins / extent overflows a float. Each of them crashed the BVH build before issue 30."""
+    # Eight triangles, every other one with its top vertex at z = 1e-45 (a float denormal, 2^-149), signed zeros
+    # in the others; two lights, one of them casting shadows.
+    pos, tris = [], []
+    for k in range(8):
+        x = -1.0 + k * 0.25
+        z = 1e-45 if k % 2 else -0.0
+        base = len(pos)
+        pos += [[x, -0.5, 0.0], [x + 0.2, -0.5, -0.0], [x, 0.5, z]]
+        tris.append([base, base + 1, base + 2])
+    write("denormal_vertex", {
+        "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "width": 64, "height": 48},
+        "materials": {"white": WHITE},
+        "meshes": [{"positions": pos, "triangles": tris, "material": "white"}],
+        "lights": [{"position": [0, 0, 3], "shadows": True}, {"position": [-2, 1, 2], "shadows": False}]})
+
+    def tiny(name, s, tris, camera_distance=3.0):
+        write(name, {
+            "camera": {"eye": [0, 0.5 * s, camera_distance * s], "target": [0, 0, 0], "width": 64, "height": 48,
+                       "near": 0.01 * s, "far": 100 * s},
+            "materials": {"white": WHITE},
+            "meshes": [{"positions": [p for t in tris for p in t],
+                        "triangles": [[3 * i, 3 * i + 1, 3 * i + 2] for i in range(len(tris))],
+                        "material": "white"}],
+            "lights": [{"position": [0.5 * s, 2 * s, 3 * s], "shadows": True}]})
+    # Sixteen triangles 1e-38 across (floats there are normal, their differences not all), in a 4 x 4 grid.
+    s = 1e-38
+    tiny("tiny_1e-38", s, [[[(i - 2) * s, (j - 2) * s, 0.0], [(i - 1.2) * s, (j - 2) * s, 0.0],
+                             [(i - 2) * s, (j - 1.2) * s, 0.3 * s]] for i in range(4) for j in range(4)])
+    # A soup of 200 triangles within 1e-36 of the origin (the issue's case), from a fixed seed.
+    rng = random.Random(30)
+    s = 1e-36
+    tiny("soup_1e-36", s, [[[rng.uniform(-1, 1) * s for _ in range(3)] for _ in range(3)] for _ in range(200)])
+    # A torus mesh of major radius 1e-300 (0 in float: the tube's rings coincide) and minor radius 1e-30.
+    write("torus_mesh_1e-30", {
+        "camera": {"eye": [0, 2e-30, 5e-30], "target": [0, 0, 0], "width": 64, "height": 48, "near": 1e-32,
+                   "far": 1e-28},
+        "materials": {"white": WHITE},
+        "meshes": [{"shape": "torus", "major_radius": 1e-300, "minor_radius": 1e-30, "major_segments": 64,
+                    "minor_segments": 32, "material": "white"}],
+        "lights": [{"position": [3e-30, 5e-30, 3e-30], "shadows": True}]})
+
+
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
     needle_fan()
@@ -246,6 +293,7 @@ def main():
         shadow_offset("shadow_offset_" + label, d)
     shadow_offset("shadow_scale_1e-6", 0.0, 1e-6)
     shadow_offset("shadow_scale_1e6", 0.0, 1e6)
+    float_specials()
     (OUT / "nan_vertex.obj").write_text("# a vertex with a NaN coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n")
     (OUT / "inf_vertex.obj").write_text("# a vertex with an infinite coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n")
 

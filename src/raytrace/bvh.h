@@ -13,7 +13,10 @@
 //                double (the default): the same tree collapsed to 8-wide nodes, eight boxes or four
 //                triangles per step (wide_bvh.h). Otherwise closest / occluded are the teaching path.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <glm/glm.hpp>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -40,6 +43,19 @@ struct Bounds {
     return d.x * d.y + d.y * d.z + d.z * d.x;
   }
 };
+
+// The power of two that brings a magnitude m > 0 to [1, 2), kept within 2^+-126 so that it is a normal float
+// (1 for m = 0, inf or NaN). Multiplying by it rounds nothing unless the product underflows, so a builder that
+// measures areas or bin scales in these units gets the same answers as in world units, without the area of a
+// 1e-30 box underflowing, that of a 1e20 box overflowing, or bins / extent overflowing for a denormal extent.
+inline float unit_for(float m) {
+  if (!(m > 0) || !(m <= std::numeric_limits<float>::max())) return 1.0f;
+  return std::ldexp(1.0f, std::clamp(-std::ilogb(m), -126, 126));
+}
+inline float unit_for(const Bounds& b) {
+  const glm::vec3 m = glm::max(glm::abs(b.lo), glm::abs(b.hi));
+  return unit_for(std::max({m.x, m.y, m.z}));
+}
 
 // 32 bytes: two nodes share a 64-byte cache line.
 struct BvhNode {

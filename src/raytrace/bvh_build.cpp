@@ -51,12 +51,6 @@ inline Float4 max4(Float4 a, Float4 b) { return a > b ? a : b; }
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kFloatMax = std::numeric_limits<float>::max();
 
-// The power of two that brings magnitude m to [1, 2) (m > 0), kept within 2^+-126 so that it is itself a
-// normal float: x * unit(m) rounds nowhere unless it underflows, and it is 1 for m in [1, 2).
-inline float unit_for(float m) {
-  if (!(m > 0) || !(m <= kFloatMax)) return 1.0f;
-  return std::ldexp(1.0f, std::clamp(-std::ilogb(m), -126, 126));
-}
 inline float largest_magnitude(Float4 lo, Float4 hi) {
   Float4 m = max4(max4(lo, -lo), max4(hi, -hi));
   return std::max({m[0], m[1], m[2]});

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/geometry/triangle3d.h"
+
 namespace rastray {
 
 std::vector<glm::vec3> area_weighted_normals(const std::vector<glm::dvec3>& positions,
@@ -51,9 +53,10 @@ int append_mesh(Scene& scene, const MeshData& mesh, const glm::dmat4& to_world, 
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     glm::uvec3 tri = mesh.triangles[t];
     glm::vec3 a = scene.positions[base + tri.x], b = scene.positions[base + tri.y], c = scene.positions[base + tri.z];
-    // Zero area after the transform (repeated or collinear vertices): no pixel can see it.
-    glm::dvec3 n = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
-    if (n == glm::dvec3(0)) {
+    // Zero area after the transform (repeated or collinear vertices): no pixel can see it. Decided exactly
+    // (orient2d in the three projections): the cross product in double rounds a sliver whose vertices differ
+    // by many orders of magnitude to zero, and a collinear triple to a small non-zero vector.
+    if (geometry::triangle_degenerate_3d(glm::dvec3(a), glm::dvec3(b), glm::dvec3(c))) {
       ++dropped;
       scene.degenerate_inputs.push_back(first_input + uint32_t(t));
       continue;

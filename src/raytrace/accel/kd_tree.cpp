@@ -15,7 +15,17 @@ namespace {
 constexpr int kBins = 32;
 constexpr double kTraversalCost = 1, kIntersectCost = 80, kEmptyBonus = 0.5;
 
-double half_area(const Bounds& b) { return double(b.half_area()); }
+// Half the area of cell b in units of `unit` (unit_for of the node's cell, a power of two): the same ratios as in
+// world units, without the underflow to 0 of a 1e-23 cell or the overflow to inf of a 1e19 one.
+double half_area(const Bounds& b, float unit) {
+  const glm::vec3 d = glm::max(b.hi * unit - b.lo * unit, glm::vec3(0));
+  return double(d.x * d.y + d.y * d.z + d.z * d.x);
+}
+
+// The bin of offset x (in bins from the cell's low side), clamped in double: a box far outside a thin cell
+// gives an x beyond any int, and converting that to int is undefined.
+// NaN (a box reaching infinity) gives bin 0.
+int bin_of(double x) { return x >= kBins - 1 ? kBins - 1 : x > 0 ? int(x) : 0; }
 
 }  // namespace
 
@@ -57,14 +67,15 @@ int KdTree::build(std::vector<uint32_t>& prims, const Bounds& cell, int depth, c
   double best_cost = kIntersectCost * double(count);  // the leaf's cost
   int best_axis = -1;
   float best_split = 0;
-  const double area = half_area(cell);
+  const float unit = unit_for(cell);
+  const double area = half_area(cell, unit);
   for (int a = 0; a < 3; ++a) {
     const double lo = cell.lo[a], width = double(cell.hi[a]) - lo;
-    if (!(width > 0)) continue;
+    if (!(width > 0) || !std::isfinite(width)) continue;  // flat, or a box reaching infinity
     int lo_in[kBins] = {}, hi_in[kBins] = {};
     for (uint32_t p : prims) {
-      lo_in[std::clamp(int((double(boxes[p].lo[a]) - lo) / width * kBins), 0, kBins - 1)]++;
-      hi_in[std::clamp(int((double(boxes[p].hi[a]) - lo) / width * kBins), 0, kBins - 1)]++;
+      lo_in[bin_of((double(boxes[p].lo[a]) - lo) / width * kBins)]++;
+      hi_in[bin_of((double(boxes[p].hi[a]) - lo) / width * kBins)]++;
     }
     // Plane b (between bins b-1 and b): below, the boxes starting before it; above, those ending after it.
     int below = 0, above = int(count);
@@ -76,7 +87,7 @@ int KdTree::build(std::vector<uint32_t>& prims, const Bounds& cell, int depth, c
       under.hi[a] = over.lo[a] = split;
       const double bonus = (below == 0 || above == 0) ? 1 - kEmptyBonus : 1;
       const double cost = kTraversalCost + kIntersectCost * bonus *
-                                               (half_area(under) * below + half_area(over) * above) / area;
+                                               (half_area(under, unit) * below + half_area(over, unit) * above) / area;
       if (cost < best_cost) {
         best_cost = cost;
         best_axis = a;

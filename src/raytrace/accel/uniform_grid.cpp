@@ -14,6 +14,12 @@ namespace {
 
 constexpr double kBinPad = 1e-5;  // of a cell: the binning's margin for the walk's rounding
 
+// x rounded down into [lo, hi], clamped in double before the conversion: a point rounded far outside a thin
+// grid gives an x beyond any int (undefined as an int), and a NaN (a box reaching infinity) gives lo.
+int clamped(double x, int lo, int hi) { return x >= hi ? hi : x > lo ? int(x) : lo; }
+// The cell (0 .. n-1) that offset x (in cells from the grid's corner) falls in.
+int cell_of(double x, int n) { return clamped(x, 0, n - 1); }
+
 }  // namespace
 
 UniformGrid::UniformGrid(const Scene& scene) : scene_(scene) {
@@ -26,17 +32,20 @@ UniformGrid::UniformGrid(const Scene& scene) : scene_(scene) {
   const glm::dvec3 extent = glm::dvec3(bounds_.hi) - glm::dvec3(bounds_.lo);
   const double largest = std::max({extent.x, extent.y, extent.z});
   const glm::dvec3 sides = glm::max(extent, glm::dvec3(largest * 1e-3));
-  const double per_unit = largest > 0 ? std::cbrt(kCellsPerPrimitive * n / (sides.x * sides.y * sides.z)) : 0;
+  // A box reaching infinity (a primitive box beyond float range) gets one cell. Float extents keep the volume
+  // within double's range: at least (1.4e-48)^3, at most (6.8e38)^3.
+  const double per_unit =
+      largest > 0 && std::isfinite(largest) ? std::cbrt(kCellsPerPrimitive * n / (sides.x * sides.y * sides.z)) : 0;
   for (int a = 0; a < 3; ++a)
-    n_[a] = extent[a] > largest * 1e-3 ? std::clamp(int(std::ceil(extent[a] * per_unit)), 1, kMaxSide) : 1;
+    n_[a] = extent[a] > largest * 1e-3 ? clamped(std::ceil(extent[a] * per_unit), 1, kMaxSide) : 1;
   lo_ = glm::dvec3(bounds_.lo);
   cell_ = glm::max(extent / glm::dvec3(n_), glm::dvec3(1e-300));
   // Binning in two passes (count, then fill) into one array.
   auto cell_range = [&](const Bounds& b, glm::ivec3& c0, glm::ivec3& c1) {
     for (int a = 0; a < 3; ++a) {
       const double pad = kBinPad * cell_[a];
-      c0[a] = std::clamp(int(std::floor((double(b.lo[a]) - pad - lo_[a]) / cell_[a])), 0, n_[a] - 1);
-      c1[a] = std::clamp(int(std::floor((double(b.hi[a]) + pad - lo_[a]) / cell_[a])), 0, n_[a] - 1);
+      c0[a] = cell_of((double(b.lo[a]) - pad - lo_[a]) / cell_[a], n_[a]);
+      c1[a] = cell_of((double(b.hi[a]) + pad - lo_[a]) / cell_[a], n_[a]);
     }
   };
   const size_t cells = size_t(n_.x) * n_.y * n_.z;
@@ -81,7 +90,7 @@ void UniformGrid::walk(const geometry::Ray& ray, double t_min, double t_max, dou
   const glm::dvec3 p = ray.origin + t_enter * ray.dir;
   glm::ivec3 c, step;
   for (int a = 0; a < 3; ++a) {
-    c[a] = std::clamp(int(std::floor((p[a] - lo_[a]) / cell_[a])), 0, n_[a] - 1);
+    c[a] = cell_of((p[a] - lo_[a]) / cell_[a], n_[a]);
     step[a] = ray.dir[a] > 0 ? 1 : ray.dir[a] < 0 ? -1 : 0;
   }
   // A thick ray: every cell within `growth` of the thin ray's cell (r cells on each side). Thicker than a few
@@ -135,8 +144,8 @@ std::optional<PrimitiveHit> UniformGrid::closest(const geometry::Ray& ray, doubl
   return best;
 }
 
-bool UniformGrid::occluded(const geometry::Ray& ray, double t_min, double t_max,
-                           const geometry::RayTriangleTest& test, Counters& counters) const {
+bool UniformGrid::occluded(const geometry::Ray& ray, double t_min, double t_max, const geometry::RayTriangleTest& test,
+                           Counters& counters) const {
   const BoxSlack slack = box_slack(test);
   RecentPrims recent;
   bool hit = false;
