@@ -263,13 +263,14 @@ def float_specials():
     rng = random.Random(30)
     s = 1e-36
     tiny("soup_1e-36", s, [[[rng.uniform(-1, 1) * s for _ in range(3)] for _ in range(3)] for _ in range(200)])
-    # A torus mesh of major radius 1e-300 (0 in float: the tube's rings coincide) and minor radius 1e-30.
+    # A torus mesh of major radius 1e-300 (0 in float: the tube's rings coincide) and minor radius 1e-30, 1 536
+    # triangles (at 32 x 16 the old build happened not to crash, at 48 x 16 it did).
     write("torus_mesh_1e-30", {
         "camera": {"eye": [0, 2e-30, 5e-30], "target": [0, 0, 0], "width": 64, "height": 48, "near": 1e-32,
                    "far": 1e-28},
         "materials": {"white": WHITE},
-        "meshes": [{"shape": "torus", "major_radius": 1e-300, "minor_radius": 1e-30, "major_segments": 64,
-                    "minor_segments": 32, "material": "white"}],
+        "meshes": [{"shape": "torus", "major_radius": 1e-300, "minor_radius": 1e-30, "major_segments": 48,
+                    "minor_segments": 16, "material": "white"}],
         "lights": [{"position": [3e-30, 5e-30, 3e-30], "shadows": True}]})
 
 

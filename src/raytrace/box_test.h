@@ -26,9 +26,13 @@ inline constexpr double kGamma3 =
 //    2^-20 (|p| + |o|); boxes grow by 2^-16 (|p| + |o|), a margin of 16 over that bound;
 //  - Moller-Trumbore and planar: no such bound exists (a grazing ray can divide by a rounded determinant),
 //    so the margin is generous: 2^-10 of the magnitudes in float, 2^-36 in double, checked on every stress
-//    scene by the fast-equals-naive test (tests/raytrace/fast_equals_naive_test.cpp).
+//    scene by the fast-equals-naive test (tests/raytrace/fast_equals_naive_test.cpp);
+//  - in float, below 2^-126 the rounding is absolute: a few steps of 2^-149 each, whatever the magnitudes (a
+//    soup of denormals moves by half its size). Float tests' boxes also grow by 2^-140 (512 such steps; beside
+//    the relative growth of any box of normal floats, nothing).
 struct BoxSlack {
   double grow_relative = 0;  // each box grows by this times (max |origin| + max |corner|) on every side
+  double grow_absolute = 0;  // and by this much more
   // A box is entered when it starts before (closest t so far) * t_scale: the slab test's rounding, plus the
   // window in which closer() orders two hits exactly (a hit a little beyond the closest may still win).
   double t_scale = 1 + 2 * kGamma3 + 4 * geometry::kDepthTieRelative;
@@ -40,7 +44,7 @@ inline BoxSlack box_slack(const geometry::RayTriangleTest& test) {
   const double grow = test.method == RayTriangleMethod::Watertight ? std::ldexp(1.0, -16)
                       : f                                          ? std::ldexp(1.0, -10)
                                                                    : std::ldexp(1.0, -36);
-  return {grow, 1 + 4 * grow + 4 * geometry::kDepthTieRelative};
+  return {grow, f ? std::ldexp(1.0, -140) : 0.0, 1 + 4 * grow + 4 * geometry::kDepthTieRelative};
 }
 
 // Slab test: is the box entered within (t_min, t_max)? NaN-safe: an axis with a zero direction component
@@ -80,7 +84,7 @@ inline double box_growth(const BoxSlack& slack, const glm::dvec3& origin, const 
   if (slack.grow_relative == 0) return 0;
   double o = std::max({std::abs(origin.x), std::abs(origin.y), std::abs(origin.z)});
   glm::vec3 m = glm::max(glm::abs(b.lo), glm::abs(b.hi));
-  return slack.grow_relative * (o + double(std::max({m.x, m.y, m.z})));
+  return slack.grow_relative * (o + double(std::max({m.x, m.y, m.z}))) + slack.grow_absolute;
 }
 
 }  // namespace rastray::raytrace

@@ -1,8 +1,23 @@
 #include "common/shading/shading.h"
 
 #include <cmath>
+#include <limits>
 
 namespace rastray {
+
+namespace {
+
+// The unit vector from `from` to `to`. In float where its squared length is a normal float; in double below
+// that, where float's v . v underflows to 0 and normalize gives 0 * inf = NaN (a scene 1e-19 across or
+// smaller, docs/stiff_cases.md): the same bits as before wherever float could do it.
+glm::vec3 direction(const glm::vec3& from, const glm::vec3& to) {
+  const glm::vec3 v = to - from;
+  if (glm::dot(v, v) >= std::numeric_limits<float>::min()) return glm::normalize(v);
+  const glm::dvec3 d = glm::dvec3(to) - glm::dvec3(from);
+  return d == glm::dvec3(0) ? glm::vec3(0) : glm::vec3(glm::normalize(d));
+}
+
+}  // namespace
 
 glm::vec3 albedo(const Scene& scene, const SurfaceHit& hit, TextureFilter filter) {
   const Material& m = scene.materials[hit.material];
@@ -15,11 +30,11 @@ glm::vec3 shade(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye
   const Material& m = scene.materials[hit.material];
   glm::vec3 kd = albedo(scene, hit, filter);
   glm::vec3 color = scene.ambient * kd;
-  glm::vec3 v = glm::normalize(glm::vec3(eye) - hit.position);
+  glm::vec3 v = direction(hit.position, glm::vec3(eye));
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     if (light_visible[i] <= 0.0f) continue;
     const PointLight& light = scene.lights[i];
-    glm::vec3 l = glm::normalize(light.position - hit.position);
+    glm::vec3 l = direction(hit.position, light.position);
     float n_dot_l = glm::dot(hit.normal, l);
     if (n_dot_l <= 0.0f) continue;  // light behind the surface
     glm::vec3 c = kd * n_dot_l;  // Lambert: kd (n . l)
