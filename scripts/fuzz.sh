@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The long fuzz run (docs/robustness.md): builds the `fuzz` preset (clang-14, libFuzzer, ASan and
 # UBSan) into build-fuzz/ and runs each target for FUZZ_SECONDS (default 600 = 10 minutes), one after
-# another. Usage: scripts/fuzz.sh [target ...]   (default: all seven)
+# another. Usage: scripts/fuzz.sh [target ...]   (default: all eight)
 # Corpora grow in build-fuzz/tests/fuzz/corpus/<target>/ (the seeds in tests/fuzz/corpus/ are only
 # read); a finding is saved as build-fuzz/tests/fuzz/artifacts/<target>-crash-* (or leak-, oom-,
 # timeout-) and the script exits 1. Reproduce one with: build-fuzz/tests/fuzz/<target> <artifact>
@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-600}
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_scene_json fuzz_pfm fuzz_diff_png fuzz_exr fuzz_scene_render fuzz_mesh_formats)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_scene_json fuzz_pfm fuzz_diff_png fuzz_exr fuzz_scene_render fuzz_mesh_formats fuzz_bvh_build)
 
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz

@@ -120,6 +120,12 @@ PrimRef make_ref(const Scene& scene, uint32_t prim) {
       hi[a] = float_above(box.hi[a] + pad[a]);
     }
   }
+  // A NaN bound (a sphere or shape with a NaN field, which no loader lets through) becomes infinite: the box
+  // then holds anything, and no NaN reaches the node boxes, where min and max would drop other bounds for it.
+  for (int a = 0; a < 3; ++a) {
+    if (std::isnan(lo[a])) lo[a] = -INFINITY;
+    if (std::isnan(hi[a])) hi[a] = INFINITY;
+  }
   return PrimRef{{Float4{lo.x, lo.y, lo.z, 0}, Float4{hi.x, hi.y, hi.z, 0}}, prim};
 }
 

@@ -50,6 +50,7 @@ rastray_fuzz_target(fuzz_diff_png rastray_compare)
 rastray_fuzz_target(fuzz_exr rastray_fuzz_exr)
 rastray_fuzz_target(fuzz_scene_render rastray_renderers)
 rastray_fuzz_target(fuzz_mesh_formats)
+rastray_fuzz_target(fuzz_bvh_build rastray_raytrace)
 # Its seeds beyond the three small text files in the source tree: Debian's test models (assimp-testmodels),
 # copied into the build tree's corpus at configure time rather than committed. Binary STL, binary and text
 # PLY, OFF, .glb and a .gltf with its buffers and images in data: URIs; all under the 64 KiB -max_len.

@@ -94,9 +94,10 @@ void UniformGrid::walk(const geometry::Ray& ray, double t_min, double t_max, dou
     step[a] = ray.dir[a] > 0 ? 1 : ray.dir[a] < 0 ? -1 : 0;
   }
   // A thick ray: every cell within `growth` of the thin ray's cell (r cells on each side). Thicker than a few
-  // cells, the walk would visit the grid many times over: then every cell once, in index order.
+  // cells, the walk would visit the grid many times over: then every cell once, in index order (also when the
+  // thickness is not a number: an infinite growth over infinite cells, beyond the loaders' extent).
   const double r_cells = growth > 0 ? std::ceil(growth / std::min({cell_.x, cell_.y, cell_.z})) : 0;
-  if (r_cells > kMaxThickness) {
+  if (!(r_cells <= kMaxThickness)) {
     for (size_t i = 0; i + 1 < cell_begin_.size(); ++i)
       if (visit(i, t_enter)) return;
     return;
