@@ -228,7 +228,7 @@ def shadow_offset(name, d, s=1.0):
 
 
 def float_specials():
-    """Every float special through the builders (docs/stiff_cases.md, "float specials in the builders"): a
+    """Every float special through the builders (docs/stiff_cases.md, case 25): a
     denormal coordinate, signed zeros, and whole scenes at 1e-38, 1e-36 and 1e-30, where a node's extent is so
     small that bins / extent overflows a float. Each of them crashed the BVH build before issue 30."""
     # Eight triangles, every other one with its top vertex at z = 1e-45 (a float denormal, 2^-149), signed zeros

@@ -13,13 +13,12 @@
 // Step 5, parallel subtrees: a large node's two halves are built on two threads into their own node arrays,
 //   then appended depth first, so the flat array is the one a single thread makes.
 //
-// Any finite float is fine (docs/stiff_cases.md, "float specials in the builders"): the bin scale and the
-// areas are computed on coordinates multiplied by a power of two that brings the node to about 1, so
-// bins / extent cannot overflow for a denormal extent nor an area underflow at 1e-30 or overflow near
-// FLT_MAX; a power of two changes no rounding, so ordinary scenes get the very tree they got before. Centroids
-// are halves added (no overflow) and clamped finite. Depth is bounded: below a depth chosen from the
-// primitive count every split is the object median, which always halves, so no tree is deeper than
-// kBvhMaxDepth.
+// Any finite float is fine (docs/stiff_cases.md, case 25): the bin scale and the areas are computed on
+// coordinates multiplied by the power of two that brings the node to about 1 (unit_for), so bins / extent
+// cannot overflow for a denormal extent, nor an area underflow at 1e-30 or overflow near FLT_MAX; a power of
+// two changes no rounding, so ordinary scenes get the very tree they got before. Centroids are halves added
+// (no overflow) and clamped finite. Depth is bounded: from a depth chosen from the primitive count on, every
+// split is the object median, which always halves, so no tree is deeper than kBvhMaxDepth.
 #include <algorithm>
 #include <cmath>
 #include <cstring>

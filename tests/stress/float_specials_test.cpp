@@ -1,4 +1,4 @@
-// The float-special stress scenes (issue 30; docs/stiff_cases.md, "float specials in the builders"): a vertex
+// The float-special stress scenes (issue 30; docs/stiff_cases.md, case 25): a vertex
 // at z = 1e-45 (a denormal) beside signed zeros, sixteen triangles 1e-38 across, a soup of 200 within 1e-36,
 // and a torus mesh of radii 1e-300 and 1e-30. Each of them crashed the BVH build (exit 139 in render, compare,
 // step...). Every loop now draws them in both precisions, the raycaster's stepping cursor run to the end gives

@@ -9,7 +9,7 @@ namespace {
 
 // The unit vector from `from` to `to`. In float where its squared length is a normal float; in double below
 // that, where float's v . v underflows to 0 and normalize gives 0 * inf = NaN (a scene 1e-19 across or
-// smaller, docs/stiff_cases.md): the same bits as before wherever float could do it.
+// smaller, docs/stiff_cases.md case 25): the same bits as before wherever float could do it.
 glm::vec3 direction(const glm::vec3& from, const glm::vec3& to) {
   const glm::vec3 v = to - from;
   if (glm::dot(v, v) >= std::numeric_limits<float>::min()) return glm::normalize(v);
