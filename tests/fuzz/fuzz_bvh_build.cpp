@@ -12,7 +12,8 @@
 //   - where the loaders would accept the soup (every coordinate within +-1e18: within_scene_extent, which every
 //     loader applies, so NaN and infinities are refused there), every rung's closest hit is the brute-force
 //     loop's bit for bit (primitive, t, barycentrics) and its shadow query the same answer; beyond that, only
-//     that nothing crashes.
+//     that nothing crashes, and only in the float variants (the double test's exact tie rule on coordinates
+//     spread from 2^-149 to 2^128 takes a second an input under the sanitizers).
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cfloat>
@@ -198,6 +199,9 @@ std::vector<Query> make_queries(FuzzedDataProvider& in, const Scene& scene, bool
     const float scale = soup_scale(in);
     for (int a = 0; a < 3; ++a) q.ray.origin[a] = double(coordinate(in, scale, used));
     q.ray.dir = target - q.ray.origin;
+    // Normalized (as camera rays are), a ray into a tiny soup takes the wide path's float slab test with
+    // distances of the soup's size, denormals included; unnormalized its components are too small for it.
+    if (in.ConsumeBool() && q.ray.dir != glm::dvec3(0)) q.ray.dir = glm::normalize(q.ray.dir);
     if (in.ConsumeBool()) q.t_max = 1;  // a shadow ray's range: up to the target
     q.t_min = in.ConsumeBool() ? 0.0 : 1e-9;
     const glm::dvec3& d = q.ray.dir;
@@ -270,6 +274,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                                 {RayTriangleMethod::Watertight, Precision::Float},
                                                 {RayTriangleMethod::MollerTrumbore, Precision::Float}};
   const Rungs rungs(scene);
-  for (const auto& test : variants) trace(scene, rungs, queries, test, loadable);
+  for (const auto& test : variants)
+    if (loadable || test.precision == Precision::Float) trace(scene, rungs, queries, test, loadable);
   return 0;
 }

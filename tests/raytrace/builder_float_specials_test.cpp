@@ -132,3 +132,56 @@ INSTANTIATE_TEST_SUITE_P(Scales, BuilderFloatSpecials, ::testing::ValuesIn(kScal
 
 }  // namespace
 }  // namespace rastray
+
+namespace rastray {
+namespace {
+
+// Two findings of fuzz_bvh_build, on scenes no loader lets through but code can build. A sphere with a NaN
+// centre between a triangle and another sphere: its NaN bound made the min over the node's boxes forget the
+// triangle (min(-5, NaN) is NaN, then min(NaN, 1) is 1), so the BVH's one leaf missed it. And a triangle reaching
+// infinity: the grid's cells are then infinite, the float test's thick ray inf / inf = NaN cells wide, and
+// converting that to int was undefined.
+Scene nan_and_inf_scene() {
+  Scene s;
+  s.materials.push_back(Material{});
+  s.positions = {{-5, 0, 0}, {-4, 0, 0}, {-5, 1, 0}};
+  s.triangles = {Triangle{{0, 1, 2}, 0}};
+  s.spheres.push_back(Sphere{glm::vec3(NAN, 0, 0), 1.0f, 0});  // primitives in order: triangle, NaN, sphere
+  s.spheres.push_back(Sphere{glm::vec3(1.5f, 0.5f, 0), 0.5f, 0});
+  return s;
+}
+
+TEST(BuilderFloatSpecialsFound, ANanBoundDropsNoOtherPrimitive) {
+  const Scene s = nan_and_inf_scene();
+  const raytrace::AllPrimitives all{s};
+  const geometry::Ray ray{{-4.7, 0.2, 3}, {0, 0, -1}};  // straight down onto the first triangle
+  Counters counters;
+  const geometry::RayTriangleTest test;
+  ASSERT_TRUE(all.closest(ray, 0, INFINITY, test, counters).has_value());
+  for (const auto& [accel, name] : kAccelNames)
+    EXPECT_TRUE(same_hit(all.closest(ray, 0, INFINITY, test, counters),
+                         raytrace::make_accelerator(s, accel, 1)->closest(ray, 0, INFINITY, test, counters)))
+        << "--accel " << name;
+}
+
+TEST(BuilderFloatSpecialsFound, AnInfiniteBoxGivesTheGridOneCell) {
+  Scene s = nan_and_inf_scene();
+  s.spheres.clear();
+  s.positions.insert(s.positions.end(), {{1, 0, 0}, {2, 0, 0}, {1, 1, 0}});
+  s.positions.push_back({INFINITY, INFINITY, INFINITY});  // every cell side infinite: inf / inf
+  s.positions.push_back({0, 5, 0});
+  s.positions.push_back({0, 5, 1});
+  s.triangles.push_back(Triangle{{3, 4, 5}, 0});
+  s.triangles.push_back(Triangle{{6, 7, 8}, 0});
+  const raytrace::UniformGrid grid(s);
+  EXPECT_EQ(grid.resolution(), glm::ivec3(1));
+  const raytrace::AllPrimitives all{s};
+  Counters counters;
+  const geometry::RayTriangleTest test{RayTriangleMethod::Watertight, Precision::Float};
+  for (const geometry::Ray& ray : {geometry::Ray{{-4.7, 0.2, 3}, {0, 0, -1}}, geometry::Ray{{1.2, 0.3, 3}, {0, 0, -1}}})
+    EXPECT_TRUE(
+        same_hit(all.closest(ray, 0, INFINITY, test, counters), grid.closest(ray, 0, INFINITY, test, counters)));
+}
+
+}  // namespace
+}  // namespace rastray
