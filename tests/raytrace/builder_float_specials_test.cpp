@@ -183,5 +183,34 @@ TEST(BuilderFloatSpecialsFound, AnInfiniteBoxGivesTheGridOneCell) {
         same_hit(all.closest(ray, 0, INFINITY, test, counters), grid.closest(ray, 0, INFINITY, test, counters)));
 }
 
+// A third finding: a soup about 1e-39 across (grid cells of 1e-40) and a ray from 2e-8 away, the watertight
+// test in double. The ray's point of entry is rounded by ~1e-24, far more than a cell, so the cell the walk
+// started in was any cell, and it missed the sphere brute force hits. The walk now widens such a ray by its
+// rounding (then every cell).
+TEST(BuilderFloatSpecialsFound, AGridFarSmallerThanTheRaysRoundingIsWalkedWhole) {
+  Scene s;
+  s.materials.push_back(Material{});
+  const float a = -0x1.399a4p-131f, b = 0x1.45378p-132f;
+  const glm::vec3 v[5][3] = {{{a, a, a}, {-0x1.a223p-132f, b, b}, {0x1.e7d38p-132f, a, a}},
+                             {{a, a, -0x1.16c2p-129f}, {0x1.2p-145f, a, a}, {a, a, b}},
+                             {{b, b, a}, {a, a, a}, {a, 0, 0x1.252528p-127f}},
+                             {{b, b, b}, {0x1.e7d38p-131f, a, 0x1.2p-145f}, {a, b, a}},
+                             {{0x1.2p-145f, b, b}, {a, a, a}, {a, b, b}}};
+  for (const auto& t : v) {
+    const uint32_t base = uint32_t(s.positions.size());
+    s.positions.insert(s.positions.end(), {t[0], t[1], t[2]});
+    s.triangles.push_back(Triangle{{base, base + 1, base + 2}, 0});
+  }
+  s.spheres.push_back(Sphere{glm::vec3(-0.0f), 0x1.16c2p-133f, 0});
+  const geometry::Ray ray{{-0x1.636362p-26, 0x1.636362p-27, 0x1.636362p-27},
+                          {0x1.a20bd700c2c3ep-1, -0x1.a20bd700c2c3ep-2, -0x1.a20bd700c2c3ep-2}};
+  const raytrace::AllPrimitives all{s};
+  const raytrace::UniformGrid grid(s);
+  Counters counters;
+  const geometry::RayTriangleTest test;
+  const auto truth = all.closest(ray, 0, 1, test, counters);
+  ASSERT_TRUE(truth.has_value());
+  EXPECT_TRUE(same_hit(truth, grid.closest(ray, 0, 1, test, counters)));
+}
 }  // namespace
 }  // namespace rastray

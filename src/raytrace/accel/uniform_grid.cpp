@@ -93,10 +93,17 @@ void UniformGrid::walk(const geometry::Ray& ray, double t_min, double t_max, dou
     c[a] = cell_of((p[a] - lo_[a]) / cell_[a], n_[a]);
     step[a] = ray.dir[a] > 0 ? 1 : ray.dir[a] < 0 ? -1 : 0;
   }
+  // The rounding of p (and of the cells' exit distances), generously 8 ulps of the ray's reach: the binning pad
+  // covers it in any ordinary grid, but a grid far smaller than that reach (cells of 1e-39 seen from 1e-8,
+  // found by fuzz_bvh_build) cannot be walked cell by cell, so the ray is thickened by it.
+  const double min_cell = std::min({cell_.x, cell_.y, cell_.z});
+  const double reach = std::max({std::abs(ray.origin.x), std::abs(ray.origin.y), std::abs(ray.origin.z)}) +
+                       t_enter * std::max({std::abs(ray.dir.x), std::abs(ray.dir.y), std::abs(ray.dir.z)});
+  if (reach * 0x1p-50 > kBinPad * min_cell) growth += reach * 0x1p-50;
   // A thick ray: every cell within `growth` of the thin ray's cell (r cells on each side). Thicker than a few
   // cells, the walk would visit the grid many times over: then every cell once, in index order (also when the
   // thickness is not a number: an infinite growth over infinite cells, beyond the loaders' extent).
-  const double r_cells = growth > 0 ? std::ceil(growth / std::min({cell_.x, cell_.y, cell_.z})) : 0;
+  const double r_cells = growth > 0 ? std::ceil(growth / min_cell) : 0;
   if (!(r_cells <= kMaxThickness)) {
     for (size_t i = 0; i + 1 < cell_begin_.size(); ++i)
       if (visit(i, t_enter)) return;
