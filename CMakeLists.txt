@@ -41,6 +41,8 @@ add_library(rastray_flags INTERFACE)
 target_compile_options(rastray_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(src/common)
+# rastray-import: the child process the mesh and image parsers run in (src/import/main.cpp).
+add_subdirectory(src/import)
 add_subdirectory(src/raster)
 add_subdirectory(src/raytrace)
 add_subdirectory(src/compare)

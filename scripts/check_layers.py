@@ -28,6 +28,8 @@ ALLOWED = {
     "renderers": COMMON + ["raster", "raytrace", "glref", "compare"],
     "viewer": COMMON + ["compare", "renderers", "raster", "raytrace", "glref"],
     "cli": COMMON + ["compare", "renderers", "raster", "raytrace", "glref", "viewer"],
+    # rastray-import, the child process the third-party parsers run in: common/ and nothing else.
+    "import": COMMON,
 }
 # What the upper layers may see of a renderer: its public headers, not its internals.
 PUBLIC = {

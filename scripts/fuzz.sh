@@ -1,15 +1,24 @@
 #!/usr/bin/env bash
 # The long fuzz run (docs/robustness.md): builds the `fuzz` preset (clang-14, libFuzzer, ASan and
 # UBSan) into build-fuzz/ and runs each target for FUZZ_SECONDS (default 600 = 10 minutes), one after
-# another. Usage: scripts/fuzz.sh [target ...]   (default: all seven)
+# another. Usage: scripts/fuzz.sh [target ...]   (default: all eight)
+#        scripts/fuzz.sh mutate [COUNT]   the importer sandbox under COUNT (default 10 000) mutations of
+#                                         Debian's test models, run by the Release build (build/), 2 at a time
 # Corpora grow in build-fuzz/tests/fuzz/corpus/<target>/ (the seeds in tests/fuzz/corpus/ are only
 # read); a finding is saved as build-fuzz/tests/fuzz/artifacts/<target>-crash-* (or leak-, oom-,
 # timeout-) and the script exits 1. Reproduce one with: build-fuzz/tests/fuzz/<target> <artifact>
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-600}
+if [ "${1:-}" = mutate ]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j2 --target rastray rastray-import
+  mkdir -p build/mutate-artifacts
+  exec /usr/bin/python3 scripts/mutate_models.py --rastray build/src/cli/rastray --count "${2:-10000}" \
+    --seed "${MUTATE_SEED:-1}" --keep build/mutate-artifacts
+fi
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_scene_json fuzz_pfm fuzz_diff_png fuzz_exr fuzz_scene_render fuzz_mesh_formats)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_scene_json fuzz_pfm fuzz_diff_png fuzz_exr fuzz_scene_render fuzz_mesh_formats fuzz_import_reply)
 
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz

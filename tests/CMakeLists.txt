@@ -21,6 +21,8 @@ function(rastray_test_binary name dir)
   if(NOT dir MATCHES "^(common|compare|raster|raytrace)$")
     add_dependencies(${name} rastray)
   endif()
+  # Every texture, PNG and Assimp mesh is decoded in rastray-import (src/import/): the tests need it built.
+  add_dependencies(${name} rastray-import)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -51,4 +53,8 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME Layers.IncludesPointDown COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check_layers.py)
   add_test(NAME Layers.AWrongWayIncludeIsCaught COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check_layers.py --self-test)
+  # The importer sandbox under 200 mutations of Debian's test models (scripts/fuzz.sh mutate runs 10 000).
+  add_test(NAME MeshMutation.Short COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/mutate_models.py
+           --rastray $<TARGET_FILE:rastray> --count 200 --seed 29)
+  set_tests_properties(MeshMutation.Short PROPERTIES TIMEOUT 300)
 endif()

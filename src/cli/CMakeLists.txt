@@ -14,6 +14,8 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAK
      ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp)
 add_executable(rastray ${CLI_SOURCES})
 target_link_libraries(rastray PRIVATE rastray_renderers rastray_peers CLI11::CLI11)
+# The child process rastray runs the mesh and image parsers in, built beside it (src/import/).
+add_dependencies(rastray rastray-import)
 if(TARGET rastray_viewer)
   target_link_libraries(rastray PRIVATE rastray_viewer)
 endif()

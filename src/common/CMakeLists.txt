@@ -14,9 +14,10 @@ rastray_layer(geometry)
 # image: 8-bit images, sRGB, PNG/PFM/EXR files, the font, panel composition, heatmaps, GIF.
 rastray_layer(image rastray_util)
 target_link_libraries(rastray_image PRIVATE tinyexr::tinyexr PkgConfig::STB)
-# scene: the model, camera, shapes, textures, mesh diagnostics; scene/load: JSON, OBJ, Assimp meshes, texture files.
+# scene: the model, camera, shapes, textures, mesh diagnostics; scene/load: JSON, OBJ, texture files, and the
+# checks and replies of the meshes Assimp reads in rastray-import (src/import/, which links Assimp).
 rastray_layer(scene rastray_image rastray_geometry rastray_util nlohmann_json::nlohmann_json)
-target_link_libraries(rastray_scene PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB assimp::assimp)
+target_link_libraries(rastray_scene PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
 # shading: surfaces, primitive hits, Blinn-Phong, shadow rules, the triangles the rasterizers draw.
 rastray_layer(shading rastray_scene)
 # step: the loop cursor interface, its events and the overlays that draw a cursor.

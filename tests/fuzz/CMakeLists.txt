@@ -50,6 +50,8 @@ rastray_fuzz_target(fuzz_diff_png rastray_compare)
 rastray_fuzz_target(fuzz_exr rastray_fuzz_exr)
 rastray_fuzz_target(fuzz_scene_render rastray_renderers)
 rastray_fuzz_target(fuzz_mesh_formats)
+# rastray's reading of rastray-import's replies, from arbitrary bytes (a broken or hostile child).
+rastray_fuzz_target(fuzz_import_reply)
 # Its seeds beyond the three small text files in the source tree: Debian's test models (assimp-testmodels),
 # copied into the build tree's corpus at configure time rather than committed. Binary STL, binary and text
 # PLY, OFF, .glb and a .gltf with its buffers and images in data: URIs; all under the 64 KiB -max_len.
@@ -62,4 +64,5 @@ if(EXISTS ${assimp_models})
     configure_file(${assimp_models}/${model} ${CMAKE_CURRENT_BINARY_DIR}/corpus/fuzz_mesh_formats/debian_${seed} COPYONLY)
   endforeach()
 endif()
-add_custom_target(fuzz_targets DEPENDS ${RASTRAY_FUZZ_TARGETS})
+# The targets that load meshes, textures or PNGs run rastray-import (src/import/), built with the same flags.
+add_custom_target(fuzz_targets DEPENDS ${RASTRAY_FUZZ_TARGETS} rastray-import)

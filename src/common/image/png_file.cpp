@@ -3,10 +3,10 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 #include <cstring>
-#include <memory>
 #include <string>
 
 #include "common/image/file_bytes.h"
+#include "common/image/image_decoder.h"
 #include "common/image/png_header_check.h"
 #include "common/image/srgb.h"
 #include "common/util/line_tokenizer.h"  // printable, quoted: stb names unknown chunks by raw bytes
@@ -62,11 +62,14 @@ ImageRGBA8 read_png(const std::filesystem::path& path) {
   if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels))
     fail(path, "not a PNG or unreadable (stb: " + printable(stbi_failure_reason()) + ")");
   check_size(path, w, h);
-  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
-      stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 4), stbi_image_free);
-  if (!pixels) fail(path, "not a PNG or unreadable (stb: " + printable(stbi_failure_reason()) + ")");
-  ImageRGBA8 image{w, h, {}};
-  image.rgba.assign(pixels.get(), pixels.get() + size_t(w) * h * 4);
+  // The decoding runs in rastray-import (image_decoder.h): a damaged PNG that passed the checks above can
+  // only take that child down.
+  DecodedImage decoded = decode_image_in_child(path, 4);
+  if (!decoded.failure.empty()) fail(path, "not a PNG or unreadable (stb: " + decoded.failure + ")");
+  if (decoded.width != w || decoded.height != h)
+    fail(path, "decoded as " + std::to_string(decoded.width) + "x" + std::to_string(decoded.height) +
+                   ", but its header says " + std::to_string(w) + "x" + std::to_string(h) + " (changed while read?)");
+  ImageRGBA8 image{w, h, std::move(decoded.pixels)};
   return image;
 }
 

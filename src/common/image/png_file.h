@@ -1,5 +1,6 @@
 // PNG files through stb_image and stb_image_write (linked as system libraries). Writing linear colour
-// encodes it to sRGB first; reading accepts any PNG, converted to 8-bit RGBA.
+// encodes it to sRGB first; reading accepts any PNG, converted to 8-bit RGBA: the file's structure and header
+// are checked here, the pixels decoded in rastray-import (image_decoder.h).
 #pragma once
 #include <cstdint>
 #include <filesystem>

@@ -50,9 +50,13 @@ std::string byte_size_text(uint64_t bytes) {
 
 std::string read_input_file(const std::filesystem::path& path, const std::string& kind, uint64_t max_bytes) {
   if (path.empty()) throw InputError("an empty file name, expected " + kind);
+  // What is not a regular file is refused before it is opened (opening a device can have effects); O_NONBLOCK:
+  // should it have been swapped for a FIFO since, opening must not wait for a writer, and fstat refuses it.
+  struct stat before {};
+  if (::stat(path.c_str(), &before) == 0 && !S_ISREG(before.st_mode))
+    fail(path, "is " + kind_of(before.st_mode) + ", expected " + kind);
   FileDescriptor file;
-  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat below refuses it anyway.
-  file.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  file.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (file.fd < 0) {
     if (errno == ENOENT || errno == ENOTDIR) fail(path, "no such file");
     fail(path, std::string("cannot be read (") + std::strerror(errno) + ")");

@@ -9,7 +9,8 @@
 namespace rastray {
 
 // The whole of a regular file. `kind` names what was expected ("an OBJ mesh") in errors; a file
-// larger than max_bytes is refused before reading. Throws InputError.
+// larger than max_bytes is refused before reading, and one that is not a regular file before it is opened.
+// Throws InputError.
 std::string read_input_file(const std::filesystem::path& path, const std::string& kind, uint64_t max_bytes);
 
 // Why an optional companion file (a .mtl, a texture) is simply not there for us: "no such file" or

@@ -1,20 +1,15 @@
-#include "common/image/file_bytes.h"
 #include "common/scene/load/assimp_loader.h"
 
-#include <assimp/DefaultIOSystem.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <assimp/Importer.hpp>
-#include <cmath>
-
-#include "common/scene/load/assimp_materials.h"
-#include "common/scene/load/mesh_file.h"
+#include "common/image/file_bytes.h"
+#include "common/scene/load/mesh_reply.h"
 #include "common/scene/load/mesh_size_check.h"
+#include "common/scene/load/texture_file.h"
 #include "common/scene/scene_builder.h"
 #include "common/scene/scene_extent.h"
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
 #include "common/util/line_tokenizer.h"
+#include "common/util/reply_format.h"
 
 namespace rastray {
 
@@ -27,202 +22,69 @@ std::string format_name(const std::string& ext) {
   return "glTF 2.0";
 }
 
-// Every file Assimp opens (the mesh, a glTF's .bin and images) gets the checks read_input_file makes: a
-// regular file (not a folder or a FIFO that would hang) within kMaxMeshFileBytes. Why one was refused is
-// kept for the error, which Assimp would only give as "unable to open".
-class CheckedIOSystem : public Assimp::DefaultIOSystem {
- public:
-  Assimp::IOStream* Open(const char* file, const char* mode) override {
-    std::error_code ec;
-    std::filesystem::file_status status = std::filesystem::status(file, ec);
-    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-      refused = std::string(file) + ": not a regular file";
-      return nullptr;
-    }
-    uint64_t size = std::filesystem::is_regular_file(status) ? std::filesystem::file_size(file, ec) : 0;
-    if (!ec && size > kMaxMeshFileBytes) {
-      refused = std::string(file) + ": " + byte_size_text(size) + ", more than the limit of " +
-                byte_size_text(kMaxMeshFileBytes);
-      return nullptr;
-    }
-    opened.push_back(file);
-    return Assimp::DefaultIOSystem::Open(file, mode);
-  }
-  std::string refused;
-  std::vector<std::string> opened;  // inputs no output may overwrite (a glTF's .bin files)
-};
-
-// Assimp's error string on one line, without its trailing newline or dot.
-std::string assimp_reason(const char* error) {
-  std::string why = printable(error ? error : "");
-  while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
-  return why.empty() ? "Assimp gave no reason" : why;
-}
-
-glm::dmat4 to_glm(const aiMatrix4x4& m) {
-  glm::dmat4 g;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) g[c][r] = m[r][c];  // Assimp stores rows, glm columns
-  return g;
-}
-
-bool finite(const aiVector3D& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-// One placement of one mesh: the node tree's product of transforms down to the node that names it.
-struct Instance {
-  unsigned mesh;
-  glm::dmat4 to_file;
-};
-
-struct NodeWalk {
-  const aiScene& ai;
-  const std::string& file;
-  std::vector<const aiNode*> path;  // the current node's ancestors and itself
-  std::vector<Instance> instances;
-  uint64_t triangles = 0;  // faces of every instance so far, for the limit
-
-  void visit(const aiNode* node, const glm::dmat4& parent) {
-    if (!node) return;
-    for (const aiNode* up : path)
-      if (up == node) throw InputError(file + ": node " + shortened(node->mName.C_Str()) + " is its own ancestor");
-    if (path.size() >= size_t(kMaxNodeDepth))
-      throw InputError(file + ": the node tree is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
-    glm::dmat4 to_file = parent * to_glm(node->mTransformation);
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r)
-        if (!std::isfinite(to_file[c][r]))
-          throw InputError(file + ": node " + shortened(node->mName.C_Str()) + ": its transform is not finite");
-    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-      unsigned m = node->mMeshes[i];
-      if (m >= ai.mNumMeshes || !ai.mMeshes[m])
-        throw InputError(file + ": node " + shortened(node->mName.C_Str()) + " names mesh " + std::to_string(m) +
-                         " of " + std::to_string(ai.mNumMeshes));
-      triangles += ai.mMeshes[m]->mNumFaces;
-      if (triangles > kMaxMeshFileTriangles)
-        throw InputError(file + ": its nodes place more than " + std::to_string(kMaxMeshFileTriangles) +
-                         " faces, the limit for one mesh file");
-      instances.push_back({m, to_file});
-    }
-    path.push_back(node);
-    for (unsigned i = 0; i < node->mNumChildren; ++i) visit(node->mChildren[i], to_file);
-    path.pop_back();
-  }
-};
-
-// The per-vertex arrays of one aiMesh, checked finite, appended in file space; its triangles after them.
-struct MeshAppender {
-  const std::string& file;
-  const std::vector<int>& material_ids;  // per Assimp material; empty: the override or the default
-  int material;  // when material_ids is empty
-  MeshData& mesh;
-  bool any_normals = false, any_uvs = false;
-  size_t other_faces = 0;  // points and lines, skipped
-
-  [[noreturn]] void not_finite(const aiMesh& m, unsigned v, const char* what) const {
-    throw InputError(file + ": mesh " + shortened(m.mName.C_Str()) + ", vertex " + std::to_string(v) + ": " + what +
-                     " is not finite");
-  }
-
-  void add(const aiMesh& m, const glm::dmat4& to_file) {
-    const uint32_t base = uint32_t(mesh.positions.size());
-    glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(to_file)));  // inverse transpose
-    bool normals = m.HasNormals(), uvs = m.HasTextureCoords(0);
-    for (unsigned v = 0; v < m.mNumVertices; ++v) {
-      if (!finite(m.mVertices[v])) not_finite(m, v, "its position");
-      const aiVector3D& p = m.mVertices[v];
-      mesh.positions.push_back(glm::dvec3(to_file * glm::dvec4(p.x, p.y, p.z, 1.0)));
-      glm::vec3 n(0);  // zero: computed in finish_scene
-      if (normals) {
-        if (!finite(m.mNormals[v])) not_finite(m, v, "its normal");
-        glm::dvec3 w = normal_matrix * glm::dvec3(m.mNormals[v].x, m.mNormals[v].y, m.mNormals[v].z);
-        if (std::isfinite(glm::length(w)) && glm::length(w) > 0) n = glm::vec3(glm::normalize(w));
-      }
-      mesh.normals.push_back(n);
-      glm::vec2 uv(0);
-      if (uvs) {
-        if (!finite(m.mTextureCoords[0][v])) not_finite(m, v, "its texture coordinate");
-        uv = glm::vec2(m.mTextureCoords[0][v].x, m.mTextureCoords[0][v].y);
-      }
-      mesh.uvs.push_back(uv);
-    }
-    any_normals = any_normals || normals;
-    any_uvs = any_uvs || uvs;
-    int mat = material_ids.empty() ? material : material_ids.at(m.mMaterialIndex);
-    for (unsigned f = 0; f < m.mNumFaces; ++f) {
-      const aiFace& face = m.mFaces[f];
-      if (face.mNumIndices != 3) {
-        ++other_faces;
-        continue;
-      }
-      for (unsigned k = 0; k < 3; ++k)
-        if (face.mIndices[k] >= m.mNumVertices)
-          throw InputError(file + ": mesh " + shortened(m.mName.C_Str()) + ", face " + std::to_string(f) + ": vertex " +
-                           std::to_string(face.mIndices[k]) + " does not exist, the mesh has " +
-                           std::to_string(m.mNumVertices));
-      mesh.triangles.push_back(glm::uvec3(base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]));
-      mesh.materials.push_back(mat);
-    }
-  }
-};
-
-// Triangulated (OFF and PLY polygons), checked by Assimp's own validation; vertices are not welded, so
-// each file's vertex order is its own (the agreement tests compare triangles by their positions).
-const aiScene* import(Assimp::Importer& importer, const std::filesystem::path& path, Scene& scene) {
-  auto* io = new CheckedIOSystem;  // the importer owns it
-  importer.SetIOHandler(io);
-  const aiScene* ai = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+// Assimp runs in rastray-import (src/import/); what it gives back is checked by read_mesh_reply, and any
+// other end of the child (a signal, a limit, a malformed reply) is one line naming the file.
+ImportedMesh import_in_child(const std::filesystem::path& path, bool read_materials, uint64_t texture_bytes_used,
+                             const ChildLimits& limits) {
   const std::string file = path.string();
-  for (const std::string& opened : io->opened)
-    if (opened != file) scene.input_files.push_back(opened);
-  if (!io->refused.empty()) throw InputError(file + ": " + io->refused);
-  if (!ai)
-    throw InputError(file + ": could not be read as " + format_name(lower_extension(path)) + " (" +
-                     assimp_reason(importer.GetErrorString()) + ")");
-  if (!ai->mRootNode || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || ai->mNumMeshes == 0)
-    throw InputError(file + ": no meshes in it (" + format_name(lower_extension(path)) + " read by Assimp)");
-  return ai;
+  ChildPath child = child_path(path);
+  std::vector<std::string> args{"mesh", child.open.string(), read_materials ? "materials" : "no-materials",
+                                std::to_string(texture_bytes_used)};
+  ChildRun run = run_sandboxed(importer_executable(), args, limits, kMaxMeshReplyBytes);
+  auto failed = [&](const std::string& why) {
+    return InputError(file + ": the " + format_name(lower_extension(path)) + " importer (Assimp) failed on it: " + why);
+  };
+  if (run.end != ChildRun::End::Exited || run.exit_code != 0) throw failed(child_failure(run, limits));
+  try {
+    ImportedMesh mesh = read_mesh_reply(run.reply, texture_bytes_used);
+    for (std::string& w : mesh.warnings) w = child.shown(w);
+    for (std::string& f : mesh.input_files) f = child.shown(f);
+    return mesh;
+  } catch (const BadReply& e) {
+    throw failed("a malformed reply (" + printable(e.what()) + ")");
+  } catch (const InputError& e) {
+    throw InputError(child.shown(e.what()));
+  }
 }
 
-// Which of the file's materials some placed mesh uses.
-std::vector<bool> used_materials(const aiScene& ai, const std::vector<Instance>& instances, const std::string& file) {
-  std::vector<bool> used(ai.mNumMaterials, false);
-  for (const Instance& i : instances) {
-    unsigned m = ai.mMeshes[i.mesh]->mMaterialIndex;
-    if (m >= ai.mNumMaterials)
-      throw InputError(file + ": mesh " + std::to_string(i.mesh) + " names material " + std::to_string(m) + " of " +
-                       std::to_string(ai.mNumMaterials));
-    used[m] = true;
+// The imported textures and materials join the scene's; each triangle's material becomes a scene index.
+void add_materials(Scene& scene, ImportedMesh& imported, int fallback) {
+  uint64_t used = texture_bytes(scene.textures);
+  std::vector<int> texture_ids;
+  for (ImportedTexture& t : imported.textures) {
+    used = charge_texture(used, t.srgb.width, t.srgb.height, t.name);
+    scene.textures.push_back(linear_texture(t.name, t.srgb));
+    texture_ids.push_back(int(scene.textures.size()) - 1);
   }
-  return used;
+  std::vector<int> material_ids;
+  for (const ImportedMaterial& m : imported.materials) {
+    Material mat;
+    mat.name = m.name;
+    mat.diffuse = m.diffuse;
+    mat.specular = glm::vec3(0);
+    mat.texture = m.texture < 0 ? -1 : texture_ids[size_t(m.texture)];
+    scene.materials.push_back(mat);
+    material_ids.push_back(int(scene.materials.size()) - 1);
+  }
+  for (int& m : imported.mesh.materials) m = m < 0 ? fallback : material_ids[size_t(m)];
 }
 
 }  // namespace
 
 void append_assimp_mesh(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world,
-                        int material_override) {
+                        int material_override, const ChildLimits& limits) {
   const std::string file = path.string();
   const std::string ext = lower_extension(path);
   check_declared_sizes(read_input_file(path, "a " + format_name(ext) + " mesh", kMaxMeshFileBytes), ext, file);
   scene.input_files.push_back(file);
-  Assimp::Importer importer;
-  const aiScene& ai = *import(importer, path, scene);
+  bool gltf = ext == ".gltf" || ext == ".glb";  // PLY, STL, OFF: the default grey (mesh_reply.h)
+  ImportedMesh imported = import_in_child(path, material_override < 0 && gltf, texture_bytes(scene.textures), limits);
+  for (const std::string& f : imported.input_files) scene.input_files.push_back(f);
+  for (const std::string& w : imported.warnings) scene.warnings.push_back(w);
+  add_materials(scene, imported, material_override < 0 ? 0 : material_override);
 
-  NodeWalk walk{ai, file, {}, {}, 0};
-  walk.visit(ai.mRootNode, glm::dmat4(1.0));
-  std::vector<int> material_ids;
-  bool gltf = ext == ".gltf" || ext == ".glb";  // PLY, STL, OFF: the default grey (assimp_materials.h)
-  if (material_override < 0 && gltf)
-    material_ids = add_assimp_materials(ai, used_materials(ai, walk.instances, file), path, scene);
-
-  MeshData mesh;
-  MeshAppender appender{file, material_ids, material_override < 0 ? 0 : material_override, mesh};
-  for (const Instance& i : walk.instances) appender.add(*ai.mMeshes[i.mesh], i.to_file);
-  if (mesh.triangles.empty())
-    throw InputError(file + ": no triangles in it" +
-                     (appender.other_faces ? " (" + std::to_string(appender.other_faces) + " points or lines)" : ""));
-  if (appender.other_faces)
-    scene.warnings.push_back(file + ": " + std::to_string(appender.other_faces) +
-                             " points and lines skipped (only triangles are drawn)");
+  MeshData& mesh = imported.mesh;
+  if (mesh.triangles.empty()) throw InputError(file + ": no triangles in it");
   for (const glm::dvec3& p : mesh.positions)
     if (!within_scene_extent(glm::dvec3(to_world * glm::dvec4(p, 1.0))))
       throw InputError(file +
@@ -233,7 +95,6 @@ void append_assimp_mesh(Scene& scene, const std::filesystem::path& path, const g
   std::vector<glm::vec3> computed = area_weighted_normals(mesh.positions, mesh.triangles);
   for (size_t v = 0; v < mesh.normals.size(); ++v)
     if (mesh.normals[v] == glm::vec3(0)) mesh.normals[v] = computed[v];
-  if (!appender.any_uvs) mesh.uvs.clear();
   append_mesh(scene, mesh, to_world, 0);
 }
 

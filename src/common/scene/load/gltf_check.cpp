@@ -14,8 +14,28 @@ namespace rastray {
 
 namespace {
 
+// The count a primitive's faces come from: its index accessor's, else its POSITION accessor's (nullopt when
+// either is not what the spec says; Assimp names those errors).
+std::optional<uint64_t> vertex_count(const nlohmann::json& doc, const nlohmann::json& primitive) {
+  const nlohmann::json* ref = nullptr;
+  if (primitive.contains("indices"))
+    ref = &primitive["indices"];
+  else if (primitive.contains("attributes") && primitive["attributes"].is_object() &&
+           primitive["attributes"].contains("POSITION"))
+    ref = &primitive["attributes"]["POSITION"];
+  auto accessors = doc.find("accessors");
+  if (!ref || !ref->is_number_unsigned() || accessors == doc.end() || !accessors->is_array() ||
+      ref->get<uint64_t>() >= accessors->size())
+    return std::nullopt;
+  const nlohmann::json& acc = (*accessors)[ref->get<size_t>()];
+  if (!acc.is_object() || !acc.contains("count") || !acc["count"].is_number_unsigned()) return std::nullopt;
+  return acc["count"].get<uint64_t>();
+}
+
 // Line loops are refused: rastray draws only triangles, and Assimp 5.2 read through a null pointer on a line
-// loop whose indices are out of range (found by fuzz_mesh_formats; points, lines and strips it survives).
+// loop whose indices are out of range (found by fuzz_mesh_formats; points, lines and strips it survives). A
+// strip or fan of fewer vertices than one face needs is refused too: Assimp wrote its first face into an
+// array of none (a fan of 2 indices wrote past a heap block).
 void check_primitive_modes(const nlohmann::json& doc, const std::string& file) {
   auto meshes = doc.find("meshes");
   if (meshes == doc.end() || !meshes->is_array()) return;
@@ -23,11 +43,23 @@ void check_primitive_modes(const nlohmann::json& doc, const std::string& file) {
     const nlohmann::json& mesh = (*meshes)[m];
     if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
     const nlohmann::json& primitives = mesh["primitives"];
-    for (size_t p = 0; p < primitives.size(); ++p)
-      if (primitives[p].is_object() && primitives[p].contains("mode") && primitives[p]["mode"] == 2)
-        throw InputError(file + ": meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) +
-                         "].mode: 2 (a line loop) is not read, expected triangles (mode 4, 5 or 6; points and "
-                         "lines are skipped)");
+    for (size_t p = 0; p < primitives.size(); ++p) {
+      if (!primitives[p].is_object() || !primitives[p].contains("mode")) continue;
+      const std::string where = file + ": meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "]";
+      const nlohmann::json& mode = primitives[p]["mode"];
+      if (mode == 2)
+        throw InputError(where + ".mode: 2 (a line loop) is not read, expected triangles (mode 4, 5 or 6; points " +
+                         "and lines are skipped)");
+      uint64_t needed = mode == 3 ? 2 : mode == 5 || mode == 6 ? 3 : 0;
+      std::optional<uint64_t> count = needed ? vertex_count(doc, primitives[p]) : std::nullopt;
+      if (count && *count < needed)
+        throw InputError(where + ": a " +
+                         (mode == 3   ? "line strip"
+                          : mode == 5 ? "triangle strip"
+                                      : "triangle fan") +
+                         " (mode " + mode.dump() + ") of " + std::to_string(*count) + " vertices, expected at least " +
+                         std::to_string(needed));
+    }
   }
 }
 
@@ -83,7 +115,9 @@ void check_buffer_ranges(const nlohmann::json& doc, const std::string& file) {
     std::optional<uint64_t> view = size_field(acc, "bufferView", 0), offset = size_field(acc, "byteOffset", 0),
                             count = size_field(acc, "count", 0), type = size_field(acc, "componentType", 5126);
     if (!view || !offset || !count || !type || *view >= views.size() || !views[*view].is_object()) continue;
-    uint64_t element = component_bytes(*type) * components(acc.value("type", std::string("SCALAR")));
+    // A type that is not a string is Assimp's to name (nlohmann's value() would throw its own error on it).
+    const bool typed = acc.contains("type") && acc["type"].is_string();
+    uint64_t element = component_bytes(*type) * components(typed ? acc["type"].get<std::string>() : "SCALAR");
     std::optional<uint64_t> stride = size_field(views[*view], "byteStride", element),
                             length = size_field(views[*view], "byteLength", 0);
     if (!stride || !length || *count == 0 || *stride > 1024) continue;  // the spec's strides are at most 252
@@ -133,9 +167,85 @@ void check_node_placements(const nlohmann::json& doc, const std::string& file) {
                      " nodes (nodes shared by several parents are placed once per path), the limit for one glTF");
 }
 
+// Assimp 5.2 reads glTF 1.0 with an older importer that no check here covers (one-field edits of Debian's
+// TwoBoxes.gltf crashed it in five ways): only asset.version "2.x" is read.
+void check_version(const nlohmann::json& doc, const std::string& file) {
+  auto asset = doc.find("asset");
+  const nlohmann::json* version =
+      asset != doc.end() && asset->is_object() && asset->contains("version") ? &(*asset)["version"] : nullptr;
+  if (version && version->is_string() && version->get<std::string>().rfind("2", 0) == 0) return;
+  std::string got = !version               ? "no asset.version"
+                    : version->is_string() ? "asset.version " + rastray::quoted(version->get<std::string>())
+                                           : "asset.version " + printable(version->dump());
+  bool old = version && (version->is_number() ? version->get<double>() < 2
+                                              : version->is_string() && version->get<std::string>().rfind("1", 0) == 0);
+  throw InputError(file + ": " + got + (old ? ": glTF 1.0 is not read" : "") +
+                   ", expected \"2.0\" (glTF 2.0; convert an older file with a glTF 1.0 to 2.0 converter)");
+}
+
+// A data: URI as Assimp 5.2 can take it: "data:TYPE/SUBTYPE[;...],DATA" with its header (up to the comma) short
+// enough for the one-byte offsets Assimp keeps in it. Assimp took the subtype after the '/' as the image's
+// format without looking, and read through address 0x1 when there was none.
+void check_data_uri(const std::string& uri, const std::string& where) {
+  size_t comma = uri.find(',');
+  size_t end = std::min(comma, uri.find(';'));
+  std::string type = uri.substr(5, end == std::string::npos ? std::string::npos : end - 5);
+  size_t slash = type.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == type.size())
+    throw InputError(where + ": a data: URI of media type " + rastray::quoted(type) +
+                     ", expected TYPE/SUBTYPE (image/png)");
+  if (comma == std::string::npos || comma > kMaxDataUriHeader)
+    throw InputError(where + ": a data: URI " +
+                     (comma == std::string::npos ? std::string("without the comma before its data")
+                                                 : "whose header is " + std::to_string(comma) + " bytes long") +
+                     ", expected data:TYPE/SUBTYPE;base64, and the data (a header of at most " +
+                     std::to_string(kMaxDataUriHeader) + " bytes)");
+}
+
+// Every uri of a buffer or an image: a data: URI as above, or a path relative to the glTF's folder.
+void check_uris(const nlohmann::json& doc, const std::string& file) {
+  for (const char* key : {"buffers", "images"}) {
+    const nlohmann::json& list = array_field(doc, key);
+    for (size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_object() || !list[i].contains("uri") || !list[i]["uri"].is_string()) continue;
+      const std::string uri = list[i]["uri"].get<std::string>();
+      const std::string where = file + ": " + key + "[" + std::to_string(i) + "].uri";
+      if (uri.rfind("data:", 0) == 0)
+        check_data_uri(uri, where);
+      else if (!uri.empty() && uri[0] == '/')
+        throw InputError(where + ": " + rastray::quoted(uri) +
+                         " is an absolute path, expected a path relative to the " + "glTF's folder or a data: URI");
+    }
+  }
+}
+
+// JSON nested deeper than kMaxJsonDepth, found by counting brackets outside strings before any parser runs.
+void check_json_depth(const std::string& json, const std::string& file) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < json.size(); ++i) {
+    char c = json[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        throw InputError(file + ": the glTF JSON nests arrays and objects deeper than " +
+                         std::to_string(kMaxJsonDepth) + " levels (at byte " + std::to_string(i) + ")");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
 }  // namespace
 
 void check_gltf_json(const std::string& json, const std::string& file) {
+  check_json_depth(json, file);
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(json);
@@ -148,6 +258,8 @@ void check_gltf_json(const std::string& json, const std::string& file) {
     throw InputError(file + ": the glTF JSON is not valid (" + printable(msg.substr(0, last)) + ")");
   }
   if (!doc.is_object()) return;
+  check_version(doc, file);
+  check_uris(doc, file);
   check_primitive_modes(doc, file);
   check_buffer_ranges(doc, file);
   check_node_placements(doc, file);

@@ -17,9 +17,9 @@ bool is_assimp_file(const std::filesystem::path& path) {
 bool is_mesh_file(const std::filesystem::path& path) { return lower_extension(path) == ".obj" || is_assimp_file(path); }
 
 void append_mesh_file(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world,
-                      int material_override) {
+                      int material_override, const ChildLimits& limits) {
   if (lower_extension(path) == ".obj") return append_obj(scene, path, to_world, material_override);
-  if (is_assimp_file(path)) return append_assimp_mesh(scene, path, to_world, material_override);
+  if (is_assimp_file(path)) return append_assimp_mesh(scene, path, to_world, material_override, limits);
   throw InputError(path.string() + ": expected " + kMeshFileKinds);
 }
 

@@ -1,11 +1,12 @@
 // A mesh file by its extension: .obj through the project's own checked loader (obj_loader.h), .ply,
-// .stl, .off, .gltf and .glb through Assimp (assimp_loader.h).
+// .stl, .off, .gltf and .glb through Assimp in a child process (assimp_loader.h).
 #pragma once
 #include <filesystem>
 #include <glm/glm.hpp>
 #include <string>
 
 #include "common/scene/scene.h"
+#include "common/util/sandboxed_child.h"
 
 namespace rastray {
 
@@ -15,8 +16,9 @@ inline constexpr const char* kMeshFileKinds = "an .obj, .ply, .stl, .off, .gltf 
 // Whether `path`'s extension (any case) is one of the mesh formats.
 bool is_mesh_file(const std::filesystem::path& path);
 
-// Appends the mesh at `path` (its format by extension) to `scene`; throws InputError on bad input.
+// Appends the mesh at `path` (its format by extension) to `scene`; throws InputError on bad input. `limits`
+// bound the child process that reads the formats other than OBJ (assimp_loader.h).
 void append_mesh_file(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world,
-                      int material_override);
+                      int material_override, const ChildLimits& limits = {});
 
 }  // namespace rastray

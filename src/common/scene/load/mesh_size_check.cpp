@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cstdint>
 #include <optional>
-#include <sstream>
 #include <vector>
 
 #include "common/scene/load/gltf_check.h"
@@ -45,25 +44,64 @@ void check_stl(const std::string& bytes, const std::string& file) {
                    count_text(84 + 50 * n) + " bytes), but the file has " + count_text(bytes.size()) + " bytes");
 }
 
-// After the OFF keyword (and comments), the vertex and face counts: a vertex takes at least 6 bytes
-// ("0 0 0\n"), a face at least 2.
-void check_off(const std::string& bytes, const std::string& file) {
-  std::istringstream in(bytes.substr(0, std::min<size_t>(bytes.size(), 4096)));
-  std::string word;
-  if (!(in >> word) || word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0) return;
-  std::vector<std::string> counts;
-  while (counts.size() < 2 && in >> word) {
-    if (word[0] == '#') {
-      std::getline(in, word);
-      continue;
-    }
-    counts.push_back(word);
+// Where Assimp 5.2's OFF reader (OFFLoader.cpp) finds the counts: it skips blanks, line ends (CR or LF) and
+// whole lines starting with '#' before each token, takes the optional prefixes ST, C, N, 4, n and "OFF" (or
+// no keyword at all, when the file starts with the counts), a dimension after "n", then the vertex and face
+// counts as runs of digits. A NUL ends its reading.
+struct OffTokens {
+  const std::string& b;
+  size_t at = 0;
+
+  char peek(size_t ahead = 0) const { return at + ahead < b.size() ? b[at + ahead] : '\0'; }
+  void skip_blanks() {
+    while (peek() == ' ' || peek() == '\t' || peek() == '\r' || peek() == '\n') ++at;
   }
-  if (counts.size() < 2) return;
-  std::optional<uint64_t> vertices = parse_count(counts[0]), faces = parse_count(counts[1]);
+  void skip_line() {
+    while (at < b.size() && peek() != '\r' && peek() != '\n' && peek() != '\0') ++at;
+    while (peek() == '\r' || peek() == '\n') ++at;
+  }
+  void next_token() {
+    skip_blanks();
+    while (at < b.size() && (peek() == '#' || peek() == '\n' || peek() == '\r')) {
+      skip_line();
+      skip_blanks();
+    }
+  }
+  bool take(char c) {
+    if (peek() != c) return false;
+    ++at;
+    return true;
+  }
+  std::string digits() {
+    size_t from = at;
+    while (peek() >= '0' && peek() <= '9') ++at;
+    return b.substr(from, at - from);
+  }
+};
+
+// The counts against the file's size: a vertex takes at least 6 bytes ("0 0 0\n"), a face at least 2.
+void check_off(const std::string& bytes, const std::string& file) {
+  OffTokens t{bytes};
+  t.next_token();
+  if (t.peek() == 'S' && t.peek(1) == 'T') t.at += 2;
+  t.take('C');
+  t.take('N');
+  t.take('4');
+  bool dimension = t.take('n');
+  if (t.peek() == 'O' && t.peek(1) == 'F' && t.peek(2) == 'F') t.at += 3;
+  t.next_token();
+  if (dimension) {
+    t.digits();
+    t.next_token();
+  }
+  std::string v = t.digits();
+  t.next_token();
+  std::string f = t.digits();
+  if (v.empty() || f.empty()) return;  // Assimp reads 0 and says there are no vertices or faces
+  std::optional<uint64_t> vertices = parse_count(v), faces = parse_count(f);
   if (!vertices || !faces)
-    throw InputError(file + ": OFF header: the vertex and face counts " + shortened(counts[0]) + " " +
-                     shortened(counts[1]) + " are not whole numbers of at most 18 digits");
+    throw InputError(file + ": OFF header: the vertex and face counts " + shortened(v) + " " + shortened(f) +
+                     " are not whole numbers of at most 18 digits");
   uint64_t needed = 6 * *vertices + 2 * *faces;
   if (needed > bytes.size())
     throw InputError(file + ": the OFF header declares " + count_text(*vertices) + " vertices and " +
@@ -75,6 +113,9 @@ void check_off(const std::string& bytes, const std::string& file) {
 void check_glb(const std::string& bytes, const std::string& file) {
   if (bytes.size() < 12 || bytes.compare(0, 4, "glTF") != 0)
     throw InputError(file + ": not a binary glTF (expected the 12-byte header starting with \"glTF\")");
+  if (uint32_t version = little_endian32(bytes, 4); version != 2)
+    throw InputError(file + ": a binary glTF of version " + count_text(version) +
+                     (version == 1 ? " (glTF 1.0 is not read)" : "") + ", expected 2 (glTF 2.0)");
   uint64_t total = little_endian32(bytes, 8);
   if (total > bytes.size())
     throw InputError(file + ": the .glb header declares " + count_text(total) + " bytes, but the file has " +
@@ -93,7 +134,7 @@ void check_glb(const std::string& bytes, const std::string& file) {
 
 void check_declared_sizes(const std::string& bytes, const std::string& extension, const std::string& file) {
   if (extension == ".stl") check_stl(bytes, file);
-  if (extension == ".ply" && bytes.compare(0, 3, "ply") == 0) check_ply_structure(bytes, file);
+  if (extension == ".ply" && !bytes.empty()) check_ply_structure(bytes, file);  // an empty one: Assimp says so
   if (extension == ".off") check_off(bytes, file);
   if (extension == ".glb") check_glb(bytes, file);
   if (extension == ".gltf") check_gltf_json(bytes, file);

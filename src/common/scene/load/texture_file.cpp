@@ -2,8 +2,8 @@
 
 #include <stb/stb_image.h>
 #include <cmath>
-#include <memory>
 
+#include "common/image/image_decoder.h"
 #include "common/image/png_header_check.h"
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
@@ -81,53 +81,67 @@ CheckedImage read_checked_image(const std::filesystem::path& path) {
   return check_image(read_input_file(path, "an image", kMaxTextureFileBytes), path);
 }
 
-Texture decode_checked(const CheckedImage& image, const std::filesystem::path& path) {
-  const auto* data = reinterpret_cast<const stbi_uc*>(image.bytes.data());
-  int w = 0, h = 0, channels = 0;
-  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
-      stbi_load_from_memory(data, int(image.bytes.size()), &w, &h, &channels, 3), stbi_image_free);
-  if (!pixels) {
-    const char* why = stbi_failure_reason();
+// The decoder's answer for a checked image as 8-bit sRGB, wherever it ran.
+Image8 srgb_pixels(DecodedImage decoded, const CheckedImage& image, const std::filesystem::path& path) {
+  if (!decoded.failure.empty())
     // stb names an unknown PNG chunk by its four raw bytes: printable keeps the message on one line.
     throw InputError(path.string() + ": " + format_name(image.bytes) + " that cannot be decoded (" +
-                     (why && *why ? printable(why) : "no reason given") + "), expected a PNG or JPEG texture");
-  }
-  check_texture_size(path, w, h);
-  Texture t;
-  t.name = path.filename().string();
-  t.width = w;
-  t.height = h;
-  t.texels.resize(size_t(w) * h);
-  const stbi_uc* p = pixels.get();
-  for (size_t i = 0; i < t.texels.size(); ++i)
-    t.texels[i] = glm::vec3(srgb_to_linear(p[3 * i] / 255.0f), srgb_to_linear(p[3 * i + 1] / 255.0f),
-                            srgb_to_linear(p[3 * i + 2] / 255.0f));
-  return t;
+                     printable(decoded.failure) + "), expected a PNG or JPEG texture");
+  check_texture_size(path, decoded.width, decoded.height);
+  if (decoded.width != image.size.width || decoded.height != image.size.height)
+    throw InputError(path.string() + ": decoded as " + size_text(decoded.width, decoded.height) +
+                     ", but its header says " + size_text(image.size.width, image.size.height));
+  Image8 out;
+  out.width = decoded.width;
+  out.height = decoded.height;
+  out.rgb = std::move(decoded.pixels);
+  return out;
 }
 
-}  // namespace
+Image8 decode_here(const CheckedImage& image, const std::filesystem::path& path) {
+  const auto* data = reinterpret_cast<const uint8_t*>(image.bytes.data());
+  return srgb_pixels(decode_image_here(data, image.bytes.size(), 3), image, path);
+}
 
-ImageSize texture_file_size(const std::filesystem::path& path) { return read_checked_image(path).size; }
-
-Texture load_texture_file(const std::filesystem::path& path) { return decode_checked(read_checked_image(path), path); }
-
-namespace {
 // An image in memory gets the file limit too, checked before the copy check_image keeps.
 void check_image_bytes(const std::string& bytes, const std::string& name) {
   if (bytes.size() > kMaxTextureFileBytes)
     throw InputError(name + ": " + byte_size_text(bytes.size()) + " of image data, more than the limit of " +
                      byte_size_text(kMaxTextureFileBytes));
 }
+
 }  // namespace
+
+ImageSize texture_file_size(const std::filesystem::path& path) { return read_checked_image(path).size; }
+
+Texture load_texture_file(const std::filesystem::path& path) {
+  CheckedImage image = read_checked_image(path);
+  return linear_texture(path.filename().string(), srgb_pixels(decode_image_in_child(path, 3), image, path));
+}
+
+Image8 load_texture_file_here(const std::filesystem::path& path) { return decode_here(read_checked_image(path), path); }
 
 ImageSize texture_bytes_size(const std::string& bytes, const std::string& name) {
   check_image_bytes(bytes, name);
   return check_image(bytes, name).size;
 }
 
-Texture decode_texture_bytes(const std::string& bytes, const std::string& name) {
+Image8 decode_texture_bytes_here(const std::string& bytes, const std::string& name) {
   check_image_bytes(bytes, name);
-  return decode_checked(check_image(bytes, name), name);
+  return decode_here(check_image(bytes, name), name);
+}
+
+Texture linear_texture(const std::string& name, const Image8& srgb) {
+  Texture t;
+  t.name = name;
+  t.width = srgb.width;
+  t.height = srgb.height;
+  t.texels.resize(size_t(srgb.width) * size_t(srgb.height));
+  const uint8_t* p = srgb.rgb.data();
+  for (size_t i = 0; i < t.texels.size(); ++i)
+    t.texels[i] = glm::vec3(srgb_to_linear(p[3 * i] / 255.0f), srgb_to_linear(p[3 * i + 1] / 255.0f),
+                            srgb_to_linear(p[3 * i + 2] / 255.0f));
+  return t;
 }
 
 uint64_t texture_bytes(const std::vector<Texture>& textures) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/image/image8.h"
 #include "common/scene/texture.h"
 
 namespace rastray {
@@ -25,7 +26,8 @@ inline constexpr int kMaxTextureSide = 8192;
 inline constexpr uint64_t kTextureBytesPerTexel = 3 * sizeof(float);
 inline constexpr uint64_t kMaxTextureBytes = 1ull << 30;
 
-// Loads an image file as a texture in linear RGB; throws InputError for every problem.
+// Loads an image file as a texture in linear RGB; throws InputError for every problem. The header checks run
+// here; the decoding runs in rastray-import (image_decoder.h).
 Texture load_texture_file(const std::filesystem::path& path);
 
 // The width and height an image file states, after every check load_texture_file makes before decoding.
@@ -35,9 +37,16 @@ struct ImageSize {
 ImageSize texture_file_size(const std::filesystem::path& path);
 
 // The same for an image held in memory (a texture embedded in a .glb or a data: URI), `name` naming it
-// in messages: its size after the checks, and the decoded texture.
+// in messages: its size after the checks.
 ImageSize texture_bytes_size(const std::string& bytes, const std::string& name);
-Texture decode_texture_bytes(const std::string& bytes, const std::string& name);
+
+// In rastray-import only (which is the sandbox already): the same checks, then stb_image in this process,
+// giving 8-bit sRGB pixels; for a glTF's textures, read by the mesh importer.
+Image8 load_texture_file_here(const std::filesystem::path& path);
+Image8 decode_texture_bytes_here(const std::string& bytes, const std::string& name);
+
+// 8-bit sRGB pixels as a texture in linear RGB (IEC 61966-2-1).
+Texture linear_texture(const std::string& name, const Image8& srgb);
 
 // The texel memory of textures already loaded.
 uint64_t texture_bytes(const std::vector<Texture>& textures);

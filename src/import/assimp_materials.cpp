@@ -1,4 +1,4 @@
-#include "common/scene/load/assimp_materials.h"
+#include "import/assimp_materials.h"
 
 #include <assimp/material.h>
 #include <assimp/scene.h>
@@ -40,53 +40,52 @@ std::string texture_path(const aiMaterial& m) {
 }
 
 // An embedded texture: compressed (PNG/JPEG bytes, mHeight == 0) decoded like a file, or raw BGRA8 texels.
-Texture embedded_texture(const aiTexture& t, const std::string& name, uint64_t& bytes) {
+Image8 embedded_texture(const aiTexture& t, const std::string& name, uint64_t& bytes) {
   if (t.mHeight == 0) {
     std::string data(reinterpret_cast<const char*>(t.pcData), t.mWidth);
     ImageSize size = texture_bytes_size(data, name);
     bytes = charge_texture(bytes, size.width, size.height, name);
-    return decode_texture_bytes(data, name);
+    return decode_texture_bytes_here(data, name);
   }
   if (t.mWidth > unsigned(kMaxTextureSide) || t.mHeight > unsigned(kMaxTextureSide))
     throw InputError(name + ": an embedded texture of " + std::to_string(t.mWidth) + "x" + std::to_string(t.mHeight) +
                      ", larger than the texture limit");
   bytes = charge_texture(bytes, t.mWidth, t.mHeight, name);
-  Texture out;
-  out.name = name;
+  Image8 out;
   out.width = int(t.mWidth);
   out.height = int(t.mHeight);
-  auto linear = [](unsigned char c) {  // sRGB-encoded 8-bit to linear (IEC 61966-2-1)
-    float v = c / 255.0f;
-    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-  };
-  for (size_t i = 0; i < size_t(t.mWidth) * t.mHeight; ++i)
-    out.texels.push_back(glm::vec3(linear(t.pcData[i].r), linear(t.pcData[i].g), linear(t.pcData[i].b)));
+  for (size_t i = 0; i < size_t(t.mWidth) * t.mHeight; ++i) {
+    out.rgb.push_back(t.pcData[i].r);
+    out.rgb.push_back(t.pcData[i].g);
+    out.rgb.push_back(t.pcData[i].b);
+  }
   return out;
 }
 
 // The texture of one material: embedded, or a file beside the mesh. -1 when there is none or it is missing
-// (a warning); each texture is loaded once (`loaded` maps its path to the scene's texture index).
-int load_texture(const aiScene& ai, const std::string& tex, const std::filesystem::path& path, Scene& scene,
-                 std::map<std::string, int>& loaded) {
+// (a warning); each texture is loaded once (`loaded` maps its path to the imported texture index).
+int load_texture(const aiScene& ai, const std::string& tex, const std::filesystem::path& path, uint64_t& bytes,
+                 std::map<std::string, int>& loaded, ImportedMesh& out) {
   if (auto it = loaded.find(tex); it != loaded.end()) return it->second;
   const std::string file = path.string();
-  uint64_t bytes = texture_bytes(scene.textures);
   int id = -1;
   if (const aiTexture* embedded = ai.GetEmbeddedTexture(tex.c_str())) {
-    scene.textures.push_back(embedded_texture(*embedded, file + ": embedded texture " + shortened(tex), bytes));
-    id = int(scene.textures.size()) - 1;
+    std::string name = file + ": embedded texture " + shortened(tex);
+    Image8 image = embedded_texture(*embedded, name, bytes);
+    out.textures.push_back({std::filesystem::path(name).filename().string(), std::move(image)});
+    id = int(out.textures.size()) - 1;
   } else if (!tex.empty() && tex[0] == '*') {
     throw InputError(file + ": texture " + shortened(tex) + ": no such embedded texture");
   } else {
     std::filesystem::path image = path.parent_path() / tex;
-    scene.input_files.push_back(image.string());
+    out.input_files.push_back(image.string());
     if (std::optional<std::string> warning = missing_texture_warning(image, file)) {
-      scene.warnings.push_back(*warning);
+      out.warnings.push_back(*warning);
     } else {
       ImageSize size = texture_file_size(image);
-      charge_texture(bytes, size.width, size.height, image.string());
-      scene.textures.push_back(load_texture_file(image));
-      id = int(scene.textures.size()) - 1;
+      bytes = charge_texture(bytes, size.width, size.height, image.string());
+      out.textures.push_back({image.filename().string(), load_texture_file_here(image)});
+      id = int(out.textures.size()) - 1;
     }
   }
   loaded[tex] = id;
@@ -96,19 +95,20 @@ int load_texture(const aiScene& ai, const std::string& tex, const std::filesyste
 }  // namespace
 
 std::vector<int> add_assimp_materials(const aiScene& ai, const std::vector<bool>& used,
-                                      const std::filesystem::path& path, Scene& scene) {
-  std::vector<int> ids(ai.mNumMaterials, 0);
+                                      const std::filesystem::path& path, uint64_t texture_bytes_used,
+                                      ImportedMesh& out) {
+  std::vector<int> ids(ai.mNumMaterials, -1);
   std::map<std::string, int> loaded;
+  uint64_t bytes = texture_bytes_used;
   for (unsigned i = 0; i < ai.mNumMaterials && i < used.size(); ++i) {
     if (!used[i] || !ai.mMaterials[i]) continue;
     const aiMaterial& m = *ai.mMaterials[i];
-    Material mat;
+    ImportedMaterial mat;
     mat.name = material_name(m, i);
     mat.diffuse = diffuse_colour(m, path.string() + ": material " + mat.name);
-    mat.specular = glm::vec3(0);
-    if (std::string tex = texture_path(m); !tex.empty()) mat.texture = load_texture(ai, tex, path, scene, loaded);
-    scene.materials.push_back(mat);
-    ids[i] = int(scene.materials.size()) - 1;
+    if (std::string tex = texture_path(m); !tex.empty()) mat.texture = load_texture(ai, tex, path, bytes, loaded, out);
+    out.materials.push_back(mat);
+    ids[i] = int(out.materials.size()) - 1;
   }
   return ids;
 }
