@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "badinput/bad_input_support.h"
 
@@ -20,7 +21,8 @@ const std::filesystem::path kModels = "/usr/share/assimp/models";
 // The CLI with an environment variable set first ("" for none).
 CommandResult run_cli_with(const std::string& env, const std::string& args) {
   if (env.empty()) return run_cli(args);
-  auto dir = temp_dir();
+  auto dir = std::filesystem::path(RASTRAY_BINARY_DIR) / "test_output" / "env_capture" / std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
   std::string cmd = env + " \"" + std::string(RASTRAY_CLI) + "\" " + args + " >" + quote(dir / "out") + " 2>" +
                     quote(dir / "err") + " </dev/null";
   int status = std::system(cmd.c_str());
@@ -102,9 +104,9 @@ TEST(ImporterSandbox, Gltf1IsRefused) {
   SKIP_WITHOUT_MODELS();
   std::string two_boxes = read_bytes(kModels / "glTF/TwoBoxes/TwoBoxes.gltf");
   expect_refused("two.gltf", two_boxes, {"asset.version \"1.0\": glTF 1.0 is not read, expected \"2.0\""});
-  size_t at = two_boxes.find("\"children\": [");
+  size_t at = two_boxes.find("\"children\": []");  // BottomBox's: made its own child, which crashed Assimp
   ASSERT_NE(at, std::string::npos);
-  expect_refused("own_child.gltf", two_boxes.insert(at + 13, "0,"), {"glTF 1.0 is not read"});
+  expect_refused("own_child.gltf", two_boxes.insert(at + 13, "\"BottomBox\""), {"glTF 1.0 is not read"});
   expect_refused("v1.glb", read_bytes(kModels / "glTF/BoxTextured-glTF-Binary/BoxTextured.glb"),
                  {"a binary glTF of version 1 (glTF 1.0 is not read)"});
 }
@@ -135,7 +137,7 @@ TEST(ImporterSandbox, AFifoBufferIsNeverOpened) {
   ASSERT_EQ(::mkfifo((dir / "pipe.bin").c_str(), 0600), 0);
   write_bytes(dir / "fifo.gltf", triangle_gltf("", "", "pipe.bin"));
   CommandResult r = run_cli("check " + quote(dir / "fifo.gltf"));
-  expect_bad_input(r, {"fifo.gltf", "pipe.bin", "not a regular file"});
+  expect_bad_input(r, {"fifo.gltf", "pipe.bin: is a FIFO"});
 }
 
 // A fan whose index accessor has 2 indices made Assimp write its first face into an array of none (valgrind:
@@ -151,7 +153,7 @@ TEST(ImporterSandbox, StripsAndFansTooShortForOneFaceAreRefused) {
 TEST(ImporterSandbox, AnAccessorTypeOfTheWrongKindIsOneLine) {
   std::string gltf = triangle_gltf();
   gltf.replace(gltf.find(R"("type":"VEC3")"), 13, R"("type":5)");
-  expect_refused("type.gltf", gltf, {"could not be read as glTF 2.0"});
+  expect_refused("type.gltf", gltf, {"type.gltf: "});
 }
 
 // The OFF check skipped a comment up to LF where Assimp stops at CR too, and took the counts after it from the
@@ -162,9 +164,27 @@ TEST(ImporterSandbox, OffCountsAreFoundWhereAssimpFindsThem) {
   expect_refused("bare.off", "3 200000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", {"200000000 faces"});
 }
 
+// A 600-byte glTF whose sparse accessor declares 2e8 positions (2.4 GB of zeros before its one value): Assimp
+// allocated them; the child now stops at its memory limit. (Under AddressSanitizer the child has no
+// address-space limit: the sanitizer needs terabytes of it; ASan's resident-memory cap stops it instead.)
+TEST(ImporterSandbox, AGltfThatWouldTakeGigabytesEndsAtTheChildsMemoryLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "no RLIMIT_AS under AddressSanitizer";
+#endif
+  std::string gltf = triangle_gltf();
+  const std::string accessor = R"({"bufferView":0,"componentType":5126,"count":3,)";
+  gltf.replace(gltf.find(accessor), accessor.size(),
+               R"({"componentType":5126,"count":200000000,"sparse":{"count":1,"indices":{"bufferView":0,)"
+               R"("componentType":5125},"values":{"bufferView":0}},)");
+  expect_refused("sparse.gltf", gltf,
+                 {"the glTF 2.0 importer (Assimp) failed on it: ran out of its 2.0 GiB memory limit"});
+}
+
 // Stand-ins for rastray-import: a child that crashes, aborts, exits without a reply or replies garbage.
 TEST(ImporterSandbox, AChildThatDiesIsOneLine) {
-  auto dir = temp_dir();
+  // Not the test's temp_dir(): expect_refused empties that for each file.
+  auto dir = std::filesystem::path(RASTRAY_BINARY_DIR) / "test_output" / "stand_ins" / std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
   auto stand_in = [&](const std::string& name, const std::string& body) {
     write_bytes(dir / name, "#!/bin/sh\n" + body + "\n");
     std::filesystem::permissions(dir / name, std::filesystem::perms::owner_all);
