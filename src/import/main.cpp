@@ -22,7 +22,7 @@
 #include "common/util/sandboxed_child.h"
 #include "import/assimp_mesh.h"
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(RASTRAY_ASAN)
 // Assimp 5.2 leaks the mesh it was building when a loader throws (scripts/lsan-suppressions.txt).
 extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\n"; }
 #endif

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "badinput/bad_input_support.h"
+#include "common/util/sandboxed_child.h"  // RASTRAY_ASAN
 
 namespace rastray::test {
 namespace {
@@ -168,7 +169,7 @@ TEST(ImporterSandbox, OffCountsAreFoundWhereAssimpFindsThem) {
 // allocated them; the child now stops at its memory limit. (Under AddressSanitizer the child has no
 // address-space limit: the sanitizer needs terabytes of it; ASan's resident-memory cap stops it instead.)
 TEST(ImporterSandbox, AGltfThatWouldTakeGigabytesEndsAtTheChildsMemoryLimit) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(RASTRAY_ASAN)
   GTEST_SKIP() << "no RLIMIT_AS under AddressSanitizer";
 #endif
   std::string gltf = triangle_gltf();

@@ -72,7 +72,7 @@ std::vector<std::string> child_environment(const ChildLimits& limits) {
     if (std::strncmp(*e, kLimitsVariable, std::strlen(kLimitsVariable)) != 0) env.push_back(*e);
   env.push_back(std::string(kLimitsVariable) + "=" + std::to_string(limits.memory_bytes) + "," +
                 std::to_string(limits.cpu_seconds));
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(RASTRAY_ASAN)
   const std::string cap = "hard_rss_limit_mb=" + std::to_string(limits.memory_bytes >> 20);
   bool found = false;
   for (std::string& e : env)
@@ -247,7 +247,7 @@ ChildLimits apply_child_limits() {
     rlimit r{soft, hard};
     ::setrlimit(resource, &r);
   };
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(RASTRAY_ASAN)
   set(RLIMIT_AS, limits.memory_bytes, limits.memory_bytes);
 #endif
   set(RLIMIT_CPU, rlim_t(limits.cpu_seconds), rlim_t(limits.cpu_seconds) + 1);  // SIGXCPU, then SIGKILL

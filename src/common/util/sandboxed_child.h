@@ -12,6 +12,15 @@
 #include <string>
 #include <vector>
 
+// Built with AddressSanitizer (g++ defines __SANITIZE_ADDRESS__, clang answers __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define RASTRAY_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RASTRAY_ASAN 1
+#endif
+#endif
+
 namespace rastray {
 
 struct ChildLimits {
