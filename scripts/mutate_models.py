@@ -153,7 +153,7 @@ def run_one(args, index):
         err = proc.stderr.decode("utf-8", "replace")
         outcome = outcome_of(proc.returncode, err)
         result = {"index": index, "model": model, "how": how, "outcome": outcome, "seconds": seconds,
-                  "child_failed": "failed on it" in err}
+                  "child_failed": err.split("failed on it: ", 1)[1].strip() if "failed on it: " in err else ""}
         if outcome not in ("exit 0", "exit 1", "exit 2"):
             result["data"] = data
             result["stderr"] = err[-2000:]
@@ -184,12 +184,14 @@ def main():
     if not MODELS.is_dir():
         print("mutate_models: %s missing (apt-get install assimp-testmodels); skipped" % MODELS)
         return 0
-    counts, child_failures, slowest, bad = {}, 0, (0.0, ""), []
+    counts, child_failures, slowest, bad = {}, {}, (0.0, ""), []
     start = time.monotonic()
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         for r in pool.map(lambda i: run_one(args, i), range(args.count)):
             counts[r["outcome"]] = counts.get(r["outcome"], 0) + 1
-            child_failures += r.get("child_failed", False)
+            if r.get("child_failed"):
+                why = r["child_failed"].split(" (")[0]
+                child_failures[why] = child_failures.get(why, 0) + 1
             if r.get("seconds", 0) > slowest[0]:
                 slowest = (r["seconds"], r["model"] + " (" + r["how"] + ")")
             if r["outcome"] not in ("exit 0", "exit 1", "exit 2"):
@@ -199,7 +201,9 @@ def main():
           (args.count, len(MODEL_FILES), elapsed, args.seed))
     for outcome in sorted(counts):
         print("  %-28s %d" % (outcome, counts[outcome]))
-    print("  of the exits 2, the importer child failed (one line, as it should): %d" % child_failures)
+    print("  of the exits 2, the importer child failed (one line, as it should): %d" % sum(child_failures.values()))
+    for why in sorted(child_failures):
+        print("    %-40s %d" % (why, child_failures[why]))
     print("  slowest: %.2f s, %s" % slowest)
     for r in bad[:20]:
         print("  BROKE THE RULE: #%d %s (%s): %s %s" % (r["index"], r["model"], r["how"], r["outcome"],
