@@ -28,7 +28,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(tinyexr REQUIRED)
-# PLY, STL, OFF and glTF 2.0 meshes (src/common/scene/load/assimp_loader.cpp); OBJ keeps its own loader.
+# PLY, STL, OFF and glTF 2.0 meshes, read in the child process rastray-import (src/import/); OBJ keeps its own loader.
 find_package(assimp CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
