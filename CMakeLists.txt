@@ -28,7 +28,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(tinyexr REQUIRED)
-# PLY, STL, OFF and glTF 2.0 meshes (src/common/scene/load/assimp_loader.cpp); OBJ keeps its own loader.
+# PLY, STL, OFF and glTF 2.0 meshes, read in the child process rastray-import (src/import/); OBJ keeps its own loader.
 find_package(assimp CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -41,6 +41,8 @@ add_library(rastray_flags INTERFACE)
 target_compile_options(rastray_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(src/common)
+# rastray-import: the child process the mesh and image parsers run in (src/import/main.cpp).
+add_subdirectory(src/import)
 add_subdirectory(src/raster)
 add_subdirectory(src/raytrace)
 add_subdirectory(src/compare)
