@@ -16,8 +16,20 @@
 
 namespace rastray::cli {
 
+void add_memory_budget_option(CLI::App& app, MemoryBudget& budget) {
+  budget = MemoryBudget::of_this_machine();
+  const std::string default_text = budget.limited() ? memory_text(budget.bytes()) + " here" : "none here";
+  app.add_option_function<std::string>(
+         "--memory-budget", [&budget](const std::string& text) { budget = parse_memory_budget(text); },
+         "refuse, before allocating, what would take more memory than SIZE (bytes, or K, M, G, T: powers of 1024, "
+         "e.g. 4G or 512M; none: no check; default: 3/4 of the machine's memory, its cgroup's or RLIMIT_AS, " +
+             default_text + ")")
+      ->check(memory_budget_size());
+}
+
 void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--size", o.size, "image size WxH (default: the scene's camera)");
+  add_memory_budget_option(app, o.render.memory);
   app.add_option("--threads", o.render.threads, "worker threads (default 0: all cores)")
       ->check(integer_in(0, kMaxThreads));
   app.add_option("--shadow-offset", o.shadow_offset,
@@ -118,7 +130,7 @@ std::array<RenderOptions, 2> side_options(const RenderOptions& shared, const Sid
   return out;
 }
 
-std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
+std::pair<int, int> parse_size(const std::string& text, const std::string& option, const MemoryBudget& budget) {
   // "WxH": two decimal integers (a sign allowed, to say "negative" rather than "not a size").
   size_t x = text.find_first_of("xX");
   auto number = [&](std::string_view part, long long& value) {
@@ -138,16 +150,16 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
     throw InputError(option + " " + text +
                      (huge ? ": a side has more digits than any image could" : ": expected WxH, e.g. 1024x768"));
   }
-  if (std::string problem = frame_size_problem(w, h); !problem.empty())
+  if (std::string problem = frame_size_problem(w, h, budget); !problem.empty())
     throw InputError(option + " " + text + ": " + problem);
   return {int(w), int(h)};
 }
 
-Scene load_scene_for(const std::string& path, const std::string& size, double& load_s) {
+Scene load_scene_for(const std::string& path, const std::string& size, double& load_s, const MemoryBudget& budget) {
   // --size is checked before the scene is loaded: a bad size costs nothing, even for a large mesh.
-  std::pair<int, int> wh = size.empty() ? std::pair<int, int>{0, 0} : parse_size(size);
+  std::pair<int, int> wh = size.empty() ? std::pair<int, int>{0, 0} : parse_size(size, "--size", budget);
   auto start = std::chrono::steady_clock::now();
-  Scene scene = path.empty() ? default_scene() : load_scene(path);
+  Scene scene = path.empty() ? default_scene() : load_scene(path, budget);
   load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!size.empty()) resize_camera(scene, wh.first, wh.second);
   for (const std::string& w : scene.warnings) std::cerr << "warning: " << w << "\n";

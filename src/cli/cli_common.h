@@ -30,6 +30,9 @@ struct CommonOptions {
   bool epsilon_given = false;  // --shadow-epsilon or --shadow-epsilon-fixed on the command line
 };
 void add_common_options(CLI::App& app, CommonOptions& options);
+// --memory-budget SIZE into `budget`, which starts as this machine's default (memory_budget.h); every command
+// that loads a scene or renders takes it.
+void add_memory_budget_option(CLI::App& app, MemoryBudget& budget);
 // Checks the string options and folds them into options.render; throws InputError.
 void resolve_common_options(CommonOptions& options);
 
@@ -44,9 +47,11 @@ std::array<RenderOptions, 2> side_options(const RenderOptions& shared, const Sid
 
 // "WxH" -> (W, H), refusing sizes that are zero, negative or would not fit in memory (before allocating);
 // errors name `option` (--size, --window).
-std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size");
-// The scene at `path` (empty: the built-in default), resized to --size when given; warnings to stderr.
-Scene load_scene_for(const std::string& path, const std::string& size, double& load_s);
+std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size",
+                               const MemoryBudget& budget = {});
+// The scene at `path` (empty: the built-in default), resized to --size when given; warnings to stderr. What would
+// pass `budget` is refused before it is allocated (the frame of --size before the scene is read).
+Scene load_scene_for(const std::string& path, const std::string& size, double& load_s, const MemoryBudget& budget);
 
 // Progress lines on stderr, only when it is a terminal.
 void progress(const std::string& message);

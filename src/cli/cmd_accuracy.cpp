@@ -26,6 +26,7 @@ struct AccuracyArgs {
   bool naive = false, json = false, roots = false;
   int threads = 2;
   TimingRule timing;  // --rounds sets timing.max_rounds
+  MemoryBudget memory;  // --memory-budget
 };
 
 // RMS colour error in 8-bit steps from a PSNR in dB: psnr = 20 log10(255 / rms).
@@ -176,14 +177,15 @@ void print_report(const AccuracyArgs& a, const AccuracyResult& r) {
 }
 
 int run_accuracy(AccuracyArgs& a) {
-  if (a.roots) return run_roots({a.scene, a.out, a.size, a.threads, a.json});
+  if (a.roots) return run_roots({a.scene, a.out, a.size, a.threads, a.json, a.memory});
   AccuracyResult r;
   double load_s = 0;
-  r.scene = load_scene_for(a.scene, a.size, load_s);
+  r.scene = load_scene_for(a.scene, a.size, load_s, a.memory);
   refuse_folder_onto_input("--out", a.out, {"accuracy.json", "accuracy.csv", "accuracy.png", "accuracy_tolerance.png"},
                            r.scene.input_files);
   check_output_dir(a.out);
   r.base.threads = a.threads;
+  r.base.memory = a.memory;
   render_references(r);
   measure_variants(a, r);
   tolerance_sweep(r);
@@ -202,6 +204,7 @@ Command add_accuracy(CLI::App& app) {
   sub->add_option("--size", args->size, "image size (default 320x240)");
   sub->add_option("--threads", args->threads, "worker threads (default 2; 0: all cores)")
       ->check(integer_in(0, kMaxThreads));
+  add_memory_budget_option(*sub, args->memory);
   sub->add_option("--rounds", args->timing.max_rounds,
                   "timing rounds at most (default 15; 3 to 1000): each variant's time is the median of interleaved runs")
       ->check(integer_in(3, 1000));

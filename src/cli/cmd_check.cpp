@@ -15,6 +15,7 @@ struct CheckArgs {
   std::string mesh, size = "512x512";
   bool json = false;
   int threads = 0;
+  MemoryBudget memory;  // --memory-budget
 };
 
 // The JSON report: counts are exact; lists that grow as n^2 (pairs) or n (groups) keep their first examples.
@@ -80,7 +81,8 @@ void print_check(const CheckArgs& a, const Scene& scene, const MeshCheck& check,
 // The raycaster's visibility with one triangle of each group of copies: copies cover the same pixels with
 // the same verdict, and 5 000 of them would cost every ray 5 000 tests. Returns the pixels showing an
 // involved triangle; `covered` gets all covered pixels (the same with or without the copies).
-size_t pixels_on_involved(const Scene& scene, const MeshCheck& check, int threads, size_t& covered) {
+size_t pixels_on_involved(const Scene& scene, const MeshCheck& check, int threads, const MemoryBudget& memory,
+                          size_t& covered) {
   std::vector<uint32_t> original;  // drawn triangle -> scene triangle
   for (uint32_t t = 0; t < scene.triangles.size(); ++t)
     if (check.first_copy[t] == t) original.push_back(t);
@@ -92,6 +94,7 @@ size_t pixels_on_involved(const Scene& scene, const MeshCheck& check, int thread
   }
   RenderOptions options;
   options.threads = threads;
+  options.memory = memory;
   RenderRun run = render_with("raytrace", check.duplicate_groups > 0 ? drawn : scene, options);
   covered = run.frame.covered_count();
   size_t on = 0;
@@ -102,11 +105,11 @@ size_t pixels_on_involved(const Scene& scene, const MeshCheck& check, int thread
 
 int run_check(CheckArgs& a) {
   double load_s = 0;
-  Scene scene = load_scene_for(a.mesh, a.size, load_s);
+  Scene scene = load_scene_for(a.mesh, a.size, load_s, a.memory);
   MeshCheck check = check_mesh(scene);
 
   size_t covered = 0;
-  size_t on_pairs = pixels_on_involved(scene, check, a.threads, covered);
+  size_t on_pairs = pixels_on_involved(scene, check, a.threads, a.memory, covered);
 
   bool clean = check.degenerate.empty() && check.non_manifold_edges.empty() && check.self_intersection_count == 0 &&
                check.duplicate_groups == 0;
@@ -130,6 +133,7 @@ Command add_check(CLI::App& app) {
   sub->add_option("--size", args->size, "image size for the pixel count (default 512x512)");
   sub->add_option("--threads", args->threads, "worker threads (default 0: all cores)")
       ->check(integer_in(0, kMaxThreads));
+  add_memory_budget_option(*sub, args->memory);
   sub->add_flag("--json", args->json, "print the report as JSON");
   return [sub, args] { return sub->parsed() ? run_check(*args) : -1; };
 }

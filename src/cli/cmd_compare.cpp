@@ -298,7 +298,7 @@ int run_compare(CompareArgs& a) {
   renderer_named(a.right);
   check_three_way(a);
   CompareResult r;
-  r.scene = load_scene_for(a.scene, a.common.size, r.load_s);
+  r.scene = load_scene_for(a.scene, a.common.size, r.load_s, a.common.render.memory);
   refuse_folder_onto_input("--out", a.out, compare_files(a.three_way), r.scene.input_files);
   check_output_dir(a.out);
   render_and_compare(a, r);

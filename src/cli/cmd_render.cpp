@@ -48,7 +48,7 @@ int run_render(RenderArgs& a) {
   if (!a.depth.empty()) check_output_file(a.depth);
   if (!a.cost.empty()) check_output_file(a.cost);
   double load_s = 0;
-  Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  Scene scene = load_scene_for(a.scene, a.common.size, load_s, a.common.render.memory);
   refuse_output_onto_input("--out", a.out, scene.input_files);
   refuse_output_onto_input("--depth", a.depth, scene.input_files);
   refuse_output_onto_input("--cost", a.cost, scene.input_files);

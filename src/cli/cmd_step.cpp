@@ -329,7 +329,7 @@ int run_step(StepArgs& a) {
   check_args(a);
   check_output_paths(a);
   double load_s = 0;
-  Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  Scene scene = load_scene_for(a.scene, a.common.size, load_s, a.common.render.memory);
   check_against_scene(a, scene);
   if (!a.frames.empty() || !a.gif.empty()) return run_sequence(a, scene);
   if (!a.left.empty()) return run_pair(a, scene);

@@ -36,7 +36,7 @@ struct ViewArgs {
 // loaded here once more for its list of files (the viewer loads its own), only when a screenshot is asked for.
 void refuse_screenshot_onto_input(const ViewArgs& a) {
   if (a.screenshot.empty() || a.scene.empty()) return;
-  std::vector<std::string> inputs = load_scene(a.scene).input_files;
+  std::vector<std::string> inputs = load_scene(a.scene, a.common.render.memory).input_files;
   refuse_output_onto_input("--screenshot", a.screenshot, inputs);
   refuse_output_onto_input("--screenshot", std::filesystem::path(a.screenshot).replace_extension(".json").string(),
                            inputs);

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "common/util/errors.h"
+#include "common/util/memory_budget.h"
 #include "common/util/number_text.h"
 
 namespace rastray::cli {
@@ -29,6 +30,10 @@ CLI::Validator number_at_least(double lo) {
   return CLI::Validator(
       [lo](std::string& text) { return number_problem(text, lo, std::numeric_limits<double>::max()); },
       ">= " + number_text(lo));
+}
+
+CLI::Validator memory_budget_size() {
+  return CLI::Validator([](std::string& text) { return memory_budget_problem(text); }, "SIZE");
 }
 
 CLI::Validator pixel_pair() {

@@ -26,6 +26,9 @@ CLI::Validator number_at_least(double lo);
 // Samples per pixel: an s x s grid, so a square from 1 to `most`.
 CLI::Validator samples_per_pixel_in(int most);
 
+// --memory-budget: a size such as 4G or 512M (powers of 1024), or none (common/util/memory_budget.h).
+CLI::Validator memory_budget_size();
+
 // A pixel "X,Y": two integers from 0 to 65535.
 CLI::Validator pixel_pair();
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/shading/cube_shadow_faces.h"
+#include "common/shading/drawn_triangles.h"
 #include "glref/gl_depth.h"
 
 namespace rastray::glref {
@@ -29,6 +30,10 @@ ShadowMaps render_shadow_maps(const GlApi& gl, const Scene& scene, const RenderO
   maps.size = maps.lights > 0 ? shadow_map_size(options, scene.camera) : 1;
   double near_plane = 1e-5 * scene_radius;
   for (int f = 0; f < 6; ++f) maps.faces[f] = cube_face_camera(glm::dvec3(0), f, maps.size, near_plane);
+  // Mesa's: six float layers a light and one float depth buffer (counted like one face rendered at a time).
+  const uint64_t face = uint64_t(maps.size) * uint64_t(maps.size);
+  check_shadow_map_memory(options, maps.size, size_t(maps.lights), 6 * face * uint64_t(maps.lights), face,
+                          scene_and_frame_bytes(scene));
 
   gl.BindTexture(GL_TEXTURE_2D_ARRAY, maps.texture.id());
   gl.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32F, maps.size, maps.size, std::max(1, 6 * maps.lights), 0, GL_RED,

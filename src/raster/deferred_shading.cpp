@@ -22,6 +22,28 @@ double scene_radius(const std::vector<RasterTriangle>& triangles) {
 }
 }  // namespace
 
+namespace {
+// Refuses the maps before any is allocated when they would pass the budget (cube_shadow_faces.h): the texels of
+// every face's rectangle; held besides are the scene, its frame and the triangles drawn.
+void check_memory(const Scene& scene, const std::vector<FaceRects>& rects, const std::vector<const CubeFaces*>& faces,
+                  const std::vector<RasterTriangle>& triangles, const RenderOptions& options, int map_size) {
+  if (!options.memory.limited()) return;
+  uint64_t kept = 0, largest = 0;
+  size_t lights = 0;
+  for (size_t l = 0; l < faces.size(); ++l) {
+    if (!faces[l]) continue;
+    ++lights;
+    for (const PixelRect& r : rects[l]) {
+      const uint64_t texels = empty(r) ? 0 : uint64_t(r.x1 - r.x0 + 1) * uint64_t(r.y1 - r.y0 + 1);
+      kept += texels;
+      largest = std::max(largest, texels);
+    }
+  }
+  const uint64_t held = bytes_plus(scene_and_frame_bytes(scene), bytes_times(triangles.size(), kDrawnTriangleBytes));
+  check_shadow_map_memory(options, map_size, lights, kept, largest, held);
+}
+}  // namespace
+
 ShadowMaps build_shadow_maps(const Scene& scene, const Features& features, const std::vector<RasterTriangle>& triangles,
                              const RenderOptions& options, Counters& counters, const LookedUpFrom* from) {
   ShadowMaps maps(scene.lights.size());
@@ -37,6 +59,7 @@ ShadowMaps build_shadow_maps(const Scene& scene, const Features& features, const
     }
   std::vector<FaceRects> rects(scene.lights.size(), whole_faces(map_size));
   if (from) rects = looked_up_texels(scene, triangles, options, each, *from);
+  check_memory(scene, rects, each, triangles, options, map_size);
   for (size_t l = 0; l < scene.lights.size(); ++l)
     if (faces[l]) maps[l] = std::make_unique<CubeShadowMap>(triangles, *faces[l], rects[l], options.threads, counters);
   return maps;

@@ -3,6 +3,7 @@
 
 #include "common/step/cursor_outline.h"
 #include "raytrace/accel/accelerator.h"
+#include "raytrace/accel_memory.h"
 #include "raytrace/all_primitives.h"
 #include "raytrace/bvh.h"
 #include "raytrace/cursor_bvh_walk.h"
@@ -20,6 +21,7 @@ class PixelCursor final : public LoopCursor {
         all_{scene},
         frame_(scene.camera.width, scene.camera.height, scene.background),
         visible_(scene.lights.size()) {
+    if (use_bvh) check_accel_memory(scene, options);
     if (use_bvh && options.accel == AccelStructure::Bvh) {
       bvh_.emplace(scene, options.threads);
       walk_.emplace(scene, *bvh_);

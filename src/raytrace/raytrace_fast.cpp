@@ -2,6 +2,7 @@
 // of the list of every primitive: the binned-SAH BVH by default, or another rung of the ladder (--accel,
 // accel/accelerator.h).
 #include "raytrace/accel/accelerator.h"
+#include "raytrace/accel_memory.h"
 #include "raytrace/bvh.h"
 #include "raytrace/pixel_loop.h"
 #include "raytrace/raytrace.h"
@@ -12,6 +13,7 @@ namespace rastray::raytrace {
 // Its stages (FrameBuffer::stages): frame buffers; the acceleration structure's build; primary rays (the
 // closest hit of every pixel); shadow rays; shading (the surface at the hit, Blinn-Phong).
 FrameBuffer render_fast(const Scene& scene, const RenderOptions& options) {
+  check_accel_memory(scene, options);  // before the frame and the structure are allocated
   StageClock clock;
   FrameBuffer frame(scene.camera.width, scene.camera.height, scene.background);
   FrameContext f(scene, options);

@@ -3,6 +3,7 @@
 #include "raytrace/raytrace.h"
 
 #include "raytrace/accel/accelerator.h"
+#include "raytrace/accel_memory.h"
 #include "raytrace/all_primitives.h"
 #include "raytrace/bvh.h"
 #include "raytrace/pixel_loop.h"
@@ -16,6 +17,7 @@ class RayExplainer : public PixelExplainer {
   RayExplainer(std::shared_ptr<const Scene> scene, const RenderOptions& options, bool use_bvh)
       : scene_(std::move(scene)), options_(options), cam_(scene_->camera) {
     // They keep a reference to the scene we hold.
+    if (use_bvh) check_accel_memory(*scene_, options);
     if (use_bvh && options.accel == AccelStructure::Bvh) bvh_ = std::make_unique<Bvh>(*scene_, 0);
     if (use_bvh && options.accel != AccelStructure::Bvh) accel_ = make_accelerator(*scene_, options.accel, 0);
   }

@@ -193,7 +193,7 @@ void stiff_table(RootsResult& r) {
 
 int run_roots(const RootsArgs& a) {
   double load_s = 0;
-  Scene scene = load_scene_for(a.scene, a.size, load_s);
+  Scene scene = load_scene_for(a.scene, a.size, load_s, a.memory);
   if (scene.analytic.empty())
     throw InputError((a.scene.empty() ? std::string("the built-in scene") : a.scene) +
                      ": --roots needs a scene with tori, cylinders or capsules (e.g. assets/scenes/torus.json)");
@@ -203,6 +203,7 @@ int run_roots(const RootsArgs& a) {
   const double pixels = double(shapes.camera.width) * shapes.camera.height;
   RenderOptions base;
   base.threads = a.threads;
+  base.memory = a.memory;
 
   progress("reference: every pixel's first shape, the torus root polished in long double");
   ShapeHits ref = trace_shapes(shapes, [](const AnalyticShape& s, const geometry::Ray& ray, double lo, double hi) {

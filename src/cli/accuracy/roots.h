@@ -6,12 +6,15 @@
 #pragma once
 #include <string>
 
+#include "common/util/memory_budget.h"
+
 namespace rastray::cli {
 
 struct RootsArgs {
   std::string scene, out, size;
   int threads = 2;
   bool json = false;
+  MemoryBudget memory;  // --memory-budget
 };
 
 int run_roots(const RootsArgs& args);

@@ -50,11 +50,17 @@ void arc(std::vector<ProfilePoint>& out, const glm::dvec2& centre, double r, dou
     out.push_back({std::max(0.0, centre.x + r * c), centre.y + r * s, c, s});
   }
 }
+
+// Segments around the torus's tube. Equal sagittas: (R + r) / n^2 = r / m^2 around the big circle and the tube.
+int tube_segments(const geometry::Torus& t, int segments) {
+  return std::max(8, int(std::ceil(segments * std::sqrt(t.minor / (t.major + t.minor)))));
+}
+// A capsule's rings in each end's quarter circle.
+int capsule_rings(int segments) { return std::max(2, segments / 4); }
 }  // namespace
 
 MeshData torus_mesh(const geometry::Torus& t, int segments) {
-  // Equal sagittas: (R + r) / n^2 = r / m^2 around the big circle and the tube.
-  int tube = std::max(8, int(std::ceil(segments * std::sqrt(t.minor / (t.major + t.minor)))));
+  const int tube = tube_segments(t, segments);
   std::vector<ProfilePoint> profile;
   arc(profile, {t.major, 0}, t.minor, -kPi, kPi, tube);
   MeshData m;
@@ -78,13 +84,21 @@ MeshData capsule_mesh(const geometry::Capsule& c, int segments) {
   glm::dvec3 axis = c.p1 - c.p0;
   double h = glm::length(axis);
   glm::dvec3 a = h > 0 ? axis / h : glm::dvec3(0, 0, 1);
-  int rings = std::max(2, segments / 4);
+  const int rings = capsule_rings(segments);
   std::vector<ProfilePoint> profile;
   arc(profile, {0, 0}, c.radius, -kPi / 2, 0, rings);  // the end sphere at p0, from its pole to the tube
   arc(profile, {0, h}, c.radius, 0, kPi / 2, rings);  // then the one at p1, up to its pole
   MeshData m;
   revolve(c.p0, a, profile, segments, m);
   return m;
+}
+
+size_t analytic_mesh_triangles(const AnalyticShape& shape, int segments) {
+  // revolve() makes at most two triangles per segment and pair of profile points.
+  const size_t n = size_t(segments);
+  if (auto* t = std::get_if<geometry::Torus>(&shape.shape)) return 2 * n * size_t(tube_segments(*t, segments));
+  if (auto* c = std::get_if<geometry::Cylinder>(&shape.shape)) return (c->caps ? 6 : 2) * n;
+  return 2 * n * (2 * size_t(capsule_rings(segments)) + 1);
 }
 
 MeshData analytic_mesh(const AnalyticShape& shape, int segments) {

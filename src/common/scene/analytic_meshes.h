@@ -13,5 +13,7 @@ MeshData cylinder_mesh(const geometry::Cylinder& cylinder, int segments);
 // The side as a cylinder's, and a hemisphere of segments / 4 rings at each end.
 MeshData capsule_mesh(const geometry::Capsule& capsule, int segments);
 MeshData analytic_mesh(const AnalyticShape& shape, int segments);
+// At most how many triangles analytic_mesh(shape, segments) makes, without making it (for the memory budget).
+size_t analytic_mesh_triangles(const AnalyticShape& shape, int segments);
 
 }  // namespace rastray::shapes

@@ -91,6 +91,11 @@ MeshData uv_sphere(glm::dvec3 center, double radius, int segments) {
   return m;
 }
 
+size_t uv_sphere_triangles(int segments) {
+  const size_t rings = size_t(std::max(2, segments / 2)), sectors = size_t(std::max(3, segments));
+  return 2 * sectors * (rings - 1);  // two a quad, but one in the rings at the poles
+}
+
 MeshData grid(int n, double size) {
   MeshData m;
   for (int i = 0; i <= n; ++i) {

@@ -12,6 +12,8 @@ MeshData box(glm::dvec3 size);
 MeshData torus(double major_radius, double minor_radius, int major_segments, int minor_segments);
 // A UV sphere (latitude/longitude), smooth normals: the rasterizer's stand-in for an analytic sphere.
 MeshData uv_sphere(glm::dvec3 center, double radius, int segments);
+// How many triangles uv_sphere(..., segments) makes, without making them (for the memory budget).
+size_t uv_sphere_triangles(int segments);
 // A regular grid of n x n cells on the xz plane, size s: every interior edge and vertex shared.
 MeshData grid(int n, double size);
 

@@ -1,12 +1,24 @@
 #include "common/shading/cube_shadow_faces.h"
 
 #include <algorithm>
+#include <string>
 
 namespace rastray {
 
 int shadow_map_size(const RenderOptions& options, const Camera& camera) {
   if (options.shadow_map_size > 0) return options.shadow_map_size;
   return std::clamp(std::max(camera.width, camera.height), 256, 2048);
+}
+
+void check_shadow_map_memory(const RenderOptions& options, int size, size_t lights, uint64_t kept, uint64_t largest,
+                             uint64_t held) {
+  const uint64_t need = bytes_plus(bytes_times(kept, sizeof(float)), bytes_times(largest, sizeof(double) + 4));
+  if (options.memory.allows(bytes_plus(need, held))) return;
+  const std::string side = std::to_string(size);
+  const std::string who = (options.shadow_map_size > 0 ? "--shadow-map-size " + side
+                                                       : "shadow maps of " + side + " texels a side (automatic)") +
+                          " with " + std::to_string(lights) + (lights == 1 ? " light" : " lights");
+  options.memory.check(need, who, "of shadow maps", held);
 }
 
 CameraFrame cube_face_camera(const glm::dvec3& light, int face, int size, double near_plane, double far_plane) {

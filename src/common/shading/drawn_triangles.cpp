@@ -6,6 +6,8 @@
 
 #include "common/scene/analytic_meshes.h"
 #include "common/scene/analytic_shape.h"
+#include "common/image/frame_limits.h"
+#include "common/scene/scene_memory.h"
 #include "common/scene/shapes.h"
 #include "common/util/huge_pages.h"
 
@@ -41,7 +43,37 @@ int analytic_segments(const AnalyticShape& shape, const CameraFrame& cam, const 
   return circle_segments(radius, glm::length(nearest - cam.eye), cam);
 }
 
+uint64_t scene_and_frame_bytes(const Scene& scene) {
+  return bytes_plus(scene_bytes(scene), frame_bytes(scene.camera.width, scene.camera.height));
+}
+
+namespace {
+// Refuses the tessellations before they are made when the triangles to draw would pass the budget; the message
+// names the option that chose the level, or the scene when the level is automatic.
+void check_drawn_memory(const Scene& scene, const CameraFrame& cam, const RenderOptions& options) {
+  if (!options.memory.limited()) return;
+  uint64_t tessellated = 0;
+  for (const Sphere& sp : scene.spheres) tessellated += shapes::uv_sphere_triangles(sphere_segments(sp, cam, options));
+  for (const AnalyticShape& shape : scene.analytic)
+    tessellated += shapes::analytic_mesh_triangles(shape, analytic_segments(shape, cam, options));
+  const uint64_t drawn = scene.triangles.size() + tessellated;
+  const uint64_t need = bytes_plus(bytes_times(drawn, kDrawnTriangleBytes),
+                                   bytes_times(tessellated, kTessellationBytesPerTriangle));
+  const std::string shapes = std::to_string(scene.analytic.size()) + " tori, cylinders and capsules";
+  const std::string spheres = std::to_string(scene.spheres.size()) + " spheres";
+  std::string who = tessellated > 0 ? "the scene with its automatic tessellations" : "the scene";
+  if (options.sphere_segments > 0 && !scene.spheres.empty() && (scene.analytic.empty() || options.tessellation == 0))
+    who = "--sphere-segments " + std::to_string(options.sphere_segments) + " with " + spheres;
+  else if (options.tessellation > 0)
+    who = "--tessellation " + std::to_string(options.tessellation) + " with " +
+          (scene.analytic.empty() ? spheres : options.sphere_segments > 0 || scene.spheres.empty() ? shapes
+                                                                                                     : shapes + " and " + spheres);
+  options.memory.check(need, who, "of triangles to draw (" + std::to_string(drawn) + ")", scene_and_frame_bytes(scene));
+}
+}  // namespace
+
 std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFrame& cam, const RenderOptions& options) {
+  check_drawn_memory(scene, cam, options);
   // The spheres' tessellations first, so the output is allocated once at its size (and on huge pages).
   std::vector<MeshData> spheres;
   size_t count = scene.triangles.size();

@@ -6,6 +6,7 @@
 
 #include "common/geometry/ray_triangle.h"
 #include "common/scene/texture.h"
+#include "common/util/memory_budget.h"
 
 namespace rastray {
 
@@ -81,6 +82,9 @@ struct RenderOptions {
   bool cost_map = false;  // record per pixel the work spent there (FrameBuffer::cost)
   int samples_per_pixel = 1;  // 1, 4, 16, 64: an s x s grid; colour is the mean, depth and ids the centre's
   bool progress = false;  // report progress on stderr
+  // The run's memory budget (common/util/memory_budget.h): the tessellations, the shadow maps, the frame buffers
+  // and the acceleration structures are estimated against it before they are allocated. Default: no budget.
+  MemoryBudget memory{};
 
   bool operator==(const RenderOptions&) const = default;
 };

@@ -17,8 +17,10 @@ bool is_assimp_file(const std::filesystem::path& path) {
 bool is_mesh_file(const std::filesystem::path& path) { return lower_extension(path) == ".obj" || is_assimp_file(path); }
 
 void append_mesh_file(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world,
-                      int material_override) {
-  if (lower_extension(path) == ".obj") return append_obj(scene, path, to_world, material_override);
+                      int material_override, const MemoryBudget& budget) {
+  if (lower_extension(path) == ".obj") return append_obj(scene, path, to_world, material_override, budget);
+  // Assimp's formats are not estimated here: the process that reads them is to get what is left of the budget
+  // as its address-space limit, budget.left(scene_bytes(scene)) (scene_memory.h).
   if (is_assimp_file(path)) return append_assimp_mesh(scene, path, to_world, material_override);
   throw InputError(path.string() + ": expected " + kMeshFileKinds);
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/scene/scene.h"
+#include "common/util/memory_budget.h"
 
 namespace rastray {
 
@@ -15,8 +16,9 @@ inline constexpr const char* kMeshFileKinds = "an .obj, .ply, .stl, .off, .gltf 
 // Whether `path`'s extension (any case) is one of the mesh formats.
 bool is_mesh_file(const std::filesystem::path& path);
 
-// Appends the mesh at `path` (its format by extension) to `scene`; throws InputError on bad input.
+// Appends the mesh at `path` (its format by extension) to `scene`; throws InputError on bad input, and when
+// loading it would pass `budget` with what the scene and the budget hold already.
 void append_mesh_file(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world,
-                      int material_override);
+                      int material_override, const MemoryBudget& budget = {});
 
 }  // namespace rastray

@@ -6,9 +6,11 @@
 #include <set>
 
 #include "common/scene/load/face_triangulation.h"
+#include "common/scene/load/obj_memory.h"
 #include "common/scene/load/obj_validate.h"
 #include "common/scene/scene_builder.h"
 #include "common/scene/scene_extent.h"
+#include "common/scene/scene_memory.h"
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
 #include "common/util/line_tokenizer.h"
@@ -78,8 +80,8 @@ struct Libraries {
   std::string names;  // for messages: "a.mtl, b.mtl"
 };
 
-Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_path,
-                         std::vector<std::string>& warnings) {
+Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_path, std::vector<std::string>& warnings,
+                         const MemoryBudget& budget) {
   Libraries libs;
   std::set<std::filesystem::path> seen;
   const std::string file = obj_path.string();
@@ -92,6 +94,8 @@ Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_p
                   "; its materials are drawn in the default grey");
       continue;
     }
+    // Read, scanned and joined: about three times its size, with what the libraries before it hold.
+    budget.check(bytes_times(file_bytes_of(path), 3), path.string(), "to read", libs.text.size());
     MtlScan mtl = scan_mtl(read_input_file(path, "an MTL material library", kMaxObjFileBytes), path.string());
     libs.text += mtl.text;
     libs.materials.insert(mtl.materials.begin(), mtl.materials.end());
@@ -106,13 +110,14 @@ Libraries read_libraries(const ObjScan& scan, const std::filesystem::path& obj_p
 // with a missing one, a warning). Their sizes are charged to the texture memory limit first, from the
 // files' headers, so a texture that would pass it is refused before anything is decoded.
 std::vector<int> load_used_textures(const std::vector<tinyobj::material_t>& materials, const std::vector<bool>& used,
-                                    const std::filesystem::path& obj_path, Scene& scene) {
+                                    const std::filesystem::path& obj_path, Scene& scene, const MemoryBudget& budget) {
   const std::string file = obj_path.string();
   auto texture_path = [&](size_t m) { return obj_path.parent_path() / materials[m].diffuse_texname; };
   std::map<std::filesystem::path, int> ids;  // -1: missing; else, until loaded, 0
   std::vector<std::filesystem::path> wanted;
   RepeatedWarning missing("missing or unreadable textures (their materials use their diffuse colour)");
   uint64_t bytes = texture_bytes(scene.textures);
+  TextureBudget memory(budget, scene_bytes(scene));
   for (size_t m = 0; m < materials.size(); ++m) {
     if (!used[m] || materials[m].diffuse_texname.empty() || !ids.emplace(texture_path(m), -1).second) continue;
     if (std::optional<std::string> warning =
@@ -122,6 +127,7 @@ std::vector<int> load_used_textures(const std::vector<tinyobj::material_t>& mate
     }
     ImageSize size = texture_file_size(texture_path(m));
     bytes = charge_texture(bytes, size.width, size.height, texture_path(m).string());
+    memory.charge(size.width, size.height, file_bytes_of(texture_path(m)), texture_path(m).string());
     wanted.push_back(texture_path(m));
   }
   missing.flush_into(scene.warnings, file);
@@ -174,13 +180,13 @@ void parse_checked(const ObjScan& scan, const Libraries& libs, const std::string
 // Materials from the .mtl; the textures of those some face uses (none with an override) through stb_image.
 // Returns the scene's material index of each of the file's materials.
 std::vector<int> add_materials(const tinyobj::ObjReader& reader, const std::filesystem::path& path,
-                               int material_override, Scene& scene) {
+                               int material_override, Scene& scene, const MemoryBudget& budget) {
   const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
   std::vector<bool> used(materials.size(), false);
   for (const tinyobj::shape_t& shape : reader.GetShapes())
     for (int mid : shape.mesh.material_ids)
       if (material_override < 0 && mid >= 0 && size_t(mid) < used.size()) used[mid] = true;
-  std::vector<int> texture_of = load_used_textures(materials, used, path, scene);
+  std::vector<int> texture_of = load_used_textures(materials, used, path, scene, budget);
   std::vector<int> material_ids;
   for (size_t i = 0; i < materials.size(); ++i) {
     const tinyobj::material_t& m = materials[i];
@@ -246,19 +252,31 @@ void cut_faces(const tinyobj::ObjReader& reader, const FaceCutter& c, FaceCorner
 
 }  // namespace
 
-void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override) {
+void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override,
+                const MemoryBudget& budget) {
   const std::string file = path.string();
-  ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file);
+  // The memory it takes is estimated from the scan's first pass (obj_memory.h), on top of the scene it joins, and
+  // refused before the checked text is made; the file itself is checked before it is read.
+  const uint64_t held = scene_bytes(scene);
+  budget.check(file_bytes_of(path), file, "to read", held);
+  uint64_t estimate = 0;
+  auto check_memory = [&](const ObjCounts& c) {
+    estimate = obj_load_bytes(c);
+    budget.check(estimate, file,
+                 "to load (" + std::to_string(c.positions) + " vertices, " + std::to_string(c.faces) + " faces)", held);
+  };
+  ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file, check_memory);
+  const MemoryBudget loading = budget.holding(estimate);  // what the libraries and textures come on top of
   scene.input_files.push_back(file);
   scene.warnings.insert(scene.warnings.end(), scan.warnings.begin(), scan.warnings.end());
-  Libraries libs = read_libraries(scan, path, scene.warnings);
+  Libraries libs = read_libraries(scan, path, scene.warnings, loading);
   for (const ObjLibrary& lib : scan.libraries) scene.input_files.push_back((path.parent_path() / lib.name).string());
   warn_undefined_materials(scan, libs, file, material_override, scene);
   tinyobj::ObjReader reader;
   parse_checked(scan, libs, file, reader);
   // tinyobjloader's warnings are about what the scan already checked or said; they are not repeated.
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
-  std::vector<int> material_ids = add_materials(reader, path, material_override, scene);
+  std::vector<int> material_ids = add_materials(reader, path, material_override, scene, loading);
 
   MeshData mesh;
   FaceCorners corners(attrib, file, mesh);

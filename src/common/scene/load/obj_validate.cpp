@@ -1,5 +1,6 @@
 #include "common/scene/load/obj_validate.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -69,9 +70,12 @@ class ObjScanner {
  public:
   ObjScanner(std::string file) : file_(std::move(file)) {}
 
-  ObjScan run(std::string_view bytes) {
+  ObjScan run(std::string_view bytes, const std::function<void(const ObjCounts&)>& counted) {
     std::string_view text = checked_text(bytes, file_, "OBJ");
-    // Pass 1: how many of each vertex kind the file defines (positive indices may point forward).
+    // Pass 1: how many of each vertex kind the file defines (positive indices may point forward), and its faces'
+    // corners, for the memory estimate.
+    ObjCounts counts;
+    counts.bytes = bytes.size();
     for_each_line(text, [&](const TextLine& line) {
       if (line.tokens.empty()) return;
       std::string_view k = line.tokens[0];
@@ -81,7 +85,11 @@ class ObjScanner {
         ++total_.vt;
       else if (k == "vn")
         ++total_.vn;
+      else if (k == "f" || k == "fo")
+        count_face(line.tokens, counts);
     });
+    counts.positions = uint64_t(total_.v), counts.texcoords = uint64_t(total_.vt), counts.normals = uint64_t(total_.vn);
+    if (counted) counted(counts);
     // Pass 2: check each statement and write what tinyobjloader is to parse: all vertex data first,
     // then the elements. tinyobjloader triangulates a group's faces when the group ends, and drops
     // a face whose vertices are not read yet; OBJ lets positive indices point further down.
@@ -102,6 +110,15 @@ class ObjScanner {
   }
 
  private:
+  static void count_face(const std::vector<std::string_view>& tokens, ObjCounts& counts) {
+    ++counts.faces;
+    for (size_t i = 1; i < tokens.size() && tokens[i].front() != '#'; ++i) {
+      ++counts.corners;
+      counts.plain_corners += tokens[i].find('/') == std::string_view::npos;
+      counts.relative_indices += uint64_t(std::count(tokens[i].begin(), tokens[i].end(), '-'));
+    }
+  }
+
   [[noreturn]] void fail(const TextLine& line, const std::string& what) const {
     throw InputError(where(file_, line.number) + ": " + what);
   }
@@ -241,7 +258,9 @@ class ObjScanner {
 
 }  // namespace
 
-ObjScan scan_obj(std::string_view bytes, const std::string& file) { return ObjScanner(file).run(bytes); }
+ObjScan scan_obj(std::string_view bytes, const std::string& file, const std::function<void(const ObjCounts&)>& counted) {
+  return ObjScanner(file).run(bytes, counted);
+}
 
 MtlScan scan_mtl(std::string_view bytes, const std::string& file) {
   MtlScan scan;

@@ -4,6 +4,8 @@
 // it checked (v, vt, vn, f, o, g, usemtl), with every face index made absolute and positive and all
 // vertex data ahead of the faces.
 #pragma once
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,8 +37,20 @@ struct ObjScan {
   size_t faces = 0;
 };
 
-// Throws InputError naming the file and line of the first problem.
-ObjScan scan_obj(std::string_view bytes, const std::string& file);
+// What the file holds, counted by the scan's first pass before anything is kept: the loader estimates the
+// memory of loading it from these (obj_memory.h), and may refuse the file then.
+struct ObjCounts {
+  uint64_t bytes = 0;  // the file's
+  uint64_t positions = 0, texcoords = 0, normals = 0;  // v, vt, vn statements
+  uint64_t faces = 0, corners = 0;  // f statements and their corners
+  uint64_t plain_corners = 0;  // corners naming a position alone (no texture coordinate, no normal)
+  uint64_t relative_indices = 0;  // negative indices, which the scan writes out in full (up to 9 bytes longer)
+};
+
+// Throws InputError naming the file and line of the first problem. `counted`, when given, sees the counts
+// after the first pass (and may throw, to stop before the checked text is made).
+ObjScan scan_obj(std::string_view bytes, const std::string& file,
+                 const std::function<void(const ObjCounts&)>& counted = {});
 
 // The same for a .mtl: newmtl, Kd, Ks, Ns and map_Kd are checked and kept; the rest is not used, but a
 // NaN, infinity or beyond-float number in Ka, d, Ni, ... or in a texture statement's options is refused.

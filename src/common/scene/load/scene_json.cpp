@@ -8,12 +8,14 @@
 
 #include "common/image/frame_limits.h"
 #include "common/scene/load/analytic_fields.h"
+#include "common/scene/load/json_memory.h"
 #include "common/scene/load/json_fields.h"
 #include "common/scene/load/mesh_file.h"
 #include "common/scene/load/obj_loader.h"
 #include "common/scene/load/scene_loader.h"
 #include "common/scene/load/texture_file.h"
 #include "common/scene/procedural_texture.h"
+#include "common/scene/scene_memory.h"
 #include "common/scene/scene_builder.h"
 #include "common/scene/scene_extent.h"
 #include "common/scene/shapes.h"
@@ -43,12 +45,17 @@ std::string line_column(const std::string& text, size_t offset) {
 // Largest procedural texture side, and most triangles one procedural shape may make.
 constexpr int kMaxProceduralTextureSide = 4096;
 constexpr long long kMaxShapeTriangles = 1ll << 22;
+// A procedural shape's bytes per triangle while it is made and joins the scene: MeshData's double vertices and
+// indices, the scene's float ones, at up to twice their size (measured: 4194304 triangles of a grid, 331 MB peak).
+constexpr uint64_t kShapeBytesPerTriangle = 128;
 
 bool fits_float3(const glm::dvec3& v) { return fits_float(v.x) && fits_float(v.y) && fits_float(v.z); }
 
 struct SceneParser {
   const std::filesystem::path base_dir;
   const std::string file;
+  const MemoryBudget budget;  // the run's, for the camera's frame (allocated once the document is gone)
+  const MemoryBudget while_parsing;  // the same, holding the document: for meshes, shapes and textures
   Scene scene;
   std::map<std::string, int> material_ids;
 
@@ -132,6 +139,7 @@ struct SceneParser {
     for (const AnalyticShape& s : scene.analytic)
       if (s.material >= 0 && size_t(s.material) < used.size()) used[s.material] = true;
     uint64_t bytes = texture_bytes(scene.textures);
+    TextureBudget memory(while_parsing, scene_bytes(scene));
     RepeatedWarning missing("missing or unreadable textures (their materials use their diffuse colour)");
     std::map<std::filesystem::path, bool> present;  // each file once
     std::vector<const PendingTexture*> wanted;
@@ -139,6 +147,7 @@ struct SceneParser {
       if (!used[p.material]) continue;
       if (!p.procedural.empty()) {
         bytes = charge_texture(bytes, p.size, p.size, p.material_field + ".texture");
+        memory.charge(p.size, p.size, 0, p.material_field + ".texture");
       } else if (auto [it, first] = present.emplace(p.path, false); first) {
         std::optional<std::string> warning = missing_texture_warning(p.path, p.material_field);
         if (warning) {
@@ -147,6 +156,7 @@ struct SceneParser {
         }
         ImageSize size = texture_file_size(p.path);
         bytes = charge_texture(bytes, size.width, size.height, p.path.string());
+        memory.charge(size.width, size.height, file_bytes_of(p.path), p.path.string());
         it->second = true;
       } else if (!it->second) {
         continue;  // missing, said once
@@ -265,6 +275,8 @@ struct SceneParser {
     if (triangles > kMaxShapeTriangles)
       throw InputError(f.field(key) + ": this would make " + std::to_string(triangles) +
                        " triangles, more than the limit of " + std::to_string(kMaxShapeTriangles) + " for one shape");
+    while_parsing.check(uint64_t(triangles) * kShapeBytesPerTriangle, f.field(key),
+                        "for its " + std::to_string(triangles) + " triangles", scene_bytes(scene));
   }
 
   MeshData shape(JsonFields& f, const std::string& kind) {
@@ -326,11 +338,11 @@ struct SceneParser {
           throw InputError(f.field(key) + ": " + mesh_path.string() + ": " + *why);
         // Under "obj" a file of another extension is read as OBJ, as it always was.
         if (!is_mesh_file(mesh_path) && key == "obj")
-          append_obj(scene, mesh_path, to_world, material);
+          append_obj(scene, mesh_path, to_world, material, while_parsing);
         else if (!is_mesh_file(mesh_path))
           f.fail(key, std::string("the path of ") + kMeshFileKinds);
         else
-          append_mesh_file(scene, mesh_path, to_world, material);
+          append_mesh_file(scene, mesh_path, to_world, material, while_parsing);
       } else {
         MeshData mesh = f.has("shape") ? shape(f, f.string("shape", "")) : inline_mesh(f, where);
         check_positions(f, mesh, to_world);
@@ -402,7 +414,7 @@ struct SceneParser {
     c.near_plane = f.number("near", 0.1);
     c.far_plane = f.number("far", 1000);
     if (!(c.fovy_deg > 0 && c.fovy_deg < 180)) f.fail("fovy", "degrees between 0 and 180");
-    if (std::string problem = frame_size_problem(c.width, c.height); !problem.empty())
+    if (std::string problem = frame_size_problem(c.width, c.height, budget); !problem.empty())
       throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + ": " +
                        problem);
     if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) f.fail("near", "0 < near < far");
@@ -450,8 +462,13 @@ struct SceneParser {
 
 }  // namespace
 
-Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& base_dir, const std::string& origin) {
+Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& base_dir, const std::string& origin,
+                       const MemoryBudget& budget) {
   std::string text(checked_text(bytes, origin, "JSON"));  // no UTF-16, no binary, no byte-order mark
+  // The document is counted on the text before it is parsed (json_memory.h); the text and its copy are held.
+  const JsonCounts counts = count_json(text);
+  const uint64_t document = json_document_bytes(counts), texts = bytes.size() + text.size();
+  budget.check(document, origin, "to parse (" + std::to_string(counts.values) + " JSON values)", texts);
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
@@ -474,7 +491,7 @@ Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& ba
     throw InputError(origin + ": " + (at == std::string::npos ? "" : line_column(text, at) + ": ") + "the number " +
                      shortened(number) + " is out of range, expected a finite number");
   }
-  SceneParser parser{base_dir, origin, Scene{}, {}, {}};
+  SceneParser parser{base_dir, origin, budget, budget.holding(bytes_plus(document, texts)), Scene{}, {}, {}};
   parser.scene.name = std::filesystem::path(origin).stem().string();
   parser.parse(root);
   limit_warnings(parser.scene.warnings, origin);

@@ -18,13 +18,13 @@ namespace {
 constexpr uint64_t kMaxSceneFileBytes = 256ull << 20;
 }  // namespace
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, const MemoryBudget& budget) {
   std::string ext = lower_extension(path);
   if (is_mesh_file(path)) {
     Scene scene;
     scene.name = path.stem().string();
     scene.materials.push_back(Material{});
-    append_mesh_file(scene, path, glm::dmat4(1.0), -1);
+    append_mesh_file(scene, path, glm::dmat4(1.0), -1, budget);
     if (scene.triangles.empty())
       throw InputError(path.string() + ": every face has zero area (" + std::to_string(scene.degenerate_triangles) +
                        " dropped), nothing to draw");
@@ -35,7 +35,7 @@ Scene load_scene(const std::filesystem::path& path) {
   }
   if (ext != ".json") throw InputError(path.string() + ": expected a .json scene or " + kMeshFileKinds);
   Scene scene =
-      parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string());
+      parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string(), budget);
   scene.input_files.push_back(path.string());
   return scene;
 }

@@ -1,6 +1,7 @@
 #include "common/scene/load/texture_file.h"
 
 #include <stb/stb_image.h>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -144,6 +145,20 @@ uint64_t charge_texture(uint64_t used, long long width, long long height, const 
                      " of the scene's other textures that passes the texture memory limit of " +
                      byte_size_text(kMaxTextureBytes));
   return used + bytes;
+}
+
+void TextureBudget::charge(long long width, long long height, uint64_t file_bytes, const std::string& what) {
+  const uint64_t texels = uint64_t(width) * uint64_t(height);  // sides <= kMaxTextureSide: no overflow
+  texels_ += texels * kTextureBytesPerTexel;
+  decode_ = std::max(decode_, bytes_plus(texels * kTextureDecodeBytesPerTexel, file_bytes));
+  budget_.check(texels_ + decode_, what + ": a " + size_text(width, height) + " texture",
+                "to decode and keep with the scene's other new textures", held_);
+}
+
+uint64_t file_bytes_of(const std::filesystem::path& path) {
+  std::error_code error;
+  const uintmax_t bytes = std::filesystem::file_size(path, error);
+  return error ? 0 : uint64_t(bytes);
 }
 
 std::optional<std::string> missing_texture_warning(const std::filesystem::path& path, const std::string& used_by) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/scene/texture.h"
+#include "common/util/memory_budget.h"
 
 namespace rastray {
 
@@ -45,6 +46,23 @@ uint64_t texture_bytes(const std::vector<Texture>& textures);
 // Throws InputError naming `what` (a file, or a JSON field) when a width x height texture on top of
 // `used` bytes of textures passes kMaxTextureBytes; else returns the new total.
 uint64_t charge_texture(uint64_t used, long long width, long long height, const std::string& what);
+
+// The textures a scene is about to decode, checked one by one against the run's memory budget (on top of what
+// it holds): their float texels, and the decoding of the largest (its file, stb's 8-bit pixels and a PNG's
+// inflated rows, kTextureDecodeBytesPerTexel a texel at most). From the headers, before anything is decoded.
+inline constexpr uint64_t kTextureDecodeBytesPerTexel = 8;
+class TextureBudget {
+ public:
+  TextureBudget(const MemoryBudget& budget, uint64_t held) : budget_(budget), held_(held) {}
+  // Throws InputError naming `what` when a width x height texture from a file of `file_bytes` does not fit.
+  void charge(long long width, long long height, uint64_t file_bytes, const std::string& what);
+
+ private:
+  MemoryBudget budget_;
+  uint64_t held_ = 0, texels_ = 0, decode_ = 0;
+};
+// A file's size for the charge (0 when it cannot be had: reading it then says why).
+uint64_t file_bytes_of(const std::filesystem::path& path);
 
 // Why an optional texture file cannot be used, as a warning starting with `used_by` (e.g.
 // "scene.json: materials.wood"), or nullopt when it is there (a broken file is still an error later).

@@ -1,0 +1,24 @@
+// What parsing a JSON scene costs in memory, counted on its text before nlohmann::json parses it: the document
+// (DOM) takes a multiple of the text, up to about 30 times for arrays of small numbers, so the 256 MiB file limit
+// alone does not bound it (common/util/memory_budget.h; docs/robustness.md, "Limits").
+#pragma once
+#include <cstdint>
+#include <string_view>
+
+namespace rastray {
+
+// The JSON's parts, counted outside strings; a malformed text is counted as far as it goes (the parser then says
+// where it is wrong).
+struct JsonCounts {
+  uint64_t values = 0;  // at most: the root, every array element, every member's value
+  uint64_t arrays = 0, objects = 0, members = 0;
+  uint64_t strings = 0, string_bytes = 0;  // keys included
+};
+JsonCounts count_json(std::string_view text);
+
+// An upper bound on the bytes of nlohmann::json's document of such a text (vectors at up to twice their size, as
+// growth by doubling leaves them, and the allocator's 16 bytes a block), and of the scene's vertex arrays a
+// value can become. The text itself is not included.
+uint64_t json_document_bytes(const JsonCounts& counts);
+
+}  // namespace rastray
