@@ -102,8 +102,8 @@ TEST(MemoryBudget, AnObjOfSmallFacesIsRefusedBeforeTinyobjloaderParsesIt) {
   write_bytes(dir / "m.obj", obj);
   PeakRun run = run_cli_measured("check " + quote(dir / "m.obj") + " --memory-budget 64M", dir);
   expect_refused_early(run, {"m.obj needs about", "to load (3 vertices, 500000 faces)", "64.0 MiB"}, 64);
-  // The same file within a budget it fits: loaded as before.
-  EXPECT_EQ(run_cli_measured("check " + quote(dir / "m.obj") + " --memory-budget 1G", dir).result.exit_code, 0);
+  // The same file within a budget it fits: loaded and checked as before (exit 1: its faces are copies of one).
+  EXPECT_EQ(run_cli_measured("check " + quote(dir / "m.obj") + " --memory-budget 1G", dir).result.exit_code, 1);
 }
 
 TEST(MemoryBudget, TheObjEstimateIsAnUpperBoundThatIsNotFarOff) {
@@ -126,13 +126,13 @@ TEST(MemoryBudget, AJsonDocumentIsCountedBeforeItIsParsed) {
                                  dir);
   expect_refused_early(run, {"s.json needs about", "to parse (", "JSON values)"}, 64);
   EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
-  // Counted exactly: 500 000 arrays of 3 values, in one array, in one member of the root object.
+  // Counted outside strings only.
   JsonCounts c = count_json(R"({"a": [[0,0,0],[1,1,1]], "b": "x,[{:"})");
   EXPECT_EQ(c.arrays, 3u);
   EXPECT_EQ(c.objects, 1u);
   EXPECT_EQ(c.members, 2u);
   EXPECT_EQ(c.strings, 3u);
-  EXPECT_EQ(c.string_bytes, 6u);  // "a", "b" and the string's 4 bytes, whose brackets are not counted
+  EXPECT_EQ(c.string_bytes, 7u);  // "a", "b" and the string's 5 bytes, whose brackets are not counted
 }
 
 TEST(MemoryBudget, ShadowMapsOfEightLightsAt8192AreRefusedNamingTheOption) {
@@ -141,7 +141,8 @@ TEST(MemoryBudget, ShadowMapsOfEightLightsAt8192AreRefusedNamingTheOption) {
   std::string lights;
   for (int l = 0; l < 8; ++l) lights += std::string(l ? "," : "") + R"({"position": [)" + std::to_string(l) + ", 3, 1]}";
   write_bytes(dir / "s.json", R"({"meshes": [{"shape": "quad", "corner": [-1, 0, -1], "u": [0, 0, 2], "v": [2, 0, 0]}],
-    "spheres": [{"center": [0, 0.5, 0], "radius": 0.5}], "lights": [)" + lights + "]}");
+    "spheres": [{"center": [0, 0.5, 0], "radius": 0.5}], "camera": {"eye": [0, 2, 4], "target": [0, 0, 0]},
+    "lights": [)" + lights + "]}");
   PeakRun run = run_cli_measured("render " + quote(dir / "s.json") + " --renderer raster --size 64x48 --out " +
                                      quote(dir / "o.png") + " --shadow-map-size 8192 --memory-budget 4G",
                                  dir);
@@ -161,8 +162,10 @@ TEST(MemoryBudget, TenToriAtTessellation4096AreRefusedNamingTheOption) {
   auto dir = temp_dir();
   std::string tori;
   for (int t = 0; t < 10; ++t)
-    tori += std::string(t ? "," : "") + R"({"center": [)" + std::to_string(3 * t) + R"(, 0, 0], "major_radius": 1})";
-  write_bytes(dir / "s.json", R"({"tori": [)" + tori + R"(], "lights": [{"position": [0, 5, 5]}]})");
+    tori += std::string(t ? "," : "") + R"({"center": [)" + std::to_string(3 * t) +
+            R"(, 0, 0], "major_radius": 1, "minor_radius": 0.35})";
+  write_bytes(dir / "s.json", R"({"tori": [)" + tori + R"(], "camera": {"eye": [13, 5, 20], "target": [13, 0, 0]},
+    "lights": [{"position": [0, 5, 5]}]})");
   for (const char* renderer : {"raster", "gl"}) {
     PeakRun run = run_cli_measured("render " + quote(dir / "s.json") + " --renderer " + renderer +
                                        " --size 64x48 --out " + quote(dir / "o.png") +
@@ -171,7 +174,7 @@ TEST(MemoryBudget, TenToriAtTessellation4096AreRefusedNamingTheOption) {
     if (std::string(renderer) == "gl" && run.result.err.find("not available") != std::string::npos) continue;
     SCOPED_TRACE(renderer);
     expect_refused_early(run, {"--tessellation 4096 with 10 tori, cylinders and capsules needs about",
-                               "of triangles to draw (171", "2.0 GiB"},
+                               "of triangles to draw (170885120 of them)", "2.0 GiB"},
                          2048);
   }
   // The raycaster solves the tori and draws no tessellation: it renders.
@@ -182,20 +185,22 @@ TEST(MemoryBudget, TenToriAtTessellation4096AreRefusedNamingTheOption) {
 }
 
 TEST(MemoryBudget, ATextureIsChargedFromItsHeaderBeforeItIsDecoded) {
-  // A 4096x4096 PNG header in 57 bytes: 192 MiB of float texels and 128 MiB to decode.
+  // A 4096x4096 PNG header in 69 bytes: 192 MiB of float texels and 128 MiB to decode.
   auto dir = temp_dir();
   auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
   write_bytes(dir / "big.png", "\x89PNG\r\n\x1a\n"s + be32(13) + "IHDR" + be32(4096) + be32(4096) +
-                                   "\x08\x02\x00\x00\x00"s + be32(0) + be32(4) + "IDATjunk" + be32(0));
+                                   "\x08\x02\x00\x00\x00"s + be32(0) + be32(4) + "IDATjunk" + be32(0) + be32(0) +
+                                   "IEND" + be32(0));
   write_bytes(dir / "s.json", R"({"materials": {"wood": {"texture": "big.png"}},
-    "spheres": [{"center": [0, 0, 0], "radius": 1, "material": "wood"}]})");
+    "spheres": [{"center": [0, 0, 0], "radius": 1, "material": "wood"}], "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}})");
   PeakRun run = run_cli_measured("render " + quote(dir / "s.json") + " --out " + quote(dir / "o.png") +
                                      " --memory-budget 64M",
                                  dir);
   expect_refused_early(run, {"big.png: a 4096x4096 texture needs about", "to decode and keep"}, 64);
   // A header claiming 60000x60000 is still refused by the texture side limit, whatever the budget.
   write_bytes(dir / "big.png", "\x89PNG\r\n\x1a\n"s + be32(13) + "IHDR" + be32(60000) + be32(60000) +
-                                   "\x08\x02\x00\x00\x00"s + be32(0) + be32(4) + "IDATjunk" + be32(0));
+                                   "\x08\x02\x00\x00\x00"s + be32(0) + be32(4) + "IDATjunk" + be32(0) + be32(0) +
+                                   "IEND" + be32(0));
   expect_bad_input(run_cli("render " + quote(dir / "s.json") + " --out " + quote(dir / "o.png") +
                            " --memory-budget none"),
                    {"big.png: the image is 60000x60000, larger than the texture limit of 8192x8192"});
@@ -222,8 +227,8 @@ TEST(MemoryBudget, TheRaycastersStructureIsEstimatedAtItsEntry) {
   std::string positions, triangles;
   for (int i = 0; i < 20000; ++i) {
     const std::string x = std::to_string(i);
-    positions += (i ? "," : "") + "[" + x + ",0,0],[" + x + ",1,0],[" + x + ",0,1]";
-    triangles += (i ? "," : "") + "[" + std::to_string(3 * i) + "," + std::to_string(3 * i + 1) + "," +
+    positions += std::string(i ? "," : "") + "[" + x + ",0,0],[" + x + ",1,0],[" + x + ",0,1]";
+    triangles += std::string(i ? "," : "") + "[" + std::to_string(3 * i) + "," + std::to_string(3 * i + 1) + "," +
                  std::to_string(3 * i + 2) + "]";
   }
   Scene scene = parse_scene_json(R"({"meshes": [{"positions": [)" + positions + R"(], "triangles": [)" + triangles +

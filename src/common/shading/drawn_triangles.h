@@ -26,10 +26,13 @@ int analytic_segments(const AnalyticShape& shape, const CameraFrame& cam, const 
 // or the scene) when they would pass options.memory with the scene and its frame buffers.
 std::vector<RasterTriangle> raster_triangles(const Scene& scene, const CameraFrame& cam, const RenderOptions& options);
 
-// A drawn triangle's bytes: the RasterTriangle (88) and what the rasterizer keeps per triangle while it draws (the
-// shadow maps' face culling and lists of triangles in view, up to 56); a tessellated one's mesh besides, while it
-// is made (vertices and indices at up to twice their size, 72). Upper bounds measured in docs/robustness.md.
-inline constexpr uint64_t kDrawnTriangleBytes = 144;
+// A drawn triangle's bytes: the RasterTriangle (88) and, later, what the rasterizer keeps per triangle while it
+// draws (the shadow maps' face culling and lists of triangles in view, up to 56); while the tessellations are made,
+// a tessellated triangle's share of its mesh instead (vertices and indices at up to twice their size, 72).
+// Upper bounds, measured in docs/robustness.md.
+inline constexpr uint64_t kRasterTriangleBytes = sizeof(RasterTriangle);
+inline constexpr uint64_t kDrawingBytesPerTriangle = 56;
+inline constexpr uint64_t kDrawnTriangleBytes = kRasterTriangleBytes + kDrawingBytesPerTriangle;
 inline constexpr uint64_t kTessellationBytesPerTriangle = 72;
 // What the run holds before it draws: the scene and the frame buffers (frame_limits.h).
 uint64_t scene_and_frame_bytes(const Scene& scene);

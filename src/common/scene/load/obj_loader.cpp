@@ -1,6 +1,8 @@
 #include "common/scene/load/obj_loader.h"
 
 #include <tiny_obj_loader.h>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -204,6 +206,28 @@ std::vector<int> add_materials(const tinyobj::ObjReader& reader, const std::file
   return material_ids;
 }
 
+// What loading the OBJ needs, said in the refusal.
+std::string load_words(const ObjCounts& c) {
+  return "to load (" + std::to_string(c.positions) + " vertices, " + std::to_string(c.faces) + " faces)";
+}
+
+// Refuses, before the mesh is built, an OBJ whose mesh would pass the budget: checked with the bound on its distinct
+// corners when that fits (obj_memory.h), else with their exact count, from the parsed index triples sorted (12
+// bytes a corner for a moment, less than what tinyobjloader's parse has just freed).
+void check_build_memory(const tinyobj::ObjReader& reader, const ObjCounts& c, uint64_t text, const std::string& file,
+                        const MemoryBudget& budget, uint64_t held) {
+  if (budget.allows(bytes_plus(held, obj_build_bytes(c, text, obj_distinct_bound(c))))) return;
+  std::vector<std::array<int, 3>> corners;
+  corners.reserve(c.corners);
+  for (const tinyobj::shape_t& shape : reader.GetShapes())
+    for (const tinyobj::index_t& ix : shape.mesh.indices)
+      corners.push_back({ix.vertex_index, ix.normal_index, ix.texcoord_index});
+  std::sort(corners.begin(), corners.end());
+  const uint64_t distinct = uint64_t(std::unique(corners.begin(), corners.end()) - corners.begin());
+  corners = {};
+  budget.check(obj_build_bytes(c, text, distinct), file, load_words(c), held);
+}
+
 // Every face cut into triangles (face_triangulation.h), in file order, with its material.
 struct FaceCutter {
   const ObjScan& scan;
@@ -255,18 +279,17 @@ void cut_faces(const tinyobj::ObjReader& reader, const FaceCutter& c, FaceCorner
 void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override,
                 const MemoryBudget& budget) {
   const std::string file = path.string();
-  // The memory it takes is estimated from the scan's first pass (obj_memory.h), on top of the scene it joins, and
-  // refused before the checked text is made; the file itself is checked before it is read.
+  // The memory it takes is estimated (obj_memory.h) on top of the scene it joins: the file before it is read, the
+  // parse from the scan's first pass before the checked text is made, the mesh before it is built.
   const uint64_t held = scene_bytes(scene);
   budget.check(file_bytes_of(path), file, "to read", held);
-  uint64_t estimate = 0;
+  ObjCounts counts;
   auto check_memory = [&](const ObjCounts& c) {
-    estimate = obj_load_bytes(c);
-    budget.check(estimate, file,
-                 "to load (" + std::to_string(c.positions) + " vertices, " + std::to_string(c.faces) + " faces)", held);
+    counts = c;
+    budget.check(obj_parse_bytes(c), file, load_words(c), held);
   };
   ObjScan scan = scan_obj(read_input_file(path, "an OBJ mesh", kMaxObjFileBytes), file, check_memory);
-  const MemoryBudget loading = budget.holding(estimate);  // what the libraries and textures come on top of
+  const MemoryBudget loading = budget.holding(obj_parse_bytes(counts));  // what libraries and textures come on top of
   scene.input_files.push_back(file);
   scene.warnings.insert(scene.warnings.end(), scan.warnings.begin(), scan.warnings.end());
   Libraries libs = read_libraries(scan, path, scene.warnings, loading);
@@ -274,6 +297,7 @@ void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat
   warn_undefined_materials(scan, libs, file, material_override, scene);
   tinyobj::ObjReader reader;
   parse_checked(scan, libs, file, reader);
+  check_build_memory(reader, counts, scan.text.size(), file, budget, held);
   // tinyobjloader's warnings are about what the scan already checked or said; they are not repeated.
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   std::vector<int> material_ids = add_materials(reader, path, material_override, scene, loading);

@@ -13,8 +13,8 @@ namespace rastray {
 // Appends the OBJ at `path` to `scene`, transformed by to_world. Its .mtl materials and map_Kd textures
 // join the scene's; material_override >= 0 replaces them all. Throws InputError on bad input.
 // A missing or unreadable .mtl or texture is a warning (the default grey, or the diffuse colour).
-// An OBJ whose loading would pass `budget` (obj_memory.h's estimate, with the scene it joins) is refused
-// before tinyobjloader parses it.
+// An OBJ whose loading would pass `budget` (obj_memory.h's estimates, with the scene it joins) is refused
+// before tinyobjloader parses it, or before its mesh is built.
 void append_obj(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world, int material_override,
                 const MemoryBudget& budget = {});
 
