@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <tuple>
 
 #include "common/shading/cube_shadow_faces.h"
 #include "common/shading/primitive_hit.h"
@@ -24,22 +25,31 @@ double scene_radius(const std::vector<RasterTriangle>& triangles) {
 
 namespace {
 // Refuses the maps before any is allocated when they would pass the budget (cube_shadow_faces.h): the texels of
-// every face's rectangle; held besides are the scene, its frame and the triangles drawn.
+// every face's rectangle or, when that does not fit, of the faces with something in view (the others keep none);
+// held besides are the scene, its frame and the triangles drawn.
 void check_memory(const Scene& scene, const std::vector<FaceRects>& rects, const std::vector<const CubeFaces*>& faces,
                   const std::vector<RasterTriangle>& triangles, const RenderOptions& options, int map_size) {
   if (!options.memory.limited()) return;
-  uint64_t kept = 0, largest = 0;
-  size_t lights = 0;
-  for (size_t l = 0; l < faces.size(); ++l) {
-    if (!faces[l]) continue;
-    ++lights;
-    for (const PixelRect& r : rects[l]) {
-      const uint64_t texels = empty(r) ? 0 : uint64_t(r.x1 - r.x0 + 1) * uint64_t(r.y1 - r.y0 + 1);
-      kept += texels;
-      largest = std::max(largest, texels);
-    }
-  }
   const uint64_t held = bytes_plus(scene_and_frame_bytes(scene), bytes_times(triangles.size(), kDrawnTriangleBytes));
+  auto check = [&](bool culled) {
+    uint64_t kept = 0, largest = 0;
+    size_t lights = 0;
+    for (size_t l = 0; l < faces.size(); ++l) {
+      if (!faces[l]) continue;
+      ++lights;
+      const uint8_t in_view = culled ? faces_in_view(triangles, *faces[l], rects[l]) : uint8_t(0x3F);
+      for (int f = 0; f < 6; ++f) {
+        const PixelRect& r = rects[l][size_t(f)];
+        const uint64_t texels =
+            empty(r) || !(in_view >> f & 1) ? 0 : uint64_t(r.x1 - r.x0 + 1) * uint64_t(r.y1 - r.y0 + 1);
+        kept += texels;
+        largest = std::max(largest, texels);
+      }
+    }
+    return std::tuple{kept, largest, lights};
+  };
+  auto [kept, largest, lights] = check(false);
+  if (!shadow_maps_fit(options, kept, largest, held)) std::tie(kept, largest, lights) = check(true);
   check_shadow_map_memory(options, map_size, lights, kept, largest, held);
 }
 }  // namespace

@@ -84,6 +84,20 @@ FaceRects whole_faces(int size) {
   return r;
 }
 
+uint8_t faces_in_view(const std::vector<RasterTriangle>& triangles, const CubeFaces& faces, const FaceRects& rects) {
+  uint8_t wanted = 0, found = 0;
+  std::array<Window, 6> windows;
+  for (int f = 0; f < 6; ++f) {
+    wanted |= uint8_t(!empty(rects[size_t(f)]) << f);
+    windows[size_t(f)] = window(rects[size_t(f)], faces.size());
+  }
+  for (size_t i = 0; i < triangles.size() && found != wanted; ++i)
+    for (int f = 0; f < 6; ++f)
+      if ((wanted & ~found) >> f & 1 && !outside_face(triangles[i], faces.camera(f), windows[size_t(f)]))
+        found |= uint8_t(1 << f);
+  return found;
+}
+
 CubeShadowMap::CubeShadowMap(const std::vector<RasterTriangle>& triangles, glm::dvec3 light, double scene_radius,
                              int size, int threads, Counters& counters)
     : CubeShadowMap(triangles, CubeFaces(light, scene_radius, size), whole_faces(size), threads, counters) {}

@@ -41,6 +41,10 @@ using FaceRects = std::array<PixelRect, 6>;
 FaceRects whole_faces(int size);
 inline bool empty(const PixelRect& r) { return r.x1 < r.x0 || r.y1 < r.y0; }
 
+// The faces (bit f) with some triangle in view within rects[f]: the only faces a CubeShadowMap keeps texels of (the
+// others read as lit). One pass over the triangles, stopping once every face has one: for the memory estimate.
+uint8_t faces_in_view(const std::vector<RasterTriangle>& triangles, const CubeFaces& faces, const FaceRects& rects);
+
 class CubeShadowMap {
  public:
   // Every texel of every face.

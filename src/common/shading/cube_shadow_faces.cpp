@@ -10,9 +10,19 @@ int shadow_map_size(const RenderOptions& options, const Camera& camera) {
   return std::clamp(std::max(camera.width, camera.height), 256, 2048);
 }
 
+namespace {
+uint64_t shadow_map_bytes(uint64_t kept, uint64_t largest) {
+  return bytes_plus(bytes_times(kept, sizeof(float)), bytes_times(largest, sizeof(double) + 4));
+}
+}  // namespace
+
+bool shadow_maps_fit(const RenderOptions& options, uint64_t kept, uint64_t largest, uint64_t held) {
+  return options.memory.allows(bytes_plus(shadow_map_bytes(kept, largest), held));
+}
+
 void check_shadow_map_memory(const RenderOptions& options, int size, size_t lights, uint64_t kept, uint64_t largest,
                              uint64_t held) {
-  const uint64_t need = bytes_plus(bytes_times(kept, sizeof(float)), bytes_times(largest, sizeof(double) + 4));
+  const uint64_t need = shadow_map_bytes(kept, largest);
   if (options.memory.allows(bytes_plus(need, held))) return;
   const std::string side = std::to_string(size);
   const std::string who = (options.shadow_map_size > 0 ? "--shadow-map-size " + side

@@ -18,6 +18,8 @@ int shadow_map_size(const RenderOptions& options, const Camera& camera);
 // lights: "--shadow-map-size 8192 with 8 lights needs about 12.0 GiB of shadow maps, over the memory budget ...".
 void check_shadow_map_memory(const RenderOptions& options, int size, size_t lights, uint64_t kept, uint64_t largest,
                              uint64_t held);
+// Whether such maps fit (the same estimate, no message).
+bool shadow_maps_fit(const RenderOptions& options, uint64_t kept, uint64_t largest, uint64_t held);
 
 // Face `face` (0..5: +x, -x, +y, -y, +z, -z) of the cube around `light`: a square 90-degree camera.
 CameraFrame cube_face_camera(const glm::dvec3& light, int face, int size, double near_plane, double far_plane = 1e30);
