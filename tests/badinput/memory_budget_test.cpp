@@ -29,8 +29,8 @@ struct PeakRun {
 
 // The CLI in a child of its own, whose own peak resident memory wait4 reports.
 PeakRun run_cli_measured(const std::string& args, const std::filesystem::path& dir) {
-  const std::string cmd = "exec \"" + std::string(RASTRAY_CLI) + "\" " + args + " >" + quote(dir / "run.out") +
-                          " 2>" + quote(dir / "run.err") + " </dev/null";
+  const std::string cmd = "exec \"" + std::string(RASTRAY_CLI) + "\" " + args + " >" + quote(dir / "run.out") + " 2>" +
+                          quote(dir / "run.err") + " </dev/null";
   PeakRun run;
   pid_t pid = ::fork();
   if (pid == 0) {
@@ -121,9 +121,8 @@ TEST(MemoryBudget, AJsonDocumentIsCountedBeforeItIsParsed) {
   std::string positions;
   for (int i = 0; i < 500000; ++i) positions += (i ? ",[0,0,0]" : "[0,0,0]");
   write_bytes(dir / "s.json", R"({"meshes": [{"positions": [)" + positions + R"(], "triangles": [[0, 1, 2]]}]})");
-  PeakRun run = run_cli_measured("render " + quote(dir / "s.json") + " --out " + quote(dir / "o.png") +
-                                     " --memory-budget 64M",
-                                 dir);
+  PeakRun run = run_cli_measured(
+      "render " + quote(dir / "s.json") + " --out " + quote(dir / "o.png") + " --memory-budget 64M", dir);
   expect_refused_early(run, {"s.json needs about", "to parse (", "JSON values)"}, 64);
   EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
   // Counted outside strings only.
@@ -136,25 +135,27 @@ TEST(MemoryBudget, AJsonDocumentIsCountedBeforeItIsParsed) {
 }
 
 TEST(MemoryBudget, ShadowMapsOfEightLightsAt8192AreRefusedNamingTheOption) {
-  // 8 lights x 6 faces x 8192^2 texels x 4 bytes = 12.0 GiB: within the option's range, over most machines.
+  // 8 lights x 6 faces x 8192^2 texels x 4 bytes = 12.0 GiB if every face kept its texels; the faces that see the
+  // quad and the sphere keep 3.5 GiB (measured: 3.5 GiB peak when it runs), over a 2 GiB budget.
   auto dir = temp_dir();
   std::string lights;
-  for (int l = 0; l < 8; ++l) lights += std::string(l ? "," : "") + R"({"position": [)" + std::to_string(l) + ", 3, 1]}";
+  for (int l = 0; l < 8; ++l)
+    lights += std::string(l ? "," : "") + R"({"position": [)" + std::to_string(l) + ", 3, 1]}";
   write_bytes(dir / "s.json", R"({"meshes": [{"shape": "quad", "corner": [-1, 0, -1], "u": [0, 0, 2], "v": [2, 0, 0]}],
     "spheres": [{"center": [0, 0.5, 0], "radius": 0.5}], "camera": {"eye": [0, 2, 4], "target": [0, 0, 0]},
     "lights": [)" + lights + "]}");
   PeakRun run = run_cli_measured("render " + quote(dir / "s.json") + " --renderer raster --size 64x48 --out " +
-                                     quote(dir / "o.png") + " --shadow-map-size 8192 --memory-budget 4G",
+                                     quote(dir / "o.png") + " --shadow-map-size 8192 --memory-budget 2G",
                                  dir);
-  expect_refused_early(run, {"--shadow-map-size 8192 with 8 lights needs about 12.", "GiB of shadow maps", "4.0 GiB"},
-                       4096);
+  expect_refused_early(run, {"--shadow-map-size 8192 with 8 lights needs about 3.5 GiB of shadow maps", "2.0 GiB"},
+                       2048);
   EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
-  // Mesa's shadow maps (when this build has it) are the same size and refused by the same rule.
+  // Mesa's (when this build has it) keep every face, 12 GiB, and are refused by the same rule.
   PeakRun gl = run_cli_measured("render " + quote(dir / "s.json") + " --renderer gl --size 64x48 --out " +
-                                    quote(dir / "o.png") + " --shadow-map-size 8192 --memory-budget 4G",
+                                    quote(dir / "o.png") + " --shadow-map-size 8192 --memory-budget 2G",
                                 dir);
-  if (gl.result.err.find("gl") == std::string::npos || gl.result.err.find("not available") == std::string::npos)
-    expect_refused_early(gl, {"--shadow-map-size 8192 with 8 lights", "of shadow maps"}, 4096);
+  if (gl.result.err.find("has no OSMesa") == std::string::npos)
+    expect_refused_early(gl, {"--shadow-map-size 8192 with 8 lights needs about 12.", "of shadow maps"}, 2048);
 }
 
 TEST(MemoryBudget, TenToriAtTessellation4096AreRefusedNamingTheOption) {
@@ -167,14 +168,15 @@ TEST(MemoryBudget, TenToriAtTessellation4096AreRefusedNamingTheOption) {
   write_bytes(dir / "s.json", R"({"tori": [)" + tori + R"(], "camera": {"eye": [13, 5, 20], "target": [13, 0, 0]},
     "lights": [{"position": [0, 5, 5]}]})");
   for (const char* renderer : {"raster", "gl"}) {
-    PeakRun run = run_cli_measured("render " + quote(dir / "s.json") + " --renderer " + renderer +
-                                       " --size 64x48 --out " + quote(dir / "o.png") +
-                                       " --tessellation 4096 --memory-budget 2G",
-                                   dir);
-    if (std::string(renderer) == "gl" && run.result.err.find("not available") != std::string::npos) continue;
+    PeakRun run =
+        run_cli_measured("render " + quote(dir / "s.json") + " --renderer " + renderer + " --size 64x48 --out " +
+                             quote(dir / "o.png") + " --tessellation 4096 --memory-budget 2G",
+                         dir);
+    if (std::string(renderer) == "gl" && run.result.err.find("has no OSMesa") != std::string::npos) continue;
     SCOPED_TRACE(renderer);
-    expect_refused_early(run, {"--tessellation 4096 with 10 tori, cylinders and capsules needs about",
-                               "of triangles to draw (170885120 of them)", "2.0 GiB"},
+    expect_refused_early(run,
+                         {"--tessellation 4096 with 10 tori, cylinders and capsules needs about",
+                          "of triangles to draw (170885120 of them)", "2.0 GiB"},
                          2048);
   }
   // The raycaster solves the tori and draws no tessellation: it renders.
@@ -193,17 +195,16 @@ TEST(MemoryBudget, ATextureIsChargedFromItsHeaderBeforeItIsDecoded) {
                                    "IEND" + be32(0));
   write_bytes(dir / "s.json", R"({"materials": {"wood": {"texture": "big.png"}},
     "spheres": [{"center": [0, 0, 0], "radius": 1, "material": "wood"}], "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}})");
-  PeakRun run = run_cli_measured("render " + quote(dir / "s.json") + " --out " + quote(dir / "o.png") +
-                                     " --memory-budget 64M",
-                                 dir);
+  PeakRun run = run_cli_measured(
+      "render " + quote(dir / "s.json") + " --out " + quote(dir / "o.png") + " --memory-budget 64M", dir);
   expect_refused_early(run, {"big.png: a 4096x4096 texture needs about", "to decode and keep"}, 64);
   // A header claiming 60000x60000 is still refused by the texture side limit, whatever the budget.
   write_bytes(dir / "big.png", "\x89PNG\r\n\x1a\n"s + be32(13) + "IHDR" + be32(60000) + be32(60000) +
                                    "\x08\x02\x00\x00\x00"s + be32(0) + be32(4) + "IDATjunk" + be32(0) + be32(0) +
                                    "IEND" + be32(0));
-  expect_bad_input(run_cli("render " + quote(dir / "s.json") + " --out " + quote(dir / "o.png") +
-                           " --memory-budget none"),
-                   {"big.png: the image is 60000x60000, larger than the texture limit of 8192x8192"});
+  expect_bad_input(
+      run_cli("render " + quote(dir / "s.json") + " --out " + quote(dir / "o.png") + " --memory-budget none"),
+      {"big.png: the image is 60000x60000, larger than the texture limit of 8192x8192"});
 }
 
 TEST(MemoryBudget, FrameBuffersAndSamplesAreRefusedBeforeLoading) {
@@ -217,8 +218,7 @@ TEST(MemoryBudget, FrameBuffersAndSamplesAreRefusedBeforeLoading) {
                                             " --size 640x480 --spp 256 --memory-budget 1G",
                                         dir),
                        {"--spp 256 at 640x480: the samples' frame of 10240x7680", "7.3 GiB"}, 1024);
-  expect_bad_input(run_cli("render " + quote(dir / "m.obj") + " --out " + quote(dir / "o.png") +
-                           " --memory-budget 0"),
+  expect_bad_input(run_cli("render " + quote(dir / "m.obj") + " --out " + quote(dir / "o.png") + " --memory-budget 0"),
                    {"--memory-budget", "expected a size from 1M to 1024T", "got 0"});
 }
 
@@ -231,9 +231,8 @@ TEST(MemoryBudget, TheRaycastersStructureIsEstimatedAtItsEntry) {
     triangles += std::string(i ? "," : "") + "[" + std::to_string(3 * i) + "," + std::to_string(3 * i + 1) + "," +
                  std::to_string(3 * i + 2) + "]";
   }
-  Scene scene = parse_scene_json(R"({"meshes": [{"positions": [)" + positions + R"(], "triangles": [)" + triangles +
-                                     "]}]}",
-                                 ".", "t.json");
+  Scene scene = parse_scene_json(
+      R"({"meshes": [{"positions": [)" + positions + R"(], "triangles": [)" + triangles + "]}]}", ".", "t.json");
   scene.camera.width = scene.camera.height = 8;
   RenderOptions options;
   options.memory = MemoryBudget::of(1ull << 20);

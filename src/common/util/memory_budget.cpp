@@ -93,20 +93,20 @@ void MemoryBudget::check(uint64_t need, std::string_view who, std::string_view w
   const uint64_t total = bytes_plus(need, held);
   if (!limited() || total <= bytes_) return;
   // What the run holds already is said when it is more than a tenth of the total (else it changes nothing).
-  std::string with = held > total / 10 ? " (" + memory_text(total) + " with the " + memory_text(held) +
-                                             " the run holds already)"
-                                       : "";
+  std::string with =
+      held > total / 10 ? " (" + memory_text(total) + " with the " + memory_text(held) + " the run holds already)" : "";
   throw InputError(std::string(who) + " needs about " + memory_text(need) + (what.empty() ? "" : " ") +
-                   std::string(what) + with +
-                   ", over the memory budget of " + memory_text(bytes_) + " (--memory-budget)");
+                   std::string(what) + with + ", over the memory budget of " + memory_text(bytes_) +
+                   " (--memory-budget)");
 }
 
 std::string memory_budget_problem(std::string_view text) {
   if (text == "none") return "";
   const double bytes = size_in_bytes(text);
   if (bytes >= double(kMinMemoryBudget) && bytes <= double(kMaxMemoryBudget)) return "";
-  const std::string expected = "expected a size from 1M to 1024T (bytes, or with K, M, G or T: powers of "
-                               "1024), e.g. 4G or 512M, or none, got ";
+  const std::string expected =
+      "expected a size from 1M to 1024T (bytes, or with K, M, G or T: powers of "
+      "1024), e.g. 4G or 512M, or none, got ";
   return expected + shown_text(std::string(text));
 }
 

@@ -20,12 +20,23 @@ JsonCounts count_json(std::string_view text) {
       continue;
     }
     switch (ch) {
-      case '"': in_string = true, ++c.strings; break;
-      case '[': ++c.arrays, ++c.values; break;  // its first element, if any
-      case '{': ++c.objects; break;
-      case ',': ++c.values; break;  // the next element (or member: counted twice, an upper bound)
-      case ':': ++c.members, ++c.values; break;
-      default: break;
+      case '"':
+        in_string = true, ++c.strings;
+        break;
+      case '[':
+        ++c.arrays, ++c.values;
+        break;  // its first element, if any
+      case '{':
+        ++c.objects;
+        break;
+      case ',':
+        ++c.values;
+        break;  // the next element (or member: counted twice, an upper bound)
+      case ':':
+        ++c.members, ++c.values;
+        break;
+      default:
+        break;
     }
   }
   return c;
