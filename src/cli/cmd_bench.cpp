@@ -84,7 +84,8 @@ int run_bench(BenchArgs& a) {
     if (name == "default") name.clear();  // the built-in scene by name, beside others in one run
     std::optional<Scene> generated = bench::generated_scene(name, width, height);
     double load_s = 0;
-    Scene scene = generated ? std::move(*generated) : load_scene_for(name, a.common.size, load_s, a.common.render.memory);
+    Scene scene =
+        generated ? std::move(*generated) : load_scene_for(name, a.common.size, load_s, a.common.render.memory);
     refuse_folder_onto_input(a.out.empty() ? "--scaling" : "--out", folder, kBenchFiles, scene.input_files);
     std::string label = name.empty() ? "default scene" : name;
     bench::SceneBench b = bench::bench_scene(label, scene, options);

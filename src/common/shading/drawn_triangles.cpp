@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/image/frame_limits.h"
 #include "common/scene/analytic_meshes.h"
 #include "common/scene/analytic_shape.h"
-#include "common/image/frame_limits.h"
 #include "common/scene/scene_memory.h"
 #include "common/scene/shapes.h"
 #include "common/util/huge_pages.h"
@@ -57,9 +57,9 @@ void check_drawn_memory(const Scene& scene, const CameraFrame& cam, const Render
   for (const AnalyticShape& shape : scene.analytic)
     tessellated += shapes::analytic_mesh_triangles(shape, analytic_segments(shape, cam, options));
   const uint64_t drawn = scene.triangles.size() + tessellated;
-  const uint64_t need = bytes_plus(bytes_times(drawn, kRasterTriangleBytes),
-                                   std::max(bytes_times(tessellated, kTessellationBytesPerTriangle),
-                                            bytes_times(drawn, kDrawingBytesPerTriangle)));
+  const uint64_t need = bytes_plus(
+      bytes_times(drawn, kRasterTriangleBytes),
+      std::max(bytes_times(tessellated, kTessellationBytesPerTriangle), bytes_times(drawn, kDrawingBytesPerTriangle)));
   const std::string shapes = std::to_string(scene.analytic.size()) + " tori, cylinders and capsules";
   const std::string spheres = std::to_string(scene.spheres.size()) + " spheres";
   std::string who = tessellated > 0 ? "the scene with its automatic tessellations" : "the scene";
@@ -67,9 +67,11 @@ void check_drawn_memory(const Scene& scene, const CameraFrame& cam, const Render
     who = "--sphere-segments " + std::to_string(options.sphere_segments) + " with " + spheres;
   else if (options.tessellation > 0)
     who = "--tessellation " + std::to_string(options.tessellation) + " with " +
-          (scene.analytic.empty() ? spheres : options.sphere_segments > 0 || scene.spheres.empty() ? shapes
-                                                                                                     : shapes + " and " + spheres);
-  options.memory.check(need, who, "of triangles to draw (" + std::to_string(drawn) + " of them)", scene_and_frame_bytes(scene));
+          (scene.analytic.empty()                                 ? spheres
+           : options.sphere_segments > 0 || scene.spheres.empty() ? shapes
+                                                                  : shapes + " and " + spheres);
+  options.memory.check(need, who, "of triangles to draw (" + std::to_string(drawn) + " of them)",
+                       scene_and_frame_bytes(scene));
 }
 }  // namespace
 

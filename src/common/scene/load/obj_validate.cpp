@@ -258,7 +258,8 @@ class ObjScanner {
 
 }  // namespace
 
-ObjScan scan_obj(std::string_view bytes, const std::string& file, const std::function<void(const ObjCounts&)>& counted) {
+ObjScan scan_obj(std::string_view bytes, const std::string& file,
+                 const std::function<void(const ObjCounts&)>& counted) {
   return ObjScanner(file).run(bytes, counted);
 }
 

@@ -34,8 +34,8 @@ Scene load_scene(const std::filesystem::path& path, const MemoryBudget& budget) 
     return scene;
   }
   if (ext != ".json") throw InputError(path.string() + ": expected a .json scene or " + kMeshFileKinds);
-  Scene scene =
-      parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(), path.string(), budget);
+  Scene scene = parse_scene_json(read_input_file(path, "a JSON scene", kMaxSceneFileBytes), path.parent_path(),
+                                 path.string(), budget);
   scene.input_files.push_back(path.string());
   return scene;
 }
