@@ -55,4 +55,12 @@ uint64_t json_document_bytes(const JsonCounts& c) {
   return bytes_plus(bytes_plus(values, containers), bytes_plus(members, strings));
 }
 
+MemoryBudget check_json_memory(uint64_t file_bytes, std::string_view text, const std::string& origin,
+                               const MemoryBudget& budget) {
+  const JsonCounts counts = count_json(text);
+  const uint64_t document = json_document_bytes(counts), texts = bytes_plus(file_bytes, text.size());
+  budget.check(document, origin, "to parse (" + std::to_string(counts.values) + " JSON values)", texts);
+  return budget.holding(bytes_plus(document, texts));
+}
+
 }  // namespace rastray

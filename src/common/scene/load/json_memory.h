@@ -3,7 +3,10 @@
 // alone does not bound it (common/util/memory_budget.h; docs/robustness.md, "Limits").
 #pragma once
 #include <cstdint>
+#include <string>
 #include <string_view>
+
+#include "common/util/memory_budget.h"
 
 namespace rastray {
 
@@ -20,5 +23,14 @@ JsonCounts count_json(std::string_view text);
 // growth by doubling leaves them, and the allocator's 16 bytes a block), and of the scene's vertex arrays a
 // value can become. The text itself is not included.
 uint64_t json_document_bytes(const JsonCounts& counts);
+
+// Refuses `text` (a copy of the file's `file_bytes`) before it is parsed when its document would pass `budget`,
+// naming `origin`; returns the budget holding the document and both texts, for what is read while it lives.
+MemoryBudget check_json_memory(uint64_t file_bytes, std::string_view text, const std::string& origin,
+                               const MemoryBudget& budget);
+
+// A procedural shape's bytes per triangle while it is made and joins the scene: MeshData's double vertices and
+// indices, the scene's float ones, at up to twice their size (measured: 4193408 triangles of a grid, 331 MB peak).
+inline constexpr uint64_t kShapeBytesPerTriangle = 128;
 
 }  // namespace rastray

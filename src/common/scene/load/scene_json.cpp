@@ -45,9 +45,6 @@ std::string line_column(const std::string& text, size_t offset) {
 // Largest procedural texture side, and most triangles one procedural shape may make.
 constexpr int kMaxProceduralTextureSide = 4096;
 constexpr long long kMaxShapeTriangles = 1ll << 22;
-// A procedural shape's bytes per triangle while it is made and joins the scene: MeshData's double vertices and
-// indices, the scene's float ones, at up to twice their size (measured: 4194304 triangles of a grid, 331 MB peak).
-constexpr uint64_t kShapeBytesPerTriangle = 128;
 
 bool fits_float3(const glm::dvec3& v) { return fits_float(v.x) && fits_float(v.y) && fits_float(v.z); }
 
@@ -275,7 +272,7 @@ struct SceneParser {
     if (triangles > kMaxShapeTriangles)
       throw InputError(f.field(key) + ": this would make " + std::to_string(triangles) +
                        " triangles, more than the limit of " + std::to_string(kMaxShapeTriangles) + " for one shape");
-    while_parsing.check(uint64_t(triangles) * kShapeBytesPerTriangle, f.field(key),
+    while_parsing.check(uint64_t(triangles) * kShapeBytesPerTriangle, f.field(key),  // json_memory.h
                         "for its " + std::to_string(triangles) + " triangles", scene_bytes(scene));
   }
 
@@ -465,10 +462,7 @@ struct SceneParser {
 Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& base_dir, const std::string& origin,
                        const MemoryBudget& budget) {
   std::string text(checked_text(bytes, origin, "JSON"));  // no UTF-16, no binary, no byte-order mark
-  // The document is counted on the text before it is parsed (json_memory.h); the text and its copy are held.
-  const JsonCounts counts = count_json(text);
-  const uint64_t document = json_document_bytes(counts), texts = bytes.size() + text.size();
-  budget.check(document, origin, "to parse (" + std::to_string(counts.values) + " JSON values)", texts);
+  const MemoryBudget while_parsing = check_json_memory(bytes.size(), text, origin, budget);  // json_memory.h
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
@@ -491,7 +485,7 @@ Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& ba
     throw InputError(origin + ": " + (at == std::string::npos ? "" : line_column(text, at) + ": ") + "the number " +
                      shortened(number) + " is out of range, expected a finite number");
   }
-  SceneParser parser{base_dir, origin, budget, budget.holding(bytes_plus(document, texts)), Scene{}, {}, {}};
+  SceneParser parser{base_dir, origin, budget, while_parsing, Scene{}, {}, {}};
   parser.scene.name = std::filesystem::path(origin).stem().string();
   parser.parse(root);
   limit_warnings(parser.scene.warnings, origin);
