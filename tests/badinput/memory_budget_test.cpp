@@ -47,13 +47,24 @@ PeakRun run_cli_measured(const std::string& args, const std::filesystem::path& d
   return run;
 }
 
-// Refused with one line naming `fragments`, and the child's peak well under `budget_mib`: the estimate came first.
+// The program's own peak on one triangle (its libraries, its start-up: about 15 MiB, more under a sanitizer).
+long program_peak_kib() {
+  static const long peak = [] {
+    auto dir = temp_dir();
+    write_bytes(dir / "t.obj", triangle_obj());
+    return run_cli_measured("render " + quote(dir / "t.obj") + " --size 16x12 --out " + quote(dir / "t.png"), dir)
+        .peak_kib;
+  }();
+  return peak;
+}
+
+// Refused with one line naming `fragments`, and the child's peak within half of `budget_mib` of the program's own:
+// the estimate came first (the refused allocation would have taken the budget and more).
 void expect_refused_early(const PeakRun& run, std::initializer_list<std::string> fragments, long budget_mib) {
   expect_bad_input(run.result, fragments);
   EXPECT_NE(run.result.err.find("over the memory budget"), std::string::npos) << run.result.err;
-  // The program alone (its libraries, a small scene) is about 10 to 30 MiB resident; half the budget is far below
-  // what the refused allocation would have taken (the budget and more).
-  EXPECT_LT(run.peak_kib, budget_mib * 1024 / 2) << "peak " << run.peak_kib << " KiB for: " << run.result.err;
+  EXPECT_LT(run.peak_kib, program_peak_kib() + budget_mib * 1024 / 2)
+      << "peak " << run.peak_kib << " KiB (the program alone " << program_peak_kib() << ") for: " << run.result.err;
 }
 
 TEST(MemoryBudget, SizesAsTheOptionTakesThem) {
