@@ -1,5 +1,5 @@
 // One memory budget per run: how many bytes a run's large allocations may hold at once, and the check each of
-// them makes before it allocates. Every estimate is an upper bound computed from what is known beforehand (a
+// them makes before it allocates. Each estimate is an upper bound of what it counts, from what is known first (a
 // file's size and a scan of its text, an image header, an option and the scene's counts), so a run that would
 // pass the budget stops with one line naming the file or the option, never at the allocator ("out of memory",
 // or the kernel's OOM killer). The default is 3/4 of what this machine (or its cgroup, or RLIMIT_AS) allows;
