@@ -47,10 +47,13 @@ PeakRun run_cli_measured(const std::string& args, const std::filesystem::path& d
   return run;
 }
 
-// The program's own peak on one triangle (its libraries, its start-up: about 15 MiB, more under a sanitizer).
+// The program's own peak on one triangle (its libraries, its start-up: about 15 MiB, more under a sanitizer),
+// measured once in a folder of its own beside the test's.
 long program_peak_kib() {
   static const long peak = [] {
-    auto dir = temp_dir();
+    const std::filesystem::path dir =
+        std::filesystem::path(RASTRAY_BINARY_DIR) / "test_output" / "MemoryBudget.program";
+    std::filesystem::create_directories(dir);
     write_bytes(dir / "t.obj", triangle_obj());
     return run_cli_measured("render " + quote(dir / "t.obj") + " --size 16x12 --out " + quote(dir / "t.png"), dir)
         .peak_kib;
@@ -63,8 +66,9 @@ long program_peak_kib() {
 void expect_refused_early(const PeakRun& run, std::initializer_list<std::string> fragments, long budget_mib) {
   expect_bad_input(run.result, fragments);
   EXPECT_NE(run.result.err.find("over the memory budget"), std::string::npos) << run.result.err;
-  EXPECT_LT(run.peak_kib, program_peak_kib() + budget_mib * 1024 / 2)
-      << "peak " << run.peak_kib << " KiB (the program alone " << program_peak_kib() << ") for: " << run.result.err;
+  const long program = program_peak_kib();
+  EXPECT_LT(run.peak_kib, program + budget_mib * 1024 / 2)
+      << "peak " << run.peak_kib << " KiB (the program alone " << program << ") for: " << run.result.err;
 }
 
 TEST(MemoryBudget, SizesAsTheOptionTakesThem) {
