@@ -6,7 +6,7 @@
 #include <string>
 
 #include "common/scene/scene.h"
-#include "common/util/sandboxed_child.h"
+#include "common/util/memory_budget.h"
 
 namespace rastray {
 
@@ -16,9 +16,11 @@ inline constexpr const char* kMeshFileKinds = "an .obj, .ply, .stl, .off, .gltf 
 // Whether `path`'s extension (any case) is one of the mesh formats.
 bool is_mesh_file(const std::filesystem::path& path);
 
-// Appends the mesh at `path` (its format by extension) to `scene`; throws InputError on bad input. `limits`
-// bound the child process that reads the formats other than OBJ (assimp_loader.h).
+// Appends the mesh at `path` (its format by extension) to `scene`; throws InputError on bad input, and when
+// loading it would pass `budget` with what the scene and the budget hold already. The
+// formats other than OBJ are read by a child process whose address space is what is left of the budget
+// (assimp_loader.h).
 void append_mesh_file(Scene& scene, const std::filesystem::path& path, const glm::dmat4& to_world,
-                      int material_override, const ChildLimits& limits = {});
+                      int material_override, const MemoryBudget& budget = {});
 
 }  // namespace rastray
