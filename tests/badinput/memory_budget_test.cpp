@@ -15,6 +15,7 @@
 #include "common/scene/load/scene_loader.h"
 #include "common/util/errors.h"
 #include "common/util/memory_budget.h"
+#include "common/util/sandboxed_child.h"  // RASTRAY_ASAN
 #include "renderers/renderers.h"
 
 using namespace std::string_literals;
@@ -28,9 +29,16 @@ struct PeakRun {
 };
 
 // The CLI in a child of its own, whose own peak resident memory wait4 reports.
+// Under AddressSanitizer freed blocks wait in a quarantine (256 MiB by default) instead of being reused, so the scan's
+// many small freed blocks would count as resident; the child runs without it to measure what the program holds.
 PeakRun run_cli_measured(const std::string& args, const std::filesystem::path& dir) {
-  const std::string cmd = "exec \"" + std::string(RASTRAY_CLI) + "\" " + args + " >" + quote(dir / "run.out") + " 2>" +
-                          quote(dir / "run.err") + " </dev/null";
+#if defined(RASTRAY_ASAN)
+  const std::string env = "ASAN_OPTIONS=\"${ASAN_OPTIONS}:quarantine_size_mb=0\" ";
+#else
+  const std::string env;
+#endif
+  const std::string cmd = env + "exec \"" + std::string(RASTRAY_CLI) + "\" " + args + " >" + quote(dir / "run.out") +
+                          " 2>" + quote(dir / "run.err") + " </dev/null";
   PeakRun run;
   pid_t pid = ::fork();
   if (pid == 0) {
