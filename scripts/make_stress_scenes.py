@@ -226,6 +226,53 @@ def shadow_offset(name, d, s=1.0):
         "lights": [{"position": at([-5, 1.1, 1.5]), "shadows": True}]})
 
 
+def torus_self_shadow():
+    """A torus lying flat, lit low from the side: the near half of the ring shadows the inside of the far half,
+    the only shadow in the scene (docs/stiff_cases.md, case 25; its 50-digit shadows: scripts/exact_shadows.py)."""
+    write("torus_self_shadow", {
+        "camera": {"eye": [0, 2.4, 2.2], "target": [0, 0, 0], "fovy": 45, "width": 96, "height": 72,
+                   "near": 0.01, "far": 20},
+        "materials": {"ring": {"diffuse": [0.9, 0.55, 0.2]}},
+        "tori": [{"center": [0, 0, 0], "axis": [0, 1, 0], "major_radius": 1.0, "minor_radius": 0.3,
+                  "material": "ring"}],
+        "lights": [{"position": [5, 0.8, 0.5], "shadows": True}]})
+
+
+def far_light():
+    """A wall standing on a floor, the light 1.44e8 away behind it (a sun-like point light, exact in float):
+    the wall's shadow must reach its foot, however far the light (docs/stiff_cases.md, case 16)."""
+    write("far_light", {
+        "camera": {"eye": [0.9, 1.1, 2.4], "target": [0, 0.1, 0.6], "fovy": 50, "width": 160, "height": 120,
+                   "near": 0.01, "far": 50},
+        "materials": {"white": WHITE, "wall": {"diffuse": [0.3, 0.5, 0.8]}},
+        "meshes": [
+            {"shape": "quad", "corner": [-4, 0, 4], "u": [8, 0, 0], "v": [0, 0, -8], "material": "white"},
+            {"shape": "quad", "corner": [-2, 0, 0], "u": [4, 0, 0], "v": [0, 2, 0], "material": "wall"}],
+        "lights": [{"position": [0, 1.2e8, -8.0e7], "shadows": True}]})
+
+
+def exact_offset(name, d):
+    """Boxes on a floor with integer corners, an integer light and a camera on dyadic coordinates, moved by
+    (d, d, d): with d an integer below 2^24 every float and double of the scene is exact, so the moved scene is
+    the same geometry and only the arithmetic's own rounding at d may change a colour (docs/stiff_cases.md,
+    case 15)."""
+    at = lambda p: [p[0] + d, p[1] + d, p[2] + d]
+    def box(lo, hi, material):
+        (x0, y0, z0), (x1, y1, z1) = lo, hi
+        quads = [([x0, y0, z1], [x1 - x0, 0, 0], [0, y1 - y0, 0]), ([x1, y0, z0], [x0 - x1, 0, 0], [0, y1 - y0, 0]),
+                 ([x0, y0, z0], [0, 0, z1 - z0], [0, y1 - y0, 0]), ([x1, y0, z1], [0, 0, z0 - z1], [0, y1 - y0, 0]),
+                 ([x0, y1, z1], [x1 - x0, 0, 0], [0, 0, z0 - z1])]
+        return [{"shape": "quad", "corner": at(c), "u": u, "v": v, "material": material} for c, u, v in quads]
+    write(name, {
+        "camera": {"eye": at([2.5, 6.25, 9.5]), "target": at([0.5, 0.75, 0]), "fovy": 45, "width": 256,
+                   "height": 192, "near": 0.125, "far": 64},
+        "materials": {"white": WHITE, "red": {"diffuse": [0.8, 0.25, 0.2], "specular": [0.4, 0.4, 0.4], "shininess": 24},
+                      "blue": {"diffuse": [0.2, 0.35, 0.8], "specular": [0.4, 0.4, 0.4], "shininess": 24}},
+        "meshes": [{"shape": "quad", "corner": at([-6, 0, 6]), "u": [12, 0, 0], "v": [0, 0, -12], "material": "white"}]
+                  + box([-3, 0, -2], [-1, 3, 0], "red") + box([1, 0, 0], [3, 1, 3], "blue"),
+        "lights": [{"position": at([-4, 7, 5]), "shadows": True}]})
+
+
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
     needle_fan()
@@ -245,6 +292,10 @@ def main():
     for label, d in [("0", 0.0), ("1e3", 1e3), ("1e4", 1e4), ("1e5", 1e5), ("1e6", 1e6), ("1e7", 1e7)]:
         shadow_offset("shadow_offset_" + label, d)
     shadow_offset("shadow_scale_1e-6", 0.0, 1e-6)
+    torus_self_shadow()
+    far_light()
+    exact_offset("exact_offset_0", 0)
+    exact_offset("exact_offset_1e7", 10 ** 7)
     shadow_offset("shadow_scale_1e6", 0.0, 1e6)
     (OUT / "nan_vertex.obj").write_text("# a vertex with a NaN coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n")
     (OUT / "inf_vertex.obj").write_text("# a vertex with an infinite coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n")

@@ -90,7 +90,7 @@ void exact_visibility(const Context& k, int x, int y, uint8_t* out) {
   std::optional<ExactPoint> e = exact_point(k, prim, x, y);
   if (!e) return;
   for (size_t l = 0; l < n; ++l)
-    if (needs_shadow_test(k.scene, k.features, e->surface, l)) out[l] = k.truth->blocked(e->p, prim, l) ? 0 : 1;
+    if (needs_shadow_test(k.scene, k.features, e->surface, l)) out[l] = k.truth->blocked(e->surface, l) ? 0 : 1;
 }
 
 struct ShadowVerdict {

@@ -45,14 +45,16 @@ std::optional<glm::dvec3> ShadowTruth::point_on(const CameraFrame& cam, uint32_t
   return ray.origin + hit->t * ray.dir;
 }
 
-bool ShadowTruth::blocked(const glm::dvec3& p, uint32_t own, size_t light) const {
-  geometry::Ray ray{p, glm::dvec3(scene_.lights[light].position) - p};
-  const double t_min = kTruthEpsilon, t_max = 1.0 - 1e-4;  // t_max as shadow_ray(): the light never occludes
-  geometry::RayTriangleTest test{RayTriangleMethod::Watertight, Precision::Double};
-  glm::dvec3 inv = 1.0 / ray.dir;
+bool ShadowTruth::blocked(const SurfaceHit& at, size_t light) const {
+  // The default options: the bound offset in double, the watertight test, the torus's isolating root finder.
+  const RenderOptions exact;
+  const ShadowRay s = shadow_ray(at, scene_.lights[light], exact);
+  const geometry::RayTriangleTest test{RayTriangleMethod::Watertight, Precision::Double};
+  const glm::dvec3 inv = 1.0 / s.ray.dir;
   for (uint32_t prim = 0; prim < boxes_.size(); ++prim) {
-    if (prim == own || !geometry::ray_box(ray, inv, boxes_[prim], t_min, t_max)) continue;
-    if (intersect_primitive(scene_, test, prim, ray, t_min, t_max)) return true;
+    if (prim == at.prim && scene_.is_triangle(prim)) continue;  // a plane cannot shadow itself
+    if (!geometry::ray_box(s.ray, inv, boxes_[prim], s.t_min, s.t_max)) continue;
+    if (occludes(scene_, test, prim, s.ray, s.t_min, s.t_max)) return true;
   }
   return false;
 }

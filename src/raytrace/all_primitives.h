@@ -37,7 +37,7 @@ struct AllPrimitives {
                 Counters& counters) const {
     for (uint32_t p = 0; p < scene.primitive_count(); ++p) {
       ++counters.intersection_tests;
-      if (intersect_primitive(scene, test, p, ray, t_min, t_max)) return true;
+      if (occludes(scene, test, p, ray, t_min, t_max)) return true;
     }
     return false;
   }

@@ -109,7 +109,7 @@ bool Bvh::occluded_scalar(const geometry::Ray& ray, double t_min, double t_max, 
         // Leaf: any hit ends the query.
         for (uint32_t i = n.first; i < n.first + n.count; ++i) {
           ++counters.intersection_tests;
-          if (intersect_primitive(scene_, test, prims_[i], ray, t_min, t_max)) return true;
+          if (occludes(scene_, test, prims_[i], ray, t_min, t_max)) return true;
         }
       } else {
         stack[top++] = n.first;

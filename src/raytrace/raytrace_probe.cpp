@@ -62,9 +62,13 @@ class RayExplainer : public PixelExplainer {
         p.lit = !(bvh_     ? bvh_->occluded(s.ray, s.t_min, s.t_max, test, k)
                   : accel_ ? accel_->occluded(s.ray, s.t_min, s.t_max, test, k)
                            : AllPrimitives{*scene_}.occluded(s.ray, s.t_min, s.t_max, test, k));
-        if (auto blocker = AllPrimitives{*scene_}.closest(s.ray, s.t_min, s.t_max, test, k)) {
-          p.occluder = blocker->prim;
-          p.hit_t = blocker->t;
+        // The nearest primitive that blocks the ray as the loop's query counts blocking (shadow_hit).
+        for (uint32_t prim = 0; prim < scene_->primitive_count(); ++prim) {
+          auto h = shadow_hit(*scene_, test, prim, s.ray, s.t_min, s.t_max);
+          if (h && (p.occluder == kNoPrim || h->t < p.hit_t)) {
+            p.occluder = h->prim;
+            p.hit_t = h->t;
+          }
         }
       }
       out.push_back(p);

@@ -158,11 +158,12 @@ __attribute__((target("avx2"))) bool leaf_occluded(const Scene& scene, const Wid
                                                    double t_max) {
   LaneResults lanes;
   watertight4(leaf, wray, t_min, t_max, lanes);
-  if (lanes.hit) return true;
   static const geometry::RayTriangleTest kTest{RayTriangleMethod::Watertight, Precision::Double};
-  const int scalar = lanes.tie | leaf.scalar_lanes;
+  // A lane's hit still has to clear the triangle's near-origin bound (occludes(), as every shadow loop asks):
+  // hit lanes go to the scalar test too, which gives the lane's bits and then the bound. Only hits pay.
+  const int scalar = lanes.tie | leaf.scalar_lanes | lanes.hit;
   for (int i = 0; i < leaf.count; ++i)
-    if ((scalar >> i & 1) && intersect_primitive(scene, kTest, leaf.prim[i], ray, t_min, t_max)) return true;
+    if ((scalar >> i & 1) && occludes(scene, kTest, leaf.prim[i], ray, t_min, t_max)) return true;
   return false;
 }
 

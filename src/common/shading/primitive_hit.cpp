@@ -5,6 +5,7 @@
 
 #include "common/geometry/ray_sphere.h"
 #include "common/scene/analytic_shape.h"
+#include "common/shading/near_hit_bound.h"
 #include "common/shading/rounding_bound.h"
 
 namespace rastray {
@@ -24,6 +25,24 @@ std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geomet
     t = intersect_shape(*scene.analytic_of(prim), ray, t_min, t_max, test.roots);
   if (!t) return std::nullopt;
   return PrimitiveHit{prim, *t, 0, 0};
+}
+
+std::optional<PrimitiveHit> shadow_hit(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim,
+                                       const geometry::Ray& ray, double t_min, double t_max) {
+  if (prim < scene.triangles.size()) {
+    // One hit at most: take it, then ask whether its t is beyond the rounding near the origin (pbrt-v4 does
+    // the same inside its triangle test). Only a hit pays for the bound.
+    auto h = intersect_primitive(scene, test, prim, ray, t_min, t_max);
+    if (!h) return std::nullopt;
+    const geometry::TrianglePoints p = triangle_points(scene, prim);
+    if (!(h->t > triangle_near_bound(ray, p[0], p[1], p[2], test.precision))) return std::nullopt;
+    return h;
+  }
+  // A curved surface can have a root near the origin and the occluding one beyond it (a torus shadowing
+  // itself): the bound is where the search starts, so the root finder still finds the far one.
+  const double from = std::max(t_min, curved_near_bound(scene, prim, ray, test.roots));
+  if (!(from < t_max)) return std::nullopt;
+  return intersect_primitive(scene, test, prim, ray, from, t_max);
 }
 
 SurfaceHit analytic_or_triangle_surface(const Scene& scene, const PrimitiveHit& hit, const glm::dvec3& point,
@@ -73,10 +92,9 @@ ShadowRay shadow_ray(const SurfaceHit& hit, const PointLight& light, const Rende
     // light is skipped but what lies within that bound (docs/stiff_cases.md, case 15).
     glm::dvec3 o = offset_origin(hit.point, glm::dvec3(hit.geometric_normal), origin_error(hit, options), l);
     s.ray = {o, l - o};
-    // Not 0: the watertight test's t is not conservative near 0 (pbrt-v4 bounds it there), so a triangle in the
-    // surface's own plane -- the other half of a quad -- can be "hit" at t ~ 1e-15 by rounding. The first
-    // kShadowStart of the way is skipped: a fraction, so it moves and scales with the scene, as the offset does.
-    s.t_min = kShadowStart;
+    // From t = 0: nothing is skipped but what occludes() finds within a primitive's rounding of the origin
+    // (a world-space bound, the same at any distance of the light).
+    s.t_min = 0;
     return s;
   }
   // The teaching knob: from the float point, skip t < epsilon (world units) of the way.
@@ -96,6 +114,6 @@ namespace rastray {
 bool needs_shadow_test(const Scene& scene, const Features& features, const SurfaceHit& hit, size_t light) {
   const PointLight& l = scene.lights[light];
   if (!features.shadows || !l.casts_shadows) return false;
-  return glm::dot(hit.normal, l.position - hit.position) > 0;
+  return glm::dot(glm::dvec3(hit.normal), glm::dvec3(l.position) - hit.point) > 0;  // from the point in double
 }
 }  // namespace rastray

@@ -37,6 +37,15 @@ inline bool closer(const Scene& scene, const geometry::RayTriangleTest& test, co
 // Primitive `prim` (triangle, sphere or analytic shape) against the ray, within (t_min, t_max).
 std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geometry::RayTriangleTest& test,
                                                 uint32_t prim, const geometry::Ray& ray, double t_min, double t_max);
+// Primitive `prim`'s hit on a shadow ray within (t_min, t_max), if it blocks the ray: a hit counts only
+// beyond the primitive's near-origin bound (near_hit_bound.h), since nearer than that its t may be the
+// rounding of a surface through the origin. Every loop's shadow query asks this, so they all skip the same.
+std::optional<PrimitiveHit> shadow_hit(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim,
+                                       const geometry::Ray& ray, double t_min, double t_max);
+inline bool occludes(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim, const geometry::Ray& ray,
+                     double t_min, double t_max) {
+  return shadow_hit(scene, test, prim, ray, t_min, t_max).has_value();
+}
 
 // The surface of the hit primitive at `point`: a triangle's at its barycentrics, a sphere's or analytic shape's
 // at the point projected onto it. Depth is left 0.
@@ -45,13 +54,10 @@ SurfaceHit analytic_or_triangle_surface(const Scene& scene, const PrimitiveHit& 
 // The surface at a ray hit; depth is eye-space depth.
 SurfaceHit surface_at(const Scene& scene, const PrimitiveHit& hit, const geometry::Ray& ray, const CameraFrame& cam);
 
-// The bound offset's shadow rays start this fraction of the way to the light (shadow_ray). It covers the
-// rounding of a coplanar neighbour's t for rays down to ~1e-6 rad from its plane, and is the same fraction the
-// referee's exact shadow rays start at (compare/shadow_truth.h).
-inline constexpr double kShadowStart = 1e-9;
-
-// The shadow ray from a visible point toward light `light`: origin at the point, direction to the light
-// (unnormalized), t in (t_min, t_max) with t_max = 1 - 1e-4 so the light itself never occludes.
+// The shadow ray from a visible point toward light `light`: origin off the surface, direction to the light
+// (unnormalized), t in (t_min, t_max) with t_max = 1 - 1e-4 so the light itself never occludes. With the
+// bound offset (the default) t_min is 0: what is skipped near the origin is decided per primitive, by a
+// world-space bound on its test's rounding there (occludes(), near_hit_bound.h), not by a fraction of the way.
 struct ShadowRay {
   geometry::Ray ray;
   double t_min = 0, t_max = 1;

@@ -10,10 +10,11 @@
 namespace rastray {
 
 namespace {
-// Flip both normals toward the viewer: the scenes are not assumed consistently wound.
+// Flip both normals toward the viewer: the scenes are not assumed consistently wound. Seen from the point in
+// double (h.point must be set): the float position can be on the other side of a plane the eye grazes.
 void face_viewer(SurfaceHit& h, const glm::dvec3& eye) {
-  glm::vec3 to_eye = glm::vec3(eye) - h.position;
-  if (glm::dot(h.geometric_normal, to_eye) < 0) h.geometric_normal = -h.geometric_normal;
+  const glm::dvec3 to_eye = eye - h.point;
+  if (glm::dot(glm::dvec3(h.geometric_normal), to_eye) < 0) h.geometric_normal = -h.geometric_normal;
   if (glm::dot(h.normal, h.geometric_normal) < 0) h.normal = -h.normal;
 }
 

@@ -178,7 +178,7 @@ bool KdTree::occluded(const geometry::Ray& ray, double t_min, double t_max, cons
     for (uint32_t i = n.first; i < n.first + n.count; ++i) {
       if (recent.seen(prims_[i])) continue;
       ++counters.intersection_tests;
-      if (intersect_primitive(scene_, test, prims_[i], ray, t_min, t_max)) return hit = true;
+      if (occludes(scene_, test, prims_[i], ray, t_min, t_max)) return hit = true;
     }
     return false;
   };

@@ -111,7 +111,7 @@ bool ObjectBounds::occluded(const geometry::Ray& ray, double t_min, double t_max
     if (!enters(o, ray, inv_dir, t_min, t_max, test)) continue;
     for (uint32_t p = o.first; p < o.first + o.count; ++p) {
       ++counters.intersection_tests;
-      if (intersect_primitive(scene_, test, p, ray, t_min, t_max)) return true;
+      if (occludes(scene_, test, p, ray, t_min, t_max)) return true;
     }
   }
   return false;

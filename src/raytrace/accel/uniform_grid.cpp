@@ -145,7 +145,7 @@ bool UniformGrid::occluded(const geometry::Ray& ray, double t_min, double t_max,
     for (uint32_t i = cell_begin_[cell]; i < cell_begin_[cell + 1]; ++i) {
       if (recent.seen(prims_[i])) continue;
       ++counters.intersection_tests;
-      if (intersect_primitive(scene_, test, prims_[i], ray, t_min, t_max)) return hit = true;
+      if (occludes(scene_, test, prims_[i], ray, t_min, t_max)) return hit = true;
     }
     return false;
   };
