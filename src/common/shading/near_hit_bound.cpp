@@ -10,10 +10,6 @@ namespace rastray {
 
 namespace {
 double max_abs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
-
-// The origin is a computed point: rounding to its own magnitude moves it up to this far on each axis
-// (interpolation or projection, the offset's sum; in float, its conversion to float).
-double origin_rounding(const glm::dvec3& origin, double u) { return gamma(4, u) * max_abs(origin); }
 }  // namespace
 
 double triangle_near_bound(const geometry::Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
@@ -47,10 +43,10 @@ double triangle_near_bound(const geometry::Ray& ray, const glm::dvec3& p0, const
   const double ee = 2 * (gamma(2, u) * mx * my + ey * mx + ex * my);
   // The scaled distance e0 z0 + e1 z1 + e2 z2: three products, two sums of rounded factors; t = that / det.
   const double test = 3 * (gamma(3, u) * me * mz + ee * mz + ez * me) / det;
-  // The origin's own rounding, seen along the triangle's normal, is that much more of the ray's way.
+  // The origin's own error (its point's rounding), seen along the triangle's normal: a plane through the point
+  // (the wall at a floor point on its foot) is crossed within that of the origin, the ray's way across it.
   const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
-  const double n_dot_d = std::abs(glm::dot(n, d));
-  const double origin = origin_rounding(ray.origin, u) * (std::abs(n.x) + std::abs(n.y) + std::abs(n.z)) / n_dot_d;
+  const double origin = glm::dot(glm::abs(n), ray.origin_error) / std::abs(glm::dot(n, d));
   return test + origin;
 }
 
@@ -68,7 +64,8 @@ double shape_magnitude(const geometry::Capsule& c) {
 double curved_near_bound(const Scene& scene, uint32_t prim, const geometry::Ray& ray,
                          const geometry::RootFinding& finding) {
   const double length = glm::length(ray.dir);
-  double world = origin_rounding(ray.origin, kDoubleRoundoff);
+  // The origin's own error, once across (a curved surface's angle to the ray is not known before its root).
+  double world = glm::length(ray.origin_error);
   if (const Sphere* s = scene.sphere_of(prim)) {
     // The compensated roots are a few ulps off; the point's projection onto the sphere is bounded the same.
     world += gamma(8) * (max_abs(glm::dvec3(s->center)) + std::abs(double(s->radius)));

@@ -17,12 +17,12 @@ namespace rastray {
 
 // The triangle's t along `ray` is within this of its exact value wherever the exact t is near 0 (t units):
 // the rounding of the watertight test's sheared vertices, edge values and scaled distance, plus the origin's
-// own rounding (its magnitude) seen along the triangle's normal. `precision` is the test's arithmetic.
+// own error (ray.origin_error) seen along the triangle's normal. `precision` is the test's arithmetic.
 double triangle_near_bound(const geometry::Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
                            Precision precision);
 
 // The same for a sphere or analytic shape (t units): its root's rounding near the origin (or the root
-// finder's tolerance for a torus), plus the origin's own rounding.
+// finder's tolerance for a torus), plus the origin's own error.
 double curved_near_bound(const Scene& scene, uint32_t prim, const geometry::Ray& ray,
                          const geometry::RootFinding& finding);
 

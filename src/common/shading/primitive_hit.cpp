@@ -90,8 +90,10 @@ ShadowRay shadow_ray(const SurfaceHit& hit, const PointLight& light, const Rende
   if (options.shadow_offset == ShadowOffset::Bound) {
     // Off the surface by its error bound, so the ray can start at t = 0: nothing between the point and the
     // light is skipped but what lies within that bound (docs/stiff_cases.md, case 15).
-    glm::dvec3 o = offset_origin(hit.point, glm::dvec3(hit.geometric_normal), origin_error(hit, options), l);
+    const glm::dvec3 err = origin_error(hit, options);
+    glm::dvec3 o = offset_origin(hit.point, glm::dvec3(hit.geometric_normal), err, l);
     s.ray = {o, l - o};
+    s.ray.origin_error = err;  // what the point's rounding may be: shadow_hit skips a surface through it by that
     // From t = 0: nothing is skipped but what occludes() finds within a primitive's rounding of the origin
     // (a world-space bound, the same at any distance of the light).
     s.t_min = 0;
