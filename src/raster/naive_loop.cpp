@@ -47,8 +47,7 @@ std::vector<float> finish_naive(const FrameContext& f, const HitBuffer& best, Fr
           if (!rays[i] || visible[i * lights + l] == 0.0f) continue;
           ++counters[worker].intersection_tests;
           if (shadow_tests) ++shadow_tests[i];  // the band's own pixels: no other worker writes them
-          if (occludes(scene, test, p, rays[i]->ray, rays[i]->t_min, rays[i]->t_max))
-            visible[i * lights + l] = 0.0f;
+          if (occludes(scene, test, p, rays[i]->ray, rays[i]->t_min, rays[i]->t_max)) visible[i * lights + l] = 0.0f;
         }
       }
     });

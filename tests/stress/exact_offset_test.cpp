@@ -40,7 +40,8 @@ ColourChange colour_change(const FrameBuffer& a, const FrameBuffer& b) {
   ColourChange c;
   for (size_t i = 0; i < a.color.size(); ++i) {
     int d = 0;
-    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(srgb_encode(a.color[i][k])) - int(srgb_encode(b.color[i][k]))));
+    for (int k = 0; k < 3; ++k)
+      d = std::max(d, std::abs(int(srgb_encode(a.color[i][k])) - int(srgb_encode(b.color[i][k]))));
     c.largest = std::max(c.largest, d);
     c.pixels += d > 0;
     c.over_two += d > 2;

@@ -12,9 +12,9 @@
 #include <tuple>
 #include <vector>
 
+#include "common/shading/primitive_hit.h"
 #include "compare/mismatch.h"
 #include "compare/shadow_truth.h"
-#include "common/shading/primitive_hit.h"
 #include "renderers/renderers.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
@@ -108,8 +108,9 @@ Verdicts judge(const std::string& name, const std::string& left, const RenderOpt
       if (exact != 'L' && exact != 'S') continue;
       ++v.disputed;
       const bool a_right = (a.shadowed[i] & 1) == (exact == 'S'), b_right = (b.shadowed[i] & 1) == (exact == 'S');
-      const Verdict expected = a_right && !b_right ? Verdict::LeftRight : b_right && !a_right ? Verdict::RightRight
-                                                                                             : Verdict::BothWrong;
+      const Verdict expected = a_right && !b_right   ? Verdict::LeftRight
+                               : b_right && !a_right ? Verdict::RightRight
+                                                     : Verdict::BothWrong;
       v.sided_with_exact += r.verdict[i] == expected;
       EXPECT_EQ(int(r.verdict[i]), int(expected)) << name << " " << label << " pixel " << x << ", " << y;
     }

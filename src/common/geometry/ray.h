@@ -12,9 +12,10 @@ struct Ray {
   // camera's right and down, the same nudge as the rasterizer's top-left rule (+e, +e^2 on the screen).
   glm::dvec3 tie_first{0.8017, 0.5117, 0.3089};
   glm::dvec3 tie_second{-0.2941, 0.7307, -0.6161};
-  // How far the origin may be from the point it stands for, per axis (a shadow ray's surface point carries its
-  // rounding): a surface through that point can be crossed this close to the origin by rounding alone, and a
-  // shadow query does not count such a hit (common/shading/near_hit_bound.h). Zero for a camera ray.
+  // A shadow ray from a surface point (common/shading/near_hit_bound.h): when near_bounded, a shadow query
+  // does not count a hit within the primitive's rounding of the origin, nor within reach of origin_error, how
+  // far the origin may be from the point it stands for, per axis. Off for camera rays and for the epsilon knob.
+  bool near_bounded = false;
   glm::dvec3 origin_error{0};
 };
 

@@ -56,9 +56,7 @@ double shape_magnitude(const geometry::Torus& t) { return glm::length(t.center) 
 double shape_magnitude(const geometry::Cylinder& c) {
   return std::max(glm::length(c.p0), glm::length(c.p1)) + c.radius;
 }
-double shape_magnitude(const geometry::Capsule& c) {
-  return std::max(glm::length(c.p0), glm::length(c.p1)) + c.radius;
-}
+double shape_magnitude(const geometry::Capsule& c) { return std::max(glm::length(c.p0), glm::length(c.p1)) + c.radius; }
 }  // namespace
 
 double curved_near_bound(const Scene& scene, uint32_t prim, const geometry::Ray& ray,

@@ -29,6 +29,7 @@ std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geomet
 
 std::optional<PrimitiveHit> shadow_hit(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim,
                                        const geometry::Ray& ray, double t_min, double t_max) {
+  if (!ray.near_bounded) return intersect_primitive(scene, test, prim, ray, t_min, t_max);  // the epsilon knob
   if (prim < scene.triangles.size()) {
     // One hit at most: take it, then ask whether its t is beyond the rounding near the origin (pbrt-v4 does
     // the same inside its triangle test). Only a hit pays for the bound.
@@ -93,13 +94,15 @@ ShadowRay shadow_ray(const SurfaceHit& hit, const PointLight& light, const Rende
     const glm::dvec3 err = origin_error(hit, options);
     glm::dvec3 o = offset_origin(hit.point, glm::dvec3(hit.geometric_normal), err, l);
     s.ray = {o, l - o};
+    s.ray.near_bounded = true;
     s.ray.origin_error = err;  // what the point's rounding may be: shadow_hit skips a surface through it by that
     // From t = 0: nothing is skipped but what occludes() finds within a primitive's rounding of the origin
     // (a world-space bound, the same at any distance of the light).
     s.t_min = 0;
     return s;
   }
-  // The teaching knob: from the float point, skip t < epsilon (world units) of the way.
+  // The teaching knob: from the float point, skip t < epsilon (world units) of the way, and nothing else (no
+  // bound near the origin: what rounding does there is what the knob shows).
   glm::dvec3 p(hit.position);
   s.ray = {p, l - p};
   double length = glm::length(s.ray.dir);

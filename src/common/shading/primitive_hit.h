@@ -37,9 +37,10 @@ inline bool closer(const Scene& scene, const geometry::RayTriangleTest& test, co
 // Primitive `prim` (triangle, sphere or analytic shape) against the ray, within (t_min, t_max).
 std::optional<PrimitiveHit> intersect_primitive(const Scene& scene, const geometry::RayTriangleTest& test,
                                                 uint32_t prim, const geometry::Ray& ray, double t_min, double t_max);
-// Primitive `prim`'s hit on a shadow ray within (t_min, t_max), if it blocks the ray: a hit counts only
-// beyond the primitive's near-origin bound (near_hit_bound.h), since nearer than that its t may be the
-// rounding of a surface through the origin. Every loop's shadow query asks this, so they all skip the same.
+// Primitive `prim`'s hit on a shadow ray within (t_min, t_max), if it blocks the ray: for a ray from a surface
+// point (ray.near_bounded), a hit counts only beyond the primitive's near-origin bound (near_hit_bound.h),
+// since nearer than that its t may be the rounding of a surface through the origin. Every loop's shadow query
+// asks this, so they all skip the same.
 std::optional<PrimitiveHit> shadow_hit(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim,
                                        const geometry::Ray& ray, double t_min, double t_max);
 inline bool occludes(const Scene& scene, const geometry::RayTriangleTest& test, uint32_t prim, const geometry::Ray& ray,
