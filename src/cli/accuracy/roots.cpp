@@ -160,21 +160,22 @@ void add_row(RootsResult& r, const std::string& label, const std::string& render
   std::snprintf(line, sizeof line, "%s,%s,%.6f,%llu,%.4g,%.4g,%.4g,%.4g\n", label.c_str(), renderer.c_str(), time_s,
                 (unsigned long long)e.silhouette, e.rel_mean, e.rel_max, e.ulps_mean, e.ulps_max);
   r.csv += line;
-  std::printf("%-22s %9.2f %10llu %11.3g %11.3g %11.3g %9s\n", label.c_str(), time_s * 1e3,
-              (unsigned long long)e.silhouette, e.rel_mean, e.rel_max, e.ulps_max,
-              bound ? (std::to_string(100 * bound->rejected / std::max<uint64_t>(1, bound->tested)) + " %").c_str()
-                    : "");
+  std::printf(
+      "%-22s %9.2f %10llu %11.3g %11.3g %11.3g %9s\n", label.c_str(), time_s * 1e3, (unsigned long long)e.silhouette,
+      e.rel_mean, e.rel_max, e.ulps_max,
+      bound ? (std::to_string(100 * bound->rejected / std::max<uint64_t>(1, bound->tested)) + " %").c_str() : "");
 }
 
 // The root finders on the stiff tori: a table and JSON rows.
 void stiff_table(RootsResult& r) {
-  std::printf("\nstiff tori (each ray against a long-double reference root):\n%-14s %-20s %6s %7s %7s %7s %10s %9s\n",
-              "case", "finder", "rays", "missed", "false", "wrong", "ulps max", "ns/ray");
+  std::printf(
+      "\nstiff tori (each ray against the double-double reference root):\n%-16s %-18s %5s %6s %6s %6s %9s %9s %7s\n",
+      "case", "finder", "rays", "missed", "false", "wrong", "ulps med", "ulps max", "ns/ray");
   for (const StiffTorusCase& c : stiff_tori()) {
     for (const RootVariant& v : root_variants()) {
       FinderOnCase f = run_finder(c, v.finding);
-      std::printf("%-14s %-20s %6d %7d %7d %7d %10.3g %9.0f\n", c.name.c_str(), v.label.c_str() + 3, f.rays,
-                  f.missed, f.false_hits, f.wrong_root, f.max_ulps, f.time_ns);
+      std::printf("%-16s %-18s %5d %6d %6d %6d %9.3g %9.3g %7.0f\n", c.name.c_str(), v.label.c_str() + 3, f.rays,
+                  f.missed, f.false_hits, f.wrong_root, f.median_ulps, f.max_ulps, f.time_ns);
       r.stiff.push_back({{"case", c.name},
                          {"what", c.what},
                          {"finder", v.label.substr(3)},
@@ -183,6 +184,7 @@ void stiff_table(RootsResult& r) {
                          {"missed", f.missed},
                          {"false_hits", f.false_hits},
                          {"wrong_root", f.wrong_root},
+                         {"ulps_median", f.median_ulps},
                          {"ulps_max", f.max_ulps},
                          {"ns_per_ray", f.time_ns}});
     }
@@ -204,7 +206,7 @@ int run_roots(const RootsArgs& a) {
   RenderOptions base;
   base.threads = a.threads;
 
-  progress("reference: every pixel's first shape, the torus root polished in long double");
+  progress("reference: every pixel's first shape, each root polished in double-double");
   ShapeHits ref = trace_shapes(shapes, [](const AnalyticShape& s, const geometry::Ray& ray, double lo, double hi) {
     return intersect_shape_reference(s, ray, lo, hi);
   });
@@ -239,8 +241,9 @@ int run_roots(const RootsArgs& a) {
                            {"width", shapes.camera.width},
                            {"height", shapes.camera.height},
                            {"threads", a.threads},
-                           {"reference", "per pixel, the first torus, cylinder or capsule; the torus root by "
-                                         "isolation, then Newton on the quartic in long double"},
+                           {"reference",
+                            "per pixel, the first torus, cylinder or capsule; each root (the torus by "
+                            "isolation) polished by Newton in double-double"},
                            {"variants", r.rows},
                            {"stiff_tori", r.stiff}};
   const std::filesystem::path out(a.out);
@@ -255,7 +258,7 @@ int run_roots(const RootsArgs& a) {
     axes.right_title = "silhouette error against time";
     axes.right_label = "pixels hit on one side only (fraction of pixels; 1e-7: none)";
     axes.left_floor = 1e-17;
-    axes.left_label = "depth error, mean relative to the long-double reference (1e-17: none)";
+    axes.left_label = "depth error, mean relative to the double-double reference (1e-17: none)";
     axes.time_label = "run time of the shapes alone (ms, " + std::to_string(a.threads) + " threads)";
     plot_accuracy(set, out / "roots.png", r.points,
                   "root finding or tessellate: " + report["scene"].get<std::string>() + " at " + a.size, axes);

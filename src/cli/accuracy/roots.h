@@ -1,5 +1,5 @@
 // `rastray accuracy --roots`: the lecture's last slide measured. On a scene's tori, cylinders and capsules,
-// every root finder of the raycaster and every tessellation level of the rasterizer against a long-double
+// every root finder of the raycaster and every tessellation level of the rasterizer against a double-double
 // reference root per pixel: depth error and silhouette error against run time, one plot ("root finding or
 // tessellate"), and the root finders on the stiff tori (a ray grazing the inner equator, a thin torus, a
 // torus 1e5 from the origin).

@@ -1,5 +1,5 @@
 // The stiff tori of `rastray accuracy --roots`: ray sets where a root finder can fail, each ray with its
-// long-double reference root, and how each finder does on them.
+// double-double reference root, and how each finder does on them.
 #pragma once
 #include <string>
 #include <vector>
@@ -16,8 +16,9 @@ struct StiffTorusCase {
   std::vector<geometry::Ray> rays;
 };
 
-// Grazing the inner equator (rays along the axis at R - r + delta), a thin torus (r / R = 1e-3), and the
-// default torus 1e5 from the origin, seen from a camera beside it.
+// Grazing the inner equator (rays along the axis at R - r + delta), thin tori (r / R = 1e-3 and 1e-4), the
+// default torus 1e5 from the origin seen from a camera beside it, and one view at the scales 1e-6, 1 and 1e6
+// and moved 1e5 from the origin.
 std::vector<StiffTorusCase> stiff_tori();
 
 struct FinderOnCase {
@@ -25,7 +26,7 @@ struct FinderOnCase {
   int missed = 0;  // the reference hits, the finder does not
   int false_hits = 0;  // the finder hits where the reference misses
   int wrong_root = 0;  // both hit, but not the same root (relative difference above 1e-6)
-  double max_ulps = 0;  // over the right roots, in double ulps of the reference t
+  double median_ulps = 0, max_ulps = 0;  // over the right roots, in double ulps of the reference t
   double time_ns = 0;  // per ray
 };
 

@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "common/geometry/axis_frame.h"
+#include "common/geometry/double_double.h"
 #include "common/geometry/ray_sphere.h"
+#include "common/geometry/unit_scale.h"
 
 namespace rastray::geometry {
 
@@ -66,9 +68,7 @@ glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
   return l > 0 ? v / l : fallback;
 }
 // Any unit vector perpendicular to a.
-glm::dvec3 perpendicular(const glm::dvec3& a) {
-  return axis_frame(a).e1;
-}
+glm::dvec3 perpendicular(const glm::dvec3& a) { return axis_frame(a).e1; }
 // The cylinder part nearest p: the side, or (with caps) the disc at s = 0 or s = h.
 CylinderPart nearest_part(const Cylinder& cyl, const AxisCoordinates& c) {
   double side = std::abs(glm::length(c.radial) - cyl.radius);
@@ -82,9 +82,12 @@ CylinderPart nearest_part(const Cylinder& cyl, const AxisCoordinates& c) {
 glm::dvec3 cylinder_normal(const Cylinder& cyl, const glm::dvec3& p) {
   AxisCoordinates c = axis_coordinates(cyl.p0, cyl.p1, p);
   switch (nearest_part(cyl, c)) {
-    case CylinderPart::Cap0: return -c.a;
-    case CylinderPart::Cap1: return c.a;
-    default: return unit_or(c.radial, perpendicular(c.a));
+    case CylinderPart::Cap0:
+      return -c.a;
+    case CylinderPart::Cap1:
+      return c.a;
+    default:
+      return unit_or(c.radial, perpendicular(c.a));
   }
 }
 
@@ -93,20 +96,28 @@ glm::dvec3 cylinder_project(const Cylinder& cyl, const glm::dvec3& p) {
   double s = std::clamp(c.s, 0.0, c.h);
   glm::dvec3 radial = c.radial;
   switch (nearest_part(cyl, c)) {
-    case CylinderPart::Cap0: s = 0; break;
-    case CylinderPart::Cap1: s = c.h; break;
-    default: radial = cyl.radius * unit_or(c.radial, perpendicular(c.a));
+    case CylinderPart::Cap0:
+      s = 0;
+      break;
+    case CylinderPart::Cap1:
+      s = c.h;
+      break;
+    default:
+      radial = cyl.radius * unit_or(c.radial, perpendicular(c.a));
   }
   if (glm::length(radial) > cyl.radius) radial = cyl.radius * glm::normalize(radial);
   return cyl.p0 + s * c.a + radial;
 }
 
-std::optional<double> ray_capsule(const Ray& ray, const Capsule& cap, double t_min, double t_max) {
-  std::optional<double> best;
-  auto consider = [&](std::optional<double> t) {
-    if (t && (!best || *t < *best)) best = t;
+namespace {
+// The capsule's first hit and the part it is on: the tube (Side), or the sphere at p0 (Cap0) or p1 (Cap1).
+std::optional<CylinderHit> capsule_hit(const Ray& ray, const Capsule& cap, double t_min, double t_max) {
+  std::optional<CylinderHit> best;
+  auto consider = [&](double t, CylinderPart part) {
+    if (!best || t < best->t) best = CylinderHit{t, part};
   };
-  if (auto side = ray_cylinder(ray, Cylinder{cap.p0, cap.p1, cap.radius, false}, t_min, t_max)) consider(side->t);
+  if (auto side = ray_cylinder(ray, Cylinder{cap.p0, cap.p1, cap.radius, false}, t_min, t_max))
+    consider(side->t, CylinderPart::Side);
   glm::dvec3 axis = cap.p1 - cap.p0;
   for (int end = 0; end < 2; ++end) {
     const glm::dvec3& c = end ? cap.p1 : cap.p0;
@@ -116,10 +127,54 @@ std::optional<double> ray_capsule(const Ray& ray, const Capsule& cap, double t_m
       if (!(t > t_min && t < t_max)) continue;
       // Only the half-sphere beyond its end of the segment (the other half lies inside the tube).
       double s = glm::dot(ray.origin + t * ray.dir - c, axis);
-      if (end ? s >= 0 : s <= 0) consider(t);
+      if (end ? s >= 0 : s <= 0) consider(t, end ? CylinderPart::Cap1 : CylinderPart::Cap0);
     }
   }
   return best;
+}
+
+// A root of part `part` of the tube of radius r round p0 p1 (its side, the disc at p0 or p1 with `discs`, else
+// the sphere there) polished in double-double. Scaled by the power of two nearest 1 / r (exact; t unchanged):
+// the side's equation compares the squared distance from the axis with r^2, so r sets its size.
+double polish_tube_root(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1, double r, CylinderPart part,
+                        bool discs, double t, double t_min, double t_max) {
+  const double k = unit_scale(r);
+  const glm::dvec3 o = k * ray.origin, d = k * ray.dir;
+  DD a[3];
+  for (int i = 0; i < 3; ++i) a[i] = exact_difference(k * p1[i], k * p0[i]);
+  const DD aa = dot(a, a), r2 = DD(k * r) * (k * r);
+  const glm::dvec3 ah(a[0].hi, a[1].hi, a[2].hi);
+  const double ad = glm::dot(ah, d);
+  return newton_polish(t, t_min, t_max, [&](const DD& x) {
+    DD q[3];
+    const glm::dvec3& from = part == CylinderPart::Cap1 && !discs ? p1 : p0;
+    ray_point(o, k * from, x, d, q);
+    const glm::dvec3 qh(q[0].hi, q[1].hi, q[2].hi);
+    const DD qa = dot(q, a);
+    if (part == CylinderPart::Side)  // (a.a) |q|^2 - (q.a)^2 - r^2 (a.a): (a.a) times (distance from the axis^2 - r^2)
+      return std::pair<DD, double>{aa * dot(q, q) - qa * qa - r2 * aa, 2 * aa.hi * glm::dot(qh, d) - 2 * qa.hi * ad};
+    if (discs)  // the plane q.a = 0 or q.a = a.a
+      return std::pair<DD, double>{part == CylinderPart::Cap1 ? qa - aa : qa, ad};
+    return std::pair<DD, double>{dot(q, q) - r2, 2 * glm::dot(qh, d)};  // the end sphere |q|^2 = r^2
+  });
+}
+}  // namespace
+
+std::optional<double> ray_capsule(const Ray& ray, const Capsule& cap, double t_min, double t_max) {
+  auto hit = capsule_hit(ray, cap, t_min, t_max);
+  return hit ? std::optional<double>(hit->t) : std::nullopt;
+}
+
+std::optional<CylinderHit> ray_cylinder_reference(const Ray& ray, const Cylinder& cyl, double t_min, double t_max) {
+  auto hit = ray_cylinder(ray, cyl, t_min, t_max);
+  if (hit) hit->t = polish_tube_root(ray, cyl.p0, cyl.p1, cyl.radius, hit->part, true, hit->t, t_min, t_max);
+  return hit;
+}
+
+std::optional<double> ray_capsule_reference(const Ray& ray, const Capsule& cap, double t_min, double t_max) {
+  auto hit = capsule_hit(ray, cap, t_min, t_max);
+  if (!hit) return std::nullopt;
+  return polish_tube_root(ray, cap.p0, cap.p1, cap.radius, hit->part, false, hit->t, t_min, t_max);
 }
 
 glm::dvec3 capsule_normal(const Capsule& cap, const glm::dvec3& p) {

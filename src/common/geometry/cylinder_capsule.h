@@ -26,6 +26,10 @@ struct CylinderHit {
 // The nearest t in (t_min, t_max) where the ray meets the cylinder's surface, and which part it hit.
 std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, double t_min, double t_max);
 
+// The same hit with its t polished by Newton's method in double-double on the part's equation (double_double.h):
+// the accuracy reference, within about an ulp of the exact root even for a grazing ray.
+std::optional<CylinderHit> ray_cylinder_reference(const Ray& ray, const Cylinder& cyl, double t_min, double t_max);
+
 // The point of the cylinder's surface nearest p (side or cap), and the outward unit normal there.
 glm::dvec3 cylinder_project(const Cylinder& cyl, const glm::dvec3& p);
 glm::dvec3 cylinder_normal(const Cylinder& cyl, const glm::dvec3& p);
@@ -39,6 +43,8 @@ struct Capsule {
 // The nearest t in (t_min, t_max) where the ray meets the capsule's surface: the open tube's quadratic,
 // then the two end spheres' (each only where it is not inside the tube).
 std::optional<double> ray_capsule(const Ray& ray, const Capsule& cap, double t_min, double t_max);
+// The same t polished in double-double on its part's equation: the accuracy reference.
+std::optional<double> ray_capsule_reference(const Ray& ray, const Capsule& cap, double t_min, double t_max);
 // The point of the capsule's surface nearest p: out from the segment's nearest point by the radius; its normal.
 glm::dvec3 capsule_project(const Capsule& cap, const glm::dvec3& p);
 glm::dvec3 capsule_normal(const Capsule& cap, const glm::dvec3& p);

@@ -4,11 +4,13 @@
 #include <cmath>
 
 #include "common/geometry/axis_frame.h"
+#include "common/geometry/double_double.h"
 #include "common/geometry/polynomial.h"
 #include "common/geometry/quartic.h"
 #include "common/geometry/ray_sphere.h"
 #include "common/geometry/sturm.h"
 #include "common/geometry/torus_quartic.h"
+#include "common/geometry/unit_scale.h"
 
 namespace rastray::geometry {
 
@@ -42,9 +44,7 @@ LocalRay local_ray(const Ray& ray, const Torus& torus) {
   return l;
 }
 
-double local_distance(const glm::dvec3& q, double R, double r) {
-  return std::hypot(std::hypot(q.x, q.y) - R, q.z) - r;
-}
+double local_distance(const glm::dvec3& q, double R, double r) { return std::hypot(std::hypot(q.x, q.y) - R, q.z) - r; }
 
 // The part [u_lo, u_hi] of the ray's range [u_min, u_max] inside the bounding volume; nothing when it misses.
 std::optional<glm::dvec2> bounded_chord(const LocalRay& l, double R, double r, RootBound bound, double u_min,
@@ -84,9 +84,15 @@ std::optional<double> first_polynomial_root(const double* c, double span, const 
   double roots[4];
   int n = 0;
   switch (f.method) {
-    case RootFinder::Isolate: n = polynomial_roots(c, 4, 0.0, span, roots); break;
-    case RootFinder::Sturm: n = sturm_roots(c, 4, 0.0, span, f.tolerance * span, roots, &stats.steps); break;
-    case RootFinder::ClosedForm: n = quartic_roots_closed_form(c, roots); break;
+    case RootFinder::Isolate:
+      n = polynomial_roots(c, 4, 0.0, span, roots);
+      break;
+    case RootFinder::Sturm:
+      n = sturm_roots(c, 4, 0.0, span, f.tolerance * span, roots, &stats.steps);
+      break;
+    case RootFinder::ClosedForm:
+      n = quartic_roots_closed_form(c, roots);
+      break;
     case RootFinder::Newton: {
       // From the volume's entry, no bracket: it converges to whichever root its path leads to, or to none.
       double s = 0, dc[4] = {c[1], 2 * c[2], 3 * c[3], 4 * c[4]};
@@ -103,7 +109,8 @@ std::optional<double> first_polynomial_root(const double* c, double span, const 
       }
       break;
     }
-    case RootFinder::March: break;  // not on the polynomial (march_torus)
+    case RootFinder::March:
+      break;  // not on the polynomial (march_torus)
   }
   for (int i = 0; i < n; ++i)
     if (roots[i] >= 0 && roots[i] <= span) return roots[i];
@@ -192,26 +199,24 @@ std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min
 std::optional<double> ray_torus_reference(const Ray& ray, const Torus& torus, double t_min, double t_max) {
   auto t = ray_torus(ray, torus, t_min, t_max);
   if (!t) return std::nullopt;
-  using L = long double;
-  using LV = glm::vec<3, L>;
-  LV axis(torus.axis), e1, e2;
-  frame(axis, e1, e2);
-  LV o = to_local(LV(ray.origin) - LV(torus.center), e1, e2, axis);
-  LV d = to_local(LV(ray.dir), e1, e2, axis);
-  L R = torus.major, r = torus.minor, k = 4 * R * R;
-  // f(t) = (|p|^2 + R^2 - r^2)^2 - 4 R^2 (px^2 + py^2) and f'(t), p = o + t d, all in long double.
-  L x = *t;
-  for (int i = 0; i < 60; ++i) {
-    LV p = o + x * d;
-    L g = glm::dot(p, p) + R * R - r * r, h = p.x * p.x + p.y * p.y;
-    L f = g * g - k * h;
-    L df = 2 * g * 2 * glm::dot(p, d) - k * 2 * (p.x * d.x + p.y * d.y);
-    if (df == 0) break;
-    L step = f / df;
-    x -= step;
-    if (std::abs(step) <= 1e-19L * std::abs(x)) break;
-  }
-  return double(x);
+  // Everything scaled by the power of two nearest 1 / (R + r) (exact: t is unchanged), so the quartic's terms
+  // are O(1) whatever the scene's scale; the axis is used as given, its length divided out of the equation.
+  const double k = unit_scale(torus.major + torus.minor);
+  const glm::dvec3 a = torus.axis, d = k * ray.dir;
+  const DD aa = DD(a.x) * a.x + DD(a.y) * a.y + DD(a.z) * a.z;
+  const double ad = glm::dot(a, d);
+  const DD R2 = DD(k * torus.major) * (k * torus.major), r2 = DD(k * torus.minor) * (k * torus.minor);
+  // (a.a) G^2 + 4 R^2 ((q.a)^2 - r^2 (a.a)), G = |q|^2 - R^2 - r^2: the quartic times a.a, in the form whose
+  // terms do not cancel near a thin tube (the plain (|q|^2 + R^2 - r^2)^2 - 4 R^2 rho^2 loses (R / r)^2 there).
+  return newton_polish(*t, t_min, t_max, [&](const DD& x) {
+    DD q[3];
+    ray_point(k * ray.origin, k * torus.center, x, d, q);
+    const DD G = dot(q, q) - (R2 + r2), qa = q[0] * a.x + q[1] * a.y + q[2] * a.z;
+    const DD value = aa * G * G + DD(4) * R2 * (qa * qa - r2 * aa);
+    const double qd = q[0].hi * d.x + q[1].hi * d.y + q[2].hi * d.z;
+    const double slope = aa.hi * 2 * G.hi * 2 * qd + 4 * R2.hi * 2 * qa.hi * ad;
+    return std::pair<DD, double>{value, slope};
+  });
 }
 
 }  // namespace rastray::geometry

@@ -32,8 +32,9 @@ glm::dvec3 torus_normal(const Torus& torus, const glm::dvec3& p);
 // The nearest t in (t_min, t_max) where the ray meets the torus, by `finding`; `stats` gains what it did.
 std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min, double t_max,
                                 const RootFinding& finding = {}, RootStats* stats = nullptr);
-// The reference for accuracy: the default's root polished by Newton on the quartic formed and evaluated in
-// long double (64-bit significand, 11 bits beyond double), so its error is far below a double ulp.
+// The reference for accuracy: the default's root polished by Newton's method on the quartic evaluated at each
+// point in double-double (106 bits, double_double.h), in the form that does not cancel near a thin tube: within
+// an ulp of the exact root even on grazing rays (tests/stress/exact_oracle_test.cpp holds it to an exact oracle).
 std::optional<double> ray_torus_reference(const Ray& ray, const Torus& torus, double t_min, double t_max);
 
 }  // namespace rastray::geometry

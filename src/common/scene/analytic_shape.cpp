@@ -11,8 +11,8 @@ glm::dvec3 disc_reach(const glm::dvec3& a, double r) {
 }
 }  // namespace
 
-std::optional<double> intersect_shape(const AnalyticShape& shape, const geometry::Ray& ray, double t_min,
-                                      double t_max, const geometry::RootFinding& finding, geometry::RootStats* stats) {
+std::optional<double> intersect_shape(const AnalyticShape& shape, const geometry::Ray& ray, double t_min, double t_max,
+                                      const geometry::RootFinding& finding, geometry::RootStats* stats) {
   if (auto* t = std::get_if<geometry::Torus>(&shape.shape))
     return geometry::ray_torus(ray, *t, t_min, t_max, finding, stats);
   if (auto* c = std::get_if<geometry::Cylinder>(&shape.shape)) {
@@ -25,7 +25,11 @@ std::optional<double> intersect_shape(const AnalyticShape& shape, const geometry
 std::optional<double> intersect_shape_reference(const AnalyticShape& shape, const geometry::Ray& ray, double t_min,
                                                 double t_max) {
   if (auto* t = std::get_if<geometry::Torus>(&shape.shape)) return geometry::ray_torus_reference(ray, *t, t_min, t_max);
-  return intersect_shape(shape, ray, t_min, t_max);
+  if (auto* c = std::get_if<geometry::Cylinder>(&shape.shape)) {
+    auto hit = geometry::ray_cylinder_reference(ray, *c, t_min, t_max);
+    return hit ? std::optional<double>(hit->t) : std::nullopt;
+  }
+  return geometry::ray_capsule_reference(ray, std::get<geometry::Capsule>(shape.shape), t_min, t_max);
 }
 
 glm::dvec3 shape_normal(const AnalyticShape& shape, const glm::dvec3& p) {

@@ -11,10 +11,10 @@ namespace rastray {
 
 // The nearest t in (t_min, t_max) where the ray meets the shape: the torus by `finding`, the cylinder and
 // capsule by their quadratics (closed form is exact enough there: a quadratic's stable roots).
-std::optional<double> intersect_shape(const AnalyticShape& shape, const geometry::Ray& ray, double t_min,
-                                      double t_max, const geometry::RootFinding& finding = {},
-                                      geometry::RootStats* stats = nullptr);
-// The same with the torus's long-double reference root (geometry::ray_torus_reference).
+std::optional<double> intersect_shape(const AnalyticShape& shape, const geometry::Ray& ray, double t_min, double t_max,
+                                      const geometry::RootFinding& finding = {}, geometry::RootStats* stats = nullptr);
+// The same polished in double-double: the accuracy reference (ray_torus_reference, ray_cylinder_reference,
+// ray_capsule_reference), correctly rounded on the grazing rays of tests/stress/exact_oracle_test.cpp.
 std::optional<double> intersect_shape_reference(const AnalyticShape& shape, const geometry::Ray& ray, double t_min,
                                                 double t_max);
 // The outward unit normal at p (a point on, or near, the surface).
