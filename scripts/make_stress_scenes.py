@@ -226,6 +226,28 @@ def shadow_offset(name, d, s=1.0):
         "lights": [{"position": at([-5, 1.1, 1.5]), "shadows": True}]})
 
 
+def torus_scale(name, s):
+    """assets/scenes/torus.json (a ring with a tilted axis and a thin torus, r / R = 0.1, on a floor) with every
+    position and length scaled by s about the origin: one view at 1e-6, 1 and 1e6, which every root finder must
+    draw alike (issue 30; tests/stress/scale_free_roots_test.cpp)."""
+    scaled = lambda v: [x * s for x in v]
+    write(name, {
+        "camera": {"eye": scaled([0.0, 2.4, 4.2]), "target": scaled([0.0, 0.5, 0.0]), "up": [0, 1, 0], "fovy": 40,
+                   "width": 160, "height": 120, "near": 0.1 * s, "far": 50 * s},
+        "materials": {"floor": {"diffuse": [0.85, 0.85, 0.8]},
+                      "ring": {"diffuse": [0.9, 0.55, 0.2], "specular": [0.4, 0.4, 0.4], "shininess": 48},
+                      "thin": {"diffuse": [0.3, 0.6, 0.9], "specular": [0.3, 0.3, 0.3], "shininess": 32}},
+        "meshes": [{"shape": "quad", "corner": scaled([-4, 0, -4]), "u": scaled([0, 0, 8]), "v": scaled([8, 0, 0]),
+                    "material": "floor"}],
+        "tori": [{"center": scaled([-0.55, 0.75, 0]), "axis": [0, 0.5, 0.866], "major_radius": 0.75 * s,
+                  "minor_radius": 0.28 * s, "material": "ring"},
+                 {"center": scaled([1.1, 0.35, 0.4]), "axis": [0, 1, 0], "major_radius": 0.6 * s,
+                  "minor_radius": 0.06 * s, "material": "thin"}],
+        "lights": [{"position": scaled([3.0, 5.0, 3.5]), "color": [1.0, 0.97, 0.9], "shadows": True}],
+        "ambient": [0.08, 0.08, 0.1],
+        "background": [0.02, 0.02, 0.03]})
+
+
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
     needle_fan()
@@ -246,6 +268,8 @@ def main():
         shadow_offset("shadow_offset_" + label, d)
     shadow_offset("shadow_scale_1e-6", 0.0, 1e-6)
     shadow_offset("shadow_scale_1e6", 0.0, 1e6)
+    for label, s in [("1e-6", 1e-6), ("1", 1.0), ("1e6", 1e6)]:
+        torus_scale("torus_scale_" + label, s)
     (OUT / "nan_vertex.obj").write_text("# a vertex with a NaN coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n")
     (OUT / "inf_vertex.obj").write_text("# a vertex with an infinite coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n")
 

@@ -10,17 +10,42 @@
 
 namespace rastray::geometry {
 
-std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, double t_min, double t_max) {
-  glm::dvec3 axis = cyl.p1 - cyl.p0;
+namespace {
+// A tube's frame scaled to unit size: lengths times 2^ek, the power of two nearest 1 / radius, and the ray's
+// direction times 2^ed, nearest 1 / |d|. The radius sets the size because the side's equation compares the
+// ray's squared distance from the axis with r^2: with r ~ 1 neither square under- or overflows whatever the
+// scene's unit (the segment's length enters only linearly, as the caps' heights). Both scalings are exact, so
+// the scaled ray's parameter is s = t 2^(ek - ed) and t comes back exactly.
+struct TubeFrame {
+  int ek, ed;
+  TubeFrame(double radius, const glm::dvec3& dir)
+      : ek(unit_exponent(radius)), ed(unit_exponent(std::max({std::abs(dir.x), std::abs(dir.y), std::abs(dir.z)}))) {}
+  glm::dvec3 length(const glm::dvec3& p) const {
+    return {std::ldexp(p.x, ek), std::ldexp(p.y, ek), std::ldexp(p.z, ek)};
+  }
+  double length(double x) const { return std::ldexp(x, ek); }
+  Ray ray(const Ray& r) const {
+    return {length(r.origin), {std::ldexp(r.dir.x, ed), std::ldexp(r.dir.y, ed), std::ldexp(r.dir.z, ed)}};
+  }
+  double to_s(double t) const { return std::ldexp(t, ek - ed); }
+  double to_t(double s) const { return std::ldexp(s, ed - ek); }
+};
+}  // namespace
+
+std::optional<CylinderHit> ray_cylinder(const Ray& world_ray, const Cylinder& cyl, double t_min, double t_max) {
+  const TubeFrame f(cyl.radius, world_ray.dir);
+  const Ray ray = f.ray(world_ray);
+  glm::dvec3 axis = f.length(cyl.p1) - f.length(cyl.p0);
   double h = glm::length(axis);
   if (!(h > 0) || !(cyl.radius > 0)) return std::nullopt;
   glm::dvec3 a = axis / h;  // unit axis; height coordinate s runs 0..h
-  glm::dvec3 oc = ray.origin - cyl.p0;
+  glm::dvec3 oc = ray.origin - f.length(cyl.p0);
   double os = glm::dot(oc, a), ds = glm::dot(ray.dir, a);
   glm::dvec3 op = oc - os * a, dp = ray.dir - ds * a;  // components perpendicular to the axis
-  double r = cyl.radius, rr = r * r;
+  double r = f.length(cyl.radius), rr = r * r;
   std::optional<CylinderHit> best;
-  double t_best = t_max;
+  double t_best = f.to_s(t_max);
+  t_min = f.to_s(t_min);
   auto consider = [&](double t, CylinderPart part) {
     if (t > t_min && t < t_best) t_best = t, best = CylinderHit{t, part};
   };
@@ -45,6 +70,7 @@ std::optional<CylinderHit> ray_cylinder(const Ray& ray, const Cylinder& cyl, dou
       if (glm::dot(w, w) <= rr) consider(t, cap ? CylinderPart::Cap1 : CylinderPart::Cap0);
     }
   }
+  if (best) best->t = f.to_t(best->t);
   return best;
 }
 
@@ -111,7 +137,13 @@ glm::dvec3 cylinder_project(const Cylinder& cyl, const glm::dvec3& p) {
 
 namespace {
 // The capsule's first hit and the part it is on: the tube (Side), or the sphere at p0 (Cap0) or p1 (Cap1).
-std::optional<CylinderHit> capsule_hit(const Ray& ray, const Capsule& cap, double t_min, double t_max) {
+// In the tube's frame scaled to unit size (TubeFrame), as the cylinder.
+std::optional<CylinderHit> capsule_hit(const Ray& world_ray, const Capsule& world_cap, double t_min, double t_max) {
+  const TubeFrame f(world_cap.radius, world_ray.dir);
+  const Ray ray = f.ray(world_ray);
+  const Capsule cap{f.length(world_cap.p0), f.length(world_cap.p1), f.length(world_cap.radius)};
+  t_min = f.to_s(t_min);
+  t_max = f.to_s(t_max);
   std::optional<CylinderHit> best;
   auto consider = [&](double t, CylinderPart part) {
     if (!best || t < best->t) best = CylinderHit{t, part};
@@ -130,6 +162,7 @@ std::optional<CylinderHit> capsule_hit(const Ray& ray, const Capsule& cap, doubl
       if (end ? s >= 0 : s <= 0) consider(t, end ? CylinderPart::Cap1 : CylinderPart::Cap0);
     }
   }
+  if (best) best->t = f.to_t(best->t);
   return best;
 }
 

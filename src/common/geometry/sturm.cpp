@@ -14,16 +14,19 @@ struct Poly {
   int n = -1;  // degree; -1: the zero polynomial
 };
 
-// Drop leading coefficients that are rounding noise next to the largest (relative 1e-12): a remainder that
-// should be exactly zero comes out tiny, and dividing by it would make the rest of the sequence garbage.
-void trim(Poly& p) {
-  double scale = 0;
-  for (int i = 0; i <= p.n; ++i) scale = std::max(scale, std::abs(p.c[i]));
-  while (p.n >= 0 && std::abs(p.c[p.n]) <= 1e-12 * scale) --p.n;
+// Drop leading terms that are rounding noise next to the largest (relative 1e-12): a remainder that should be
+// exactly zero comes out tiny, and dividing by it would make the rest of the sequence garbage. Terms, not
+// coefficients: c_i x^i at x = `reach`, the interval's farthest point, so the test does not depend on the unit
+// of x (coefficients of a quartic in a length span 4 orders of the unit per degree: at a scale of 1e6 the
+// leading one, 1e-24 of the constant, was dropped and the quartic lost its roots).
+void trim(Poly& p, double reach) {
+  double scale = 0, power = 1;
+  for (int i = 0; i <= p.n; ++i, power *= reach) scale = std::max(scale, std::abs(p.c[i]) * power);
+  while (p.n >= 0 && std::abs(p.c[p.n]) * std::pow(reach, p.n) <= 1e-12 * scale) --p.n;
 }
 
 // -(a mod b): the next member of the sequence.
-Poly negated_remainder(Poly a, const Poly& b) {
+Poly negated_remainder(Poly a, const Poly& b, double reach) {
   for (int k = a.n - b.n; k >= 0; --k) {
     double f = a.c[b.n + k] / b.c[b.n];
     for (int i = 0; i <= b.n; ++i) a.c[i + k] -= f * b.c[i];
@@ -31,7 +34,7 @@ Poly negated_remainder(Poly a, const Poly& b) {
   }
   a.n = b.n - 1;
   for (int i = 0; i <= a.n; ++i) a.c[i] = -a.c[i];
-  trim(a);
+  trim(a, reach);
   return a;
 }
 
@@ -52,12 +55,12 @@ struct Sequence {
   }
 };
 
-Sequence sturm_sequence(const double* c, int n) {
+Sequence sturm_sequence(const double* c, int n, double reach) {
   Sequence s;
   Poly& p0 = s.p[0];
   for (int i = 0; i <= n; ++i) p0.c[i] = c[i];
   p0.n = n;
-  trim(p0);
+  trim(p0, reach);
   s.count = 1;
   if (p0.n < 1) return s;
   Poly& p1 = s.p[1];
@@ -65,7 +68,7 @@ Sequence sturm_sequence(const double* c, int n) {
   p1.n = p0.n - 1;
   s.count = 2;
   while (s.p[s.count - 1].n > 0 && s.count <= kMaxPolyDegree) {
-    Poly r = negated_remainder(s.p[s.count - 2], s.p[s.count - 1]);
+    Poly r = negated_remainder(s.p[s.count - 2], s.p[s.count - 1], reach);
     if (r.n < 0) break;  // a common factor (a multiple root): the sequence ends at the gcd
     s.p[s.count++] = r;
   }
@@ -82,8 +85,10 @@ double refine(const Poly& q, double a, double b, double tol, int& steps) {
     ++steps;
     double fx = poly_eval(q.c, q.n, x);
     if (fx == 0) return x;
-    if ((fx < 0) == (fa < 0)) a = x, fa = fx;
-    else b = x;
+    if ((fx < 0) == (fa < 0))
+      a = x, fa = fx;
+    else
+      b = x;
     double slope = poly_eval(dc, q.n - 1, x);
     double newton = slope != 0 ? x - fx / slope : a;
     x = newton > a && newton < b ? newton : 0.5 * (a + b);  // Newton inside the bracket, else its middle
@@ -95,8 +100,10 @@ double refine(const Poly& q, double a, double b, double tol, int& steps) {
 }  // namespace
 
 int sturm_roots(const double* c, int n, double lo, double hi, double tolerance, double* roots, int* steps) {
-  Sequence seq = sturm_sequence(c, n);
-  if (seq.p[0].n < 1 || !(lo <= hi)) return 0;
+  if (!(lo <= hi)) return 0;
+  const double reach = std::max(std::abs(lo), std::abs(hi));
+  Sequence seq = sturm_sequence(c, n, reach > 0 && std::isfinite(reach) ? reach : 1.0);
+  if (seq.p[0].n < 1) return 0;
   Poly derivative = seq.p[1];
   int found = 0, work = 0;
   double tol = std::max(tolerance, 4 * 0x1p-52 * std::max(std::abs(lo), std::abs(hi)));

@@ -28,19 +28,25 @@ V to_local(const V& v, const V& e1, const V& e2, const V& axis) {
   return {glm::dot(v, e1), glm::dot(v, e2), glm::dot(v, axis)};
 }
 
-// The ray in the torus frame with a unit direction: the point at u is o + u d, u = t * len.
+// The ray in the torus's own frame (centre at 0, axis +z) scaled to unit size: lengths times k, the power of
+// two nearest 1 / (R + r), with a unit direction. The point at u is o + u d, u = t * len, len = k |dir|: the
+// scaling is exact, so a torus and ray scaled by a power of two give the finders the very same numbers, and
+// t comes back as u / len with no rounding but the division's.
 struct LocalRay {
   glm::dvec3 o, d;
   double len = 0;
+  double k = 1;  // the scale: R k and r k are the radii the finders see
 };
 
 LocalRay local_ray(const Ray& ray, const Torus& torus) {
   LocalRay l;
-  l.len = glm::length(ray.dir);
+  l.k = unit_scale(torus.major + torus.minor);
+  const double len = unit_safe_length(ray.dir);
   glm::dvec3 e1, e2;
   frame(torus.axis, e1, e2);
-  l.o = to_local(ray.origin - torus.center, e1, e2, torus.axis);
-  l.d = to_local(ray.dir / l.len, e1, e2, torus.axis);
+  l.o = l.k * to_local(ray.origin - torus.center, e1, e2, torus.axis);  // the centre subtracted in double first
+  l.d = to_local(ray.dir / len, e1, e2, torus.axis);
+  l.len = l.k * len;
   return l;
 }
 
@@ -173,13 +179,13 @@ std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min
   RootStats& st = stats ? *stats : local;
   LocalRay l = local_ray(ray, torus);
   if (!(l.len > 0)) return std::nullopt;
-  double R = torus.major, r = torus.minor;
+  const double R = l.k * torus.major, r = l.k * torus.minor;
   auto chord = bounded_chord(l, R, r, finding.bound, t_min * l.len, t_max * l.len);
   if (!chord) {
     st.bound_rejected = true;
     return std::nullopt;
   }
-  // Restart at the chord's start: p(s) = e + s d with |e| about R + r keeps the coefficients small.
+  // Restart at the chord's start: p(s) = e + s d with |e| about R + r ~ 1 keeps the coefficients O(1).
   double u0 = chord->x, span = chord->y - chord->x;
   glm::dvec3 e = l.o + u0 * l.d;
   std::optional<double> s;

@@ -1,8 +1,9 @@
 // Ray against a torus, the higher-order surface of the catalogue: (|p|^2 + R^2 - r^2)^2 = 4 R^2 (x^2 + y^2)
-// in the torus frame is a quartic in t. Robustly (docs/stiff_cases.md, case 23): first clip the ray to a
-// bounding volume (the sphere of radius R + r, or the box R + r wide and r high), then restart the parameter
-// at the entry point so the quartic's coefficients are well scaled, then find its real roots in the clipped
-// interval by the chosen root finder (root_finding.h). The default isolates them by the derivative's roots and
+// in the torus frame is a quartic in t. Robustly (docs/stiff_cases.md, case 23): take the ray into the torus's
+// own frame scaled to unit size (by the power of two nearest 1 / (R + r): exact, unit_scale.h), so no finder
+// sees the scene's unit; clip it to a bounding volume (the sphere of radius R + r, or the box R + r wide and r
+// high); restart the parameter at the entry point so the quartic's coefficients are O(1); then find its real
+// roots in the clipped interval by the chosen root finder (root_finding.h). The default isolates them by the derivative's roots and
 // refines each by bisection-safeguarded Newton (polynomial.h): tangent rays and thin tori (r << R) are not
 // missed the way fixed-step marching or unguarded Newton miss them.
 #pragma once

@@ -6,13 +6,22 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
 
 namespace rastray::geometry {
 
-// 2^-ilogb(x) for a positive finite x, the exponent kept within double's normal range; 1 otherwise.
-inline double unit_scale(double x) {
-  if (!(x > 0) || !std::isfinite(x)) return 1;
-  return std::ldexp(1.0, std::clamp(-std::ilogb(x), -1022, 1023));
+// -ilogb(x) for a positive finite x, kept within double's normal exponents; 0 otherwise.
+inline int unit_exponent(double x) {
+  if (!(x > 0) || !std::isfinite(x)) return 0;
+  return std::clamp(-std::ilogb(x), -1022, 1023);
+}
+// 2^unit_exponent(x): x times it lies in [1, 2).
+inline double unit_scale(double x) { return std::ldexp(1.0, unit_exponent(x)); }
+
+// |v| without the overflow or underflow of its square: v is scaled to unit size first, exactly.
+inline double unit_safe_length(const glm::dvec3& v) {
+  const int e = unit_exponent(std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}));
+  return std::ldexp(glm::length(glm::dvec3(std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e))), -e);
 }
 
 }  // namespace rastray::geometry
