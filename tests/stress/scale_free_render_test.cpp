@@ -13,11 +13,14 @@
 namespace rastray {
 namespace {
 
+// The first primitive per pixel is what is compared: shadows off, they change only the colours.
 FrameBuffer draw(const std::string& scene, const geometry::RootFinding& roots) {
   RenderOptions o;
   o.threads = 2;
   o.roots = roots;
-  return render_with("raytrace", test::stress_scene(scene, 160, 120), o).frame;
+  Scene s = test::stress_scene(scene, 160, 120);
+  for (PointLight& l : s.lights) l.casts_shadows = false;
+  return render_with("raytrace", s, o).frame;
 }
 
 // Pixels whose first primitive differs (the torus ids, the floor's, or none).

@@ -6,8 +6,10 @@
 //   sturm        a Sturm sequence counts the roots in an interval; bisect until each is alone, then polish
 //   newton       Newton's method from the bounding volume's entry, no isolation: may land on a far root or none
 //   march        sphere tracing with the surface's distance function, at most max_steps steps
-// The bound clips the ray first: the quartic is solved only on the bounding volume's chord (restarted at its
-// entry, so the coefficients stay small), and a ray that misses the volume costs no root finding at all.
+// Every finder works on the ray in the torus's own frame scaled to unit size (torus.h), so none depends on the
+// scene's unit. The bound clips the ray first: the quartic is solved only on the bounding volume's chord
+// (restarted at its entry, so the coefficients stay small), and a ray that misses the volume costs no root
+// finding at all.
 #pragma once
 
 namespace rastray::geometry {

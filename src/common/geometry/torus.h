@@ -3,9 +3,9 @@
 // own frame scaled to unit size (by the power of two nearest 1 / (R + r): exact, unit_scale.h), so no finder
 // sees the scene's unit; clip it to a bounding volume (the sphere of radius R + r, or the box R + r wide and r
 // high); restart the parameter at the entry point so the quartic's coefficients are O(1); then find its real
-// roots in the clipped interval by the chosen root finder (root_finding.h). The default isolates them by the derivative's roots and
-// refines each by bisection-safeguarded Newton (polynomial.h): tangent rays and thin tori (r << R) are not
-// missed the way fixed-step marching or unguarded Newton miss them.
+// roots in the clipped interval by the chosen root finder (root_finding.h). The default isolates them by the
+// derivative's roots and refines each by bisection-safeguarded Newton (polynomial.h): tangent rays and thin
+// tori (r << R) are not missed the way fixed-step marching or unguarded Newton miss them.
 #pragma once
 #include <glm/glm.hpp>
 #include <optional>
