@@ -215,7 +215,9 @@ TEST(RasterTraversal, NaiveCostMapsSumToTheCounters) {
     EXPECT_EQ(e.shadow_rays, k.shadow_rays);
     // No shadow tests at a pixel that shows nothing.
     for (size_t i = 0; i < shadow.size(); ++i)
-      if (f.prim[i] == kNoPrim) ASSERT_EQ(shadow[i], 0u) << "pixel " << i;
+      if (f.prim[i] == kNoPrim) {
+        ASSERT_EQ(shadow[i], 0u) << "pixel " << i;
+      }
   }
 }
 

@@ -117,7 +117,9 @@ TEST_P(BuilderFloatSpecials, EveryRungGivesTheBruteForceAnswer) {
       }
       EXPECT_EQ(wrong, 0) << "--accel " << name << (test.precision == Precision::Float ? " float" : " double");
       // The float test rounds the ray and the vertices to float: at FLT_MAX the ray's origin is beyond it.
-      if (test.precision == Precision::Double) EXPECT_GT(hits, 30) << "the rays are aimed at the triangles";
+      if (test.precision == Precision::Double) {
+        EXPECT_GT(hits, 30) << "the rays are aimed at the triangles";
+      }
     }
   }
 }

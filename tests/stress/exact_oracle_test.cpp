@@ -157,7 +157,24 @@ struct ShadowAsk {
   glm::dvec3 point;
   uint32_t own;
 };
-// ShadowTruth::blocked against the exact segment from the point to the light; returns how many are blocked.
+// The surface ShadowTruth starts from: a free point as it is (no rounding, no normal, so the ray starts at it);
+// a point on the shape as the loops build it (projected onto the surface, with its error bound).
+SurfaceHit surface_of(const Scene& scene, const ShadowAsk& a) {
+  if (a.own != kNoPrim) return analytic_surface(scene, 0, a.point, scene.camera.eye);
+  SurfaceHit free;
+  free.prim = kNoPrim;
+  free.point = a.point;
+  free.position = glm::vec3(a.point);
+  return free;
+}
+
+// Where the exact segment starts on the shadow ray's own line (from its origin to the light): past the root at
+// the point itself, which lies within the point's error bound (below 1e-12 of the way here), and before any
+// real occluder, which lies at least 0.1 of the way (the fans graze the shape from 3 units and more).
+constexpr double kExactSegmentStart = 1e-6;
+
+// ShadowTruth::blocked against the exact segment from the shadow ray's origin to the light; returns how many
+// are blocked.
 int check_shadows(const std::vector<std::pair<Scene, std::vector<ShadowAsk>>>& sets) {
   std::vector<std::string> queries;
   std::vector<std::pair<const ShadowAsk*, bool>> asked;
@@ -165,8 +182,10 @@ int check_shadows(const std::vector<std::pair<Scene, std::vector<ShadowAsk>>>& s
     const ShadowTruth truth(scene);
     const glm::dvec3 light(scene.lights[0].position);
     for (const ShadowAsk& a : asks) {
-      queries.push_back(test::segment_query(scene.analytic[0], a.point, light, kTruthEpsilon, 1 - 1e-4));
-      asked.push_back({&a, truth.blocked(a.point, a.own, 0)});
+      const SurfaceHit at = surface_of(scene, a);
+      const ShadowRay ray = shadow_ray(at, scene.lights[0], RenderOptions{});
+      queries.push_back(test::segment_query(scene.analytic[0], ray.ray.origin, light, kExactSegmentStart, ray.t_max));
+      asked.push_back({&a, truth.blocked(at, 0)});
     }
   }
   const auto exact = test::run_oracle(queries);
@@ -245,9 +264,6 @@ std::vector<std::pair<Scene, std::vector<ShadowAsk>>> self_shadow_sets() {
 }
 
 TEST(ExactOracle, CurvedShapeShadowsItself) {
-  GTEST_SKIP() << "ShadowTruth::blocked skips the point's own primitive, so a torus never shadows itself; "
-                  "another change lets a curved shape shadow itself (its shadow ray starting off the surface by "
-                  "a bound): drop this skip with it";
   const auto sets = self_shadow_sets();
   size_t total = 0;
   for (const auto& set : sets) total += set.second.size();

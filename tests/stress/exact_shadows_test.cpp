@@ -16,6 +16,7 @@
 #include "compare/mismatch.h"
 #include "compare/shadow_truth.h"
 #include "renderers/renderers.h"
+#include "renderers/side_description.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
 
@@ -97,7 +98,8 @@ Verdicts judge(const std::string& name, const std::string& left, const RenderOpt
   Scene scene = test::stress_scene(name);
   const std::vector<std::string> table = exact_table(name);
   FrameBuffer a = render_with(left, scene, lo).frame, b = render_with(right, scene, ro).frame;
-  MismatchReport r = classify_mismatches(scene, a, b, 2);
+  const SideFacts sides{side_description(left, lo), side_description(right, ro)};
+  MismatchReport r = classify_mismatches(scene, a, b, sides, 2);
   Verdicts v;
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {

@@ -108,7 +108,9 @@ TEST(GeometryRaySphere, StableRootWithinOnePointSixUlps) {
     // Medians: the library's at most 1 ulp (measured 0.25); the textbook formula's above 30 from D = 100 on
     // (measured 82, 645, 7 685: its cancellation grows like D^2), so these rays do show the stiff case.
     EXPECT_LE(percentile(err_lib, n, 0.5), 1.0) << "D = " << D;
-    if (D >= 100) EXPECT_GT(percentile(err_text, n, 0.5), 30.0) << "D = " << D;
+    if (D >= 100) {
+      EXPECT_GT(percentile(err_text, n, 0.5), 30.0) << "D = " << D;
+    }
   }
   EXPECT_LE(worst, 1.6);
 }

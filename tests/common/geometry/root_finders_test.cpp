@@ -127,7 +127,9 @@ TEST(RootFinders, NewtonWithoutIsolationFindsAFarRoot) {
     ASSERT_TRUE(good) << k;  // aimed at the tube's centre: the default always hits
     ++hits;
     if (newton && std::abs(*newton - *good) > 1e-6 * *good) ++wrong;
-    if (newton) EXPECT_GE(*newton, *good * (1 - 1e-9)) << "newton found a root before the first one";
+    if (newton) {
+      EXPECT_GE(*newton, *good * (1 - 1e-9)) << "newton found a root before the first one";
+    }
   }
   EXPECT_GT(wrong, 0) << hits;
 }
