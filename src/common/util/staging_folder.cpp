@@ -111,9 +111,28 @@ void StagingFolder::create(const std::filesystem::path& target) {
   }
 }
 
-// The manifest is written whole beside the old one and renamed over it: a reader sees one or the other.
+// The first manifest is written whole as a file without a name and then linked in: a run killed before the link
+// leaves the area empty, which the next run's sweep may remove (a manifest.next left beside no manifest could not
+// be proven ours). False where that cannot be done (no O_TMPFILE, no /proc, a full disk): the caller then writes
+// it the other way, and says why if that fails too.
+bool StagingFolder::link_first_manifest(const std::string& text) {
+  int fd = ::openat(area_fd_, ".", O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
+  if (fd < 0) return false;
+  const std::string self = "/proc/self/fd/" + std::to_string(fd);
+  const bool linked = ::write(fd, text.data(), text.size()) == ssize_t(text.size()) && ::fsync(fd) == 0 &&
+                      ::linkat(AT_FDCWD, self.c_str(), area_fd_, kManifestName, AT_SYMLINK_FOLLOW) == 0;
+  ::close(fd);  // a file never linked in goes with its descriptor
+  return linked;
+}
+
+// Later manifests are written whole beside the old one and renamed over it: a reader sees one or the other.
 void StagingFolder::write_manifest(const StagingManifest& m) {
   const std::string text = manifest_text(m);
+  if (!manifest_written_ && link_first_manifest(text)) {
+    manifest_written_ = true;
+    return;
+  }
+  manifest_written_ = true;
   int fd = ::openat(area_fd_, "manifest.next", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0600);
   bool written = fd >= 0 && ::write(fd, text.data(), text.size()) == ssize_t(text.size()) && ::fsync(fd) == 0;
   int error = errno;

@@ -41,10 +41,12 @@ class StagingFolder {
  private:
   void create(const std::filesystem::path& target);
   void write_manifest(const StagingManifest& m);
+  bool link_first_manifest(const std::string& text);
   void release();
   std::filesystem::path folder_, area_;
   StagingManifest manifest_;
   int folder_fd_ = -1, area_fd_ = -1, new_fd_ = -1, old_fd_ = -1;
+  bool manifest_written_ = false;  // the area has its manifest (the first one is linked in whole)
 };
 
 // Removes the area `name` of the folder open as `folder_fd`, open itself as `area_fd`: the files in its new/
