@@ -12,6 +12,11 @@ endif()
 # accuracy/ the `rastray accuracy` variants, metrics and plots).
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp)
+# The lesson handout draws the viewer's pages and uses its stepping and numbers: built with the viewer only
+# (cmd_lesson.cpp then says so).
+if(NOT TARGET rastray_viewer)
+  list(FILTER CLI_SOURCES EXCLUDE REGEX "/lesson_(render|images|handout)\\.cpp$")
+endif()
 add_executable(rastray ${CLI_SOURCES})
 target_link_libraries(rastray PRIVATE rastray_renderers rastray_peers CLI11::CLI11)
 if(TARGET rastray_viewer)

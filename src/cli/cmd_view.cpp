@@ -1,4 +1,5 @@
 // rastray view: the classroom viewer, when this build has it (build::kViewer says so; no #ifdef here).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -26,23 +27,30 @@ struct ViewArgs {
   float ui_scale = 0;
   bool lockstep = false;
   std::string lesson;  // a lesson's name, or "all" (with --screenshot)
+  int lesson_step = 1;  // the step it opens at, from 1
   bool list_lessons = false, present = false;
   std::vector<std::string> scene_folders;
   CommonOptions common;
   SideSettings sides;
 };
 
-// The files a lesson reads: the lesson file and its scene's files. The scene is loaded here (the viewer
-// loads its own), so a broken one is the lesson's error before any window opens: one line naming the lesson
-// file and its field "scene", then the scene's own error.
+// The files a lesson reads: the lesson file and its steps' scenes' files. The scenes are loaded here (the
+// viewer loads its own), so a broken one is the lesson's error before any window opens: one line naming the
+// lesson file, the step and its field "scene", then the scene's own error.
 std::vector<std::string> lesson_inputs(const viewer::Lesson& l) {
   std::vector<std::string> files = {l.file};
-  if (l.scene.empty()) return files;  // the built-in scene
-  try {
-    std::vector<std::string> scene_files = load_scene(l.scene).input_files;
-    files.insert(files.end(), scene_files.begin(), scene_files.end());
-  } catch (const InputError& e) {
-    throw InputError(l.file + ": field \"scene\": " + e.what());
+  std::vector<std::string> loaded;
+  for (size_t i = 0; i < l.steps.size(); ++i) {
+    const std::string& scene = l.steps[i].scene;
+    if (scene.empty() || std::find(loaded.begin(), loaded.end(), scene) != loaded.end()) continue;  // built in, or read
+    loaded.push_back(scene);
+    try {
+      std::vector<std::string> scene_files = load_scene(scene).input_files;
+      files.insert(files.end(), scene_files.begin(), scene_files.end());
+    } catch (const InputError& e) {
+      std::string step = l.steps.size() > 1 ? ": step " + std::to_string(i + 1) : "";
+      throw InputError(l.file + step + ": field \"scene\": " + e.what());
+    }
   }
   return files;
 }
@@ -163,6 +171,15 @@ int run_view(ViewArgs& a) {
     if (p.name != a.lesson) std::cerr << one_line("warning: " + p.error + " (left out of the Lessons menu)") << "\n";
   if (a.list_lessons) return print_lessons(c.lessons);
   choose_lesson(a, c, problems);
+  if (c.lesson >= 0 && !c.lesson_all) {
+    const size_t steps = c.lessons[size_t(c.lesson)].steps.size();
+    if (size_t(a.lesson_step) > steps)
+      throw InputError("--lesson-step " + std::to_string(a.lesson_step) + ": the lesson " +
+                       c.lessons[size_t(c.lesson)].name + " has " + std::to_string(steps) + " step(s)");
+    c.lesson_step = a.lesson_step - 1;
+  } else if (a.lesson_step != 1) {
+    throw InputError("--lesson-step: give the lesson too (--lesson NAME)");
+  }
   if (!a.probe.empty())
     std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
   c.inputs = view_inputs(a, c);  // a broken lesson or scene is refused here, before any window
@@ -253,6 +270,9 @@ Command add_view(CLI::App& app) {
                   "lecture, by name (--lessons lists them) or as a lesson file of your own (PATH.json; "
                   "docs/lessons.md); Page Down / Page Up walk through them; with --screenshot, all shoots every "
                   "lesson to FILE-NAME.png");
+  sub->add_option("--lesson-step", args->lesson_step,
+                  "with --lesson: open it at this step (from 1; the arrow keys walk the steps)")
+      ->check(integer_in(1, 1000));
   sub->add_flag("--lessons", args->list_lessons, "list the lessons in their order and exit");
   sub->add_flag("--present", args->present,
                 "the projector layout: no controls, the panels fill the window, the probe and the stepping stay "

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_common.h"
-#include "common/shading/option_settings.h"
+#include "cli/lesson_fields.h"
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
 #include "common/util/number_text.h"
@@ -16,49 +17,6 @@ namespace rastray::cli {
 namespace {
 
 constexpr uint64_t kMaxLessonBytes = 1 << 20;  // a lesson is a few hundred bytes of text
-
-// The lesson's fields: what each may hold, read one by one so an error names its field.
-struct LessonReader {
-  const nlohmann::json& j;
-  std::string file;
-
-  [[noreturn]] void fail(const std::string& field, const std::string& expected) const {
-    throw InputError(file + ": field \"" + field + "\": expected " + expected);
-  }
-  std::string text(const char* field, const std::string& fallback) const {
-    if (!j.contains(field)) return fallback;
-    if (!j[field].is_string()) fail(field, "a string");
-    return j[field].get<std::string>();
-  }
-  std::string one_of(const char* field, const std::string& fallback, const std::vector<std::string>& choices) const {
-    std::string v = text(field, fallback);
-    if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
-    std::string words;
-    for (const std::string& c : choices) words += (words.empty() ? "" : ", ") + c;
-    fail(field, "one of " + words + ", got \"" + v + "\"");
-  }
-  long long integer(const char* field, long long fallback, long long lo, long long hi) const {
-    if (!j.contains(field)) return fallback;
-    if (!j[field].is_number_integer() || j[field].get<long long>() < lo || j[field].get<long long>() > hi)
-      fail(field, "an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
-    return j[field].get<long long>();
-  }
-  bool flag(const char* field) const {
-    if (!j.contains(field)) return false;
-    if (!j[field].is_boolean()) fail(field, "true or false");
-    return j[field].get<bool>();
-  }
-  std::vector<std::string> texts(const char* field) const {
-    std::vector<std::string> out;
-    if (!j.contains(field)) return out;
-    if (!j[field].is_array()) fail(field, "an array of \"KEY=VALUE\" strings");
-    for (const auto& v : j[field]) {
-      if (!v.is_string()) fail(field, "an array of \"KEY=VALUE\" strings");
-      out.push_back(v.get<std::string>());
-    }
-    return out;
-  }
-};
 
 // Where in a lesson the JSON reader stopped, as a field's path ("camera.yaw", "probe[0]"): nlohmann's
 // parser says only "number overflow" for a number beyond a double (1e400), not where it was.
@@ -112,57 +70,50 @@ nlohmann::json parse_lesson(const std::string& text, const std::string& name) {
   }
 }
 
-const std::vector<std::string> kFields = {"title",      "caption",    "tab",        "scene",     "left",
-                                          "right",      "size",       "set",        "left_set",  "right_set",
-                                          "show_left",  "show_right", "diff",       "structure", "step_outer",
-                                          "lockstep",   "probe",      "camera"};
-
-// "compare", "playground[:TEST]" or "lab:PAGE[:stiff]".
-void read_tab(const LessonReader& r, viewer::Lesson& l) {
-  std::string tab = r.text("tab", "compare");
-  l.tab = tab.substr(0, tab.find(':'));
-  std::string rest = tab.find(':') == std::string::npos ? "" : tab.substr(tab.find(':') + 1);
-  if (l.tab == "compare" && rest.empty()) return;
-  if (l.tab == "playground") {
-    l.page = rest;
-    return;
-  }
-  if (l.tab != "lab") r.fail("tab", "compare, playground[:TEST] or lab:PAGE[:stiff], got \"" + tab + "\"");
-  l.page = rest.substr(0, rest.find(':'));
-  l.lab_stiff = rest.ends_with(":stiff");
-  if (!viewer::is_lab_page(l.page)) r.fail("tab", "a lab page (lab:raysphere, ...), got \"" + tab + "\"");
+// The top level: the lesson's title, and either one step's fields or the state every step starts from and
+// "steps", each an object of the fields it changes.
+std::vector<std::string> top_level_fields() {
+  std::vector<std::string> f = kStateFields;
+  f.insert(f.end(), kStepOwnFields.begin(), kStepOwnFields.end());
+  f.insert(f.end(), {"title", "steps"});
+  return f;
 }
 
-void read_views(const LessonReader& r, viewer::Lesson& l) {
-  const std::vector<std::string> shows = {"colour", "depth", "ids", "cost"};
-  l.show_left = r.one_of("show_left", "colour", shows);
-  l.show_right = r.one_of("show_right", "colour", shows);
-  l.diff_mode = r.one_of("diff", "depth", {"depth", "colour", "mismatch", "referee", "shadows"});
-  l.structure_depth = int(r.integer("structure", -1, 0, 12));
-  l.step_outer = r.integer("step_outer", -1, 0, 1ll << 40);
-  l.lockstep = r.flag("lockstep");
-  if (r.j.contains("probe")) {
-    const auto& p = r.j["probe"];
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number_integer() || !p[1].is_number_integer() || p[0] < 0 ||
-        p[1] < 0 || p[0] > 65535 || p[1] > 65535)
-      r.fail("probe", "[X, Y], a pixel of the frame");
-    l.pin_x = p[0].get<int>();
-    l.pin_y = p[1].get<int>();
-  }
+void refuse_unknown(const nlohmann::json& j, const std::vector<std::string>& known, const std::string& where) {
+  for (const auto& [key, value] : j.items())
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw InputError(where + ": unknown field \"" + shown_text(key) + "\" (docs/lessons.md lists the fields)");
 }
 
-// "camera": {"yaw": degrees, "pitch": degrees, "zoom": wheel clicks}, each optional, from the home view.
-void read_camera(const LessonReader& r, viewer::Lesson& l) {
-  if (!r.j.contains("camera")) return;
-  const nlohmann::json& c = r.j["camera"];
-  if (!c.is_object()) r.fail("camera", "an object {\"yaw\": degrees, \"pitch\": degrees, \"zoom\": clicks}");
-  for (const auto& [key, value] : c.items()) {
-    if (key != "yaw" && key != "pitch" && key != "zoom") r.fail("camera", "yaw, pitch or zoom, got \"" + key + "\"");
-    if (!value.is_number() || std::abs(value.get<double>()) > 360) r.fail("camera", key + " a number from -360 to 360");
+// The steps: each step's object is the one before with this step's fields put over it (a field set to null
+// is unset); its caption is its own.
+std::vector<viewer::LessonStep> read_steps(const nlohmann::json& j, const std::string& name,
+                                           const std::filesystem::path& scenes, const RenderOptions& shared) {
+  nlohmann::json state = nlohmann::json::object();
+  std::map<std::string, int> origin;
+  for (const std::string& f : kStateFields)
+    if (j.contains(f)) state[f] = j[f], origin[f] = 0;
+  if (!j.contains("steps")) {
+    if (j.contains("caption")) state["caption"] = j["caption"];
+    return {read_step(LessonReader(state, name, origin), scenes, shared)};
   }
-  l.camera_yaw = c.value("yaw", 0.0);
-  l.camera_pitch = c.value("pitch", 0.0);
-  l.camera_zoom = c.value("zoom", 0.0);
+  const nlohmann::json& steps = j["steps"];
+  if (!steps.is_array() || steps.empty())
+    throw InputError(name + ": field \"steps\": expected an array of one or more step objects");
+  if (j.contains("caption"))
+    throw InputError(name + ": field \"caption\": with \"steps\", each step has its own caption");
+  std::vector<viewer::LessonStep> out;
+  std::vector<std::string> step_fields = kStateFields;
+  step_fields.insert(step_fields.end(), kStepOwnFields.begin(), kStepOwnFields.end());
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const std::string where = name + ": step " + std::to_string(i + 1);
+    if (!steps[i].is_object()) throw InputError(where + ": expected an object of the fields the step changes");
+    refuse_unknown(steps[i], step_fields, where);
+    state.erase("caption");
+    for (const auto& [key, value] : steps[i].items()) state[key] = value, origin[key] = int(i) + 1;
+    out.push_back(read_step(LessonReader(state, name, origin), scenes, shared));
+  }
+  return out;
 }
 
 }  // namespace
@@ -172,41 +123,13 @@ viewer::Lesson read_lesson(const std::filesystem::path& file, const std::filesys
   const std::string name = file.string();
   nlohmann::json j = parse_lesson(read_input_file(file, "lesson", kMaxLessonBytes), name);
   if (!j.is_object()) throw InputError(name + ": expected a JSON object of the lesson's fields");
-  for (const auto& [key, value] : j.items())
-    if (std::find(kFields.begin(), kFields.end(), key) == kFields.end())
-      throw InputError(name + ": unknown field \"" + shown_text(key) + "\" (docs/lessons.md lists the fields)");
-  LessonReader r{j, name};
+  refuse_unknown(j, top_level_fields(), name);
   viewer::Lesson l;
   l.file = name;
   l.name = lesson_name(file);
-  l.title = r.text("title", l.name);
-  l.caption = r.text("caption", "");
-  if (l.caption.empty()) r.fail("caption", "two or three sentences for the class");
-  read_tab(r, l);
-  std::string scene = r.text("scene", "default");
-  if (scene != "default") {
-    std::filesystem::path p = std::filesystem::path(scene).is_absolute() ? std::filesystem::path(scene) : scenes / scene;
-    if (!std::filesystem::is_regular_file(p)) r.fail("scene", "a scene file under assets/scenes, got \"" + scene + "\"");
-    l.scene = p.string();
-  }
-  l.left = r.text("left", "raster");
-  l.right = r.text("right", "raytrace");
-  for (const auto& [field, renderer] : {std::pair{"left", l.left}, std::pair{"right", l.right}})
-    if (!is_renderer(renderer)) r.fail(field, "a renderer of this build, got \"" + renderer + "\"");
-  if (j.contains("size")) {
-    try {
-      std::tie(l.width, l.height) = parse_size(r.text("size", ""), "size");
-    } catch (const InputError& e) {
-      r.fail("size", std::string("WxH (") + e.what() + ")");
-    }
-  }
-  RenderOptions both = shared;
-  apply_settings(both, r.texts("set"), name + ": \"set\"");
-  l.render = {both, both};
-  apply_settings(l.render[0], r.texts("left_set"), name + ": \"left_set\"");
-  apply_settings(l.render[1], r.texts("right_set"), name + ": \"right_set\"");
-  read_views(r, l);
-  read_camera(r, l);
+  if (j.contains("title") && !j["title"].is_string()) throw InputError(name + ": field \"title\": expected a string");
+  l.title = j.value("title", l.name);
+  l.steps = read_steps(j, name, scenes, shared);
   return l;
 }
 

@@ -44,6 +44,8 @@ class CompareTab {
   // Enters step mode with both loops advanced `outer` outer steps (the --step-outer preset).
   void start_stepping(uint64_t outer);
   void set_lockstep(bool on) { play_.lockstep = on; }
+  void set_lesson_keys(bool on) { play_.arrows_walk_lesson = on; }  // a lesson's steps take the arrows (lesson_player.h)
+  const StepSession* stepping() const { return stepping_.get(); }  // the cursors while stepping (nullptr otherwise)
   // The projector layout: no controls; the panels fill the tab, their frames shaped like the panels (as many
   // pixels as the chosen size has); the stepping controls and the probe below them in a box of their own.
   void set_present(bool on);

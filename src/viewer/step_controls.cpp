@@ -33,7 +33,7 @@ StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play)
   // Keys, for the lecture: space plays and pauses, right arrow steps outer, down arrow inner, End runs on.
   if (!done) {
     if (key_pressed(ImGuiKey_Space)) session.play(!session.playing());
-    if (key_pressed(ImGuiKey_RightArrow)) session.step(StepUnit::Outer, 1, play);
+    if (!play.arrows_walk_lesson && key_pressed(ImGuiKey_RightArrow)) session.step(StepUnit::Outer, 1, play);
     if (key_pressed(ImGuiKey_DownArrow)) session.step(StepUnit::Inner, 1, play);
     if (key_pressed(ImGuiKey_End)) session.run_to_end();
   }

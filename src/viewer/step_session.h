@@ -17,6 +17,7 @@ struct PlaySettings {
   StepUnit unit = StepUnit::Outer;  // what one step of play is
   double steps_per_second = 20;
   bool lockstep = false;
+  bool arrows_walk_lesson = false;  // a lesson's steps take the right arrow (step outer stays on its button)
 };
 
 class StepSession {

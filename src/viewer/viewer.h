@@ -8,42 +8,20 @@
 #include <vector>
 
 #include "common/shading/render_options.h"
+#include "viewer/lesson.h"
 
 namespace rastray::viewer {
 
 // The intersection lab's pages, in the lecture's order, by the short names `--tab lab:NAME` takes (the lab tab
 // holds its pages in this order; the CLI checks names against it in every build).
-inline constexpr std::array<std::string_view, 16> kLabPages = {
-    "interval",   "earcut",   "tritri2d", "rayplane",     "raytri", "raysphere",  "raybox",  "raytorus",
-    "planeplane", "tritri3d", "boxbox",   "spheresphere", "tetra",  "polyhedron", "capsule", "bounds"};
+inline constexpr std::array<std::string_view, 18> kLabPages = {
+    "interval", "lineline",     "earcut", "tritri2d",   "rayplane", "raytri",  "raysphere", "raybox",  "raytorus",
+    "planeplane", "tritri3d", "boxbox", "spheresphere", "tetra",    "polyhedron", "concave", "capsule", "bounds"};
 inline bool is_lab_page(std::string_view name) {
   for (std::string_view p : kLabPages)
     if (p == name) return true;
   return false;
 }
-
-// One part of the lecture as a prepared state of the viewer: what a lesson file in assets/lessons/ says
-// (docs/lessons.md). The command line reads the files (cli/lessons.h); the viewer applies them.
-struct Lesson {
-  std::string name;  // what --lesson takes: the file's name without its number and .json
-  std::string title, caption;  // a short title; two or three sentences, shown above the panels
-  std::string file;  // where it was read from
-  std::string tab = "compare";  // "compare", "playground" or "lab"
-  std::string page;  // the playground's test or the lab's page
-  bool lab_stiff = false;
-  std::string scene;  // a path; empty: the built-in default scene
-  std::string left = "raster", right = "raytrace";
-  int width = 0, height = 0;  // 0: the scene camera's
-  std::array<RenderOptions, 2> render;  // left, right
-  std::string diff_mode = "depth", show_left = "colour", show_right = "colour";
-  int structure_depth = -1;
-  int64_t step_outer = -1;  // >= 0: stepping, both loops advanced this many outer steps
-  bool lockstep = false;
-  int pin_x = -1, pin_y = -1;  // >= 0: the probe pinned there
-  // The camera from the scene's home view: turned about the up axis and up or down (degrees), and moved
-  // toward the target by this many mouse-wheel clicks (negative: away).
-  double camera_yaw = 0, camera_pitch = 0, camera_zoom = 0;
-};
 
 struct ViewerConfig {
   std::string scene;  // .json or .obj; empty: the built-in default scene
@@ -79,6 +57,7 @@ struct ViewerConfig {
   // screenshot mode `lesson_all` shoots every lesson to FILE-NAME.png.
   std::vector<Lesson> lessons;
   int lesson = -1;
+  int lesson_step = 0;  // the step it opens at (0: the first)
   bool lesson_all = false;
   bool present = false;  // the projector layout: no controls, the panels fill the window (key P toggles it)
 };

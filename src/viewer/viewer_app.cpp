@@ -17,6 +17,7 @@
 #include "viewer/gl/programs.h"
 #include "viewer/gui.h"
 #include "viewer/lab/lab_tab.h"
+#include "viewer/lesson_player.h"
 #include "viewer/playground/playground_tab.h"
 #include "viewer/scene_catalog.h"
 #include "viewer/scene_state.h"
@@ -88,31 +89,44 @@ ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_wi
   if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
   if (config.pin_x >= 0 && config.pin_y >= 0) compare_->pin(config.pin_x, config.pin_y);
   orbit_steps_left_ = config.screenshot.empty() ? 0 : config.orbit_steps;
-  if (config.lesson >= 0) open_lesson(config.lesson, true);
+  lessons_ = std::make_unique<LessonPlayer>(config_.lessons);
+  if (config.lesson >= 0) open_lesson(config.lesson, config.lesson_step, true);
 }
 
-void ViewerApp::open_lesson(int index, bool must_open) {
+void ViewerApp::open_lesson(int index, int step, bool must_open) {
   if (index < 0 || index >= int(config_.lessons.size())) return;
-  const Lesson& l = config_.lessons[size_t(index)];
+  const Lesson& lesson = config_.lessons[size_t(index)];
+  step = std::clamp(step, 0, int(lesson.steps.size()) - 1);
+  const LessonStep& l = lesson.steps[size_t(step)];
+  // The same renders as the step open before (only the words, the probe or the highlight change): kept.
+  const bool same = lessons_->playing() && lessons_->lesson() == index && lessons_->state().same_render(l);
+  lessons_->moved_to(index, step);
+  if (same) {
+    if (l.pin_x >= 0 && l.pin_y >= 0) compare_->pin(l.pin_x, l.pin_y);
+    return;
+  }
   SceneState scene(catalog_for(config_));
   bool opened = l.scene.empty() ? scene.open(0) : scene.open_path(l.scene);
   if (!opened) {
     // As on the command line: the lesson file and its field, then the scene's own one-line error.
-    std::string message = l.file + ": field \"scene\": " + scene.error();
+    std::string message = lesson.file + ": field \"scene\": " + scene.error();
     if (must_open || !config_.screenshot.empty()) throw InputError(message);
     std::cerr << one_line("warning: " + message + " (the lesson is not opened)") << "\n";
     return;
   }
-  lesson_ = index;
   CompareSettings settings = settings_from(l);
   settings.zoom = PanelZoom::Fill;  // a lesson's small frame enlarged to fill the window
   compare_ = std::make_unique<CompareTab>(*programs_, std::move(scene), settings);
   compare_->set_lockstep(l.lockstep);
+  compare_->set_lesson_keys(true);
   compare_->turn_camera(l.camera_yaw, l.camera_pitch, l.camera_zoom);
   if (l.step_outer >= 0) compare_->start_stepping(uint64_t(l.step_outer));
   if (l.pin_x >= 0 && l.pin_y >= 0) compare_->pin(l.pin_x, l.pin_y);
   compare_->set_present(present_);
-  if (l.tab == "lab") lab_->select(l.page, l.lab_stiff);
+  if (l.tab == "lab") {
+    lab_->select(l.page, l.lab_stiff);
+    lab_->set_handles(l.lab_inputs);
+  }
   if (l.tab == "playground" && !l.page.empty()) playground_->select(l.page);
   tab_ = l.tab;
   select_tab_ = true;
@@ -152,7 +166,8 @@ void ViewerApp::draw_frame(double dt_s) {
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_MenuBar);
   handle_keys();
   draw_menu_bar();
-  draw_caption();
+  lessons_->update(*compare_, *lab_);
+  lessons_->draw(present_);
   std::optional<float> new_scale;
   if (present_) {
     // The projector layout: the tab shown, without the tab bar (P brings the controls back).
@@ -187,6 +202,7 @@ void ViewerApp::draw_frame(double dt_s) {
     }
     ImGui::EndTabBar();
   }
+  if (tab_ == "compare") lessons_->draw_highlight(*compare_);
   ImGui::End();
   if (new_scale) gui_->request_scale(*new_scale);
   first_frame_ = false;
@@ -205,10 +221,11 @@ void ViewerApp::handle_keys() {
     present_ = !present_;
     compare_->set_present(present_);
   }
-  const int n = int(config_.lessons.size());
+  const int n = int(config_.lessons.size()), lesson = lessons_->lesson();
   if (n == 0 || !config_.screenshot.empty()) return;
-  if (key_pressed(ImGuiKey_PageDown)) open_lesson(lesson_ < 0 ? 0 : std::min(lesson_ + 1, n - 1));
-  if (key_pressed(ImGuiKey_PageUp)) open_lesson(lesson_ < 0 ? 0 : std::max(lesson_ - 1, 0));
+  if (key_pressed(ImGuiKey_PageDown)) open_lesson(lesson < 0 ? 0 : std::min(lesson + 1, n - 1));
+  if (key_pressed(ImGuiKey_PageUp)) open_lesson(lesson < 0 ? 0 : std::max(lesson - 1, 0));
+  if (std::optional<int> step = lessons_->step_key()) open_lesson(lesson, *step);
 }
 
 void ViewerApp::draw_menu_bar() {
@@ -216,7 +233,7 @@ void ViewerApp::draw_menu_bar() {
   if (ImGui::BeginMenu("Lessons")) {
     for (size_t i = 0; i < config_.lessons.size(); ++i) {
       std::string item = std::to_string(i + 1) + ". " + config_.lessons[i].title;
-      if (ImGui::MenuItem(item.c_str(), nullptr, int(i) == lesson_)) open_lesson(int(i));
+      if (ImGui::MenuItem(item.c_str(), nullptr, int(i) == lessons_->lesson())) open_lesson(int(i));
     }
     if (config_.lessons.empty()) ImGui::TextDisabled("no lessons in assets/lessons");
     ImGui::EndMenu();
@@ -225,32 +242,13 @@ void ViewerApp::draw_menu_bar() {
     present_ = !present_;
     compare_->set_present(present_);
   }
-  if (lesson_ >= 0) {
-    ImGui::TextDisabled("  lesson %d of %zu   Page Down: next   Page Up: previous", lesson_ + 1,
+  if (lessons_->playing()) {
+    ImGui::TextDisabled("  lesson %d of %zu   Page Down: next   Page Up: previous", lessons_->lesson() + 1,
                         config_.lessons.size());
   } else if (!config_.lessons.empty()) {
     ImGui::TextDisabled("  Page Down: the first lesson");
   }
   ImGui::EndMenuBar();
-}
-
-// The open lesson's title and caption, above the tabs, wrapped to the window.
-void ViewerApp::draw_caption() {
-  if (lesson_ < 0) return;
-  const Lesson& l = config_.lessons[size_t(lesson_)];
-  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.85f, 0.45f, 1));
-  ImGui::TextUnformatted(l.title.c_str());
-  ImGui::PopStyleColor();
-  ImGui::SameLine();
-  // At most three lines in the projector layout: a long caption in a smaller type (down to 0.6 of it).
-  const float room = ImGui::GetContentRegionAvail().x, lines = 3 * ImGui::GetTextLineHeightWithSpacing();
-  const float needed = ImGui::CalcTextSize(l.caption.c_str(), nullptr, false, room).y;
-  const float type = present_ && needed > lines ? std::max(0.6f, std::sqrt(lines / needed)) : 1.0f;
-  ImGui::SetWindowFontScale(type);
-  ImGui::PushTextWrapPos(0);
-  ImGui::TextWrapped("%s", l.caption.c_str());
-  ImGui::PopTextWrapPos();
-  ImGui::SetWindowFontScale(1.0f);
 }
 
 void ViewerApp::record_rate_sample() {
@@ -261,7 +259,7 @@ void ViewerApp::record_rate_sample() {
 
 bool ViewerApp::screenshot_step() {
   bool on_compare = tab_ == "compare";
-  bool settled = !on_compare || compare_->settled();
+  bool settled = (!on_compare || compare_->settled()) && lessons_->settled();
   if (waited_s_ > kScreenshotTimeout_s) {
     std::cerr << "rastray view: the renders did not finish within " << kScreenshotTimeout_s << " s; no screenshot\n";
     exit_status_ = 1;
@@ -293,8 +291,8 @@ bool ViewerApp::screenshot_step() {
   write_screenshot(path, image, sidecar, config_.inputs);
   std::cout << "wrote " << path << " (" << fb.x << "x" << fb.y << ") and " << sidecar_path(path).string() << "\n";
   exit_status_ = 0;
-  if (config_.lesson_all && lesson_ + 1 < int(config_.lessons.size())) {  // the next lesson
-    open_lesson(lesson_ + 1);
+  if (config_.lesson_all && lessons_->lesson() + 1 < int(config_.lessons.size())) {  // the next lesson
+    open_lesson(lessons_->lesson() + 1);
     settled_frames_ = 0;
     return false;
   }
@@ -311,9 +309,7 @@ nlohmann::json ViewerApp::screenshot_sidecar(bool on_compare) const {
   if (tab_ == "lab") sidecar["lab"] = lab_->describe();
   sidecar["tab"] = tab_;
   sidecar["present"] = present_;
-  if (lesson_ >= 0)
-    sidecar["lesson"] = {{"index", lesson_}, {"name", config_.lessons[size_t(lesson_)].name},
-                         {"title", config_.lessons[size_t(lesson_)].title}};
+  if (lessons_->playing()) sidecar["lesson"] = lessons_->describe();
   glm::ivec2 ws = window_->window_size(), fb = window_->framebuffer_size();
   sidecar["window"] = {{"width", ws.x}, {"height", ws.y}};
   sidecar["framebuffer"] = {{"width", fb.x}, {"height", fb.y}};
@@ -326,7 +322,7 @@ nlohmann::json ViewerApp::screenshot_sidecar(bool on_compare) const {
 // FILE.png -> FILE-NAME.png for the lesson open.
 std::string ViewerApp::lesson_shot_path() const {
   std::filesystem::path p(config_.screenshot);
-  std::string stem = p.stem().string() + "-" + config_.lessons[size_t(lesson_)].name;
+  std::string stem = p.stem().string() + "-" + lessons_->current().name;
   return (p.parent_path() / (stem + p.extension().string())).string();
 }
 

@@ -21,6 +21,7 @@ struct Programs;
 }
 
 class SceneCatalog;
+class LessonPlayer;
 
 class ViewerApp {
  public:
@@ -32,13 +33,13 @@ class ViewerApp {
 
  private:
   void draw_frame(double dt_s);
-  // Opens lesson `index` (config_.lessons): a new side-by-side tab in the lesson's state, the lab's or the
-  // playground's page, the tab shown; the caption above.
-  // Opens lesson `index`. When its scene cannot be loaded: an InputError if `must_open` (the lesson the
-  // command line asked for) or in screenshot mode; otherwise one warning line, and the lesson open before stays.
-  void open_lesson(int index, bool must_open = false);
+  // Opens step `step` of lesson `index` (config_.lessons): a new side-by-side tab in the step's state (or only
+  // its probe, when the step before rendered the same), the lab's or the playground's page, the tab shown; the
+  // caption and call-out above (lesson_player.h). When its scene cannot be loaded: an InputError if `must_open`
+  // (the lesson the command line asked for) or in screenshot mode; otherwise one warning line, and the lesson
+  // open before stays.
+  void open_lesson(int index, int step = 0, bool must_open = false);
   void draw_menu_bar();
-  void draw_caption();
   void handle_keys();
   std::string lesson_shot_path() const;
   // Screenshot mode, after each frame: true when the program should exit (status in exit_status_).
@@ -66,7 +67,7 @@ class ViewerApp {
   int lab_shot_ = 0;  // lab "all": shots taken so far (two a page: default, stiff)
   std::string tab_;  // the tab shown: "compare", "playground" or "lab" (a lesson changes it)
   bool select_tab_ = true;  // select tab_ in the next frame (the first, and after a lesson opened)
-  int lesson_ = -1;  // the lesson open, -1: none
+  std::unique_ptr<LessonPlayer> lessons_;  // the lesson open and its step
   bool present_ = false;  // the projector layout
 };
 

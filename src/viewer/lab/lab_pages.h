@@ -7,6 +7,7 @@
 namespace rastray::viewer {
 
 std::unique_ptr<LabPage> make_interval_page();
+std::unique_ptr<LabPage> make_lineline_page();
 std::unique_ptr<LabPage> make_earcut_page();
 std::unique_ptr<LabPage> make_tritri2d_page();
 std::unique_ptr<LabPage> make_rayplane_page();
@@ -20,6 +21,7 @@ std::unique_ptr<LabPage> make_boxbox_page();
 std::unique_ptr<LabPage> make_spheresphere_page();
 std::unique_ptr<LabPage> make_tetra_page();
 std::unique_ptr<LabPage> make_polyhedron_page();
+std::unique_ptr<LabPage> make_concave_page();
 std::unique_ptr<LabPage> make_capsule_page();
 std::unique_ptr<LabPage> make_bounds_page();
 

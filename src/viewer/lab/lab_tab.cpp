@@ -11,6 +11,7 @@ namespace rastray::viewer {
 
 LabTab::LabTab() {
   pages_.push_back(make_interval_page());
+  pages_.push_back(make_lineline_page());
   pages_.push_back(make_earcut_page());
   pages_.push_back(make_tritri2d_page());
   pages_.push_back(make_rayplane_page());
@@ -24,6 +25,7 @@ LabTab::LabTab() {
   pages_.push_back(make_spheresphere_page());
   pages_.push_back(make_tetra_page());
   pages_.push_back(make_polyhedron_page());
+  pages_.push_back(make_concave_page());
   pages_.push_back(make_capsule_page());
   pages_.push_back(make_bounds_page());
   for (size_t i = 0; i < pages_.size(); ++i)  // the CLI checks names against the list: keep them one
@@ -55,6 +57,23 @@ bool LabTab::select(const std::string& name, bool stiff) {
       return true;
     }
   return false;
+}
+
+void LabTab::set_handles(const std::vector<std::pair<std::string, std::vector<double>>>& handles) {
+  handles_ = HandleOverrides{handles, {}, ""};
+  handles_applied_ = false;
+}
+
+std::string LabTab::handle_problem() const {
+  if (!handles_.problem.empty()) return handles_.problem;
+  for (size_t i = 0; i < handles_.values.size(); ++i)
+    if (i >= handles_.used.size() || !handles_.used[i]) {
+      std::string names;
+      for (const auto& [key, value] : last_.inputs().items()) names += (names.empty() ? "" : ", ") + key;
+      return "the page " + std::string(pages_[size_t(current_)]->name()) + " has no handle \"" + handles_.values[i].first +
+             "\" (it has " + names + ")";
+    }
+  return "";
 }
 
 nlohmann::json LabTab::describe() const {
@@ -99,7 +118,9 @@ void LabTab::draw(float ui_scale, ImFont* mono) {
   ImGui::Separator();
   ImGui::PushFont(mono);
   Readout readout;
+  readout.set_overrides(handles_applied_ ? nullptr : &handles_);  // once: then the handles are the mouse's
   shown.draw_numbers(readout);
+  handles_applied_ = true;
   last_ = std::move(readout);
   ImGui::PopFont();
   ImGui::EndChild();

@@ -25,6 +25,10 @@ class LabTab {
   bool select(const std::string& name, bool stiff);
   int page_count() const { return int(pages_.size()); }
   std::string page_name(int i) const;
+  // Sets handles of the page shown over its preset (a lesson step's), taken in the next draw; after it,
+  // handle_problem() says which were not the page's ("" when all were).
+  void set_handles(const std::vector<std::pair<std::string, std::vector<double>>>& handles);
+  std::string handle_problem() const;
   // For the screenshot's sidecar: the page, the preset, what the last frame showed, and the view's rectangle.
   nlohmann::json describe() const;
 
@@ -36,6 +40,8 @@ class LabTab {
   Canvas canvas_;
   View3d view_;
   Readout last_;  // the numbers of the last frame drawn
+  HandleOverrides handles_;  // a lesson step's, for the next draw
+  bool handles_applied_ = true;
   float view_rect_[4] = {0, 0, 0, 0};  // x, y, width, height in window pixels
 };
 

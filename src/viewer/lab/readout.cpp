@@ -76,7 +76,36 @@ void Readout::raw(const char* key, nlohmann::json value) { values_[key] = std::m
 
 void Readout::input(const char* key, const glm::dvec3& v) { inputs_[key] = json_vec(&v.x, 3); }
 void Readout::input(const char* key, const glm::dvec2& v) { inputs_[key] = json_vec(&v.x, 2); }
-void Readout::input(const char* key, double v) { inputs_[key] = json_number(v); }
+void Readout::input(const char* key, const double& v) { inputs_[key] = json_number(v); }
+
+const std::vector<double>* HandleOverrides::take(const char* key, size_t size) {
+  used.resize(values.size(), false);
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (values[i].first != key) continue;
+    used[i] = true;
+    if (values[i].second.size() == size) return &values[i].second;
+    if (problem.empty())
+      problem = "handle \"" + values[i].first + "\" takes " + std::to_string(size) + " number" + (size > 1 ? "s" : "");
+  }
+  return nullptr;
+}
+
+void Readout::input(const char* key, glm::dvec3& v) {
+  if (const std::vector<double>* o = overrides_ ? overrides_->take(key, 3) : nullptr) v = {(*o)[0], (*o)[1], (*o)[2]};
+  input(key, static_cast<const glm::dvec3&>(v));
+}
+void Readout::input(const char* key, glm::dvec2& v) {
+  if (const std::vector<double>* o = overrides_ ? overrides_->take(key, 2) : nullptr) v = {(*o)[0], (*o)[1]};
+  input(key, static_cast<const glm::dvec2&>(v));
+}
+void Readout::input(const char* key, double& v) {
+  if (const std::vector<double>* o = overrides_ ? overrides_->take(key, 1) : nullptr) v = (*o)[0];
+  input(key, static_cast<const double&>(v));
+}
+void Readout::input(const char* key, int& v) {
+  if (const std::vector<double>* o = overrides_ ? overrides_->take(key, 1) : nullptr) v = int(std::lround((*o)[0]));
+  inputs_[key] = v;
+}
 
 void Readout::heading(const char* text) {
   ImGui::Separator();

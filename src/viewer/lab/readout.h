@@ -5,8 +5,20 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rastray::viewer {
+
+// Handles a lesson step sets over a page's preset (lesson.h's lab_inputs): the next draw's input() calls
+// take them, by name. A name no input() took, or a value of the wrong size, is the step's error.
+struct HandleOverrides {
+  std::vector<std::pair<std::string, std::vector<double>>> values;
+  std::vector<bool> used;
+  std::string problem;  // the first value of the wrong size, in words
+  // Takes the value for `key` if there is one of `size` numbers (else notes the problem); nullptr if none.
+  const std::vector<double>* take(const char* key, size_t size);
+};
 
 class Readout {
  public:
@@ -22,10 +34,16 @@ class Readout {
   void missing(const char* key, const char* why);  // shown as "key  -- why", recorded as null
   void raw(const char* key, nlohmann::json value);  // recorded only (lists, indices)
 
-  // The page's configuration (its handles), recorded under "inputs" and not drawn.
+  // The page's configuration (its handles), recorded under "inputs" and not drawn. Given the page's own
+  // variable, the input first takes a value a lesson step set for it (set_overrides).
   void input(const char* key, const glm::dvec3& v);
   void input(const char* key, const glm::dvec2& v);
-  void input(const char* key, double v);
+  void input(const char* key, const double& v);
+  void input(const char* key, glm::dvec3& v);
+  void input(const char* key, glm::dvec2& v);
+  void input(const char* key, double& v);
+  void input(const char* key, int& v);
+  void set_overrides(HandleOverrides* overrides) { overrides_ = overrides; }
 
   void heading(const char* text);  // a separator and a dim title
   void note(const char* text);  // wrapped prose, not recorded
@@ -35,6 +53,7 @@ class Readout {
 
  private:
   nlohmann::json values_ = nlohmann::json::object(), inputs_ = nlohmann::json::object();
+  HandleOverrides* overrides_ = nullptr;
 };
 
 // prefix followed by the number i ("a" 2: "a2"), for the names of handles and keys.
