@@ -64,7 +64,13 @@ std::string callout_problem(const std::string& path, const viewer::LessonStep& s
   if (s.tab != "compare") return "no call-out on the playground (its pages record no numbers)";
   const bool stepping = s.step_outer >= 0;
   const std::vector<std::string> names = callout_quantities(stepping);
-  if (std::find(names.begin(), names.end(), path) != names.end()) return "";
+  if (std::find(names.begin(), names.end(), path) != names.end()) {
+    const bool cost_shown = s.show_left == "cost" || s.show_right == "cost" || s.structure_depth >= 0;
+    if (path.find(".cost.") != std::string::npos && !cost_shown)
+      return "a cost quantity with a cost view (\"show_left\" or \"show_right\": \"cost\"), which makes the viewer "
+             "record the cost maps";
+    return "";
+  }
   if (stepping)
     return "while stepping, a cursor's quantity: left.step.work, left.step.outer, left.step.covered, "
            "left.step.counters.NAME (or right.step....)";

@@ -59,7 +59,7 @@ std::string step_file(size_t step, const std::string& role) {
 std::string callout_words(const viewer::Lesson& l, const std::vector<RenderedStep>& steps, size_t i) {
   const viewer::Callout& c = l.steps[i].callout;
   std::optional<double> before = c.before && i > 0 ? steps[i - 1].value : std::nullopt;
-  return viewer::callout_text(before, steps[i].value, c.unit);
+  return viewer::callout_text(before, steps[i].value, c.unit, steps[i].yes_no);
 }
 
 std::string step_html(const viewer::Lesson& l, const std::vector<RenderedStep>& steps, size_t i) {

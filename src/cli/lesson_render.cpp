@@ -197,6 +197,7 @@ RenderedStep render_step(const viewer::Lesson& lesson, size_t index, SceneCache&
   }
   if (s.has_callout) {
     out.value = viewer::number_at(out.numbers, s.callout.value);
+    out.yes_no = viewer::yes_no_at(out.numbers, s.callout.value);
     if (!out.value)
       throw InputError(lesson.file + ": step " + std::to_string(index + 1) + ": field \"callout\": \"" +
                        s.callout.value + "\" is not a number of this step" +

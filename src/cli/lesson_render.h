@@ -26,6 +26,7 @@ struct RenderedStep {
   std::vector<StepPanel> panels;
   nlohmann::json numbers = nlohmann::json::object();  // lesson_numbers.h's
   std::optional<double> value;  // the call-out's
+  bool yes_no = false;  // a yes-or-no value (a lab page's answer)
   std::vector<std::string> facts;  // what the step set up, a line each (the loops, their settings, the probe)
   std::vector<std::string> commands;  // `rastray compare` or `rastray step` lines that give the same numbers
   double seconds = 0;  // to render, classify and draw it

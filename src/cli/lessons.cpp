@@ -16,7 +16,7 @@ namespace rastray::cli {
 
 namespace {
 
-constexpr uint64_t kMaxLessonBytes = 1 << 20;  // a lesson is a few hundred bytes of text
+constexpr uint64_t kMaxLessonBytes = 1 << 20;  // a lesson is a few kilobytes of text
 
 // Where in a lesson the JSON reader stopped, as a field's path ("camera.yaw", "probe[0]"): nlohmann's
 // parser says only "number overflow" for a number beyond a double (1e400), not where it was.
@@ -112,6 +112,13 @@ std::vector<viewer::LessonStep> read_steps(const nlohmann::json& j, const std::s
     state.erase("caption");
     for (const auto& [key, value] : steps[i].items()) state[key] = value, origin[key] = int(i) + 1;
     out.push_back(read_step(LessonReader(state, name, origin), scenes, shared));
+    // "before": the step before must call out the same quantity (else "54 271 → 12" compares two things).
+    const viewer::LessonStep& now = out.back();
+    if (now.has_callout && now.callout.before &&
+        (i == 0 || !out[i - 1].has_callout || out[i - 1].callout.value != now.callout.value))
+      throw InputError(LessonReader(state, name, origin).where("callout") +
+                       ": \"before\" needs the step before to call out the same quantity (\"" + now.callout.value +
+                       "\")");
   }
   return out;
 }

@@ -62,20 +62,33 @@ nlohmann::json cursor_numbers(const LoopCursor& c) {
           {"counters", counters_json(c.frame().counters)}};
 }
 
-std::optional<double> number_at(const nlohmann::json& numbers, const std::string& path) {
+namespace {
+// The value at `path`, or nullptr.
+const nlohmann::json* value_at(const nlohmann::json& numbers, const std::string& path) {
   const nlohmann::json* at = &numbers;
   if (path.starts_with("lab.")) {
-    if (!numbers.contains("lab") || !numbers["lab"].contains(path.substr(4))) return std::nullopt;
-    at = &numbers["lab"][path.substr(4)];
-  } else {
-    for (size_t start = 0; start <= path.size();) {
-      size_t dot = std::min(path.find('.', start), path.size());
-      std::string key = path.substr(start, dot - start);
-      if (!at->is_object() || !at->contains(key)) return std::nullopt;
-      at = &(*at)[key];
-      start = dot + 1;
-    }
+    if (!numbers.contains("lab") || !numbers["lab"].contains(path.substr(4))) return nullptr;
+    return &numbers["lab"][path.substr(4)];
   }
+  for (size_t start = 0; start <= path.size();) {
+    size_t dot = std::min(path.find('.', start), path.size());
+    std::string key = path.substr(start, dot - start);
+    if (!at->is_object() || !at->contains(key)) return nullptr;
+    at = &(*at)[key];
+    start = dot + 1;
+  }
+  return at;
+}
+}  // namespace
+
+bool yes_no_at(const nlohmann::json& numbers, const std::string& path) {
+  const nlohmann::json* at = value_at(numbers, path);
+  return at && at->is_boolean();
+}
+
+std::optional<double> number_at(const nlohmann::json& numbers, const std::string& path) {
+  const nlohmann::json* at = value_at(numbers, path);
+  if (!at) return std::nullopt;
   if (at->is_boolean()) return at->get<bool>() ? 1.0 : 0.0;
   if (at->is_number()) return at->get<double>();
   if (at->is_string() && at->get<std::string>() == "inf") return INFINITY;  // summary.json's infinity (PSNR)
@@ -86,8 +99,9 @@ bool needs_classes(const std::string& path) {
   return path.starts_with("mismatch_classes.") || path.starts_with("diff.referee") || path == "diff.depth_mismatch";
 }
 
-std::string callout_number(std::optional<double> v) {
+std::string callout_number(std::optional<double> v, bool yes_no) {
   if (!v) return "n/a";
+  if (yes_no) return *v != 0 ? "yes" : "no";
   if (std::isinf(*v)) return *v > 0 ? "∞" : "−∞";
   if (std::isnan(*v)) return "NaN";
   if (*v == std::round(*v) && std::abs(*v) < 1e15) return grouped((long long)*v);
@@ -96,8 +110,9 @@ std::string callout_number(std::optional<double> v) {
   return text;
 }
 
-std::string callout_text(std::optional<double> before, std::optional<double> now, const std::string& unit) {
-  std::string text = before ? callout_number(before) + " → " + callout_number(now) : callout_number(now);
+std::string callout_text(std::optional<double> before, std::optional<double> now, const std::string& unit,
+                         bool yes_no) {
+  std::string text = (before ? callout_number(before, yes_no) + " → " : "") + callout_number(now, yes_no);
   return unit.empty() ? text : text + " " + unit;
 }
 

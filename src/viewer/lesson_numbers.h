@@ -24,13 +24,16 @@ nlohmann::json cursor_numbers(const LoopCursor& cursor);
 // The call-out's value: the number at `path` ("diff.referee.left_right"; "lab.NAME" takes the rest whole, a
 // lab key may hold dots) in `numbers`, or nothing when it is missing or not a number.
 std::optional<double> number_at(const nlohmann::json& numbers, const std::string& path);
+// Is the value at `path` a yes or no (a lab page's answer)? Then the call-out says "yes" or "no".
+bool yes_no_at(const nlohmann::json& numbers, const std::string& path);
 // Does the call-out need the referee's classes (the costly part)?
 bool needs_classes(const std::string& path);
 
 // A number for the class: whole numbers grouped by thousands with narrow spaces ("54 271"), others to four
-// significant digits ("0.0123", "3.5e-18"); "n/a" for none.
-std::string callout_number(std::optional<double> v);
+// significant digits ("0.0123", "3.5e-18"); "yes" or "no" for a yes-or-no value; "n/a" for none.
+std::string callout_number(std::optional<double> v, bool yes_no = false);
 // "54 271 → 12 px" (with the previous step's value) or "12 px".
-std::string callout_text(std::optional<double> before, std::optional<double> now, const std::string& unit);
+std::string callout_text(std::optional<double> before, std::optional<double> now, const std::string& unit,
+                         bool yes_no = false);
 
 }  // namespace rastray::viewer

@@ -47,6 +47,7 @@ void LessonPlayer::update_from_frames(const CompareTab& compare) {
   }
   if (judged_ && judged_->left == l.frame && judged_->right == r.frame) {
     value_ = state().has_callout ? number_at(judged_->numbers, state().callout.value) : std::nullopt;
+    yes_no_ = false;
     return;
   }
   value_.reset();
@@ -68,7 +69,9 @@ void LessonPlayer::update(const CompareTab& compare, const LabTab& lab) {
   if (!playing()) return;
   const LessonStep& s = state();
   if (s.tab == "lab") {
-    value_ = s.has_callout ? number_at({{"lab", lab.describe()["numbers"]}}, s.callout.value) : std::nullopt;
+    const nlohmann::json numbers = {{"lab", lab.describe()["numbers"]}};
+    value_ = s.has_callout ? number_at(numbers, s.callout.value) : std::nullopt;
+    yes_no_ = s.has_callout && yes_no_at(numbers, s.callout.value);
   } else if (s.tab == "compare" && s.step_outer >= 0) {
     const StepSession* stepping = compare.stepping();
     if (stepping && stepping->cursor(0) && stepping->cursor(1) && s.has_callout) {
@@ -90,7 +93,7 @@ std::optional<double> LessonPlayer::before() const {
 
 std::string LessonPlayer::callout_shown() const {
   if (!value_) return "…";  // being computed (both frames final, then the referee)
-  return callout_text(before(), value_, state().callout.unit);
+  return callout_text(before(), value_, state().callout.unit, yes_no_);
 }
 
 void LessonPlayer::draw(bool present) const {

@@ -64,6 +64,7 @@ class LessonPlayer {
   const std::vector<Lesson>& lessons_;
   int lesson_ = -1, step_ = 0;
   std::optional<double> value_;
+  bool yes_no_ = false;  // the value is a yes or no
   std::map<std::pair<int, int>, double> seen_;  // each step's last value: the next step's "before"
   std::future<Judged> running_;
   std::shared_ptr<const FrameBuffer> asked_left_, asked_right_;  // the frames running_ (or judged_) is of

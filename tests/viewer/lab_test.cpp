@@ -71,6 +71,31 @@ void check_interval(const Page& p) {
   }
 }
 
+// The similar triangles: d and D are the signed distances of p0 and p1 to the line q0q1, and t = d / (d - D)
+// is where the lines cross (the library's line_line_2d within 1e-12 relative: two roundings of the same ratio,
+// the lines 0.8 rad apart). Stiff: the lines 7e-14 rad apart; the double t is off by more than 1e-6 of the exact
+// t (measured 1.5e-4), line_line_2d calls them parallel.
+void check_lineline(const Page& p) {
+  glm::dvec2 p0 = v2(p.in["p0"]), p1 = v2(p.in["p1"]), q0 = v2(p.in["q0"]), q1 = v2(p.in["q1"]);
+  glm::dvec2 w = q1 - q0, n = glm::dvec2(-w.y, w.x) / glm::length(w);
+  double d = glm::dot(n, p0 - q0), D = glm::dot(n, p1 - q0);
+  EXPECT_EQ(num(p.n["d"]), d);
+  EXPECT_EQ(num(p.n["D"]), D);
+  EXPECT_EQ(num(p.n["t = d / (d - D)"]), d / (d - D));
+  EXPECT_EQ(p.n["segments meet"], g::segments_intersect_2d(p0, p1, q0, q1));
+  auto hit = g::line_line_2d(p0, p1 - p0, q0, q1 - q0);
+  if (p.stiff) {
+    EXPECT_FALSE(hit);
+    EXPECT_TRUE(p.n["line_line_2d t"].is_null());
+    EXPECT_GT(num(p.n["relative error of t"]), 1e-6);
+  } else {
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(num(p.n["line_line_2d t"]), hit->t);
+    EXPECT_NEAR(num(p.n["t = d / (d - D)"]), hit->t, 1e-12 * std::abs(hit->t));
+    EXPECT_LT(num(p.n["relative error of t"]), 1e-14);
+  }
+}
+
 void check_earcut(const Page& p) {
   std::vector<glm::dvec2> poly;
   for (int i = 0; p.in.contains(idx("v", i)); ++i) poly.push_back(v2(p.in[idx("v", i)]));
@@ -301,6 +326,34 @@ void check_polyhedron(const Page& p) {
   }
 }
 
+// The arrowhead prism (its notch n, the other corners fixed as on the page) cut into six tetrahedra: q is
+// inside iff one of them holds it (exact). The default q is inside though the convex test (every face's
+// half-space) says outside; the stiff q is outside though plain double counts it in a piece.
+void check_concave(const Page& p) {
+  const double z = -1.5;
+  glm::dvec3 n = v3(p.in["n"]), q = v3(p.in["q"]), up(0, 0, 3);
+  std::array<glm::dvec3, 4> c = {glm::dvec3(-4, -3, z), glm::dvec3(4, 0.5, z), glm::dvec3(-4, 3, z), glm::dvec3(n.x, n.y, z)};
+  int holder = -1, k = 0;
+  for (const std::array<int, 3>& tri : {std::array<int, 3>{0, 1, 3}, std::array<int, 3>{1, 2, 3}}) {
+    const glm::dvec3 a = c[size_t(tri[0])], b = c[size_t(tri[1])], cc = c[size_t(tri[2])];
+    for (const g::Tetrahedron& t : {g::Tetrahedron{a, b, cc, a + up}, g::Tetrahedron{b, cc, a + up, b + up},
+                                    g::Tetrahedron{cc, a + up, b + up, cc + up}}) {
+      EXPECT_EQ(p.n["q in each tetrahedron (exact)"][size_t(k)], g::point_in_tetrahedron(q, t)) << k;
+      if (holder < 0 && g::point_in_tetrahedron(q, t)) holder = k;
+      ++k;
+    }
+  }
+  EXPECT_EQ(p.n["tetrahedron holding q"], holder);
+  EXPECT_EQ(p.n["q inside"], holder >= 0);
+  if (p.stiff) {
+    EXPECT_EQ(holder, -1);
+    EXPECT_GT(p.n["pieces holding q, plain double"].get<int>(), 0);
+  } else {
+    EXPECT_GE(holder, 0);
+    EXPECT_EQ(p.n["q inside, convex test"], false);
+  }
+}
+
 void check_capsule(const Page& p) {
   g::SegmentClosest c = g::closest_points_segments(v3(p.in["a0"]), v3(p.in["a1"]), v3(p.in["b0"]), v3(p.in["b1"]));
   EXPECT_EQ(num(p.n["s"]), c.s);
@@ -343,11 +396,11 @@ void check_bounds(const Page& p) {
 
 const std::map<std::string, std::function<void(const Page&)>>& checks() {
   static const std::map<std::string, std::function<void(const Page&)>> m = {
-      {"interval", check_interval}, {"earcut", check_earcut},         {"tritri2d", check_tritri2d},
+      {"interval", check_interval}, {"lineline", check_lineline},     {"earcut", check_earcut},         {"tritri2d", check_tritri2d},
       {"rayplane", check_rayplane}, {"raytri", check_raytri},         {"raysphere", check_raysphere},
       {"raybox", check_raybox},     {"raytorus", check_raytorus},     {"planeplane", check_planeplane},
       {"tritri3d", check_tritri3d}, {"boxbox", check_boxbox},         {"spheresphere", check_spheresphere},
-      {"tetra", check_tetra},       {"polyhedron", check_polyhedron}, {"capsule", check_capsule},
+      {"tetra", check_tetra},       {"polyhedron", check_polyhedron}, {"concave", check_concave}, {"capsule", check_capsule},
       {"bounds", check_bounds}};
   return m;
 }

@@ -4,8 +4,8 @@
 // half-space test per tetrahedron, orient3d); the ray's first hit is the nearest entry into any of them
 // (ray_convex_polyhedron per tetrahedron). The convex test -- inside every face's half-space -- fails here:
 // it calls a point inside the arrowhead outside, because the notch's faces' planes cut through the solid.
-// The stiff preset puts q a rounding error from the face the two prisms share: in plain double it lies in
-// none of the six tetrahedra (a crack in the decomposition); the exact signs put it in the solid.
+// The stiff preset puts q one ulp outside a face of the notch: plain double counts it in a piece (its
+// determinants round to the inside or to 0), the exact signs say it is outside every piece.
 #include <array>
 #include <string>
 #include <vector>
@@ -22,6 +22,8 @@ using namespace lab;
 namespace g = geometry;
 
 constexpr double kHalfHeight = 1.5;  // the prism spans z in [-1.5, 1.5]
+// The base cut along the diagonal from the notch (corner 3) to the tip (corner 1): two triangles.
+constexpr std::array<std::array<int, 3>, 2> kTriangles = {{{0, 1, 3}, {1, 2, 3}}};
 
 // Plain double: p on the same closed side of every face as the opposite vertex (orient3d_naive's signs).
 bool in_tetrahedron_naive(const glm::dvec3& p, const g::Tetrahedron& t) {
@@ -53,7 +55,13 @@ class ConcavePage final : public LabPage {
     return "point_in_tetrahedron per piece (orient3d), ray_convex_polyhedron per piece";
   }
   const char* stiff_text() const override {
-    return "q a rounding error from the face two pieces share: plain double puts it in none of them";
+    return "q one ulp outside a face of the notch: plain double puts it in a piece";
+  }
+  // From above and in front, so the arrowhead's outline and its notch read at once.
+  void look(View3d& v) const override {
+    v.yaw = -1.45;
+    v.pitch = 1.05;
+    v.look(glm::dvec3(0, 0, 0), 22);
   }
   void reset() override {
     notch_ = {-1, 0, -kHalfHeight};
@@ -63,7 +71,9 @@ class ConcavePage final : public LabPage {
   }
   void stiff() override {
     reset();
-    q_ = stiff_point();
+    // A point of the face l -> n (x + y = -1) as rounded, then y one ulp down, to the outside: one of many
+    // such points a search over the face finds.
+    q_ = {-1.2403598646999967, 0.24035986469999668, 0.28150875779999751};
   }
 
   void draw_3d(View3d& v) override {
@@ -75,6 +85,9 @@ class ConcavePage final : public LabPage {
       v.line(a + up, b + up, kShapeB, 2.5f);
       v.line(a, a + up, kShapeB, 2.5f);
     }
+    for (const std::array<int, 3>& tri : kTriangles)  // the base and the top, faintly filled
+      for (const glm::dvec3& lift : {glm::dvec3(0), up})
+        v.triangle(base[size_t(tri[0])] + lift, base[size_t(tri[1])] + lift, base[size_t(tri[2])] + lift, 0, kFillB);
     const std::vector<g::Tetrahedron> pieces = tetrahedra();
     const int holder = holding(q_);
     for (size_t k = 0; k < pieces.size(); ++k)
@@ -137,7 +150,7 @@ class ConcavePage final : public LabPage {
     const std::array<glm::dvec3, 4> c = corners();
     const glm::dvec3 up(0, 0, 2 * kHalfHeight);
     std::vector<g::Tetrahedron> out;
-    for (const std::array<int, 3>& tri : {std::array<int, 3>{0, 1, 3}, std::array<int, 3>{1, 2, 3}}) {
+    for (const std::array<int, 3>& tri : kTriangles) {
       const glm::dvec3 a = c[size_t(tri[0])], b = c[size_t(tri[1])], cc = c[size_t(tri[2])];
       out.push_back({a, b, cc, a + up});
       out.push_back({b, cc, a + up, b + up});
@@ -169,19 +182,9 @@ class ConcavePage final : public LabPage {
     }
     return best;
   }
-  // A point on the shared face notch-tip, nudged until plain double finds it in no piece (the crack).
-  glm::dvec3 stiff_point() const;
-
   glm::dvec3 notch_, q_, o_, d_;
 };
 
-glm::dvec3 ConcavePage::stiff_point() const {
-  const std::array<glm::dvec3, 4> c = corners();
-  const glm::dvec3 up(0, 0, 2 * kHalfHeight);
-  const std::vector<g::Tetrahedron> pieces = tetrahedra();
-  return c[3] + 0.37 * (c[1] - c[3]) + 0.61 * up;
-  (void)pieces;
-}
 }  // namespace
 
 std::unique_ptr<LabPage> make_concave_page() { return std::make_unique<ConcavePage>(); }

@@ -2,6 +2,7 @@
 // order it cut them; "step" shows one more. An ear is a convex corner (interior angle < pi, the turn
 // has the polygon's winding: orient2d) with no other vertex inside its triangle. The stiff preset adds
 // collinear runs and a repeated vertex: flat corners, cut last as zero-area ears.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -49,6 +50,8 @@ class EarCutPage final : public LabPage {
   void draw_numbers(Readout& r) override {
     cut();
     for (size_t i = 0; i < poly_.size(); ++i) r.input(indexed("v", i).c_str(), poly_[i]);
+    r.input("ears", steps_);  // how many ears are shown cut (a lesson step may set it)
+    steps_ = std::clamp(steps_, 0, count_);
     if (ImGui::Button("Step")) steps_ = std::min(steps_ + 1, count_);
     ImGui::SameLine();
     if (ImGui::Button("Back")) steps_ = std::max(steps_ - 1, 0);
