@@ -4,6 +4,7 @@ meshes described procedurally ("shape": "grid") so nothing big is committed.
 Run from the repository root: python3 scripts/make_stress_scenes.py"""
 import json
 import math
+import random
 from pathlib import Path
 
 OUT = Path(__file__).resolve().parent.parent / "assets" / "scenes" / "stress"
@@ -226,6 +227,122 @@ def shadow_offset(name, d, s=1.0):
         "lights": [{"position": at([-5, 1.1, 1.5]), "shadows": True}]})
 
 
+def float_specials():
+    """Every float special through the builders (docs/stiff_cases.md, case 25): a
+    denormal coordinate, signed zeros, and whole scenes at 1e-38, 1e-36 and 1e-30, where a node's extent is so
+    small that bins / extent overflows a float. Each of them crashed the BVH build before issue 30."""
+    # Eight triangles, every other one with its top vertex at z = 1e-45 (a float denormal, 2^-149), signed zeros
+    # in the others; two lights, one of them casting shadows.
+    pos, tris = [], []
+    for k in range(8):
+        x = -1.0 + k * 0.25
+        z = 1e-45 if k % 2 else -0.0
+        base = len(pos)
+        pos += [[x, -0.5, 0.0], [x + 0.2, -0.5, -0.0], [x, 0.5, z]]
+        tris.append([base, base + 1, base + 2])
+    write("denormal_vertex", {
+        "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "width": 64, "height": 48},
+        "materials": {"white": WHITE},
+        "meshes": [{"positions": pos, "triangles": tris, "material": "white"}],
+        "lights": [{"position": [0, 0, 3], "shadows": True}, {"position": [-2, 1, 2], "shadows": False}]})
+
+    def tiny(name, s, tris, camera_distance=3.0):
+        write(name, {
+            "camera": {"eye": [0, 0.5 * s, camera_distance * s], "target": [0, 0, 0], "width": 64, "height": 48,
+                       "near": 0.01 * s, "far": 100 * s},
+            "materials": {"white": WHITE},
+            "meshes": [{"positions": [p for t in tris for p in t],
+                        "triangles": [[3 * i, 3 * i + 1, 3 * i + 2] for i in range(len(tris))],
+                        "material": "white"}],
+            "lights": [{"position": [0.5 * s, 2 * s, 3 * s], "shadows": True}]})
+    # Sixteen triangles 1e-38 across (floats there are normal, their differences not all), in a 4 x 4 grid.
+    s = 1e-38
+    tiny("tiny_1e-38", s, [[[(i - 2) * s, (j - 2) * s, 0.0], [(i - 1.2) * s, (j - 2) * s, 0.0],
+                             [(i - 2) * s, (j - 1.2) * s, 0.3 * s]] for i in range(4) for j in range(4)])
+    # A soup of 200 triangles within 1e-36 of the origin (the issue's case), from a fixed seed.
+    rng = random.Random(30)
+    s = 1e-36
+    tiny("soup_1e-36", s, [[[rng.uniform(-1, 1) * s for _ in range(3)] for _ in range(3)] for _ in range(200)])
+    # A torus mesh of major radius 1e-300 (0 in float: the tube's rings coincide) and minor radius 1e-30, 1 536
+    # triangles (at 32 x 16 the old build happened not to crash, at 48 x 16 it did).
+    write("torus_mesh_1e-30", {
+        "camera": {"eye": [0, 2e-30, 5e-30], "target": [0, 0, 0], "width": 64, "height": 48, "near": 1e-32,
+                   "far": 1e-28},
+        "materials": {"white": WHITE},
+        "meshes": [{"shape": "torus", "major_radius": 1e-300, "minor_radius": 1e-30, "major_segments": 48,
+                    "minor_segments": 16, "material": "white"}],
+        "lights": [{"position": [3e-30, 5e-30, 3e-30], "shadows": True}]})
+
+
+def torus_self_shadow():
+    """A torus lying flat, lit low from the side: the near half of the ring shadows the inside of the far half,
+    the only shadow in the scene (docs/stiff_cases.md, case 26; its 50-digit shadows: scripts/exact_shadows.py)."""
+    write("torus_self_shadow", {
+        "camera": {"eye": [0, 2.4, 2.2], "target": [0, 0, 0], "fovy": 45, "width": 96, "height": 72,
+                   "near": 0.01, "far": 20},
+        "materials": {"ring": {"diffuse": [0.9, 0.55, 0.2]}},
+        "tori": [{"center": [0, 0, 0], "axis": [0, 1, 0], "major_radius": 1.0, "minor_radius": 0.3,
+                  "material": "ring"}],
+        "lights": [{"position": [5, 0.8, 0.5], "shadows": True}]})
+
+
+def far_light():
+    """A wall standing on a floor, the light 1.44e8 away behind it (a sun-like point light, exact in float):
+    the wall's shadow must reach its foot, however far the light (docs/stiff_cases.md, case 16)."""
+    write("far_light", {
+        "camera": {"eye": [0.9, 1.1, 2.4], "target": [0, 0.1, 0.6], "fovy": 50, "width": 160, "height": 120,
+                   "near": 0.01, "far": 50},
+        "materials": {"white": WHITE, "wall": {"diffuse": [0.3, 0.5, 0.8]}},
+        "meshes": [
+            {"shape": "quad", "corner": [-4, 0, 4], "u": [8, 0, 0], "v": [0, 0, -8], "material": "white"},
+            {"shape": "quad", "corner": [-2, 0, 0], "u": [4, 0, 0], "v": [0, 2, 0], "material": "wall"}],
+        "lights": [{"position": [0, 1.2e8, -8.0e7], "shadows": True}]})
+
+
+def exact_offset(name, d):
+    """Boxes on a floor with integer corners, an integer light and a camera on dyadic coordinates, moved by
+    (d, d, d): with d an integer below 2^24 every float and double of the scene is exact, so the moved scene is
+    the same geometry and only the arithmetic's own rounding at d may change a colour (docs/stiff_cases.md,
+    case 15)."""
+    at = lambda p: [p[0] + d, p[1] + d, p[2] + d]
+    def box(lo, hi, material):
+        (x0, y0, z0), (x1, y1, z1) = lo, hi
+        quads = [([x0, y0, z1], [x1 - x0, 0, 0], [0, y1 - y0, 0]), ([x1, y0, z0], [x0 - x1, 0, 0], [0, y1 - y0, 0]),
+                 ([x0, y0, z0], [0, 0, z1 - z0], [0, y1 - y0, 0]), ([x1, y0, z1], [0, 0, z0 - z1], [0, y1 - y0, 0]),
+                 ([x0, y1, z1], [x1 - x0, 0, 0], [0, 0, z0 - z1])]
+        return [{"shape": "quad", "corner": at(c), "u": u, "v": v, "material": material} for c, u, v in quads]
+    write(name, {
+        "camera": {"eye": at([2.5, 6.25, 9.5]), "target": at([0.5, 0.75, 0]), "fovy": 45, "width": 256,
+                   "height": 192, "near": 0.125, "far": 64},
+        "materials": {"white": WHITE, "red": {"diffuse": [0.8, 0.25, 0.2], "specular": [0.4, 0.4, 0.4], "shininess": 24},
+                      "blue": {"diffuse": [0.2, 0.35, 0.8], "specular": [0.4, 0.4, 0.4], "shininess": 24}},
+        "meshes": [{"shape": "quad", "corner": at([-6, 0, 6]), "u": [12, 0, 0], "v": [0, 0, -12], "material": "white"}]
+                  + box([-3, 0, -2], [-1, 3, 0], "red") + box([1, 0, 0], [3, 1, 3], "blue"),
+        "lights": [{"position": at([-4, 7, 5]), "shadows": True}]})
+
+
+def torus_scale(name, s):
+    """assets/scenes/torus.json (a ring with a tilted axis and a thin torus, r / R = 0.1, on a floor) with every
+    position and length scaled by s about the origin: one view at 1e-6, 1 and 1e6, which every root finder must
+    draw alike (issue 30; tests/stress/scale_free_roots_test.cpp)."""
+    scaled = lambda v: [x * s for x in v]
+    write(name, {
+        "camera": {"eye": scaled([0.0, 2.4, 4.2]), "target": scaled([0.0, 0.5, 0.0]), "up": [0, 1, 0], "fovy": 40,
+                   "width": 160, "height": 120, "near": 0.1 * s, "far": 50 * s},
+        "materials": {"floor": {"diffuse": [0.85, 0.85, 0.8]},
+                      "ring": {"diffuse": [0.9, 0.55, 0.2], "specular": [0.4, 0.4, 0.4], "shininess": 48},
+                      "thin": {"diffuse": [0.3, 0.6, 0.9], "specular": [0.3, 0.3, 0.3], "shininess": 32}},
+        "meshes": [{"shape": "quad", "corner": scaled([-4, 0, -4]), "u": scaled([0, 0, 8]), "v": scaled([8, 0, 0]),
+                    "material": "floor"}],
+        "tori": [{"center": scaled([-0.55, 0.75, 0]), "axis": [0, 0.5, 0.866], "major_radius": 0.75 * s,
+                  "minor_radius": 0.28 * s, "material": "ring"},
+                 {"center": scaled([1.1, 0.35, 0.4]), "axis": [0, 1, 0], "major_radius": 0.6 * s,
+                  "minor_radius": 0.06 * s, "material": "thin"}],
+        "lights": [{"position": scaled([3.0, 5.0, 3.5]), "color": [1.0, 0.97, 0.9], "shadows": True}],
+        "ambient": [0.08, 0.08, 0.1],
+        "background": [0.02, 0.02, 0.03]})
+
+
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
     needle_fan()
@@ -245,7 +362,14 @@ def main():
     for label, d in [("0", 0.0), ("1e3", 1e3), ("1e4", 1e4), ("1e5", 1e5), ("1e6", 1e6), ("1e7", 1e7)]:
         shadow_offset("shadow_offset_" + label, d)
     shadow_offset("shadow_scale_1e-6", 0.0, 1e-6)
+    torus_self_shadow()
+    far_light()
+    exact_offset("exact_offset_0", 0)
+    exact_offset("exact_offset_1e7", 10 ** 7)
     shadow_offset("shadow_scale_1e6", 0.0, 1e6)
+    float_specials()
+    for label, s in [("1e-6", 1e-6), ("1", 1.0), ("1e6", 1e6)]:
+        torus_scale("torus_scale_" + label, s)
     (OUT / "nan_vertex.obj").write_text("# a vertex with a NaN coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n")
     (OUT / "inf_vertex.obj").write_text("# a vertex with an infinite coordinate: rejected at load\nv 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n")
 

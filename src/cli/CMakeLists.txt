@@ -19,6 +19,8 @@ if(NOT TARGET rastray_viewer)
 endif()
 add_executable(rastray ${CLI_SOURCES})
 target_link_libraries(rastray PRIVATE rastray_renderers rastray_peers CLI11::CLI11)
+# The child process rastray runs the mesh and image parsers in, built beside it (src/import/).
+add_dependencies(rastray rastray-import)
 if(TARGET rastray_viewer)
   target_link_libraries(rastray PRIVATE rastray_viewer)
 endif()

@@ -60,7 +60,7 @@ std::vector<std::string> lesson_inputs(const viewer::Lesson& l) {
 // all). Paging to the other lessons by hand opens them as they come.
 std::vector<std::string> view_inputs(const ViewArgs& a, const viewer::ViewerConfig& c) {
   std::vector<std::string> inputs;
-  if (!a.scene.empty() && !a.screenshot.empty()) inputs = load_scene(a.scene).input_files;
+  if (!a.scene.empty() && !a.screenshot.empty()) inputs = load_scene(a.scene, a.common.render.memory).input_files;
   for (size_t i = 0; i < c.lessons.size(); ++i) {
     if (!c.lesson_all && int(i) != c.lesson) continue;
     std::vector<std::string> files = lesson_inputs(c.lessons[i]);

@@ -14,6 +14,12 @@ namespace {
 
 constexpr double kBinPad = 1e-5;  // of a cell: the binning's margin for the walk's rounding
 
+// x rounded down into [lo, hi], clamped in double before the conversion: a point rounded far outside a thin
+// grid gives an x beyond any int (undefined as an int), and a NaN (a box reaching infinity) gives lo.
+int clamped(double x, int lo, int hi) { return x >= hi ? hi : x > lo ? int(x) : lo; }
+// The cell (0 .. n-1) that offset x (in cells from the grid's corner) falls in.
+int cell_of(double x, int n) { return clamped(x, 0, n - 1); }
+
 }  // namespace
 
 UniformGrid::UniformGrid(const Scene& scene) : scene_(scene) {
@@ -26,17 +32,20 @@ UniformGrid::UniformGrid(const Scene& scene) : scene_(scene) {
   const glm::dvec3 extent = glm::dvec3(bounds_.hi) - glm::dvec3(bounds_.lo);
   const double largest = std::max({extent.x, extent.y, extent.z});
   const glm::dvec3 sides = glm::max(extent, glm::dvec3(largest * 1e-3));
-  const double per_unit = largest > 0 ? std::cbrt(kCellsPerPrimitive * n / (sides.x * sides.y * sides.z)) : 0;
+  // A box reaching infinity (a primitive box beyond float range) gets one cell. Float extents keep the volume
+  // within double's range: at least (1.4e-48)^3, at most (6.8e38)^3.
+  const double per_unit =
+      largest > 0 && std::isfinite(largest) ? std::cbrt(kCellsPerPrimitive * n / (sides.x * sides.y * sides.z)) : 0;
   for (int a = 0; a < 3; ++a)
-    n_[a] = extent[a] > largest * 1e-3 ? std::clamp(int(std::ceil(extent[a] * per_unit)), 1, kMaxSide) : 1;
+    n_[a] = extent[a] > largest * 1e-3 ? clamped(std::ceil(extent[a] * per_unit), 1, kMaxSide) : 1;
   lo_ = glm::dvec3(bounds_.lo);
   cell_ = glm::max(extent / glm::dvec3(n_), glm::dvec3(1e-300));
   // Binning in two passes (count, then fill) into one array.
   auto cell_range = [&](const Bounds& b, glm::ivec3& c0, glm::ivec3& c1) {
     for (int a = 0; a < 3; ++a) {
       const double pad = kBinPad * cell_[a];
-      c0[a] = std::clamp(int(std::floor((double(b.lo[a]) - pad - lo_[a]) / cell_[a])), 0, n_[a] - 1);
-      c1[a] = std::clamp(int(std::floor((double(b.hi[a]) + pad - lo_[a]) / cell_[a])), 0, n_[a] - 1);
+      c0[a] = cell_of((double(b.lo[a]) - pad - lo_[a]) / cell_[a], n_[a]);
+      c1[a] = cell_of((double(b.hi[a]) + pad - lo_[a]) / cell_[a], n_[a]);
     }
   };
   const size_t cells = size_t(n_.x) * n_.y * n_.z;
@@ -81,13 +90,21 @@ void UniformGrid::walk(const geometry::Ray& ray, double t_min, double t_max, dou
   const glm::dvec3 p = ray.origin + t_enter * ray.dir;
   glm::ivec3 c, step;
   for (int a = 0; a < 3; ++a) {
-    c[a] = std::clamp(int(std::floor((p[a] - lo_[a]) / cell_[a])), 0, n_[a] - 1);
+    c[a] = cell_of((p[a] - lo_[a]) / cell_[a], n_[a]);
     step[a] = ray.dir[a] > 0 ? 1 : ray.dir[a] < 0 ? -1 : 0;
   }
+  // The rounding of p (and of the cells' exit distances), generously 8 ulps of the ray's reach: the binning pad
+  // covers it in any ordinary grid, but a grid far smaller than that reach (cells of 1e-39 seen from 1e-8,
+  // found by fuzz_bvh_build) cannot be walked cell by cell, so the ray is thickened by it.
+  const double min_cell = std::min({cell_.x, cell_.y, cell_.z});
+  const double reach = std::max({std::abs(ray.origin.x), std::abs(ray.origin.y), std::abs(ray.origin.z)}) +
+                       t_enter * std::max({std::abs(ray.dir.x), std::abs(ray.dir.y), std::abs(ray.dir.z)});
+  if (reach * 0x1p-50 > kBinPad * min_cell) growth += reach * 0x1p-50;
   // A thick ray: every cell within `growth` of the thin ray's cell (r cells on each side). Thicker than a few
-  // cells, the walk would visit the grid many times over: then every cell once, in index order.
-  const double r_cells = growth > 0 ? std::ceil(growth / std::min({cell_.x, cell_.y, cell_.z})) : 0;
-  if (r_cells > kMaxThickness) {
+  // cells, the walk would visit the grid many times over: then every cell once, in index order (also when the
+  // thickness is not a number: an infinite growth over infinite cells, beyond the loaders' extent).
+  const double r_cells = growth > 0 ? std::ceil(growth / min_cell) : 0;
+  if (!(r_cells <= kMaxThickness)) {
     for (size_t i = 0; i + 1 < cell_begin_.size(); ++i)
       if (visit(i, t_enter)) return;
     return;
@@ -145,7 +162,7 @@ bool UniformGrid::occluded(const geometry::Ray& ray, double t_min, double t_max,
     for (uint32_t i = cell_begin_[cell]; i < cell_begin_[cell + 1]; ++i) {
       if (recent.seen(prims_[i])) continue;
       ++counters.intersection_tests;
-      if (intersect_primitive(scene_, test, prims_[i], ray, t_min, t_max)) return hit = true;
+      if (occludes(scene_, test, prims_[i], ray, t_min, t_max)) return hit = true;
     }
     return false;
   };
