@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev
   libembree-dev libtbb-dev
   gnuplot-nox
+  chromium
   python3-mpmath
   assimp-testmodels
   clang-14 libclang-rt-14-dev

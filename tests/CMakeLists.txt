@@ -58,3 +58,13 @@ if(Python3_FOUND)
            --rastray $<TARGET_FILE:rastray> --count 200 --seed 29)
   set_tests_properties(MeshMutation.Short PROPERTIES TIMEOUT 300)
 endif()
+
+# Every lesson's handout (`rastray lesson NAME --out DIR`) opened in headless Chromium: every image loads
+# (scripts/lesson_handouts.py; docs/lessons.md). Named Viewer... so that the ASan presets leave it out, as
+# they leave out the viewer's screenshot tests: it renders every lesson step.
+if(TARGET rastray_viewer)
+  add_test(NAME ViewerLessons.EveryHandoutsImagesLoadInChromium
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/lesson_handouts.py --rastray $<TARGET_FILE:rastray>
+                   --out ${CMAKE_BINARY_DIR}/test-handouts)
+  set_tests_properties(ViewerLessons.EveryHandoutsImagesLoadInChromium PROPERTIES TIMEOUT 600)
+endif()

@@ -13,10 +13,10 @@
 
 namespace rastray::cli {
 
-const std::vector<std::string> kStateFields = {
-    "tab",       "scene",     "left",       "right",     "size",       "set",       "left_set",
-    "right_set", "show_left", "show_right", "diff",      "structure",  "step_outer", "lockstep",
-    "probe",     "camera",    "handles",    "highlight", "callout"};
+const std::vector<std::string> kStateFields = {"tab",    "scene",     "left",       "right",     "size",
+                                               "set",    "left_set",  "right_set",  "show_left", "show_right",
+                                               "diff",   "structure", "step_outer", "lockstep",  "probe",
+                                               "camera", "handles",   "highlight",  "callout"};
 const std::vector<std::string> kStepOwnFields = {"caption"};
 
 std::string LessonReader::where(const std::string& field) const {
@@ -89,9 +89,12 @@ void read_tab(const LessonReader& r, viewer::LessonStep& s) {
 void read_scene_and_loops(const LessonReader& r, const std::filesystem::path& scenes, viewer::LessonStep& s) {
   std::string scene = r.text("scene", "default");
   if (scene != "default") {
-    std::filesystem::path p = std::filesystem::path(scene).is_absolute() ? std::filesystem::path(scene) : scenes / scene;
+    // Under assets/scenes/, else beside the lesson file (a lesson's own scenes: assets/lessons/scenes/).
+    std::filesystem::path p =
+        std::filesystem::path(scene).is_absolute() ? std::filesystem::path(scene) : scenes / scene;
+    if (!std::filesystem::is_regular_file(p)) p = std::filesystem::path(r.file()).parent_path() / scene;
     if (!std::filesystem::is_regular_file(p))
-      r.fail("scene", "a scene file under assets/scenes, got \"" + shown_text(scene) + "\"");
+      r.fail("scene", "a scene file under assets/scenes or beside the lesson, got \"" + shown_text(scene) + "\"");
     s.scene = p.string();
   }
   s.left = r.text("left", "raster");
@@ -233,6 +236,18 @@ void read_callout(const LessonReader& r, viewer::LessonStep& s) {
     r.fail("callout", "\"value\": " + problem + ", got \"" + shown_text(s.callout.value) + "\"");
 }
 
+// The numbers a caption quotes, "{PATH}" as a call-out's "value" names them (filled from the frame).
+void read_caption_numbers(const LessonReader& r, const viewer::LessonStep& s) {
+  const size_t opens = size_t(std::count(s.caption.begin(), s.caption.end(), '{'));
+  const size_t closes = size_t(std::count(s.caption.begin(), s.caption.end(), '}'));
+  const std::vector<std::string> quoted = viewer::caption_quantities(s.caption);
+  if (opens != closes || quoted.size() != opens)
+    r.fail("caption", "each number it quotes as {QUANTITY}, with its braces matched");
+  for (const std::string& q : quoted)
+    if (std::string problem = callout_problem(q, s); !problem.empty())
+      r.fail("caption", "{QUANTITY}: " + problem + ", got \"{" + shown_text(q) + "}\"");
+}
+
 }  // namespace
 
 viewer::LessonStep read_step(const LessonReader& r, const std::filesystem::path& scenes, const RenderOptions& shared) {
@@ -247,6 +262,7 @@ viewer::LessonStep read_step(const LessonReader& r, const std::filesystem::path&
   read_handles(r, s);
   read_highlight(r, s);
   read_callout(r, s);
+  read_caption_numbers(r, s);
   return s;
 }
 

@@ -39,11 +39,20 @@ std::string html(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -67,15 +76,15 @@ std::string step_html(const viewer::Lesson& l, const std::vector<RenderedStep>& 
   const RenderedStep& r = steps[i];
   std::string h = "<section class=\"step\" id=\"step-" + std::to_string(i + 1) + "\">\n<h2>Step " +
                   std::to_string(i + 1) + " of " + std::to_string(l.steps.size()) + "</h2>\n<div class=\"top\">\n";
-  h += "<p class=\"caption\">" + html(s.caption) + "</p>\n";
+  h += "<p class=\"caption\">" + html(viewer::filled_caption(s.caption, r.numbers)) + "</p>\n";
   if (s.has_callout)
     h += "<div class=\"callout\"><div class=\"value\">" + html(callout_words(l, steps, i)) +
          "</div><div class=\"words\">" + html(s.callout.words) + "</div></div>\n";
   h += "</div>\n<div class=\"panels\">\n";
   for (const StepPanel& p : r.panels)
-    h += "<figure><img src=\"" + step_file(i, p.role) + "\" width=\"" + std::to_string(p.image.width) +
-         "\" height=\"" + std::to_string(p.image.height) + "\" alt=\"" + html(p.title) + "\"><figcaption>" +
-         html(p.title) + "</figcaption></figure>\n";
+    h += "<figure><img src=\"" + step_file(i, p.role) + "\" width=\"" + std::to_string(p.image.width) + "\" height=\"" +
+         std::to_string(p.image.height) + "\" alt=\"" + html(p.title) + "\"><figcaption>" + html(p.title) +
+         "</figcaption></figure>\n";
   h += "</div>\n<ul class=\"facts\">\n";
   for (const std::string& f : r.facts) h += "<li>" + html(f) + "</li>\n";
   for (const std::string& c : r.commands) h += "<li>the same numbers: <code>" + html(c) + "</code></li>\n";
@@ -96,15 +105,22 @@ nlohmann::json numbers_json(const viewer::Lesson& l, const std::vector<RenderedS
   nlohmann::json out = {{"lesson", l.name}, {"title", l.title}, {"file", l.file}, {"steps", nlohmann::json::array()}};
   for (size_t i = 0; i < steps.size(); ++i) {
     const viewer::LessonStep& s = l.steps[i];
-    nlohmann::json step = {{"step", i + 1},          {"caption", s.caption},           {"tab", s.tab},
-                           {"numbers", steps[i].numbers}, {"commands", steps[i].commands}, {"facts", steps[i].facts},
+    nlohmann::json step = {{"step", i + 1},
+                           {"caption", viewer::filled_caption(s.caption, steps[i].numbers)},
+                           {"tab", s.tab},
+                           {"numbers", steps[i].numbers},
+                           {"commands", steps[i].commands},
+                           {"facts", steps[i].facts},
                            {"seconds", steps[i].seconds}};
     nlohmann::json panels = nlohmann::json::array();
     for (const StepPanel& p : steps[i].panels) panels.push_back(step_file(i, p.role));
     step["panels"] = panels;
     if (s.has_callout)
-      step["callout"] = {{"value", s.callout.value}, {"words", s.callout.words}, {"unit", s.callout.unit},
-                         {"before", s.callout.before}, {"number", steps[i].value ? nlohmann::json(*steps[i].value) : nullptr},
+      step["callout"] = {{"value", s.callout.value},
+                         {"words", s.callout.words},
+                         {"unit", s.callout.unit},
+                         {"before", s.callout.before},
+                         {"number", steps[i].value ? nlohmann::json(*steps[i].value) : nullptr},
                          {"text", callout_words(l, steps, i)}};
     out["steps"].push_back(step);
   }

@@ -120,8 +120,9 @@ void add_loop_panels(const viewer::LessonStep& s, const FrameBuffer& l, const Fr
                      const Image8& right, const MismatchReport* classes, int zoom, RenderedStep& out) {
   Image8 diff = enlarged(diff_picture(l, r, s.diff_mode, classes, s.highlight.mismatch_class), zoom);
   Image8 images[3] = {left, right, diff};
-  const std::string titles[3] = {"left: " + s.left + " (" + s.show_left + ")", "right: " + s.right + " (" + s.show_right + ")",
-                                 "diff: " + s.diff_mode + (s.highlight.mismatch_class.empty() ? "" : ", " + s.highlight.mismatch_class)};
+  const std::string titles[3] = {
+      "left: " + s.left + " (" + s.show_left + ")", "right: " + s.right + " (" + s.show_right + ")",
+      "diff: " + s.diff_mode + (s.highlight.mismatch_class.empty() ? "" : ", " + s.highlight.mismatch_class)};
   const char* roles[3] = {"left", "right", "diff"};
   for (int k = 0; k < 3; ++k) {
     add_marks(images[k], zoom, s);
@@ -169,7 +170,8 @@ const Scene& SceneCache::get(const std::string& path) {
 
 std::vector<std::string> SceneCache::input_files() const {
   std::vector<std::string> files;
-  for (const auto& [path, scene] : scenes_) files.insert(files.end(), scene->input_files.begin(), scene->input_files.end());
+  for (const auto& [path, scene] : scenes_)
+    files.insert(files.end(), scene->input_files.begin(), scene->input_files.end());
   return files;
 }
 
@@ -195,6 +197,11 @@ RenderedStep render_step(const viewer::Lesson& lesson, size_t index, SceneCache&
   } catch (const InputError& e) {
     throw InputError(lesson.file + ": step " + std::to_string(index + 1) + ": " + e.what());
   }
+  for (const std::string& q : viewer::caption_quantities(s.caption))
+    if (!viewer::number_at(out.numbers, q))
+      throw InputError(lesson.file + ": step " + std::to_string(index + 1) + ": field \"caption\": \"{" + q +
+                       "}\" is not a number of this step" +
+                       (s.tab == "lab" ? " (the page shows no number of that name)" : ""));
   if (s.has_callout) {
     out.value = viewer::number_at(out.numbers, s.callout.value);
     out.yes_no = viewer::yes_no_at(out.numbers, s.callout.value);

@@ -69,10 +69,22 @@ struct Lesson {
   std::vector<LessonStep> steps;  // at least one
 };
 
+// The quantities a caption quotes: each "{PATH}" in it ("{diff.covered_a}"), in order (lesson_numbers.h's
+// filled_caption puts the step's numbers in their place).
+inline std::vector<std::string> caption_quantities(const std::string& caption) {
+  std::vector<std::string> out;
+  for (size_t open = caption.find('{'); open != std::string::npos; open = caption.find('{', open + 1)) {
+    size_t close = caption.find('}', open);
+    if (close == std::string::npos) break;
+    out.push_back(caption.substr(open + 1, close - open - 1));
+  }
+  return out;
+}
+
 inline bool LessonStep::same_render(const LessonStep& n) const {
-  return tab == n.tab && page == n.page && lab_stiff == n.lab_stiff && lab_inputs == n.lab_inputs &&
-         scene == n.scene && left == n.left && right == n.right && width == n.width && height == n.height &&
-         render == n.render && diff_mode == n.diff_mode && show_left == n.show_left && show_right == n.show_right &&
+  return tab == n.tab && page == n.page && lab_stiff == n.lab_stiff && lab_inputs == n.lab_inputs && scene == n.scene &&
+         left == n.left && right == n.right && width == n.width && height == n.height && render == n.render &&
+         diff_mode == n.diff_mode && show_left == n.show_left && show_right == n.show_right &&
          structure_depth == n.structure_depth && step_outer == n.step_outer && lockstep == n.lockstep &&
          camera_yaw == n.camera_yaw && camera_pitch == n.camera_pitch && camera_zoom == n.camera_zoom;
 }

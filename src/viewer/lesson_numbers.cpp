@@ -25,7 +25,8 @@ nlohmann::json side_numbers(const FrameBuffer& f) {
     const CountPerPixel& counts = f.cost.per_pixel[size_t(k)];
     if (counts.empty()) continue;
     CostFigures c = cost_figures(counts);
-    cost[std::string(kCostKindNames[size_t(k)])] = {{"mean", c.mean}, {"p99", c.p99}, {"max", c.max}, {"total", c.total}};
+    cost[std::string(kCostKindNames[size_t(k)])] = {
+        {"mean", c.mean}, {"p99", c.p99}, {"max", c.max}, {"total", c.total}};
   }
   j["cost"] = cost;
   return j;
@@ -43,7 +44,8 @@ std::string grouped(long long v) {
 }  // namespace
 
 nlohmann::json compare_numbers(const FrameBuffer& left, const FrameBuffer& right, const MismatchReport* classes) {
-  nlohmann::json j = {{"diff", to_json(diff(left, right))}, {"left", side_numbers(left)}, {"right", side_numbers(right)}};
+  nlohmann::json j = {
+      {"diff", to_json(diff(left, right))}, {"left", side_numbers(left)}, {"right", side_numbers(right)}};
   if (classes) {
     j["mismatch_classes"] = to_json(*classes);
     j["diff"]["referee"] = referee_json(*classes);
@@ -108,6 +110,20 @@ std::string callout_number(std::optional<double> v, bool yes_no) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", *v);
   return text;
+}
+
+std::string filled_caption(const std::string& caption, const nlohmann::json& numbers) {
+  std::string out;
+  size_t at = 0;
+  for (size_t open = caption.find('{'); open != std::string::npos; open = caption.find('{', at)) {
+    size_t close = caption.find('}', open);
+    if (close == std::string::npos) break;
+    const std::string path = caption.substr(open + 1, close - open - 1);
+    out += caption.substr(at, open - at);
+    out += numbers.is_null() ? "…" : callout_number(number_at(numbers, path), yes_no_at(numbers, path));
+    at = close + 1;
+  }
+  return out + caption.substr(at);
 }
 
 std::string callout_text(std::optional<double> before, std::optional<double> now, const std::string& unit,

@@ -32,6 +32,9 @@ bool needs_classes(const std::string& path);
 // A number for the class: whole numbers grouped by thousands with narrow spaces ("54 271"), others to four
 // significant digits ("0.0123", "3.5e-18"); "yes" or "no" for a yes-or-no value; "n/a" for none.
 std::string callout_number(std::optional<double> v, bool yes_no = false);
+// The caption with each "{PATH}" replaced by callout_number of the value in `numbers` ("…" while `numbers` is
+// null, being computed): a caption's numbers come from the frame, never from the text.
+std::string filled_caption(const std::string& caption, const nlohmann::json& numbers);
 // "54 271 → 12 px" (with the previous step's value) or "12 px".
 std::string callout_text(std::optional<double> before, std::optional<double> now, const std::string& unit,
                          bool yes_no = false);

@@ -24,6 +24,7 @@ void LessonPlayer::moved_to(int lesson, int step) {
   lesson_ = lesson;
   step_ = step;
   value_.reset();
+  numbers_ = nullptr;
 }
 
 std::optional<int> LessonPlayer::step_key() const {
@@ -43,19 +44,23 @@ void LessonPlayer::update_from_frames(const CompareTab& compare) {
   const bool final = compare.panel(0).complete() && compare.panel(1).complete() && l.frame && r.frame && l.scene;
   if (!final) {
     value_.reset();
+    numbers_ = nullptr;
     return;
   }
   if (judged_ && judged_->left == l.frame && judged_->right == r.frame) {
     value_ = state().has_callout ? number_at(judged_->numbers, state().callout.value) : std::nullopt;
     yes_no_ = false;
+    numbers_ = judged_->numbers;
     return;
   }
   value_.reset();
+  numbers_ = nullptr;
   if (running_.valid() || (asked_left_ == l.frame && asked_right_ == r.frame)) return;
   asked_left_ = l.frame;
   asked_right_ = r.frame;
-  const bool classes = (state().has_callout && needs_classes(state().callout.value)) ||
-                       !state().highlight.mismatch_class.empty();
+  bool classes =
+      (state().has_callout && needs_classes(state().callout.value)) || !state().highlight.mismatch_class.empty();
+  for (const std::string& q : caption_quantities(state().caption)) classes = classes || needs_classes(q);
   SideFacts sides{side_description(l.renderer, l.options), side_description(r.renderer, r.options)};
   running_ = std::async(std::launch::async, [left = l.frame, right = r.frame, scene = l.scene, sides, classes] {
     Judged j{left, right, {}, {}};
@@ -72,12 +77,14 @@ void LessonPlayer::update(const CompareTab& compare, const LabTab& lab) {
     const nlohmann::json numbers = {{"lab", lab.describe()["numbers"]}};
     value_ = s.has_callout ? number_at(numbers, s.callout.value) : std::nullopt;
     yes_no_ = s.has_callout && yes_no_at(numbers, s.callout.value);
+    numbers_ = numbers;
   } else if (s.tab == "compare" && s.step_outer >= 0) {
     const StepSession* stepping = compare.stepping();
-    if (stepping && stepping->cursor(0) && stepping->cursor(1) && s.has_callout) {
-      nlohmann::json n = {{"left", {{"step", cursor_numbers(*stepping->cursor(0))}}},
-                          {"right", {{"step", cursor_numbers(*stepping->cursor(1))}}}};
-      value_ = number_at(n, s.callout.value);
+    numbers_ = nullptr;
+    if (stepping && stepping->cursor(0) && stepping->cursor(1)) {
+      numbers_ = {{"left", {{"step", cursor_numbers(*stepping->cursor(0))}}},
+                  {"right", {{"step", cursor_numbers(*stepping->cursor(1))}}}};
+      if (s.has_callout) value_ = number_at(numbers_, s.callout.value);
     }
   } else if (s.tab == "compare") {
     update_from_frames(compare);
@@ -117,10 +124,11 @@ void LessonPlayer::draw(bool present) const {
   ImGui::TableNextColumn();
   // At most three lines in the projector layout: a long caption in a smaller type (down to 0.6 of it).
   const float room = ImGui::GetContentRegionAvail().x, lines = 3 * ImGui::GetTextLineHeightWithSpacing();
-  const float needed = ImGui::CalcTextSize(s.caption.c_str(), nullptr, false, room).y;
+  const std::string caption = filled_caption(s.caption, numbers_);
+  const float needed = ImGui::CalcTextSize(caption.c_str(), nullptr, false, room).y;
   ImGui::SetWindowFontScale(present && needed > lines ? std::max(0.6f, std::sqrt(lines / needed)) : 1.0f);
   ImGui::PushTextWrapPos(0);
-  ImGui::TextWrapped("%s", s.caption.c_str());
+  ImGui::TextWrapped("%s", caption.c_str());
   ImGui::PopTextWrapPos();
   ImGui::SetWindowFontScale(1.0f);
   if (s.has_callout) {
@@ -177,11 +185,9 @@ void LessonPlayer::draw_highlight(const CompareTab& compare) const {
 
 nlohmann::json LessonPlayer::describe() const {
   if (!playing()) return nullptr;
-  nlohmann::json j = {{"index", lesson_},
-                      {"name", current().name},
-                      {"title", current().title},
-                      {"step", step_ + 1},
-                      {"steps", current().steps.size()}};
+  nlohmann::json j = {
+      {"index", lesson_},  {"name", current().name},          {"title", current().title},
+      {"step", step_ + 1}, {"steps", current().steps.size()}, {"caption", filled_caption(state().caption, numbers_)}};
   if (state().has_callout)
     j["callout"] = {{"value", state().callout.value},
                     {"words", state().callout.words},

@@ -46,7 +46,10 @@ class LessonPlayer {
   // Over the side-by-side tab's panels (after it is drawn): the step's highlighted region and class.
   void draw_highlight(const CompareTab& compare) const;
   // Screenshot mode: is the call-out's number there (or none wanted)?
-  bool settled() const { return !playing() || !state().has_callout || value_.has_value(); }
+  bool settled() const {
+    return !playing() || ((!state().has_callout || value_.has_value()) &&
+                          (caption_quantities(state().caption).empty() || !numbers_.is_null()));
+  }
   // For the screenshot's sidecar: the step and the call-out as shown.
   nlohmann::json describe() const;
   std::optional<double> value() const { return value_; }
@@ -65,6 +68,7 @@ class LessonPlayer {
   int lesson_ = -1, step_ = 0;
   std::optional<double> value_;
   bool yes_no_ = false;  // the value is a yes or no
+  nlohmann::json numbers_;  // the step's numbers as shown (null: being computed), for the caption's
   std::map<std::pair<int, int>, double> seen_;  // each step's last value: the next step's "before"
   std::future<Judged> running_;
   std::shared_ptr<const FrameBuffer> asked_left_, asked_right_;  // the frames running_ (or judged_) is of
