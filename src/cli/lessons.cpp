@@ -110,6 +110,7 @@ std::vector<viewer::LessonStep> read_steps(const nlohmann::json& j, const std::s
     if (!steps[i].is_object()) throw InputError(where + ": expected an object of the fields the step changes");
     refuse_unknown(steps[i], step_fields, where);
     state.erase("caption");
+    origin["caption"] = int(i) + 1;  // a step's caption is its own: a missing one is that step's error
     for (const auto& [key, value] : steps[i].items()) state[key] = value, origin[key] = int(i) + 1;
     out.push_back(read_step(LessonReader(state, name, origin), scenes, shared));
     // "before": the step before must call out the same quantity (else "54 271 → 12" compares two things).

@@ -63,8 +63,11 @@ PanelLabel loop_label(int side, const std::string& renderer, const LoopPanel& pa
     l.status = "rendering...";
   } else if (!r.complete) {
     l.progress = float(r.fraction);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "rows %.0f%%  %s", r.fraction * 100, milliseconds(r.time_s).c_str());
+    // The time left, from the rate so far (the rows cost about alike: the naive loops test every primitive).
+    char buf[96];
+    const std::string left =
+        r.fraction > 0.02 ? ", about " + milliseconds(r.time_s * (1 - r.fraction) / r.fraction) + " left" : "";
+    std::snprintf(buf, sizeof buf, "rows %.0f%%  %s%s", r.fraction * 100, milliseconds(r.time_s).c_str(), left.c_str());
     l.status = buf;
   } else {
     l.status = milliseconds(r.time_s) + (r.progressive ? " (row by row)" : "");
@@ -189,8 +192,8 @@ void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const 
       ImGui::TextWrapped("a side records no shadows (gl's are inside its shader)");
     else
       draw_flowing({"shadow on the left only " + thousands(k.left_only) + " px",
-                    "on the right only " + thousands(k.right_only) + " px", "on both " + thousands(k.shadow_both) + " px",
-                    "lit on both " + thousands(k.lit_both) + " px"},
+                    "on the right only " + thousands(k.right_only) + " px",
+                    "on both " + thousands(k.shadow_both) + " px", "lit on both " + thousands(k.lit_both) + " px"},
                    width);
     ImGui::PopFont();
     return;

@@ -16,6 +16,15 @@ using nlohmann::json;
 
 std::string q(const std::filesystem::path& p) { return "\"" + p.string() + "\""; }
 
+// A lesson's first step as the viewer opens it: the lesson's own fields with its first step's over them.
+json first_step(const json& lesson) {
+  json state = lesson;
+  state.erase("steps");
+  if (lesson.contains("steps"))
+    for (const auto& [key, value] : lesson["steps"][0].items()) state[key] = value;
+  return state;
+}
+
 const json* panel_named(const json& sidecar, const std::string& name) {
   for (const json& p : sidecar["panels"])
     if (p["name"] == name) return &p;
@@ -34,7 +43,7 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
   ASSERT_GE(files.size(), 14u);
   for (size_t i = 0; i < files.size(); ++i) {
     std::string stem = files[i].stem().string(), name = stem.substr(stem.find('_') + 1);
-    json lesson = json::parse(std::ifstream(files[i]));
+    const json file = json::parse(std::ifstream(files[i])), lesson = first_step(file);
     auto png = dir / ("lesson-" + name + ".png");
     ASSERT_TRUE(std::filesystem::exists(png)) << png;
     test::Screenshot shot = test::read_screenshot(png);
@@ -42,6 +51,7 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
     EXPECT_EQ(s["lesson"]["name"], name);
     EXPECT_EQ(s["lesson"]["index"], int(i));
     EXPECT_EQ(s["lesson"]["title"], lesson["title"]);
+    EXPECT_EQ(s["lesson"]["step"], 1) << name;
     std::string tab = lesson.value("tab", "compare");
     EXPECT_EQ(s["tab"], tab.substr(0, tab.find(':'))) << name;
     if (tab.rfind("lab:", 0) == 0) {
@@ -76,7 +86,8 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
         EXPECT_TRUE(l["by_ray"].get<bool>() && r["by_ray"].get<bool>());
         EXPECT_EQ(l["t_min"].get<double>(), 0.0);
         EXPECT_LT(l["offset"].get<double>(), 5e-7);
-        EXPECT_GT(r["t_min"].get<double>(), 0.0);
+        // The right: the default, the ray started off the surface by the hit's error bound (or a t_min).
+        EXPECT_TRUE(r["t_min"].get<double>() > 0.0 || r["offset"].get<double>() > l["offset"].get<double>());
       } else {
         EXPECT_FALSE(l["by_ray"].get<bool>() || r["by_ray"].get<bool>());
         EXPECT_EQ(l["bias"].get<double>(), 0.0);
@@ -93,6 +104,35 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
       EXPECT_GE(k["left_only"].get<uint64_t>(), 1000u) << name;
       EXPECT_LE(k["right_only"].get<uint64_t>(), 100u) << name;
     }
+  }
+}
+
+// A step opened in the viewer (--lesson-step) shows its call-out computed live from what the viewer shows, and
+// it is the number `rastray lesson` computes headless for the handout: the acne count (the referee's classes
+// of both final frames), the lab page's t and a stepping cursor's tests.
+TEST(ViewerLessons, ALiveCalloutIsTheHandoutsNumber) {
+  if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+  auto dir = test::temp_dir();
+  struct Case {
+    std::string lesson;
+    int step;
+  };
+  for (const Case& c : {Case{"shadow_rays", 2}, Case{"lines_2d", 1}, Case{"ray_casting", 3}}) {
+    std::string log;
+    auto png = dir / (c.lesson + ".png");
+    ASSERT_EQ(test::run_viewer("--lesson " + c.lesson + " --lesson-step " + std::to_string(c.step) +
+                                   " --window 1280x720 --screenshot " + q(png),
+                               log),
+              0)
+        << log;
+    const json s = test::read_screenshot(png).sidecar;
+    auto r = test::run_cli("lesson " + c.lesson + " --out " + q(dir / c.lesson));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json handout = json::parse(std::ifstream(dir / c.lesson / "numbers.json"))["steps"][c.step - 1];
+    EXPECT_EQ(s["lesson"]["step"], c.step) << c.lesson;
+    ASSERT_TRUE(s["lesson"]["callout"]["number"].is_number()) << s["lesson"].dump();
+    EXPECT_EQ(s["lesson"]["callout"]["number"].get<double>(), handout["callout"]["number"].get<double>()) << c.lesson;
+    EXPECT_EQ(s["lesson"]["caption"], handout["caption"]) << c.lesson;
   }
 }
 
