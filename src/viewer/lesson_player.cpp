@@ -41,7 +41,9 @@ void LessonPlayer::update_from_frames(const CompareTab& compare) {
   if (running_.valid() && running_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
     judged_ = running_.get();
   const RenderResult &l = compare.panel(0).result(), &r = compare.panel(1).result();
-  const bool final = compare.panel(0).complete() && compare.panel(1).complete() && l.frame && r.frame && l.scene;
+  // Final: both complete and of one size (after a resize, one panel may have its new frame before the other).
+  const bool final = compare.panel(0).complete() && compare.panel(1).complete() && l.frame && r.frame && l.scene &&
+                     l.frame->width == r.frame->width && l.frame->height == r.frame->height;
   if (!final) {
     value_.reset();
     numbers_ = nullptr;
@@ -107,13 +109,6 @@ void LessonPlayer::draw(bool present) const {
   if (!playing()) return;
   const Lesson& l = current();
   const LessonStep& s = state();
-  ImGui::PushStyleColor(ImGuiCol_Text, kTitleColour);
-  ImGui::TextUnformatted(l.title.c_str());
-  ImGui::PopStyleColor();
-  if (l.steps.size() > 1) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("step %d of %zu   left / right arrow: the step before / the next", step_ + 1, l.steps.size());
-  }
   const float width = ImGui::GetContentRegionAvail().x;
   const float callout_width = s.has_callout ? std::max(0.28f * width, 220 * ImGui::GetFontSize() / 16) : 0;
   if (!ImGui::BeginTable("lesson step", s.has_callout ? 2 : 1, ImGuiTableFlags_SizingStretchProp)) return;
@@ -121,7 +116,15 @@ void LessonPlayer::draw(bool present) const {
     ImGui::TableSetupColumn("caption", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("callout", ImGuiTableColumnFlags_WidthFixed, callout_width);
   }
+  // The title and the step on the first line, the caption under them; the call-out beside both.
   ImGui::TableNextColumn();
+  ImGui::PushStyleColor(ImGuiCol_Text, kTitleColour);
+  ImGui::TextUnformatted(l.title.c_str());
+  ImGui::PopStyleColor();
+  if (l.steps.size() > 1) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("step %d of %zu   ← →", step_ + 1, l.steps.size());
+  }
   // At most three lines in the projector layout: a long caption in a smaller type (down to 0.6 of it).
   const float room = ImGui::GetContentRegionAvail().x, lines = 3 * ImGui::GetTextLineHeightWithSpacing();
   const std::string caption = filled_caption(s.caption, numbers_);
@@ -133,14 +136,24 @@ void LessonPlayer::draw(bool present) const {
   ImGui::SetWindowFontScale(1.0f);
   if (s.has_callout) {
     ImGui::TableNextColumn();
+    // The number in large type; its words beside it, at its foot, when they fit on the line, else below.
+    const std::string number = callout_shown();
+    const float column = ImGui::GetContentRegionAvail().x, gap = ImGui::GetStyle().ItemSpacing.x;
     ImGui::SetWindowFontScale(kCalloutType);
+    const float number_width = ImGui::CalcTextSize(number.c_str()).x, number_height = ImGui::GetTextLineHeight();
     ImGui::PushStyleColor(ImGuiCol_Text, kCalloutColour);
-    ImGui::TextUnformatted(callout_shown().c_str());
+    ImGui::TextUnformatted(number.c_str());
     ImGui::PopStyleColor();
     ImGui::SetWindowFontScale(1.0f);
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextWrapped("%s", s.callout.words.c_str());
-    ImGui::PopTextWrapPos();
+    if (number_width + gap + ImGui::CalcTextSize(s.callout.words.c_str()).x <= column) {
+      ImGui::SameLine();
+      ImGui::SetCursorPosY(ImGui::GetCursorPosY() + number_height - ImGui::GetTextLineHeight());
+      ImGui::TextUnformatted(s.callout.words.c_str());
+    } else {
+      ImGui::PushTextWrapPos(0);
+      ImGui::TextWrapped("%s", s.callout.words.c_str());
+      ImGui::PopTextWrapPos();
+    }
   }
   ImGui::EndTable();
 }

@@ -64,11 +64,13 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
     ASSERT_TRUE(left && right && diff) << name;
     EXPECT_EQ((*left)["renderer"], lesson.value("left", "raster")) << name;
     EXPECT_EQ((*right)["renderer"], lesson.value("right", "raytrace")) << name;
-    // Not blank: a picture has many colours; a cost view at least two (every pixel of the screen traversal
-    // costs the same, so its panel is one colour and the frame's border).
-    const bool cost = lesson.value("show_left", "") == "cost";
-    EXPECT_GT(test::distinct_colours(shot.panel("left")), cost ? 1u : 8u) << name;
-    EXPECT_GT(test::distinct_colours(shot.panel("right")), cost ? 1u : 8u) << name;
+    // Not blank: a picture has many colours; a cost view of the screen traversal one (every pixel costs the
+    // same: the lesson's point), of any other at least two; a loop stepped less than a row in has drawn
+    // next to nothing yet (ray_casting's first pixel), so only its panel is asked to be there.
+    const bool flat_cost = lesson.value("show_left", "") == "cost";
+    const bool first_pixels = lesson.value("step_outer", int64_t(-1)) >= 0 && lesson["step_outer"].get<int64_t>() < 160;
+    EXPECT_GT(test::distinct_colours(shot.panel("left")), flat_cost || first_pixels ? 0u : 8u) << name;
+    EXPECT_GT(test::distinct_colours(shot.panel("right")), flat_cost ? 1u : first_pixels ? 0u : 8u) << name;
     if (lesson.contains("step_outer")) {
       ASSERT_TRUE(s.contains("stepping")) << name;
       EXPECT_EQ(s["stepping"]["preset_outer_steps"], lesson["step_outer"]) << name;
@@ -77,8 +79,8 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
     }
     if (name == "shadow_rays" || name == "shadow_map") {
       // The probe's shadow test at the pinned pixel, in each loop's own terms: the shadow ray from the point
-      // rounded to float (within 5e-7 of it at a magnitude near 5) with t_min 0 (epsilon 0) against a t_min
-      // above 0 (1e-4, scaled, over the length to the light); the shadow-map lookup from the point itself
+      // rounded to float (within 5e-7 of it at a magnitude near 5) with t_min 0 (epsilon 0) against the
+      // default's ray started off the surface by its error bound; the shadow-map lookup from the point itself
       // (offset 0, bias 0) against 1.5 texels off the surface with bias 0.002.
       const json &l = (*left)["probe"]["shadows"][0], &r = (*right)["probe"]["shadows"][0];
       ASSERT_TRUE(l["tested"].get<bool>() && r["tested"].get<bool>()) << name;
@@ -86,8 +88,11 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
         EXPECT_TRUE(l["by_ray"].get<bool>() && r["by_ray"].get<bool>());
         EXPECT_EQ(l["t_min"].get<double>(), 0.0);
         EXPECT_LT(l["offset"].get<double>(), 5e-7);
-        // The right: the default, the ray started off the surface by the hit's error bound (or a t_min).
-        EXPECT_TRUE(r["t_min"].get<double>() > 0.0 || r["offset"].get<double>() > l["offset"].get<double>());
+        // The pinned pixel is an acne pixel: the left's shadow ray hits the floor it starts on (primitive 0),
+        // the right's (the default, started off the surface by the hit's error bound) reaches the light.
+        EXPECT_FALSE(l["lit"].get<bool>());
+        EXPECT_EQ(l["occluder"], 0);
+        EXPECT_TRUE(r["lit"].get<bool>());
       } else {
         EXPECT_FALSE(l["by_ray"].get<bool>() || r["by_ray"].get<bool>());
         EXPECT_EQ(l["bias"].get<double>(), 0.0);
