@@ -39,7 +39,8 @@ PUBLIC = {
                  "raytrace/accel/accelerator.h", "raytrace/accel/object_bounds.h", "raytrace/accel/uniform_grid.h",
                  "raytrace/accel/kd_tree.h"},
     "glref": {"glref/glref.h"},
-    "viewer": {"viewer/viewer.h"},
+    # The lessons, which the CLI reads (lesson.h), lists and renders headless for handouts (no GL in these).
+    "viewer": {"viewer/viewer.h", "viewer/lesson.h", "viewer/lesson_numbers.h", "viewer/lesson_headless.h"},
 }
 # Headers CMake generates into build/generated/rastray/: anyone may include them.
 GENERATED = "rastray/"

@@ -6,7 +6,7 @@
 #include "common/image/cost_image.h"
 #include "common/image/heatmap.h"
 #include "common/image/srgb.h"
-#include "viewer/shadow_view.h"
+#include "viewer/lesson_headless.h"
 
 namespace rastray::cli {
 
@@ -55,8 +55,8 @@ Image8 mismatch_picture(const FrameBuffer& a, const FrameBuffer& b) {
       size_t i = size_t(y) * a.width + x;
       bool ha = a.covered(i), hb = b.covered(i);
       out.set(x, y,
-              ha && !hb                  ? glm::u8vec3(255, 0, 255)
-              : !ha && hb                ? glm::u8vec3(255, 255, 0)
+              ha && !hb                      ? glm::u8vec3(255, 0, 255)
+              : !ha && hb                    ? glm::u8vec3(255, 255, 0)
               : ha && a.prim[i] != b.prim[i] ? glm::u8vec3(0, 255, 255)
                                              : dimmed(a, i));
     }
@@ -120,13 +120,12 @@ Image8 loop_picture(const FrameBuffer& f, const std::string& show, uint32_t cost
   return encode_srgb(f);
 }
 
-Image8 diff_picture(const FrameBuffer& l, const FrameBuffer& r, const std::string& mode,
-                    const MismatchReport* classes, const std::string& highlight_class) {
+Image8 diff_picture(const FrameBuffer& l, const FrameBuffer& r, const std::string& mode, const MismatchReport* classes,
+                    const std::string& highlight_class) {
   if (mode == "colour") return colour_picture(l, r);
   if (mode == "mismatch") return mismatch_picture(l, r);
   if (mode == "shadows") {
-    viewer::ShadowCounts counts;
-    return viewer::shadow_diff_image(l, r, counts);
+    return viewer::shadow_diff_picture(l, r);
   }
   if ((mode == "referee" || !highlight_class.empty()) && classes) return referee_picture(l, *classes, highlight_class);
   return depth_heatmap(l, r);
@@ -142,7 +141,8 @@ Image8 enlarged(const Image8& f, int zoom) {
 void add_marks(Image8& out, int zoom, const viewer::LessonStep& s) {
   const int line = std::max(1, zoom / 2);
   const viewer::Highlight& h = s.highlight;
-  if (h.x0 >= 0) outline(out, h.x0 * zoom, h.y0 * zoom, (h.x1 + 1) * zoom - 1, (h.y1 + 1) * zoom - 1, line, {255, 255, 255});
+  if (h.x0 >= 0)
+    outline(out, h.x0 * zoom, h.y0 * zoom, (h.x1 + 1) * zoom - 1, (h.y1 + 1) * zoom - 1, line, {255, 255, 255});
   if (s.pin_x >= 0 && s.pin_x * zoom < out.width && s.pin_y * zoom < out.height) {
     const int m = 2 * zoom;  // the box stands clear of the pixel, so the pixel itself stays visible
     outline(out, s.pin_x * zoom - m, s.pin_y * zoom - m, (s.pin_x + 1) * zoom - 1 + m, (s.pin_y + 1) * zoom - 1 + m,

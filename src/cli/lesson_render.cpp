@@ -14,8 +14,6 @@
 #include "renderers/side_description.h"
 #include "viewer/lesson_headless.h"
 #include "viewer/lesson_numbers.h"
-#include "viewer/orbit_camera.h"
-#include "viewer/step_session.h"
 
 namespace rastray::cli {
 
@@ -32,16 +30,7 @@ std::string shown_path(const std::string& path) {
 // degrees across the loaded scene's height), at the step's frame size.
 Scene step_scene(const viewer::LessonStep& s, SceneCache& scenes) {
   Scene scene = scenes.get(s.scene);
-  if (s.camera_turned()) {
-    viewer::OrbitCamera camera(scene.camera);
-    const double h = scene.camera.height;
-    camera.orbit(s.camera_yaw / 180.0 * h, s.camera_pitch / 180.0 * h, h);
-    camera.zoom(s.camera_zoom);
-    const int w0 = scene.camera.width, h0 = scene.camera.height;
-    scene.camera = camera.camera();
-    scene.camera.width = w0;
-    scene.camera.height = h0;
-  }
+  scene.camera = viewer::lesson_camera(scene.camera, s);
   if (s.width > 0) resize_camera(scene, s.width, s.height);
   return scene;
 }
@@ -147,17 +136,14 @@ void render_loops(const viewer::LessonStep& s, const Scene& scene, int threads, 
 
 // The two loops as stepping cursors, advanced as the viewer's StepSession advances them.
 void render_stepping(const viewer::LessonStep& s, const Scene& scene, RenderedStep& out) {
-  viewer::StepSession session(std::make_shared<const Scene>(scene), s.left, s.right, s.render);
-  viewer::PlaySettings play;
-  play.lockstep = s.lockstep;
-  session.step(StepUnit::Outer, uint64_t(s.step_outer), play);
-  const LoopCursor *l = session.cursor(0), *r = session.cursor(1);
-  if (!l || !r) throw InputError("field \"step_outer\": both loops must have a stepping cursor (not gl)");
-  out.numbers = {{"left", {{"step", viewer::cursor_numbers(*l)}}}, {"right", {{"step", viewer::cursor_numbers(*r)}}}};
-  const int zoom = slide_zoom(scene.camera.width);
-  add_loop_panels(s, l->frame(), r->frame(), cursor_image(*l, zoom), cursor_image(*r, zoom), nullptr, zoom, out);
-  out.facts.push_back("stepping: left " + cursor_caption(*l) + "; right " + cursor_caption(*r));
-  describe_probe(s, l->frame(), r->frame(), nullptr, out);
+  viewer::step_loops_headless(std::make_shared<const Scene>(scene), s, [&](const LoopCursor* l, const LoopCursor* r) {
+    if (!l || !r) throw InputError("field \"step_outer\": both loops must have a stepping cursor (not gl)");
+    out.numbers = {{"left", {{"step", viewer::cursor_numbers(*l)}}}, {"right", {{"step", viewer::cursor_numbers(*r)}}}};
+    const int zoom = slide_zoom(scene.camera.width);
+    add_loop_panels(s, l->frame(), r->frame(), cursor_image(*l, zoom), cursor_image(*r, zoom), nullptr, zoom, out);
+    out.facts.push_back("stepping: left " + cursor_caption(*l) + "; right " + cursor_caption(*r));
+    describe_probe(s, l->frame(), r->frame(), nullptr, out);
+  });
 }
 }  // namespace
 

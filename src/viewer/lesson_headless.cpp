@@ -7,8 +7,11 @@
 
 #include "common/util/errors.h"
 #include "viewer/lab/lab_tab.h"
+#include "viewer/orbit_camera.h"
 #include "viewer/playground/playground_tab.h"
+#include "viewer/shadow_view.h"
 #include "viewer/soft_imgui.h"
+#include "viewer/step_session.h"
 
 namespace rastray::viewer {
 
@@ -86,7 +89,8 @@ PageShot draw_page_headless(const LessonStep& step, int width, int height, float
     for (int i = 0; i < kFrames; ++i) {
       frame(width, height, [&] { lab.draw(ui_scale, ctx.mono); });
       if (i == 0)
-        if (std::string problem = lab.handle_problem(); !problem.empty()) throw InputError("field \"handles\": " + problem);
+        if (std::string problem = lab.handle_problem(); !problem.empty())
+          throw InputError("field \"handles\": " + problem);
     }
     nlohmann::json d = lab.describe();
     shot.numbers = d["numbers"];
@@ -101,6 +105,32 @@ PageShot draw_page_headless(const LessonStep& step, int width, int height, float
   shot.image = Image8(width, height, {20, 20, 23});  // the viewer's clear colour under the window
   rasterize_draw_data(*ImGui::GetDrawData(), ctx.atlas, shot.image);
   return shot;
+}
+
+Camera lesson_camera(const Camera& home, const LessonStep& s) {
+  if (!s.camera_turned()) return home;
+  OrbitCamera camera(home);
+  const double h = home.height;
+  camera.orbit(s.camera_yaw / 180.0 * h, s.camera_pitch / 180.0 * h, h);
+  camera.zoom(s.camera_zoom);
+  Camera turned = camera.camera();
+  turned.width = home.width;
+  turned.height = home.height;
+  return turned;
+}
+
+void step_loops_headless(std::shared_ptr<const Scene> scene, const LessonStep& s,
+                         const std::function<void(const LoopCursor*, const LoopCursor*)>& use) {
+  StepSession session(std::move(scene), s.left, s.right, s.render);
+  PlaySettings play;
+  play.lockstep = s.lockstep;
+  session.step(StepUnit::Outer, uint64_t(s.step_outer), play);
+  use(session.cursor(0), session.cursor(1));
+}
+
+Image8 shadow_diff_picture(const FrameBuffer& left, const FrameBuffer& right) {
+  ShadowCounts counts;
+  return shadow_diff_image(left, right, counts);
 }
 
 }  // namespace rastray::viewer
