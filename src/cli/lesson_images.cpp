@@ -74,7 +74,7 @@ Image8 colour_picture(const FrameBuffer& a, const FrameBuffer& b) {
   return out;
 }
 
-// The referee's classes over the dimmed left, each in mismatch_color; with `only` set, that class alone.
+// The referee's classes over the dimmed left, each in mismatch_color; with `only` set, that class alone, yellow.
 Image8 referee_picture(const FrameBuffer& a, const MismatchReport& r, const std::string& only) {
   Image8 out(a.width, a.height);
   for (int y = 0; y < a.height; ++y)
@@ -82,7 +82,8 @@ Image8 referee_picture(const FrameBuffer& a, const MismatchReport& r, const std:
       size_t i = size_t(y) * a.width + x;
       MismatchClass c = r.pixel[i];
       bool shown = c != MismatchClass::None && (only.empty() || only == kMismatchNames[size_t(c)]);
-      out.set(x, y, shown ? mismatch_color(c) : dimmed(a, i));
+      // A highlighted class in the viewer's highlight yellow (lesson_player.cpp), as the caption calls it.
+      out.set(x, y, !shown ? dimmed(a, i) : only.empty() ? mismatch_color(c) : glm::u8vec3(255, 240, 60));
     }
   return out;
 }
