@@ -18,7 +18,8 @@ Image8 loop_picture(const FrameBuffer& frame, const std::string& show, uint32_t 
 uint32_t frame_cost_max(const FrameBuffer& frame);
 // The diff panel: "depth" (signed, heatmap.h's map), "colour" (largest channel difference x8), "mismatch"
 // (coverage and primitive mismatches over a dimmed left), "referee" (mismatch_classes.png's overlay; with a
-// highlighted class only that class, in the viewer's highlight yellow) or "shadows" (shadow_view.h). `classes` may be null (stepping).
+// highlighted class only that class, in the viewer's highlight yellow) or "shadows" (shadow_view.h).
+// `classes` may be null (stepping).
 Image8 diff_picture(const FrameBuffer& left, const FrameBuffer& right, const std::string& mode,
                     const MismatchReport* classes, const std::string& highlight_class);
 // Each pixel as a zoom x zoom block.
