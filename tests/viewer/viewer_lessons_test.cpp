@@ -16,6 +16,15 @@ using nlohmann::json;
 
 std::string q(const std::filesystem::path& p) { return "\"" + p.string() + "\""; }
 
+// A lesson's first step as the viewer opens it: the lesson's own fields with its first step's over them.
+json first_step(const json& lesson) {
+  json state = lesson;
+  state.erase("steps");
+  if (lesson.contains("steps"))
+    for (const auto& [key, value] : lesson["steps"][0].items()) state[key] = value;
+  return state;
+}
+
 const json* panel_named(const json& sidecar, const std::string& name) {
   for (const json& p : sidecar["panels"])
     if (p["name"] == name) return &p;
@@ -34,7 +43,7 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
   ASSERT_GE(files.size(), 14u);
   for (size_t i = 0; i < files.size(); ++i) {
     std::string stem = files[i].stem().string(), name = stem.substr(stem.find('_') + 1);
-    json lesson = json::parse(std::ifstream(files[i]));
+    const json file = json::parse(std::ifstream(files[i])), lesson = first_step(file);
     auto png = dir / ("lesson-" + name + ".png");
     ASSERT_TRUE(std::filesystem::exists(png)) << png;
     test::Screenshot shot = test::read_screenshot(png);
@@ -42,6 +51,7 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
     EXPECT_EQ(s["lesson"]["name"], name);
     EXPECT_EQ(s["lesson"]["index"], int(i));
     EXPECT_EQ(s["lesson"]["title"], lesson["title"]);
+    EXPECT_EQ(s["lesson"]["step"], 1) << name;
     std::string tab = lesson.value("tab", "compare");
     EXPECT_EQ(s["tab"], tab.substr(0, tab.find(':'))) << name;
     if (tab.rfind("lab:", 0) == 0) {
@@ -54,11 +64,13 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
     ASSERT_TRUE(left && right && diff) << name;
     EXPECT_EQ((*left)["renderer"], lesson.value("left", "raster")) << name;
     EXPECT_EQ((*right)["renderer"], lesson.value("right", "raytrace")) << name;
-    // Not blank: a picture has many colours; a cost view at least two (every pixel of the screen traversal
-    // costs the same, so its panel is one colour and the frame's border).
-    const bool cost = lesson.value("show_left", "") == "cost";
-    EXPECT_GT(test::distinct_colours(shot.panel("left")), cost ? 1u : 8u) << name;
-    EXPECT_GT(test::distinct_colours(shot.panel("right")), cost ? 1u : 8u) << name;
+    // Not blank: a picture has many colours; a cost view of the screen traversal one (every pixel costs the
+    // same: the lesson's point), of any other at least two; a loop stepped less than a row in has drawn
+    // next to nothing yet (ray_casting's first pixel), so only its panel is asked to be there.
+    const bool flat_cost = lesson.value("show_left", "") == "cost";
+    const bool first_pixels = lesson.value("step_outer", int64_t(-1)) >= 0 && lesson["step_outer"].get<int64_t>() < 160;
+    EXPECT_GT(test::distinct_colours(shot.panel("left")), flat_cost || first_pixels ? 0u : 8u) << name;
+    EXPECT_GT(test::distinct_colours(shot.panel("right")), flat_cost ? 1u : first_pixels ? 0u : 8u) << name;
     if (lesson.contains("step_outer")) {
       ASSERT_TRUE(s.contains("stepping")) << name;
       EXPECT_EQ(s["stepping"]["preset_outer_steps"], lesson["step_outer"]) << name;
@@ -67,8 +79,8 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
     }
     if (name == "shadow_rays" || name == "shadow_map") {
       // The probe's shadow test at the pinned pixel, in each loop's own terms: the shadow ray from the point
-      // rounded to float (within 5e-7 of it at a magnitude near 5) with t_min 0 (epsilon 0) against a t_min
-      // above 0 (1e-4, scaled, over the length to the light); the shadow-map lookup from the point itself
+      // rounded to float (within 5e-7 of it at a magnitude near 5) with t_min 0 (epsilon 0) against the
+      // default's ray started off the surface by its error bound; the shadow-map lookup from the point itself
       // (offset 0, bias 0) against 1.5 texels off the surface with bias 0.002.
       const json &l = (*left)["probe"]["shadows"][0], &r = (*right)["probe"]["shadows"][0];
       ASSERT_TRUE(l["tested"].get<bool>() && r["tested"].get<bool>()) << name;
@@ -76,7 +88,11 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
         EXPECT_TRUE(l["by_ray"].get<bool>() && r["by_ray"].get<bool>());
         EXPECT_EQ(l["t_min"].get<double>(), 0.0);
         EXPECT_LT(l["offset"].get<double>(), 5e-7);
-        EXPECT_GT(r["t_min"].get<double>(), 0.0);
+        // The pinned pixel is an acne pixel: the left's shadow ray hits the floor it starts on (primitive 0),
+        // the right's (the default, started off the surface by the hit's error bound) reaches the light.
+        EXPECT_FALSE(l["lit"].get<bool>());
+        EXPECT_EQ(l["occluder"], 0);
+        EXPECT_TRUE(r["lit"].get<bool>());
       } else {
         EXPECT_FALSE(l["by_ray"].get<bool>() || r["by_ray"].get<bool>());
         EXPECT_EQ(l["bias"].get<double>(), 0.0);
@@ -93,6 +109,35 @@ TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
       EXPECT_GE(k["left_only"].get<uint64_t>(), 1000u) << name;
       EXPECT_LE(k["right_only"].get<uint64_t>(), 100u) << name;
     }
+  }
+}
+
+// A step opened in the viewer (--lesson-step) shows its call-out computed live from what the viewer shows, and
+// it is the number `rastray lesson` computes headless for the handout: the acne count (the referee's classes
+// of both final frames), the lab page's t and a stepping cursor's tests.
+TEST(ViewerLessons, ALiveCalloutIsTheHandoutsNumber) {
+  if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+  auto dir = test::temp_dir();
+  struct Case {
+    std::string lesson;
+    int step;
+  };
+  for (const Case& c : {Case{"shadow_rays", 2}, Case{"lines_2d", 1}, Case{"ray_casting", 3}}) {
+    std::string log;
+    auto png = dir / (c.lesson + ".png");
+    ASSERT_EQ(test::run_viewer("--lesson " + c.lesson + " --lesson-step " + std::to_string(c.step) +
+                                   " --window 1280x720 --screenshot " + q(png),
+                               log),
+              0)
+        << log;
+    const json s = test::read_screenshot(png).sidecar;
+    auto r = test::run_cli("lesson " + c.lesson + " --out " + q(dir / c.lesson));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json handout = json::parse(std::ifstream(dir / c.lesson / "numbers.json"))["steps"][c.step - 1];
+    EXPECT_EQ(s["lesson"]["step"], c.step) << c.lesson;
+    ASSERT_TRUE(s["lesson"]["callout"]["number"].is_number()) << s["lesson"].dump();
+    EXPECT_EQ(s["lesson"]["callout"]["number"].get<double>(), handout["callout"]["number"].get<double>()) << c.lesson;
+    EXPECT_EQ(s["lesson"]["caption"], handout["caption"]) << c.lesson;
   }
 }
 
