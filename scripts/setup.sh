@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev
   libembree-dev libtbb-dev
   gnuplot-nox
+  python3-numpy
   assimp-testmodels
   clang-14 libclang-rt-14-dev
 )

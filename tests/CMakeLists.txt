@@ -52,3 +52,6 @@ if(Python3_FOUND)
   add_test(NAME Layers.IncludesPointDown COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check_layers.py)
   add_test(NAME Layers.AWrongWayIncludeIsCaught COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check_layers.py --self-test)
 endif()
+
+# `rastray grade` on known-bug students and the starter kits (tests/grade/CMakeLists.txt).
+add_subdirectory(grade)

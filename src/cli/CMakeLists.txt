@@ -11,7 +11,7 @@ endif()
 # The rastray command (bench/ holds the `rastray bench` suite: timing, rays, report, scaling;
 # accuracy/ the `rastray accuracy` variants, metrics and plots).
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/grade/*.cpp)
 add_executable(rastray ${CLI_SOURCES})
 target_link_libraries(rastray PRIVATE rastray_renderers rastray_peers CLI11::CLI11)
 if(TARGET rastray_viewer)

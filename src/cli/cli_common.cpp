@@ -83,6 +83,9 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
                  "rasterizer pixel traversal: screen (every pixel), bbox, tiles (the default) or hierarchical");
   app.add_option("--depth-format", o.depth_format,
                  "rasterizer depth buffer: eye (double eye depth), float, reversed (reversed float z) or int24");
+  app.add_option("--slip", o.slip,
+                 "the slide's slips, in the naive loops: none, last-hit (raytrace-naive never updates closest) or "
+                 "no-depth-write (raster-naive never writes depth)");
 }
 
 void resolve_common_options(CommonOptions& o) {
@@ -90,7 +93,7 @@ void resolve_common_options(CommonOptions& o) {
   const std::pair<const char*, const std::string*> choices[] = {
       {"ray-triangle", &o.ray_triangle}, {"precision", &o.precision},         {"texture-filter", &o.texture_filter},
       {"edge-functions", &o.edge_functions}, {"depth-format", &o.depth_format}, {"accel", &o.accel},
-      {"raster-traversal", &o.raster_traversal}, {"root-finder", &o.root_finder}, {"bound", &o.bound}};
+      {"raster-traversal", &o.raster_traversal}, {"root-finder", &o.root_finder}, {"bound", &o.bound}, {"slip", &o.slip}};
   for (const auto& [key, value] : choices) apply_setting(o.render, {key, *value}, "--" + std::string(key) + " " + *value);
   if (o.shadow_offset.empty())
     o.render.shadow_offset = o.epsilon_given ? ShadowOffset::Epsilon : ShadowOffset::Bound;

@@ -26,6 +26,7 @@ struct CommonOptions {
   std::string raster_traversal = "tiles";
   std::string root_finder = "isolate";
   std::string bound = "sphere";
+  std::string slip = "none";
   std::string shadow_offset;  // "bound", "epsilon"; empty: epsilon if epsilon_given, else bound
   bool epsilon_given = false;  // --shadow-epsilon or --shadow-epsilon-fixed on the command line
 };

@@ -15,5 +15,7 @@ Command add_bench(CLI::App& app);
 Command add_check(CLI::App& app);
 Command add_accuracy(CLI::App& app);
 Command add_step(CLI::App& app);
+Command add_export(CLI::App& app);
+Command add_grade(CLI::App& app);
 
 }  // namespace rastray::cli

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   std::vector<rastray::cli::Command> commands = {rastray::cli::add_compare(app), rastray::cli::add_render(app),
                                                  rastray::cli::add_diff(app),    rastray::cli::add_view(app),
                                                  rastray::cli::add_check(app),   rastray::cli::add_accuracy(app),
-                                                 rastray::cli::add_step(app),    rastray::cli::add_bench(app)};
+                                                 rastray::cli::add_step(app),    rastray::cli::add_bench(app),
+                                                 rastray::cli::add_export(app),  rastray::cli::add_grade(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

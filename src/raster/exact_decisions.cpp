@@ -22,7 +22,12 @@ bool inside_exactly(const ScreenTriangle& t, const Coverage& c, int x, int y, co
     if (t.world_edge[i] >= 0 && std::abs(c.e[i]) <= t.edge_bound) {
       glm::dvec3 a, b;
       world_edge_points(t, source, i, a, b);
-      in = t.sign * kScreenToRay * geometry::ray_edge_side(ray, a, b) > 0;
+      // --no-top-left: a ray exactly on the edge counts for the triangle (for both of a shared edge), as the
+      // variant says; otherwise the tie rule in ray form decides it.
+      if (!pass.rules.top_left && geometry::ray_edge_orientation(ray.origin, ray.dir, a, b) == 0)
+        in = true;
+      else
+        in = t.sign * kScreenToRay * geometry::ray_edge_side(ray, a, b) > 0;
     } else {
       in = c.e[i] > 0 || (c.e[i] == 0 && t.tie_inside[i]);
     }

@@ -35,7 +35,9 @@ inline NaiveTest test_pixel(const FrameContext& f, uint32_t prim, int x, int y, 
   // The whole near-far range, then the depth test in t by closer() (equal t: the lower id), as the raycasters:
   // the winner never depends on the order the primitives come in.
   auto h = intersect_primitive(f.scene, f.test, prim, ray, r.t_min, r.t_max);
-  if (h && (!best || closer(f.scene, f.test, ray, *h, *best))) {
+  // The slide's slip --slip no-depth-write: the depth test reads a depth nobody wrote, so every hit passes.
+  const bool depth_written = f.options.slip != LoopSlip::NoDepthWrite;
+  if (h && (!best || !depth_written || closer(f.scene, f.test, ray, *h, *best))) {
     best = h;
     ++k.depth_tests_passed;
     return {true, true, h->t};

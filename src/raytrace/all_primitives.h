@@ -5,12 +5,14 @@
 
 #include "common/image/framebuffer.h"
 #include "common/scene/scene.h"
+#include "common/shading/frame_context.h"
 #include "common/shading/primitive_hit.h"
 
 namespace rastray::raytrace {
 
 struct AllPrimitives {
   const Scene& scene;
+  bool keeps_last = false;  // the slide's slip (--slip last-hit, the naive raycaster): `closest` never compared
 
   // The inner iteration: primitive p against the ray, `best` kept the closest. Returns p's hit, if any.
   std::optional<PrimitiveHit> test_one(uint32_t p, const geometry::Ray& ray, double t_min, double t_max,
@@ -22,7 +24,7 @@ struct AllPrimitives {
     // its own arithmetic (watertight: t_scaled against t_max * det), which can disagree with comparing the
     // divided t's when two hits are within rounding of each other, so the BVH's order would pick another.
     auto h = intersect_primitive(scene, test, p, ray, t_min, t_max);
-    if (h && (!best || closer(scene, test, ray, *h, *best))) best = h;
+    if (h && (!best || keeps_last || closer(scene, test, ray, *h, *best))) best = h;
     return h;
   }
 
@@ -42,5 +44,10 @@ struct AllPrimitives {
     return false;
   }
 };
+
+// The naive raycaster's inner loop with the frame's options: --slip last-hit keeps the last hit it tests.
+inline AllPrimitives naive_primitives(const FrameContext& f) {
+  return AllPrimitives{f.scene, f.options.slip == LoopSlip::LastHit};
+}
 
 }  // namespace rastray::raytrace

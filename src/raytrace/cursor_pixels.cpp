@@ -17,7 +17,7 @@ class PixelCursor final : public LoopCursor {
  public:
   PixelCursor(const Scene& scene, const RenderOptions& options, bool use_bvh)
       : f_(scene, options),
-        all_{scene},
+        all_{scene, !use_bvh && options.slip == LoopSlip::LastHit},
         frame_(scene.camera.width, scene.camera.height, scene.background),
         visible_(scene.lights.size()) {
     if (use_bvh && options.accel == AccelStructure::Bvh) {

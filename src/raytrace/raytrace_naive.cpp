@@ -15,7 +15,7 @@ FrameBuffer render_naive(const Scene& scene, const RenderOptions& options) {
   FrameBuffer frame(scene.camera.width, scene.camera.height, scene.background);
   FrameContext f(scene, options);
   start_ray_cost(options, frame);
-  trace_pixels(f, AllPrimitives{scene}, 0, size_t(f.width()) * size_t(f.height()), frame);
+  trace_pixels(f, naive_primitives(f), 0, size_t(f.width()) * size_t(f.height()), frame);
   return frame;
 }
 
@@ -31,7 +31,7 @@ class NaiveRows : public ProgressiveRows {
 
   void render_rows(int y0, int y1) override {
     const size_t width = size_t(f_.width());
-    trace_pixels(f_, AllPrimitives{f_.scene}, size_t(y0) * width, size_t(y1) * width, frame_);
+    trace_pixels(f_, naive_primitives(f_), size_t(y0) * width, size_t(y1) * width, frame_);
   }
   void finish() override {}
   const FrameBuffer& frame() const override { return frame_; }

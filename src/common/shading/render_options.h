@@ -24,6 +24,11 @@ enum class AccelStructure { None, Sphere, Box, Grid, KdTree, BvhMedian, Bvh };
 // The fast rasterizer's pixel traversal: every pixel of the screen, the triangle's bounding box, tiles with
 // whole-tile rejection (default), or coarse-to-fine blocks.
 enum class RasterTraversal { Screen, BBox, Tiles, Hierarchical };
+// The lecture slide's two slips, honoured by the naive loops alone (a lesson shows them, `rastray grade` names
+// them in a student's image): the raycaster that never updates `closest` keeps the last hit it tests
+// (raytrace-naive), the rasterizer that never writes `depth` lets the last primitive drawn over a pixel win
+// (raster-naive). Both show, at every pixel, the highest-numbered primitive the pixel's ray meets.
+enum class LoopSlip { None, LastHit, NoDepthWrite };
 
 // The names the command line, the viewer and summary.json use for the two ladders.
 inline constexpr std::pair<AccelStructure, std::string_view> kAccelNames[] = {
@@ -76,6 +81,7 @@ struct RenderOptions {
   bool top_left_rule = true;  // off: a pixel centre exactly on an edge counts for both triangles
   bool perspective_correct = true;  // off: affine (screen-space) barycentrics for uv and normals; depth stays correct
   DepthFormat depth_format = DepthFormat::EyeDouble;
+  LoopSlip slip = LoopSlip::None;  // the naive loops' slide slips (above); none by default
   AccelStructure accel = AccelStructure::Bvh;  // the raycaster's (raytrace); the naive loops ignore it
   RasterTraversal raster_traversal = RasterTraversal::Tiles;  // the fast rasterizer's camera pass
   bool cost_map = false;  // record per pixel the work spent there (FrameBuffer::cost)

@@ -1,0 +1,68 @@
+# `rastray grade` on students with known bugs (docs/grading.md, "The known-bug suite"): one C++ program per
+# classic mistake (tests/grade/students/known_bugs.cpp, the starter kit's loops with that one mistake), each run on
+# tests/grade/scenes/grade_room.json at 127x95 and graded; the test checks the main cause, the share of the wrong
+# pixels attributed to it, and that the correct students get no cause at all. The Python starter kit is graded
+# too, skipped (with its reason) where numpy is missing.
+set(RASTRAY_STUDENT_KIT ${CMAKE_SOURCE_DIR}/examples/student)
+set(GRADE_DRIVER ${CMAKE_CURRENT_SOURCE_DIR}/known_bugs.py)
+set(GRADE_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/scenes/grade_room.json)
+set(GRADE_WORK ${CMAKE_BINARY_DIR}/test_output/grade)
+if(EXISTS /usr/bin/python3)
+  set(GRADE_PYTHON /usr/bin/python3)
+elseif(Python3_FOUND)
+  set(GRADE_PYTHON ${Python3_EXECUTABLE})
+else()
+  return()
+endif()
+
+# student-name  loop      expected main cause
+set(GRADE_STUDENTS
+    none           raster   -
+    none_raytrace  raytrace -
+    y_flip         raytrace y_flip
+    half_pixel     raytrace half_pixel
+    no_top_left    raster   no_top_left
+    affine         raster   affine
+    float_depth    raster   float_depth
+    shadow_acne    raytrace shadow_acne
+    last_hit       raytrace last_hit
+    no_depth_write raster   no_depth_write)
+
+list(LENGTH GRADE_STUDENTS n)
+math(EXPR last "${n} - 1")
+foreach(i RANGE 0 ${last} 3)
+  math(EXPR j "${i} + 1")
+  math(EXPR k "${i} + 2")
+  list(GET GRADE_STUDENTS ${i} name)
+  list(GET GRADE_STUDENTS ${j} loop)
+  list(GET GRADE_STUDENTS ${k} expect)
+  set(bug ${name})
+  if(name STREQUAL "none_raytrace")
+    set(bug none)
+  endif()
+  set(exe grade_student_${name})
+  if(NOT TARGET ${exe})
+    add_executable(${exe} ${CMAKE_CURRENT_SOURCE_DIR}/students/known_bugs.cpp)
+    target_include_directories(${exe} PRIVATE ${RASTRAY_STUDENT_KIT}/cpp)
+    target_compile_definitions(${exe} PRIVATE STUDENT_BUG=${bug})
+    set_target_properties(${exe} PROPERTIES CXX_STANDARD 17)
+    add_dependencies(${exe} rastray)
+  endif()
+  add_test(NAME Grade.KnownBug.${name}
+           COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
+                   --work ${GRADE_WORK}/${name} --loop ${loop} --expect ${expect}
+                   --student "$<TARGET_FILE:${exe}> ${loop} {scene} {out}")
+endforeach()
+
+# The starter kits, graded as handed out: both must pass with no cause.
+add_executable(grade_student_kit ${RASTRAY_STUDENT_KIT}/cpp/student.cpp)
+set_target_properties(grade_student_kit PROPERTIES CXX_STANDARD 17)
+add_test(NAME Grade.StarterKit.cpp_raster
+         COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
+                 --work ${GRADE_WORK}/kit_cpp --loop raster --expect -
+                 --student "$<TARGET_FILE:grade_student_kit> raster {scene} {out}")
+add_test(NAME Grade.StarterKit.python_raster
+         COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
+                 --work ${GRADE_WORK}/kit_python --loop raster --expect - --needs-numpy
+                 --student "${GRADE_PYTHON} ${RASTRAY_STUDENT_KIT}/python/student.py raster {scene} {out}")
+set_tests_properties(Grade.StarterKit.python_raster PROPERTIES SKIP_RETURN_CODE 77)
