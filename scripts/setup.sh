@@ -13,6 +13,7 @@ packages=(
   libembree-dev libtbb-dev
   gnuplot-nox
   python3-numpy
+  python3-mpmath
   assimp-testmodels
   clang-14 libclang-rt-14-dev
 )

@@ -3,6 +3,7 @@
 #include "raytrace/raytrace.h"
 
 #include "raytrace/accel/accelerator.h"
+#include "raytrace/accel_memory.h"
 #include "raytrace/all_primitives.h"
 #include "raytrace/bvh.h"
 #include "raytrace/pixel_loop.h"
@@ -16,6 +17,7 @@ class RayExplainer : public PixelExplainer {
   RayExplainer(std::shared_ptr<const Scene> scene, const RenderOptions& options, bool use_bvh)
       : scene_(std::move(scene)), options_(options), cam_(scene_->camera) {
     // They keep a reference to the scene we hold.
+    if (use_bvh) check_accel_memory(*scene_, options);
     if (use_bvh && options.accel == AccelStructure::Bvh) bvh_ = std::make_unique<Bvh>(*scene_, 0);
     if (use_bvh && options.accel != AccelStructure::Bvh) accel_ = make_accelerator(*scene_, options.accel, 0);
   }
@@ -62,9 +64,13 @@ class RayExplainer : public PixelExplainer {
         p.lit = !(bvh_     ? bvh_->occluded(s.ray, s.t_min, s.t_max, test, k)
                   : accel_ ? accel_->occluded(s.ray, s.t_min, s.t_max, test, k)
                            : AllPrimitives{*scene_}.occluded(s.ray, s.t_min, s.t_max, test, k));
-        if (auto blocker = AllPrimitives{*scene_}.closest(s.ray, s.t_min, s.t_max, test, k)) {
-          p.occluder = blocker->prim;
-          p.hit_t = blocker->t;
+        // The nearest primitive that blocks the ray as the loop's query counts blocking (shadow_hit).
+        for (uint32_t prim = 0; prim < scene_->primitive_count(); ++prim) {
+          auto h = shadow_hit(*scene_, test, prim, s.ray, s.t_min, s.t_max);
+          if (h && (p.occluder == kNoPrim || h->t < p.hit_t)) {
+            p.occluder = h->prim;
+            p.hit_t = h->t;
+          }
         }
       }
       out.push_back(p);

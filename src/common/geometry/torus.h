@@ -1,10 +1,11 @@
 // Ray against a torus, the higher-order surface of the catalogue: (|p|^2 + R^2 - r^2)^2 = 4 R^2 (x^2 + y^2)
-// in the torus frame is a quartic in t. Robustly (docs/stiff_cases.md, case 23): first clip the ray to a
-// bounding volume (the sphere of radius R + r, or the box R + r wide and r high), then restart the parameter
-// at the entry point so the quartic's coefficients are well scaled, then find its real roots in the clipped
-// interval by the chosen root finder (root_finding.h). The default isolates them by the derivative's roots and
-// refines each by bisection-safeguarded Newton (polynomial.h): tangent rays and thin tori (r << R) are not
-// missed the way fixed-step marching or unguarded Newton miss them.
+// in the torus frame is a quartic in t. Robustly (docs/stiff_cases.md, case 23): take the ray into the torus's
+// own frame scaled to unit size (by the power of two nearest 1 / (R + r): exact, unit_scale.h), so no finder
+// sees the scene's unit; clip it to a bounding volume (the sphere of radius R + r, or the box R + r wide and r
+// high); restart the parameter at the entry point so the quartic's coefficients are O(1); then find its real
+// roots in the clipped interval by the chosen root finder (root_finding.h). The default isolates them by the
+// derivative's roots and refines each by bisection-safeguarded Newton (polynomial.h): tangent rays and thin
+// tori (r << R) are not missed the way fixed-step marching or unguarded Newton miss them.
 #pragma once
 #include <glm/glm.hpp>
 #include <optional>
@@ -32,8 +33,9 @@ glm::dvec3 torus_normal(const Torus& torus, const glm::dvec3& p);
 // The nearest t in (t_min, t_max) where the ray meets the torus, by `finding`; `stats` gains what it did.
 std::optional<double> ray_torus(const Ray& ray, const Torus& torus, double t_min, double t_max,
                                 const RootFinding& finding = {}, RootStats* stats = nullptr);
-// The reference for accuracy: the default's root polished by Newton on the quartic formed and evaluated in
-// long double (64-bit significand, 11 bits beyond double), so its error is far below a double ulp.
+// The reference for accuracy: the default's root polished by Newton's method on the quartic evaluated at each
+// point in double-double (106 bits, double_double.h), in the form that does not cancel near a thin tube: within
+// an ulp of the exact root even on grazing rays (tests/stress/exact_oracle_test.cpp holds it to an exact oracle).
 std::optional<double> ray_torus_reference(const Ray& ray, const Torus& torus, double t_min, double t_max);
 
 }  // namespace rastray::geometry

@@ -9,6 +9,7 @@
 #include "common/image/frame_limits.h"
 #include "common/scene/load/analytic_fields.h"
 #include "common/scene/load/json_fields.h"
+#include "common/scene/load/json_memory.h"
 #include "common/scene/load/mesh_file.h"
 #include "common/scene/load/obj_loader.h"
 #include "common/scene/load/scene_loader.h"
@@ -16,6 +17,7 @@
 #include "common/scene/procedural_texture.h"
 #include "common/scene/scene_builder.h"
 #include "common/scene/scene_extent.h"
+#include "common/scene/scene_memory.h"
 #include "common/scene/shapes.h"
 #include "common/util/errors.h"
 #include "common/util/input_file.h"
@@ -49,6 +51,8 @@ bool fits_float3(const glm::dvec3& v) { return fits_float(v.x) && fits_float(v.y
 struct SceneParser {
   const std::filesystem::path base_dir;
   const std::string file;
+  const MemoryBudget budget;  // the run's, for the camera's frame (allocated once the document is gone)
+  const MemoryBudget while_parsing;  // the same, holding the document: for meshes, shapes and textures
   Scene scene;
   std::map<std::string, int> material_ids;
 
@@ -132,6 +136,7 @@ struct SceneParser {
     for (const AnalyticShape& s : scene.analytic)
       if (s.material >= 0 && size_t(s.material) < used.size()) used[s.material] = true;
     uint64_t bytes = texture_bytes(scene.textures);
+    TextureBudget memory(while_parsing, scene_bytes(scene));
     RepeatedWarning missing("missing or unreadable textures (their materials use their diffuse colour)");
     std::map<std::filesystem::path, bool> present;  // each file once
     std::vector<const PendingTexture*> wanted;
@@ -139,6 +144,7 @@ struct SceneParser {
       if (!used[p.material]) continue;
       if (!p.procedural.empty()) {
         bytes = charge_texture(bytes, p.size, p.size, p.material_field + ".texture");
+        memory.charge(p.size, p.size, 0, p.material_field + ".texture");
       } else if (auto [it, first] = present.emplace(p.path, false); first) {
         std::optional<std::string> warning = missing_texture_warning(p.path, p.material_field);
         if (warning) {
@@ -147,6 +153,7 @@ struct SceneParser {
         }
         ImageSize size = texture_file_size(p.path);
         bytes = charge_texture(bytes, size.width, size.height, p.path.string());
+        memory.charge(size.width, size.height, file_bytes_of(p.path), p.path.string());
         it->second = true;
       } else if (!it->second) {
         continue;  // missing, said once
@@ -265,6 +272,8 @@ struct SceneParser {
     if (triangles > kMaxShapeTriangles)
       throw InputError(f.field(key) + ": this would make " + std::to_string(triangles) +
                        " triangles, more than the limit of " + std::to_string(kMaxShapeTriangles) + " for one shape");
+    while_parsing.check(uint64_t(triangles) * kShapeBytesPerTriangle, f.field(key),  // json_memory.h
+                        "for its " + std::to_string(triangles) + " triangles", scene_bytes(scene));
   }
 
   MeshData shape(JsonFields& f, const std::string& kind) {
@@ -326,11 +335,11 @@ struct SceneParser {
           throw InputError(f.field(key) + ": " + mesh_path.string() + ": " + *why);
         // Under "obj" a file of another extension is read as OBJ, as it always was.
         if (!is_mesh_file(mesh_path) && key == "obj")
-          append_obj(scene, mesh_path, to_world, material);
+          append_obj(scene, mesh_path, to_world, material, while_parsing);
         else if (!is_mesh_file(mesh_path))
           f.fail(key, std::string("the path of ") + kMeshFileKinds);
         else
-          append_mesh_file(scene, mesh_path, to_world, material);
+          append_mesh_file(scene, mesh_path, to_world, material, while_parsing);
       } else {
         MeshData mesh = f.has("shape") ? shape(f, f.string("shape", "")) : inline_mesh(f, where);
         check_positions(f, mesh, to_world);
@@ -402,7 +411,7 @@ struct SceneParser {
     c.near_plane = f.number("near", 0.1);
     c.far_plane = f.number("far", 1000);
     if (!(c.fovy_deg > 0 && c.fovy_deg < 180)) f.fail("fovy", "degrees between 0 and 180");
-    if (std::string problem = frame_size_problem(c.width, c.height); !problem.empty())
+    if (std::string problem = frame_size_problem(c.width, c.height, budget); !problem.empty())
       throw InputError(f.field("width") + ": " + std::to_string(c.width) + "x" + std::to_string(c.height) + ": " +
                        problem);
     if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) f.fail("near", "0 < near < far");
@@ -450,8 +459,10 @@ struct SceneParser {
 
 }  // namespace
 
-Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& base_dir, const std::string& origin) {
+Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& base_dir, const std::string& origin,
+                       const MemoryBudget& budget) {
   std::string text(checked_text(bytes, origin, "JSON"));  // no UTF-16, no binary, no byte-order mark
+  const MemoryBudget while_parsing = check_json_memory(bytes.size(), text, origin, budget);  // json_memory.h
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
@@ -474,7 +485,7 @@ Scene parse_scene_json(const std::string& bytes, const std::filesystem::path& ba
     throw InputError(origin + ": " + (at == std::string::npos ? "" : line_column(text, at) + ": ") + "the number " +
                      shortened(number) + " is out of range, expected a finite number");
   }
-  SceneParser parser{base_dir, origin, Scene{}, {}, {}};
+  SceneParser parser{base_dir, origin, budget, while_parsing, Scene{}, {}, {}};
   parser.scene.name = std::filesystem::path(origin).stem().string();
   parser.parse(root);
   limit_warnings(parser.scene.warnings, origin);
