@@ -22,6 +22,7 @@ namespace {
 
 struct ExportArgs {
   std::string scene, out, size;
+  MemoryBudget memory{};
 };
 
 std::string num(float v) {
@@ -172,7 +173,7 @@ std::string scene_text(const Scene& s) {
 int run_export(const ExportArgs& a) {
   check_output_dir(a.out);
   double load_s = 0;
-  Scene scene = load_scene_for(a.scene, a.size, load_s);
+  Scene scene = load_scene_for(a.scene, a.size, load_s, a.memory);
   if (!scene.analytic.empty())
     throw InputError(a.scene +
                      ": the scene has a torus, cylinder or capsule; export writes triangles and spheres "
@@ -200,6 +201,7 @@ Command add_export(CLI::App& app) {
   sub->add_option("scene", args->scene, "scene .json or a bare mesh")->required();
   sub->add_option("--out", args->out, "output folder: scene.json, scene.txt, texture_K.pfm")->required();
   sub->add_option("--size", args->size, "image size WxH (default: the scene's camera)");
+  add_memory_budget_option(*sub, args->memory);
   return [sub, args] { return sub->parsed() ? run_export(*args) : -1; };
 }
 

@@ -17,6 +17,7 @@ struct GradeArgs {
   std::string scene, dir, out, loop = "any";
   int colour_tolerance = 2;
   int threads = 0;
+  MemoryBudget memory{};
 };
 
 grade::LoopKind loop_kind(const std::string& text) {
@@ -31,12 +32,13 @@ int run_grade(const GradeArgs& a) {
   settings.loop = loop_kind(a.loop);
   settings.tolerances.colour = a.colour_tolerance;
   settings.threads = a.threads;
+  settings.memory = a.memory;
   const std::filesystem::path dir(a.dir), out = a.out.empty() ? dir / "grade" : std::filesystem::path(a.out);
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) throw InputError(a.dir + ": expected the student's output folder");
   check_output_dir(out);
   double load_s = 0;
-  const Scene scene = load_scene_for(a.scene, "", load_s);
+  const Scene scene = load_scene_for(a.scene, "", load_s, a.memory);
   grade::GradeSummary s = grade::grade_folder(scene, a.scene, dir, out, settings);
   std::cout << s.line << "\nwrote " << (out / "report.txt").string() << ", cause_map.png, grade.json, results.json\n";
   return s.passed ? 0 : 1;
@@ -56,6 +58,7 @@ Command add_grade(CLI::App& app) {
   sub->add_option("--colour-tolerance", args->colour_tolerance, "sRGB levels per channel a right pixel may be off (2)")
       ->check(CLI::Range(0, 255));
   sub->add_option("--threads", args->threads, "worker threads (0: all cores)")->check(CLI::Range(0, 256));
+  add_memory_budget_option(*sub, args->memory);
   return [sub, args] { return sub->parsed() ? run_grade(*args) : -1; };
 }
 

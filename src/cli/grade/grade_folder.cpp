@@ -33,10 +33,11 @@ SetManifest result_manifest(const std::filesystem::path& out) {
 
 }  // namespace
 
-RenderOptions grading_options(int threads) {
+RenderOptions grading_options(const GradeSettings& settings) {
   RenderOptions o;
   o.texture_filter = TextureFilter::Nearest;
-  o.threads = threads;
+  o.threads = settings.threads;
+  o.memory = settings.memory;
   return o;
 }
 
@@ -44,7 +45,7 @@ GradeSummary grade_folder(const Scene& scene, const std::string& scene_name, con
                           const std::filesystem::path& out, const GradeSettings& settings) {
   const Camera& c = scene.camera;
   StudentOutputs student = read_student_outputs(dir, c.width, c.height, uint32_t(scene.primitive_count()));
-  const RenderOptions options = grading_options(settings.threads);
+  const RenderOptions options = grading_options(settings);
   const Truth truth = exact_truth(scene, options);
   const std::vector<HypothesisFrames> hyps = render_hypotheses(scene, options, truth, settings.loop);
   const Attribution a = attribute(student, truth, hyps, settings.tolerances);

@@ -15,11 +15,12 @@ struct GradeSettings {
   LoopKind loop = LoopKind::Any;
   Tolerances tolerances;
   int threads = 0;
+  MemoryBudget memory{};  // every rendering's budget (--memory-budget)
 };
 
 // The options the truth and every hypothesis are rendered with: rastray's defaults, texels sampled nearest
 // (the convention the export states), on `threads` workers.
-RenderOptions grading_options(int threads);
+RenderOptions grading_options(const GradeSettings& settings);
 
 struct GradeSummary {
   uint64_t pixels = 0, wrong = 0, unexplained = 0;

@@ -35,29 +35,42 @@ PixelShader::PixelShader(const Scene& scene, const RenderOptions& options)
       test_{RayTriangleMethod::Watertight, Precision::Double, options.roots},
       shadows_(scene) {}
 
-uint8_t PixelShader::exact_blocked(int x, int y, uint32_t prim) const {
+std::optional<SurfaceHit> PixelShader::surface(int x, int y, uint32_t prim) const {
+  const PrimaryRay r = primary_ray(cam_, x, y);
+  auto hit = intersect_primitive(scene_, test_, prim, r.ray, r.t_min, r.t_max);
+  if (!hit && scene_.is_triangle(prim)) hit = plane_hit(scene_, prim, r);
+  if (!hit) return std::nullopt;
+  return surface_at(scene_, *hit, r.ray, cam_);
+}
+
+uint8_t PixelShader::blocked_at(const SurfaceHit& surface) const {
   uint8_t blocked = 0;
-  // The plane's point: the referee has decided the primitive, even where the ray meets its edge exactly.
-  if (auto p = shadows_.point_on(cam_, prim, x + 0.5, y + 0.5, true))
-    for (size_t l = 0; l < scene_.lights.size() && l < 8; ++l)
-      if (scene_.lights[l].casts_shadows && shadows_.blocked(*p, prim, l)) blocked |= uint8_t(1u << l);
+  for (size_t l = 0; l < scene_.lights.size() && l < 8; ++l)
+    if (scene_.lights[l].casts_shadows && shadows_.blocked(surface, l)) blocked |= uint8_t(1u << l);
   return blocked;
 }
 
+uint8_t PixelShader::exact_blocked(int x, int y, uint32_t prim) const {
+  // The plane's point: the referee has decided the primitive, even where the ray meets its edge exactly.
+  const std::optional<SurfaceHit> surface = this->surface(x, y, prim);
+  return surface ? blocked_at(*surface) : 0;
+}
+
 PixelShader::Shaded PixelShader::shade_exactly(int x, int y, uint32_t prim, uint8_t& blocked) const {
-  blocked = exact_blocked(x, y, prim);
-  Shaded s = shade(x, y, prim, blocked);
+  const std::optional<SurfaceHit> surface = this->surface(x, y, prim);
+  blocked = surface ? blocked_at(*surface) : 0;
+  Shaded s = surface ? shade_surface(*surface, blocked) : Shaded{};
   blocked &= s.facing;  // as the loops record it: only lights the surface faces
   return s;
 }
 
 PixelShader::Shaded PixelShader::shade(int x, int y, uint32_t prim, uint8_t blocked) const {
+  const std::optional<SurfaceHit> surface = this->surface(x, y, prim);
+  return surface ? shade_surface(*surface, blocked) : Shaded{};
+}
+
+PixelShader::Shaded PixelShader::shade_surface(const SurfaceHit& surface, uint8_t blocked) const {
   Shaded s;
-  const PrimaryRay r = primary_ray(cam_, x, y);
-  auto hit = intersect_primitive(scene_, test_, prim, r.ray, r.t_min, r.t_max);
-  if (!hit && scene_.is_triangle(prim)) hit = plane_hit(scene_, prim, r);
-  if (!hit) return s;
-  const SurfaceHit surface = surface_at(scene_, *hit, r.ray, cam_);
   std::vector<float> visible(scene_.lights.size(), 1.0f);
   for (size_t l = 0; l < visible.size(); ++l) {
     const glm::vec3 to_light = scene_.lights[l].position - surface.position;

@@ -4,11 +4,13 @@
 // No renderer of rastray's is trusted for the answer: the grade stands on the referee alone.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "cli/grade/rendition.h"
 #include "common/scene/scene.h"
 #include "common/shading/render_options.h"
+#include "common/shading/surface.h"
 #include "compare/referee.h"
 #include "compare/shadow_truth.h"
 
@@ -32,6 +34,11 @@ class PixelShader {
   Shaded shade_exactly(int x, int y, uint32_t prim, uint8_t& blocked) const;
 
  private:
+  // Where pixel (x, y)'s camera ray meets prim (a triangle's plane beyond its edges too), as the loops build it.
+  std::optional<SurfaceHit> surface(int x, int y, uint32_t prim) const;
+  uint8_t blocked_at(const SurfaceHit& surface) const;
+  Shaded shade_surface(const SurfaceHit& surface, uint8_t blocked) const;
+
   const Scene& scene_;
   RenderOptions options_;
   CameraFrame cam_;
