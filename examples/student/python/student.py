@@ -183,14 +183,14 @@ def rasterize(s, trace):
             continue
         py, px = np.mgrid[y0:y1 + 1, x0:x1 + 1] + 0.5
         px, py = px.ravel(), py.ravel()
-        edges = []
+        edges, sides = [], []
         for i in range(3):  # the edge opposite vertex i; exactly zero: the point moved right, then down
             a, b = (i + 1) % 3, (i + 2) % 3
             ev = (sx[b] - sx[a]) * (py - sy[a]) - (sy[b] - sy[a]) * (px - sx[a])
-            ev = np.where(ev == 0, -(sy[b] - sy[a]), ev)
-            ev = np.where(ev == 0, sx[b] - sx[a], ev)
-            edges.append(ev)
-        inside = np.all([(ev > 0) == (area > 0) for ev in edges], axis=0)
+            edges.append(ev)  # the weights use the value itself; only the inside test breaks the tie
+            side = np.where(ev == 0, -(sy[b] - sy[a]), ev)
+            sides.append(np.where(side == 0, sx[b] - sx[a], side))
+        inside = np.all([(side > 0) == (area > 0) for side in sides], axis=0)
         wgt = np.stack([edges[i] / area / z[i] for i in range(3)], axis=-1)  # perspective-correct
         d = 1.0 / wgt.sum(axis=1)
         index = (py - 0.5).astype(int) * w + (px - 0.5).astype(int)
