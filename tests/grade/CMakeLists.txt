@@ -1,11 +1,11 @@
 # `rastray grade` on students with known bugs (docs/grading.md, "The known-bug suite"): one C++ program per
 # classic mistake (tests/grade/students/known_bugs.cpp, the starter kit's loops with that one mistake), each run on
-# tests/grade/scenes/grade_room.json at 127x95 and graded; the test checks the main cause, the share of the wrong
+# tests/grade/scenes/grade_room.json (or grade_near.json, whose floor crosses the near plane) at 127x95 and graded; the test checks the main cause, the share of the wrong
 # pixels attributed to it, and that the correct students get no cause at all. The Python starter kit is graded
 # too, skipped (with its reason) where numpy is missing.
 set(RASTRAY_STUDENT_KIT ${CMAKE_SOURCE_DIR}/examples/student)
 set(GRADE_DRIVER ${CMAKE_CURRENT_SOURCE_DIR}/known_bugs.py)
-set(GRADE_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/scenes/grade_room.json)
+set(GRADE_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/scenes/grade_room.json)  # the starter kits'
 set(GRADE_WORK ${CMAKE_BINARY_DIR}/test_output/grade)
 if(EXISTS /usr/bin/python3)
   set(GRADE_PYTHON /usr/bin/python3)
@@ -15,32 +15,37 @@ else()
   return()
 endif()
 
-# student-name  loop      expected main cause
+# student-name    loop      scene  expected main cause (the correct raycaster is graded on both scenes)
 set(GRADE_STUDENTS
-    none           raster   -
-    none_raytrace  raytrace -
-    y_flip         raytrace y_flip
-    half_pixel     raytrace half_pixel
-    no_top_left    raster   no_top_left
-    affine         raster   affine
-    float_depth    raster   float_depth
-    shadow_acne    raytrace shadow_acne
-    last_hit       raytrace last_hit
-    no_depth_write raster   no_depth_write)
+    none             raster   room  -
+    none_raytrace    raytrace room  -
+    none_near        raster   near  -
+    y_flip           raytrace room  y_flip
+    half_pixel       raytrace room  half_pixel
+    no_top_left      raster   room  no_top_left
+    affine           raster   room  affine
+    float_depth      raster   room  float_depth
+    shadow_acne      raytrace room  shadow_acne
+    last_hit         raytrace room  last_hit
+    no_depth_write   raster   room  no_depth_write
+    no_near_clip     raster   near  no_near_clip
+    back_face_culled raster   room  back_face_culled)
 
 list(LENGTH GRADE_STUDENTS n)
 math(EXPR last "${n} - 1")
-foreach(i RANGE 0 ${last} 3)
+foreach(i RANGE 0 ${last} 4)
   math(EXPR j "${i} + 1")
   math(EXPR k "${i} + 2")
+  math(EXPR m "${i} + 3")
   list(GET GRADE_STUDENTS ${i} name)
   list(GET GRADE_STUDENTS ${j} loop)
-  list(GET GRADE_STUDENTS ${k} expect)
+  list(GET GRADE_STUDENTS ${k} scene)
+  list(GET GRADE_STUDENTS ${m} expect)
   set(bug ${name})
-  if(name STREQUAL "none_raytrace")
+  if(name MATCHES "^none")
     set(bug none)
   endif()
-  set(exe grade_student_${name})
+  set(exe grade_student_${bug})
   if(NOT TARGET ${exe})
     add_executable(${exe} ${CMAKE_CURRENT_SOURCE_DIR}/students/known_bugs.cpp)
     target_include_directories(${exe} PRIVATE ${RASTRAY_STUDENT_KIT}/cpp)
@@ -49,7 +54,8 @@ foreach(i RANGE 0 ${last} 3)
     add_dependencies(${exe} rastray)
   endif()
   add_test(NAME Grade.KnownBug.${name}
-           COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
+           COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray>
+                   --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/grade_${scene}.json
                    --work ${GRADE_WORK}/${name} --loop ${loop} --expect ${expect}
                    --student "$<TARGET_FILE:${exe}> ${loop} {scene} {out}")
 endforeach()

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "cli/grade/scene_variants.h"
 #include "common/image/srgb.h"
 #include "renderers/renderers.h"
 
@@ -40,6 +41,15 @@ const std::vector<Hypothesis> kHypotheses = {
      "Two surfaces are so close that their window depths fall into the same 24-bit step, and the surface "
      "drawn first kept the pixel. The exact depths are different; compare eye depth in double.",
      "raster --depth-format int24", LoopKind::Raster},
+    {"no_near_clip", "no near-plane clipping",
+     "A triangle that crosses the near plane must be cut there and the part in front drawn. Your loop dropped "
+     "the whole triangle (or drew the part nearer than the near plane too). Clip it against the near plane "
+     "in eye space, or test each pixel's ray from t = near / (d . forward).",
+     "the exact image with the triangles crossing the near plane dropped, or with no near plane", LoopKind::Raster},
+    {"back_face_culled", "back faces culled in a two-sided scene",
+     "This triangle is seen from behind (wound clockwise as seen from the eye), and your loop skipped it. "
+     "The scene is two-sided: every triangle is drawn from both sides, its normal turned to face the viewer.",
+     "the exact image without the triangles seen from behind", LoopKind::Any},
     {"shadow_acne", "shadow acne: the surface shadows itself",
      "The point is lit, but your shadow ray hit the surface it starts on: it started at the point with no "
      "offset (or one too small for the point's rounding), so rounding put its start just below the surface.",
@@ -136,6 +146,21 @@ std::vector<Rendition> self_shadowed(const Scene& scene, const RenderOptions& op
   return frames;
 }
 
+// The exact answer for the scene without `removed` (and with no near plane when `no_near`), shaded as the scene.
+Rendition exact_without(const Scene& scene, const std::vector<uint32_t>& removed, const RenderOptions& options,
+                        const Truth& truth) {
+  if (removed.empty()) return truth.answer;
+  return exact_truth(without_triangles(scene, removed), scene, options).answer;
+}
+
+std::vector<Rendition> near_clip_frames(const Scene& scene, const RenderOptions& options, const Truth& truth) {
+  const std::vector<uint32_t> crossing = near_crossing_triangles(scene);
+  if (crossing.empty()) return {truth.answer};
+  // Dropped whole; or drawn unclipped, the near plane at a millionth of its distance (the shading's ray too).
+  const Scene near_less = with_near_plane_scaled(scene, 1e-6);
+  return {exact_without(scene, crossing, options, truth), exact_truth(near_less, near_less, options).answer};
+}
+
 std::vector<Rendition> frames_of(const Hypothesis& h, const Scene& scene, const RenderOptions& base,
                                  const Truth& truth) {
   RenderOptions v = base;
@@ -143,6 +168,8 @@ std::vector<Rendition> frames_of(const Hypothesis& h, const Scene& scene, const 
   if (k == "y_flip") return {flipped_rows(truth.answer)};
   if (k == "half_pixel") return {corner_samples(scene, base)};
   if (k == "shadow_acne") return self_shadowed(scene, base, truth);
+  if (k == "no_near_clip") return near_clip_frames(scene, base, truth);
+  if (k == "back_face_culled") return {exact_without(scene, back_facing_triangles(scene), base, truth)};
   std::string renderer = "raster";
   if (k == "no_top_left") v.top_left_rule = false;
   if (k == "float_edges") v.edge_functions = EdgeFunctions::Float;

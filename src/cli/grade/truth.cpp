@@ -83,16 +83,18 @@ PixelShader::Shaded PixelShader::shade_surface(const SurfaceHit& surface, uint8_
   return s;
 }
 
-Truth exact_truth(const Scene& scene, const RenderOptions& options) {
-  const Camera& c = scene.camera;
+Truth exact_truth(const Scene& scene, const RenderOptions& options) { return exact_truth(scene, scene, options); }
+
+Truth exact_truth(const Scene& visible, const Scene& shading, const RenderOptions& options) {
+  const Camera& c = visible.camera;
   const CameraFrame cam(c);
-  const VisibilityReferee referee(scene, cam);
-  const PixelShader shader(scene, options);
+  const VisibilityReferee referee(visible, cam);
+  const PixelShader shader(shading, options);
   const size_t pixels = size_t(c.width) * c.height;
   Truth t;
   t.exact.resize(pixels);
   t.facing.assign(pixels, 0);
-  FrameBuffer frame(c.width, c.height, scene.background);
+  FrameBuffer frame(c.width, c.height, shading.background);
   parallel_for(pixels, size_t(c.width), resolve_threads(options.threads), [&](size_t i0, size_t i1, int) {
     for (size_t i = i0; i < i1; ++i) {
       const int x = int(i % size_t(c.width)), y = int(i / size_t(c.width));

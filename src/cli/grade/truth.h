@@ -54,5 +54,8 @@ struct Truth {
 
 // Every pixel of `scene`'s camera; `options` give the shading's texture filter and the worker threads.
 Truth exact_truth(const Scene& scene, const RenderOptions& options);
+// The exact first hit in `visible` (a scene variant with the same primitive ids, scene_variants.h), shaded in
+// `shading` with its exact shadows: what a loop shows that draws `visible` but shades and shadows the scene.
+Truth exact_truth(const Scene& visible, const Scene& shading, const RenderOptions& options);
 
 }  // namespace rastray::cli::grade

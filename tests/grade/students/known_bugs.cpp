@@ -1,7 +1,7 @@
 // The known-bug students: the starter kit's loops (examples/student/cpp/student.cpp) with exactly one classic
 // mistake each, chosen at compile time (tests/grade/CMakeLists.txt builds one program per mistake):
 //   STUDENT_BUG = none | y_flip | half_pixel | no_top_left | affine | float_depth | int24_depth | shadow_acne |
-//                 last_hit | no_depth_write
+//                 last_hit | no_depth_write | no_near_clip | back_face_culled
 // `rastray grade` must name each one's mistake as the main cause and find none in the correct one
 // (tests/grade/known_bugs.py). The mistakes are the ones a first-year student writes, not rastray's variants
 // copied: where one needs a number rastray also uses (the window depth formula), it is the formula of the
@@ -193,12 +193,38 @@ bool closer(const Scene& s, double depth, double stored) {
   return depth < stored;  // equal depth: the first drawn, lower id, stays
 }
 
+// A triangle that crosses the near plane, drawn by testing every pixel's ray against it from the near plane on:
+// the ray test of the raycaster does the clipping (the loop order stays triangle, then pixel).
+void rasterize_by_rays(const Scene& s, Frame& f, Trace& trace, size_t k) {
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      Vec3 d = ray_direction(s, x + 0.5, y + 0.5);
+      double along = dot(d, s.forward);
+      auto h = intersect(s, int64_t(k), s.eye, d, s.near_plane / along, s.far_plane / along);
+      if (!h) continue;
+      size_t i = size_t(y) * s.width + x;
+      bool accepted = closer(s, h->t * along, f.depth[i]);
+      if (accepted) write_pixel(s, f, i, *h, h->t * along);
+      trace.event(int64_t(k), int64_t(i), x, y, int64_t(k), h->t * along, accepted);
+    }
+}
+
+// Seen from behind: wound clockwise as seen from the eye (the export's convention: front is counter-clockwise).
+bool back_facing(const Scene& s, const Triangle& tri) {
+  return dot(cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]), s.eye - tri.p[0]) < 0;
+}
+
 void rasterize(const Scene& s, Frame& f, Trace& trace) {
   for (size_t k = 0; k < s.triangles.size(); ++k) {
     const Triangle& tri = s.triangles[k];
+    if (BUG_IS(back_face_culled) && back_facing(s, tri)) continue;  // back_face_culled: the scene is two-sided
     ScreenVertex v[3] = {project(s, tri.p[0]), project(s, tri.p[1]), project(s, tri.p[2])};
-    // This kit does not clip against the near plane: every vertex must be in front of the camera.
-    if (v[0].depth < s.near_plane || v[1].depth < s.near_plane || v[2].depth < s.near_plane) continue;
+    if (v[0].depth < s.near_plane || v[1].depth < s.near_plane || v[2].depth < s.near_plane) {
+      if (BUG_IS(no_near_clip)) continue;  // no_near_clip: the whole triangle dropped
+      if (v[0].depth >= s.near_plane || v[1].depth >= s.near_plane || v[2].depth >= s.near_plane)
+        rasterize_by_rays(s, f, trace, k);
+      continue;
+    }
     double area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
     if (area == 0) continue;
     const ScreenPlane inv_depth(v, 1.0 / v[0].depth, 1.0 / v[1].depth, 1.0 / v[2].depth);
