@@ -4,6 +4,8 @@
 //
 //   rastray-import mesh PATH materials|no-materials TEXTURE_BYTES_USED   (mesh_reply.h)
 //   rastray-import image PATH CHANNELS                                   (image_decoder.h)
+//   rastray-import run FILE_BYTES PROGRAM ARGS...   a student's program under the same limits, each file it
+//                                                   writes at most FILE_BYTES (cli/grade/student_run.h)
 //
 // The limits come first, before any input is read; the reply goes to standard output in the format of
 // reply_format.h, and nothing else does (standard output is moved aside, so a library that prints cannot
@@ -64,7 +66,18 @@ int run(int reply, int argc, char** argv) {
 
 }  // namespace
 
+// `run`: the limits, then the program in place of this process (exec keeps them and the parent's wall-clock
+// kill reaches it); its standard output goes to standard error, which the parent keeps the start of.
+int exec_student(char** argv) {
+  rastray::apply_child_limits(std::strtoull(argv[2], nullptr, 10));
+  if (::dup2(2, 1) < 0) return 70;
+  ::execvp(argv[3], argv + 3);
+  std::fprintf(stderr, "cannot start %s\n", argv[3]);
+  return 127;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 3 && std::string(argv[1]) == "run") return exec_student(argv);
   rastray::apply_child_limits();
   std::set_new_handler(out_of_memory);
   int reply = ::dup(1);  // the pipe; standard output then goes where standard error goes

@@ -42,14 +42,14 @@ RenderOptions grading_options(const GradeSettings& settings) {
 }
 
 GradeSummary grade_folder(const Scene& scene, const std::string& scene_name, const std::filesystem::path& dir,
-                          const std::filesystem::path& out, const GradeSettings& settings) {
+                          const std::filesystem::path& out, const GradeSettings& settings, const std::string& label) {
   const Camera& c = scene.camera;
   StudentOutputs student = read_student_outputs(dir, c.width, c.height, uint32_t(scene.primitive_count()));
   const RenderOptions options = grading_options(settings);
   const Truth truth = exact_truth(scene, options);
   const std::vector<HypothesisFrames> hyps = render_hypotheses(scene, options, truth, settings.loop);
   const Attribution a = attribute(student, truth, hyps, settings.tolerances);
-  const GradeContext g{scene_name, dir.string(), truth, student, a, settings.tolerances};
+  const GradeContext g{scene_name, label, truth, student, a, settings.tolerances};
   const Score s = score_of(g);
   OutputSet set(student.files, result_manifest(out));
   set.create_folder(out);
@@ -58,17 +58,16 @@ GradeSummary grade_folder(const Scene& scene, const std::string& scene_name, con
   set.add(out / "grade.json", grade_json(g).dump(1) + "\n");
   set.add(out / "results.json", gradescope_json(g).dump(1) + "\n");
   set.commit();
-  GradeSummary sum{a.pixels, a.wrong, a.unexplained, "", 0, s.total(), s.passed, summary_line(dir.string(), a, s)};
+  GradeSummary sum{a.pixels, a.wrong, a.unexplained, "", 0, s.total(), s.passed, summary_line(label, a, s)};
   if (const Hypothesis* m = a.main_cause()) sum.main_cause = m->key, sum.main_pixels = a.causes.front().assigned;
   return sum;
 }
 
-GradeSummary write_failed_grade(const std::string& scene_name, const std::filesystem::path& dir,
+GradeSummary write_failed_grade(const std::string& scene_name, const std::string& label,
                                 const std::filesystem::path& out, const std::string& reason) {
-  const std::string report = "rastray grade: " + dir.string() + " against " + scene_name +
+  const std::string report = "rastray grade: " + label + " against " + scene_name +
                              "\n\nNo gradable output: " + reason + "\nScore: 0 of 100 (not yet).\n";
-  nlohmann::json grade = {
-      {"scene", scene_name}, {"dir", dir.string()}, {"failed", reason}, {"score", 0}, {"passed", false}};
+  nlohmann::json grade = {{"scene", scene_name}, {"dir", label}, {"failed", reason}, {"score", 0}, {"passed", false}};
   nlohmann::json results = {
       {"score", 0},
       {"output", report},
@@ -81,7 +80,7 @@ GradeSummary write_failed_grade(const std::string& scene_name, const std::filesy
   set.add(out / "results.json", results.dump(1) + "\n");
   set.commit();
   GradeSummary sum;
-  sum.line = dir.string() + ": fail, " + reason;
+  sum.line = label + ": fail, " + reason;
   return sum;
 }
 

@@ -33,12 +33,13 @@ struct GradeSummary {
 
 // Grades `dir` for `scene` (its path `scene_name` as the report names it), writing cause_map.png, report.txt,
 // grade.json and results.json into `out`. Throws InputError for unreadable outputs.
+// `label` names the student in the report and the summary (the folder as given, or the --run command).
 GradeSummary grade_folder(const Scene& scene, const std::string& scene_name, const std::filesystem::path& dir,
-                          const std::filesystem::path& out, const GradeSettings& settings);
+                          const std::filesystem::path& out, const GradeSettings& settings, const std::string& label);
 
 // The result folder's files for a student whose program never produced gradable outputs (a crash, a timeout,
 // garbage): score 0, the reason in the report, results.json and grade.json saying the same.
-GradeSummary write_failed_grade(const std::string& scene_name, const std::filesystem::path& dir,
+GradeSummary write_failed_grade(const std::string& scene_name, const std::string& label,
                                 const std::filesystem::path& out, const std::string& reason);
 
 }  // namespace rastray::cli::grade

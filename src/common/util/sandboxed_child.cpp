@@ -233,7 +233,7 @@ std::string child_failure(const ChildRun& run, const ChildLimits& limits) {
   return "failed";
 }
 
-ChildLimits apply_child_limits() {
+ChildLimits apply_child_limits(uint64_t file_bytes) {
   ChildLimits limits;
   if (const char* text = std::getenv(kLimitsVariable)) {
     unsigned long long memory = 0;
@@ -251,7 +251,7 @@ ChildLimits apply_child_limits() {
   set(RLIMIT_AS, limits.memory_bytes, limits.memory_bytes);
 #endif
   set(RLIMIT_CPU, rlim_t(limits.cpu_seconds), rlim_t(limits.cpu_seconds) + 1);  // SIGXCPU, then SIGKILL
-  set(RLIMIT_FSIZE, 0, 0);
+  set(RLIMIT_FSIZE, rlim_t(file_bytes), rlim_t(file_bytes));
   set(RLIMIT_CORE, 0, 0);
   set(RLIMIT_NOFILE, 64, 64);
   return limits;

@@ -52,8 +52,9 @@ ChildRun run_sandboxed(const std::filesystem::path& program, const std::vector<s
 std::string child_failure(const ChildRun& run, const ChildLimits& limits);
 
 // In the child: reads RASTRAY_CHILD_LIMITS (the defaults without it) and applies them with setrlimit, with no
-// core files, no file of more than 0 bytes written, and at most 64 open files.
-ChildLimits apply_child_limits();
+// core files, no file of more than `file_bytes` written (0 for the parsers; a student's program run by
+// `rastray grade --run` writes its outputs), and at most 64 open files.
+ChildLimits apply_child_limits(uint64_t file_bytes = 0);
 
 // The child runs in its scratch folder, so it is given absolute paths (the working folder joined to a relative
 // one); shown() takes that folder off the paths in its texts again, so that messages name the files as the
