@@ -72,3 +72,9 @@ add_test(NAME Grade.StarterKit.python_raster
                  --work ${GRADE_WORK}/kit_python --loop raster --expect - --needs-numpy
                  --student "${GRADE_PYTHON} ${RASTRAY_STUDENT_KIT}/python/student.py raster {scene} {out}")
 set_tests_properties(Grade.StarterKit.python_raster PROPERTIES SKIP_RETURN_CODE 77)
+
+# --run on programs that crash, hang, write garbage, a 10^9-pixel PNG header or nothing; the same as a batch with
+# a correct student among them, in two shards merged (tests/grade/run_and_batch.py). About 6 s: the hanging student waits out its 1 s limit four times.
+add_test(NAME Grade.RunAndBatch
+         COMMAND ${GRADE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_and_batch.py --rastray $<TARGET_FILE:rastray>
+                 --scene ${GRADE_SCENE} --work ${GRADE_WORK}/run_and_batch --good $<TARGET_FILE:grade_student_none>)
