@@ -60,18 +60,21 @@ foreach(i RANGE 0 ${last} 4)
                    --student "$<TARGET_FILE:${exe}> ${loop} {scene} {out}")
 endforeach()
 
-# The starter kits, graded as handed out: both must pass with no cause.
+# The starter kits, graded as handed out: both loops of both kits must pass with no cause (the Python
+# raycaster takes about 3 s of CPU at 127x95: one numpy call per pixel).
 add_executable(grade_student_kit ${RASTRAY_STUDENT_KIT}/cpp/student.cpp)
 set_target_properties(grade_student_kit PROPERTIES CXX_STANDARD 17)
-add_test(NAME Grade.StarterKit.cpp_raster
-         COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
-                 --work ${GRADE_WORK}/kit_cpp --loop raster --expect -
-                 --student "$<TARGET_FILE:grade_student_kit> raster {scene} {out}")
-add_test(NAME Grade.StarterKit.python_raster
-         COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
-                 --work ${GRADE_WORK}/kit_python --loop raster --expect - --needs-numpy
-                 --student "${GRADE_PYTHON} ${RASTRAY_STUDENT_KIT}/python/student.py raster {scene} {out}")
-set_tests_properties(Grade.StarterKit.python_raster PROPERTIES SKIP_RETURN_CODE 77)
+foreach(loop raster raytrace)
+  add_test(NAME Grade.StarterKit.cpp_${loop}
+           COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
+                   --work ${GRADE_WORK}/kit_cpp_${loop} --loop ${loop} --expect -
+                   --student "$<TARGET_FILE:grade_student_kit> ${loop} {scene} {out}")
+  add_test(NAME Grade.StarterKit.python_${loop}
+           COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
+                   --work ${GRADE_WORK}/kit_python_${loop} --loop ${loop} --expect - --needs-numpy
+                   --student "${GRADE_PYTHON} ${RASTRAY_STUDENT_KIT}/python/student.py ${loop} {scene} {out}")
+  set_tests_properties(Grade.StarterKit.python_${loop} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
 
 # --run on programs that crash, hang, write garbage, a 10^9-pixel PNG header or nothing; the same as a batch with
 # a correct student among them, in two shards merged (tests/grade/run_and_batch.py). About 6 s: the hanging student waits out its 1 s limit four times.

@@ -75,14 +75,14 @@ def intersect(s, tris, o, d, t_min, t_max):
     p = s["p"][tris]
     normal = np.cross(p[..., 1, :] - p[..., 0, :], p[..., 2, :] - p[..., 0, :])
     facing = np.einsum("...i,...i->...", normal, d)
-    sides = []
+    sides, deciding = [], []
     for i in range(3):
         a, b = p[..., i, :] - o, p[..., (i + 1) % 3, :] - o
         v = det_rows(a, b, d)
+        sides.append(v)  # the barycentrics use the value itself; only the inside test breaks the tie
         v = np.where(v == 0, det_rows(a, b, np.broadcast_to(s["right"], a.shape)), v)
-        v = np.where(v == 0, det_rows(a, b, np.broadcast_to(-s["up"], a.shape)), v)
-        sides.append(v)
-    inside = (facing != 0) & np.all([(v > 0) == (facing > 0) for v in sides], axis=0)
+        deciding.append(np.where(v == 0, det_rows(a, b, np.broadcast_to(-s["up"], a.shape)), v))
+    inside = (facing != 0) & np.all([(v > 0) == (facing > 0) for v in deciding], axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
         t = np.einsum("...i,...i->...", p[..., 0, :] - o, normal) / facing
         total = sides[0] + sides[1] + sides[2]
