@@ -3,7 +3,7 @@
 nothing, one at a time and as a batch (--submissions, --shard, --merge), with one correct student among them.
 
 Each must give exit status 1, exactly one line on stderr saying what happened, and a result folder whose
-grade.json says it failed with score 0; the batch must keep every submission (one CSV row each, the correct one
+grade.json says it failed with score 0 (a folder of unreadable files graded without --run: exit 2); the batch must keep every submission (one CSV row each, the correct one
 passing), and two shards merged must give the same rows as the whole batch.
 """
 import argparse
@@ -56,6 +56,16 @@ def main():
         if g.returncode != 1 or len(lines) != 1 or words not in lines[0]:
             problems.append("%s: exit %d, stderr %r, expected exit 1 and one line with %r" %
                             (mode, g.returncode, lines, words))
+    # Without --run a folder whose files cannot be read is bad input: exit 2, one line naming the file.
+    broken = os.path.join(a.work, "broken")
+    os.makedirs(broken)
+    with open(os.path.join(broken, "image.png"), "wb") as f:
+        f.write(b"not a png")
+    g = grade(a.rastray, [a.scene, broken, "--out", os.path.join(a.work, "one", "broken")])
+    lines = g.stderr.strip().splitlines()
+    print("%-8s exit %d: %s" % ("broken", g.returncode, " | ".join(lines)))
+    if g.returncode != 2 or len(lines) != 1 or "image.png: not a PNG" not in lines[0]:
+        problems.append("broken folder: exit %d, stderr %r, expected exit 2 and one line" % (g.returncode, lines))
     root = os.path.join(a.work, "batch")
     everything = sorted(os.path.join(subs, m) for m in os.listdir(subs))
     common = ["--run", run, "--time-limit", TIME_LIMIT, "--loop", "raster"]
