@@ -24,7 +24,7 @@ namespace rastray::cli {
 namespace {
 
 struct GradeArgs {
-  std::string scene, dir, out, loop = "any", run, shard, merge;
+  std::string scene, dir, out, loop = "any", run, shard, merge, left_trace;
   std::vector<std::string> submissions;
   int colour_tolerance = 2;
   int threads = 0, jobs = 0;
@@ -101,6 +101,7 @@ int run_grade(const GradeArgs& a) {
   settings.tolerances.colour = a.colour_tolerance;
   settings.threads = a.threads;
   settings.memory = a.memory;
+  settings.left_trace = a.left_trace;
   if (!a.submissions.empty()) {
     if (a.out.empty()) throw InputError("--submissions: expected --out ROOT for the result folders and the CSV");
     grade::BatchSettings batch{a.scene, a.submissions, a.out, a.run, a.shard, a.jobs, {}};
@@ -151,6 +152,9 @@ Command add_grade(CLI::App& app) {
       ->check(CLI::Range(0, 256));
   sub->add_option("--shard", args->shard, "K/N: grade only every N-th submission, starting at the K-th (1-based)");
   sub->add_option("--merge", args->merge, "ROOT: rebuild ROOT/grades.csv from every result folder in ROOT");
+  sub->add_option("--left-trace", args->left_trace,
+                  "the student's trace (JSON lines), stepped in lockstep with rastray's naive loop of its order "
+                  "(default DIR/trace.jsonl when there)");
   sub->add_option("--loop", args->loop, "the student's loop: raster, raytrace or any (which mistakes to try)");
   sub->add_option("--colour-tolerance", args->colour_tolerance, "sRGB levels per channel a right pixel may be off (2)")
       ->check(CLI::Range(0, 255));

@@ -57,7 +57,7 @@ foreach(i RANGE 0 ${last} 4)
            COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray>
                    --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/grade_${scene}.json
                    --work ${GRADE_WORK}/${name} --loop ${loop} --expect ${expect}
-                   --student "$<TARGET_FILE:${exe}> ${loop} {scene} {out}")
+                   --student "$<TARGET_FILE:${exe}> ${loop} {scene} {out} --trace")
 endforeach()
 
 # The starter kits, graded as handed out: both loops of both kits must pass with no cause (the Python
@@ -68,7 +68,7 @@ foreach(loop raster raytrace)
   add_test(NAME Grade.StarterKit.cpp_${loop}
            COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
                    --work ${GRADE_WORK}/kit_cpp_${loop} --loop ${loop} --expect -
-                   --student "$<TARGET_FILE:grade_student_kit> ${loop} {scene} {out}")
+                   --student "$<TARGET_FILE:grade_student_kit> ${loop} {scene} {out} --trace")
   add_test(NAME Grade.StarterKit.python_${loop}
            COMMAND ${GRADE_PYTHON} ${GRADE_DRIVER} --rastray $<TARGET_FILE:rastray> --scene ${GRADE_SCENE}
                    --work ${GRADE_WORK}/kit_python_${loop} --loop ${loop} --expect - --needs-numpy

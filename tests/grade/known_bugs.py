@@ -4,6 +4,7 @@
 Exports the scene, runs the student's program on it, grades its outputs and checks the verdict:
   --expect BUG   the main cause is BUG, it accounts for at least 95 % of the wrong pixels, exit status 1;
   --expect -     no wrong pixel and no cause at all, exit status 0.
+When the student writes a trace, the correct one's must step in lockstep with rastray's loop, test for test.
 Prints one row of the table in docs/grading.md. Exit 77 (ctest's skip) when --needs-numpy and numpy is missing.
 """
 import argparse
@@ -49,12 +50,18 @@ def main():
     main_pixels = causes[0]["pixels"] if causes else 0
     share = main_pixels / wrong if wrong else 1.0
     false_causes = [c["key"] + " " + str(c["pixels"]) for c in causes if c["key"] != a.expect]
-    print("| %s | %s | %d | %.1f %% | %s | %d |" % (os.path.basename(a.work), main_cause, wrong, 100 * share,
-                                                   ", ".join(false_causes) or "none", j["unexplained"]))
+    lockstep = j.get("lockstep")
+    steps = "-" if lockstep is None else "all %d" % lockstep["theirs"] if lockstep["in_lockstep"] else \
+        "parts at test %d" % (lockstep["matched"] + 1)
+    print("| %s | %s | %d | %.1f %% | %s | %d | %s |" % (os.path.basename(a.work), main_cause, wrong, 100 * share,
+                                                        ", ".join(false_causes) or "none", j["unexplained"], steps))
     problems = []
     if a.expect == "-":
         if wrong or causes or g.returncode != 0:
             problems.append("the correct student has %d wrong pixels and causes %s" % (wrong, false_causes))
+        if lockstep is not None and not lockstep["in_lockstep"]:
+            problems.append("the correct student's trace parts from rastray's loop at test %d" %
+                            (lockstep["matched"] + 1))
     else:
         if main_cause != a.expect:
             problems.append("main cause %s, expected %s" % (main_cause, a.expect))

@@ -4,6 +4,7 @@
 
 #include "cli/grade/grade_outputs.h"
 #include "cli/grade/student_outputs.h"
+#include "cli/grade/trace_lockstep.h"
 #include "cli/grade/truth.h"
 #include "common/image/png_file.h"
 #include "common/util/output_set.h"
@@ -45,11 +46,18 @@ GradeSummary grade_folder(const Scene& scene, const std::string& scene_name, con
                           const std::filesystem::path& out, const GradeSettings& settings, const std::string& label) {
   const Camera& c = scene.camera;
   StudentOutputs student = read_student_outputs(dir, c.width, c.height, uint32_t(scene.primitive_count()));
+  if (!settings.left_trace.empty()) {
+    student.trace = read_trace(settings.left_trace, size_t(1) << 24);
+    student.has_trace = true;
+    student.files.push_back(settings.left_trace);
+  }
   const RenderOptions options = grading_options(settings);
+  std::optional<Lockstep> lockstep;
+  if (student.has_trace) lockstep = step_in_lockstep(scene, options, settings.loop, student.trace);
   const Truth truth = exact_truth(scene, options);
   const std::vector<HypothesisFrames> hyps = render_hypotheses(scene, options, truth, settings.loop);
   const Attribution a = attribute(student, truth, hyps, settings.tolerances);
-  const GradeContext g{scene_name, label, truth, student, a, settings.tolerances};
+  const GradeContext g{scene_name, label, truth, student, a, settings.tolerances, lockstep ? &*lockstep : nullptr};
   const Score s = score_of(g);
   OutputSet set(student.files, result_manifest(out));
   set.create_folder(out);

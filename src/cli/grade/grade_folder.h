@@ -16,6 +16,7 @@ struct GradeSettings {
   Tolerances tolerances;
   int threads = 0;
   MemoryBudget memory{};  // every rendering's budget (--memory-budget)
+  std::string left_trace;  // --left-trace FILE: the student's trace, when not DIR/trace.jsonl
 };
 
 // The options the truth and every hypothesis are rendered with: rastray's defaults, texels sampled nearest

@@ -126,6 +126,7 @@ std::string report_text(const GradeContext& g) {
   char score[64];
   std::snprintf(score, sizeof score, "Score: %.2f of 100 (%s).\n", s.total(), s.passed ? "pass" : "not yet");
   r += score;
+  if (g.lockstep) r += "\n" + g.lockstep->words();
   if (a.wrong == 0) return r + "\nEvery pixel is right. Nothing to explain.\n";
   r += "\nWhat went wrong, most pixels first:\n";
   int n = 0;
@@ -175,6 +176,19 @@ nlohmann::json grade_json(const GradeContext& g) {
   j["unexplained_examples"] = nlohmann::json::array();
   for (size_t i : a.unexplained_examples) j["unexplained_examples"].push_back(pixel_json(g, i));
   if (g.student.has_trace) j["trace_events"] = g.student.trace.size();
+  if (const Lockstep* l = g.lockstep) {
+    auto test = [](const std::optional<TraceTest>& t) {
+      return t ? nlohmann::json{{"prim", t->prim}, {"x", t->x}, {"y", t->y}, {"accepted", t->accepted}}
+               : nlohmann::json(nullptr);
+    };
+    j["lockstep"] = {{"loop", l->loop},
+                     {"theirs", l->theirs},
+                     {"ours", l->ours},
+                     {"matched", l->matched},
+                     {"in_lockstep", l->in_lockstep()},
+                     {"their_test", test(l->their_test)},
+                     {"our_test", test(l->our_test)}};
+  }
   return j;
 }
 

@@ -7,6 +7,7 @@
 
 #include "cli/grade/attribution.h"
 #include "cli/grade/student_outputs.h"
+#include "cli/grade/trace_lockstep.h"
 #include "cli/grade/truth.h"
 #include "common/image/image8.h"
 
@@ -18,6 +19,7 @@ struct GradeContext {
   const StudentOutputs& student;
   const Attribution& attribution;
   Tolerances tolerances;
+  const Lockstep* lockstep = nullptr;  // when the student wrote a trace
 };
 
 // The score out of 100 and its parts (docs/grading.md, "Scoring"): image 70, primitive ids 20, depth 10.
