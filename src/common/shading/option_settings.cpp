@@ -56,8 +56,7 @@ SettingRule choice_rule(std::string_view key, Field field, std::vector<Choice<E>
 
 template <class E>
 SettingRule choice_rule(std::string_view key, E RenderOptions::*member, std::vector<Choice<E>> choices) {
-  return choice_rule<E>(
-      key, [member](RenderOptions& o) -> E& { return o.*member; }, std::move(choices));
+  return choice_rule<E>(key, [member](RenderOptions& o) -> E& { return o.*member; }, std::move(choices));
 }
 
 // The ladders' name tables (render_options.h) as choices.
@@ -87,22 +86,19 @@ bool switch_value(const std::string& v, const std::string& label) {
 std::string switch_text(bool on) { return on ? "true" : "false"; }
 
 SettingRule int_rule(std::string_view key, int RenderOptions::*field, long long lo, long long hi) {
-  return {key,
-          [=](RenderOptions& o, const std::string& v, const std::string& l) { o.*field = integer_value(v, lo, hi, l); },
+  return {key, [=](RenderOptions& o, const std::string& v, const std::string& l) { o.*field = integer_value(v, lo, hi, l); },
           [=](const RenderOptions& o) { return std::to_string(o.*field); }};
 }
 
 SettingRule number_rule(std::string_view key, double RenderOptions::*field, double lo, double hi) {
-  return {key,
-          [=](RenderOptions& o, const std::string& v, const std::string& l) { o.*field = number_value(v, lo, hi, l); },
+  return {key, [=](RenderOptions& o, const std::string& v, const std::string& l) { o.*field = number_value(v, lo, hi, l); },
           [=](const RenderOptions& o) { return number_text(o.*field); }};
 }
 
 SettingRule switch_rule(std::string_view key, bool RenderOptions::*field, bool inverted = false) {
-  return {
-      key,
-      [=](RenderOptions& o, const std::string& v, const std::string& l) { o.*field = switch_value(v, l) != inverted; },
-      [=](const RenderOptions& o) { return switch_text(o.*field != inverted); }};
+  return {key,
+          [=](RenderOptions& o, const std::string& v, const std::string& l) { o.*field = switch_value(v, l) != inverted; },
+          [=](const RenderOptions& o) { return switch_text(o.*field != inverted); }};
 }
 
 // Samples per pixel: an s x s grid, so a square from 1 to 256.
@@ -110,8 +106,7 @@ void set_samples(RenderOptions& o, const std::string& v, const std::string& labe
   int n = integer_problem(v, 1, 256).empty() ? int(std::stoll(v)) : 0;
   int s = 1;
   while ((s + 1) * (s + 1) <= n) ++s;
-  if (n == 0 || s * s != n)
-    throw InputError(label + ": expected a square from 1 to 256 (1, 4, 9, ...), got " + shown_text(v));
+  if (n == 0 || s * s != n) throw InputError(label + ": expected a square from 1 to 256 (1, 4, 9, ...), got " + shown_text(v));
   o.samples_per_pixel = n;
 }
 
@@ -133,14 +128,10 @@ const std::vector<SettingRule>& rules() {
       choice_rule<geometry::RootBound>(
           "bound", [](RenderOptions& o) -> geometry::RootBound& { return o.roots.bound; }, named(kRootBoundNames)),
       {"root-tolerance",
-       [](RenderOptions& o, const std::string& v, const std::string& l) {
-         o.roots.tolerance = number_value(v, 0, kNoLimit, l);
-       },
+       [](RenderOptions& o, const std::string& v, const std::string& l) { o.roots.tolerance = number_value(v, 0, kNoLimit, l); },
        [](const RenderOptions& o) { return number_text(o.roots.tolerance); }},
       {"root-steps",
-       [](RenderOptions& o, const std::string& v, const std::string& l) {
-         o.roots.max_steps = integer_value(v, 1, 1000000, l);
-       },
+       [](RenderOptions& o, const std::string& v, const std::string& l) { o.roots.max_steps = integer_value(v, 1, 1000000, l); },
        [](const RenderOptions& o) { return std::to_string(o.roots.max_steps); }},
       choice_rule<RayTriangleMethod>("ray-triangle", &RenderOptions::ray_triangle,
                                      {{RayTriangleMethod::Watertight, "watertight"},
@@ -190,9 +181,8 @@ SettingScope setting_scope(std::string_view key) {
   for (std::string_view k : {"shadow-offset", "shadow-epsilon", "shadow-epsilon-fixed", "root-finder", "bound",
                              "root-tolerance", "root-steps", "ray-triangle", "precision", "accel"})
     if (k == key) return SettingScope::Rays;
-  for (std::string_view k :
-       {"shadow-bias", "shadow-normal-offset", "shadow-map-size", "sphere-segments", "tessellation", "edge-functions",
-        "top-left", "affine", "raster-traversal", "depth-format"})
+  for (std::string_view k : {"shadow-bias", "shadow-normal-offset", "shadow-map-size", "sphere-segments",
+                             "tessellation", "edge-functions", "top-left", "affine", "raster-traversal", "depth-format"})
     if (k == key) return SettingScope::Raster;
   return SettingScope::Both;
 }
