@@ -15,7 +15,7 @@ const std::vector<std::string> kChanged = {
     "tessellation=12",   "root-finder=sturm",       "bound=box",             "root-tolerance=1e-09",
     "root-steps=64",     "ray-triangle=moller",     "precision=float",       "texture-filter=nearest",
     "spp=4",             "edge-functions=fixed4",   "top-left=false",        "affine=true",
-    "accel=kdtree",      "raster-traversal=screen", "depth-format=int24"};
+    "accel=kdtree",      "raster-traversal=screen", "depth-format=int24",   "slip=last-hit"};
 
 TEST(OptionSettings, EveryKeyIsReadAndSaidBack) {
   ASSERT_EQ(setting_keys().size(), kChanged.size()) << "a key without a test value";
