@@ -44,10 +44,13 @@ void replace_all(std::string& s, const std::string& key, const std::string& valu
     s.replace(at, key.size(), value);
 }
 
-std::string first_line(const std::string& text) {
-  const size_t start = text.find_first_not_of(" \n\t");
-  if (start == std::string::npos) return "";
-  std::string line = text.substr(start, text.find('\n', start) - start);
+// The last line it wrote to standard error (of the first 8 KiB): Python's exception, C++'s terminate message.
+std::string last_line(const std::string& text) {
+  const size_t end = text.find_last_not_of(" \n\t\r");
+  if (end == std::string::npos) return "";
+  const size_t start = text.rfind('\n', end);
+  std::string line =
+      text.substr(start == std::string::npos ? 0 : start + 1, end + 1 - (start == std::string::npos ? 0 : start + 1));
   return line.size() > 200 ? line.substr(0, 200) + "..." : line;
 }
 
@@ -78,7 +81,7 @@ std::optional<std::string> run_student(const std::vector<std::string>& command, 
   std::vector<std::string> args{"run", std::to_string(limits.file_bytes)};
   args.insert(args.end(), command.begin(), command.end());
   const ChildRun run = run_sandboxed(importer_executable(), args, limits.child, 1 << 20);
-  const std::string err = first_line(run.errors), said = err.empty() ? "" : " (it said: " + err + ")";
+  const std::string err = last_line(run.errors), said = err.empty() ? "" : " (it said: " + err + ")";
   switch (run.end) {
     case ChildRun::End::Exited:
       if (run.exit_code == 0) return std::nullopt;

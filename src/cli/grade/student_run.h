@@ -24,7 +24,7 @@ std::vector<std::string> student_command(const std::string& cmd, const std::file
                                          const std::filesystem::path& out, const std::filesystem::path& dir);
 
 // Runs the command; nothing when it exited with status 0, else why not ("crashed: killed by signal 11
-// (SIGSEGV)", "timed out: took more than 60 s"), with the first line of what it wrote to standard error.
+// (SIGSEGV)", "timed out: took more than 60 s"), with the last line of what it wrote to standard error.
 std::optional<std::string> run_student(const std::vector<std::string>& command, const StudentLimits& limits);
 
 }  // namespace rastray::cli::grade
