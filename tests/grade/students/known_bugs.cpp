@@ -1,7 +1,7 @@
 // The known-bug students: the starter kit's loops (examples/student/cpp/student.cpp) with exactly one classic
 // mistake each, chosen at compile time (tests/grade/CMakeLists.txt builds one program per mistake):
 //   STUDENT_BUG = none | y_flip | half_pixel | no_top_left | affine | float_depth | int24_depth | shadow_acne |
-//                 last_hit | no_depth_write | no_near_clip | back_face_culled
+//                 last_hit | no_depth_write | no_near_clip | back_face_culled | float_edges
 // `rastray grade` must name each one's mistake as the main cause and find none in the correct one
 // (tests/grade/known_bugs.py). The mistakes are the ones a first-year student writes, not rastray's variants
 // copied: where one needs a number rastray also uses (the window depth formula), it is the formula of the
@@ -168,6 +168,10 @@ struct ScreenPlane {
 
 // The edge function of a -> b at p, from the lexicographically smaller end (shared edges: opposite values).
 double edge(ScreenVertex a, ScreenVertex b, double px, double py) {
+  if (BUG_IS(float_edges)) {  // float_edges: single precision, from a as the edge is given (no shared order)
+    const float ax = float(a.x), ay = float(a.y), bx = float(b.x), by = float(b.y), fx = float(px), fy = float(py);
+    return double((bx - ax) * (fy - ay) - (by - ay) * (fx - ax));
+  }
   if (b.x < a.x || (b.x == a.x && b.y < a.y)) return -((a.x - b.x) * (py - b.y) - (a.y - b.y) * (px - b.x));
   return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
 }
