@@ -68,3 +68,6 @@ if(TARGET rastray_viewer)
                    --out ${CMAKE_BINARY_DIR}/test-handouts)
   set_tests_properties(ViewerLessons.EveryHandoutsImagesLoadInChromium PROPERTIES TIMEOUT 600)
 endif()
+
+# `rastray grade` on known-bug students and the starter kits (tests/grade/CMakeLists.txt).
+add_subdirectory(grade)

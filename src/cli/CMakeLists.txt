@@ -11,7 +11,7 @@ endif()
 # The rastray command (bench/ holds the `rastray bench` suite: timing, rays, report, scaling;
 # accuracy/ the `rastray accuracy` variants, metrics and plots).
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/grade/*.cpp)
 # The lesson handout draws the viewer's pages and uses its stepping and numbers: built with the viewer only
 # (cmd_lesson.cpp then says so).
 if(NOT TARGET rastray_viewer)

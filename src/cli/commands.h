@@ -17,5 +17,7 @@ Command add_accuracy(CLI::App& app);
 Command add_step(CLI::App& app);
 Command add_lessons(CLI::App& app);
 Command add_lesson(CLI::App& app);
+Command add_export(CLI::App& app);
+Command add_grade(CLI::App& app);
 
 }  // namespace rastray::cli

@@ -156,6 +156,9 @@ const std::vector<SettingRule>& rules() {
                                 {DepthFormat::Float, "float"},
                                 {DepthFormat::ReversedFloat, "reversed"},
                                 {DepthFormat::Int24, "int24"}}),
+      choice_rule<LoopSlip>(
+          "slip", &RenderOptions::slip,
+          {{LoopSlip::None, "none"}, {LoopSlip::LastHit, "last-hit"}, {LoopSlip::NoDepthWrite, "no-depth-write"}}),
   };
   return table;
 }
