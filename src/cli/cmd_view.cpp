@@ -26,6 +26,7 @@ struct ViewArgs {
   float ui_scale = 0;
   bool lockstep = false;
   std::string lesson;  // a lesson's name, or "all" (with --screenshot)
+  std::vector<std::string> shot_layouts;  // --screenshot-layouts: WxH or WxH:present, each
   bool list_lessons = false, present = false;
   std::vector<std::string> scene_folders;
   CommonOptions common;
@@ -107,6 +108,14 @@ int run_view(ViewArgs& a) {
   }
   c.orbit_steps = a.orbit_steps;
   c.present = a.present;
+  for (const std::string& l : a.shot_layouts) {
+    viewer::ViewerConfig::ShotLayout shot;
+    shot.present = l.ends_with(":present");
+    std::tie(shot.width, shot.height) = parse_size(l.substr(0, l.find(':')), "--screenshot-layouts");
+    c.shot_layouts.push_back(shot);
+  }
+  if (!c.shot_layouts.empty() && a.screenshot.empty())
+    throw InputError("--screenshot-layouts: shoots in each layout, so it needs --screenshot FILE.png");
   for (const std::string& f : a.scene_folders) {
     if (!std::filesystem::is_directory(f)) throw InputError("--scenes " + f + ": expected a folder of scene files");
     c.scene_folders.push_back(f);
@@ -154,7 +163,8 @@ std::string check_tab(const std::string& t) {
 Command add_view(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* sub = app.add_subcommand("view", "open the classroom viewer: two loops side by side, the diff, stepping");
-  sub->add_option("scene", args->scene, "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
+  sub->add_option("scene", args->scene,
+                  "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
   sub->add_option("--left", args->left, "left renderer: raster, raster-naive, raytrace, raytrace-naive, gl");
   sub->add_option("--right", args->right, "right renderer");
   sub->add_option("--window", args->window, "window size WxH (default: fitted to the panels and the screen)");
@@ -209,8 +219,22 @@ Command add_view(CLI::App& app) {
                   "lesson to FILE-NAME.png");
   sub->add_flag("--lessons", args->list_lessons, "list the lessons in their order and exit");
   sub->add_flag("--present", args->present,
-                "the projector layout: no controls, the panels fill the window, the probe and the stepping stay "
-                "on screen (key P toggles it)");
+                "the projector layout: no controls, type sized from the window (body 2.8 % of its height, headline "
+                "figures 5 %), each panel's picture scaled (never re-rendered) with its figures below (key P "
+                "toggles it)");
+  sub->add_option("--screenshot-layouts", args->shot_layouts,
+                  "with --screenshot: shoot each lesson (or the view) in each of these layouts, WxH or "
+                  "WxH:present, to FILE[-NAME]-WxH[-present].png, rendering once")
+      ->delimiter(',')
+      ->check([](const std::string& l) {
+        const std::string size = l.substr(0, l.find(':'));
+        const bool form = l.find(':') == std::string::npos || l.substr(l.find(':')) == ":present";
+        const size_t x = size.find('x');
+        return form && x != std::string::npos && x > 0 && x + 1 < size.size() &&
+                       size.find_first_not_of("0123456789x") == std::string::npos
+                   ? std::string()
+                   : "expected WxH or WxH:present, got " + l;
+      });
   sub->add_option("--scenes", args->scene_folders, "a folder of scenes for the scene menu (repeatable)")
       ->allow_extra_args(false)
       ->take_all();

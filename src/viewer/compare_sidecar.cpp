@@ -6,6 +6,7 @@
 #include "compare/mismatch.h"
 #include "renderers/loop_cursors.h"
 #include "viewer/compare_tab.h"
+#include "viewer/panel_facts.h"
 
 namespace rastray::viewer {
 
@@ -45,6 +46,9 @@ nlohmann::json CompareTab::panel_geometry_json(int i) const {
   // Framebuffer (screenshot) pixels: the top-left, the size on screen, screen pixels per frame pixel.
   nlohmann::json p = screen_box(r.min, r.image_width * r.scale, r.image_height * r.scale, fb_scale);
   p["name"] = names[i];
+  // The room the picture was given (the projector layout letterboxes it there; the normal layout: the picture).
+  const PanelRect& b = boxes_[i];
+  p["box"] = screen_box(b.min, b.image_width * b.scale, b.image_height * b.scale, fb_scale);
   p["scale"] = r.scale * fb_scale.x;
   p["frame_width"] = r.image_width;
   p["frame_height"] = r.image_height;
@@ -72,7 +76,8 @@ void CompareTab::describe_loop(int i, nlohmann::json& p) const {
       {"raster_traversal", std::string(name_of(lp.result().options.raster_traversal, kRasterTraversalNames))},
       {"cost_map", lp.result().options.cost_map}};
   if (lp.show_mode() == ShowMode::Cost) p["cost_max"] = lp.cost_max();
-  if (probes_[i]) p["probe"] = {{"x", probes_[i]->x}, {"y", probes_[i]->y}, {"shadows", shadows_json(probes_[i]->shadows)}};
+  if (probes_[i])
+    p["probe"] = {{"x", probes_[i]->x}, {"y", probes_[i]->y}, {"shadows", shadows_json(probes_[i]->shadows)}};
   if (!settings_.structure.show || !walks_[i]) return;
   const ProbedWalk& w = *walks_[i];
   const VisitCounts& v = visits_[i].counts;
@@ -114,17 +119,50 @@ nlohmann::json CompareTab::describe() const {
     panels.push_back(p);
   }
   nlohmann::json out = {{"panels", panels}, {"scene", scene_.catalog().entries()[scene_.current()].label}};
-  // The layout: the labels' boxes against what their words need, and the box below the panels (projector layout).
+  // The layout: the labels' boxes against what their words need, and the frame the loops render.
   const ImVec2 fb_scale = ImGui::GetIO().DisplayFramebufferScale;
+  const FrameBuffer* f = panels_[0]->frame();
   out["layout"] = {{"present", present_},
                    {"label_height", label_height_ * fb_scale.y},
                    {"label_needed", label_needed_ * fb_scale.y},
-                   {"frame", {frame_size().x, frame_size().y}}};
-  if (present_)
-    out["layout"]["below"] =
-        screen_box(below_rect_.min, float(below_rect_.image_width), float(below_rect_.image_height), fb_scale);
+                   {"frame", {f ? f->width : 0, f ? f->height : 0}}};
+  // What each column showed: its headline and its figures, each with its exact value and whether it was drawn.
+  const char* names[] = {"left", "right", "diff"};
+  for (int i = 0; i < 3; ++i)
+    out["columns"][names[i]] = {{"callout",
+                                 {{"key", callouts_[size_t(i)].key},
+                                  {"text", callouts_[size_t(i)].text},
+                                  {"unit", callouts_[size_t(i)].unit},
+                                  {"value", callouts_[size_t(i)].value}}},
+                                {"facts", facts_json(shown_facts_[size_t(i)], shown_lines_[size_t(i)])}};
+  out["numbers"] = numbers_json();
+  // The camera the frames were rendered with (a lesson turns it): a scene with it gives compare the same frames.
+  std::shared_ptr<const Scene> scene = stepping_ ? stepping_->scene() : panels_[0]->result().scene;
+  if (scene) {
+    const Camera& c = scene->camera;
+    out["camera"] = {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
+                     {"target", {c.target.x, c.target.y, c.target.z}},
+                     {"up", {c.up.x, c.up.y, c.up.z}},
+                     {"fovy", c.fovy_deg},
+                     {"near", c.near_plane},
+                     {"far", c.far_plane},
+                     {"width", c.width},
+                     {"height", c.height}};
+  }
   if (stepping_) out["stepping"] = stepping_json();
   return out;
+}
+
+// Every number the three columns hold (drawn or not, in either layout: the same facts), keyed as the facts
+// are; the timings apart, as they differ run to run.
+nlohmann::json CompareTab::numbers_json() const {
+  nlohmann::json numbers = nlohmann::json::object(), times = nlohmann::json::object();
+  for (int i = 0; i < 3; ++i) {
+    collect_numbers(column_facts(i, true), numbers, times);
+    const Fact c = column_callout(i);
+    if (!c.key.empty() && !c.value.is_null()) numbers[c.key] = c.value;
+  }
+  return {{"values", numbers}, {"times", times}};
 }
 
 // Each side's cursor: its loop, how far it is, its work.
@@ -137,8 +175,11 @@ nlohmann::json CompareTab::stepping_json() const {
       continue;
     }
     CursorPosition at = c->position();
-    sides.push_back(
-        {{"loop", c->loop()}, {"outer", at.outer}, {"outer_total", at.outer_total}, {"work", c->work()}, {"done", c->done()}});
+    sides.push_back({{"loop", c->loop()},
+                     {"outer", at.outer},
+                     {"outer_total", at.outer_total},
+                     {"work", c->work()},
+                     {"done", c->done()}});
   }
   return {{"preset_outer_steps", preset_outer_steps_}, {"cursors", sides}};
 }

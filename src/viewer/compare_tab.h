@@ -9,6 +9,7 @@
 
 #include "viewer/compare_settings.h"
 #include "viewer/diff_panel.h"
+#include "viewer/facts.h"
 #include "viewer/gl/programs.h"
 #include "viewer/loop_panel.h"
 #include "viewer/panel_view.h"
@@ -20,6 +21,11 @@
 struct ImFont;
 
 namespace rastray::viewer {
+
+class Gui;
+struct PanelLabel;
+struct LoopFactsInput;
+struct DiffFactsInput;
 
 // The probed ray's walk through the structure overlay's structure, and what it was for. (At namespace scope:
 // nested in CompareTab, clang cannot default-construct it inside std::optional while the class is defined.)
@@ -37,16 +43,20 @@ class CompareTab {
  public:
   CompareTab(const gl::Programs& programs, SceneState scene, CompareSettings settings);
 
-  // Draws the tab into the current ImGui window. Returns a requested UI scale, if the user changed it.
-  std::optional<float> draw(float ui_scale, ImFont* mono, double dt_s);
+  // Draws the tab into the current ImGui window (the fonts and scale are the Gui's). Returns a requested UI
+  // scale, if the user changed it.
+  std::optional<float> draw(const Gui& gui, double dt_s);
   void open_dropped(const std::string& path);
 
   // Enters step mode with both loops advanced `outer` outer steps (the --step-outer preset).
   void start_stepping(uint64_t outer);
   void set_lockstep(bool on) { play_.lockstep = on; }
-  // The projector layout: no controls; the panels fill the tab, their frames shaped like the panels (as many
-  // pixels as the chosen size has); the stepping controls and the probe below them in a box of their own.
-  void set_present(bool on);
+  // The projector layout: no controls; three columns, each a panel's label, its picture (the frame as it
+  // is, scaled and letterboxed, never re-rendered at another size), its headline figure in large type and as
+  // many of its figures as fit below. The frame size and every number stay what they are in the normal layout.
+  void set_present(bool on) { present_ = on; }
+  // The keys that drive the tab in the projector layout (stepping), for the menu bar; empty: none.
+  std::string key_hint() const;
   // Orbits the camera by `degrees` about the up axis (the rate check drives it, as a mouse drag would).
   void orbit_by(double degrees);
   // Turns the camera about the up axis and up or down (degrees) and zooms by wheel clicks (a lesson's view).
@@ -65,7 +75,8 @@ class CompareTab {
   void rerender() { ++generation_; }
   void update_renders(double dt_s);
   void submit_if_due(int side);
-  void draw_panels(ImFont* mono);
+  void draw_panels(const Gui& gui);
+  void draw_present(const Gui& gui);
   void draw_overlays(int panel);
   void overlay_segments(int panel, const std::vector<ScreenSegment>& segments, unsigned colour);
   void overlay_box(int panel, const glm::ivec4& box, unsigned colour, float thickness);  // x0, y0, x1, y1 inclusive
@@ -73,7 +84,6 @@ class CompareTab {
   void draw_structure(int panel);
   void draw_tiles(int panel);
   void update_walk(int side);
-  void draw_structure_probe(int side) const;
   // The cost maps are wanted by a cost view, and by the structure overlay's probe (the render's exact counts).
   bool cost_wanted() const {
     return settings_.show_left == ShowMode::Cost || settings_.show_right == ShowMode::Cost || settings_.structure.show;
@@ -81,28 +91,37 @@ class CompareTab {
   void handle_input(const PanelInput& in, const PanelRect& rect);
   void update_probes();
   void draw_below_panels(ImFont* mono);
-  void draw_below_contents(ImFont* mono);
-  void draw_panel_numbers(int panel, ImFont* mono, float width);
+  void draw_panel_numbers(int panel, const Gui& gui, float width);
+  // The figures of panel 0, 1 (the loops) or 2 (the diff), and its headline. `with_probe`: the probe's
+  // short facts too (the normal layout shows its full readout below instead).
+  FactList column_facts(int panel, bool with_probe) const;
+  Fact column_callout(int panel) const;
+  LoopFactsInput loop_input(int side) const;
+  DiffFactsInput diff_input() const;
+  FactList structure_facts(int side) const;
+  void draw_callout(const Fact& callout, ImFont* font, float width) const;
   std::string side_words(int side) const;
+  PanelLabel panel_label(int panel) const;  // the words over panel 0, 1 or 2
   // The sidecar's parts (compare_sidecar.cpp).
   nlohmann::json panel_geometry_json(int i) const;
   void describe_loop(int i, nlohmann::json& p) const;
   void describe_diff(nlohmann::json& p) const;
   nlohmann::json stepping_json() const;
+  nlohmann::json numbers_json() const;
   void draw_referee_probe() const;
   float panel_scale(float avail_w, float avail_h, int w, int h) const;
-  // The frame size the loops render at: the chosen one, or in the projector layout the panels' shape.
-  glm::ivec2 frame_size() const { return present_size_.x > 0 ? present_size_ : glm::ivec2(settings_.width, settings_.height); }
-  // Projector layout: the frame size whose shape fills a panel `panel_w` x `panel_h`, with the chosen size's pixel count.
-  void fit_present_size(float panel_w, float panel_h);
+  // The frame size the loops render at: the chosen one (0: the scene's), the same in every layout.
+  glm::ivec2 frame_size() const { return glm::ivec2(settings_.width, settings_.height); }
   void stop_stepping();
+  void upload_cursor_frames();
 
   const gl::Programs& programs_;
   SceneState scene_;
   CompareSettings settings_;
   std::array<std::unique_ptr<LoopPanel>, 2> panels_;
   DiffPanel diff_;
-  std::array<PanelRect, 3> rects_;
+  std::array<PanelRect, 3> rects_;  // each panel's picture on screen
+  std::array<PanelRect, 3> boxes_;  // the room each panel's picture was given (it is letterboxed inside)
   // What was drawn over each panel this frame, in frame pixels (for the sidecar: tests mask it out).
   struct Overlays {
     std::vector<ScreenSegment> segments;
@@ -130,9 +149,13 @@ class CompareTab {
 
   bool controls_visible_ = true;
   bool present_ = false;
-  glm::ivec2 present_size_{0};  // the projector layout's frame size (0: the chosen one)
   float label_height_ = 0, label_needed_ = 0;  // the panels' label boxes: given, and needed by the longest label
-  PanelRect below_rect_;  // where the stepping controls and the probe were drawn (the projector layout's box)
+  // What each column showed last frame: its figures and which of them were drawn, its headline.
+  std::array<FactList, 3> shown_facts_;
+  std::array<std::vector<bool>, 3> shown_lines_;
+  std::array<Fact, 3> callouts_;
+  std::array<std::vector<uint8_t>, 2> drawn_;  // stepping: the pixels each loop has drawn
+  std::vector<uint8_t> both_drawn_;
   std::unique_ptr<StepSession> stepping_;
   PlaySettings play_;
   int64_t preset_outer_steps_ = -1;

@@ -4,6 +4,7 @@
 
 #include "common/image/heatmap.h"
 #include "renderers/side_description.h"
+#include "viewer/drawn_pixels.h"
 #include "viewer/referee_view.h"
 
 namespace rastray::viewer {
@@ -61,7 +62,8 @@ bool DiffPanel::update_referee(const LoopPanel& a, const LoopPanel& b) {
   return referee_.poll();
 }
 
-void DiffPanel::update(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings, bool inputs_changed) {
+void DiffPanel::update(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings, bool inputs_changed,
+                       const std::vector<uint8_t>* drawn) {
   const FrameBuffer* fa = a.frame();
   const FrameBuffer* fb = b.frame();
   referee_mode_ = settings.mode == DiffMode::Referee;
@@ -78,13 +80,22 @@ void DiffPanel::update(const LoopPanel& a, const LoopPanel& b, const DiffSetting
   bool judged = referee_mode_ && update_referee(a, b);
   if (!stale_ && !settings_changed && !judged) return;
   // The numbers: at once when both frames are final, otherwise a few times a second (they cost a pass
-  // over both frames, and a frame under way changes every moment).
-  bool final_inputs = a.complete() && b.complete();
+  // over both frames, and a frame under way changes every moment). While stepping, of the pixels both loops
+  // have drawn only.
+  bool final_inputs = (a.complete() && b.complete()) || drawn;
   auto now = std::chrono::steady_clock::now();
   if (stale_ && (final_inputs || now - last_report_ > std::chrono::milliseconds(250))) {
-    report_ = diff(*fa, *fb);
+    if (drawn) {
+      const FrameBuffer ka = kept_pixels(*fa, *drawn), kb = kept_pixels(*fb, *drawn);
+      report_ = diff(ka, kb);
+      auto_scale_ = ka.width > 0 ? auto_heatmap_scale(ka, kb) : 1;
+      drawn_count_ = ka.width;
+    } else {
+      report_ = diff(*fa, *fb);
+      auto_scale_ = auto_heatmap_scale(*fa, *fb);
+      drawn_count_ = -1;
+    }
     report_final_ = final_inputs;
-    auto_scale_ = auto_heatmap_scale(*fa, *fb);
     if (!(auto_scale_ > 0)) auto_scale_ = 1;
     last_report_ = now;
     stale_ = false;
@@ -92,6 +103,16 @@ void DiffPanel::update(const LoopPanel& a, const LoopPanel& b, const DiffSetting
   scale_ = settings.auto_scale || !(settings.scale > 0) ? auto_scale_ : settings.scale;
   target_.resize(fa->width, fa->height);
   draw(a, b, settings);
+  if (drawn) {
+    if (settings.mode == DiffMode::Shadows) {  // the counts of the drawn pixels only
+      ShadowCounts counts;
+      shadow_diff_image(kept_pixels(*fa, *drawn), kept_pixels(*fb, *drawn), counts);
+      shadow_counts_ = counts;
+    }
+    Image8 picture = target_.read();
+    paint_not_drawn(picture, *drawn);
+    target_.upload(picture);
+  }
   drawn_ = settings;
 }
 

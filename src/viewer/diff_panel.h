@@ -11,6 +11,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "compare/diff.h"
 #include "viewer/gl/image_pass.h"
@@ -38,7 +39,10 @@ class DiffPanel {
   explicit DiffPanel(const gl::Programs& programs) : programs_(programs) {}
 
   // Redraws from both panels when they or the settings changed. `inputs_changed`: either frame changed.
-  void update(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings, bool inputs_changed);
+  // `drawn` (while stepping): 1 where both loops have drawn the pixel; the others are shown as "not yet
+  // drawn" and left out of the numbers.
+  void update(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings, bool inputs_changed,
+              const std::vector<uint8_t>* drawn = nullptr);
 
   GLuint texture() const { return target_.texture(); }
   int width() const { return target_.width(); }
@@ -56,6 +60,8 @@ class DiffPanel {
   const ShadowCounts& shadow_counts() const { return shadow_counts_; }
   // "judged in 12 ms", "judging...", "waiting for both frames".
   std::string referee_status() const;
+  // While stepping, the pixels both loops have drawn (the numbers are of those); -1 otherwise.
+  int64_t drawn_count() const { return drawn_count_; }
 
  private:
   void draw(const LoopPanel& a, const LoopPanel& b, const DiffSettings& settings);
@@ -74,6 +80,7 @@ class DiffPanel {
   bool referee_mode_ = false;
   ShadowCounts shadow_counts_;
   const FrameBuffer* shown_[2] = {nullptr, nullptr};  // the frames the panel shows now
+  int64_t drawn_count_ = -1;
 };
 
 }  // namespace rastray::viewer

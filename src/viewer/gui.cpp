@@ -15,7 +15,12 @@ namespace rastray::viewer {
 
 namespace {
 constexpr float kBaseFontPixels = 16.0f;
+// The projector layout's shares of the window height: body text and call-outs (issue 31's figures).
+constexpr float kPresentBodyShare = 0.028f, kPresentCalloutShare = 0.05f;
 const char* kSansFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+const char* kSansCondensedFont = "/usr/share/fonts/truetype/dejavu/DejaVuSansCondensed.ttf";  // fonts-dejavu-extra
+const char* kBoldFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
+const char* kBoldCondensedFont = "/usr/share/fonts/truetype/dejavu/DejaVuSansCondensed-Bold.ttf";
 const char* kMonoFont = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
 
 void apply_style(float scale) {
@@ -28,7 +33,24 @@ void apply_style(float scale) {
   style.ScaleAllSizes(scale);
   ImGui::GetStyle() = style;
 }
+
+bool exists(const char* path) { return std::filesystem::exists(path); }
 }  // namespace
+
+TypeSizes present_type(float height) {
+  TypeSizes t;
+  t.body = std::ceil(kPresentBodyShare * height);
+  t.callout = std::ceil(kPresentCalloutShare * height);
+  t.condensed = true;
+  return t;
+}
+
+TypeSizes normal_type(float ui_scale) {
+  TypeSizes t;
+  t.body = std::round(kBaseFontPixels * ui_scale);
+  t.callout = std::round(1.6f * kBaseFontPixels * ui_scale);
+  return t;
+}
 
 Gui::Gui(Window& window, float ui_scale) {
   IMGUI_CHECKVERSION();
@@ -38,8 +60,9 @@ Gui::Gui(Window& window, float ui_scale) {
   ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   scale_ = std::clamp(ui_scale, 0.5f, 4.0f);
-  build_fonts(scale_);
-  apply_style(scale_);
+  type_ = normal_type(scale_);
+  build_fonts(type_);
+  apply_style(style_scale());
 }
 
 Gui::~Gui() {
@@ -48,23 +71,30 @@ Gui::~Gui() {
   ImGui::DestroyContext();
 }
 
-void Gui::build_fonts(float scale) {
+void Gui::build_fonts(const TypeSizes& type) {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
-  const float pixels = std::round(kBaseFontPixels * scale);
-  bool have_ttf = std::filesystem::exists(kSansFont) && std::filesystem::exists(kMonoFont);
+  const float body = std::round(type.body), callout = std::round(type.callout);
+  const char* sans = type.condensed && exists(kSansCondensedFont) ? kSansCondensedFont : kSansFont;
+  bool have_ttf = exists(sans) && exists(kMonoFont);
   // Latin-1, Greek (epsilon), punctuation, arrows, mathematical operators, geometric shapes.
   static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 0x2190,
                                     0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
   if (have_ttf) {
-    io.Fonts->AddFontFromFileTTF(kSansFont, pixels, nullptr, kRanges);
-    mono_ = io.Fonts->AddFontFromFileTTF(kMonoFont, pixels, nullptr, kRanges);
-    font_name_ = "DejaVu Sans";
+    io.Fonts->AddFontFromFileTTF(sans, body, nullptr, kRanges);
+    mono_ = io.Fonts->AddFontFromFileTTF(kMonoFont, body, nullptr, kRanges);
+    const char* bold = type.condensed && exists(kBoldCondensedFont) ? kBoldCondensedFont
+                       : exists(kBoldFont)                          ? kBoldFont
+                                                                    : sans;
+    callout_ = io.Fonts->AddFontFromFileTTF(bold, callout, nullptr, kRanges);
+    font_name_ = sans == kSansCondensedFont ? "DejaVu Sans Condensed" : "DejaVu Sans";
   } else {
     ImFontConfig config;
-    config.SizePixels = std::round(13.0f * scale);
+    config.SizePixels = body;
     io.Fonts->AddFontDefault(&config);
     mono_ = io.Fonts->AddFontDefault(&config);  // ProggyClean is monospaced already
+    config.SizePixels = callout;
+    callout_ = io.Fonts->AddFontDefault(&config);
     font_name_ = "ProggyClean (built in)";
   }
 }
@@ -72,12 +102,20 @@ void Gui::build_fonts(float scale) {
 void Gui::begin_frame(bool with_mouse) {
   if (pending_scale_ > 0 && pending_scale_ != scale_) {
     scale_ = std::clamp(pending_scale_, 0.5f, 4.0f);
-    build_fonts(scale_);
-    ImGui_ImplOpenGL3_DestroyFontsTexture();
-    ImGui_ImplOpenGL3_CreateFontsTexture();
-    apply_style(scale_);
+    if (!type_pending_ || !pending_type_.condensed) {  // the normal layout follows the scale
+      pending_type_ = normal_type(scale_);
+      type_pending_ = true;
+    }
   }
   pending_scale_ = 0;
+  if (type_pending_ && !(pending_type_ == type_)) {
+    type_ = pending_type_;
+    build_fonts(type_);
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    apply_style(style_scale());
+  }
+  type_pending_ = false;
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   if (!with_mouse) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/image/cost_image.h"
+#include "viewer/drawn_pixels.h"
 
 namespace rastray::viewer {
 
@@ -54,14 +55,25 @@ bool LoopPanel::poll() {
   return true;
 }
 
-void LoopPanel::show_external(const FrameBuffer& frame) {
+void LoopPanel::show_external(const FrameBuffer& frame, std::vector<uint8_t> drawn) {
   external_ = &frame;
+  drawn_ = std::move(drawn);
   upload(frame);
 }
 
 void LoopPanel::stop_external() {
   external_ = nullptr;
+  drawn_.clear();
   if (result_.frame) upload(*result_.frame);
+}
+
+void LoopPanel::set_cost_scale(uint32_t scale) {
+  if (scale == cost_scale_) return;
+  cost_scale_ = scale;
+  if (const FrameBuffer* f = frame()) {
+    update_cost_picture(*f);
+    redraw();
+  }
 }
 
 const FrameBuffer* LoopPanel::frame() const {
@@ -93,14 +105,19 @@ void LoopPanel::upload(const FrameBuffer& frame) {
 
 void LoopPanel::update_cost_picture(const FrameBuffer& frame) {
   cost_max_ = 0;
+  cost_mean_ = 0;
   cost_picture_ = {};
+  cost_total_.clear();
   if (!frame.cost.recorded() || frame.cost.width != frame.width || frame.cost.height != frame.height) return;
-  std::vector<uint32_t> total = total_cost(frame.cost);
-  cost_max_ = total.empty() ? 0 : *std::max_element(total.begin(), total.end());
+  cost_total_ = total_cost(frame.cost);
+  const CostFigures figures = cost_figures(cost_total_);
+  cost_max_ = figures.max;
+  cost_mean_ = figures.mean;
+  const uint32_t scale = cost_scale();
   cost_picture_ = Image8(frame.width, frame.height);
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x)
-      cost_picture_.set(x, y, viridis(cost_position(total[frame.index(x, y)], cost_max_)));
+      cost_picture_.set(x, y, viridis(cost_position(cost_total_[frame.index(x, y)], scale)));
 }
 
 void LoopPanel::redraw() {
@@ -126,6 +143,11 @@ void LoopPanel::redraw() {
       else
         target_.upload(Image8(textures_.width(), textures_.height(), glm::u8vec3(30, 30, 34)));
       break;
+  }
+  if (!drawn_.empty()) {  // stepping: the pixels the loop has not reached yet
+    Image8 picture = target_.read();
+    paint_not_drawn(picture, drawn_);
+    target_.upload(picture);
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/image/image8.h"
 #include "viewer/gl/frame_textures.h"
@@ -33,8 +34,9 @@ class LoopPanel {
   const RenderResult& result() const { return result_; }
   uint64_t submitted_generation() const { return submitted_generation_; }
 
-  // Step mode: shows `frame` (the cursor's, which must stay alive while shown) instead of the job's.
-  void show_external(const FrameBuffer& frame);
+  // Step mode: shows `frame` (the cursor's, which must stay alive while shown) instead of the job's, the
+  // pixels not marked in `drawn` as "not yet drawn" (drawn_pixels.h; empty: all drawn).
+  void show_external(const FrameBuffer& frame, std::vector<uint8_t> drawn = {});
   void stop_external();
 
   // What is shown now: the job's frame or the cursor's; nullptr before the first frame.
@@ -51,8 +53,13 @@ class LoopPanel {
   int height() const { return textures_.height(); }
   double depth_near() const { return near_; }
   double depth_far() const { return far_; }
-  // The cost view's scale: the largest total cost of a pixel of the frame shown (0: none recorded).
+  // The frame's largest and mean total cost of a pixel (0: none recorded).
   uint32_t cost_max() const { return cost_max_; }
+  double cost_mean() const { return cost_mean_; }
+  // The cost view's colour scale: the largest cost of both panels, so a colour means the same count on both
+  // (as compare's left_cost.png and right_cost.png); 0: this frame's own largest.
+  void set_cost_scale(uint32_t scale);
+  uint32_t cost_scale() const { return cost_scale_ > 0 ? cost_scale_ : cost_max_; }
 
   // Mean renderer time of the complete renders so far at this size (for the label and the rate check).
   double mean_time_s() const { return renders_ ? total_time_s_ / renders_ : 0; }
@@ -80,7 +87,10 @@ class LoopPanel {
   ShowMode mode_ = ShowMode::Color;
   double near_ = 0, far_ = 1;
   Image8 cost_picture_;  // the cost view, computed on the CPU at upload (empty: the frame has no cost map)
-  uint32_t cost_max_ = 0;
+  std::vector<uint32_t> cost_total_;  // the frame's total cost per pixel
+  uint32_t cost_max_ = 0, cost_scale_ = 0;
+  double cost_mean_ = 0;
+  std::vector<uint8_t> drawn_;  // step mode: the pixels the loop has drawn (empty: all)
   int renders_ = 0;
   int partial_frames_ = 0, partial_count_ = 0;
   double total_time_s_ = 0;

@@ -1,15 +1,11 @@
-// The words around each panel, readable from the back of a room: above it the side, the loop and what it
-// is doing (its time, or a progress bar); below it the frame's numbers (loops) or the key and the diff's
-// numbers (diff panel).
+// The words over each panel, readable from the back of a room: the side, the loop, what the loop is (kept in
+// every layout: "triangle → pixel" or "pixel → triangle" is the lecture's point) and what it is doing (its
+// time, or a progress bar). The figures below a panel are facts (panel_facts.h).
 #pragma once
 #include <string>
-#include <vector>
 
-#include "viewer/colour_bar.h"
 #include "viewer/diff_panel.h"
 #include "viewer/loop_panel.h"
-
-struct ImFont;
 
 namespace rastray::viewer {
 
@@ -35,12 +31,5 @@ PanelLabel diff_label(DiffMode mode, const std::string& left, const std::string&
 float panel_label_height(const PanelLabel& label, float width);
 // Draws it in a box `height` high (at least panel_label_height: nothing is cut).
 void draw_panel_label(const PanelLabel& label, float width, float height);
-
-// Words left to right, as many to a line as fit `width`.
-void draw_flowing(const std::vector<std::string>& items, float width);
-
-void draw_loop_stats(const LoopPanel& panel, ImFont* mono, float width);
-void draw_diff_stats(const DiffPanel& diff, const DiffSettings& settings, const ColourBarLabels& names, ImFont* mono,
-                     float width);
 
 }  // namespace rastray::viewer

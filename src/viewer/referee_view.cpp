@@ -30,9 +30,9 @@ std::string verdict_words(Verdict v, const std::string& left, const std::string&
   const bool same = left == right;
   switch (v) {
     case Verdict::LeftRight:
-      return (same ? "left " : "") + left + " right";
+      return (same ? "left" : left) + " correct";
     case Verdict::RightRight:
-      return (same ? "right " : "") + right + " right";
+      return (same ? "right" : right) + " correct";
     case Verdict::BothWrong:
       return "both wrong";
     case Verdict::Tie:

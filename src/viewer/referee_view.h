@@ -13,9 +13,9 @@ namespace rastray::viewer {
 // The panel's picture; without a report (the frames not yet judged) only the dimmed left image.
 Image8 referee_image(const MismatchReport* report, const FrameBuffer& left);
 
-// "raytrace right", "both wrong", "exact tie" (for Verdict::None: both show the same primitive, at another
-// depth or shade, so there is nothing to judge). When both sides are the same
-// renderer, the names are prefixed with "left " and "right ".
+// "raytrace correct", "both wrong", "exact tie" (for Verdict::None: both show the same primitive, at another
+// depth or shade, so there is nothing to judge). When both sides are the same renderer, "left correct" and
+// "right correct".
 std::string verdict_words(Verdict v, const std::string& left, const std::string& right);
 // "shadow edge" for MismatchClass::ShadowEdge: the class's name with spaces.
 std::string class_words(MismatchClass c);

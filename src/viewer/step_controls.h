@@ -1,10 +1,6 @@
-// The stepping toolbar and the live state of both cursors: where each loop is (outer and inner iteration,
-// the primitive and pixel) and its counters so far.
+// The stepping toolbar and its keys. (Where each loop is and its counters so far are facts: cursor_facts.)
 #pragma once
-#include "common/scene/scene.h"
 #include "viewer/step_session.h"
-
-struct ImFont;
 
 namespace rastray::viewer {
 
@@ -13,10 +9,9 @@ struct StepControlsOutcome {
   bool restart = false;  // new cursors at the start
 };
 
+// The stepping toolbar (play, step inner / outer / block, run to the end, restart, leave, speed, lockstep).
 StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play);
-// One side's cursor state, as a few lines (the label names the side and the loop).
-// `scene`: the stepped scene, so the rasterizer's triangle count can say how many are the scene's own and how
-// many its spheres' and shapes' tessellations added.
-void draw_cursor_state(const char* label, const LoopCursor* cursor, ImFont* mono, const Scene* scene = nullptr);
+// The keys, for the lecture: space plays and pauses, right arrow steps outer, down arrow inner, End runs on.
+void handle_step_keys(StepSession& session, const PlaySettings& play);
 
 }  // namespace rastray::viewer

@@ -11,6 +11,7 @@
 #include "common/step/cursor_outline.h"
 #include "viewer/compare_colours.h"
 #include "viewer/compare_tab.h"
+#include "viewer/panel_facts.h"
 
 namespace rastray::viewer {
 
@@ -120,29 +121,45 @@ void CompareTab::draw_tiles(int side) {
   overlay_box(side, tile, kStructureEnteredColour, 2.0f);
 }
 
-void CompareTab::draw_structure_probe(int side) const {
-  if (!settings_.structure.show || stepping_) return;
+// The probe's lines about the structure: the tile of a raster panel, the probed ray's walk through a
+// raytrace panel's structure. The walk is of the binary tree drawn (the BVH's teaching traversal); the render
+// itself walks an 8-wide BVH, so its count of nodes (the probe's and the cost line's) is smaller: each of its
+// nodes holds up to eight of these boxes.
+FactList CompareTab::structure_facts(int side) const {
+  FactList out;
+  if (!settings_.structure.show || stepping_) return out;
+  const std::string p = side == 0 ? "left." : "right.";
   const std::string& renderer = panels_[side]->result().renderer;
   if (renderer == "raster") {
     if (probed_pixel_)
-      ImGui::TextDisabled("tile (%d, %d) of %dx%d pixels", probed_pixel_->x / kRasterTileSize,
-                          probed_pixel_->y / kRasterTileSize, kRasterTileSize, kRasterTileSize);
-    return;
+      out.push_back(fact_line({"",
+                               "tile (" + std::to_string(probed_pixel_->x / kRasterTileSize) + ", " +
+                                   std::to_string(probed_pixel_->y / kRasterTileSize) + ") of " +
+                                   std::to_string(kRasterTileSize) + "×" + std::to_string(kRasterTileSize) + " pixels",
+                               "", "the rasterizer's tile that holds the probed pixel"},
+                              4));
+    return out;
   }
-  if (renderer != "raytrace" || !walks_[side] || !structure_.built()) return;
+  if (renderer != "raytrace" || !walks_[side] || !structure_.built()) return out;
   const ProbedWalk& w = *walks_[side];
-  ImGui::TextWrapped("structure: %s", structure_.describe().c_str());
-  if (w.pixel.x < 0 || w.accel == AccelStructure::None) return;
-  std::string first;
-  for (size_t i = 0; i < std::min<size_t>(8, w.walk.entered.size()); ++i)
-    first += " #" + std::to_string(w.walk.entered[i]);
-  if (w.walk.entered.size() > 8) first += " ...";
-  std::string missed = w.accel == AccelStructure::Grid ? "" : ", misses " + std::to_string(w.walk.missed) + " tested";
+  Fact described{"", "structure: " + structure_.describe()};
+  described.dim = true;
+  out.push_back(fact_line(described, 5));
+  if (w.pixel.x < 0 || w.accel == AccelStructure::None) return out;
   // A grid or kd-tree lists a primitive in every cell it overlaps: there the count is of listings.
   const bool repeats = w.accel == AccelStructure::Grid || w.accel == AccelStructure::KdTree;
-  ImGui::TextWrapped("up to its hit the ray enters %zu %s (%s)%s; %llu primitive%s in them", w.walk.entered.size(),
-                     shape_words(w.accel), first.empty() ? "none" : first.c_str() + 1, missed.c_str(),
-                     (unsigned long long)w.walk.primitives, repeats ? " listings" : "s");
+  const bool bvh = w.accel == AccelStructure::Bvh || w.accel == AccelStructure::BvhMedian;
+  std::string text = std::string(bvh ? "in the binary BVH drawn, " : "") + "up to its hit the ray enters " +
+                     std::to_string(w.walk.entered.size()) + " " + shape_words(w.accel);
+  if (w.accel != AccelStructure::Grid) text += ", misses " + std::to_string(w.walk.missed);
+  text += "; " + std::to_string(w.walk.primitives) + (repeats ? " primitive listings" : " primitives") + " in them";
+  if (bvh) text += " (the render's 8-wide BVH holds these boxes in fewer nodes)";
+  out.push_back(fact_line({p + "walk.entered", text, "boxes",
+                           "the boxes a closest-hit query cannot skip once it knows the hit: a lower bound of the "
+                           "traversal of the tree drawn",
+                           w.walk.entered.size()},
+                          4));
+  return out;
 }
 
 }  // namespace rastray::viewer

@@ -17,6 +17,7 @@ namespace rastray::viewer {
 namespace {
 // Big enough for the controls and three panels at 1:1 with the probe below them, within the screen.
 glm::ivec2 window_size_for(const ViewerConfig& config, const Scene& scene) {
+  if (!config.shot_layouts.empty()) return {config.shot_layouts[0].width, config.shot_layouts[0].height};
   if (config.window_width > 0 && config.window_height > 0) return {config.window_width, config.window_height};
   float s = config.ui_scale > 0 ? config.ui_scale : 1.0f;
   int w = config.width > 0 ? config.width : scene.camera.width;

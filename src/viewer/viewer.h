@@ -80,6 +80,13 @@ struct ViewerConfig {
   int lesson = -1;
   bool lesson_all = false;
   bool present = false;  // the projector layout: no controls, the panels fill the window (key P toggles it)
+  // Screenshot mode: shoot each lesson (or the one view) once per layout, to FILE[-NAME]-WxH[-present].png,
+  // without rendering again between them (empty: once, in the window and layout above).
+  struct ShotLayout {
+    int width = 0, height = 0;
+    bool present = false;
+  };
+  std::vector<ShotLayout> shot_layouts;
 };
 
 // Opens the window and runs until it is closed (or the screenshot is written). Returns the exit status:

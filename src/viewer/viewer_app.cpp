@@ -10,16 +10,17 @@
 #include <numeric>
 #include <thread>
 
+#include "rastray/build_features.h"
 #include "viewer/compare_tab.h"
 #include "viewer/gl/gl_include.h"
 #include "viewer/gl/programs.h"
 #include "viewer/gui.h"
 #include "viewer/lab/lab_tab.h"
 #include "viewer/playground/playground_tab.h"
-#include "rastray/build_features.h"
 #include "viewer/scene_catalog.h"
 #include "viewer/scene_state.h"
 #include "viewer/screenshot.h"
+#include "viewer/text_geometry.h"
 #include "viewer/window.h"
 
 namespace rastray::viewer {
@@ -86,6 +87,8 @@ ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_wi
   if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
   if (config.pin_x >= 0 && config.pin_y >= 0) compare_->pin(config.pin_x, config.pin_y);
   orbit_steps_left_ = config.screenshot.empty() ? 0 : config.orbit_steps;
+  if (!config.screenshot.empty() && !config.shot_layouts.empty()) present_ = config.shot_layouts[0].present;
+  compare_->set_present(present_);  // --present alone, without a lesson, too
   if (config.lesson >= 0) open_lesson(config.lesson);
 }
 
@@ -135,6 +138,9 @@ int ViewerApp::run() {
 }
 
 void ViewerApp::draw_frame(double dt_s) {
+  // The type: in the projector layout sized from the window's height, else from the UI scale.
+  const float height = float(window_->window_size().y);
+  gui_->request_type(present_ && height > 0 ? present_type(height) : normal_type(gui_->scale()));
   gui_->begin_frame(config_.screenshot.empty());
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(viewport->Pos);
@@ -146,14 +152,15 @@ void ViewerApp::draw_frame(double dt_s) {
   draw_menu_bar();
   draw_caption();
   std::optional<float> new_scale;
+  const float sizes = gui_->style_scale();  // the tabs' sizes follow the type
   if (present_) {
     // The projector layout: the tab shown, without the tab bar (P brings the controls back).
     if (tab_ == "playground")
-      playground_->draw(gui_->scale(), gui_->mono_font());
+      playground_->draw(sizes, gui_->mono_font());
     else if (tab_ == "lab")
-      lab_->draw(gui_->scale(), gui_->mono_font());
+      lab_->draw(sizes, gui_->mono_font(), gui_->callout_font(), true);
     else
-      new_scale = compare_->draw(gui_->scale(), gui_->mono_font(), dt_s);
+      new_scale = compare_->draw(*gui_, dt_s);
     select_tab_ = true;  // back in the tab bar: the same tab
   } else if (ImGui::BeginTabBar("tabs")) {
     ImGuiTabItemFlags compare_flags = 0, playground_flags = 0, lab_flags = 0;
@@ -164,17 +171,17 @@ void ViewerApp::draw_frame(double dt_s) {
     select_tab_ = false;
     if (ImGui::BeginTabItem("Loops side by side", nullptr, compare_flags)) {
       tab_ = "compare";
-      new_scale = compare_->draw(gui_->scale(), gui_->mono_font(), dt_s);
+      new_scale = compare_->draw(*gui_, dt_s);
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Geometry playground", nullptr, playground_flags)) {
       tab_ = "playground";
-      playground_->draw(gui_->scale(), gui_->mono_font());
+      playground_->draw(sizes, gui_->mono_font());
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Intersection lab", nullptr, lab_flags)) {
       tab_ = "lab";
-      lab_->draw(gui_->scale(), gui_->mono_font());
+      lab_->draw(sizes, gui_->mono_font(), gui_->callout_font(), false);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
@@ -217,16 +224,21 @@ void ViewerApp::draw_menu_bar() {
     present_ = !present_;
     compare_->set_present(present_);
   }
-  if (lesson_ >= 0) {
-    ImGui::TextDisabled("  lesson %d of %zu   Page Down: next   Page Up: previous", lesson_ + 1,
-                        config_.lessons.size());
-  } else if (!config_.lessons.empty()) {
-    ImGui::TextDisabled("  Page Down: the first lesson");
-  }
+  // The keys, shorter in the projector layout, where the stepping controls are keys too.
+  std::string hint;
+  if (lesson_ >= 0)
+    hint = "  lesson " + std::to_string(lesson_ + 1) + " of " + std::to_string(config_.lessons.size()) +
+           (present_ ? "   PgDn / PgUp" : "   Page Down: next   Page Up: previous");
+  else if (!config_.lessons.empty())
+    hint = "  Page Down: the first lesson";
+  if (present_ && tab_ == "compare" && !compare_->key_hint().empty()) hint += "   " + compare_->key_hint();
+  ImGui::TextDisabled("%s", hint.c_str());
+  // The words must end inside the window (ImGui would cut them at its edge).
+  menu_overflow_ = ImGui::GetItemRectMax().x > ImGui::GetWindowPos().x + ImGui::GetWindowWidth() + 0.5f;
   ImGui::EndMenuBar();
 }
 
-// The open lesson's title and caption, above the tabs, wrapped to the window.
+// The open lesson's title and caption, above the tabs, wrapped to the window, in the body type.
 void ViewerApp::draw_caption() {
   if (lesson_ < 0) return;
   const Lesson& l = config_.lessons[size_t(lesson_)];
@@ -234,15 +246,9 @@ void ViewerApp::draw_caption() {
   ImGui::TextUnformatted(l.title.c_str());
   ImGui::PopStyleColor();
   ImGui::SameLine();
-  // At most three lines in the projector layout: a long caption in a smaller type (down to 0.6 of it).
-  const float room = ImGui::GetContentRegionAvail().x, lines = 3 * ImGui::GetTextLineHeightWithSpacing();
-  const float needed = ImGui::CalcTextSize(l.caption.c_str(), nullptr, false, room).y;
-  const float type = present_ && needed > lines ? std::max(0.6f, std::sqrt(lines / needed)) : 1.0f;
-  ImGui::SetWindowFontScale(type);
   ImGui::PushTextWrapPos(0);
   ImGui::TextWrapped("%s", l.caption.c_str());
   ImGui::PopTextWrapPos();
-  ImGui::SetWindowFontScale(1.0f);
 }
 
 void ViewerApp::record_rate_sample() {
@@ -271,6 +277,10 @@ bool ViewerApp::screenshot_step() {
   }
   if (++settled_frames_ < std::max(config_.frames, 1)) return false;
 
+  if (!layout_ready()) {  // the window has not taken the layout's size yet
+    settled_frames_ = 0;
+    return false;
+  }
   glm::ivec2 fb = window_->framebuffer_size();
   Image8 image = read_framebuffer(fb.x, fb.y);
   nlohmann::json sidecar = screenshot_sidecar(on_compare);
@@ -281,21 +291,41 @@ bool ViewerApp::screenshot_step() {
         {"right", {{"renderer", compare_->panel(1).result().renderer}, {"times", rate_json(rate_samples_[1])}}}};
     std::cout << "rate check: " << sidecar["rate_check"].dump() << "\n";
   }
-  std::string path = config_.lesson_all ? lesson_shot_path() : lab_all() ? lab_shot_path() : config_.screenshot;
+  std::string path = shot_path();
   write_screenshot(path, image, sidecar);
   std::cout << "wrote " << path << " (" << fb.x << "x" << fb.y << ") and " << sidecar_path(path).string() << "\n";
   exit_status_ = 0;
+  settled_frames_ = 0;
+  if (layout_ + 1 < config_.shot_layouts.size()) {  // the same state in the next layout: nothing re-rendered
+    apply_layout(layout_ + 1);
+    return false;
+  }
+  if (!config_.shot_layouts.empty()) apply_layout(0);
   if (config_.lesson_all && lesson_ + 1 < int(config_.lessons.size())) {  // the next lesson
     open_lesson(lesson_ + 1);
-    settled_frames_ = 0;
     return false;
   }
   if (lab_all() && ++lab_shot_ < 2 * lab_->page_count()) {  // the next page (or this one's stiff preset)
     lab_->select(lab_->page_name(lab_shot_ / 2), lab_shot_ % 2 == 1);
-    settled_frames_ = 0;
     return false;
   }
   return true;
+}
+
+void ViewerApp::apply_layout(size_t i) {
+  layout_ = i;
+  layout_wait_s_ = 0;
+  const ViewerConfig::ShotLayout& l = config_.shot_layouts[i];
+  window_->set_size(l.width, l.height);
+  present_ = l.present;
+  compare_->set_present(present_);
+}
+
+bool ViewerApp::layout_ready() const {
+  if (config_.shot_layouts.empty()) return true;
+  const ViewerConfig::ShotLayout& l = config_.shot_layouts[layout_];
+  return window_->window_size() == glm::ivec2(l.width, l.height) &&
+         gui_->type() == (present_ ? present_type(float(l.height)) : normal_type(gui_->scale()));
 }
 
 nlohmann::json ViewerApp::screenshot_sidecar(bool on_compare) const {
@@ -304,10 +334,15 @@ nlohmann::json ViewerApp::screenshot_sidecar(bool on_compare) const {
   sidecar["tab"] = tab_;
   sidecar["present"] = present_;
   if (lesson_ >= 0)
-    sidecar["lesson"] = {{"index", lesson_}, {"name", config_.lessons[size_t(lesson_)].name},
+    sidecar["lesson"] = {{"index", lesson_},
+                         {"name", config_.lessons[size_t(lesson_)].name},
                          {"title", config_.lessons[size_t(lesson_)].title}};
   glm::ivec2 ws = window_->window_size(), fb = window_->framebuffer_size();
   sidecar["window"] = {{"width", ws.x}, {"height", ws.y}};
+  // Every text drawn (its rectangle, its font's pixel height, whether it was cut) and what overflowed.
+  sidecar["text"] = describe_text();
+  if (menu_overflow_) sidecar["text"]["overflow"]["windows"].push_back({{"name", "menu bar"}});
+  sidecar["type"] = {{"body_px", gui_->type().body}, {"callout_px", gui_->type().callout}, {"font", gui_->font_name()}};
   sidecar["framebuffer"] = {{"width", fb.x}, {"height", fb.y}};
   sidecar["frames_after_settled"] = settled_frames_;
   sidecar["ui_scale"] = gui_->scale();
@@ -315,17 +350,15 @@ nlohmann::json ViewerApp::screenshot_sidecar(bool on_compare) const {
   return sidecar;
 }
 
-// FILE.png -> FILE-NAME.png for the lesson open.
-std::string ViewerApp::lesson_shot_path() const {
+std::string ViewerApp::shot_path() const {
   std::filesystem::path p(config_.screenshot);
-  std::string stem = p.stem().string() + "-" + config_.lessons[size_t(lesson_)].name;
-  return (p.parent_path() / (stem + p.extension().string())).string();
-}
-
-// FILE.png -> FILE-PAGE.png, or FILE-PAGE-stiff.png for the stiff preset.
-std::string ViewerApp::lab_shot_path() const {
-  std::filesystem::path p(config_.screenshot);
-  std::string stem = p.stem().string() + "-" + lab_->page_name(lab_shot_ / 2) + (lab_shot_ % 2 ? "-stiff" : "");
+  std::string stem = p.stem().string();
+  if (config_.lesson_all) stem += "-" + config_.lessons[size_t(lesson_)].name;
+  if (lab_all()) stem += "-" + lab_->page_name(lab_shot_ / 2) + (lab_shot_ % 2 ? "-stiff" : "");
+  if (!config_.shot_layouts.empty()) {
+    const ViewerConfig::ShotLayout& l = config_.shot_layouts[layout_];
+    stem += "-" + std::to_string(l.width) + "x" + std::to_string(l.height) + (l.present ? "-present" : "");
+  }
   return (p.parent_path() / (stem + p.extension().string())).string();
 }
 

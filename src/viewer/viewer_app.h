@@ -38,13 +38,17 @@ class ViewerApp {
   void draw_menu_bar();
   void draw_caption();
   void handle_keys();
-  std::string lesson_shot_path() const;
+  // Where the next screenshot goes: FILE.png, with -NAME (every lesson), -PAGE[-stiff] (every lab page) and
+  // -WxH[-present] (each of several layouts) before the extension.
+  std::string shot_path() const;
+  // Screenshot mode with several layouts: the window size and layout of shot_layouts[i].
+  void apply_layout(size_t i);
+  bool layout_ready() const;
   // Screenshot mode, after each frame: true when the program should exit (status in exit_status_).
   bool screenshot_step();
   void record_rate_sample();
   // Screenshot mode on the lab with page "all": the next shot's (page, stiff) and where it goes.
   bool lab_all() const { return config_.tab == "lab" && config_.lab_page == "all"; }
-  std::string lab_shot_path() const;
   nlohmann::json screenshot_sidecar(bool on_compare) const;
 
   ViewerConfig config_;
@@ -66,6 +70,9 @@ class ViewerApp {
   bool select_tab_ = true;  // select tab_ in the next frame (the first, and after a lesson opened)
   int lesson_ = -1;  // the lesson open, -1: none
   bool present_ = false;  // the projector layout
+  size_t layout_ = 0;  // screenshot mode: the index in config_.shot_layouts of the layout shown
+  double layout_wait_s_ = 0;  // how long the window has taken to get the layout's size
+  bool menu_overflow_ = false;  // the menu bar's words ran past the window's edge this frame
 };
 
 }  // namespace rastray::viewer

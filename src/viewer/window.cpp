@@ -56,6 +56,8 @@ glm::ivec2 Window::window_size() const {
   return s;
 }
 
+void Window::set_size(int width, int height) { glfwSetWindowSize(window_, width, height); }
+
 std::vector<std::string> Window::take_dropped_files() { return std::exchange(dropped_, {}); }
 
 std::string Window::gl_version() const {

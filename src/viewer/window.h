@@ -23,6 +23,7 @@ class Window {
   void swap_buffers();
   glm::ivec2 framebuffer_size() const;
   glm::ivec2 window_size() const;
+  void set_size(int width, int height);
   // Paths dropped on the window since the last call.
   std::vector<std::string> take_dropped_files();
   std::string gl_version() const;

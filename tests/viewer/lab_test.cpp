@@ -114,7 +114,7 @@ void check_rayplane(const Page& p) {
   auto robust = g::line_plane(s, l, g::Plane{n, glm::dot(n, o)});
   EXPECT_EQ(p.n["hit"], robust.has_value());
   if (robust) {
-    EXPECT_EQ(num(p.n["line_plane t"]), robust->t);
+    EXPECT_EQ(num(p.n["hit t (robust)"]), robust->t);
   }
   EXPECT_EQ(p.stiff, !robust.has_value());  // the grazing ray is called parallel
 }
@@ -181,8 +181,8 @@ void check_raybox(const Page& p) {
   EXPECT_TRUE(same(p.n["min of exits"], s.exit));
   auto robust = g::ray_box(ray, box, 0, 1e30), naive = g::ray_box_naive(ray, box, 0, 1e30);
   ASSERT_TRUE(robust);
-  EXPECT_EQ(num(p.n["ray_box t_near"]), robust->t_near);
-  EXPECT_EQ(p.n["ray_box_naive t_near"].is_null(), !naive.has_value());
+  EXPECT_EQ(num(p.n["robust t near"]), robust->t_near);
+  EXPECT_EQ(p.n["textbook t near"].is_null(), !naive.has_value());
   if (p.stiff) {
     EXPECT_FALSE(naive);  // 0 * -inf: the textbook test loses the hit
   }
@@ -203,7 +203,7 @@ void check_raytorus(const Page& p) {
   for (int i = 0; i < count; ++i) EXPECT_EQ(num(p.n["roots"][size_t(i)]), roots[i] + entry);
   auto hit = g::ray_torus(ray, torus, 0, 1e30);
   ASSERT_TRUE(hit);
-  EXPECT_NEAR(num(p.n["ray_torus t"]), *hit, 0);
+  EXPECT_NEAR(num(p.n["torus hit t"]), *hit, 0);
   EXPECT_NEAR(*hit, roots[0] + entry, 1e-9 * *hit);  // two root finders on the same quartic (torus_test's bound)
   double world[5];
   g::torus_quartic(ray, torus, world);
@@ -285,9 +285,9 @@ void check_polyhedron(const Page& p) {
   g::Ray ray{v3(p.in["o"]), v3(p.in["d"])};
   auto hit = g::ray_convex_polyhedron(ray, planes, 0, 1e30);
   ASSERT_TRUE(hit);
-  EXPECT_EQ(num(p.n["t_enter"]), hit->t_enter);
-  EXPECT_EQ(num(p.n["t_exit"]), hit->t_exit);
-  EXPECT_EQ(p.n["face_enter"], hit->face_enter);
+  EXPECT_EQ(num(p.n["t entering"]), hit->t_enter);
+  EXPECT_EQ(num(p.n["t leaving"]), hit->t_exit);
+  EXPECT_EQ(p.n["face entered"], hit->face_enter);
   EXPECT_EQ(p.n["o inside"], g::point_in_convex_polyhedron(ray.origin, planes));
   glm::dvec3 q = v3(p.in["q"]);
   EXPECT_EQ(p.n["q inside"], g::point_in_convex_polyhedron(q, planes));

@@ -63,6 +63,17 @@ void ImageTarget::upload(const Image8& image) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
+Image8 ImageTarget::read() const {
+  Image8 image(width_, height_);
+  if (!texture_) return image;
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return image;
+}
+
 void bind_sampler(const ShaderProgram& program, const char* name, int unit, GLuint texture) {
   glActiveTexture(GLenum(GL_TEXTURE0 + unit));
   glBindTexture(GL_TEXTURE_2D, texture);

@@ -19,6 +19,8 @@ class ImageTarget {
   // Replaces the content with `image` (its size: call resize first), computed on the CPU instead of drawn.
   // Its row 0 becomes texel row 0, which ImGui shows on top, as draw() arranges for the shaders' images.
   void upload(const Image8& image);
+  // The content as an image (row 0: texel row 0, what ImGui shows on top).
+  Image8 read() const;
   // Magnification/minification filter for showing: nearest at 1:1 and up, linear when shown smaller.
   void set_filter(bool smooth);
 

@@ -73,7 +73,7 @@ class BoxBoxPage final : public LabPage {
     }
     r.heading("naive vs robust");
     r.flag("float mid/radius, all axes", naive_all, "overlap", "apart");
-    r.flag("boxes_overlap", g::boxes_overlap(a, b), "overlap", "apart");
+    r.flag("exact, all axes", g::boxes_overlap(a, b), "overlap", "apart");
   }
 
  private:

@@ -81,7 +81,7 @@ class CapsulePage final : public LabPage {
     double naive = g::segment_distance_textbook(a0_, a1_, b0_, b1_);
     r.number("textbook distance", naive);
     r.flag("textbook: meet", naive <= ra_ + rb_);
-    r.flag("capsules_intersect", meet);
+    r.flag("capsules meet", meet);
     r.heading("the ray against A's capped cylinder");
     auto hit = g::ray_cylinder(g::Ray{o_, d_}, g::Cylinder{a0_, a1_, ra_}, 0, 1e30);
     if (hit) {

@@ -59,7 +59,7 @@ class EarCutPage final : public LabPage {
     r.integer("winding", w);
     r.integer("triangles (n - 2)", count_);
     r.integer("ears cut (shown)", shown());
-    r.heading("each corner: turn = orient2d(prev, v, next); same sign as the winding: convex");
+    r.heading("each corner: its turn (prev, v, next), exact; the winding's sign: convex");
     std::string concave;
     for (size_t i = 0; i < poly_.size(); ++i)
       if (!convex(i)) concave += (concave.empty() ? "" : ", ") + std::to_string(i);

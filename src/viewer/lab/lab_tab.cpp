@@ -1,6 +1,8 @@
 #include "viewer/lab/lab_tab.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -67,10 +69,71 @@ nlohmann::json LabTab::describe() const {
           {"view", {{"x", view_rect_[0]}, {"y", view_rect_[1]}, {"width", view_rect_[2]}, {"height", view_rect_[3]}}}};
 }
 
-void LabTab::draw(float ui_scale, ImFont* mono) {
+void LabTab::draw(float ui_scale, ImFont* mono, ImFont* callout, bool present) {
+  ImFont* body = ImGui::GetFont();
+  const ImGuiStyle& style = ImGui::GetStyle();
+  // The numbers' column: fixed in the normal layout; in the projector layout as wide as the last frame's
+  // widest line (within a third and a half of the window), the view taking the rest.
+  const float avail = ImGui::GetContentRegionAvail().x;
+  const float column =
+      present ? std::clamp(readout_width_ + 2 * style.WindowPadding.x + style.ScrollbarSize, 0.3f * avail, 0.5f * avail)
+              : std::round(500 * ui_scale);
+  ImGui::BeginChild("lab controls", ImVec2(column, 0), true, present ? ImGuiWindowFlags_NoScrollbar : 0);
+  if (!present) draw_controls(ui_scale);
+  LabPage& shown = *pages_[size_t(current_)];
+  if (shown.stiff_on) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
+    ImGui::TextWrapped("stiff: %s", shown.stiff_text());
+    ImGui::PopStyleColor();
+  }
+  if (!present) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s",
+                       shown.three_d() ? "drag a handle; drag elsewhere to orbit, the wheel zooms" : "drag a handle");
+    ImGui::PopStyleColor();
+    ImGui::Separator();
+  }
+  // The projector layout: the lines of numbers closer together, so a page's numbers fit the window's height.
+  if (present)
+    ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing,
+                        ImVec2(style.ItemSpacing.x, std::round(0.1f * ImGui::GetFontSize())));
+  ImGui::PushFont(mono);
+  Readout readout(body, callout, key_column_);
+  shown.draw_numbers(readout);
+  key_column_ = readout.key_width();
+  // The widest line drawn (the pages' own tables of numbers too), for the next frame's column.
+  const ImGuiWindow* window = ImGui::GetCurrentWindow();
+  readout_width_ = std::max(readout.line_width(), window->DC.CursorMaxPos.x - window->DC.CursorStartPos.x);
+  last_ = std::move(readout);
+  ImGui::PopFont();
+  if (present) ImGui::PopStyleVar();
+  ImGui::EndChild();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  ImGui::Text("%s", shown.title());
+  // What the page computes, by the library's names: for the instructor, on hovering the title.
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("computed by %s", shown.function());
+  ImVec2 at = ImGui::GetCursorScreenPos(), room = ImGui::GetContentRegionAvail();
+  const ImVec2 origin = ImGui::GetMainViewport()->Pos;
+  view_rect_[0] = at.x - origin.x;
+  view_rect_[1] = at.y - origin.y;
+  view_rect_[2] = room.x;
+  view_rect_[3] = room.y;
+  if (shown.three_d()) {
+    view_.begin("lab view", room, ui_scale);
+    shown.draw_3d(view_);
+    view_.end();
+  } else {
+    canvas_.begin("lab canvas", room, shown.extent(), ui_scale);
+    shown.draw_2d(canvas_);
+    canvas_.end();
+  }
+  ImGui::EndGroup();
+}
+
+// The page picker, the arrows, Reset and the stiff preset (the normal layout; the projector one has keys).
+void LabTab::draw_controls(float ui_scale) {
   LabPage& page = *pages_[size_t(current_)];
-  const float column = std::round(500 * ui_scale);
-  ImGui::BeginChild("lab controls", ImVec2(column, 0), true);
   ImGui::SetNextItemWidth(std::round(190 * ui_scale));
   if (ImGui::BeginCombo("page", page.name())) {
     for (int i = 0; i < int(pages_.size()); ++i)
@@ -85,43 +148,6 @@ void LabTab::draw(float ui_scale, ImFont* mono) {
   if (ImGui::Button("Reset")) show(current_, false);
   ImGui::SameLine();
   if (ImGui::Button("Stiff preset")) show(current_, true);
-  LabPage& shown = *pages_[size_t(current_)];
-  if (shown.stiff_on) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
-    ImGui::TextWrapped("stiff: %s", shown.stiff_text());
-    ImGui::PopStyleColor();
-  }
-  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-  ImGui::TextWrapped("%s", shown.function());
-  ImGui::TextWrapped("%s",
-                     shown.three_d() ? "drag a handle; drag elsewhere to orbit, the wheel zooms" : "drag a handle");
-  ImGui::PopStyleColor();
-  ImGui::Separator();
-  ImGui::PushFont(mono);
-  Readout readout;
-  shown.draw_numbers(readout);
-  last_ = std::move(readout);
-  ImGui::PopFont();
-  ImGui::EndChild();
-  ImGui::SameLine();
-  ImGui::BeginGroup();
-  ImGui::Text("%s", shown.title());
-  ImVec2 at = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
-  const ImVec2 origin = ImGui::GetMainViewport()->Pos;
-  view_rect_[0] = at.x - origin.x;
-  view_rect_[1] = at.y - origin.y;
-  view_rect_[2] = avail.x;
-  view_rect_[3] = avail.y;
-  if (shown.three_d()) {
-    view_.begin("lab view", avail, ui_scale);
-    shown.draw_3d(view_);
-    view_.end();
-  } else {
-    canvas_.begin("lab canvas", avail, shown.extent(), ui_scale);
-    shown.draw_2d(canvas_);
-    canvas_.end();
-  }
-  ImGui::EndGroup();
 }
 
 }  // namespace rastray::viewer

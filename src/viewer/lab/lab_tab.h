@@ -20,7 +20,9 @@ class LabTab {
  public:
   LabTab();
   ~LabTab();
-  void draw(float ui_scale, ImFont* mono);
+  // `callout`: the answer's font. `present`: the projector layout (no controls row, no hints; the numbers'
+  // column as wide as they need, their lines closer together, the rest for the view).
+  void draw(float ui_scale, ImFont* mono, ImFont* callout, bool present);
   // Shows page `name` (kLabPages) in its default or stiff configuration; false when there is none.
   bool select(const std::string& name, bool stiff);
   int page_count() const { return int(pages_.size()); }
@@ -30,6 +32,7 @@ class LabTab {
 
  private:
   void show(int index, bool stiff);
+  void draw_controls(float ui_scale);
 
   std::vector<std::unique_ptr<LabPage>> pages_;
   int current_ = 0;
@@ -37,6 +40,7 @@ class LabTab {
   View3d view_;
   Readout last_;  // the numbers of the last frame drawn
   float view_rect_[4] = {0, 0, 0, 0};  // x, y, width, height in window pixels
+  float key_column_ = 0, readout_width_ = 0;  // the last frame's widest name and widest line of numbers
 };
 
 }  // namespace rastray::viewer

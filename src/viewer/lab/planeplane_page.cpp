@@ -79,7 +79,7 @@ class PlanePlanePage final : public LabPage {
     } else {
       r.missing("o (naive)", "exactly parallel");
     }
-    r.heading("plane_plane, parallel below |sin| = 1e-6");
+    r.heading("the robust solve: parallel below |sin| = 1e-6");
     if (robust) {
       r.vec("o", robust->point);
       r.vec("v", robust->dir);

@@ -79,12 +79,12 @@ class PolyhedronPage final : public LabPage {
     }
     r.raw("plane t", ts);
     if (hit) {
-      r.number("t_enter", hit->t_enter);
-      r.number("t_exit", hit->t_exit);
-      r.integer("face_enter", hit->face_enter);
-      r.integer("face_exit", hit->face_exit);
+      r.number("t entering", hit->t_enter);
+      r.number("t leaving", hit->t_exit);
+      r.integer("face entered", hit->face_enter);
+      r.integer("face left", hit->face_exit);
     } else {
-      r.missing("t_enter", "miss");
+      r.missing("t entering", "miss");
     }
   }
 

@@ -67,19 +67,19 @@ class RayBoxPage final : public LabPage {
     r.number("max of entries", s.entry);
     r.number("min of exits", s.exit);
     r.heading("the ray (t in [0, inf)): robust vs textbook");
-    show(r, "ray_box", g::ray_box(ray, b, 0, 1e30));
-    show(r, "ray_box_naive", g::ray_box_naive(ray, b, 0, 1e30));
+    show(r, "robust", g::ray_box(ray, b, 0, 1e30));
+    show(r, "textbook", g::ray_box_naive(ray, b, 0, 1e30));
   }
 
  private:
   g::Box3 box() const { return {glm::min(lo_, hi_), glm::max(lo_, hi_)}; }
   static void show(Readout& r, const std::string& key, const std::optional<g::SlabHit>& h) {
     if (!h) {
-      r.missing((key + " t_near").c_str(), "miss");
+      r.missing((key + " t near").c_str(), "miss");
       return;
     }
-    r.number((key + " t_near").c_str(), h->t_near);
-    r.number((key + " t_far").c_str(), h->t_far);
+    r.number((key + " t near").c_str(), h->t_near);
+    r.number((key + " t far").c_str(), h->t_far);
   }
   glm::dvec3 lo_, hi_, o_, d_;
 };

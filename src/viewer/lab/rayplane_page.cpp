@@ -87,9 +87,9 @@ class RayPlanePage final : public LabPage {
       r.missing("t world, no threshold", "exactly parallel");
     if (world) r.number("relative difference", std::abs(fr.t - world->t) / std::abs(world->t));
     if (robust)
-      r.number("line_plane t", robust->t);
+      r.number("hit t (robust)", robust->t);
     else
-      r.missing("line_plane t", "parallel: |cos| <= 4e-12");
+      r.missing("hit t (robust)", "parallel: |cos| <= 4e-12");
     r.note(
         "Two roundings of the same formula agree to eps / |cos|: near parallel t is noise, so the library "
         "calls the line parallel below |cos| = 4e-12.");

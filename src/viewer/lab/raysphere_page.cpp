@@ -78,7 +78,7 @@ class RaySpherePage final : public LabPage {
       r.missing("t0 stable", "no real root");
     }
     r.note(
-        "The stable roots are within 1.6 ulps of the true ones (ray_sphere.h), so their distance from the "
+        "The stable roots are within 1.6 ulps of the true ones (proved for the library), so their distance from the "
         "textbook's is the textbook's error to about 2 ulps.");
   }
 

@@ -102,9 +102,9 @@ class RayTorusPage final : public LabPage {
     }
     r.raw("roots", roots);
     if (hit)
-      r.number("ray_torus t", *hit);
+      r.number("torus hit t", *hit);
     else
-      r.missing("ray_torus t", "miss");
+      r.missing("torus hit t", "miss");
     r.heading("naive: march 32 steps over t in [0, 20], look for a sign change");
     int step = march();
     r.integer("march: first change after step", step);

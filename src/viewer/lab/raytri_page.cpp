@@ -59,7 +59,7 @@ class RayTriPage final : public LabPage {
     show(r, "moller float", g::ray_triangle_moller<float>(ray(), p_[0], p_[1], p_[2], 0, 1e30));
     show(r, "watertight double", g::ray_triangle_watertight<double>(ray(), p_[0], p_[1], p_[2], 0, 1e30));
     show(r, "watertight float", g::ray_triangle_watertight<float>(ray(), p_[0], p_[1], p_[2], 0, 1e30));
-    r.heading("the exact side of each edge (ray_edge_orientation: 0 means the ray meets the edge's line)");
+    r.heading("the exact side of each edge the ray passes (0: the ray meets the edge's line)");
     for (int i = 0; i < 3; ++i) {
       std::string key = indexed("edge p", i) + "p" + std::to_string((i + 1) % 3);
       r.integer(key.c_str(), g::ray_edge_orientation(o_, d_, p_[size_t(i)], p_[size_t(i + 1) % 3]));

@@ -1,6 +1,7 @@
 #include "viewer/lab/readout.h"
 
 #include <imgui.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -28,47 +29,67 @@ nlohmann::json json_vec(const double* v, int n) {
 }
 }  // namespace
 
+void Readout::row(const char* key, const std::string& value) {
+  const float x0 = ImGui::GetCursorPosX(), gap = ImGui::CalcTextSize("  ").x;
+  if (body_) ImGui::PushFont(body_);
+  ImGui::TextUnformatted(key);
+  if (body_) ImGui::PopFont();
+  const float w = ImGui::GetItemRectSize().x;
+  key_width_ = std::max(key_width_, w);
+  ImGui::SameLine(x0 + std::max(key_column_, w) + gap);
+  ImGui::TextUnformatted(value.c_str());
+  line_width_ = std::max(line_width_, ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x - x0);
+}
+
 void Readout::answer(const char* key, bool yes, const char* yes_text, const char* no_text) {
-  ImGui::SetWindowFontScale(1.4f);
+  if (answer_) ImGui::PushFont(answer_);
+  ImGui::PushTextWrapPos(0);
   ImGui::TextColored(yes ? ImVec4(0.45f, 0.95f, 0.45f, 1) : ImVec4(1.0f, 0.45f, 0.4f, 1), "%s",
                      yes ? yes_text : no_text);
-  ImGui::SetWindowFontScale(1.0f);
+  ImGui::PopTextWrapPos();
+  if (answer_) ImGui::PopFont();
   values_[key] = yes;
 }
 
 void Readout::number(const char* key, double value) {
-  ImGui::Text("%-22s %s", key, format_number(value).c_str());
+  row(key, format_number(value));
   values_[key] = json_number(value);
 }
 
 void Readout::integer(const char* key, long long value) {
-  ImGui::Text("%-22s %lld", key, value);
+  row(key, std::to_string(value));
   values_[key] = value;
 }
 
 void Readout::number_sign(const char* key, double value, int exact_sign) {
-  ImGui::Text("%-22s %-19s exact %+d", key, format_number(value).c_str(), exact_sign);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%-19s exact %+d", format_number(value).c_str(), exact_sign);
+  row(key, buf);
   values_[key] = json_number(value);
   values_[std::string(key) + " sign"] = exact_sign;
 }
 
 void Readout::flag(const char* key, bool value, const char* yes_text, const char* no_text) {
-  ImGui::Text("%-22s %s", key, value ? yes_text : no_text);
+  row(key, value ? yes_text : no_text);
   values_[key] = value;
 }
 
 void Readout::vec(const char* key, const glm::dvec3& v) {
-  ImGui::Text("%-22s (%.6g, %.6g, %.6g)", key, v.x, v.y, v.z);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x, v.y, v.z);
+  row(key, buf);
   values_[key] = json_vec(&v.x, 3);
 }
 
 void Readout::vec(const char* key, const glm::dvec2& v) {
-  ImGui::Text("%-22s (%.6g, %.6g)", key, v.x, v.y);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", v.x, v.y);
+  row(key, buf);
   values_[key] = json_vec(&v.x, 2);
 }
 
 void Readout::missing(const char* key, const char* why) {
-  ImGui::Text("%-22s -- %s", key, why);
+  row(key, std::string("-- ") + why);
   values_[key] = nullptr;
 }
 
@@ -81,10 +102,16 @@ void Readout::input(const char* key, double v) { inputs_[key] = json_number(v); 
 void Readout::heading(const char* text) {
   ImGui::Separator();
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  if (body_) ImGui::PushFont(body_);
   ImGui::TextWrapped("%s", text);
+  if (body_) ImGui::PopFont();
   ImGui::PopStyleColor();
 }
 
-void Readout::note(const char* text) { ImGui::TextWrapped("%s", text); }
+void Readout::note(const char* text) {
+  if (body_) ImGui::PushFont(body_);
+  ImGui::TextWrapped("%s", text);
+  if (body_) ImGui::PopFont();
+}
 
 }  // namespace rastray::viewer

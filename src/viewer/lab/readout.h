@@ -1,15 +1,22 @@
-// The numbers beside a lab page's view: each line is drawn (mono font) and recorded under its key, so the
-// screenshot's sidecar holds exactly the values shown (full precision; NaN and infinities as null) and a
-// test can hold them to the geometry library.
+// The numbers beside a lab page's view: each line is drawn (its name in the body type, its value in the mono
+// font, in a column as wide as the longest name of the last frame) and recorded under its key, so the
+// screenshot's sidecar holds exactly the values shown (full precision; NaN and infinities as null) and a test
+// can hold them to the geometry library.
 #pragma once
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 
+struct ImFont;
+
 namespace rastray::viewer {
 
 class Readout {
  public:
+  Readout() = default;
+  // `body`, `answer`: the fonts of the names and of the answer (the mono font is the current one);
+  // `key_column`: where the values start (the widest name of the last frame; 0: as they come).
+  Readout(ImFont* body, ImFont* answer, float key_column) : body_(body), answer_(answer), key_column_(key_column) {}
   // The answer in large coloured words (green yes, red no), recorded as a boolean.
   void answer(const char* key, bool yes, const char* yes_text, const char* no_text);
   void number(const char* key, double value);
@@ -32,8 +39,16 @@ class Readout {
 
   const nlohmann::json& values() const { return values_; }
   const nlohmann::json& inputs() const { return inputs_; }
+  // The widest name drawn, and the widest line (name and value), for the next frame's columns.
+  float key_width() const { return key_width_; }
+  float line_width() const { return line_width_; }
 
  private:
+  void row(const char* key, const std::string& value);  // a name and its value on one line
+
+  ImFont* body_ = nullptr;
+  ImFont* answer_ = nullptr;
+  float key_column_ = 0, key_width_ = 0, line_width_ = 0;
   nlohmann::json values_ = nlohmann::json::object(), inputs_ = nlohmann::json::object();
 };
 

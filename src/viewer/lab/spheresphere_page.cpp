@@ -64,7 +64,7 @@ class SphereSpherePage final : public LabPage {
     r.number("(r1 + r2)^2 (float)", rhs);
     r.flag("float squared test", g::spheres_overlap_textbook(glm::vec3(c1_), float(r1_), glm::vec3(c2_), float(r2_)),
            "overlap", "apart");
-    r.flag("spheres_overlap", exact, "overlap", "apart");
+    r.flag("exact test", exact, "overlap", "apart");
   }
 
  private:

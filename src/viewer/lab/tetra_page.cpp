@@ -51,7 +51,7 @@ class TetraPage final : public LabPage {
     for (int i = 0; i < 4; ++i) r.input(indexed("b", i).c_str(), b_[size_t(i)]);
     r.input("p", p_);
     r.answer("tetrahedra meet", g::tetrahedra_intersect(a_, b_), "A and B meet", "A and B are apart");
-    r.heading("p against A's faces: det[f0-p; f1-p; f2-p] (orient3d) vs the opposite vertex's");
+    r.heading("p against A's faces: det[f0-p; f1-p; f2-p], exact sign, vs the opposite vertex's");
     ImGui::TextDisabled("%-10s %-14s %-6s %-8s", "face", "plain double", "exact", "opposite");
     bool naive_inside = true;
     for (int i = 0; i < 4; ++i) {

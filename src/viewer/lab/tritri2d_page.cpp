@@ -58,7 +58,7 @@ class TriTri2dPage final : public LabPage {
             g::segments_intersect_2d(a_[size_t(i)], a_[size_t(i + 1) % 3], b_[size_t(j)], b_[size_t(j + 1) % 3]);
     r.integer("edge pairs crossing", crossings);
     r.flag("edge test alone", crossings > 0, "overlap", "apart (wrong if one is inside)");
-    r.heading("2. half-planes: b0 against A's edges (orient2d; inside: the winding's sign)");
+    r.heading("2. half-planes: b0 against A's edges (exact side; inside: the winding's sign)");
     int wa = g::orient2d(a_[0], a_[1], a_[2]);
     r.integer("winding of A", wa);
     bool naive_strict = true;

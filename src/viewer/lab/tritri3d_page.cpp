@@ -64,7 +64,7 @@ class TriTri3dPage final : public LabPage {
            "apart");
     r.flag("exact (signs only)", exact, "meet", "apart");
     g::TriTriLine t = g::tri_tri_line(a_, b_);
-    r.heading("1. vertices against the other plane: distance (double), half_space_side (exact)");
+    r.heading("1. vertices against the other plane: distance (double), side (exact)");
     for (int i = 0; i < 3; ++i) {
       std::string k = indexed("a", i) + " to plane B";
       r.number_sign(k.c_str(), t.dist_a[size_t(i)], g::half_space_side(b_[0], b_[1], b_[2], a_[size_t(i)]));

@@ -46,6 +46,7 @@ void View3d::begin(const char* id, ImVec2 size, float ui_scale) {
   draw_ = ImGui::GetWindowDrawList();
   draw_->PushClipRect(min_, ImVec2(min_.x + size_.x, min_.y + size_.y), true);
   draw_->AddRectFilled(min_, ImVec2(min_.x + size_.x, min_.y + size_.y), IM_COL32(22, 24, 30, 255));
+  labels_.reset(min_, ImVec2(min_.x + size_.x, min_.y + size_.y));
   axes();
   next_handle_ = 0;
   pick_ = -1;
@@ -103,8 +104,8 @@ bool View3d::handle(const char* label, glm::dvec3& p, ImU32 colour) {
   bool lit = near || index == active_handle_;
   draw_->AddCircleFilled(s, radius * (lit ? 1.25f : 1.0f), colour);
   draw_->AddCircle(s, radius * (lit ? 1.25f : 1.0f), IM_COL32(255, 255, 255, 230), 0, 1.5f);
-  draw_->AddText(ImVec2(s.x + radius + 3, s.y - radius - ImGui::GetFontSize() * 0.6f), IM_COL32(235, 235, 235, 255),
-                 label);
+  draw_->AddText(labels_.place(ImVec2(s.x + radius + 3, s.y - radius - ImGui::GetFontSize() * 0.6f), label),
+                 IM_COL32(235, 235, 235, 255), label);
   return moved;
 }
 
@@ -163,7 +164,7 @@ void View3d::marker(const glm::dvec3& p, ImU32 colour) const {
 void View3d::text(const glm::dvec3& p, const std::string& s, ImU32 colour) const {
   if (!visible(p)) return;
   ImVec2 at = project(p);
-  draw_->AddText(ImVec2(at.x + 4, at.y + 2), colour, s.c_str());
+  draw_->AddText(labels_.place(ImVec2(at.x + 4, at.y + 2), s.c_str()), colour, s.c_str());
 }
 
 void View3d::triangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, ImU32 edge, ImU32 fill) const {

@@ -5,6 +5,8 @@
 #include <glm/glm.hpp>
 #include <string>
 
+#include "viewer/label_placer.h"
+
 namespace rastray::viewer {
 
 class View3d {
@@ -54,6 +56,7 @@ class View3d {
   ImVec2 min_{0, 0}, size_{1, 1};
   float ui_scale_ = 1;
   ImDrawList* draw_ = nullptr;
+  mutable LabelPlacer labels_;  // this frame's labels: none runs into another or off the view
   bool hovered_ = false, orbiting_ = false;
   int next_handle_ = 0, active_handle_ = -1, pick_ = -1;
   float pick_distance_ = 0;

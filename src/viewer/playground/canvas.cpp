@@ -17,6 +17,7 @@ void Canvas::begin(const char* id, ImVec2 size, double extent, float ui_scale) {
   draw_ = ImGui::GetWindowDrawList();
   draw_->PushClipRect(min_, ImVec2(min_.x + size_.x, min_.y + size_.y), true);
   draw_->AddRectFilled(min_, ImVec2(min_.x + size_.x, min_.y + size_.y), IM_COL32(22, 24, 30, 255));
+  labels_.reset(min_, ImVec2(min_.x + size_.x, min_.y + size_.y));
   grid();
   next_handle_ = 0;
   pick_ = -1;
@@ -37,31 +38,33 @@ glm::dvec2 Canvas::to_world(ImVec2 s) const {
           centre_.y - (s.y - min_.y - size_.y * 0.5) / pixels_per_unit_};
 }
 
+// The grid lines every unit, the axes through the origin; the even units labelled along the bottom and the
+// left edges (away from the figure, which is mostly near the middle).
 void Canvas::grid() const {
   glm::dvec2 lo = to_world(ImVec2(min_.x, min_.y + size_.y)), hi = to_world(ImVec2(min_.x + size_.x, min_.y));
+  const ImU32 label = IM_COL32(120, 120, 135, 255);
+  const float line_h = ImGui::GetTextLineHeight();
+  char buf[8];
   for (int i = int(std::floor(lo.x)); i <= int(std::ceil(hi.x)); ++i) {
     ImU32 c = i == 0 ? IM_COL32(120, 120, 135, 255) : IM_COL32(45, 48, 58, 255);
     draw_->AddLine(to_screen({double(i), lo.y}), to_screen({double(i), hi.y}), c, i == 0 ? 1.5f : 1.0f);
-    if (i != 0 && i % 2 == 0 && to_screen({double(i), 0.0}).x < min_.x + size_.x - 30 * ui_scale_) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "%d", i);
-      ImVec2 at = to_screen({double(i), 0.0});
-      draw_->AddText(ImVec2(at.x + 2, at.y + 1), IM_COL32(120, 120, 135, 255), buf);
-    }
+    const float x = to_screen({double(i), 0.0}).x;
+    if (i % 2 != 0 || x < min_.x + 2 || x > min_.x + size_.x - 30 * ui_scale_) continue;
+    std::snprintf(buf, sizeof buf, "%d", i);
+    draw_->AddText(labels_.place(ImVec2(x + 2, min_.y + size_.y - line_h - 2), buf), label, buf);
   }
   for (int j = int(std::floor(lo.y)); j <= int(std::ceil(hi.y)); ++j) {
     ImU32 c = j == 0 ? IM_COL32(120, 120, 135, 255) : IM_COL32(45, 48, 58, 255);
     draw_->AddLine(to_screen({lo.x, double(j)}), to_screen({hi.x, double(j)}), c, j == 0 ? 1.5f : 1.0f);
-    if (j != 0 && j % 2 == 0 && to_screen({0.0, double(j)}).y > min_.y + 30 * ui_scale_) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "%d", j);
-      ImVec2 at = to_screen({0.0, double(j)});
-      draw_->AddText(ImVec2(at.x + 3, at.y - ImGui::GetFontSize()), IM_COL32(120, 120, 135, 255), buf);
-    }
+    const float y = to_screen({0.0, double(j)}).y;
+    if (j % 2 != 0 || y < min_.y + 30 * ui_scale_ || y > min_.y + size_.y - 2 * line_h) continue;
+    std::snprintf(buf, sizeof buf, "%d", j);
+    draw_->AddText(labels_.place(ImVec2(min_.x + 3, y - line_h), buf), label, buf);
   }
-  draw_->AddText(ImVec2(min_.x + size_.x - ImGui::CalcTextSize("x").x - 6, to_screen({0, 0}).y + 2),
+  const ImVec2 o = to_screen({0, 0});
+  draw_->AddText(labels_.place(ImVec2(min_.x + size_.x - ImGui::CalcTextSize("x").x - 6, o.y + 2), "x"),
                  IM_COL32(160, 160, 175, 255), "x");
-  draw_->AddText(ImVec2(to_screen({0, 0}).x + 6, min_.y + 4), IM_COL32(160, 160, 175, 255), "y");
+  draw_->AddText(labels_.place(ImVec2(o.x + 6, min_.y + 4), "y"), IM_COL32(160, 160, 175, 255), "y");
 }
 
 bool Canvas::handle(const char* label, glm::dvec2& p, ImU32 colour) {
@@ -88,8 +91,8 @@ bool Canvas::handle(const char* label, glm::dvec2& p, ImU32 colour) {
   bool lit = near || index == active_handle_;
   draw_->AddCircleFilled(s, radius * (lit ? 1.25f : 1.0f), colour);
   draw_->AddCircle(s, radius * (lit ? 1.25f : 1.0f), IM_COL32(255, 255, 255, 230), 0, 1.5f);
-  draw_->AddText(ImVec2(s.x + radius + 3, s.y - radius - ImGui::GetFontSize() * 0.6f), IM_COL32(235, 235, 235, 255),
-                 label);
+  draw_->AddText(labels_.place(ImVec2(s.x + radius + 3, s.y - radius - ImGui::GetFontSize() * 0.6f), label),
+                 IM_COL32(235, 235, 235, 255), label);
   return moved;
 }
 
@@ -150,7 +153,7 @@ void Canvas::marker(const glm::dvec2& p, ImU32 colour) const {
 }
 
 void Canvas::text(const glm::dvec2& p, const std::string& s, ImU32 colour) const {
-  draw_->AddText(to_screen(p), colour, s.c_str());
+  draw_->AddText(labels_.place(to_screen(p), s.c_str()), colour, s.c_str());
 }
 
 }  // namespace rastray::viewer

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "viewer/label_placer.h"
+
 namespace rastray::viewer {
 
 class Canvas {
@@ -42,6 +44,7 @@ class Canvas {
   double pixels_per_unit_ = 1;
   float ui_scale_ = 1;
   ImDrawList* draw_ = nullptr;
+  mutable LabelPlacer labels_;  // this frame's labels: none runs into another or off the canvas
   bool hovered_ = false;
   int next_handle_ = 0;  // handles are numbered in the order they are drawn, frame after frame
   int active_handle_ = -1;  // the one being dragged
