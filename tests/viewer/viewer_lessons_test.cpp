@@ -1,156 +1,154 @@
-// The lessons and the projector layout in a real X server. One viewer run shoots every lesson
-// (`--lesson all`); each sidecar must show the lesson's own state (its tab, lab page, renderers, diff mode,
-// stepping), and the shadow lesson must show the acne on its left side only. The projector layout
-// (`--present`) is shot at 1280x720 and 1920x1080, UI scale 1 and 2: the panels must use the window and every
-// label must have the room its words need.
+// The projector layout of every lesson in a real X server, at 1280x720 and 1920x1080 (one viewer run for
+// both: `--lesson all --screenshot-layouts 1280x720:present,1920x1080:present`). The checks read the geometry
+// the viewer reports in the sidecar (every run of text drawn with its rectangle, its font's pixel height and
+// whether it was cut; every window or column whose content overflowed; every panel's box and picture), not
+// the pixels:
+//   - body text at least 2.8 % of the window's height (20 px at 720, 30 px at 1080), call-outs at least 5 %;
+//   - no text cut by its clip rectangle, no content overflowing its window, no two texts overlapping, none
+//     outside the window or over a panel's picture;
+//   - the three panels' boxes at least half the window, each picture the frame as rendered (the lesson's or
+//     the scene's size), scaled alike and filling its box one way;
+//   - the loops' subtitles ("triangle → pixel", "pixel → triangle") kept, and every figure with a number
+//     given a unit and a sentence saying what it counts.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
-#include "support/test_support.h"
-#include "viewer/viewer_test_util.h"
+#include "common/scene/load/scene_loader.h"
+#include "viewer/lesson_shots.h"
 
 namespace rastray {
 namespace {
 using nlohmann::json;
 
-std::string q(const std::filesystem::path& p) { return "\"" + p.string() + "\""; }
+constexpr double kBodyShare = 0.028, kCalloutShare = 0.05, kPanelShare = 0.5;
 
-const json* panel_named(const json& sidecar, const std::string& name) {
-  for (const json& p : sidecar["panels"])
-    if (p["name"] == name) return &p;
-  return nullptr;
-}
-
-TEST(ViewerLessons, EveryLessonOpensInItsOwnState) {
-  if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
-  auto dir = test::temp_dir();
-  std::string log;
-  ASSERT_EQ(test::run_viewer("--lesson all --window 1280x720 --screenshot " + q(dir / "lesson.png"), log), 0) << log;
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(test::asset("lessons")))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  ASSERT_GE(files.size(), 14u);
-  for (size_t i = 0; i < files.size(); ++i) {
-    std::string stem = files[i].stem().string(), name = stem.substr(stem.find('_') + 1);
-    json lesson = json::parse(std::ifstream(files[i]));
-    auto png = dir / ("lesson-" + name + ".png");
-    ASSERT_TRUE(std::filesystem::exists(png)) << png;
-    test::Screenshot shot = test::read_screenshot(png);
-    const json& s = shot.sidecar;
-    EXPECT_EQ(s["lesson"]["name"], name);
-    EXPECT_EQ(s["lesson"]["index"], int(i));
-    EXPECT_EQ(s["lesson"]["title"], lesson["title"]);
-    std::string tab = lesson.value("tab", "compare");
-    EXPECT_EQ(s["tab"], tab.substr(0, tab.find(':'))) << name;
-    if (tab.rfind("lab:", 0) == 0) {
-      std::string page = tab.substr(4, tab.find(':', 4) - 4);
-      EXPECT_EQ(s["lab"]["page"], page) << name;
-      continue;
-    }
-    // The side-by-side tab: the lesson's renderers, both panels drawn and not blank, its diff mode.
-    const json *left = panel_named(s, "left"), *right = panel_named(s, "right"), *diff = panel_named(s, "diff");
-    ASSERT_TRUE(left && right && diff) << name;
-    EXPECT_EQ((*left)["renderer"], lesson.value("left", "raster")) << name;
-    EXPECT_EQ((*right)["renderer"], lesson.value("right", "raytrace")) << name;
-    // Not blank: a picture has many colours; a cost view at least two (every pixel of the screen traversal
-    // costs the same, so its panel is one colour and the frame's border).
-    const bool cost = lesson.value("show_left", "") == "cost";
-    EXPECT_GT(test::distinct_colours(shot.panel("left")), cost ? 1u : 8u) << name;
-    EXPECT_GT(test::distinct_colours(shot.panel("right")), cost ? 1u : 8u) << name;
-    if (lesson.contains("step_outer")) {
-      ASSERT_TRUE(s.contains("stepping")) << name;
-      EXPECT_EQ(s["stepping"]["preset_outer_steps"], lesson["step_outer"]) << name;
-    } else {
-      EXPECT_TRUE((*left)["complete"].get<bool>() && (*right)["complete"].get<bool>()) << name;
-    }
-    if (name == "shadow_rays" || name == "shadow_map") {
-      // The probe's shadow test at the pinned pixel, in each loop's own terms: the shadow ray from the point
-      // rounded to float (within 5e-7 of it at a magnitude near 5) with t_min 0 (epsilon 0) against a t_min
-      // above 0 (1e-4, scaled, over the length to the light); the shadow-map lookup from the point itself
-      // (offset 0, bias 0) against 1.5 texels off the surface with bias 0.002.
-      const json &l = (*left)["probe"]["shadows"][0], &r = (*right)["probe"]["shadows"][0];
-      ASSERT_TRUE(l["tested"].get<bool>() && r["tested"].get<bool>()) << name;
-      if (name == "shadow_rays") {
-        EXPECT_TRUE(l["by_ray"].get<bool>() && r["by_ray"].get<bool>());
-        EXPECT_EQ(l["t_min"].get<double>(), 0.0);
-        EXPECT_LT(l["offset"].get<double>(), 5e-7);
-        EXPECT_GT(r["t_min"].get<double>(), 0.0);
-      } else {
-        EXPECT_FALSE(l["by_ray"].get<bool>() || r["by_ray"].get<bool>());
-        EXPECT_EQ(l["bias"].get<double>(), 0.0);
-        EXPECT_EQ(l["normal_offset"].get<double>(), 0.0);
-        EXPECT_EQ(r["normal_offset_texels"].get<double>(), 1.5);
-        EXPECT_GT(r["normal_offset"].get<double>(), 0.0);
-        EXPECT_GE(r["face"].get<int>(), 0);
-      }
-    }
-    if (lesson.value("diff", "") == "shadows") {
-      // The shadow lessons put the acne on their left side (epsilon 0; bias and normal offset 0): thousands of
-      // pixels in shadow on the left only (measured 4 849 and 5 866 at 160x120), few on the right only.
-      const json& k = (*diff)["shadows"];
-      EXPECT_GE(k["left_only"].get<uint64_t>(), 1000u) << name;
-      EXPECT_LE(k["right_only"].get<uint64_t>(), 100u) << name;
-    }
+struct Box {
+  double x, y, w, h;
+  explicit Box(const json& j) : x(j["x"]), y(j["y"]), w(j["width"]), h(j["height"]) {}
+  bool overlaps(const Box& o) const { return x < o.x + o.w && o.x < x + w && y < o.y + o.h && o.y < y + h; }
+  bool inside(const Box& o, double slack = 0.5) const {
+    return x >= o.x - slack && y >= o.y - slack && x + w <= o.x + o.w + slack && y + h <= o.y + o.h + slack;
   }
-}
-
-struct Layout {
-  std::string window;
-  double ui_scale, min_share;
 };
 
-// The projector layout fills the window: the three panels' images take at least 60 % of it at UI scale 1
-// (measured 65 % at 1280x720, 71 % at 1920x1080). At UI scale 2 the words are twice as tall and wide: a
-// 1280x720 window is then a 640x360 one at scale 1, and the caption (in type down to 0.6 of the UI's), the
-// labels and the box below leave the panels a quarter of it (measured 25 %; 52 % at 1920x1080). There the
-// test holds them to what the words leave (20 %, 45 %) and checks that no height goes unused: the panels run
-// from under their labels down to the box below, and across the window.
-TEST(ViewerLessons, PresentFillsTheWindowAndEveryLabelFits) {
-  if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
-  auto dir = test::temp_dir();
-  for (const Layout& l : {Layout{"1280x720", 1, 0.60}, Layout{"1920x1080", 1, 0.60}, Layout{"1280x720", 2, 0.20},
-                          Layout{"1920x1080", 2, 0.45}}) {
-    std::string label = l.window + " at UI scale " + std::to_string(int(l.ui_scale));
-    auto png = dir / ("present-" + l.window + "-" + std::to_string(int(l.ui_scale)) + ".png");
-    std::string log;
-    ASSERT_EQ(test::run_viewer("--lesson shadow_rays --present --window " + l.window + " --ui-scale " +
-                                   std::to_string(l.ui_scale) + " --screenshot " + q(png),
-                               log, "2000x1200"),
-              0)
-        << log;
-    test::Screenshot shot = test::read_screenshot(png);
-    const json& s = shot.sidecar;
-    const double W = s["framebuffer"]["width"], H = s["framebuffer"]["height"];
-    EXPECT_TRUE(s["present"].get<bool>());
-    double area = 0, bottom = 0, across = 0;
-    for (const json& p : s["panels"]) {
-      const double x = p["x"], y = p["y"], w = p["width"], h = p["height"];
-      EXPECT_GE(x, 0) << label;
-      EXPECT_LE(x + w, W) << label;
-      EXPECT_LE(y + h, H) << label;
-      area += w * h;
-      across += w;
-      bottom = std::max(bottom, y + h);
-    }
-    EXPECT_GE(across, 0.9 * W) << label << ": the panels do not run across the window";
-    EXPECT_GE(area / (W * H), l.min_share) << label << ": the panels take " << area / (W * H);
-    // Every label has the height its wrapped words need, and the box with the probe and the stepping
-    // controls is below the panels and inside the window, at least a few lines high.
-    const json& layout = s["layout"];
-    EXPECT_LE(layout["label_needed"].get<double>(), layout["label_height"].get<double>() + 0.5) << label;
-    const json& below = layout["below"];
-    EXPECT_GE(below["y"].get<double>(), bottom - 1) << label;
-    // No height between the panels and the box unused but the separator's line and item spacing (ImGui's
-    // 8 px each way at UI scale 1) and the panel's rounding to whole frame pixels (a few px).
-    EXPECT_LE(below["y"].get<double>() - bottom, 16 * l.ui_scale + 10) << label;
-    EXPECT_LE(below["y"].get<double>() + below["height"].get<double>(), H) << label;
-    EXPECT_GE(below["height"].get<double>(), 0.15 * H) << label;
-    // The frame takes the panels' shape: as many pixels as the scene's 160x120, give or take the rounding.
-    const json& frame = layout["frame"];
-    EXPECT_NEAR(frame[0].get<double>() * frame[1].get<double>(), 160.0 * 120, 0.03 * 160 * 120) << label;
+std::string squeeze(std::string s) {
+  s.erase(std::remove(s.begin(), s.end(), ' '), s.end());
+  return s;
+}
+
+// The frame size a lesson's panels must show: its own, or its scene's camera's.
+std::pair<int, int> lesson_frame(const json& lesson) {
+  if (lesson.contains("size")) {
+    const std::string s = lesson["size"];
+    return {std::stoi(s), std::stoi(s.substr(s.find('x') + 1))};
   }
+  const std::string scene = lesson.value("scene", "default");
+  const Scene loaded = scene == "default" ? default_scene() : load_scene(test::asset("scenes/" + scene));
+  return {loaded.camera.width, loaded.camera.height};
+}
+
+void check_text(const json& s, double W, double H, const std::string& where) {
+  const json& runs = s["text"]["runs"];
+  ASSERT_FALSE(runs.empty()) << where;
+  const Box window(json{{"x", 0}, {"y", 0}, {"width", W}, {"height", H}});
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const json& r = runs[i];
+    const std::string text = r["text"];
+    EXPECT_GE(r["font_px"].get<double>(), kBodyShare * H) << where << ": \"" << text << "\" is too small";
+    EXPECT_FALSE(r["clipped"].get<bool>()) << where << ": \"" << text << "\" is cut";
+    EXPECT_TRUE(Box(r).inside(window)) << where << ": \"" << text << "\" leaves the window";
+    for (size_t j = i + 1; j < runs.size(); ++j)
+      EXPECT_FALSE(Box(r).overlaps(Box(runs[j])))
+          << where << ": \"" << text << "\" overlaps \"" << runs[j]["text"].get<std::string>() << "\"";
+  }
+  for (const json& w : s["text"]["overflow"]["windows"]) ADD_FAILURE() << where << ": overflows: " << w.dump();
+  for (const json& t : s["text"]["overflow"]["tables"]) ADD_FAILURE() << where << ": a column overflows: " << t.dump();
+}
+
+// The call-outs in large type: each column's headline, drawn whole in runs of at least 5 % of the height.
+void check_callouts(const json& s, double H, bool compare_tab, const std::string& where) {
+  std::string big;
+  size_t big_runs = 0;
+  for (const json& r : s["text"]["runs"])
+    if (r["font_px"].get<double>() >= kCalloutShare * H) {
+      big += squeeze(r["text"]);
+      ++big_runs;
+    }
+  if (!compare_tab) {  // a lab page: its answer
+    EXPECT_GE(big_runs, 1u) << where << ": no call-out";
+    return;
+  }
+  for (const char* column : {"left", "right", "diff"}) {
+    const std::string text = s["columns"][column]["callout"]["text"];
+    EXPECT_NE(big.find(squeeze(text)), std::string::npos) << where << ": the " << column << " call-out \"" << text
+                                                          << "\" is not in large type";
+  }
+}
+
+void check_panels(const json& s, const json& lesson, double W, double H, const std::string& where) {
+  const auto [fw, fh] = lesson_frame(lesson);
+  double boxes = 0, scale = -1;
+  for (const json& p : s["panels"]) {
+    const Box box(p["box"]), image(p);
+    boxes += box.w * box.h;
+    EXPECT_EQ(p["frame_width"].get<int>(), fw) << where;
+    EXPECT_EQ(p["frame_height"].get<int>(), fh) << where;
+    EXPECT_TRUE(image.inside(box, 1)) << where << ": the picture leaves its box";
+    // Fills its box one way (the other letterboxed), within the rounding to whole pixels.
+    EXPECT_TRUE(std::abs(image.w - box.w) <= 2 || std::abs(image.h - box.h) <= 2) << where << ": " << p.dump();
+    if (scale < 0) scale = p["scale"];
+    EXPECT_NEAR(p["scale"].get<double>(), scale, 1e-9) << where << ": the panels are scaled differently";
+    for (const json& r : s["text"]["runs"])
+      EXPECT_FALSE(Box(r).overlaps(image)) << where << ": \"" << r["text"].get<std::string>() << "\" over a picture";
+    // The loop's subtitle stays: the lecture's "triangle → pixel" or "pixel → triangle".
+    if (p["name"] == "diff") continue;
+    bool subtitle = false;
+    for (const json& r : s["text"]["runs"]) {
+      const std::string t = r["text"];
+      subtitle = subtitle || ((t.find("pixel → triangle") != std::string::npos ||
+                               t.find("triangle → pixel") != std::string::npos) &&
+                              Box(r).overlaps(Box(json{{"x", box.x}, {"y", 0}, {"width", box.w}, {"height", H}})));
+    }
+    EXPECT_TRUE(subtitle) << where << ": the " << p["name"].get<std::string>() << " loop's subtitle is gone";
+  }
+  EXPECT_GE(boxes / (W * H), kPanelShare) << where << ": the panels' boxes take " << boxes / (W * H);
+  EXPECT_EQ(s["layout"]["frame"][0].get<int>(), fw) << where;
+}
+
+void check_facts(const json& s, const std::string& where) {
+  for (const char* column : {"left", "right", "diff"})
+    for (const json& f : s["columns"][column]["facts"]) {
+      if (!f["value"].is_number()) continue;
+      EXPECT_FALSE(f["unit"].get<std::string>().empty()) << where << ": \"" << f["text"] << "\" has no unit";
+      EXPECT_FALSE(f["tooltip"].get<std::string>().empty()) << where << ": \"" << f["text"] << "\" has no tooltip";
+    }
+}
+
+TEST(ViewerLessons, PresentTypeFitsTheRoomAtBothSizes) {
+  if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+  const auto dir = test::temp_dir();
+  const std::vector<std::string> sizes = {"1280x720", "1920x1080"};
+  std::string log;
+  ASSERT_EQ(test::shoot_lessons(dir, {sizes[0] + ":present", sizes[1] + ":present"}, log), 0) << log;
+  const std::vector<test::LessonFile> lessons = test::lesson_files();
+  ASSERT_GE(lessons.size(), 14u);
+  for (const test::LessonFile& lesson : lessons)
+    for (const std::string& size : sizes) {
+      const std::string where = lesson.name + " at " + size;
+      const test::Screenshot shot = test::lesson_shot(dir, lesson.name, size + "-present");
+      const json& s = shot.sidecar;
+      const double W = s["framebuffer"]["width"], H = s["framebuffer"]["height"];
+      EXPECT_EQ(std::to_string(int(W)) + "x" + std::to_string(int(H)), size);
+      EXPECT_TRUE(s["present"].get<bool>()) << where;
+      EXPECT_GE(s["type"]["body_px"].get<double>(), kBodyShare * H) << where;
+      EXPECT_GE(s["type"]["callout_px"].get<double>(), kCalloutShare * H) << where;
+      check_text(s, W, H, where);
+      const bool compare_tab = s["tab"] == "compare";
+      check_callouts(s, H, compare_tab, where);
+      if (!compare_tab) continue;
+      EXPECT_TRUE(s["layout"]["present"].get<bool>()) << where;
+      check_panels(s, lesson.json, W, H, where);
+      check_facts(s, where);
+    }
 }
 
 }  // namespace

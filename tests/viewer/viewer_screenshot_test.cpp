@@ -13,6 +13,7 @@
 #include "raytrace/raytrace_cursors.h"
 #include "renderers/renderers.h"
 #include "support/test_support.h"
+#include "viewer/drawn_pixels.h"
 #include "viewer/viewer_test_util.h"
 
 namespace rastray {
@@ -113,7 +114,10 @@ TEST_F(ViewerScreenshot, StepOuterShowsTheCursorsPartialFrame) {
   fast->advance(StepUnit::Outer, steps);
   auto naive = raytrace::make_naive_cursor(scene, options);
   naive->advance(StepUnit::Outer, steps);
+  // The pixels the loops have not reached yet are drawn as "not yet drawn" (a checker of two slate tones).
   Image8 want_left = encode_srgb(fast->frame()), want_right = encode_srgb(naive->frame());
+  viewer::paint_not_drawn(want_left, viewer::drawn_pixels(*fast));
+  viewer::paint_not_drawn(want_right, viewer::drawn_pixels(*naive));
   Image8 left = shot.panel("left"), right = shot.panel("right");
   // The current pixel and primitive are drawn over the frame: leave those pixels out.
   std::vector<bool> mask_left = test::overlay_mask(shot.sidecar["panels"][0]);
@@ -126,24 +130,37 @@ TEST_F(ViewerScreenshot, StepOuterShowsTheCursorsPartialFrame) {
   EXPECT_GE(l.identical_fraction, kMinIdentical);
   EXPECT_LE(r.max_difference, kMaxLevels);
   EXPECT_GE(r.identical_fraction, kMinIdentical);
-  // And it is partial: the rows below the cursor are still the background, the rows above are not.
+  // And it is partial: every pixel below the cursor is "not yet drawn", and the diff panel shows them so too
+  // (both loops are at the same pixel) instead of calling them a disagreement; the rows above are drawn.
   Image8 background(
       width, height,
       glm::u8vec3(srgb_encode(scene.background.r), srgb_encode(scene.background.g), srgb_encode(scene.background.b)));
-  size_t painted_below = 0, painted_above = 0, expected_above = 0;
+  const Image8 diff = shot.frame("diff");
+  std::vector<bool> mask_diff = test::overlay_mask(shot.sidecar["panels"][2]);
+  auto not_drawn = [](glm::u8vec3 c) { return c == viewer::kNotDrawnColour || c == viewer::kNotDrawnColour2; };
+  size_t below = 0, unreached_below = 0, diff_unreached = 0, painted_above = 0, expected_above = 0;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      if (mask_left[size_t(y) * width + x]) continue;
-      bool painted = left.get(x, y) != background.get(x, y);
-      if (y > 51) painted_below += painted;
+      if (mask_left[size_t(y) * width + x] || mask_diff[size_t(y) * width + x]) continue;
+      if (y > 51) {
+        ++below;
+        unreached_below += not_drawn(left.get(x, y));
+        diff_unreached += not_drawn(diff.get(x, y));
+      }
       if (y < 50) {
-        painted_above += painted;
+        painted_above += left.get(x, y) != background.get(x, y);
         expected_above += want_left.get(x, y) != background.get(x, y);
       }
     }
-  EXPECT_EQ(painted_below, 0u);
+  EXPECT_GT(below, 0u);
+  EXPECT_EQ(unreached_below, below);
+  EXPECT_EQ(diff_unreached, below);
   EXPECT_GT(expected_above, 500u);  // the top rows do show geometry (the torus, the floor's far edge)
   EXPECT_EQ(painted_above, expected_above);
+  // The diff's counts are of the pixels both loops have drawn: the first `steps` of the scan.
+  const nlohmann::json& numbers = shot.sidecar["numbers"]["values"];
+  EXPECT_EQ(numbers["diff.drawn"].get<uint64_t>(), steps);
+  EXPECT_EQ(numbers["diff.coverage_mismatch"].get<uint64_t>(), 0u);
 }
 
 TEST(ViewerCli, AMissingSceneIsBadInputBeforeAnyWindow) {
