@@ -214,7 +214,10 @@ nlohmann::json summary_json(const CompareArgs& a, const CompareResult& r) {
 nlohmann::json write_outputs(const CompareArgs& a, CompareResult& r) {
   const std::filesystem::path out(a.out);
   auto write_start = std::chrono::steady_clock::now();
-  OutputSet set(out / ".rastray-compare.files");
+  const std::vector<std::string> ours = compare_files(true);  // what a compare writes, or an earlier one wrote
+  OutputSet set(r.scene.input_files, {out / ".rastray-compare.files", [ours](const std::string& name) {
+                                        return std::find(ours.begin(), ours.end(), name) != ours.end();
+                                      }});
   set.create_folder(out);
   add_images(a, r, set);
   r.write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
@@ -314,7 +317,7 @@ int run_compare(CompareArgs& a) {
   renderer_named(a.right);
   check_three_way(a);
   CompareResult r;
-  r.scene = load_scene_for(a.scene, a.common.size, r.load_s);
+  r.scene = load_scene_for(a.scene, a.common.size, r.load_s, a.common.render.memory);
   refuse_folder_onto_input("--out", a.out, compare_files(a.three_way), r.scene.input_files);
   check_output_dir(a.out);
   render_and_compare(a, r);

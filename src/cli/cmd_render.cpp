@@ -48,13 +48,13 @@ int run_render(RenderArgs& a) {
   if (!a.depth.empty()) check_output_file(a.depth);
   if (!a.cost.empty()) check_output_file(a.cost);
   double load_s = 0;
-  Scene scene = load_scene_for(a.scene, a.common.size, load_s);
+  Scene scene = load_scene_for(a.scene, a.common.size, load_s, a.common.render.memory);
   refuse_output_onto_input("--out", a.out, scene.input_files);
   refuse_output_onto_input("--depth", a.depth, scene.input_files);
   refuse_output_onto_input("--cost", a.cost, scene.input_files);
   progress("rendering: " + a.renderer);
   RenderRun run = render_with(a.renderer, scene, a.common.render);
-  OutputSet set;  // the image and its depth: both new, or (a full disk, Ctrl-C) both as they were
+  OutputSet set(scene.input_files);  // the image and its depth: both new, or (a full disk, Ctrl-C) both as they were
   set.add(out, png_bytes(encode_srgb(run.frame)));
   if (!a.depth.empty()) set.add(a.depth, depth_bytes(a.depth, depth_image(run.frame)));
   if (!a.cost.empty()) set.add(a.cost, png_bytes(cost_picture(run)));
