@@ -186,6 +186,11 @@ nlohmann::json cost_json(const CostMap& cost) {
     CostFigures f = cost_figures(counts);
     j[std::string(kCostKindNames[size_t(k)])] = {{"mean", f.mean}, {"p99", f.p99}, {"max", f.max}, {"total", f.total}};
   }
+  // Every kind added up per pixel: what {left,right}_cost.png and the viewer's cost view show.
+  if (cost.recorded()) {
+    const CostFigures all = cost_figures(total_cost(cost));
+    j["all_kinds"] = {{"mean", all.mean}, {"p99", all.p99}, {"max", all.max}, {"total", all.total}};
+  }
   const Counters& e = cost.elsewhere;
   j["elsewhere"] = {{"intersection_tests", e.intersection_tests},
                     {"depth_tests", e.depth_tests_passed + e.depth_tests_failed},

@@ -5,6 +5,7 @@
 
 #include "compare/mismatch.h"
 #include "renderers/loop_cursors.h"
+#include "viewer/cli_equivalent.h"
 #include "viewer/compare_tab.h"
 #include "viewer/panel_facts.h"
 
@@ -150,7 +151,24 @@ nlohmann::json CompareTab::describe() const {
                      {"height", c.height}};
   }
   if (stepping_) out["stepping"] = stepping_json();
+  out["cli"] = cli_json();
   return out;
+}
+
+// The command line that gives these frames' numbers (cli_equivalent.h).
+nlohmann::json CompareTab::cli_json() const {
+  CliState s;
+  s.scene = scene_.catalog().entries()[scene_.current()].path;
+  const FrameBuffer* f = stepping_ && stepping_->cursor(0) ? &stepping_->cursor(0)->frame() : panels_[0]->frame();
+  s.frame = f ? glm::ivec2(f->width, f->height) : frame_size();
+  for (int side = 0; side < 2; ++side) {
+    // The options the frames were rendered with (while stepping: the cursors', the settings').
+    s.options[size_t(side)] = stepping_ ? settings_.options[size_t(side)] : panels_[side]->result().options;
+    s.renderers[size_t(side)] = stepping_ ? stepping_->renderer(side) : panels_[side]->result().renderer;
+    const LoopCursor* c = stepping_ ? stepping_->cursor(side) : nullptr;
+    if (c) s.cursor[size_t(side)] = std::make_pair(c->position().outer, c->position().inner);
+  }
+  return cli_equivalent(s);
 }
 
 // Every number the three columns hold (drawn or not, in either layout: the same facts), keyed as the facts

@@ -108,6 +108,7 @@ class CompareTab {
   void describe_diff(nlohmann::json& p) const;
   nlohmann::json stepping_json() const;
   nlohmann::json numbers_json() const;
+  nlohmann::json cli_json() const;
   void draw_referee_probe() const;
   float panel_scale(float avail_w, float avail_h, int w, int h) const;
   // The frame size the loops render at: the chosen one (0: the scene's), the same in every layout.

@@ -1,12 +1,18 @@
 // Every lesson shot by one viewer run (`--lesson all --screenshot-layouts ...`): the same state in each
-// layout, rendered once. The lessons' own files, in order, and each shot's PNG and sidecar.
+// layout, rendered once, and kept for the next test of the same build. The lessons' own files, in order,
+// and each shot's PNG and sidecar.
 #pragma once
 #include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,6 +47,50 @@ inline int shoot_lessons(const std::filesystem::path& dir, const std::vector<std
   for (const std::string& l : layouts) list += (list.empty() ? "" : ",") + l;
   return run_viewer("--lesson all --screenshot \"" + (dir / "l.png").string() + "\" --screenshot-layouts " + list, log,
                     "2000x1200");
+}
+
+// Every lesson in the four layouts the tests look at (1280x720 and 1920x1080, normal and present), shot
+// once for all the tests of a build: the shots are kept in build/test_output/lesson_shots with a stamp of
+// what made them (the rastray binary and every file under assets/), and a test finding them stale shoots
+// them again. A lock file makes a second test process (ctest -j) wait for the first one's shots.
+inline const std::vector<std::string> kLessonLayouts = {"1280x720", "1280x720:present", "1920x1080",
+                                                        "1920x1080:present"};
+
+inline std::string lesson_shots_stamp() {
+  auto stamp_of = [](const std::filesystem::path& f) {
+    return f.string() + " " + std::to_string(std::filesystem::file_size(f)) + " " +
+           std::to_string(std::filesystem::last_write_time(f).time_since_epoch().count()) + "\n";
+  };
+  std::vector<std::string> lines = {stamp_of(RASTRAY_CLI)};
+  for (const auto& e : std::filesystem::recursive_directory_iterator(asset("")))
+    if (e.is_regular_file()) lines.push_back(stamp_of(e.path()));
+  std::sort(lines.begin(), lines.end());
+  std::string out;
+  for (const std::string& l : lines) out += l;
+  return out;
+}
+
+// The folder of the shots (l-NAME-WxH[-present].png and .json); fails the test if the viewer failed.
+inline std::filesystem::path shared_lesson_shots() {
+  const auto dir = std::filesystem::path(RASTRAY_BINARY_DIR) / "test_output" / "lesson_shots";
+  std::filesystem::create_directories(dir);
+  const int lock = ::open((dir / "lock").c_str(), O_CREAT | O_RDWR, 0644);
+  EXPECT_GE(lock, 0);
+  ::flock(lock, LOCK_EX);
+  const std::string stamp = lesson_shots_stamp();
+  std::stringstream old;
+  old << std::ifstream(dir / "stamp").rdbuf();
+  if (old.str() != stamp) {
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().filename() != "lock") std::filesystem::remove_all(e.path());
+    std::string log;
+    const int status = shoot_lessons(dir, kLessonLayouts, log);
+    EXPECT_EQ(status, 0) << log;
+    if (status == 0) std::ofstream(dir / "stamp") << stamp;
+  }
+  ::flock(lock, LOCK_UN);
+  ::close(lock);
+  return dir;
 }
 
 // The shot of lesson `name` in `layout` ("1280x720", "1280x720-present", ...).

@@ -1,5 +1,6 @@
-// The projector layout of every lesson in a real X server, at 1280x720 and 1920x1080 (one viewer run for
-// both: `--lesson all --screenshot-layouts 1280x720:present,1920x1080:present`). The checks read the geometry
+// Every lesson in a real X server, at 1280x720 and 1920x1080, in the normal and the projector layout (one
+// viewer run for the four, `--lesson all --screenshot-layouts ...`, shared by both tests). The first test
+// reads the projector layout's geometry
 // the viewer reports in the sidecar (every run of text drawn with its rectangle, its font's pixel height and
 // whether it was cut; every window or column whose content overflowed; every panel's box and picture), not
 // the pixels:
@@ -10,9 +11,11 @@
 //     the scene's size), scaled alike and filling its box one way;
 //   - the loops' subtitles ("triangle → pixel", "pixel → triangle") kept, and every figure with a number
 //     given a unit and a sentence saying what it counts.
+// The second holds the numbers: the same in all four layouts, and the command line's (lesson_numbers.h).
 #include <gtest/gtest.h>
 
 #include "common/scene/load/scene_loader.h"
+#include "viewer/lesson_numbers.h"
 #include "viewer/lesson_shots.h"
 
 namespace rastray {
@@ -79,8 +82,8 @@ void check_callouts(const json& s, double H, bool compare_tab, const std::string
   }
   for (const char* column : {"left", "right", "diff"}) {
     const std::string text = s["columns"][column]["callout"]["text"];
-    EXPECT_NE(big.find(squeeze(text)), std::string::npos) << where << ": the " << column << " call-out \"" << text
-                                                          << "\" is not in large type";
+    EXPECT_NE(big.find(squeeze(text)), std::string::npos)
+        << where << ": the " << column << " call-out \"" << text << "\" is not in large type";
   }
 }
 
@@ -104,9 +107,10 @@ void check_panels(const json& s, const json& lesson, double W, double H, const s
     bool subtitle = false;
     for (const json& r : s["text"]["runs"]) {
       const std::string t = r["text"];
-      subtitle = subtitle || ((t.find("pixel → triangle") != std::string::npos ||
-                               t.find("triangle → pixel") != std::string::npos) &&
-                              Box(r).overlaps(Box(json{{"x", box.x}, {"y", 0}, {"width", box.w}, {"height", H}})));
+      subtitle =
+          subtitle ||
+          ((t.find("pixel → triangle") != std::string::npos || t.find("triangle → pixel") != std::string::npos) &&
+           Box(r).overlaps(Box(json{{"x", box.x}, {"y", 0}, {"width", box.w}, {"height", H}})));
     }
     EXPECT_TRUE(subtitle) << where << ": the " << p["name"].get<std::string>() << " loop's subtitle is gone";
   }
@@ -125,10 +129,8 @@ void check_facts(const json& s, const std::string& where) {
 
 TEST(ViewerLessons, PresentTypeFitsTheRoomAtBothSizes) {
   if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
-  const auto dir = test::temp_dir();
+  const auto dir = test::shared_lesson_shots();
   const std::vector<std::string> sizes = {"1280x720", "1920x1080"};
-  std::string log;
-  ASSERT_EQ(test::shoot_lessons(dir, {sizes[0] + ":present", sizes[1] + ":present"}, log), 0) << log;
   const std::vector<test::LessonFile> lessons = test::lesson_files();
   ASSERT_GE(lessons.size(), 14u);
   for (const test::LessonFile& lesson : lessons)
@@ -149,6 +151,56 @@ TEST(ViewerLessons, PresentTypeFitsTheRoomAtBothSizes) {
       check_panels(s, lesson.json, W, H, where);
       check_facts(s, where);
     }
+}
+
+// What a shot says, with what only the layout changes left out: where things are, which facts were drawn,
+// and where the probe's facts are (in the columns in the projector layout, in the readout below the panels
+// in the normal one; their numbers are in "values" in both).
+json numbers_of(const json& s) {
+  json columns = s["columns"];
+  for (auto& [name, column] : columns.items()) {
+    json facts = json::array();
+    for (json f : column["facts"]) {
+      f.erase("drawn");
+      if (f["key"].get<std::string>().find(".probe.") == std::string::npos) facts.push_back(f);
+    }
+    column["facts"] = facts;
+  }
+  json referee = s["panels"][2].value("referee", json());
+  if (!referee.is_null()) referee.erase("seconds");
+  return {{"values", s["numbers"]["values"]},
+          {"columns", columns},
+          {"frame", s["layout"]["frame"]},
+          {"cli", s["cli"]},
+          {"camera", s["camera"]},
+          {"report", s["panels"][2].value("report", json())},
+          {"referee", referee}};
+}
+
+// The projector never changes a number: every count, verdict and call-out of every lesson is the same in the
+// normal and the projector layout at 1280x720 and 1920x1080 (one render, four layouts), and each is the
+// number `rastray compare` (or `rastray step`, for a lesson stopped mid-loop) gives with the lesson's settings.
+TEST(ViewerLessons, NumbersAreTheSameInEveryLayoutAndAreTheClis) {
+  if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+  const auto dir = test::shared_lesson_shots();
+  const auto cli_dir = test::temp_dir();
+  size_t lessons_compared = 0;
+  for (const test::LessonFile& lesson : test::lesson_files()) {
+    const test::Screenshot first = test::lesson_shot(dir, lesson.name, "1280x720");
+    if (first.sidecar["tab"] != "compare") continue;  // a lab page: lab_test holds its numbers to the library
+    const json want = numbers_of(first.sidecar);
+    ASSERT_FALSE(want["values"].empty()) << lesson.name;
+    for (const std::string& layout : {"1280x720-present", "1920x1080", "1920x1080-present"}) {
+      const json got = numbers_of(test::lesson_shot(dir, lesson.name, layout).sidecar);
+      for (const auto& [part, value] : want.items())
+        EXPECT_EQ(got[part], value) << lesson.name << " at " << layout << ": the " << part << " changed";
+    }
+    const size_t compared = test::expect_numbers_are_the_clis(first.sidecar, cli_dir, lesson.name);
+    EXPECT_GE(compared, 4u) << lesson.name << ": too few numbers held to the command line";
+    std::printf("%s: %zu numbers, the command line's\n", lesson.name.c_str(), compared);
+    ++lessons_compared;
+  }
+  EXPECT_GE(lessons_compared, 10u);
 }
 
 }  // namespace
