@@ -164,8 +164,10 @@ void write_outputs(const AccuracyArgs& a, AccuracyResult& r) {
   set.add(out / "accuracy.csv", r.csv);
   r.plots = gnuplot_available();
   if (r.plots) {
+    PlotAxes axes;
+    axes.time_label = run_time_label(a.threads);  // the threads the variants were timed with
     plot_accuracy(set, out / "accuracy.png", r.points,
-                  "rastray accuracy: " + r.report["scene"].get<std::string>() + " at " + a.size);
+                  "rastray accuracy: " + r.report["scene"].get<std::string>() + " at " + a.size, axes);
     plot_sweep(set, out / "accuracy_tolerance.png", r.eps_points, r.bias_points);
   }
   set.commit();

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/input_identity.h"
 #include "cli/output_dir.h"
+#include "cli/scene_words.h"
 #include "common/image/compose.h"
 #include "common/shading/option_settings.h"
 #include "common/image/cost_image.h"
@@ -291,10 +292,9 @@ void print_report(const CompareArgs& a, const CompareResult& r, const std::strin
     for (size_t v = 1; v < size_t(Verdict::Count); ++v)
       if (by[v]) std::printf(" %s %llu", kVerdictNames[v], (unsigned long long)by[v]);
   }
-  std::printf("\n  skipped: ");
-  auto skipped = skipped_stages(scene.features());
-  for (size_t i = 0; i < skipped.size(); ++i) std::printf("%s%s", i ? "; " : "", skipped[i].c_str());
-  std::printf("%s\n", skipped.empty() ? "nothing" : "");
+  // What the scene has, and the stages left out because it has nothing for them (a mesh torus is triangles).
+  std::printf("\n  the scene has: %s\n", scene_has_words(scene).c_str());
+  std::printf("  left out: %s\n", left_out_words(scene).c_str());
   if (a.three_way)
     std::printf(
         "wrote %s/{left,right,gl}.png, {left,right,gl}_depth.pfm, {left,right}_cost.png, depth_diff.png, "

@@ -261,7 +261,7 @@ int run_roots(const RootsArgs& a) {
     axes.right_label = "pixels hit on one side only (fraction of pixels; 1e-7: none)";
     axes.left_floor = 1e-17;
     axes.left_label = "depth error, mean relative to the double-double reference (1e-17: none)";
-    axes.time_label = "run time of the shapes alone (ms, " + std::to_string(a.threads) + " threads)";
+    axes.time_label = run_time_label(a.threads, "run time of the shapes alone", false);
     plot_accuracy(set, out / "roots.png", r.points,
                   "root finding or tessellate: " + report["scene"].get<std::string>() + " at " + a.size, axes);
   }

@@ -1,5 +1,7 @@
 #include "cli/accuracy/timing.h"
 
+#include "common/util/parallel.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -63,6 +65,13 @@ std::vector<TimeRange> interleaved_times(size_t count, const std::function<doubl
   std::vector<TimeRange> ranges;
   for (const auto& s : seconds) ranges.push_back(time_range(s));
   return ranges;
+}
+
+std::string run_time_label(int requested, const std::string& what, bool median) {
+  const int threads = resolve_threads(requested);
+  return what + " (ms, " + std::to_string(threads) + (threads == 1 ? " thread" : " threads") +
+         (requested == 0 ? ", all cores" : "") +
+         (median ? "; median, bar: interquartile range of interleaved runs)" : ")");
 }
 
 }  // namespace rastray::cli

@@ -26,6 +26,10 @@ struct TimingRule {
   double budget_s = 20;
 };
 
+// The time axis's words with the threads the runs had (`requested` as --threads gives it, 0: all cores):
+// "run time (ms, 1 thread; median, ...)". `what` is what was timed ("run time", "run time of the shapes alone").
+std::string run_time_label(int requested, const std::string& what = "run time", bool median = true);
+
 // The rule in words, for the report: "median of interleaved rounds until ...".
 std::string timing_rule_words(const TimingRule& rule);
 
