@@ -205,3 +205,29 @@ TEST(ViewerLessons, NumbersAreTheSameInEveryLayoutAndAreTheClis) {
 
 }  // namespace
 }  // namespace rastray
+
+namespace rastray {
+namespace {
+
+// `rastray view --present` without a lesson presents (it used to open the normal layout, so P had to be
+// pressed twice: once to undo the flag nothing had applied, once to present): the built-in scene in the
+// projector layout, at the frame size it was given, in the room's type.
+TEST(ViewerLessons, PresentWorksWithoutALesson) {
+  if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+  const auto png = test::temp_dir() / "present.png";
+  std::string log;
+  ASSERT_EQ(test::run_viewer("--present --size 160x120 --window 1280x720 --screenshot \"" + png.string() + "\"", log,
+                             "2000x1200"),
+            0)
+      << log;
+  const json s = test::read_screenshot(png).sidecar;
+  EXPECT_TRUE(s["present"].get<bool>());
+  EXPECT_TRUE(s["layout"]["present"].get<bool>());
+  EXPECT_EQ(s["layout"]["frame"], json({160, 120}));
+  const double H = s["framebuffer"]["height"];
+  EXPECT_GE(s["type"]["body_px"].get<double>(), kBodyShare * H);
+  check_text(s, s["framebuffer"]["width"], H, "--present alone");
+}
+
+}  // namespace
+}  // namespace rastray
