@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmp-dev libmpfr-dev libboost-dev
   libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth
+  fonts-dejavu-core fonts-dejavu-extra
   libosmesa6-dev
   libembree-dev libtbb-dev
   gnuplot-nox

@@ -252,6 +252,10 @@ Fact diff_callout(const DiffFactsInput& in) {
     if (!report) return {"", "…"};
     differ = report->coverage_mismatch + report->prim_mismatch;
   }
+  // While stepping, before the two loops share a drawn pixel there is nothing to compare, not agreement.
+  if (in.drawn == 0)
+    return {"diff.callout.differ", "no pixel drawn by both yet", "px",
+            "while stepping the diff compares only the pixels both loops have drawn: none yet", 0};
   return {"diff.callout.differ", differ == 0 ? "no pixel differs" : thousands(differ) + " px differ", "px",
           in.settings.mode == DiffMode::Referee ? "pixels the exact referee gives a class: the two sides differ there"
                                                 : "pixels where the two loops show different primitives (or one none)",

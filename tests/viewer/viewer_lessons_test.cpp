@@ -143,6 +143,8 @@ TEST(ViewerLessons, PresentTypeFitsTheRoomAtBothSizes) {
       EXPECT_TRUE(s["present"].get<bool>()) << where;
       EXPECT_GE(s["type"]["body_px"].get<double>(), kBodyShare * H) << where;
       EXPECT_GE(s["type"]["callout_px"].get<double>(), kCalloutShare * H) << where;
+      EXPECT_NE(s["type"]["font"], "ProggyClean (built in)")
+          << where << ": no TrueType font, the bitmap one scaled (apt-get install fonts-dejavu-core fonts-dejavu-extra)";
       check_text(s, W, H, where);
       const bool compare_tab = s["tab"] == "compare";
       check_callouts(s, H, compare_tab, where);
@@ -195,6 +197,9 @@ TEST(ViewerLessons, NumbersAreTheSameInEveryLayoutAndAreTheClis) {
       for (const auto& [part, value] : want.items())
         EXPECT_EQ(got[part], value) << lesson.name << " at " << layout << ": the " << part << " changed";
     }
+    // Stopped where the two loops share no drawn pixel yet (loop_inversion): nothing compared is not agreement.
+    if (want["values"].value("diff.drawn", -1) == 0)
+      EXPECT_EQ(want["columns"]["diff"]["callout"]["text"], "no pixel drawn by both yet") << lesson.name;
     const size_t compared = test::expect_numbers_are_the_clis(first.sidecar, cli_dir, lesson.name);
     EXPECT_GE(compared, 4u) << lesson.name << ": too few numbers held to the command line";
     std::printf("%s: %zu numbers, the command line's\n", lesson.name.c_str(), compared);
