@@ -13,11 +13,11 @@
 namespace rastray::viewer {
 
 struct Fact {
-  std::string key;  // the sidecar's name for the number ("left.covered"); empty: words without a number
-  std::string text;  // what is drawn: "covered 11 919 px"
-  std::string unit;  // "px", "tests", "ms", ... (every fact with a number has one)
-  std::string tooltip;  // what it counts, in a sentence
-  nlohmann::json value;  // the number, exact (null: words only)
+  std::string key = {};  // the sidecar's name for the number ("left.covered"); empty: words without a number
+  std::string text = {};  // what is drawn: "covered 11 919 px"
+  std::string unit = {};  // "px", "tests", "ms", ... (every fact with a number has one)
+  std::string tooltip = {};  // what it counts, in a sentence
+  nlohmann::json value = nullptr;  // the number, exact (null: words only)
   ImU32 colour = 0;  // 0: the text colour
   ImU32 swatch = 0;  // != 0: a colour square before the words (an entry of a colour key)
   bool dim = false;  // a secondary line (timings, notes)
