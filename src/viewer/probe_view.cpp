@@ -66,8 +66,9 @@ void ray(const RayProbe& r, const Scene* scene, bool bvh) {
     ImGui::TextUnformatted("the ray hits nothing between near and far");
   }
   if (bvh)
-    ImGui::Text("tested %llu primitives, %llu BVH nodes", (unsigned long long)r.primitives_tested,
-                (unsigned long long)r.nodes_visited);
+    // The render's own walk: its 8-wide nodes, fewer than the binary boxes the structure overlay draws.
+    ImGui::Text("tested %llu primitives in %llu nodes of the 8-wide BVH (the render's path)",
+                (unsigned long long)r.primitives_tested, (unsigned long long)r.nodes_visited);
   else
     ImGui::Text("tested %llu primitives (every one)", (unsigned long long)r.primitives_tested);
 }
@@ -104,6 +105,7 @@ void draw_probe(const PixelProbe& p, const Scene* scene, ImFont* mono) {
   ImGui::SameLine();
   ImGui::TextWrapped(" %s  pixel (%d, %d)", p.renderer.c_str(), p.x, p.y);
   ImGui::PushFont(mono);
+  ImGui::PushTextWrapPos(0.0f);  // every line wraps in its column: nothing cut at 1280x720
   glm::u8vec3 c(srgb_encode(p.color.r), srgb_encode(p.color.g), srgb_encode(p.color.b));
   if (p.prim == kNoPrim)
     ImGui::Text("frame: miss   colour %d %d %d", c.r, c.g, c.b);
@@ -115,6 +117,7 @@ void draw_probe(const PixelProbe& p, const Scene* scene, ImFont* mono) {
   std::string cost = cost_words(p);
   if (!cost.empty()) ImGui::TextWrapped("cost: %s", cost.c_str());
   if (!p.note.empty()) ImGui::TextDisabled("%s", p.note.c_str());
+  ImGui::PopTextWrapPos();
   ImGui::PopFont();
 }
 
