@@ -64,6 +64,33 @@ Fact number(const std::string& key, const std::string& words, uint64_t v, const 
 }
 
 std::string rounded(double v) { return thousands(uint64_t(std::llround(std::max(v, 0.0)))); }
+
+// The cost view's lines: what is counted, the colour bar on the scale both panels share, then the figures
+// (the headline has them).
+void add_cost_facts(const LoopFactsInput& in, const std::string& p, FactList& out) {
+  if (in.frame->cost.recorded()) {
+    const std::string what = total_cost_words(in.frame->cost);
+    out.push_back(fact_line({"", "per pixel: " + what + ", log scale", "", "what the colours count"}, 1));
+    FactLine bar;
+    bar.priority = 1;
+    bar.custom_height = colour_bar_height();
+    const uint32_t scale = in.cost_scale;
+    bar.custom = [scale](float width) { draw_cost_bar(scale, width); };
+    out.push_back(bar);
+    out.push_back(
+        fact_line({p + "cost.scale", "one colour scale for both: 0 to " + thousands(in.cost_scale), "per pixel",
+                   "the colour scale's top, the larger of the two panels' maxima", in.cost_scale},
+                  2));
+    FactLine cost;
+    cost.priority = 4;
+    cost.items.push_back({p + "cost.mean", "mean " + rounded(in.cost_mean) + " per pixel", "per pixel",
+                          "per pixel, " + what + ", averaged over the frame", in.cost_mean});
+    cost.items.push_back(number(p + "cost.max", "max", in.cost_max, "per pixel", "the costliest pixel's " + what));
+    out.push_back(cost);
+  } else {
+    out.push_back(fact_line({"", "no cost map: this loop records none (or its frame is still coming)"}, 1));
+  }
+}
 }  // namespace
 
 std::string side_prefix(int side) { return side == 0 ? "left." : "right."; }
@@ -112,29 +139,7 @@ FactList loop_facts(const LoopFactsInput& in) {
                                  "a covered pixel behind what the z-buffer held: dropped"));
     out.push_back(depth);
   }
-  if (in.cost_view && f->cost.recorded()) {
-    // What is counted, the colour bar on the scale both panels share, then the figures (the headline has them).
-    const std::string what = total_cost_words(f->cost);
-    out.push_back(fact_line({"", "per pixel: " + what + ", log scale", "", "what the colours count"}, 1));
-    FactLine bar;
-    bar.priority = 1;
-    bar.custom_height = colour_bar_height();
-    const uint32_t scale = in.cost_scale;
-    bar.custom = [scale](float width) { draw_cost_bar(scale, width); };
-    out.push_back(bar);
-    out.push_back(
-        fact_line({p + "cost.scale", "one colour scale for both: 0 to " + thousands(in.cost_scale), "per pixel",
-                   "the colour scale's top, the larger of the two panels' maxima", in.cost_scale},
-                  2));
-    FactLine cost;
-    cost.priority = 4;
-    cost.items.push_back({p + "cost.mean", "mean " + rounded(in.cost_mean) + " per pixel", "per pixel",
-                          "per pixel, " + what + ", averaged over the frame", in.cost_mean});
-    cost.items.push_back(number(p + "cost.max", "max", in.cost_max, "per pixel", "the costliest pixel's " + what));
-    out.push_back(cost);
-  } else if (in.cost_view) {
-    out.push_back(fact_line({"", "no cost map: this loop records none (or its frame is still coming)"}, 1));
-  }
+  if (in.cost_view) add_cost_facts(in, p, out);
   if (in.complete && f->stages.size() > 1) {
     FactLine stages;
     stages.priority = 6;

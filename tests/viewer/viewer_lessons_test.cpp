@@ -144,7 +144,8 @@ TEST(ViewerLessons, PresentTypeFitsTheRoomAtBothSizes) {
       EXPECT_GE(s["type"]["body_px"].get<double>(), kBodyShare * H) << where;
       EXPECT_GE(s["type"]["callout_px"].get<double>(), kCalloutShare * H) << where;
       EXPECT_NE(s["type"]["font"], "ProggyClean (built in)")
-          << where << ": no TrueType font, the bitmap one scaled (apt-get install fonts-dejavu-core fonts-dejavu-extra)";
+          << where
+          << ": no TrueType font, the bitmap one scaled (apt-get install fonts-dejavu-core fonts-dejavu-extra)";
       check_text(s, W, H, where);
       const bool compare_tab = s["tab"] == "compare";
       check_callouts(s, H, compare_tab, where);
@@ -196,6 +197,14 @@ TEST(ViewerLessons, NumbersAreTheSameInEveryLayoutAndAreTheClis) {
       const json got = numbers_of(test::lesson_shot(dir, lesson.name, layout).sidecar);
       for (const auto& [part, value] : want.items())
         EXPECT_EQ(got[part], value) << lesson.name << " at " << layout << ": the " << part << " changed";
+    }
+    // Cost views share one scale, the larger maximum (as compare's two cost images), so a colour is the same
+    // work on both sides (acceleration, culling).
+    const json& v = want["values"];
+    if (v.contains("left.cost.scale") && v.contains("right.cost.scale")) {
+      const uint64_t top = std::max(v["left.cost.max"].get<uint64_t>(), v["right.cost.max"].get<uint64_t>());
+      EXPECT_EQ(v["left.cost.scale"].get<uint64_t>(), top) << lesson.name;
+      EXPECT_EQ(v["right.cost.scale"].get<uint64_t>(), top) << lesson.name;
     }
     // Stopped where the two loops share no drawn pixel yet (loop_inversion): nothing compared is not agreement.
     if (want["values"].value("diff.drawn", -1) == 0)
