@@ -1,6 +1,7 @@
 // The diff panel's facts: its colour key (swatches and bars), the mismatch counts of compare/diff.h, the
 // exact referee's classes and verdicts (all of them, and by kind of disagreement: compare's referee_by_kind
 // and depth_mismatch), and the shadow mode's counts.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -101,19 +102,20 @@ void add_referee(const DiffFactsInput& in, FactList& out) {
     return;
   }
   const MismatchReport& r = judged->report;
-  FactLine classes;
-  classes.priority = 2;
+  // The colour key, a line per class, the largest first: where room is short (the projector's column) the
+  // key to the picture's main colour is kept with the verdicts, the smaller classes after them.
+  std::vector<size_t> present;
   for (size_t c = 1; c < size_t(MismatchClass::Count); ++c)
-    if (r.count[c]) {
-      Fact f = pixels(std::string("diff.referee.class.") + kMismatchNames[c], class_words(MismatchClass(c)), r.count[c],
-                      mismatch_explanation(MismatchClass(c)));
-      f.swatch = to_imgui(mismatch_color(MismatchClass(c)));
-      classes.items.push_back(f);
-    }
-  if (classes.items.empty())
+    if (r.count[c]) present.push_back(c);
+  std::stable_sort(present.begin(), present.end(), [&](size_t a, size_t b) { return r.count[a] > r.count[b]; });
+  for (size_t c : present) {
+    Fact f = pixels(std::string("diff.referee.class.") + kMismatchNames[c], class_words(MismatchClass(c)), r.count[c],
+                    mismatch_explanation(MismatchClass(c)));
+    f.swatch = to_imgui(mismatch_color(MismatchClass(c)));
+    out.push_back(fact_line(f, c == present.front() ? 1 : 2));
+  }
+  if (present.empty())
     out.push_back(words("the two frames agree on every pixel: the same primitive, depth and shadow", 1));
-  else
-    out.push_back(classes);
   // The verdicts in words: which side the exact first hit (or the exact shadow rays) agrees with.
   FactLine verdicts;
   verdicts.priority = 1;

@@ -54,7 +54,7 @@ FactLine fact_line(Fact fact, int priority) {
 std::string thousands(uint64_t v) {
   std::string digits = std::to_string(v), out;
   for (size_t i = 0; i < digits.size(); ++i) {
-    if (i && (digits.size() - i) % 3 == 0) out += ' ';
+    if (i && (digits.size() - i) % 3 == 0) out += "\u202F";  // a narrow no-break space: never wrapped inside
     out += digits[i];
   }
   return out;

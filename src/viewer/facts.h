@@ -37,7 +37,7 @@ using FactList = std::vector<FactLine>;
 
 // A single fact on a line of its own.
 FactLine fact_line(Fact fact, int priority = 5);
-// A number with thin spaces between thousands: 1 270 499.
+// A number with narrow no-break spaces between thousands (U+202F: a line never wraps inside it): 1 270 499.
 std::string thousands(uint64_t v);
 
 // The height `line` takes at `width` (wrapped), in the current fonts.

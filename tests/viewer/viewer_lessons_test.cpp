@@ -33,7 +33,10 @@ struct Box {
   }
 };
 
+// The words without their spacing: spaces, and the narrow no-break spaces between thousands (U+202F, which
+// draws no glyph, so the sidecar's runs, rebuilt from the glyphs drawn, may not have it).
 std::string squeeze(std::string s) {
+  for (size_t at; (at = s.find("\u202F")) != std::string::npos;) s.erase(at, std::string("\u202F").size());
   s.erase(std::remove(s.begin(), s.end(), ' '), s.end());
   return s;
 }
