@@ -91,7 +91,6 @@ void add_key(const DiffFactsInput& in, FactList& out) {
     default:
       break;
   }
-  if (in.drawn >= 0) sw.items.push_back(swatch(kNotDrawnColour, "not yet drawn", "pixels a loop has not reached yet"));
   if (!sw.items.empty()) out.push_back(sw);
 }
 
@@ -177,7 +176,6 @@ void add_shadows(const DiffFactsInput& in, FactList& out) {
   FactLine rest;
   rest.priority = 4;
   rest.items = {swatch(kShadowOtherLights, "other lights"), swatch(kShadowNothing, "no common surface")};
-  if (in.drawn >= 0) rest.items.push_back(swatch(kNotDrawnColour, "not yet drawn"));
   out.push_back(rest);
 }
 
@@ -221,11 +219,15 @@ void add_figures(const DiffFactsInput& in, FactList& out) {
 
 FactList diff_facts(const DiffFactsInput& in) {
   FactList out;
-  if (in.drawn >= 0)
-    out.push_back(
+  if (in.drawn >= 0) {
+    // While stepping, first: what is compared, and the key to the checker the loops have not drawn yet.
+    FactLine drawn =
         fact_line({"diff.drawn", "counted over the " + thousands(uint64_t(in.drawn)) + " px both loops have drawn",
                    "px", "while stepping, only pixels both loops have reached are compared", in.drawn},
-                  1));
+                  1);
+    drawn.items.push_back(swatch(kNotDrawnColour, "not yet drawn", "pixels a loop has not reached yet"));
+    out.push_back(drawn);
+  }
   if (in.settings.mode == DiffMode::Referee) {
     add_referee(in, out);
   } else if (in.settings.mode == DiffMode::Shadows) {
