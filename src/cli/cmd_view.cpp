@@ -89,6 +89,17 @@ void refuse_screenshot_onto_input(const ViewArgs& a, const viewer::ViewerConfig&
   check_output_file(a.screenshot);
 }
 
+// --screenshot-layouts: each WxH or WxH:present ("" when it is; CLI11 prints the message otherwise).
+std::string check_shot_layout(const std::string& l) {
+  const std::string size = l.substr(0, l.find(':'));
+  const bool form = l.find(':') == std::string::npos || l.substr(l.find(':')) == ":present";
+  const size_t x = size.find('x');
+  return form && x != std::string::npos && x > 0 && x + 1 < size.size() &&
+                 size.find_first_not_of("0123456789x") == std::string::npos
+             ? std::string()
+             : "expected WxH or WxH:present, got " + l;
+}
+
 // --lessons: one line per lesson, in order.
 int print_lessons(const std::vector<viewer::Lesson>& lessons) {
   for (size_t i = 0; i < lessons.size(); ++i)
@@ -272,15 +283,7 @@ Command add_view(CLI::App& app) {
                   "with --screenshot: shoot each lesson (or the view) in each of these layouts, WxH or "
                   "WxH:present, to FILE[-NAME]-WxH[-present].png, rendering once")
       ->delimiter(',')
-      ->check([](const std::string& l) {
-        const std::string size = l.substr(0, l.find(':'));
-        const bool form = l.find(':') == std::string::npos || l.substr(l.find(':')) == ":present";
-        const size_t x = size.find('x');
-        return form && x != std::string::npos && x > 0 && x + 1 < size.size() &&
-                       size.find_first_not_of("0123456789x") == std::string::npos
-                   ? std::string()
-                   : "expected WxH or WxH:present, got " + l;
-      });
+      ->check(check_shot_layout);
   sub->add_option("--scenes", args->scene_folders, "a folder of scenes for the scene menu (repeatable)")
       ->allow_extra_args(false)
       ->take_all();
