@@ -23,7 +23,13 @@ function(rastray_test_binary name dir)
   endif()
   # Every texture, PNG and Assimp mesh is decoded in rastray-import (src/import/): the tests need it built.
   add_dependencies(${name} rastray-import)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # The viewer's lesson tests shoot every lesson in four layouts once for the build (about 2 minutes on a quiet
+  # 2-core machine, over 10 under a loaded one), and the second waits for the first's shots.
+  set(timeout 600)
+  if(dir STREQUAL "viewer")
+    set(timeout 1800)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
 endfunction()
 
 rastray_test_binary(rastray_tests_common common rastray_common)
