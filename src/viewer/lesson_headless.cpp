@@ -87,7 +87,7 @@ PageShot draw_page_headless(const LessonStep& step, int width, int height, float
     if (!lab.select(step.page, step.lab_stiff)) throw InputError("no lab page " + step.page);
     lab.set_handles(step.lab_inputs);
     for (int i = 0; i < kFrames; ++i) {
-      frame(width, height, [&] { lab.draw(ui_scale, ctx.mono); });
+      frame(width, height, [&] { lab.draw(ui_scale, ctx.mono, ctx.mono, false); });
       if (i == 0)
         if (std::string problem = lab.handle_problem(); !problem.empty())
           throw InputError("field \"handles\": " + problem);
