@@ -13,8 +13,6 @@ namespace rastray::cli::grade {
 
 namespace {
 
-constexpr size_t kMaxTraceEvents = size_t(1) << 24;  // 16 M tests: far beyond a small frame's loops
-
 std::string size_words(int64_t w, int64_t h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 // The width and height a PNG's IHDR claims (bytes 16..23, big-endian), before stb sees the file.
@@ -89,35 +87,6 @@ uint32_t id_of_colour(uint8_t r, uint8_t g, uint8_t b) {
   return code == 0 ? 0xFFFFFFFFu : code - 1;
 }
 
-std::vector<TraceEvent> read_trace(const std::filesystem::path& file, size_t max_events) {
-  std::ifstream in(file);
-  if (!in) fail(file, "cannot be opened");
-  std::vector<TraceEvent> events;
-  std::string line;
-  for (size_t n = 1; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    if (events.size() == max_events) fail(file, "more than " + std::to_string(max_events) + " events");
-    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-    auto where = [&] { return "line " + std::to_string(n) + ": "; };
-    if (!j.is_object()) fail(file, where() + "expected one JSON object a line");
-    TraceEvent e;
-    for (const char* key : {"outer", "inner", "x", "y", "prim"})
-      if (!j.contains(key) || !j[key].is_number_integer()) fail(file, where() + "\"" + key + "\": expected an integer");
-    if (!j.contains("accepted") || !j["accepted"].is_boolean())
-      fail(file, where() + "\"accepted\": expected true or false");
-    e.outer = j["outer"].get<int64_t>();
-    e.inner = j["inner"].get<int64_t>();
-    e.x = j["x"].get<int>();
-    e.y = j["y"].get<int>();
-    int64_t prim = j["prim"].get<int64_t>();
-    e.prim = prim < 0 ? 0xFFFFFFFFu : uint32_t(prim);
-    e.t = j.contains("t") && j["t"].is_number() ? j["t"].get<double>() : std::nan("");
-    e.accepted = j["accepted"].get<bool>();
-    events.push_back(e);
-  }
-  return events;
-}
-
 StudentOutputs read_student_outputs(const std::filesystem::path& dir, int width, int height, uint32_t primitives) {
   StudentOutputs s;
   const std::filesystem::path image = dir / "image.png";
@@ -134,7 +103,7 @@ StudentOutputs read_student_outputs(const std::filesystem::path& dir, int width,
   if (present("depth.pfm")) s.depth = read_sized_pfm(dir / "depth.pfm", width, height).depth;
   if (present("shadow.png")) s.shadow = read_shadow_png(dir / "shadow.png", width, height);
   if (present("trace.jsonl")) {
-    s.trace = read_trace(dir / "trace.jsonl", kMaxTraceEvents);
+    s.trace = read_trace(dir / "trace.jsonl", kMaxStudentTraceEvents);
     s.has_trace = true;
   }
   for (const char* name : {"prim.png", "prim.pfm", "depth.pfm", "shadow.png", "trace.jsonl"})

@@ -10,17 +10,12 @@
 #include <vector>
 
 #include "common/image/image8.h"
+#include "common/step/student_trace.h"
 
 namespace rastray::cli::grade {
 
-// One ray test of the student's loop (trace.jsonl, one JSON object a line).
-struct TraceEvent {
-  int64_t outer = 0, inner = 0;  // the loops' indices: (primitive, pixel) for a rasterizer, (pixel, primitive)
-  int x = 0, y = 0;
-  uint32_t prim = 0;
-  double t = 0;
-  bool accepted = false;  // the test replaced the pixel's closest hit
-};
+// The student's trace is read by common/step/student_trace.h (step and the viewer replay it too).
+using rastray::TraceEvent;
 
 struct StudentOutputs {
   Image8 image;  // image.png, sRGB
@@ -39,7 +34,6 @@ uint32_t id_of_colour(uint8_t r, uint8_t g, uint8_t b);
 // A PNG's header is checked against the size before anything is decoded (a claimed 10^9 pixels costs nothing).
 StudentOutputs read_student_outputs(const std::filesystem::path& dir, int width, int height, uint32_t primitives);
 
-// Reads a trace (at most `max_events` lines); throws InputError naming the file and the line.
-std::vector<TraceEvent> read_trace(const std::filesystem::path& file, size_t max_events);
+using rastray::read_trace;
 
 }  // namespace rastray::cli::grade
