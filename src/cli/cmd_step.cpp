@@ -11,6 +11,7 @@
 #include "cli/input_identity.h"
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
+#include "cli/step_trace.h"
 #include "common/image/compose.h"
 #include "common/image/cost_image.h"
 #include "common/image/frame_limits.h"
@@ -27,7 +28,7 @@ namespace rastray::cli {
 namespace {
 
 struct StepArgs {
-  std::string scene, renderer, left, right, out, frames, gif, trace, unit, trace_keep = "last";
+  std::string scene, renderer, left, right, out, frames, gif, trace, unit, trace_keep = "last", left_trace;
   uint64_t outer = 0, inner = 0, work = 0, every = 0;
   size_t trace_limit = 100000;
   int zoom = 1, delay = 10, max_frames = 1000;
@@ -195,8 +196,12 @@ class FrameSink {
   int count_ = 0;
 };
 
+TraceStep trace_step(const StepArgs& a) { return {a.left_trace, a.renderer, a.out, a.outer, a.inner, a.zoom, a.json}; }
+
 void check_args(StepArgs& a) {
   resolve_common_options(a.common);
+  if (!a.left_trace.empty() && (!a.left.empty() || !a.frames.empty() || !a.gif.empty() || !a.trace.empty() || a.work))
+    throw InputError("--left-trace: one frame at --outer/--inner beside --renderer (no --left, --frames, --gif, --trace, --work)");
   a.common.render.cost_map = a.cost;
   bool pair = !a.left.empty() || !a.right.empty();
   bool sequence = !a.frames.empty() || !a.gif.empty();
@@ -221,6 +226,7 @@ void check_args(StepArgs& a) {
   if (a.common.render.samples_per_pixel != 1)
     throw InputError(
         "--spp: the loops step at pixel centres, one sample a pixel (supersampling is a pass around them)");
+  if (!a.left_trace.empty()) check_trace_step(trace_step(a));
 }
 
 // Advances by one frame's worth: `every` units, or `every` more tests.
@@ -316,7 +322,7 @@ int run_single(StepArgs& a, const Scene& scene) {
 // What the loaded scene makes of the arguments: a zoomed picture that fits in memory, no output onto an input.
 void check_against_scene(const StepArgs& a, const Scene& scene) {
   if (!a.plain) {
-    long long panels = a.left.empty() ? 1 : 2;  // side by side: the width of both
+    long long panels = a.left.empty() && a.left_trace.empty() ? 1 : 2;  // side by side: the width of both
     long long w = panels * scene.camera.width * a.zoom, h = (long long)scene.camera.height * a.zoom;
     if (w > kMaxImageSide || h > kMaxImageSide || uint64_t(w * h) > kMaxImagePixels)
       throw InputError("--zoom " + std::to_string(a.zoom) + ": the picture would be " + std::to_string(w) + "x" +
@@ -342,6 +348,7 @@ int run_step(StepArgs& a) {
   double load_s = 0;
   Scene scene = load_scene_for(a.scene, a.common.size, load_s, a.common.render.memory);
   check_against_scene(a, scene);
+  if (!a.left_trace.empty()) return run_trace_step(trace_step(a), scene, a.common.render);
   if (!a.frames.empty() || !a.gif.empty()) return run_sequence(a, scene);
   if (!a.left.empty()) return run_pair(a, scene);
   return run_single(a, scene);
@@ -357,6 +364,8 @@ Command add_step(CLI::App& app) {
   sub->add_option("--renderer", args->renderer, "the loop: raster, raster-naive, raytrace or raytrace-naive");
   sub->add_option("--left", args->left, "lockstep: the loop on the left");
   sub->add_option("--right", args->right, "lockstep: the loop on the right");
+  sub->add_option("--left-trace", args->left_trace,
+                  "a student's trace.jsonl, replayed beside --renderer (raster-naive or raytrace-naive) at --outer/--inner");
   sub->add_option("--outer", args->outer, "outer iterations first (triangles, or pixels)")
       ->check(integer_in(0, kMaxSteps));
   sub->add_option("--inner", args->inner,

@@ -37,8 +37,8 @@ class OurTests {
     for (const LoopEvent& e : events.events()) {
       const int64_t pixel = int64_t(e.y) * width_ + e.x;
       if (e.kind == EventKind::Coverage && (e.outcome || !raster_))
-        queue_.push_back({e.prim, e.x, e.y, false, raster_ ? int64_t(e.prim) : pixel,
-                          raster_ ? pixel : int64_t(e.prim), e.t});
+        queue_.push_back(
+            {e.prim, e.x, e.y, false, raster_ ? int64_t(e.prim) : pixel, raster_ ? pixel : int64_t(e.prim), e.t});
       if (e.kind == EventKind::Depth && !queue_.empty() && queue_.back().prim == e.prim && queue_.back().x == e.x &&
           queue_.back().y == e.y)
         queue_.back().accepted = e.outcome;
@@ -91,8 +91,8 @@ Lockstep step_in_lockstep(const Scene& scene, const RenderOptions& options, cons
 std::string trace_test_words(const TraceTest& t) {
   char tt[32];
   std::snprintf(tt, sizeof tt, "%.9g", t.t);
-  return "outer " + std::to_string(t.outer) + ", inner " + std::to_string(t.inner) + ", pixel (" +
-         std::to_string(t.x) + ", " + std::to_string(t.y) + "), primitive " + std::to_string(t.prim) + ", t " +
+  return "outer " + std::to_string(t.outer) + ", inner " + std::to_string(t.inner) + ", pixel (" + std::to_string(t.x) +
+         ", " + std::to_string(t.y) + "), primitive " + std::to_string(t.prim) + ", t " +
          (std::isfinite(t.t) ? tt : "none") + ", " + (t.accepted ? "kept" : "not kept");
 }
 

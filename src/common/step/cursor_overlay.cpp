@@ -102,7 +102,7 @@ std::string cursor_caption(const LoopCursor& cursor, int max_width) {
   std::string loop = cursor.loop() + ":", tests = count_text(cursor.work()) + " tests";
   if (p.phase == CursorPhase::Done) return loop + " done, " + tests;
   if (p.phase == CursorPhase::Finish) return loop + " loop done, shadows and shading next, " + tests;
-  bool raster = loop.rfind("raster", 0) == 0;
+  bool raster = loop.find("raster") != std::string::npos;  // "raster-naive", "your trace (raster)"
   // The parts, most telling first: where the loop is, the last test's outcome, what it tested, the cost.
   std::string progress =
       (raster ? (loop == "raster:" ? "tri " : "prim ") : "px ") + count_text(p.outer) + "/" + count_text(p.outer_total);

@@ -32,7 +32,8 @@ std::vector<TraceEvent> read_trace(const std::filesystem::path& file, size_t max
     if (!j.contains("accepted") || !j["accepted"].is_boolean())
       fail(file, at_line(n) + "\"accepted\": expected true or false");
     for (const char* key : {"x", "y"})
-      if (std::abs(j[key].get<int64_t>()) > (int64_t(1) << 30)) fail(file, at_line(n) + "\"" + key + "\": out of range");
+      if (std::abs(j[key].get<int64_t>()) > (int64_t(1) << 30))
+        fail(file, at_line(n) + "\"" + key + "\": out of range");
     e.outer = j["outer"].get<int64_t>();
     e.inner = j["inner"].get<int64_t>();
     e.x = int(j["x"].get<int64_t>());
@@ -51,8 +52,8 @@ void check_trace_fits(const std::vector<TraceEvent>& trace, const std::filesyste
                       uint32_t primitives) {
   for (const TraceEvent& e : trace) {
     if (e.x < 0 || e.y < 0 || e.x >= width || e.y >= height)
-      fail(file, at_line(e.line) + "pixel (" + std::to_string(e.x) + ", " + std::to_string(e.y) +
-                     ") is outside the " + std::to_string(width) + "x" + std::to_string(height) + " frame");
+      fail(file, at_line(e.line) + "pixel (" + std::to_string(e.x) + ", " + std::to_string(e.y) + ") is outside the " +
+                     std::to_string(width) + "x" + std::to_string(height) + " frame");
     if (e.prim >= primitives)
       fail(file, at_line(e.line) + "\"prim\": expected an id 0.." + std::to_string(primitives - 1) +
                      " (the scene has " + std::to_string(primitives) + " primitives)");

@@ -85,8 +85,7 @@ void TraceCursor::replay_while_same(bool row_too) {
 }
 
 void TraceCursor::step_outer() {
-  const bool at_boundary = next_ == 0 || next_ == trace_.size() ||
-                           trace_[next_].outer != trace_[next_ - 1].outer;
+  const bool at_boundary = next_ == 0 || next_ == trace_.size() || trace_[next_].outer != trace_[next_ - 1].outer;
   if (at_boundary && next_ < trace_.size()) replay_one();  // the next outer iteration, whole
   replay_while_same(false);
 }
@@ -96,6 +95,14 @@ void TraceCursor::step_block() {
                            (raster_ && trace_[next_].outer != trace_[next_ - 1].outer);
   if (at_boundary && next_ < trace_.size()) replay_one();
   replay_while_same(true);
+}
+
+void TraceCursor::replay_before(uint64_t outer, uint64_t inner) {
+  while (next_ < trace_.size()) {
+    const TraceEvent& e = trace_[next_];
+    if (e.outer >= 0 && e.inner >= 0 && !before(uint64_t(e.outer), uint64_t(e.inner), outer, inner)) break;
+    replay_one();
+  }
 }
 
 bool looks_like_raster_trace(const std::vector<TraceEvent>& trace) {

@@ -29,6 +29,9 @@ class TraceCursor final : public LoopCursor {
   const LastTest& last_test() const override { return last_; }
   CursorPosition position() const override;
   uint64_t replayed() const { return next_; }  // events replayed so far
+  // Replays the events before position (outer, inner), in the trace's order: those a naive loop of the same
+  // order has done when it stands there. Stops at the first event that is not before it.
+  void replay_before(uint64_t outer, uint64_t inner);
   const std::vector<TraceEvent>& trace() const { return trace_; }
 
  protected:
