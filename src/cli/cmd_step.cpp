@@ -126,7 +126,8 @@ constexpr CaptionFit kStepCaptions = CaptionFit::ClipToPanel;
 // The picture of one cursor: its frame with the overlay under a caption, or the bare frame (--plain); with
 // --cost, its cost so far instead.
 Image8 picture(const LoopCursor& c, const StepArgs& a) {
-  if (a.cost) return side_by_side({{cursor_caption(c, caption_width(c, a)), cost_panel(c, cost_max(c))}}, kStepCaptions);
+  if (a.cost)
+    return side_by_side({{cursor_caption(c, caption_width(c, a)), cost_panel(c, cost_max(c))}}, kStepCaptions);
   if (a.plain) return encode_srgb(c.frame());
   return side_by_side({{cursor_caption(c, caption_width(c, a)), cursor_image(c, a.zoom)}}, kStepCaptions);
 }
@@ -201,7 +202,8 @@ TraceStep trace_step(const StepArgs& a) { return {a.left_trace, a.renderer, a.ou
 void check_args(StepArgs& a) {
   resolve_common_options(a.common);
   if (!a.left_trace.empty() && (!a.left.empty() || !a.frames.empty() || !a.gif.empty() || !a.trace.empty() || a.work))
-    throw InputError("--left-trace: one frame at --outer/--inner beside --renderer (no --left, --frames, --gif, --trace, --work)");
+    throw InputError(
+        "--left-trace: one frame at --outer/--inner beside --renderer (no --left, --frames, --gif, --trace, --work)");
   a.common.render.cost_map = a.cost;
   bool pair = !a.left.empty() || !a.right.empty();
   bool sequence = !a.frames.empty() || !a.gif.empty();
@@ -360,12 +362,14 @@ Command add_step(CLI::App& app) {
   auto args = std::make_shared<StepArgs>();
   CLI::App* sub =
       app.add_subcommand("step", "run a loop step by step: a frame, a sequence of frames, or two in lockstep");
-  sub->add_option("scene", args->scene, "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
+  sub->add_option("scene", args->scene,
+                  "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
   sub->add_option("--renderer", args->renderer, "the loop: raster, raster-naive, raytrace or raytrace-naive");
   sub->add_option("--left", args->left, "lockstep: the loop on the left");
   sub->add_option("--right", args->right, "lockstep: the loop on the right");
-  sub->add_option("--left-trace", args->left_trace,
-                  "a student's trace.jsonl, replayed beside --renderer (raster-naive or raytrace-naive) at --outer/--inner");
+  sub->add_option(
+      "--left-trace", args->left_trace,
+      "a student's trace.jsonl, replayed beside --renderer (raster-naive or raytrace-naive) at --outer/--inner");
   sub->add_option("--outer", args->outer, "outer iterations first (triangles, or pixels)")
       ->check(integer_in(0, kMaxSteps));
   sub->add_option("--inner", args->inner,

@@ -12,6 +12,7 @@
 #include "cli/option_checks.h"
 #include "cli/output_dir.h"
 #include "common/scene/load/scene_loader.h"
+#include "common/step/student_trace.h"
 #include "common/util/errors.h"
 #include "rastray/build_features.h"
 #include "viewer/viewer.h"
@@ -20,7 +21,7 @@ namespace rastray::cli {
 
 namespace {
 struct ViewArgs {
-  std::string scene, left = "raster", right = "raytrace", window, screenshot, tab = "compare", probe;
+  std::string scene, left, right = "raytrace", window, screenshot, tab = "compare", probe, left_trace;
   std::string diff_mode = "depth", show_left = "colour", show_right = "colour";
   int frames = 3, orbit_steps = 0, structure = -1;
   long long step_outer = -1;
@@ -97,6 +98,25 @@ void refuse_screenshot_onto_input(const ViewArgs& a, const viewer::ViewerConfig&
   check_output_file(a.screenshot);
 }
 
+// --left-trace FILE: the student's trace replaces the left loop while stepping (the viewer opens stepping);
+// read and checked against the scene at the frame size here, so a broken trace is one line before any window.
+void add_left_trace(const ViewArgs& a, viewer::ViewerConfig& c) {
+  if (a.left_trace.empty()) return;
+  if (!a.left.empty()) throw InputError("--left-trace: the trace is the left side; give --right, not --left");
+  if (a.right != "raster-naive" && a.right != "raytrace-naive")
+    throw InputError(
+        "--left-trace: --right must be raster-naive or raytrace-naive (the loop your trace is set beside)");
+  double load_s = 0;
+  Scene scene = load_scene_for(a.scene, a.common.size, load_s, a.common.render.memory);
+  c.left_trace_events = read_trace(a.left_trace);
+  check_trace_fits(c.left_trace_events, a.left_trace, scene.camera.width, scene.camera.height,
+                   uint32_t(scene.primitive_count()));
+  c.left_trace = a.left_trace;
+  c.left = a.right;  // the full renders (Back to full renders) are ours on both sides
+  c.step_outer = std::max<long long>(c.step_outer, 0);
+  c.inputs.push_back(a.left_trace);
+}
+
 // --screenshot-layouts: each WxH or WxH:present ("" when it is; CLI11 prints the message otherwise).
 std::string check_shot_layout(const std::string& l) {
   const std::string size = l.substr(0, l.find(':'));
@@ -149,7 +169,7 @@ int run_view(ViewArgs& a) {
   resolve_common_options(a.common);
   viewer::ViewerConfig c;
   c.scene = a.scene;
-  c.left = a.left;
+  c.left = a.left.empty() ? "raster" : a.left;
   c.right = a.right;
   if (!a.common.size.empty()) std::tie(c.width, c.height) = parse_size(a.common.size);
   if (!a.window.empty()) std::tie(c.window_width, c.window_height) = parse_size(a.window, "--window");
@@ -203,6 +223,7 @@ int run_view(ViewArgs& a) {
   if (!a.probe.empty())
     std::sscanf(a.probe.c_str(), "%d,%d", &c.pin_x, &c.pin_y);  // its form was checked as it was parsed
   c.inputs = view_inputs(a, c);  // a broken lesson or scene is refused here, before any window
+  add_left_trace(a, c);
   refuse_screenshot_onto_input(a, c);
   if constexpr (!build::kViewer) {
     std::cerr << "rastray view: this rastray was built without the viewer (it needs GLFW, Dear ImGui and epoxy when "
@@ -241,6 +262,8 @@ Command add_view(CLI::App& app) {
                   "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
   sub->add_option("--left", args->left, "left renderer: raster, raster-naive, raytrace, raytrace-naive, gl");
   sub->add_option("--right", args->right, "right renderer");
+  sub->add_option("--left-trace", args->left_trace,
+                  "a student's trace.jsonl on the left, stepped beside --right (raster-naive or raytrace-naive)");
   sub->add_option("--window", args->window, "window size WxH (default: fitted to the panels and the screen)");
   sub->add_option("--ui-scale", args->ui_scale, "UI scale for projectors, 0.5 to 4 (default: the monitor's)")
       ->check(number_in(0.5, 4.0));

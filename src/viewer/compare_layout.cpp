@@ -33,7 +33,8 @@ std::string CompareTab::side_words(int side) const {
 PanelLabel CompareTab::panel_label(int panel) const {
   PanelLabel l;
   if (panel == 2) {
-    l = diff_label(settings_.diff.mode, settings_.left, settings_.right, diff_.referee_status());
+    const std::string& left = stepping_ ? stepping_->renderer(0) : settings_.left;  // "your trace" too
+    l = diff_label(settings_.diff.mode, left, settings_.right, diff_.referee_status());
   } else {
     const std::string& renderer = stepping_ ? stepping_->renderer(panel) : panels_[panel]->result().renderer;
     l = loop_label(panel, renderer, *panels_[panel], stepping_ != nullptr, side_words(panel));
@@ -68,8 +69,9 @@ DiffFactsInput CompareTab::diff_input() const {
   in.diff = &diff_;
   in.settings = settings_.diff;
   // The same renderer on both sides: the keys say which side, not the renderer twice.
-  const bool same = settings_.left == settings_.right;
-  in.names = {same ? "left" : settings_.left, same ? "right" : settings_.right};
+  const std::string& left = stepping_ ? stepping_->renderer(0) : settings_.left;  // "your trace" too
+  const bool same = left == settings_.right;
+  in.names = {same ? "left" : left, same ? "right" : settings_.right};
   in.drawn = stepping_ ? diff_.drawn_count() : -1;
   return in;
 }

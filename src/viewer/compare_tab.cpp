@@ -131,7 +131,7 @@ void CompareTab::start_stepping(uint64_t outer) {
   stop_stepping();
   std::shared_ptr<const Scene> scene = scene_.render_scene(frame_size().x, frame_size().y);
   if (!scene) return;
-  stepping_ = std::make_unique<StepSession>(scene, settings_.left, settings_.right, settings_.options);
+  stepping_ = std::make_unique<StepSession>(scene, settings_.left, settings_.right, settings_.options, left_trace_);
   if (outer > 0) stepping_->step(StepUnit::Outer, outer, play_);
   preset_outer_steps_ = int64_t(outer);
   upload_pending_ = true;

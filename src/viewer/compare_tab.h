@@ -51,7 +51,15 @@ class CompareTab {
   // Enters step mode with both loops advanced `outer` outer steps (the --step-outer preset).
   void start_stepping(uint64_t outer);
   void set_lockstep(bool on) { play_.lockstep = on; }
-  void set_lesson_keys(bool on) { play_.arrows_walk_lesson = on; }  // a lesson's steps take the arrows (lesson_player.h)
+  // A student's trace for the left panel while stepping (nullptr: none); set before start_stepping. A
+  // student's frame is small: the panels are enlarged by whole factors to fill the window, as a lesson's.
+  void set_left_trace(std::shared_ptr<const std::vector<TraceEvent>> trace) {
+    left_trace_ = std::move(trace);
+    if (left_trace_) settings_.zoom = PanelZoom::Fill;
+  }
+  void set_lesson_keys(bool on) {
+    play_.arrows_walk_lesson = on;
+  }  // a lesson's steps take the arrows (lesson_player.h)
   const StepSession* stepping() const { return stepping_.get(); }  // the cursors while stepping (nullptr otherwise)
   // The projector layout: no controls; three columns, each a panel's label, its picture (the frame as it
   // is, scaled and letterboxed, never re-rendered at another size), its headline figure in large type and as
@@ -160,6 +168,7 @@ class CompareTab {
   std::array<std::vector<uint8_t>, 2> drawn_;  // stepping: the pixels each loop has drawn
   std::vector<uint8_t> both_drawn_;
   std::unique_ptr<StepSession> stepping_;
+  std::shared_ptr<const std::vector<TraceEvent>> left_trace_;
   PlaySettings play_;
   int64_t preset_outer_steps_ = -1;
   double since_upload_s_ = 0;

@@ -14,7 +14,10 @@ struct LoopWords {
   std::string outer, inner;
 };
 LoopWords words_of(const std::string& loop) {
-  const RendererEntry* e = find_renderer(loop);
+  // A student's trace replayed: the words of rastray's loop of the same order.
+  const RendererEntry* e = find_renderer(loop == "your trace (raster)"     ? "raster-naive"
+                                         : loop == "your trace (raytrace)" ? "raytrace-naive"
+                                                                           : loop);
   if (!e || e->outer_unit.empty()) return {"outer steps", "inner steps"};
   return {std::string(e->outer_unit), std::string(e->inner_unit)};
 }

@@ -11,7 +11,7 @@ std::vector<uint8_t> drawn_pixels(const LoopCursor& cursor) {
   if (cursor.done()) return std::vector<uint8_t>(n, 1);
   std::vector<uint8_t> drawn(n, 0);
   const CursorPosition at = cursor.position();
-  if (cursor.loop().rfind("raytrace", 0) == 0) {
+  if (cursor.loop().find("raytrace") != std::string::npos) {  // "raytrace-naive", "your trace (raytrace)"
     // Pixel order (scan order): the ones finished.
     std::fill_n(drawn.begin(), std::min<uint64_t>(at.outer, n), uint8_t(1));
     return drawn;

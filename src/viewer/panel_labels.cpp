@@ -52,6 +52,8 @@ std::string accel_words(AccelStructure a) {
 }  // namespace
 
 const char* loop_description(const std::string& renderer) {
+  if (renderer == "your trace")
+    return "your loop, replayed from its trace: each accepted test in a flat colour per primitive";
   const RendererEntry* e = find_renderer(renderer);
   return e ? e->description.data() : "";  // the table's words are string literals
 }

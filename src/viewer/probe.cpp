@@ -24,6 +24,10 @@ PixelProbe Prober::probe(const std::string& renderer, const std::shared_ptr<cons
     return p;
   }
   const RendererEntry* entry = find_renderer(renderer);
+  if (renderer == "your trace") {
+    p.note = "values read from your trace's replay";
+    return p;
+  }
   if (!entry || !entry->make_explainer) {
     p.note = "values read from the frame (this loop runs inside Mesa)";
     return p;

@@ -67,6 +67,8 @@ StepControlsOutcome draw_step_controls(StepSession& session, PlaySettings& play)
     ImGui::SetTooltip(
         "the left loop takes the steps; the right runs until it has done as many tests\n"
         "(coverage, ray-primitive and BVH box tests): both loops at the same cost");
+  if (!session.parting().empty())
+    ImGui::TextWrapped("your trace beside %s: %s", session.renderer(1).c_str(), session.parting().c_str());
   if (session.running_to_end()) {
     ImGui::SameLine();
     ImGui::TextUnformatted("running to the end...");

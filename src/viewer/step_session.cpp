@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "renderers/loop_cursors.h"
+#include "renderers/trace_lockstep.h"
 
 namespace rastray::viewer {
 
@@ -35,10 +36,18 @@ const char* phase_name(CursorPhase phase) {
 }
 
 StepSession::StepSession(std::shared_ptr<const Scene> scene, const std::string& left, const std::string& right,
-                         const std::array<RenderOptions, 2>& options)
+                         const std::array<RenderOptions, 2>& options,
+                         std::shared_ptr<const std::vector<TraceEvent>> left_trace)
     : scene_(std::move(scene)), renderers_{left, right} {
   for (int side = 0; side < 2; ++side)
     cursors_[side] = make_loop_cursor(renderers_[side], *scene_, options[size_t(side)]);
+  if (left_trace) {
+    renderers_[0] = "your trace";
+    auto trace = std::make_unique<TraceCursor>(*scene_, *left_trace, right == "raster-naive");
+    trace_ = trace.get();
+    cursors_[0] = std::move(trace);
+    parting_ = step_in_lockstep(*scene_, options[1], right, *left_trace).line();
+  }
 }
 
 bool StepSession::done() const {
@@ -52,7 +61,15 @@ bool StepSession::take_changed() { return std::exchange(changed_, false); }
 void StepSession::step_both(StepUnit unit, const PlaySettings& play) {
   LoopCursor* left = cursors_[0].get();
   LoopCursor* right = cursors_[1].get();
-  if (play.lockstep && left && right) {
+  if (trace_ && right) {
+    // The trace leads, ours follows to the same test; once the trace is done, ours goes on alone.
+    if (!trace_->done()) {
+      trace_->advance(unit);
+      follow_trace(*right, *trace_);
+    } else {
+      right->advance(unit);
+    }
+  } else if (play.lockstep && left && right) {
     // The left loop leads; the right does as many tests. Once the left is done, the right goes on alone.
     if (!left->done()) {
       left->advance(unit);

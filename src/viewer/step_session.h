@@ -1,7 +1,9 @@
 // Both loops as stepping cursors (common/step/loop_cursor.h) on one scene: step inner, step outer, step a block,
 // run to the end, play at a speed, and lockstep by work (the right loop is advanced until it has done as
 // many tests as the left: the two loop orders compared at equal cost). Runs on the UI thread within a
-// time budget per frame, so the window stays responsive however fast it plays.
+// time budget per frame, so the window stays responsive however fast it plays. With a student's trace
+// (--left-trace), the left is its replay (common/step/trace_cursor.h) and the right, rastray's naive loop of
+// the same order, follows it by position: both stand after the same test, whatever the lockstep setting.
 #pragma once
 #include <array>
 #include <memory>
@@ -10,6 +12,8 @@
 #include "common/scene/scene.h"
 #include "common/shading/render_options.h"
 #include "common/step/loop_cursor.h"
+#include "common/step/student_trace.h"
+#include "common/step/trace_cursor.h"
 
 namespace rastray::viewer {
 
@@ -23,12 +27,16 @@ struct PlaySettings {
 class StepSession {
  public:
   // A side whose renderer has no cursor stays empty (cursor(side) == nullptr).
+  // `left_trace`: a student's trace for the left side, replayed beside the right (a naive loop).
   StepSession(std::shared_ptr<const Scene> scene, const std::string& left, const std::string& right,
-              const std::array<RenderOptions, 2>& options);
+              const std::array<RenderOptions, 2>& options,
+              std::shared_ptr<const std::vector<TraceEvent>> left_trace = nullptr);
 
   LoopCursor* cursor(int side) const { return cursors_[side].get(); }
   const std::string& renderer(int side) const { return renderers_[side]; }
   const std::shared_ptr<const Scene>& scene() const { return scene_; }
+  // With a student's trace: where it first parts from the right's loop, in a line (renderers/trace_lockstep.h).
+  const std::string& parting() const { return parting_; }
 
   // `count` steps of `unit` for both loops (in lockstep: the left steps, the right follows by work).
   void step(StepUnit unit, uint64_t count, const PlaySettings& play);
@@ -54,6 +62,8 @@ class StepSession {
   std::shared_ptr<const Scene> scene_;
   std::array<std::string, 2> renderers_;
   std::array<std::unique_ptr<LoopCursor>, 2> cursors_;
+  TraceCursor* trace_ = nullptr;  // cursors_[0] when it replays a student's trace
+  std::string parting_;
   bool playing_ = false, running_to_end_ = false, changed_ = true;
   double carry_ = 0;  // fractional steps owed by play
 };

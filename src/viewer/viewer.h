@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/shading/render_options.h"
+#include "common/step/student_trace.h"
 #include "viewer/lesson.h"
 
 namespace rastray::viewer {
@@ -15,8 +16,8 @@ namespace rastray::viewer {
 // The intersection lab's pages, in the lecture's order, by the short names `--tab lab:NAME` takes (the lab tab
 // holds its pages in this order; the CLI checks names against it in every build).
 inline constexpr std::array<std::string_view, 18> kLabPages = {
-    "interval", "lineline",     "earcut", "tritri2d",   "rayplane", "raytri",  "raysphere", "raybox",  "raytorus",
-    "planeplane", "tritri3d", "boxbox", "spheresphere", "tetra",    "polyhedron", "concave", "capsule", "bounds"};
+    "interval",   "lineline", "earcut", "tritri2d",     "rayplane", "raytri",     "raysphere", "raybox",  "raytorus",
+    "planeplane", "tritri3d", "boxbox", "spheresphere", "tetra",    "polyhedron", "concave",   "capsule", "bounds"};
 inline bool is_lab_page(std::string_view name) {
   for (std::string_view p : kLabPages)
     if (p == name) return true;
@@ -42,6 +43,10 @@ struct ViewerConfig {
   int frames = 3;
   int64_t step_outer = -1;  // >= 0: open in stepping mode, both loops advanced this many outer steps
   bool lockstep = false;  // stepping: the right loop follows the left by work
+  // A student's trace (--left-trace FILE, read and checked by the CLI): the left panel replays it while
+  // stepping, beside the right's naive loop of the same order (docs/grading.md).
+  std::string left_trace;
+  std::vector<TraceEvent> left_trace_events;
   std::string tab = "compare";  // "compare", "playground" or "lab": the tab shown first
   std::string playground_test;  // the playground's test shown first (its name, lower case; empty: the first)
   // The intersection lab's page shown first (kLabPages; empty: the first) and its preset. In

@@ -87,6 +87,8 @@ ViewerApp::ViewerApp(const ViewerConfig& config, SceneState scene, int window_wi
   lab_ = std::make_unique<LabTab>();
   if (!config.lab_page.empty() && config.lab_page != "all") lab_->select(config.lab_page, config.lab_stiff);
   compare_->set_lockstep(config.lockstep);
+  if (!config.left_trace.empty())
+    compare_->set_left_trace(std::make_shared<const std::vector<TraceEvent>>(config.left_trace_events));
   if (config.step_outer >= 0) compare_->start_stepping(uint64_t(config.step_outer));
   if (config.pin_x >= 0 && config.pin_y >= 0) compare_->pin(config.pin_x, config.pin_y);
   orbit_steps_left_ = config.screenshot.empty() ? 0 : config.orbit_steps;

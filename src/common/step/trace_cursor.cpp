@@ -41,6 +41,12 @@ CursorPosition TraceCursor::position() const {
   const TraceEvent& e = trace_[next_ - 1];
   p.outer = uint64_t(std::max<int64_t>(e.outer, 0));
   p.inner = uint64_t(std::max<int64_t>(e.inner, 0)) + 1;
+  // The last test of its outer iteration (the next is another's): that iteration is finished, as a naive
+  // loop's is between two (outer + 1, inner 0).
+  if (next_ == trace_.size() || trace_[next_].outer != e.outer) {
+    p.outer += 1;
+    p.inner = 0;
+  }
   p.prim = e.prim;
   p.x = e.x;
   p.y = e.y;

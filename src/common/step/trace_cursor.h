@@ -3,7 +3,8 @@
 // says: which primitive was tested at which pixel and whether it became the pixel's closest hit. So its frame
 // holds, where a test was accepted, the primitive's id, a flat colour per primitive and the t written (as eye
 // depth: the kits' rasterizers write eye depth; a raycaster's t is turned into eye depth along its ray).
-// Positions are the trace's own indices: after test (outer o, inner i) the cursor is at outer o, inner i + 1,
+// Positions are the trace's own indices: after test (outer o, inner i) the cursor is at outer o, inner i + 1
+// (at outer o + 1, inner 0 when the next test is of another outer iteration),
 // which is where rastray's naive loops are after the same test (raster-naive: o a primitive, i a pixel;
 // raytrace-naive: o a pixel, i a primitive). follow_trace() steps our loop up to that position.
 #pragma once
