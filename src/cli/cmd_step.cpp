@@ -126,8 +126,7 @@ constexpr CaptionFit kStepCaptions = CaptionFit::ClipToPanel;
 // The picture of one cursor: its frame with the overlay under a caption, or the bare frame (--plain); with
 // --cost, its cost so far instead.
 Image8 picture(const LoopCursor& c, const StepArgs& a) {
-  if (a.cost)
-    return side_by_side({{cursor_caption(c, caption_width(c, a)), cost_panel(c, cost_max(c))}}, kStepCaptions);
+  if (a.cost) return side_by_side({{cursor_caption(c, caption_width(c, a)), cost_panel(c, cost_max(c))}}, kStepCaptions);
   if (a.plain) return encode_srgb(c.frame());
   return side_by_side({{cursor_caption(c, caption_width(c, a)), cursor_image(c, a.zoom)}}, kStepCaptions);
 }
@@ -362,8 +361,7 @@ Command add_step(CLI::App& app) {
   auto args = std::make_shared<StepArgs>();
   CLI::App* sub =
       app.add_subcommand("step", "run a loop step by step: a frame, a sequence of frames, or two in lockstep");
-  sub->add_option("scene", args->scene,
-                  "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
+  sub->add_option("scene", args->scene, "scene .json or a bare mesh (.obj, .ply, .stl, .off, .gltf, .glb; default: the built-in scene)");
   sub->add_option("--renderer", args->renderer, "the loop: raster, raster-naive, raytrace or raytrace-naive");
   sub->add_option("--left", args->left, "lockstep: the loop on the left");
   sub->add_option("--right", args->right, "lockstep: the loop on the right");

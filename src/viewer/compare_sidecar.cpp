@@ -199,7 +199,9 @@ nlohmann::json CompareTab::stepping_json() const {
                      {"work", c->work()},
                      {"done", c->done()}});
   }
-  return {{"preset_outer_steps", preset_outer_steps_}, {"cursors", sides}};
+  nlohmann::json j = {{"preset_outer_steps", preset_outer_steps_}, {"cursors", sides}};
+  if (!stepping_->parting().empty()) j["parting"] = stepping_->parting();  // a student's trace beside ours
+  return j;
 }
 
 }  // namespace rastray::viewer
