@@ -31,11 +31,8 @@ nlohmann::ordered_json test_json(const std::optional<TraceTest>& t) {
 
 nlohmann::ordered_json side_json(const LoopCursor& c) {
   const CursorPosition p = c.position();
-  return {{"loop", c.loop()},
-          {"outer", p.outer},
-          {"inner", p.inner},
-          {"tests", c.work()},
-          {"covered", c.frame().covered_count()}};
+  return {{"loop", c.loop()}, {"outer", p.outer},  {"outer_total", p.outer_total},
+          {"inner", p.inner}, {"tests", c.work()}, {"covered", c.frame().covered_count()}};
 }
 
 // The caption fits its panel below 400 rows (side_by_side's font scale 1 there), as step's own pictures.

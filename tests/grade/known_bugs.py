@@ -4,7 +4,8 @@
 Exports the scene, runs the student's program on it, grades its outputs and checks the verdict:
   --expect BUG   the main cause is BUG, it accounts for at least 95 % of the wrong pixels, exit status 1;
   --expect -     no wrong pixel and no cause at all, exit status 0.
-When the student writes a trace, the correct one's must step in lockstep with rastray's loop, test for test.
+When the student writes a trace, the correct one's must step in lockstep with rastray's loop, test for test, and
+`rastray step --left-trace` must part from ours where grade says (and, in lockstep, cover what ours covers).
 Prints one row of the table in docs/grading.md. Exit 77 (ctest's skip) when --needs-numpy and numpy is missing.
 """
 import argparse
@@ -16,6 +17,33 @@ import subprocess
 import sys
 
 REQUIRED_SHARE = 0.95  # the issue's bar: the named bug explains at least 95 % of the student's wrong pixels
+
+
+def step_json(a, trace, loop, outer):
+    s = subprocess.run([a.rastray, "step", a.scene, "--left-trace", trace, "--renderer", loop, "--outer", str(outer),
+                        "--json"], capture_output=True, text=True)
+    if s.returncode != 0:
+        return None, "step --left-trace exited with %d: %s" % (s.returncode, s.stderr.strip())
+    return json.loads(s.stdout), None
+
+
+def step_problems(a, trace, lockstep):
+    """`rastray step --left-trace` must part where grade says, and, in lockstep, draw what our loop drew at the
+    same position (a third and two thirds of the outer loop): the same number of pixels covered."""
+    j, error = step_json(a, trace, lockstep["loop"], 0)
+    if error:
+        return [error]
+    problems = []
+    if j["lockstep"]["matched"] != lockstep["matched"] or j["lockstep"]["in_lockstep"] != lockstep["in_lockstep"]:
+        problems.append("step --left-trace parts at test %d, grade at test %d" %
+                        (j["lockstep"]["matched"] + 1, lockstep["matched"] + 1))
+    total = j["ours"]["outer_total"]
+    for outer in (total // 3, 2 * total // 3) if lockstep["in_lockstep"] else ():
+        k, error = step_json(a, trace, lockstep["loop"], outer)
+        if error or k["yours"]["covered"] != k["ours"]["covered"]:
+            problems.append(error or "at outer %d your trace covers %d pixels, %s %d" %
+                            (outer, k["yours"]["covered"], lockstep["loop"], k["ours"]["covered"]))
+    return problems
 
 
 def main():
@@ -72,6 +100,8 @@ def main():
                             (100 * share, 100 * REQUIRED_SHARE))
         if g.returncode != 1:
             problems.append("exit status %d for a failing student, expected 1" % g.returncode)
+    if lockstep is not None:
+        problems += step_problems(a, os.path.join(out, "trace.jsonl"), lockstep)
     for problem in problems:
         print("FAIL:", problem)
     return 1 if problems else 0
