@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "renderers/loop_cursors.h"
+#include "common/util/errors.h"
 #include "renderers/trace_lockstep.h"
 
 namespace rastray::viewer {
@@ -43,6 +44,14 @@ StepSession::StepSession(std::shared_ptr<const Scene> scene, const std::string& 
     cursors_[side] = make_loop_cursor(renderers_[side], *scene_, options[size_t(side)]);
   if (left_trace) {
     renderers_[0] = "your trace";
+    try {  // another scene or frame size chosen in the viewer: the trace no longer fits it
+      check_trace_fits(*left_trace, "your trace", scene_->camera.width, scene_->camera.height,
+                       uint32_t(scene_->primitive_count()));
+    } catch (const InputError& e) {
+      cursors_[0].reset();
+      parting_ = std::string("cannot be stepped on this scene: ") + e.what();
+      return;
+    }
     auto trace = std::make_unique<TraceCursor>(*scene_, *left_trace, right == "raster-naive");
     trace_ = trace.get();
     cursors_[0] = std::move(trace);

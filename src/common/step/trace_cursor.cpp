@@ -68,7 +68,7 @@ void TraceCursor::replay_one() {
     last_.depth = t;
   }
   (e.accepted ? frame_.counters.depth_tests_passed : frame_.counters.depth_tests_failed) += last_.covered;
-  if (!e.accepted) return;
+  if (!e.accepted || e.x < 0 || e.y < 0 || e.x >= frame_.width || e.y >= frame_.height) return;  // checked before
   const size_t i = frame_.index(e.x, e.y);
   frame_.prim[i] = e.prim;
   frame_.color[i] = flat_colour(e.prim);
