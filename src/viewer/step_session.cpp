@@ -4,8 +4,8 @@
 #include <cmath>
 #include <utility>
 
-#include "renderers/loop_cursors.h"
 #include "common/util/errors.h"
+#include "renderers/loop_cursors.h"
 #include "renderers/trace_lockstep.h"
 
 namespace rastray::viewer {
