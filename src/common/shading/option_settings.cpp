@@ -221,10 +221,17 @@ void apply_settings(RenderOptions& options, const std::vector<std::string>& sett
 
 std::vector<std::string> settings_that_differ(const RenderOptions& side, const RenderOptions& base) {
   std::vector<std::string> out;
+  bool epsilon = false, offset = false;
   for (const SettingRule& r : rules()) {
     std::string a = r.get(side);
-    if (a != r.get(base)) out.push_back(std::string(r.key) + "=" + a);
+    if (a == r.get(base)) continue;
+    out.push_back(std::string(r.key) + "=" + a);
+    epsilon |= r.key == "shadow-epsilon" || r.key == "shadow-epsilon-fixed";
+    offset |= r.key == "shadow-offset";
   }
+  // An epsilon given alone selects the epsilon offset (apply_settings): a side that keeps the bound says so.
+  if (epsilon && !offset)
+    out.push_back(std::string("shadow-offset=") + (side.shadow_offset == ShadowOffset::Bound ? "bound" : "epsilon"));
   return out;
 }
 
