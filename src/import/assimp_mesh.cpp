@@ -7,6 +7,7 @@
 
 #include "common/image/file_bytes.h"
 #include "common/scene/load/assimp_loader.h"
+#include "common/scene/load/mesh_format_name.h"
 #include "common/util/errors.h"
 #include "common/util/line_tokenizer.h"
 #include "import/assimp_materials.h"
@@ -15,13 +16,6 @@
 namespace rastray {
 
 namespace {
-
-std::string format_name(const std::string& ext) {
-  if (ext == ".ply") return "PLY";
-  if (ext == ".stl") return "STL";
-  if (ext == ".off") return "OFF";
-  return "glTF 2.0";
-}
 
 // Assimp's error string on one line, without its trailing newline or dot.
 std::string assimp_reason(const char* error) {
@@ -151,10 +145,10 @@ const aiScene* import(Assimp::Importer& importer, const std::filesystem::path& p
     if (opened != file) out.input_files.push_back(opened);
   if (!io->refused.empty()) throw InputError(file + ": " + io->refused);
   if (!ai)
-    throw InputError(file + ": could not be read as " + format_name(lower_extension(path)) + " (" +
+    throw InputError(file + ": could not be read as " + mesh_format_name(lower_extension(path)) + " (" +
                      assimp_reason(importer.GetErrorString()) + ")");
   if (!ai->mRootNode || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || ai->mNumMeshes == 0)
-    throw InputError(file + ": no meshes in it (" + format_name(lower_extension(path)) + " read by Assimp)");
+    throw InputError(file + ": no meshes in it (" + mesh_format_name(lower_extension(path)) + " read by Assimp)");
   return ai;
 }
 

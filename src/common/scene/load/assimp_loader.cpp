@@ -1,6 +1,7 @@
 #include "common/scene/load/assimp_loader.h"
 
 #include "common/image/file_bytes.h"
+#include "common/scene/load/mesh_format_name.h"
 #include "common/scene/load/mesh_reply.h"
 #include "common/scene/load/mesh_size_check.h"
 #include "common/scene/load/texture_file.h"
@@ -15,13 +16,6 @@ namespace rastray {
 
 namespace {
 
-std::string format_name(const std::string& ext) {
-  if (ext == ".ply") return "PLY";
-  if (ext == ".stl") return "STL";
-  if (ext == ".off") return "OFF";
-  return "glTF 2.0";
-}
-
 // Assimp runs in rastray-import (src/import/); what it gives back is checked by read_mesh_reply, and any
 // other end of the child (a signal, a limit, a malformed reply) is one line naming the file.
 ImportedMesh import_in_child(const std::filesystem::path& path, bool read_materials, uint64_t texture_bytes_used,
@@ -32,7 +26,8 @@ ImportedMesh import_in_child(const std::filesystem::path& path, bool read_materi
                                 std::to_string(texture_bytes_used)};
   ChildRun run = run_sandboxed(importer_executable(), args, limits, kMaxMeshReplyBytes);
   auto failed = [&](const std::string& why) {
-    return InputError(file + ": the " + format_name(lower_extension(path)) + " importer (Assimp) failed on it: " + why);
+    return InputError(file + ": the " + mesh_format_name(lower_extension(path)) +
+                      " importer (Assimp) failed on it: " + why);
   };
   if (run.end != ChildRun::End::Exited || run.exit_code != 0) throw failed(child_failure(run, limits));
   try {
@@ -75,7 +70,7 @@ void append_assimp_mesh(Scene& scene, const std::filesystem::path& path, const g
                         int material_override, const ChildLimits& limits) {
   const std::string file = path.string();
   const std::string ext = lower_extension(path);
-  check_declared_sizes(read_input_file(path, "a " + format_name(ext) + " mesh", kMaxMeshFileBytes), ext, file);
+  check_declared_sizes(read_input_file(path, "a " + mesh_format_name(ext) + " mesh", kMaxMeshFileBytes), ext, file);
   scene.input_files.push_back(file);
   bool gltf = ext == ".gltf" || ext == ".glb";  // PLY, STL, OFF: the default grey (mesh_reply.h)
   ImportedMesh imported = import_in_child(path, material_override < 0 && gltf, texture_bytes(scene.textures), limits);
